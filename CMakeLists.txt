@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(Versor VERSION 0.1.0 DESCRIPTION "An offline path tracer for animated orientations" LANGUAGES CXX)
+
+# A portable Release build unless told otherwise; -march=native only on request, so a binary
+# built here runs on any x86-64 machine of the farm.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+option(VERSOR_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+option(VERSOR_WERROR "Treat compiler warnings as errors" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(VERSOR_WERROR)
+    add_compile_options(-Werror)
+endif()
+if(VERSOR_NATIVE)
+    add_compile_options(-march=native)
+endif()
+
+find_package(embree 3.13 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(Imath REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+add_subdirectory(renderer)
+add_subdirectory(tools)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(benchmarks)

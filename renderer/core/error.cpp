@@ -1,0 +1,7 @@
+#include "renderer/core/error.h"
+
+namespace versor {
+
+IoError::IoError(const std::string& path, const std::string& what) : Error(path + ": " + what) {}
+
+}  // namespace versor

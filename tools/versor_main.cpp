@@ -1,0 +1,30 @@
+// `versor`: the command-line front end. Parses arguments, dispatches to a subcommand, and turns
+// a versor::Error into a message on stderr and an exit code (0 ok, 1 failure, 2 usage).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fmt/core.h>
+
+#include "renderer/core/error.h"
+#include "renderer/core/version.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"Versor: an offline path tracer for animated orientations.", "versor"};
+    app.set_version_flag("--version", std::string("versor ") + versor::kVersion);
+    app.require_subcommand(0, 1);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 2;
+    }
+    try {
+        if (app.get_subcommands().empty()) {
+            fmt::print(stderr, "{}", app.help());
+            return 2;
+        }
+    } catch (const versor::Error& e) {
+        fmt::print(stderr, "versor: error: {}\n", e.what());
+        return 1;
+    }
+    return 0;
+}
