@@ -6,6 +6,6 @@ target_link_libraries(versor_renderer PUBLIC fmt::fmt)
 
 configure_file(core/version.h.in ${PROJECT_BINARY_DIR}/generated/renderer/core/version.h @ONLY)
 
-foreach(module core math)
+foreach(module core math sampling scene geometry image film lights integrator render)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${module}/sources.cmake)
 endforeach()

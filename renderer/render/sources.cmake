@@ -1,0 +1,1 @@
+target_sources(versor_renderer PRIVATE)
