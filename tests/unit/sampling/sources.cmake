@@ -1,3 +1,5 @@
 target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/warp_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/sobol_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/pixel_sampler_test.cpp
 )
