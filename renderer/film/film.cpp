@@ -1,0 +1,122 @@
+#include "renderer/film/film.h"
+
+#include <cassert>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "renderer/core/error.h"
+
+namespace versor {
+
+namespace {
+
+Vec3 toDouble(const Vec3f& v) { return Vec3(v); }
+
+// The mean of n values with sum `sum`, 0 for none.
+Vec3 meanOf(const Vec3& sum, std::uint32_t n) { return n == 0 ? Vec3{} : sum / double(n); }
+
+void putRgb(Image& image, int x, int y, int& channel, const Vec3& v) {
+    image.at(x, y, channel++) = static_cast<float>(v.x);
+    image.at(x, y, channel++) = static_cast<float>(v.y);
+    image.at(x, y, channel++) = static_cast<float>(v.z);
+}
+
+}  // namespace
+
+Film::Film(int width, int height, FilmOptions options) : m_width(width), m_height(height), m_options(options) {
+    if (width <= 0 || height <= 0) throw Error(fmt::format("film size must be positive, got {} x {}", width, height));
+    const std::size_t pixels = std::size_t(width) * std::size_t(height);
+    m_counts.assign(pixels, 0);
+    m_dropped.assign(pixels, 0);
+    m_radianceSum.assign(pixels, Vec3{});
+    if (options.variance) m_radianceM2.assign(pixels, Vec3{});
+    if (options.albedo) m_albedoSum.assign(pixels, Vec3{});
+    if (options.normal) m_normalSum.assign(pixels, Vec3{});
+    if (options.depth) {
+        m_depthSum.assign(pixels, 0.0);
+        m_depthHits.assign(pixels, 0);
+    }
+}
+
+std::size_t Film::index(int x, int y) const {
+    assert(x >= 0 && x < m_width && y >= 0 && y < m_height);
+    return std::size_t(y) * std::size_t(m_width) + std::size_t(x);
+}
+
+bool Film::isFinite(const FilmSample& s) const {
+    if (!versor::isFinite(s.radiance)) return false;
+    if (m_options.albedo && !versor::isFinite(s.albedo)) return false;
+    if (m_options.normal && !versor::isFinite(s.normal)) return false;
+    // +inf is a miss; NaN and -inf are bugs upstream.
+    if (m_options.depth && !(std::isfinite(s.depth) || s.depth == kFilmMissDepth)) return false;
+    return true;
+}
+
+bool Film::addSample(int x, int y, const FilmSample& sample) {
+    const std::size_t i = index(x, y);
+    if (!isFinite(sample)) {
+        ++m_dropped[i];
+        return false;
+    }
+    const std::uint32_t before = m_counts[i]++;
+    const Vec3 radiance = toDouble(sample.radiance);
+    if (m_options.variance) {
+        // Welford's update with the mean taken from the running sum: the deviation from the old
+        // mean times the deviation from the new one adds exactly this sample's share of the
+        // squared deviations, without the cancellation of sum(x^2) - sum(x)^2 / n. The mean
+        // itself still comes from the sum alone, so enabling variance cannot change R, G, B.
+        const Vec3 oldMean = meanOf(m_radianceSum[i], before);
+        const Vec3 newMean = (m_radianceSum[i] + radiance) / double(before + 1);
+        m_radianceM2[i] += hadamard(radiance - oldMean, radiance - newMean);
+    }
+    m_radianceSum[i] += radiance;
+    if (m_options.albedo) m_albedoSum[i] += toDouble(sample.albedo);
+    if (m_options.normal) m_normalSum[i] += toDouble(sample.normal);
+    if (m_options.depth && sample.depth != kFilmMissDepth) {
+        m_depthSum[i] += double(sample.depth);
+        ++m_depthHits[i];
+    }
+    return true;
+}
+
+std::uint64_t Film::nonFiniteSampleCount() const {
+    std::uint64_t total = 0;
+    for (const std::uint32_t n : m_dropped) total += n;
+    return total;
+}
+
+std::vector<std::string> Film::channelNames(const FilmOptions& options) {
+    std::vector<std::string> names = {"R", "G", "B"};
+    if (options.albedo) names.insert(names.end(), {"albedo.R", "albedo.G", "albedo.B"});
+    if (options.normal) names.insert(names.end(), {"normal.X", "normal.Y", "normal.Z"});
+    if (options.depth) names.emplace_back("Z");
+    if (options.variance) names.insert(names.end(), {"variance.R", "variance.G", "variance.B"});
+    return names;
+}
+
+Image Film::toImage() const {
+    Image image(m_width, m_height, channelNames(m_options));
+    for (int y = 0; y < m_height; ++y) {
+        for (int x = 0; x < m_width; ++x) {
+            const std::size_t i = index(x, y);
+            const std::uint32_t n = m_counts[i];
+            int c = 0;
+            putRgb(image, x, y, c, meanOf(m_radianceSum[i], n));
+            if (m_options.albedo) putRgb(image, x, y, c, meanOf(m_albedoSum[i], n));
+            if (m_options.normal) putRgb(image, x, y, c, meanOf(m_normalSum[i], n));
+            if (m_options.depth) {
+                const std::uint32_t hits = m_depthHits[i];
+                image.at(x, y, c++) = hits == 0 ? 0.0f : static_cast<float>(m_depthSum[i] / double(hits));
+            }
+            if (m_options.variance) {
+                // s^2 = M2 / (n - 1), and the variance of the mean is s^2 / n.
+                const Vec3 v = n < 2 ? Vec3{} : m_radianceM2[i] / (double(n) * double(n - 1));
+                putRgb(image, x, y, c, v);
+            }
+        }
+    }
+    return image;
+}
+
+}  // namespace versor

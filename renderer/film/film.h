@@ -1,0 +1,113 @@
+// The film: per-pixel accumulation of camera-ray samples into the mean radiance, optional
+// auxiliary outputs (AOVs) for denoisers and compositing, and the variance of the mean for
+// statistical image comparison. The result is turned into an Image with named channels.
+//
+// Determinism: a pixel's state depends only on the samples added to it and their order. The
+// renderer gives each pixel exactly one writer (a tile is rendered whole by one task) that adds
+// the pixel's samples in sample-index order; different pixels may be written concurrently from
+// different threads, without atomics or locks. The image is then bit-identical whatever the
+// tiling or the thread count.
+//
+// Image channels (names as they appear in the EXR; "layer.channel" forms a layer):
+//   R, G, B                          mean radiance, linear Rec.709 (always)
+//   albedo.R, albedo.G, albedo.B     mean albedo of the first hit (FilmOptions::albedo)
+//   normal.X, normal.Y, normal.Z     mean world-space shading normal of the first hit, not
+//                                    renormalised (shorter than 1 at silhouettes, as denoisers
+//                                    expect) (FilmOptions::normal)
+//   Z                                mean camera distance over the samples that hit something;
+//                                    0 where every sample missed (0 never occurs for a hit,
+//                                    stays exact in half, and +inf is not representable in
+//                                    half) (FilmOptions::depth)
+//   variance.R, variance.G, variance.B
+//                                    estimated variance of the mean radiance, s^2 / n with the
+//                                    unbiased sample variance s^2; its square root is the
+//                                    standard error of R, G, B. 0 where fewer than 2 samples
+//                                    were kept (unknown) (FilmOptions::variance)
+// A pixel without any kept sample is 0 in every channel.
+//
+// Non-finite samples: a sample with a NaN or infinite radiance, or a non-finite value in an
+// enabled AOV (NaN depth, since +inf depth means a miss), is dropped whole and counted, so one
+// bad path cannot poison a pixel; nonFiniteSampleCount() lets the renderer warn about it.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "renderer/image/image.h"
+#include "renderer/math/rgb.h"
+#include "renderer/math/vec3.h"
+
+namespace versor {
+
+/// Which outputs a Film accumulates beyond the radiance.
+struct FilmOptions {
+    bool albedo = false;
+    bool normal = false;
+    bool depth = false;
+    bool variance = false;
+};
+
+/// The depth of a camera ray that hit nothing.
+inline constexpr float kFilmMissDepth = std::numeric_limits<float>::infinity();
+
+/// One camera-ray sample. AOV fields are ignored unless enabled in the film's FilmOptions.
+struct FilmSample {
+    Rgb radiance;
+    /// Albedo at the first hit; the renderer passes 0 (or the background's) for a miss.
+    Rgb albedo;
+    /// World-space shading normal at the first hit; 0 for a miss.
+    Vec3f normal;
+    /// Distance from the camera to the first hit along the ray; kFilmMissDepth for a miss.
+    float depth = kFilmMissDepth;
+};
+
+class Film {
+public:
+    /// A film of width x height pixels, all empty. Throws versor::Error for a size that is not
+    /// positive.
+    Film(int width, int height, FilmOptions options = {});
+
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    const FilmOptions& options() const { return m_options; }
+
+    /// Adds a sample to pixel (x, y) (x to the right, y DOWN from the top row, both in range).
+    /// Single writer per pixel, samples in sample-index order (see the file comment). Returns
+    /// false, counting the sample, if it was dropped as non-finite.
+    bool addSample(int x, int y, const FilmSample& sample);
+
+    /// Samples kept in pixel (x, y).
+    std::uint32_t sampleCount(int x, int y) const { return m_counts[index(x, y)]; }
+    /// Samples dropped as non-finite in pixel (x, y).
+    std::uint32_t nonFiniteSampleCount(int x, int y) const { return m_dropped[index(x, y)]; }
+    /// Samples dropped as non-finite in the whole film. Call when no thread is adding samples.
+    std::uint64_t nonFiniteSampleCount() const;
+
+    /// The channel names toImage() produces for these options, in order.
+    static std::vector<std::string> channelNames(const FilmOptions& options);
+
+    /// The film as an Image with the channels channelNames(options()) (see the file comment).
+    /// Call when no thread is adding samples.
+    Image toImage() const;
+
+private:
+    std::size_t index(int x, int y) const;
+    bool isFinite(const FilmSample& sample) const;
+
+    int m_width;
+    int m_height;
+    FilmOptions m_options;
+    std::vector<std::uint32_t> m_counts;
+    std::vector<std::uint32_t> m_dropped;
+    // Sums in double: a float sum of thousands of samples would lose low bits of the mean.
+    std::vector<Vec3> m_radianceSum;
+    std::vector<Vec3> m_radianceM2;  // Welford's sum of squared deviations (variance only)
+    std::vector<Vec3> m_albedoSum;
+    std::vector<Vec3> m_normalSum;
+    std::vector<double> m_depthSum;
+    std::vector<std::uint32_t> m_depthHits;
+};
+
+}  // namespace versor

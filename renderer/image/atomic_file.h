@@ -1,0 +1,59 @@
+// Writing a file so that it appears under its final name complete or not at all. A batch
+// resume treats an existing frame as done, so a crash, a kill or a full disk must never leave
+// a half-written file under the target name. The bytes go to a fresh temporary file in the
+// target's directory (same file system, so the rename is atomic); commit() flushes it to disk
+// (fsync), renames it over the target and syncs the directory. Until then the target, if it
+// existed, is untouched; if the AtomicFile is destroyed uncommitted the temporary is removed.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace versor {
+
+class AtomicFile {
+public:
+    /// Creates missing parent directories of `target` and a new temporary file beside it,
+    /// named ".<target name>.<pid>-<n>.tmp" (hidden, and not matching "*.exr" or "*.png", so a
+    /// crash leftover is never taken for a frame). Throws IoError(target, ...) on failure.
+    explicit AtomicFile(std::filesystem::path target);
+    /// Removes the temporary file unless commit() succeeded.
+    ~AtomicFile();
+
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    /// Appends `size` bytes at the current position. Throws IoError(target, ...) on failure
+    /// (e.g. "No space left on device"); after a failure every later call throws too.
+    void write(const void* data, std::size_t size);
+    /// Moves the write position to `offset` bytes from the start.
+    void seek(std::uint64_t offset);
+    /// The current write position.
+    std::uint64_t tell() const { return m_position; }
+
+    /// Flushes, syncs and closes the temporary file and renames it over the target.
+    /// Throws IoError(target, ...) and removes the temporary on failure.
+    void commit();
+
+    const std::filesystem::path& target() const { return m_target; }
+    const std::filesystem::path& temporaryPath() const { return m_temporary; }
+
+private:
+    void flush();
+    void writeAt(const unsigned char* bytes, std::size_t size, std::uint64_t offset);
+    [[noreturn]] void fail(const std::string& what, int error);
+    void checkUsable() const;
+
+    std::filesystem::path m_target;
+    std::filesystem::path m_temporary;
+    int m_fd = -1;
+    bool m_failed = false;
+    bool m_committed = false;
+    std::uint64_t m_position = 0;       // logical write position
+    std::uint64_t m_bufferStart = 0;    // file offset of m_buffer[0]
+    std::vector<unsigned char> m_buffer;
+};
+
+}  // namespace versor

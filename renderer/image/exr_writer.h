@@ -1,0 +1,70 @@
+// Writing OpenEXR files with the OpenEXR C++ API: per-channel half or float pixels, the usual
+// compressions, renderer metadata in header attributes, layered channel names, and an atomic
+// write (see atomic_file.h) so a frame on disk is always complete.
+#pragma once
+
+#include <map>
+#include <string>
+#include <variant>
+
+#include "renderer/image/image.h"
+#include "renderer/math/mat4.h"
+
+namespace versor {
+
+/// How a channel's pixels are stored in the file.
+enum class ExrPixelType {
+    /// 16-bit float. Finite values beyond the half range (|v| > 65504) are saturated to
+    /// +-65504 rather than becoming infinite; values are rounded to the nearest half (ties to
+    /// even). NaN and infinities are kept.
+    Half,
+    /// 32-bit float, bit-exact.
+    Float,
+};
+
+/// The compression applied to the pixel data.
+enum class ExrCompression {
+    None,
+    /// zlib over blocks of 16 scan lines; lossless.
+    Zip,
+    /// Wavelet; lossless, good for grainy renders.
+    Piz,
+    /// DCT, lossy for channels named R, G, B, Y (also in layers, e.g. "albedo.R"), lossless
+    /// for the rest; see ExrWriteOptions::dwaCompressionLevel.
+    Dwaa,
+};
+
+/// The value of an extra header attribute. A Mat4 is stored as an OpenEXR m44f (the type of
+/// the standard "worldToCamera" and "worldToNDC" attributes, so tools recognise it), hence
+/// rounded to float. It is written in Imath's row-vector convention, i.e. TRANSPOSED: Versor's
+/// Mat4 maps column vectors (p' = M p), Imath's maps row vectors (p' = p M), so the file holds
+/// M^T and an Imath reader applying it as p * M^T gets the same point.
+using ExrAttributeValue = std::variant<std::string, int, float, double, Mat4>;
+
+/// Options for writeExr().
+struct ExrWriteOptions {
+    /// Pixel type of every channel not listed in channelPixelTypes.
+    ExrPixelType pixelType = ExrPixelType::Float;
+    /// Per-channel exceptions, e.g. {"Z", Float} in a half image.
+    std::map<std::string, ExrPixelType> channelPixelTypes;
+    ExrCompression compression = ExrCompression::Zip;
+    /// DWAA quality: lower is closer to lossless; OpenEXR's default is 45.
+    float dwaCompressionLevel = 45.0f;
+    /// Extra header attributes by name, e.g. "renderTimeSeconds" (float), "samplesPerPixel"
+    /// (int), "frame" (int), "time" (double), "worldToCamera" (Mat4), "versor:seed"
+    /// (string, since a 64-bit seed does not fit any EXR number type). The names the writer
+    /// sets itself ("channels", "compression", "dataWindow", "displayWindow", "lineOrder",
+    /// "pixelAspectRatio", "screenWindowCenter", "screenWindowWidth", and the multi-part and
+    /// tiling names) are refused.
+    std::map<std::string, ExrAttributeValue> attributes;
+};
+
+/// Writes `image` as a scan-line OpenEXR file at `path`, atomically: the file appears under
+/// its name complete, or not at all (an existing file there is replaced only on success).
+/// Missing parent directories are created. Channel names go to the file as they are; OpenEXR
+/// sorts them, and "layer.channel" names form layers for exrheader, oiiotool and Nuke.
+/// Throws IoError(path, reason) for an empty image, a refused attribute, an OpenEXR error or
+/// an OS error (no space, no permission); no file, temporary or final, is left behind.
+void writeExr(const std::string& path, const Image& image, const ExrWriteOptions& options = {});
+
+}  // namespace versor
