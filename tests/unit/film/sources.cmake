@@ -1,1 +1,3 @@
-target_sources(unit_tests PRIVATE)
+target_sources(unit_tests PRIVATE
+    ${CMAKE_CURRENT_LIST_DIR}/film_test.cpp
+)
