@@ -5,4 +5,9 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/vec2.h
     ${CMAKE_CURRENT_LIST_DIR}/rgb.h
     ${CMAKE_CURRENT_LIST_DIR}/frame.h
+    ${CMAKE_CURRENT_LIST_DIR}/degrees.h
+    ${CMAKE_CURRENT_LIST_DIR}/quaternion.cpp ${CMAKE_CURRENT_LIST_DIR}/quaternion.h
+    ${CMAKE_CURRENT_LIST_DIR}/rotation_matrix.cpp ${CMAKE_CURRENT_LIST_DIR}/rotation_matrix.h
+    ${CMAKE_CURRENT_LIST_DIR}/euler_angles.cpp ${CMAKE_CURRENT_LIST_DIR}/euler_angles.h
+    ${CMAKE_CURRENT_LIST_DIR}/quaternion_interpolation.cpp ${CMAKE_CURRENT_LIST_DIR}/quaternion_interpolation.h
 )
