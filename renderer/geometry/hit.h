@@ -1,0 +1,50 @@
+// What a ray query returns to the integrator: the surface point, its frame and its ids, all in
+// world space. Nothing in it refers to Embree.
+#pragma once
+
+#include <cstdint>
+
+#include "renderer/math/vec2.h"
+#include "renderer/math/vec3.h"
+
+namespace versor {
+
+/// Names a prototype (one mesh, one BVH) within its InstancedScene; dense from 0.
+enum class PrototypeId : std::uint32_t {};
+
+/// Names an instance (a prototype placed by a transform) within its InstancedScene; dense from 0
+/// and stable: it is also the instance's Embree geometry ID.
+enum class InstanceId : std::uint32_t {};
+
+/// The closest intersection of a ray with an InstancedScene.
+struct Hit {
+    /// Ray parameter of the hit, in units of the ray direction's length.
+    float t = 0;
+    /// World position, interpolated from the triangle's vertices with the hit barycentrics and
+    /// transformed in double precision (more accurate than origin + t * direction, which
+    /// offsetRayOrigin relies on).
+    Vec3f position;
+    /// Unit world normal of the triangle's plane, on the side its object-space winding calls
+    /// front ((p1 - p0) x (p2 - p0) transformed by the inverse transpose). Not turned towards the
+    /// ray: dot(direction, geometricNormal) < 0 means the ray hit the front face. A mirroring
+    /// transform keeps it on the outside of a closed mesh.
+    Vec3f geometricNormal;
+    /// Unit world shading normal: the interpolated vertex normals transformed by the inverse
+    /// transpose, or geometricNormal when the mesh has none (or they interpolate to zero). Flipped
+    /// if needed into geometricNormal's hemisphere, so dot(shadingNormal, geometricNormal) >= 0.
+    Vec3f shadingNormal;
+    /// Interpolated texture coordinates; (0, 0) when the mesh has none.
+    Vec2f uv;
+    /// Barycentric coordinates of the hit: position = (1 - b1 - b2) p0 + b1 p1 + b2 p2.
+    Vec2f barycentrics;
+    /// The instance hit.
+    InstanceId instance{};
+    /// The prototype that instance places.
+    PrototypeId prototype{};
+    /// Index of the triangle within the prototype's mesh.
+    std::uint32_t primitive = 0;
+    /// The triangle's material slot within the prototype's mesh.
+    std::uint32_t materialSlot = 0;
+};
+
+}  // namespace versor

@@ -1,0 +1,242 @@
+#include "renderer/geometry/instanced_scene.h"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include <embree3/rtcore.h>
+#include <fmt/format.h>
+
+namespace versor {
+namespace {
+
+// Below this |det| / (|c0| |c1| |c2|) the columns of the linear part are so nearly dependent
+// that the inverse Embree computes in float would be wrong in its first digit or worse.
+constexpr double kMinRelativeDeterminant = 1e-6;
+
+// Embree's element [4 * col + row] is our m[row][col] (column-major 4x4, bottom row 0 0 0 1).
+std::array<float, 16> toEmbreeColumnMajor(const Mat4& m) {
+    std::array<float, 16> xfm{};
+    for (int col = 0; col < 4; ++col)
+        for (int row = 0; row < 4; ++row) xfm[4 * col + row] = static_cast<float>(m.m[row][col]);
+    return xfm;
+}
+
+// The transform Embree will see, rounded to float and back, so every test below is about what
+// Embree gets.
+Mat4 roundedToFloat(const Mat4& m) {
+    Mat4 r = m;
+    for (auto& row : r.m)
+        for (double& x : row) x = static_cast<float>(x);
+    return r;
+}
+
+void checkTransform(const Mat4& m, const std::string& name) {
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 4; ++col) {
+            const double x = m.m[row][col];
+            if (!std::isfinite(x) || std::abs(x) > std::numeric_limits<float>::max())
+                throw Error(fmt::format("instance \"{}\": transform entry [{}][{}] is {}; expected a finite "
+                                        "number within single precision",
+                                        name, row, col, x));
+        }
+    const Mat3 linear = roundedToFloat(m).linear();
+    const double columns = length(linear.column(0)) * length(linear.column(1)) * length(linear.column(2));
+    const double det = determinant(linear);
+    if (!(columns > 0) || std::abs(det) < kMinRelativeDeterminant * columns)
+        throw Error(fmt::format("instance \"{}\": transform is singular (determinant {} of its 3x3 part); it "
+                                "flattens the object, e.g. a zero scale",
+                                name, det));
+    const Mat3 inv = inverse(linear);
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col)
+            if (!(std::abs(inv.m[row][col]) <= std::numeric_limits<float>::max()))
+                throw Error(fmt::format("instance \"{}\": transform scales by so little that its inverse "
+                                        "overflows single precision",
+                                        name));
+}
+
+}  // namespace
+
+InstancedScene::InstancedScene(Device& device) : m_device(&device) {
+    m_top = rtcNewScene(device.handle());
+    device.check("creating the top-level scene: rtcNewScene");
+    // Dynamic + low quality: rebuilt every frame over the instances' boxes, like Embree's
+    // instanced_geometry tutorial. Robust so rays cannot slip between neighbouring boxes.
+    rtcSetSceneFlags(m_top, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(m_top, RTC_BUILD_QUALITY_LOW);
+    device.check("creating the top-level scene");
+}
+
+InstancedScene::~InstancedScene() {
+    for (Instance& inst : m_instances) rtcReleaseGeometry(inst.geometry);
+    if (m_top) rtcReleaseScene(m_top);
+}
+
+PrototypeId InstancedScene::addPrototype(TriangleMesh mesh) {
+    m_prototypes.push_back(std::make_unique<Prototype>(*m_device, std::move(mesh)));
+    ++m_prototypeBuildCount;
+    return PrototypeId{static_cast<std::uint32_t>(m_prototypes.size() - 1)};
+}
+
+InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldFromObject, std::string name) {
+    const auto index = static_cast<std::size_t>(prototype);
+    if (index >= m_prototypes.size())
+        throw Error(fmt::format("instance \"{}\": no prototype {} (the scene has {})", name, index,
+                                m_prototypes.size()));
+    checkTransform(worldFromObject, name);
+    const auto id = InstanceId{static_cast<std::uint32_t>(m_instances.size())};
+    const std::string what = fmt::format("adding instance \"{}\"", name);
+
+    RTCGeometry geometry = rtcNewGeometry(m_device->handle(), RTC_GEOMETRY_TYPE_INSTANCE);
+    m_device->check(what + ": rtcNewGeometry");
+    m_instances.push_back({geometry, prototype, std::move(name), {}, {}});
+    rtcSetGeometryInstancedScene(geometry, m_prototypes[index]->scene());
+    rtcAttachGeometryByID(m_top, geometry, static_cast<unsigned>(id));
+    m_committed = false;
+    m_device->check(what);
+    setInstanceTransform(id, worldFromObject);
+    return id;
+}
+
+void InstancedScene::setInstanceTransform(InstanceId id, const Mat4& worldFromObject) {
+    Instance& inst = instance(id);
+    checkTransform(worldFromObject, inst.name);
+    const std::array<float, 16> xfm = toEmbreeColumnMajor(worldFromObject);
+    rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, xfm.data());
+    m_device->check(fmt::format("moving instance \"{}\": rtcSetGeometryTransform", inst.name));
+    inst.worldFromObject = worldFromObject;
+    inst.normalFromObject = transpose(inverse(worldFromObject.linear()));
+    if (m_dirty.empty() || m_dirty.back() != id) m_dirty.push_back(id);
+    m_committed = false;
+}
+
+void InstancedScene::commit() {
+    for (InstanceId id : m_dirty) rtcCommitGeometry(instance(id).geometry);
+    m_dirty.clear();
+    m_device->check("committing the instances: rtcCommitGeometry");
+    rtcCommitScene(m_top);
+    m_device->check("committing the top-level scene: rtcCommitScene");
+    m_committed = true;
+}
+
+std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float tMax) const {
+    requireCommitted("intersect");
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rayHit;
+    rayHit.ray.org_x = ray.origin.x;
+    rayHit.ray.org_y = ray.origin.y;
+    rayHit.ray.org_z = ray.origin.z;
+    rayHit.ray.tnear = tMin;
+    rayHit.ray.dir_x = ray.direction.x;
+    rayHit.ray.dir_y = ray.direction.y;
+    rayHit.ray.dir_z = ray.direction.z;
+    rayHit.ray.time = 0.0f;
+    rayHit.ray.tfar = tMax;
+    rayHit.ray.mask = ~0u;
+    rayHit.ray.id = 0;
+    rayHit.ray.flags = 0;
+    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(m_top, &context, &rayHit);
+    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+    return makeHit(InstanceId{rayHit.hit.instID[0]}, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
+                   rayHit.ray.tfar, ray.direction);
+}
+
+bool InstancedScene::occluded(const Vec3f& origin, const Vec3f& direction, float tMax) const {
+    requireCommitted("occluded");
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay ray;
+    ray.org_x = origin.x;
+    ray.org_y = origin.y;
+    ray.org_z = origin.z;
+    ray.tnear = 0.0f;
+    ray.dir_x = direction.x;
+    ray.dir_y = direction.y;
+    ray.dir_z = direction.z;
+    ray.time = 0.0f;
+    ray.tfar = tMax;
+    ray.mask = ~0u;
+    ray.id = 0;
+    ray.flags = 0;
+    rtcOccluded1(m_top, &context, &ray);
+    // Embree marks an occluded ray by setting tfar to -infinity.
+    return ray.tfar < 0.0f;
+}
+
+Hit InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, float b2, float t,
+                            const Vec3f& direction) const {
+    const Instance& inst = m_instances[static_cast<std::size_t>(id)];
+    const Prototype& prototype = *m_prototypes[static_cast<std::size_t>(inst.prototype)];
+    const SurfacePoint surface = prototype.surfaceAt(primitive, b1, b2);
+
+    Hit hit;
+    hit.t = t;
+    hit.position = Vec3f(transformPoint(inst.worldFromObject, surface.position));
+    hit.uv = surface.uv;
+    hit.barycentrics = {b1, b2};
+    hit.instance = id;
+    hit.prototype = inst.prototype;
+    hit.primitive = primitive;
+    hit.materialSlot = surface.materialSlot;
+
+    Vec3 ng = inst.normalFromObject * surface.geometricNormal;
+    const double ngLength = length(ng);
+    // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
+    ng = ngLength > 0 ? ng / ngLength : -normalize(Vec3(direction));
+    Vec3 ns = ng;
+    if (!prototype.mesh().normals.empty()) {
+        const Vec3 n = inst.normalFromObject * surface.shadingNormal;
+        const double nLength = length(n);
+        if (nLength > 0 && std::isfinite(nLength)) ns = dot(n, ng) < 0 ? -n / nLength : n / nLength;
+    }
+    hit.geometricNormal = Vec3f(ng);
+    hit.shadingNormal = Vec3f(ns);
+    return hit;
+}
+
+const TriangleMesh& InstancedScene::prototypeMesh(PrototypeId prototype) const {
+    const auto index = static_cast<std::size_t>(prototype);
+    if (index >= m_prototypes.size())
+        throw Error(fmt::format("no prototype {} (the scene has {})", index, m_prototypes.size()));
+    return m_prototypes[index]->mesh();
+}
+
+PrototypeId InstancedScene::prototypeOf(InstanceId id) const { return instance(id).prototype; }
+
+const Mat4& InstancedScene::worldFromObject(InstanceId id) const { return instance(id).worldFromObject; }
+
+const std::string& InstancedScene::instanceName(InstanceId id) const { return instance(id).name; }
+
+Bounds3f InstancedScene::bounds() const {
+    requireCommitted("bounds");
+    Bounds3f b;
+    if (m_instances.empty()) return b;
+    RTCBounds rtcBounds;
+    rtcGetSceneBounds(m_top, &rtcBounds);
+    b.expand({rtcBounds.lower_x, rtcBounds.lower_y, rtcBounds.lower_z});
+    b.expand({rtcBounds.upper_x, rtcBounds.upper_y, rtcBounds.upper_z});
+    return b;
+}
+
+InstancedScene::Instance& InstancedScene::instance(InstanceId id) {
+    return const_cast<Instance&>(std::as_const(*this).instance(id));
+}
+
+const InstancedScene::Instance& InstancedScene::instance(InstanceId id) const {
+    const auto index = static_cast<std::size_t>(id);
+    if (index >= m_instances.size())
+        throw Error(fmt::format("no instance {} (the scene has {})", index, m_instances.size()));
+    return m_instances[index];
+}
+
+void InstancedScene::requireCommitted(const char* what) const {
+    if (!m_committed)
+        throw Error(fmt::format("InstancedScene::{} called before commit() took the last change", what));
+}
+
+}  // namespace versor

@@ -1,0 +1,123 @@
+// The two-level scene the renderer traces: prototypes (one BVH per mesh, built once) placed by
+// instances (a transform each) in a top-level Embree scene that is cheap to rebuild every frame.
+// Animating an object means setInstanceTransform + commit, which refits nothing but the top
+// level; tests and the animation code read prototypeBuildCount() to prove meshes are built once
+// per sequence. The frame loop is Embree's instanced_geometry tutorial: set transforms,
+// rtcCommitGeometry per moved instance, rtcCommitScene on the top level.
+//
+// Motion blur, later: Ray gains a time in [0, 1]; an instance gains a second kind of transform,
+// a list of keys set with rtcSetGeometryTimeStepCount + rtcSetGeometryTransformQuaternion
+// (RTCQuaternionDecomposition, so rotations slerp exactly), beside setInstanceTransform; intersect
+// passes ray.time to Embree; and hit reconstruction (makeHit in the .cpp), which today reads one
+// stored matrix, evaluates the instance's transform at that time instead. Nothing else changes.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "renderer/geometry/bounds3f.h"
+#include "renderer/geometry/device.h"
+#include "renderer/geometry/hit.h"
+#include "renderer/geometry/prototype.h"
+#include "renderer/geometry/ray.h"
+#include "renderer/geometry/triangle_mesh.h"
+#include "renderer/math/mat3.h"
+#include "renderer/math/mat4.h"
+
+typedef struct RTCGeometryTy* RTCGeometry;
+
+namespace versor {
+
+/// Prototypes, their instances and the top-level Embree scene over them.
+///
+/// Threading: intersect() and occluded() are const and may run concurrently from any number of
+/// threads once commit() has returned; every other call must not overlap with them or each other.
+class InstancedScene {
+public:
+    /// An empty scene on `device`, which must outlive it. Throws EmbreeError.
+    explicit InstancedScene(Device& device);
+    ~InstancedScene();
+    InstancedScene(const InstancedScene&) = delete;
+    InstancedScene& operator=(const InstancedScene&) = delete;
+
+    /// Builds the mesh's BVH now (RTC_BUILD_QUALITY_HIGH, committed once, never rebuilt) and
+    /// returns its id. Throws versor::Error for an invalid mesh (see validate()), EmbreeError
+    /// if Embree fails.
+    PrototypeId addPrototype(TriangleMesh mesh);
+
+    /// Places a prototype with the transform p_world = worldFromObject * p_object; `name` (the
+    /// scene object's) is for error messages. The id is the instance's Embree geometry ID
+    /// (rtcAttachGeometryByID), so ids are dense and stable. Takes effect at the next commit().
+    /// Throws versor::Error for an unknown prototype or a singular transform.
+    InstanceId addInstance(PrototypeId prototype, const Mat4& worldFromObject, std::string name);
+
+    /// Moves an instance. Converts to float here and only here, as
+    /// RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR: our Mat4 is stored row-major, m[row][col], for column
+    /// vectors, so Embree's element [4 * col + row] is m[row][col] (its bottom row 0 0 0 1 is
+    /// ignored). Keeps the double matrix and the inverse transpose of its linear part for
+    /// normals. Throws versor::Error naming the instance if the matrix is singular (e.g. a zero
+    /// scale), not finite, or leaves float range; the instance is then unchanged.
+    void setInstanceTransform(InstanceId instance, const Mat4& worldFromObject);
+
+    /// Commits the instances changed since the last commit, then the top-level scene (a fast
+    /// RTC_BUILD_QUALITY_LOW rebuild over the instances' boxes; prototype BVHs are untouched).
+    /// Throws EmbreeError.
+    void commit();
+
+    /// The closest hit with t in [tMin, tMax], or nullopt. Requires 0 <= tMin <= tMax and a
+    /// commit() after the last change (throws versor::Error otherwise).
+    std::optional<Hit> intersect(const Ray& ray, float tMin, float tMax) const;
+
+    /// True if anything lies along origin + t * direction for t in [0, tMax] (a shadow ray from an
+    /// already-offset origin). Same preconditions as intersect().
+    bool occluded(const Vec3f& origin, const Vec3f& direction, float tMax) const;
+
+    /// How many prototype BVHs have been built: one per addPrototype, and never more.
+    std::size_t prototypeBuildCount() const { return m_prototypeBuildCount; }
+
+    /// Number of prototypes and instances.
+    std::size_t prototypeCount() const { return m_prototypes.size(); }
+    std::size_t instanceCount() const { return m_instances.size(); }
+
+    /// A prototype's mesh (e.g. to map material slots of hits).
+    const TriangleMesh& prototypeMesh(PrototypeId prototype) const;
+
+    /// The prototype an instance places.
+    PrototypeId prototypeOf(InstanceId instance) const;
+
+    /// An instance's current transform and name.
+    const Mat4& worldFromObject(InstanceId instance) const;
+    const std::string& instanceName(InstanceId instance) const;
+
+    /// World bounds of the committed scene (empty when it has no instances).
+    Bounds3f bounds() const;
+
+private:
+    struct Instance {
+        RTCGeometry geometry = nullptr;
+        PrototypeId prototype{};
+        std::string name;
+        Mat4 worldFromObject;
+        // Inverse transpose of worldFromObject's linear part: transforms normals.
+        Mat3 normalFromObject;
+    };
+
+    Instance& instance(InstanceId id);
+    const Instance& instance(InstanceId id) const;
+    void requireCommitted(const char* what) const;
+    Hit makeHit(InstanceId id, std::uint32_t primitive, float b1, float b2, float t,
+                const Vec3f& direction) const;
+
+    Device* m_device;
+    RTCScene m_top = nullptr;
+    std::vector<std::unique_ptr<Prototype>> m_prototypes;
+    std::vector<Instance> m_instances;
+    std::vector<InstanceId> m_dirty;
+    std::size_t m_prototypeBuildCount = 0;
+    bool m_committed = false;
+};
+
+}  // namespace versor

@@ -1,0 +1,71 @@
+#include "renderer/geometry/prototype.h"
+
+#include <embree3/rtcore.h>
+#include <fmt/format.h>
+
+namespace versor {
+namespace {
+
+static_assert(sizeof(Vec3f) == 3 * sizeof(float), "Embree reads positions as packed RTC_FORMAT_FLOAT3");
+static_assert(sizeof(Triangle) == 3 * sizeof(std::uint32_t), "Embree reads triangles as packed RTC_FORMAT_UINT3");
+
+template <typename T>
+T interpolate(const T& a, const T& b, const T& c, double b1, double b2) {
+    return a * (1.0 - b1 - b2) + b * b1 + c * b2;
+}
+
+}  // namespace
+
+Prototype::Prototype(Device& device, TriangleMesh mesh) : m_mesh(std::move(mesh)) {
+    validate(m_mesh);
+    // Embree reads every vertex with a 16-byte load, i.e. 4 bytes past the last Vec3f: keep that
+    // much spare capacity (reading capacity, not size, so the mesh itself is unchanged).
+    m_mesh.positions.reserve(m_mesh.positions.size() + 1);
+
+    const std::string what = fmt::format("building the BVH of mesh \"{}\"", m_mesh.name);
+    RTCDevice rtc = device.handle();
+    m_scene = rtcNewScene(rtc);
+    device.check(what + ": rtcNewScene");
+    rtcSetSceneFlags(m_scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(m_scene, RTC_BUILD_QUALITY_HIGH);
+
+    RTCGeometry geometry = rtcNewGeometry(rtc, RTC_GEOMETRY_TYPE_TRIANGLE);
+    device.check(what + ": rtcNewGeometry");
+    rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m_mesh.positions.data(), 0,
+                               sizeof(Vec3f), m_mesh.positions.size());
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m_mesh.triangles.data(), 0,
+                               sizeof(Triangle), m_mesh.triangles.size());
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometryByID(m_scene, geometry, 0);
+    // The scene now holds the geometry.
+    rtcReleaseGeometry(geometry);
+    device.check(what + ": setting up the triangle geometry");
+
+    rtcCommitScene(m_scene);
+    device.check(what + ": rtcCommitScene");
+}
+
+Prototype::~Prototype() {
+    if (m_scene) rtcReleaseScene(m_scene);
+}
+
+SurfacePoint Prototype::surfaceAt(std::uint32_t primitive, float b1, float b2) const {
+    const Triangle& tri = m_mesh.triangles[primitive];
+    const Vec3 p0(m_mesh.positions[tri[0]]), p1(m_mesh.positions[tri[1]]), p2(m_mesh.positions[tri[2]]);
+    SurfacePoint s;
+    s.position = interpolate(p0, p1, p2, b1, b2);
+    s.geometricNormal = cross(p1 - p0, p2 - p0);
+    if (!m_mesh.normals.empty())
+        s.shadingNormal = interpolate(Vec3(m_mesh.normals[tri[0]]), Vec3(m_mesh.normals[tri[1]]),
+                                      Vec3(m_mesh.normals[tri[2]]), b1, b2);
+    if (!m_mesh.uvs.empty()) {
+        const Vec2f &t0 = m_mesh.uvs[tri[0]], &t1 = m_mesh.uvs[tri[1]], &t2 = m_mesh.uvs[tri[2]];
+        const double w0 = 1.0 - b1 - b2;
+        s.uv = {float(w0 * t0.x + b1 * t1.x + b2 * t2.x), float(w0 * t0.y + b1 * t1.y + b2 * t2.y)};
+    }
+    s.materialSlot = m_mesh.materialSlot(primitive);
+    return s;
+}
+
+}  // namespace versor

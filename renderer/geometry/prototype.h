@@ -1,0 +1,58 @@
+// A prototype: one triangle mesh in its own Embree scene, its BVH built once with the highest
+// quality (spatial splits) and then shared by every instance of it, whatever the frame. It keeps
+// the mesh, both to feed Embree without a copy and to interpolate normals and uvs at hits.
+#pragma once
+
+#include <cstdint>
+
+#include "renderer/geometry/device.h"
+#include "renderer/geometry/triangle_mesh.h"
+#include "renderer/math/vec2.h"
+#include "renderer/math/vec3.h"
+
+typedef struct RTCSceneTy* RTCScene;
+
+namespace versor {
+
+/// The surface at a point of a prototype, in its object space, in double precision.
+struct SurfacePoint {
+    /// Interpolated position.
+    Vec3 position;
+    /// (p1 - p0) x (p2 - p0): not normalized (its length is twice the triangle's area).
+    Vec3 geometricNormal;
+    /// Interpolated vertex normals, not normalized; zero when the mesh has no normals.
+    Vec3 shadingNormal;
+    /// Interpolated uvs; (0, 0) when the mesh has none.
+    Vec2f uv;
+    /// The triangle's material slot.
+    std::uint32_t materialSlot = 0;
+};
+
+/// An immutable mesh with its committed Embree scene. Not copyable or movable (Embree holds
+/// pointers into its vertex and index arrays).
+class Prototype {
+public:
+    /// Validates the mesh (throws versor::Error naming it, see validate()) and builds its BVH:
+    /// RTC_BUILD_QUALITY_HIGH, RTC_SCENE_FLAG_ROBUST (watertight: no rays slip between triangles
+    /// that share an edge). Throws EmbreeError if Embree fails.
+    Prototype(Device& device, TriangleMesh mesh);
+    ~Prototype();
+    Prototype(const Prototype&) = delete;
+    Prototype& operator=(const Prototype&) = delete;
+
+    /// The committed Embree scene, to be instanced.
+    RTCScene scene() const { return m_scene; }
+
+    /// The mesh as given.
+    const TriangleMesh& mesh() const { return m_mesh; }
+
+    /// The surface of triangle `primitive` at barycentrics (b1, b2) as Embree reports them
+    /// (u, v): position = (1 - b1 - b2) p0 + b1 p1 + b2 p2.
+    SurfacePoint surfaceAt(std::uint32_t primitive, float b1, float b2) const;
+
+private:
+    TriangleMesh m_mesh;
+    RTCScene m_scene = nullptr;
+};
+
+}  // namespace versor

@@ -1,0 +1,380 @@
+#include "renderer/geometry/instanced_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "renderer/core/error.h"
+#include "renderer/geometry/shapes.h"
+
+namespace versor {
+namespace {
+
+Mat4 translation(const Vec3& t) { return Mat4::affine(Mat3::identity(), t); }
+
+Mat4 scaleThenTranslate(const Vec3& s, const Vec3& t) {
+    return Mat4::affine(Mat3{{{{s.x, 0, 0}, {0, s.y, 0}, {0, 0, s.z}}}}, t);
+}
+
+Mat3 rotationZ(double radians) {
+    const double c = std::cos(radians), s = std::sin(radians);
+    return Mat3{{{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}}};
+}
+
+Mat3 scale(const Vec3& s) { return Mat3{{{{s.x, 0, 0}, {0, s.y, 0}, {0, 0, s.z}}}}; }
+
+const Vec3f kDown{0, 0, -1};
+
+TEST(InstancedScene, TwoInstancesAreHitAtTheAnalyticDistance) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId box = scene.addPrototype(makeBox());
+    const InstanceId left = scene.addInstance(box, translation({-2, 0, 0}), "left");
+    const InstanceId right = scene.addInstance(box, scaleThenTranslate({2, 2, 2}, {2, 0, 0}), "right");
+    scene.commit();
+
+    // Looking down -z from z = 10: the left box's front face is at z = 0.5, the right's at 1.
+    const auto hitLeft = scene.intersect({{-2.1f, 0.2f, 10}, kDown}, 0, 100);
+    ASSERT_TRUE(hitLeft);
+    EXPECT_EQ(hitLeft->instance, left);
+    EXPECT_EQ(hitLeft->prototype, box);
+    EXPECT_FLOAT_EQ(hitLeft->t, 9.5f);
+    EXPECT_FLOAT_EQ(hitLeft->position.x, -2.1f);
+    EXPECT_FLOAT_EQ(hitLeft->position.y, 0.2f);
+    EXPECT_FLOAT_EQ(hitLeft->position.z, 0.5f);
+    EXPECT_EQ(hitLeft->geometricNormal, Vec3f(0, 0, 1));
+    EXPECT_EQ(hitLeft->shadingNormal, Vec3f(0, 0, 1));
+
+    const auto hitRight = scene.intersect({{2.5f, -0.3f, 10}, kDown}, 0, 100);
+    ASSERT_TRUE(hitRight);
+    EXPECT_EQ(hitRight->instance, right);
+    EXPECT_FLOAT_EQ(hitRight->t, 9.0f);
+    EXPECT_FLOAT_EQ(hitRight->position.z, 1.0f);
+    EXPECT_EQ(hitRight->geometricNormal, Vec3f(0, 0, 1));
+    EXPECT_EQ(scene.instanceName(right), "right");
+    EXPECT_EQ(scene.prototypeOf(right), box);
+}
+
+TEST(InstancedScene, MovingAnInstanceMovesTheHitWithoutRebuildingThePrototype) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId box = scene.addPrototype(makeBox());
+    const InstanceId id = scene.addInstance(box, translation({0, 0, 0}), "box");
+    scene.commit();
+    EXPECT_EQ(scene.prototypeBuildCount(), 1u);
+    const Ray ray{{3, 0, 10}, kDown};
+    EXPECT_FALSE(scene.intersect(ray, 0, 100));
+
+    // A 100-frame sequence sliding the box under the ray and past it.
+    for (int frame = 0; frame <= 100; ++frame) {
+        const double x = 6.0 * frame / 100;
+        scene.setInstanceTransform(id, translation({x, 0, -double(frame) / 10}));
+        scene.commit();
+        const auto hit = scene.intersect(ray, 0, 100);
+        ASSERT_EQ(hit.has_value(), std::abs(x - 3) < 0.5) << "frame " << frame;
+        if (hit) {
+            EXPECT_FLOAT_EQ(hit->t, 9.5f + float(frame) / 10) << "frame " << frame;
+        }
+    }
+    EXPECT_EQ(scene.prototypeBuildCount(), 1u);
+    EXPECT_EQ(scene.worldFromObject(id), translation({6, 0, -10}));
+}
+
+TEST(InstancedScene, QueriesBeforeCommitAreAnError) {
+    Device device;
+    InstancedScene scene(device);
+    const InstanceId id = scene.addInstance(scene.addPrototype(makeBox()), translation({}), "box");
+    EXPECT_THROW(scene.intersect({{0, 0, 10}, kDown}, 0, 100), Error);
+    scene.commit();
+    EXPECT_TRUE(scene.intersect({{0, 0, 10}, kDown}, 0, 100));
+    scene.setInstanceTransform(id, translation({1, 0, 0}));
+    EXPECT_THROW(scene.occluded({0, 0, 10}, kDown, 100), Error);
+}
+
+TEST(InstancedScene, SingularTransformIsAnErrorNamingTheInstance) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId box = scene.addPrototype(makeBox());
+    try {
+        scene.addInstance(box, scaleThenTranslate({1, 0, 1}, {}), "flattened");
+        FAIL() << "a zero scale was accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("instance \"flattened\": transform is singular"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(scene.instanceCount(), 0u);
+
+    const InstanceId id = scene.addInstance(box, translation({}), "crate");
+    scene.commit();
+    EXPECT_THROW(scene.setInstanceTransform(id, scaleThenTranslate({0, 0, 0}, {})), Error);
+    Mat4 notFinite = translation({});
+    notFinite.m[0][3] = std::nan("");
+    EXPECT_THROW(scene.setInstanceTransform(id, notFinite), Error);
+    // Rows 0 and 1 equal: rank 2 without any zero scale.
+    Mat4 dependent = translation({});
+    dependent.m[1] = {1, 0, 0, 0};
+    EXPECT_THROW(scene.setInstanceTransform(id, dependent), Error);
+    // The failed calls left the instance where it was, and committed.
+    EXPECT_EQ(scene.worldFromObject(id), translation({}));
+    EXPECT_TRUE(scene.intersect({{0, 0, 10}, kDown}, 0, 100));
+}
+
+TEST(InstancedScene, TinyButRegularScaleIsAccepted) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId box = scene.addPrototype(makeBox());
+    scene.addInstance(box, scaleThenTranslate({1e-6, 1e-6, 1e-6}, {}), "dust");
+    scene.commit();
+    const auto hit = scene.intersect({{0, 0, 1}, kDown}, 0, 10);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(hit->t, 1 - 0.5e-6, 1e-7);
+}
+
+TEST(InstancedScene, NonUniformScaleGivesTheEllipsoidNormal) {
+    Device device;
+    InstancedScene scene(device);
+    // worldFromObject = T R S with S = diag(1, 4, 1): the ellipsoid |S^-1 R^T (p - c)| = 1,
+    // whose normal is the gradient R S^-2 R^T (p - c), evaluated here without any matrix inverse.
+    const Vec3 centre{0.5, -1, 2};
+    const Mat3 r = rotationZ(0.5);
+    const PrototypeId sphere = scene.addPrototype(makeSphere());
+    scene.addInstance(sphere, Mat4::affine(r * scale({1, 4, 1}), centre), "ellipsoid");
+    scene.commit();
+
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    int hits = 0;
+    double worstShading = 0, worstGeometric = 0;
+    for (int i = 0; i < 500; ++i) {
+        const Vec3 from = centre + normalize(Vec3(uniform(rng), uniform(rng), uniform(rng))) * 10.0;
+        const Vec3 to = centre + r * Vec3(uniform(rng), 4 * uniform(rng), uniform(rng)) * 0.5;
+        const auto hit = scene.intersect({Vec3f(from), Vec3f(normalize(to - from))}, 0, 100);
+        ASSERT_TRUE(hit);
+        ++hits;
+        const Vec3 d = Vec3(hit->position) - centre;
+        // q = R^T d, gradient = R (q.x, q.y / 16, q.z).
+        const Mat3 rt = transpose(r);
+        const Vec3 q = rt * d;
+        const Vec3 analytic = normalize(r * Vec3(q.x, q.y / 16, q.z));
+        worstShading = std::max(worstShading, length(Vec3(hit->shadingNormal) - analytic));
+        worstGeometric = std::max(worstGeometric, length(Vec3(hit->geometricNormal) - analytic));
+        EXPECT_NEAR(length(Vec3(hit->shadingNormal)), 1.0, 1e-6);
+        EXPECT_NEAR(length(Vec3(hit->geometricNormal)), 1.0, 1e-6);
+    }
+    EXPECT_EQ(hits, 500);
+    // The sphere's vertex normals are its positions, so the interpolated normal is the exact
+    // gradient at the hit point up to float rounding.
+    EXPECT_LT(worstShading, 1e-5);
+    // Facet normals differ from the smooth surface by at most about a facet's angular size,
+    // stretched 4x; a plain linear-part transform would be off by far more.
+    EXPECT_LT(worstGeometric, 0.1);
+}
+
+TEST(InstancedScene, GeometricNormalIsTheTransformedTriangleNormal) {
+    Device device;
+    InstancedScene scene(device);
+    const Mat4 m = Mat4::affine(rotationZ(1.0) * scale({3, 0.5, 2}), {1, 2, 3});
+    const PrototypeId sphere = scene.addPrototype(makeSphere());
+    scene.addInstance(sphere, m, "blob");
+    scene.commit();
+    const TriangleMesh& mesh = scene.prototypeMesh(sphere);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    for (int i = 0; i < 200; ++i) {
+        const Vec3 from = normalize(Vec3(uniform(rng), uniform(rng), uniform(rng))) * 20.0 + Vec3(1, 2, 3);
+        const auto hit = scene.intersect({Vec3f(from), Vec3f(Vec3(1, 2, 3) - from)}, 0, 1);
+        ASSERT_TRUE(hit);
+        // The world triangle's own winding normal: no inverse transpose involved (det > 0).
+        const Triangle& tri = mesh.triangles[hit->primitive];
+        const Vec3 p0 = transformPoint(m, Vec3(mesh.positions[tri[0]]));
+        const Vec3 p1 = transformPoint(m, Vec3(mesh.positions[tri[1]]));
+        const Vec3 p2 = transformPoint(m, Vec3(mesh.positions[tri[2]]));
+        const Vec3 expected = normalize(cross(p1 - p0, p2 - p0));
+        EXPECT_LT(length(Vec3(hit->geometricNormal) - expected), 1e-6);
+        // And the hit point lies on that triangle.
+        EXPECT_NEAR(dot(Vec3(hit->position) - p0, expected), 0.0, 1e-5);
+    }
+}
+
+TEST(InstancedScene, MirroredInstanceKeepsNormalsOutward) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId sphere = scene.addPrototype(makeSphere());
+    scene.addInstance(sphere, scaleThenTranslate({-1, 1, 1}, {0, 0, 0}), "mirror");
+    scene.commit();
+    for (const Vec3f from : {Vec3f{0.3f, 0.2f, 5}, Vec3f{5, 0.1f, 0}, Vec3f{-5, -0.4f, 0.2f}}) {
+        const auto hit = scene.intersect({from, -from}, 0, 10);
+        ASSERT_TRUE(hit);
+        EXPECT_GT(dot(hit->geometricNormal, hit->position), 0.99f);
+        EXPECT_GT(dot(hit->shadingNormal, hit->position), 0.99f);
+    }
+}
+
+TEST(InstancedScene, UvsAreInterpolated) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId rect = scene.addPrototype(makeRectangle());
+    // Twice the size, lifted to y = 1: object (x, z) = world (x, z) / 2.
+    scene.addInstance(rect, scaleThenTranslate({2, 2, 2}, {0, 1, 0}), "floor");
+    scene.commit();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> uniform(-0.99f, 0.99f);
+    for (int i = 0; i < 100; ++i) {
+        const float x = uniform(rng), z = uniform(rng);
+        const auto hit = scene.intersect({{x, 5, z}, {0, -1, 0}}, 0, 10);
+        ASSERT_TRUE(hit);
+        EXPECT_FLOAT_EQ(hit->t, 4.0f);
+        EXPECT_NEAR(hit->uv.x, x / 2 + 0.5f, 1e-6f);
+        EXPECT_NEAR(hit->uv.y, 0.5f - z / 2, 1e-6f);
+        EXPECT_EQ(hit->geometricNormal, Vec3f(0, 1, 0));
+    }
+}
+
+TEST(InstancedScene, MeshWithoutNormalsOrUvsShadesFlat) {
+    Device device;
+    InstancedScene scene(device);
+    TriangleMesh tri;
+    tri.name = "bare";
+    tri.positions = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}};
+    tri.triangles = {{0, 1, 2}};
+    scene.addInstance(scene.addPrototype(tri), translation({}), "bare");
+    scene.commit();
+    // From behind: the geometric normal still follows the winding (+z), it is not turned to the ray.
+    const auto hit = scene.intersect({{0.1f, 0, -3}, {0, 0, 1}}, 0, 10);
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->geometricNormal, Vec3f(0, 0, 1));
+    EXPECT_EQ(hit->shadingNormal, Vec3f(0, 0, 1));
+    EXPECT_EQ(hit->uv, Vec2f(0, 0));
+    EXPECT_FLOAT_EQ(hit->t, 3.0f);
+}
+
+TEST(InstancedScene, ShadingNormalIsFlippedIntoTheGeometricHemisphere) {
+    Device device;
+    InstancedScene scene(device);
+    TriangleMesh tri;
+    tri.name = "inverted normals";
+    tri.positions = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}};
+    tri.normals = {{0.2f, 0, -1}, {0.2f, 0, -1}, {0.2f, 0, -1}};
+    tri.triangles = {{0, 1, 2}};
+    scene.addInstance(scene.addPrototype(tri), translation({}), "t");
+    scene.commit();
+    const auto hit = scene.intersect({{0, 0, 3}, kDown}, 0, 10);
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->geometricNormal, Vec3f(0, 0, 1));
+    const Vec3f expected = Vec3f(normalize(Vec3(-0.2, 0, 1)));
+    EXPECT_NEAR(hit->shadingNormal.x, expected.x, 1e-6f);
+    EXPECT_NEAR(hit->shadingNormal.z, expected.z, 1e-6f);
+}
+
+TEST(InstancedScene, HitReportsTheMaterialSlot) {
+    Device device;
+    InstancedScene scene(device);
+    TriangleMesh box = makeBox();
+    box.materialSlotNames = {"sides", "front"};
+    box.materialSlots.assign(box.triangles.size(), 0);
+    // The third face added is +z (see makeBox).
+    box.materialSlots[4] = box.materialSlots[5] = 1;
+    scene.addInstance(scene.addPrototype(box), translation({}), "box");
+    scene.commit();
+    const auto front = scene.intersect({{0.1f, 0.1f, 5}, kDown}, 0, 10);
+    const auto side = scene.intersect({{5, 0.1f, 0.1f}, {-1, 0, 0}}, 0, 10);
+    ASSERT_TRUE(front && side);
+    EXPECT_EQ(front->materialSlot, 1u);
+    EXPECT_EQ(side->materialSlot, 0u);
+    EXPECT_TRUE(front->primitive == 4 || front->primitive == 5);
+}
+
+TEST(InstancedScene, MissesReturnNothing) {
+    Device device;
+    InstancedScene scene(device);
+    scene.addInstance(scene.addPrototype(makeBox()), translation({}), "box");
+    scene.commit();
+    EXPECT_FALSE(scene.intersect({{0, 0, 10}, {0, 0, 1}}, 0, 100));  // pointing away
+    EXPECT_FALSE(scene.intersect({{0, 0, 10}, kDown}, 0, 9.4f));     // stops short
+    EXPECT_FALSE(scene.intersect({{0, 0, 10}, kDown}, 10.6f, 100));  // starts past it
+    // Starting inside the box, the back face is the first hit.
+    const auto inside = scene.intersect({{0, 0, 10}, kDown}, 9.6f, 100);
+    ASSERT_TRUE(inside);
+    EXPECT_FLOAT_EQ(inside->t, 10.5f);
+    EXPECT_EQ(inside->geometricNormal, Vec3f(0, 0, -1));
+}
+
+TEST(InstancedScene, EmptySceneMissesEverything) {
+    Device device;
+    InstancedScene scene(device);
+    scene.commit();
+    EXPECT_FALSE(scene.intersect({{0, 0, 0}, {1, 0, 0}}, 0, 1e30f));
+    EXPECT_FALSE(scene.occluded({0, 0, 0}, {1, 0, 0}, 1e30f));
+    EXPECT_TRUE(scene.bounds().isEmpty());
+}
+
+TEST(InstancedScene, OccludedAgreesWithIntersect) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId sphere = scene.addPrototype(makeSphere());
+    const PrototypeId box = scene.addPrototype(makeBox());
+    scene.addInstance(sphere, translation({0, 0, 0}), "a");
+    scene.addInstance(box, Mat4::affine(rotationZ(0.3) * scale({2, 1, 1}), {3, 0, 0}), "b");
+    scene.addInstance(sphere, scaleThenTranslate({0.5, 0.5, 0.5}, {-2, 1, 0}), "c");
+    scene.commit();
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> uniform(-4, 4), jitter(-1.2f, 1.2f), distance(0, 2);
+    const Vec3f centres[] = {{0, 0, 0}, {3, 0, 0}, {-2, 1, 0}};
+    int hits = 0;
+    for (int i = 0; i < 2000; ++i) {
+        // Aimed near an instance, with tMax in units of the distance to the aim point.
+        const Vec3f origin{uniform(rng), uniform(rng), uniform(rng) + 5};
+        const Vec3f aim = centres[i % 3] + Vec3f{jitter(rng), jitter(rng), jitter(rng)};
+        const Vec3f direction = aim - origin;
+        const float tMax = distance(rng);
+        const bool hit = scene.intersect({origin, direction}, 0, tMax).has_value();
+        EXPECT_EQ(scene.occluded(origin, direction, tMax), hit) << "ray " << i;
+        hits += hit;
+    }
+    // Both outcomes are well represented, so agreement means something.
+    EXPECT_GT(hits, 300);
+    EXPECT_LT(hits, 1700);
+}
+
+TEST(InstancedScene, BoundsCoverTheInstances) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId box = scene.addPrototype(makeBox());
+    scene.addInstance(box, translation({10, 0, 0}), "a");
+    scene.addInstance(box, scaleThenTranslate({2, 2, 2}, {0, -5, 0}), "b");
+    scene.commit();
+    const Bounds3f b = scene.bounds();
+    EXPECT_LE(b.lower.x, -1.0f);
+    EXPECT_GE(b.upper.x, 10.5f);
+    EXPECT_LE(b.lower.y, -6.0f);
+    EXPECT_GE(b.upper.y, 0.5f);
+    EXPECT_LT(b.upper.x, 10.6f);
+}
+
+TEST(InstancedScene, UnknownIdsAreErrors) {
+    Device device;
+    InstancedScene scene(device);
+    EXPECT_THROW(scene.addInstance(PrototypeId{3}, translation({}), "ghost"), Error);
+    EXPECT_THROW(scene.setInstanceTransform(InstanceId{0}, translation({})), Error);
+    EXPECT_THROW(scene.prototypeMesh(PrototypeId{0}), Error);
+}
+
+TEST(InstancedScene, InvalidMeshIsAnErrorNamingIt) {
+    Device device;
+    InstancedScene scene(device);
+    TriangleMesh mesh = makeBox();
+    mesh.name = "broken.obj";
+    mesh.triangles[3][1] = 99;
+    try {
+        scene.addPrototype(mesh);
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("mesh \"broken.obj\": triangle 3 uses vertex 99"), std::string::npos);
+    }
+    EXPECT_EQ(scene.prototypeCount(), 0u);
+    EXPECT_EQ(scene.prototypeBuildCount(), 0u);
+}
+
+}  // namespace
+}  // namespace versor
