@@ -1,6 +1,5 @@
 #include "renderer/film/film.h"
 
-#include <cassert>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -16,16 +15,19 @@ Vec3 toDouble(const Vec3f& v) { return Vec3(v); }
 // The mean of n values with sum `sum`, 0 for none.
 Vec3 meanOf(const Vec3& sum, std::uint32_t n) { return n == 0 ? Vec3{} : sum / double(n); }
 
-void putRgb(Image& image, int x, int y, int& channel, const Vec3& v) {
-    image.at(x, y, channel++) = static_cast<float>(v.x);
-    image.at(x, y, channel++) = static_cast<float>(v.y);
-    image.at(x, y, channel++) = static_cast<float>(v.z);
+float* putRgb(float* out, const Vec3& v) {
+    out[0] = static_cast<float>(v.x);
+    out[1] = static_cast<float>(v.y);
+    out[2] = static_cast<float>(v.z);
+    return out + 3;
 }
 
 }  // namespace
 
-Film::Film(int width, int height, FilmOptions options) : m_width(width), m_height(height), m_options(options) {
-    if (width <= 0 || height <= 0) throw Error(fmt::format("film size must be positive, got {} x {}", width, height));
+Film::Film(int width, int height, FilmOptions options)
+    : m_width(width), m_height(height), m_options(options) {
+    if (width <= 0 || height <= 0)
+        throw Error(fmt::format("film size must be positive, got {} x {}", width, height));
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
     m_counts.assign(pixels, 0);
     m_dropped.assign(pixels, 0);
@@ -39,10 +41,6 @@ Film::Film(int width, int height, FilmOptions options) : m_width(width), m_heigh
     }
 }
 
-std::size_t Film::index(int x, int y) const {
-    assert(x >= 0 && x < m_width && y >= 0 && y < m_height);
-    return std::size_t(y) * std::size_t(m_width) + std::size_t(x);
-}
 
 bool Film::isFinite(const FilmSample& s) const {
     if (!versor::isFinite(s.radiance)) return false;
@@ -97,23 +95,20 @@ std::vector<std::string> Film::channelNames(const FilmOptions& options) {
 
 Image Film::toImage() const {
     Image image(m_width, m_height, channelNames(m_options));
-    for (int y = 0; y < m_height; ++y) {
-        for (int x = 0; x < m_width; ++x) {
-            const std::size_t i = index(x, y);
-            const std::uint32_t n = m_counts[i];
-            int c = 0;
-            putRgb(image, x, y, c, meanOf(m_radianceSum[i], n));
-            if (m_options.albedo) putRgb(image, x, y, c, meanOf(m_albedoSum[i], n));
-            if (m_options.normal) putRgb(image, x, y, c, meanOf(m_normalSum[i], n));
-            if (m_options.depth) {
-                const std::uint32_t hits = m_depthHits[i];
-                image.at(x, y, c++) = hits == 0 ? 0.0f : static_cast<float>(m_depthSum[i] / double(hits));
-            }
-            if (m_options.variance) {
-                // s^2 = M2 / (n - 1), and the variance of the mean is s^2 / n.
-                const Vec3 v = n < 2 ? Vec3{} : m_radianceM2[i] / (double(n) * double(n - 1));
-                putRgb(image, x, y, c, v);
-            }
+    // Channels in the order channelNames() gives them, pixel after pixel.
+    float* out = image.data().data();
+    for (std::size_t i = 0; i < m_counts.size(); ++i) {
+        const std::uint32_t n = m_counts[i];
+        out = putRgb(out, meanOf(m_radianceSum[i], n));
+        if (m_options.albedo) out = putRgb(out, meanOf(m_albedoSum[i], n));
+        if (m_options.normal) out = putRgb(out, meanOf(m_normalSum[i], n));
+        if (m_options.depth) {
+            const std::uint32_t hits = m_depthHits[i];
+            *out++ = hits == 0 ? 0.0f : static_cast<float>(m_depthSum[i] / double(hits));
+        }
+        if (m_options.variance) {
+            // s^2 = M2 / (n - 1), and the variance of the mean is s^2 / n.
+            out = putRgb(out, n < 2 ? Vec3{} : m_radianceM2[i] / (double(n) * double(n - 1)));
         }
     }
     return image;

@@ -30,6 +30,7 @@
 // bad path cannot poison a pixel; nonFiniteSampleCount() lets the renderer warn about it.
 #pragma once
 
+#include <cassert>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -93,7 +94,10 @@ public:
     Image toImage() const;
 
 private:
-    std::size_t index(int x, int y) const;
+    std::size_t index(int x, int y) const {
+        assert(x >= 0 && x < m_width && y >= 0 && y < m_height);
+        return std::size_t(y) * std::size_t(m_width) + std::size_t(x);
+    }
     bool isFinite(const FilmSample& sample) const;
 
     int m_width;

@@ -51,8 +51,8 @@ private:
     int m_fd = -1;
     bool m_failed = false;
     bool m_committed = false;
-    std::uint64_t m_position = 0;       // logical write position
-    std::uint64_t m_bufferStart = 0;    // file offset of m_buffer[0]
+    std::uint64_t m_position = 0;     // logical write position
+    std::uint64_t m_bufferStart = 0;  // file offset of m_buffer[0]
     std::vector<unsigned char> m_buffer;
 };
 

@@ -30,10 +30,12 @@ namespace {
 
 // Attributes that OpenEXR derives from the image and the options (the required ones, plus
 // those of tiled and multi-part files); a user value for them would be wrong or refused.
+// clang-format off
 constexpr std::array<std::string_view, 14> kReservedAttributes = {
-    "channels",          "compression",        "dataWindow", "displayWindow", "lineOrder",
-    "pixelAspectRatio",  "screenWindowCenter", "screenWindowWidth", "tiles", "type",
-    "name",              "version",            "chunkCount", "dwaCompressionLevel"};
+    "channels", "compression", "dataWindow", "displayWindow", "lineOrder", "pixelAspectRatio",
+    "screenWindowCenter", "screenWindowWidth", "tiles", "type", "name", "version", "chunkCount",
+    "dwaCompressionLevel"};
+// clang-format on
 
 // OpenEXR's output stream over an AtomicFile. The first failure is also kept here, because
 // Imf::OutputFile's destructor (which writes the scan-line offset table) swallows exceptions.
@@ -96,11 +98,16 @@ void insertAttribute(Imf::Header& header, const std::string& name, const ExrAttr
     std::visit(
         [&](const auto& v) {
             using T = std::decay_t<decltype(v)>;
-            if constexpr (std::is_same_v<T, std::string>) header.insert(name, Imf::StringAttribute(v));
-            else if constexpr (std::is_same_v<T, int>) header.insert(name, Imf::IntAttribute(v));
-            else if constexpr (std::is_same_v<T, float>) header.insert(name, Imf::FloatAttribute(v));
-            else if constexpr (std::is_same_v<T, double>) header.insert(name, Imf::DoubleAttribute(v));
-            else header.insert(name, Imf::M44fAttribute(toImath(v)));
+            if constexpr (std::is_same_v<T, std::string>)
+                header.insert(name, Imf::StringAttribute(v));
+            else if constexpr (std::is_same_v<T, int>)
+                header.insert(name, Imf::IntAttribute(v));
+            else if constexpr (std::is_same_v<T, float>)
+                header.insert(name, Imf::FloatAttribute(v));
+            else if constexpr (std::is_same_v<T, double>)
+                header.insert(name, Imf::DoubleAttribute(v));
+            else
+                header.insert(name, Imf::M44fAttribute(toImath(v)));
         },
         value);
 }
@@ -111,13 +118,15 @@ void checkOptions(const std::string& path, const Image& image, const ExrWriteOpt
                                         image.height(), image.channelCount()));
     for (const auto& [name, value] : options.attributes) {
         if (name.empty()) throw IoError(path, "header attribute names must not be empty");
-        if (std::find(kReservedAttributes.begin(), kReservedAttributes.end(), name) != kReservedAttributes.end())
-            throw IoError(path, fmt::format("header attribute \"{}\" is set by the writer and cannot be given",
-                                            name));
+        if (std::find(kReservedAttributes.begin(), kReservedAttributes.end(), name) !=
+            kReservedAttributes.end())
+            throw IoError(
+                path, fmt::format("header attribute \"{}\" is set by the writer and cannot be given", name));
     }
     for (const auto& [name, type] : options.channelPixelTypes)
         if (!image.findChannel(name))
-            throw IoError(path, fmt::format("a pixel type is given for channel \"{}\", which the image lacks", name));
+            throw IoError(
+                path, fmt::format("a pixel type is given for channel \"{}\", which the image lacks", name));
     if (!(options.dwaCompressionLevel >= 0.0f) || !std::isfinite(options.dwaCompressionLevel))
         throw IoError(path, fmt::format("DWA compression level must be a finite number >= 0, got {}",
                                         options.dwaCompressionLevel));
@@ -127,7 +136,8 @@ Imf::Header makeHeader(const Image& image, const ExrWriteOptions& options) {
     Imf::Header header(image.width(), image.height());
     header.compression() = toImf(options.compression);
     header.lineOrder() = Imf::INCREASING_Y;
-    if (options.compression == ExrCompression::Dwaa) header.dwaCompressionLevel() = options.dwaCompressionLevel;
+    if (options.compression == ExrCompression::Dwaa)
+        header.dwaCompressionLevel() = options.dwaCompressionLevel;
     for (const std::string& name : image.channelNames()) {
         const bool half = pixelTypeOf(name, options) == ExrPixelType::Half;
         header.channels().insert(name, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
@@ -157,7 +167,8 @@ Imf::FrameBuffer makeFrameBuffer(const Image& image, const ExrWriteOptions& opti
     halves.resize(width * height * perPixel);
     const std::span<const float> data = image.data();
     for (std::size_t p = 0; p < width * height; ++p)
-        for (std::size_t k = 0; k < perPixel; ++k) halves[p * perPixel + k] = toHalf(data[p * channels + halfChannels[k]]);
+        for (std::size_t k = 0; k < perPixel; ++k)
+            halves[p * perPixel + k] = toHalf(data[p * channels + halfChannels[k]]);
 
     Imf::FrameBuffer frameBuffer;
     // OpenEXR only reads through these pointers when writing, but its Slice takes char*.
@@ -173,8 +184,8 @@ Imf::FrameBuffer makeFrameBuffer(const Image& image, const ExrWriteOptions& opti
             ++nextHalf;
         } else {
             const std::size_t xStride = channels * sizeof(float);
-            frameBuffer.insert(name, Imf::Slice(Imf::FLOAT, floatBase + std::size_t(c) * sizeof(float), xStride,
-                                                xStride * width));
+            frameBuffer.insert(name, Imf::Slice(Imf::FLOAT, floatBase + std::size_t(c) * sizeof(float),
+                                                xStride, xStride * width));
         }
     }
     return frameBuffer;

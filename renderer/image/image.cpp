@@ -1,6 +1,5 @@
 #include "renderer/image/image.h"
 
-#include <cassert>
 #include <cstdint>
 #include <unordered_set>
 
@@ -34,8 +33,8 @@ Image::Image(int width, int height, std::vector<std::string> channelNames)
     }
     const std::uint64_t values = std::uint64_t(width) * std::uint64_t(height) * m_channelNames.size();
     if (values > kMaxValues)
-        throw Error(fmt::format("image of {} x {} x {} channels is too large", width, height,
-                                m_channelNames.size()));
+        throw Error(
+            fmt::format("image of {} x {} x {} channels is too large", width, height, m_channelNames.size()));
     m_data.assign(static_cast<std::size_t>(values), 0.0f);
 }
 
@@ -54,14 +53,10 @@ std::array<int, 3> Image::rgbChannels() const {
     const std::optional<int> r = findChannel("R"), g = findChannel("G"), b = findChannel("B");
     if (r && g && b) return {*r, *g, *b};
     if (!m_channelNames.empty() && (m_channelNames[0] == "Y" || m_channelNames.size() == 1)) return {0, 0, 0};
-    throw Error(fmt::format("image has no colour channels: expected \"R\", \"G\", \"B\" or a grey \"Y\", "
-                            "found {}",
-                            joinNames(m_channelNames)));
-}
-
-std::size_t Image::offset(int x, int y, int c) const {
-    assert(x >= 0 && x < m_width && y >= 0 && y < m_height && c >= 0 && c < channelCount());
-    return (std::size_t(y) * std::size_t(m_width) + std::size_t(x)) * m_channelNames.size() + std::size_t(c);
+    throw Error(
+        fmt::format("image has no colour channels: expected \"R\", \"G\", \"B\" or a grey \"Y\", "
+                    "found {}",
+                    joinNames(m_channelNames)));
 }
 
 }  // namespace versor

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -49,7 +50,9 @@ public:
     float& at(int x, int y, int c) { return m_data[offset(x, y, c)]; }
 
     /// All channels of pixel (x, y), in channel order.
-    std::span<const float> pixel(int x, int y) const { return {&m_data[offset(x, y, 0)], m_channelNames.size()}; }
+    std::span<const float> pixel(int x, int y) const {
+        return {&m_data[offset(x, y, 0)], m_channelNames.size()};
+    }
     std::span<float> pixel(int x, int y) { return {&m_data[offset(x, y, 0)], m_channelNames.size()}; }
 
     /// Every value, interleaved: ((y * width + x) * channelCount + c).
@@ -59,7 +62,12 @@ public:
     friend bool operator==(const Image&, const Image&) = default;
 
 private:
-    std::size_t offset(int x, int y, int c) const;
+    // Inline: it is on every pixel access of the film, the writers and textures.
+    std::size_t offset(int x, int y, int c) const {
+        assert(x >= 0 && x < m_width && y >= 0 && y < m_height && c >= 0 && c < channelCount());
+        return (std::size_t(y) * std::size_t(m_width) + std::size_t(x)) * m_channelNames.size() +
+               std::size_t(c);
+    }
 
     int m_width = 0;
     int m_height = 0;

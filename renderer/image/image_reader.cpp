@@ -40,8 +40,10 @@ std::string oneLine(const std::string& message) {
 }
 
 bool iequals(std::string_view a, std::string_view b) {
-    return a.size() == b.size() &&
-           std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y)); });
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+               return std::tolower(static_cast<unsigned char>(x)) ==
+                      std::tolower(static_cast<unsigned char>(y));
+           });
 }
 
 bool istartsWith(std::string_view s, std::string_view prefix) {
@@ -120,7 +122,8 @@ void readFloatPixels(OIIO::ImageInput& in, const std::string& path, Image& image
     const int channels = spec.nchannels;
     for (int c = 0; c < channels; ++c) {
         if (isAlpha(spec, c)) continue;
-        for (std::size_t i = std::size_t(c); i < out.size(); i += channels) out[i] = float(decode(double(out[i])));
+        for (std::size_t i = std::size_t(c); i < out.size(); i += channels)
+            out[i] = float(decode(double(out[i])));
     }
 }
 
@@ -155,7 +158,8 @@ Image readImage(const std::string& path, const ImageReadOptions& options) {
     std::error_code ec;
     const std::filesystem::file_status status = std::filesystem::status(path, ec);
     if (status.type() == std::filesystem::file_type::not_found) throw IoError(path, "file does not exist");
-    if (status.type() == std::filesystem::file_type::directory) throw IoError(path, "is a directory, not an image");
+    if (status.type() == std::filesystem::file_type::directory)
+        throw IoError(path, "is a directory, not an image");
 
     // Straight alpha, as stored: OpenImageIO would otherwise premultiply PNG colour by alpha
     // in encoded space, which is wrong once the colour is decoded to linear.

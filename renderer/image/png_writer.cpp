@@ -35,13 +35,14 @@ std::vector<unsigned char> encodePng(const std::string& path, int width, int hei
 
 }  // namespace
 
-void writePng(const std::string& path, int width, int height, int channels, std::span<const std::uint8_t> pixels) {
+void writePng(const std::string& path, int width, int height, int channels,
+              std::span<const std::uint8_t> pixels) {
     if (width <= 0 || height <= 0 || channels < 1 || channels > 4)
-        throw IoError(path, fmt::format("a PNG needs a positive size and 1 to 4 channels, got {} x {} x {}", width,
-                                        height, channels));
+        throw IoError(path, fmt::format("a PNG needs a positive size and 1 to 4 channels, got {} x {} x {}",
+                                        width, height, channels));
     if (pixels.size() != std::size_t(width) * std::size_t(height) * std::size_t(channels))
-        throw IoError(path, fmt::format("{} bytes given for {} x {} pixels of {} channels", pixels.size(), width,
-                                        height, channels));
+        throw IoError(path, fmt::format("{} bytes given for {} x {} pixels of {} channels", pixels.size(),
+                                        width, height, channels));
     try {
         const std::vector<unsigned char> encoded = encodePng(path, width, height, channels, pixels);
         AtomicFile file(path);

@@ -23,7 +23,9 @@ FilmSample radianceSample(float r, float g, float b) {
     return s;
 }
 
-float channel(const Image& image, int x, int y, const char* name) { return image.at(x, y, image.channelIndex(name)); }
+float channel(const Image& image, int x, int y, const char* name) {
+    return image.at(x, y, image.channelIndex(name));
+}
 
 TEST(Film, PixelIsTheMeanOfItsSamples) {
     Film film(2, 1);
@@ -114,9 +116,10 @@ TEST(Film, DisabledAovsDoNotCauseDrops) {
 
 TEST(Film, AovChannelsArePresentOnlyWhenEnabled) {
     EXPECT_EQ(Film(1, 1).toImage().channelNames(), (std::vector<std::string>{"R", "G", "B"}));
-    EXPECT_EQ(Film(1, 1, {.depth = true}).toImage().channelNames(), (std::vector<std::string>{"R", "G", "B", "Z"}));
-    const std::vector<std::string> all = {"R",        "G",        "B",        "albedo.R",   "albedo.G",
-                                          "albedo.B", "normal.X", "normal.Y", "normal.Z",   "Z",
+    EXPECT_EQ(Film(1, 1, {.depth = true}).toImage().channelNames(),
+              (std::vector<std::string>{"R", "G", "B", "Z"}));
+    const std::vector<std::string> all = {"R",          "G",          "B",         "albedo.R", "albedo.G",
+                                          "albedo.B",   "normal.X",   "normal.Y",  "normal.Z", "Z",
                                           "variance.R", "variance.G", "variance.B"};
     const Film film(1, 1, {.albedo = true, .normal = true, .depth = true, .variance = true});
     EXPECT_EQ(film.toImage().channelNames(), all);
@@ -142,8 +145,8 @@ TEST(Film, AlbedoAndNormalAreMeansAndDepthAveragesHitsOnly) {
     EXPECT_EQ(channel(image, 0, 0, "albedo.R"), 0.25f);  // (0.5 + 0.5 + 0 + 0) / 4
     EXPECT_EQ(channel(image, 0, 0, "normal.X"), 0.25f);  // not renormalised
     EXPECT_EQ(channel(image, 0, 0, "normal.Y"), 0.25f);
-    EXPECT_EQ(channel(image, 0, 0, "Z"), 4.0f);          // (3 + 5) / 2 over the two hits
-    EXPECT_EQ(channel(image, 1, 0, "Z"), 0.0f);          // every sample missed
+    EXPECT_EQ(channel(image, 0, 0, "Z"), 4.0f);  // (3 + 5) / 2 over the two hits
+    EXPECT_EQ(channel(image, 1, 0, "Z"), 0.0f);  // every sample missed
 }
 
 // Fills a film with seeded per-pixel sample streams, visiting pixels in the given order.
@@ -173,7 +176,8 @@ TEST(Film, ImageIsBitIdenticalWhateverThePixelOrderAndThreads) {
     for (int tile = 0; tile < 4; ++tile) {
         std::vector<int> order;
         for (int y = (tile / 2) * height / 2; y < (tile / 2 + 1) * height / 2; ++y)
-            for (int x = (tile % 2) * width / 2; x < (tile % 2 + 1) * width / 2; ++x) order.push_back(y * width + x);
+            for (int x = (tile % 2) * width / 2; x < (tile % 2 + 1) * width / 2; ++x)
+                order.push_back(y * width + x);
         std::reverse(order.begin(), order.end());
         threads.emplace_back([&tiled, order, spp] { fill(tiled, order, spp); });
     }

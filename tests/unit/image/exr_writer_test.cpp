@@ -55,7 +55,8 @@ std::vector<float> readBack(const std::string& path, const Image& like) {
     std::vector<float> values;
     for (int y = 0; y < like.height(); ++y)
         for (int x = 0; x < like.width(); ++x)
-            for (const std::string& name : like.channelNames()) values.push_back(read.at(x, y, read.channelIndex(name)));
+            for (const std::string& name : like.channelNames())
+                values.push_back(read.at(x, y, read.channelIndex(name)));
     return values;
 }
 
@@ -115,7 +116,8 @@ TEST(ExrWriter, NonColourChannelsAreExactInHalfWithEveryCompression) {
         writeExr(dir.file("z.exr"), image, options);
         const std::vector<float> read = readBack(dir.file("z.exr"), image);
         for (std::size_t i = 0; i < read.size(); ++i)
-            ASSERT_EQ(read[i], float(Imath::half(image.data()[i]))) << "compression " << int(compression) << ", " << i;
+            ASSERT_EQ(read[i], float(Imath::half(image.data()[i])))
+                << "compression " << int(compression) << ", " << i;
     }
 }
 
@@ -138,9 +140,9 @@ TEST(ExrWriter, DwaaIsCloseOnColourAndExactElsewhere) {
     for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 32; ++x) {
             for (int c = 0; c < 3; ++c)
-                maxColourError = std::max<double>(maxColourError, std::abs(read.at(x, y, read.channelIndex(
-                                                                                  std::string(1, "RGB"[c]))) -
-                                                                              image.at(x, y, c)));
+                maxColourError = std::max<double>(
+                    maxColourError,
+                    std::abs(read.at(x, y, read.channelIndex(std::string(1, "RGB"[c]))) - image.at(x, y, c)));
             ASSERT_EQ(read.at(x, y, read.channelIndex("Z")), image.at(x, y, 3));
         }
     // At the default level 45 DWAA is meant to be visually lossless: within one 8-bit display
@@ -219,7 +221,8 @@ TEST(ExrWriter, RefusesAttributesTheWriterOwns) {
 
 TEST(ExrWriter, LayeredChannelNamesFormLayers) {
     const TempDir dir;
-    const Image image(2, 2, {"R", "G", "B", "albedo.R", "albedo.G", "albedo.B", "normal.X", "normal.Y", "normal.Z"});
+    const Image image(
+        2, 2, {"R", "G", "B", "albedo.R", "albedo.G", "albedo.B", "normal.X", "normal.Y", "normal.Z"});
     writeExr(dir.file("l.exr"), image);
     Imf::InputFile in(dir.file("l.exr").c_str());
     std::set<std::string> layers;

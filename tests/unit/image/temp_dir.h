@@ -32,7 +32,8 @@ public:
     /// Names of the entries directly in `dir` (hidden ones included).
     static std::set<std::string> list(const std::filesystem::path& dir) {
         std::set<std::string> names;
-        for (const auto& entry : std::filesystem::directory_iterator(dir)) names.insert(entry.path().filename().string());
+        for (const auto& entry : std::filesystem::directory_iterator(dir))
+            names.insert(entry.path().filename().string());
         return names;
     }
 

@@ -68,7 +68,7 @@ TEST(Texture, NearestPicksTheTexelContainingThePoint) {
     const Texture texture(numberedImage(), TextureFilter::Nearest);
     EXPECT_EQ(texture.lookup({0.26f, 0.74f}).x, 1.0f);
     EXPECT_EQ(texture.lookup({0.24f, 0.74f}).x, 0.0f);
-    EXPECT_EQ(texture.lookup({0.0f, 0.0f}).x, 10.0f);  // bottom-left corner
+    EXPECT_EQ(texture.lookup({0.0f, 0.0f}).x, 10.0f);    // bottom-left corner
     EXPECT_EQ(texture.lookup({-0.01f, 0.74f}).x, 3.0f);  // wraps to the last column
 }
 
