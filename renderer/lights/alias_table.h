@@ -1,0 +1,48 @@
+// Walker's alias method for choosing one of n items with given probabilities in O(1): the light
+// sampler uses it to pick a light by power. Inverse-CDF sampling (Distribution1D) needs a binary
+// search of ~log2(n) dependent, cache-missing loads per pick, which for 10^5-10^6 emissive
+// triangles costs more than the pick is worth; the alias table reads one bin (two for an alias).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace versor {
+
+class AliasTable {
+public:
+    /// A chosen item and its probability.
+    struct Sample {
+        std::size_t index = 0;
+        float probability = 0.0f;
+    };
+
+    /// Item i gets probability weights[i] / sum(weights), or 1/n if all weights are zero. Built
+    /// in O(n) by Vose's method. Throws versor::Error for an empty list, more than 2^32 - 1
+    /// items, or a negative or non-finite weight.
+    explicit AliasTable(std::span<const double> weights);
+
+    std::size_t size() const { return m_bins.size(); }
+    /// Sum of the weights given (0 for the uniform fallback).
+    double weightSum() const { return m_weightSum; }
+    /// Probability that sample() returns item i (0 for i >= size()). It is computed from the
+    /// table as built, so it is the exact probability for a continuous u, not a rounded ratio.
+    float probability(std::size_t i) const { return i < m_bins.size() ? m_bins[i].probability : 0.0f; }
+
+    /// Chooses an item from u in [0, 1). Never returns a zero-weight item (unless all are zero).
+    Sample sample(float u) const;
+
+private:
+    struct Bin {
+        float threshold = 1.0f;   // keep this bin's item when the in-bin fraction is below it
+        std::uint32_t alias = 0;  // otherwise take this item
+        float probability = 0.0f;
+    };
+
+    std::vector<Bin> m_bins;
+    double m_weightSum = 0.0;
+};
+
+}  // namespace versor

@@ -1,0 +1,96 @@
+// The scene's lights for one frame, and the light-selection strategy for next-event estimation:
+// sample() picks a light with probability proportional to its power and samples it; the pdf
+// functions give, for a direction found by BSDF sampling, the density sample() would have
+// produced it with, for multiple importance sampling. Built once per frame; every query is
+// const, allocation-free and safe to call from many threads.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "renderer/lights/alias_table.h"
+#include "renderer/lights/area_light.h"
+#include "renderer/lights/directional_light.h"
+#include "renderer/lights/emissive_triangle.h"
+#include "renderer/lights/environment_light.h"
+#include "renderer/lights/light_sample.h"
+#include "renderer/lights/point_light.h"
+#include "renderer/math/vec2.h"
+#include "renderer/math/vec3.h"
+
+namespace versor {
+
+/// Everything that emits light in one frame, handed to the LightSampler.
+struct LightSet {
+    std::vector<EmissiveTriangle> triangles;
+    std::vector<PointLight> pointLights;
+    std::vector<DirectionalLight> directionalLights;
+    std::optional<EnvironmentLight> environment;
+    /// Radius of a sphere bounding the scene's geometry (finite, >= 0). It sizes the power of
+    /// directional and environment lights and places their shadow-ray targets. 0 (an empty or
+    /// point-sized scene) is treated as 1, which keeps those lights selectable.
+    float sceneRadius = 0.0f;
+};
+
+class LightSampler {
+public:
+    /// Lights are numbered area lights first (in the order of the triangles that emit), then
+    /// point lights, directional lights, and the environment last. Triangles with zero area or
+    /// black radiance are not lights (they carry no power; findAreaLight() does not find them).
+    /// Selection is proportional to power() of each light (see each class; directional and
+    /// environment lights count the flux entering the scene's bounding sphere), uniform if all
+    /// powers are zero. Throws versor::Error for an invalid triangle, a triangle id pair given
+    /// twice, a negative or non-finite scene radius, or 2^32 or more lights.
+    explicit LightSampler(const LightSet& lights);
+
+    /// Number of lights (the range of lightIndex).
+    std::size_t lightCount() const { return m_lightCount; }
+    /// Number of area lights; they have indices 0 .. areaLightCount() - 1.
+    std::size_t areaLightCount() const { return m_areaLights.size(); }
+    /// The probability that sample() chooses light i (0 for i >= lightCount()).
+    float selectionProbability(std::size_t lightIndex) const;
+
+    /// Chooses a light with u1D and samples it with u2D (both in [0, 1)), as seen from
+    /// referencePoint. The pdf includes the selection probability. nullopt if there are no
+    /// lights or the sample carries no light (back of a one-sided emitter, black texel, ...).
+    std::optional<LightSample> sample(const Vec3f& referencePoint, float u1D, const Vec2f& u2D) const;
+
+    /// The light index of the triangle a ray hit, or nullopt if that triangle is not a light.
+    /// O(log n) in the number of area lights.
+    std::optional<std::uint32_t> findAreaLight(std::uint32_t instanceId, std::uint32_t primitiveId) const;
+    /// Area light i (i < areaLightCount()), e.g. for its emitted() radiance at a hit.
+    const AreaLight& areaLight(std::uint32_t lightIndex) const;
+    /// Solid-angle density, selection included, with which sample() produces the direction from
+    /// referencePoint to lightPoint on area light i (i < areaLightCount()). Bit-identical to the
+    /// pdf of a sample() that returned that lightPoint.
+    float pdfAreaLight(std::uint32_t lightIndex, const Vec3f& referencePoint, const Vec3f& lightPoint) const;
+
+    /// The environment, or nullptr if there is none.
+    const EnvironmentLight* environment() const { return m_environment ? &*m_environment : nullptr; }
+    /// Radiance of an escaped ray travelling in world direction w (black without environment).
+    Rgb environmentRadiance(const Vec3f& w) const;
+    /// Solid-angle density, selection included, with which sample() produces world direction
+    /// w from the environment (0 without environment). Bit-identical to sample()'s pdf for w.
+    float pdfEnvironment(const Vec3f& w) const;
+
+private:
+    struct AreaKey {
+        std::uint64_t key;  // instanceId << 32 | primitiveId
+        std::uint32_t lightIndex;
+    };
+
+    std::optional<LightSample> sampleLight(std::size_t index, const Vec3f& referencePoint, const Vec2f& u2D) const;
+
+    std::vector<AreaLight> m_areaLights;
+    std::vector<PointLight> m_pointLights;
+    std::vector<DirectionalLight> m_directionalLights;
+    std::optional<EnvironmentLight> m_environment;
+    std::vector<AreaKey> m_areaKeys;  // sorted by key
+    std::optional<AliasTable> m_selection;
+    float m_sceneRadius = 1.0f;
+    std::size_t m_lightCount = 0;
+};
+
+}  // namespace versor
