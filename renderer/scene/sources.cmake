@@ -1,1 +1,9 @@
-target_sources(versor_renderer PRIVATE)
+target_sources(versor_renderer PRIVATE
+    ${CMAKE_CURRENT_LIST_DIR}/json_document.cpp ${CMAKE_CURRENT_LIST_DIR}/json_document.h
+    ${CMAKE_CURRENT_LIST_DIR}/json_node.cpp ${CMAKE_CURRENT_LIST_DIR}/json_node.h
+    ${CMAKE_CURRENT_LIST_DIR}/json_syntax_error.cpp ${CMAKE_CURRENT_LIST_DIR}/json_syntax_error.h
+    ${CMAKE_CURRENT_LIST_DIR}/json_text.h
+    ${CMAKE_CURRENT_LIST_DIR}/nearest_name.cpp ${CMAKE_CURRENT_LIST_DIR}/nearest_name.h
+    ${CMAKE_CURRENT_LIST_DIR}/scene_error.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_error.h
+)
+target_link_libraries(versor_renderer PUBLIC nlohmann_json::nlohmann_json)

@@ -1,1 +1,8 @@
-target_sources(unit_tests PRIVATE)
+# Tests of renderer/scene, plus the diagnostic and warning-sink files it added to renderer/core.
+target_sources(unit_tests PRIVATE
+    ${CMAKE_CURRENT_LIST_DIR}/diagnostic_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/json_document_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/json_node_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/nearest_name_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/warnings_test.cpp
+)
