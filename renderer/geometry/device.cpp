@@ -71,6 +71,7 @@ Device& Device::operator=(Device&& other) noexcept {
 }
 
 void Device::check(std::string_view what) const {
+    if (!m_device) return;  // moved from: nothing can have failed
     // Embree also keeps a per-thread code; read it so it cannot leak into a later check.
     const RTCError threadCode = rtcGetDeviceError(m_device);
     RTCError code;
