@@ -44,10 +44,10 @@ namespace versor {
 
 /// Which outputs a Film accumulates beyond the radiance.
 struct FilmOptions {
-    bool albedo = false;
-    bool normal = false;
-    bool depth = false;
-    bool variance = false;
+    bool albedo = false;    ///< albedo.R/G/B
+    bool normal = false;    ///< normal.X/Y/Z
+    bool depth = false;     ///< Z
+    bool variance = false;  ///< variance.R/G/B
 };
 
 /// The depth of a camera ray that hit nothing.
@@ -55,6 +55,7 @@ inline constexpr float kFilmMissDepth = std::numeric_limits<float>::infinity();
 
 /// One camera-ray sample. AOV fields are ignored unless enabled in the film's FilmOptions.
 struct FilmSample {
+    /// Radiance arriving along the camera ray, linear Rec.709.
     Rgb radiance;
     /// Albedo at the first hit; the renderer passes 0 (or the background's) for a miss.
     Rgb albedo;
@@ -70,8 +71,11 @@ public:
     /// positive.
     Film(int width, int height, FilmOptions options = {});
 
+    /// Pixels per row.
     int width() const { return m_width; }
+    /// Rows.
     int height() const { return m_height; }
+    /// The outputs this film accumulates.
     const FilmOptions& options() const { return m_options; }
 
     /// Adds a sample to pixel (x, y) (x to the right, y DOWN from the top row, both in range).

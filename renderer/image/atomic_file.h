@@ -37,7 +37,9 @@ public:
     /// Throws IoError(target, ...) and removes the temporary on failure.
     void commit();
 
+    /// The final name.
     const std::filesystem::path& target() const { return m_target; }
+    /// The temporary file's name (empty once it has been removed after a failure).
     const std::filesystem::path& temporaryPath() const { return m_temporary; }
 
 private:

@@ -24,6 +24,7 @@ enum class ExrPixelType {
 
 /// The compression applied to the pixel data.
 enum class ExrCompression {
+    /// Raw pixels: largest files, fastest to write.
     None,
     /// zlib over blocks of 16 scan lines; lossless.
     Zip,
@@ -43,10 +44,13 @@ using ExrAttributeValue = std::variant<std::string, int, float, double, Mat4>;
 
 /// Options for writeExr().
 struct ExrWriteOptions {
-    /// Pixel type of every channel not listed in channelPixelTypes.
+    /// Pixel type of every channel not listed in channelPixelTypes. Float by default, so that
+    /// reference images and regression frames round-trip bit for bit.
     ExrPixelType pixelType = ExrPixelType::Float;
-    /// Per-channel exceptions, e.g. {"Z", Float} in a half image.
+    /// Per-channel exceptions. In a half image, keep "Z" (depth steps of 0.5 at 1000) and
+    /// "variance.*" (variances below 6.1e-5 lose precision as half subnormals) in Float.
     std::map<std::string, ExrPixelType> channelPixelTypes;
+    /// Compression of the pixel data (lossless zip by default).
     ExrCompression compression = ExrCompression::Zip;
     /// DWAA quality: lower is closer to lossless; OpenEXR's default is 45.
     float dwaCompressionLevel = 45.0f;

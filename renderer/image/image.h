@@ -25,9 +25,13 @@ public:
     /// indexing (more than 2^40 values).
     Image(int width, int height, std::vector<std::string> channelNames);
 
+    /// Pixels per row.
     int width() const { return m_width; }
+    /// Rows.
     int height() const { return m_height; }
+    /// Channels per pixel.
     int channelCount() const { return static_cast<int>(m_channelNames.size()); }
+    /// True if there is no pixel value at all (no pixels or no channels).
     bool empty() const { return m_width == 0 || m_height == 0 || m_channelNames.empty(); }
 
     /// The channel names, in storage order.
@@ -59,6 +63,7 @@ public:
     std::span<const float> data() const { return m_data; }
     std::span<float> data() { return m_data; }
 
+    /// Same size, channel names and values (NaN never equals itself).
     friend bool operator==(const Image&, const Image&) = default;
 
 private:

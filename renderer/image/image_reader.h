@@ -26,6 +26,7 @@ enum class ColorEncoding {
 
 /// Options for readImage().
 struct ImageReadOptions {
+    /// How integer-coded colour channels are turned into linear values.
     ColorEncoding encoding = ColorEncoding::Auto;
 };
 

@@ -30,8 +30,11 @@ public:
     /// Throws versor::Error for an empty image or one without colour channels.
     explicit Texture(const Image& image, TextureFilter filter = TextureFilter::Bilinear);
 
+    /// Texels per row.
     int width() const { return m_width; }
+    /// Rows of texels.
     int height() const { return m_height; }
+    /// The filter lookup() applies.
     TextureFilter filter() const { return m_filter; }
 
     /// The colour at `uv`, repeating with period 1 in u and v. A non-finite coordinate is

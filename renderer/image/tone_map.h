@@ -26,6 +26,7 @@ enum class ToneCurve {
 struct ToneMapOptions {
     /// Exposure in stops: values are multiplied by 2^exposure before the curve.
     double exposure = 0.0;
+    /// The curve applied after exposure.
     ToneCurve curve = ToneCurve::AcesFitted;
 };
 
