@@ -1,3 +1,11 @@
 target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/camera.cpp ${CMAKE_CURRENT_LIST_DIR}/camera.h
+    ${CMAKE_CURRENT_LIST_DIR}/bsdf.h
+    ${CMAKE_CURRENT_LIST_DIR}/bsdf_sample.h
+    ${CMAKE_CURRENT_LIST_DIR}/bsdf_checks.h
+    ${CMAKE_CURRENT_LIST_DIR}/fresnel.h
+    ${CMAKE_CURRENT_LIST_DIR}/ggx_distribution.h
+    ${CMAKE_CURRENT_LIST_DIR}/diffuse_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/diffuse_bsdf.h
+    ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf.h
+    ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.h
 )

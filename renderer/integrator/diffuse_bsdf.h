@@ -1,0 +1,38 @@
+// The Lambertian BSDF: light scattered equally in all directions of the hemisphere it arrived
+// from, sampled with the cosine-weighted density so that every sample's weight is the albedo.
+#pragma once
+
+#include <optional>
+
+#include "renderer/integrator/bsdf_sample.h"
+#include "renderer/math/rgb.h"
+#include "renderer/math/vec2.h"
+#include "renderer/math/vec3.h"
+
+namespace versor {
+
+/// Lambertian reflection f = albedo / pi. Two-sided: it reflects into whichever hemisphere wo is
+/// in, so single-sided meshes shade the same from both faces. Directions are local (normal +z)
+/// and point away from the surface.
+class DiffuseBsdf {
+public:
+    /// albedo: each channel finite and in [0, 1] (more would create energy); throws versor::Error.
+    explicit DiffuseBsdf(const Rgb& albedo);
+
+    /// f(wo, wi) |cos theta_i|; zero unless wo and wi are strictly on the same side.
+    Rgb eval(const Vec3f& wo, const Vec3f& wi) const;
+    /// |cos theta_i| / pi on wo's side, zero elsewhere.
+    float pdf(const Vec3f& wo, const Vec3f& wi) const;
+    /// A cosine-distributed wi on wo's side from u2 (u1 unused); weight = albedo exactly.
+    /// Nothing when wo lies in the tangent plane (wo.z == 0).
+    std::optional<BsdfSample> sample(const Vec3f& wo, float u1, const Vec2f& u2) const;
+
+    BsdfFlags flags() const { return {false, true}; }
+    /// The albedo, for the albedo AOV.
+    Rgb albedo() const { return m_albedo; }
+
+private:
+    Rgb m_albedo;
+};
+
+}  // namespace versor
