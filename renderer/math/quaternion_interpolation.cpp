@@ -15,6 +15,9 @@ void requireFiniteParameter(double t, std::string_view context) {
     if (!std::isfinite(t)) throw MathError(fmt::format("{}: expected a finite interpolation parameter, found {}", context, t));
 }
 
+// sin(x) / x for every x: sin is correctly rounded near 0, so only x = 0 needs the limit.
+double sinc(double x) { return x == 0 ? 1.0 : std::sin(x) / x; }
+
 // From the unit quaternion a along the great circle through the unit quaternion b, by t times
 // the angle theta in [0, pi] between them (the arc as given: no sign flip).
 Quaternion slerpArc(const Quaternion& a, const Quaternion& b, double t) {
@@ -22,18 +25,23 @@ Quaternion slerpArc(const Quaternion& a, const Quaternion& b, double t) {
     const double lengthDiff = length(diff), lengthSum = length(sum);
     // |b - a| = 2 sin(theta/2), |b + a| = 2 cos(theta/2): accurate at every angle.
     const double theta = 2.0 * std::atan2(lengthDiff, lengthSum);
-    // b - a and b + a have the same component orthogonal to a as b itself; take it from the
-    // shorter one, which is known to full relative precision even when b is near a or -a.
-    const Quaternion e = lengthDiff <= lengthSum ? diff : sum;
-    const Quaternion orthogonal = e - dot(a, e) * a;
-    const double lengthOrthogonal = length(orthogonal);
-    Quaternion u{0, 0, 0, 0};  // b = a: sin(t theta) = 0, any u will do
-    if (lengthOrthogonal > 0)
-        u = orthogonal / lengthOrthogonal;
-    else if (lengthDiff > lengthSum)
-        u = a * Quaternion{1, 0, 0, 0};  // b = -a: no plane; turn about a's own x axis
-    const double phi = t * theta;
-    const Quaternion r = std::cos(phi) * a + std::sin(phi) * u;
+    Quaternion r;
+    if (lengthDiff <= lengthSum) {
+        // theta <= pi/2 (every shortest path): the textbook form times theta / sin(theta),
+        // a common factor the normalization below removes. The coefficients stay bounded and
+        // well-conditioned for every theta down to 0, and a . b >= 0 means no cancellation.
+        r = ((1.0 - t) * sinc((1.0 - t) * theta)) * a + (t * sinc(t * theta)) * b;
+    } else {
+        // theta > pi/2: as b nears -a the two terms above would cancel. Turn instead by
+        // t theta towards u, the unit direction of b orthogonal to a, taken from b + a (which
+        // has the same orthogonal part as b and is computed exactly when b is near -a).
+        const Quaternion orthogonal = sum - dot(a, sum) * a;
+        const double lengthOrthogonal = length(orthogonal);
+        // b = -a exactly: no plane is defined; turn about a's own x axis.
+        const Quaternion u = lengthOrthogonal > 0 ? orthogonal / lengthOrthogonal : a * Quaternion{1, 0, 0, 0};
+        const double phi = t * theta;
+        r = std::cos(phi) * a + std::sin(phi) * u;
+    }
     return r / length(r);
 }
 

@@ -12,10 +12,10 @@
 namespace versor {
 namespace {
 
-using testing::expectMathError;
-using testing::expectNear;
-using testing::expectNearUpToSign;
-using testing::Random;
+using rotation_test::expectMathError;
+using rotation_test::expectNear;
+using rotation_test::expectNearUpToSign;
+using rotation_test::Random;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();

@@ -12,7 +12,7 @@
 #include "renderer/core/error.h"
 #include "renderer/math/quaternion.h"
 
-namespace versor::testing {
+namespace versor::rotation_test {
 
 /// Deterministic uniform numbers: mt19937_64 is specified bit for bit by the standard, and the
 /// conversion to [0, 1) is ours (std::uniform_real_distribution is implementation-defined).
@@ -82,4 +82,4 @@ void expectMathError(F&& f, const Parts&... parts) {
     }
 }
 
-}  // namespace versor::testing
+}  // namespace versor::rotation_test
