@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <type_traits>
 #include <utility>
 #include <variant>
 
@@ -30,11 +31,14 @@ public:
 
     /// Wraps one of the BSDF types (implicit, so `Bsdf b = DiffuseBsdf(albedo);` reads naturally).
     template <typename T>
+        requires(!std::is_same_v<std::remove_cvref_t<T>, Bsdf> && std::is_constructible_v<Variant, T>)
     Bsdf(T bsdf) : m_bsdf(std::move(bsdf)) {}
 
+    /// f(wo, wi) |cos theta_i| (see the class contract).
     Rgb eval(const Vec3f& wo, const Vec3f& wi) const {
         return std::visit([&](const auto& b) { return b.eval(wo, wi); }, m_bsdf);
     }
+    /// Solid-angle density of sample() returning wi.
     float pdf(const Vec3f& wo, const Vec3f& wi) const {
         return std::visit([&](const auto& b) { return b.pdf(wo, wi); }, m_bsdf);
     }
@@ -42,6 +46,7 @@ public:
     std::optional<BsdfSample> sample(const Vec3f& wo, float u1, const Vec2f& u2) const {
         return std::visit([&](const auto& b) { return b.sample(wo, u1, u2); }, m_bsdf);
     }
+    /// Which kinds of lobes the wrapped BSDF has.
     BsdfFlags flags() const {
         return std::visit([](const auto& b) { return b.flags(); }, m_bsdf);
     }

@@ -13,7 +13,9 @@ namespace versor {
 /// A primary ray in world space. The direction is unit length. A point at distance t along the
 /// ray has camera-space depth t * depthPerUnitDistance (see Camera::depth).
 struct CameraRay {
+    /// Where the ray starts: the camera position, or a point on the lens.
     Vec3f origin;
+    /// Unit direction in world space.
     Vec3f direction;
     /// Cosine between the direction and the camera's viewing axis: depth gained per unit of t.
     float depthPerUnitDistance = 1.0f;
@@ -61,10 +63,15 @@ public:
     /// (angle below ~0.001 degrees), or an input is not finite.
     static Mat4 lookAt(const Vec3& position, const Vec3& target, const Vec3& up);
 
+    /// The camera-to-world transform it was made with.
     const Mat4& worldFromCamera() const { return m_worldFromCamera; }
+    /// Image width in pixels.
     int width() const { return m_width; }
+    /// Image height in pixels.
     int height() const { return m_height; }
+    /// Full vertical field of view in degrees.
     double verticalFovDegrees() const { return m_verticalFovDegrees; }
+    /// The thin-lens parameters (aperture 0: pinhole).
     const ThinLens& lens() const { return m_lens; }
     /// The camera's position in world space.
     Vec3 position() const { return m_worldFromCamera.translation(); }

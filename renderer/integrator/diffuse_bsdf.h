@@ -27,6 +27,7 @@ public:
     /// Nothing when wo lies in the tangent plane (wo.z == 0).
     std::optional<BsdfSample> sample(const Vec3f& wo, float u1, const Vec2f& u2) const;
 
+    /// One non-delta lobe.
     BsdfFlags flags() const { return {false, true}; }
     /// The albedo, for the albedo AOV.
     Rgb albedo() const { return m_albedo; }

@@ -18,6 +18,7 @@ class GgxDistribution {
 public:
     explicit GgxDistribution(float alpha) : m_alpha(alpha), m_alpha2(alpha * alpha) {}
 
+    /// The width parameter alpha.
     float alpha() const { return m_alpha; }
 
     /// D(h), the density of micronormal h per unit solid angle, projected: integral of

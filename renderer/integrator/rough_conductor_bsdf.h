@@ -42,6 +42,7 @@ public:
     /// F(wo.h) G2 / G1(wo). Nothing when wi would fall below the horizon or wo.z == 0.
     std::optional<BsdfSample> sample(const Vec3f& wo, float u1, const Vec2f& u2) const;
 
+    /// Delta only for a mirror, non-delta only otherwise.
     BsdfFlags flags() const { return isMirror() ? BsdfFlags{true, false} : BsdfFlags{false, true}; }
     /// F0, for the albedo AOV.
     Rgb albedo() const { return m_f0; }

@@ -10,8 +10,9 @@
 namespace versor {
 
 SmoothDielectricBsdf::SmoothDielectricBsdf(float ior) : m_ior(ior) {
-    if (!(std::isfinite(ior) && ior > 0.0f))
-        throw Error(fmt::format("smooth dielectric BSDF: index of refraction must be finite and > 0, found {}", ior));
+    if (!(ior >= kMinIor && ior <= kMaxIor))
+        throw Error(fmt::format("smooth dielectric BSDF: index of refraction must be in [{}, {}], found {}", kMinIor,
+                                kMaxIor, ior));
 }
 
 std::optional<BsdfSample> SmoothDielectricBsdf::sample(const Vec3f& wo, float u1, const Vec2f&) const {

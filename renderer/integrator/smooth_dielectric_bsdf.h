@@ -29,19 +29,27 @@ namespace versor {
 /// Both lobes are deltas: eval() and pdf() are zero everywhere.
 class SmoothDielectricBsdf {
 public:
-    /// ior: finite and > 0 (below 1 is allowed: e.g. an air bubble modelled inside water).
-    /// Throws versor::Error.
+    /// ior in [kMinIor, kMaxIor] (below 1 is allowed: e.g. an air bubble modelled inside
+    /// water). Throws versor::Error.
     explicit SmoothDielectricBsdf(float ior);
 
+    /// The accepted range of ior. Real relative indices lie within [0.25, 4]; the bounds keep the
+    /// refraction weight eta^2 or 1 / eta^2 at most 1e4, far from float overflow.
+    static constexpr float kMinIor = 0.01f, kMaxIor = 100.0f;
+
+    /// Zero: a delta BSDF has no finite value in any direction.
     Rgb eval(const Vec3f&, const Vec3f&) const { return {}; }
+    /// Zero: a delta BSDF has no density.
     float pdf(const Vec3f&, const Vec3f&) const { return 0.0f; }
     /// Chooses reflection when u1 < F, else refraction (u2 unused). Nothing when wo lies in the
     /// tangent plane (wo.z == 0), where there is no side to refract to.
     std::optional<BsdfSample> sample(const Vec3f& wo, float u1, const Vec2f& u2) const;
 
+    /// Delta lobes only.
     BsdfFlags flags() const { return {true, false}; }
     /// White: glass transmits or reflects everything, the convention denoisers expect.
     Rgb albedo() const { return {1.0f, 1.0f, 1.0f}; }
+    /// The index of refraction inside relative to outside.
     float ior() const { return m_ior; }
 
 private:

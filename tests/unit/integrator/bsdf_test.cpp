@@ -78,8 +78,10 @@ TEST(Bsdf, IsReciprocal) {
 TEST(Bsdf, EdgeDirectionsGiveNoNaNOrInfinity) {
     const Vec3f normal{0.0f, 0.0f, 1.0f}, below{0.0f, 0.0f, -1.0f}, grazing{1.0f, 0.0f, 0.0f};
     const Vec3f nearGrazing = normalize(Vec3f{1.0f, 0.0f, 1e-7f}), diagonal = normalize(Vec3f{0.6f, -0.8f, 0.0f});
-    const std::vector<Vec3f> dirs = {normal, below, grazing, nearGrazing, diagonal, -nearGrazing, test::direction(30, 40)};
-    const std::vector<Vec2f> us = {{0.0f, 0.0f}, {0.5f, 0.5f}, {0.999999f, 0.999999f}, {0.0f, 0.999999f}, {0.25f, 0.75f}};
+    const std::vector<Vec3f> dirs = {
+        normal, below, grazing, nearGrazing, diagonal, -nearGrazing, test::direction(30, 40)};
+    const std::vector<Vec2f> us = {
+        {0.0f, 0.0f}, {0.5f, 0.5f}, {0.999999f, 0.999999f}, {0.0f, 0.999999f}, {0.25f, 0.75f}};
     for (const Named& b : roster()) {
         for (const Vec3f& wo : dirs) {
             for (const Vec3f& wi : dirs) {

@@ -97,7 +97,8 @@ TEST(Camera, ThinLensRaysAllPassThroughTheFocusPlanePoint) {
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     for (const Vec2 raster : {Vec2{160.0, 100.0}, Vec2{3.5, 190.25}, Vec2{300.0, 10.0}}) {
         const CameraRay chief = pinhole.generateRay(raster, {});
-        const Vec3 focusPoint = Vec3(chief.origin) + Vec3(chief.direction) * (lens.focusDistance / chief.depthPerUnitDistance);
+        const Vec3 focusPoint =
+            Vec3(chief.origin) + Vec3(chief.direction) * (lens.focusDistance / chief.depthPerUnitDistance);
         double maxOffset = 0.0;
         for (int i = 0; i < 64; ++i) {
             const CameraRay ray = camera.generateRay(raster, {u(rng), u(rng)});
@@ -116,7 +117,8 @@ TEST(Camera, PinholeRaysShareTheOrigin) {
     const Camera camera = makeCamera();
     const Vec3f origin(camera.position());
     for (const Vec2 raster : {Vec2{0.0, 0.0}, Vec2{320.0, 200.0}, Vec2{17.25, 150.5}})
-        for (const Vec2f lens : {Vec2f{0.0f, 0.0f}, Vec2f{0.99f, 0.1f}}) EXPECT_EQ(camera.generateRay(raster, lens).origin, origin);
+        for (const Vec2f lens : {Vec2f{0.0f, 0.0f}, Vec2f{0.99f, 0.1f}})
+            EXPECT_EQ(camera.generateRay(raster, lens).origin, origin);
 }
 
 TEST(Camera, DepthIsPlanarDistanceAlongTheViewAxis) {

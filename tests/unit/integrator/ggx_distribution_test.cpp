@@ -16,8 +16,8 @@ TEST(GgxDistribution, ProjectedNormalDensityIntegratesToOne) {
     // far below the tolerance (measured error < 1e-6 at alpha >= 0.01).
     for (float alpha : {0.01f, 0.1f, 0.5f, 1.0f}) {
         const GgxDistribution ggx(alpha);
-        const double total = integrateSphere([&](Vec3f h) { return ggx.density(h) * std::max(0.0f, h.z); },
-                                             {0, 0, 1}, 1000, 256);
+        const double total =
+            integrateSphere([&](Vec3f h) { return ggx.density(h) * std::max(0.0f, h.z); }, {0, 0, 1}, 1000, 256);
         EXPECT_NEAR(total, 1.0, 1e-4) << alpha;
         EXPECT_FLOAT_EQ(ggx.density({0, 0, 1}), 1.0f / (kPi * alpha * alpha));
     }
@@ -29,8 +29,8 @@ TEST(GgxDistribution, VisibleNormalDensityIntegratesToOne) {
         const GgxDistribution ggx(alpha);
         for (double theta : {0.0, 40.0, 80.0, 89.5}) {
             const Vec3f wo = test::direction(theta, 120);
-            const double total = integrateSphere([&](Vec3f h) { return ggx.visibleNormalDensity(wo, h); },
-                                                 {0, 0, 1}, 1000, 512);
+            const double total =
+                integrateSphere([&](Vec3f h) { return ggx.visibleNormalDensity(wo, h); }, {0, 0, 1}, 1000, 512);
             EXPECT_NEAR(total, 1.0, 1e-3) << "alpha " << alpha << " theta " << theta;
         }
     }
@@ -51,8 +51,10 @@ TEST(GgxDistribution, SampledVisibleNormalsFollowTheirDensity) {
             sx += h.x, sz += h.z, sxx += double(h.x) * h.x, szz += double(h.z) * h.z;
         }
         const double mx = sx / n, mz = sz / n;
-        const double ex = integrateSphere([&](Vec3f h) { return h.x * ggx.visibleNormalDensity(wo, h); }, {0, 0, 1}, 1000, 512);
-        const double ez = integrateSphere([&](Vec3f h) { return h.z * ggx.visibleNormalDensity(wo, h); }, {0, 0, 1}, 1000, 512);
+        const double ex =
+            integrateSphere([&](Vec3f h) { return h.x * ggx.visibleNormalDensity(wo, h); }, {0, 0, 1}, 1000, 512);
+        const double ez =
+            integrateSphere([&](Vec3f h) { return h.z * ggx.visibleNormalDensity(wo, h); }, {0, 0, 1}, 1000, 512);
         EXPECT_NEAR(mx, ex, 4.0 * std::sqrt((sxx / n - mx * mx) / n) + 1e-4) << alpha;
         EXPECT_NEAR(mz, ez, 4.0 * std::sqrt((szz / n - mz * mz) / n) + 1e-4) << alpha;
         EXPECT_GT(mx, 0.01);  // visible normals lean towards wo (+x), so the test has teeth

@@ -66,11 +66,15 @@ TEST(RoughConductorBsdf, PdfAndEvalIntegralsMatchWhatSamplingDelivers) {
         for (double theta : {45.0, 75.0}) {
             const Vec3f wo = test::direction(theta, 30);
             const MonteCarlo mc = sampleMany(bsdf, wo, n, seed++);
-            const double pdfTotal = integrateSphere([&](Vec3f wi) { return bsdf.pdf(wo, wi); }, mirrorOf(wo), kRings, kPhi);
+            const double pdfTotal =
+                integrateSphere([&](Vec3f wi) { return bsdf.pdf(wo, wi); }, mirrorOf(wo), kRings, kPhi);
             const double acceptanceError = 4.0 * std::sqrt(mc.acceptance * (1.0 - mc.acceptance) / n);
-            EXPECT_NEAR(pdfTotal, mc.acceptance, kQuadratureTolerance + acceptanceError) << "r " << r << " theta " << theta;
-            const double albedo = integrateSphere([&](Vec3f wi) { return bsdf.eval(wo, wi).x; }, mirrorOf(wo), kRings, kPhi);
-            EXPECT_NEAR(albedo, mc.meanWeight, kQuadratureTolerance + 4.0 * mc.weightStdError) << "r " << r << " theta " << theta;
+            EXPECT_NEAR(pdfTotal, mc.acceptance, kQuadratureTolerance + acceptanceError)
+                << "r " << r << " theta " << theta;
+            const double albedo =
+                integrateSphere([&](Vec3f wi) { return bsdf.eval(wo, wi).x; }, mirrorOf(wo), kRings, kPhi);
+            EXPECT_NEAR(albedo, mc.meanWeight, kQuadratureTolerance + 4.0 * mc.weightStdError)
+                << "r " << r << " theta " << theta;
         }
     }
 }

@@ -86,10 +86,10 @@ TEST(SmoothDielectricBsdf, RefractionObeysSnellsLaw) {
             }
             ASSERT_TRUE(s->isTransmission) << ior << " " << theta;
             EXPECT_NEAR(length(s->wi), 1.0f, 1e-6f);
-            EXPECT_LT(s->wi.z * wo.z, 0.0f);               // the other side
-            EXPECT_NEAR(nO * sinO, nI * sinI, 1e-6);        // Snell
+            EXPECT_LT(s->wi.z * wo.z, 0.0f);                            // the other side
+            EXPECT_NEAR(nO * sinO, nI * sinI, 1e-6);                    // Snell
             EXPECT_NEAR(s->wi.x * wo.y - s->wi.y * wo.x, 0.0f, 1e-6f);  // plane of incidence
-            EXPECT_LE(s->wi.x * wo.x + s->wi.y * wo.y, 0.0f);  // tangent part flips (away from wo)
+            EXPECT_LE(s->wi.x * wo.x + s->wi.y * wo.y, 0.0f);           // tangent part flips (away from wo)
             // Radiance scaling: (n_wo / n_wi)^2.
             EXPECT_FLOAT_EQ(s->weight.x, float((nO / nI) * (nO / nI)));
             // Reversibility: refracting the result again returns to wo.
@@ -148,8 +148,10 @@ TEST(SmoothDielectricBsdf, NormalIncidenceGoesStraightInAndGrazingGivesNothing) 
     EXPECT_EQ(glass.pdf({0, 0, 1}, {0, 0, -1}), 0.0f);
 }
 
-TEST(SmoothDielectricBsdf, RejectsNonPositiveOrNonFiniteIndex) {
+TEST(SmoothDielectricBsdf, RejectsIndexOutsideThePhysicalRange) {
     EXPECT_THROW(SmoothDielectricBsdf(0.0f), Error);
+    EXPECT_THROW(SmoothDielectricBsdf(1e-30f), Error);  // 1 / eta^2 would overflow
+    EXPECT_THROW(SmoothDielectricBsdf(1000.0f), Error);
     EXPECT_THROW(SmoothDielectricBsdf(-1.5f), Error);
     const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
     EXPECT_THROW(SmoothDielectricBsdf{inf}, Error);

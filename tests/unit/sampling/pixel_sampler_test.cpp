@@ -134,7 +134,8 @@ TEST(PixelSampler, PixelsAndSlotsAreDecorrelated) {
     const std::uint32_t n = 4096;
     const auto a = slotPoints(0, 0, 0, n), b = slotPoints(0, 0, 1, n), c = slotPoints(1, 0, 0, n);
     std::vector<double> ax, bx, cx, ay;
-    for (std::uint32_t i = 0; i < n; ++i) ax.push_back(a[i].x), ay.push_back(a[i].y), bx.push_back(b[i].x), cx.push_back(c[i].x);
+    for (std::uint32_t i = 0; i < n; ++i)
+        ax.push_back(a[i].x), ay.push_back(a[i].y), bx.push_back(b[i].x), cx.push_back(c[i].x);
     // Independent sequences have |r| ~ 1/sqrt(n) = 0.016; 0.06 is nearly 4 sigma.
     EXPECT_LT(std::abs(correlation(ax, bx)), 0.06);
     EXPECT_LT(std::abs(correlation(ax, cx)), 0.06);

@@ -97,7 +97,8 @@ TEST(Hash, CombineDependsOnOrderAndOnEveryWord) {
     EXPECT_NE(h, hashCombine(hashCombine(0, 2), 3));
     // Avalanche: neighbouring pixel keys differ in about half of the 64 bits.
     int totalBits = 0;
-    for (std::uint64_t x = 0; x < 1000; ++x) totalBits += __builtin_popcountll(hashCombine(5, x) ^ hashCombine(5, x + 1));
+    for (std::uint64_t x = 0; x < 1000; ++x)
+        totalBits += __builtin_popcountll(hashCombine(5, x) ^ hashCombine(5, x + 1));
     EXPECT_NEAR(totalBits / 1000.0, 32.0, 1.0);
 }
 
