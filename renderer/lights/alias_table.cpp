@@ -20,8 +20,8 @@ double checkedSum(std::span<const double> weights) {
     double sum = 0.0;
     for (std::size_t i = 0; i < weights.size(); ++i) {
         if (!(weights[i] >= 0.0) || !std::isfinite(weights[i]))
-            throw Error(fmt::format("AliasTable: weight {} is {}; weights must be finite and non-negative", i,
-                                    weights[i]));
+            throw Error(
+                fmt::format("AliasTable: weight {} is {}; weights must be finite and non-negative", i, weights[i]));
         sum += weights[i];
     }
     if (!std::isfinite(sum)) throw Error("AliasTable: the weights sum to infinity");

@@ -24,6 +24,7 @@ public:
     /// items, or a negative or non-finite weight.
     explicit AliasTable(std::span<const double> weights);
 
+    /// Number of items.
     std::size_t size() const { return m_bins.size(); }
     /// Sum of the weights given (0 for the uniform fallback).
     double weightSum() const { return m_weightSum; }

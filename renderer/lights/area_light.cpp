@@ -14,7 +14,9 @@
 namespace versor {
 
 AreaLight::AreaLight(const EmissiveTriangle& t) : m_triangle(t) {
-    const auto where = [&] { return fmt::format("emissive triangle (instance {}, primitive {})", t.instanceId, t.primitiveId); };
+    const auto where = [&] {
+        return fmt::format("emissive triangle (instance {}, primitive {})", t.instanceId, t.primitiveId);
+    };
     if (!isFinite(t.p0) || !isFinite(t.p1) || !isFinite(t.p2))
         throw Error(fmt::format("{}: a vertex is not finite: ({}, {}, {}), ({}, {}, {}), ({}, {}, {})", where(), t.p0.x,
                                 t.p0.y, t.p0.z, t.p1.x, t.p1.y, t.p1.z, t.p2.x, t.p2.y, t.p2.z));

@@ -17,6 +17,7 @@ public:
     /// zero power; the LightSampler leaves such lights out.
     explicit AreaLight(const EmissiveTriangle& triangle);
 
+    /// The triangle as given (ids, vertices, radiance, sidedness).
     const EmissiveTriangle& triangle() const { return m_triangle; }
     /// Surface area (m^2), computed in double precision.
     float area() const { return m_area; }

@@ -21,6 +21,7 @@ public:
 
     /// Unit direction in which the light travels.
     const Vec3f& direction() const { return m_direction; }
+    /// Irradiance on a surface facing the light, W/m^2 per channel.
     const Rgb& irradiance() const { return m_irradiance; }
     /// Flux into a scene of bounding radius r, in luminance units: the light crossing the
     /// scene's cross-section, pi r^2 * luminance(irradiance).

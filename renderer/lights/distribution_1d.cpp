@@ -31,7 +31,8 @@ Distribution1D::ContinuousSample Distribution1D::sampleContinuous(float u) const
     const std::size_t n = size();
     const std::size_t i = piecewise::findInterval(m_cdf, u);
     const double t = std::min(piecewise::remapInBin(m_cdf, i, u), double(piecewise::kOneMinusEpsilon));
-    return {piecewise::toFloatInBin((double(i) + t) / double(n), i, n), float((m_cdf[i + 1] - m_cdf[i]) * double(n)), i};
+    return {piecewise::toFloatInBin((double(i) + t) / double(n), i, n), float((m_cdf[i + 1] - m_cdf[i]) * double(n)),
+            i};
 }
 
 Distribution1D::DiscreteSample Distribution1D::sampleDiscrete(float u) const {

@@ -16,8 +16,8 @@ std::size_t checkedWidth(std::span<const float> weights, std::size_t width, std:
     if (width == 0 || height == 0)
         throw Error(fmt::format("{}: the grid is {} x {}; both sizes must be at least 1", kWhat, width, height));
     if (weights.size() / width != height || weights.size() % width != 0)
-        throw Error(fmt::format("{}: a {} x {} grid needs {} weights, got {}", kWhat, width, height,
-                                width * height, weights.size()));
+        throw Error(fmt::format("{}: a {} x {} grid needs {} weights, got {}", kWhat, width, height, width * height,
+                                weights.size()));
     return width;
 }
 
@@ -36,8 +36,8 @@ std::vector<double> buildRows(std::span<const float> weights, std::size_t width,
             for (std::size_t x = 0; x < width; ++x) {
                 const float w = weights[y * width + x];
                 if (!(w >= 0.0f) || !std::isfinite(w))
-                    throw Error(fmt::format("{}: weight of cell ({}, {}) is {}; weights must be finite and non-negative",
-                                            kWhat, x, y, w));
+                    throw Error(fmt::format(
+                        "{}: weight of cell ({}, {}) is {}; weights must be finite and non-negative", kWhat, x, y, w));
             }
             throw;
         }

@@ -27,7 +27,9 @@ public:
     /// weights give the uniform distribution; an all-zero row is never chosen otherwise.
     Distribution2D(std::span<const float> weights, std::size_t width, std::size_t height);
 
+    /// Number of columns (cells along the first coordinate).
     std::size_t width() const { return m_width; }
+    /// Number of rows (cells along the second coordinate).
     std::size_t height() const { return m_marginal.size(); }
     /// Sum of all weights (0 for the uniform fallback).
     double weightSum() const { return m_marginal.weightSum(); }

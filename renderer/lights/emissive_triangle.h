@@ -12,9 +12,11 @@ namespace versor {
 /// It emits `radiance` uniformly (a Lambertian emitter) from the side its geometric normal
 /// (p1 - p0) x (p2 - p0) points to, or from both sides if twoSided.
 struct EmissiveTriangle {
+    /// World-space vertices; their order fixes the emitting side.
     Vec3f p0, p1, p2;
     /// Emitted radiance, W/(m^2 sr) per channel, linear Rec.709.
     Rgb radiance;
+    /// Emits from both sides when true.
     bool twoSided = false;
     /// The Embree instance id and primitive id of the triangle, as a ray hit reports them.
     std::uint32_t instanceId = 0;

@@ -24,9 +24,10 @@ void checkRotation(const Mat3& m) {
         for (int j = 0; j < 3; ++j)
             ok = ok && std::abs(shouldBeIdentity(i, j) - (i == j ? 1.0 : 0.0)) <= kRotationTolerance;
     if (!ok)
-        throw MathError(fmt::format("environment rotation: worldFromEnvironment [[{}, {}, {}], [{}, {}, {}], [{}, {}, "
-                                    "{}]] is not a rotation (orthonormal with determinant +1)",
-                                    m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)));
+        throw MathError(
+            fmt::format("environment rotation: worldFromEnvironment [[{}, {}, {}], [{}, {}, {}], [{}, {}, "
+                        "{}]] is not a rotation (orthonormal with determinant +1)",
+                        m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)));
 }
 
 }  // namespace

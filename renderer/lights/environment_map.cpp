@@ -23,9 +23,10 @@ std::vector<Rgb> checkedPixels(std::size_t width, std::size_t height, std::vecto
     for (std::size_t i = 0; i < pixels.size(); ++i) {
         const Rgb& p = pixels[i];
         if (!isFinite(p) || p.x < 0.0f || p.y < 0.0f || p.z < 0.0f)
-            throw Error(fmt::format("environment image: pixel ({}, {}) (column, row) is ({}, {}, {}); radiance must be "
-                                    "finite and non-negative",
-                                    i % width, i / width, p.x, p.y, p.z));
+            throw Error(
+                fmt::format("environment image: pixel ({}, {}) (column, row) is ({}, {}, {}); radiance must be "
+                            "finite and non-negative",
+                            i % width, i / width, p.x, p.y, p.z));
     }
     return pixels;
 }

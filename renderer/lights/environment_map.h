@@ -29,6 +29,7 @@ class EnvironmentMap {
 public:
     /// Radiance and sampling density in one direction.
     struct Lookup {
+        /// Radiance of the pixel the direction falls in.
         Rgb radiance;
         /// Solid-angle density of sampleUv() mapped to directions; 0 at the poles.
         float pdf = 0.0f;
@@ -41,7 +42,9 @@ public:
     /// pixel that is not finite and non-negative (naming its column and row).
     EnvironmentMap(std::size_t width, std::size_t height, std::vector<Rgb> pixels);
 
+    /// Image width in pixels (columns, along u).
     std::size_t width() const { return m_width; }
+    /// Image height in pixels (rows, along v; row 0 is the top).
     std::size_t height() const { return m_height; }
     /// The radiance of pixel (column x, row y); x < width, y < height.
     const Rgb& pixel(std::size_t x, std::size_t y) const { return m_pixels[y * m_width + x]; }

@@ -24,9 +24,13 @@ namespace versor {
 
 /// Everything that emits light in one frame, handed to the LightSampler.
 struct LightSet {
+    /// Every emissive triangle, world space, this frame.
     std::vector<EmissiveTriangle> triangles;
+    /// Point lights, world space.
     std::vector<PointLight> pointLights;
+    /// Directional lights, world space.
     std::vector<DirectionalLight> directionalLights;
+    /// The environment, if any (nothing arrives from escaped rays otherwise).
     std::optional<EnvironmentLight> environment;
     /// Radius of a sphere bounding the scene's geometry (finite, >= 0). It sizes the power of
     /// directional and environment lights and places their shadow-ray targets. 0 (an empty or

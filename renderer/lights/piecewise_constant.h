@@ -82,8 +82,10 @@ inline std::size_t binOf(float x, std::size_t n) { return std::min(std::size_t(d
 /// the density, that sampling reported.
 inline float toFloatInBin(double x, std::size_t i, std::size_t n) {
     float f = toUnitFloat(x);
-    if (binOf(f, n) > i) f = std::nextafter(f, 0.0f);
-    else if (binOf(f, n) < i) f = std::nextafter(f, 1.0f);
+    if (binOf(f, n) > i)
+        f = std::nextafter(f, 0.0f);
+    else if (binOf(f, n) < i)
+        f = std::nextafter(f, 1.0f);
     return f;
 }
 

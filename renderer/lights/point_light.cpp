@@ -12,7 +12,8 @@ namespace versor {
 
 PointLight::PointLight(const Vec3f& position, const Rgb& intensity) : m_position(position), m_intensity(intensity) {
     if (!isFinite(position))
-        throw Error(fmt::format("point light: position ({}, {}, {}) is not finite", position.x, position.y, position.z));
+        throw Error(
+            fmt::format("point light: position ({}, {}, {}) is not finite", position.x, position.y, position.z));
     if (!isFinite(intensity) || intensity.x < 0.0f || intensity.y < 0.0f || intensity.z < 0.0f)
         throw Error(fmt::format("point light: intensity ({}, {}, {}) must be finite and non-negative", intensity.x,
                                 intensity.y, intensity.z));

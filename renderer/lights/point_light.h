@@ -17,7 +17,9 @@ public:
     /// intensity is not finite and non-negative.
     PointLight(const Vec3f& position, const Rgb& intensity);
 
+    /// World-space position.
     const Vec3f& position() const { return m_position; }
+    /// Radiant intensity, W/sr per channel.
     const Rgb& intensity() const { return m_intensity; }
     /// Emitted flux in luminance units: 4 pi * luminance(intensity).
     double power() const;

@@ -80,8 +80,8 @@ TEST(AreaLight, TwoSidedLightLightsBothSides) {
     const LightSampler sampler = squareSampler(true);
     const double expected = double(kRadiance.x) * analyticIrradianceOverRadiance();
     // Mirror images of each other through the emitter's plane: the same irradiance.
-    for (const auto& [point, normal] : {std::pair{Vec3f{0, 0, 0}, Vec3f{0, 1, 0}},
-                                        std::pair{Vec3f{0, 2.0f * kHeight, 0}, Vec3f{0, -1, 0}}}) {
+    for (const auto& [point, normal] :
+         {std::pair{Vec3f{0, 0, 0}, Vec3f{0, 1, 0}}, std::pair{Vec3f{0, 2.0f * kHeight, 0}, Vec3f{0, -1, 0}}}) {
         const Estimate e = estimateIrradiance(sampler, point, normal, 1 << 20, 33);
         EXPECT_LT(e.standardError(), 0.0015 * expected);
         EXPECT_NEAR(e.mean(), expected, 5.0 * e.standardError());
@@ -153,7 +153,7 @@ TEST(AreaLight, RejectsNonFiniteVerticesAndBadRadiance) {
 
 TEST(AreaLight, DegenerateOrBlackTrianglesAreNotLights) {
     LightSet set;
-    set.triangles = lights_test::squareEmitter(1.0f, 1.0f, Rgb{}, false);  // black
+    set.triangles = lights_test::squareEmitter(1.0f, 1.0f, Rgb{}, false);                // black
     set.triangles.push_back({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, kRadiance, false, 9, 4});  // collinear
     const LightSampler sampler(set);
     EXPECT_EQ(sampler.lightCount(), 0u);

@@ -16,8 +16,8 @@ constexpr std::size_t kWidth = 5, kHeight = 3;
 
 // Row 1 is all zero; cell (2, 0) and (4, 2) are zero too.
 const std::vector<float> kWeights = {
-    1.0f, 2.0f, 0.0f, 0.5f, 4.0f,  //
-    0.0f, 0.0f, 0.0f, 0.0f, 0.0f,  //
+    1.0f, 2.0f,  0.0f, 0.5f, 4.0f,  //
+    0.0f, 0.0f,  0.0f, 0.0f, 0.0f,  //
     3.0f, 0.25f, 1.5f, 6.0f, 0.0f,
 };
 
@@ -51,8 +51,7 @@ TEST(Distribution2D, PdfIsWeightOverMeanWeightAndIntegratesToOne) {
     EXPECT_EQ(d.height(), kHeight);
     const double mean = d.weightSum() / double(kWeights.size());
     for (std::size_t y = 0; y < kHeight; ++y)
-        for (std::size_t x = 0; x < kWidth; ++x)
-            EXPECT_NEAR(d.cellPdf(x, y), kWeights[y * kWidth + x] / mean, 1e-6);
+        for (std::size_t x = 0; x < kWidth; ++x) EXPECT_NEAR(d.cellPdf(x, y), kWeights[y * kWidth + x] / mean, 1e-6);
     // Midpoint rule, 8 x 8 points per cell.
     double integral = 0.0;
     const int mx = 8 * int(kWidth), my = 8 * int(kHeight);

@@ -156,8 +156,8 @@ TEST(EnvironmentMap, MappingPutsTheImageCentreAtMinusZAndTheTopRowUp) {
     const auto map = makeMap(9, 5, [](std::size_t x, std::size_t y) { return Rgb{float(x), float(y), 1.0f}; });
     const EnvironmentLight light(map);
     EXPECT_EQ(light.radiance({0, 0, -1}), (Rgb{4, 2, 1}));  // the centre pixel
-    EXPECT_EQ(light.radiance({0, 1, 0}).y, 0.0f);          // straight up: row 0
-    EXPECT_EQ(light.radiance({0, -1, 0}).y, 4.0f);         // straight down: the last row
+    EXPECT_EQ(light.radiance({0, 1, 0}).y, 0.0f);           // straight up: row 0
+    EXPECT_EQ(light.radiance({0, -1, 0}).y, 4.0f);          // straight down: the last row
     EXPECT_EQ(light.radiance({1, 0, 0}), (Rgb{6, 2, 1}));   // +x: u = 0.75, right of centre
     EXPECT_EQ(light.radiance({-1, 0, 0}), (Rgb{2, 2, 1}));  // -x: u = 0.25
     EXPECT_EQ(light.radiance({0, 0, 1}), (Rgb{0, 2, 1}));   // +z: the seam, wrapped to column 0
@@ -218,7 +218,9 @@ TEST(EnvironmentLight, RotationTurnsTheImage) {
     EXPECT_EQ(directions.size(), 5000u);
     for (const Vec3f& w : directions) ASSERT_GE(dot(w, Vec3f{-1, 0, 0}), cosMax - 1e-6f);
 
-    const auto map = makeMap(9, 5, [](std::size_t x, std::size_t y) { return x == 4 && y == 2 ? Rgb{1, 1, 1} : Rgb{}; });
+    const auto map = makeMap(9, 5, [](std::size_t x, std::size_t y) {
+        return x == 4 && y == 2 ? Rgb{1, 1, 1} : Rgb{};
+    });
     const EnvironmentLight light(map, quarterTurn);
     EXPECT_EQ(light.radiance({-1, 0, 0}), (Rgb{1, 1, 1}));
     EXPECT_EQ(light.radiance({0, 0, -1}), Rgb{});

@@ -36,8 +36,11 @@ MixedLights mixedLights() {
     m.set.sceneRadius = 3.0f;
     const double r2 = 9.0;
     // pi A L per side for the triangles (areas 2, 2, 1), 4 pi I, pi r^2 E, pi r^2 * 4 pi L.
-    m.powers = {kPiD * 2.0 * luminance(squareRadiance), kPiD * 2.0 * luminance(squareRadiance),
-                2.0 * kPiD * 1.0 * luminance(triangleRadiance), 4.0 * kPiD * 10.0, kPiD * r2 * 2.0,
+    m.powers = {kPiD * 2.0 * luminance(squareRadiance),
+                kPiD * 2.0 * luminance(squareRadiance),
+                2.0 * kPiD * 1.0 * luminance(triangleRadiance),
+                4.0 * kPiD * 10.0,
+                kPiD * r2 * 2.0,
                 4.0 * kPiD * kPiD * r2 * double(luminance(Rgb{0.1f, 0.1f, 0.1f}))};
     return m;
 }
