@@ -7,7 +7,9 @@
 
 namespace versor {
 
-DiffuseBsdf::DiffuseBsdf(const Rgb& albedo) : m_albedo(albedo) { requireUnitColour("diffuse", "albedo", albedo); }
+DiffuseBsdf::DiffuseBsdf(const Rgb& albedo) : m_albedo(clampUnitColour(albedo)) {}
+
+void DiffuseBsdf::checkAlbedo(const Rgb& albedo) { requireUnitColour("diffuse", "albedo", albedo); }
 
 Rgb DiffuseBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
     if (!(wo.z * wi.z > 0.0f)) return {};

@@ -16,8 +16,12 @@ namespace versor {
 /// and point away from the surface.
 class DiffuseBsdf {
 public:
-    /// albedo: each channel finite and in [0, 1] (more would create energy); throws versor::Error.
+    /// Each channel of albedo is clamped to [0, 1] (more would create energy; NaN becomes 0), so
+    /// construction never fails and is cheap enough to do per shading point from a texture.
     explicit DiffuseBsdf(const Rgb& albedo);
+
+    /// For scene loading: throws versor::Error unless every channel is finite and in [0, 1].
+    static void checkAlbedo(const Rgb& albedo);
 
     /// f(wo, wi) |cos theta_i|; zero unless wo and wi are strictly on the same side.
     Rgb eval(const Vec3f& wo, const Vec3f& wi) const;

@@ -12,10 +12,9 @@
 namespace versor {
 namespace {
 
-float checkedAlpha(float roughness) {
-    if (!(roughness >= 0.0f && roughness <= 1.0f))
-        throw Error(fmt::format("rough conductor BSDF: roughness must be in [0, 1], found {}", roughness));
-    return roughness == 0.0f ? 0.0f : std::max(roughness * roughness, RoughConductorBsdf::kMinAlpha);
+float alphaOf(float roughness) {
+    const float r = clampOr(roughness, 0.0f, 1.0f, 1.0f);
+    return r == 0.0f ? 0.0f : std::max(r * r, RoughConductorBsdf::kMinAlpha);
 }
 
 // The BSDF is two-sided: work with both directions mirrored into the upper hemisphere.
@@ -28,8 +27,13 @@ Vec3f halfVector(const Vec3f& o, const Vec3f& i) { return Vec3f(normalize(Vec3(o
 
 }  // namespace
 
-RoughConductorBsdf::RoughConductorBsdf(const Rgb& f0, float roughness) : m_f0(f0), m_ggx(checkedAlpha(roughness)) {
+RoughConductorBsdf::RoughConductorBsdf(const Rgb& f0, float roughness)
+    : m_f0(clampUnitColour(f0)), m_ggx(alphaOf(roughness)) {}
+
+void RoughConductorBsdf::checkParameters(const Rgb& f0, float roughness) {
     requireUnitColour("rough conductor", "colour (F0)", f0);
+    if (!(roughness >= 0.0f && roughness <= 1.0f))
+        throw Error(fmt::format("rough conductor BSDF: roughness must be in [0, 1], found {}", roughness));
 }
 
 Rgb RoughConductorBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {

@@ -29,8 +29,13 @@ public:
     /// Smallest GGX alpha used for r > 0.
     static constexpr float kMinAlpha = 1e-4f;
 
-    /// f0: every channel finite and in [0, 1]; roughness in [0, 1]. Throws versor::Error.
+    /// f0's channels are clamped to [0, 1] (NaN becomes 0) and roughness to [0, 1] (NaN becomes
+    /// 1), so construction never fails and can run per shading point.
     RoughConductorBsdf(const Rgb& f0, float roughness);
+
+    /// For scene loading: throws versor::Error unless f0's channels and roughness are finite
+    /// and in [0, 1].
+    static void checkParameters(const Rgb& f0, float roughness);
 
     /// f(wo, wi) |cos theta_i|; zero for a mirror, and unless wo and wi are on the same side.
     Rgb eval(const Vec3f& wo, const Vec3f& wi) const;

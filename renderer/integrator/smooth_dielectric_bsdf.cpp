@@ -5,11 +5,14 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/integrator/bsdf_checks.h"
 #include "renderer/integrator/fresnel.h"
 
 namespace versor {
 
-SmoothDielectricBsdf::SmoothDielectricBsdf(float ior) : m_ior(ior) {
+SmoothDielectricBsdf::SmoothDielectricBsdf(float ior) : m_ior(clampOr(ior, kMinIor, kMaxIor, 1.0f)) {}
+
+void SmoothDielectricBsdf::checkIor(float ior) {
     if (!(ior >= kMinIor && ior <= kMaxIor))
         throw Error(fmt::format("smooth dielectric BSDF: index of refraction must be in [{}, {}], found {}", kMinIor,
                                 kMaxIor, ior));

@@ -29,9 +29,12 @@ namespace versor {
 /// Both lobes are deltas: eval() and pdf() are zero everywhere.
 class SmoothDielectricBsdf {
 public:
-    /// ior in [kMinIor, kMaxIor] (below 1 is allowed: e.g. an air bubble modelled inside
-    /// water). Throws versor::Error.
+    /// ior is clamped to [kMinIor, kMaxIor] (NaN becomes 1, invisible), so construction never
+    /// fails. Below 1 is allowed: e.g. an air bubble modelled inside water.
     explicit SmoothDielectricBsdf(float ior);
+
+    /// For scene loading: throws versor::Error unless ior is in [kMinIor, kMaxIor].
+    static void checkIor(float ior);
 
     /// The accepted range of ior. Real relative indices lie within [0.25, 4]; the bounds keep the
     /// refraction weight eta^2 or 1 / eta^2 at most 1e4, far from float overflow.

@@ -47,16 +47,19 @@ TEST(DiffuseBsdf, ScattersNothingAcrossTheSurface) {
     EXPECT_FLOAT_EQ(bsdf.eval(up, up).x, 0.5f * up.z / kPi);
 }
 
-TEST(DiffuseBsdf, RejectsAlbedoOutsideTheUnitRange) {
-    EXPECT_THROW(DiffuseBsdf({1.2f, 0.5f, 0.5f}), Error);
-    EXPECT_THROW(DiffuseBsdf({0.5f, -0.1f, 0.5f}), Error);
-    EXPECT_THROW(DiffuseBsdf({0.5f, 0.5f, NAN}), Error);
+TEST(DiffuseBsdf, CheckRejectsAlbedoOutsideTheUnitRangeAndConstructionClamps) {
+    EXPECT_THROW(DiffuseBsdf::checkAlbedo({1.2f, 0.5f, 0.5f}), Error);
+    EXPECT_THROW(DiffuseBsdf::checkAlbedo({0.5f, -0.1f, 0.5f}), Error);
+    EXPECT_THROW(DiffuseBsdf::checkAlbedo({0.5f, 0.5f, NAN}), Error);
+    EXPECT_NO_THROW(DiffuseBsdf::checkAlbedo({0.0f, 1.0f, 0.5f}));
     try {
-        DiffuseBsdf({1.2f, 0.5f, 0.5f});
+        DiffuseBsdf::checkAlbedo({1.2f, 0.5f, 0.5f});
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("albedo"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("1.2"), std::string::npos) << e.what();
     }
+    // Per-hit construction from an HDR or broken texel never throws and never creates energy.
+    EXPECT_EQ(DiffuseBsdf({1.2f, -0.1f, NAN}).albedo(), (Rgb{1.0f, 0.0f, 0.0f}));
 }
 
 }  // namespace

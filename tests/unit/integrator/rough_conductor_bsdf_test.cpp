@@ -140,16 +140,21 @@ TEST(RoughConductorBsdf, ReflectsOnWhicheverSideWoIs) {
     EXPECT_LT(s->wi.z, 0.0f);
 }
 
-TEST(RoughConductorBsdf, RejectsParametersOutOfRange) {
-    EXPECT_THROW(RoughConductorBsdf({1, 1, 1}, 1.5f), Error);
-    EXPECT_THROW(RoughConductorBsdf({1, 1, 1}, -0.1f), Error);
-    EXPECT_THROW(RoughConductorBsdf({1, 1, 1}, NAN), Error);
-    EXPECT_THROW(RoughConductorBsdf({1.1f, 1, 1}, 0.5f), Error);
+TEST(RoughConductorBsdf, CheckRejectsParametersOutOfRangeAndConstructionClamps) {
+    EXPECT_THROW(RoughConductorBsdf::checkParameters({1, 1, 1}, 1.5f), Error);
+    EXPECT_THROW(RoughConductorBsdf::checkParameters({1, 1, 1}, -0.1f), Error);
+    EXPECT_THROW(RoughConductorBsdf::checkParameters({1, 1, 1}, NAN), Error);
+    EXPECT_THROW(RoughConductorBsdf::checkParameters({1.1f, 1, 1}, 0.5f), Error);
+    EXPECT_NO_THROW(RoughConductorBsdf::checkParameters({1, 0, 0.5f}, 0.0f));
     try {
-        RoughConductorBsdf({1, 1, 1}, 1.5f);
+        RoughConductorBsdf::checkParameters({1, 1, 1}, 1.5f);
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("roughness must be in [0, 1], found 1.5"), std::string::npos) << e.what();
     }
+    EXPECT_EQ(RoughConductorBsdf({1.5f, NAN, -1.0f}, 0.5f).albedo(), (Rgb{1.0f, 0.0f, 0.0f}));
+    EXPECT_EQ(RoughConductorBsdf({1, 1, 1}, 3.0f).alpha(), 1.0f);
+    EXPECT_EQ(RoughConductorBsdf({1, 1, 1}, NAN).alpha(), 1.0f);
+    EXPECT_TRUE(RoughConductorBsdf({1, 1, 1}, -0.5f).isMirror());
 }
 
 }  // namespace

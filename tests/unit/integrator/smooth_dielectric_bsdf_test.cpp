@@ -148,15 +148,15 @@ TEST(SmoothDielectricBsdf, NormalIncidenceGoesStraightInAndGrazingGivesNothing) 
     EXPECT_EQ(glass.pdf({0, 0, 1}, {0, 0, -1}), 0.0f);
 }
 
-TEST(SmoothDielectricBsdf, RejectsIndexOutsideThePhysicalRange) {
-    EXPECT_THROW(SmoothDielectricBsdf(0.0f), Error);
-    EXPECT_THROW(SmoothDielectricBsdf(1e-30f), Error);  // 1 / eta^2 would overflow
-    EXPECT_THROW(SmoothDielectricBsdf(1000.0f), Error);
-    EXPECT_THROW(SmoothDielectricBsdf(-1.5f), Error);
+TEST(SmoothDielectricBsdf, CheckRejectsIndexOutsideTheRangeAndConstructionClamps) {
     const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
-    EXPECT_THROW(SmoothDielectricBsdf{inf}, Error);
-    EXPECT_THROW(SmoothDielectricBsdf{nan}, Error);
-    EXPECT_NO_THROW(SmoothDielectricBsdf(0.75f));
+    for (float bad : {0.0f, -1.5f, 1e-30f, 1000.0f, inf, nan}) EXPECT_THROW(SmoothDielectricBsdf::checkIor(bad), Error);
+    EXPECT_NO_THROW(SmoothDielectricBsdf::checkIor(0.75f));
+    EXPECT_NO_THROW(SmoothDielectricBsdf::checkIor(1.0f));
+    // 1 / eta^2 would overflow float for eta = 1e-30: construction clamps into the range.
+    EXPECT_EQ(SmoothDielectricBsdf(1e-30f).ior(), SmoothDielectricBsdf::kMinIor);
+    EXPECT_EQ(SmoothDielectricBsdf(inf).ior(), SmoothDielectricBsdf::kMaxIor);
+    EXPECT_EQ(SmoothDielectricBsdf(nan).ior(), 1.0f);
 }
 
 }  // namespace
