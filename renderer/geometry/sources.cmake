@@ -8,5 +8,12 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/hit.h
     ${CMAKE_CURRENT_LIST_DIR}/ray.h
     ${CMAKE_CURRENT_LIST_DIR}/ray_offset.h
+    ${CMAKE_CURRENT_LIST_DIR}/polygon_triangulation.cpp ${CMAKE_CURRENT_LIST_DIR}/polygon_triangulation.h
+    ${CMAKE_CURRENT_LIST_DIR}/obj_error.cpp ${CMAKE_CURRENT_LIST_DIR}/obj_error.h
+    ${CMAKE_CURRENT_LIST_DIR}/obj_text.cpp ${CMAKE_CURRENT_LIST_DIR}/obj_text.h
+    ${CMAKE_CURRENT_LIST_DIR}/obj_scan.cpp ${CMAKE_CURRENT_LIST_DIR}/obj_scan.h
+    ${CMAKE_CURRENT_LIST_DIR}/obj_material.h
+    ${CMAKE_CURRENT_LIST_DIR}/mtl_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/mtl_reader.h
+    ${CMAKE_CURRENT_LIST_DIR}/obj_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/obj_loader.h
 )
 target_link_libraries(versor_renderer PUBLIC embree tinyobjloader::tinyobjloader)
