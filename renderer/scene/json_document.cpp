@@ -112,6 +112,13 @@ public:
 
     void parse() {
         checkEncoding();
+        // Every value but the top-level one follows a ',', '[' or '{' (or ':' after a key that
+        // itself follows one of those), so this bounds the number of entries; counting the text
+        // costs far less than growing the tables step by step.
+        const std::string_view all = text();
+        const auto values = 1 + std::count_if(all.begin(), all.end(), [](char c) { return c == ',' || c == '[' || c == '{'; });
+        m_data.entries.reserve(std::size_t(values));
+        m_data.children.reserve(std::size_t(values));
         const char* begin = m_data.text.data();
         const CountingIterator first(begin, &m_consumed);
         const CountingIterator last(begin + m_data.text.size(), &m_consumed);

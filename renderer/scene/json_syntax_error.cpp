@@ -98,9 +98,20 @@ std::size_t tokenStartEndingAt(std::string_view text, std::size_t last) {
 }
 
 SyntaxErrorReport afterTheEnd(std::size_t start, std::string_view found) {
-    return {start, fmt::format("unexpected {} after the end of the JSON value (a file holds a single value; "
-                               "wrap several in an array or object)",
+    return {start, fmt::format("extra content after the end of the JSON value: found {} (a file holds a single "
+                               "value; wrap several in an array or an object)",
                                found)};
+}
+
+// " (the array opened at line 3, column 7 is still open)" when `closer` closes the wrong kind of
+// container, else "".
+std::string stillOpen(const SyntaxErrorContext& context, char closer) {
+    if (context.open.empty() || (closer != '}' && closer != ']')) return {};
+    const SyntaxErrorContext::OpenContainer& innermost = context.open.back();
+    if (innermost.isObject == (closer == '}')) return {};
+    const SourcePosition opened = context.positionOf(innermost.offset);
+    return fmt::format(" (the {} opened at line {}, column {} is still open)", innermost.isObject ? "object" : "array",
+                       opened.line, opened.column);
 }
 
 SyntaxErrorReport explainEndOfInput(const SyntaxErrorContext& context) {
@@ -135,6 +146,9 @@ SyntaxErrorReport explainBadWord(const SyntaxErrorContext& context, NlohmannMess
 
     const std::string word = shortened(text.substr(start, runEndFrom(text, start, isWordChar) - start));
     if (context.rootComplete) return afterTheEnd(start, fmt::format("'{}'", word));
+    if (c == '.' && word.size() > 1 && word[1] >= '0' && word[1] <= '9') {
+        return {start, fmt::format("a number needs a digit before its decimal point: write 0{}", word)};
+    }
     if (message.context == "object key") {
         return {start, fmt::format("object keys must be strings in double quotes: write \"{}\"", word)};
     }
@@ -214,11 +228,12 @@ SyntaxErrorReport explainUnexpected(const SyntaxErrorContext& context, NlohmannM
     if (message.context == "object key") return {start, "expected a key in double quotes, found " + found};
     if (message.context == "object separator") return {start, "expected ':' after the key, found " + found};
     if (message.context == "object") {
-        const std::string_view hint = text[start] == '"' ? " (is a ',' missing before it?)" : "";
+        const std::string hint = text[start] == '"' ? " (is a ',' missing before it?)" : stillOpen(context, text[start]);
         return {start, fmt::format("expected ',' or '}}' after the member, found {}{}", found, hint)};
     }
     if (message.context == "array") {
-        const std::string_view hint = text[start] == '}' ? "" : " (is a ',' missing before it?)";
+        const bool closer = text[start] == '}' || text[start] == ']';
+        const std::string hint = closer ? stillOpen(context, text[start]) : " (is a ',' missing before it?)";
         return {start, fmt::format("expected ',' or ']' after the element, found {}{}", found, hint)};
     }
     if (context.rootComplete) return afterTheEnd(start, found);

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -155,6 +158,148 @@ TEST(JsonDocument, StaysValidWhenMoved) {
     EXPECT_EQ(moved.root().required("a").element(1).location(), (SourcePosition{1, 11}));
 }
 
+// Writes random JSON with random whitespace and records where each value and key starts, so
+// the positions the document reports can be checked against ones known by construction.
+class RandomJsonWriter {
+public:
+    struct Expected {
+        std::string pointer;
+        std::size_t valueOffset;
+        std::size_t keyOffset;
+    };
+
+    explicit RandomJsonWriter(std::uint32_t seed) : m_random(seed) {}
+
+    std::string write() {
+        whitespace();
+        value("", 0, m_text.size());
+        whitespace();
+        return m_text;
+    }
+    const std::vector<Expected>& expected() const { return m_expected; }
+
+private:
+    std::uint32_t below(std::uint32_t n) { return m_random() % n; }
+
+    void whitespace() {
+        static const char* const kPieces[] = {"", " ", "  ", "\t", "\n", "\r\n", "\n    "};
+        m_text += kPieces[below(7)];
+    }
+
+    void string() {
+        static const char* const kPieces[] = {"a", "Z", "\\\"", "\\\\", "\\n", "\\u00e9", "\xC3\xA9", "\xE6\x97\xA5",
+                                               "\xF0\x9F\x8E\xA5", " ", "/", "\\/", "~"};
+        m_text += '"';
+        for (std::uint32_t i = below(6); i > 0; --i) m_text += kPieces[below(13)];
+        m_text += '"';
+    }
+
+    void scalar() {
+        static const char* const kNumbers[] = {"0", "-0", "7", "-12", "3.25", "-0.5e-3", "1E+9", "123456789012",
+                                               "18446744073709551615", "-9223372036854775808", "2.5e300"};
+        static const char* const kLiterals[] = {"true", "false", "null"};
+        switch (below(3)) {
+            case 0: m_text += kNumbers[below(11)]; break;
+            case 1: m_text += kLiterals[below(3)]; break;
+            default: string(); break;
+        }
+    }
+
+    void value(const std::string& pointer, int depth, std::size_t keyOffset) {
+        m_expected.push_back({pointer, m_text.size(), keyOffset});
+        const std::uint32_t kind = depth >= 4 ? 2 : below(3);
+        if (kind == 2) return scalar();
+        const bool object = kind == 0;
+        m_text += object ? '{' : '[';
+        const std::uint32_t count = below(5);
+        for (std::uint32_t i = 0; i < count; ++i) {
+            if (i > 0) m_text += ',';
+            whitespace();
+            std::string child = pointer + "/" + std::to_string(i);
+            const std::size_t childKey = m_text.size();
+            if (object) {
+                // Keys k0, k1, ... are unique; an escaped letter tests key unescaping too.
+                m_text += i % 2 == 0 ? "\"k" + std::to_string(i) + "\"" : "\"\\u006b" + std::to_string(i) + "\"";
+                child = pointer + "/k" + std::to_string(i);
+                whitespace();
+                m_text += ':';
+                whitespace();
+            }
+            value(child, depth + 1, object ? childKey : m_text.size());
+            whitespace();
+        }
+        m_text += object ? '}' : ']';
+    }
+
+    std::mt19937 m_random;
+    std::string m_text;
+    std::vector<Expected> m_expected;
+};
+
+// Line and column of a byte offset, counted the simple way: lines split at '\n', columns count
+// bytes that do not continue a UTF-8 character.
+SourcePosition expectedPosition(const std::string& text, std::size_t offset) {
+    SourcePosition position;
+    for (std::size_t i = 0; i < offset; ++i) {
+        if (text[i] == '\n') {
+            ++position.line;
+            position.column = 1;
+        } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
+            ++position.column;
+        }
+    }
+    return position;
+}
+
+TEST(JsonDocument, RandomDocumentsLocateEveryValueAndKey) {
+    std::size_t checked = 0;
+    for (std::uint32_t seed = 1; seed <= 300; ++seed) {
+        RandomJsonWriter writer(seed);
+        const std::string text = writer.write();
+        const JsonDocument document = JsonDocument::fromString(text, "random.json");
+        ASSERT_EQ(document.json(), nlohmann::json::parse(text)) << text;
+        for (const RandomJsonWriter::Expected& expected : writer.expected()) {
+            const JsonNode node = at(document, expected.pointer);
+            ASSERT_EQ(node.path(), expected.pointer);
+            ASSERT_EQ(node.location(), expectedPosition(text, expected.valueOffset)) << expected.pointer << " in\n" << text;
+            ASSERT_EQ(node.keyLocation(), expectedPosition(text, expected.keyOffset)) << expected.pointer << " in\n" << text;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 2000u);  // the writer really produced nested documents
+}
+
+TEST(JsonDocument, CorruptedDocumentsFailCleanly) {
+    // Deleting, inserting or changing one byte, or cutting the text short, must give either a
+    // document or a located SceneError: never a crash, another exception or a bogus place.
+    static const char kInserts[] = {'{', '}', '[', ']', ',', ':', '"', '\\', '/', '\'', 'x', '0', '-', '.', '\n',
+                                    '\xC3', '\xFF'};
+    std::mt19937 random(7);
+    int errors = 0;
+    for (std::uint32_t seed = 1; seed <= 300; ++seed) {
+        std::string text = RandomJsonWriter(seed).write();
+        const std::size_t at = random() % (text.size() + 1);
+        switch (random() % 4) {
+            case 0: text.erase(std::min(at, text.size() - 1), 1); break;
+            case 1: text.insert(text.begin() + std::ptrdiff_t(at), kInserts[random() % sizeof kInserts]); break;
+            case 2: text[std::min(at, text.size() - 1)] = kInserts[random() % sizeof kInserts]; break;
+            default: text.resize(at); break;
+        }
+        try {
+            JsonDocument::fromString(text, "random.json");
+        } catch (const SceneError& error) {
+            ++errors;
+            const auto lines = std::count(text.begin(), text.end(), '\n') + 1;
+            EXPECT_GE(error.line(), 1) << text;
+            EXPECT_LE(error.line(), lines) << text;
+            EXPECT_GE(error.column(), 1) << text;
+            EXPECT_EQ(std::string(error.what()).rfind("random.json:", 0), 0u) << error.what();
+            EXPECT_FALSE(error.message().empty());
+        }
+    }
+    EXPECT_GT(errors, 150);
+}
+
 // ---- Syntax errors ----
 
 TEST(JsonDocument, SyntaxErrorFullText) {
@@ -215,6 +360,15 @@ TEST(JsonDocument, MissingCommaBetweenElements) {
     EXPECT_EQ(error.message(), "expected ',' or ']' after the element, found the number 2 (is a ',' missing before it?)");
 }
 
+TEST(JsonDocument, MismatchedBracketNamesTheOpenContainer) {
+    const SceneError error = parseError("{\n  \"up\": [0, 1, 0},\n}");
+    EXPECT_EQ(error.column(), 17);
+    EXPECT_EQ(error.message(), "expected ',' or ']' after the element, found '}' (the array opened at line 2, "
+                               "column 9 is still open)");
+    EXPECT_EQ(parseError(R"({"a": {"b": 1]})").message(), "expected ',' or '}' after the member, found ']' (the "
+                                                          "object opened at line 1, column 7 is still open)");
+}
+
 TEST(JsonDocument, MissingColon) {
     const SceneError error = parseError(R"({"a" 1})");
     EXPECT_EQ(error.column(), 6);
@@ -258,6 +412,7 @@ TEST(JsonDocument, BadNumbersAndStrings) {
     EXPECT_EQ(fraction.column(), 4);
     EXPECT_EQ(fraction.message(), "invalid number '1.': expected digit after '.'");
     EXPECT_EQ(parseError(R"({"a": 01})").message(), "numbers must not have leading zeros: 01");
+    EXPECT_EQ(parseError("[.5]").message(), "a number needs a digit before its decimal point: write 0.5");
     const SceneError escape = parseError(R"({"a": "C:\path"})");
     EXPECT_EQ(escape.column(), 10);
     EXPECT_EQ(escape.message(), "invalid escape sequence '\\p' in a string; JSON allows \\\" \\\\ \\/ \\b \\f \\n \\r \\t "
@@ -272,8 +427,8 @@ TEST(JsonDocument, ContentAfterTheValue) {
     const SceneError error = parseError("{}\n{}");
     EXPECT_EQ(error.line(), 2);
     EXPECT_EQ(error.column(), 1);
-    EXPECT_EQ(error.message(), "unexpected '{' after the end of the JSON value (a file holds a single value; wrap "
-                               "several in an array or object)");
+    EXPECT_EQ(error.message(), "extra content after the end of the JSON value: found '{' (a file holds a single "
+                               "value; wrap several in an array or an object)");
     EXPECT_EQ(parseError("[1] x").column(), 5);
 }
 
