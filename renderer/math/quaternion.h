@@ -182,8 +182,8 @@ Quaternion pow(const Quaternion& q, double a);
 /// u = q's vector part. q must be unit (normalize() first); this is not checked.
 inline Vec3 rotate(const Quaternion& q, const Vec3& v) {
     const Vec3 u{q.x, q.y, q.z};
-    const Vec3 t = 2.0 * cross(u, v);
-    return v + q.w * t + cross(u, t);
+    const Vec3 uv = cross(u, v);
+    return v + 2.0 * (q.w * uv + cross(u, uv));
 }
 
 /// Rotates v literally as the course notes write it: the vector part of q (v, 0) q^-1. Any

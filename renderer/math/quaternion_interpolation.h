@@ -31,14 +31,15 @@ Quaternion slerpTextbook(const Quaternion& q1, const Quaternion& q2, double t);
 /// MathError. The result is unit. t outside [0, 1] extrapolates along the same arc.
 ///
 /// It is accurate for every angle theta between the keys (after the sign choice), with no
-/// threshold below which another formula takes over: theta = 2 atan2(|b - a|, |b + a|); on
-/// arcs up to theta = pi/2 (every shortest path) the result is
-/// (1 - t) sinc((1 - t) theta) a + t sinc(t theta) b, normalized, i.e. the textbook form times
-/// theta / sin(theta), with sinc(x) = sin(x)/x well-conditioned down to theta = 0; on longer
-/// arcs, where b nears -a and those terms would cancel, it is cos(t theta) a + sin(t theta) u
-/// with u the unit direction of b orthogonal to a, taken from b + a. The long path between
-/// equal rotations (b = -a after the flip) lies in no defined plane; it is then a full turn
-/// about a's own x axis: a * (sin(pi t) i + cos(pi t)).
+/// threshold below which an approximation takes over. It measures the chords |b - a| =
+/// 2 sin(theta/2) and |b + a| = 2 cos(theta/2), not a . b = cos(theta). On arcs up to
+/// theta = pi/2 (every shortest path) the result is the textbook form with theta =
+/// 2 asin(|b - a| / 2) and sin(theta) = |b - a| |b + a| / 2, which stay accurate as theta -> 0
+/// where acos(a . b) does not; on longer arcs, where b nears -a and those terms would cancel
+/// (theta = 2 atan2(|b - a|, |b + a|) there), it is
+/// cos(t theta) a + sin(t theta) u with u the unit direction of b orthogonal to a, taken from
+/// b + a. The long path between equal rotations (b = -a after the flip) lies in no defined
+/// plane; it is then a full turn about a's own x axis: a * (sin(pi t) i + cos(pi t)).
 Quaternion slerp(const Quaternion& a, const Quaternion& b, double t, RotationPath path = RotationPath::Shortest);
 
 /// Normalized linear interpolation on the short arc: normalize((1 - t) a + t b) with b's sign
