@@ -58,7 +58,9 @@ struct Quaternion {
     /// Component i in storage order [x, y, z, w].
     constexpr double& operator[](std::size_t i) { return i == 0 ? x : i == 1 ? y : i == 2 ? z : w; }
 
+    /// -q: every component negated (the same rotation as q).
     constexpr Quaternion operator-() const { return {-x, -y, -z, -w}; }
+    /// Component-wise in-place arithmetic.
     constexpr Quaternion& operator+=(const Quaternion& q) { x += q.x; y += q.y; z += q.z; w += q.w; return *this; }
     constexpr Quaternion& operator-=(const Quaternion& q) { x -= q.x; y -= q.y; z -= q.z; w -= q.w; return *this; }
     constexpr Quaternion& operator*=(double s) { x *= s; y *= s; z *= s; w *= s; return *this; }
@@ -68,10 +70,15 @@ struct Quaternion {
     friend constexpr bool operator==(const Quaternion&, const Quaternion&) = default;
 };
 
+/// Component-wise sum, as in the course notes: (q_v + r_v, q_w + r_w).
 constexpr Quaternion operator+(Quaternion a, const Quaternion& b) { return a += b; }
+/// Component-wise difference.
 constexpr Quaternion operator-(Quaternion a, const Quaternion& b) { return a -= b; }
+/// Every component scaled by s.
 constexpr Quaternion operator*(Quaternion q, double s) { return q *= s; }
+/// Every component scaled by s.
 constexpr Quaternion operator*(double s, Quaternion q) { return q *= s; }
+/// Every component divided by s.
 constexpr Quaternion operator/(Quaternion q, double s) { return q /= s; }
 
 /// Hamilton product: a * b = (a_w b_v + b_w a_v + a_v x b_v, a_w b_w - a_v . b_v). As a
@@ -100,6 +107,7 @@ inline bool isFinite(const Quaternion& q) {
     return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
 }
 
+/// Out-of-line careful paths of length(), normalize() and inverse(); not for direct use.
 namespace detail {
 double lengthWithoutOverflow(const Quaternion& q);
 Quaternion normalizeCarefully(const Quaternion& q, std::string_view context);
