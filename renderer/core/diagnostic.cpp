@@ -54,9 +54,7 @@ std::string excerpt(std::string_view line, int lineNumber, int column) {
 
 }  // namespace
 
-const char* severityName(Severity severity) {
-    return severity == Severity::Error ? "error" : "warning";
-}
+const char* severityName(Severity severity) { return severity == Severity::Error ? "error" : "warning"; }
 
 std::string Diagnostic::format() const {
     std::string text;

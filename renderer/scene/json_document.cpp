@@ -116,7 +116,8 @@ public:
         // itself follows one of those), so this bounds the number of entries; counting the text
         // costs far less than growing the tables step by step.
         const std::string_view all = text();
-        const auto values = 1 + std::count_if(all.begin(), all.end(), [](char c) { return c == ',' || c == '[' || c == '{'; });
+        const auto values =
+            1 + std::count_if(all.begin(), all.end(), [](char c) { return c == ',' || c == '[' || c == '{'; });
         m_data.entries.reserve(std::size_t(values));
         m_data.children.reserve(std::size_t(values));
         const char* begin = m_data.text.data();
@@ -296,7 +297,8 @@ bool JsonDocumentBuilder::closeContainer() {
 bool JsonDocumentBuilder::parse_error(std::size_t position, const std::string&,
                                       const nlohmann::detail::exception& error) {
     std::vector<SyntaxErrorContext::OpenContainer> open;
-    for (const Open& container : m_open) open.push_back({container.isObject, m_data.entries[container.entry].valueOffset});
+    for (const Open& container : m_open)
+        open.push_back({container.isObject, m_data.entries[container.entry].valueOffset});
     SyntaxErrorContext context;
     context.text = text();
     context.position = position;
@@ -317,7 +319,8 @@ SourcePosition JsonDocument::Data::position(std::size_t offset) const {
     const auto line = static_cast<int>(next - lineStarts.begin());
     std::size_t start = lineStarts[std::size_t(line) - 1];
     // A byte order mark is invisible in editors, so columns start after it.
-    if (line == 1 && std::string_view(text).starts_with(kByteOrderMark)) start = std::min(offset, kByteOrderMark.size());
+    if (line == 1 && std::string_view(text).starts_with(kByteOrderMark))
+        start = std::min(offset, kByteOrderMark.size());
     int column = 1;
     for (std::size_t i = start; i < offset; ++i) {
         if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++column;  // skip UTF-8 continuation bytes
@@ -338,8 +341,15 @@ std::string_view JsonDocument::Data::lineText(int line) const {
 Diagnostic JsonDocument::Data::diagnostic(Severity severity, std::size_t offset, std::string path,
                                           std::string message) const {
     const SourcePosition where = position(offset);
-    return {severity, fileName, where.line, where.column, std::move(path), std::move(message),
-            std::string(lineText(where.line))};
+    Diagnostic result;
+    result.severity = severity;
+    result.file = fileName;
+    result.line = where.line;
+    result.column = where.column;
+    result.path = std::move(path);
+    result.message = std::move(message);
+    result.sourceLine = lineText(where.line);
+    return result;
 }
 
 std::string JsonDocument::Data::pointer(std::uint32_t index) const {

@@ -88,7 +88,7 @@ private:
         std::uint32_t valueOffset = 0;     // first byte of the value
         std::uint32_t keyOffset = 0;       // opening quote of the key; valueOffset if not a member
         std::uint32_t parent = kNoEntry;
-        std::uint32_t indexInParent = 0;   // position among the parent's children, document order
+        std::uint32_t indexInParent = 0;  // position among the parent's children, document order
         // Children are m_children[childBegin, childBegin + childCount) in document order; for an
         // object the same children sorted by key follow, for lookup by binary search.
         std::uint32_t childBegin = 0;

@@ -118,9 +118,7 @@ JsonNode::Range JsonNode::elements() const {
     return Range(m_document, m_document->children(entry()));
 }
 
-JsonNode::Range JsonNode::members() const {
-    return Range(m_document, m_document->children(expectObject().entry()));
-}
+JsonNode::Range JsonNode::members() const { return Range(m_document, m_document->children(expectObject().entry())); }
 
 void JsonNode::allowKeys(std::span<const std::string_view> allowed) const {
     for (const JsonNode member : members()) {
@@ -257,7 +255,8 @@ std::size_t JsonNode::oneOf(std::span<const std::string_view> allowed) const {
     const auto it = std::find(allowed.begin(), allowed.end(), value);
     if (it != allowed.end()) return std::size_t(it - allowed.begin());
     std::string message = fmt::format("expected {}, found {}", choices, describe());
-    if (const auto nearest = nearestName(value, allowed)) message += fmt::format("; did you mean {}?", quoteString(*nearest));
+    if (const auto nearest = nearestName(value, allowed))
+        message += fmt::format("; did you mean {}?", quoteString(*nearest));
     throw error(std::move(message));
 }
 

@@ -1,17 +1,16 @@
 // A light cursor into a JsonDocument that the scene loader walks with. Every read states what it
 // expected and throws a SceneError at the value's place if it finds something else, so the
-// loader itself never has to format a location:
+// loader never formats a location itself:
 //
 //     const JsonDocument document = JsonDocument::fromFile(path);
 //     const JsonNode camera = document.root().required("camera");
-//     camera.allowKeys({"position", "look_at", "up", "fov"});  // "postion" -> did you mean "position"?
+//     camera.allowKeys({"position", "look_at", "fov"});  // "postion": did you mean "position"?
 //     const Vec3 position = camera.required("position").vec3();
 //     const double fov = camera.has("fov") ? camera.required("fov").number(1, 179) : 45.0;
 //     for (const JsonNode object : document.root().required("objects").elements()) {
-//         const Shape shape = object.required("type").enumeration<Shape>({{"mesh", Shape::Mesh}, {"sphere", Shape::Sphere}});
-//         const std::array<double, 4> q = object.required("orientation").numbers4("a quaternion [x, y, z, w] of 4 numbers");
-//         if (const JsonNode name = object.required("material"); !materials.contains(name.string()))
-//             throw name.error("material \"" + name.string() + "\" does not exist; " + nameHint(name.string(), materialNames));
+//         const auto q = object.required("orientation").numbers4("a quaternion [x, y, z, w] of 4 numbers");
+//         const JsonNode material = object.required("material");
+//         if (!materials.contains(material.string())) throw material.error("no such material; " + nameHint(...));
 //     }
 #pragma once
 
@@ -112,8 +111,8 @@ public:
     /// An integer in [min, max] (default: T's range). A number written with a fraction or
     /// exponent is accepted when its value is integral ("16.0", "1e3").
     template <std::integral T = int>
-        requires(!std::same_as<T, bool>)
     T integer(T min = std::numeric_limits<T>::min(), T max = std::numeric_limits<T>::max()) const {
+        static_assert(!std::is_same_v<T, bool>, "read a bool with boolean()");
         constexpr T lowest = std::numeric_limits<T>::min();
         constexpr T highest = std::numeric_limits<T>::max();
         if constexpr (std::is_signed_v<T>) {

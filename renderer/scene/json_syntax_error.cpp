@@ -154,14 +154,15 @@ SyntaxErrorReport explainBadWord(const SyntaxErrorContext& context, NlohmannMess
     }
     const std::string lower = lowerAscii(word);
     for (const std::string_view literal : {"true", "false", "null"}) {
-        if (lower == literal) return {start, fmt::format("unknown word '{}'; JSON writes it in lower case: {}", word, literal)};
+        if (lower == literal)
+            return {start, fmt::format("unknown word '{}'; JSON writes it in lower case: {}", word, literal)};
     }
     const std::string_view magnitude = std::string_view(lower).substr(lower[0] == '-' || lower[0] == '+' ? 1 : 0);
     if (magnitude == "nan" || magnitude == "inf" || magnitude == "infinity") {
         return {start, fmt::format("'{}' is not a JSON number: JSON has no NaN or infinity", word)};
     }
-    return {start, fmt::format("expected a value (an object, array, string, number, true, false or null), found '{}'",
-                               word)};
+    return {start,
+            fmt::format("expected a value (an object, array, string, number, true, false or null), found '{}'", word)};
 }
 
 SyntaxErrorReport explainString(const SyntaxErrorContext& context, std::string_view problem, std::size_t last) {
@@ -171,8 +172,9 @@ SyntaxErrorReport explainString(const SyntaxErrorContext& context, std::string_v
         return {open, "unterminated string: the file ends before its closing quote"};
     }
     if (startsWith(problem, "control character U+000A") || startsWith(problem, "control character U+000D")) {
-        return {open, "unterminated string: no closing quote before the end of the line "
-                      "(to put a line break inside a string, write \\n)"};
+        return {open,
+                "unterminated string: no closing quote before the end of the line "
+                "(to put a line break inside a string, write \\n)"};
     }
     if (startsWith(problem, "forbidden character after backslash")) {
         return {last - 1, fmt::format("invalid escape sequence '\\{}' in a string; JSON allows \\\" \\\\ \\/ \\b "
@@ -215,20 +217,22 @@ SyntaxErrorReport explainUnexpected(const SyntaxErrorContext& context, NlohmannM
     const bool afterComma = previous != std::string_view::npos && text[previous] == ',';
 
     if ((text[start] == '}' || text[start] == ']') && afterComma) {
-        return {previous, fmt::format("trailing comma: JSON allows no ',' after the last {} of an {}",
-                                      text[start] == '}' ? "member" : "element",
-                                      text[start] == '}' ? "object" : "array")};
+        return {previous,
+                fmt::format("trailing comma: JSON allows no ',' after the last {} of an {}",
+                            text[start] == '}' ? "member" : "element", text[start] == '}' ? "object" : "array")};
     }
     // The lexer ends "01" after the "0", so the parser meets a second number.
     const std::size_t digits = text[start] == '-' ? start + 1 : start;
     if (digits + 1 < text.size() && text[digits] == '0' && text[digits + 1] >= '0' && text[digits + 1] <= '9') {
         const std::size_t end = runEndFrom(text, start, isNumberChar);
-        return {start, fmt::format("numbers must not have leading zeros: {}", shortened(text.substr(start, end - start)))};
+        return {start,
+                fmt::format("numbers must not have leading zeros: {}", shortened(text.substr(start, end - start)))};
     }
     if (message.context == "object key") return {start, "expected a key in double quotes, found " + found};
     if (message.context == "object separator") return {start, "expected ':' after the key, found " + found};
     if (message.context == "object") {
-        const std::string hint = text[start] == '"' ? " (is a ',' missing before it?)" : stillOpen(context, text[start]);
+        const std::string hint =
+            text[start] == '"' ? " (is a ',' missing before it?)" : stillOpen(context, text[start]);
         return {start, fmt::format("expected ',' or '}}' after the member, found {}{}", found, hint)};
     }
     if (message.context == "array") {

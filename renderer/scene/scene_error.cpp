@@ -3,13 +3,18 @@
 #include <utility>
 
 namespace versor {
+namespace {
 
-Diagnostic SceneError::asError(Diagnostic diagnostic) {
+std::string formatAsError(Diagnostic diagnostic) {
     diagnostic.severity = Severity::Error;
-    return diagnostic;
+    return diagnostic.format();
 }
 
+}  // namespace
+
 SceneError::SceneError(Diagnostic diagnostic)
-    : Error(asError(diagnostic).format()), m_diagnostic(asError(std::move(diagnostic))) {}
+    : Error(formatAsError(diagnostic)), m_diagnostic(std::move(diagnostic)) {
+    m_diagnostic.severity = Severity::Error;
+}
 
 }  // namespace versor

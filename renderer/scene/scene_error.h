@@ -36,8 +36,6 @@ public:
     const std::string& message() const { return m_diagnostic.message; }
 
 private:
-    static Diagnostic asError(Diagnostic diagnostic);
-
     Diagnostic m_diagnostic;
 };
 

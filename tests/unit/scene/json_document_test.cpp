@@ -118,7 +118,8 @@ TEST(JsonDocument, NumbersAtTheEndOfTheInputHaveExactPositions) {
 }
 
 TEST(JsonDocument, ScalarsOfEveryKindHavePositions) {
-    const JsonDocument document = JsonDocument::fromString("[null,true,false,\"s\",-1,18446744073709551615,2.5]", "t.json");
+    const JsonDocument document =
+        JsonDocument::fromString("[null,true,false,\"s\",-1,18446744073709551615,2.5]", "t.json");
     const std::vector<int> columns = {2, 7, 12, 18, 22, 25, 46};
     ASSERT_EQ(document.root().size(), columns.size());
     for (std::size_t i = 0; i < columns.size(); ++i) {
@@ -187,16 +188,26 @@ private:
     }
 
     void string() {
-        static const char* const kPieces[] = {"a", "Z", "\\\"", "\\\\", "\\n", "\\u00e9", "\xC3\xA9", "\xE6\x97\xA5",
-                                               "\xF0\x9F\x8E\xA5", " ", "/", "\\/", "~"};
+        static const char* const kPieces[] = {
+            "a", "Z", "\\\"", "\\\\", "\\n", "\\u00e9", "\xC3\xA9", "\xE6\x97\xA5", "\xF0\x9F\x8E\xA5",
+            " ", "/", "\\/",  "~"};
         m_text += '"';
         for (std::uint32_t i = below(6); i > 0; --i) m_text += kPieces[below(13)];
         m_text += '"';
     }
 
     void scalar() {
-        static const char* const kNumbers[] = {"0", "-0", "7", "-12", "3.25", "-0.5e-3", "1E+9", "123456789012",
-                                               "18446744073709551615", "-9223372036854775808", "2.5e300"};
+        static const char* const kNumbers[] = {"0",
+                                               "-0",
+                                               "7",
+                                               "-12",
+                                               "3.25",
+                                               "-0.5e-3",
+                                               "1E+9",
+                                               "123456789012",
+                                               "18446744073709551615",
+                                               "-9223372036854775808",
+                                               "2.5e300"};
         static const char* const kLiterals[] = {"true", "false", "null"};
         switch (below(3)) {
             case 0: m_text += kNumbers[below(11)]; break;
@@ -261,8 +272,10 @@ TEST(JsonDocument, RandomDocumentsLocateEveryValueAndKey) {
         for (const RandomJsonWriter::Expected& expected : writer.expected()) {
             const JsonNode node = at(document, expected.pointer);
             ASSERT_EQ(node.path(), expected.pointer);
-            ASSERT_EQ(node.location(), expectedPosition(text, expected.valueOffset)) << expected.pointer << " in\n" << text;
-            ASSERT_EQ(node.keyLocation(), expectedPosition(text, expected.keyOffset)) << expected.pointer << " in\n" << text;
+            ASSERT_EQ(node.location(), expectedPosition(text, expected.valueOffset)) << expected.pointer << " in\n"
+                                                                                     << text;
+            ASSERT_EQ(node.keyLocation(), expectedPosition(text, expected.keyOffset)) << expected.pointer << " in\n"
+                                                                                      << text;
             ++checked;
         }
     }
@@ -272,8 +285,8 @@ TEST(JsonDocument, RandomDocumentsLocateEveryValueAndKey) {
 TEST(JsonDocument, CorruptedDocumentsFailCleanly) {
     // Deleting, inserting or changing one byte, or cutting the text short, must give either a
     // document or a located SceneError: never a crash, another exception or a bogus place.
-    static const char kInserts[] = {'{', '}', '[', ']', ',', ':', '"', '\\', '/', '\'', 'x', '0', '-', '.', '\n',
-                                    '\xC3', '\xFF'};
+    static const char kInserts[] = {'{',  '}', '[', ']', ',', ':',  '"',    '\\',  '/',
+                                    '\'', 'x', '0', '-', '.', '\n', '\xC3', '\xFF'};
     std::mt19937 random(7);
     int errors = 0;
     for (std::uint32_t seed = 1; seed <= 300; ++seed) {
@@ -324,8 +337,9 @@ TEST(JsonDocument, UnterminatedStringPointsAtItsOpeningQuote) {
     const SceneError line = parseError("{\n  \"mesh\": \"bunny.obj,\n  \"scale\": 2\n}");
     EXPECT_EQ(line.line(), 2);
     EXPECT_EQ(line.column(), 11);
-    EXPECT_EQ(line.message(), "unterminated string: no closing quote before the end of the line "
-                              "(to put a line break inside a string, write \\n)");
+    EXPECT_EQ(line.message(),
+              "unterminated string: no closing quote before the end of the line "
+              "(to put a line break inside a string, write \\n)");
     const SceneError file = parseError("{\"mesh\": \"bunny.obj");
     EXPECT_EQ(file.column(), 10);
     EXPECT_EQ(file.message(), "unterminated string: the file ends before its closing quote");
@@ -335,8 +349,9 @@ TEST(JsonDocument, TruncatedFileNamesTheUnclosedContainer) {
     const SceneError error = parseError("{\n  \"objects\": [\n    {\"mesh\": \"a.obj\"},\n    {\"mesh\": \"b.obj\"");
     EXPECT_EQ(error.line(), 4);
     EXPECT_EQ(error.column(), 21);  // just after the last character
-    EXPECT_EQ(error.message(), "unexpected end of the file: the object opened at line 4, column 5 is not closed "
-                               "(is the file truncated?)");
+    EXPECT_EQ(error.message(),
+              "unexpected end of the file: the object opened at line 4, column 5 is not closed "
+              "(is the file truncated?)");
 }
 
 TEST(JsonDocument, EmptyFileIsAnError) {
@@ -351,22 +366,26 @@ TEST(JsonDocument, MissingCommaBetweenMembers) {
     const SceneError error = parseError("{\n  \"a\": 1\n  \"b\": 2\n}");
     EXPECT_EQ(error.line(), 3);
     EXPECT_EQ(error.column(), 3);
-    EXPECT_EQ(error.message(), "expected ',' or '}' after the member, found a string \"b\" (is a ',' missing before it?)");
+    EXPECT_EQ(error.message(),
+              "expected ',' or '}' after the member, found a string \"b\" (is a ',' missing before it?)");
 }
 
 TEST(JsonDocument, MissingCommaBetweenElements) {
     const SceneError error = parseError("[1 2]");
     EXPECT_EQ(error.column(), 4);
-    EXPECT_EQ(error.message(), "expected ',' or ']' after the element, found the number 2 (is a ',' missing before it?)");
+    EXPECT_EQ(error.message(),
+              "expected ',' or ']' after the element, found the number 2 (is a ',' missing before it?)");
 }
 
 TEST(JsonDocument, MismatchedBracketNamesTheOpenContainer) {
     const SceneError error = parseError("{\n  \"up\": [0, 1, 0},\n}");
     EXPECT_EQ(error.column(), 17);
-    EXPECT_EQ(error.message(), "expected ',' or ']' after the element, found '}' (the array opened at line 2, "
-                               "column 9 is still open)");
-    EXPECT_EQ(parseError(R"({"a": {"b": 1]})").message(), "expected ',' or '}' after the member, found ']' (the "
-                                                          "object opened at line 1, column 7 is still open)");
+    EXPECT_EQ(error.message(),
+              "expected ',' or ']' after the element, found '}' (the array opened at line 2, "
+              "column 9 is still open)");
+    EXPECT_EQ(parseError(R"({"a": {"b": 1]})").message(),
+              "expected ',' or '}' after the member, found ']' (the "
+              "object opened at line 1, column 7 is still open)");
 }
 
 TEST(JsonDocument, MissingColon) {
@@ -415,10 +434,12 @@ TEST(JsonDocument, BadNumbersAndStrings) {
     EXPECT_EQ(parseError("[.5]").message(), "a number needs a digit before its decimal point: write 0.5");
     const SceneError escape = parseError(R"({"a": "C:\path"})");
     EXPECT_EQ(escape.column(), 10);
-    EXPECT_EQ(escape.message(), "invalid escape sequence '\\p' in a string; JSON allows \\\" \\\\ \\/ \\b \\f \\n \\r \\t "
-                                "and \\uXXXX");
-    EXPECT_EQ(parseError("[\"\t\"]").message(), "raw control character U+0009 (HT) in a string; it must be escaped "
-                                                "to \\u0009 or \\t");
+    EXPECT_EQ(escape.message(),
+              "invalid escape sequence '\\p' in a string; JSON allows \\\" \\\\ \\/ \\b \\f \\n \\r \\t "
+              "and \\uXXXX");
+    EXPECT_EQ(parseError("[\"\t\"]").message(),
+              "raw control character U+0009 (HT) in a string; it must be escaped "
+              "to \\u0009 or \\t");
     EXPECT_EQ(parseError("[\"caf\xE9\"]").message(),
               "invalid UTF-8 in a string (scene files must be saved as UTF-8, not e.g. Latin-1)");
 }
@@ -427,8 +448,9 @@ TEST(JsonDocument, ContentAfterTheValue) {
     const SceneError error = parseError("{}\n{}");
     EXPECT_EQ(error.line(), 2);
     EXPECT_EQ(error.column(), 1);
-    EXPECT_EQ(error.message(), "extra content after the end of the JSON value: found '{' (a file holds a single "
-                               "value; wrap several in an array or an object)");
+    EXPECT_EQ(error.message(),
+              "extra content after the end of the JSON value: found '{' (a file holds a single "
+              "value; wrap several in an array or an object)");
     EXPECT_EQ(parseError("[1] x").column(), 5);
 }
 
@@ -464,8 +486,7 @@ TEST(JsonDocument, NulBytesAndUtf16AreRejected) {
 
 TEST(JsonDocument, NestingDepthIsLimited) {
     const std::size_t limit = JsonDocument::kMaxDepth;
-    const JsonDocument deepest =
-        JsonDocument::fromString(std::string(limit, '[') + std::string(limit, ']'), "t.json");
+    const JsonDocument deepest = JsonDocument::fromString(std::string(limit, '[') + std::string(limit, ']'), "t.json");
     EXPECT_TRUE(deepest.root().isArray());
     const SceneError error = parseError(std::string(limit + 1, '[') + std::string(limit + 1, ']'));
     EXPECT_EQ(error.column(), int(limit) + 1);

@@ -28,10 +28,11 @@ TEST(JsonNode, TypeMismatchFullMessage) {
     const JsonNode orientation = document.root().required("objects").element(2).required("orientation");
     const SceneError error = sceneErrorOf([&] { orientation.numbers4("a quaternion [x, y, z, w] of 4 numbers"); });
     EXPECT_EQ(std::string(error.what()),
-              path + ":8:22: error: /objects/2/orientation: expected a quaternion [x, y, z, w] of 4 numbers, "
-                     "found an array of 3\n"
-                     "    8 |       \"orientation\": [0, 0, 1],\n"
-                     "      |                      ^");
+              path +
+                  ":8:22: error: /objects/2/orientation: expected a quaternion [x, y, z, w] of 4 numbers, "
+                  "found an array of 3\n"
+                  "    8 |       \"orientation\": [0, 0, 1],\n"
+                  "      |                      ^");
     EXPECT_EQ(error.file(), path);
     EXPECT_EQ(error.line(), 8);
     EXPECT_EQ(error.column(), 22);
@@ -42,17 +43,25 @@ TEST(JsonNode, TypeMismatchFullMessage) {
 TEST(JsonNode, DescribesValuesInWords) {
     const JsonDocument document = parse(R"([null, true, false, 3.50, 1e3, -7, "say \"hi\"\n", [], [1], {}, {"a": 1},
         "a string far longer than forty bytes, which gets cut"])");
-    const std::vector<std::string> expected = {
-        "null", "true", "false", "the number 3.50", "the number 1e3", "the number -7", "a string \"say \\\"hi\\\"\\n\"",
-        "an empty array", "an array of 1", "an empty object", "an object",
-        "a string \"a string far longer than forty bytes, wh...\""};
+    const std::vector<std::string> expected = {"null",
+                                               "true",
+                                               "false",
+                                               "the number 3.50",
+                                               "the number 1e3",
+                                               "the number -7",
+                                               "a string \"say \\\"hi\\\"\\n\"",
+                                               "an empty array",
+                                               "an array of 1",
+                                               "an empty object",
+                                               "an object",
+                                               "a string \"a string far longer than forty bytes, wh...\""};
     ASSERT_EQ(document.root().size(), expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(document.root().element(i).describe(), expected[i]);
 }
 
 TEST(JsonNode, EveryReadRejectsEveryWrongKind) {
-    const JsonDocument document = parse(
-        R"({"null": null, "bool": true, "number": 3.5, "string": "abc", "array": [1, 2], "object": {"a": 1}})");
+    const JsonDocument document =
+        parse(R"({"null": null, "bool": true, "number": 3.5, "string": "abc", "array": [1, 2], "object": {"a": 1}})");
     struct Read {
         std::string expected;
         std::vector<JsonKind> accepted;
@@ -66,7 +75,11 @@ TEST(JsonNode, EveryReadRejectsEveryWrongKind) {
         {"true or false", {JsonKind::Boolean}, [](const JsonNode& n) { n.boolean(); }},
         {"an array of 3 numbers [x, y, z]", {}, [](const JsonNode& n) { n.vec3(); }},
         {"an array of 2 numbers [x, y]", {JsonKind::Array}, [](const JsonNode& n) { n.vec2(); }},
-        {"one of \"x\", \"y\"", {}, [](const JsonNode& n) { n.oneOf({"x", "y"}); }},
+        {"one of \"x\", \"y\"",
+         {},
+         [](const JsonNode& n) {
+             n.oneOf({"x", "y"});
+         }},
         {"an array", {JsonKind::Array}, [](const JsonNode& n) { n.elements(); }},
         {"an array", {JsonKind::Array}, [](const JsonNode& n) { n.element(0); }},
         {"an object", {JsonKind::Object}, [](const JsonNode& n) { n.members(); }},
@@ -77,7 +90,8 @@ TEST(JsonNode, EveryReadRejectsEveryWrongKind) {
     };
     for (const Read& read : reads) {
         for (const JsonNode value : document.root().members()) {
-            const bool accepted = std::find(read.accepted.begin(), read.accepted.end(), value.kind()) != read.accepted.end();
+            const bool accepted =
+                std::find(read.accepted.begin(), read.accepted.end(), value.kind()) != read.accepted.end();
             if (accepted) {
                 EXPECT_NO_THROW(read.read(value)) << read.expected << " on " << value.path();
                 continue;
@@ -126,8 +140,9 @@ TEST(JsonNode, UnknownKeySuggestsTheNearest) {
 
 TEST(JsonNode, UnknownKeyWithoutACloseOneListsTheValidKeys) {
     const JsonDocument document = parse(R"({"camera": {"colour": [1, 0, 0]}})");
-    const SceneError error =
-        sceneErrorOf([&] { document.root().required("camera").allowKeys({"position", "look_at", "up", "fov"}); });
+    const SceneError error = sceneErrorOf([&] {
+        document.root().required("camera").allowKeys({"position", "look_at", "up", "fov"});
+    });
     EXPECT_EQ(error.message(), "unknown key \"colour\"; valid keys are \"position\", \"look_at\", \"up\", \"fov\"");
     EXPECT_EQ(error.column(), 13);
     const SceneError none = sceneErrorOf([&] { document.root().required("camera").allowKeys({}); });
@@ -155,7 +170,8 @@ TEST(JsonNode, EnumerationSuggestsTheNearestValue) {
     const SceneError typo = sceneErrorOf([&] {
         document.root().required("type").enumeration<Shape>({{"mesh", Shape::Mesh}, {"sphere", Shape::Sphere}});
     });
-    EXPECT_EQ(typo.message(), "expected one of \"mesh\", \"sphere\", found a string \"shpere\"; did you mean \"sphere\"?");
+    EXPECT_EQ(typo.message(),
+              "expected one of \"mesh\", \"sphere\", found a string \"shpere\"; did you mean \"sphere\"?");
     EXPECT_EQ(typo.column(), 10);
     const SceneError far = sceneErrorOf([&] { document.root().required("light").oneOf({"point", "area", "sun"}); });
     EXPECT_EQ(far.message(), "expected one of \"point\", \"area\", \"sun\", found a string \"laser\"");
@@ -244,7 +260,8 @@ TEST(JsonNode, IteratesInDocumentOrder) {
     EXPECT_EQ(keys, (std::vector<std::string>{"name", "next", "ünïcode", "after", "back\\", "nested", "tabbed",
                                               "objects", "empty"}));
     std::vector<std::string> paths;
-    for (const JsonNode element : document.root().required("nested").element(1).elements()) paths.push_back(element.path());
+    for (const JsonNode element : document.root().required("nested").element(1).elements())
+        paths.push_back(element.path());
     EXPECT_EQ(paths, (std::vector<std::string>{"/nested/1/0", "/nested/1/1"}));
     EXPECT_TRUE(document.root().required("empty").members().empty());
 }
@@ -253,10 +270,11 @@ TEST(JsonNode, LoaderErrorsAtValueAndKey) {
     const JsonDocument document = parse(R"({"objects": [{"material": "flor"}]})");
     const JsonNode material = document.root().required("objects").element(0).required("material");
     const SceneError error = material.error("material \"flor\" does not exist; did you mean \"floor\"?");
-    EXPECT_STREQ(error.what(), "t.json:1:27: error: /objects/0/material: material \"flor\" does not exist; did you "
-                               "mean \"floor\"?\n"
-                               "    1 | {\"objects\": [{\"material\": \"flor\"}]}\n"
-                               "      |                           ^");
+    EXPECT_STREQ(error.what(),
+                 "t.json:1:27: error: /objects/0/material: material \"flor\" does not exist; did you "
+                 "mean \"floor\"?\n"
+                 "    1 | {\"objects\": [{\"material\": \"flor\"}]}\n"
+                 "      |                           ^");
     EXPECT_EQ(material.keyError("conflicts with \"bsdf\"").column(), 15);
     EXPECT_EQ(material.key(), "material");
     EXPECT_FALSE(document.root().required("objects").element(0).key().has_value());
@@ -268,9 +286,10 @@ TEST(JsonNode, WarningsGoToTheSinkWithTheirPlace) {
     const JsonDocument document = parse("{\n  \"orientation\": [0, 0, 0, 2]\n}");
     document.root().required("orientation").warn("quaternion of length 2 normalized");
     ASSERT_EQ(sink.texts().size(), 1u);
-    EXPECT_EQ(sink.texts()[0], "t.json:2:18: warning: /orientation: quaternion of length 2 normalized\n"
-                               "    2 |   \"orientation\": [0, 0, 0, 2]\n"
-                               "      |                  ^");
+    EXPECT_EQ(sink.texts()[0],
+              "t.json:2:18: warning: /orientation: quaternion of length 2 normalized\n"
+              "    2 |   \"orientation\": [0, 0, 0, 2]\n"
+              "      |                  ^");
     EXPECT_EQ(sink.warnings()[0].severity, Severity::Warning);
     EXPECT_EQ(sink.warnings()[0].path, "/orientation");
 }

@@ -16,10 +16,10 @@ TEST(NearestName, EditDistanceCountsEachKindOfEditOnce) {
     EXPECT_EQ(editDistance("", ""), 0u);
     EXPECT_EQ(editDistance("abc", ""), 3u);
     EXPECT_EQ(editDistance("", "abc"), 3u);
-    EXPECT_EQ(editDistance("postion", "position"), 1u);   // insertion
-    EXPECT_EQ(editDistance("positionn", "position"), 1u); // deletion
-    EXPECT_EQ(editDistance("posotion", "position"), 1u);  // substitution
-    EXPECT_EQ(editDistance("psoition", "position"), 1u);  // adjacent transposition
+    EXPECT_EQ(editDistance("postion", "position"), 1u);    // insertion
+    EXPECT_EQ(editDistance("positionn", "position"), 1u);  // deletion
+    EXPECT_EQ(editDistance("posotion", "position"), 1u);   // substitution
+    EXPECT_EQ(editDistance("psoition", "position"), 1u);   // adjacent transposition
     EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
     EXPECT_EQ(editDistance("ca", "abc"), 3u);  // optimal string alignment: no edit of a transposed pair
 }
@@ -40,7 +40,7 @@ TEST(NearestName, SuggestsAPlausibleTypo) {
 
 TEST(NearestName, SuggestsNothingWhenNothingIsClose) {
     EXPECT_FALSE(nearestName("colour", kCameraKeys).has_value());
-    EXPECT_FALSE(nearestName("at", kCameraKeys).has_value());          // "up" is 2 edits away: too many for 2 letters
+    EXPECT_FALSE(nearestName("at", kCameraKeys).has_value());  // "up" is 2 edits away: too many for 2 letters
     EXPECT_FALSE(nearestName("x", std::array<std::string_view, 1>{"y"}).has_value());  // never a whole-name swap
     EXPECT_FALSE(nearestName("anything", std::span<const std::string_view>()).has_value());
 }
@@ -52,7 +52,8 @@ TEST(NearestName, TiesGoToTheEarlierCandidate) {
 
 TEST(NearestName, HintSuggestsOrLists) {
     EXPECT_EQ(nameHint("flor", std::array<std::string_view, 2>{"wall", "floor"}), "did you mean \"floor\"?");
-    EXPECT_EQ(nameHint("glass", std::array<std::string_view, 2>{"wall", "floor"}), "expected one of \"wall\", \"floor\"");
+    EXPECT_EQ(nameHint("glass", std::array<std::string_view, 2>{"wall", "floor"}),
+              "expected one of \"wall\", \"floor\"");
     EXPECT_EQ(nameHint("glass", std::span<const std::string_view>()), "");
 }
 

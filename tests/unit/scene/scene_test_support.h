@@ -29,6 +29,8 @@ inline SceneError parseError(std::string text) {
 }
 
 /// Path of a file in tests/data/scene/.
-inline std::string dataPath(const std::string& name) { return std::string(VERSOR_SOURCE_DIR) + "/tests/data/scene/" + name; }
+inline std::string dataPath(const std::string& name) {
+    return std::string(VERSOR_SOURCE_DIR) + "/tests/data/scene/" + name;
+}
 
 }  // namespace versor::test
