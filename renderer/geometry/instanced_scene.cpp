@@ -37,24 +37,27 @@ void checkTransform(const Mat4& m, const std::string& name) {
         for (int col = 0; col < 4; ++col) {
             const double x = m.m[row][col];
             if (!std::isfinite(x) || std::abs(x) > std::numeric_limits<float>::max())
-                throw Error(fmt::format("instance \"{}\": transform entry [{}][{}] is {}; expected a finite "
-                                        "number within single precision",
-                                        name, row, col, x));
+                throw Error(
+                    fmt::format("instance \"{}\": transform entry [{}][{}] is {}; expected a finite "
+                                "number within single precision",
+                                name, row, col, x));
         }
     const Mat3 linear = roundedToFloat(m).linear();
     const double columns = length(linear.column(0)) * length(linear.column(1)) * length(linear.column(2));
     const double det = determinant(linear);
     if (!(columns > 0) || std::abs(det) < kMinRelativeDeterminant * columns)
-        throw Error(fmt::format("instance \"{}\": transform is singular (determinant {} of its 3x3 part); it "
-                                "flattens the object, e.g. a zero scale",
-                                name, det));
+        throw Error(
+            fmt::format("instance \"{}\": transform is singular (determinant {} of its 3x3 part); it "
+                        "flattens the object, e.g. a zero scale",
+                        name, det));
     const Mat3 inv = inverse(linear);
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 3; ++col)
             if (!(std::abs(inv.m[row][col]) <= std::numeric_limits<float>::max()))
-                throw Error(fmt::format("instance \"{}\": transform scales by so little that its inverse "
-                                        "overflows single precision",
-                                        name));
+                throw Error(
+                    fmt::format("instance \"{}\": transform scales by so little that its inverse "
+                                "overflows single precision",
+                                name));
 }
 
 }  // namespace
@@ -66,7 +69,12 @@ InstancedScene::InstancedScene(Device& device) : m_device(&device) {
     // instanced_geometry tutorial. Robust so rays cannot slip between neighbouring boxes.
     rtcSetSceneFlags(m_top, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(m_top, RTC_BUILD_QUALITY_LOW);
-    device.check("creating the top-level scene");
+    try {
+        device.check("creating the top-level scene");
+    } catch (...) {
+        rtcReleaseScene(m_top);
+        throw;
+    }
 }
 
 InstancedScene::~InstancedScene() {
@@ -87,34 +95,45 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
                                 m_prototypes.size()));
     checkTransform(worldFromObject, name);
     const auto id = InstanceId{static_cast<std::uint32_t>(m_instances.size())};
-    const std::string what = fmt::format("adding instance \"{}\"", name);
 
-    RTCGeometry geometry = rtcNewGeometry(m_device->handle(), RTC_GEOMETRY_TYPE_INSTANCE);
+    Instance inst{nullptr, prototype, std::move(name), {}, {}, true};
+    inst.geometry = rtcNewGeometry(m_device->handle(), RTC_GEOMETRY_TYPE_INSTANCE);
+    const std::string what = fmt::format("adding instance \"{}\"", inst.name);
     m_device->check(what + ": rtcNewGeometry");
-    m_instances.push_back({geometry, prototype, std::move(name), {}, {}});
-    rtcSetGeometryInstancedScene(geometry, m_prototypes[index]->scene());
-    rtcAttachGeometryByID(m_top, geometry, static_cast<unsigned>(id));
+    try {
+        rtcSetGeometryInstancedScene(inst.geometry, m_prototypes[index]->scene());
+        applyTransform(inst, worldFromObject);
+        m_device->check(what);
+        rtcAttachGeometryByID(m_top, inst.geometry, static_cast<unsigned>(id));
+        m_device->check(what + ": rtcAttachGeometryByID");
+    } catch (...) {
+        rtcReleaseGeometry(inst.geometry);
+        throw;
+    }
+    m_instances.push_back(std::move(inst));
     m_committed = false;
-    m_device->check(what);
-    setInstanceTransform(id, worldFromObject);
     return id;
 }
 
 void InstancedScene::setInstanceTransform(InstanceId id, const Mat4& worldFromObject) {
     Instance& inst = instance(id);
     checkTransform(worldFromObject, inst.name);
-    const std::array<float, 16> xfm = toEmbreeColumnMajor(worldFromObject);
-    rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, xfm.data());
+    applyTransform(inst, worldFromObject);
     m_device->check(fmt::format("moving instance \"{}\": rtcSetGeometryTransform", inst.name));
-    inst.worldFromObject = worldFromObject;
-    inst.normalFromObject = transpose(inverse(worldFromObject.linear()));
-    if (m_dirty.empty() || m_dirty.back() != id) m_dirty.push_back(id);
+    inst.dirty = true;
     m_committed = false;
 }
 
+void InstancedScene::applyTransform(Instance& inst, const Mat4& worldFromObject) {
+    const std::array<float, 16> xfm = toEmbreeColumnMajor(worldFromObject);
+    rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, xfm.data());
+    inst.worldFromObject = worldFromObject;
+    inst.normalFromObject = transpose(inverse(worldFromObject.linear()));
+}
+
 void InstancedScene::commit() {
-    for (InstanceId id : m_dirty) rtcCommitGeometry(instance(id).geometry);
-    m_dirty.clear();
+    for (Instance& inst : m_instances)
+        if (std::exchange(inst.dirty, false)) rtcCommitGeometry(inst.geometry);
     m_device->check("committing the instances: rtcCommitGeometry");
     rtcCommitScene(m_top);
     m_device->check("committing the top-level scene: rtcCommitScene");

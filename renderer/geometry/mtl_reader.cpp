@@ -22,7 +22,8 @@ struct MtlBlock {
     std::array<bool, 3> grey{};
 };
 
-const std::map<std::string_view, int> kColourIndex = {{"Kd", 0}, {"Ks", 1}, {"Ke", 2}, {"Ka", -1}, {"Tf", -1}};
+const std::map<std::string_view, int> kColourIndex = {
+    {"Kd", 0}, {"Ks", 1}, {"Ke", 2}, {"Ka", -1}, {"Tf", -1}};
 
 class MtlScanner {
 public:
@@ -46,8 +47,10 @@ private:
             m_blocks.push_back({std::string(line.rest()), line.number, {}});
         } else if (const auto colour = kColourIndex.find(keyword); colour != kColourIndex.end()) {
             const std::size_t n = numbers(line);
-            if (n != 1 && n != 3) fail(line, 0, fmt::format("\"{}\" takes r g b (1 or 3 numbers), found {}", keyword, n));
-            if (n == 1 && colour->second >= 0 && !m_blocks.empty()) m_blocks.back().grey[colour->second] = true;
+            if (n != 1 && n != 3)
+                fail(line, 0, fmt::format("\"{}\" takes r g b (1 or 3 numbers), found {}", keyword, n));
+            if (n == 1 && colour->second >= 0 && !m_blocks.empty())
+                m_blocks.back().grey[colour->second] = true;
         } else if (keyword == "Ns" || keyword == "Ni" || keyword == "d" || keyword == "Tr") {
             if (numbers(line) != 1) fail(line, 0, fmt::format("\"{}\" takes one number", keyword));
         } else if (keyword == "illum") {
@@ -61,7 +64,8 @@ private:
     std::size_t numbers(const ObjLine& line) const {
         for (std::size_t i = 1; i < line.tokens.size(); ++i)
             if (!parseObjNumber(line.tokens[i].text))
-                fail(line, line.tokens[i].column, fmt::format("expected a finite number, found \"{}\"", line.tokens[i].text));
+                fail(line, line.tokens[i].column,
+                     fmt::format("expected a finite number, found \"{}\"", line.tokens[i].text));
         return line.tokens.size() - 1;
     }
 
@@ -69,7 +73,9 @@ private:
     std::vector<MtlBlock> m_blocks;
 };
 
-Rgb colour(const tinyobj::real_t (&c)[3], bool grey) { return grey ? Rgb{c[0], c[0], c[0]} : Rgb{c[0], c[1], c[2]}; }
+Rgb colour(const tinyobj::real_t (&c)[3], bool grey) {
+    return grey ? Rgb{c[0], c[0], c[0]} : Rgb{c[0], c[1], c[2]};
+}
 
 std::filesystem::path resolveTexture(const std::filesystem::path& mtlPath, std::string name) {
     if (name.empty()) return {};
@@ -102,7 +108,8 @@ std::vector<ObjMaterial> readMtl(const std::filesystem::path& path, const std::s
     for (const tinyobj::material_t& m : parsed) {
         if (m.name.empty()) continue;
         if (block == blocks.size())
-            throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "", "tinyobjloader found more materials than newmtl lines", ""});
+            throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "",
+                                      "tinyobjloader found more materials than newmtl lines", ""});
         const MtlBlock& b = blocks[block++];
         ObjMaterial out;
         out.name = b.name;

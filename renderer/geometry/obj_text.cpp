@@ -6,7 +6,6 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -17,13 +16,7 @@ namespace {
 
 bool isBlank(char c) { return c == ' ' || c == '\t'; }
 
-// Characters (UTF-8 code points) in text[0, offset), plus one: a 1-based column.
-int columnOf(std::string_view text, std::size_t offset) {
-    int column = 1;
-    for (std::size_t i = 0; i < offset; ++i)
-        if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++column;
-    return column;
-}
+bool isContinuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
 
 std::string_view trim(std::string_view s) {
     while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
@@ -35,29 +28,36 @@ std::string_view trim(std::string_view s) {
 
 std::string_view ObjLine::rest() const {
     if (tokens.empty()) return {};
-    const std::size_t keywordEnd = static_cast<std::size_t>(tokens[0].text.data() - text.data()) + tokens[0].text.size();
+    const std::size_t keywordEnd =
+        static_cast<std::size_t>(tokens[0].text.data() - text.data()) + tokens[0].text.size();
     const std::size_t end = std::min(commentStart, text.size());
     return keywordEnd >= end ? std::string_view{} : trim(text.substr(keywordEnd, end - keywordEnd));
 }
 
-ObjLine splitObjLine(std::string_view text, int number) {
-    ObjLine line;
+void splitObjLine(std::string_view text, int number, ObjLine& line) {
     line.number = number;
     line.text = text;
+    line.tokens.clear();
+    line.commentStart = std::string_view::npos;
+    // Columns count characters, so skip UTF-8 continuation bytes while counting.
+    int column = 1;
+    const auto advance = [&](std::size_t& i) {
+        if (!isContinuation(text[i])) ++column;
+        ++i;
+    };
     std::size_t i = 0;
     while (i < text.size()) {
-        while (i < text.size() && isBlank(text[i])) ++i;
+        while (i < text.size() && isBlank(text[i])) advance(i);
         if (i == text.size()) break;
         if (text[i] == '#') {
             line.commentStart = i;
             break;
         }
-        std::size_t end = i;
-        while (end < text.size() && !isBlank(text[end])) ++end;
-        line.tokens.push_back({text.substr(i, end - i), columnOf(text, i)});
-        i = end;
+        const std::size_t begin = i;
+        const int beginColumn = column;
+        while (i < text.size() && !isBlank(text[i])) advance(i);
+        line.tokens.push_back({text.substr(begin, i - begin), beginColumn});
     }
-    return line;
 }
 
 std::optional<double> parseObjNumber(std::string_view token) {
@@ -82,15 +82,17 @@ std::string readObjText(const std::filesystem::path& path, const std::string& fi
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "", "cannot open: is a directory", ""});
-    std::ifstream in(path, std::ios::binary);
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
     if (!in) {
         const int error = errno;
-        throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "", fmt::format("cannot open: {}", std::strerror(error)), ""});
+        throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "",
+                                  fmt::format("cannot open: {}", std::strerror(error)), ""});
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "", "read error", ""});
-    return std::move(text).str();
+    std::string text(static_cast<std::size_t>(in.tellg()), '\0');
+    in.seekg(0);
+    if (!in.read(text.data(), static_cast<std::streamsize>(text.size())))
+        throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "", "read error", ""});
+    return text;
 }
 
 Diagnostic objDiagnostic(const std::string& file, const ObjLine& line, int column, std::string message) {

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "renderer/core/diagnostic.h"
@@ -39,8 +40,8 @@ struct ObjLine {
 template <typename F>
 void forEachObjLine(std::string_view text, F&& f);
 
-/// Splits a line into tokens (spaces and tabs separate them).
-ObjLine splitObjLine(std::string_view text, int number);
+/// Splits a line into tokens (spaces and tabs separate them), reusing `line`'s storage.
+void splitObjLine(std::string_view text, int number, ObjLine& line);
 
 /// The number a token spells, or nullopt unless the whole token is a finite decimal or
 /// scientific number (a leading '+' is allowed).
@@ -61,9 +62,11 @@ template <typename F>
 void forEachObjLine(std::string_view text, F&& f) {
     int number = 0;
     std::size_t start = 0;
+    ObjLine line;  // one token buffer for all lines
     while (start < text.size()) {
         const std::size_t end = std::min(text.find_first_of("\r\n", start), text.size());
-        f(splitObjLine(text.substr(start, end - start), ++number));
+        splitObjLine(text.substr(start, end - start), ++number, line);
+        f(std::as_const(line));
         const bool crlf = end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n';
         start = end + (crlf ? 2 : 1);
     }

@@ -69,7 +69,8 @@ std::vector<Corner> earClip(std::span<const Vec3> p, const Projection& proj) {
         }
         if (!clipped) {
             // No ear: the rest self-intersects or is degenerate. Fan it rather than drop it.
-            for (std::size_t j = 1; j + 1 < ring.size(); ++j) triangles.push_back({ring[0], ring[j], ring[j + 1]});
+            for (std::size_t j = 1; j + 1 < ring.size(); ++j)
+                triangles.push_back({ring[0], ring[j], ring[j + 1]});
             return triangles;
         }
     }
@@ -82,7 +83,8 @@ std::vector<Corner> earClip(std::span<const Vec3> p, const Projection& proj) {
 Vec3 polygonNormal(std::span<const Vec3> corners) {
     // The fan from corner 0 sums to Newell's normal and is exact for any translation.
     Vec3 n;
-    for (std::size_t i = 1; i + 1 < corners.size(); ++i) n += cross(corners[i] - corners[0], corners[i + 1] - corners[0]);
+    for (std::size_t i = 1; i + 1 < corners.size(); ++i)
+        n += cross(corners[i] - corners[0], corners[i + 1] - corners[0]);
     return n;
 }
 

@@ -7,7 +7,8 @@ namespace versor {
 namespace {
 
 static_assert(sizeof(Vec3f) == 3 * sizeof(float), "Embree reads positions as packed RTC_FORMAT_FLOAT3");
-static_assert(sizeof(Triangle) == 3 * sizeof(std::uint32_t), "Embree reads triangles as packed RTC_FORMAT_UINT3");
+static_assert(sizeof(Triangle) == 3 * sizeof(std::uint32_t),
+              "Embree reads triangles as packed RTC_FORMAT_UINT3");
 
 template <typename T>
 T interpolate(const T& a, const T& b, const T& c, double b1, double b2) {
@@ -26,10 +27,18 @@ Prototype::Prototype(Device& device, TriangleMesh mesh) : m_mesh(std::move(mesh)
     RTCDevice rtc = device.handle();
     m_scene = rtcNewScene(rtc);
     device.check(what + ": rtcNewScene");
+    try {
+        build(device, what);
+    } catch (...) {
+        rtcReleaseScene(m_scene);
+        throw;
+    }
+}
+
+void Prototype::build(Device& device, const std::string& what) {
     rtcSetSceneFlags(m_scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(m_scene, RTC_BUILD_QUALITY_HIGH);
-
-    RTCGeometry geometry = rtcNewGeometry(rtc, RTC_GEOMETRY_TYPE_TRIANGLE);
+    RTCGeometry geometry = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_TRIANGLE);
     device.check(what + ": rtcNewGeometry");
     rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_HIGH);
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m_mesh.positions.data(), 0,
@@ -38,10 +47,9 @@ Prototype::Prototype(Device& device, TriangleMesh mesh) : m_mesh(std::move(mesh)
                                sizeof(Triangle), m_mesh.triangles.size());
     rtcCommitGeometry(geometry);
     rtcAttachGeometryByID(m_scene, geometry, 0);
-    // The scene now holds the geometry.
+    // The scene holds the geometry from here on.
     rtcReleaseGeometry(geometry);
     device.check(what + ": setting up the triangle geometry");
-
     rtcCommitScene(m_scene);
     device.check(what + ": rtcCommitScene");
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "renderer/geometry/device.h"
 #include "renderer/geometry/triangle_mesh.h"
@@ -34,7 +35,8 @@ class Prototype {
 public:
     /// Validates the mesh (throws versor::Error naming it, see validate()) and builds its BVH:
     /// RTC_BUILD_QUALITY_HIGH, RTC_SCENE_FLAG_ROBUST (watertight: no rays slip between triangles
-    /// that share an edge). Throws EmbreeError if Embree fails.
+    /// that share an edge; measured to cost about 15% of single-ray throughput, 2.3 against 2.7
+    /// Mrays/s on 1000 instanced spheres). Throws EmbreeError if Embree fails.
     Prototype(Device& device, TriangleMesh mesh);
     ~Prototype();
     Prototype(const Prototype&) = delete;
@@ -51,6 +53,8 @@ public:
     SurfacePoint surfaceAt(std::uint32_t primitive, float b1, float b2) const;
 
 private:
+    void build(Device& device, const std::string& what);
+
     TriangleMesh m_mesh;
     RTCScene m_scene = nullptr;
 };

@@ -101,7 +101,8 @@ private:
         for (int i = 0; i < m_n; ++i)
             for (int j = 0; i + j < m_n; ++j) {
                 m_triangles.push_back({grid[i][j], grid[i + 1][j], grid[i][j + 1]});
-                if (i + j + 1 < m_n) m_triangles.push_back({grid[i + 1][j], grid[i + 1][j + 1], grid[i][j + 1]});
+                if (i + j + 1 < m_n)
+                    m_triangles.push_back({grid[i + 1][j], grid[i + 1][j + 1], grid[i][j + 1]});
             }
     }
 
@@ -142,7 +143,8 @@ void assignSphereUvs(TriangleMesh& mesh) {
             for (std::uint32_t& i : tri)
                 if (!isPole(i) && uv[i].x < 0.5) {
                     auto it = shifted.find(i);
-                    if (it == shifted.end()) it = shifted.emplace(i, copyVertex(i, {uv[i].x + 1, uv[i].y})).first;
+                    if (it == shifted.end())
+                        it = shifted.emplace(i, copyVertex(i, {uv[i].x + 1, uv[i].y})).first;
                     i = it->second;
                 }
         for (int k = 0; k < 3; ++k)

@@ -16,11 +16,12 @@ inline constexpr int kDiskSegments = 96;
 /// The unit sphere (radius 1, centre 0): a geodesic sphere, an icosahedron with each face cut
 /// into kSphereFrequency^2 triangles projected onto the sphere, for triangles of even size
 /// (largest/smallest area 1.9, where a UV sphere has slivers at the poles). 8000 triangles;
-/// every facet lies within 7.3e-4 of the sphere (silhouette error < 1e-3 radius; frequency 18
-/// would give 9.0e-4, too close), vertices lie on it. Normals are the normalized positions. uv is longitude/latitude: u = atan2(-z, x) / 2pi
-/// in [0, 1) (increasing counter-clockwise seen from +y, seam on the +x half of the xy plane),
-/// v = 1/2 + asin(y) / pi (0 at the -y pole, 1 at +y); vertices on the seam and at the poles are
-/// duplicated so every triangle interpolates uv without wrapping. Closed.
+/// every facet lies within 7.3e-4 of the sphere (silhouette error < 1e-3 of the radius;
+/// frequency 18 would give 9.0e-4, too close), and the vertices lie on it. Normals are the
+/// normalized positions. uv is longitude/latitude: u = atan2(-z, x) / 2pi in [0, 1) (growing
+/// counter-clockwise seen from +y, seam on the +x half of the xy plane), v = 1/2 + asin(y) / pi
+/// (0 at the -y pole, 1 at +y); vertices on the seam and at the poles are duplicated so every
+/// triangle interpolates uv without wrapping. Closed.
 TriangleMesh makeSphere();
 
 /// The unit cube [-1/2, 1/2]^3 (side 1): 6 faces x 2 triangles, 24 vertices, flat normals per

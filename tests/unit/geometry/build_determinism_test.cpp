@@ -27,7 +27,8 @@ TriangleMesh triangleSoup(int count, unsigned seed) {
     for (int i = 0; i < count; ++i) {
         const Vec3f c{centre(rng), centre(rng), centre(rng)};
         const auto first = static_cast<std::uint32_t>(mesh.positions.size());
-        for (int k = 0; k < 3; ++k) mesh.positions.push_back(c + Vec3f{offset(rng), offset(rng), offset(rng)});
+        for (int k = 0; k < 3; ++k)
+            mesh.positions.push_back(c + Vec3f{offset(rng), offset(rng), offset(rng)});
         mesh.triangles.push_back({first, first + 1, first + 2});
     }
     return mesh;
@@ -68,8 +69,12 @@ std::vector<Record> traceWith(int threads) {
             const Vec3f target{u(rng) * 0.9f, u(rng) * 0.05f, u(rng) * 0.5f};
             Record r{};
             if (const auto hit = scene.intersect({origin, target - origin}, 0, 10)) {
-                r = {hit->t, hit->barycentrics.x, hit->barycentrics.y, static_cast<std::uint32_t>(hit->instance),
-                     hit->primitive, true};
+                r = {hit->t,
+                     hit->barycentrics.x,
+                     hit->barycentrics.y,
+                     static_cast<std::uint32_t>(hit->instance),
+                     hit->primitive,
+                     true};
             }
             records.push_back(r);
         }

@@ -22,7 +22,8 @@ TEST(Device, EmbreeErrorBecomesEmbreeErrorNamingTheCall) {
     Device device;
     // An invalid argument: Embree reports it through the callback instead of crashing.
     EXPECT_EQ(rtcNewGeometry(device.handle(), static_cast<RTCGeometryType>(999)), nullptr);
-    EXPECT_EQ(checkMessage(device, "rtcNewGeometry"), "rtcNewGeometry: RTC_ERROR_UNKNOWN: invalid geometry type");
+    EXPECT_EQ(checkMessage(device, "rtcNewGeometry"),
+              "rtcNewGeometry: RTC_ERROR_UNKNOWN: invalid geometry type");
 }
 
 TEST(Device, CheckForgetsTheErrorItReported) {

@@ -100,7 +100,8 @@ TEST(InstancedScene, SingularTransformIsAnErrorNamingTheInstance) {
         scene.addInstance(box, scaleThenTranslate({1, 0, 1}, {}), "flattened");
         FAIL() << "a zero scale was accepted";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("instance \"flattened\": transform is singular"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("instance \"flattened\": transform is singular"),
+                  std::string::npos)
             << e.what();
     }
     EXPECT_EQ(scene.instanceCount(), 0u);
@@ -370,7 +371,8 @@ TEST(InstancedScene, InvalidMeshIsAnErrorNamingIt) {
         scene.addPrototype(mesh);
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("mesh \"broken.obj\": triangle 3 uses vertex 99"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("mesh \"broken.obj\": triangle 3 uses vertex 99"),
+                  std::string::npos);
     }
     EXPECT_EQ(scene.prototypeCount(), 0u);
     EXPECT_EQ(scene.prototypeBuildCount(), 0u);

@@ -64,7 +64,8 @@ TEST(PolygonTriangulation, WorksInAnyPlaneAndEitherOrientation) {
     // The U above, turned into a tilted plane and mirrored so it runs clockwise about +z.
     const auto flat = inXy({{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}});
     std::vector<Vec3> p;
-    for (auto it = flat.rbegin(); it != flat.rend(); ++it) p.push_back({it->x, 0.3 * it->x + 0.5 * it->y, -0.8 * it->y});
+    for (auto it = flat.rbegin(); it != flat.rend(); ++it)
+        p.push_back({it->x, 0.3 * it->x + 0.5 * it->y, -0.8 * it->y});
     expectTiles(p, triangulatePolygon(p));
 }
 

@@ -81,13 +81,15 @@ TEST(RayOffset, SpawnedRaysDoNotRehitASmallSphereFarAway) {
 }
 
 TEST(RayOffset, SpawnedRaysDoNotRehitAStretchedSphere) {
-    expectNoSelfHits(Mat4::affine(rotation({0, 1, 1}, 2.0) * Mat3{{{{3, 0, 0}, {0, 0.2, 0}, {0, 0, 1}}}}, {5, 0, -2}));
+    expectNoSelfHits(
+        Mat4::affine(rotation({0, 1, 1}, 2.0) * Mat3{{{{3, 0, 0}, {0, 0.2, 0}, {0, 0, 1}}}}, {5, 0, -2}));
 }
 
 TEST(RayOffset, WithoutTheOffsetRaysDoRehit) {
     // The same test with raw hit points fails for about half the rays of every family, so the
     // tests above do measure the offset.
-    const SelfHits c = countSelfHits(Mat4::affine(rotation({1, 2, 3}, 0.7) * uniformScale(0.01), {1000, -500, 300}), false);
+    const SelfHits c =
+        countSelfHits(Mat4::affine(rotation({1, 2, 3}, 0.7) * uniformScale(0.01), {1000, -500, 300}), false);
     EXPECT_GT(c.normal, c.samples / 10);
     EXPECT_GT(c.grazingOut, c.samples / 10);
     EXPECT_GT(c.inward, c.samples / 10);
@@ -96,7 +98,8 @@ TEST(RayOffset, WithoutTheOffsetRaysDoRehit) {
 
 TEST(RayOffset, MovesToTheSideTheRayLeavesBy) {
     const Vec3f n = Vec3f(normalize(Vec3(1, -2, 0.5)));
-    for (const Vec3f p : {Vec3f{0, 0, 0}, Vec3f{0.01f, -0.02f, 0}, Vec3f{1, 2, 3}, Vec3f{-1000, 5000, -1e6f}}) {
+    for (const Vec3f p :
+         {Vec3f{0, 0, 0}, Vec3f{0.01f, -0.02f, 0}, Vec3f{1, 2, 3}, Vec3f{-1000, 5000, -1e6f}}) {
         const Vec3f out = offsetRayOrigin(p, n, n * 0.1f + Vec3f{0, 0, 1});
         const Vec3f in = offsetRayOrigin(p, n, -n);
         EXPECT_GT(dot(out - p, n), 0.0f);
