@@ -69,6 +69,30 @@ void appendPointerToken(std::string& pointer, std::string_view token) {
     }
 }
 
+// At least the number of values in the text, and for valid JSON at most that number plus the
+// empty containers: every value but the top-level one is announced by a ',', '[' or '{' outside
+// strings (an object member by the one before its key). One quick pass over the text spares the
+// entry table the copies of growing step by step.
+std::size_t valueCountBound(std::string_view text) {
+    std::size_t count = 1;
+    bool inString = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\') {
+                ++i;
+            } else if (c == '"') {
+                inString = false;
+            }
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == ',' || c == '[' || c == '{') {
+            ++count;
+        }
+    }
+    return count;
+}
+
 // An iterator over the text that records, in a place shared by all its copies, how far the
 // lexer has read: nlohmann's iterator adapter reads each byte with * and then ++, never ahead.
 class CountingIterator {
@@ -112,14 +136,9 @@ public:
 
     void parse() {
         checkEncoding();
-        // Every value but the top-level one follows a ',', '[' or '{' (or ':' after a key that
-        // itself follows one of those), so this bounds the number of entries; counting the text
-        // costs far less than growing the tables step by step.
-        const std::string_view all = text();
-        const auto values =
-            1 + std::count_if(all.begin(), all.end(), [](char c) { return c == ',' || c == '[' || c == '{'; });
-        m_data.entries.reserve(std::size_t(values));
-        m_data.children.reserve(std::size_t(values));
+        const std::size_t values = valueCountBound(text());
+        m_data.entries.reserve(values);
+        m_data.children.reserve(values);
         const char* begin = m_data.text.data();
         const CountingIterator first(begin, &m_consumed);
         const CountingIterator last(begin + m_data.text.size(), &m_consumed);
