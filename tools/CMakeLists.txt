@@ -1,5 +1,9 @@
 # The `versor` executable: one thin main that dispatches to a file per subcommand.
 add_executable(versor
     versor_main.cpp
+    render_command.cpp render_command.h
+    progress_display.cpp progress_display.h
+    interrupt.cpp interrupt.h
 )
+target_include_directories(versor PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(versor PRIVATE versor_renderer CLI11::CLI11)

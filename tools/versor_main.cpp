@@ -6,11 +6,16 @@
 
 #include "renderer/core/error.h"
 #include "renderer/core/version.h"
+#include "renderer/scene/scene_error.h"
+#include "tools/render_command.h"
 
 int main(int argc, char** argv) {
     CLI::App app{"Versor: an offline path tracer for animated orientations.", "versor"};
     app.set_version_flag("--version", std::string("versor ") + versor::kVersion);
     app.require_subcommand(0, 1);
+
+    versor::tools::RenderCommand render;
+    CLI::App* renderApp = render.attach(app);
 
     try {
         app.parse(argc, argv);
@@ -18,13 +23,15 @@ int main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 2;
     }
     try {
-        if (app.get_subcommands().empty()) {
-            fmt::print(stderr, "{}", app.help());
-            return 2;
-        }
+        if (renderApp->parsed()) return render.run();
+        fmt::print(stderr, "{}", app.help());
+        return 2;
+    } catch (const versor::SceneError& e) {
+        // Already "file:line:col: error: ..." with the source line; print it as it is.
+        fmt::print(stderr, "{}\n", e.what());
+        return 1;
     } catch (const versor::Error& e) {
         fmt::print(stderr, "versor: error: {}\n", e.what());
         return 1;
     }
-    return 0;
 }

@@ -32,6 +32,7 @@ Film::Film(int width, int height, FilmOptions options)
     m_counts.assign(pixels, 0);
     m_dropped.assign(pixels, 0);
     m_radianceSum.assign(pixels, Vec3{});
+    m_alphaSum.assign(pixels, 0.0);
     if (options.variance) m_radianceM2.assign(pixels, Vec3{});
     if (options.albedo) m_albedoSum.assign(pixels, Vec3{});
     if (options.normal) m_normalSum.assign(pixels, Vec3{});
@@ -43,7 +44,7 @@ Film::Film(int width, int height, FilmOptions options)
 
 
 bool Film::isFinite(const FilmSample& s) const {
-    if (!versor::isFinite(s.radiance)) return false;
+    if (!versor::isFinite(s.radiance) || !std::isfinite(s.alpha)) return false;
     if (m_options.albedo && !versor::isFinite(s.albedo)) return false;
     if (m_options.normal && !versor::isFinite(s.normal)) return false;
     // +inf is a miss; NaN and -inf are bugs upstream.
@@ -69,6 +70,7 @@ bool Film::addSample(int x, int y, const FilmSample& sample) {
         m_radianceM2[i] += hadamard(radiance - oldMean, radiance - newMean);
     }
     m_radianceSum[i] += radiance;
+    m_alphaSum[i] += double(sample.alpha);
     if (m_options.albedo) m_albedoSum[i] += toDouble(sample.albedo);
     if (m_options.normal) m_normalSum[i] += toDouble(sample.normal);
     if (m_options.depth && sample.depth != kFilmMissDepth) {
@@ -85,7 +87,7 @@ std::uint64_t Film::nonFiniteSampleCount() const {
 }
 
 std::vector<std::string> Film::channelNames(const FilmOptions& options) {
-    std::vector<std::string> names = {"R", "G", "B"};
+    std::vector<std::string> names = {"R", "G", "B", "A"};
     if (options.albedo) names.insert(names.end(), {"albedo.R", "albedo.G", "albedo.B"});
     if (options.normal) names.insert(names.end(), {"normal.X", "normal.Y", "normal.Z"});
     if (options.depth) names.emplace_back("Z");
@@ -100,6 +102,7 @@ Image Film::toImage() const {
     for (std::size_t i = 0; i < m_counts.size(); ++i) {
         const std::uint32_t n = m_counts[i];
         out = putRgb(out, meanOf(m_radianceSum[i], n));
+        *out++ = n == 0 ? 0.0f : static_cast<float>(m_alphaSum[i] / double(n));
         if (m_options.albedo) out = putRgb(out, meanOf(m_albedoSum[i], n));
         if (m_options.normal) out = putRgb(out, meanOf(m_normalSum[i], n));
         if (m_options.depth) {

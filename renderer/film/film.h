@@ -10,6 +10,9 @@
 //
 // Image channels (names as they appear in the EXR; "layer.channel" forms a layer):
 //   R, G, B                          mean radiance, linear Rec.709 (always)
+//   A                                coverage: the mean of the samples' alpha (1 where the
+//                                    camera ray hit geometry, 0 where it saw the environment),
+//                                    so a compositor can put the render over a plate (always)
 //   albedo.R, albedo.G, albedo.B     mean albedo of the first hit (FilmOptions::albedo)
 //   normal.X, normal.Y, normal.Z     mean world-space shading normal of the first hit, not
 //                                    renormalised (shorter than 1 at silhouettes, as denoisers
@@ -57,6 +60,8 @@ inline constexpr float kFilmMissDepth = std::numeric_limits<float>::infinity();
 struct FilmSample {
     /// Radiance arriving along the camera ray, linear Rec.709.
     Rgb radiance;
+    /// 1 if the camera ray hit geometry, 0 if it escaped (any value in [0, 1] is averaged).
+    float alpha = 1.0f;
     /// Albedo at the first hit; the renderer passes 0 (or the background's) for a miss.
     Rgb albedo;
     /// World-space shading normal at the first hit; 0 for a miss.
@@ -111,6 +116,7 @@ private:
     std::vector<std::uint32_t> m_dropped;
     // Sums in double: a float sum of thousands of samples would lose low bits of the mean.
     std::vector<Vec3> m_radianceSum;
+    std::vector<double> m_alphaSum;
     std::vector<Vec3> m_radianceM2;  // Welford's sum of squared deviations (variance only)
     std::vector<Vec3> m_albedoSum;
     std::vector<Vec3> m_normalSum;

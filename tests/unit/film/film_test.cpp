@@ -115,15 +115,27 @@ TEST(Film, DisabledAovsDoNotCauseDrops) {
 }
 
 TEST(Film, AovChannelsArePresentOnlyWhenEnabled) {
-    EXPECT_EQ(Film(1, 1).toImage().channelNames(), (std::vector<std::string>{"R", "G", "B"}));
+    EXPECT_EQ(Film(1, 1).toImage().channelNames(), (std::vector<std::string>{"R", "G", "B", "A"}));
     EXPECT_EQ(Film(1, 1, {.depth = true}).toImage().channelNames(),
-              (std::vector<std::string>{"R", "G", "B", "Z"}));
-    const std::vector<std::string> all = {"R",          "G",          "B",         "albedo.R", "albedo.G",
+              (std::vector<std::string>{"R", "G", "B", "A", "Z"}));
+    const std::vector<std::string> all = {"R", "G", "B", "A", "albedo.R", "albedo.G",
                                           "albedo.B",   "normal.X",   "normal.Y",  "normal.Z", "Z",
                                           "variance.R", "variance.G", "variance.B"};
     const Film film(1, 1, {.albedo = true, .normal = true, .depth = true, .variance = true});
     EXPECT_EQ(film.toImage().channelNames(), all);
     EXPECT_EQ(Film::channelNames(film.options()), all);
+}
+
+TEST(Film, AlphaIsTheCoverageOfTheSamples) {
+    Film film(1, 1);
+    FilmSample hit = radianceSample(1, 1, 1);
+    FilmSample miss = hit;
+    miss.alpha = 0.0f;
+    film.addSample(0, 0, hit);
+    film.addSample(0, 0, miss);
+    film.addSample(0, 0, miss);
+    film.addSample(0, 0, miss);
+    EXPECT_EQ(channel(film.toImage(), 0, 0, "A"), 0.25f);
 }
 
 TEST(Film, AlbedoAndNormalAreMeansAndDepthAveragesHitsOnly) {

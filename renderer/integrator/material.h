@@ -1,0 +1,69 @@
+// What a surface does with light: the four material models a scene can give an object, and the
+// BSDF each one becomes at a shading point.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "renderer/image/texture.h"
+#include "renderer/integrator/bsdf.h"
+#include "renderer/math/rgb.h"
+#include "renderer/math/vec2.h"
+
+namespace versor {
+
+/// Lambertian reflection; the albedo comes from a texture when one is given.
+struct DiffuseMaterial {
+    Rgb albedo{0.8f, 0.8f, 0.8f};
+    /// Shared by every material that names the same file.
+    std::shared_ptr<const Texture> albedoTexture;
+};
+
+/// A rough metal: GGX microfacets, `color` the reflectance at normal incidence (Schlick).
+struct ConductorMaterial {
+    Rgb color{0.9f, 0.9f, 0.9f};
+    /// Perceptual roughness in [0, 1]; 0 is a perfect mirror.
+    float roughness = 0.2f;
+};
+
+/// Smooth glass: reflection and refraction by Fresnel.
+struct DielectricMaterial {
+    /// Index of refraction relative to the outside (the side the geometric normal points to).
+    float ior = 1.5f;
+};
+
+/// A light-emitting surface that reflects nothing: every object made of it is an area light.
+struct EmissiveMaterial {
+    /// Emitted radiance, W / (m^2 sr) per channel.
+    Rgb radiance{1, 1, 1};
+    /// One-sided lights emit from the front face only (the side of the geometric normal).
+    bool twoSided = false;
+};
+
+struct Material {
+    std::string name;
+    std::variant<DiffuseMaterial, ConductorMaterial, DielectricMaterial, EmissiveMaterial> model;
+
+    const EmissiveMaterial* emissive() const { return std::get_if<EmissiveMaterial>(&model); }
+    bool isDielectric() const { return std::holds_alternative<DielectricMaterial>(model); }
+};
+
+/// The BSDF of a non-emissive material at texture coordinates uv; nothing for an emitter.
+inline std::optional<Bsdf> makeBsdf(const Material& material, const Vec2f& uv) {
+    struct Visitor {
+        const Vec2f& uv;
+        std::optional<Bsdf> operator()(const DiffuseMaterial& m) const {
+            return DiffuseBsdf(m.albedoTexture ? m.albedoTexture->lookup(uv) : m.albedo);
+        }
+        std::optional<Bsdf> operator()(const ConductorMaterial& m) const {
+            return RoughConductorBsdf(m.color, m.roughness);
+        }
+        std::optional<Bsdf> operator()(const DielectricMaterial& m) const { return SmoothDielectricBsdf(m.ior); }
+        std::optional<Bsdf> operator()(const EmissiveMaterial&) const { return std::nullopt; }
+    };
+    return std::visit(Visitor{uv}, material.model);
+}
+
+}  // namespace versor

@@ -1,0 +1,144 @@
+#include "renderer/integrator/path_tracer.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "renderer/geometry/ray_offset.h"
+#include "renderer/math/frame.h"
+
+namespace versor {
+
+namespace {
+
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+// Shadow rays stop this fraction short of the light point, so they do not hit the emitter
+// they aim at (pbrt's ShadowEpsilon).
+constexpr float kShadowRayShortening = 1e-4f;
+
+// Veach's power heuristic (beta = 2) for the strategy with density `a` against one with `b`.
+float powerHeuristic(float a, float b) {
+    const float a2 = a * a, b2 = b * b;
+    if (a2 == kInfinity) return 1.0f;
+    return a2 + b2 > 0.0f ? a2 / (a2 + b2) : 0.0f;
+}
+
+float maxComponent(const Rgb& c) { return std::max({c.x, c.y, c.z}); }
+
+}  // namespace
+
+PathTracer::PathTracer(const InstancedScene& scene, const SurfaceMaterials& materials, const LightSampler& lights,
+                       PathTracerSettings settings)
+    : m_scene(scene), m_materials(materials), m_lights(lights), m_settings(settings) {}
+
+PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCounts& counts) const {
+    PathResult result;
+    Rgb radiance{0, 0, 0};
+    Rgb throughput{1, 1, 1};
+    Ray ray = cameraRay;
+    // How the current ray was chosen, for weighting the light it finds against light sampling.
+    bool rayIsDelta = true;  // the camera ray: no light-sampling strategy competes with it
+    float rayBsdfPdf = 0.0f;
+    Vec3f rayOrigin = cameraRay.origin;
+
+    for (int depth = 0;; ++depth) {
+        sampler.setDimension(kFirstPathSlot + static_cast<std::uint32_t>(depth) * kSlotsPerShadingPoint);
+        const std::optional<Hit> hit = m_scene.intersect(ray, 0.0f, kInfinity);
+        ++counts.closest;
+
+        if (!hit) {
+            const Rgb background = m_lights.environmentRadiance(ray.direction);
+            if (!isBlack(background)) {
+                const float weight =
+                    rayIsDelta ? 1.0f : powerHeuristic(rayBsdfPdf, m_lights.pdfEnvironment(ray.direction));
+                radiance += hadamard(throughput, background) * weight;
+            }
+            break;
+        }
+
+        const Vec3f wo = -ray.direction;
+        const Material& material = m_materials.at(hit->instance, hit->materialSlot);
+        if (depth == 0) {
+            result.distance = hit->t;
+            result.normal = hit->shadingNormal;
+        }
+
+        if (const EmissiveMaterial* emitter = material.emissive()) {
+            if (emitter->twoSided || dot(wo, hit->geometricNormal) > 0.0f) {
+                float weight = 1.0f;
+                if (!rayIsDelta) {
+                    const auto light = m_lights.findAreaLight(static_cast<std::uint32_t>(hit->instance), hit->primitive);
+                    if (light)
+                        weight = powerHeuristic(rayBsdfPdf, m_lights.pdfAreaLight(*light, rayOrigin, hit->position));
+                }
+                radiance += hadamard(throughput, emitter->radiance) * weight;
+            }
+            break;  // emitters reflect nothing
+        }
+        if (depth > m_settings.maxDepth) break;
+
+        const Bsdf bsdf = *makeBsdf(material, hit->uv);
+        if (depth == 0) result.albedo = bsdf.albedo();
+
+        // Opaque surfaces are two-sided: shade the side the ray arrived from. Glass keeps its
+        // normals, since which side is inside decides the direction of refraction.
+        Vec3f ng = hit->geometricNormal, ns = hit->shadingNormal;
+        if (!material.isDielectric() && dot(wo, ng) < 0.0f) {
+            ng = -ng;
+            ns = -ns;
+        }
+        const Frame frame = Frame::fromNormal(ns);
+        const Vec3f woLocal = frame.toLocal(wo);
+        const bool woAbove = dot(wo, ng) > 0.0f;
+
+        // Next-event estimation: one light sample, unless the BSDF is purely specular.
+        const float uLightChoice = sampler.next1D();
+        const Vec2f uLightPoint = sampler.next2D();
+        if (bsdf.flags().hasNonDelta) {
+            if (const auto sample = m_lights.sample(hit->position, uLightChoice, uLightPoint)) {
+                const Vec3f wiLocal = frame.toLocal(sample->wi);
+                const Rgb f = bsdf.eval(woLocal, wiLocal);
+                // Light must arrive on the geometric side the BSDF reflects to; the shading
+                // normal alone would let light leak through thin walls.
+                const bool reflects = (dot(sample->wi, ng) > 0.0f) == woAbove;
+                if (!isBlack(f) && reflects) {
+                    const Vec3f origin = offsetRayOrigin(hit->position, ng, sample->wi);
+                    const float tMax = length(sample->lightPoint - origin) * (1.0f - kShadowRayShortening);
+                    ++counts.shadow;
+                    if (!m_scene.occluded(origin, sample->wi, tMax)) {
+                        const float weight =
+                            sample->isDelta ? 1.0f : powerHeuristic(sample->pdf, bsdf.pdf(woLocal, wiLocal));
+                        radiance += hadamard(throughput, hadamard(f, sample->radiance)) * (weight / sample->pdf);
+                    }
+                }
+            }
+        }
+
+        // Continue the path in a direction sampled from the BSDF.
+        const float uLobe = sampler.next1D();
+        const Vec2f uDirection = sampler.next2D();
+        const std::optional<BsdfSample> scattered = bsdf.sample(woLocal, uLobe, uDirection);
+        if (!scattered || isBlack(scattered->weight)) break;
+        const Vec3f wi = normalize(frame.toWorld(scattered->wi));
+        // A reflection that the shading normal sends below the geometric surface (or a
+        // refraction that stays above it) would start inside the object: end the path.
+        if (((dot(wi, ng) > 0.0f) == woAbove) == scattered->isTransmission) break;
+        throughput = hadamard(throughput, scattered->weight);
+        rayIsDelta = scattered->isDelta;
+        rayBsdfPdf = scattered->pdf;
+        rayOrigin = hit->position;
+        ray = {offsetRayOrigin(hit->position, ng, wi), wi};
+
+        // Russian roulette: paths that carry little keep going with probability equal to their
+        // throughput, and are reweighted, so the estimate stays unbiased.
+        const float uRoulette = sampler.next1D();
+        if (depth >= m_settings.russianRouletteStartDepth) {
+            const float survive = std::min(1.0f, maxComponent(throughput));
+            if (uRoulette >= survive) break;
+            throughput /= survive;
+        }
+    }
+    result.radiance = radiance;
+    return result;
+}
+
+}  // namespace versor

@@ -1,0 +1,70 @@
+#include "renderer/render/frame_output.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "renderer/core/git_revision.h"
+#include "renderer/core/version.h"
+#include "renderer/image/exr_writer.h"
+#include "renderer/image/png_writer.h"
+#include "renderer/math/degrees.h"
+
+namespace versor {
+
+Mat4 openExrWorldToCamera(const Camera& camera) {
+    Mat4 flipZ = Mat4::identity();
+    flipZ.m[2][2] = -1.0;
+    return flipZ * inverseAffine(camera.worldFromCamera());
+}
+
+Mat4 openExrWorldToNdc(const Camera& camera) {
+    const double tanHalfHeight = std::tan(degreesToRadians(camera.verticalFovDegrees()) / 2.0);
+    const double tanHalfWidth = tanHalfHeight * camera.width() / camera.height();
+    // With w = z (depth in front of the camera): x_ndc = (x / (z tanHalfWidth) + 1) / 2 and
+    // y_ndc = (1 - y / (z tanHalfHeight)) / 2, y pointing down the image.
+    Mat4 projection{};
+    projection.m[0] = {0.5 / tanHalfWidth, 0.0, 0.5, 0.0};
+    projection.m[1] = {0.0, -0.5 / tanHalfHeight, 0.5, 0.0};
+    projection.m[2] = {0.0, 0.0, 1.0, 0.0};
+    projection.m[3] = {0.0, 0.0, 1.0, 0.0};
+    return projection * openExrWorldToCamera(camera);
+}
+
+std::string previewPath(const std::string& exrPath) {
+    return std::filesystem::path(exrPath).replace_extension(".png").string();
+}
+
+void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Camera& camera,
+                const OutputSettings& output, const FrameMetadata& metadata) {
+    const Image image = frame.film.toImage();
+    ExrWriteOptions options;
+    options.pixelType = output.pixelType;
+    options.compression = output.compression;
+    for (const std::string& name : image.channelNames())
+        if (name == "Z" || name.starts_with("normal.") || name.starts_with("variance."))
+            options.channelPixelTypes[name] = ExrPixelType::Float;
+
+    const FrameStatistics& stats = metadata.statistics;
+    options.attributes = {
+        {"software", std::string("Versor ") + kVersion},
+        {"versor:version", std::string(kVersion)},
+        {"versor:gitRevision", std::string(kGitRevision)},
+        {"versor:scene", metadata.scenePath},
+        {"versor:sceneHash", metadata.sceneHash},
+        {"versor:seed", std::to_string(metadata.seed)},
+        {"versor:threads", stats.threads},
+        {"versor:embreeIsa", metadata.embreeIsa},
+        {"frame", metadata.frame},
+        {"time", metadata.time},
+        {"samplesPerPixel", metadata.samplesPerPixel},
+        {"renderTimeSeconds", static_cast<float>(stats.renderSeconds)},
+        {"worldToCamera", openExrWorldToCamera(camera)},
+        {"worldToNDC", openExrWorldToNdc(camera)},
+    };
+    writeExr(exrPath, image, options);
+    if (output.preview) writePreviewPng(previewPath(exrPath), image);
+}
+
+}  // namespace versor

@@ -1,0 +1,46 @@
+// Writing a rendered frame: the EXR with the channels the scene asks for and metadata that makes
+// the file explain itself, plus the optional tone-mapped PNG preview beside it. Both writes are
+// atomic (temporary file, then rename), so a crash never leaves a truncated frame.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "renderer/integrator/camera.h"
+#include "renderer/render/frame_renderer.h"
+#include "renderer/scene/scene.h"
+
+namespace versor {
+
+/// What a frame's header records besides its pixels.
+struct FrameMetadata {
+    std::string scenePath;
+    std::string sceneHash;
+    std::int32_t frame = 0;
+    /// The animation time of the frame in [0, 1] (0 for a still).
+    double time = 0;
+    int samplesPerPixel = 0;
+    std::uint64_t seed = 0;
+    std::string embreeIsa;
+    FrameStatistics statistics;
+};
+
+/// OpenEXR's worldToCamera for `camera`, as a column-vector matrix: OpenEXR's camera space is
+/// left-handed, looking down +z (RenderMan's), where Versor's looks down -z, so z is negated.
+Mat4 openExrWorldToCamera(const Camera& camera);
+
+/// OpenEXR's worldToNDC for `camera`, as a column-vector matrix: homogeneous, so NDC is
+/// (x / w, y / w) with (0, 0) the top-left and (1, 1) the bottom-right of the display window.
+Mat4 openExrWorldToNdc(const Camera& camera);
+
+/// Writes `frame` to `exrPath` with the scene's output settings, and the preview PNG (same path
+/// with .png) when the scene asks for one. Colour and albedo use the scene's pixel type; depth,
+/// normals and variance are always float (half would round depths and flush small variances).
+/// Throws IoError; nothing is left under either name on failure.
+void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Camera& camera,
+                const OutputSettings& output, const FrameMetadata& metadata);
+
+/// The preview's path for an EXR path: the extension replaced by .png.
+std::string previewPath(const std::string& exrPath);
+
+}  // namespace versor

@@ -1,0 +1,63 @@
+#include "renderer/render/frame_renderer.h"
+
+#include <chrono>
+#include <mutex>
+
+#include "renderer/render/tile_scheduler.h"
+#include "renderer/sampling/pixel_sampler.h"
+
+namespace versor {
+
+std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera& camera,
+                                         const FrameRenderOptions& options) {
+    const auto start = std::chrono::steady_clock::now();
+    const LightSampler lights(world.gatherLights());
+    const PathTracer tracer(world.geometry(), world.materials(), lights, options.pathTracer);
+    Film film(camera.width(), camera.height(), options.aovs);
+
+    std::mutex countsMutex;
+    RayCounts rays;
+    TileRunOptions run;
+    run.threads = options.threads;
+    run.cancel = options.cancel;
+    run.progress = options.progress;
+    const auto spp = static_cast<std::uint32_t>(options.samplesPerPixel);
+
+    const bool complete = runTiles(makeTiles(camera.width(), camera.height(), kTileSize), run, [&](const Tile& tile) {
+        RayCounts tileRays;
+        for (int y = tile.y0; y < tile.y1; ++y) {
+            for (int x = tile.x0; x < tile.x1; ++x) {
+                for (std::uint32_t s = 0; s < spp; ++s) {
+                    PixelSampler sampler(options.seed, options.frame, static_cast<std::uint32_t>(x),
+                                         static_cast<std::uint32_t>(y), s);
+                    // Slot 0: the position in the pixel (a box filter); slot 1: the lens.
+                    const Vec2f jitter = sampler.next2D();
+                    const Vec2f lens = sampler.next2D();
+                    const CameraRay cameraRay = camera.generateRay({x + double(jitter.x), y + double(jitter.y)}, lens);
+                    const PathResult path = tracer.trace({cameraRay.origin, cameraRay.direction}, sampler, tileRays);
+                    FilmSample sample;
+                    sample.radiance = path.radiance;
+                    sample.alpha = path.distance == kFilmMissDepth ? 0.0f : 1.0f;
+                    sample.albedo = path.albedo;
+                    sample.normal = path.normal;
+                    sample.depth =
+                        path.distance == kFilmMissDepth ? kFilmMissDepth : path.distance * cameraRay.depthPerUnitDistance;
+                    film.addSample(x, y, sample);
+                }
+            }
+        }
+        std::lock_guard lock(countsMutex);
+        rays += tileRays;
+    });
+    if (!complete) return std::nullopt;
+
+    FrameStatistics statistics;
+    statistics.renderSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    statistics.samples = std::uint64_t(camera.width()) * std::uint64_t(camera.height()) * spp;
+    statistics.rays = rays;
+    statistics.nonFiniteSamples = film.nonFiniteSampleCount();
+    statistics.threads = resolveThreadCount(options.threads);
+    return RenderedFrame{std::move(film), statistics};
+}
+
+}  // namespace versor

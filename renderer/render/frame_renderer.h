@@ -1,0 +1,55 @@
+// Renders one frame of a RenderWorld: every pixel's samples, in parallel tiles, into a Film.
+// Designed to be called once per frame of a sequence with the world already placed for it.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+
+#include "renderer/film/film.h"
+#include "renderer/integrator/camera.h"
+#include "renderer/integrator/path_tracer.h"
+#include "renderer/render/render_world.h"
+
+namespace versor {
+
+struct FrameRenderOptions {
+    int samplesPerPixel = 16;
+    /// The seed every random number of this frame derives from, with the pixel and sample.
+    std::uint64_t seed = 0;
+    /// The frame number, also part of every random number's key.
+    std::int32_t frame = 0;
+    /// Worker threads; 0 means all. The image does not depend on it.
+    int threads = 0;
+    PathTracerSettings pathTracer;
+    FilmOptions aovs;
+    /// Set from any thread to stop; the frame is then abandoned.
+    const std::atomic<bool>* cancel = nullptr;
+    /// Called with (tiles done, tiles in all) as tiles finish; calls are serialized.
+    std::function<void(int, int)> progress;
+};
+
+struct FrameStatistics {
+    double renderSeconds = 0;
+    std::uint64_t samples = 0;
+    RayCounts rays;
+    /// Samples dropped because a path returned NaN or infinity (a bug, reported as a warning).
+    std::uint64_t nonFiniteSamples = 0;
+    int threads = 0;
+};
+
+struct RenderedFrame {
+    Film film;
+    FrameStatistics statistics;
+};
+
+/// Tiles are this many pixels square: small enough to balance two to a few dozen cores, large
+/// enough that per-tile overhead vanishes.
+inline constexpr int kTileSize = 16;
+
+/// Renders the frame seen by `camera` (whose size is the image size); nothing if cancelled.
+std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera& camera,
+                                         const FrameRenderOptions& options);
+
+}  // namespace versor

@@ -1,0 +1,84 @@
+// Reading the "materials" object and the textures its materials name.
+#include <fmt/format.h>
+
+#include "renderer/core/error.h"
+#include "renderer/image/image_reader.h"
+#include "renderer/scene/scene_reading.h"
+
+namespace versor {
+
+namespace {
+
+Material readMaterial(SceneReading& reading, const JsonNode& node) {
+    Material material;
+    material.name = std::string(*node.key());
+    enum class Type { Diffuse, Conductor, Dielectric, Emissive };
+    const Type type = node.required("type").enumeration<Type>({{"diffuse", Type::Diffuse},
+                                                               {"conductor", Type::Conductor},
+                                                               {"dielectric", Type::Dielectric},
+                                                               {"emissive", Type::Emissive}});
+    switch (type) {
+        case Type::Diffuse: {
+            node.allowKeys({"type", "albedo", "albedo_texture"});
+            if (node.has("albedo") && node.has("albedo_texture"))
+                throw node.required("albedo_texture").keyError("give \"albedo\" or \"albedo_texture\", not both");
+            DiffuseMaterial diffuse;
+            if (const auto albedo = node.optional("albedo")) diffuse.albedo = readColor(*albedo, true);
+            if (const auto texture = node.optional("albedo_texture")) diffuse.albedoTexture = readTexture(reading, *texture);
+            material.model = diffuse;
+            break;
+        }
+        case Type::Conductor: {
+            node.allowKeys({"type", "color", "roughness"});
+            ConductorMaterial conductor;
+            if (const auto color = node.optional("color")) conductor.color = readColor(*color, true);
+            if (const auto roughness = node.optional("roughness"))
+                conductor.roughness = static_cast<float>(roughness->number(0.0, 1.0));
+            material.model = conductor;
+            break;
+        }
+        case Type::Dielectric: {
+            node.allowKeys({"type", "ior"});
+            DielectricMaterial dielectric;
+            if (const auto ior = node.optional("ior")) dielectric.ior = static_cast<float>(ior->number(1.0, 4.0));
+            material.model = dielectric;
+            break;
+        }
+        case Type::Emissive: {
+            node.allowKeys({"type", "radiance", "two_sided"});
+            EmissiveMaterial emissive;
+            emissive.radiance = readColor(node.required("radiance"), false);
+            if (const auto twoSided = node.optional("two_sided")) emissive.twoSided = twoSided->boolean();
+            material.model = emissive;
+            break;
+        }
+    }
+    return material;
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> loadTexture(SceneReading& reading, const std::string& path) {
+    if (const auto found = reading.texturesByPath.find(path); found != reading.texturesByPath.end()) return found->second;
+    auto texture = std::make_shared<const Texture>(readImage(path));
+    reading.texturesByPath.emplace(path, texture);
+    return texture;
+}
+
+std::shared_ptr<const Texture> readTexture(SceneReading& reading, const JsonNode& node) {
+    try {
+        return loadTexture(reading, reading.resolve(node.string()).string());
+    } catch (const Error& e) {
+        throw node.error(fmt::format("cannot use texture: {}", e.what()));
+    }
+}
+
+void readMaterials(SceneReading& reading, const JsonNode& materials) {
+    for (const JsonNode node : materials.members()) {
+        if (!node.isObject()) throw node.expected("a material object such as {\"type\": \"diffuse\", \"albedo\": [0.8, 0.8, 0.8]}");
+        reading.materialsByName.emplace(std::string(*node.key()), reading.scene.materials.size());
+        reading.scene.materials.push_back(readMaterial(reading, node));
+    }
+}
+
+}  // namespace versor

@@ -1,0 +1,161 @@
+// Reading the "objects" array: which mesh each object places (loaded once per file or shape),
+// the material of each of its slots, and its transform.
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "renderer/core/error.h"
+#include "renderer/geometry/obj_loader.h"
+#include "renderer/geometry/shapes.h"
+#include "renderer/scene/nearest_name.h"
+#include "renderer/scene/scene_reading.h"
+
+namespace versor {
+
+namespace {
+
+// How an MTL material maps onto Versor's models; the rules are listed in scenes/README.md.
+Material materialFromMtl(const ObjMaterial& mtl, const std::string& meshName, SceneReading& reading,
+                         const JsonNode& meshNode) {
+    Material material;
+    material.name = meshName + ":" + mtl.name;
+    // Illumination models 4, 6, 7 and 9 are the MTL standard's glass and refraction models.
+    const bool glass = mtl.dissolve < 1.0f || mtl.illum == 4 || mtl.illum == 6 || mtl.illum == 7 || mtl.illum == 9;
+    if (!isBlack(mtl.emission)) {
+        material.model = EmissiveMaterial{mtl.emission, false};
+    } else if (glass) {
+        material.model = DielectricMaterial{mtl.ior > 1.0f ? mtl.ior : 1.5f};
+    } else if (!isBlack(mtl.specular) && (isBlack(mtl.diffuse) || mtl.illum == 3)) {
+        // The Phong exponent matches a Beckmann/GGX alpha^2 = 2 / (Ns + 2), and roughness is
+        // sqrt(alpha) (conductors use alpha = roughness^2).
+        const float alpha = std::sqrt(2.0f / (std::max(mtl.shininess, 0.0f) + 2.0f));
+        material.model = ConductorMaterial{mtl.specular, std::sqrt(alpha)};
+    } else {
+        DiffuseMaterial diffuse;
+        diffuse.albedo = Rgb{std::min(mtl.diffuse.x, 1.0f), std::min(mtl.diffuse.y, 1.0f), std::min(mtl.diffuse.z, 1.0f)};
+        if (!mtl.diffuseMap.empty()) {
+            try {
+                diffuse.albedoTexture = loadTexture(reading, mtl.diffuseMap.string());
+            } catch (const Error& e) {
+                throw meshNode.error(fmt::format("material \"{}\" ({}:{}): cannot use its map_Kd: {}", mtl.name,
+                                                 mtl.file, mtl.line, e.what()));
+            }
+        }
+        material.model = diffuse;
+    }
+    return material;
+}
+
+// The mesh an object's "mesh" or "shape" key names, loaded once per source.
+std::size_t readMesh(SceneReading& reading, const JsonNode& object) {
+    const bool hasMesh = object.has("mesh"), hasShape = object.has("shape");
+    if (hasMesh == hasShape) throw object.error("an object needs exactly one of \"mesh\" (an OBJ file) and \"shape\"");
+    Scene& scene = reading.scene;
+    const JsonNode source = object.required(hasMesh ? "mesh" : "shape");
+    std::string key;
+    if (hasShape) {
+        key = std::string("shape:") + source.string();
+        enum class Shape { Sphere, Box, Rectangle, Disk };
+        const Shape shape = source.enumeration<Shape>(
+            {{"sphere", Shape::Sphere}, {"box", Shape::Box}, {"rectangle", Shape::Rectangle}, {"disk", Shape::Disk}});
+        if (const auto found = reading.meshesBySource.find(key); found != reading.meshesBySource.end()) return found->second;
+        MeshAsset asset;
+        asset.source = source.string();
+        asset.mesh = shape == Shape::Sphere ? makeSphere()
+                     : shape == Shape::Box  ? makeBox()
+                     : shape == Shape::Rectangle ? makeRectangle()
+                                                 : makeDisk();
+        asset.slotMaterials.assign(std::max<std::size_t>(1, asset.mesh.materialSlotNames.size()), std::nullopt);
+        reading.meshesBySource.emplace(key, scene.meshes.size());
+        scene.meshes.push_back(std::move(asset));
+        return scene.meshes.size() - 1;
+    }
+
+    const std::filesystem::path path = reading.resolve(source.string());
+    key = std::filesystem::weakly_canonical(path).string();
+    if (const auto found = reading.meshesBySource.find(key); found != reading.meshesBySource.end()) return found->second;
+    ObjFile obj;
+    try {
+        obj = loadObj(path);
+    } catch (const Error& e) {
+        throw source.error(fmt::format("cannot load mesh: {}", e.what()));
+    }
+    MeshAsset asset;
+    asset.source = path.string();
+    // Each slot takes the MTL material of its usemtl name, when the libraries define it.
+    const std::size_t slotCount = std::max<std::size_t>(1, obj.mesh.materialSlotNames.size());
+    asset.slotMaterials.assign(slotCount, std::nullopt);
+    for (std::size_t slot = 0; slot < obj.mesh.materialSlotNames.size(); ++slot) {
+        for (const ObjMaterial& mtl : obj.materials) {
+            if (mtl.name != obj.mesh.materialSlotNames[slot]) continue;
+            asset.slotMaterials[slot] = scene.materials.size();
+            scene.materials.push_back(materialFromMtl(mtl, source.string(), reading, source));
+            break;
+        }
+    }
+    asset.mesh = std::move(obj.mesh);
+    reading.meshesBySource.emplace(key, scene.meshes.size());
+    scene.meshes.push_back(std::move(asset));
+    return scene.meshes.size() - 1;
+}
+
+std::size_t findMaterial(const SceneReading& reading, const JsonNode& node) {
+    const std::string& name = node.string();
+    if (const auto found = reading.materialsByName.find(name); found != reading.materialsByName.end())
+        return found->second;
+    std::vector<std::string_view> names;
+    for (const auto& entry : reading.materialsByName) names.push_back(entry.first);
+    throw node.error(fmt::format("material \"{}\" does not exist; {}", name,
+                                 names.empty() ? "the scene defines no \"materials\"" : nameHint(name, names)));
+}
+
+// The material of every slot: "material" for all of them, "materials" per slot name, else the
+// OBJ's own MTL material.
+std::vector<std::size_t> readSlotMaterials(SceneReading& reading, const JsonNode& object, const MeshAsset& mesh) {
+    const std::vector<std::string>& slotNames = mesh.mesh.materialSlotNames;
+    std::vector<std::optional<std::size_t>> slots = mesh.slotMaterials;
+    if (const auto all = object.optional("material")) {
+        const std::size_t material = findMaterial(reading, *all);
+        for (auto& slot : slots) slot = material;
+    }
+    if (const auto perSlot = object.optional("materials")) {
+        std::vector<std::string_view> names(slotNames.begin(), slotNames.end());
+        for (const JsonNode entry : perSlot->members()) {
+            const auto slot = std::find(slotNames.begin(), slotNames.end(), *entry.key());
+            if (slot == slotNames.end())
+                throw entry.keyError(fmt::format("the mesh has no material slot \"{}\"; {}", *entry.key(),
+                                                 names.empty() ? "it has no usemtl names" : nameHint(*entry.key(), names)));
+            slots[std::size_t(slot - slotNames.begin())] = findMaterial(reading, entry);
+        }
+    }
+    std::vector<std::size_t> resolved;
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+        if (!slots[i]) {
+            const std::string slotName = i < slotNames.size() && !slotNames[i].empty() ? slotNames[i] : "(default)";
+            throw object.error(fmt::format("no material for the mesh's slot \"{}\": give \"material\", or \"materials\" "
+                                           "by slot name, or define it in the OBJ's MTL file",
+                                           slotName));
+        }
+        resolved.push_back(*slots[i]);
+    }
+    return resolved;
+}
+
+}  // namespace
+
+void readObjects(SceneReading& reading, const JsonNode& objects) {
+    std::size_t index = 0;
+    for (const JsonNode object : objects.elements()) {
+        if (!object.isObject()) throw object.expected("an object such as {\"shape\": \"sphere\", \"material\": \"white\"}");
+        object.allowKeys({"name", "mesh", "shape", "material", "materials", "translation", "rotation", "scale"});
+        SceneObject placed;
+        placed.mesh = readMesh(reading, object);
+        placed.name = object.has("name") ? object.required("name").string() : fmt::format("objects/{}", index);
+        placed.slotMaterials = readSlotMaterials(reading, object, reading.scene.meshes[placed.mesh]);
+        placed.worldFromObject = readTransformKeys(object);
+        reading.scene.objects.push_back(std::move(placed));
+        ++index;
+    }
+}
+
+}  // namespace versor

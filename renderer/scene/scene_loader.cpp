@@ -1,0 +1,178 @@
+#include "renderer/scene/scene_loader.h"
+
+#include <cstdint>
+
+#include <fmt/format.h>
+
+#include "renderer/image/image_reader.h"
+#include "renderer/math/rotation_matrix.h"
+#include "renderer/scene/json_document.h"
+#include "renderer/scene/scene_reading.h"
+
+namespace versor {
+
+std::filesystem::path SceneReading::resolve(const std::string& relative) const {
+    const std::filesystem::path path(relative);
+    return path.is_absolute() ? path : baseDir / path;
+}
+
+namespace {
+
+// FNV-1a over the file's bytes: identifies the scene a frame came from (not a security hash).
+std::string contentHash(const std::string& text) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+    return fmt::format("{:016x}", h);
+}
+
+void readCamera(Scene& scene, const JsonNode& node) {
+    node.allowKeys({"position", "look_at", "up", "rotation", "fov", "aperture", "focus_distance"});
+    CameraSettings& camera = scene.camera;
+    const Vec3 position = node.has("position") ? node.required("position").vec3() : Vec3{0, 0, 0};
+    camera.worldFromCamera.translation = position;
+    std::optional<double> lookDistance;
+    if (const auto lookAt = node.optional("look_at")) {
+        if (node.has("rotation")) throw node.required("rotation").keyError("give \"look_at\" or \"rotation\", not both");
+        const Vec3 target = lookAt->vec3();
+        const Vec3 up = node.has("up") ? node.required("up").vec3() : Vec3{0, 1, 0};
+        try {
+            camera.worldFromCamera.rotation = quaternionFromMatrix(Camera::lookAt(position, target, up).linear());
+        } catch (const Error& e) {
+            throw lookAt->error(e.what());
+        }
+        lookDistance = length(target - position);
+    } else {
+        if (node.has("up")) throw node.required("up").keyError("\"up\" only applies with \"look_at\"");
+        if (const auto rotation = node.optional("rotation")) camera.worldFromCamera.rotation = readRotation(*rotation);
+    }
+    if (const auto fov = node.optional("fov")) camera.verticalFovDegrees = fov->number(1e-3, 179.0);
+    if (const auto aperture = node.optional("aperture")) camera.lens.apertureRadius = aperture->nonNegativeNumber();
+    if (const auto focus = node.optional("focus_distance")) {
+        camera.lens.focusDistance = focus->positiveNumber();
+    } else if (camera.lens.apertureRadius > 0.0) {
+        if (!lookDistance) throw node.error("a camera with an \"aperture\" needs \"focus_distance\" (or \"look_at\")");
+        camera.lens.focusDistance = *lookDistance;
+    }
+}
+
+void readFilm(Scene& scene, const JsonNode& node) {
+    node.allowKeys({"resolution", "spp"});
+    if (const auto resolution = node.optional("resolution")) {
+        const auto size = resolution->numbers<2>("a resolution [width, height] of 2 integers");
+        for (std::size_t i = 0; i < 2; ++i) resolution->element(i).integer<int>(1, 65536);
+        scene.output.width = static_cast<int>(size[0]);
+        scene.output.height = static_cast<int>(size[1]);
+    }
+    if (const auto spp = node.optional("spp")) scene.output.samplesPerPixel = spp->integer<int>(1, 1 << 24);
+}
+
+void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node) {
+    node.allowKeys({"path", "pixel_type", "compression", "aovs", "preview"});
+    OutputSettings& output = scene.output;
+    if (const auto path = node.optional("path")) {
+        if (path->string().empty()) throw path->expected("an output path such as \"renders/shot.exr\"");
+        output.path = reading.resolve(path->string()).string();
+    }
+    if (const auto type = node.optional("pixel_type"))
+        output.pixelType = type->enumeration<ExrPixelType>({{"half", ExrPixelType::Half}, {"float", ExrPixelType::Float}});
+    if (const auto compression = node.optional("compression"))
+        output.compression = compression->enumeration<ExrCompression>({{"zip", ExrCompression::Zip},
+                                                                       {"piz", ExrCompression::Piz},
+                                                                       {"dwaa", ExrCompression::Dwaa},
+                                                                       {"none", ExrCompression::None}});
+    if (const auto aovs = node.optional("aovs")) {
+        for (const JsonNode aov : aovs->elements()) {
+            bool FilmOptions::*flag = aov.enumeration<bool FilmOptions::*>({{"albedo", &FilmOptions::albedo},
+                                                                            {"normal", &FilmOptions::normal},
+                                                                            {"depth", &FilmOptions::depth},
+                                                                            {"variance", &FilmOptions::variance}});
+            output.aovs.*flag = true;
+        }
+    }
+    if (const auto preview = node.optional("preview")) output.preview = preview->boolean();
+}
+
+void readRender(Scene& scene, const JsonNode& node) {
+    node.allowKeys({"max_depth", "seed", "rr_start_depth", "threads"});
+    RenderSettings& render = scene.render;
+    if (const auto depth = node.optional("max_depth")) render.maxDepth = depth->integer<int>(0, 1024);
+    if (const auto seed = node.optional("seed")) render.seed = seed->integer<std::uint64_t>();
+    if (const auto rr = node.optional("rr_start_depth")) render.russianRouletteStartDepth = rr->integer<int>(0, 1024);
+    if (const auto threads = node.optional("threads")) render.threads = threads->integer<int>(0, 4096);
+}
+
+void readLights(Scene& scene, const JsonNode& lights) {
+    for (const JsonNode light : lights.elements()) {
+        enum class Type { Point, Directional };
+        const Type type =
+            light.required("type").enumeration<Type>({{"point", Type::Point}, {"directional", Type::Directional}});
+        if (type == Type::Point) {
+            light.allowKeys({"type", "position", "intensity"});
+            scene.pointLights.push_back({light.required("position").vec3(), readColor(light.required("intensity"), false)});
+        } else {
+            light.allowKeys({"type", "direction", "irradiance"});
+            const JsonNode direction = light.required("direction");
+            const Vec3 d = direction.vec3("a direction [x, y, z] the light travels in");
+            if (length(d) == 0.0) throw direction.error("a light direction must not be the zero vector");
+            scene.directionalLights.push_back({normalize(d), readColor(light.required("irradiance"), false)});
+        }
+    }
+}
+
+void readEnvironment(Scene& scene, const SceneReading& reading, const JsonNode& node) {
+    node.allowKeys({"color", "map", "intensity", "rotation"});
+    EnvironmentSettings& environment = scene.environment;
+    if (node.has("color") == node.has("map"))
+        throw node.error("an environment needs exactly one of \"color\" and \"map\" (an equirectangular image)");
+    if (const auto color = node.optional("color")) {
+        environment.color = readColor(*color, false);
+        if (node.has("intensity") || node.has("rotation"))
+            throw node.error("\"intensity\" and \"rotation\" apply to an environment \"map\", not a \"color\"");
+        return;
+    }
+    const JsonNode map = node.required("map");
+    environment.imagePath = reading.resolve(map.string()).string();
+    try {
+        environment.image = readImage(environment.imagePath, {ColorEncoding::Linear});
+        environment.image->rgbChannels();
+    } catch (const Error& e) {
+        throw map.error(fmt::format("cannot use environment map: {}", e.what()));
+    }
+    if (const auto intensity = node.optional("intensity")) environment.intensity = static_cast<float>(intensity->nonNegativeNumber());
+    if (const auto rotation = node.optional("rotation")) environment.rotation = readRotation(*rotation);
+}
+
+Scene readScene(const JsonDocument& document, const std::filesystem::path& baseDir) {
+    Scene scene;
+    scene.sourcePath = document.fileName();
+    scene.sourceHash = contentHash(document.text());
+    SceneReading reading{scene, baseDir, {}, {}, {}};
+    const JsonNode root = document.root();
+    if (!root.isObject()) throw root.expected("a scene object {\"camera\": ..., \"objects\": [...], ...}");
+    root.allowKeys({"camera", "film", "output", "render", "materials", "objects", "lights", "environment"});
+
+    readCamera(scene, root.required("camera"));
+    if (const auto film = root.optional("film")) readFilm(scene, *film);
+    scene.output.path = (std::filesystem::path("renders") / std::filesystem::path(scene.sourcePath).stem()).string() + ".exr";
+    if (const auto output = root.optional("output")) readOutput(scene, reading, *output);
+    if (const auto render = root.optional("render")) readRender(scene, *render);
+    if (const auto materials = root.optional("materials")) readMaterials(reading, *materials);
+    readObjects(reading, root.required("objects"));
+    if (const auto lights = root.optional("lights")) readLights(scene, *lights);
+    if (const auto environment = root.optional("environment")) readEnvironment(scene, reading, *environment);
+    return scene;
+}
+
+}  // namespace
+
+Scene loadScene(const std::string& path) {
+    const JsonDocument document = JsonDocument::fromFile(path);
+    return readScene(document, std::filesystem::path(path).parent_path());
+}
+
+Scene loadSceneFromString(std::string text, const std::string& displayName, const std::string& baseDir) {
+    const JsonDocument document = JsonDocument::fromString(std::move(text), displayName);
+    return readScene(document, baseDir);
+}
+
+}  // namespace versor

@@ -1,0 +1,58 @@
+#include "tools/progress_display.h"
+
+#include <cstdio>
+#include <unistd.h>
+
+#include <fmt/core.h>
+
+namespace versor::tools {
+
+namespace {
+
+std::string formatSeconds(double seconds) {
+    if (seconds < 60) return fmt::format("{:.1f} s", seconds);
+    const int whole = static_cast<int>(seconds);
+    return fmt::format("{}:{:02d} min", whole / 60, whole % 60);
+}
+
+}  // namespace
+
+ProgressDisplay::ProgressDisplay(std::string label, bool enabled)
+    : m_label(std::move(label)),
+      m_enabled(enabled),
+      m_terminal(isatty(fileno(stderr)) != 0),
+      m_start(std::chrono::steady_clock::now()),
+      m_lastDraw(m_start) {}
+
+void ProgressDisplay::update(int done, int total) {
+    if (!m_enabled || total <= 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    const int percent = done * 100 / total;
+    const double elapsed = std::chrono::duration<double>(now - m_start).count();
+    const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
+    if (m_terminal) {
+        // Redraw at most 10 times a second, and always at the end.
+        if (done != total && now - m_lastDraw < std::chrono::milliseconds(100)) return;
+        constexpr int kWidth = 30;
+        const int filled = done * kWidth / total;
+        fmt::print(stderr, "\r{} [{}{}] {:3d}%  {} elapsed, {} left   ", m_label, std::string(filled, '='),
+                   std::string(kWidth - filled, ' '), percent, formatSeconds(elapsed), formatSeconds(eta));
+        std::fflush(stderr);
+        m_drawn = true;
+    } else {
+        // A line every 25% and at most every 10 seconds otherwise, so logs stay short.
+        const bool quarter = percent / 25 != m_lastPercent / 25;
+        if (!quarter && now - m_lastDraw < std::chrono::seconds(10) && done != total) return;
+        if (percent == m_lastPercent) return;
+        fmt::print(stderr, "{}: {}% ({} elapsed, {} left)\n", m_label, percent, formatSeconds(elapsed), formatSeconds(eta));
+    }
+    m_lastPercent = percent;
+    m_lastDraw = now;
+}
+
+void ProgressDisplay::finish() {
+    if (m_drawn) fmt::print(stderr, "\n");
+    m_drawn = false;
+}
+
+}  // namespace versor::tools

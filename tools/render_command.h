@@ -1,0 +1,27 @@
+// `versor render scene.json`: renders a scene file, with command-line overrides of its settings.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace versor::tools {
+
+struct RenderCommand {
+    std::string scenePath;
+    std::optional<int> samplesPerPixel;
+    std::optional<std::string> resolution;
+    std::optional<int> threads;
+    std::optional<std::uint64_t> seed;
+    std::optional<int> maxDepth;
+    std::optional<std::string> output;
+    bool quiet = false;
+
+    /// Adds the subcommand and its options to `app`.
+    CLI::App* attach(CLI::App& app);
+    /// Runs it; returns the process exit code. Throws versor::Error for the caller to report.
+    int run() const;
+};
+
+}  // namespace versor::tools
