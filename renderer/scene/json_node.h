@@ -187,10 +187,12 @@ private:
 /// The children of an array or object in document order, for range-for.
 class JsonNode::Range {
 public:
-    /// A forward iterator yielding JsonNode values.
+    /// A forward iterator yielding JsonNode values (by value, so to C++17 algorithms it is an
+    /// input iterator, like the iterators of std::views::iota).
     class Iterator {
     public:
-        using iterator_category = std::forward_iterator_tag;
+        using iterator_concept = std::forward_iterator_tag;
+        using iterator_category = std::input_iterator_tag;
         using value_type = JsonNode;
         using difference_type = std::ptrdiff_t;
         using pointer = void;
