@@ -1,5 +1,6 @@
 #include "renderer/geometry/instanced_scene.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -14,6 +15,16 @@ namespace {
 // Below this |det| / (|c0| |c1| |c2|) the columns of the linear part are so nearly dependent
 // that the inverse Embree computes in float would be wrong in its first digit or worse.
 constexpr double kMinRelativeDeterminant = 1e-6;
+
+// Embree (Debian builds it with assertions on) aborts on a ray whose origin or direction has a
+// NaN or a component beyond 1.844e18, or whose interval is NaN or starts below 0.
+bool isTraceable(const Vec3f& origin, const Vec3f& direction, float tMin, float tMax) {
+    constexpr float kLarge = 1.844e18f;
+    const auto ok = [](const Vec3f& v) {
+        return std::abs(v.x) <= kLarge && std::abs(v.y) <= kLarge && std::abs(v.z) <= kLarge;
+    };
+    return ok(origin) && ok(direction) && tMin >= 0.0f && !std::isnan(tMax);
+}
 
 // Embree's element [4 * col + row] is our m[row][col] (column-major 4x4, bottom row 0 0 0 1).
 std::array<float, 16> toEmbreeColumnMajor(const Mat4& m) {
@@ -32,7 +43,10 @@ Mat4 roundedToFloat(const Mat4& m) {
     return r;
 }
 
-void checkTransform(const Mat4& m, const std::string& name) {
+// Embree ignores or asserts on geometry beyond this magnitude.
+constexpr double kMaxWorldCoordinate = 1e18;
+
+void checkTransform(const Mat4& m, const std::string& name, const Bounds3f& objectBounds) {
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 4; ++col) {
             const double x = m.m[row][col];
@@ -58,6 +72,17 @@ void checkTransform(const Mat4& m, const std::string& name) {
                     fmt::format("instance \"{}\": transform scales by so little that its inverse "
                                 "overflows single precision",
                                 name));
+    for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 p{(corner & 1) ? objectBounds.upper.x : objectBounds.lower.x,
+                     (corner & 2) ? objectBounds.upper.y : objectBounds.lower.y,
+                     (corner & 4) ? objectBounds.upper.z : objectBounds.lower.z};
+        const Vec3 q = transformPoint(m, p);
+        if (std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z)}) > kMaxWorldCoordinate)
+            throw Error(
+                fmt::format("instance \"{}\": transform places the object at coordinates beyond "
+                            "1e18 (({:g}, {:g}, {:g})), which Embree cannot trace",
+                            name, q.x, q.y, q.z));
+    }
 }
 
 }  // namespace
@@ -93,7 +118,7 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
     if (index >= m_prototypes.size())
         throw Error(fmt::format("instance \"{}\": no prototype {} (the scene has {})", name, index,
                                 m_prototypes.size()));
-    checkTransform(worldFromObject, name);
+    checkTransform(worldFromObject, name, m_prototypes[index]->bounds());
     const auto id = InstanceId{static_cast<std::uint32_t>(m_instances.size())};
 
     Instance inst{nullptr, prototype, std::move(name), {}, {}, true};
@@ -117,7 +142,8 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
 
 void InstancedScene::setInstanceTransform(InstanceId id, const Mat4& worldFromObject) {
     Instance& inst = instance(id);
-    checkTransform(worldFromObject, inst.name);
+    checkTransform(worldFromObject, inst.name,
+                   m_prototypes[static_cast<std::size_t>(inst.prototype)]->bounds());
     applyTransform(inst, worldFromObject);
     m_device->check(fmt::format("moving instance \"{}\": rtcSetGeometryTransform", inst.name));
     inst.dirty = true;
@@ -142,6 +168,10 @@ void InstancedScene::commit() {
 
 std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float tMax) const {
     requireCommitted("intersect");
+    if (!isTraceable(ray.origin, ray.direction, tMin, tMax)) {
+        m_invalidRays.fetch_add(1, std::memory_order_relaxed);
+        return std::nullopt;
+    }
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit rayHit;
@@ -167,6 +197,10 @@ std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float t
 
 bool InstancedScene::occluded(const Vec3f& origin, const Vec3f& direction, float tMax) const {
     requireCommitted("occluded");
+    if (!isTraceable(origin, direction, 0.0f, tMax)) {
+        m_invalidRays.fetch_add(1, std::memory_order_relaxed);
+        return false;
+    }
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRay ray;

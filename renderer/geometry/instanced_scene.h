@@ -1,8 +1,8 @@
 // The two-level scene the renderer traces: prototypes (one BVH per mesh, built once) placed by
 // instances (a transform each) in a top-level Embree scene that is cheap to rebuild every frame.
 // Animating an object means setInstanceTransform + commit, which rebuilds only the top level
-// (2 ms for 1000 moved instances here); tests and the animation code read prototypeBuildCount() to prove meshes are built once
-// per sequence. The frame loop is Embree's instanced_geometry tutorial: set transforms,
+// (2 ms for 1000 moved instances here); tests and the animation code read prototypeBuildCount()
+// to prove meshes are built once per sequence. The frame loop is Embree's instanced_geometry tutorial: set transforms,
 // rtcCommitGeometry per moved instance, rtcCommitScene on the top level.
 //
 // Motion blur, later: Ray gains a time in [0, 1]; an instance gains a second kind of transform,
@@ -12,6 +12,7 @@
 // stored matrix, evaluates the instance's transform at that time instead. Nothing else changes.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -67,13 +68,19 @@ public:
     /// Throws EmbreeError.
     void commit();
 
-    /// The closest hit with t in [tMin, tMax], or nullopt. Requires 0 <= tMin <= tMax and a
-    /// commit() after the last change (throws versor::Error otherwise).
+    /// The closest hit with t in [tMin, tMax] (tMax may be infinite), or nullopt. Throws
+    /// versor::Error unless commit() followed the last change. A ray Embree cannot trace (a NaN
+    /// or a component beyond 1.8e18 in origin or direction, tMin < 0 or NaN, tMax NaN) misses and
+    /// is counted in invalidRayCount() rather than crashing Embree.
     std::optional<Hit> intersect(const Ray& ray, float tMin, float tMax) const;
 
     /// True if anything lies along origin + t * direction for t in [0, tMax] (a shadow ray from an
-    /// already-offset origin). Same preconditions as intersect().
+    /// already-offset origin). Same rules as intersect().
     bool occluded(const Vec3f& origin, const Vec3f& direction, float tMax) const;
+
+    /// How many rays intersect() and occluded() refused as untraceable since construction: a
+    /// renderer bug upstream (a NaN direction), which the renderer should report.
+    std::size_t invalidRayCount() const { return m_invalidRays.load(std::memory_order_relaxed); }
 
     /// How many prototype BVHs have been built: one per addPrototype, and never more.
     std::size_t prototypeBuildCount() const { return m_prototypeBuildCount; }
@@ -120,6 +127,7 @@ private:
     std::vector<Instance> m_instances;
     std::size_t m_prototypeBuildCount = 0;
     bool m_committed = false;
+    mutable std::atomic<std::size_t> m_invalidRays{0};
 };
 
 }  // namespace versor

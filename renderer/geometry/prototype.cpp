@@ -19,6 +19,7 @@ T interpolate(const T& a, const T& b, const T& c, double b1, double b2) {
 
 Prototype::Prototype(Device& device, TriangleMesh mesh) : m_mesh(std::move(mesh)) {
     validate(m_mesh);
+    m_bounds = versor::bounds(m_mesh);
     // Embree reads every vertex with a 16-byte load, i.e. 4 bytes past the last Vec3f: keep that
     // much spare capacity (reading capacity, not size, so the mesh itself is unchanged).
     m_mesh.positions.reserve(m_mesh.positions.size() + 1);
@@ -41,10 +42,10 @@ void Prototype::build(Device& device, const std::string& what) {
     RTCGeometry geometry = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_TRIANGLE);
     device.check(what + ": rtcNewGeometry");
     rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_HIGH);
-    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m_mesh.positions.data(), 0,
-                               sizeof(Vec3f), m_mesh.positions.size());
-    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m_mesh.triangles.data(), 0,
-                               sizeof(Triangle), m_mesh.triangles.size());
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                               m_mesh.positions.data(), 0, sizeof(Vec3f), m_mesh.positions.size());
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m_mesh.triangles.data(),
+                               0, sizeof(Triangle), m_mesh.triangles.size());
     rtcCommitGeometry(geometry);
     rtcAttachGeometryByID(m_scene, geometry, 0);
     // The scene holds the geometry from here on.

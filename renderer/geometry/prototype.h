@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "renderer/geometry/bounds3f.h"
 #include "renderer/geometry/device.h"
 #include "renderer/geometry/triangle_mesh.h"
 #include "renderer/math/vec2.h"
@@ -48,6 +49,9 @@ public:
     /// The mesh as given.
     const TriangleMesh& mesh() const { return m_mesh; }
 
+    /// The mesh's bounds in object space.
+    const Bounds3f& bounds() const { return m_bounds; }
+
     /// The surface of triangle `primitive` at barycentrics (b1, b2) as Embree reports them
     /// (u, v): position = (1 - b1 - b2) p0 + b1 p1 + b2 p2.
     SurfacePoint surfaceAt(std::uint32_t primitive, float b1, float b2) const;
@@ -56,6 +60,7 @@ private:
     void build(Device& device, const std::string& what);
 
     TriangleMesh m_mesh;
+    Bounds3f m_bounds;
     RTCScene m_scene = nullptr;
 };
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include "renderer/geometry/instanced_scene.h"
@@ -47,6 +48,16 @@ struct Record {
                a.instance == b.instance && a.primitive == b.primitive && a.hit == b.hit;
     }
 };
+
+Record record(const std::optional<Hit>& hit) {
+    if (!hit) return {};
+    return {hit->t,
+            hit->barycentrics.x,
+            hit->barycentrics.y,
+            static_cast<std::uint32_t>(hit->instance),
+            hit->primitive,
+            true};
+}
 
 std::vector<Record> traceWith(int threads) {
     tbb::global_control control(tbb::global_control::max_allowed_parallelism, threads);
@@ -93,6 +104,39 @@ TEST(InstancedScene, HitsAreIdenticalWhateverTheBuildThreadCount) {
     }
     EXPECT_GT(hits, 5000);
     EXPECT_EQ(differences, 0);
+}
+
+TEST(InstancedScene, ConcurrentQueriesMatchSerialOnes) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId sphere = scene.addPrototype(makeSphere());
+    for (int i = 0; i < 50; ++i)
+        scene.addInstance(sphere,
+                          Mat4::affine(Mat3::identity(), {(i % 10) * 2.5 - 12, 0, (i / 10) * 2.5 - 6}), "s");
+    scene.commit();
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<float> u(-14, 14);
+    std::vector<Ray> rays;
+    for (int i = 0; i < 20000; ++i)
+        rays.push_back({{u(rng), 8, u(rng)}, {u(rng) * 0.05f, -1, u(rng) * 0.05f}});
+    std::vector<Record> serial, parallel(rays.size());
+    std::vector<char> serialOccluded, parallelOccluded(rays.size());
+    for (const Ray& r : rays) {
+        serial.push_back(record(scene.intersect(r, 0, 100)));
+        serialOccluded.push_back(scene.occluded(r.origin, r.direction, 100));
+    }
+    tbb::global_control control(tbb::global_control::max_allowed_parallelism, 8);
+    tbb::parallel_for(std::size_t(0), rays.size(), [&](std::size_t i) {
+        parallel[i] = record(scene.intersect(rays[i], 0, 100));
+        parallelOccluded[i] = scene.occluded(rays[i].origin, rays[i].direction, 100);
+    });
+    int hits = 0;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+        hits += serial[i].hit;
+        EXPECT_TRUE(serial[i] == parallel[i]) << "ray " << i;
+        EXPECT_EQ(serialOccluded[i], parallelOccluded[i]) << "ray " << i;
+    }
+    EXPECT_GT(hits, 3000);
 }
 
 }  // namespace

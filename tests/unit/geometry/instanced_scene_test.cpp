@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "renderer/core/error.h"
@@ -119,6 +120,25 @@ TEST(InstancedScene, SingularTransformIsAnErrorNamingTheInstance) {
     // The failed calls left the instance where it was, and committed.
     EXPECT_EQ(scene.worldFromObject(id), translation({}));
     EXPECT_TRUE(scene.intersect({{0, 0, 10}, kDown}, 0, 100));
+}
+
+TEST(InstancedScene, TransformBeyondEmbreesRangeIsAnError) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId box = scene.addPrototype(makeBox());
+    try {
+        scene.addInstance(box, scaleThenTranslate({1e19, 1, 1}, {}), "galaxy");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(
+                      "instance \"galaxy\": transform places the object at coordinates beyond 1e18"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(scene.addInstance(box, translation({0, -5e18, 0}), "far"), Error);
+    Mat4 huge = translation({});
+    huge.m[2][3] = 1e39;  // beyond float
+    EXPECT_THROW(scene.addInstance(box, huge, "overflow"), Error);
 }
 
 TEST(InstancedScene, TinyButRegularScaleIsAccepted) {
@@ -299,6 +319,30 @@ TEST(InstancedScene, MissesReturnNothing) {
     ASSERT_TRUE(inside);
     EXPECT_FLOAT_EQ(inside->t, 10.5f);
     EXPECT_EQ(inside->geometricNormal, Vec3f(0, 0, -1));
+}
+
+TEST(InstancedScene, DegenerateRaysMissInsteadOfReturningNaN) {
+    Device device;
+    InstancedScene scene(device);
+    scene.addInstance(scene.addPrototype(makeBox()), translation({}), "box");
+    scene.commit();
+    const float nan = std::nanf("");
+    // Traceable but hitting nothing.
+    EXPECT_FALSE(scene.intersect({{0, 0, 10}, {0, 0, 0}}, 0, 100));
+    EXPECT_FALSE(scene.intersect({{0, 0, 10}, kDown}, 20, 5));  // empty interval
+    EXPECT_FALSE(scene.occluded({0, 0, 10}, {0, 0, 0}, 100));
+    EXPECT_EQ(scene.invalidRayCount(), 0u);
+    // Untraceable: Embree would abort on these; they miss and are counted instead.
+    EXPECT_FALSE(scene.intersect({{0, 0, 10}, {nan, 0, -1}}, 0, 100));
+    EXPECT_FALSE(scene.intersect({{nan, 0, 10}, kDown}, 0, 100));
+    EXPECT_FALSE(scene.intersect({{0, 0, 1e30f}, kDown}, 0, 1e31f));
+    EXPECT_FALSE(scene.intersect({{0, 0, 10}, kDown}, -1, 100));
+    EXPECT_FALSE(scene.intersect({{0, 0, 10}, kDown}, 0, nan));
+    EXPECT_FALSE(scene.occluded({0, 0, 10}, {nan, nan, nan}, 100));
+    EXPECT_EQ(scene.invalidRayCount(), 6u);
+    // Infinite tMax is fine.
+    EXPECT_TRUE(scene.intersect({{0, 0, 10}, kDown}, 0, std::numeric_limits<float>::infinity()));
+    EXPECT_TRUE(scene.occluded({0, 0, 10}, kDown, std::numeric_limits<float>::infinity()));
 }
 
 TEST(InstancedScene, EmptySceneMissesEverything) {
