@@ -8,4 +8,7 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/diffuse_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/diffuse_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.h
+    ${CMAKE_CURRENT_LIST_DIR}/material.h
+    ${CMAKE_CURRENT_LIST_DIR}/surface_materials.h
+    ${CMAKE_CURRENT_LIST_DIR}/path_tracer.cpp ${CMAKE_CURRENT_LIST_DIR}/path_tracer.h
 )

@@ -9,6 +9,5 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/../scene/transform_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/../scene/material_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/../scene/object_reading.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/../integrator/path_tracer.cpp
 )
 target_link_libraries(versor_renderer PUBLIC TBB::tbb)
