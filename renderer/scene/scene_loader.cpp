@@ -13,7 +13,7 @@ namespace versor {
 
 std::filesystem::path SceneReading::resolve(const std::string& relative) const {
     const std::filesystem::path path(relative);
-    return path.is_absolute() ? path : baseDir / path;
+    return (path.is_absolute() ? path : baseDir / path).lexically_normal();
 }
 
 namespace {

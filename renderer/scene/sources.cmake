@@ -5,5 +5,11 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/json_text.h
     ${CMAKE_CURRENT_LIST_DIR}/nearest_name.cpp ${CMAKE_CURRENT_LIST_DIR}/nearest_name.h
     ${CMAKE_CURRENT_LIST_DIR}/scene_error.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_error.h
+    ${CMAKE_CURRENT_LIST_DIR}/scene.h
+    ${CMAKE_CURRENT_LIST_DIR}/scene_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_loader.h
+    ${CMAKE_CURRENT_LIST_DIR}/scene_reading.h
+    ${CMAKE_CURRENT_LIST_DIR}/transform_reading.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/material_reading.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/object_reading.cpp
 )
 target_link_libraries(versor_renderer PUBLIC nlohmann_json::nlohmann_json)
