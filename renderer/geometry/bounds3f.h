@@ -11,8 +11,10 @@ namespace versor {
 /// The box [lower, upper]; the default box is empty (lower > upper), so growing it by the
 /// first point makes it exactly that point.
 struct Bounds3f {
+    /// The minimum corner.
     Vec3f lower{std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
                 std::numeric_limits<float>::infinity()};
+    /// The maximum corner.
     Vec3f upper{-std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
                 -std::numeric_limits<float>::infinity()};
 

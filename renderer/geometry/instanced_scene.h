@@ -2,8 +2,8 @@
 // instances (a transform each) in a top-level Embree scene that is cheap to rebuild every frame.
 // Animating an object means setInstanceTransform + commit, which rebuilds only the top level
 // (2 ms for 1000 moved instances here); tests and the animation code read prototypeBuildCount()
-// to prove meshes are built once per sequence. The frame loop is Embree's instanced_geometry tutorial: set transforms,
-// rtcCommitGeometry per moved instance, rtcCommitScene on the top level.
+// to prove meshes are built once per sequence. The frame loop is Embree's instanced_geometry
+// tutorial: set transforms, rtcCommitGeometry per moved instance, rtcCommitScene on the top level.
 //
 // Motion blur, later: Ray gains a time in [0, 1]; an instance gains a second kind of transform,
 // a list of keys set with rtcSetGeometryTimeStepCount + rtcSetGeometryTransformQuaternion
@@ -85,8 +85,9 @@ public:
     /// How many prototype BVHs have been built: one per addPrototype, and never more.
     std::size_t prototypeBuildCount() const { return m_prototypeBuildCount; }
 
-    /// Number of prototypes and instances.
+    /// Number of prototypes added.
     std::size_t prototypeCount() const { return m_prototypes.size(); }
+    /// Number of instances added.
     std::size_t instanceCount() const { return m_instances.size(); }
 
     /// A prototype's mesh (e.g. to map material slots of hits).
@@ -95,8 +96,9 @@ public:
     /// The prototype an instance places.
     PrototypeId prototypeOf(InstanceId instance) const;
 
-    /// An instance's current transform and name.
+    /// An instance's current transform (the double-precision one given, not Embree's float copy).
     const Mat4& worldFromObject(InstanceId instance) const;
+    /// The name an instance was added with.
     const std::string& instanceName(InstanceId instance) const;
 
     /// World bounds of the committed scene (empty when it has no instances).

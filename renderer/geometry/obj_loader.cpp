@@ -133,7 +133,10 @@ std::vector<ObjMaterial> readLibraries(const std::filesystem::path& objPath, con
     std::set<std::string> read;
     for (const ObjScan::Library& library : scan.libraries) {
         if (!read.insert(library.name).second) continue;
-        const std::filesystem::path path = objPath.parent_path() / library.name;
+        std::string name = library.name;
+        for (char& c : name)
+            if (c == '\\') c = '/';  // written on Windows
+        const std::filesystem::path path = objPath.parent_path() / name;
         std::vector<ObjMaterial> found;
         try {
             found = readMtl(path, path.string());

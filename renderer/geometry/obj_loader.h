@@ -30,8 +30,9 @@ struct ObjFile {
 /// - Material slots: one per usemtl name, in order of first use, plus a slot named "" for faces
 ///   before the first usemtl. A usemtl name that no mtllib defines only warns (when there are
 ///   libraries): the scene may still bind a material to the slot by name.
-/// - mtllib files are resolved against the OBJ's directory; a missing one is an error at its
-///   mtllib line (a silent default material would change the picture without a word).
+/// - mtllib files (separated by spaces, '\' read as '/') are resolved against the OBJ's
+///   directory; a missing one is an error at its mtllib line (a silent default material would
+///   change the picture without a word).
 /// - Points, lines, groups and smoothing groups are ignored; free-form statements (curv, surf,
 ///   ...) warn once and are ignored.
 ///

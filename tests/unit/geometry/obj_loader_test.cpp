@@ -287,6 +287,16 @@ TEST(ObjLoader, UndefinedMaterialKeepsItsSlotAndWarns) {
         contains(sink.texts()[0], "t.obj:7:8: warning: material \"mystery\" is not defined by any mtllib"));
 }
 
+TEST(ObjLoader, WindowsSeparatorsInMtllibAreSlashes) {
+    ScratchDir dir;
+    std::filesystem::create_directory(dir.write("placeholder", "").parent_path() / "mats");
+    dir.write("mats/m.mtl", "newmtl wood\nKd 0.5 0.4 0.3\n");
+    const ObjFile obj =
+        loadObj(dir.write("t.obj", "mtllib mats\\m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl wood\nf 1 2 3\n"));
+    ASSERT_EQ(obj.materials.size(), 1u);
+    EXPECT_EQ(obj.materials[0].name, "wood");
+}
+
 TEST(ObjLoader, MalformedMtlNamesTheMtlLine) {
     ScratchDir dir;
     dir.write("m.mtl", "newmtl a\nKd 1 1\n");
