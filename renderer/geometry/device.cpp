@@ -88,4 +88,17 @@ void Device::check(std::string_view what) const {
                                       : fmt::format("{}: {}: {}", what, errorName(code), message));
 }
 
+std::string Device::description() const {
+    const auto property = [&](RTCDeviceProperty p) { return rtcGetDeviceProperty(m_device, p); };
+    const char* isa = "sse";
+    if (property(RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED))
+        isa = "avx512";
+    else if (property(RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED))
+        isa = __builtin_cpu_supports("avx2") ? "avx2" : "avx";
+    else if (__builtin_cpu_supports("sse4.2"))
+        isa = "sse4.2";
+    return fmt::format("Embree {}.{}.{}, {}", property(RTC_DEVICE_PROPERTY_VERSION_MAJOR),
+                       property(RTC_DEVICE_PROPERTY_VERSION_MINOR), property(RTC_DEVICE_PROPERTY_VERSION_PATCH), isa);
+}
+
 }  // namespace versor

@@ -40,6 +40,11 @@ public:
     Device(const Device&) = delete;
     Device& operator=(const Device&) = delete;
 
+    /// Embree's version and the instruction set its kernels run with here, e.g.
+    /// "Embree 3.13.5, avx512": the widest native packet Embree reports (16 lanes means its
+    /// AVX-512 kernels, 8 AVX or AVX2 as the CPU has, 4 SSE), recorded in every frame.
+    std::string description() const;
+
     /// The raw handle, for the geometry module's Embree calls only.
     RTCDevice handle() const { return m_device; }
 

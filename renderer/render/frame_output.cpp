@@ -55,7 +55,7 @@ void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Ca
         {"versor:sceneHash", metadata.sceneHash},
         {"versor:seed", std::to_string(metadata.seed)},
         {"versor:threads", stats.threads},
-        {"versor:embreeIsa", metadata.embreeIsa},
+        {"versor:embree", metadata.embree},
         {"frame", metadata.frame},
         {"time", metadata.time},
         {"samplesPerPixel", metadata.samplesPerPixel},

@@ -21,7 +21,8 @@ struct FrameMetadata {
     double time = 0;
     int samplesPerPixel = 0;
     std::uint64_t seed = 0;
-    std::string embreeIsa;
+    /// Embree's version and instruction set (Device::description()).
+    std::string embree;
     FrameStatistics statistics;
 };
 

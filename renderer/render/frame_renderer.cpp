@@ -3,6 +3,9 @@
 #include <chrono>
 #include <mutex>
 
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
 #include "renderer/render/tile_scheduler.h"
 #include "renderer/sampling/pixel_sampler.h"
 
@@ -24,6 +27,10 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     const auto spp = static_cast<std::uint32_t>(options.samplesPerPixel);
 
     const bool complete = runTiles(makeTiles(camera.width(), camera.height(), kTileSize), run, [&](const Tile& tile) {
+        // Denormals flushed to zero, as Embree recommends for speed; set per tile because TBB
+        // may run it on any worker, and always, so every tile computes alike.
+        _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+        _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
         RayCounts tileRays;
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x) {

@@ -30,6 +30,9 @@ std::optional<WrittenFrame> renderStill(const Scene& scene, const SceneRenderCal
     if (!frame) return std::nullopt;
 
     const FrameStatistics& stats = frame->statistics;
+    if (const std::size_t invalid = world.geometry().invalidRayCount(); invalid > 0)
+        warn(fmt::format("{}: {} rays had a NaN or out-of-range origin or direction and were treated as misses",
+                         scene.sourcePath, invalid));
     if (stats.nonFiniteSamples > 0)
         warn(fmt::format("{}: {} samples were not finite (NaN or infinity) and were left out", scene.sourcePath,
                          stats.nonFiniteSamples));
@@ -39,6 +42,7 @@ std::optional<WrittenFrame> renderStill(const Scene& scene, const SceneRenderCal
     metadata.sceneHash = scene.sourceHash;
     metadata.samplesPerPixel = scene.output.samplesPerPixel;
     metadata.seed = scene.render.seed;
+    metadata.embree = world.device().description();
     metadata.statistics = stats;
     writeFrame(scene.output.path, *frame, camera, scene.output, metadata);
     return WrittenFrame{scene.output.path, scene.output.preview ? previewPath(scene.output.path) : "", stats};

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <thread>
 
 #include <embree3/rtcore.h>
@@ -85,6 +87,18 @@ TEST(Device, MovedDeviceKeepsWorking) {
     EXPECT_EQ(first.handle(), nullptr);
     rtcNewGeometry(second.handle(), static_cast<RTCGeometryType>(999));
     EXPECT_THROW(second.check("moved"), EmbreeError);
+}
+
+}  // namespace
+}  // namespace versor
+
+namespace versor {
+namespace {
+
+TEST(Device, DescriptionNamesEmbreesVersionAndInstructionSet) {
+    const Device device;
+    EXPECT_TRUE(std::regex_match(device.description(), std::regex(R"(Embree 3\.13\.\d+, (avx512|avx2|avx|sse4\.2|sse))")))
+        << device.description();
 }
 
 }  // namespace
