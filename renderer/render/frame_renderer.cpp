@@ -11,6 +11,27 @@
 
 namespace versor {
 
+namespace {
+
+// Flushes denormals to zero while it lives, as Embree recommends for speed, and restores the
+// thread's mode after: a tile may run on the caller's own thread, whose other work must not
+// change. Set for every tile, so every tile computes alike.
+class DenormalsFlushedToZero {
+public:
+    DenormalsFlushedToZero() : m_saved(_mm_getcsr()) {
+        _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+        _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+    }
+    ~DenormalsFlushedToZero() { _mm_setcsr(m_saved); }
+    DenormalsFlushedToZero(const DenormalsFlushedToZero&) = delete;
+    DenormalsFlushedToZero& operator=(const DenormalsFlushedToZero&) = delete;
+
+private:
+    unsigned int m_saved;
+};
+
+}  // namespace
+
 std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera& camera,
                                          const FrameRenderOptions& options) {
     const auto start = std::chrono::steady_clock::now();
@@ -27,10 +48,7 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     const auto spp = static_cast<std::uint32_t>(options.samplesPerPixel);
 
     const bool complete = runTiles(makeTiles(camera.width(), camera.height(), kTileSize), run, [&](const Tile& tile) {
-        // Denormals flushed to zero, as Embree recommends for speed; set per tile because TBB
-        // may run it on any worker, and always, so every tile computes alike.
-        _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-        _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+        const DenormalsFlushedToZero flushed;
         RayCounts tileRays;
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <xmmintrin.h>
+
 #include "tests/unit/render/render_test_support.h"
 
 namespace versor {
@@ -99,6 +101,15 @@ TEST(RenderDeterminism, OneAndTwoThreadsGiveBitIdenticalImages) {
       "environment": {"color": [0.1, 0.1, 0.2]}
     })");
     EXPECT_EQ(renderImage(scene, 1), renderImage(scene, 2));
+}
+
+TEST(RenderDeterminism, RenderingLeavesTheCallersFloatingPointModeAlone) {
+    // Tiles flush denormals to zero; the calling thread runs tiles too and must get its own
+    // mode back, or later arithmetic in the program would silently change.
+    const unsigned int before = _mm_getcsr();
+    test::renderImage(sceneFromJson(R"({"camera": {}, "film": {"resolution": [8, 8], "spp": 1},
+      "materials": {"m": {"type": "diffuse"}}, "objects": [{"shape": "box", "material": "m"}]})"), 1);
+    EXPECT_EQ(_mm_getcsr(), before);
 }
 
 }  // namespace
