@@ -1,0 +1,53 @@
+# End-to-end tests of the `versor` executable: bash scripts that run it as a user does and check
+# its exit status, its messages and the files it leaves (see lib.sh). Every test works in its
+# own temporary folder. Labels: `cli` for all of them; `slow` for the example-scene renders,
+# which CI skips (ctest -LE slow).
+find_program(VERSOR_BASH bash)
+find_program(VERSOR_OIIOTOOL oiiotool)
+if(NOT VERSOR_BASH OR NOT VERSOR_OIIOTOOL)
+    message(WARNING "bash or oiiotool (openimageio-tools) not found: the command-line tests are skipped")
+    return()
+endif()
+
+# versor_cli_test(<name> <script> [args...]): runs tests/cli/<script>.sh VERSOR_EXE args...
+function(versor_cli_test name script)
+    add_test(NAME cli.${name}
+             COMMAND ${VERSOR_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:versor> ${ARGN})
+    # Generous: each takes a second or two, but the machine may be busy.
+    set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 60)
+endfunction()
+
+foreach(kind syntax_error unknown_key missing_material missing_obj missing_environment_map)
+    versor_cli_test(bad_scene.${kind} bad_scene ${kind})
+endforeach()
+
+# name and argument: zero, missing and signed sides, a third side, a space, six digits, nothing.
+set(bad_options
+    resolution_zero_width --resolution=0x5
+    resolution_zero_height --resolution=5x0
+    resolution_one_number --resolution=12
+    resolution_no_height --resolution=8x
+    resolution_negative --resolution=-4x4
+    resolution_three_sides --resolution=8x4x2
+    resolution_fraction --resolution=8x4.5
+    "resolution_leading_space" "--resolution= 8x4"
+    resolution_six_digits --resolution=100000x1
+    resolution_empty --resolution=
+    spp_zero --spp=0
+    spp_word --spp=two
+    threads_negative --threads=-1
+    max_depth_negative --max-depth=-1
+    seed_word --seed=banana)
+while(bad_options)
+    list(POP_FRONT bad_options name argument)
+    versor_cli_test(bad_option.${name} bad_option "${argument}")
+endwhile()
+
+versor_cli_test(overrides_reach_the_frame overrides)
+versor_cli_test(thread_count_does_not_change_the_image threads)
+versor_cli_test(interrupt_leaves_nothing interrupt)
+versor_cli_test(output_paths output_paths)
+
+# Every example scene under scenes/ loads and renders at tiny settings.
+versor_cli_test(example_scenes_render example_scenes ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(cli.example_scenes_render PROPERTIES LABELS "cli;slow" TIMEOUT 300)

@@ -1,0 +1,66 @@
+# A scene that cannot be loaded is an error (exit 1) that names the file, the line and the JSON
+# path and quotes the line under a caret, and nothing is written: not the -o path, not its
+# folder's content, not the default output folder.
+# Usage: bad_scene.sh VERSOR_EXE KIND, KIND one of the cases below.
+source "$(dirname "$0")/lib.sh"
+KIND=${2:?usage: $0 VERSOR_EXE KIND}
+
+mkdir scene out
+# Line 1-2 and the last lines are the same in every case; the defect sits on line 3, 5 or 6.
+first_lines='{
+  "camera": { "position": [0, 1, 4], "look_at": [0, 0.5, 0], "fov": 40 },'
+last_lines='  "environment": { "color": [0.5, 0.5, 0.5] }
+}'
+case "$KIND" in
+    syntax_error)  # a missing comma between two members
+        printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8] "spp": 1 },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "shape": "sphere", "material": "white" } ],' "$last_lines" >scene/scene.json
+        where='scene/scene\.json:3:[0-9]+: error: '
+        what="is a ',' missing before it?" ;;
+    unknown_key)  # a misspelt key, with the suggestion of the right one
+        printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8], "sppp": 1 },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "shape": "sphere", "material": "white" } ],' "$last_lines" >scene/scene.json
+        where='scene/scene\.json:3:[0-9]+: error: /film/sppp: '
+        what='did you mean "spp"?' ;;
+    missing_material)  # an object names a material the scene does not define
+        printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8], "spp": 1 },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "shape": "sphere", "material": "gold" } ],' "$last_lines" >scene/scene.json
+        where='scene/scene\.json:5:[0-9]+: error: /objects/0/material: '
+        what='material "gold" does not exist' ;;
+    missing_obj)  # an object's OBJ file does not exist
+        printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8], "spp": 1 },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "mesh": "meshes/absent.obj", "material": "white" } ],' "$last_lines" >scene/scene.json
+        where='scene/scene\.json:5:[0-9]+: error: /objects/0/mesh: '
+        what='meshes/absent.obj' ;;
+    missing_environment_map)  # the environment image does not exist
+        printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8], "spp": 1 },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "shape": "sphere", "material": "white" } ],' \
+            '  "environment": { "map": "sky/absent.exr" }' '}' >scene/scene.json
+        where='scene/scene\.json:6:[0-9]+: error: /environment/map: '
+        what='sky/absent.exr' ;;
+    *) fail "unknown case $KIND" ;;
+esac
+
+# With an explicit output path.
+run_versor render scene/scene.json -o out/frame.exr
+expect_status 1
+expect_stderr_matches "^$where"
+expect_stderr_contains "$what"
+# The offending line is quoted, with a caret under the place.
+line=$(grep -oE "^$where" "$STDERR_FILE" | head -1 | cut -d: -f2)
+expect_stderr_contains "$(sed -n "${line}p" scene/scene.json)"
+expect_stderr_matches '^ +\| +\^$'
+expect_empty_dir out
+[[ ! -e out/frame.exr ]] || fail "out/frame.exr was written"
+
+# With the scene's default output (renders/<scene name>.exr): no folder appears either.
+run_versor render scene/scene.json -q
+expect_status 1
+expect_stderr_matches "^$where"
+expect_dir_holds . .stderr .stdout out scene
+expect_dir_holds scene scene.json

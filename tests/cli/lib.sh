@@ -1,0 +1,105 @@
+# Shared by the end-to-end tests of the `versor` executable (sourced, not run). Each test runs
+# as `bash <test>.sh VERSOR_EXE`, works only in a fresh temporary folder that is removed on exit
+# (so a failing test leaves no litter in the source tree or the build folder), and fails with a
+# message that says what was expected and what was found.
+set -euo pipefail
+
+VERSOR=${1:?usage: $0 PATH_TO_VERSOR_EXECUTABLE}
+VERSOR=$(realpath "$VERSOR")
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/versor-cli.XXXXXX")
+# chmod first: a test may leave a read-only folder behind, which rm -rf cannot empty.
+trap 'chmod -R u+rwX "$WORK" 2>/dev/null; rm -rf "$WORK"' EXIT
+cd "$WORK"
+
+STATUS=0
+STDERR_FILE="$WORK/.stderr"
+
+fail() {
+    echo "FAIL: $*" >&2
+    if [[ -s "$STDERR_FILE" ]]; then
+        echo "--- versor's stderr:" >&2
+        cat "$STDERR_FILE" >&2
+    fi
+    exit 1
+}
+
+# Runs versor with the given arguments; its exit status goes to STATUS, its stderr to
+# STDERR_FILE, and neither stops the test (set -e would).
+run_versor() {
+    set +e
+    "$VERSOR" "$@" >"$WORK/.stdout" 2>"$STDERR_FILE"
+    STATUS=$?
+    set -e
+}
+
+expect_status() {
+    local want
+    for want in "$@"; do [[ "$STATUS" == "$want" ]] && return 0; done
+    fail "expected exit status $*, found $STATUS"
+}
+
+expect_stderr_contains() {
+    grep -qF -- "$1" "$STDERR_FILE" || fail "expected stderr to contain \"$1\""
+}
+
+# stderr has a line matching the extended regular expression.
+expect_stderr_matches() {
+    grep -qE -- "$1" "$STDERR_FILE" || fail "expected a line of stderr to match /$1/"
+}
+
+# The folder exists and holds nothing, not even a hidden temporary file.
+expect_empty_dir() {
+    [[ -d "$1" ]] || fail "expected folder $1 to exist"
+    local listing
+    listing=$(ls -A "$1")
+    [[ -z "$listing" ]] || fail "expected folder $1 to be empty, found: $listing"
+}
+
+# The folder holds exactly the given names (hidden files included), in any order.
+expect_dir_holds() {
+    local dir=$1
+    shift
+    local found want
+    found=$(ls -A "$dir" | sort | tr '\n' ' ')
+    want=$(printf '%s\n' "$@" | sort | tr '\n' ' ')
+    [[ "$found" == "$want" ]] || fail "expected $dir to hold exactly: $want; found: $found"
+}
+
+# Prints the value of one header attribute from the text `oiiotool --info -v` wrote (strings
+# keep their quotes).
+attribute_of() {
+    sed -n "s/^    $2: //p" <<<"$1"
+}
+
+# Copies an OpenEXR file to a second path with the value of one header attribute set to zero
+# bytes, so that two files that differ only in that attribute compare equal with cmp. An
+# attribute is stored as name NUL, type name NUL, a 4-byte size, then the value.
+exr_blank_attribute() {
+    local src=$1 dst=$2 name=$3 type=$4
+    local found offset size
+    [[ "$dst" == "$src" ]] || cp "$src" "$dst"
+    found=$(grep -obaF -- "$name" "$dst" | head -1 | cut -d: -f1)
+    [[ -n "$found" ]] || fail "$src has no attribute $name"
+    offset=$((found + ${#name} + 1 + ${#type} + 1))
+    size=$(od -An -tu4 -j "$offset" -N 4 --endian=little "$dst" | tr -d ' ')
+    [[ "$size" -gt 0 && "$size" -le 64 ]] || fail "$src: attribute $name has an unexpected size \"$size\""
+    head -c "$size" /dev/zero | dd of="$dst" bs=1 seek=$((offset + 4)) conv=notrunc status=none
+}
+
+# A small, fast scene: a diffuse sphere on a floor under a grey sky, at 16x16 and 4 spp, so
+# that any override on the command line shows in the output. Written to the path given.
+write_small_scene() {
+    cat >"$1" <<'JSON'
+{
+  "camera": { "position": [0, 1, 4], "look_at": [0, 0.5, 0], "fov": 40 },
+  "film": { "resolution": [16, 16], "spp": 4 },
+  "render": { "seed": 1, "max_depth": 4 },
+  "materials": { "white": { "type": "diffuse", "albedo": [0.7, 0.7, 0.7] } },
+  "objects": [
+    { "name": "floor", "shape": "rectangle", "material": "white", "scale": 8 },
+    { "name": "ball", "shape": "sphere", "material": "white", "translation": [0, 0.5, 0], "scale": 0.5 }
+  ],
+  "environment": { "color": [0.5, 0.6, 0.7] }
+}
+JSON
+}
