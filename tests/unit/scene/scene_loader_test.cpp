@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "renderer/core/warnings.h"
@@ -226,6 +228,24 @@ TEST(SceneLoader, ShapeWithoutMaterialIsAnError) {
     const SceneError error = loadError(sceneWith(R"([{"shape": "sphere"}])"));
     EXPECT_EQ(error.pointer(), "/objects/0");
     EXPECT_NE(error.message().find("no material"), std::string::npos) << error.what();
+}
+
+}  // namespace
+}  // namespace versor
+
+namespace versor {
+namespace {
+
+// The format reference's complete example must stay a scene that loads.
+TEST(SceneLoader, TheReferenceExampleLoads) {
+    std::ifstream file(std::string(VERSOR_SOURCE_DIR) + "/scenes/README.md");
+    const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    const std::size_t begin = text.find("```json\n");
+    ASSERT_NE(begin, std::string::npos);
+    const std::size_t end = text.find("```", begin + 8);
+    const Scene scene = loadSceneFromString(text.substr(begin + 8, end - begin - 8), "scenes/README.md", kDataDir);
+    EXPECT_EQ(scene.objects.size(), 4u);
+    EXPECT_EQ(scene.materials.size(), 4u);
 }
 
 }  // namespace
