@@ -118,13 +118,15 @@ void benchmarkScene(Scene scene, const std::string& label, const Options& option
                options.threads, world.device().description());
     std::fflush(stdout);
 
-    std::vector<double> seconds;
+    std::vector<double> seconds, cpuSeconds;
     FrameStatistics stats;
     for (int i = 0; i < options.renders; ++i) {
+        const double cpuStart = processCpuSeconds();
         stats = renderOnce(world, camera, frame);
+        cpuSeconds.push_back(processCpuSeconds() - cpuStart);
         seconds.push_back(stats.renderSeconds);
     }
-    const double renderSeconds = median(seconds);
+    const double renderSeconds = median(seconds), renderCpuSeconds = median(cpuSeconds);
 
     RecordingPlan plan;
     plan.closestStride = strideFor(stats.rays.closest, options, plan.blockSize);
@@ -159,6 +161,13 @@ void benchmarkScene(Scene scene, const std::string& label, const Options& option
                "(blocks of {}); replayed answers differing from the render's: {} closest, {} shadow\n",
                options.passes, recorded.closest.size(), recorded.closestSeen, recorded.shadow.size(),
                recorded.shadowSeen, plan.blockSize, closest.mismatches, shadow.mismatches);
+    // The same ratios in CPU time: the share of the render's CPU time raw Embree would need for
+    // the frame's rays. Wall-time ratios swing when other processes share the cores; these less.
+    const double cpuClosest = nClosest * closest.medianCpuSeconds / double(closest.rays);
+    const double cpuShadow = nShadow * shadow.medianCpuSeconds / double(shadow.rays);
+    fmt::print("  ratio in CPU time (render {:.2f} CPU s): closest {:.3f}, shadow {:.3f}, all {:.3f}\n",
+               renderCpuSeconds, cpuClosest / renderCpuSeconds, cpuShadow / renderCpuSeconds,
+               (cpuClosest + cpuShadow) / renderCpuSeconds);
     fmt::print("  recording hooks when not recording: {:+.1f}% per closest ray, {:+.1f}% per shadow ray "
                "(replay through the hooks vs. direct)\n\n",
                100.0 * (closestHook.medianSeconds / closest.medianSeconds - 1.0),

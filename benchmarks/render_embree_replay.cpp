@@ -4,6 +4,7 @@
 #include <atomic>
 #include <bit>
 #include <chrono>
+#include <ctime>
 
 #include <pmmintrin.h>
 #include <tbb/blocked_range.h>
@@ -92,6 +93,11 @@ std::size_t runPass(tbb::task_arena& arena, std::span<const Record> records, boo
     return mismatches.load();
 }
 
+double medianOf(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    return values.empty() ? 0.0 : values[values.size() / 2];
+}
+
 template <class Record, class Trace>
 ReplayTiming replay(std::span<const Record> records, int threads, int passes, Trace trace) {
     tbb::task_arena arena(threads);
@@ -99,17 +105,24 @@ ReplayTiming replay(std::span<const Record> records, int threads, int passes, Tr
     timing.rays = records.size();
     timing.mismatches = runPass(arena, records, true, trace);
     for (int pass = 0; pass < passes; ++pass) {
+        const double cpuStart = processCpuSeconds();
         const auto start = std::chrono::steady_clock::now();
         runPass(arena, records, false, trace);
         timing.passSeconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        timing.passCpuSeconds.push_back(processCpuSeconds() - cpuStart);
     }
-    std::vector<double> sorted = timing.passSeconds;
-    std::sort(sorted.begin(), sorted.end());
-    timing.medianSeconds = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
+    timing.medianSeconds = medianOf(timing.passSeconds);
+    timing.medianCpuSeconds = medianOf(timing.passCpuSeconds);
     return timing;
 }
 
 }  // namespace
+
+double processCpuSeconds() {
+    timespec now{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+    return double(now.tv_sec) + 1e-9 * double(now.tv_nsec);
+}
 
 ReplayTiming replayClosest(RTCScene scene, std::span<const ClosestRayRecord> records, int threads, int passes,
                            ReplayEntry entry) {

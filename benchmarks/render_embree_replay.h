@@ -21,6 +21,9 @@ enum class ReplayEntry {
     Hook,
 };
 
+/// CPU seconds used by every thread of this process so far (CLOCK_PROCESS_CPUTIME_ID).
+double processCpuSeconds();
+
 struct ReplayTiming {
     /// Rays per pass.
     std::size_t rays = 0;
@@ -28,6 +31,11 @@ struct ReplayTiming {
     std::vector<double> passSeconds;
     /// Median of passSeconds.
     double medianSeconds = 0;
+    /// Process CPU seconds (all threads) of each timed pass: unlike wall time, not inflated when
+    /// other processes take the cores.
+    std::vector<double> passCpuSeconds;
+    /// Median of passCpuSeconds.
+    double medianCpuSeconds = 0;
     /// Rays whose answer differed from the recorded one (hit distance bits, geometry, primitive,
     /// instance; or occlusion): 0 unless the replay does not trace what the render traced.
     std::size_t mismatches = 0;
