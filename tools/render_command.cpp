@@ -18,10 +18,13 @@ namespace {
 
 // "WxH" as two positive integers.
 std::pair<int, int> parseResolution(const std::string& text) {
+    // The same limit as the scene file's film.resolution.
+    constexpr int kMaxSide = 65536;
     static const std::regex pattern(R"(([1-9][0-9]{0,4})[xX]([1-9][0-9]{0,4}))");
     std::smatch match;
-    if (!std::regex_match(text, match, pattern))
-        throw Error(fmt::format("--resolution: expected WIDTHxHEIGHT such as 640x480, found \"{}\"", text));
+    if (!std::regex_match(text, match, pattern) || std::stoi(match[1]) > kMaxSide || std::stoi(match[2]) > kMaxSide)
+        throw Error(fmt::format("--resolution: expected WIDTHxHEIGHT such as 640x480, each side 1 to {}, found \"{}\"",
+                                kMaxSide, text));
     return {std::stoi(match[1]), std::stoi(match[2])};
 }
 
@@ -49,7 +52,7 @@ CLI::App* RenderCommand::attach(CLI::App& app) {
     sub->add_option("--max-depth", maxDepth, "Bounces after the first hit (0 = direct light only)")
         ->check(CLI::Range(0, 1024));
     sub->add_option("-o,--output", output, "Output EXR path (relative to the current folder)");
-    sub->add_flag("-q,--quiet", quiet, "No progress or summary on stderr");
+    sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings and errors");
     return sub;
 }
 
@@ -78,8 +81,9 @@ int RenderCommand::run() const {
                    millions(double(s.samples) / seconds), millions(double(s.rays.closest + s.rays.shadow) / seconds),
                    millions(double(s.rays.closest) / seconds), millions(double(s.rays.shadow) / seconds));
     }
-    fmt::print(stderr, "versor: wrote {}{}\n", written->exrPath,
-               written->previewPath.empty() ? "" : " and " + written->previewPath);
+    if (!quiet)
+        fmt::print(stderr, "versor: wrote {}{}\n", written->exrPath,
+                   written->previewPath.empty() ? "" : " and " + written->previewPath);
     return 0;
 }
 

@@ -32,6 +32,7 @@ set(bad_options
     resolution_fraction --resolution=8x4.5
     "resolution_leading_space" "--resolution= 8x4"
     resolution_six_digits --resolution=100000x1
+    resolution_beyond_the_scene_limit --resolution=70000x1
     resolution_empty --resolution=
     spp_zero --spp=0
     spp_word --spp=two
