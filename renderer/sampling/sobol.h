@@ -15,16 +15,41 @@ struct SobolPoint {
     std::uint32_t x = 0, y = 0;
 };
 
+namespace sobol_detail {
+
+// Dimension 1's generator matrix applied one byte of the index at a time: table[b][byte] is the
+// XOR of the matrix columns that the set bits of `byte` select when it is byte b of the index.
+// Four lookups replace a loop over up to 32 bits (the shuffled indices the sampler passes have
+// random high bits, so the loop would usually run all 32 times).
+struct Dimension1Tables {
+    std::uint32_t table[4][256] = {};
+};
+
+constexpr Dimension1Tables makeDimension1Tables() {
+    Dimension1Tables tables;
+    std::uint32_t columns[32] = {};
+    std::uint32_t v = 0x80000000u;
+    for (int k = 0; k < 32; ++k, v ^= v >> 1) columns[k] = v;
+    for (int b = 0; b < 4; ++b)
+        for (int byte = 0; byte < 256; ++byte)
+            for (int bit = 0; bit < 8; ++bit)
+                if (byte & (1 << bit)) tables.table[b][byte] ^= columns[8 * b + bit];
+    return tables;
+}
+
+inline constexpr Dimension1Tables kDimension1 = makeDimension1Tables();
+
+}  // namespace sobol_detail
+
 /// Sobol point `index` of dimensions 0 and 1. Dimension 0's generator matrix is the identity
 /// reversed (the van der Corput sequence, a bit reversal); dimension 1's (primitive polynomial
 /// x + 1) is the Pascal matrix mod 2, whose columns follow v_{k+1} = v_k ^ (v_k >> 1) from
 /// v_0 = 2^31.
 constexpr SobolPoint sobol02(std::uint32_t index) {
-    const std::uint32_t x = reverseBits32(index);
-    std::uint32_t y = 0;
-    for (std::uint32_t v = 0x80000000u; index != 0; index >>= 1, v ^= v >> 1)
-        if (index & 1u) y ^= v;
-    return {x, y};
+    const auto& t = sobol_detail::kDimension1.table;
+    const std::uint32_t y = t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^
+                            t[3][index >> 24];
+    return {reverseBits32(index), y};
 }
 
 /// Maps a 32-bit fixed-point fraction to a float in [0, 1): the top 24 bits are exactly

@@ -35,6 +35,23 @@ TEST(Sobol, FirstPointsMatchTheKnownSequence) {
     }
 }
 
+TEST(Sobol, ByteTablesEqualTheGeneratorMatrixForEveryIndexBit) {
+    // The definition, one matrix column per set index bit, against the tables, over indices
+    // whose high bytes are set (the sampler's shuffled indices are).
+    const auto reference = [](std::uint32_t index) {
+        std::uint32_t y = 0;
+        for (std::uint32_t v = 0x80000000u; index != 0; index >>= 1, v ^= v >> 1)
+            if (index & 1u) y ^= v;
+        return y;
+    };
+    std::mt19937 random(7);
+    for (int i = 0; i < 100000; ++i) {
+        const std::uint32_t index = random();
+        ASSERT_EQ(sobol02(index).y, reference(index)) << index;
+    }
+    for (int bit = 0; bit < 32; ++bit) EXPECT_EQ(sobol02(1u << bit).y, reference(1u << bit)) << bit;
+}
+
 TEST(Sobol, EveryAlignedBlockIsAZeroNet) {
     for (int k : {4, 8, 10}) {
         for (std::uint32_t block : {0u, 1u, 7u, 12345u}) {
