@@ -18,13 +18,11 @@ namespace {
 
 // "WxH" as two positive integers.
 std::pair<int, int> parseResolution(const std::string& text) {
-    // The same limit as the scene file's film.resolution.
-    constexpr int kMaxSide = 65536;
     static const std::regex pattern(R"(([1-9][0-9]{0,4})[xX]([1-9][0-9]{0,4}))");
     std::smatch match;
-    if (!std::regex_match(text, match, pattern) || std::stoi(match[1]) > kMaxSide || std::stoi(match[2]) > kMaxSide)
+    if (!std::regex_match(text, match, pattern) || std::stoi(match[1]) > kMaxImageSide || std::stoi(match[2]) > kMaxImageSide)
         throw Error(fmt::format("--resolution: expected WIDTHxHEIGHT such as 640x480, each side 1 to {}, found \"{}\"",
-                                kMaxSide, text));
+                                kMaxImageSide, text));
     return {std::stoi(match[1]), std::stoi(match[2])};
 }
 

@@ -13,17 +13,21 @@ Camera makeCamera(const Scene& scene) {
                   scene.output.height, scene.camera.lens);
 }
 
+FrameRenderOptions frameOptions(const Scene& scene) {
+    FrameRenderOptions options;
+    options.samplesPerPixel = scene.output.samplesPerPixel;
+    options.seed = scene.render.seed;
+    options.threads = scene.render.threads;
+    options.pathTracer = {scene.render.maxDepth, scene.render.russianRouletteStartDepth};
+    options.aovs = scene.output.aovs;
+    return options;
+}
+
 std::optional<WrittenFrame> renderStill(const Scene& scene, const SceneRenderCallbacks& callbacks) {
     const RenderWorld world(scene);
     const Camera camera = makeCamera(scene);
 
-    FrameRenderOptions options;
-    options.samplesPerPixel = scene.output.samplesPerPixel;
-    options.seed = scene.render.seed;
-    options.frame = 0;
-    options.threads = scene.render.threads;
-    options.pathTracer = {scene.render.maxDepth, scene.render.russianRouletteStartDepth};
-    options.aovs = scene.output.aovs;
+    FrameRenderOptions options = frameOptions(scene);
     options.cancel = callbacks.cancel;
     options.progress = callbacks.progress;
     std::optional<RenderedFrame> frame = renderFrame(world, camera, options);

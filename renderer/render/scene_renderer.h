@@ -30,6 +30,10 @@ struct WrittenFrame {
 /// The camera the scene describes, at the scene's output resolution.
 Camera makeCamera(const Scene& scene);
 
+/// The scene's sampling, path and AOV settings as options for renderFrame (frame 0, no
+/// callbacks).
+FrameRenderOptions frameOptions(const Scene& scene);
+
 /// Renders the scene's still frame and writes it to scene.output.path. Returns nothing when
 /// cancelled (and writes nothing). Throws versor::Error (IoError, EmbreeError).
 std::optional<WrittenFrame> renderStill(const Scene& scene, const SceneRenderCallbacks& callbacks = {});

@@ -12,7 +12,6 @@
 #include "renderer/geometry/triangle_mesh.h"
 #include "renderer/image/exr_writer.h"
 #include "renderer/image/image.h"
-#include "renderer/image/texture.h"
 #include "renderer/integrator/camera.h"
 #include "renderer/integrator/material.h"
 #include "renderer/math/quaternion.h"
@@ -48,6 +47,9 @@ struct CameraSettings {
     double verticalFovDegrees = 40.0;
     ThinLens lens;
 };
+
+/// The largest image side a scene or the command line may ask for.
+inline constexpr int kMaxImageSide = 65536;
 
 struct OutputSettings {
     int width = 640;

@@ -58,10 +58,9 @@ void readCamera(Scene& scene, const JsonNode& node) {
 void readFilm(Scene& scene, const JsonNode& node) {
     node.allowKeys({"resolution", "spp"});
     if (const auto resolution = node.optional("resolution")) {
-        const auto size = resolution->numbers<2>("a resolution [width, height] of 2 integers");
-        for (std::size_t i = 0; i < 2; ++i) resolution->element(i).integer<int>(1, 65536);
-        scene.output.width = static_cast<int>(size[0]);
-        scene.output.height = static_cast<int>(size[1]);
+        resolution->numbers<2>("a resolution [width, height] of 2 integers");  // shape first, then each side
+        scene.output.width = resolution->element(0).integer<int>(1, kMaxImageSide);
+        scene.output.height = resolution->element(1).integer<int>(1, kMaxImageSide);
     }
     if (const auto spp = node.optional("spp")) scene.output.samplesPerPixel = spp->integer<int>(1, 1 << 24);
 }

@@ -19,12 +19,8 @@ inline Scene sceneFromJson(const std::string& json) {
 /// The frame of `scene`, rendered with `threads` workers.
 inline Image renderImage(const Scene& scene, int threads = 0) {
     const RenderWorld world(scene);
-    FrameRenderOptions options;
-    options.samplesPerPixel = scene.output.samplesPerPixel;
-    options.seed = scene.render.seed;
+    FrameRenderOptions options = frameOptions(scene);
     options.threads = threads;
-    options.pathTracer = {scene.render.maxDepth, scene.render.russianRouletteStartDepth};
-    options.aovs = scene.output.aovs;
     return renderFrame(world, makeCamera(scene), options)->film.toImage();
 }
 
