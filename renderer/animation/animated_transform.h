@@ -1,0 +1,43 @@
+// An object's (or the camera's) transform over the frames: a translation, a rotation and a
+// scale track, evaluated separately and multiplied as T * R * S. Also the resampling of that
+// motion onto the uniform time steps Embree's motion blur takes.
+#pragma once
+
+#include <vector>
+
+#include "renderer/animation/rotation_track.h"
+#include "renderer/animation/vector_track.h"
+#include "renderer/math/trs_transform.h"
+
+namespace versor {
+
+struct AnimatedTransform {
+    VectorTrack translation{Vec3{0, 0, 0}};
+    RotationTrack rotation;
+    VectorTrack scale{Vec3{1, 1, 1}};
+
+    /// A transform that never changes.
+    static AnimatedTransform constant(const TrsTransform& transform);
+
+    /// The parts at `frame` (fractional frames are in-between times, e.g. inside a shutter).
+    TrsTransform at(double frame) const;
+
+    /// True when no track changes over the frames.
+    bool isConstant() const;
+};
+
+/// The most a rotation may turn between two consecutive motion-blur time steps. Embree slerps
+/// the rotation between steps, so steps must be well under 180 degrees apart for its short
+/// arc to be ours; at 15 degrees the transform between steps also stays within 1% of the
+/// track's own curve for squad, nlerp and Euler tracks.
+inline constexpr double kMaxMotionStepDegrees = 15.0;
+
+/// Embree's limit on time steps per geometry.
+inline constexpr int kMaxMotionSteps = 129;
+
+/// The transform at N uniform times from frame `open` to frame `close` (open < close, both
+/// finite; N >= 2): the fewest steps so that no step turns more than kMaxMotionStepDegrees,
+/// capped at kMaxMotionSteps. A constant transform gives 2 equal steps.
+std::vector<TrsTransform> motionSteps(const AnimatedTransform& transform, double open, double close);
+
+}  // namespace versor

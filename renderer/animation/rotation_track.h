@@ -1,0 +1,82 @@
+// A keyed rotation as a function of the frame. This is where Versor's orientations move: keys
+// are unit quaternions at frames, interpolated by slerp (the default), nlerp, squad, step or
+// by interpolating Euler angles, held constant before the first key and after the last.
+//
+// Signs: q and -q are one rotation, but interpolating from q1 to q2 or to -q2 takes opposite
+// arcs. On construction each key is flipped onto the hemisphere of the one before it
+// (q[i] . q[i-1] >= 0), so a user's choice of sign never makes an object turn the long way;
+// with RotationPath::Long (slerp only) every segment deliberately takes the long arc instead.
+// Every value returned is unit length.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "renderer/math/euler_angles.h"
+#include "renderer/math/quaternion.h"
+#include "renderer/math/quaternion_interpolation.h"
+
+namespace versor {
+
+/// How a RotationTrack moves between two keys.
+enum class RotationInterpolation {
+    Slerp,  ///< constant angular speed along the great arc (quaternion_interpolation.h)
+    Nlerp,  ///< the same arc, normalized linear blend: faster mid-segment than at the keys
+    Squad,  ///< Shoemake's squad: smooth (C1) through all keys, not constant speed
+    Step,   ///< holds each key's rotation until the next key's frame
+    Euler,  ///< linear blend of the keys' Euler angles: uneven speed, and gimbal lock
+};
+
+/// The Euler sequence an Euler-interpolated track blends angles in.
+struct EulerSequence {
+    EulerOrder order = EulerOrder::XYZ;
+    EulerConvention convention = EulerConvention::Extrinsic;
+};
+
+/// A rotation at one frame.
+struct RotationKey {
+    double frame = 0;
+    /// Unit length.
+    Quaternion rotation = Quaternion::identity();
+    /// The key's Euler angles in radians when the user wrote it as Euler angles in the track's
+    /// sequence; an Euler track blends these as written (so 0 to 360 degrees is a full turn).
+    /// Otherwise an Euler track derives them from `rotation`, each angle unwrapped to within pi
+    /// of the previous key's.
+    std::optional<EulerAngles> eulerRadians;
+};
+
+/// A rotation over the frames.
+class RotationTrack {
+public:
+    /// A rotation that never changes.
+    explicit RotationTrack(const Quaternion& constant = Quaternion::identity());
+    /// Keys with strictly increasing, finite frames and unit rotations, at least one (the loader
+    /// checks this first and reports it with the key's place in the file; here it is a
+    /// std::invalid_argument, a bug, as is RotationPath::Long with anything but Slerp).
+    RotationTrack(std::vector<RotationKey> keys, RotationInterpolation interpolation,
+                  RotationPath path = RotationPath::Shortest, EulerSequence euler = {});
+
+    /// The rotation at `frame` (any finite number; clamped to the keyed range), unit length.
+    Quaternion at(double frame) const;
+
+    /// True when the rotation is the same at every frame.
+    bool isConstant() const;
+
+    /// The keys after sign chaining.
+    std::span<const RotationKey> keys() const { return m_keys; }
+    RotationInterpolation interpolation() const { return m_interpolation; }
+    RotationPath path() const { return m_path; }
+
+private:
+    std::vector<RotationKey> m_keys;
+    RotationInterpolation m_interpolation = RotationInterpolation::Slerp;
+    RotationPath m_path = RotationPath::Shortest;
+    EulerSequence m_euler;
+    // Precomputed for Squad: control points of the chained keys.
+    SquadKeys m_squad;
+    // Precomputed for Euler: each key's angles in radians, unwrapped.
+    std::vector<EulerAngles> m_eulerRadians;
+};
+
+}  // namespace versor

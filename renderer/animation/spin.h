@@ -1,0 +1,41 @@
+// Turntables: a spin of any number of turns about a fixed axis, expanded into slerp keys. A
+// single slerp cannot express it (the rotations for 0 and 360 degrees are one rotation, and
+// slerp never turns more than 180 degrees between two keys), so the spin is cut into equal
+// segments of at most kMaxSpinKeyDegrees, over which slerp turns at exactly the spin's speed.
+#pragma once
+
+#include <vector>
+
+#include "renderer/animation/rotation_track.h"
+#include "renderer/math/quaternion.h"
+#include "renderer/math/vec3.h"
+
+namespace versor {
+
+/// The widest turn between two keys of an expanded spin: well under 180 so the short arc is
+/// unambiguous even after rounding.
+inline constexpr double kMaxSpinKeyDegrees = 120.0;
+
+/// A turn by `degrees` (any sign, any size; 360 per turn) about `axis` (world space, through
+/// the object's origin, right-handed), after the object's base rotation.
+///
+/// The loop rule: with `loop` (the default), the turn is complete at endFrame + 1, not at
+/// endFrame, so frames startFrame..endFrame show `degrees` in equal steps and the frame after
+/// the last would repeat the first: a looping turntable has no doubled image at its seam.
+/// Without `loop`, the turn is complete exactly at endFrame.
+struct Spin {
+    Vec3 axis{0, 1, 0};
+    double degrees = 360.0;
+    double startFrame = 0;
+    double endFrame = 0;
+    bool loop = true;
+};
+
+/// The keys of `spin` applied after `base`: the rotation at frame f is
+/// qAxis(degrees * s(f)) * base, s going linearly from 0 at startFrame to 1 when the turn is
+/// complete; consecutive keys are equally spaced and at most kMaxSpinKeyDegrees apart. A zero
+/// axis, non-finite numbers or endFrame < startFrame (endFrame <= startFrame without loop) is
+/// a std::invalid_argument (the loader reports them first, with their place in the file).
+std::vector<RotationKey> spinKeys(const Spin& spin, const Quaternion& base);
+
+}  // namespace versor

@@ -1,0 +1,50 @@
+// A keyed 3-vector (an object's translation or scale) as a function of the frame: linear,
+// stepped or smooth (Hermite with Catmull-Rom tangents) between keys, held constant before the
+// first key and after the last.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "renderer/math/vec3.h"
+
+namespace versor {
+
+/// How a VectorTrack moves between two keys.
+enum class VectorInterpolation {
+    Linear,  ///< straight line at constant speed
+    Step,    ///< holds each key's value until the next key's frame
+    Smooth,  ///< cubic Hermite through every key, tangents (p[i+1] - p[i-1]) / (f[i+1] - f[i-1])
+};
+
+/// A vector's value at one frame.
+struct VectorKey {
+    double frame = 0;
+    Vec3 value;
+};
+
+/// A translation or scale over the frames.
+class VectorTrack {
+public:
+    /// A value that never changes.
+    explicit VectorTrack(const Vec3& constant = {0, 0, 0});
+    /// Keys with strictly increasing, finite frames and finite values, at least one (the loader
+    /// checks this first and reports it with the key's place in the file; here it is a
+    /// std::invalid_argument, a bug).
+    VectorTrack(std::vector<VectorKey> keys, VectorInterpolation interpolation);
+
+    /// The value at `frame` (any finite number; clamped to the keyed range).
+    Vec3 at(double frame) const;
+
+    /// True when the value is the same at every frame.
+    bool isConstant() const;
+
+    std::span<const VectorKey> keys() const { return m_keys; }
+    VectorInterpolation interpolation() const { return m_interpolation; }
+
+private:
+    std::vector<VectorKey> m_keys;
+    VectorInterpolation m_interpolation = VectorInterpolation::Linear;
+};
+
+}  // namespace versor
