@@ -1,0 +1,1 @@
+# The frame-sequence helpers: frame lists, output path patterns, resume checks.
