@@ -28,22 +28,39 @@ namespace versor {
 /// at a fixed slot so that an optional request (such as a light-selection sample that is skipped
 /// on some paths) does not shift every later dimension.
 ///
-/// Cheap to construct (one hash of the pixel key) and trivially copyable; make one per sample.
+/// Cheap to construct and trivially copyable; make one per sample. A renderer that takes many
+/// samples per pixel hashes the pixel once with pixelKey() and builds each sample's sampler
+/// from that key.
 class PixelSampler {
 public:
+    /// The key of pixel (x, y) of `frame` for a render `seed`: every number the pixel's samplers
+    /// return is a function of it, the sample index and the slot.
+    static constexpr std::uint64_t pixelKey(std::uint64_t seed, std::int32_t frame, std::uint32_t x,
+                                            std::uint32_t y) {
+        const std::uint64_t frameKey = hashCombine(mixBits64(seed), std::uint32_t(frame));
+        return hashCombine(frameKey, (std::uint64_t(y) << 32) | x);
+    }
+
+    /// The sampler for sample `sampleIndex` of the pixel whose key is `pixelKey`.
+    constexpr PixelSampler(std::uint64_t pixelKey, std::uint32_t sampleIndex)
+        : m_pixelKey(pixelKey), m_reversedIndex(reverseBits32(sampleIndex)), m_sampleIndex(sampleIndex) {}
+
     /// The sampler for sample `sampleIndex` of pixel (x, y) of `frame`, for a render `seed`.
-    PixelSampler(std::uint64_t seed, std::int32_t frame, std::uint32_t x, std::uint32_t y,
-                 std::uint32_t sampleIndex)
-        : m_pixelKey(hashCombine(hashCombine(hashCombine(mixBits64(seed), std::uint32_t(frame)), x), y)),
-          m_sampleIndex(sampleIndex) {}
+    constexpr PixelSampler(std::uint64_t seed, std::int32_t frame, std::uint32_t x, std::uint32_t y,
+                           std::uint32_t sampleIndex)
+        : PixelSampler(pixelKey(seed, frame, x, y), sampleIndex) {}
 
     /// A value in [0, 1) from the next dimension slot.
-    float next1D() { return fixedToUnitFloat(nextPoint(false).x); }
+    float next1D() {
+        const Slot slot = nextSlot();
+        return fixedToUnitFloat(scrambledX(slot));
+    }
 
     /// A point in [0, 1)^2 from the next dimension slot.
     Vec2f next2D() {
-        const SobolPoint p = nextPoint(true);
-        return {fixedToUnitFloat(p.x), fixedToUnitFloat(p.y)};
+        const Slot slot = nextSlot();
+        const std::uint32_t y = reverseBits32(owenScrambleReversed(sobol1Reversed(slot.index), slot.seedY));
+        return {fixedToUnitFloat(scrambledX(slot)), fixedToUnitFloat(y)};
     }
 
     /// The slot the next request will use (the number of requests so far, unless reset).
@@ -56,20 +73,31 @@ public:
     std::uint32_t sampleIndex() const { return m_sampleIndex; }
 
 private:
-    // One slot's scrambled point: shuffle the index (so slots do not share one sample order),
-    // then Owen-scramble each coordinate with its own seed (so slots are independent nets).
-    SobolPoint nextPoint(bool needY) {
-        const std::uint64_t slotKey = hashCombine(m_pixelKey, m_dimension++);
-        const std::uint32_t shuffled = nestedUniformScramble(m_sampleIndex, std::uint32_t(slotKey));
-        SobolPoint out;
-        // Dimension 0 is the bit reversal of the index, so nestedUniformScramble(reverse(i))
-        // reduces to reverse(owenScrambleReversed(i)) and 1D requests skip the Sobol matrix.
-        out.x = reverseBits32(owenScrambleReversed(shuffled, std::uint32_t(slotKey >> 32)));
-        if (needY) out.y = nestedUniformScramble(sobol02(shuffled).y, std::uint32_t(mixBits64(slotKey)));
-        return out;
+    // One slot: the sample index shuffled (so slots do not share one sample order) and the seed
+    // that Owen-scrambles each coordinate (so slots are independent nets).
+    struct Slot {
+        std::uint32_t index;  // the shuffled sample index
+        std::uint32_t seedX, seedY;
+    };
+
+    // One 64-bit hash per slot, the slot's SplitMix64 output from the pixel key: its halves
+    // seed the shuffle and the x scramble, and one multiply of it (high half) the y scramble.
+    // The shuffle nestedUniformScramble(i) = reverse(owenScrambleReversed(reverse(i))) starts
+    // from the reversed index the constructor stored.
+    Slot nextSlot() {
+        const std::uint64_t key = mixBits64(m_pixelKey + std::uint64_t(++m_dimension) * 0x9e3779b97f4a7c15ULL);
+        const std::uint32_t index = reverseBits32(owenScrambleReversed(m_reversedIndex, std::uint32_t(key)));
+        return {index, std::uint32_t(key >> 32), std::uint32_t((key * 0xd6e8feb86659fd93ULL) >> 32)};
+    }
+
+    // Dimension 0 is the bit reversal of the index, so its Owen scramble
+    // nestedUniformScramble(reverse(j)) reduces to reverse(owenScrambleReversed(j)).
+    static std::uint32_t scrambledX(const Slot& slot) {
+        return reverseBits32(owenScrambleReversed(slot.index, slot.seedX));
     }
 
     std::uint64_t m_pixelKey;
+    std::uint32_t m_reversedIndex;
     std::uint32_t m_sampleIndex;
     std::uint32_t m_dimension = 0;
 };

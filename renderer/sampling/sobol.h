@@ -20,9 +20,11 @@ namespace sobol_detail {
 // Dimension 1's generator matrix applied one byte of the index at a time: table[b][byte] is the
 // XOR of the matrix columns that the set bits of `byte` select when it is byte b of the index.
 // Four lookups replace a loop over up to 32 bits (the shuffled indices the sampler passes have
-// random high bits, so the loop would usually run all 32 times).
+// random high bits, so the loop would usually run all 32 times). `reversed` holds the same
+// values bit-reversed, for the sampler, which Owen-scrambles in the bit-reversed domain.
 struct Dimension1Tables {
     std::uint32_t table[4][256] = {};
+    std::uint32_t reversed[4][256] = {};
 };
 
 constexpr Dimension1Tables makeDimension1Tables() {
@@ -33,7 +35,10 @@ constexpr Dimension1Tables makeDimension1Tables() {
     for (int b = 0; b < 4; ++b)
         for (int byte = 0; byte < 256; ++byte)
             for (int bit = 0; bit < 8; ++bit)
-                if (byte & (1 << bit)) tables.table[b][byte] ^= columns[8 * b + bit];
+                if (byte & (1 << bit)) {
+                    tables.table[b][byte] ^= columns[8 * b + bit];
+                    tables.reversed[b][byte] ^= reverseBits32(columns[8 * b + bit]);
+                }
     return tables;
 }
 
@@ -50,6 +55,13 @@ constexpr SobolPoint sobol02(std::uint32_t index) {
     const std::uint32_t y = t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^
                             t[3][index >> 24];
     return {reverseBits32(index), y};
+}
+
+/// reverseBits32(sobol02(index).y), straight from tables of reversed columns: what the sampler
+/// feeds to owenScrambleReversed, without reversing the coordinate first.
+constexpr std::uint32_t sobol1Reversed(std::uint32_t index) {
+    const auto& t = sobol_detail::kDimension1.reversed;
+    return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^ t[3][index >> 24];
 }
 
 /// Maps a 32-bit fixed-point fraction to a float in [0, 1): the top 24 bits are exactly

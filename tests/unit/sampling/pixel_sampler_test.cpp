@@ -95,6 +95,18 @@ TEST(PixelSampler, EveryKeyComponentChangesTheNumbers) {
     EXPECT_NE(base, later.next2D());
 }
 
+TEST(PixelSampler, PixelKeyConstructorGivesTheSameStream) {
+    const std::uint64_t key = PixelSampler::pixelKey(kSeed, 4, 12, 34);
+    for (std::uint32_t i = 0; i < 16; ++i) {
+        PixelSampler a(kSeed, 4, 12, 34, i), b(key, i);
+        for (int d = 0; d < 6; ++d) {
+            ASSERT_EQ(a.next1D(), b.next1D());
+            ASSERT_EQ(a.next2D(), b.next2D());
+        }
+    }
+    EXPECT_NE(key, PixelSampler::pixelKey(kSeed, 4, 34, 12));
+}
+
 TEST(PixelSampler, SetDimensionRevisitsASlot) {
     PixelSampler a(kSeed, 0, 3, 4, 17);
     a.next1D();

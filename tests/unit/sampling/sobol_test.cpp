@@ -52,6 +52,16 @@ TEST(Sobol, ByteTablesEqualTheGeneratorMatrixForEveryIndexBit) {
     for (int bit = 0; bit < 32; ++bit) EXPECT_EQ(sobol02(1u << bit).y, reference(1u << bit)) << bit;
 }
 
+TEST(Sobol, ReversedTablesGiveTheReversedSecondCoordinate) {
+    std::mt19937 random(17);
+    for (int i = 0; i < 100000; ++i) {
+        const std::uint32_t index = random();
+        ASSERT_EQ(sobol1Reversed(index), reverseBits32(sobol02(index).y)) << index;
+    }
+    for (int bit = 0; bit < 32; ++bit)
+        EXPECT_EQ(sobol1Reversed(1u << bit), reverseBits32(sobol02(1u << bit).y)) << bit;
+}
+
 TEST(Sobol, EveryAlignedBlockIsAZeroNet) {
     for (int k : {4, 8, 10}) {
         for (std::uint32_t block : {0u, 1u, 7u, 12345u}) {
