@@ -38,6 +38,26 @@ inline constexpr int kMaxMotionSteps = 129;
 /// The transform at N uniform times from frame `open` to frame `close` (open < close, both
 /// finite; N >= 2): the fewest steps so that no step turns more than kMaxMotionStepDegrees,
 /// capped at kMaxMotionSteps. A constant transform gives 2 equal steps.
+///
+/// Step i is transform.at(open + i * dt), dt = (close - open) / (N - 1), except that the last
+/// is at(close) exactly. A step's turn is the length of the rotation's path over it, measured
+/// through the rotation at 8 (kMaxMotionSteps - 1) + 1 uniform times over [open, close] (at
+/// least 8 inside every step), so a rotation that turns away and back within one step counts
+/// its whole excursion; translation and scale do not add steps. open >= close or a non-finite
+/// bound is a std::invalid_argument (a bug: the loader checks the shutter).
 std::vector<TrsTransform> motionSteps(const AnimatedTransform& transform, double open, double close);
+
+/// motionSteps' steps with what the choice found, for callers that warn about motion too fast
+/// for the step limit.
+struct MotionSampling {
+    std::vector<TrsTransform> steps;  ///< the transforms, as motionSteps returns them
+    double maxStepDegrees = 0;        ///< the widest turn of one step, as measured
+    /// Even kMaxMotionSteps steps leave some step turning more than kMaxMotionStepDegrees (by
+    /// maxStepDegrees; past 180 Embree's short arc between steps is the wrong way round).
+    bool capped = false;
+};
+
+/// As motionSteps, with the measured widest step and whether the step limit was reached.
+MotionSampling sampleMotion(const AnimatedTransform& transform, double open, double close);
 
 }  // namespace versor

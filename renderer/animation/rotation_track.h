@@ -53,14 +53,21 @@ public:
     explicit RotationTrack(const Quaternion& constant = Quaternion::identity());
     /// Keys with strictly increasing, finite frames and unit rotations, at least one (the loader
     /// checks this first and reports it with the key's place in the file; here it is a
-    /// std::invalid_argument, a bug, as is RotationPath::Long with anything but Slerp).
+    /// std::invalid_argument, a bug, as is RotationPath::Long with anything but Slerp). "Unit"
+    /// accepts a squared length within 1e-9 of 1: a key unit to rounding (4 ulps) keeps its
+    /// bits, one further off is renormalized.
     RotationTrack(std::vector<RotationKey> keys, RotationInterpolation interpolation,
                   RotationPath path = RotationPath::Shortest, EulerSequence euler = {});
 
     /// The rotation at `frame` (any finite number; clamped to the keyed range), unit length.
+    /// At a key's frame it is that key's rotation exactly (after chaining; for Euler tracks,
+    /// the composition of the key's angles). A non-finite frame is a MathError. O(log n) in the
+    /// number of keys.
     Quaternion at(double frame) const;
 
-    /// True when the rotation is the same at every frame.
+    /// True when the rotation is the same at every frame: one key, or (Shortest path) every key
+    /// the same quaternion after chaining and, for Euler tracks, the same angles. A constant
+    /// track's at() returns the same bits at every frame.
     bool isConstant() const;
 
     /// The keys after sign chaining.
@@ -69,6 +76,11 @@ public:
     RotationPath path() const { return m_path; }
 
 private:
+    // The squad control points, Euler angles and constancy, from the checked, chained keys.
+    void precompute();
+    // The track's value at key i.
+    Quaternion keyValue(std::size_t i) const;
+
     std::vector<RotationKey> m_keys;
     RotationInterpolation m_interpolation = RotationInterpolation::Slerp;
     RotationPath m_path = RotationPath::Shortest;
@@ -77,6 +89,7 @@ private:
     SquadKeys m_squad;
     // Precomputed for Euler: each key's angles in radians, unwrapped.
     std::vector<EulerAngles> m_eulerRadians;
+    bool m_constant = true;
 };
 
 }  // namespace versor

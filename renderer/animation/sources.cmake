@@ -1,6 +1,10 @@
 target_sources(versor_renderer PRIVATE
+    ${CMAKE_CURRENT_LIST_DIR}/vector_track.cpp
     ${CMAKE_CURRENT_LIST_DIR}/vector_track.h
+    ${CMAKE_CURRENT_LIST_DIR}/rotation_track.cpp
     ${CMAKE_CURRENT_LIST_DIR}/rotation_track.h
+    ${CMAKE_CURRENT_LIST_DIR}/spin.cpp
     ${CMAKE_CURRENT_LIST_DIR}/spin.h
+    ${CMAKE_CURRENT_LIST_DIR}/animated_transform.cpp
     ${CMAKE_CURRENT_LIST_DIR}/animated_transform.h
 )

@@ -16,6 +16,10 @@ namespace versor {
 /// unambiguous even after rounding.
 inline constexpr double kMaxSpinKeyDegrees = 120.0;
 
+/// The most segments spinKeys cuts a spin into: 12 million degrees (33,333 turns). A longer
+/// spin is surely a typo, and its keys would take megabytes.
+inline constexpr int kMaxSpinSegments = 100000;
+
 /// A turn by `degrees` (any sign, any size; 360 per turn) about `axis` (world space, through
 /// the object's origin, right-handed), after the object's base rotation.
 ///
@@ -35,7 +39,13 @@ struct Spin {
 /// qAxis(degrees * s(f)) * base, s going linearly from 0 at startFrame to 1 when the turn is
 /// complete; consecutive keys are equally spaced and at most kMaxSpinKeyDegrees apart. A zero
 /// axis, non-finite numbers or endFrame < startFrame (endFrame <= startFrame without loop) is
-/// a std::invalid_argument (the loader reports them first, with their place in the file).
+/// a std::invalid_argument (the loader reports them first, with their place in the file), as
+/// are a non-unit base, more than kMaxSpinSegments segments, and a spin so fast over so short a
+/// span that two keys round to the same frame. The keys are n + 1 with
+/// n = max(1, ceil(|degrees| / kMaxSpinKeyDegrees)); key k is at startFrame + k span / n
+/// (span = endFrame + 1 - startFrame with loop, endFrame - startFrame without) and is
+/// qAxis(degrees k / n) * base, each computed from k alone; the last is exactly the whole turn
+/// at exactly the end of the span.
 std::vector<RotationKey> spinKeys(const Spin& spin, const Quaternion& base);
 
 }  // namespace versor

@@ -33,7 +33,9 @@ public:
     /// std::invalid_argument, a bug).
     VectorTrack(std::vector<VectorKey> keys, VectorInterpolation interpolation);
 
-    /// The value at `frame` (any finite number; clamped to the keyed range).
+    /// The value at `frame` (any finite number; clamped to the keyed range). The keys are met
+    /// exactly, and a hold between two equal Linear keys stays bit-identical. A non-finite frame
+    /// is a MathError. O(log n) in the number of keys.
     Vec3 at(double frame) const;
 
     /// True when the value is the same at every frame.
@@ -45,6 +47,10 @@ public:
 private:
     std::vector<VectorKey> m_keys;
     VectorInterpolation m_interpolation = VectorInterpolation::Linear;
+    // Every key has the same value.
+    bool m_constant = true;
+    // Smooth only: each key's tangent in value per frame.
+    std::vector<Vec3> m_tangents;
 };
 
 }  // namespace versor
