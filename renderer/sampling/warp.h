@@ -15,20 +15,38 @@ namespace versor {
 inline constexpr float kPi = std::numbers::pi_v<float>;
 inline constexpr float kInvPi = std::numbers::inv_pi_v<float>;
 
+namespace warp_detail {
+
+/// sin and cos of t for |t| <= pi/4 by the minimax polynomials of Cephes' sinf/cosf (within
+/// about 1 ulp there): the warps only need that range, and libm's sincosf is a call with a
+/// range reduction the samplers never need.
+struct SinCos {
+    float sin, cos;
+};
+
+inline SinCos sinCosQuarterPi(float t) {
+    const float z = t * t;
+    const float s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * t + t;
+    const float c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
+                    0.5f * z + 1.0f;
+    return {s, c};
+}
+
+}  // namespace warp_detail
+
 /// Uniform point on the unit disk by Shirley and Chiu's concentric map, which keeps strata
 /// compact (low-discrepancy points stay well spread).
 inline Vec2f sampleUniformDiskConcentric(const Vec2f& u) {
     const float ox = 2.0f * u.x - 1.0f, oy = 2.0f * u.y - 1.0f;
     if (ox == 0.0f && oy == 0.0f) return {0.0f, 0.0f};
-    float r, theta;
+    // The angle is (pi/4)(oy/ox) in the wedges around the x axis and pi/2 - (pi/4)(ox/oy)
+    // around y; cos and sin of the latter are sin and cos of (pi/4)(ox/oy), within [-pi/4, pi/4].
     if (std::abs(ox) > std::abs(oy)) {
-        r = ox;
-        theta = (kPi / 4.0f) * (oy / ox);
-    } else {
-        r = oy;
-        theta = kPi / 2.0f - (kPi / 4.0f) * (ox / oy);
+        const warp_detail::SinCos a = warp_detail::sinCosQuarterPi((kPi / 4.0f) * (oy / ox));
+        return {ox * a.cos, ox * a.sin};
     }
-    return {r * std::cos(theta), r * std::sin(theta)};
+    const warp_detail::SinCos a = warp_detail::sinCosQuarterPi((kPi / 4.0f) * (ox / oy));
+    return {oy * a.sin, oy * a.cos};
 }
 
 /// Cosine-weighted direction on the +z hemisphere (Malley's method); density cosThetaPdf.

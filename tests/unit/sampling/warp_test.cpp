@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <utility>
+
 #include "renderer/math/frame.h"
 
 namespace versor {
@@ -26,6 +32,34 @@ TEST(Warp, ConcentricDiskStaysInsideAndCoversTheDisk) {
     });
     // E[r^2] over the uniform unit disk is 1/2; a non-uniform map would miss it.
     EXPECT_NEAR(sumR2 / count, 0.5, 1e-3);
+}
+
+TEST(Warp, QuarterPiSinCosIsWithinTwoUlpsOfTheTrueValues) {
+    for (int i = -4096; i <= 4096; ++i) {
+        const float t = (kPi / 4.0f) * float(i) / 4096.0f;
+        const warp_detail::SinCos sc = warp_detail::sinCosQuarterPi(t);
+        const double s = std::sin(double(t)), c = std::cos(double(t));
+        ASSERT_NEAR(sc.sin, s, 2.0 * std::numeric_limits<float>::epsilon() * std::max(std::abs(s), 1e-30)) << t;
+        ASSERT_NEAR(sc.cos, c, 2.0 * std::numeric_limits<float>::epsilon() * c) << t;
+    }
+}
+
+TEST(Warp, ConcentricDiskMatchesTheMapInDoublePrecision) {
+    // Shirley and Chiu's map as written in the paper, with libm's trigonometry.
+    const auto reference = [](double ux, double uy) {
+        const double ox = 2 * ux - 1, oy = 2 * uy - 1;
+        if (ox == 0 && oy == 0) return std::pair<double, double>{0, 0};
+        const double pi = std::numbers::pi;
+        const double r = std::abs(ox) > std::abs(oy) ? ox : oy;
+        const double theta = std::abs(ox) > std::abs(oy) ? pi / 4 * (oy / ox) : pi / 2 - pi / 4 * (ox / oy);
+        return std::pair<double, double>{r * std::cos(theta), r * std::sin(theta)};
+    };
+    forGrid(200, [&](Vec2f u) {
+        const Vec2f d = sampleUniformDiskConcentric(u);
+        const auto [x, y] = reference(u.x, u.y);
+        ASSERT_NEAR(d.x, x, 1e-6) << u.x << " " << u.y;
+        ASSERT_NEAR(d.y, y, 1e-6) << u.x << " " << u.y;
+    });
 }
 
 TEST(Warp, CosineHemisphereIsUnitAndHasExpectedMeanCosine) {
