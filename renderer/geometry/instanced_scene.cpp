@@ -9,6 +9,9 @@
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 
+#include "renderer/animation/animated_transform.h"
+#include "renderer/math/quaternion.h"
+
 namespace versor {
 namespace {
 
@@ -17,13 +20,14 @@ namespace {
 constexpr double kMinRelativeDeterminant = 1e-6;
 
 // Embree (Debian builds it with assertions on) aborts on a ray whose origin or direction has a
-// NaN or a component beyond 1.844e18, or whose interval is NaN or starts below 0.
-bool isTraceable(const Vec3f& origin, const Vec3f& direction, float tMin, float tMax) {
+// NaN or a component beyond 1.844e18, or whose interval is NaN or starts below 0. A NaN time
+// would index a time segment with a garbage integer; times outside [0, 1] extrapolate.
+bool isTraceable(const Vec3f& origin, const Vec3f& direction, float tMin, float tMax, float time) {
     constexpr float kLarge = 1.844e18f;
     const auto ok = [](const Vec3f& v) {
         return std::abs(v.x) <= kLarge && std::abs(v.y) <= kLarge && std::abs(v.z) <= kLarge;
     };
-    return ok(origin) && ok(direction) && tMin >= 0.0f && !std::isnan(tMax);
+    return ok(origin) && ok(direction) && tMin >= 0.0f && !std::isnan(tMax) && time >= 0.0f && time <= 1.0f;
 }
 
 // Embree's element [4 * col + row] is our m[row][col] (column-major 4x4, bottom row 0 0 0 1).
@@ -46,32 +50,33 @@ Mat4 roundedToFloat(const Mat4& m) {
 // Embree ignores or asserts on geometry beyond this magnitude.
 constexpr double kMaxWorldCoordinate = 1e18;
 
-void checkTransform(const Mat4& m, const std::string& name, const Bounds3f& objectBounds) {
+// `who` names the transform in messages: instance "name", or instance "name", motion step k.
+void checkTransform(const Mat4& m, const std::string& who, const Bounds3f& objectBounds) {
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 4; ++col) {
             const double x = m.m[row][col];
             if (!std::isfinite(x) || std::abs(x) > std::numeric_limits<float>::max())
                 throw Error(
-                    fmt::format("instance \"{}\": transform entry [{}][{}] is {}; expected a finite "
+                    fmt::format("{}: transform entry [{}][{}] is {}; expected a finite "
                                 "number within single precision",
-                                name, row, col, x));
+                                who, row, col, x));
         }
     const Mat3 linear = roundedToFloat(m).linear();
     const double columns = length(linear.column(0)) * length(linear.column(1)) * length(linear.column(2));
     const double det = determinant(linear);
     if (!(columns > 0) || std::abs(det) < kMinRelativeDeterminant * columns)
         throw Error(
-            fmt::format("instance \"{}\": transform is singular (determinant {} of its 3x3 part); it "
+            fmt::format("{}: transform is singular (determinant {} of its 3x3 part); it "
                         "flattens the object, e.g. a zero scale",
-                        name, det));
+                        who, det));
     const Mat3 inv = inverse(linear);
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 3; ++col)
             if (!(std::abs(inv.m[row][col]) <= std::numeric_limits<float>::max()))
                 throw Error(
-                    fmt::format("instance \"{}\": transform scales by so little that its inverse "
+                    fmt::format("{}: transform scales by so little that its inverse "
                                 "overflows single precision",
-                                name));
+                                who));
     for (int corner = 0; corner < 8; ++corner) {
         const Vec3 p{(corner & 1) ? objectBounds.upper.x : objectBounds.lower.x,
                      (corner & 2) ? objectBounds.upper.y : objectBounds.lower.y,
@@ -79,10 +84,107 @@ void checkTransform(const Mat4& m, const std::string& name, const Bounds3f& obje
         const Vec3 q = transformPoint(m, p);
         if (std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z)}) > kMaxWorldCoordinate)
             throw Error(
-                fmt::format("instance \"{}\": transform places the object at coordinates beyond "
+                fmt::format("{}: transform places the object at coordinates beyond "
                             "1e18 (({:g}, {:g}, {:g})), which Embree cannot trace",
-                            name, q.x, q.y, q.z));
+                            who, q.x, q.y, q.z));
     }
+}
+
+std::string instanceLabel(const std::string& name) { return fmt::format("instance \"{}\"", name); }
+
+// A half turn between two steps has no shorter arc, and near one the float dot product Embree
+// tests may pick the other arc than ours: |dot| below this (within 0.11 degrees of a half turn,
+// a rotation of 179.77 degrees or more) is refused. motionSteps keeps steps 15 degrees apart.
+constexpr double kMinStepDot = 1e-3;
+
+// The steps as Embree will get them: rotations normalized, each flipped onto the hemisphere of
+// the one before (the same rotations, and a float dot product Embree cannot read as negative),
+// each step's matrix checked like a static transform, and no scale component changing sign
+// between steps (the lerped scale would cross zero: a flat, singular instant).
+std::vector<TrsTransform> checkedMotionSteps(std::span<const TrsTransform> steps, const std::string& name,
+                                             const Bounds3f& objectBounds) {
+    const std::string who = instanceLabel(name);
+    if (steps.size() < 2 || steps.size() > std::size_t(kMaxMotionSteps))
+        throw Error(fmt::format("{}: motion needs 2 to {} time steps, found {}", who, kMaxMotionSteps, steps.size()));
+    std::vector<TrsTransform> checked(steps.begin(), steps.end());
+    for (std::size_t k = 0; k < checked.size(); ++k) {
+        const std::string step = fmt::format("{}, motion step {} of {}", who, k, checked.size());
+        TrsTransform& t = checked[k];
+        if (!isFinite(t.rotation) || lengthSquared(t.rotation) == 0.0)
+            throw Error(fmt::format("{}: rotation is {}; expected a finite, non-zero quaternion", step,
+                                    toString(t.rotation)));
+        t.rotation = normalize(t.rotation, step);
+        checkTransform(toMatrix(t), step, objectBounds);
+        if (k == 0) continue;
+        const TrsTransform& previous = checked[k - 1];
+        const double d = dot(previous.rotation, t.rotation);
+        if (std::abs(d) < kMinStepDot)
+            throw Error(fmt::format("{}: turns by a half turn from step {} (quaternion dot product {}); "
+                                    "there is no shorter arc to interpolate along: use more steps",
+                                    step, k - 1, d));
+        if (d < 0) t.rotation = -t.rotation;
+        for (int axis = 0; axis < 3; ++axis) {
+            const double a = axis == 0 ? previous.scale.x : axis == 1 ? previous.scale.y : previous.scale.z;
+            const double b = axis == 0 ? t.scale.x : axis == 1 ? t.scale.y : t.scale.z;
+            if ((a < 0) != (b < 0))
+                throw Error(fmt::format("{}: scale {} changes sign from step {} ({}) to this one ({}); the "
+                                        "object would pass through flat in between, which cannot be traced",
+                                        step, "xyz"[axis], k - 1, a, b));
+        }
+    }
+    return checked;
+}
+
+// Embree's decomposition of T * R * S: scale on the diagonal of its upper-triangular S (no skew
+// or shift), the quaternion with its real part first, the translation.
+RTCQuaternionDecomposition toEmbreeDecomposition(const TrsTransform& t) {
+    RTCQuaternionDecomposition qd;
+    rtcInitQuaternionDecomposition(&qd);
+    rtcQuaternionDecompositionSetScale(&qd, float(t.scale.x), float(t.scale.y), float(t.scale.z));
+    rtcQuaternionDecompositionSetQuaternion(&qd, float(t.rotation.w), float(t.rotation.x), float(t.rotation.y),
+                                            float(t.rotation.z));
+    rtcQuaternionDecompositionSetTranslation(&qd, float(t.translation.x), float(t.translation.y),
+                                             float(t.translation.z));
+    return qd;
+}
+
+// What Embree reported about a hit, for placeHit.
+struct HitPlacement {
+    InstanceId instance;
+    PrototypeId prototype;
+    std::uint32_t primitive;
+    float b1, b2, t;
+    Vec3f direction;
+};
+
+// The hit on `prototype` placed in the world by worldFromObject, whose linear part's inverse
+// transpose, normalFromObject, turns normals.
+Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const Mat3& normalFromObject,
+             const HitPlacement& h) {
+    const SurfacePoint surface = prototype.surfaceAt(h.primitive, h.b1, h.b2);
+    Hit hit;
+    hit.t = h.t;
+    hit.position = Vec3f(transformPoint(worldFromObject, surface.position));
+    hit.uv = surface.uv;
+    hit.barycentrics = {h.b1, h.b2};
+    hit.instance = h.instance;
+    hit.prototype = h.prototype;
+    hit.primitive = h.primitive;
+    hit.materialSlot = surface.materialSlot;
+
+    Vec3 ng = normalFromObject * surface.geometricNormal;
+    const double ngLength = length(ng);
+    // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
+    ng = ngLength > 0 ? ng / ngLength : -normalize(Vec3(h.direction));
+    Vec3 ns = ng;
+    if (!prototype.mesh().normals.empty()) {
+        const Vec3 n = normalFromObject * surface.shadingNormal;
+        const double nLength = length(n);
+        if (nLength > 0 && std::isfinite(nLength)) ns = dot(n, ng) < 0 ? -n / nLength : n / nLength;
+    }
+    hit.geometricNormal = Vec3f(ng);
+    hit.shadingNormal = Vec3f(ns);
+    return hit;
 }
 
 }  // namespace
@@ -118,10 +220,10 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
     if (index >= m_prototypes.size())
         throw Error(fmt::format("instance \"{}\": no prototype {} (the scene has {})", name, index,
                                 m_prototypes.size()));
-    checkTransform(worldFromObject, name, m_prototypes[index]->bounds());
+    checkTransform(worldFromObject, instanceLabel(name), m_prototypes[index]->bounds());
     const auto id = InstanceId{static_cast<std::uint32_t>(m_instances.size())};
 
-    Instance inst{nullptr, prototype, std::move(name), {}, {}, true};
+    Instance inst{nullptr, prototype, std::move(name), {}, {}, {}, true, true};
     inst.geometry = rtcNewGeometry(m_device->handle(), RTC_GEOMETRY_TYPE_INSTANCE);
     const std::string what = fmt::format("adding instance \"{}\"", inst.name);
     m_device->check(what + ": rtcNewGeometry");
@@ -142,11 +244,45 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
 
 void InstancedScene::setInstanceTransform(InstanceId id, const Mat4& worldFromObject) {
     Instance& inst = instance(id);
-    checkTransform(worldFromObject, inst.name,
+    checkTransform(worldFromObject, instanceLabel(inst.name),
                    m_prototypes[static_cast<std::size_t>(inst.prototype)]->bounds());
+    if (!inst.motion.empty()) {
+        rtcSetGeometryTimeStepCount(inst.geometry, 1);
+        inst.motion.clear();
+    }
     applyTransform(inst, worldFromObject);
     m_device->check(fmt::format("moving instance \"{}\": rtcSetGeometryTransform", inst.name));
     inst.dirty = true;
+    m_committed = false;
+}
+
+void InstancedScene::setInstanceMotion(InstanceId id, std::span<const TrsTransform> steps) {
+    Instance& inst = instance(id);
+    std::vector<TrsTransform> checked =
+        checkedMotionSteps(steps, inst.name, m_prototypes[static_cast<std::size_t>(inst.prototype)]->bounds());
+    rtcSetGeometryTimeStepCount(inst.geometry, static_cast<unsigned>(checked.size()));
+    for (std::size_t k = 0; k < checked.size(); ++k) {
+        const RTCQuaternionDecomposition qd = toEmbreeDecomposition(checked[k]);
+        rtcSetGeometryTransformQuaternion(inst.geometry, static_cast<unsigned>(k), &qd);
+    }
+    m_device->check(fmt::format("setting the motion of instance \"{}\": rtcSetGeometryTransformQuaternion",
+                                inst.name));
+    inst.worldFromObject = toMatrix(checked.front());
+    inst.normalFromObject = transpose(inverse(inst.worldFromObject.linear()));
+    inst.motion = std::move(checked);
+    inst.dirty = true;
+    m_committed = false;
+}
+
+void InstancedScene::setInstanceVisible(InstanceId id, bool visible) {
+    Instance& inst = instance(id);
+    if (inst.visible == visible) return;
+    if (visible)
+        rtcEnableGeometry(inst.geometry);
+    else
+        rtcDisableGeometry(inst.geometry);
+    m_device->check(fmt::format("{} instance \"{}\"", visible ? "showing" : "hiding", inst.name));
+    inst.visible = visible;
     m_committed = false;
 }
 
@@ -168,7 +304,7 @@ void InstancedScene::commit() {
 
 std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float tMax) const {
     requireCommitted("intersect");
-    if (!isTraceable(ray.origin, ray.direction, tMin, tMax)) {
+    if (!isTraceable(ray.origin, ray.direction, tMin, tMax, ray.time)) {
         m_invalidRays.fetch_add(1, std::memory_order_relaxed);
         return std::nullopt;
     }
@@ -182,7 +318,7 @@ std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float t
     rayHit.ray.dir_x = ray.direction.x;
     rayHit.ray.dir_y = ray.direction.y;
     rayHit.ray.dir_z = ray.direction.z;
-    rayHit.ray.time = 0.0f;
+    rayHit.ray.time = ray.time;
     rayHit.ray.tfar = tMax;
     rayHit.ray.mask = ~0u;
     rayHit.ray.id = 0;
@@ -192,12 +328,12 @@ std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float t
     rtcIntersect1(m_top, &context, &rayHit);
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
     return makeHit(InstanceId{rayHit.hit.instID[0]}, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
-                   rayHit.ray.tfar, ray.direction);
+                   rayHit.ray.tfar, ray.direction, ray.time);
 }
 
-bool InstancedScene::occluded(const Vec3f& origin, const Vec3f& direction, float tMax) const {
+bool InstancedScene::occluded(const Vec3f& origin, const Vec3f& direction, float tMax, float time) const {
     requireCommitted("occluded");
-    if (!isTraceable(origin, direction, 0.0f, tMax)) {
+    if (!isTraceable(origin, direction, 0.0f, tMax, time)) {
         m_invalidRays.fetch_add(1, std::memory_order_relaxed);
         return false;
     }
@@ -211,7 +347,7 @@ bool InstancedScene::occluded(const Vec3f& origin, const Vec3f& direction, float
     ray.dir_x = direction.x;
     ray.dir_y = direction.y;
     ray.dir_z = direction.z;
-    ray.time = 0.0f;
+    ray.time = time;
     ray.tfar = tMax;
     ray.mask = ~0u;
     ray.id = 0;
@@ -221,35 +357,26 @@ bool InstancedScene::occluded(const Vec3f& origin, const Vec3f& direction, float
     return ray.tfar < 0.0f;
 }
 
+// Embree's matrix at `time`, from its own interpolation (rtcGetGeometryTransform runs the slerp
+// its instance intersector runs), so a reconstructed hit lies on the triangle Embree hit.
+Mat4 InstancedScene::embreeTransformAt(const Instance& inst, float time) const {
+    // Column-major 3x4: column c is xfm[3c .. 3c + 2], the translation is column 3.
+    float xfm[12];
+    rtcGetGeometryTransform(inst.geometry, time, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+    Mat4 m = Mat4::identity();
+    for (int col = 0; col < 4; ++col)
+        for (int row = 0; row < 3; ++row) m.m[row][col] = double(xfm[3 * col + row]);
+    return m;
+}
+
 Hit InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, float b2, float t,
-                            const Vec3f& direction) const {
+                            const Vec3f& direction, float time) const {
     const Instance& inst = m_instances[static_cast<std::size_t>(id)];
     const Prototype& prototype = *m_prototypes[static_cast<std::size_t>(inst.prototype)];
-    const SurfacePoint surface = prototype.surfaceAt(primitive, b1, b2);
-
-    Hit hit;
-    hit.t = t;
-    hit.position = Vec3f(transformPoint(inst.worldFromObject, surface.position));
-    hit.uv = surface.uv;
-    hit.barycentrics = {b1, b2};
-    hit.instance = id;
-    hit.prototype = inst.prototype;
-    hit.primitive = primitive;
-    hit.materialSlot = surface.materialSlot;
-
-    Vec3 ng = inst.normalFromObject * surface.geometricNormal;
-    const double ngLength = length(ng);
-    // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
-    ng = ngLength > 0 ? ng / ngLength : -normalize(Vec3(direction));
-    Vec3 ns = ng;
-    if (!prototype.mesh().normals.empty()) {
-        const Vec3 n = inst.normalFromObject * surface.shadingNormal;
-        const double nLength = length(n);
-        if (nLength > 0 && std::isfinite(nLength)) ns = dot(n, ng) < 0 ? -n / nLength : n / nLength;
-    }
-    hit.geometricNormal = Vec3f(ng);
-    hit.shadingNormal = Vec3f(ns);
-    return hit;
+    HitPlacement placement{id, inst.prototype, primitive, b1, b2, t, direction};
+    if (inst.motion.empty()) return placeHit(prototype, inst.worldFromObject, inst.normalFromObject, placement);
+    const Mat4 worldFromObject = embreeTransformAt(inst, time);
+    return placeHit(prototype, worldFromObject, transpose(inverse(worldFromObject.linear())), placement);
 }
 
 const TriangleMesh& InstancedScene::prototypeMesh(PrototypeId prototype) const {
@@ -262,6 +389,21 @@ const TriangleMesh& InstancedScene::prototypeMesh(PrototypeId prototype) const {
 PrototypeId InstancedScene::prototypeOf(InstanceId id) const { return instance(id).prototype; }
 
 const Mat4& InstancedScene::worldFromObject(InstanceId id) const { return instance(id).worldFromObject; }
+
+Mat4 InstancedScene::worldFromObjectAt(InstanceId id, float time) const {
+    const Instance& inst = instance(id);
+    if (inst.motion.empty()) return inst.worldFromObject;
+    requireCommitted("worldFromObjectAt");
+    if (!(time >= 0.0f && time <= 1.0f))
+        throw Error(fmt::format("instance \"{}\": time {} is outside the shutter [0, 1]", inst.name, time));
+    return embreeTransformAt(inst, time);
+}
+
+bool InstancedScene::isMoving(InstanceId id) const { return !instance(id).motion.empty(); }
+
+std::span<const TrsTransform> InstancedScene::motionSteps(InstanceId id) const { return instance(id).motion; }
+
+bool InstancedScene::isVisible(InstanceId id) const { return instance(id).visible; }
 
 const std::string& InstancedScene::instanceName(InstanceId id) const { return instance(id).name; }
 

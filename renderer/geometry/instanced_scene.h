@@ -5,17 +5,20 @@
 // to prove meshes are built once per sequence. The frame loop is Embree's instanced_geometry
 // tutorial: set transforms, rtcCommitGeometry per moved instance, rtcCommitScene on the top level.
 //
-// Motion blur, later: Ray gains a time in [0, 1]; an instance gains a second kind of transform,
-// a list of keys set with rtcSetGeometryTimeStepCount + rtcSetGeometryTransformQuaternion
-// (RTCQuaternionDecomposition, so rotations slerp exactly), beside setInstanceTransform; intersect
-// passes ray.time to Embree; and hit reconstruction (makeHit in the .cpp), which today reads one
-// stored matrix, evaluates the instance's transform at that time instead. Nothing else changes.
+// Motion blur: an instance may instead be given uniform time steps over the shutter
+// (setInstanceMotion), which Embree interpolates at each ray's time (Ray::time in [0, 1]).
+// They are handed over as RTCQuaternionDecompositions, so Embree slerps the rotation (see
+// setInstanceMotion for exactly how); hit reconstruction reads back Embree's own interpolated
+// transform at the ray's time, so shading sees the geometry Embree hit. Objects that vanish for
+// a frame (a zero scale) are switched off with setInstanceVisible rather than given a singular
+// transform.
 #pragma once
 
 #include <atomic>
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,6 +30,7 @@
 #include "renderer/geometry/triangle_mesh.h"
 #include "renderer/math/mat3.h"
 #include "renderer/math/mat4.h"
+#include "renderer/math/trs_transform.h"
 
 typedef struct RTCGeometryTy* RTCGeometry;
 
@@ -59,9 +63,34 @@ public:
     /// RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR: our Mat4 is stored row-major, m[row][col], for column
     /// vectors, so Embree's element [4 * col + row] is m[row][col] (its bottom row 0 0 0 1 is
     /// ignored). Keeps the double matrix and the inverse transpose of its linear part for
-    /// normals. Throws versor::Error naming the instance if the matrix is singular (e.g. a zero
-    /// scale), not finite, or leaves float range; the instance is then unchanged.
+    /// normals. A moving instance becomes static again (one time step). Throws versor::Error
+    /// naming the instance if the matrix is singular (e.g. a zero scale), not finite, or leaves
+    /// float range; the instance is then unchanged.
     void setInstanceTransform(InstanceId instance, const Mat4& worldFromObject);
+
+    /// Makes an instance move over the shutter: steps[k] is its transform at ray time
+    /// k / (steps.size() - 1), for 2 to 129 uniform steps (Embree's limit). Each step goes to
+    /// Embree as an RTCQuaternionDecomposition (scale, then the rotation as a quaternion with
+    /// its REAL part first, then translation: T * R * S like TrsTransform), set with
+    /// rtcSetGeometryTimeStepCount + rtcSetGeometryTransformQuaternion. Between steps k and
+    /// k + 1 Embree then interpolates at f = time * (steps - 1) - k: translation and scale
+    /// linearly, the rotation by slerp on the shorter arc (it negates the second quaternion when
+    /// their dot product is negative; nlerp when it exceeds 0.9995, i.e. steps under 3.6
+    /// degrees apart; a polynomial acos, within 1.4e-6 radians, otherwise). That is our
+    /// slerp(RotationPath::Shortest) of TrsTransform's parts, so a step list from motionSteps
+    /// moves exactly as the animation does. Rotations are normalized and their signs chained
+    /// (each on the hemisphere of the one before) here, in double. Prototypes are untouched.
+    /// Throws versor::Error naming the instance and the step if a step is singular (a zero
+    /// scale), not finite, leaves float range, or has a zero rotation; if a scale component
+    /// changes sign between two steps (the object would pass through flat in between); if two
+    /// steps are a half turn apart (no shorter arc); or for a step count outside 2..129. The
+    /// instance is then unchanged.
+    void setInstanceMotion(InstanceId instance, std::span<const TrsTransform> steps);
+
+    /// Switches an instance on or off (rtcEnableGeometry / rtcDisableGeometry), e.g. for an
+    /// object scaled to nothing at a frame. A hidden instance is never hit and keeps its
+    /// transform. Instances start visible. Takes effect at the next commit().
+    void setInstanceVisible(InstanceId instance, bool visible);
 
     /// Commits the instances changed since the last commit, then the top-level scene (a fast
     /// RTC_BUILD_QUALITY_LOW rebuild over the instances' boxes; prototype BVHs are untouched).
@@ -72,11 +101,13 @@ public:
     /// versor::Error unless commit() followed the last change. A ray Embree cannot trace (a NaN
     /// or a component beyond 1.8e18 in origin or direction, tMin < 0 or NaN, tMax NaN) misses and
     /// is counted in invalidRayCount() rather than crashing Embree.
+    /// A ray whose time is not in [0, 1] (or NaN) is untraceable too.
     std::optional<Hit> intersect(const Ray& ray, float tMin, float tMax) const;
 
-    /// True if anything lies along origin + t * direction for t in [0, tMax] (a shadow ray from an
-    /// already-offset origin). Same rules as intersect().
-    bool occluded(const Vec3f& origin, const Vec3f& direction, float tMax) const;
+    /// True if anything lies along origin + t * direction for t in [0, tMax] at ray time `time`
+    /// (a shadow ray from an already-offset origin, at the time of the path it serves). Same
+    /// rules as intersect().
+    bool occluded(const Vec3f& origin, const Vec3f& direction, float tMax, float time = 0.0f) const;
 
     /// How many rays intersect() and occluded() refused as untraceable since construction: a
     /// renderer bug upstream (a NaN direction), which the renderer should report.
@@ -96,8 +127,22 @@ public:
     /// The prototype an instance places.
     PrototypeId prototypeOf(InstanceId instance) const;
 
-    /// An instance's current transform (the double-precision one given, not Embree's float copy).
+    /// An instance's current transform (the double-precision one given, not Embree's float copy);
+    /// for a moving instance, its first step's (shutter open).
     const Mat4& worldFromObject(InstanceId instance) const;
+
+    /// The transform a ray at `time` (in [0, 1]) meets: for a moving instance Embree's own
+    /// interpolation of its steps (rtcGetGeometryTransform, float, read back into double), the
+    /// matrix hits are reconstructed with; for a static one, worldFromObject(). Needs commit().
+    Mat4 worldFromObjectAt(InstanceId instance, float time) const;
+
+    /// True while an instance has motion steps (setInstanceMotion, not setInstanceTransform since).
+    bool isMoving(InstanceId instance) const;
+    /// A moving instance's steps as Embree has them (normalized, sign-chained rotations); empty
+    /// for a static instance.
+    std::span<const TrsTransform> motionSteps(InstanceId instance) const;
+    /// False while an instance is switched off by setInstanceVisible.
+    bool isVisible(InstanceId instance) const;
     /// The name an instance was added with.
     const std::string& instanceName(InstanceId instance) const;
 
@@ -112,16 +157,20 @@ private:
         Mat4 worldFromObject;
         // Inverse transpose of worldFromObject's linear part: transforms normals.
         Mat3 normalFromObject;
+        // The time steps of a moving instance; empty for a static one.
+        std::vector<TrsTransform> motion;
         // Moved since the last commit().
         bool dirty = false;
+        bool visible = true;
     };
 
     Instance& instance(InstanceId id);
     const Instance& instance(InstanceId id) const;
     void requireCommitted(const char* what) const;
     void applyTransform(Instance& inst, const Mat4& worldFromObject);
-    Hit makeHit(InstanceId id, std::uint32_t primitive, float b1, float b2, float t,
-                const Vec3f& direction) const;
+    Mat4 embreeTransformAt(const Instance& inst, float time) const;
+    Hit makeHit(InstanceId id, std::uint32_t primitive, float b1, float b2, float t, const Vec3f& direction,
+                float time) const;
 
     Device* m_device;
     RTCScene m_top = nullptr;

@@ -5,11 +5,15 @@
 
 namespace versor {
 
-/// The half-line origin + t * direction. direction need not be unit length; distances t are in
-/// units of |direction|. Motion blur will add a `float time` in [0, 1] here (Embree's ray time).
+/// The half-line origin + t * direction at an instant of the shutter. direction need not be unit
+/// length; distances t are in units of |direction|.
 struct Ray {
     Vec3f origin;
     Vec3f direction;
+    /// When the ray is traced, in [0, 1]: Embree's ray time, 0 at shutter open and 1 at shutter
+    /// close. Moving instances are hit where they are at this time; static ones ignore it, so
+    /// without motion blur it stays 0 and nothing changes.
+    float time = 0.0f;
 };
 
 }  // namespace versor

@@ -1,11 +1,15 @@
 #include "renderer/integrator/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/math/quaternion_interpolation.h"
+#include "renderer/math/rotation_matrix.h"
 #include "renderer/sampling/warp.h"
 
 namespace versor {
@@ -21,32 +25,32 @@ constexpr double kParallelSine = 1e-5;
 
 std::string formatVec(const Vec3& v) { return fmt::format("({}, {}, {})", v.x, v.y, v.z); }
 
-void checkRigid(const Mat4& m) {
+// `what` names the transform in messages, e.g. "camera: worldFromCamera".
+void checkRigid(const Mat4& m, const std::string& what) {
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j)
             if (!std::isfinite(m(i, j)))
-                throw Error(fmt::format("camera: worldFromCamera has a non-finite entry at row {}, column {}: {}", i,
-                                        j, m(i, j)));
+                throw Error(fmt::format("{} has a non-finite entry at row {}, column {}: {}", what, i, j, m(i, j)));
     if (m(3, 0) != 0.0 || m(3, 1) != 0.0 || m(3, 2) != 0.0 || m(3, 3) != 1.0)
-        throw Error(fmt::format("camera: worldFromCamera must be affine with bottom row (0, 0, 0, 1), found ({}, {}, "
-                                "{}, {})",
+        throw Error(fmt::format("{} must be affine with bottom row (0, 0, 0, 1), found ({}, {}, {}, {})", what,
                                 m(3, 0), m(3, 1), m(3, 2), m(3, 3)));
     const Mat3 r = m.linear();
     const Vec3 c[3] = {r.column(0), r.column(1), r.column(2)};
     for (int i = 0; i < 3; ++i)
         if (std::abs(length(c[i]) - 1.0) > kRigidTolerance)
-            throw Error(fmt::format("camera: worldFromCamera must be a rotation and translation only, but column {} "
-                                    "of its linear part has length {} (a scale); expected 1",
-                                    i, length(c[i])));
+            throw Error(fmt::format("{} must be a rotation and translation only, but column {} of its linear part "
+                                    "has length {} (a scale); expected 1",
+                                    what, i, length(c[i])));
     for (int i = 0; i < 3; ++i)
         for (int j = i + 1; j < 3; ++j)
             if (std::abs(dot(c[i], c[j])) > kRigidTolerance)
-                throw Error(fmt::format("camera: worldFromCamera must be a rotation and translation only, but columns "
-                                        "{} and {} of its linear part have dot product {} (a shear); expected 0",
-                                        i, j, dot(c[i], c[j])));
+                throw Error(fmt::format("{} must be a rotation and translation only, but columns {} and {} of its "
+                                        "linear part have dot product {} (a shear); expected 0",
+                                        what, i, j, dot(c[i], c[j])));
     if (determinant(r) < 0.0)
-        throw Error("camera: worldFromCamera must be a rotation and translation only, but its linear part is a "
-                    "mirror (determinant -1)");
+        throw Error(fmt::format("{} must be a rotation and translation only, but its linear part is a mirror "
+                                "(determinant -1)",
+                                what));
 }
 
 }  // namespace
@@ -54,7 +58,7 @@ void checkRigid(const Mat4& m) {
 Camera::Camera(const Mat4& worldFromCamera, double verticalFovDegrees, int width, int height, ThinLens lens)
     : m_worldFromCamera(worldFromCamera), m_rotation(worldFromCamera.linear()),
       m_verticalFovDegrees(verticalFovDegrees), m_width(width), m_height(height), m_lens(lens) {
-    checkRigid(worldFromCamera);
+    checkRigid(worldFromCamera, "camera: worldFromCamera");
     if (!(verticalFovDegrees > 0.0 && verticalFovDegrees < 180.0))
         throw Error(fmt::format("camera: vertical field of view must be in (0, 180) degrees, found {}",
                                 verticalFovDegrees));
@@ -69,7 +73,54 @@ Camera::Camera(const Mat4& worldFromCamera, double verticalFovDegrees, int width
     m_halfWidth = m_halfHeight * double(width) / double(height);
 }
 
-CameraRay Camera::generateRay(const Vec2& raster, const Vec2f& lensSample) const {
+void Camera::setMotion(std::span<const TrsTransform> steps) {
+    if (steps.size() < 2 || steps.size() > 129)
+        throw Error(fmt::format("camera: motion needs 2 to 129 time steps, found {}", steps.size()));
+    std::vector<TrsTransform> checked(steps.begin(), steps.end());
+    for (std::size_t k = 0; k < checked.size(); ++k) {
+        const std::string what = fmt::format("camera: motion step {} of {}", k, checked.size());
+        TrsTransform& step = checked[k];
+        if (!isFinite(step.rotation) || lengthSquared(step.rotation) == 0.0)
+            throw Error(fmt::format("{}: rotation is {}; expected a finite, non-zero quaternion", what,
+                                    toString(step.rotation)));
+        step.rotation = normalize(step.rotation, what);
+        checkRigid(toMatrix(step), what);
+        // On the hemisphere of the step before: the same rotation, and slerp's shorter arc is
+        // then the one between the stored keys.
+        if (k > 0 && dot(checked[k - 1].rotation, step.rotation) < 0.0) step.rotation = -step.rotation;
+    }
+    m_motion = std::move(checked);
+    const Pose centre = poseAt(0.5f);
+    m_rotation = centre.rotation;
+    m_worldFromCamera = Mat4::affine(centre.rotation, centre.position);
+}
+
+Camera::Pose Camera::poseAt(float time) const {
+    const double clamped = time > 0.0f ? std::min(double(time), 1.0) : 0.0;
+    // Embree's time segments: step k at k / (n - 1); time 1 is the end of the last segment.
+    const double segments = double(m_motion.size() - 1);
+    const double scaled = clamped * segments;
+    const double segment = std::min(std::floor(scaled), segments - 1.0);
+    const double f = scaled - segment;
+    const TrsTransform& a = m_motion[std::size_t(segment)];
+    const TrsTransform& b = m_motion[std::size_t(segment) + 1];
+    return {toMat3(slerp(a.rotation, b.rotation, f)), (1.0 - f) * a.translation + f * b.translation};
+}
+
+Mat4 Camera::worldFromCameraAt(float time) const {
+    if (m_motion.empty()) return m_worldFromCamera;
+    const Pose pose = poseAt(time);
+    return Mat4::affine(pose.rotation, pose.position);
+}
+
+CameraRay Camera::generateRay(const Vec2& raster, const Vec2f& lensSample, float time) const {
+    if (m_motion.empty()) return rayFrom(m_rotation, m_worldFromCamera.translation(), raster, lensSample);
+    const Pose pose = poseAt(time);
+    return rayFrom(pose.rotation, pose.position, raster, lensSample);
+}
+
+CameraRay Camera::rayFrom(const Mat3& rotation, const Vec3& position, const Vec2& raster,
+                          const Vec2f& lensSample) const {
     // The point of the z = -1 plane this raster position sees; raster y runs down, camera y up.
     const Vec3 onPlane{(2.0 * raster.x / m_width - 1.0) * m_halfWidth, (1.0 - 2.0 * raster.y / m_height) * m_halfHeight,
                        -1.0};
@@ -84,8 +135,8 @@ CameraRay Camera::generateRay(const Vec2& raster, const Vec2f& lensSample) const
     }
     direction = normalize(direction);
     CameraRay ray;
-    ray.origin = Vec3f(transformPoint(m_worldFromCamera, origin));
-    ray.direction = Vec3f(normalize(m_rotation * direction));
+    ray.origin = Vec3f(rotation * origin + position);
+    ray.direction = Vec3f(normalize(rotation * direction));
     ray.depthPerUnitDistance = float(-direction.z);
     return ray;
 }

@@ -1,10 +1,15 @@
-// The perspective camera: turns a raster position and a lens sample into a world-space primary
-// ray, with an optional thin lens for depth of field. Ray generation runs in double precision
-// (the camera transform is double) and rounds to float once at the end.
+// The perspective camera: turns a raster position, a lens sample and a shutter time into a
+// world-space primary ray, with an optional thin lens for depth of field and optional motion
+// over the shutter. Ray generation runs in double precision (the camera transform is double)
+// and rounds to float once at the end.
 #pragma once
+
+#include <span>
+#include <vector>
 
 #include "renderer/math/mat3.h"
 #include "renderer/math/mat4.h"
+#include "renderer/math/trs_transform.h"
 #include "renderer/math/vec2.h"
 #include "renderer/math/vec3.h"
 
@@ -42,6 +47,10 @@ struct ThinLens {
 /// the camera's z = 0 plane along the viewing axis (-z), not the distance to the eye. It is
 /// positive in front of the camera and the same for every lens position (all lens points lie in
 /// the z = 0 plane).
+///
+/// Motion: a camera given shutter steps (setMotion) is at a different pose for each ray time,
+/// interpolated like Embree interpolates moving instances, so the camera and the objects move
+/// alike. Its worldFromCamera() (and position, forward, depth) is then the shutter centre's.
 class Camera {
 public:
     /// worldFromCamera must be a rotation and a translation (no scale, shear or mirror, bottom
@@ -49,10 +58,29 @@ public:
     /// Throws versor::Error naming the bad parameter and its value.
     Camera(const Mat4& worldFromCamera, double verticalFovDegrees, int width, int height, ThinLens lens = {});
 
-    /// The world-space ray through raster position `raster`; lensSample in [0, 1)^2 picks the
-    /// point on the lens (concentric disk map) and is ignored by a pinhole camera. With a thin
-    /// lens, every ray for one raster position passes through the same point of the focus plane.
-    CameraRay generateRay(const Vec2& raster, const Vec2f& lensSample) const;
+    /// Makes the camera move over the shutter: steps[k] is worldFromCamera at ray time
+    /// k / (steps.size() - 1), for 2 to 129 uniform steps (0 = shutter open, 1 = close), as
+    /// motionSteps gives them. Each must be rigid like the constructor's transform (scale 1
+    /// within 1e-6, a finite non-zero rotation, which is normalized here). Between steps k and
+    /// k + 1, at f = time * (steps - 1) - k, the rotation is slerped on the shorter arc and the
+    /// translation lerped: what Embree does for moving instances (InstancedScene::
+    /// setInstanceMotion). worldFromCamera() becomes the pose at time 0.5, the shutter centre,
+    /// which the EXR header then records. Throws versor::Error naming the bad step; the camera is
+    /// then unchanged.
+    void setMotion(std::span<const TrsTransform> steps);
+
+    /// True once setMotion was given steps.
+    bool isMoving() const { return !m_motion.empty(); }
+
+    /// worldFromCamera at shutter time `time` (clamped to [0, 1]; NaN counts as 0): the
+    /// interpolated pose of a moving camera, worldFromCamera() of a still one.
+    Mat4 worldFromCameraAt(float time) const;
+
+    /// The world-space ray through raster position `raster` at shutter time `time` (see
+    /// worldFromCameraAt; a still camera ignores it); lensSample in [0, 1)^2 picks the point on
+    /// the lens (concentric disk map) and is ignored by a pinhole camera. With a thin lens,
+    /// every ray for one raster position passes through the same point of the focus plane.
+    CameraRay generateRay(const Vec2& raster, const Vec2f& lensSample, float time = 0.0f) const;
 
     /// Camera-space depth (see the class comment) of a world-space point.
     double depth(const Vec3& worldPoint) const;
@@ -63,7 +91,8 @@ public:
     /// (angle below ~0.001 degrees), or an input is not finite.
     static Mat4 lookAt(const Vec3& position, const Vec3& target, const Vec3& up);
 
-    /// The camera-to-world transform it was made with.
+    /// The camera-to-world transform it was made with; for a moving camera, the pose at the
+    /// shutter centre (time 0.5).
     const Mat4& worldFromCamera() const { return m_worldFromCamera; }
     /// Image width in pixels.
     int width() const { return m_width; }
@@ -79,8 +108,18 @@ public:
     Vec3 forward() const;
 
 private:
+    // The rotation and position of a moving camera at `time`.
+    struct Pose {
+        Mat3 rotation;
+        Vec3 position;
+    };
+    Pose poseAt(float time) const;
+    CameraRay rayFrom(const Mat3& rotation, const Vec3& position, const Vec2& raster, const Vec2f& lensSample) const;
+
     Mat4 m_worldFromCamera;
     Mat3 m_rotation;
+    // Shutter steps of a moving camera (unit, sign-chained rotations); empty for a still one.
+    std::vector<TrsTransform> m_motion;
     double m_verticalFovDegrees;
     int m_width, m_height;
     ThinLens m_lens;

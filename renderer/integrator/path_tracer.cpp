@@ -66,6 +66,9 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
             if (emitter->twoSided || dot(wo, hit->geometricNormal) > 0.0f) {
                 float weight = 1.0f;
                 if (!rayIsDelta) {
+                    // A triangle that is not a light (e.g. of an emitter that moves during the
+                    // shutter, which next-event estimation leaves out) has no competing
+                    // strategy: BSDF sampling alone finds it, with weight 1.
                     const auto light = m_lights.findAreaLight(static_cast<std::uint32_t>(hit->instance), hit->primitive);
                     if (light)
                         weight = powerHeuristic(rayBsdfPdf, m_lights.pdfAreaLight(*light, rayOrigin, hit->position));
@@ -104,7 +107,7 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
                     const Vec3f origin = offsetRayOrigin(hit->position, ng, sample->wi);
                     const float tMax = length(sample->lightPoint - origin) * (1.0f - kShadowRayShortening);
                     ++counts.shadow;
-                    if (!m_scene.occluded(origin, sample->wi, tMax)) {
+                    if (!m_scene.occluded(origin, sample->wi, tMax, ray.time)) {
                         const float weight =
                             sample->isDelta ? 1.0f : powerHeuristic(sample->pdf, bsdf.pdf(woLocal, wiLocal));
                         radiance += hadamard(throughput, hadamard(f, sample->radiance)) * (weight / sample->pdf);
@@ -126,7 +129,7 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
         rayIsDelta = scattered->isDelta;
         rayBsdfPdf = scattered->pdf;
         rayOrigin = hit->position;
-        ray = {offsetRayOrigin(hit->position, ng, wi), wi};
+        ray = {offsetRayOrigin(hit->position, ng, wi), wi, ray.time};
 
         // Russian roulette: paths that carry little keep going with probability equal to their
         // throughput, and are reweighted, so the estimate stays unbiased.

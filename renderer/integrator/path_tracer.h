@@ -54,8 +54,8 @@ struct PathResult {
 };
 
 /// Sampler slots a path uses: the frame renderer owns slots below kFirstPathSlot (pixel jitter,
-/// lens); shading point d starts at kFirstPathSlot + d * kSlotsPerShadingPoint.
-inline constexpr std::uint32_t kFirstPathSlot = 2;
+/// lens, shutter time); shading point d starts at kFirstPathSlot + d * kSlotsPerShadingPoint.
+inline constexpr std::uint32_t kFirstPathSlot = 3;
 inline constexpr std::uint32_t kSlotsPerShadingPoint = 5;
 
 class PathTracer {
@@ -64,7 +64,8 @@ public:
     PathTracer(const InstancedScene& scene, const SurfaceMaterials& materials, const LightSampler& lights,
                PathTracerSettings settings);
 
-    /// Traces the path of camera ray `ray` (unit direction), counting the rays it shoots.
+    /// Traces the path of camera ray `ray` (unit direction), counting the rays it shoots. Every
+    /// ray of the path, shadow rays included, is traced at the camera ray's time.
     PathResult trace(const Ray& ray, PixelSampler& sampler, RayCounts& counts) const;
 
 private:

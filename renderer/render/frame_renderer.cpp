@@ -1,5 +1,6 @@
 #include "renderer/render/frame_renderer.h"
 
+#include <cassert>
 #include <chrono>
 #include <mutex>
 
@@ -55,11 +56,16 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
                 for (std::uint32_t s = 0; s < spp; ++s) {
                     PixelSampler sampler(options.seed, options.frame, static_cast<std::uint32_t>(x),
                                          static_cast<std::uint32_t>(y), s);
-                    // Slot 0: the position in the pixel (a box filter); slot 1: the lens.
+                    // The position in the pixel (a box filter), the lens, the shutter time: slots
+                    // 0, 1, 2 in this order (kPixelSlot, kLensSlot, kTimeSlot).
                     const Vec2f jitter = sampler.next2D();
                     const Vec2f lens = sampler.next2D();
-                    const CameraRay cameraRay = camera.generateRay({x + double(jitter.x), y + double(jitter.y)}, lens);
-                    const PathResult path = tracer.trace({cameraRay.origin, cameraRay.direction}, sampler, tileRays);
+                    assert(sampler.dimension() == kTimeSlot);
+                    const float time = options.motionBlur ? sampler.next1D() : 0.0f;
+                    const CameraRay cameraRay =
+                        camera.generateRay({x + double(jitter.x), y + double(jitter.y)}, lens, time);
+                    const PathResult path =
+                        tracer.trace({cameraRay.origin, cameraRay.direction, time}, sampler, tileRays);
                     FilmSample sample;
                     sample.radiance = path.radiance;
                     sample.alpha = path.distance == kFilmMissDepth ? 0.0f : 1.0f;

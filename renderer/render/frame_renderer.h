@@ -24,6 +24,11 @@ struct FrameRenderOptions {
     int threads = 0;
     PathTracerSettings pathTracer;
     FilmOptions aovs;
+    /// Motion blur: every camera sample draws a shutter time in [0, 1) from its own sampler slot
+    /// (kTimeSlot), at which the camera ray and every ray of its path are traced. Off, every ray
+    /// is at time 0 (shutter open) and no time is drawn. Set it when the world or the camera was
+    /// given motion steps for this frame.
+    bool motionBlur = false;
     /// Set from any thread to stop; the frame is then abandoned.
     const std::atomic<bool>* cancel = nullptr;
     /// Called with (tiles done, tiles in all) as tiles finish; calls are serialized.
@@ -47,6 +52,14 @@ struct RenderedFrame {
 /// Tiles are this many pixels square: small enough to balance two to a few dozen cores, large
 /// enough that per-tile overhead vanishes.
 inline constexpr int kTileSize = 16;
+
+/// The sampler slots the frame renderer draws from before the path's (kFirstPathSlot): the
+/// position in the pixel, the lens, and the shutter time. Fixed, so that turning motion blur
+/// on or off never shifts another dimension.
+inline constexpr std::uint32_t kPixelSlot = 0;
+inline constexpr std::uint32_t kLensSlot = 1;
+inline constexpr std::uint32_t kTimeSlot = 2;
+static_assert(kTimeSlot < kFirstPathSlot, "the path's slots must not overlap the camera sample's");
 
 /// Renders the frame seen by `camera` (whose size is the image size); nothing if cancelled.
 std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera& camera,
