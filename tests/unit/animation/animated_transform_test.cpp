@@ -128,6 +128,33 @@ TEST(MotionSteps, TurningAwayAndBackWithinOneStepIsNotStill) {
         EXPECT_LE(angularDistance(steps[i - 1].rotation, steps[i].rotation), degreesToRadians(15) * (1 + 1e-9));
 }
 
+TEST(MotionSteps, ExcursionInsideOneStepIsMeasuredAlongItsPath) {
+    // 35 degrees out and back within [0.45, 0.55]: a 70-degree path, so at least 6 steps; but 6
+    // uniform steps put the whole excursion inside the one from 0.4 to 0.6, whose ends are the
+    // same rotation. Measured along the path, every step must be within 15 degrees.
+    const Vec3 x{1, 0, 0};
+    AnimatedTransform transform;
+    transform.rotation = RotationTrack({{0, Quaternion::identity(), {}},
+                                        {0.45, Quaternion::identity(), {}},
+                                        {0.5, quaternionFromAxisAngleDegrees(x, 35), {}},
+                                        {0.55, Quaternion::identity(), {}},
+                                        {1, Quaternion::identity(), {}}},
+                                       RotationInterpolation::Slerp);
+    const std::vector<TrsTransform> steps = motionSteps(transform, 0, 1);
+    ASSERT_GT(steps.size(), 6u);
+    const std::size_t n = steps.size();
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const double a = stepTime(0, 1, i, n), b = stepTime(0, 1, i + 1, n);
+        double path = 0;
+        for (int s = 0; s < 64; ++s)
+            path += angularDistance(transform.rotation.at(a + (b - a) * s / 64),
+                                    transform.rotation.at(a + (b - a) * (s + 1) / 64));
+        // The step choice samples the path (8 or more times per step), so it may miss a sliver
+        // of a corner between two samples.
+        EXPECT_LE(path, degreesToRadians(15) * 1.02) << "step " << i << " of " << n - 1;
+    }
+}
+
 TEST(MotionSteps, ConstantTransformGivesTwoEqualSteps) {
     const AnimatedTransform still = AnimatedTransform::constant({{1, 2, 3}, normalize(Quaternion(1, 1, 0, 1)), {1, 1, 2}});
     const std::vector<TrsTransform> steps = motionSteps(still, 4.75, 5.25);

@@ -305,14 +305,14 @@ TEST(RotationTrack, EulerKeysAtGimbalLockReachOneRotationByDifferentPaths) {
     const RotationTrack b = eulerTrack({0, 0, 0}, {0, h, -h});
     EXPECT_NEAR(angularDistance(a.at(10), b.at(10)), 0, 1e-12);
     const double apart = imathAngle(imathEulerXyz(q, q, 0), imathEulerXyz(0, q, -q));
-    EXPECT_GT(apart, degreesToRadians(30));  // 41.4 degrees
+    EXPECT_GT(apart, degreesToRadians(30));  // 33.7 degrees
     EXPECT_NEAR(angularDistance(a.at(5), b.at(5)), apart, 1e-12);
     // And neither is slerp's mid-way rotation, which turns half the angle about one axis.
     const Imath::Quatd end = imathEulerXyz(h, h, 0);
     const double fromSlerp = imathAngle(imathEulerXyz(q, q, 0), Imath::slerpShortestArc(Imath::Quatd(), end, 0.5));
-    EXPECT_GT(fromSlerp, degreesToRadians(5));
-    EXPECT_NEAR(angularDistance(a.at(5), twoKeys(a.at(0), a.at(10), RotationInterpolation::Slerp, RotationPath::Shortest, 0, 10).at(5)),
-                fromSlerp, 1e-12);
+    EXPECT_GT(fromSlerp, degreesToRadians(15));  // 19.5 degrees: the end is a 120-degree turn
+    const RotationTrack slerp = twoKeys(a.at(0), a.at(10), RotationInterpolation::Slerp, RotationPath::Shortest, 0, 10);
+    EXPECT_NEAR(angularDistance(a.at(5), slerp.at(5)), fromSlerp, 1e-12);
 }
 
 TEST(RotationTrack, EulerKeysFrom0To360DegreesMakeAFullTurn) {

@@ -89,6 +89,9 @@ TEST(Spin, WholeTurnsEndOnTheBaseExactly) {
     EXPECT_EQ(spinKeys({{0, 1, 0}, 720, 0, 9, true}, base).back().rotation, base);
     EXPECT_EQ(spinKeys({{0, 0, 3}, -1080, 0, 9, false}, base).back().rotation, -base);
     EXPECT_EQ(spinKeys({{0, 1, 0}, 360, 0, 9, true}, base).front().rotation, base);
+    // A quarter turn is as exact as a double allows: sin 45 = cos 45 = sqrt(1/2), rounded once.
+    const Quaternion quarter = spinKeys({{0, 1, 0}, 90, 0, 9, true}, Quaternion::identity()).back().rotation;
+    EXPECT_EQ(quarter, Quaternion(0, std::sqrt(0.5), 0, std::sqrt(0.5)));
 }
 
 TEST(Spin, WithoutLoopCompletesOnTheEndFrame) {
