@@ -2,7 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <utility>
 
+#include <fmt/format.h>
+
+#include "renderer/core/error.h"
+#include "renderer/math/quaternion.h"
 #include "renderer/math/rotation_matrix.h"
 
 namespace versor {
@@ -22,10 +28,19 @@ std::shared_ptr<const EnvironmentMap> makeEnvironmentMap(const EnvironmentSettin
     return std::make_shared<EnvironmentMap>(image.width(), image.height(), std::move(pixels));
 }
 
+// The bounds of the visible instances: the transformed corners of each still one's object box,
+// in double; if any moves, also Embree's bounds of the committed scene, which enclose every
+// moving instance over the whole shutter (its BVH must).
 Bounds3f worldBounds(const InstancedScene& geometry) {
     Bounds3f world;
+    bool moving = false;
     for (std::size_t i = 0; i < geometry.instanceCount(); ++i) {
         const InstanceId id{static_cast<std::uint32_t>(i)};
+        if (!geometry.isVisible(id)) continue;
+        if (geometry.isMoving(id)) {
+            moving = true;
+            continue;
+        }
         const Bounds3f local = bounds(geometry.prototypeMesh(geometry.prototypeOf(id)));
         const Mat4& m = geometry.worldFromObject(id);
         for (int corner = 0; corner < 8; ++corner) {
@@ -34,8 +49,49 @@ Bounds3f worldBounds(const InstancedScene& geometry) {
             world.expand(Vec3f(transformPoint(m, p)));
         }
     }
+    if (moving) {
+        const Bounds3f all = geometry.bounds();
+        if (!all.isEmpty()) {
+            world.expand(all.lower);
+            world.expand(all.upper);
+        }
+    }
     return world;
 }
+
+// A stand-in for a scale component that is zero at some motion steps but not all: this
+// fraction of the component's largest magnitude over the steps. Small enough to look like
+// nothing, large enough that the interpolated transform's float inverse stays accurate.
+constexpr double kZeroScaleStandIn = 1e-6;
+
+double& component(Vec3& v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
+
+// Replaces zero scale components as kZeroScaleStandIn says, with the sign of the nearest step
+// where the component is not zero. False if some component is zero at every step (the object is
+// flat for the whole shutter: nothing to trace).
+bool standInForZeroScales(std::vector<TrsTransform>& steps) {
+    for (int axis = 0; axis < 3; ++axis) {
+        double largest = 0;
+        for (TrsTransform& step : steps) largest = std::max(largest, std::abs(component(step.scale, axis)));
+        if (largest == 0) return false;
+        for (std::size_t k = 0; k < steps.size(); ++k) {
+            if (component(steps[k].scale, axis) != 0) continue;
+            double sign = 1;
+            for (std::size_t d = 1; d < steps.size(); ++d) {
+                const double later = k + d < steps.size() ? component(steps[k + d].scale, axis) : 0;
+                const double earlier = k >= d ? component(steps[k - d].scale, axis) : 0;
+                if (later != 0 || earlier != 0) {
+                    sign = later != 0 ? std::copysign(1.0, later) : std::copysign(1.0, earlier);
+                    break;
+                }
+            }
+            component(steps[k].scale, axis) = sign * kZeroScaleStandIn * largest;
+        }
+    }
+    return true;
+}
+
+bool hasZeroScale(const TrsTransform& t) { return t.scale.x == 0 || t.scale.y == 0 || t.scale.z == 0; }
 
 }  // namespace
 
@@ -63,15 +119,77 @@ RenderWorld::RenderWorld(const Scene& scene)
 }
 
 void RenderWorld::setObjectTransforms(std::span<const Mat4> worldFromObject) {
-    for (std::size_t i = 0; i < worldFromObject.size(); ++i)
-        m_geometry.setInstanceTransform(InstanceId{static_cast<std::uint32_t>(i)}, worldFromObject[i]);
+    for (std::size_t i = 0; i < worldFromObject.size(); ++i) {
+        m_geometry.setInstanceTransform(instanceOf(i), worldFromObject[i]);
+        m_geometry.setInstanceVisible(instanceOf(i), true);
+    }
     m_geometry.commit();
+}
+
+void RenderWorld::setObjectTransforms(std::span<const TrsTransform> transforms) {
+    if (transforms.size() != m_scene.objects.size())
+        throw Error(fmt::format("{}: placing the objects: expected {} transforms, one per object, found {}",
+                                m_scene.sourcePath, m_scene.objects.size(), transforms.size()));
+    for (std::size_t i = 0; i < transforms.size(); ++i) {
+        const InstanceId instance = instanceOf(i);
+        if (hasZeroScale(transforms[i])) {
+            m_geometry.setInstanceVisible(instance, false);
+            continue;
+        }
+        TrsTransform t = transforms[i];
+        t.rotation = normalize(t.rotation, fmt::format("object \"{}\": rotation", m_scene.objects[i].name));
+        m_geometry.setInstanceTransform(instance, toMatrix(t));
+        m_geometry.setInstanceVisible(instance, true);
+    }
+    m_geometry.commit();
+}
+
+void RenderWorld::setObjectMotion(std::size_t object, std::span<const TrsTransform> steps) {
+    const InstanceId instance = instanceOf(object);
+    m_steps.assign(steps.begin(), steps.end());
+    if (!standInForZeroScales(m_steps)) {
+        m_geometry.setInstanceVisible(instance, false);
+        return;
+    }
+    const bool still = !m_steps.empty() && std::all_of(m_steps.begin(), m_steps.end(),
+                                                       [&](const TrsTransform& t) { return t == m_steps.front(); });
+    if (still && m_steps.size() >= 2) {
+        TrsTransform t = m_steps.front();
+        t.rotation = normalize(t.rotation, fmt::format("object \"{}\": rotation", m_scene.objects[object].name));
+        m_geometry.setInstanceTransform(instance, toMatrix(t));
+    } else {
+        m_geometry.setInstanceMotion(instance, m_steps);
+    }
+    m_geometry.setInstanceVisible(instance, true);
+}
+
+void RenderWorld::commit() { m_geometry.commit(); }
+
+bool RenderWorld::hasMotion() const {
+    for (std::size_t i = 0; i < m_geometry.instanceCount(); ++i) {
+        const InstanceId id{static_cast<std::uint32_t>(i)};
+        if (m_geometry.isVisible(id) && m_geometry.isMoving(id)) return true;
+    }
+    return false;
+}
+
+InstanceId RenderWorld::instanceOf(std::size_t object) const {
+    if (object >= m_geometry.instanceCount())
+        throw Error(fmt::format("{}: no object {} (the scene has {})", m_scene.sourcePath, object,
+                                m_geometry.instanceCount()));
+    return InstanceId{static_cast<std::uint32_t>(object)};
 }
 
 LightSet RenderWorld::gatherLights() const {
     LightSet lights;
     for (const EmissiveObject& object : m_emissiveObjects) {
+        // Hidden emitters emit nothing; moving ones are for BSDF sampling alone (see the header).
+        if (!m_geometry.isVisible(object.instance) || m_geometry.isMoving(object.instance)) continue;
         const Mat4& m = m_geometry.worldFromObject(object.instance);
+        // A mirror turns the winding of the transformed vertices inside out, but not the
+        // normals of hits (the inverse transpose keeps them outside): swap two vertices so that
+        // the light emits from the side a hit calls front.
+        const bool mirrored = determinant(m.linear()) < 0;
         const TriangleMesh& mesh = m_geometry.prototypeMesh(m_geometry.prototypeOf(object.instance));
         for (std::uint32_t t : object.triangles) {
             const Triangle& tri = mesh.triangles[t];
@@ -83,6 +201,7 @@ LightSet RenderWorld::gatherLights() const {
             e.p0 = Vec3f(transformPoint(m, Vec3(mesh.positions[tri[0]])));
             e.p1 = Vec3f(transformPoint(m, Vec3(mesh.positions[tri[1]])));
             e.p2 = Vec3f(transformPoint(m, Vec3(mesh.positions[tri[2]])));
+            if (mirrored) std::swap(e.p1, e.p2);
             e.radiance = emitter.radiance;
             e.twoSided = emitter.twoSided;
             e.instanceId = static_cast<std::uint32_t>(object.instance);

@@ -6,3 +6,4 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/ggx_distribution_test.cpp
 )
+target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/camera_motion_test.cpp)
