@@ -71,9 +71,8 @@ void addTorusKnot(Scene& scene, const Options& options) {
     object.name = "torus knot";
     object.mesh = scene.meshes.size() - 1;
     object.slotMaterials = {materialIndex(scene, "white")};
-    object.worldFromObject.translation = {0, 1, 0};
-    object.worldFromObject.rotation = quaternionFromAxisAngleDegrees({1, 0, 0}, 30);
-    object.worldFromObject.scale = {0.85, 0.85, 0.85};
+    object.worldFromObject = AnimatedTransform::constant(
+        TrsTransform{{0, 1, 0}, quaternionFromAxisAngleDegrees({1, 0, 0}, 30), {0.85, 0.85, 0.85}});
     scene.objects.push_back(std::move(object));
 }
 

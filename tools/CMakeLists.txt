@@ -2,6 +2,8 @@
 add_executable(versor
     versor_main.cpp
     render_command.cpp render_command.h
+    inspect_command.cpp inspect_command.h
+    frame_selection.cpp frame_selection.h
     progress_display.cpp progress_display.h
     interrupt.cpp interrupt.h
 )

@@ -40,7 +40,9 @@ void ProgressDisplay::update(int done, int total) {
         std::fflush(stderr);
         m_drawn = true;
     } else {
-        // A line every 25% and at most every 10 seconds otherwise, so logs stay short.
+        // Nothing for the first 5 seconds (a short frame of a sequence gets its one summary line
+        // alone), then a line every 25% or at most every 10 seconds, so logs stay short.
+        if (elapsed < 5.0) return;
         const bool quarter = percent / 25 != m_lastPercent / 25;
         if (!quarter && now - m_lastDraw < std::chrono::seconds(10) && done != total) return;
         if (percent == m_lastPercent) return;

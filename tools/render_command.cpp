@@ -1,14 +1,17 @@
 #include "tools/render_command.h"
 
+#include <chrono>
 #include <cstdio>
 #include <regex>
 
 #include <fmt/core.h>
 
 #include "renderer/core/error.h"
-#include "renderer/render/scene_renderer.h"
+#include "renderer/render/sequence_renderer.h"
 #include "renderer/render/tile_scheduler.h"
 #include "renderer/scene/scene_loader.h"
+#include "renderer/sequence/frame_list.h"
+#include "renderer/sequence/output_pattern.h"
 #include "tools/interrupt.h"
 #include "tools/progress_display.h"
 
@@ -37,11 +40,49 @@ void applyOverrides(const RenderCommand& command, Scene& scene) {
 
 std::string millions(double perSecond) { return fmt::format("{:.2f} M", perSecond / 1e6); }
 
+std::string formatSeconds(double seconds) {
+    if (seconds < 60) return fmt::format("{:.1f} s", seconds);
+    const int whole = static_cast<int>(seconds);
+    return fmt::format("{}:{:02d} min", whole / 60, whole % 60);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Totals over the frames rendered (not skipped), for the closing lines.
+struct Totals {
+    std::size_t rendered = 0, skipped = 0;
+    double renderSeconds = 0;
+    std::uint64_t samples = 0, rays = 0, closest = 0, shadow = 0;
+
+    void add(const FrameOutcome& frame) {
+        if (frame.skipped) {
+            ++skipped;
+            return;
+        }
+        ++rendered;
+        renderSeconds += frame.statistics.renderSeconds;
+        samples += frame.statistics.samples;
+        closest += frame.statistics.rays.closest;
+        shadow += frame.statistics.rays.shadow;
+        rays += frame.statistics.rays.closest + frame.statistics.rays.shadow;
+    }
+
+    std::string rates() const {
+        const double s = renderSeconds > 0 ? renderSeconds : 1e-9;
+        return fmt::format("{}samples/s, {}rays/s ({}closest + {}shadow)", millions(double(samples) / s),
+                           millions(double(rays) / s), millions(double(closest) / s), millions(double(shadow) / s));
+    }
+};
+
 }  // namespace
 
 CLI::App* RenderCommand::attach(CLI::App& app) {
-    CLI::App* sub = app.add_subcommand("render", "Render a scene file to OpenEXR");
+    CLI::App* sub = app.add_subcommand("render", "Render a scene file's frames to OpenEXR");
     sub->add_option("scene", scenePath, "The scene file (JSON; see scenes/README.md)")->required();
+    selection.attach(*sub);
+    sub->add_flag("--resume", resume, "Skip frames whose file is complete and was rendered with these same settings");
     sub->add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, 1 << 24));
     sub->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT, e.g. 1280x720");
     sub->add_option("--threads", threads, "Worker threads (0 = all); the image does not depend on it")
@@ -49,39 +90,85 @@ CLI::App* RenderCommand::attach(CLI::App& app) {
     sub->add_option("--seed", seed, "Seed of every random number");
     sub->add_option("--max-depth", maxDepth, "Bounces after the first hit (0 = direct light only)")
         ->check(CLI::Range(0, 1024));
-    sub->add_option("-o,--output", output, "Output EXR path (relative to the current folder)");
+    sub->add_option("-o,--output", output,
+                    "Output EXR path (relative to the current folder); for an animation a pattern such as "
+                    "renders/shot.####.exr, one digit per #");
     sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings and errors");
     return sub;
 }
 
 int RenderCommand::run() const {
+    const auto start = std::chrono::steady_clock::now();
     Scene scene = loadScene(scenePath);
     applyOverrides(*this, scene);
+    SequenceOptions options;
+    options.frames = selection.resolve(scene);
+    options.resume = resume;
+    options.outputOrigin = output ? "--output" : scenePath + ": /output/path";
+    const std::vector<std::int32_t> frames = selectedFrames(scene, options);
+    const bool animated = scene.animation.animated;
     const int threads = resolveThreadCount(scene.render.threads);
     if (!quiet)
-        fmt::print(stderr, "versor: rendering {} at {}x{}, {} spp, max depth {}, {} threads\n", scenePath,
+        fmt::print(stderr, "versor: rendering {}{} at {}x{}, {} spp, max depth {}, {} threads\n", scenePath,
+                   animated ? fmt::format(", {} frame{} ({})", frames.size(), frames.size() == 1 ? "" : "s",
+                                          formatFrameList(frames, 6))
+                            : "",
                    scene.output.width, scene.output.height, scene.output.samplesPerPixel, scene.render.maxDepth, threads);
 
-    ProgressDisplay progress("render", !quiet);
-    SceneRenderCallbacks callbacks;
+    std::optional<ProgressDisplay> progress;
+    Totals totals;
+    SequenceCallbacks callbacks;
     callbacks.cancel = &installInterruptHandler();
-    callbacks.progress = [&](int done, int total) { progress.update(done, total); };
-    const std::optional<WrittenFrame> written = renderStill(scene, callbacks);
-    progress.finish();
-    if (!written) {
-        fmt::print(stderr, "versor: interrupted; no frame was written\n");
+    callbacks.frameStarted = [&](std::int32_t frame, std::size_t index, std::size_t count) {
+        progress.emplace(animated ? fmt::format("frame {} ({}/{})", frame, index + 1, count) : "render", !quiet);
+    };
+    callbacks.tileProgress = [&](int done, int total) { progress->update(done, total); };
+    callbacks.frameFinished = [&](const FrameOutcome& frame, std::size_t index, std::size_t count) {
+        progress->finish();
+        totals.add(frame);
+        if (quiet || !animated) return;
+        const std::size_t left = count - index - 1;
+        const double perFrame = totals.rendered > 0 ? secondsSince(start) / double(index + 1) : 0.0;
+        const std::string eta = left > 0 ? fmt::format("; {} left, about {}", left, formatSeconds(perFrame * double(left))) : "";
+        if (frame.skipped) {
+            fmt::print(stderr, "versor: frame {} ({}/{}): already complete, skipped{}\n", frame.frame, index + 1, count, eta);
+        } else {
+            const double s = frame.statistics.renderSeconds > 0 ? frame.statistics.renderSeconds : 1e-9;
+            fmt::print(stderr, "versor: frame {} ({}/{}): {:.2f} s, {}samples/s -> {}{}\n", frame.frame, index + 1, count,
+                       frame.statistics.renderSeconds, millions(double(frame.statistics.samples) / s), frame.exrPath, eta);
+        }
+    };
+    const SequenceResult result = renderSequence(scene, options, callbacks);
+    if (progress) progress->finish();
+
+    if (result.cancelled) {
+        if (result.frames.empty()) {
+            fmt::print(stderr, "versor: interrupted; no frame was written\n");
+        } else {
+            std::vector<std::int32_t> done;
+            for (const FrameOutcome& frame : result.frames) done.push_back(frame.frame);
+            fmt::print(stderr, "versor: interrupted; kept the {} finished frame{} ({}), no partial frame is left\n",
+                       done.size(), done.size() == 1 ? "" : "s", formatFrameList(done, 6));
+        }
         return 130;
     }
-    if (!quiet) {
-        const FrameStatistics& s = written->statistics;
-        const double seconds = s.renderSeconds > 0 ? s.renderSeconds : 1e-9;
-        fmt::print(stderr, "versor: rendered in {:.2f} s: {}samples/s, {}rays/s ({}closest + {}shadow)\n", s.renderSeconds,
-                   millions(double(s.samples) / seconds), millions(double(s.rays.closest + s.rays.shadow) / seconds),
-                   millions(double(s.rays.closest) / seconds), millions(double(s.rays.shadow) / seconds));
+    if (quiet) return 0;
+    if (!animated) {
+        const FrameOutcome& frame = result.frames.front();
+        fmt::print(stderr, "versor: rendered in {:.2f} s: {}\n", frame.statistics.renderSeconds, totals.rates());
+        fmt::print(stderr, "versor: wrote {}{}\n", frame.exrPath, frame.previewPath.empty() ? "" : " and " + frame.previewPath);
+        return 0;
     }
-    if (!quiet)
-        fmt::print(stderr, "versor: wrote {}{}\n", written->exrPath,
-                   written->previewPath.empty() ? "" : " and " + written->previewPath);
+    if (totals.rendered > 0)
+        fmt::print(stderr, "versor: rendered {} frame{} in {} ({:.2f} s per frame): {}\n", totals.rendered,
+                   totals.rendered == 1 ? "" : "s", formatSeconds(secondsSince(start)),
+                   totals.renderSeconds / double(totals.rendered), totals.rates());
+    if (totals.skipped > 0)
+        fmt::print(stderr, "versor: skipped {} frame{} already complete (--resume)\n", totals.skipped,
+                   totals.skipped == 1 ? "" : "s");
+    fmt::print(stderr, "versor: frames {} are in {}\n", formatFrameList(frames, 6),
+               frames.size() == 1 ? result.frames.front().exrPath
+                                  : withDefaultFramePlaceholder(scene.output.path, 4, options.outputOrigin));
     return 0;
 }
 

@@ -1,4 +1,5 @@
-// `versor render scene.json`: renders a scene file, with command-line overrides of its settings.
+// `versor render scene.json`: renders a scene file's frames (one for a still, all or some of an
+// animation), with command-line overrides of its settings.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -6,10 +7,14 @@
 #include <optional>
 #include <string>
 
+#include "tools/frame_selection.h"
+
 namespace versor::tools {
 
 struct RenderCommand {
     std::string scenePath;
+    FrameSelection selection;
+    bool resume = false;
     std::optional<int> samplesPerPixel;
     std::optional<std::string> resolution;
     std::optional<int> threads;

@@ -7,6 +7,7 @@
 #include "renderer/core/error.h"
 #include "renderer/core/version.h"
 #include "renderer/scene/scene_error.h"
+#include "tools/inspect_command.h"
 #include "tools/render_command.h"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,8 @@ int main(int argc, char** argv) {
 
     versor::tools::RenderCommand render;
     CLI::App* renderApp = render.attach(app);
+    versor::tools::InspectCommand inspect;
+    CLI::App* inspectApp = inspect.attach(app);
 
     try {
         app.parse(argc, argv);
@@ -24,6 +27,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (renderApp->parsed()) return render.run();
+        if (inspectApp->parsed()) return inspect.run();
         fmt::print(stderr, "{}", app.help());
         return 2;
     } catch (const versor::SceneError& e) {

@@ -53,6 +53,7 @@ void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Ca
         {"versor:gitRevision", std::string(kGitRevision)},
         {"versor:scene", metadata.scenePath},
         {"versor:sceneHash", metadata.sceneHash},
+        {"versor:renderKey", metadata.renderKey},
         {"versor:seed", std::to_string(metadata.seed)},
         {"versor:threads", stats.threads},
         {"versor:embree", metadata.embree},

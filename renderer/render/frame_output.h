@@ -16,6 +16,8 @@ namespace versor {
 struct FrameMetadata {
     std::string scenePath;
     std::string sceneHash;
+    /// renderKey(scene, frame): lets --resume recognise the file as this render's.
+    std::string renderKey;
     std::int32_t frame = 0;
     /// The animation time of the frame in [0, 1] (0 for a still).
     double time = 0;

@@ -104,7 +104,7 @@ RenderWorld::RenderWorld(const Scene& scene)
     std::vector<const Material*> slots;
     for (const SceneObject& object : scene.objects) {
         const InstanceId instance =
-            m_geometry.addInstance(prototypes[object.mesh], toMatrix(object.worldFromObject), object.name);
+            m_geometry.addInstance(prototypes[object.mesh], toMatrix(object.worldFromObject.at(scene.animation.firstFrame)), object.name);
         slots.clear();
         for (std::size_t material : object.slotMaterials) slots.push_back(&scene.materials[material]);
         m_materials.addInstance(slots);

@@ -1,11 +1,8 @@
-// Rendering a loaded scene to its output file: the camera from the scene, the world built once,
-// the frame rendered and written with its metadata. The command line is a thin layer over this.
+// What every frame of a scene shares between the frame loop and the tools: the camera the scene
+// describes and its sampling settings as renderFrame options.
 #pragma once
 
-#include <atomic>
-#include <functional>
 #include <optional>
-#include <string>
 
 #include "renderer/integrator/camera.h"
 #include "renderer/render/frame_renderer.h"
@@ -13,29 +10,11 @@
 
 namespace versor {
 
-struct SceneRenderCallbacks {
-    /// Called with (tiles done, tiles in all) as tiles finish.
-    std::function<void(int, int)> progress;
-    /// Set from any thread (e.g. on Ctrl-C) to abandon the frame in progress.
-    const std::atomic<bool>* cancel = nullptr;
-};
+/// The scene's camera at `frame` (its first frame by default), at the output resolution.
+Camera makeCamera(const Scene& scene, std::optional<double> frame = std::nullopt);
 
-struct WrittenFrame {
-    std::string exrPath;
-    /// Empty unless the scene asked for a preview.
-    std::string previewPath;
-    FrameStatistics statistics;
-};
-
-/// The camera the scene describes, at the scene's output resolution.
-Camera makeCamera(const Scene& scene);
-
-/// The scene's sampling, path and AOV settings as options for renderFrame (frame 0, no
-/// callbacks).
+/// The scene's sampling, path and AOV settings as options for renderFrame (the first frame's
+/// noise, no callbacks).
 FrameRenderOptions frameOptions(const Scene& scene);
-
-/// Renders the scene's still frame and writes it to scene.output.path. Returns nothing when
-/// cancelled (and writes nothing). Throws versor::Error (IoError, EmbreeError).
-std::optional<WrittenFrame> renderStill(const Scene& scene, const SceneRenderCallbacks& callbacks = {});
 
 }  // namespace versor

@@ -4,5 +4,8 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/frame_renderer.cpp ${CMAKE_CURRENT_LIST_DIR}/frame_renderer.h
     ${CMAKE_CURRENT_LIST_DIR}/frame_output.cpp ${CMAKE_CURRENT_LIST_DIR}/frame_output.h
     ${CMAKE_CURRENT_LIST_DIR}/scene_renderer.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_renderer.h
+    ${CMAKE_CURRENT_LIST_DIR}/frame_poses.cpp ${CMAKE_CURRENT_LIST_DIR}/frame_poses.h
+    ${CMAKE_CURRENT_LIST_DIR}/render_key.cpp ${CMAKE_CURRENT_LIST_DIR}/render_key.h
+    ${CMAKE_CURRENT_LIST_DIR}/sequence_renderer.cpp ${CMAKE_CURRENT_LIST_DIR}/sequence_renderer.h
 )
 target_link_libraries(versor_renderer PUBLIC TBB::tbb)

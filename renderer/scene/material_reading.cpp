@@ -62,6 +62,7 @@ std::shared_ptr<const Texture> loadTexture(SceneReading& reading, const std::str
     if (const auto found = reading.texturesByPath.find(path); found != reading.texturesByPath.end()) return found->second;
     auto texture = std::make_shared<const Texture>(readImage(path));
     reading.texturesByPath.emplace(path, texture);
+    reading.scene.inputFiles.push_back(path);
     return texture;
 }
 

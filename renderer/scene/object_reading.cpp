@@ -1,5 +1,6 @@
 // Reading the "objects" array: which mesh each object places (loaded once per file or shape),
 // the material of each of its slots, and its transform.
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -82,6 +83,10 @@ std::size_t readMesh(SceneReading& reading, const JsonNode& object) {
     }
     MeshAsset asset;
     asset.source = path.string();
+    scene.inputFiles.push_back(path.string());
+    for (const ObjMaterial& mtl : obj.materials)
+        if (std::find(scene.inputFiles.begin(), scene.inputFiles.end(), mtl.file) == scene.inputFiles.end())
+            scene.inputFiles.push_back(mtl.file);
     // Each slot takes the MTL material of its usemtl name, when the libraries define it.
     const std::size_t slotCount = std::max<std::size_t>(1, obj.mesh.materialSlotNames.size());
     asset.slotMaterials.assign(slotCount, std::nullopt);
@@ -147,12 +152,13 @@ void readObjects(SceneReading& reading, const JsonNode& objects) {
     std::size_t index = 0;
     for (const JsonNode object : objects.elements()) {
         if (!object.isObject()) throw object.expected("an object such as {\"shape\": \"sphere\", \"material\": \"white\"}");
-        object.allowKeys({"name", "mesh", "shape", "material", "materials", "translation", "rotation", "scale"});
+        object.allowKeys({"name", "mesh", "shape", "material", "materials", "translation", "rotation", "scale", "orientation",
+                          "spin", "keyframes", "interpolation", "path"});
         SceneObject placed;
         placed.mesh = readMesh(reading, object);
         placed.name = object.has("name") ? object.required("name").string() : fmt::format("objects/{}", index);
         placed.slotMaterials = readSlotMaterials(reading, object, reading.scene.meshes[placed.mesh]);
-        placed.worldFromObject = readTransformKeys(object);
+        placed.worldFromObject = readObjectTransform(reading, object);
         reading.scene.objects.push_back(std::move(placed));
         ++index;
     }

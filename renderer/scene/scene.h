@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/animation/animated_transform.h"
 #include "renderer/film/film.h"
 #include "renderer/geometry/triangle_mesh.h"
 #include "renderer/image/exr_writer.h"
@@ -38,12 +39,14 @@ struct SceneObject {
     std::size_t mesh = 0;
     /// The material of each of the mesh's slots (indices into Scene::materials).
     std::vector<std::size_t> slotMaterials;
-    TrsTransform worldFromObject;
+    /// Where the object is at every frame (constant for a still object).
+    AnimatedTransform worldFromObject;
 };
 
 struct CameraSettings {
-    /// Position and rotation; the scale is always 1. The camera looks down its local -z.
-    TrsTransform worldFromCamera;
+    /// Position and rotation at every frame; the scale is always 1. The camera looks down its
+    /// local -z.
+    AnimatedTransform worldFromCamera;
     double verticalFovDegrees = 40.0;
     ThinLens lens;
 };
@@ -55,7 +58,8 @@ struct OutputSettings {
     int width = 640;
     int height = 480;
     int samplesPerPixel = 64;
-    /// The EXR path, resolved against the scene file's folder.
+    /// The EXR path, resolved against the scene file's folder. For an animation, a pattern
+    /// whose run of '#' (or %04d) is the frame number (renderer/sequence/output_pattern.h).
     std::string path;
     ExrPixelType pixelType = ExrPixelType::Half;
     ExrCompression compression = ExrCompression::Zip;
@@ -72,6 +76,35 @@ struct RenderSettings {
     int russianRouletteStartDepth = 3;
     /// Worker threads; 0 means all.
     int threads = 0;
+    /// Every frame uses the same random numbers (frame 0's) instead of its own: the noise stands
+    /// still on a turntable. Off by default; for tests and for noise that must not flicker.
+    bool frozenNoise = false;
+};
+
+/// When the shutter is open, in frames relative to the frame being rendered (open < close; both
+/// 0 for no motion blur): [-0.25, 0.25] is a half-frame shutter centred on the frame.
+struct ShutterSettings {
+    double open = 0;
+    double close = 0;
+
+    bool isOpen() const { return close > open; }
+};
+
+/// The frames of an animation. Keys are given in frames; frame f is at time
+/// t = (f - firstFrame) / (lastFrame - firstFrame), 0 for a one-frame animation.
+struct AnimationSettings {
+    /// False for a still scene (no "animation" section): one frame, numbered firstFrame (0),
+    /// written to the plain output path.
+    bool animated = false;
+    std::int32_t firstFrame = 0;
+    std::int32_t lastFrame = 0;
+    double framesPerSecond = 24;
+    ShutterSettings shutter;
+
+    /// The time in [0, 1] of `frame` (see above).
+    double timeOf(double frame) const {
+        return lastFrame == firstFrame ? 0.0 : (frame - firstFrame) / double(lastFrame - firstFrame);
+    }
 };
 
 /// A point light radiating `intensity` (W/sr) equally in every direction.
@@ -102,9 +135,13 @@ struct Scene {
     std::string sourcePath;
     /// A hash of the scene file's bytes (hex), recorded in every frame it renders.
     std::string sourceHash;
+    /// Every other file the scene read (meshes, their MTL libraries, textures, environment
+    /// maps), once each, so `--resume` can tell when one has changed since a frame was written.
+    std::vector<std::string> inputFiles;
     CameraSettings camera;
     OutputSettings output;
     RenderSettings render;
+    AnimationSettings animation;
     std::vector<Material> materials;
     std::vector<MeshAsset> meshes;
     std::vector<SceneObject> objects;

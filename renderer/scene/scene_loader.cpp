@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "renderer/image/image_reader.h"
-#include "renderer/math/rotation_matrix.h"
 #include "renderer/scene/json_document.h"
 #include "renderer/scene/scene_reading.h"
 
@@ -25,26 +24,12 @@ std::string contentHash(const std::string& text) {
     return fmt::format("{:016x}", h);
 }
 
-void readCamera(Scene& scene, const JsonNode& node) {
-    node.allowKeys({"position", "look_at", "up", "rotation", "fov", "aperture", "focus_distance"});
-    CameraSettings& camera = scene.camera;
-    const Vec3 position = node.has("position") ? node.required("position").vec3() : Vec3{0, 0, 0};
-    camera.worldFromCamera.translation = position;
+void readCamera(const SceneReading& reading, const JsonNode& node) {
+    node.allowKeys({"position", "look_at", "up", "rotation", "orientation", "keyframes", "interpolation", "path", "fov",
+                    "aperture", "focus_distance"});
+    CameraSettings& camera = reading.scene.camera;
     std::optional<double> lookDistance;
-    if (const auto lookAt = node.optional("look_at")) {
-        if (node.has("rotation")) throw node.required("rotation").keyError("give \"look_at\" or \"rotation\", not both");
-        const Vec3 target = lookAt->vec3();
-        const Vec3 up = node.has("up") ? node.required("up").vec3() : Vec3{0, 1, 0};
-        try {
-            camera.worldFromCamera.rotation = quaternionFromMatrix(Camera::lookAt(position, target, up).linear());
-        } catch (const Error& e) {
-            throw lookAt->error(e.what());
-        }
-        lookDistance = length(target - position);
-    } else {
-        if (node.has("up")) throw node.required("up").keyError("\"up\" only applies with \"look_at\"");
-        if (const auto rotation = node.optional("rotation")) camera.worldFromCamera.rotation = readRotation(*rotation);
-    }
+    camera.worldFromCamera = readCameraTransform(reading, node, lookDistance);
     if (const auto fov = node.optional("fov")) camera.verticalFovDegrees = fov->number(1e-3, 179.0);
     if (const auto aperture = node.optional("aperture")) camera.lens.apertureRadius = aperture->nonNegativeNumber();
     if (const auto focus = node.optional("focus_distance")) {
@@ -92,12 +77,13 @@ void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node)
 }
 
 void readRender(Scene& scene, const JsonNode& node) {
-    node.allowKeys({"max_depth", "seed", "rr_start_depth", "threads"});
+    node.allowKeys({"max_depth", "seed", "rr_start_depth", "threads", "frozen_noise"});
     RenderSettings& render = scene.render;
     if (const auto depth = node.optional("max_depth")) render.maxDepth = depth->integer<int>(0, 1024);
     if (const auto seed = node.optional("seed")) render.seed = seed->integer<std::uint64_t>();
     if (const auto rr = node.optional("rr_start_depth")) render.russianRouletteStartDepth = rr->integer<int>(0, 1024);
     if (const auto threads = node.optional("threads")) render.threads = threads->integer<int>(0, 4096);
+    if (const auto frozen = node.optional("frozen_noise")) render.frozenNoise = frozen->boolean();
 }
 
 void readLights(Scene& scene, const JsonNode& lights) {
@@ -134,6 +120,7 @@ void readEnvironment(Scene& scene, const SceneReading& reading, const JsonNode& 
     try {
         environment.image = readImage(environment.imagePath, {ColorEncoding::Linear});
         environment.image->rgbChannels();
+        scene.inputFiles.push_back(environment.imagePath);
     } catch (const Error& e) {
         throw map.error(fmt::format("cannot use environment map: {}", e.what()));
     }
@@ -148,9 +135,11 @@ Scene readScene(const JsonDocument& document, const std::filesystem::path& baseD
     SceneReading reading{scene, baseDir, {}, {}, {}};
     const JsonNode root = document.root();
     if (!root.isObject()) throw root.expected("a scene object {\"camera\": ..., \"objects\": [...], ...}");
-    root.allowKeys({"camera", "film", "output", "render", "materials", "objects", "lights", "environment"});
+    root.allowKeys({"animation", "camera", "film", "output", "render", "materials", "objects", "lights", "environment"});
 
-    readCamera(scene, root.required("camera"));
+    // First: the start/end forms and spins of the camera and objects span its frame range.
+    if (const auto animation = root.optional("animation")) scene.animation = readAnimation(*animation);
+    readCamera(reading, root.required("camera"));
     if (const auto film = root.optional("film")) readFilm(scene, *film);
     scene.output.path = (std::filesystem::path("renders") / std::filesystem::path(scene.sourcePath).stem()).string() + ".exr";
     if (const auto output = root.optional("output")) readOutput(scene, reading, *output);

@@ -5,8 +5,11 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "renderer/animation/animated_transform.h"
+#include "renderer/math/euler_angles.h"
 #include "renderer/scene/json_node.h"
 #include "renderer/scene/scene.h"
 
@@ -31,11 +34,42 @@ struct SceneReading {
 /// A rotation in any of its forms (see scenes/README.md, "Rotations").
 Quaternion readRotation(const JsonNode& node);
 
+/// A rotation as the file wrote it: with its Euler angles (radians) and sequence when written
+/// as Euler angles, which an Euler-interpolated track blends as written.
+struct WrittenRotation {
+    Quaternion rotation;
+    std::optional<EulerAngles> eulerRadians;
+    EulerSequence eulerSequence;
+};
+
+/// As readRotation, keeping the written form.
+WrittenRotation readWrittenRotation(const JsonNode& node);
+
+/// "XYZ" ... "ZYX".
+EulerOrder readEulerOrder(const JsonNode& node);
+/// "extrinsic" or "intrinsic".
+EulerConvention readEulerConvention(const JsonNode& node);
+
+/// A scale: one number or [x, y, z]. 0 on an axis is an error unless `allowZero` (an animated
+/// key, where the object is hidden for that instant).
+Vec3 readScale(const JsonNode& node, bool allowZero);
+
 /// A colour: 3 finite numbers, each >= 0 (and <= 1 when `reflectance`).
 Rgb readColor(const JsonNode& node, bool reflectance);
 
-/// The translation, rotation and scale keys of `node` (each optional) as a transform.
-TrsTransform readTransformKeys(const JsonNode& node);
+/// The "animation" section.
+AnimationSettings readAnimation(const JsonNode& node);
+
+/// An object's placement over the frames: static "translation"/"rotation"/"scale", their
+/// start/end forms ("orientation" for the rotation), "keyframes", or a "spin" (scenes/README.md,
+/// "Animation"). Needs scene.animation read first.
+AnimatedTransform readObjectTransform(const SceneReading& reading, const JsonNode& object);
+
+/// The camera's pose over the frames, from the camera section: "position" with "look_at"/"up"
+/// or "rotation", their start/end forms, or "keyframes". Sets `lookDistance` to the distance to
+/// the look-at point at the first frame when there is one (the default focus distance).
+AnimatedTransform readCameraTransform(const SceneReading& reading, const JsonNode& camera,
+                                      std::optional<double>& lookDistance);
 
 /// The "materials" object.
 void readMaterials(SceneReading& reading, const JsonNode& materials);

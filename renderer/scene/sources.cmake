@@ -9,6 +9,7 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/scene_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_loader.h
     ${CMAKE_CURRENT_LIST_DIR}/scene_reading.h
     ${CMAKE_CURRENT_LIST_DIR}/transform_reading.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/animation_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/material_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/object_reading.cpp
 )

@@ -42,40 +42,51 @@ Quaternion readAxisAngle(const JsonNode& node) {
                       : quaternionFromAxisAngle(axis, node.required("angle_rad").number());
 }
 
-Quaternion readEuler(const JsonNode& node) {
+WrittenRotation readEuler(const JsonNode& node) {
     const bool hasDegrees = node.has("euler"), hasRadians = node.has("euler_rad");
     if (hasDegrees == hasRadians)
         throw node.error("an Euler rotation needs exactly one of \"euler\" (degrees) and \"euler_rad\"");
     const JsonNode angles = node.required(hasDegrees ? "euler" : "euler_rad");
     const Vec3 a = angles.vec3("Euler angles [about x, about y, about z] of 3 numbers");
-    EulerOrder order = EulerOrder::XYZ;
-    if (const auto o = node.optional("order"))
-        order = o->enumeration<EulerOrder>({{"XYZ", EulerOrder::XYZ}, {"XZY", EulerOrder::XZY}, {"YXZ", EulerOrder::YXZ},
-                                           {"YZX", EulerOrder::YZX}, {"ZXY", EulerOrder::ZXY}, {"ZYX", EulerOrder::ZYX}});
-    EulerConvention convention = EulerConvention::Extrinsic;
-    if (const auto c = node.optional("convention"))
-        convention = c->enumeration<EulerConvention>(
-            {{"extrinsic", EulerConvention::Extrinsic}, {"intrinsic", EulerConvention::Intrinsic}});
+    EulerSequence sequence;
+    if (const auto o = node.optional("order")) sequence.order = readEulerOrder(*o);
+    if (const auto c = node.optional("convention")) sequence.convention = readEulerConvention(*c);
     const EulerAngles angleSet{a.x, a.y, a.z};
-    return hasDegrees ? quaternionFromEulerDegrees(angleSet, order, convention)
-                      : quaternionFromEuler(angleSet, order, convention);
+    WrittenRotation written;
+    written.rotation = hasDegrees ? quaternionFromEulerDegrees(angleSet, sequence.order, sequence.convention)
+                                  : quaternionFromEuler(angleSet, sequence.order, sequence.convention);
+    written.eulerRadians = hasDegrees ? EulerAngles{degreesToRadians(a.x), degreesToRadians(a.y), degreesToRadians(a.z)} : angleSet;
+    written.eulerSequence = sequence;
+    return written;
 }
 
 }  // namespace
 
-Quaternion readRotation(const JsonNode& node) {
-    if (node.isArray()) return readQuaternion(node);
+EulerOrder readEulerOrder(const JsonNode& node) {
+    return node.enumeration<EulerOrder>({{"XYZ", EulerOrder::XYZ}, {"XZY", EulerOrder::XZY}, {"YXZ", EulerOrder::YXZ},
+                                         {"YZX", EulerOrder::YZX}, {"ZXY", EulerOrder::ZXY}, {"ZYX", EulerOrder::ZYX}});
+}
+
+EulerConvention readEulerConvention(const JsonNode& node) {
+    return node.enumeration<EulerConvention>(
+        {{"extrinsic", EulerConvention::Extrinsic}, {"intrinsic", EulerConvention::Intrinsic}});
+}
+
+Quaternion readRotation(const JsonNode& node) { return readWrittenRotation(node).rotation; }
+
+WrittenRotation readWrittenRotation(const JsonNode& node) {
+    if (node.isArray()) return {readQuaternion(node), std::nullopt, {}};
     if (!node.isObject())
         throw node.expected(
             "a rotation: a quaternion [x, y, z, w], {\"axis\": [x, y, z], \"angle\": degrees} or "
             "{\"euler\": [x, y, z], \"order\": \"XYZ\"}");
     if (node.has("quaternion")) {
         node.allowKeys({"quaternion"});
-        return readQuaternion(node.required("quaternion"));
+        return {readQuaternion(node.required("quaternion")), std::nullopt, {}};
     }
     if (node.has("axis")) {
         node.allowKeys({"axis", "angle", "angle_rad"});
-        return readAxisAngle(node);
+        return {readAxisAngle(node), std::nullopt, {}};
     }
     if (node.has("euler") || node.has("euler_rad")) {
         node.allowKeys({"euler", "euler_rad", "order", "convention"});
@@ -97,18 +108,15 @@ Rgb readColor(const JsonNode& node, bool reflectance) {
     return Rgb(c);
 }
 
-TrsTransform readTransformKeys(const JsonNode& node) {
-    TrsTransform transform;
-    if (const auto t = node.optional("translation")) transform.translation = t->vec3("a translation [x, y, z] of 3 numbers");
-    if (const auto r = node.optional("rotation")) transform.rotation = readRotation(*r);
-    if (const auto s = node.optional("scale")) {
-        transform.scale = s->isNumber() ? Vec3{s->number(), s->number(), s->number()}
-                                        : s->vec3("a scale: one number, or [x, y, z] per axis");
+Vec3 readScale(const JsonNode& node, bool allowZero) {
+    const Vec3 scale = node.isNumber() ? Vec3{node.number(), node.number(), node.number()}
+                                       : node.vec3("a scale: one number, or [x, y, z] per axis");
+    if (!allowZero)
         for (int i = 0; i < 3; ++i)
-            if (transform.scale[i] == 0.0)
-                throw s->error("a scale of 0 flattens the object to nothing (its matrix has no inverse)");
-    }
-    return transform;
+            if (scale[i] == 0.0)
+                throw node.error("a scale of 0 flattens the object to nothing for good (its matrix has no inverse); "
+                                 "only an animated scale may pass through 0");
+    return scale;
 }
 
 }  // namespace versor

@@ -52,3 +52,4 @@ versor_cli_test(output_paths output_paths)
 # Every example scene under scenes/ loads and renders at tiny settings.
 versor_cli_test(example_scenes_render example_scenes ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(cli.example_scenes_render PROPERTIES LABELS "cli;slow" TIMEOUT 300)
+versor_cli_test(sequence_frames_resume_and_interrupt sequence)

@@ -11,6 +11,8 @@
 #include <OpenEXR/ImfStringAttribute.h>
 
 #include "renderer/math/rotation_matrix.h"
+#include "renderer/render/render_key.h"
+#include "renderer/render/sequence_renderer.h"
 #include "tests/unit/image/temp_dir.h"
 #include "tests/unit/render/render_test_support.h"
 
@@ -49,16 +51,19 @@ TEST(FrameOutput, HeaderRecordsSceneSettingsAndCamera) {
     test::TempDir dir;
     Scene scene = test::sceneFromJson(kScene);
     scene.output.path = dir.file("frame.exr");
-    const std::optional<WrittenFrame> written = renderStill(scene);
-    ASSERT_TRUE(written);
-    EXPECT_TRUE(std::filesystem::exists(written->previewPath));
+    const SequenceResult result = renderSequence(scene, {});
+    ASSERT_EQ(result.frames.size(), 1u);
+    const FrameOutcome& written = result.frames[0];
+    EXPECT_EQ(written.exrPath, scene.output.path);  // a still writes the plain path
+    EXPECT_TRUE(std::filesystem::exists(written.previewPath));
 
-    Imf::InputFile file(written->exrPath.c_str());
+    Imf::InputFile file(written.exrPath.c_str());
     const Imf::Header& header = file.header();
     const auto text = [&](const char* name) { return header.typedAttribute<Imf::StringAttribute>(name).value(); };
     EXPECT_EQ(text("versor:scene"), "test.json");
     EXPECT_EQ(text("versor:sceneHash"), scene.sourceHash);
     EXPECT_EQ(text("versor:seed"), "99");
+    EXPECT_EQ(text("versor:renderKey"), renderKey(scene, 0));
     EXPECT_EQ(text("versor:embree").rfind("Embree 3.", 0), 0u);
     EXPECT_FALSE(text("versor:gitRevision").empty());
     ASSERT_TRUE(Imf::hasWorldToCamera(header));

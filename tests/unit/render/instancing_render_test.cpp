@@ -21,12 +21,12 @@ TEST(InstancingRender, TransformedInstanceMatchesPreTransformedMesh) {
       "environment": {"color": [0.2, 0.2, 0.2]}
     })");
     Scene flattened = instanced;
-    const Mat4 m = toMatrix(instanced.objects[0].worldFromObject);
+    const Mat4 m = toMatrix(instanced.objects[0].worldFromObject.at(0));
     const Mat3 normalMatrix = transpose(inverse(m.linear()));
     TriangleMesh& mesh = flattened.meshes[0].mesh;
     for (Vec3f& p : mesh.positions) p = Vec3f(transformPoint(m, Vec3(p)));
     for (Vec3f& n : mesh.normals) n = Vec3f(normalize(normalMatrix * Vec3(n)));
-    flattened.objects[0].worldFromObject = TrsTransform{};
+    flattened.objects[0].worldFromObject = AnimatedTransform::constant(TrsTransform{});
 
     const Image a = test::renderImage(instanced), b = test::renderImage(flattened);
     ASSERT_EQ(a.channelNames(), b.channelNames());

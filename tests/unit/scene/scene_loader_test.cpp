@@ -74,9 +74,9 @@ TEST(SceneLoader, ReadsEverySection) {
     EXPECT_EQ(scene.meshes.size(), 1u) << "two objects of one shape share one mesh";
     EXPECT_EQ(scene.objects[0].name, "ball");
     EXPECT_EQ(scene.objects[1].name, "objects/1");
-    EXPECT_EQ(scene.objects[0].worldFromObject.translation, (Vec3{1, 2, 3}));
-    EXPECT_EQ(scene.objects[0].worldFromObject.scale, (Vec3{0.5, 0.5, 0.5}));
-    EXPECT_NEAR(angularDistance(scene.objects[1].worldFromObject.rotation,
+    EXPECT_EQ(scene.objects[0].worldFromObject.at(0).translation, (Vec3{1, 2, 3}));
+    EXPECT_EQ(scene.objects[0].worldFromObject.at(0).scale, (Vec3{0.5, 0.5, 0.5}));
+    EXPECT_NEAR(angularDistance(scene.objects[1].worldFromObject.at(0).rotation,
                                 quaternionFromAxisAngleDegrees({0, 1, 0}, 90)), 0.0, 1e-15);
     ASSERT_EQ(scene.pointLights.size(), 1u);
     ASSERT_EQ(scene.directionalLights.size(), 1u);
@@ -93,7 +93,7 @@ TEST(SceneLoader, RotationFormsAgree) {
     {"shape": "box", "material": "white", "rotation": {"axis": [0, 1, 0], "angle_rad": 1.5707963267948966}},
     {"shape": "box", "material": "white", "rotation": {"euler": [0, 90, 0], "order": "ZYX", "convention": "intrinsic"}}])"));
     for (const SceneObject& object : scene.objects)
-        EXPECT_NEAR(angularDistance(object.worldFromObject.rotation, scene.objects[0].worldFromObject.rotation), 0.0, 1e-12);
+        EXPECT_NEAR(angularDistance(object.worldFromObject.at(0).rotation, scene.objects[0].worldFromObject.at(0).rotation), 0.0, 1e-12);
 }
 
 TEST(SceneLoader, MisspelledKeySuggestsTheNearestOne) {
@@ -137,7 +137,7 @@ TEST(SceneLoader, NonUnitQuaternionIsNormalizedWithAWarning) {
     CollectingWarningSink sink;
     const ScopedWarningSink scope(sink);
     const Scene scene = load(sceneWith(R"([{"shape": "box", "material": "white", "rotation": [0, 0, 0, 2]}])"));
-    EXPECT_EQ(scene.objects[0].worldFromObject.rotation, Quaternion::identity());
+    EXPECT_EQ(scene.objects[0].worldFromObject.at(0).rotation, Quaternion::identity());
     ASSERT_EQ(sink.warnings().size(), 1u);
     EXPECT_EQ(sink.warnings()[0].path, "/objects/0/rotation");
     EXPECT_NE(sink.warnings()[0].message.find("length 2"), std::string::npos);

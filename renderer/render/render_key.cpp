@@ -1,0 +1,50 @@
+#include "renderer/render/render_key.h"
+
+#include <filesystem>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "renderer/core/version.h"
+
+namespace versor {
+
+namespace {
+
+// FNV-1a: a fingerprint, not a security hash.
+std::uint64_t fnv1a(std::string_view text) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+    return h;
+}
+
+// A missing or unreadable input changes the key too (it renders differently, or fails).
+std::string fileStamp(const std::string& path) {
+    std::error_code error;
+    const auto size = std::filesystem::file_size(path, error);
+    if (error) return fmt::format("{}:missing", path);
+    const auto time = std::filesystem::last_write_time(path, error);
+    if (error) return fmt::format("{}:{}:unknown-time", path, size);
+    return fmt::format("{}:{}:{}", path, size, time.time_since_epoch().count());
+}
+
+}  // namespace
+
+std::string renderKey(const Scene& scene, std::int32_t frame) {
+    const OutputSettings& out = scene.output;
+    const RenderSettings& render = scene.render;
+    std::string text = fmt::format(
+        "versor {}|scene {}|{}x{} spp {}|seed {} frozen {}|depth {} rr {}|aovs {}{}{}{}|type {} compression {} preview {}|"
+        "shutter {} {}|frame {}",
+        kVersion, scene.sourceHash, out.width, out.height, out.samplesPerPixel, render.seed, render.frozenNoise,
+        render.maxDepth, render.russianRouletteStartDepth, out.aovs.albedo, out.aovs.normal, out.aovs.depth,
+        out.aovs.variance, static_cast<int>(out.pixelType), static_cast<int>(out.compression), out.preview,
+        scene.animation.shutter.open, scene.animation.shutter.close, frame);
+    for (const std::string& input : scene.inputFiles) {
+        text += '|';
+        text += fileStamp(input);
+    }
+    return fmt::format("{:016x}", fnv1a(text));
+}
+
+}  // namespace versor

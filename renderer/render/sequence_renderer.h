@@ -1,0 +1,77 @@
+// Rendering the frames of a scene: the world is built once (every mesh's BVH once for the whole
+// sequence), then for each frame the animation is evaluated, the instances are moved (a
+// top-level commit), the frame is path-traced and written to its own file of the sequence.
+// A still scene is the one-frame case, written to the plain output path.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "renderer/render/frame_renderer.h"
+#include "renderer/scene/scene.h"
+
+namespace versor {
+
+struct SequenceOptions {
+    /// The frames to render, in order; empty means every frame of the animation (the one frame of
+    /// a still).
+    std::vector<std::int32_t> frames;
+    /// Skip frames whose file is already complete and was written for these same settings.
+    bool resume = false;
+    /// Where scene.output.path came from, for messages ("shot.json: /output/path", "--output").
+    std::string outputOrigin = "output path";
+};
+
+/// What happened to one frame.
+struct FrameOutcome {
+    std::int32_t frame = 0;
+    std::string exrPath;
+    /// Empty unless the scene asked for a preview.
+    std::string previewPath;
+    /// Skipped by --resume (nothing rendered; `statistics` is empty).
+    bool skipped = false;
+    FrameStatistics statistics;
+    /// Seconds spent evaluating the animation and updating the Embree scene for this frame
+    /// (interpolation, instance transforms, top-level commit).
+    double updateSeconds = 0;
+};
+
+struct SequenceCallbacks {
+    /// Before frame `index` (0-based) of `count` starts (or is checked for --resume).
+    std::function<void(std::int32_t frame, std::size_t index, std::size_t count)> frameStarted;
+    /// Tiles done and in all, within the frame being rendered.
+    std::function<void(int, int)> tileProgress;
+    /// After a frame is written or skipped.
+    std::function<void(const FrameOutcome&, std::size_t index, std::size_t count)> frameFinished;
+    /// Set from any thread (e.g. on Ctrl-C) to stop; the frame in progress is abandoned and
+    /// nothing is written for it, frames already written stay.
+    const std::atomic<bool>* cancel = nullptr;
+};
+
+struct SequenceResult {
+    /// The frames finished, in order (written or skipped).
+    std::vector<FrameOutcome> frames;
+    /// True when cancelled before every frame was done.
+    bool cancelled = false;
+    /// Mesh BVHs built over the whole sequence: one per distinct mesh, however many frames
+    /// (0 when every frame was skipped). Each frame rebuilds only the top level over them.
+    std::size_t meshBuilds = 0;
+};
+
+/// The file frame `frame` of `scene` is written to: the plain output path for a still, else the
+/// output pattern's path for the frame (a pattern without '#' or %d gets ".####" before its
+/// extension). Throws SequenceError for an invalid pattern, naming `origin`.
+std::string frameOutputPath(const Scene& scene, std::int32_t frame, const std::string& origin = "output path");
+
+/// The frames `options` selects: its list, or all of the animation.
+std::vector<std::int32_t> selectedFrames(const Scene& scene, const SequenceOptions& options);
+
+/// Renders and writes the selected frames. Throws versor::Error (IoError, EmbreeError,
+/// SequenceError) for a failure that stops the sequence; frames written before it stay.
+SequenceResult renderSequence(const Scene& scene, const SequenceOptions& options, const SequenceCallbacks& callbacks = {});
+
+}  // namespace versor

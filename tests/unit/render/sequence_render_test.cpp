@@ -1,0 +1,150 @@
+// Rendering sequences: a frame of an animation is exactly the still of its pose, mesh BVHs are
+// built once for a whole sequence, frames land at their pattern's paths, and --resume skips
+// only complete frames of the same settings.
+#include "renderer/render/sequence_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "renderer/image/image_reader.h"
+#include "renderer/render/frame_poses.h"
+#include "tests/unit/image/temp_dir.h"
+#include "tests/unit/render/render_test_support.h"
+
+namespace versor {
+namespace {
+
+// Two shapes turning and moving differently, and a camera sliding, over frames 0-10. Float
+// pixels, so images compare exactly.
+std::string animatedScene(const std::string& outputPath) {
+    return fmt::format(R"({{
+  "animation": {{"first_frame": 0, "last_frame": 10}},
+  "camera": {{"position": {{"start": [0, 1, 5], "end": [1, 1.5, 5]}}, "look_at": [0, 0.5, 0]}},
+  "film": {{"resolution": [24, 16], "spp": 4}},
+  "output": {{"path": "{}", "pixel_type": "float"}},
+  "render": {{"seed": 5, "frozen_noise": true}},
+  "materials": {{"white": {{"type": "diffuse"}}, "red": {{"type": "diffuse", "albedo": [0.8, 0.1, 0.1]}}}},
+  "objects": [
+    {{"name": "floor", "shape": "rectangle", "material": "white", "scale": 6}},
+    {{"name": "box", "shape": "box", "material": "red", "translation": [0, 0.5, 0],
+      "spin": {{"axis": [0.3, 1, 0], "turns": 1.5}}}},
+    {{"name": "ball", "shape": "sphere", "material": "white", "scale": 0.3, "interpolation": "squad",
+      "keyframes": [{{"frame": 0, "translation": [-1, 0.3, 0], "rotation": [0, 0, 0, 1]}},
+                    {{"frame": 5, "translation": [-1, 1.3, 0.5], "rotation": {{"axis": [1, 0, 0], "angle": 100}}}},
+                    {{"frame": 10, "translation": [-1, 0.3, 1]}}]}}
+  ],
+  "environment": {{"color": [0.6, 0.7, 0.8]}}
+}})",
+                       outputPath);
+}
+
+std::string vec(const Vec3& v) { return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", v.x, v.y, v.z); }
+std::string quat(const Quaternion& q) { return fmt::format("[{:.17g}, {:.17g}, {:.17g}, {:.17g}]", q.x, q.y, q.z, q.w); }
+std::string placement(const Pose& pose) {
+    return fmt::format(R"("translation": {}, "rotation": {}, "scale": {})", vec(pose.parts.translation),
+                       quat(pose.parts.rotation), vec(pose.parts.scale));
+}
+
+TEST(SequenceRenderer, AFrameOfAnAnimationIsTheStillOfItsPose) {
+    test::TempDir dir;
+    const Scene animated = test::sceneFromJson(animatedScene(dir.file("anim.####.exr")));
+    constexpr std::int32_t kFrame = 7;
+    SequenceOptions options;
+    options.frames = {kFrame};
+    const SequenceResult result = renderSequence(animated, options);
+    ASSERT_EQ(result.frames.size(), 1u);
+    EXPECT_EQ(result.frames[0].exrPath, dir.file("anim.0007.exr"));
+
+    // The same scene written as a still, every object and the camera at frame 7's pose.
+    const FramePoses poses = posesAt(animated, kFrame);
+    const std::string still = fmt::format(R"({{
+  "camera": {{"position": {}, "rotation": {}}},
+  "film": {{"resolution": [24, 16], "spp": 4}},
+  "output": {{"path": "{}", "pixel_type": "float"}},
+  "render": {{"seed": 5}},
+  "materials": {{"white": {{"type": "diffuse"}}, "red": {{"type": "diffuse", "albedo": [0.8, 0.1, 0.1]}}}},
+  "objects": [
+    {{"name": "floor", "shape": "rectangle", "material": "white", {}}},
+    {{"name": "box", "shape": "box", "material": "red", {}}},
+    {{"name": "ball", "shape": "sphere", "material": "white", {}}}
+  ],
+  "environment": {{"color": [0.6, 0.7, 0.8]}}
+}})",
+                                          vec(poses.camera.parts.translation), quat(poses.camera.parts.rotation),
+                                          dir.file("still.exr"), placement(poses.objects[0]), placement(poses.objects[1]),
+                                          placement(poses.objects[2]));
+    renderSequence(test::sceneFromJson(still), {});
+
+    const Image a = readImage(dir.file("anim.0007.exr"));
+    const Image b = readImage(dir.file("still.exr"));
+    ASSERT_EQ(a.data().size(), b.data().size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.data().size(); ++i) differing += a.data()[i] != b.data()[i];
+    EXPECT_EQ(differing, 0u) << "of " << a.data().size() << " values";
+    // And the frame is not trivially the same as another one.
+    options.frames = {2};
+    renderSequence(animated, options);
+    const Image other = readImage(dir.file("anim.0002.exr"));
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < a.data().size(); ++i) changed += a.data()[i] != other.data()[i];
+    EXPECT_GT(changed, a.data().size() / 10);
+}
+
+TEST(SequenceRenderer, BuildsEachMeshOnceForTheWholeSequence) {
+    test::TempDir dir;
+    const Scene scene = test::sceneFromJson(animatedScene(dir.file("f.##.exr")));
+    const SequenceResult result = renderSequence(scene, {});
+    ASSERT_EQ(result.frames.size(), 11u);
+    for (const FrameOutcome& frame : result.frames) EXPECT_TRUE(std::filesystem::exists(frame.exrPath)) << frame.exrPath;
+    EXPECT_EQ(result.frames.back().exrPath, dir.file("f.10.exr"));
+    // Three distinct shapes: three BVHs, not 33.
+    EXPECT_EQ(scene.meshes.size(), 3u);
+    EXPECT_EQ(result.meshBuilds, 3u);
+}
+
+TEST(SequenceRenderer, ResumeSkipsOnlyCompleteFramesOfTheSameSettings) {
+    test::TempDir dir;
+    Scene scene = test::sceneFromJson(animatedScene(dir.file("f.####.exr")));
+    SequenceOptions options;
+    options.frames = {1, 2, 3};
+    renderSequence(scene, options);
+    // Frame 2 is cut short, as by a crash of another program writing it.
+    std::filesystem::resize_file(dir.file("f.0002.exr"), 200);
+    options.resume = true;
+    SequenceResult result = renderSequence(scene, options);
+    ASSERT_EQ(result.frames.size(), 3u);
+    EXPECT_TRUE(result.frames[0].skipped);
+    EXPECT_FALSE(result.frames[1].skipped);
+    EXPECT_TRUE(result.frames[2].skipped);
+    EXPECT_NO_THROW(readImage(dir.file("f.0002.exr")));
+    // Other settings make every frame stale; nothing is built when all are complete.
+    scene.output.samplesPerPixel = 2;
+    result = renderSequence(scene, options);
+    for (const FrameOutcome& frame : result.frames) EXPECT_FALSE(frame.skipped) << frame.frame;
+    result = renderSequence(scene, options);
+    for (const FrameOutcome& frame : result.frames) EXPECT_TRUE(frame.skipped) << frame.frame;
+    EXPECT_EQ(result.meshBuilds, 0u);
+}
+
+TEST(SequenceRenderer, EachFrameHasItsOwnNoiseUnlessFrozen) {
+    test::TempDir dir;
+    // The same static scene at two frames: identical images only when the noise is frozen.
+    const auto sameImage = [&](bool frozen) {
+        Scene scene = test::sceneFromJson(animatedScene(dir.file(frozen ? "frozen.#.exr" : "own.#.exr")));
+        scene.render.frozenNoise = frozen;
+        for (SceneObject& object : scene.objects) object.worldFromObject = AnimatedTransform::constant(object.worldFromObject.at(0));
+        scene.camera.worldFromCamera = AnimatedTransform::constant(scene.camera.worldFromCamera.at(0));
+        SequenceOptions options;
+        options.frames = {3, 4};
+        const SequenceResult result = renderSequence(scene, options);
+        const Image a = readImage(result.frames[0].exrPath), b = readImage(result.frames[1].exrPath);
+        return std::equal(a.data().begin(), a.data().end(), b.data().begin());
+    };
+    EXPECT_TRUE(sameImage(true));
+    EXPECT_FALSE(sameImage(false));
+}
+
+}  // namespace
+}  // namespace versor

@@ -1,0 +1,28 @@
+#include "tools/frame_selection.h"
+
+#include <fmt/format.h>
+
+#include "renderer/core/error.h"
+#include "renderer/sequence/frame_list.h"
+
+namespace versor::tools {
+
+void FrameSelection::attach(CLI::App& command) {
+    CLI::Option* list = command.add_option("--frames", frames, "Frames to render, e.g. 1-240x2,300 (ranges, steps, lists)");
+    CLI::Option* one = command.add_option("--frame", frame, "One frame to render");
+    list->excludes(one);
+}
+
+std::vector<std::int32_t> FrameSelection::resolve(const Scene& scene) const {
+    if (!frames && !frame) return {};
+    const std::string option = frames ? "--frames" : "--frame";
+    const std::string text = frames ? *frames : std::to_string(*frame);
+    if (!scene.animation.animated)
+        throw Error(fmt::format("{} {}: {} has no \"animation\" section, so it has one frame only", option, text,
+                                scene.sourcePath));
+    const std::vector<std::int32_t> chosen = frames ? parseFrameList(*frames, option) : std::vector<std::int32_t>{*frame};
+    checkFramesInRange(chosen, scene.animation.firstFrame, scene.animation.lastFrame, text, option);
+    return chosen;
+}
+
+}  // namespace versor::tools
