@@ -22,14 +22,36 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Moves every object to where it is at `frame`; returns the camera there.
-Camera placeFrame(RenderWorld& world, const Scene& scene, std::int32_t frame) {
-    const FramePoses poses = posesAt(scene, frame);
-    std::vector<Mat4> matrices;
-    matrices.reserve(poses.objects.size());
-    for (const Pose& pose : poses.objects) matrices.push_back(pose.matrix);
-    world.setObjectTransforms(matrices);
-    return makeCamera(scene, frame);
+// The shutter of `frame` as motion steps of `transform` (two equal steps when it is constant,
+// which places it sharp without sampling its motion).
+std::vector<TrsTransform> shutterSteps(const AnimatedTransform& transform, double frame, const ShutterSettings& shutter) {
+    if (transform.isConstant()) return {transform.at(frame), transform.at(frame)};
+    return motionSteps(transform, frame + shutter.open, frame + shutter.close);
+}
+
+// Moves every object to where it is at `frame` (over its shutter, when the shutter is open);
+// returns the camera there. Sets `motion` when anything moves during the shutter.
+Camera placeFrame(RenderWorld& world, const Scene& scene, std::int32_t frame, bool& motion) {
+    const ShutterSettings& shutter = scene.animation.shutter;
+    Camera camera = makeCamera(scene, frame);
+    if (!shutter.isOpen()) {
+        const FramePoses poses = posesAt(scene, frame);
+        std::vector<TrsTransform> parts;
+        parts.reserve(poses.objects.size());
+        for (const Pose& pose : poses.objects) parts.push_back(pose.parts);
+        world.setObjectTransforms(parts);
+        motion = false;
+        return camera;
+    }
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+        world.setObjectMotion(i, shutterSteps(scene.objects[i].worldFromObject, frame, shutter));
+    world.commit();
+    motion = world.hasMotion();
+    if (!scene.camera.worldFromCamera.isConstant()) {
+        camera.setMotion(shutterSteps(scene.camera.worldFromCamera, frame, shutter));
+        motion = true;
+    }
+    return camera;
 }
 
 void reportProblems(const Scene& scene, const RenderWorld& world, std::size_t& invalidSoFar, std::int32_t frame,
@@ -86,7 +108,8 @@ SequenceResult renderSequence(const Scene& scene, const SequenceOptions& options
         } else {
             if (!world) world.emplace(scene);
             const auto updateStart = std::chrono::steady_clock::now();
-            const Camera camera = placeFrame(*world, scene, frame);
+            bool motion = false;
+            const Camera camera = placeFrame(*world, scene, frame, motion);
             outcome.updateSeconds = secondsSince(updateStart);
 
             FrameRenderOptions frameOptionsForFrame = frameOptions(scene);
@@ -94,6 +117,7 @@ SequenceResult renderSequence(const Scene& scene, const SequenceOptions& options
             frameOptionsForFrame.frame = scene.render.frozenNoise ? scene.animation.firstFrame : frame;
             frameOptionsForFrame.cancel = callbacks.cancel;
             frameOptionsForFrame.progress = callbacks.tileProgress;
+            frameOptionsForFrame.motionBlur = motion;
             std::optional<RenderedFrame> rendered = renderFrame(*world, camera, frameOptionsForFrame);
             if (!rendered) {
                 result.cancelled = true;
