@@ -1,0 +1,34 @@
+# `versor inspect`: per frame, t and each object's interpolated quaternion and row-major
+# object-to-world matrix, as a table or as JSON; frames outside the animation are an error.
+source "$(dirname "$0")/lib.sh"
+
+# A quarter turn about +y over frames 1-3 (45 degrees at frame 2), moving up 2 units.
+cat >keyed.json <<'JSON'
+{
+  "animation": { "first_frame": 1, "last_frame": 3 },
+  "camera": { "position": [0, 0, 5] },
+  "materials": { "white": { "type": "diffuse" } },
+  "objects": [ { "name": "box", "shape": "box", "material": "white",
+                 "translation": { "start": [0, 0, 0], "end": [0, 2, 0] },
+                 "orientation": { "start": [0, 0, 0, 1], "end": [0, 0.7071067811865476, 0, 0.7071067811865476] } } ]
+}
+JSON
+run_versor inspect keyed.json --frame 2 --json
+expect_status 0
+json=$(tr -d ' \n' <"$WORK/.stdout")
+[[ "$json" == *'"frame":2,'* ]] || fail "no frame 2 in: $json"
+[[ "$json" == *'"t":0.5'* ]] || fail "frame 2 is not at t = 0.5: $json"
+# sin(22.5 deg) and cos(22.5 deg): the half-way slerp about +y, to the last digit printed.
+[[ "$json" == *'"quaternion":[0.0,0.3826834323650898,0.0,0.9238795325112867]'* ]] ||
+    fail "frame 2's quaternion is not the 45-degree turn: $json"
+# Row-major, translation in the last column: the middle row ends in y = 1.
+[[ "$json" == *'[0.0,1.0,0.0,1.0]'* ]] || fail "frame 2's matrix does not carry y = 1 in its second row: $json"
+
+run_versor inspect keyed.json
+expect_status 0
+[[ $(grep -c '^frame ' "$WORK/.stdout") == 3 ]] || fail "the table does not list frames 1-3: $(cat "$WORK/.stdout")"
+
+run_versor inspect keyed.json --frames 2-5
+expect_status 1
+expect_stderr_contains "frame 4 is outside the animation (frames 1-3)"
+exit 0
