@@ -22,7 +22,8 @@ struct Hit {
     float t = 0;
     /// World position, interpolated from the triangle's vertices with the hit barycentrics and
     /// transformed in double precision (more accurate than origin + t * direction, which
-    /// offsetRayOrigin relies on).
+    /// offsetRayOrigin relies on). A moving instance is transformed by Embree's own interpolated
+    /// matrix at the ray's time, so the point lies on the triangle Embree hit.
     Vec3f position;
     /// Unit world normal of the triangle's plane, on the side its object-space winding calls
     /// front ((p1 - p0) x (p2 - p0) transformed by the inverse transpose). Not turned towards the

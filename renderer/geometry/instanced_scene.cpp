@@ -93,8 +93,9 @@ void checkTransform(const Mat4& m, const std::string& who, const Bounds3f& objec
 std::string instanceLabel(const std::string& name) { return fmt::format("instance \"{}\"", name); }
 
 // A half turn between two steps has no shorter arc, and near one the float dot product Embree
-// tests may pick the other arc than ours: |dot| below this (within 0.11 degrees of a half turn,
-// a rotation of 179.77 degrees or more) is refused. motionSteps keeps steps 15 degrees apart.
+// tests may pick the other arc than ours: |dot| below this (steps turning by 179.885 degrees or
+// more, within 0.115 degrees of a half turn) is refused. motionSteps keeps steps 15 degrees
+// apart.
 constexpr double kMinStepDot = 1e-3;
 
 // The steps as Embree will get them: rotations normalized, each flipped onto the hemisphere of

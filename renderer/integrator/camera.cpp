@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "renderer/animation/animated_transform.h"
 #include "renderer/core/error.h"
 #include "renderer/math/quaternion_interpolation.h"
 #include "renderer/math/rotation_matrix.h"
@@ -74,8 +75,8 @@ Camera::Camera(const Mat4& worldFromCamera, double verticalFovDegrees, int width
 }
 
 void Camera::setMotion(std::span<const TrsTransform> steps) {
-    if (steps.size() < 2 || steps.size() > 129)
-        throw Error(fmt::format("camera: motion needs 2 to 129 time steps, found {}", steps.size()));
+    if (steps.size() < 2 || steps.size() > std::size_t(kMaxMotionSteps))
+        throw Error(fmt::format("camera: motion needs 2 to {} time steps, found {}", kMaxMotionSteps, steps.size()));
     std::vector<TrsTransform> checked(steps.begin(), steps.end());
     for (std::size_t k = 0; k < checked.size(); ++k) {
         const std::string what = fmt::format("camera: motion step {} of {}", k, checked.size());

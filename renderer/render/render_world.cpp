@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "renderer/animation/animated_transform.h"
 #include "renderer/core/error.h"
 #include "renderer/math/quaternion.h"
 #include "renderer/math/rotation_matrix.h"
@@ -146,14 +147,17 @@ void RenderWorld::setObjectTransforms(std::span<const TrsTransform> transforms) 
 
 void RenderWorld::setObjectMotion(std::size_t object, std::span<const TrsTransform> steps) {
     const InstanceId instance = instanceOf(object);
+    if (steps.size() < 2 || steps.size() > std::size_t(kMaxMotionSteps))
+        throw Error(fmt::format("object \"{}\": motion needs 2 to {} time steps, found {}", m_scene.objects[object].name,
+                                kMaxMotionSteps, steps.size()));
     m_steps.assign(steps.begin(), steps.end());
     if (!standInForZeroScales(m_steps)) {
         m_geometry.setInstanceVisible(instance, false);
         return;
     }
-    const bool still = !m_steps.empty() && std::all_of(m_steps.begin(), m_steps.end(),
-                                                       [&](const TrsTransform& t) { return t == m_steps.front(); });
-    if (still && m_steps.size() >= 2) {
+    const bool still =
+        std::all_of(m_steps.begin(), m_steps.end(), [&](const TrsTransform& t) { return t == m_steps.front(); });
+    if (still) {
         TrsTransform t = m_steps.front();
         t.rotation = normalize(t.rotation, fmt::format("object \"{}\": rotation", m_scene.objects[object].name));
         m_geometry.setInstanceTransform(instance, toMatrix(t));

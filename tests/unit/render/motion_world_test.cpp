@@ -99,6 +99,8 @@ TEST(MotionWorld, MovingObjectsAndEqualStepsSharp) {
     EXPECT_FALSE(world.hasMotion());
     expectErrorContaining([&] { world.setObjectMotion(2, std::vector<TrsTransform>{at({}), at({})}); },
                           "no object 2 (the scene has 2)");
+    expectErrorContaining([&] { world.setObjectMotion(0, std::vector<TrsTransform>{}); },
+                          "object \"crate\": motion needs 2 to 129 time steps, found 0");
 }
 
 TEST(MotionWorld, ZeroScaleInSomeStepsStandsInAsAMillionthAndInAllHides) {
