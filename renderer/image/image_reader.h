@@ -1,5 +1,7 @@
 // Reading images from disk through OpenImageIO: EXR, HDR, PNG, JPEG, TIFF and whatever else
-// the installed OpenImageIO reads, always returned as linear float values.
+// the installed OpenImageIO reads, always returned as linear float values. OpenImageIO lives in
+// a module loaded on the first read (oiio_plugin_api.h), so programs that never read an image
+// start without it.
 #pragma once
 
 #include <string>
@@ -37,7 +39,8 @@ struct ImageReadOptions {
 /// PNG, premultiplied for EXR by that format's convention). Channel names are the file's
 /// (OpenImageIO's names: "R","G","B","A", "Y" for grey, EXR layer names kept whole).
 /// Throws IoError(path, reason) for a missing, unreadable, truncated, corrupt or unsupported
-/// file (deep or volume images), with OpenImageIO's own reason in the message.
+/// file (deep or volume images), with OpenImageIO's own reason in the message, or when the
+/// OpenImageIO module cannot be loaded (the message says where it was looked for).
 Image readImage(const std::string& path, const ImageReadOptions& options = {});
 
 }  // namespace versor

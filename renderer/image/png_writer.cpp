@@ -1,12 +1,11 @@
 #include "renderer/image/png_writer.h"
 
+#include <cstring>
 #include <exception>
-#include <memory>
 #include <vector>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+#include <png.h>
 
 #include "renderer/core/error.h"
 #include "renderer/image/atomic_file.h"
@@ -16,20 +15,27 @@ namespace versor {
 namespace {
 
 // Encodes into memory (an 8-bit preview is small) so that the bytes reach the disk only through
-// AtomicFile.
+// AtomicFile. libpng's simplified writer: 8-bit data without PNG_IMAGE_FLAG_COLORSPACE_NOT_sRGB
+// is written with an sRGB chunk, straight (non-premultiplied) alpha, and no other ancillary
+// chunks; it reports errors through image.message instead of longjmp, so nothing here needs
+// setjmp. PNG_IMAGE_FLAG_FAST: previews are rewritten every frame and read once.
 std::vector<unsigned char> encodePng(const std::string& path, int width, int height, int channels,
                                      std::span<const std::uint8_t> pixels) {
-    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("png");
-    if (!out) throw IoError(path, fmt::format("OpenImageIO cannot write PNG: {}", OIIO::geterror()));
-    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    // The bytes are final: no premultiplication undone, no dithering.
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    std::vector<unsigned char> encoded;
-    OIIO::Filesystem::IOVecOutput memory(encoded);
-    const bool ok = out->set_ioproxy(&memory) && out->open(path, spec, OIIO::ImageOutput::Create) &&
-                    out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) && out->close();
-    if (!ok) throw IoError(path, fmt::format("cannot encode PNG: {}", out->geterror()));
+    static constexpr png_uint_32 kFormats[] = {PNG_FORMAT_GRAY, PNG_FORMAT_GA, PNG_FORMAT_RGB, PNG_FORMAT_RGBA};
+    png_image image;
+    std::memset(&image, 0, sizeof image);
+    image.version = PNG_IMAGE_VERSION;
+    image.width = png_uint_32(width);
+    image.height = png_uint_32(height);
+    image.format = kFormats[channels - 1];
+    image.flags = PNG_IMAGE_FLAG_FAST;
+    std::vector<unsigned char> encoded(PNG_IMAGE_PNG_SIZE_MAX(image));
+    png_alloc_size_t size = encoded.size();
+    const int ok = png_image_write_to_memory(&image, encoded.data(), &size, 0, pixels.data(), 0, nullptr);
+    const std::string message = image.message;
+    png_image_free(&image);
+    if (!ok) throw IoError(path, fmt::format("cannot encode PNG: {}", message.empty() ? "libpng failed" : message));
+    encoded.resize(size);
     return encoded;
 }
 

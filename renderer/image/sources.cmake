@@ -3,6 +3,8 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/exr_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_writer.h
     ${CMAKE_CURRENT_LIST_DIR}/image.cpp ${CMAKE_CURRENT_LIST_DIR}/image.h
     ${CMAKE_CURRENT_LIST_DIR}/image_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/image_reader.h
+    ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_api.h
+    ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader.h
     ${CMAKE_CURRENT_LIST_DIR}/png_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/png_writer.h
     ${CMAKE_CURRENT_LIST_DIR}/srgb.h
     ${CMAKE_CURRENT_LIST_DIR}/texture.cpp ${CMAKE_CURRENT_LIST_DIR}/texture.h
@@ -25,4 +27,18 @@ foreach(_property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTO
     endif()
 endforeach()
 
-target_link_libraries(versor_renderer PUBLIC OpenImageIO::OpenImageIO OpenEXR::OpenEXR Imath::Imath)
+# OpenImageIO is not linked into the renderer: it brings some 260 shared libraries that take
+# about a second to load at every start. It lives in the module libversor_oiio.so, beside the
+# executables, which the renderer loads with dlopen when it first reads an image
+# (oiio_plugin_api.h). EXR is written with OpenEXR and PNG with libpng, both small.
+add_library(versor_oiio MODULE ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin.cpp ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_api.h)
+target_include_directories(versor_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(versor_oiio PRIVATE OpenImageIO::OpenImageIO fmt::fmt)
+set_target_properties(versor_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+add_dependencies(versor_renderer versor_oiio)
+set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "VERSOR_OIIO_PLUGIN_BUILD_PATH=\"$<TARGET_FILE:versor_oiio>\"")
+
+find_package(PNG REQUIRED)
+target_link_libraries(versor_renderer PUBLIC OpenEXR::OpenEXR Imath::Imath PNG::PNG ${CMAKE_DL_LIBS})
