@@ -10,7 +10,8 @@ readonly PACKAGES=(
     cmake ninja-build g++ pkg-config
     libembree-dev          # ray tracing kernels (Embree 3.13 API)
     libtbb-dev             # parallel tiles
-    libopenimageio-dev     # textures, PNG previews, image reading
+    libopenimageio-dev     # reading textures and environment maps (loaded as a module)
+    libpng-dev             # PNG previews
     openimageio-tools      # idiff/oiiotool: an independent check of our image metrics
     libopenexr-dev libimath-dev   # EXR frames; Imath's Quat is the quaternion test oracle
     libtinyobjloader-dev   # OBJ/MTL meshes
