@@ -26,10 +26,14 @@ struct BsdfSample {
 };
 
 /// Which kinds of lobes a BSDF has, for the integrator to decide whether light sampling is
-/// worth doing (a BSDF with no non-delta lobe gains nothing from it).
+/// worth doing (a BSDF with no non-delta lobe gains nothing from it) and which random numbers
+/// sampling consumes.
 struct BsdfFlags {
     bool hasDelta = false;
     bool hasNonDelta = false;
+    /// sample() chooses among lobes with its u1 argument; when false it ignores u1, so the
+    /// integrator need not draw one.
+    bool usesLobeSample = false;
 };
 
 }  // namespace versor

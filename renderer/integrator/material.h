@@ -66,4 +66,17 @@ inline std::optional<Bsdf> makeBsdf(const Material& material, const Vec2f& uv) {
     return std::visit(Visitor{uv}, material.model);
 }
 
+/// True when makeBsdf(material, uv) is the same for every uv (no texture feeds it), so it can be
+/// made once. Keep it beside makeBsdf: a model that gains a texture must answer false here.
+inline bool hasUniformBsdf(const Material& material) {
+    // One overload per model, like makeBsdf's visitor, so a new model must decide here too.
+    struct Visitor {
+        bool operator()(const DiffuseMaterial& m) const { return !m.albedoTexture; }
+        bool operator()(const ConductorMaterial&) const { return true; }
+        bool operator()(const DielectricMaterial&) const { return true; }
+        bool operator()(const EmissiveMaterial&) const { return true; }
+    };
+    return std::visit(Visitor{}, material.model);
+}
+
 }  // namespace versor

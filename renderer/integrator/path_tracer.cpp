@@ -24,6 +24,14 @@ float powerHeuristic(float a, float b) {
 
 float maxComponent(const Rgb& c) { return std::max({c.x, c.y, c.z}); }
 
+// The kSlotsPerShadingPoint slots of one shading point: the light choice (1D) and the point on
+// the light (2D), the BSDF's lobe choice (1D) and direction (2D), the roulette (1D).
+constexpr std::uint32_t kLightChoiceSlot = 0;  // and kLightChoiceSlot + 1 for the light point
+constexpr std::uint32_t kLobeSlot = 2;
+constexpr std::uint32_t kDirectionSlot = 3;
+constexpr std::uint32_t kRouletteSlot = 4;
+static_assert(kRouletteSlot < kSlotsPerShadingPoint);
+
 }  // namespace
 
 PathTracer::PathTracer(const InstancedScene& scene, const SurfaceMaterials& materials, const LightSampler& lights,
@@ -41,7 +49,10 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
     Vec3f rayOrigin = cameraRay.origin;
 
     for (int depth = 0;; ++depth) {
-        sampler.setDimension(kFirstPathSlot + static_cast<std::uint32_t>(depth) * kSlotsPerShadingPoint);
+        // This shading point's sampler slots, each request at its own fixed slot so that the
+        // requests a point skips (no light sampling for specular BSDFs, no lobe choice for
+        // single-lobe ones, no roulette before its depth) cost nothing and shift nothing.
+        const std::uint32_t slots = kFirstPathSlot + static_cast<std::uint32_t>(depth) * kSlotsPerShadingPoint;
         const std::optional<Hit> hit = m_scene.intersect(ray, 0.0f, kInfinity);
         ++counts.closest;
 
@@ -56,13 +67,13 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
         }
 
         const Vec3f wo = -ray.direction;
-        const Material& material = m_materials.at(hit->instance, hit->materialSlot);
+        const SurfaceShading& shading = m_materials.shading(hit->instance, hit->materialSlot);
         if (depth == 0) {
             result.distance = hit->t;
             result.normal = hit->shadingNormal;
         }
 
-        if (const EmissiveMaterial* emitter = material.emissive()) {
+        if (const EmissiveMaterial* emitter = shading.emitter) {
             if (emitter->twoSided || dot(wo, hit->geometricNormal) > 0.0f) {
                 float weight = 1.0f;
                 if (!rayIsDelta) {
@@ -79,13 +90,14 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
         }
         if (depth > m_settings.maxDepth) break;
 
-        const Bsdf bsdf = *makeBsdf(material, hit->uv);
+        const Bsdf bsdf = shading.bsdfAt(hit->uv);
+        const BsdfFlags flags = bsdf.flags();
         if (depth == 0) result.albedo = bsdf.albedo();
 
         // Opaque surfaces are two-sided: shade the side the ray arrived from. Glass keeps its
         // normals, since which side is inside decides the direction of refraction.
         Vec3f ng = hit->geometricNormal, ns = hit->shadingNormal;
-        if (!material.isDielectric() && dot(wo, ng) < 0.0f) {
+        if (!shading.dielectric && dot(wo, ng) < 0.0f) {
             ng = -ng;
             ns = -ns;
         }
@@ -94,9 +106,10 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
         const bool woAbove = dot(wo, ng) > 0.0f;
 
         // Next-event estimation: one light sample, unless the BSDF is purely specular.
-        const float uLightChoice = sampler.next1D();
-        const Vec2f uLightPoint = sampler.next2D();
-        if (bsdf.flags().hasNonDelta) {
+        if (flags.hasNonDelta) {
+            sampler.setDimension(slots + kLightChoiceSlot);
+            const float uLightChoice = sampler.next1D();
+            const Vec2f uLightPoint = sampler.next2D();
             if (const auto sample = m_lights.sample(hit->position, uLightChoice, uLightPoint)) {
                 const Vec3f wiLocal = frame.toLocal(sample->wi);
                 const Rgb f = bsdf.eval(woLocal, wiLocal);
@@ -117,7 +130,12 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
         }
 
         // Continue the path in a direction sampled from the BSDF.
-        const float uLobe = sampler.next1D();
+        float uLobe = 0.0f;
+        if (flags.usesLobeSample) {
+            sampler.setDimension(slots + kLobeSlot);
+            uLobe = sampler.next1D();
+        }
+        sampler.setDimension(slots + kDirectionSlot);
         const Vec2f uDirection = sampler.next2D();
         const std::optional<BsdfSample> scattered = bsdf.sample(woLocal, uLobe, uDirection);
         if (!scattered || isBlack(scattered->weight)) break;
@@ -133,8 +151,9 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
 
         // Russian roulette: paths that carry little keep going with probability equal to their
         // throughput, and are reweighted, so the estimate stays unbiased.
-        const float uRoulette = sampler.next1D();
         if (depth >= m_settings.russianRouletteStartDepth) {
+            sampler.setDimension(slots + kRouletteSlot);
+            const float uRoulette = sampler.next1D();
             const float survive = std::min(1.0f, maxComponent(throughput));
             if (uRoulette >= survive) break;
             throughput /= survive;

@@ -49,7 +49,7 @@ public:
     std::optional<BsdfSample> sample(const Vec3f& wo, float u1, const Vec2f& u2) const;
 
     /// Delta lobes only.
-    BsdfFlags flags() const { return {true, false}; }
+    BsdfFlags flags() const { return {true, false, true}; }
     /// White: glass transmits or reflects everything, the convention denoisers expect.
     Rgb albedo() const { return {1.0f, 1.0f, 1.0f}; }
     /// The index of refraction inside relative to outside.

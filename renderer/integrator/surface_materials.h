@@ -1,36 +1,67 @@
 // Which material each triangle of each instance is made of: for every instance, one material per
-// material slot of its prototype mesh. Built once per sequence; the path tracer looks it up at
-// every hit.
+// material slot of its prototype mesh, with the shading facts the path tracer needs at every hit
+// (SurfaceShading) worked out once. Built once per sequence.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include "renderer/geometry/hit.h"
+#include "renderer/integrator/bsdf.h"
 #include "renderer/integrator/material.h"
+#include "renderer/math/vec2.h"
 
 namespace versor {
+
+/// What the path tracer needs of a material at a hit, worked out once per slot: the material,
+/// its emitter part, whether it is glass, and its BSDF when that does not vary over the surface.
+struct SurfaceShading {
+    const Material* material = nullptr;
+    /// The emissive model, or nullptr.
+    const EmissiveMaterial* emitter = nullptr;
+    /// Glass keeps its normals where opaque surfaces are shaded two-sided.
+    bool dielectric = false;
+    /// makeBsdf(*material, any uv) for a material without textures; nullopt for a textured
+    /// material (call bsdfAt) and for an emitter.
+    std::optional<Bsdf> uniformBsdf;
+
+    /// The BSDF at texture coordinates uv (not for an emitter): uniformBsdf, or makeBsdf.
+    Bsdf bsdfAt(const Vec2f& uv) const { return uniformBsdf ? *uniformBsdf : *makeBsdf(*material, uv); }
+};
 
 class SurfaceMaterials {
 public:
     /// Appends the slots of the next instance (instances are added in InstanceId order). The
-    /// materials must outlive this table.
+    /// materials must outlive this table and not change while it is used.
     void addInstance(std::span<const Material* const> slotMaterials) {
-        m_firstSlot.push_back(static_cast<std::uint32_t>(m_materials.size()));
-        m_materials.insert(m_materials.end(), slotMaterials.begin(), slotMaterials.end());
+        m_firstSlot.push_back(static_cast<std::uint32_t>(m_slots.size()));
+        for (const Material* material : slotMaterials) m_slots.push_back(shadingOf(*material));
     }
 
     /// The material of slot `slot` of `instance`; both in range.
-    const Material& at(InstanceId instance, std::uint32_t slot) const {
-        return *m_materials[m_firstSlot[static_cast<std::size_t>(instance)] + slot];
+    const Material& at(InstanceId instance, std::uint32_t slot) const { return *shading(instance, slot).material; }
+
+    /// The shading of slot `slot` of `instance`; both in range.
+    const SurfaceShading& shading(InstanceId instance, std::uint32_t slot) const {
+        return m_slots[m_firstSlot[static_cast<std::size_t>(instance)] + slot];
     }
 
     std::size_t instanceCount() const { return m_firstSlot.size(); }
 
 private:
+    static SurfaceShading shadingOf(const Material& material) {
+        SurfaceShading s;
+        s.material = &material;
+        s.emitter = material.emissive();
+        s.dielectric = material.isDielectric();
+        if (!s.emitter && hasUniformBsdf(material)) s.uniformBsdf = makeBsdf(material, {0.0f, 0.0f});
+        return s;
+    }
+
     std::vector<std::uint32_t> m_firstSlot;
-    std::vector<const Material*> m_materials;
+    std::vector<SurfaceShading> m_slots;
 };
 
 }  // namespace versor

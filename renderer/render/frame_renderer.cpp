@@ -53,9 +53,12 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
         RayCounts tileRays;
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x) {
+                // The pixel is hashed once; each sample's sampler only adds its index.
+                const std::uint64_t pixelKey = PixelSampler::pixelKey(options.seed, options.frame,
+                                                                      static_cast<std::uint32_t>(x),
+                                                                      static_cast<std::uint32_t>(y));
                 for (std::uint32_t s = 0; s < spp; ++s) {
-                    PixelSampler sampler(options.seed, options.frame, static_cast<std::uint32_t>(x),
-                                         static_cast<std::uint32_t>(y), s);
+                    PixelSampler sampler(pixelKey, s);
                     // The position in the pixel (a box filter), the lens, the shutter time: slots
                     // 0, 1, 2 in this order (kPixelSlot, kLensSlot, kTimeSlot).
                     const Vec2f jitter = sampler.next2D();

@@ -102,6 +102,29 @@ TEST(Bsdf, EdgeDirectionsGiveNoNaNOrInfinity) {
     }
 }
 
+TEST(Bsdf, OnlyBsdfsThatSayTheyUseTheLobeSampleDependOnIt) {
+    // The path tracer skips drawing u1 for BSDFs whose flags say they ignore it.
+    RandomDirections random(103);
+    for (const Named& b : roster()) {
+        bool depends = false;
+        for (int n = 0; n < 2000; ++n) {
+            const Vec3f wo = random.next();
+            const Vec2f u2 = random.next2D();
+            const float u1 = random.next1D();
+            const auto a = b.bsdf.sample(wo, u1, u2), c = b.bsdf.sample(wo, 1.0f - u1, u2);
+            if (a.has_value() != c.has_value() || (a && (a->wi != c->wi || a->weight != c->weight)))
+                depends = true;
+        }
+        // Index-matched glass (1.0) never reflects, so it may ignore u1 although it uses it.
+        if (!b.bsdf.flags().usesLobeSample) {
+            EXPECT_FALSE(depends) << b.name;
+        }
+        if (b.name == "glass 1.5") {
+            EXPECT_TRUE(depends) << "the test cannot see a dependence";
+        }
+    }
+}
+
 TEST(Bsdf, DispatchesFlagsAndAlbedoToTheWrappedType) {
     const Bsdf diffuse = DiffuseBsdf({0.1f, 0.2f, 0.3f});
     EXPECT_EQ(diffuse.albedo(), (Rgb{0.1f, 0.2f, 0.3f}));
