@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
-#include "renderer/lights/piecewise_constant.h"
 
 namespace versor {
 namespace {
@@ -67,15 +66,6 @@ AliasTable::AliasTable(std::span<const double> weights) : m_weightSum(checkedSum
         mass[m_bins[i].alias] += 1.0 - t;
     }
     for (std::size_t i = 0; i < n; ++i) m_bins[i].probability = float(mass[i] / double(n));
-}
-
-AliasTable::Sample AliasTable::sample(float u) const {
-    const std::size_t n = m_bins.size();
-    const double x = double(piecewise::clampUniform(u)) * double(n);
-    const std::size_t i = std::min(std::size_t(x), n - 1);
-    const Bin& bin = m_bins[i];
-    const std::size_t chosen = (x - double(i)) < double(bin.threshold) ? i : bin.alias;
-    return {chosen, m_bins[chosen].probability};
 }
 
 }  // namespace versor

@@ -4,10 +4,13 @@
 // triangles costs more than the pick is worth; the alias table reads one bin (two for an alias).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
+
+#include "renderer/lights/piecewise_constant.h"
 
 namespace versor {
 
@@ -33,7 +36,14 @@ public:
     float probability(std::size_t i) const { return i < m_bins.size() ? m_bins[i].probability : 0.0f; }
 
     /// Chooses an item from u in [0, 1). Never returns a zero-weight item (unless all are zero).
-    Sample sample(float u) const;
+    Sample sample(float u) const {
+        const std::size_t n = m_bins.size();
+        const double x = double(piecewise::clampUniform(u)) * double(n);
+        const std::size_t i = std::min(std::size_t(x), n - 1);
+        const Bin& bin = m_bins[i];
+        const std::size_t chosen = (x - double(i)) < double(bin.threshold) ? i : bin.alias;
+        return {chosen, m_bins[chosen].probability};
+    }
 
 private:
     struct Bin {

@@ -1,15 +1,12 @@
-// AreaLight: see the header. The pdf of sample() and pdf() come from one function so that the
-// two MIS strategies see the same density for the same direction, to the bit.
+// AreaLight: validation and the power; sampling is in the header.
 #include "renderer/lights/area_light.h"
 
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
-#include "renderer/sampling/warp.h"
 
 namespace versor {
 
@@ -41,42 +38,6 @@ double AreaLight::power() const {
 Rgb AreaLight::emitted(const Vec3f& w) const {
     if (m_triangle.twoSided || dot(m_normal, w) > 0.0f) return m_triangle.radiance;
     return {};
-}
-
-AreaLight::Geometry AreaLight::geometry(const Vec3f& referencePoint, const Vec3f& lightPoint) const {
-    Geometry g;
-    const Vec3f d = lightPoint - referencePoint;
-    const float distanceSquared = dot(d, d);
-    if (!(distanceSquared > 0.0f)) return g;
-    g.distance = std::sqrt(distanceSquared);
-    g.wi = d / g.distance;
-    g.cosLight = -dot(m_normal, g.wi);
-    // p_omega = p_area * d^2 / |cos theta_light|, the Jacobian from area to solid angle.
-    const float pdf = m_inverseArea * distanceSquared / std::abs(g.cosLight);
-    // Edge-on (cos = 0) or overflowing distances give inf or NaN: no finite density there.
-    g.pdf = pdf < std::numeric_limits<float>::infinity() ? pdf : 0.0f;
-    return g;
-}
-
-std::optional<LightSample> AreaLight::sample(const Vec3f& referencePoint, const Vec2f& u) const {
-    const Vec2f b = sampleUniformTriangle(u);
-    const EmissiveTriangle& t = m_triangle;
-    const Vec3f p = t.p0 * b.x + t.p1 * b.y + t.p2 * (1.0f - b.x - b.y);
-    const Geometry g = geometry(referencePoint, p);
-    if (g.pdf == 0.0f) return std::nullopt;
-    if (!t.twoSided && !(g.cosLight > 0.0f)) return std::nullopt;
-    LightSample s;
-    s.radiance = t.radiance;
-    s.wi = g.wi;
-    s.distance = g.distance;
-    s.pdf = g.pdf;
-    s.isDelta = false;
-    s.lightPoint = p;
-    return s;
-}
-
-float AreaLight::pdf(const Vec3f& referencePoint, const Vec3f& lightPoint) const {
-    return geometry(referencePoint, lightPoint).pdf;
 }
 
 }  // namespace versor

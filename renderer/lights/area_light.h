@@ -1,12 +1,17 @@
 // A triangle area light: uniform sampling of its surface, converted to solid angle at the
-// receiver, and the matching density for a direction that hit it.
+// receiver, and the matching density for a direction that hit it. Sampling and the density are
+// inline (they run at every shading point); the pdf of sample() and pdf() come from one
+// function, so the two MIS strategies see the same density for the same direction, to the bit.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include "renderer/lights/emissive_triangle.h"
 #include "renderer/lights/light_sample.h"
 #include "renderer/math/vec2.h"
+#include "renderer/sampling/warp.h"
 
 namespace versor {
 
@@ -36,13 +41,30 @@ public:
     /// pdf excludes the light-selection probability and lightIndex is left 0. Returns nullopt
     /// if the sample carries no light: the back of a one-sided light, a point seen exactly
     /// edge-on or coinciding with the reference point.
-    std::optional<LightSample> sample(const Vec3f& referencePoint, const Vec2f& u) const;
+    std::optional<LightSample> sample(const Vec3f& referencePoint, const Vec2f& u) const {
+        const Vec2f b = sampleUniformTriangle(u);
+        const EmissiveTriangle& t = m_triangle;
+        const Vec3f p = t.p0 * b.x + t.p1 * b.y + t.p2 * (1.0f - b.x - b.y);
+        const Geometry g = geometry(referencePoint, p);
+        if (g.pdf == 0.0f) return std::nullopt;
+        if (!t.twoSided && !(g.cosLight > 0.0f)) return std::nullopt;
+        LightSample s;
+        s.radiance = t.radiance;
+        s.wi = g.wi;
+        s.distance = g.distance;
+        s.pdf = g.pdf;
+        s.isDelta = false;
+        s.lightPoint = p;
+        return s;
+    }
 
     /// Solid-angle density with which sample() produces the direction from referencePoint to
     /// lightPoint (a point on this triangle), bit-identical to the pdf sample() reports for
     /// that point. It counts back-facing directions too (sample() generates them, then rejects
     /// them); 0 where the density would not be finite (edge-on, coincident points).
-    float pdf(const Vec3f& referencePoint, const Vec3f& lightPoint) const;
+    float pdf(const Vec3f& referencePoint, const Vec3f& lightPoint) const {
+        return geometry(referencePoint, lightPoint).pdf;
+    }
 
 private:
     struct Geometry {
@@ -51,7 +73,20 @@ private:
         float cosLight = 0.0f;  // cosine between the light's normal and the direction toward the receiver
         float pdf = 0.0f;
     };
-    Geometry geometry(const Vec3f& referencePoint, const Vec3f& lightPoint) const;
+    Geometry geometry(const Vec3f& referencePoint, const Vec3f& lightPoint) const {
+        Geometry g;
+        const Vec3f d = lightPoint - referencePoint;
+        const float distanceSquared = dot(d, d);
+        if (!(distanceSquared > 0.0f)) return g;
+        g.distance = std::sqrt(distanceSquared);
+        g.wi = d * (1.0f / g.distance);
+        g.cosLight = -dot(m_normal, g.wi);
+        // p_omega = p_area * d^2 / |cos theta_light|, the Jacobian from area to solid angle.
+        const float pdf = m_inverseArea * distanceSquared / std::abs(g.cosLight);
+        // Edge-on (cos = 0) or overflowing distances give inf or NaN: no finite density there.
+        g.pdf = pdf < std::numeric_limits<float>::infinity() ? pdf : 0.0f;
+        return g;
+    }
 
     EmissiveTriangle m_triangle;
     Vec3f m_normal;

@@ -56,27 +56,15 @@ float LightSampler::selectionProbability(std::size_t lightIndex) const {
     return m_selection ? m_selection->probability(lightIndex) : 0.0f;
 }
 
-std::optional<LightSample> LightSampler::sampleLight(std::size_t index, const Vec3f& referencePoint,
-                                                     const Vec2f& u2D) const {
-    if (index < m_areaLights.size()) return m_areaLights[index].sample(referencePoint, u2D);
+std::optional<LightSample> LightSampler::sampleOtherLight(std::size_t index, const Vec3f& referencePoint,
+                                                          const Vec2f& u2D) const {
+    assert(index >= m_areaLights.size());
     index -= m_areaLights.size();
     if (index < m_pointLights.size()) return m_pointLights[index].sample(referencePoint);
     index -= m_pointLights.size();
     if (index < m_directionalLights.size()) return m_directionalLights[index].sample(referencePoint, m_sceneRadius);
     assert(m_environment && index == m_directionalLights.size());
     return m_environment->sample(referencePoint, u2D, m_sceneRadius);
-}
-
-std::optional<LightSample> LightSampler::sample(const Vec3f& referencePoint, float u1D, const Vec2f& u2D) const {
-    if (!m_selection) return std::nullopt;
-    const AliasTable::Sample chosen = m_selection->sample(u1D);
-    std::optional<LightSample> s = sampleLight(chosen.index, referencePoint, u2D);
-    if (!s) return std::nullopt;
-    // The pdf functions compute the same product (multiplication commutes exactly in IEEE).
-    s->pdf *= chosen.probability;
-    if (!(s->pdf > 0.0f)) return std::nullopt;  // underflow: no usable density
-    s->lightIndex = std::uint32_t(chosen.index);
-    return s;
 }
 
 std::optional<std::uint32_t> LightSampler::findAreaLight(std::uint32_t instanceId, std::uint32_t primitiveId) const {

@@ -59,7 +59,20 @@ public:
     /// Chooses a light with u1D and samples it with u2D (both in [0, 1)), as seen from
     /// referencePoint. The pdf includes the selection probability. nullopt if there are no
     /// lights or the sample carries no light (back of a one-sided emitter, black texel, ...).
-    std::optional<LightSample> sample(const Vec3f& referencePoint, float u1D, const Vec2f& u2D) const;
+    std::optional<LightSample> sample(const Vec3f& referencePoint, float u1D, const Vec2f& u2D) const {
+        if (!m_selection) return std::nullopt;
+        const AliasTable::Sample chosen = m_selection->sample(u1D);
+        // Area lights inline (the common case, at every shading point); the rest out of line.
+        std::optional<LightSample> s = chosen.index < m_areaLights.size()
+                                           ? m_areaLights[chosen.index].sample(referencePoint, u2D)
+                                           : sampleOtherLight(chosen.index, referencePoint, u2D);
+        if (!s) return std::nullopt;
+        // The pdf functions compute the same product (multiplication commutes exactly in IEEE).
+        s->pdf *= chosen.probability;
+        if (!(s->pdf > 0.0f)) return std::nullopt;  // underflow: no usable density
+        s->lightIndex = std::uint32_t(chosen.index);
+        return s;
+    }
 
     /// The light index of the triangle a ray hit, or nullopt if that triangle is not a light.
     /// O(log n) in the number of area lights.
@@ -85,7 +98,9 @@ private:
         std::uint32_t lightIndex;
     };
 
-    std::optional<LightSample> sampleLight(std::size_t index, const Vec3f& referencePoint, const Vec2f& u2D) const;
+    // A point, directional or environment light: index >= areaLightCount().
+    std::optional<LightSample> sampleOtherLight(std::size_t index, const Vec3f& referencePoint,
+                                                const Vec2f& u2D) const;
 
     std::vector<AreaLight> m_areaLights;
     std::vector<PointLight> m_pointLights;
