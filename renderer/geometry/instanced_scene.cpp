@@ -158,33 +158,60 @@ struct HitPlacement {
     Vec3f direction;
 };
 
+// Row `r` of m applied to (x, y, z, w).
+double rowDot(const Mat4& m, int r, double x, double y, double z, double w) {
+    return m.m[r][0] * x + m.m[r][1] * y + m.m[r][2] * z + m.m[r][3] * w;
+}
+
+// Sets `unit` to v scaled to unit length (one division, not three) and returns true, or returns
+// false when v is zero or not finite.
+bool toUnit(const Vec3& v, Vec3f& unit) {
+    const double squared = dot(v, v);
+    if (!(squared > 0.0) || !std::isfinite(squared)) return false;
+    unit = Vec3f(v * (1.0 / std::sqrt(squared)));
+    return true;
+}
+
 // The hit on `prototype` placed in the world by worldFromObject, whose linear part's inverse
-// transpose, normalFromObject, turns normals.
+// transpose, normalFromObject, turns normals. It reads the mesh directly (the same arithmetic
+// as Prototype::surfaceAt, without building its record) and only interpolates the attributes
+// the mesh has. Position and normals are computed in double from the float vertices: the
+// products of floats are exact there, so the position keeps the few-ulp accuracy
+// offsetRayOrigin relies on even far from the origin, and a thin triangle's normal keeps its
+// direction.
 Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const Mat3& normalFromObject,
              const HitPlacement& h) {
-    const SurfacePoint surface = prototype.surfaceAt(h.primitive, h.b1, h.b2);
+    const TriangleMesh& mesh = prototype.mesh();
+    const Triangle& tri = mesh.triangles[h.primitive];
+    const Vec3 p0(mesh.positions[tri[0]]), p1(mesh.positions[tri[1]]), p2(mesh.positions[tri[2]]);
+    const double b1 = h.b1, b2 = h.b2, b0 = 1.0 - b1 - b2;
+    const Vec3 p = p0 * b0 + p1 * b1 + p2 * b2;
+
     Hit hit;
     hit.t = h.t;
-    hit.position = Vec3f(transformPoint(worldFromObject, surface.position));
-    hit.uv = surface.uv;
+    hit.position = {float(rowDot(worldFromObject, 0, p.x, p.y, p.z, 1.0)),
+                    float(rowDot(worldFromObject, 1, p.x, p.y, p.z, 1.0)),
+                    float(rowDot(worldFromObject, 2, p.x, p.y, p.z, 1.0))};
     hit.barycentrics = {h.b1, h.b2};
     hit.instance = h.instance;
     hit.prototype = h.prototype;
     hit.primitive = h.primitive;
-    hit.materialSlot = surface.materialSlot;
-
-    Vec3 ng = normalFromObject * surface.geometricNormal;
-    const double ngLength = length(ng);
-    // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
-    ng = ngLength > 0 ? ng / ngLength : -normalize(Vec3(h.direction));
-    Vec3 ns = ng;
-    if (!prototype.mesh().normals.empty()) {
-        const Vec3 n = normalFromObject * surface.shadingNormal;
-        const double nLength = length(n);
-        if (nLength > 0 && std::isfinite(nLength)) ns = dot(n, ng) < 0 ? -n / nLength : n / nLength;
+    hit.materialSlot = mesh.materialSlot(h.primitive);
+    if (!mesh.uvs.empty()) {
+        const Vec2f &t0 = mesh.uvs[tri[0]], &t1 = mesh.uvs[tri[1]], &t2 = mesh.uvs[tri[2]];
+        hit.uv = {float(b0 * t0.x + b1 * t1.x + b2 * t2.x), float(b0 * t0.y + b1 * t1.y + b2 * t2.y)};
     }
-    hit.geometricNormal = Vec3f(ng);
-    hit.shadingNormal = Vec3f(ns);
+
+    // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
+    const Vec3 ng = normalFromObject * cross(p1 - p0, p2 - p0);
+    if (!toUnit(ng, hit.geometricNormal)) hit.geometricNormal = -normalize(h.direction);
+    if (mesh.normals.empty() ||
+        !toUnit(normalFromObject * (Vec3(mesh.normals[tri[0]]) * b0 + Vec3(mesh.normals[tri[1]]) * b1 +
+                                    Vec3(mesh.normals[tri[2]]) * b2),
+                hit.shadingNormal))
+        hit.shadingNormal = hit.geometricNormal;
+    else if (dot(hit.shadingNormal, hit.geometricNormal) < 0.0f)
+        hit.shadingNormal = -hit.shadingNormal;
     return hit;
 }
 

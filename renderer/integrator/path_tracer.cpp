@@ -139,7 +139,9 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
         const Vec2f uDirection = sampler.next2D();
         const std::optional<BsdfSample> scattered = bsdf.sample(woLocal, uLobe, uDirection);
         if (!scattered || isBlack(scattered->weight)) break;
-        const Vec3f wi = normalize(frame.toWorld(scattered->wi));
+        // Renormalized against the frame's rounding, with one division rather than three.
+        const Vec3f inWorld = frame.toWorld(scattered->wi);
+        const Vec3f wi = inWorld * (1.0f / length(inWorld));
         // A reflection that the shading normal sends below the geometric surface (or a
         // refraction that stays above it) would start inside the object: end the path.
         if (((dot(wi, ng) > 0.0f) == woAbove) == scattered->isTransmission) break;
@@ -156,7 +158,7 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
             const float uRoulette = sampler.next1D();
             const float survive = std::min(1.0f, maxComponent(throughput));
             if (uRoulette >= survive) break;
-            throughput /= survive;
+            throughput *= 1.0f / survive;
         }
     }
     result.radiance = radiance;

@@ -1,6 +1,5 @@
 #include "renderer/render/frame_renderer.h"
 
-#include <cassert>
 #include <chrono>
 #include <mutex>
 
@@ -47,6 +46,7 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     run.cancel = options.cancel;
     run.progress = options.progress;
     const auto spp = static_cast<std::uint32_t>(options.samplesPerPixel);
+    const bool thinLens = camera.lens().apertureRadius > 0.0;
 
     const bool complete = runTiles(makeTiles(camera.width(), camera.height(), kTileSize), run, [&](const Tile& tile) {
         const DenormalsFlushedToZero flushed;
@@ -61,9 +61,15 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
                     PixelSampler sampler(pixelKey, s);
                     // The position in the pixel (a box filter), the lens, the shutter time: slots
                     // 0, 1, 2 in this order (kPixelSlot, kLensSlot, kTimeSlot).
+                    // A pinhole camera ignores the lens sample, so it is not drawn; each request
+                    // sets its slot, so skipping one changes no other number.
                     const Vec2f jitter = sampler.next2D();
-                    const Vec2f lens = sampler.next2D();
-                    assert(sampler.dimension() == kTimeSlot);
+                    Vec2f lens{0.5f, 0.5f};
+                    if (thinLens) {
+                        sampler.setDimension(kLensSlot);
+                        lens = sampler.next2D();
+                    }
+                    sampler.setDimension(kTimeSlot);
                     const float time = options.motionBlur ? sampler.next1D() : 0.0f;
                     const CameraRay cameraRay =
                         camera.generateRay({x + double(jitter.x), y + double(jitter.y)}, lens, time);
