@@ -33,6 +33,16 @@ constexpr std::uint32_t reverseBits32(std::uint32_t x) {
     return x;
 }
 
+/// Reverses the 64 bits of x; for x = (a << 32) | b it gives (reverseBits32(b) << 32) |
+/// reverseBits32(a), two 32-bit reversals for the price of one.
+constexpr std::uint64_t reverseBits64(std::uint64_t x) {
+    x = __builtin_bswap64(x);
+    x = ((x & 0x0f0f0f0f0f0f0f0fULL) << 4) | ((x & 0xf0f0f0f0f0f0f0f0ULL) >> 4);
+    x = ((x & 0x3333333333333333ULL) << 2) | ((x & 0xccccccccccccccccULL) >> 2);
+    x = ((x & 0x5555555555555555ULL) << 1) | ((x & 0xaaaaaaaaaaaaaaaaULL) >> 1);
+    return x;
+}
+
 /// Owen scrambling of a bit-REVERSED 32-bit value: a hash in which every output bit depends only
 /// on the input bits below it (x ^= x * even, x += c, x *= odd all have that property), which is
 /// exactly the structure of a base-2 Owen scramble read in reversed order. This is Vegdahl's

@@ -59,8 +59,11 @@ public:
     /// A point in [0, 1)^2 from the next dimension slot.
     Vec2f next2D() {
         const Slot slot = nextSlot();
-        const std::uint32_t y = reverseBits32(owenScrambleReversed(sobol1Reversed(slot.index), slot.seedY));
-        return {fixedToUnitFloat(scrambledX(slot)), fixedToUnitFloat(y)};
+        // Both coordinates are scrambled in the reversed domain and reversed back together.
+        const std::uint64_t reversed = (std::uint64_t(owenScrambleReversed(slot.index, slot.seedX)) << 32) |
+                                       owenScrambleReversed(sobol1Reversed(slot.index), slot.seedY);
+        const std::uint64_t xy = reverseBits64(reversed);  // x in the low half, y in the high half
+        return {fixedToUnitFloat(std::uint32_t(xy)), fixedToUnitFloat(std::uint32_t(xy >> 32))};
     }
 
     /// The slot the next request will use (the number of requests so far, unless reset).

@@ -111,6 +111,17 @@ TEST(Sobol, ReverseBitsIsAnInvolution) {
     }
 }
 
+TEST(Sobol, SixtyFourBitReversalSwapsAndReversesTheHalves) {
+    std::mt19937 rng(5);
+    for (int i = 0; i < 1000; ++i) {
+        const std::uint32_t a = rng(), b = rng();
+        const std::uint64_t r = reverseBits64((std::uint64_t(a) << 32) | b);
+        ASSERT_EQ(std::uint32_t(r), reverseBits32(a));
+        ASSERT_EQ(std::uint32_t(r >> 32), reverseBits32(b));
+    }
+    EXPECT_EQ(reverseBits64(1), 0x8000000000000000ULL);
+}
+
 TEST(Sobol, UnitFloatConversionStaysBelowOne) {
     EXPECT_EQ(fixedToUnitFloat(0u), 0.0f);
     EXPECT_LT(fixedToUnitFloat(0xffffffffu), 1.0f);
