@@ -165,20 +165,28 @@ double rowDot(const Mat4& m, int r, double x, double y, double z, double w) {
 
 // Sets `unit` to v scaled to unit length (one division, not three) and returns true, or returns
 // false when v is zero or not finite.
-bool toUnit(const Vec3& v, Vec3f& unit) {
-    const double squared = dot(v, v);
-    if (!(squared > 0.0) || !std::isfinite(squared)) return false;
-    unit = Vec3f(v * (1.0 / std::sqrt(squared)));
+bool toUnit(const Vec3f& v, Vec3f& unit) {
+    const float squared = dot(v, v);
+    if (!(squared > 0.0f) || !(squared < std::numeric_limits<float>::infinity())) return false;
+    unit = v * (1.0f / std::sqrt(squared));
     return true;
+}
+
+// m * v with m rounded to float: normals need no more (they are unit directions for shading and
+// offsets), and float spares the latency of double square roots and divisions at every hit.
+Vec3f transformNormal(const Mat3& m, const Vec3f& v) {
+    const auto row = [&](int r) {
+        return float(m.m[r][0]) * v.x + float(m.m[r][1]) * v.y + float(m.m[r][2]) * v.z;
+    };
+    return {row(0), row(1), row(2)};
 }
 
 // The hit on `prototype` placed in the world by worldFromObject, whose linear part's inverse
 // transpose, normalFromObject, turns normals. It reads the mesh directly (the same arithmetic
 // as Prototype::surfaceAt, without building its record) and only interpolates the attributes
-// the mesh has. Position and normals are computed in double from the float vertices: the
-// products of floats are exact there, so the position keeps the few-ulp accuracy
-// offsetRayOrigin relies on even far from the origin, and a thin triangle's normal keeps its
-// direction.
+// the mesh has. The position is computed in double from the float vertices (the products of
+// floats are exact there), so it keeps the few-ulp accuracy offsetRayOrigin relies on even far
+// from the origin.
 Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const Mat3& normalFromObject,
              const HitPlacement& h) {
     const TriangleMesh& mesh = prototype.mesh();
@@ -202,12 +210,15 @@ Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const Mat3
         hit.uv = {float(b0 * t0.x + b1 * t1.x + b2 * t2.x), float(b0 * t0.y + b1 * t1.y + b2 * t2.y)};
     }
 
-    // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
-    const Vec3 ng = normalFromObject * cross(p1 - p0, p2 - p0);
+    // The face normal's cross product in double (exact products of the float edges, so a thin
+    // triangle keeps its direction), rounded once; the rest in float. Embree never reports a
+    // hit on a zero-area triangle; guard against NaN all the same.
+    const Vec3f ng = transformNormal(normalFromObject, Vec3f(cross(p1 - p0, p2 - p0)));
     if (!toUnit(ng, hit.geometricNormal)) hit.geometricNormal = -normalize(h.direction);
+    const float f0 = float(b0), f1 = h.b1, f2 = h.b2;
     if (mesh.normals.empty() ||
-        !toUnit(normalFromObject * (Vec3(mesh.normals[tri[0]]) * b0 + Vec3(mesh.normals[tri[1]]) * b1 +
-                                    Vec3(mesh.normals[tri[2]]) * b2),
+        !toUnit(transformNormal(normalFromObject, mesh.normals[tri[0]] * f0 + mesh.normals[tri[1]] * f1 +
+                                                      mesh.normals[tri[2]] * f2),
                 hit.shadingNormal))
         hit.shadingNormal = hit.geometricNormal;
     else if (dot(hit.shadingNormal, hit.geometricNormal) < 0.0f)
