@@ -1,5 +1,6 @@
 // `versor`: the command-line front end. Parses arguments, dispatches to a subcommand, and turns
-// a versor::Error into a message on stderr and an exit code (0 ok, 1 failure, 2 usage).
+// a versor::Error into a message on stderr and an exit code (0 ok, 1 failure, 2 usage). A
+// subcommand may define its own exit codes (compare follows idiff's).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fmt/core.h>
@@ -10,6 +11,21 @@
 #include "tools/inspect_command.h"
 #include "tools/render_command.h"
 
+// The three job subcommands are being written in parallel; each is compiled in once its files
+// exist (tools/<name>.cmake adds its sources).
+#if __has_include("tools/turntable_command.h")
+#include "tools/turntable_command.h"
+#define VERSOR_HAS_TURNTABLE 1
+#endif
+#if __has_include("tools/batch_command.h")
+#include "tools/batch_command.h"
+#define VERSOR_HAS_BATCH 1
+#endif
+#if __has_include("tools/compare_command.h")
+#include "tools/compare_command.h"
+#define VERSOR_HAS_COMPARE 1
+#endif
+
 int main(int argc, char** argv) {
     CLI::App app{"Versor: an offline path tracer for animated orientations.", "versor"};
     app.set_version_flag("--version", std::string("versor ") + versor::kVersion);
@@ -19,6 +35,18 @@ int main(int argc, char** argv) {
     CLI::App* renderApp = render.attach(app);
     versor::tools::InspectCommand inspect;
     CLI::App* inspectApp = inspect.attach(app);
+#ifdef VERSOR_HAS_TURNTABLE
+    versor::tools::TurntableCommand turntable;
+    CLI::App* turntableApp = turntable.attach(app);
+#endif
+#ifdef VERSOR_HAS_BATCH
+    versor::tools::BatchCommand batch;
+    CLI::App* batchApp = batch.attach(app);
+#endif
+#ifdef VERSOR_HAS_COMPARE
+    versor::tools::CompareCommand compare;
+    CLI::App* compareApp = compare.attach(app);
+#endif
 
     try {
         app.parse(argc, argv);
@@ -28,6 +56,15 @@ int main(int argc, char** argv) {
     try {
         if (renderApp->parsed()) return render.run();
         if (inspectApp->parsed()) return inspect.run();
+#ifdef VERSOR_HAS_TURNTABLE
+        if (turntableApp->parsed()) return turntable.run();
+#endif
+#ifdef VERSOR_HAS_BATCH
+        if (batchApp->parsed()) return batch.run();
+#endif
+#ifdef VERSOR_HAS_COMPARE
+        if (compareApp->parsed()) return compare.run();
+#endif
         fmt::print(stderr, "{}", app.help());
         return 2;
     } catch (const versor::SceneError& e) {

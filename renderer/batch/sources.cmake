@@ -1,0 +1,1 @@
+# Sources of renderer/batch (target_sources(versor_renderer PRIVATE ...)).

@@ -1,0 +1,1 @@
+# Sources of renderer/turntable (target_sources(versor_renderer PRIVATE ...)).

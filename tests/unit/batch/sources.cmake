@@ -1,0 +1,1 @@
+# Tests of renderer/batch (target_sources(unit_tests PRIVATE ...)).

@@ -1,0 +1,1 @@
+# Tests of renderer/turntable (target_sources(unit_tests PRIVATE ...)).
