@@ -11,14 +11,18 @@ SLURM_LIB_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 LOCAL_CLUSTER=$SLURM_LIB_DIR/local_cluster.sh
 CLUSTER_DIR=""
 SLURM_WATCHDOG_PID=""
+SLURM_PREVIOUS_EXIT_TRAP=""
 
 # Job states after which a job (or an array task) never runs again.
 readonly SLURM_FINAL_STATES="BOOT_FAIL CANCELLED COMPLETED DEADLINE FAILED NODE_FAIL OUT_OF_MEMORY PREEMPTED TIMEOUT"
 
-fail() {
-    echo "FAIL: $*" >&2
-    exit 1
-}
+# tests/cli/lib.sh has its own fail (it shows versor's stderr too): keep it when sourced first.
+if ! declare -F fail >/dev/null; then
+    fail() {
+        echo "FAIL: $*" >&2
+        exit 1
+    }
+fi
 
 # Stops the cluster and removes its folder; on failure first shows the end of its logs. Set
 # VERSOR_SLURM_KEEP=1 to keep the folder (the path is printed).
@@ -43,6 +47,8 @@ slurm_cleanup() {
             rm -rf "$CLUSTER_DIR"
         fi
     fi
+    # The EXIT trap the test had before (tests/cli/lib.sh removes its folder in one).
+    [[ -z "$SLURM_PREVIOUS_EXIT_TRAP" ]] || eval "$SLURM_PREVIOUS_EXIT_TRAP" || status=1
     exit "$status"
 }
 
@@ -64,7 +70,8 @@ slurm_start_watchdog() {
 
 # Starts the cluster into a fresh temporary folder (CLUSTER_DIR) and exports SLURM_CONF. Exits
 # 77 (ctest's skip) with what to install when Slurm or munge is missing. DEADLINE (seconds,
-# default 100) bounds the whole test.
+# default 100) bounds the whole test. An EXIT trap set before (such as tests/cli/lib.sh's) still
+# runs, after the cluster is stopped; INT and TERM traps are replaced.
 slurm_start_cluster() {
     local deadline=${1:-100}
     if ! "$LOCAL_CLUSTER" check; then
@@ -72,6 +79,11 @@ slurm_start_cluster() {
         exit 77
     fi
     CLUSTER_DIR=$(mktemp -d "${TMPDIR:-/tmp}/versor-slurm.XXXXXX")
+    # trap -p prints the command quoted for the shell: `trap -- 'command' EXIT`.
+    local previous
+    previous=$(trap -p EXIT)
+    previous=${previous#trap -- }
+    eval "SLURM_PREVIOUS_EXIT_TRAP=${previous% EXIT}"
     trap slurm_cleanup EXIT
     trap 'exit 130' INT
     trap 'exit 143' TERM

@@ -244,10 +244,14 @@ EOF
     : >"$dir/plugstack.conf"
 }
 
-# Prints the last lines of every log, for an error message.
+# Prints the last lines of each daemon's log, for an error message: its log file, or what it
+# wrote to stdout and stderr when it has none (munged in the foreground, or a daemon that
+# died before opening its log; slurmctld -D and slurmd -D copy their log there too).
 logExcerpts() {
-    local dir=$1 log
-    for log in "$dir"/log/*; do
+    local dir=$1 name log
+    for name in munged slurmctld slurmd; do
+        log=$dir/log/$name.log
+        [[ -s "$log" ]] || log=$dir/log/$name.out
         [[ -s "$log" ]] || continue
         echo "--- last lines of $log:"
         tail -n 15 "$log"
@@ -310,7 +314,7 @@ startCluster() {
     fi
     chmod 0600 "$dir/munge/munge.key"
 
-    node=$(hostname -s)
+    node=${HOSTNAME%%.*}
     ports=$(choosePorts)
     read -r ctldPort dPort <<<"$ports"
     writeSlurmConf "$dir" "$node" "$ctldPort" "$dPort"
