@@ -5,4 +5,4 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/output_pattern.cpp ${CMAKE_CURRENT_LIST_DIR}/output_pattern.h
     ${CMAKE_CURRENT_LIST_DIR}/sequence_error.cpp ${CMAKE_CURRENT_LIST_DIR}/sequence_error.h
 )
-target_link_libraries(versor_renderer PUBLIC fmt::fmt OpenImageIO::OpenImageIO)
+target_link_libraries(versor_renderer PUBLIC fmt::fmt OpenEXR::OpenEXR)
