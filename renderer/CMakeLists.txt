@@ -13,6 +13,6 @@ add_custom_target(versor_git_revision
     COMMENT "Recording the git revision")
 add_dependencies(versor_renderer versor_git_revision)
 
-foreach(module core math animation sequence sampling scene geometry image film lights integrator render compare batch turntable)
+foreach(module core math animation sequence sampling scene geometry image film lights integrator render compare batch turntable farm)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${module}/sources.cmake)
 endforeach()

@@ -11,7 +11,7 @@
 #include "tools/inspect_command.h"
 #include "tools/render_command.h"
 
-// The three job subcommands are being written in parallel; each is compiled in once its files
+// The job subcommands are being written in parallel; each is compiled in once its files
 // exist (tools/<name>.cmake adds its sources).
 #if __has_include("tools/turntable_command.h")
 #include "tools/turntable_command.h"
@@ -24,6 +24,10 @@
 #if __has_include("tools/compare_command.h")
 #include "tools/compare_command.h"
 #define VERSOR_HAS_COMPARE 1
+#endif
+#if __has_include("tools/farm_command.h")
+#include "tools/farm_command.h"
+#define VERSOR_HAS_FARM 1
 #endif
 
 int main(int argc, char** argv) {
@@ -47,6 +51,10 @@ int main(int argc, char** argv) {
     versor::tools::CompareCommand compare;
     CLI::App* compareApp = compare.attach(app);
 #endif
+#ifdef VERSOR_HAS_FARM
+    versor::tools::FarmCommand farm;
+    CLI::App* farmApp = farm.attach(app);
+#endif
 
     try {
         app.parse(argc, argv);
@@ -64,6 +72,9 @@ int main(int argc, char** argv) {
 #endif
 #ifdef VERSOR_HAS_COMPARE
         if (compareApp->parsed()) return compare.run();
+#endif
+#ifdef VERSOR_HAS_FARM
+        if (farmApp->parsed()) return farm.run();
 #endif
         fmt::print(stderr, "{}", app.help());
         return 2;

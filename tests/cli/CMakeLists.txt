@@ -56,6 +56,6 @@ versor_cli_test(sequence_frames_resume_and_interrupt sequence)
 versor_cli_test(inspect_prints_poses inspect)
 
 # Each job subcommand registers its own tests (tests/cli/<name>.cmake).
-foreach(command turntable batch compare)
+foreach(command turntable batch compare farm)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${command}.cmake OPTIONAL)
 endforeach()

@@ -1,0 +1,1 @@
+# Sources of renderer/farm (target_sources(versor_renderer PRIVATE ...)).

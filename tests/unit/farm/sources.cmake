@@ -1,0 +1,1 @@
+# Tests of renderer/farm (target_sources(unit_tests PRIVATE ...)).
