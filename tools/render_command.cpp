@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <regex>
 
 #include <fmt/core.h>
 
@@ -10,6 +9,7 @@
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/render/tile_scheduler.h"
 #include "renderer/scene/scene_loader.h"
+#include "renderer/scene/scene_overrides.h"
 #include "renderer/sequence/frame_list.h"
 #include "renderer/sequence/output_pattern.h"
 #include "tools/interrupt.h"
@@ -18,25 +18,6 @@
 namespace versor::tools {
 
 namespace {
-
-// "WxH" as two positive integers.
-std::pair<int, int> parseResolution(const std::string& text) {
-    static const std::regex pattern(R"(([1-9][0-9]{0,4})[xX]([1-9][0-9]{0,4}))");
-    std::smatch match;
-    if (!std::regex_match(text, match, pattern) || std::stoi(match[1]) > kMaxImageSide || std::stoi(match[2]) > kMaxImageSide)
-        throw Error(fmt::format("--resolution: expected WIDTHxHEIGHT such as 640x480, each side 1 to {}, found \"{}\"",
-                                kMaxImageSide, text));
-    return {std::stoi(match[1]), std::stoi(match[2])};
-}
-
-void applyOverrides(const RenderCommand& command, Scene& scene) {
-    if (command.samplesPerPixel) scene.output.samplesPerPixel = *command.samplesPerPixel;
-    if (command.resolution) std::tie(scene.output.width, scene.output.height) = parseResolution(*command.resolution);
-    if (command.threads) scene.render.threads = *command.threads;
-    if (command.seed) scene.render.seed = *command.seed;
-    if (command.maxDepth) scene.render.maxDepth = *command.maxDepth;
-    if (command.output) scene.output.path = *command.output;
-}
 
 std::string millions(double perSecond) { return fmt::format("{:.2f} M", perSecond / 1e6); }
 
@@ -78,18 +59,29 @@ struct Totals {
 
 }  // namespace
 
+SceneOverrides RenderCommand::sceneOverrides() const {
+    SceneOverrides overrides;
+    overrides.samplesPerPixel = samplesPerPixel;
+    if (resolution) overrides.resolution = parseResolution(*resolution);
+    overrides.threads = threads;
+    overrides.seed = seed;
+    overrides.maxDepth = maxDepth;
+    overrides.output = output;
+    return overrides;
+}
+
 CLI::App* RenderCommand::attach(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("render", "Render a scene file's frames to OpenEXR");
     sub->add_option("scene", scenePath, "The scene file (JSON; see scenes/README.md)")->required();
     selection.attach(*sub);
     sub->add_flag("--resume", resume, "Skip frames whose file is complete and was rendered with these same settings");
-    sub->add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, 1 << 24));
+    sub->add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, kMaxSamplesPerPixel));
     sub->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT, e.g. 1280x720");
     sub->add_option("--threads", threads, "Worker threads (0 = all); the image does not depend on it")
-        ->check(CLI::Range(0, 4096));
+        ->check(CLI::Range(0, kMaxThreadsOverride));
     sub->add_option("--seed", seed, "Seed of every random number");
     sub->add_option("--max-depth", maxDepth, "Bounces after the first hit (0 = direct light only)")
-        ->check(CLI::Range(0, 1024));
+        ->check(CLI::Range(0, kMaxDepthOverride));
     sub->add_option("-o,--output", output,
                     "Output EXR path (relative to the current folder); for an animation a pattern such as "
                     "renders/shot.####.exr, one digit per #");
@@ -100,7 +92,7 @@ CLI::App* RenderCommand::attach(CLI::App& app) {
 int RenderCommand::run() const {
     const auto start = std::chrono::steady_clock::now();
     Scene scene = loadScene(scenePath);
-    applyOverrides(*this, scene);
+    sceneOverrides().applyTo(scene);
     SequenceOptions options;
     options.frames = selection.resolve(scene);
     options.resume = resume;

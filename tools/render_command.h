@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "renderer/scene/scene_overrides.h"
 #include "tools/frame_selection.h"
 
 namespace versor::tools {
@@ -23,6 +24,9 @@ struct RenderCommand {
     std::optional<std::string> output;
     bool quiet = false;
 
+    /// The scene settings the options above replace. Throws versor::Error for a bad
+    /// --resolution.
+    SceneOverrides sceneOverrides() const;
     /// Adds the subcommand and its options to `app`.
     CLI::App* attach(CLI::App& app);
     /// Runs it; returns the process exit code. Throws versor::Error for the caller to report.

@@ -7,6 +7,7 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/scene_error.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_error.h
     ${CMAKE_CURRENT_LIST_DIR}/scene.h
     ${CMAKE_CURRENT_LIST_DIR}/scene_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_loader.h
+    ${CMAKE_CURRENT_LIST_DIR}/scene_overrides.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_overrides.h
     ${CMAKE_CURRENT_LIST_DIR}/scene_reading.h
     ${CMAKE_CURRENT_LIST_DIR}/transform_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/animation_reading.cpp

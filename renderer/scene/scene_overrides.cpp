@@ -1,0 +1,130 @@
+#include "renderer/scene/scene_overrides.h"
+
+#include <charconv>
+#include <limits>
+#include <tuple>
+
+#include <fmt/format.h>
+
+#include "renderer/core/error.h"
+#include "renderer/sequence/frame_list.h"
+
+namespace versor {
+
+namespace {
+
+// A whole decimal number in [low, high], or nothing: no sign for unsigned types, no spaces,
+// no trailing characters.
+template <typename T>
+std::optional<T> parseInteger(std::string_view text, T low, T high) {
+    T value{};
+    const char* end = text.data() + text.size();
+    const auto [ptr, error] = std::from_chars(text.data(), end, value);
+    if (text.empty() || error != std::errc() || ptr != end || value < low || value > high) return std::nullopt;
+    return value;
+}
+
+template <typename T>
+T requireInteger(std::string_view where, std::string_view option, std::string_view text, T low, T high) {
+    if (const std::optional<T> value = parseInteger<T>(text, low, high)) return *value;
+    throw Error(fmt::format("{}{}: expected an integer from {} to {}, found \"{}\"", where, option, low, high, text));
+}
+
+// Quotes a value for toString() only when it would not read back as one word.
+std::string quoted(const std::string& value) {
+    if (!value.empty() && value.find_first_of(" \t\"'#\\") == std::string::npos) return value;
+    std::string text = "\"";
+    for (const char c : value) {
+        if (c == '"' || c == '\\') text += '\\';
+        text += c;
+    }
+    return text + '"';
+}
+
+}  // namespace
+
+Resolution parseResolution(std::string_view text, std::string_view origin) {
+    const std::size_t x = text.find_first_of("xX");
+    const auto side = [&](std::string_view digits) -> std::optional<int> {
+        // Up to five digits without a leading zero, as "640", never "0640" or "+640".
+        if (digits.empty() || digits.size() > 5 || digits.front() == '0') return std::nullopt;
+        return parseInteger<int>(digits, 1, kMaxImageSide);
+    };
+    std::optional<int> width, height;
+    if (x != std::string_view::npos) {
+        width = side(text.substr(0, x));
+        height = side(text.substr(x + 1));
+    }
+    if (!width || !height)
+        throw Error(fmt::format("{}: expected WIDTHxHEIGHT such as 640x480, each side 1 to {}, found \"{}\"", origin,
+                                kMaxImageSide, text));
+    return {*width, *height};
+}
+
+void SceneOverrides::applyTo(Scene& scene) const {
+    if (samplesPerPixel) scene.output.samplesPerPixel = *samplesPerPixel;
+    if (resolution) std::tie(scene.output.width, scene.output.height) = std::tie(resolution->width, resolution->height);
+    if (threads) scene.render.threads = *threads;
+    if (seed) scene.render.seed = *seed;
+    if (maxDepth) scene.render.maxDepth = *maxDepth;
+    if (output) scene.output.path = *output;
+}
+
+SceneOverrides SceneOverrides::over(const SceneOverrides& defaults) const {
+    SceneOverrides merged = *this;
+    if (!merged.samplesPerPixel) merged.samplesPerPixel = defaults.samplesPerPixel;
+    if (!merged.resolution) merged.resolution = defaults.resolution;
+    if (!merged.threads) merged.threads = defaults.threads;
+    if (!merged.seed) merged.seed = defaults.seed;
+    if (!merged.maxDepth) merged.maxDepth = defaults.maxDepth;
+    if (!merged.output) merged.output = defaults.output;
+    if (!merged.frames) merged.frames = defaults.frames;
+    return merged;
+}
+
+bool SceneOverrides::empty() const { return *this == SceneOverrides{}; }
+
+std::string SceneOverrides::toString() const {
+    std::string text;
+    const auto add = [&](std::string_view option, const std::string& value) {
+        if (!text.empty()) text += ' ';
+        text += fmt::format("{} {}", option, value);
+    };
+    if (frames) add("--frames", quoted(*frames));
+    if (samplesPerPixel) add("--spp", std::to_string(*samplesPerPixel));
+    if (resolution) add("--resolution", fmt::format("{}x{}", resolution->width, resolution->height));
+    if (threads) add("--threads", std::to_string(*threads));
+    if (seed) add("--seed", std::to_string(*seed));
+    if (maxDepth) add("--max-depth", std::to_string(*maxDepth));
+    if (output) add("--output", quoted(*output));
+    return text;
+}
+
+bool setOverride(SceneOverrides& overrides, std::string_view option, std::string_view value, std::string_view where) {
+    if (option == "--spp") {
+        overrides.samplesPerPixel = requireInteger<int>(where, option, value, 1, kMaxSamplesPerPixel);
+    } else if (option == "--resolution") {
+        overrides.resolution = parseResolution(value, fmt::format("{}{}", where, option));
+    } else if (option == "--threads") {
+        overrides.threads = requireInteger<int>(where, option, value, 0, kMaxThreadsOverride);
+    } else if (option == "--seed") {
+        overrides.seed = requireInteger<std::uint64_t>(where, option, value, 0, std::numeric_limits<std::uint64_t>::max());
+    } else if (option == "--max-depth") {
+        overrides.maxDepth = requireInteger<int>(where, option, value, 0, kMaxDepthOverride);
+    } else if (option == "-o" || option == "--output") {
+        if (value.empty()) throw Error(fmt::format("{}{}: expected an output path, found nothing", where, option));
+        overrides.output = std::string(value);
+    } else if (option == "--frames") {
+        parseFrameList(value, fmt::format("{}{}", where, option));  // only to report a bad list here
+        overrides.frames = std::string(value);
+    } else if (option == "--frame") {
+        const auto frame = requireInteger<std::int32_t>(where, option, value, std::numeric_limits<std::int32_t>::min(),
+                                                        std::numeric_limits<std::int32_t>::max());
+        overrides.frames = std::to_string(frame);
+    } else {
+        return false;
+    }
+    return true;
+}
+
+}  // namespace versor

@@ -1,0 +1,73 @@
+// Settings given outside a scene file that replace the file's own: the command line of
+// `versor render` and `versor batch`, and the per-job options of a batch job file. One struct so
+// that every place that overrides a scene does it the same way, with the same limits and the
+// same messages.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "renderer/scene/scene.h"
+
+namespace versor {
+
+/// The most samples per pixel an override may ask for (the scene loader's limit too).
+inline constexpr int kMaxSamplesPerPixel = 1 << 24;
+/// The most worker threads an override may ask for.
+inline constexpr int kMaxThreadsOverride = 4096;
+/// The deepest path an override may ask for.
+inline constexpr int kMaxDepthOverride = 1024;
+
+/// An image size, both sides from 1 to kMaxImageSide.
+struct Resolution {
+    int width = 0;
+    int height = 0;
+
+    bool operator==(const Resolution&) const = default;
+};
+
+/// "WxH" (or "WXH") as two positive integers of at most kMaxImageSide. Throws Error naming
+/// `origin`: `--resolution: expected WIDTHxHEIGHT such as 640x480, each side 1 to 65536, found
+/// "8x"`.
+Resolution parseResolution(std::string_view text, std::string_view origin = "--resolution");
+
+/// Overrides of a scene's settings; an empty field leaves the scene's value.
+struct SceneOverrides {
+    std::optional<int> samplesPerPixel;
+    std::optional<Resolution> resolution;
+    std::optional<int> threads;
+    std::optional<std::uint64_t> seed;
+    std::optional<int> maxDepth;
+    /// The output path or pattern, used as given (the caller resolves a relative one).
+    std::optional<std::string> output;
+    /// A frame list ("1-24x2"; renderer/sequence/frame_list.h), kept as text so messages can
+    /// quote it. Not applied by applyTo(): the caller resolves it against the animation.
+    std::optional<std::string> frames;
+
+    /// Writes every set field but `frames` into `scene`.
+    void applyTo(Scene& scene) const;
+
+    /// These overrides, with each field that is empty here taken from `defaults`.
+    SceneOverrides over(const SceneOverrides& defaults) const;
+
+    /// Whether no field is set.
+    bool empty() const;
+
+    /// The set fields as command-line options in a fixed order, e.g. `--frames 1-24x2 --spp 16
+    /// --resolution 32x32` (a value with a space or quote is double-quoted); "" when empty. Equal
+    /// overrides give equal text, so it can be hashed into a fingerprint.
+    std::string toString() const;
+
+    bool operator==(const SceneOverrides&) const = default;
+};
+
+/// Sets the field of `overrides` that the command-line option `option` names ("--spp",
+/// "--resolution", "--threads", "--seed", "--max-depth", "-o" or "--output", "--frames",
+/// "--frame") from its text, checking it as `versor render` does. Returns false for an option
+/// that is not one of these (nothing is set). Throws Error for a bad value, e.g. `--spp: expected
+/// an integer from 1 to 16777216, found "0"`; `where` (e.g. "jobs.txt:3: ") prefixes the message.
+bool setOverride(SceneOverrides& overrides, std::string_view option, std::string_view value, std::string_view where = "");
+
+}  // namespace versor

@@ -1,0 +1,104 @@
+// SceneOverrides (renderer/scene/scene_overrides.h, tested here with the batch that needs it):
+// the checks and messages of every override, precedence of a job's own overrides over the
+// command line's, and their canonical text.
+#include "renderer/scene/scene_overrides.h"
+
+#include <gtest/gtest.h>
+
+#include "renderer/core/error.h"
+
+namespace versor {
+namespace {
+
+std::string messageOf(const std::function<void()>& action) {
+    try {
+        action();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(SceneOverrides, ParseResolutionAcceptsWidthByHeightOnly) {
+    EXPECT_EQ(parseResolution("640x480"), (Resolution{640, 480}));
+    EXPECT_EQ(parseResolution("8X4"), (Resolution{8, 4}));
+    EXPECT_EQ(parseResolution("65536x1"), (Resolution{65536, 1}));
+    for (const char* bad : {"0x5", "5x0", "12", "8x", "-4x4", "8x4x2", "8x4.5", " 8x4", "100000x1", "70000x1", "", "+8x4", "08x4"})
+        EXPECT_THROW(parseResolution(bad), Error) << bad;
+    EXPECT_EQ(messageOf([] { parseResolution("8x"); }),
+              "--resolution: expected WIDTHxHEIGHT such as 640x480, each side 1 to 65536, found \"8x\"");
+}
+
+TEST(SceneOverrides, SetOverrideChecksEachValueAndNamesThePlace) {
+    SceneOverrides overrides;
+    EXPECT_TRUE(setOverride(overrides, "--spp", "16"));
+    EXPECT_TRUE(setOverride(overrides, "--resolution", "32x24"));
+    EXPECT_TRUE(setOverride(overrides, "--seed", "18446744073709551615"));
+    EXPECT_TRUE(setOverride(overrides, "--max-depth", "0"));
+    EXPECT_TRUE(setOverride(overrides, "--threads", "2"));
+    EXPECT_TRUE(setOverride(overrides, "-o", "out/x.####.exr"));
+    EXPECT_TRUE(setOverride(overrides, "--frame", "-3"));
+    EXPECT_EQ(*overrides.samplesPerPixel, 16);
+    EXPECT_EQ(*overrides.resolution, (Resolution{32, 24}));
+    EXPECT_EQ(*overrides.seed, 18446744073709551615ULL);
+    EXPECT_EQ(*overrides.maxDepth, 0);
+    EXPECT_EQ(*overrides.frames, "-3");
+    EXPECT_FALSE(setOverride(overrides, "--sp", "16"));
+
+    EXPECT_EQ(messageOf([&] { setOverride(overrides, "--spp", "0", "jobs.txt:3: "); }),
+              "jobs.txt:3: --spp: expected an integer from 1 to 16777216, found \"0\"");
+    EXPECT_EQ(messageOf([&] { setOverride(overrides, "--threads", "-1"); }),
+              "--threads: expected an integer from 0 to 4096, found \"-1\"");
+    EXPECT_EQ(messageOf([&] { setOverride(overrides, "--seed", "banana"); }).substr(0, 31), "--seed: expected an integer fro");
+    EXPECT_NE(messageOf([&] { setOverride(overrides, "--frames", "2-1", "jobs.txt:4: "); }).find("jobs.txt:4: --frames \"2-1\""),
+              std::string::npos);
+    EXPECT_NE(messageOf([&] { setOverride(overrides, "--resolution", "8", "j:1: "); }).find("j:1: --resolution: expected"),
+              std::string::npos);
+}
+
+TEST(SceneOverrides, OwnFieldsWinOverDefaultsFieldByField) {
+    SceneOverrides job, commandLine;
+    job.samplesPerPixel = 16;
+    job.frames = "1-4";
+    commandLine.samplesPerPixel = 2;
+    commandLine.seed = 9;
+    const SceneOverrides merged = job.over(commandLine);
+    EXPECT_EQ(*merged.samplesPerPixel, 16);
+    EXPECT_EQ(*merged.seed, 9u);
+    EXPECT_EQ(*merged.frames, "1-4");
+    EXPECT_FALSE(merged.resolution);
+    EXPECT_TRUE(SceneOverrides{}.empty());
+    EXPECT_FALSE(merged.empty());
+}
+
+TEST(SceneOverrides, ApplyToReplacesOnlyTheSetFields) {
+    Scene scene;
+    scene.output.width = 640;
+    scene.output.samplesPerPixel = 64;
+    scene.render.seed = 1;
+    SceneOverrides overrides;
+    overrides.resolution = Resolution{8, 4};
+    overrides.seed = 5;
+    overrides.frames = "1";  // not applied: the caller resolves frames
+    overrides.applyTo(scene);
+    EXPECT_EQ(scene.output.width, 8);
+    EXPECT_EQ(scene.output.height, 4);
+    EXPECT_EQ(scene.output.samplesPerPixel, 64);
+    EXPECT_EQ(scene.render.seed, 5u);
+}
+
+TEST(SceneOverrides, ToStringIsCanonicalAndQuotesOddValues) {
+    SceneOverrides a, b;
+    setOverride(a, "--spp", "16");
+    setOverride(a, "--frames", "1-24x2");
+    setOverride(b, "--frames", "1-24x2");
+    setOverride(b, "--spp", "16");
+    EXPECT_EQ(a.toString(), "--frames 1-24x2 --spp 16");
+    EXPECT_EQ(a.toString(), b.toString());
+    setOverride(a, "--output", "my renders/x.exr");
+    EXPECT_EQ(a.toString(), "--frames 1-24x2 --spp 16 --output \"my renders/x.exr\"");
+    EXPECT_EQ(SceneOverrides{}.toString(), "");
+}
+
+}  // namespace
+}  // namespace versor
