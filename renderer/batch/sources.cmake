@@ -4,4 +4,5 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/batch_error.h
     ${CMAKE_CURRENT_LIST_DIR}/job_list.cpp ${CMAKE_CURRENT_LIST_DIR}/job_list.h
     ${CMAKE_CURRENT_LIST_DIR}/shard.cpp ${CMAKE_CURRENT_LIST_DIR}/shard.h
+    ${CMAKE_CURRENT_LIST_DIR}/frame_claim.cpp ${CMAKE_CURRENT_LIST_DIR}/frame_claim.h
 )

@@ -103,8 +103,14 @@ SequenceResult renderSequence(const Scene& scene, const SequenceOptions& options
         outcome.exrPath = paths[i];
         outcome.previewPath = scene.output.preview ? previewPath(paths[i]) : "";
         const std::string key = renderKey(scene, frame);
-        if (options.resume && inspectExistingFrame(paths[i], key).isComplete()) {
+        const ClaimDecision decision = options.resume && inspectExistingFrame(paths[i], key).isComplete()
+                                           ? ClaimDecision::AlreadyComplete
+                                       : callbacks.claim ? callbacks.claim(frame, paths[i], key)
+                                                         : ClaimDecision::Render;
+        if (decision == ClaimDecision::AlreadyComplete) {
             outcome.skipped = true;
+        } else if (decision == ClaimDecision::LeftToOther) {
+            outcome.leftToOther = true;
         } else {
             if (!world) world.emplace(scene);
             const auto updateStart = std::chrono::steady_clock::now();

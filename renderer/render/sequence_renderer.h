@@ -26,14 +26,28 @@ struct SequenceOptions {
     std::string outputOrigin = "output path";
 };
 
+/// What a SequenceCallbacks::claim callback decides for a frame.
+enum class ClaimDecision {
+    /// This worker renders the frame.
+    Render,
+    /// The frame is already complete (e.g. another worker just finished it): skip it as
+    /// --resume does.
+    AlreadyComplete,
+    /// Another worker is rendering it: leave it.
+    LeftToOther,
+};
+
 /// What happened to one frame.
 struct FrameOutcome {
     std::int32_t frame = 0;
     std::string exrPath;
     /// Empty unless the scene asked for a preview.
     std::string previewPath;
-    /// Skipped by --resume (nothing rendered; `statistics` is empty).
+    /// Skipped by --resume, or found complete by the claim callback (nothing rendered;
+    /// `statistics` is empty).
     bool skipped = false;
+    /// Left to another worker by the claim callback (nothing rendered; `statistics` is empty).
+    bool leftToOther = false;
     FrameStatistics statistics;
     /// Seconds spent evaluating the animation and updating the Embree scene for this frame
     /// (interpolation, instance transforms, top-level commit).
@@ -45,7 +59,12 @@ struct SequenceCallbacks {
     std::function<void(std::int32_t frame, std::size_t index, std::size_t count)> frameStarted;
     /// Tiles done and in all, within the frame being rendered.
     std::function<void(int, int)> tileProgress;
-    /// After a frame is written or skipped.
+    /// For each frame that is to be rendered, after the --resume check and before anything is
+    /// rendered (or the world built): whether this worker renders it. Called with the frame, its
+    /// output path and its render key (render_key.h). Unset: every such frame is rendered. A
+    /// versor::Error it throws stops the sequence as a failed write does.
+    std::function<ClaimDecision(std::int32_t frame, const std::string& exrPath, const std::string& renderKey)> claim;
+    /// After a frame is written, skipped or left to another worker.
     std::function<void(const FrameOutcome&, std::size_t index, std::size_t count)> frameFinished;
     /// Set from any thread (e.g. on Ctrl-C) to stop; the frame in progress is abandoned and
     /// nothing is written for it, frames already written stay.
@@ -53,7 +72,7 @@ struct SequenceCallbacks {
 };
 
 struct SequenceResult {
-    /// The frames finished, in order (written or skipped).
+    /// The frames finished, in order (written, skipped or left to another worker).
     std::vector<FrameOutcome> frames;
     /// True when cancelled before every frame was done.
     bool cancelled = false;

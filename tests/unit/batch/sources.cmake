@@ -3,4 +3,5 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/scene_overrides_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/job_list_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/shard_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/frame_claim_test.cpp
 )

@@ -1,6 +1,6 @@
 // Rendering sequences: a frame of an animation is exactly the still of its pose, mesh BVHs are
-// built once for a whole sequence, frames land at their pattern's paths, and --resume skips
-// only complete frames of the same settings.
+// built once for a whole sequence, frames land at their pattern's paths, --resume skips only
+// complete frames of the same settings, and the claim callback decides which frames render.
 #include "renderer/render/sequence_renderer.h"
 
 #include <gtest/gtest.h>
@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fmt/format.h>
 
+#include "renderer/core/error.h"
 #include "renderer/image/image_reader.h"
 #include "renderer/render/frame_poses.h"
+#include "renderer/render/render_key.h"
 #include "tests/unit/image/temp_dir.h"
 #include "tests/unit/render/render_test_support.h"
 
@@ -144,6 +146,82 @@ TEST(SequenceRenderer, EachFrameHasItsOwnNoiseUnlessFrozen) {
     };
     EXPECT_TRUE(sameImage(true));
     EXPECT_FALSE(sameImage(false));
+}
+
+TEST(SequenceRenderer, TheClaimCallbackDecidesWhichFramesRender) {
+    test::TempDir dir;
+    const Scene scene = test::sceneFromJson(animatedScene(dir.file("f.####.exr")));
+    struct Call {
+        std::int32_t frame;
+        std::string path, key;
+    };
+    std::vector<Call> calls;
+    SequenceOptions options;
+    options.frames = {1, 2, 3};
+    SequenceCallbacks callbacks;
+    callbacks.claim = [&](std::int32_t frame, const std::string& path, const std::string& key) {
+        calls.push_back({frame, path, key});
+        return frame == 1 ? ClaimDecision::LeftToOther : frame == 2 ? ClaimDecision::AlreadyComplete : ClaimDecision::Render;
+    };
+    std::vector<std::int32_t> finished;
+    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t, std::size_t) { finished.push_back(outcome.frame); };
+    const SequenceResult result = renderSequence(scene, options, callbacks);
+
+    ASSERT_EQ(calls.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_EQ(calls[i].frame, options.frames[i]);
+        EXPECT_EQ(calls[i].path, dir.file(fmt::format("f.{:04d}.exr", options.frames[i])));
+        EXPECT_EQ(calls[i].key, renderKey(scene, options.frames[i]));
+    }
+    EXPECT_EQ(finished, options.frames) << "every frame is reported, whatever was decided";
+    ASSERT_EQ(result.frames.size(), 3u);
+    EXPECT_TRUE(result.frames[0].leftToOther);
+    EXPECT_FALSE(result.frames[0].skipped);
+    EXPECT_TRUE(result.frames[1].skipped);
+    EXPECT_FALSE(result.frames[1].leftToOther);
+    EXPECT_FALSE(result.frames[2].skipped || result.frames[2].leftToOther);
+    EXPECT_GT(result.frames[2].statistics.samples, 0u);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("f.0001.exr")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("f.0002.exr")));
+    EXPECT_TRUE(std::filesystem::exists(dir.file("f.0003.exr")));
+}
+
+TEST(SequenceRenderer, TheClaimCallbackIsNotAskedForFramesResumeSkips) {
+    test::TempDir dir;
+    const Scene scene = test::sceneFromJson(animatedScene(dir.file("f.####.exr")));
+    SequenceOptions options;
+    options.frames = {4, 5};
+    renderSequence(scene, options);
+    options.resume = true;
+    int asked = 0;
+    SequenceCallbacks callbacks;
+    callbacks.claim = [&](std::int32_t, const std::string&, const std::string&) {
+        ++asked;
+        return ClaimDecision::Render;
+    };
+    const SequenceResult result = renderSequence(scene, options, callbacks);
+    EXPECT_EQ(asked, 0);
+    EXPECT_TRUE(result.frames[0].skipped && result.frames[1].skipped);
+    EXPECT_EQ(result.meshBuilds, 0u);
+    // Frames all left to others build nothing either.
+    options.resume = false;
+    callbacks.claim = [](std::int32_t, const std::string&, const std::string&) { return ClaimDecision::LeftToOther; };
+    EXPECT_EQ(renderSequence(scene, options, callbacks).meshBuilds, 0u);
+}
+
+TEST(SequenceRenderer, AnErrorFromTheClaimCallbackStopsTheSequence) {
+    test::TempDir dir;
+    const Scene scene = test::sceneFromJson(animatedScene(dir.file("f.####.exr")));
+    SequenceOptions options;
+    options.frames = {1, 2};
+    SequenceCallbacks callbacks;
+    callbacks.claim = [](std::int32_t frame, const std::string& path, const std::string&) {
+        if (frame == 2) throw IoError(path, "cannot create the claim");
+        return ClaimDecision::Render;
+    };
+    EXPECT_THROW(renderSequence(scene, options, callbacks), IoError);
+    EXPECT_TRUE(std::filesystem::exists(dir.file("f.0001.exr")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("f.0002.exr")));
 }
 
 }  // namespace
