@@ -1,0 +1,132 @@
+#include "renderer/batch/batch_plan.h"
+
+#include <map>
+
+#include <fmt/format.h>
+
+#include "renderer/batch/batch_error.h"
+#include "renderer/render/sequence_renderer.h"
+#include "renderer/scene/scene_loader.h"
+#include "renderer/sequence/frame_list.h"
+#include "renderer/sequence/sequence_error.h"
+
+namespace versor {
+
+namespace {
+
+// FNV-1a: a fingerprint, not a security hash (as the render key).
+std::uint64_t fnv1a(std::string_view text) {
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+    return h;
+}
+
+// Fills the frames and outputs of `planned` from its loaded, overridden scene. An error in
+// an override is the batch's input error; one in the scene file itself fails only the scene.
+void resolveOutputs(PlannedJob& planned, const Scene& scene, const SceneOverrides& own) {
+    const SceneOverrides& overrides = planned.job.overrides;
+    planned.animated = scene.animation.animated;
+    if (overrides.frames) {
+        const std::string origin = own.frames ? planned.job.origin + ": --frames" : "--frames";
+        if (!scene.animation.animated)
+            throw BatchInputError(fmt::format("{} {}: {} has no \"animation\" section, so it has one frame only", origin,
+                                              *overrides.frames, planned.job.scenePath));
+        try {
+            planned.frames = parseFrameList(*overrides.frames, origin);
+            checkFramesInRange(planned.frames, scene.animation.firstFrame, scene.animation.lastFrame, *overrides.frames, origin);
+        } catch (const Error& e) {
+            throw BatchInputError(fmt::format("{} ({}): {}", planned.job.origin, planned.job.scenePath, e.what()));
+        }
+    } else {
+        planned.frames = selectedFrames(scene, {});
+    }
+    planned.outputOrigin = own.output          ? planned.job.origin + ": --output"
+                           : overrides.output ? std::string("--output")
+                                              : scene.sourcePath + ": /output/path";
+    try {
+        for (const std::int32_t frame : planned.frames)
+            planned.outputPaths.push_back(frameOutputPath(scene, frame, planned.outputOrigin));
+    } catch (const SequenceError& e) {
+        if (overrides.output) throw BatchInputError(e.what());
+        throw;
+    }
+}
+
+PlannedJob planJob(const BatchJob& job, const SceneOverrides& commandLine) {
+    PlannedJob planned;
+    planned.job = job;
+    planned.job.overrides = job.overrides.over(commandLine);
+    try {
+        Scene scene = loadScene(job.scenePath);
+        planned.job.overrides.applyTo(scene);
+        resolveOutputs(planned, scene, job.overrides);
+    } catch (const BatchInputError&) {
+        throw;
+    } catch (const Error& e) {
+        planned.frames.clear();
+        planned.outputPaths.clear();
+        planned.error = e.what();
+    }
+    return planned;
+}
+
+void checkNoSharedOutputs(const BatchPlan& plan) {
+    std::map<std::string, std::pair<std::size_t, std::int32_t>> writers;  // path -> job, frame
+    for (std::size_t j = 0; j < plan.jobs.size(); ++j) {
+        const PlannedJob& job = plan.jobs[j];
+        for (std::size_t f = 0; f < job.frames.size(); ++f) {
+            const auto [it, inserted] = writers.try_emplace(job.outputPaths[f], j, job.frames[f]);
+            if (inserted) continue;
+            const PlannedJob& first = plan.jobs[it->second.first];
+            const auto frameText = [](const PlannedJob& p, std::int32_t frame) {
+                return p.animated ? fmt::format(" frame {}", frame) : std::string();
+            };
+            throw BatchInputError(fmt::format(
+                "{}: {}{} writes {}, as {} ({}{}) does; give the jobs different outputs (-o)", job.job.origin,
+                job.job.scenePath, frameText(job, job.frames[f]), job.outputPaths[f], first.job.origin,
+                first.job.scenePath, frameText(first, it->second.second)));
+        }
+    }
+}
+
+}  // namespace
+
+BatchPlan planBatch(const std::vector<BatchJob>& jobs, const SceneOverrides& commandLine) {
+    BatchPlan plan;
+    std::string identity = "versor-batch 1\n";
+    for (const BatchJob& job : jobs) {
+        PlannedJob planned = planJob(job, commandLine);
+        const std::size_t index = plan.jobs.size();
+        if (planned.failed()) {
+            plan.units.push_back({index, 0});
+        } else {
+            for (std::size_t f = 0; f < planned.frames.size(); ++f) plan.units.push_back({index, f});
+        }
+        // The thread count is left out: it does not change a pixel, and machines of one farm
+        // job may well be given different counts.
+        SceneOverrides pixels = planned.job.overrides;
+        pixels.threads.reset();
+        identity += fmt::format("{}\t{}\t{}\n", planned.job.scenePath, pixels.toString(),
+                                planned.failed() ? "unloadable" : formatFrameList(planned.frames));
+        plan.jobs.push_back(std::move(planned));
+    }
+    checkNoSharedOutputs(plan);
+    plan.fingerprint = fmt::format("{:016x}", fnv1a(identity));
+    return plan;
+}
+
+Scene loadPlannedScene(const PlannedJob& job) {
+    Scene scene = loadScene(job.job.scenePath);
+    job.job.overrides.applyTo(scene);
+    const std::vector<std::int32_t> all = selectedFrames(scene, {});
+    bool same = scene.animation.animated == job.animated;
+    for (std::size_t f = 0; same && f < job.frames.size(); ++f)
+        same = job.frames[f] >= all.front() && job.frames[f] <= all.back() &&
+               frameOutputPath(scene, job.frames[f], job.outputOrigin) == job.outputPaths[f];
+    if (!same)
+        throw Error(fmt::format("{}: the scene's frames or output changed since the batch started; run the batch again",
+                                job.job.scenePath));
+    return scene;
+}
+
+}  // namespace versor

@@ -1,0 +1,165 @@
+#include "renderer/batch/batch_report.h"
+
+#include <unistd.h>
+
+#include <ctime>
+
+#include "renderer/batch/frame_claim.h"
+#include "renderer/core/version.h"
+#include "renderer/image/atomic_file.h"
+
+namespace versor {
+
+namespace {
+
+nlohmann::ordered_json textOrNull(const std::string& text) {
+    return text.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(text);
+}
+
+nlohmann::ordered_json rangeJson(const UnitRange& range) { return nlohmann::ordered_json::array({range.begin, range.end}); }
+
+nlohmann::ordered_json frameJson(const FrameRecord& frame) {
+    return {{"unit", frame.unit},
+            {"frame", frame.frame},
+            {"status", frameRecordStatusName(frame.status)},
+            {"seconds", frame.seconds},
+            {"samples_per_second", frame.samplesPerSecond},
+            {"output", frame.output},
+            {"error", textOrNull(frame.error)},
+            {"note", textOrNull(frame.note)}};
+}
+
+nlohmann::ordered_json sceneJson(const SceneRecord& scene) {
+    nlohmann::ordered_json frames = nlohmann::ordered_json::array();
+    for (const FrameRecord& frame : scene.frames) frames.push_back(frameJson(frame));
+    return {{"job", scene.job},
+            {"path", scene.path},
+            {"origin", scene.origin},
+            {"overrides", scene.overrides},
+            {"units", rangeJson(scene.units)},
+            {"status", sceneRecordStatusName(scene.status)},
+            {"error", textOrNull(scene.error)},
+            {"seconds", scene.seconds},
+            {"frames", std::move(frames)}};
+}
+
+}  // namespace
+
+const char* frameRecordStatusName(FrameRecordStatus status) {
+    switch (status) {
+        case FrameRecordStatus::Pending: return "pending";
+        case FrameRecordStatus::Rendering: return "rendering";
+        case FrameRecordStatus::Rendered: return "rendered";
+        case FrameRecordStatus::CompleteSkipped: return "complete-skipped";
+        case FrameRecordStatus::ClaimedByOther: return "claimed-by-other";
+        case FrameRecordStatus::Failed: return "failed";
+        case FrameRecordStatus::Interrupted: return "interrupted";
+    }
+    return "unknown";
+}
+
+const char* sceneRecordStatusName(SceneRecordStatus status) {
+    switch (status) {
+        case SceneRecordStatus::Pending: return "pending";
+        case SceneRecordStatus::Rendering: return "rendering";
+        case SceneRecordStatus::Done: return "done";
+        case SceneRecordStatus::Failed: return "failed";
+        case SceneRecordStatus::Interrupted: return "interrupted";
+    }
+    return "unknown";
+}
+
+ReportTotals BatchReport::totals() const {
+    ReportTotals totals;
+    for (const SceneRecord& scene : scenes) {
+        if (scene.frames.empty() && scene.status == SceneRecordStatus::Failed) ++totals.failed;
+        for (const FrameRecord& frame : scene.frames) {
+            switch (frame.status) {
+                case FrameRecordStatus::Pending: ++totals.pending; break;
+                case FrameRecordStatus::Rendering: ++totals.rendering; break;
+                case FrameRecordStatus::Rendered: ++totals.rendered; break;
+                case FrameRecordStatus::CompleteSkipped: ++totals.completeSkipped; break;
+                case FrameRecordStatus::ClaimedByOther: ++totals.claimedByOther; break;
+                case FrameRecordStatus::Failed: ++totals.failed; break;
+                case FrameRecordStatus::Interrupted: ++totals.interrupted; break;
+            }
+        }
+    }
+    return totals;
+}
+
+nlohmann::ordered_json BatchReport::toJson() const {
+    const ReportTotals t = totals();
+    nlohmann::ordered_json sceneList = nlohmann::ordered_json::array();
+    for (const SceneRecord& scene : scenes) sceneList.push_back(sceneJson(scene));
+    return {{"format", "versor-batch-report"},
+            {"version", 1},
+            {"versor", kVersion},
+            {"state", state},
+            {"job", {{"fingerprint", fingerprint}, {"jobs", jobCount}, {"units", unitCount}}},
+            {"shard", {{"index", shard.index}, {"count", shard.count}, {"units", rangeJson(units)}}},
+            {"worker", {{"host", host}, {"pid", pid}, {"started", started}, {"finished", textOrNull(finished)}}},
+            {"totals",
+             {{"rendered", t.rendered},
+              {"complete-skipped", t.completeSkipped},
+              {"claimed-by-other", t.claimedByOther},
+              {"failed", t.failed},
+              {"interrupted", t.interrupted},
+              {"pending", t.pending},
+              {"rendering", t.rendering}}},
+            {"scenes", std::move(sceneList)}};
+}
+
+void BatchReport::write(const std::string& path) const {
+    const std::string text = toJson().dump(2) + "\n";
+    AtomicFile file(path);
+    file.write(text.data(), text.size());
+    file.commit();
+}
+
+BatchReport makeBatchReport(const BatchPlan& plan, ShardSpec shard) {
+    BatchReport report;
+    report.fingerprint = plan.fingerprint;
+    report.jobCount = plan.jobs.size();
+    report.unitCount = plan.units.size();
+    report.shard = shard;
+    report.units = shardUnits(plan.units.size(), shard);
+    const ClaimHolder self = currentClaimHolder();
+    report.host = self.host;
+    report.pid = self.pid;
+    report.started = utcTimestamp();
+    for (std::size_t u = report.units.begin; u < report.units.end; ++u) {
+        const BatchUnit& unit = plan.units[u];
+        if (report.scenes.empty() || report.scenes.back().job != unit.job) {
+            const PlannedJob& job = plan.jobs[unit.job];
+            SceneRecord scene;
+            scene.job = unit.job;
+            scene.path = job.job.scenePath;
+            scene.origin = job.job.origin;
+            scene.overrides = job.job.overrides.toString();
+            scene.units = {u, u};
+            report.scenes.push_back(std::move(scene));
+        }
+        SceneRecord& scene = report.scenes.back();
+        scene.units.end = u + 1;
+        const PlannedJob& job = plan.jobs[unit.job];
+        if (job.failed()) continue;
+        FrameRecord frame;
+        frame.unit = u;
+        frame.frame = job.frames[unit.frameIndex];
+        frame.output = job.outputPaths[unit.frameIndex];
+        scene.frames.push_back(std::move(frame));
+    }
+    return report;
+}
+
+std::string utcTimestamp() {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    return text;
+}
+
+}  // namespace versor

@@ -1,0 +1,116 @@
+// The batch report: what one worker did with its shard, as JSON, so that a farm tool (issue 6:
+// merging shard reports, finding what is missing or failed) can read it without parsing logs.
+// It is rewritten atomically after every frame, so a run that is interrupted or killed still
+// leaves a valid report of what it did (its "state" then stays "running").
+//
+//     {
+//       "format": "versor-batch-report", "version": 1, "versor": "0.1.0",
+//       "state": "finished",                    // running | finished | interrupted
+//       "job": {"fingerprint": "3f2a...", "jobs": 2, "units": 12},
+//       "shard": {"index": 0, "count": 3, "units": [0, 4]},       // [begin, end) of the units
+//       "worker": {"host": "node17", "pid": 4242, "started": "2024-...Z", "finished": "...Z"},
+//       "totals": {"rendered": 3, "complete-skipped": 1, "claimed-by-other": 0, "failed": 0,
+//                  "interrupted": 0, "pending": 0, "rendering": 0},
+//       "scenes": [{"job": 0, "path": "a.json", "origin": "jobs.txt:1", "overrides": "--spp 2",
+//                   "units": [0, 4], "status": "done", "error": null, "seconds": 0.4,
+//                   "frames": [{"unit": 0, "frame": 1, "status": "rendered", "seconds": 0.02,
+//                               "samples_per_second": 51200.0, "output": "out/a.0001.exr",
+//                               "error": null, "note": null}, ...]}]
+//     }
+//
+// A scene that failed to load has no frames; its one unit is `units`. Statuses of a frame:
+// pending (not reached), rendering (in progress), rendered, complete-skipped (already there and
+// right), claimed-by-other (another worker holds it), failed, interrupted. Of a scene: pending,
+// rendering, done, failed, interrupted.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "renderer/batch/batch_plan.h"
+#include "renderer/batch/shard.h"
+
+namespace versor {
+
+/// What happened to one frame.
+enum class FrameRecordStatus { Pending, Rendering, Rendered, CompleteSkipped, ClaimedByOther, Failed, Interrupted };
+
+/// "pending", "rendering", "rendered", "complete-skipped", "claimed-by-other", "failed",
+/// "interrupted".
+const char* frameRecordStatusName(FrameRecordStatus status);
+
+/// What happened to one scene.
+enum class SceneRecordStatus { Pending, Rendering, Done, Failed, Interrupted };
+
+/// "pending", "rendering", "done", "failed", "interrupted".
+const char* sceneRecordStatusName(SceneRecordStatus status);
+
+struct FrameRecord {
+    /// The unit's index in the whole batch.
+    std::size_t unit = 0;
+    std::int32_t frame = 0;
+    FrameRecordStatus status = FrameRecordStatus::Pending;
+    /// Render time (0 unless rendered).
+    double seconds = 0;
+    double samplesPerSecond = 0;
+    std::string output;
+    std::string error;
+    /// Anything else worth knowing: who holds the claim, a stale claim taken over.
+    std::string note;
+};
+
+struct SceneRecord {
+    std::size_t job = 0;
+    std::string path;
+    std::string origin;
+    std::string overrides;
+    /// The shard's units of this job, [begin, end).
+    UnitRange units;
+    SceneRecordStatus status = SceneRecordStatus::Pending;
+    std::string error;
+    /// Wall time spent on the scene: loading, building, rendering, writing.
+    double seconds = 0;
+    std::vector<FrameRecord> frames;
+};
+
+/// Frames by status.
+struct ReportTotals {
+    std::size_t rendered = 0, completeSkipped = 0, claimedByOther = 0, failed = 0, interrupted = 0, pending = 0,
+                rendering = 0;
+};
+
+struct BatchReport {
+    std::string fingerprint;
+    std::size_t jobCount = 0;
+    std::size_t unitCount = 0;
+    ShardSpec shard;
+    UnitRange units;
+    std::string host;
+    std::int64_t pid = 0;
+    std::string started;
+    std::string finished;
+    /// "running", "finished" or "interrupted".
+    std::string state = "running";
+    std::vector<SceneRecord> scenes;
+
+    /// Frames by status; a failed scene without frames counts as one failed frame.
+    ReportTotals totals() const;
+    /// The report as JSON (layout in the file comment).
+    nlohmann::ordered_json toJson() const;
+    /// Writes toJson() to `path` atomically (renderer/image/atomic_file.h). Throws IoError.
+    void write(const std::string& path) const;
+};
+
+/// The report of `shard` of `plan` before anything ran: every scene of the shard pending with
+/// every one of its frames, each output path filled in. Host, pid and start time are this
+/// process's, now.
+BatchReport makeBatchReport(const BatchPlan& plan, ShardSpec shard);
+
+/// The current UTC time, ISO 8601 ("2024-05-01T10:00:00Z").
+std::string utcTimestamp();
+
+}  // namespace versor

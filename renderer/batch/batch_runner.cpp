@@ -1,0 +1,250 @@
+#include "renderer/batch/batch_runner.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "renderer/core/error.h"
+#include "renderer/render/sequence_renderer.h"
+#include "renderer/sequence/frame_resume.h"
+
+namespace versor {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// What a frame's file is, to tell whether another worker wrote it since the batch started (the
+// atomic writer renames a new file into place: a new inode, a new modification time).
+struct FileIdentity {
+    bool exists = false;
+    dev_t device = 0;
+    ino_t inode = 0;
+    std::int64_t mtimeSeconds = 0, mtimeNanoseconds = 0;
+    off_t size = 0;
+
+    bool operator==(const FileIdentity&) const = default;
+};
+
+FileIdentity identityOf(const std::string& path) {
+    struct stat info {};
+    if (::stat(path.c_str(), &info) != 0) return {};
+    return {true, info.st_dev, info.st_ino, info.st_mtim.tv_sec, info.st_mtim.tv_nsec, info.st_size};
+}
+
+fs::path folderOf(const std::string& path) {
+    const fs::path parent = fs::path(path).parent_path();
+    return parent.empty() ? fs::path(".") : parent;
+}
+
+void checkFolderWritable(const fs::path& folder) {
+    // The nearest part of the path that exists must be a folder we may create entries in.
+    fs::path existing = folder;
+    std::error_code error;
+    while (!fs::exists(existing, error)) {
+        const fs::path parent = existing.parent_path();
+        existing = parent.empty() || parent == existing ? fs::path(".") : parent;
+        if (existing == ".") break;
+    }
+    if (!fs::is_directory(existing, error))
+        throw IoError(folder.string(), fmt::format("cannot create this output folder: {} is not a folder", existing.string()));
+    if (::access(existing.c_str(), W_OK | X_OK) != 0)
+        throw IoError(folder.string(), fmt::format("cannot write in {}: {}", existing.string(), std::strerror(errno)));
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string staleReason(const ClaimFile& claim) {
+    return claim.state == ClaimState::StaleDeadProcess ? "its process is gone" : "not refreshed within the claim timeout";
+}
+
+// The state shared by every scene of one run.
+struct Run {
+    const BatchPlan& plan;
+    const BatchOptions& options;
+    const BatchCallbacks& callbacks;
+    BatchReport report;
+    std::size_t frameCount = 0;  // frames of the shard, for progress
+    std::size_t framesBefore = 0;
+    std::map<std::size_t, FileIdentity> baseline;  // unit -> its file when the batch started
+
+    void save() const {
+        if (!options.reportPath.empty()) report.write(options.reportPath);
+    }
+    bool cancelled() const { return options.cancel && options.cancel->load(); }
+};
+
+// Marks the frames of `scene` from `first` on that have no final status.
+void finishRemaining(SceneRecord& scene, std::size_t first, FrameRecordStatus status, const std::string& error) {
+    for (std::size_t i = first; i < scene.frames.size(); ++i) {
+        FrameRecord& frame = scene.frames[i];
+        if (frame.status != FrameRecordStatus::Pending && frame.status != FrameRecordStatus::Rendering) continue;
+        frame.status = status;
+        frame.error = error;
+    }
+}
+
+// Claims a frame about to render; see BatchOptions::resume for the check after winning.
+ClaimDecision claimFrame(Run& run, FrameRecord& record, const std::string& path, const std::string& key,
+                         std::unique_ptr<FrameClaim>& held) {
+    ClaimAttempt attempt = FrameClaim::acquire(path, run.options.claims);
+    if (!attempt.claim) {
+        record.note = "claimed by " + attempt.holder.describe();
+        return ClaimDecision::LeftToOther;
+    }
+    held = std::move(attempt.claim);
+    if (!attempt.takenOver.empty()) {
+        const ClaimFile& stale = attempt.takenOver.back();
+        record.note = fmt::format("took over the claim of {} ({})", stale.holder.describe(), staleReason(stale));
+    }
+    // Another worker may have finished the frame just before this one claimed it.
+    if (inspectExistingFrame(path, key).isComplete() && (run.options.resume || identityOf(path) != run.baseline[record.unit])) {
+        held.reset();
+        record.note = "completed by another worker";
+        return ClaimDecision::AlreadyComplete;
+    }
+    record.status = FrameRecordStatus::Rendering;
+    run.save();
+    return ClaimDecision::Render;
+}
+
+void recordOutcome(FrameRecord& record, const FrameOutcome& outcome) {
+    if (outcome.skipped) {
+        record.status = FrameRecordStatus::CompleteSkipped;
+    } else if (outcome.leftToOther) {
+        record.status = FrameRecordStatus::ClaimedByOther;
+    } else {
+        record.status = FrameRecordStatus::Rendered;
+        record.seconds = outcome.statistics.renderSeconds;
+        const double seconds = outcome.statistics.renderSeconds > 0 ? outcome.statistics.renderSeconds : 1e-9;
+        record.samplesPerSecond = double(outcome.statistics.samples) / seconds;
+    }
+}
+
+// Renders the shard's frames of one scene; returns false when cancelled.
+bool runScene(Run& run, SceneRecord& scene) {
+    const auto start = std::chrono::steady_clock::now();
+    const PlannedJob& job = run.plan.jobs[scene.job];
+    // The first frame without a final status gets the error, the later ones say why they were
+    // not rendered.
+    const auto fail = [&](const std::string& error, std::size_t first) {
+        scene.status = SceneRecordStatus::Failed;
+        scene.error = error;
+        std::optional<std::int32_t> failedFrame;
+        for (std::size_t i = first; i < scene.frames.size(); ++i) {
+            FrameRecord& frame = scene.frames[i];
+            if (frame.status != FrameRecordStatus::Pending && frame.status != FrameRecordStatus::Rendering) continue;
+            frame.status = FrameRecordStatus::Failed;
+            frame.error = failedFrame ? fmt::format("not rendered: frame {} of the scene failed", *failedFrame) : error;
+            if (!failedFrame) failedFrame = frame.frame;
+        }
+        scene.seconds = secondsSince(start);
+        run.save();
+        if (run.callbacks.sceneFailed) run.callbacks.sceneFailed(scene);
+    };
+    if (job.failed()) {
+        fail(job.error, 0);
+        return true;
+    }
+    scene.status = SceneRecordStatus::Rendering;
+    SequenceOptions sequence;
+    for (const FrameRecord& frame : scene.frames) sequence.frames.push_back(frame.frame);
+    sequence.resume = run.options.resume;
+    sequence.outputOrigin = job.outputOrigin;
+
+    std::unique_ptr<FrameClaim> held;
+    std::size_t current = 0;
+    SequenceCallbacks callbacks;
+    callbacks.cancel = run.options.cancel;
+    callbacks.tileProgress = run.callbacks.tileProgress;
+    callbacks.frameStarted = [&](std::int32_t, std::size_t index, std::size_t) {
+        current = index;
+        if (run.callbacks.frameStarted)
+            run.callbacks.frameStarted(scene, scene.frames[index], run.framesBefore + index, run.frameCount);
+    };
+    callbacks.claim = [&](std::int32_t, const std::string& path, const std::string& key) {
+        return claimFrame(run, scene.frames[current], path, key, held);
+    };
+    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t index, std::size_t) {
+        FrameRecord& record = scene.frames[index];
+        recordOutcome(record, outcome);
+        if (held && record.status == FrameRecordStatus::Rendered && held->supersededByOther())
+            record.note += (record.note.empty() ? "" : "; ") +
+                           std::string("another worker took this frame's claim over while it rendered (this worker "
+                                       "stalled for longer than the claim timeout)");
+        held.reset();  // the frame is written: release its claim
+        run.save();
+        if (run.callbacks.frameFinished)
+            run.callbacks.frameFinished(scene, record, run.framesBefore + index, run.frameCount);
+    };
+    try {
+        const Scene loaded = loadPlannedScene(job);
+        const SequenceResult result = renderSequence(loaded, sequence, callbacks);
+        held.reset();
+        scene.seconds = secondsSince(start);
+        if (result.cancelled) {
+            finishRemaining(scene, 0, FrameRecordStatus::Interrupted, "");
+            scene.status = SceneRecordStatus::Interrupted;
+            run.save();
+            return false;
+        }
+        scene.status = SceneRecordStatus::Done;
+        run.save();
+    } catch (const Error& e) {
+        held.reset();
+        fail(e.what(), current);
+    }
+    return true;
+}
+
+}  // namespace
+
+void checkOutputsWritable(const BatchPlan& plan, ShardSpec shard, const std::string& reportPath) {
+    std::set<fs::path> folders;
+    const UnitRange range = shardUnits(plan.units.size(), shard);
+    for (std::size_t u = range.begin; u < range.end; ++u) {
+        const PlannedJob& job = plan.jobs[plan.units[u].job];
+        if (!job.failed()) folders.insert(folderOf(job.outputPaths[plan.units[u].frameIndex]));
+    }
+    if (!reportPath.empty()) folders.insert(folderOf(reportPath));
+    for (const fs::path& folder : folders) checkFolderWritable(folder);
+}
+
+BatchReport runBatch(const BatchPlan& plan, const BatchOptions& options, const BatchCallbacks& callbacks) {
+    Run run{plan, options, callbacks, makeBatchReport(plan, options.shard), 0, 0, {}};
+    for (const SceneRecord& scene : run.report.scenes) {
+        run.frameCount += scene.frames.size();
+        if (!options.resume)
+            for (const FrameRecord& frame : scene.frames) run.baseline[frame.unit] = identityOf(frame.output);
+    }
+    run.save();
+    bool cancelled = false;
+    for (SceneRecord& scene : run.report.scenes) {
+        if (cancelled || run.cancelled()) {
+            cancelled = true;
+            scene.status = SceneRecordStatus::Interrupted;
+            finishRemaining(scene, 0, FrameRecordStatus::Interrupted, "");
+            continue;
+        }
+        cancelled = !runScene(run, scene);
+        run.framesBefore += scene.frames.size();
+    }
+    run.report.state = cancelled ? "interrupted" : "finished";
+    run.report.finished = utcTimestamp();
+    run.save();
+    return run.report;
+}
+
+}  // namespace versor

@@ -1,0 +1,212 @@
+#include "tools/batch_command.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include <fmt/core.h>
+
+#include "renderer/batch/batch_error.h"
+#include "renderer/batch/batch_plan.h"
+#include "renderer/batch/batch_runner.h"
+#include "renderer/batch/job_list.h"
+#include "renderer/batch/shard.h"
+#include "renderer/scene/scene_overrides.h"
+#include "renderer/sequence/frame_list.h"
+#include "tools/interrupt.h"
+#include "tools/progress_display.h"
+
+namespace versor::tools {
+
+namespace {
+
+std::string formatSeconds(double seconds) {
+    if (seconds < 60) return fmt::format("{:.1f} s", seconds);
+    const int whole = static_cast<int>(seconds);
+    if (whole < 3600) return fmt::format("{}:{:02d} min", whole / 60, whole % 60);
+    return fmt::format("{}:{:02d}:{:02d} h", whole / 3600, whole / 60 % 60, whole % 60);
+}
+
+// The report's default name: one per shard, so the workers of one farm job never share one.
+std::string defaultReportPath(const ShardSpec& shard) {
+    return shard.isWhole() ? "batch-report.json" : fmt::format("batch-report.shard-{}-of-{}.json", shard.index, shard.count);
+}
+
+std::string frameLabel(const SceneRecord& scene, const FrameRecord& frame, std::size_t index, std::size_t count) {
+    return fmt::format("[{}/{}] {} frame {}", index + 1, count, scene.path, frame.frame);
+}
+
+void printFrame(const SceneRecord& scene, const FrameRecord& frame, std::size_t index, std::size_t count) {
+    const std::string label = frameLabel(scene, frame, index, count);
+    switch (frame.status) {
+        case FrameRecordStatus::Rendered:
+            fmt::print(stderr, "versor: {}: {:.2f} s, {:.2f} M samples/s -> {}\n", label, frame.seconds,
+                       frame.samplesPerSecond / 1e6, frame.output);
+            break;
+        case FrameRecordStatus::CompleteSkipped:
+            fmt::print(stderr, "versor: {}: already complete, skipped{}\n", label,
+                       frame.note.empty() ? "" : " (" + frame.note + ")");
+            break;
+        case FrameRecordStatus::ClaimedByOther:
+            fmt::print(stderr, "versor: {}: {}, left to it\n", label, frame.note);
+            break;
+        default: break;
+    }
+}
+
+// The closing table: one line per scene of the shard, then the totals.
+void printSummary(const BatchReport& report) {
+    std::size_t width = 5;
+    for (const SceneRecord& scene : report.scenes) width = std::max(width, scene.path.size());
+    fmt::print(stderr, "\n{:<{}}  {:>8}  {:>7}  {:>5}  {:>6}  {:>11}  {}\n", "scene", width, "rendered", "skipped", "other",
+               "failed", "time", "status");
+    for (const SceneRecord& scene : report.scenes) {
+        std::size_t counts[4] = {};
+        for (const FrameRecord& frame : scene.frames) {
+            counts[0] += frame.status == FrameRecordStatus::Rendered;
+            counts[1] += frame.status == FrameRecordStatus::CompleteSkipped;
+            counts[2] += frame.status == FrameRecordStatus::ClaimedByOther;
+            counts[3] += frame.status == FrameRecordStatus::Failed;
+        }
+        if (scene.frames.empty() && scene.status == SceneRecordStatus::Failed) counts[3] = 1;
+        fmt::print(stderr, "{:<{}}  {:>8}  {:>7}  {:>5}  {:>6}  {:>11}  {}\n", scene.path, width, counts[0], counts[1],
+                   counts[2], counts[3], formatSeconds(scene.seconds), sceneRecordStatusName(scene.status));
+    }
+    const ReportTotals t = report.totals();
+    double seconds = 0;
+    for (const SceneRecord& scene : report.scenes) seconds += scene.seconds;
+    fmt::print(stderr, "{:<{}}  {:>8}  {:>7}  {:>5}  {:>6}  {:>11}  {}\n", "total", width, t.rendered, t.completeSkipped,
+               t.claimedByOther, t.failed, formatSeconds(seconds), report.state);
+}
+
+std::vector<BatchJob> collectJobs(const BatchCommand& command) {
+    std::vector<BatchJob> jobs;
+    for (const std::string& argument : command.scenes)
+        for (std::string& path : expandScenePath(argument)) jobs.push_back({std::move(path), "command line", {}});
+    if (command.jobFile)
+        for (BatchJob& job : readJobFile(*command.jobFile)) jobs.push_back(std::move(job));
+    if (jobs.empty()) throw BatchInputError("expected scene files, folders or globs, or --job-file FILE; found none");
+    return jobs;
+}
+
+SceneOverrides commandLineOverrides(const BatchCommand& command) {
+    SceneOverrides overrides;
+    try {
+        if (command.frames) setOverride(overrides, "--frames", *command.frames);
+        if (command.resolution) setOverride(overrides, "--resolution", *command.resolution);
+    } catch (const Error& e) {
+        throw BatchInputError(e.what());
+    }
+    overrides.samplesPerPixel = command.samplesPerPixel;
+    overrides.threads = command.threads;
+    overrides.seed = command.seed;
+    overrides.maxDepth = command.maxDepth;
+    overrides.output = command.output;
+    return overrides;
+}
+
+void printPlan(const BatchPlan& plan, ShardSpec shard) {
+    const UnitRange range = shardUnits(plan.units.size(), shard);
+    fmt::print("shard {} of job {}: units {}-{} of {}\n", shard.toString(), plan.fingerprint, range.begin, range.end,
+               plan.units.size());
+    for (std::size_t u = range.begin; u < range.end;) {
+        const std::size_t job = plan.units[u].job;
+        std::vector<std::int32_t> frames;
+        std::size_t end = u;
+        for (; end < range.end && plan.units[end].job == job; ++end)
+            if (!plan.jobs[job].failed()) frames.push_back(plan.jobs[job].frames[plan.units[end].frameIndex]);
+        const PlannedJob& planned = plan.jobs[job];
+        if (planned.failed())
+            fmt::print("{}: fails to load\n", planned.job.scenePath);
+        else
+            fmt::print("{}: frames {} -> {}\n", planned.job.scenePath, formatFrameList(frames),
+                       planned.outputPaths[plan.units[u].frameIndex]);
+        u = end;
+    }
+}
+
+}  // namespace
+
+CLI::App* BatchCommand::attach(CLI::App& app) {
+    CLI::App* sub = app.add_subcommand("batch", "Render many scene files, or one shard of them, with a JSON report");
+    sub->add_option("scenes", scenes, "Scene files, folders of them (*.json) or quoted globs ('scenes/*.json')");
+    sub->add_option("--job-file", jobFile,
+                    "A job file: one scene per line with optional overrides, e.g. 'a.json --frames 1-24x2 --spp 16'");
+    sub->add_option("--shard", shard, "Render only shard INDEX/COUNT of all frames of all scenes, INDEX from 0 (e.g. 3/8)");
+    sub->add_flag("--resume", resume, "Skip frames whose file is complete and was rendered with these same settings");
+    sub->add_option("--report", report,
+                    "Where the JSON report goes (default batch-report.json, or batch-report.shard-I-of-N.json)");
+    sub->add_option("--claim-timeout", claimTimeoutSeconds,
+                    "Seconds after which a claim that is not refreshed is taken for a dead worker's (default 120)")
+        ->check(CLI::Range(0.05, 86400.0));
+    sub->add_flag("--dry-run", dryRun, "Print the frames this shard would render, and render nothing");
+    sub->add_option("--frames", frames, "Frames of every animated scene whose job does not say, e.g. 1-240x2");
+    sub->add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, kMaxSamplesPerPixel));
+    sub->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT, e.g. 1280x720");
+    sub->add_option("--threads", threads, "Worker threads (0 = all); the image does not depend on it")
+        ->check(CLI::Range(0, kMaxThreadsOverride));
+    sub->add_option("--seed", seed, "Seed of every random number");
+    sub->add_option("--max-depth", maxDepth, "Bounces after the first hit (0 = direct light only)")
+        ->check(CLI::Range(0, kMaxDepthOverride));
+    sub->add_option("-o,--output", output, "Output path or pattern for every job that does not say (one scene only)");
+    sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings, errors and the summary");
+    return sub;
+}
+
+int BatchCommand::run() const {
+    ShardSpec shardSpec;
+    BatchPlan plan;
+    std::string reportPath;
+    try {
+        if (shard) shardSpec = ShardSpec::parse(*shard);
+        plan = planBatch(collectJobs(*this), commandLineOverrides(*this));
+        reportPath = report ? *report : defaultReportPath(shardSpec);
+    } catch (const BatchInputError& e) {
+        fmt::print(stderr, "versor: error: {}\n", e.what());
+        return 2;
+    }
+    if (dryRun) {
+        printPlan(plan, shardSpec);
+        return 0;
+    }
+    checkOutputsWritable(plan, shardSpec, reportPath);
+
+    const UnitRange range = shardUnits(plan.units.size(), shardSpec);
+    if (!quiet)
+        fmt::print(stderr, "versor: batch of {} scene{}, {} frame{} (job {}); shard {}: {} of them\n", plan.jobs.size(),
+                   plan.jobs.size() == 1 ? "" : "s", plan.units.size(), plan.units.size() == 1 ? "" : "s",
+                   plan.fingerprint, shardSpec.toString(), range.size());
+
+    BatchOptions options;
+    options.shard = shardSpec;
+    options.resume = resume;
+    options.claims.timeout = std::chrono::milliseconds(static_cast<long long>(claimTimeoutSeconds * 1000.0));
+    options.reportPath = reportPath;
+    options.cancel = &installInterruptHandler();
+    std::optional<ProgressDisplay> progress;
+    BatchCallbacks callbacks;
+    callbacks.frameStarted = [&](const SceneRecord& scene, const FrameRecord& frame, std::size_t index, std::size_t count) {
+        progress.emplace(frameLabel(scene, frame, index, count), !quiet);
+    };
+    callbacks.tileProgress = [&](int done, int total) {
+        if (progress) progress->update(done, total);
+    };
+    callbacks.frameFinished = [&](const SceneRecord& scene, const FrameRecord& frame, std::size_t index, std::size_t count) {
+        if (progress) progress->finish();
+        if (!quiet) printFrame(scene, frame, index, count);
+    };
+    callbacks.sceneFailed = [&](const SceneRecord& scene) {
+        if (progress) progress->finish();
+        fmt::print(stderr, "versor: error: scene {} ({}) failed: {}\n", scene.path, scene.origin, scene.error);
+    };
+    const BatchReport result = runBatch(plan, options, callbacks);
+    if (progress) progress->finish();
+    printSummary(result);
+    fmt::print(stderr, "versor: report: {}\n", reportPath);
+    if (result.state == "interrupted") {
+        fmt::print(stderr, "versor: interrupted; kept every finished frame, no partial frame or claim is left\n");
+        return 130;
+    }
+    return result.totals().failed > 0 ? 1 : 0;
+}
+
+}  // namespace versor::tools
