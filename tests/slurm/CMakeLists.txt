@@ -8,13 +8,18 @@ if(NOT VERSOR_SLURM_BASH)
     return()
 endif()
 
+# Preloaded by the daemons so that they bind to 127.0.0.1 wherever the machine's name resolves
+# (see loopback_hostname.cpp and the top of local_cluster.sh).
+add_library(versor_slurm_loopback_hostname MODULE loopback_hostname.cpp)
+
 # versor_slurm_test(<name> <script> <timeout>): runs tests/slurm/<script>.sh. Each script stops
 # itself (and its cluster) well before <timeout>, since ctest's kill at the timeout would leave
 # the daemons running.
 function(versor_slurm_test name script timeout)
     add_test(NAME slurm.${name} COMMAND ${VERSOR_SLURM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh ${ARGN})
     set_tests_properties(slurm.${name} PROPERTIES
-        LABELS slurm TIMEOUT ${timeout} RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+        LABELS slurm TIMEOUT ${timeout} RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+        ENVIRONMENT "VERSOR_SLURM_LOOPBACK_SHIM=$<TARGET_FILE:versor_slurm_loopback_hostname>")
 endfunction()
 
 versor_slurm_test(cluster_smoke cluster_smoke 150)

@@ -62,6 +62,7 @@ state=$(job_state "${sleeper}_0")
 t_cancel=$EPOCHREALTIME
 
 # --- stop with a task still running ----------------------------------------------------------
+node=$(sinfo -h -N -o "%N at %o")
 started=$(slurm_cluster_processes "$CLUSTER_DIR")
 (($(wc -l <<<"$started") >= 4)) ||
     fail "expected munged, slurmctld, slurmd and the running task's processes, found: $started"
@@ -76,7 +77,7 @@ left=$(slurm_cluster_processes "$CLUSTER_DIR")
 # Stopping again is harmless.
 "$LOCAL_CLUSTER" stop "$CLUSTER_DIR" || fail "a second local_cluster.sh stop failed"
 
-echo "cycle: start $(elapsed "$t_begin" "$t_started") s, array job of 4 tasks (%2, 1 s each)" \
+echo "node $node; cycle: start $(elapsed "$t_begin" "$t_started") s, array job of 4 tasks (%2, 1 s each)" \
     "$(elapsed "$t_started" "$t_array") s, cancel $(elapsed "$t_array" "$t_cancel") s," \
     "stop $(elapsed "$t_cancel" "$t_stopped") s, total $(elapsed "$t_begin" "$t_stopped") s;" \
     "at most $overlap tasks at once"
