@@ -48,7 +48,6 @@ nlohmann::ordered_json sceneJson(const SceneRecord& scene) {
 const char* frameRecordStatusName(FrameRecordStatus status) {
     switch (status) {
         case FrameRecordStatus::Pending: return "pending";
-        case FrameRecordStatus::Rendering: return "rendering";
         case FrameRecordStatus::Rendered: return "rendered";
         case FrameRecordStatus::CompleteSkipped: return "complete-skipped";
         case FrameRecordStatus::ClaimedByOther: return "claimed-by-other";
@@ -76,7 +75,6 @@ ReportTotals BatchReport::totals() const {
         for (const FrameRecord& frame : scene.frames) {
             switch (frame.status) {
                 case FrameRecordStatus::Pending: ++totals.pending; break;
-                case FrameRecordStatus::Rendering: ++totals.rendering; break;
                 case FrameRecordStatus::Rendered: ++totals.rendered; break;
                 case FrameRecordStatus::CompleteSkipped: ++totals.completeSkipped; break;
                 case FrameRecordStatus::ClaimedByOther: ++totals.claimedByOther; break;
@@ -105,8 +103,7 @@ nlohmann::ordered_json BatchReport::toJson() const {
               {"claimed-by-other", t.claimedByOther},
               {"failed", t.failed},
               {"interrupted", t.interrupted},
-              {"pending", t.pending},
-              {"rendering", t.rendering}}},
+              {"pending", t.pending}}},
             {"scenes", std::move(sceneList)}};
 }
 

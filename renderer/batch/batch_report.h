@@ -1,7 +1,9 @@
 // The batch report: what one worker did with its shard, as JSON, so that a farm tool (issue 6:
 // merging shard reports, finding what is missing or failed) can read it without parsing logs.
-// It is rewritten atomically after every frame, so a run that is interrupted or killed still
-// leaves a valid report of what it did (its "state" then stays "running").
+// It is rewritten atomically after every frame rendered and every failure (after frames that
+// were skipped or left to another worker, at most once a second), so a run that is interrupted
+// or killed still leaves a valid report of what it did; a killed run's "state" stays
+// "running", and the frame it was rendering reads "pending" (its claim file is beside it).
 //
 //     {
 //       "format": "versor-batch-report", "version": 1, "versor": "0.1.0",
@@ -10,7 +12,7 @@
 //       "shard": {"index": 0, "count": 3, "units": [0, 4]},       // [begin, end) of the units
 //       "worker": {"host": "node17", "pid": 4242, "started": "2024-...Z", "finished": "...Z"},
 //       "totals": {"rendered": 3, "complete-skipped": 1, "claimed-by-other": 0, "failed": 0,
-//                  "interrupted": 0, "pending": 0, "rendering": 0},
+//                  "interrupted": 0, "pending": 0},
 //       "scenes": [{"job": 0, "path": "a.json", "origin": "jobs.txt:1", "overrides": "--spp 2",
 //                   "units": [0, 4], "status": "done", "error": null, "seconds": 0.4,
 //                   "frames": [{"unit": 0, "frame": 1, "status": "rendered", "seconds": 0.02,
@@ -19,8 +21,8 @@
 //     }
 //
 // A scene that failed to load has no frames; its one unit is `units`. Statuses of a frame:
-// pending (not reached), rendering (in progress), rendered, complete-skipped (already there and
-// right), claimed-by-other (another worker holds it), failed, interrupted. Of a scene: pending,
+// pending (not finished), rendered, complete-skipped (already there and right),
+// claimed-by-other (another worker held its claim), failed, interrupted. Of a scene: pending,
 // rendering, done, failed, interrupted.
 #pragma once
 
@@ -37,10 +39,9 @@
 namespace versor {
 
 /// What happened to one frame.
-enum class FrameRecordStatus { Pending, Rendering, Rendered, CompleteSkipped, ClaimedByOther, Failed, Interrupted };
+enum class FrameRecordStatus { Pending, Rendered, CompleteSkipped, ClaimedByOther, Failed, Interrupted };
 
-/// "pending", "rendering", "rendered", "complete-skipped", "claimed-by-other", "failed",
-/// "interrupted".
+/// "pending", "rendered", "complete-skipped", "claimed-by-other", "failed", "interrupted".
 const char* frameRecordStatusName(FrameRecordStatus status);
 
 /// What happened to one scene.
@@ -79,8 +80,7 @@ struct SceneRecord {
 
 /// Frames by status.
 struct ReportTotals {
-    std::size_t rendered = 0, completeSkipped = 0, claimedByOther = 0, failed = 0, interrupted = 0, pending = 0,
-                rendering = 0;
+    std::size_t rendered = 0, completeSkipped = 0, claimedByOther = 0, failed = 0, interrupted = 0, pending = 0;
 };
 
 struct BatchReport {

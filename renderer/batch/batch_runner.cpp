@@ -80,8 +80,18 @@ struct Run {
     std::size_t framesBefore = 0;
     std::map<std::size_t, FileIdentity> baseline;  // unit -> its file when the batch started
 
-    void save() const {
-        if (!options.reportPath.empty()) report.write(options.reportPath);
+    std::chrono::steady_clock::time_point lastSave{};
+
+    // Rewrites the report. A skipped frame or one left to another worker costs no work to redo,
+    // so after one of those the report is rewritten at most once a second (each rewrite syncs
+    // the file to disk, which would otherwise dominate a resumed batch of small frames); after
+    // anything else, at once.
+    void save(bool always = true) {
+        if (options.reportPath.empty()) return;
+        const auto now = std::chrono::steady_clock::now();
+        if (!always && now - lastSave < std::chrono::seconds(1)) return;
+        report.write(options.reportPath);
+        lastSave = now;
     }
     bool cancelled() const { return options.cancel && options.cancel->load(); }
 };
@@ -90,7 +100,7 @@ struct Run {
 void finishRemaining(SceneRecord& scene, std::size_t first, FrameRecordStatus status, const std::string& error) {
     for (std::size_t i = first; i < scene.frames.size(); ++i) {
         FrameRecord& frame = scene.frames[i];
-        if (frame.status != FrameRecordStatus::Pending && frame.status != FrameRecordStatus::Rendering) continue;
+        if (frame.status != FrameRecordStatus::Pending) continue;
         frame.status = status;
         frame.error = error;
     }
@@ -115,8 +125,6 @@ ClaimDecision claimFrame(Run& run, FrameRecord& record, const std::string& path,
         record.note = "completed by another worker";
         return ClaimDecision::AlreadyComplete;
     }
-    record.status = FrameRecordStatus::Rendering;
-    run.save();
     return ClaimDecision::Render;
 }
 
@@ -145,7 +153,7 @@ bool runScene(Run& run, SceneRecord& scene) {
         std::optional<std::int32_t> failedFrame;
         for (std::size_t i = first; i < scene.frames.size(); ++i) {
             FrameRecord& frame = scene.frames[i];
-            if (frame.status != FrameRecordStatus::Pending && frame.status != FrameRecordStatus::Rendering) continue;
+            if (frame.status != FrameRecordStatus::Pending) continue;
             frame.status = FrameRecordStatus::Failed;
             frame.error = failedFrame ? fmt::format("not rendered: frame {} of the scene failed", *failedFrame) : error;
             if (!failedFrame) failedFrame = frame.frame;
@@ -185,7 +193,7 @@ bool runScene(Run& run, SceneRecord& scene) {
                            std::string("another worker took this frame's claim over while it rendered (this worker "
                                        "stalled for longer than the claim timeout)");
         held.reset();  // the frame is written: release its claim
-        run.save();
+        run.save(record.status == FrameRecordStatus::Rendered);
         if (run.callbacks.frameFinished)
             run.callbacks.frameFinished(scene, record, run.framesBefore + index, run.frameCount);
     };
@@ -223,7 +231,7 @@ void checkOutputsWritable(const BatchPlan& plan, ShardSpec shard, const std::str
 }
 
 BatchReport runBatch(const BatchPlan& plan, const BatchOptions& options, const BatchCallbacks& callbacks) {
-    Run run{plan, options, callbacks, makeBatchReport(plan, options.shard), 0, 0, {}};
+    Run run{plan, options, callbacks, makeBatchReport(plan, options.shard), 0, 0, {}, {}};
     for (const SceneRecord& scene : run.report.scenes) {
         run.frameCount += scene.frames.size();
         if (!options.resume)

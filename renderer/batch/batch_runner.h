@@ -1,7 +1,7 @@
 // Running one shard of a planned batch: each scene of the shard is loaded once (its meshes built
 // once for all its frames), each frame claimed before it renders (frame_claim.h) so that
-// workers sharing the output folder never render the same frame, and the report rewritten after
-// every frame. A scene that fails is recorded and the next one renders; Ctrl-C (the cancel
+// workers sharing the output folder never render the same frame, and the report rewritten as
+// frames finish (batch_report.h). A scene that fails is recorded and the next one renders; Ctrl-C (the cancel
 // flag) stops at once, keeping every finished frame and leaving no partial frame or claim.
 #pragma once
 
@@ -24,7 +24,7 @@ struct BatchOptions {
     /// rendered again, but one another worker finished while this batch ran is never.
     bool resume = false;
     ClaimSettings claims;
-    /// Where the report is written (after every frame and at the end); empty for none.
+    /// Where the report is written (as frames finish and at the end); empty for none.
     std::string reportPath;
     /// Set from any thread (e.g. on Ctrl-C) to stop.
     const std::atomic<bool>* cancel = nullptr;
