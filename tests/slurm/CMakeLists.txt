@@ -1,7 +1,8 @@
 # Tests on a private one-node Slurm cluster on loopback (local_cluster.sh), the ground the
 # `versor batch --slurm` tests stand on. Label `slurm`; RUN_SERIAL, since each test runs three
 # daemons and jobs of its own on a small machine. They are skipped (exit 77) only when Slurm or
-# munge is not installed: apt-get install slurmctld slurmd slurm-client munge.
+# munge is not installed: apt-get install slurmctld slurmd slurm-client munge (and iproute2,
+# for ss, which minimal images lack).
 find_program(VERSOR_SLURM_BASH bash)
 if(NOT VERSOR_SLURM_BASH)
     message(WARNING "bash not found: the Slurm tests are skipped")

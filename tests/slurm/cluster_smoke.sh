@@ -32,6 +32,7 @@ echo "$EPOCHREALTIME" >"$SHARED/end.$SLURM_ARRAY_TASK_ID"
 EOF
 chmod +x "$shared/task.sh"
 
+t_submit=$EPOCHREALTIME
 job=$(slurm_submit --array=0-3%2 --job-name=smoke --output="$shared/slurm-%A_%a.out" \
     "$shared/task.sh" "$shared")
 wait_for_job "$job" 60 || fail "the array job $job did not finish"
@@ -49,6 +50,7 @@ states=$(array_task_states "$job" | tr '\n' ',')
 [[ "$states" == "0 COMPLETED,1 COMPLETED,2 COMPLETED,3 COMPLETED," ]] ||
     fail "expected the four tasks COMPLETED in scontrol, found: $states"
 overlap=$(max_overlap "${intervals[@]}")
+first_start=$(printf '%s\n' "${intervals[@]}" | sort -g | head -1 | cut -d' ' -f1)
 ((overlap >= 1 && overlap <= 2)) || fail "--array=0-3%2 ran $overlap tasks at once: ${intervals[*]}"
 
 # --- scancel of one task of a running array --------------------------------------------------
@@ -80,4 +82,4 @@ left=$(slurm_cluster_processes "$CLUSTER_DIR")
 echo "node $node; cycle: start $(elapsed "$t_begin" "$t_started") s, array job of 4 tasks (%2, 1 s each)" \
     "$(elapsed "$t_started" "$t_array") s, cancel $(elapsed "$t_array" "$t_cancel") s," \
     "stop $(elapsed "$t_cancel" "$t_stopped") s, total $(elapsed "$t_begin" "$t_stopped") s;" \
-    "at most $overlap tasks at once"
+    "at most $overlap tasks at once, the first $(elapsed "$t_submit" "$first_start") s after sbatch"

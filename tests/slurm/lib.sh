@@ -68,16 +68,22 @@ slurm_start_watchdog() {
     SLURM_WATCHDOG_PID=$!
 }
 
-# Starts the cluster into a fresh temporary folder (CLUSTER_DIR) and exports SLURM_CONF. Exits
-# 77 (ctest's skip) with what to install when Slurm or munge is missing. DEADLINE (seconds,
-# default 100) bounds the whole test. An EXIT trap set before (such as tests/cli/lib.sh's) still
-# runs, after the cluster is stopped; INT and TERM traps are replaced.
+# Exits 77 (ctest's skip) with what to install when Slurm or munge is missing; fails instead
+# when VERSOR_SLURM_REQUIRED=1 (for CI, where a skip would hide a broken setup).
+slurm_require_programs() {
+    "$LOCAL_CLUSTER" check && return 0
+    [[ "${VERSOR_SLURM_REQUIRED:-0}" != 1 ]] || fail "Slurm or munge is not installed (see above) and VERSOR_SLURM_REQUIRED=1"
+    echo "SKIPPED: Slurm or munge is not installed (see above)" >&2
+    exit 77
+}
+
+# Starts the cluster into a fresh temporary folder (CLUSTER_DIR) and exports SLURM_CONF, after
+# slurm_require_programs. DEADLINE (seconds, default 100) bounds the whole test. An EXIT trap
+# set before (such as tests/cli/lib.sh's) still runs, after the cluster is stopped; INT and TERM
+# traps are replaced.
 slurm_start_cluster() {
     local deadline=${1:-100}
-    if ! "$LOCAL_CLUSTER" check; then
-        echo "SKIPPED: Slurm or munge is not installed (see above)" >&2
-        exit 77
-    fi
+    slurm_require_programs
     CLUSTER_DIR=$(mktemp -d "${TMPDIR:-/tmp}/versor-slurm.XXXXXX")
     # trap -p prints the command quoted for the shell: `trap -- 'command' EXIT`.
     local previous

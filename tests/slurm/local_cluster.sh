@@ -28,7 +28,7 @@ set -euo pipefail
 export PATH=$PATH:/usr/sbin:/sbin
 
 readonly kPrograms=(munged mungekey munge unmunge slurmctld slurmd slurmstepd sbatch squeue scontrol scancel ss)
-readonly kPackages="slurmctld slurmd slurm-client munge"
+readonly kPackages="slurmctld slurmd slurm-client munge iproute2"
 readonly kStartTimeout=${VERSOR_SLURM_START_TIMEOUT:-30}
 readonly kStopTimeout=${VERSOR_SLURM_STOP_TIMEOUT:-15}
 

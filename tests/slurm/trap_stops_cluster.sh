@@ -7,10 +7,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/lib.sh"
-if ! "$LOCAL_CLUSTER" check; then
-    echo "SKIPPED: Slurm or munge is not installed (see above)" >&2
-    exit 77
-fi
+slurm_require_programs
 work=$(mktemp -d "${TMPDIR:-/tmp}/versor-slurm-trap.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
