@@ -144,6 +144,7 @@ terminate() {
     [[ -z "$left" ]] || signalAndWait KILL 5 <<<"$left"
 }
 
+# "pid starttime" of the daemon NAME as start recorded it; nothing if it never started.
 recordedPid() {
     local dir=$1 want=$2 name pid start
     [[ -f "$dir/run/pids" ]] || return 0
@@ -155,6 +156,7 @@ recordedPid() {
 
 # --- ports -----------------------------------------------------------------------------------
 
+# Something listens on TCP port PORT, on any address.
 portInUse() {
     [[ -n "$(ss -Hltn "sport = :$1")" ]]
 }
@@ -227,6 +229,8 @@ nodeHardware() {
     fi
 }
 
+# DIR/slurm.conf for node NODE with the given ports, on ADDRESS; an empty plugstack.conf, so
+# that no system-wide SPANK plugin is loaded.
 writeSlurmConf() {
     local dir=$1 node=$2 ctldPort=$3 dPort=$4 user
     user=$(id -un)
@@ -288,6 +292,7 @@ logExcerpts() {
     done
 }
 
+# Says why start failed, with the logs, stops what it started and exits 1.
 startFailed() {
     local dir=$1
     shift
@@ -323,14 +328,17 @@ waitUntil() {
     done
 }
 
+# munged answers on the cluster's socket: a credential made there decodes there.
 mungeWorks() {
     munge -n -S "$1/munge/munge.sock" | unmunge -S "$1/munge/munge.sock"
 }
 
+# scontrol (through SLURM_CONF) reports NODE idle: registered and ready for jobs.
 nodeIdle() {
     [[ "$(scontrol -o show node "$2" 2>/dev/null)" == *" State=IDLE "* ]]
 }
 
+# `start DIR`; prints the clients' environment (DIR/env.sh) when the node is idle.
 startCluster() {
     local dir=$1 node ports ctldPort dPort pid start
     [[ -d "$dir" ]] || mkdir -p "$dir"
@@ -381,7 +389,7 @@ startCluster() {
 stopCluster() {
     local dir=$1 jobs left=""
     dir=$(cd "$dir" 2>/dev/null && pwd -P) || return 0
-    if [[ -f "$dir/slurm.conf" && -n "$(recordedPid "$dir" slurmctld | terminateFilterAlive)" ]]; then
+    if [[ -f "$dir/slurm.conf" && -n "$(recordedPid "$dir" slurmctld | aliveOnly)" ]]; then
         export SLURM_CONF=$dir/slurm.conf
         jobs=$(squeue -h -o %F 2>/dev/null | sort -u || true)
         if [[ -n "$jobs" ]]; then
@@ -390,20 +398,23 @@ stopCluster() {
             waitUntil "$kStopTimeout" noJobs || echo "local_cluster.sh: jobs still in the queue after ${kStopTimeout}s: $jobs" >&2
         fi
     fi
-    left+=$(recordedPid "$dir" slurmd | terminate "$kStopTimeout")
-    left+=$(recordedPid "$dir" slurmctld | terminate "$kStopTimeout")
-    left+=$(clusterProcesses "$dir" | grep -vxF -f <(recordedPid "$dir" munged) | terminate 5 || true)
-    left+=$(recordedPid "$dir" munged | terminate "$kStopTimeout")
-    left+=$(clusterProcesses "$dir")
-    if [[ -n "$left" ]]; then
-        echo "local_cluster.sh: stop $dir: still alive after SIGKILL: $(cut -d' ' -f1 <<<"$left" | tr '\n' ' ')" >&2
+    left+=" $(recordedPid "$dir" slurmd | terminate "$kStopTimeout")"
+    left+=" $(recordedPid "$dir" slurmctld | terminate "$kStopTimeout")"
+    # slurmstepd and the jobs' processes, if a job did not end through Slurm.
+    left+=" $(clusterProcesses "$dir" | grep -vxF -f <(recordedPid "$dir" munged) | terminate 5 || true)"
+    left+=" $(recordedPid "$dir" munged | terminate "$kStopTimeout")"
+    left+=" $(clusterProcesses "$dir")"
+    left=$(tr -s ' \n' ' ' <<<"$left")
+    if [[ -n "${left// /}" ]]; then
+        echo "local_cluster.sh: stop $dir: still alive after SIGKILL (pid start time):$left" >&2
         return 1
     fi
     [[ -d "$dir/run" ]] && touch "$dir/run/stopped"
     return 0
 }
 
-terminateFilterAlive() {
+# The "pid starttime" lines of stdin whose process is alive.
+aliveOnly() {
     local pid start
     while read -r pid start; do
         isAlive "$pid" "$start" && echo "$pid $start"
@@ -411,6 +422,7 @@ terminateFilterAlive() {
     return 0
 }
 
+# The queue answers, and is empty.
 noJobs() {
     [[ -z "$(squeue -h 2>/dev/null)" ]] && squeue -h >/dev/null 2>&1
 }
