@@ -345,6 +345,9 @@ startCluster() {
     dir=$(cd "$dir" && pwd -P)
     [[ -z "$(clusterProcesses "$dir")" ]] || die "a cluster already runs in $dir: stop it first"
     checkPrograms
+    # A Unix socket path holds at most 107 bytes (sun_path): munged's socket and slurmd's
+    # spool/NODE_JOBID.STEPID ones, with ten-digit ids, must fit under DIR.
+    ((${#dir} <= 60)) || die "DIR $dir is longer than 60 bytes: the Unix sockets under it would not fit in 107 bytes; use a shorter DIR (or TMPDIR)"
     mkdir -p "$dir"/{munge,state,spool,log,run}
     rm -f "$dir/run/pids" "$dir/run/stopped"
     # munged refuses a socket whose folders are not searchable by everyone.

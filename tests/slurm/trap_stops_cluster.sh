@@ -56,5 +56,5 @@ check_way() {
 check_way fail 60 1 "injected failure"
 check_way term 60 143 ""
 # The deadline counts from before the cluster starts; the child needs about 5 s to get its job
-# running, then waits for the watchdog.
-check_way deadline 20 143 "ran past its deadline"
+# running (more on a busy machine), then waits for the watchdog.
+check_way deadline 30 143 "ran past its deadline"
