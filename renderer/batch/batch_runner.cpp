@@ -141,81 +141,99 @@ void recordOutcome(FrameRecord& record, const FrameOutcome& outcome) {
     }
 }
 
-// Renders the shard's frames of one scene; returns false when cancelled.
-bool runScene(Run& run, SceneRecord& scene) {
-    const auto start = std::chrono::steady_clock::now();
-    const PlannedJob& job = run.plan.jobs[scene.job];
-    // The first frame without a final status gets the error, the later ones say why they were
-    // not rendered.
-    const auto fail = [&](const std::string& error, std::size_t first) {
-        scene.status = SceneRecordStatus::Failed;
-        scene.error = error;
+// One scene of the shard, rendered by one renderSequence call (so its world is built once).
+class SceneRun {
+public:
+    SceneRun(Run& run, SceneRecord& scene) : m_run(run), m_scene(scene), m_job(run.plan.jobs[scene.job]) {}
+
+    // Renders the shard's frames of the scene; returns false when cancelled.
+    bool render() {
+        if (m_job.failed()) {
+            fail(m_job.error, 0);
+            return true;
+        }
+        m_scene.status = SceneRecordStatus::Rendering;
+        SequenceOptions sequence;
+        for (const FrameRecord& frame : m_scene.frames) sequence.frames.push_back(frame.frame);
+        sequence.resume = m_run.options.resume;
+        sequence.outputOrigin = m_job.outputOrigin;
+        try {
+            const Scene loaded = loadPlannedScene(m_job);
+            const SequenceResult result = renderSequence(loaded, sequence, callbacks());
+            m_held.reset();
+            m_scene.seconds = secondsSince(m_start);
+            if (result.cancelled) {
+                finishRemaining(m_scene, 0, FrameRecordStatus::Interrupted, "");
+                m_scene.status = SceneRecordStatus::Interrupted;
+                m_run.save();
+                return false;
+            }
+            m_scene.status = SceneRecordStatus::Done;
+            m_run.save();
+        } catch (const Error& e) {
+            m_held.reset();
+            fail(e.what(), m_current);
+        }
+        return true;
+    }
+
+private:
+    SequenceCallbacks callbacks() {
+        SequenceCallbacks callbacks;
+        callbacks.cancel = m_run.options.cancel;
+        callbacks.tileProgress = m_run.callbacks.tileProgress;
+        callbacks.frameStarted = [this](std::int32_t, std::size_t index, std::size_t) {
+            m_current = index;
+            if (m_run.callbacks.frameStarted)
+                m_run.callbacks.frameStarted(m_scene, m_scene.frames[index], m_run.framesBefore + index, m_run.frameCount);
+        };
+        callbacks.claim = [this](std::int32_t, const std::string& path, const std::string& key) {
+            return claimFrame(m_run, m_scene.frames[m_current], path, key, m_held);
+        };
+        callbacks.frameFinished = [this](const FrameOutcome& outcome, std::size_t index, std::size_t) {
+            frameFinished(outcome, index);
+        };
+        return callbacks;
+    }
+
+    void frameFinished(const FrameOutcome& outcome, std::size_t index) {
+        FrameRecord& record = m_scene.frames[index];
+        recordOutcome(record, outcome);
+        if (m_held && record.status == FrameRecordStatus::Rendered && m_held->supersededByOther())
+            record.note += (record.note.empty() ? "" : "; ") +
+                           std::string("another worker took this frame's claim over while it rendered (this worker "
+                                       "stalled for longer than the claim timeout)");
+        m_held.reset();  // the frame is written: release its claim
+        m_run.save(record.status == FrameRecordStatus::Rendered);
+        if (m_run.callbacks.frameFinished)
+            m_run.callbacks.frameFinished(m_scene, record, m_run.framesBefore + index, m_run.frameCount);
+    }
+
+    // The first frame from `first` on without a final status gets the error, the later ones
+    // say why they were not rendered.
+    void fail(const std::string& error, std::size_t first) {
+        m_scene.status = SceneRecordStatus::Failed;
+        m_scene.error = error;
         std::optional<std::int32_t> failedFrame;
-        for (std::size_t i = first; i < scene.frames.size(); ++i) {
-            FrameRecord& frame = scene.frames[i];
+        for (std::size_t i = first; i < m_scene.frames.size(); ++i) {
+            FrameRecord& frame = m_scene.frames[i];
             if (frame.status != FrameRecordStatus::Pending) continue;
             frame.status = FrameRecordStatus::Failed;
             frame.error = failedFrame ? fmt::format("not rendered: frame {} of the scene failed", *failedFrame) : error;
             if (!failedFrame) failedFrame = frame.frame;
         }
-        scene.seconds = secondsSince(start);
-        run.save();
-        if (run.callbacks.sceneFailed) run.callbacks.sceneFailed(scene);
-    };
-    if (job.failed()) {
-        fail(job.error, 0);
-        return true;
+        m_scene.seconds = secondsSince(m_start);
+        m_run.save();
+        if (m_run.callbacks.sceneFailed) m_run.callbacks.sceneFailed(m_scene);
     }
-    scene.status = SceneRecordStatus::Rendering;
-    SequenceOptions sequence;
-    for (const FrameRecord& frame : scene.frames) sequence.frames.push_back(frame.frame);
-    sequence.resume = run.options.resume;
-    sequence.outputOrigin = job.outputOrigin;
 
-    std::unique_ptr<FrameClaim> held;
-    std::size_t current = 0;
-    SequenceCallbacks callbacks;
-    callbacks.cancel = run.options.cancel;
-    callbacks.tileProgress = run.callbacks.tileProgress;
-    callbacks.frameStarted = [&](std::int32_t, std::size_t index, std::size_t) {
-        current = index;
-        if (run.callbacks.frameStarted)
-            run.callbacks.frameStarted(scene, scene.frames[index], run.framesBefore + index, run.frameCount);
-    };
-    callbacks.claim = [&](std::int32_t, const std::string& path, const std::string& key) {
-        return claimFrame(run, scene.frames[current], path, key, held);
-    };
-    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t index, std::size_t) {
-        FrameRecord& record = scene.frames[index];
-        recordOutcome(record, outcome);
-        if (held && record.status == FrameRecordStatus::Rendered && held->supersededByOther())
-            record.note += (record.note.empty() ? "" : "; ") +
-                           std::string("another worker took this frame's claim over while it rendered (this worker "
-                                       "stalled for longer than the claim timeout)");
-        held.reset();  // the frame is written: release its claim
-        run.save(record.status == FrameRecordStatus::Rendered);
-        if (run.callbacks.frameFinished)
-            run.callbacks.frameFinished(scene, record, run.framesBefore + index, run.frameCount);
-    };
-    try {
-        const Scene loaded = loadPlannedScene(job);
-        const SequenceResult result = renderSequence(loaded, sequence, callbacks);
-        held.reset();
-        scene.seconds = secondsSince(start);
-        if (result.cancelled) {
-            finishRemaining(scene, 0, FrameRecordStatus::Interrupted, "");
-            scene.status = SceneRecordStatus::Interrupted;
-            run.save();
-            return false;
-        }
-        scene.status = SceneRecordStatus::Done;
-        run.save();
-    } catch (const Error& e) {
-        held.reset();
-        fail(e.what(), current);
-    }
-    return true;
-}
+    Run& m_run;
+    SceneRecord& m_scene;
+    const PlannedJob& m_job;
+    const std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
+    std::unique_ptr<FrameClaim> m_held;  // the claim of the frame being rendered
+    std::size_t m_current = 0;           // index of the frame being worked on
+};
 
 }  // namespace
 
@@ -246,7 +264,7 @@ BatchReport runBatch(const BatchPlan& plan, const BatchOptions& options, const B
             finishRemaining(scene, 0, FrameRecordStatus::Interrupted, "");
             continue;
         }
-        cancelled = !runScene(run, scene);
+        cancelled = !SceneRun(run, scene).render();
         run.framesBefore += scene.frames.size();
     }
     run.report.state = cancelled ? "interrupted" : "finished";
