@@ -5,4 +5,6 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
+# The set-up installed Slurm, so its tests must run, not skip (tests/slurm/README.md).
+export VERSOR_SLURM_REQUIRED=1
 ctest --test-dir "${VERSOR_BUILD_DIR:-$root/build}" --output-on-failure -j "$(nproc)" -LE slow "$@"
