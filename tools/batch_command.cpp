@@ -1,5 +1,6 @@
 #include "tools/batch_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 

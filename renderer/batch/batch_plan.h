@@ -56,7 +56,7 @@ struct BatchPlan {
 
 /// Plans `jobs`. A job's own overrides win over `commandLine`'s, field by field (the command
 /// line sets defaults for every job; a job file line is more specific). Loads each scene (then
-/// drops it; renderBatch() loads again only the scenes of its shard). Throws BatchInputError
+/// drops it; runBatch() loads again only the scenes of its shard). Throws BatchInputError
 /// for an override that does not fit its scene (frames of a still or outside the animation, an
 /// invalid output pattern given as an override) and for two units writing the same file, naming
 /// the jobs (`jobs.txt:4: b.json frame 3 writes out/x.0003.exr, as jobs.txt:2 (a.json) does`).
