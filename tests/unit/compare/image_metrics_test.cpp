@@ -34,9 +34,13 @@ TEST(ImageMetrics, KnownAnswersForOneChangedPixel) {
     const ImageMetrics m = compareImages(test, reference, kRgb);
     EXPECT_DOUBLE_EQ(m.meanAbsoluteError, 2.0 / 12);
     EXPECT_DOUBLE_EQ(m.rootMeanSquareError, std::sqrt(4.0 / 12));
-    EXPECT_DOUBLE_EQ(m.psnr, 10 * std::log10(12.0 / 4));
+    // idiff's peak: the largest value of either image (3), not 1.
+    EXPECT_DOUBLE_EQ(m.psnr, 20 * std::log10(3.0 / std::sqrt(4.0 / 12)));
     EXPECT_DOUBLE_EQ(m.relativeMse, 4.0 / (1.0 + kRelativeMseEpsilon) / 12);
     EXPECT_EQ(m.maxAbsoluteError, 2.0);
+    EXPECT_EQ(m.maxX, 1);
+    EXPECT_EQ(m.maxY, 0);
+    EXPECT_EQ(m.maxChannel, "R");
     EXPECT_DOUBLE_EQ(m.meanRelativeBias, 14.0 / 12 - 1);
 }
 
@@ -54,6 +58,28 @@ TEST(ImageMetrics, OnlyTheChosenChannelsCount) {
     const std::vector<std::string> rg{"R", "G"};
     EXPECT_EQ(compareImages(test, reference, rg).maxAbsoluteError, 0.0);
     EXPECT_EQ(compareImages(test, reference, kRgb).maxAbsoluteError, 1.0);
+}
+
+TEST(ImageMetrics, PsnrPeakIsOneForImagesWithinTheUnitRange) {
+    const ImageMetrics m = compareImages(filled(2, 2, 0.6f), filled(2, 2, 0.5f), kRgb);
+    EXPECT_NEAR(m.psnr, 20.0, 1e-5);  // RMSE 0.1 against a peak of 1
+}
+
+TEST(ImageMetrics, NonFiniteValuesMatchOnlyTheirOwnKind) {
+    Image reference = filled(2, 1, 1.0f);
+    Image test = reference;
+    reference.at(0, 0, 0) = test.at(0, 0, 0) = std::nanf("");
+    reference.at(0, 0, 1) = test.at(0, 0, 1) = INFINITY;
+    const ImageMetrics same = compareImages(test, reference, kRgb);
+    EXPECT_EQ(same.maxAbsoluteError, 0.0);
+    EXPECT_EQ(same.nonFiniteMismatches, 0u);
+    test.at(1, 0, 2) = -INFINITY;
+    const ImageMetrics different = compareImages(test, reference, kRgb);
+    EXPECT_TRUE(std::isinf(different.maxAbsoluteError));
+    EXPECT_EQ(different.nonFiniteMismatches, 1u);
+    EXPECT_EQ(different.maxX, 1);
+    EXPECT_EQ(different.maxChannel, "B");
+    EXPECT_TRUE(std::isfinite(different.meanAbsoluteError));
 }
 
 TEST(ImageMetrics, MismatchedImagesAreErrors) {
