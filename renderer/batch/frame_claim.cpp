@@ -221,9 +221,9 @@ ClaimAttempt FrameClaim::acquire(const fs::path& framePath, const ClaimSettings&
     ClaimHolder self = currentClaimHolder();
     const std::string record = holderJson(self);
     // A short write only leaves the record unreadable, and an unreadable claim is judged by its
-    // age alone, so it still protects the frame.
-    // Not synced: only a worker on this machine (which sees the page cache) acts on the record's
-    // contents; elsewhere it only names the holder in messages, and the age decides.
+    // age alone, so it still protects the frame. Not synced: only a worker on this machine
+    // (which sees the page cache) acts on the record; elsewhere it only names the holder in
+    // messages, and the age decides.
     [[maybe_unused]] const ssize_t written = ::write(fd, record.data(), record.size());
     std::vector<fs::path> stale;
     for (const ClaimFile& claim : claims) stale.push_back(claim.path);
