@@ -1,0 +1,69 @@
+// The turntable as an ordinary Versor scene document: the model (by a path relative to the
+// scene file) spinning about the chosen axis, a fixed camera framing it, and a fixed studio
+// (ground, key/fill/rim area lights, or an HDR environment instead of the lights). The result
+// is a scene `versor render` renders the same way, for the user to tweak and render again.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "renderer/geometry/obj_loader.h"
+#include "renderer/math/vec3.h"
+#include "renderer/turntable/model_bounds.h"
+#include "renderer/turntable/turntable_framing.h"
+
+namespace versor {
+
+/// What the turntable is to be. Paths are written into the scene as given, so they must be
+/// relative to the scene file's folder (or absolute).
+struct TurntableSpec {
+    /// The model object's name in the scene.
+    std::string modelName = "model";
+    /// The OBJ file, relative to the scene file.
+    std::string modelPath;
+    /// The output pattern, relative to the scene file (e.g. "model.####.exr").
+    std::string outputPattern;
+    /// An equirectangular environment map (relative to the scene file) that replaces the
+    /// studio lights; none for the lights.
+    std::optional<std::string> environmentMap;
+    /// Frames 1..frames.
+    int frames = 48;
+    /// Turns over the frames (any non-zero number; negative turns clockwise seen from +axis).
+    double turns = 1;
+    Vec3 axis{0, 1, 0};
+    double elevationDegrees = 20;
+    double verticalFovDegrees = 30;
+    int width = 320;
+    int height = 240;
+    int samplesPerPixel = 32;
+    int maxDepth = 6;
+    std::uint64_t seed = 1;
+    /// Clay on every part even where the OBJ's MTL defines a material.
+    bool clay = false;
+};
+
+/// The document and what was decided on the way, for the command's messages.
+struct TurntableScene {
+    nlohmann::ordered_json document;
+    ModelBounds bounds;
+    TurntableFraming framing;
+    /// The OBJ's material slots that get clay ("" is the slot of faces before any usemtl);
+    /// every slot when the model has no MTL materials or clay was asked for.
+    std::vector<std::string> claySlots;
+    /// How many material slots the mesh has.
+    std::size_t slotCount = 1;
+};
+
+/// The neutral grey-beige diffuse albedo of the clay material.
+inline constexpr float kClayAlbedo[3] = {0.7f, 0.68f, 0.64f};
+
+/// Builds the turntable scene for `model` (read from `modelFile`, named in messages). Throws
+/// versor::Error for a model without size (see modelBounds) and for a camera elevation that
+/// would put the camera under the ground.
+TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& model, const std::string& modelFile);
+
+}  // namespace versor

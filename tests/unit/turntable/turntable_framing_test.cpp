@@ -1,0 +1,131 @@
+// The framing through the real loader: the scene the turntable writes is loaded like any scene
+// file, and the model's box corners are projected through its camera over the turn.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "renderer/geometry/obj_loader.h"
+#include "renderer/scene/scene_loader.h"
+#include "renderer/turntable/scene_json_format.h"
+#include "renderer/turntable/turntable_framing.h"
+#include "renderer/turntable/turntable_scene.h"
+#include "tests/unit/turntable/turntable_test_support.h"
+
+namespace versor {
+namespace {
+
+using test::project;
+using test::Projected;
+
+struct Case {
+    double size;
+    Vec3 centre;
+    Vec3 axis;
+    int width, height;
+    double elevation;
+};
+
+// Loads the turntable of a box of `c.size` (2 x 1 x 0.5 times it) centred at `c.centre`.
+Scene loadTurntable(const test::TurntableTempDir& dir, const Case& c, TurntableScene& built) {
+    const Vec3 half = 0.5 * c.size * Vec3{2, 1, 0.5};
+    test::writeText(dir.file("box.obj"), test::boxObj(c.centre - half, c.centre + half));
+    TurntableSpec spec;
+    spec.modelPath = "box.obj";
+    spec.outputPattern = "box.####.exr";
+    spec.frames = 24;
+    spec.axis = c.axis;
+    spec.width = c.width;
+    spec.height = c.height;
+    spec.elevationDegrees = c.elevation;
+    built = buildTurntableScene(spec, loadObj(dir.file("box.obj")), "box.obj");
+    return loadSceneFromString(formatSceneJson(built.document), "box.json", dir.path().string());
+}
+
+void expectFramed(const Case& c) {
+    SCOPED_TRACE(fmt::format("size {}, centre ({}, {}, {}), axis ({}, {}, {}), {}x{}, elevation {}", c.size, c.centre.x,
+                             c.centre.y, c.centre.z, c.axis.x, c.axis.y, c.axis.z, c.width, c.height, c.elevation));
+    test::TurntableTempDir dir;
+    TurntableScene built;
+    const Scene scene = loadTurntable(dir, c, built);
+    ASSERT_EQ(scene.objects.size(), 5u);
+    const SceneObject& model = scene.objects[1];
+    // The farthest a corner reaches from the image centre, as a tangent over the limiting side's.
+    double widest = 0;
+    const double tanVertical = std::tan(15.0 * std::numbers::pi / 180.0);
+    const double tanHorizontal = tanVertical * double(c.width) / double(c.height);
+    const double tanLimiting = std::min(tanVertical, tanHorizontal);
+    for (double frame = 1; frame <= 24.75; frame += 0.25) {
+        const Mat4 worldFromObject = toMatrix(model.worldFromObject.at(frame));
+        for (int i = 0; i < 8; ++i) {
+            const Projected p = project(scene, frame, transformPoint(worldFromObject, built.bounds.corner(i)));
+            ASSERT_TRUE(p.inside()) << "corner " << i << " at frame " << frame << " lands at (" << p.x << ", " << p.y << ")";
+            widest = std::max({widest, std::abs(p.x) * tanHorizontal / tanLimiting, std::abs(p.y) * tanVertical / tanLimiting});
+        }
+    }
+    // The turning sphere, seen from the camera, fills the limiting side but for the margin.
+    const Vec3 eye = scene.camera.worldFromCamera.at(1).translation;
+    const double distance = length(eye);
+    const double sphere = std::tan(std::asin(built.framing.radius / distance));
+    const double fill = sphere / tanLimiting;
+    EXPECT_GE(fill, 0.9);
+    EXPECT_LT(fill, 1.0);
+    // And the box itself reaches across most of the frame's narrower side, not a speck in the middle.
+    EXPECT_GE(widest, 0.6);
+}
+
+TEST(TurntableFraming, BoxCornersStayInFrameAtEveryTurnAngleAndSize) {
+    for (double size : {1e-3, 1.0, 1e3})
+        for (const auto& [w, h] : {std::pair{320, 240}, {120, 400}, {800, 200}})
+            expectFramed({size, size * Vec3{0, 5, 0}, {0, 1, 0}, w, h, 20});
+}
+
+TEST(TurntableFraming, BoxCornersStayInFrameForEveryAxisAndElevation) {
+    for (const Vec3& axis : {Vec3{0, 1, 0}, Vec3{1, 0, 0}, Vec3{0, 0, 1}, Vec3{1, 1, 0}})
+        for (double elevation : {0.0, 35.0, 80.0}) expectFramed({1.0, {0, 0, 0}, axis, 320, 240, elevation});
+}
+
+TEST(TurntableFraming, ModelOffTheAxisCirclesButStaysInFrame) {
+    expectFramed({1.0, {3, 5, -2}, {0, 1, 0}, 320, 240, 20});
+    test::TurntableTempDir dir;
+    TurntableScene built;
+    loadTurntable(dir, {1.0, {3, 5, -2}, {0, 1, 0}, 320, 240, 20}, built);
+    EXPECT_NEAR(built.framing.offAxis, std::hypot(3.0, 2.0), 1e-9);
+    // Only the part along the axis is taken out: the pivot is (0, 5, 0) of the model.
+    EXPECT_EQ(built.framing.modelTranslation.y, -5.0);
+    EXPECT_EQ(built.framing.modelTranslation.x, 0.0);
+}
+
+TEST(TurntableFraming, CentredModelGetsItsOwnBoundingSphere) {
+    const ModelBounds box{{-1, -0.5, -0.25}, {1, 0.5, 0.25}};
+    const TurntableFraming framing = frameTurntable({box, {0, 1, 0}, 20, 30, 320, 240});
+    EXPECT_EQ(framing.offAxis, 0.0);
+    EXPECT_DOUBLE_EQ(framing.radius, std::sqrt(1 + 0.25 + 0.0625));
+    EXPECT_EQ(framing.lookAt, (Vec3{0, 0, 0}));
+    EXPECT_NEAR(std::atan2(framing.cameraPosition.y, framing.cameraPosition.z) * 180 / std::numbers::pi, 20.0, 1e-12);
+}
+
+TEST(TurntableFraming, GroundTouchesTheBoxBottomForAVerticalAxis) {
+    const ModelBounds box{{2, 4.5, -2.25}, {4, 5.5, -1.75}};
+    const TurntableFraming framing = frameTurntable({box, {0, 2, 0}, 20, 30, 320, 240});
+    EXPECT_EQ(framing.groundHeight, -0.5);
+    EXPECT_EQ(framing.modelTranslation.y + box.lower.y, framing.groundHeight);
+}
+
+TEST(TurntableFraming, GroundStaysUnderATumblingModelAndTouchesIt) {
+    const ModelBounds box{{-1, -0.5, -0.25}, {1, 0.5, 0.25}};
+    const Vec3 axis = normalize(Vec3{1, 0, 1});
+    const TurntableFraming framing = frameTurntable({box, axis, 20, 30, 320, 240});
+    double lowest = 1e30;
+    for (int step = 0; step < 3600; ++step) {
+        const Quaternion q = quaternionFromAxisAngleDegrees(axis, step * 0.1);
+        for (int i = 0; i < 8; ++i) lowest = std::min(lowest, rotate(q, box.corner(i) + framing.modelTranslation).y);
+    }
+    EXPECT_GE(lowest, framing.groundHeight - 1e-12);
+    EXPECT_NEAR(lowest, framing.groundHeight, 1e-5);
+    EXPECT_LT(framing.groundHeight, -0.5);  // lower than the box's bottom at rest
+}
+
+}  // namespace
+}  // namespace versor

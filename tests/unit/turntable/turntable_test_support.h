@@ -1,0 +1,82 @@
+// Shared by the turntable tests: a fresh temporary folder, OBJ boxes of any size and place, and
+// the projection of world points through a loaded scene's camera.
+#pragma once
+
+#include <stdlib.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "renderer/math/mat4.h"
+#include "renderer/math/vec3.h"
+#include "renderer/scene/scene.h"
+
+namespace versor::test {
+
+/// A fresh temporary folder, removed with its contents at the end.
+class TurntableTempDir {
+public:
+    TurntableTempDir() {
+        std::string pattern = (std::filesystem::temp_directory_path() / "versor-turntable-test-XXXXXX").string();
+        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + pattern);
+        m_path = pattern;
+    }
+    ~TurntableTempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(m_path, ec);
+    }
+    TurntableTempDir(const TurntableTempDir&) = delete;
+    TurntableTempDir& operator=(const TurntableTempDir&) = delete;
+
+    const std::filesystem::path& path() const { return m_path; }
+    std::string file(const std::string& name) const { return (m_path / name).string(); }
+
+private:
+    std::filesystem::path m_path;
+};
+
+/// Writes `text` to `path`.
+inline void writeText(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+/// An OBJ box from `lower` to `upper` (12 triangles, outward-facing).
+inline std::string boxObj(const Vec3& lower, const Vec3& upper) {
+    std::string text;
+    for (int i = 0; i < 8; ++i)
+        text += fmt::format("v {:.17g} {:.17g} {:.17g}\n", (i & 1) ? upper.x : lower.x, (i & 2) ? upper.y : lower.y,
+                            (i & 4) ? upper.z : lower.z);
+    // Corner i has bit 0 = x, bit 1 = y, bit 2 = z; OBJ indices start at 1.
+    text += "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+    return text;
+}
+
+/// Where a world point lands in the image of `scene`'s camera at `frame`: normalized device
+/// coordinates, -1..1 across the width and the height (y up), and whether it is in front.
+struct Projected {
+    double x = 0, y = 0;
+    bool inFront = false;
+    bool inside() const { return inFront && std::abs(x) <= 1.0 && std::abs(y) <= 1.0; }
+};
+
+inline Projected project(const Scene& scene, double frame, const Vec3& world) {
+    const Mat4 cameraFromWorld = inverseAffine(toMatrix(scene.camera.worldFromCamera.at(frame)));
+    const Vec3 p = transformPoint(cameraFromWorld, world);
+    const double tanHalf = std::tan(0.5 * scene.camera.verticalFovDegrees * std::numbers::pi / 180.0);
+    const double aspect = double(scene.output.width) / double(scene.output.height);
+    Projected result;
+    result.inFront = p.z < 0;
+    result.x = p.x / (-p.z) / (tanHalf * aspect);
+    result.y = p.y / (-p.z) / tanHalf;
+    return result;
+}
+
+}  // namespace versor::test
