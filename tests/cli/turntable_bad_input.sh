@@ -1,0 +1,80 @@
+# `versor turntable` refuses bad input with a message that names the problem and the exit code
+# for it (2 for what the argument parser rejects, 1 for the rest), and leaves nothing behind:
+# no scene file, no frames, no folders.
+# Usage: turntable_bad_input.sh VERSOR_EXE KIND
+source "$(dirname "$0")/lib.sh"
+KIND=${2:?usage: $0 VERSOR_EXE KIND}
+DATA=$(realpath "$(dirname "$0")/../data/turntable")
+cp "$DATA/offset_box.obj" box.obj
+echo "not a folder" >blocker
+small=(--frames 2 --resolution 8x6 --spp 1)
+
+case "$KIND" in
+missing_obj)
+    run_versor turntable nowhere.obj "${small[@]}"
+    expect_status 1
+    expect_stderr_contains "nowhere.obj" ;;
+malformed_obj)
+    printf 'v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n' >bad.obj
+    run_versor turntable bad.obj "${small[@]}"
+    expect_status 1
+    expect_stderr_contains "bad.obj:3:" ;;
+no_faces)
+    cp "$DATA/no_faces.obj" .
+    run_versor turntable no_faces.obj "${small[@]}"
+    expect_status 1
+    expect_stderr_contains "no_faces.obj"
+    expect_stderr_contains "face" ;;
+single_point)
+    cp "$DATA/point.obj" .
+    run_versor turntable point.obj "${small[@]}"
+    expect_status 1
+    expect_stderr_contains "point.obj: every vertex is at the same point" ;;
+bad_axis)
+    run_versor turntable box.obj "${small[@]}" --axis up
+    expect_status 1
+    expect_stderr_contains "--axis: expected x, y, z or a vector" ;;
+zero_axis)
+    run_versor turntable box.obj "${small[@]}" --axis 0,0,0
+    expect_status 1
+    expect_stderr_contains "has no direction" ;;
+zero_turns)
+    run_versor turntable box.obj "${small[@]}" --turns 0
+    expect_status 1
+    expect_stderr_contains "--turns" ;;
+bad_resolution)
+    run_versor turntable box.obj --resolution 0x10
+    expect_status 1
+    expect_stderr_contains "--resolution" ;;
+elevation_range)
+    run_versor turntable box.obj "${small[@]}" --elevation 95
+    expect_status 2
+    expect_stderr_contains "--elevation" ;;
+camera_under_ground)
+    run_versor turntable box.obj "${small[@]}" --elevation -60
+    expect_status 1
+    expect_stderr_contains "under the ground" ;;
+bad_preview)
+    run_versor turntable box.obj "${small[@]}" --preview avi
+    expect_status 2
+    expect_stderr_contains "--preview" ;;
+scene_under_a_file)
+    run_versor turntable box.obj "${small[@]}" --scene-out blocker/box.json
+    expect_status 1
+    expect_stderr_contains "blocker" ;;
+frames_under_a_file)
+    run_versor turntable box.obj "${small[@]}" -o blocker/f.####.exr
+    expect_status 1
+    expect_stderr_contains "blocker" ;;
+missing_env)
+    run_versor turntable box.obj "${small[@]}" --env sky-nowhere.exr
+    expect_status 1
+    expect_stderr_contains "sky-nowhere.exr: --env: there is no such file" ;;
+*)
+    fail "unknown kind $KIND" ;;
+esac
+# Nothing was written: only what the test itself made is here.
+found=$(ls -A | grep -vxE '\.stderr|\.stdout|box\.obj|blocker|bad\.obj|no_faces\.obj|point\.obj' || true)
+[[ -z "$found" ]] || fail "left behind: $found"
+[[ "$(cat blocker)" == "not a folder" ]] || fail "the regular file in the way was changed"
+exit 0

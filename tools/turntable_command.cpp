@@ -1,0 +1,305 @@
+#include "tools/turntable_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+
+#include <fmt/core.h>
+
+#include "renderer/core/error.h"
+#include "renderer/core/warnings.h"
+#include "renderer/geometry/obj_loader.h"
+#include "renderer/image/atomic_file.h"
+#include "renderer/render/sequence_renderer.h"
+#include "renderer/scene/scene_loader.h"
+#include "renderer/sequence/frame_list.h"
+#include "renderer/turntable/contact_sheet.h"
+#include "renderer/turntable/preview_encoder.h"
+#include "renderer/turntable/scene_json_format.h"
+#include "renderer/turntable/turntable_scene.h"
+#include "tools/interrupt.h"
+#include "tools/render_command.h"
+
+namespace versor::tools {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// "WxH", each side 1 to kMaxImageSide, as `versor render --resolution` takes it.
+std::pair<int, int> parseResolution(const std::string& text) {
+    static const std::regex pattern(R"(([1-9][0-9]{0,4})[xX]([1-9][0-9]{0,4}))");
+    std::smatch match;
+    if (!std::regex_match(text, match, pattern) || std::stoi(match[1]) > kMaxImageSide || std::stoi(match[2]) > kMaxImageSide)
+        throw Error(fmt::format("--resolution: expected WIDTHxHEIGHT such as 640x480, each side 1 to {}, found \"{}\"",
+                                kMaxImageSide, text));
+    return {std::stoi(match[1]), std::stoi(match[2])};
+}
+
+// "x", "y", "z" (optionally signed) or three numbers "X,Y,Z", not all zero.
+Vec3 parseAxis(const std::string& text) {
+    static const std::regex named(R"(([+-]?)([xyzXYZ]))");
+    static const std::regex number(R"(\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*)");
+    std::smatch match;
+    if (std::regex_match(text, match, named)) {
+        const double sign = match[1] == "-" ? -1.0 : 1.0;
+        const char c = char(std::tolower(match[2].str()[0]));
+        return sign * Vec3{c == 'x' ? 1.0 : 0.0, c == 'y' ? 1.0 : 0.0, c == 'z' ? 1.0 : 0.0};
+    }
+    std::vector<double> parts;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t end = std::min(text.find(',', start), text.size());
+        const std::string part = text.substr(start, end - start);
+        if (!std::regex_match(part, number)) parts.clear(), start = text.size() + 1;
+        else parts.push_back(std::stod(part)), start = end + 1;
+    }
+    if (parts.size() != 3)
+        throw Error(fmt::format("--axis: expected x, y, z or a vector X,Y,Z such as 0,1,0.2, found \"{}\"", text));
+    const Vec3 axis{parts[0], parts[1], parts[2]};
+    if (!(length(axis) > 0) || !std::isfinite(length(axis)))
+        throw Error(fmt::format("--axis: the axis \"{}\" has no direction (or is not finite)", text));
+    return axis;
+}
+
+// `path` (relative to the current folder) as seen from `folder`, for writing into the scene file;
+// absolute when the two share nothing but the root (a path climbing to "/" helps nobody).
+std::string relativeTo(const fs::path& path, const fs::path& folder) {
+    const fs::path absolute = fs::weakly_canonical(fs::absolute(path));
+    const fs::path base = fs::weakly_canonical(fs::absolute(folder.empty() ? fs::path(".") : folder));
+    const fs::path relative = absolute.lexically_relative(base);
+    const auto ups = std::count(relative.begin(), relative.end(), fs::path(".."));
+    const fs::path below = base.relative_path();
+    const auto depth = std::distance(below.begin(), below.end());
+    if (relative.empty() || (ups > 0 && ups >= depth)) return absolute.generic_string();
+    return relative.generic_string();
+}
+
+// The first folder of `folder`'s chain that does not exist yet (empty if all do), so that a
+// failure can remove exactly the folders this run made.
+fs::path firstMissingFolder(const fs::path& folder) {
+    fs::path missing;
+    for (fs::path p = fs::absolute(folder).lexically_normal(); !p.empty() && !fs::exists(p); p = p.parent_path()) {
+        missing = p;
+        if (p == p.parent_path()) break;
+    }
+    return missing;
+}
+
+// Folders made for the scene file and the frames, removed again unless the run gets far
+// enough to keep them.
+class MadeFolders {
+public:
+    /// `folder` must not be empty (the current folder is ".").
+    void make(const fs::path& folder) {
+        const fs::path missing = firstMissingFolder(folder);
+        std::error_code ec;
+        fs::create_directories(folder, ec);
+        if (ec) throw IoError(folder.string(), fmt::format("cannot create the folder: {}", ec.message()));
+        if (!missing.empty()) m_made.push_back(missing);
+        if (::access(folder.c_str(), W_OK) != 0)
+            throw IoError(folder.string(), "the folder is not writable");
+    }
+    void keep() { m_made.clear(); }
+    ~MadeFolders() {
+        std::error_code ec;
+        for (auto it = m_made.rbegin(); it != m_made.rend(); ++it) fs::remove_all(*it, ec);
+    }
+
+private:
+    std::vector<fs::path> m_made;
+};
+
+std::string describeAxis(const Vec3& a) {
+    for (int i = 0; i < 3; ++i)
+        if (a[std::size_t(i)] != 0 && a[std::size_t((i + 1) % 3)] == 0 && a[std::size_t((i + 2) % 3)] == 0)
+            return fmt::format("{}{}", a[std::size_t(i)] > 0 ? "+" : "-", "xyz"[i]);
+    return fmt::format("({:.4g}, {:.4g}, {:.4g})", a.x, a.y, a.z);
+}
+
+}  // namespace
+
+CLI::App* TurntableCommand::attach(CLI::App& app) {
+    CLI::App* sub = app.add_subcommand("turntable", "Write a turntable scene for an OBJ model and render it");
+    sub->add_option("model", modelPath, "The model (Wavefront OBJ; its MTL materials are used)")->required();
+    sub->add_option("--frames", frames, "Frames in the turntable, numbered from 1")->check(CLI::Range(1, 100000))->capture_default_str();
+    sub->add_option("--turns", turns, "Turns over the frames (negative: the other way)")->capture_default_str();
+    sub->add_option("--axis", axis, "Spin axis: x, y, z (signed: -z) or a vector X,Y,Z")->capture_default_str();
+    sub->add_option("--elevation", elevation, "Camera height as an angle above the model's centre, degrees")
+        ->check(CLI::Range(-89.0, 89.0))->capture_default_str();
+    sub->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT")->capture_default_str();
+    sub->add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, 1 << 24))->capture_default_str();
+    sub->add_option("-o,--output", output,
+                    "Frame path pattern (relative to the current folder), e.g. renders/knot.####.exr; default: "
+                    "<model>.####.exr beside the scene file");
+    sub->add_option("--scene-out", sceneOut, "Where to write the scene file; default renders/<model>-turntable/<model>.json");
+    sub->add_option("--env", environmentMap, "An equirectangular HDR environment (e.g. sky.exr) instead of the studio lights");
+    sub->add_flag("--clay", clay, "Neutral clay on every part, even where the OBJ's MTL defines a material");
+    sub->add_option("--preview", preview, "Also encode a preview with ffmpeg, when it is installed")
+        ->check(CLI::IsMember({"mp4", "gif"}));
+    sub->add_flag("--no-render", noRender, "Write the scene file only");
+    sub->add_flag("--force", force, "Overwrite an existing scene file");
+    sub->add_option("--sheet-frames", sheetFrames, "Thumbnails on the contact sheet, evenly spaced (0 = every frame)")
+        ->check(CLI::Range(0, 100000))->capture_default_str();
+    sub->add_option("--sheet-width", sheetWidth, "The contact sheet's width at most, pixels")
+        ->check(CLI::Range(16, 65536))->capture_default_str();
+    sub->add_option("--threads", threads, "Worker threads (0 = all); the image does not depend on it")->check(CLI::Range(0, 4096));
+    sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings and errors");
+    return sub;
+}
+
+namespace {
+
+// The scene written (and loaded back), and where its files go.
+struct WrittenScene {
+    Scene scene;
+    fs::path scenePath;
+    fs::path frameFolder;
+    std::string stem;
+};
+
+TurntableSpec specOf(const TurntableCommand& command) {
+    if (!std::isfinite(command.turns) || command.turns == 0.0)
+        throw Error(fmt::format("--turns: expected a finite number of turns other than 0, found {}", command.turns));
+    TurntableSpec spec;
+    std::tie(spec.width, spec.height) = parseResolution(command.resolution);
+    spec.axis = parseAxis(command.axis);
+    spec.frames = command.frames;
+    spec.turns = command.turns;
+    spec.elevationDegrees = command.elevation;
+    spec.samplesPerPixel = command.samplesPerPixel;
+    spec.clay = command.clay;
+    return spec;
+}
+
+void reportScene(const TurntableCommand& command, const TurntableSpec& spec, const TurntableScene& turntable,
+                 const fs::path& scenePath) {
+    const TurntableFraming& framing = turntable.framing;
+    if (framing.offAxis > 1e-3 * framing.radius)
+        warn(fmt::format("{}: the model's centre is {:.4g} from the spin axis through its origin (it is {:.4g} across); a "
+                         "spin turns about the object's origin, so the model circles the axis and is framed smaller. "
+                         "Re-centre the OBJ to fill the frame",
+                         command.modelPath, framing.offAxis, length(turntable.bounds.extent())));
+    if (command.quiet) return;
+    const Vec3 size = turntable.bounds.extent();
+    const std::size_t clayCount = turntable.claySlots.size();
+    fmt::print(stderr, "versor: {} is {:.4g} x {:.4g} x {:.4g}; materials: {}\n", command.modelPath, size.x, size.y, size.z,
+               clayCount == turntable.slotCount ? std::string(command.clay ? "clay (--clay)" : "clay (no MTL materials)")
+               : clayCount == 0                 ? std::string("from its MTL")
+                                : fmt::format("from its MTL, clay on {} of {} parts", clayCount, turntable.slotCount));
+    fmt::print(stderr, "versor: wrote {}: {} frame{}, {:g} turn{} about {}, camera {:g} degrees up, {}\n", scenePath.string(),
+               spec.frames, spec.frames == 1 ? "" : "s", spec.turns, std::abs(spec.turns) == 1 ? "" : "s",
+               describeAxis(spec.axis), spec.elevationDegrees,
+               command.environmentMap ? "lit by " + *command.environmentMap : "studio lights");
+}
+
+// Builds the scene, checks it loads, and writes it (refusing to overwrite it without --force).
+// On failure nothing is left: no scene file, no folder this run made.
+WrittenScene writeScene(const TurntableCommand& command) {
+    TurntableSpec spec = specOf(command);
+    const fs::path model(command.modelPath);
+    WrittenScene written;
+    written.stem = model.stem().empty() ? "model" : model.stem().string();
+    const std::string& stem = written.stem;
+    written.scenePath = command.sceneOut ? fs::path(*command.sceneOut) : fs::path("renders") / (stem + "-turntable") / (stem + ".json");
+    const fs::path& scenePath = written.scenePath;
+    std::error_code ec;
+    if (fs::is_directory(scenePath, ec)) throw IoError(scenePath.string(), "is a folder; --scene-out names the scene file");
+    if (fs::exists(scenePath, ec) && !command.force)
+        throw IoError(scenePath.string(), "the scene file already exists and may hold your changes; give --force to "
+                                          "overwrite it, or --scene-out for another file (render it as it is with "
+                                          "`versor render " + scenePath.string() + "`)");
+
+    // Checked here, or the loader's message would quote a line of a scene file never written.
+    if (command.environmentMap && !fs::is_regular_file(*command.environmentMap, ec))
+        throw IoError(*command.environmentMap, "--env: there is no such file");
+    const ObjFile obj = loadObj(model);
+    const fs::path sceneFolder = scenePath.parent_path().empty() ? fs::path(".") : scenePath.parent_path();
+    MadeFolders folders;
+    folders.make(sceneFolder);
+    spec.modelName = stem;
+    spec.modelPath = relativeTo(model, sceneFolder);
+    spec.outputPattern = command.output ? relativeTo(*command.output, sceneFolder) : stem + ".####.exr";
+    if (command.environmentMap) spec.environmentMap = relativeTo(*command.environmentMap, sceneFolder);
+    const TurntableScene turntable = buildTurntableScene(spec, obj, command.modelPath);
+    const std::string text = formatSceneJson(turntable.document);
+    // Load what is about to be written, as `versor render` will: a scene file that does not
+    // load is never left behind.
+    written.scene = loadSceneFromString(text, scenePath.string(), sceneFolder.string());
+    written.frameFolder = fs::path(frameOutputPath(written.scene, 1, "--output")).parent_path();
+    if (written.frameFolder.empty()) written.frameFolder = ".";
+    if (!command.noRender) folders.make(written.frameFolder);
+    AtomicFile file(scenePath);
+    file.write(text.data(), text.size());
+    file.commit();
+    folders.keep();
+    reportScene(command, spec, turntable, scenePath);
+    return written;
+}
+
+void writeSheet(const TurntableCommand& command, const WrittenScene& written, const std::vector<std::string>& framePaths) {
+    ContactSheetOptions options;
+    options.maxThumbnails = command.sheetFrames;
+    options.maxWidth = command.sheetWidth;
+    const std::string sheetPath = (written.frameFolder / (written.stem + "-contact-sheet.png")).string();
+    const ContactSheetResult sheet = writeContactSheet(framePaths, sheetPath, options);
+    if (command.quiet) return;
+    std::vector<std::int32_t> shown;
+    for (std::size_t index : sheet.shown) shown.push_back(std::int32_t(index) + 1);
+    fmt::print(stderr, "versor: contact sheet of frames {} ({} of {}, {}x{}) -> {}\n", formatFrameList(shown, 8), shown.size(),
+               framePaths.size(), sheet.layout.columns, sheet.layout.rows, sheetPath);
+}
+
+void writePreview(const TurntableCommand& command, const WrittenScene& written, const std::vector<std::string>& framePaths) {
+    PreviewRequest request;
+    request.framePaths = framePaths;
+    request.format = *command.preview == "gif" ? PreviewFormat::Gif : PreviewFormat::Mp4;
+    request.outputPath = (written.frameFolder / (written.stem + previewExtension(request.format))).string();
+    request.framesPerSecond = written.scene.animation.framesPerSecond;
+    const char* searchPath = std::getenv("PATH");
+    request.searchPath = searchPath != nullptr ? searchPath : "";
+    if (encodePreview(request) == PreviewOutcome::FfmpegMissing)
+        warn(fmt::format("--preview {}: ffmpeg is not installed (not found on PATH), so there is no preview; the frames "
+                         "and the contact sheet are written",
+                         *command.preview));
+    else if (!command.quiet)
+        fmt::print(stderr, "versor: preview -> {}\n", request.outputPath);
+}
+
+int runTurntable(const TurntableCommand& command) {
+    const WrittenScene written = writeScene(command);
+    if (command.noRender) {
+        if (!command.quiet) fmt::print(stderr, "versor: render it with: versor render {}\n", written.scenePath.string());
+        return 0;
+    }
+    RenderCommand render;
+    render.scenePath = written.scenePath.string();
+    render.threads = command.threads;
+    render.quiet = command.quiet;
+    if (const int status = render.run(); status != 0) return status;
+    if (interrupted()) return 130;
+
+    std::vector<std::string> framePaths;
+    for (int frame = 1; frame <= command.frames; ++frame) framePaths.push_back(frameOutputPath(written.scene, frame));
+    writeSheet(command, written, framePaths);
+    if (interrupted()) return 130;
+    if (command.preview) writePreview(command, written, framePaths);
+    return interrupted() ? 130 : 0;
+}
+
+}  // namespace
+
+int TurntableCommand::run() const {
+    try {
+        return runTurntable(*this);
+    } catch (const fs::filesystem_error& e) {
+        // Paths the user gave that the OS refuses (e.g. too long): a user error, not a crash.
+        throw IoError(e.path1().string(), e.code().message());
+    }
+}
+
+}  // namespace versor::tools

@@ -1,0 +1,41 @@
+// `versor turntable model.obj`: from a model to a finished turntable in one command. Writes an
+// ordinary scene file (kept, for the user to tweak and render again), renders it as `versor
+// render` does, then makes a contact sheet and, when ffmpeg is installed, an MP4 or GIF preview.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstddef>
+#include <optional>
+#include <string>
+
+namespace versor::tools {
+
+struct TurntableCommand {
+    std::string modelPath;
+    int frames = 48;
+    double turns = 1;
+    std::string axis = "y";
+    double elevation = 20;
+    std::string resolution = "320x240";
+    int samplesPerPixel = 32;
+    std::optional<std::string> output;
+    std::optional<std::string> sceneOut;
+    std::optional<std::string> environmentMap;
+    bool clay = false;
+    std::optional<std::string> preview;
+    bool noRender = false;
+    bool force = false;
+    std::size_t sheetFrames = 12;
+    int sheetWidth = 1024;
+    std::optional<int> threads;
+    bool quiet = false;
+
+    /// Adds the subcommand and its options to `app`.
+    CLI::App* attach(CLI::App& app);
+    /// Runs it; returns the process exit code (0 done, also when a preview was asked for but
+    /// ffmpeg is missing, which is a warning; 130 interrupted). Throws versor::Error for the
+    /// caller to report.
+    int run() const;
+};
+
+}  // namespace versor::tools
