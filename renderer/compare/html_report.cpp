@@ -52,7 +52,8 @@ std::string statisticalCell(const SetComparison& s) {
     const StatisticalResult& r = *s.statistical;
     std::string bias;
     for (std::size_t c = 0; c < r.biasZ.size(); ++c) bias += fmt::format("{}{:.2f}", c ? ", " : "", r.biasZ[c]);
-    return fmt::format("{} / {} outliers; min p {:.3g}; bias z {}", r.outliers, r.allowedOutliers, r.smallestP, bias);
+    return fmt::format("{} / {} outliers; min p {:.3g}; bias z {} (limit {:.2f}); region z {:.2f} (limit {:.2f})",
+                       r.outliers, r.allowedOutliers, r.smallestP, bias, r.biasLimit, r.largestTileZ, r.tileLimit);
 }
 
 std::string metricsTable(const PairComparison& p) {

@@ -37,6 +37,9 @@ ordered_json statisticalJson(const StatisticalResult& s) {
             {"bias_z", bias},
             {"bias_limit", number(s.biasLimit)},
             {"relative_bias", relative},
+            {"region_z", number(s.largestTileZ)},
+            {"region_at", {s.largestTileX, s.largestTileY}},
+            {"region_limit", number(s.tileLimit)},
             {"test_variance", s.testVariance},
             {"sample_ratio", number(s.sampleRatio)},
             {"sample_ratio_source", s.sampleRatioSource}};

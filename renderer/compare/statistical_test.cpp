@@ -20,13 +20,30 @@ double logBinomialPmf(std::uint64_t n, double p, std::uint64_t k) {
 // Two-sided p of a standard normal |z|.
 double twoSidedP(double z) { return std::erfc(std::abs(z) / std::sqrt(2.0)); }
 
-// The images' per-channel sums that rule 3 and the sample-ratio estimate need.
+// The sums rules 3 and 4 need: per channel over the image, and per channel per tile, of the
+// weighted differences u = (t - r) / s_ref and of u^2; plus the plain sums for the relative bias.
 struct Sums {
-    std::vector<double> difference, variance, test, reference, testVariance, referenceVariance;
-    explicit Sums(std::size_t channels)
-        : difference(channels), variance(channels), test(channels), reference(channels), testVariance(channels),
-          referenceVariance(channels) {}
+    std::size_t channels, tilesX;
+    std::vector<double> u, u2, test, reference, tileU, tileU2;
+    Sums(std::size_t channelCount, int width, int height)
+        : channels(channelCount), tilesX(std::size_t((width + kBiasTile - 1) / kBiasTile)), u(channelCount),
+          u2(channelCount), test(channelCount), reference(channelCount),
+          tileU(tilesX * std::size_t((height + kBiasTile - 1) / kBiasTile) * channelCount),
+          tileU2(tileU.size()) {}
+    void add(int x, int y, std::size_t c, double weighted, double t, double r) {
+        u[c] += weighted;
+        u2[c] += weighted * weighted;
+        test[c] += t;
+        reference[c] += r;
+        const std::size_t tile = (std::size_t(y / kBiasTile) * tilesX + std::size_t(x / kBiasTile)) * channels + c;
+        tileU[tile] += weighted;
+        tileU2[tile] += weighted * weighted;
+    }
 };
+
+// sum(u) / sqrt(sum(u^2)): a self-normalised sum, N(0, 1) for independent zero-mean terms
+// whatever each one's scale.
+double selfNormalised(double sum, double sumOfSquares) { return sumOfSquares > 0 ? sum / std::sqrt(sumOfSquares) : 0.0; }
 
 double nonNegative(float v) { return std::isfinite(v) && v > 0 ? double(v) : 0.0; }
 
@@ -70,12 +87,11 @@ double pixelLargestZ(const Image& test, const Image& reference, const Channels& 
         const double own = ch.testVariance.empty() ? 0.0 : nonNegative(test.at(x, y, ch.testVariance[c]));
         const double varianceT = std::max(own, varianceR * sampleRatio);
         const double floor = options.relativeFloor * std::max(std::abs(t), std::abs(r));
-        const double variance = varianceT + varianceR + floor * floor + options.absoluteFloor * options.absoluteFloor;
-        if (t != r) largest = std::max(largest, std::abs(t - r) / std::sqrt(variance));
-        sums.difference[c] += t - r;
-        sums.variance[c] += variance;
-        sums.test[c] += t;
-        sums.reference[c] += r;
+        const double floors = floor * floor + options.absoluteFloor * options.absoluteFloor;
+        if (t != r) largest = std::max(largest, std::abs(t - r) / std::sqrt(varianceT + varianceR + floors));
+        // Rules 3 and 4 weigh by the reference's noise only: a weight from the test's own
+        // variance would correlate with its difference (a firefly raises both) and bias the sum.
+        sums.add(x, y, c, (t - r) / std::sqrt(varianceR * (1 + sampleRatio) + floors), t, r);
     }
     return largest;
 }
@@ -97,14 +113,27 @@ void judge(const Sums& sums, const std::vector<std::string>& names, const Statis
              fmt::format("pixel ({}, {}) differs with p = {:.3g}, below the {:.3g} one pixel of {} may reach by noise",
                          result.smallestX, result.smallestY, result.smallestP, result.extremeLimit, result.pixels));
     for (std::size_t c = 0; c < names.size(); ++c) {
-        result.biasZ.push_back(sums.variance[c] > 0 ? sums.difference[c] / std::sqrt(sums.variance[c]) : 0.0);
+        result.biasZ.push_back(selfNormalised(sums.u[c], sums.u2[c]));
         result.relativeBias.push_back(sums.reference[c] != 0 ? sums.test[c] / sums.reference[c] - 1.0 : 0.0);
         if (std::abs(result.biasZ[c]) > result.biasLimit)
             fail("statistical-bias",
-                 fmt::format("channel {} is {:+.3g}% against the reference over the image: {:.3g} standard errors, "
-                             "beyond the {:.3g} noise explains",
+                 fmt::format("channel {} is {:+.3g}% against the reference over the image: z = {:.3g}, beyond the "
+                             "{:.3g} noise explains",
                              names[c], 100.0 * result.relativeBias[c], result.biasZ[c], result.biasLimit));
     }
+    for (std::size_t i = 0; i < sums.tileU.size(); ++i) {
+        const double z = selfNormalised(sums.tileU[i], sums.tileU2[i]);
+        if (std::abs(z) > std::abs(result.largestTileZ)) {
+            result.largestTileZ = z;
+            result.largestTileX = int(i / sums.channels % sums.tilesX) * kBiasTile;
+            result.largestTileY = int(i / sums.channels / sums.tilesX) * kBiasTile;
+        }
+    }
+    if (std::abs(result.largestTileZ) > result.tileLimit)
+        fail("statistical-region",
+             fmt::format("the {}x{} pixels at ({}, {}) differ together: z = {:.3g}, beyond the {:.3g} noise explains",
+                         kBiasTile, kBiasTile, result.largestTileX, result.largestTileY, result.largestTileZ,
+                         result.tileLimit));
 }
 
 }  // namespace
@@ -140,12 +169,13 @@ StatisticalResult statisticalTest(const Image& test, const Image& reference, con
     // A pixel is an outlier when its largest |z| is beyond the per-channel Sidak level.
     const double perChannelAlpha = -std::expm1(std::log1p(-options.alpha) / double(channels));
     const double outlierZ = twoSidedNormalQuantile(perChannelAlpha);
-    const double ruleLevel = options.familyLevel / 3;
+    const double ruleLevel = options.familyLevel / 4;
     result.allowedOutliers = binomialUpperQuantile(result.pixels, options.alpha, ruleLevel);
     result.extremeLimit = ruleLevel / double(std::max<std::uint64_t>(result.pixels, 1));
     result.biasLimit = twoSidedNormalQuantile(ruleLevel / double(channels));
     result.ratios.assign(result.pixels, 0.0f);
-    Sums sums(channels);
+    Sums sums(channels, test.width(), test.height());
+    result.tileLimit = twoSidedNormalQuantile(ruleLevel / double(sums.tileU.size()));
     for (int y = 0; y < test.height(); ++y) {
         for (int x = 0; x < test.width(); ++x) {
             const double z = pixelLargestZ(test, reference, ch, options, result.sampleRatio, x, y, sums);

@@ -18,17 +18,26 @@
 //          (every sample agreed, e.g. a constant background) does not make a rounding
 //          difference (half-float storage is exact to 2^-11) infinitely significant.
 // A pixel's p-value is the two-sided normal p of its largest |z|, Sidak-corrected over its
-// channels. With N pixels and a family-wise false-alarm level beta, split evenly over three
+// channels. With N pixels and a family-wise false-alarm level beta, split evenly over four
 // rules, the image fails when
-//   1. the count of pixels with p < alpha is above the (1 - beta/3) quantile of
-//      Binomial(N, alpha): more outliers than noise explains (a moved object, a new edge);
-//   2. a single pixel has p < beta / (3 N) (Bonferroni): one difference no noise explains;
-//   3. a channel's summed difference, sum(t - r) / sqrt(sum var), is beyond the two-sided
-//      normal quantile at beta / (3 * channels): a small change everywhere (a light 3%
-//      brighter), too small for any one pixel but not for the whole image.
-// Honest limits: the per-pixel z of a heavy-tailed low-spp estimate is not exactly normal, so
-// rules 1 and 2 are approximate at a few samples per pixel (measured in the tests); pixels are
-// assumed independent, which the renderer's per-pixel scrambled sampler makes true.
+//   1. the count of pixels with p < alpha is above the (1 - beta/4) quantile of
+//      Binomial(N, alpha): more outliers than noise explains;
+//   2. a single pixel has p < beta / (4 N) (Bonferroni): one difference no noise explains;
+//   3. a channel's self-normalised sum over the image, sum(u) / sqrt(sum(u^2)) with
+//      u = (t - r) / s_ref, is beyond the two-sided normal quantile at beta / (4 channels): a
+//      small change everywhere (a light 3% brighter), too small for any one pixel;
+//   4. the same sum over one kBiasTile-square tile is beyond the quantile at beta / (4 tiles
+//      channels): a change in one region (an object moved by a pixel or two).
+// Rules 3 and 4 are self-normalised: for independent zero-mean differences the sum divided by
+// the root of the summed squares is N(0, 1) whatever each difference's scale, so they do not
+// depend on the variance channel being right, only on the renderer's estimates being unbiased
+// and pixels independent (the per-pixel scrambled sampler makes them so). s_ref, the
+// reference's noise scaled to the test's samples, only weighs the pixels.
+// Measured (tests/unit/compare/statistical_render_test.cpp): the renderer's variance AOV is
+// s^2 / n, the error of independent samples, but its Owen-scrambled Sobol samples converge
+// faster than that, so real |z| are smaller than N(0, 1) and rules 1 and 2 are conservative
+// (no outlier at all in 16 renders at 4 and 16 spp); rules 3 and 4 carry the power. Heavy
+// tails at few samples per pixel make rules 1 and 2 approximate too, in the other direction.
 #pragma once
 
 #include <array>
@@ -42,6 +51,9 @@
 #include "renderer/image/image.h"
 
 namespace versor {
+
+/// Rule 4's tiles are this many pixels square.
+inline constexpr int kBiasTile = 8;
 
 /// The statistical test's parameters.
 struct StatisticalOptions {
@@ -68,9 +80,15 @@ struct StatisticalResult {
     int smallestX = 0;
     int smallestY = 0;
     double extremeLimit = 0;
-    /// Rule 3 per channel: the summed difference in standard errors, and the limit.
+    /// Rule 3 per channel: the self-normalised sum over the image, and the limit.
     std::vector<double> biasZ;
     double biasLimit = 0;
+    /// Rule 4: the largest tile's summed difference in its own noise, where the tile starts,
+    /// and the limit.
+    double largestTileZ = 0;
+    int largestTileX = 0;
+    int largestTileY = 0;
+    double tileLimit = 0;
     /// Per channel, sum(t) / sum(r) - 1, to say how big a bias is.
     std::vector<double> relativeBias;
     /// n_r / n_t used for the test's noise (0 if unknown), and where it came from:
