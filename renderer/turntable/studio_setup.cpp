@@ -34,9 +34,10 @@ constexpr LightRecipe kRecipes[] = {
     {"rim light", 150, 50, 3.0, 2.0, 0.6, {2.2f, 2.4f, 2.8f}},
 };
 
-// How far the ground reaches, in turning-sphere radii: far enough that its edge is lost in the
-// dark (the lights fall off as 1 / D^2) at any elevation the camera may take.
-constexpr double kGroundRadius = 200.0;
+// How far the ground reaches, in turning-sphere radii: well beyond the lights, so its edge is
+// dim (they fall off as 1 / D^2). Not much further: a disk hundreds of radii across renders
+// with salt-and-pepper noise over the whole floor (measured at 200 radii, 32 spp).
+constexpr double kGroundRadius = 25.0;
 
 }  // namespace
 
