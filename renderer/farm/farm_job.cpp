@@ -1,0 +1,232 @@
+#include "renderer/farm/farm_job.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "renderer/batch/batch_error.h"
+#include "renderer/farm/farm_error.h"
+#include "renderer/image/atomic_file.h"
+
+namespace versor {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::ordered_json optionalJson(const std::optional<std::string>& value) {
+    return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
+}
+
+// Reads a field of job.json, naming the file and the field when it is missing or of another type.
+// "scenes[0].path", or "format" at the top level.
+std::string field(const std::string& where, const char* key) {
+    return where == "top level" ? std::string(key) : where + "." + key;
+}
+
+class FieldReader {
+public:
+    explicit FieldReader(const std::string& origin) : m_origin(origin) {}
+
+    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+        throw FarmInputError(fmt::format("{}: {}: {}", m_origin, where, what));
+    }
+
+    const nlohmann::json& member(const nlohmann::json& object, const std::string& where, const char* key) const {
+        if (!object.is_object()) fail(where, "expected an object");
+        const auto it = object.find(key);
+        if (it == object.end()) fail(where, fmt::format("expected a field \"{}\", found none", key));
+        return *it;
+    }
+
+    std::string text(const nlohmann::json& object, const std::string& where, const char* key) const {
+        const nlohmann::json& value = member(object, where, key);
+        if (!value.is_string()) fail(field(where, key), fmt::format("expected a string, found {}", value.dump()));
+        return value.get<std::string>();
+    }
+
+    std::optional<std::string> optionalText(const nlohmann::json& object, const std::string& where, const char* key) const {
+        const nlohmann::json& value = member(object, where, key);
+        if (value.is_null()) return std::nullopt;
+        return text(object, where, key);
+    }
+
+    std::size_t count(const nlohmann::json& object, const std::string& where, const char* key) const {
+        const nlohmann::json& value = member(object, where, key);
+        if (!value.is_number_integer() || value.get<std::int64_t>() < 0)
+            fail(field(where, key), fmt::format("expected a whole number, found {}", value.dump()));
+        return value.get<std::size_t>();
+    }
+
+    std::vector<std::string> texts(const nlohmann::json& object, const std::string& where, const char* key) const {
+        const nlohmann::json& value = member(object, where, key);
+        if (!value.is_array()) fail(field(where, key), fmt::format("expected an array of strings, found {}", value.dump()));
+        std::vector<std::string> result;
+        for (const nlohmann::json& item : value) {
+            if (!item.is_string()) fail(field(where, key), fmt::format("expected strings, found {}", item.dump()));
+            result.push_back(item.get<std::string>());
+        }
+        return result;
+    }
+
+private:
+    std::string m_origin;
+};
+
+FarmBatchArguments batchFromJson(const FieldReader& read, const nlohmann::json& json) {
+    FarmBatchArguments batch;
+    batch.scenes = read.texts(json, "batch", "scenes");
+    batch.jobFile = read.optionalText(json, "batch", "job_file");
+    const nlohmann::json& overrides = read.member(json, "batch", "overrides");
+    if (!overrides.is_array()) read.fail("batch.overrides", "expected an array of [option, value] pairs");
+    for (const nlohmann::json& pair : overrides) {
+        if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
+            read.fail("batch.overrides", fmt::format("expected an [option, value] pair of strings, found {}", pair.dump()));
+        batch.overrides.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
+    }
+    const nlohmann::json& timeout = read.member(json, "batch", "claim_timeout");
+    if (timeout.is_number()) {
+        batch.claimTimeoutSeconds = timeout.get<double>();
+    } else if (!timeout.is_null()) {
+        read.fail("batch.claim_timeout", fmt::format("expected a number of seconds or null, found {}", timeout.dump()));
+    }
+    return batch;
+}
+
+FarmSlurmSettings slurmFromJson(const FieldReader& read, const nlohmann::json& json) {
+    FarmSlurmSettings slurm;
+    slurm.partition = read.optionalText(json, "slurm", "partition");
+    slurm.timeLimit = read.optionalText(json, "slurm", "time");
+    if (!read.member(json, "slurm", "max_running").is_null()) slurm.maxRunning = read.count(json, "slurm", "max_running");
+    slurm.extraArguments = read.texts(json, "slurm", "sbatch_args");
+    return slurm;
+}
+
+}  // namespace
+
+std::vector<std::string> FarmBatchArguments::toArguments() const {
+    std::vector<std::string> arguments = scenes;
+    if (jobFile) {
+        arguments.push_back("--job-file");
+        arguments.push_back(*jobFile);
+    }
+    for (const auto& [option, value] : overrides) {
+        arguments.push_back(option);
+        arguments.push_back(value);
+    }
+    if (claimTimeoutSeconds) {
+        arguments.push_back("--claim-timeout");
+        arguments.push_back(fmt::format("{}", *claimTimeoutSeconds));
+    }
+    return arguments;
+}
+
+std::vector<BatchJob> FarmBatchArguments::jobs() const {
+    std::vector<BatchJob> result;
+    for (const std::string& argument : scenes)
+        for (std::string& path : expandScenePath(argument)) result.push_back({std::move(path), "command line", {}});
+    if (jobFile)
+        for (BatchJob& job : readJobFile(*jobFile)) result.push_back(std::move(job));
+    if (result.empty()) throw BatchInputError("expected scene files, folders or globs, or --job-file FILE; found none");
+    return result;
+}
+
+SceneOverrides FarmBatchArguments::sceneOverrides() const {
+    SceneOverrides result;
+    for (const auto& [option, value] : overrides) {
+        bool known = false;
+        try {
+            known = setOverride(result, option, value);
+        } catch (const Error& e) {
+            throw BatchInputError(e.what());
+        }
+        if (!known) throw BatchInputError(fmt::format("{}: not an override of versor batch", option));
+    }
+    return result;
+}
+
+nlohmann::ordered_json FarmJob::toJson() const {
+    nlohmann::ordered_json overrides = nlohmann::ordered_json::array();
+    for (const auto& [option, value] : batch.overrides) overrides.push_back({option, value});
+    nlohmann::ordered_json submissionList = nlohmann::ordered_json::array();
+    for (const FarmSubmission& s : submissions)
+        submissionList.push_back({{"job_id", s.jobId}, {"array", s.array}, {"kind", s.kind}, {"submitted", s.submitted}});
+    return {{"format", "versor-farm-job"},
+            {"version", 1},
+            {"name", name},
+            {"versor", versor},
+            {"workdir", workdir},
+            {"batch",
+             {{"scenes", batch.scenes},
+              {"job_file", optionalJson(batch.jobFile)},
+              {"overrides", std::move(overrides)},
+              {"claim_timeout", batch.claimTimeoutSeconds ? nlohmann::ordered_json(*batch.claimTimeoutSeconds)
+                                                          : nlohmann::ordered_json(nullptr)}}},
+            {"shards", shardCount},
+            {"units", unitCount},
+            {"fingerprint", fingerprint},
+            {"slurm",
+             {{"partition", optionalJson(slurm.partition)},
+              {"time", optionalJson(slurm.timeLimit)},
+              {"max_running", slurm.maxRunning ? nlohmann::ordered_json(*slurm.maxRunning) : nlohmann::ordered_json(nullptr)},
+              {"sbatch_args", slurm.extraArguments}}},
+            {"submissions", std::move(submissionList)}};
+}
+
+FarmJob FarmJob::fromJson(const nlohmann::json& json, const std::string& origin) {
+    const FieldReader read(origin);
+    if (!json.is_object() || json.value("format", "") != "versor-farm-job")
+        read.fail("format", "expected a versor farm job (\"format\": \"versor-farm-job\")");
+    if (read.count(json, "top level", "version") != 1)
+        read.fail("version", fmt::format("expected version 1, found {}", json["version"].dump()));
+    FarmJob job;
+    job.name = read.text(json, "top level", "name");
+    job.versor = read.text(json, "top level", "versor");
+    job.workdir = read.text(json, "top level", "workdir");
+    job.batch = batchFromJson(read, read.member(json, "top level", "batch"));
+    job.shardCount = read.count(json, "top level", "shards");
+    if (job.shardCount == 0) read.fail("shards", "expected at least 1 shard, found 0");
+    job.unitCount = read.count(json, "top level", "units");
+    job.fingerprint = read.text(json, "top level", "fingerprint");
+    job.slurm = slurmFromJson(read, read.member(json, "top level", "slurm"));
+    const nlohmann::json& list = read.member(json, "top level", "submissions");
+    if (!list.is_array()) read.fail("submissions", "expected an array");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const std::string where = fmt::format("submissions[{}]", i);
+        job.submissions.push_back({read.text(list[i], where, "job_id"), read.text(list[i], where, "array"),
+                                   read.text(list[i], where, "kind"), read.text(list[i], where, "submitted")});
+    }
+    return job;
+}
+
+FarmJob readFarmJob(const fs::path& dir) {
+    std::error_code error;
+    if (!fs::is_directory(dir, error))
+        throw FarmInputError(fmt::format("{}: not a farm folder: {}", dir.string(),
+                                         fs::exists(dir, error) ? "it is not a folder" : "no such folder"));
+    const FarmPaths paths{dir};
+    if (!fs::exists(paths.jobFile(), error))
+        throw FarmInputError(fmt::format("{}: not a farm folder: it holds no job.json (made by versor farm submit)",
+                                         dir.string()));
+    std::ifstream in(paths.jobFile(), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in && !in.eof()) throw IoError(paths.jobFile().string(), "cannot be read");
+    nlohmann::json json;
+    try {
+        json = nlohmann::json::parse(text.str());
+    } catch (const nlohmann::json::parse_error& e) {
+        throw FarmInputError(fmt::format("{}: not valid JSON: {}", paths.jobFile().string(), e.what()));
+    }
+    return FarmJob::fromJson(json, paths.jobFile().string());
+}
+
+void writeFarmJob(const fs::path& dir, const FarmJob& job) {
+    const std::string text = job.toJson().dump(2) + "\n";
+    AtomicFile file(FarmPaths{dir}.jobFile().string());
+    file.write(text.data(), text.size());
+    file.commit();
+}
+
+}  // namespace versor
