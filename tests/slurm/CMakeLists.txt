@@ -25,3 +25,7 @@ endfunction()
 
 versor_slurm_test(cluster_smoke cluster_smoke 150)
 versor_slurm_test(trap_stops_cluster trap_stops_cluster 240)
+
+# `versor farm` on the cluster: submit, scancel of one task, recover, merged report, and the
+# frames against a local batch (tests/slurm/farm_*.sh).
+versor_slurm_test(farm_cluster farm_cluster 300 $<TARGET_FILE:versor>)
