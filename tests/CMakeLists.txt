@@ -18,5 +18,7 @@ set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^versor ${P
 add_test(NAME cli.unknown_flag_is_usage_error COMMAND versor --no-such-flag)
 set_tests_properties(cli.unknown_flag_is_usage_error PROPERTIES WILL_FAIL TRUE)
 add_subdirectory(cli)
+# The image regression suite: renders checked against references with `versor compare`.
+add_subdirectory(regression)
 # Tests on a private one-node Slurm cluster (label slurm): the farm subcommand's real-cluster tests.
 add_subdirectory(slurm)
