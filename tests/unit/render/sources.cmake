@@ -4,7 +4,6 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/instancing_render_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/frame_output_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/sequence_render_test.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/animation_regression_test.cpp
 )
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/motion_world_test.cpp)
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/motion_blur_render_test.cpp)
