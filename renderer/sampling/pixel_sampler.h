@@ -61,7 +61,7 @@ public:
         const Slot slot = nextSlot();
         // Both coordinates are scrambled in the reversed domain and reversed back together.
         const std::uint64_t reversed = (std::uint64_t(owenScrambleReversed(slot.index, slot.seedX)) << 32) |
-                                       owenScrambleReversed(sobol1Reversed(slot.index), slot.seedY);
+                                       owenScrambleReversed(slot.sobolY, slot.seedY);
         const std::uint64_t xy = reverseBits64(reversed);  // x in the low half, y in the high half
         return {fixedToUnitFloat(std::uint32_t(xy)), fixedToUnitFloat(std::uint32_t(xy >> 32))};
     }
@@ -79,18 +79,21 @@ private:
     // One slot: the sample index shuffled (so slots do not share one sample order) and the seed
     // that Owen-scrambles each coordinate (so slots are independent nets).
     struct Slot {
-        std::uint32_t index;  // the shuffled sample index
+        std::uint32_t index;   // the shuffled sample index
+        std::uint32_t sobolY;  // sobol1Reversed(index): the second coordinate, bit-reversed
         std::uint32_t seedX, seedY;
     };
 
     // One 64-bit hash per slot, the slot's SplitMix64 output from the pixel key: its halves
     // seed the shuffle and the x scramble, and one multiply of it (high half) the y scramble.
     // The shuffle nestedUniformScramble(i) = reverse(owenScrambleReversed(reverse(i))) starts
-    // from the reversed index the constructor stored.
+    // from the reversed index the constructor stored; its final reversal and the second
+    // coordinate's table lookups are one set of lookups (sobolPairFromReversed).
     Slot nextSlot() {
         const std::uint64_t key = mixBits64(m_pixelKey + std::uint64_t(++m_dimension) * 0x9e3779b97f4a7c15ULL);
-        const std::uint32_t index = reverseBits32(owenScrambleReversed(m_reversedIndex, std::uint32_t(key)));
-        return {index, std::uint32_t(key >> 32), std::uint32_t((key * 0xd6e8feb86659fd93ULL) >> 32)};
+        const std::uint64_t pair = sobolPairFromReversed(owenScrambleReversed(m_reversedIndex, std::uint32_t(key)));
+        return {std::uint32_t(pair), std::uint32_t(pair >> 32), std::uint32_t(key >> 32),
+                std::uint32_t((key * 0xd6e8feb86659fd93ULL) >> 32)};
     }
 
     // Dimension 0 is the bit reversal of the index, so its Owen scramble

@@ -25,6 +25,10 @@ namespace sobol_detail {
 struct Dimension1Tables {
     std::uint32_t table[4][256] = {};
     std::uint32_t reversed[4][256] = {};
+    // For a bit-reversed index r: byte b of r's share of reverseBits32(r) (low half) and of
+    // sobol1Reversed(reverseBits32(r)) (high half). Both maps are linear over GF(2), so the
+    // XOR of four lookups gives the pair without reversing r first (sobolPairFromReversed).
+    std::uint64_t pairFromReversed[4][256] = {};
 };
 
 constexpr Dimension1Tables makeDimension1Tables() {
@@ -38,6 +42,10 @@ constexpr Dimension1Tables makeDimension1Tables() {
                 if (byte & (1 << bit)) {
                     tables.table[b][byte] ^= columns[8 * b + bit];
                     tables.reversed[b][byte] ^= reverseBits32(columns[8 * b + bit]);
+                    // Bit 8b + bit of r is bit 31 - 8b - bit of the index it stands for.
+                    const int indexBit = 31 - (8 * b + bit);
+                    tables.pairFromReversed[b][byte] ^=
+                        (std::uint64_t(reverseBits32(columns[indexBit])) << 32) | (1u << indexBit);
                 }
     return tables;
 }
@@ -62,6 +70,14 @@ constexpr SobolPoint sobol02(std::uint32_t index) {
 constexpr std::uint32_t sobol1Reversed(std::uint32_t index) {
     const auto& t = sobol_detail::kDimension1.reversed;
     return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^ t[3][index >> 24];
+}
+
+/// For r = reverseBits32(index): index in the low half and sobol1Reversed(index) in the high
+/// half, from four table lookups on the bytes of r. The sampler's index shuffle ends in the
+/// reversed domain, so this spares it a bit reversal and the separate lookups.
+constexpr std::uint64_t sobolPairFromReversed(std::uint32_t r) {
+    const auto& t = sobol_detail::kDimension1.pairFromReversed;
+    return t[0][r & 0xffu] ^ t[1][(r >> 8) & 0xffu] ^ t[2][(r >> 16) & 0xffu] ^ t[3][r >> 24];
 }
 
 /// Maps a 32-bit fixed-point fraction to a float in [0, 1): the top 24 bits are exactly

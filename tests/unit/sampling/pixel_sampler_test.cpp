@@ -52,6 +52,36 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
     return sab / std::sqrt(saa * sbb);
 }
 
+// The sampler's numbers by their definition, the slow way: slot d's 64-bit key seeds the index
+// shuffle, then each coordinate of the shuffled Sobol point is Owen-scrambled on its own.
+Vec2f definitionalPoint(std::uint64_t pixelKey, std::uint32_t sampleIndex, std::uint32_t slot) {
+    const std::uint64_t key = mixBits64(pixelKey + std::uint64_t(slot + 1) * 0x9e3779b97f4a7c15ULL);
+    const std::uint32_t index = nestedUniformScramble(sampleIndex, std::uint32_t(key));
+    const SobolPoint p = sobol02(index);
+    const std::uint32_t x = nestedUniformScramble(p.x, std::uint32_t(key >> 32));
+    const std::uint32_t y = nestedUniformScramble(p.y, std::uint32_t((key * 0xd6e8feb86659fd93ULL) >> 32));
+    return {fixedToUnitFloat(x), fixedToUnitFloat(y)};
+}
+
+TEST(PixelSampler, NumbersMatchTheirDefinitionBitForBit) {
+    // Pins the sequence itself: a faster route to the same numbers must keep every bit, since
+    // committed reference images depend on them.
+    std::mt19937_64 random(11);
+    for (int trial = 0; trial < 2000; ++trial) {
+        const std::uint64_t key = random();
+        const auto index = std::uint32_t(random());
+        PixelSampler sampler(key, index);
+        for (std::uint32_t slot = 0; slot < 12; ++slot) {
+            const Vec2f expected = definitionalPoint(key, index, slot);
+            if (slot % 3 == 0) {
+                ASSERT_EQ(sampler.next1D(), expected.x) << "trial " << trial << " slot " << slot;
+            } else {
+                ASSERT_EQ(sampler.next2D(), expected) << "trial " << trial << " slot " << slot;
+            }
+        }
+    }
+}
+
 TEST(PixelSampler, ValuesLieInTheUnitInterval) {
     for (std::uint32_t px = 0; px < 16; ++px) {
         for (std::uint32_t i = 0; i < 64; ++i) {

@@ -62,6 +62,22 @@ TEST(Sobol, ReversedTablesGiveTheReversedSecondCoordinate) {
         EXPECT_EQ(sobol1Reversed(1u << bit), reverseBits32(sobol02(1u << bit).y)) << bit;
 }
 
+TEST(Sobol, PairFromReversedIndexGivesTheIndexAndItsReversedSecondCoordinate) {
+    std::mt19937 random(23);
+    for (int i = 0; i < 100000; ++i) {
+        const std::uint32_t r = random();
+        const std::uint32_t index = reverseBits32(r);
+        const std::uint64_t pair = sobolPairFromReversed(r);
+        ASSERT_EQ(std::uint32_t(pair), index) << r;
+        ASSERT_EQ(std::uint32_t(pair >> 32), sobol1Reversed(index)) << r;
+    }
+    for (int bit = 0; bit < 32; ++bit) {
+        const std::uint64_t pair = sobolPairFromReversed(1u << bit);
+        EXPECT_EQ(std::uint32_t(pair), 1u << (31 - bit)) << bit;
+        EXPECT_EQ(std::uint32_t(pair >> 32), sobol1Reversed(1u << (31 - bit))) << bit;
+    }
+}
+
 TEST(Sobol, EveryAlignedBlockIsAZeroNet) {
     for (int k : {4, 8, 10}) {
         for (std::uint32_t block : {0u, 1u, 7u, 12345u}) {
