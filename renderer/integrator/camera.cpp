@@ -134,11 +134,14 @@ CameraRay Camera::rayFrom(const Mat3& rotation, const Vec3& position, const Vec2
         origin = {m_lens.apertureRadius * disk.x, m_lens.apertureRadius * disk.y, 0.0};
         direction = onPlane * m_lens.focusDistance - origin;
     }
-    direction = normalize(direction);
+    // The direction is rotated before it is normalized, so its two lengths (camera and world
+    // space; equal for an exact rotation) are independent: neither square root and division
+    // waits for the other.
+    const Vec3 world = rotation * direction;
     CameraRay ray;
     ray.origin = Vec3f(rotation * origin + position);
-    ray.direction = Vec3f(normalize(rotation * direction));
-    ray.depthPerUnitDistance = float(-direction.z);
+    ray.direction = Vec3f(world * (1.0 / length(world)));
+    ray.depthPerUnitDistance = float(-direction.z / length(direction));
     return ray;
 }
 
