@@ -77,6 +77,25 @@ local_wall=$(elapsed "$t0" "$t1")
 local_render=$(render_seconds local/report.json)
 echo "local: one process, 2 threads: wall $local_wall s, frames rendering $local_render s"
 
+# The same 4 shards as two local processes of 1 thread at a time, without Slurm: what the farm
+# costs beyond splitting the work into processes.
+mkdir -p local2
+t4=$EPOCHREALTIME
+pids=()
+for half in 0 1; do
+    (
+        for shard in $((half * 2)) $((half * 2 + 1)); do
+            "$versor" batch --job-file local.txt --threads 1 -q --shard "$shard/4" \
+                --report "local2/report.$shard.json" 2>>local2/log.txt || exit 1
+        done
+    ) &
+    pids+=($!)
+done
+# Not a bare wait: the cluster's watchdog is a child of this shell too.
+wait "${pids[@]}" || fail "a local shard failed: $(cat local2/log.txt)"
+t5=$EPOCHREALTIME
+echo "local: the 4 shards as 2 processes at a time, 1 thread each: wall $(elapsed "$t4" "$t5") s"
+
 # The tasks run versor through this wrapper, which records each process's start and end.
 cat >timed_versor <<SH
 #!/bin/bash
