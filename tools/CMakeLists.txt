@@ -12,5 +12,5 @@ target_link_libraries(versor PRIVATE versor_renderer CLI11::CLI11)
 
 # Each job subcommand lists its own sources (tools/<name>.cmake), so they can grow apart.
 foreach(command turntable batch compare farm)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/${command}.cmake OPTIONAL)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${command}.cmake)
 endforeach()

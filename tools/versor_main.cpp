@@ -8,27 +8,12 @@
 #include "renderer/core/error.h"
 #include "renderer/core/version.h"
 #include "renderer/scene/scene_error.h"
+#include "tools/batch_command.h"
+#include "tools/compare_command.h"
+#include "tools/farm_command.h"
 #include "tools/inspect_command.h"
 #include "tools/render_command.h"
-
-// The job subcommands are being written in parallel; each is compiled in once its files
-// exist (tools/<name>.cmake adds its sources).
-#if __has_include("tools/turntable_command.h")
 #include "tools/turntable_command.h"
-#define VERSOR_HAS_TURNTABLE 1
-#endif
-#if __has_include("tools/batch_command.h")
-#include "tools/batch_command.h"
-#define VERSOR_HAS_BATCH 1
-#endif
-#if __has_include("tools/compare_command.h")
-#include "tools/compare_command.h"
-#define VERSOR_HAS_COMPARE 1
-#endif
-#if __has_include("tools/farm_command.h")
-#include "tools/farm_command.h"
-#define VERSOR_HAS_FARM 1
-#endif
 
 int main(int argc, char** argv) {
     CLI::App app{"Versor: an offline path tracer for animated orientations.", "versor"};
@@ -39,22 +24,14 @@ int main(int argc, char** argv) {
     CLI::App* renderApp = render.attach(app);
     versor::tools::InspectCommand inspect;
     CLI::App* inspectApp = inspect.attach(app);
-#ifdef VERSOR_HAS_TURNTABLE
     versor::tools::TurntableCommand turntable;
     CLI::App* turntableApp = turntable.attach(app);
-#endif
-#ifdef VERSOR_HAS_BATCH
     versor::tools::BatchCommand batch;
     CLI::App* batchApp = batch.attach(app);
-#endif
-#ifdef VERSOR_HAS_COMPARE
     versor::tools::CompareCommand compare;
     CLI::App* compareApp = compare.attach(app);
-#endif
-#ifdef VERSOR_HAS_FARM
     versor::tools::FarmCommand farm;
     CLI::App* farmApp = farm.attach(app);
-#endif
 
     try {
         app.parse(argc, argv);
@@ -64,18 +41,10 @@ int main(int argc, char** argv) {
     try {
         if (renderApp->parsed()) return render.run();
         if (inspectApp->parsed()) return inspect.run();
-#ifdef VERSOR_HAS_TURNTABLE
         if (turntableApp->parsed()) return turntable.run();
-#endif
-#ifdef VERSOR_HAS_BATCH
         if (batchApp->parsed()) return batch.run();
-#endif
-#ifdef VERSOR_HAS_COMPARE
         if (compareApp->parsed()) return compare.run();
-#endif
-#ifdef VERSOR_HAS_FARM
         if (farmApp->parsed()) return farm.run();
-#endif
         fmt::print(stderr, "{}", app.help());
         return 2;
     } catch (const versor::SceneError& e) {

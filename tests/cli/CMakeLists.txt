@@ -57,5 +57,5 @@ versor_cli_test(inspect_prints_poses inspect)
 
 # Each job subcommand registers its own tests (tests/cli/<name>.cmake).
 foreach(command turntable batch compare farm)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/${command}.cmake OPTIONAL)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${command}.cmake)
 endforeach()
