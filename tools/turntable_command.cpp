@@ -16,6 +16,7 @@
 #include "renderer/image/atomic_file.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/scene/scene_loader.h"
+#include "renderer/scene/scene_overrides.h"
 #include "renderer/sequence/frame_list.h"
 #include "renderer/turntable/contact_sheet.h"
 #include "renderer/turntable/preview_encoder.h"
@@ -29,16 +30,6 @@ namespace versor::tools {
 namespace {
 
 namespace fs = std::filesystem;
-
-// "WxH", each side 1 to kMaxImageSide, as `versor render --resolution` takes it.
-std::pair<int, int> parseResolution(const std::string& text) {
-    static const std::regex pattern(R"(([1-9][0-9]{0,4})[xX]([1-9][0-9]{0,4}))");
-    std::smatch match;
-    if (!std::regex_match(text, match, pattern) || std::stoi(match[1]) > kMaxImageSide || std::stoi(match[2]) > kMaxImageSide)
-        throw Error(fmt::format("--resolution: expected WIDTHxHEIGHT such as 640x480, each side 1 to {}, found \"{}\"",
-                                kMaxImageSide, text));
-    return {std::stoi(match[1]), std::stoi(match[2])};
-}
 
 // "x", "y", "z" (optionally signed) or three numbers "X,Y,Z", not all zero.
 Vec3 parseAxis(const std::string& text) {
@@ -166,7 +157,9 @@ TurntableSpec specOf(const TurntableCommand& command) {
     if (!std::isfinite(command.turns) || command.turns == 0.0)
         throw Error(fmt::format("--turns: expected a finite number of turns other than 0, found {}", command.turns));
     TurntableSpec spec;
-    std::tie(spec.width, spec.height) = parseResolution(command.resolution);
+    const Resolution size = parseResolution(command.resolution);
+    spec.width = size.width;
+    spec.height = size.height;
     spec.axis = parseAxis(command.axis);
     spec.frames = command.frames;
     spec.turns = command.turns;
