@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "renderer/batch/batch_error.h"
+#include "renderer/core/fingerprint.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/sequence/frame_list.h"
@@ -13,13 +14,6 @@
 namespace versor {
 
 namespace {
-
-// FNV-1a: a fingerprint, not a security hash (as the render key).
-std::uint64_t fnv1a(std::string_view text) {
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
-    return h;
-}
 
 // Fills the frames and outputs of `planned` from its loaded, overridden scene. An error in
 // an override is the batch's input error; one in the scene file itself fails only the scene.
@@ -111,7 +105,7 @@ BatchPlan planBatch(const std::vector<BatchJob>& jobs, const SceneOverrides& com
         plan.jobs.push_back(std::move(planned));
     }
     checkNoSharedOutputs(plan);
-    plan.fingerprint = fmt::format("{:016x}", fnv1a(identity));
+    plan.fingerprint = fingerprint(identity);
     return plan;
 }
 

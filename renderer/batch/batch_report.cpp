@@ -2,8 +2,6 @@
 
 #include <unistd.h>
 
-#include <ctime>
-
 #include "renderer/batch/frame_claim.h"
 #include "renderer/core/version.h"
 #include "renderer/image/atomic_file.h"
@@ -148,15 +146,6 @@ BatchReport makeBatchReport(const BatchPlan& plan, ShardSpec shard) {
         scene.frames.push_back(std::move(frame));
     }
     return report;
-}
-
-std::string utcTimestamp() {
-    const std::time_t now = std::time(nullptr);
-    std::tm utc{};
-    gmtime_r(&now, &utc);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-    return text;
 }
 
 }  // namespace versor

@@ -35,6 +35,7 @@
 
 #include "renderer/batch/batch_plan.h"
 #include "renderer/batch/shard.h"
+#include "renderer/core/utc_timestamp.h"
 
 namespace versor {
 
@@ -109,8 +110,5 @@ struct BatchReport {
 /// every one of its frames, each output path filled in. Host, pid and start time are this
 /// process's, now.
 BatchReport makeBatchReport(const BatchPlan& plan, ShardSpec shard);
-
-/// The current UTC time, ISO 8601 ("2024-05-01T10:00:00Z").
-std::string utcTimestamp();
 
 }  // namespace versor

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/core/error.h"
+#include "renderer/core/utc_timestamp.h"
 
 namespace versor {
 
@@ -69,14 +70,7 @@ std::string bootId() {
     return id;
 }
 
-std::string utcNow() {
-    const std::time_t now = std::time(nullptr);
-    std::tm utc{};
-    gmtime_r(&now, &utc);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-    return text;
-}
+
 
 std::string holderJson(const ClaimHolder& holder) {
     const nlohmann::ordered_json json = {
@@ -138,7 +132,7 @@ std::string ClaimHolder::describe() const {
     return fmt::format("{} pid {} since {}", host, pid, started);
 }
 
-ClaimHolder currentClaimHolder() { return {hostName(), bootId(), static_cast<std::int64_t>(::getpid()), utcNow()}; }
+ClaimHolder currentClaimHolder() { return {hostName(), bootId(), static_cast<std::int64_t>(::getpid()), utcTimestamp()}; }
 
 fs::path claimPath(const fs::path& framePath, std::uint64_t generation) {
     return folderOf(framePath) / fmt::format(".{}.{}.claim", framePath.filename().string(), generation);

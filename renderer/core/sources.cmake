@@ -3,6 +3,8 @@ target_sources(versor_renderer PRIVATE
 )
 target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.cpp ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.h
+    ${CMAKE_CURRENT_LIST_DIR}/fingerprint.cpp ${CMAKE_CURRENT_LIST_DIR}/fingerprint.h
+    ${CMAKE_CURRENT_LIST_DIR}/utc_timestamp.cpp ${CMAKE_CURRENT_LIST_DIR}/utc_timestamp.h
     ${CMAKE_CURRENT_LIST_DIR}/diagnostic.cpp ${CMAKE_CURRENT_LIST_DIR}/diagnostic.h
     ${CMAKE_CURRENT_LIST_DIR}/warnings.cpp ${CMAKE_CURRENT_LIST_DIR}/warnings.h
 )

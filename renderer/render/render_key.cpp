@@ -5,18 +5,12 @@
 
 #include <fmt/format.h>
 
+#include "renderer/core/fingerprint.h"
 #include "renderer/core/version.h"
 
 namespace versor {
 
 namespace {
-
-// FNV-1a: a fingerprint, not a security hash.
-std::uint64_t fnv1a(std::string_view text) {
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
-    return h;
-}
 
 // A missing or unreadable input changes the key too (it renders differently, or fails).
 std::string fileStamp(const std::string& path) {
@@ -44,7 +38,7 @@ std::string renderKey(const Scene& scene, std::int32_t frame) {
         text += '|';
         text += fileStamp(input);
     }
-    return fmt::format("{:016x}", fnv1a(text));
+    return fingerprint(text);
 }
 
 }  // namespace versor

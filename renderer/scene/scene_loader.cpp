@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "renderer/core/fingerprint.h"
 #include "renderer/image/image_reader.h"
 #include "renderer/scene/json_document.h"
 #include "renderer/scene/scene_reading.h"
@@ -16,13 +17,6 @@ std::filesystem::path SceneReading::resolve(const std::string& relative) const {
 }
 
 namespace {
-
-// FNV-1a over the file's bytes: identifies the scene a frame came from (not a security hash).
-std::string contentHash(const std::string& text) {
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
-    return fmt::format("{:016x}", h);
-}
 
 void readCamera(const SceneReading& reading, const JsonNode& node) {
     node.allowKeys({"position", "look_at", "up", "rotation", "orientation", "keyframes", "interpolation", "path", "fov",
@@ -131,7 +125,7 @@ void readEnvironment(Scene& scene, const SceneReading& reading, const JsonNode& 
 Scene readScene(const JsonDocument& document, const std::filesystem::path& baseDir) {
     Scene scene;
     scene.sourcePath = document.fileName();
-    scene.sourceHash = contentHash(document.text());
+    scene.sourceHash = fingerprint(document.text());
     SceneReading reading{scene, baseDir, {}, {}, {}};
     const JsonNode root = document.root();
     if (!root.isObject()) throw root.expected("a scene object {\"camera\": ..., \"objects\": [...], ...}");
