@@ -5,21 +5,6 @@
 # refused before anything is written.
 source "$(dirname "$0")/lib.sh"
 
-# A tiny animation turning a box: $2 frames to out/<name>.####.exr beside the scene.
-write_spin() {
-    cat >"$1.json" <<JSON
-{
-  "animation": { "first_frame": 1, "last_frame": $2 },
-  "camera": { "position": [0, 1, 4], "look_at": [0, 0.5, 0] },
-  "film": { "resolution": [16, 16], "spp": 2 },
-  "output": { "path": "out/$1.####.exr" },
-  "materials": { "white": { "type": "diffuse" } },
-  "objects": [ { "shape": "box", "material": "white", "translation": [0, 0.5, 0], "spin": { "turns": 1 } } ],
-  "environment": { "color": [1, 1, 1] }
-}
-JSON
-}
-
 # How many frames of the report have status $2.
 count_status() {
     grep -c "\"status\": \"$2\"" "$1" || true

@@ -4,19 +4,6 @@
 # script itself run with the variables Slurm would set, so the script is tested too.
 source "$(dirname "$0")/lib.sh"
 
-write_spin() {
-    cat >"$1.json" <<JSON
-{
-  "animation": { "first_frame": 1, "last_frame": $2 },
-  "camera": { "position": [0, 1, 4], "look_at": [0, 0.5, 0] },
-  "film": { "resolution": [16, 16], "spp": 2 },
-  "output": { "path": "out/$1.####.exr" },
-  "materials": { "white": { "type": "diffuse" } },
-  "objects": [ { "shape": "box", "material": "white", "translation": [0, 0.5, 0], "spin": { "turns": 1 } } ],
-  "environment": { "color": [1, 1, 1] }
-}
-JSON
-}
 write_spin a 4
 write_spin b 3
 

@@ -103,3 +103,19 @@ write_small_scene() {
 }
 JSON
 }
+
+# A tiny animation turning a box, for the batch and farm tests: NAME.json with FRAMES frames
+# written to out/NAME.####.exr beside it, SIZE x SIZE pixels (16) at SPP samples (2).
+write_spin() {
+    cat >"$1.json" <<JSON
+{
+  "animation": { "first_frame": 1, "last_frame": $2 },
+  "camera": { "position": [0, 1, 4], "look_at": [0, 0.5, 0] },
+  "film": { "resolution": [${3:-16}, ${3:-16}], "spp": ${4:-2} },
+  "output": { "path": "out/$1.####.exr" },
+  "materials": { "white": { "type": "diffuse" } },
+  "objects": [ { "shape": "box", "material": "white", "translation": [0, 0.5, 0], "spin": { "turns": 1 } } ],
+  "environment": { "color": [1, 1, 1] }
+}
+JSON
+}

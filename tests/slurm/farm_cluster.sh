@@ -11,27 +11,13 @@ source "$here/lib.sh"
 
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 
-# Frames of about half a second each on one thread, so a task is still running when
-# the test cancels it after its first frame.
-write_spin() {
-    cat >"$1.json" <<JSON
-{
-  "animation": { "first_frame": 1, "last_frame": $2 },
-  "camera": { "position": [0, 1, 4], "look_at": [0, 0.5, 0] },
-  "film": { "resolution": [48, 48], "spp": ${FARM_TEST_SPP:-160} },
-  "output": { "path": "out/$1.####.exr" },
-  "materials": { "white": { "type": "diffuse" } },
-  "objects": [ { "shape": "box", "material": "white", "translation": [0, 0.5, 0], "spin": { "turns": 1 } } ],
-  "environment": { "color": [1, 1, 1] }
-}
-JSON
-}
-
 slurm_start_cluster 220
 mkdir shot
 cd shot
-write_spin a 6
-write_spin b 6
+# Frames of about half a second each on one thread, so a task is still running when the test
+# cancels it after its first frame.
+write_spin a 6 48 "${FARM_TEST_SPP:-160}"
+write_spin b 6 48 "${FARM_TEST_SPP:-160}"
 frames=(a.0001 a.0002 a.0003 a.0004 a.0005 a.0006 b.0001 b.0002 b.0003 b.0004 b.0005 b.0006)
 
 # --- the farm job, one task cancelled after its first frame ----------------------------------
