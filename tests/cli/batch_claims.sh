@@ -63,15 +63,7 @@ expect_dir_holds out slow.0001.exr slow.0002.exr
 # Ctrl-C mid-frame: exit 130, no partial frame, no claim, and the report says interrupted.
 rm -rf out
 start_slow_worker
-kill -INT "$worker"
-(sleep 10 && kill -KILL "$worker" 2>/dev/null) &
-watchdog=$!
-set +e
-wait "$worker"
-STATUS=$?
-set -e
-kill "$watchdog" 2>/dev/null || true
-wait "$watchdog" 2>/dev/null || true
+interrupt_and_wait "$worker"
 expect_status 130
 expect_stderr_contains "interrupted; kept every finished frame, no partial frame or claim is left"
 expect_empty_dir out

@@ -33,16 +33,7 @@ interrupt_render() {
         sleep 0.1
     done
     sleep 0.5
-    kill -INT "$pid"
-    # A watchdog, so that a render that ignores the signal fails the test instead of hanging it.
-    (sleep 10 && kill -KILL "$pid" 2>/dev/null) &
-    local watchdog=$!
-    set +e
-    wait "$pid"
-    STATUS=$?
-    set -e
-    kill "$watchdog" 2>/dev/null || true
-    wait "$watchdog" 2>/dev/null || true
+    interrupt_and_wait "$pid"
 }
 
 mkdir out

@@ -119,3 +119,19 @@ write_spin() {
 }
 JSON
 }
+
+# Sends SIGINT to the versor process PID (started in the background) and waits for it; its exit
+# status goes to STATUS. A watchdog kills it after 10 s, so a versor that ignores the signal
+# fails the test instead of hanging it.
+interrupt_and_wait() {
+    local pid=$1
+    kill -INT "$pid"
+    (sleep 10 && kill -KILL "$pid" 2>/dev/null) &
+    local watchdog=$!
+    set +e
+    wait "$pid"
+    STATUS=$?
+    set -e
+    kill "$watchdog" 2>/dev/null || true
+    wait "$watchdog" 2>/dev/null || true
+}

@@ -94,15 +94,7 @@ until grep -qF "versor: frame 1 (1/3):" "$STDERR_FILE"; do
     sleep 0.1
 done
 sleep 0.3
-kill -INT "$pid"
-(sleep 10 && kill -KILL "$pid" 2>/dev/null) &
-watchdog=$!
-set +e
-wait "$pid"
-STATUS=$?
-set -e
-kill "$watchdog" 2>/dev/null || true
-wait "$watchdog" 2>/dev/null || true
+interrupt_and_wait "$pid"
 expect_status 130
 expect_stderr_contains "interrupted; kept the 1 finished frame (1)"
 expect_dir_holds slow f.01.exr
