@@ -25,9 +25,11 @@ nlohmann::json poseJson(const Pose& pose) {
     const Quaternion& q = pose.parts.rotation;
     const Vec3& t = pose.parts.translation;
     const Vec3& s = pose.parts.scale;
+    const Vec3& p = pose.parts.pivot;
     return {{"quaternion", {q.x, q.y, q.z, q.w}},
             {"translation", {t.x, t.y, t.z}},
             {"scale", {s.x, s.y, s.z}},
+            {"pivot", {p.x, p.y, p.z}},
             {"matrix", matrixJson(pose.matrix)}};
 }
 
@@ -55,8 +57,11 @@ nlohmann::json framesJson(const Scene& scene, const std::vector<std::int32_t>& f
 void printPose(const std::string& name, const Pose& pose) {
     const Quaternion& q = pose.parts.rotation;
     const Vec3& t = pose.parts.translation;
-    fmt::print("  {:<20} q [{:+.6f}, {:+.6f}, {:+.6f}, {:+.6f}]  t [{:.4g}, {:.4g}, {:.4g}]\n", name, q.x, q.y, q.z, q.w,
+    fmt::print("  {:<20} q [{:+.6f}, {:+.6f}, {:+.6f}, {:+.6f}]  t [{:.4g}, {:.4g}, {:.4g}]", name, q.x, q.y, q.z, q.w,
                t.x, t.y, t.z);
+    const Vec3& p = pose.parts.pivot;
+    if (!(p == Vec3{0, 0, 0})) fmt::print("  pivot [{:.4g}, {:.4g}, {:.4g}]", p.x, p.y, p.z);
+    fmt::print("\n");
     for (int r = 0; r < 4; ++r)
         fmt::print("  {:<20}   | {:+.6f} {:+.6f} {:+.6f} {:+.6f} |\n", "", pose.matrix.m[r][0], pose.matrix.m[r][1],
                    pose.matrix.m[r][2], pose.matrix.m[r][3]);

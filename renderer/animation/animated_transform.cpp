@@ -63,11 +63,12 @@ double widestStep(const RotationTrack& rotation, const FineSampling& fine, doubl
 }  // namespace
 
 AnimatedTransform AnimatedTransform::constant(const TrsTransform& transform) {
-    return {VectorTrack(transform.translation), RotationTrack(transform.rotation), VectorTrack(transform.scale)};
+    return {VectorTrack(transform.translation), RotationTrack(transform.rotation), VectorTrack(transform.scale),
+            transform.pivot};
 }
 
 TrsTransform AnimatedTransform::at(double frame) const {
-    return {translation.at(frame), rotation.at(frame), scale.at(frame)};
+    return {translation.at(frame), rotation.at(frame), scale.at(frame), pivot};
 }
 
 bool AnimatedTransform::isConstant() const {

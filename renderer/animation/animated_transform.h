@@ -1,5 +1,6 @@
 // An object's (or the camera's) transform over the frames: a translation, a rotation and a
-// scale track, evaluated separately and multiplied as T * R * S. Also the resampling of that
+// scale track, evaluated separately, and a fixed pivot, multiplied as T * P * R * S * P^-1
+// (see TrsTransform). Also the resampling of that
 // motion onto the uniform time steps Embree's motion blur takes.
 #pragma once
 
@@ -15,6 +16,8 @@ struct AnimatedTransform {
     VectorTrack translation{Vec3{0, 0, 0}};
     RotationTrack rotation;
     VectorTrack scale{Vec3{1, 1, 1}};
+    /// The object-space point rotation and scale keep in place; the same at every frame.
+    Vec3 pivot{0, 0, 0};
 
     /// A transform that never changes.
     static AnimatedTransform constant(const TrsTransform& transform);

@@ -118,6 +118,10 @@ std::vector<TrsTransform> checkedMotionSteps(std::span<const TrsTransform> steps
         checkTransform(toMatrix(t), step, objectBounds);
         if (k == 0) continue;
         const TrsTransform& previous = checked[k - 1];
+        // Embree lerps the shift -S p and the translation t + p: right only for a fixed pivot.
+        if (!(t.pivot == previous.pivot))
+            throw Error(fmt::format("{}: pivot [{}, {}, {}] differs from step {}'s; a pivot cannot move during the "
+                                    "shutter", step, t.pivot.x, t.pivot.y, t.pivot.z, k - 1));
         const double d = dot(previous.rotation, t.rotation);
         if (std::abs(d) < kMinStepDot)
             throw Error(fmt::format("{}: turns by a half turn from step {} (quaternion dot product {}); "
@@ -136,16 +140,20 @@ std::vector<TrsTransform> checkedMotionSteps(std::span<const TrsTransform> steps
     return checked;
 }
 
-// Embree's decomposition of T * R * S: scale on the diagonal of its upper-triangular S (no skew
-// or shift), the quaternion with its real part first, the translation.
+// Embree's decomposition T_e * R * S_e of our T * P * R * S * P^-1: S_e is upper triangular
+// with the scale on its diagonal, no skew, and the shift -S p (so it maps x to S (x - p)); the
+// quaternion has its real part first; T_e translates by t + p. Embree interpolates the shift
+// and translation linearly, as our tracks do with the scale and translation (the pivot is fixed).
 RTCQuaternionDecomposition toEmbreeDecomposition(const TrsTransform& t) {
     RTCQuaternionDecomposition qd;
     rtcInitQuaternionDecomposition(&qd);
     rtcQuaternionDecompositionSetScale(&qd, float(t.scale.x), float(t.scale.y), float(t.scale.z));
+    rtcQuaternionDecompositionSetShift(&qd, float(-t.scale.x * t.pivot.x), float(-t.scale.y * t.pivot.y),
+                                       float(-t.scale.z * t.pivot.z));
     rtcQuaternionDecompositionSetQuaternion(&qd, float(t.rotation.w), float(t.rotation.x), float(t.rotation.y),
                                             float(t.rotation.z));
-    rtcQuaternionDecompositionSetTranslation(&qd, float(t.translation.x), float(t.translation.y),
-                                             float(t.translation.z));
+    const Vec3 moved = t.translation + t.pivot;
+    rtcQuaternionDecompositionSetTranslation(&qd, float(moved.x), float(moved.y), float(moved.z));
     return qd;
 }
 

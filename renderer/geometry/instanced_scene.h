@@ -70,8 +70,8 @@ public:
 
     /// Makes an instance move over the shutter: steps[k] is its transform at ray time
     /// k / (steps.size() - 1), for 2 to 129 uniform steps (Embree's limit). Each step goes to
-    /// Embree as an RTCQuaternionDecomposition (scale, then the rotation as a quaternion with
-    /// its REAL part first, then translation: T * R * S like TrsTransform), set with
+    /// Embree as an RTCQuaternionDecomposition (scale and the pivot's shift, then the rotation as
+    /// a quaternion with its REAL part first, then translation: TrsTransform's matrix), set with
     /// rtcSetGeometryTimeStepCount + rtcSetGeometryTransformQuaternion. Between steps k and
     /// k + 1 Embree then interpolates at f = time * (steps - 1) - k: translation and scale
     /// linearly, the rotation by slerp on the shorter arc (it negates the second quaternion when
@@ -83,8 +83,8 @@ public:
     /// Throws versor::Error naming the instance and the step if a step is singular (a zero
     /// scale), not finite, leaves float range, or has a zero rotation; if a scale component
     /// changes sign between two steps (the object would pass through flat in between); if two
-    /// steps are a half turn apart (no shorter arc); or for a step count outside 2..129. The
-    /// instance is then unchanged.
+    /// steps are a half turn apart (no shorter arc); if the pivot differs between steps; or for
+    /// a step count outside 2..129. The instance is then unchanged.
     void setInstanceMotion(InstanceId instance, std::span<const TrsTransform> steps);
 
     /// Switches an instance on or off (rtcEnableGeometry / rtcDisableGeometry), e.g. for an

@@ -1,6 +1,6 @@
-// A transform kept as its parts: translation, rotation (a unit quaternion) and per-axis scale,
-// so that each part can be interpolated on its own (slerp the rotation, lerp the rest) before
-// the parts are multiplied into the object-to-world matrix.
+// A transform kept as its parts: translation, rotation (a unit quaternion), per-axis scale and
+// the pivot they turn and scale about, so that each part can be interpolated on its own (slerp
+// the rotation, lerp the rest) before the parts are multiplied into the object-to-world matrix.
 #pragma once
 
 #include "renderer/math/mat4.h"
@@ -15,11 +15,16 @@ struct TrsTransform {
     /// Unit length.
     Quaternion rotation = Quaternion::identity();
     Vec3 scale{1, 1, 1};
+    /// The object-space point that rotation and scale keep in place (USD's and Maya's pivot):
+    /// with the identity rotation and unit scale it changes nothing, whatever its value.
+    Vec3 pivot{0, 0, 0};
 
     friend constexpr bool operator==(const TrsTransform&, const TrsTransform&) = default;
 };
 
-/// The matrix T * R * S: scale first, then rotate, then translate (column vectors).
+/// The matrix T * P * R * S * P^-1, P the translation by the pivot: move the pivot to the
+/// origin, scale, rotate, move it back, then translate (column vectors). So x maps to
+/// t + p + R S (x - p); with p = 0 this is T * R * S.
 inline Mat4 toMatrix(const TrsTransform& t) {
     Mat3 rs = toMat3(t.rotation);
     for (int row = 0; row < 3; ++row) {
@@ -27,7 +32,7 @@ inline Mat4 toMatrix(const TrsTransform& t) {
         rs.m[row][1] *= t.scale.y;
         rs.m[row][2] *= t.scale.z;
     }
-    return Mat4::affine(rs, t.translation);
+    return Mat4::affine(rs, t.translation + (t.pivot - rs * t.pivot));
 }
 
 }  // namespace versor

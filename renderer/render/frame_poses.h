@@ -12,7 +12,7 @@
 
 namespace versor {
 
-/// One transform at one instant: its parts and the matrix T * R * S built from them.
+/// One transform at one instant: its parts and the matrix toMatrix() builds from them.
 struct Pose {
     TrsTransform parts;
     Mat4 matrix;

@@ -243,7 +243,20 @@ AnimationSettings readAnimation(const JsonNode& node) {
     return animation;
 }
 
-AnimatedTransform readObjectTransform(const SceneReading& reading, const JsonNode& object) {
+namespace {
+
+// The object-space point rotation and scale turn about: fixed, since Embree's motion blur
+// interpolates T * R * S with one shift (see toEmbreeDecomposition), and a moving pivot is a
+// translation track in disguise.
+Vec3 readPivot(const JsonNode& object) {
+    const auto pivot = object.optional("pivot");
+    if (!pivot) return {0, 0, 0};
+    if (pivot->isObject())
+        throw pivot->expected("a fixed pivot [x, y, z] (a pivot is not animated; animate \"translation\" instead)");
+    return pivot->vec3("a pivot [x, y, z] of 3 numbers, in object space");
+}
+
+AnimatedTransform readTransformTracks(const SceneReading& reading, const JsonNode& object) {
     if (object.has("keyframes")) return readObjectKeyframes(object);
     if (object.has("orientation") && object.has("rotation"))
         throw object.required("orientation").keyError("give \"rotation\" (fixed) or \"orientation\" (start/end), not both");
@@ -276,6 +289,14 @@ AnimatedTransform readObjectTransform(const SceneReading& reading, const JsonNod
                 .keyError("\"interpolation\" and \"path\" apply to \"orientation\" or \"keyframes\"");
     }
     if (const auto spin = object.optional("spin")) transform.rotation = readSpin(reading, *spin, base);
+    return transform;
+}
+
+}  // namespace
+
+AnimatedTransform readObjectTransform(const SceneReading& reading, const JsonNode& object) {
+    AnimatedTransform transform = readTransformTracks(reading, object);
+    transform.pivot = readPivot(object);
     return transform;
 }
 

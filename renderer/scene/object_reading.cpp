@@ -152,8 +152,8 @@ void readObjects(SceneReading& reading, const JsonNode& objects) {
     std::size_t index = 0;
     for (const JsonNode object : objects.elements()) {
         if (!object.isObject()) throw object.expected("an object such as {\"shape\": \"sphere\", \"material\": \"white\"}");
-        object.allowKeys({"name", "mesh", "shape", "material", "materials", "translation", "rotation", "scale", "orientation",
-                          "spin", "keyframes", "interpolation", "path"});
+        object.allowKeys({"name", "mesh", "shape", "material", "materials", "translation", "rotation", "scale", "pivot",
+                          "orientation", "spin", "keyframes", "interpolation", "path"});
         SceneObject placed;
         placed.mesh = readMesh(reading, object);
         placed.name = object.has("name") ? object.required("name").string() : fmt::format("objects/{}", index);

@@ -32,7 +32,7 @@ TrsTransform trs(const Vec3& t, const Vec3& axis, double degrees, const Vec3& s)
 }
 
 // Our interpolation of uniform steps at `time`: the segment and fraction Embree uses, then slerp
-// of the rotation on the shorter arc and lerp of translation and scale.
+// of the rotation on the shorter arc and lerp of translation and scale; the pivot is fixed.
 TrsTransform interpolate(const std::vector<TrsTransform>& steps, double time) {
     const double segments = double(steps.size() - 1);
     const double segment = std::min(std::floor(time * segments), segments - 1);
@@ -40,7 +40,7 @@ TrsTransform interpolate(const std::vector<TrsTransform>& steps, double time) {
     const TrsTransform& a = steps[std::size_t(segment)];
     const TrsTransform& b = steps[std::size_t(segment) + 1];
     return {(1 - f) * a.translation + f * b.translation, slerp(a.rotation, b.rotation, f),
-            (1 - f) * a.scale + f * b.scale};
+            (1 - f) * a.scale + f * b.scale, a.pivot};
 }
 
 void expectMatrixNear(const Mat4& a, const Mat4& b, double tolerance, const std::string& what) {
@@ -84,6 +84,32 @@ TEST(MotionInstance, EmbreeInterpolatesStepsAsOurSlerpAndLerp) {
         expectMatrixNear(scene.worldFromObjectAt(id, float(double(k) / 3)), toMatrix(steps[k]), 1e-6,
                          "step " + std::to_string(k));
     EXPECT_EQ(scene.worldFromObject(id), toMatrix(steps[0]));
+}
+
+TEST(MotionInstance, EmbreeTurnsAndScalesAboutThePivot) {
+    Device device;
+    InstancedScene scene(device);
+    const InstanceId id = scene.addInstance(scene.addPrototype(makeBox()), Mat4::identity(), "pivoted");
+    std::vector<TrsTransform> steps = tumblingSteps();
+    for (TrsTransform& step : steps) step.pivot = {0.75, -0.5, 1.25};
+    scene.setInstanceMotion(id, steps);
+    scene.commit();
+    for (const double t : {0.0, 0.1, 0.25, 0.5, 0.61, 0.9, 1.0}) {
+        const Mat4 expected = toMatrix(interpolate(steps, t));
+        // The pivot's lever arm (|p| about 1.6) scales the rotation's float error into positions.
+        expectMatrixNear(scene.worldFromObjectAt(id, float(t)), expected, 2 * kMatrixTolerance,
+                         "time " + std::to_string(t));
+        // Once it has turned and grown, the same motion without the pivot is far from that.
+        TrsTransform unpivoted = interpolate(steps, t);
+        unpivoted.pivot = {0, 0, 0};
+        if (t >= 0.25) {
+            EXPECT_GT(length(toMatrix(unpivoted).translation() - expected.translation()), 0.05) << "time " << t;
+        }
+    }
+    // A pivot that moves between steps is not what Embree's one shift can express.
+    steps[2].pivot.x += 1;
+    expectErrorContaining([&] { scene.setInstanceMotion(id, steps); },
+                          "instance \"pivoted\", motion step 2 of 4: pivot [1.75, -0.5, 1.25] differs from step 1's");
 }
 
 TEST(MotionInstance, HitAtTimeMatchesStaticInstanceAtTheInterpolatedTransform) {

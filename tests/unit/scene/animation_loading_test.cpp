@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -120,6 +121,24 @@ TEST(AnimationLoading, ASpinLoopsWithoutRepeatingItsFirstFrame) {
     EXPECT_GT(degreesBetween(t.at(49).rotation, base), 360.0 / 49 * 0.99);
 }
 
+TEST(AnimationLoading, ASpinTurnsAboutThePivotWhereverTheOriginIs) {
+    // The pivot (2, 0, 1) of the object sits at translation + pivot = (3, 0, 1) at every frame.
+    const Scene scene = load(animated(R"("translation": [1, 0, 0], "pivot": [2, 0, 1], "spin": {"axis": [0, 1, 0], "turns": 1})"));
+    const AnimatedTransform& t = scene.objects[0].worldFromObject;
+    EXPECT_EQ(t.pivot, (Vec3{2, 0, 1}));
+    for (const int frame : {1, 13, 30, 49}) {
+        const Mat4 m = toMatrix(t.at(frame));
+        const Vec3 pivot = transformPoint(m, Vec3{2, 0, 1});
+        EXPECT_NEAR(length(pivot - Vec3{3, 0, 1}), 0.0, 1e-12) << "frame " << frame;
+        // Any other point keeps its distance from the pivot's vertical axis.
+        const Vec3 corner = transformPoint(m, Vec3{2.5, 0.5, 1.5}) - Vec3{3, 0, 1};
+        EXPECT_NEAR(std::hypot(corner.x, corner.z), std::sqrt(0.5), 1e-12) << "frame " << frame;
+    }
+    // Keyframed and fixed objects take one too.
+    const Scene keyed = load(animated(R"("pivot": [0, 1, 0], "keyframes": [{"frame": 1, "scale": 1}, {"frame": 49, "scale": 3}])"));
+    EXPECT_EQ(transformPoint(toMatrix(keyed.objects[0].worldFromObject.at(49)), Vec3{0, 1, 0}), (Vec3{0, 1, 0}));
+}
+
 TEST(AnimationLoading, CameraKeysAimAtTheirLookAtPoints) {
     const Scene scene = load(animated("\"translation\": [0, 0, 0]", R"({"interpolation": "slerp", "keyframes": [
         {"frame": 1, "position": [0, 0, 5], "look_at": [0, 0, 0]},
@@ -156,6 +175,9 @@ TEST(AnimationLoading, BadAnimationInputIsNamedByItsPlace) {
     expectErrorAt(animated(R"("path": "long", "interpolation": "squad", "orientation": {"start": [0, 0, 0, 1], "end": [0, 0, 0, 1]})"),
                   "/objects/0/path", "slerp");
     expectErrorAt(animated(R"("spin": {"axis": [0, 0, 0], "turns": 1})"), "/objects/0/spin/axis", "zero vector");
+    expectErrorAt(animated(R"("pivot": {"start": [0, 0, 0], "end": [1, 0, 0]})"), "/objects/0/pivot", "not animated");
+    expectErrorAt(animated(R"("pivot": [1, 2])"), "/objects/0/pivot", "a pivot [x, y, z]");
+    expectErrorAt(animated(R"("pivott": [1, 2, 3])"), "/objects/0/pivott", "pivot");
     expectErrorAt(animated(R"("spin": {"turns": 1, "degrees": 360})"), "/objects/0/spin", "exactly one");
     expectErrorAt(animated(R"("spin": {"turns": 1, "start_frame": 10, "end_frame": 5})"), "/objects/0/spin", "must come after");
     expectErrorAt(R"({"camera": {}, "materials": {"white": {"type": "diffuse"}},
