@@ -171,13 +171,6 @@ TurntableSpec specOf(const TurntableCommand& command) {
 
 void reportScene(const TurntableCommand& command, const TurntableSpec& spec, const TurntableScene& turntable,
                  const fs::path& scenePath) {
-    const TurntableFraming& framing = turntable.framing;
-    // A few percent is any asymmetric model's box (the torus knot's is 6%); warn when it costs more.
-    if (framing.offAxis > 0.1 * framing.radius)
-        warn(fmt::format("{}: the model's centre is {:.4g} from the spin axis through its origin (it is {:.4g} across); a "
-                         "spin turns about the object's origin, so the model circles the axis and is framed smaller. "
-                         "Re-centre the OBJ to fill the frame",
-                         command.modelPath, framing.offAxis, length(turntable.bounds.extent())));
     if (command.quiet) return;
     const Vec3 size = turntable.bounds.extent();
     const std::size_t clayCount = turntable.claySlots.size();

@@ -35,12 +35,11 @@ TurntableFraming frameTurntable(const FramingRequest& request) {
     framing.verticalFovDegrees = request.verticalFovDegrees;
     const Vec3& a = framing.axis;
 
-    // The pivot, in model coordinates: the point of the axis through the model's origin nearest
-    // the box centre. Translating by its negative puts it at the world origin.
-    const Vec3 centre = request.bounds.centre();
-    const Vec3 pivot = dot(centre, a) * a;
+    // The pivot is the box centre, in model coordinates; translating by its negative puts it at
+    // the world origin, and the spin turns about it.
+    const Vec3 pivot = request.bounds.centre();
+    framing.modelPivot = pivot;
     framing.modelTranslation = -pivot;
-    framing.offAxis = length(centre - pivot);
 
     framing.groundHeight = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 8; ++i) {

@@ -2,13 +2,10 @@
 // ground is, all from the model's bounding box, so that the model fills the frame at every turn
 // angle whatever its size and the image's aspect ratio.
 //
-// The scene format turns a spinning object about the world axis through the object's origin
-// (scenes/README.md, "Spin"); it has no pivot. So the model is translated (never rotated or
-// scaled) to put its origin's axis line through the world origin, and the part of the box
-// centre along the axis is cancelled; the part across the axis cannot be, and the model then
-// circles the axis. The framing therefore bounds what turns: the sphere about the pivot (the
-// point of the axis nearest the box centre) through the farthest box corner. For a model
-// centred on the axis that is the box's own bounding sphere.
+// The model turns about its bounding box's centre: the scene gives the object that centre as its
+// pivot and the centre's negative as its translation (scenes/README.md, "objects"), so the centre
+// sits at the world origin, on the spin axis, whatever the OBJ's own origin. The model is never
+// rotated or scaled at rest. What turns is then bounded by the box's own bounding sphere.
 #pragma once
 
 #include "renderer/math/vec3.h"
@@ -19,7 +16,7 @@ namespace versor {
 /// What the framing depends on.
 struct FramingRequest {
     ModelBounds bounds;
-    /// The spin axis (any non-zero length), world space; it passes through the object's origin.
+    /// The spin axis (any non-zero length), world space; it passes through the box centre.
     Vec3 axis{0, 1, 0};
     /// The camera's height above the horizontal plane through the pivot, as an angle seen from the
     /// pivot, in degrees, in (-90, 90).
@@ -34,16 +31,16 @@ struct FramingRequest {
     double margin = 0.05;
 };
 
-/// Where everything goes, in world space (y up). The pivot is the world origin.
+/// Where everything goes, in world space (y up). The pivot, the box centre, is the world origin.
 struct TurntableFraming {
-    /// The model object's translation (it keeps rotation identity and scale 1).
+    /// The model object's pivot, in model coordinates: its box centre.
+    Vec3 modelPivot;
+    /// The model object's translation, -modelPivot (it keeps rotation identity and scale 1).
     Vec3 modelTranslation;
     /// The unit spin axis.
     Vec3 axis;
     /// Radius of the sphere about the origin that holds the model at every turn angle.
     double radius = 0;
-    /// Distance of the box centre from the spin axis: 0 for a model centred on it.
-    double offAxis = 0;
     /// The camera: position, the point it looks at (the origin) and up.
     Vec3 cameraPosition;
     Vec3 lookAt;

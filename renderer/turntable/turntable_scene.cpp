@@ -45,6 +45,7 @@ Json modelObject(const TurntableSpec& spec, const TurntableScene& scene) {
         object["materials"] = slots;
     }
     object["translation"] = vec(scene.framing.modelTranslation);
+    object["pivot"] = vec(scene.framing.modelPivot);
     object["spin"] = {{"axis", vec(scene.framing.axis)}, {"turns", spec.turns}};
     return object;
 }

@@ -13,8 +13,10 @@ expect_dir_holds renders box-turntable
 expect_dir_holds renders/box-turntable box.json box.0001.exr box.0002.exr box.0003.exr box.0004.exr box-contact-sheet.png
 grep -qF '"mesh": "../../box.obj"' renders/box-turntable/box.json || fail "the scene does not refer to the OBJ relative to itself"
 grep -qF '"spin": { "axis": [0, 1, 0], "turns": 1 }' renders/box-turntable/box.json || fail "the model does not spin about +y"
-# The model is off its origin: the warning says what that costs.
-expect_stderr_contains "from the spin axis through its origin"
+# The model is far from its origin: it turns about its box centre, its pivot.
+grep -qF '"pivot": [3, 5, -2]' renders/box-turntable/box.json || fail "the model does not turn about its box centre"
+grep -qF '"translation": [-3, -5, 2]' renders/box-turntable/box.json || fail "the box centre is not moved to the origin"
+if grep -q "warning" "$STDERR_FILE"; then fail "unexpected warning: $(cat "$STDERR_FILE")"; fi
 
 # Four thumbnails of 40x30 in a 2x2 grid with 4-pixel gutters: 92 x 72.
 info=$(oiiotool --info renders/box-turntable/box-contact-sheet.png)

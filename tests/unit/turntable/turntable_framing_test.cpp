@@ -86,24 +86,30 @@ TEST(TurntableFraming, BoxCornersStayInFrameForEveryAxisAndElevation) {
         for (double elevation : {0.0, 35.0, 80.0}) expectFramed({1.0, {0, 0, 0}, axis, 320, 240, elevation});
 }
 
-TEST(TurntableFraming, ModelOffTheAxisCirclesButStaysInFrame) {
-    expectFramed({1.0, {3, 5, -2}, {0, 1, 0}, 320, 240, 20});
+TEST(TurntableFraming, ModelFarFromItsOriginTurnsInPlaceAboutItsCentre) {
+    const Case offset{1.0, {30, 5, -20}, {0, 1, 0}, 320, 240, 20};
+    expectFramed(offset);  // corners in frame at every angle, and the frame filled
     test::TurntableTempDir dir;
     TurntableScene built;
-    loadTurntable(dir, {1.0, {3, 5, -2}, {0, 1, 0}, 320, 240, 20}, built);
-    EXPECT_NEAR(built.framing.offAxis, std::hypot(3.0, 2.0), 1e-9);
-    // Only the part along the axis is taken out: the pivot is (0, 5, 0) of the model.
-    EXPECT_EQ(built.framing.modelTranslation.y, -5.0);
-    EXPECT_EQ(built.framing.modelTranslation.x, 0.0);
+    const Scene scene = loadTurntable(dir, offset, built);
+    EXPECT_EQ(built.framing.modelPivot, offset.centre);
+    EXPECT_EQ(built.framing.modelTranslation, -offset.centre);
+    // The loaded object keeps its box centre at the world origin through the whole turn.
+    const AnimatedTransform& model = scene.objects[1].worldFromObject;
+    for (int frame = 1; frame <= 24; ++frame) {
+        const Vec3 centre = transformPoint(toMatrix(model.at(frame)), offset.centre);
+        EXPECT_NEAR(length(centre), 0.0, 1e-12) << "frame " << frame;
+    }
 }
 
-TEST(TurntableFraming, CentredModelGetsItsOwnBoundingSphere) {
-    const ModelBounds box{{-1, -0.5, -0.25}, {1, 0.5, 0.25}};
-    const TurntableFraming framing = frameTurntable({box, {0, 1, 0}, 20, 30, 320, 240});
-    EXPECT_EQ(framing.offAxis, 0.0);
-    EXPECT_DOUBLE_EQ(framing.radius, std::sqrt(1 + 0.25 + 0.0625));
-    EXPECT_EQ(framing.lookAt, (Vec3{0, 0, 0}));
-    EXPECT_NEAR(std::atan2(framing.cameraPosition.y, framing.cameraPosition.z) * 180 / std::numbers::pi, 20.0, 1e-12);
+TEST(TurntableFraming, AnyModelGetsItsOwnBoundingSphere) {
+    for (const Vec3& lower : {Vec3{-1, -0.5, -0.25}, Vec3{4, -7, 2}}) {
+        const ModelBounds box{lower, lower + Vec3{2, 1, 0.5}};
+        const TurntableFraming framing = frameTurntable({box, {0, 1, 0}, 20, 30, 320, 240});
+        EXPECT_DOUBLE_EQ(framing.radius, std::sqrt(1 + 0.25 + 0.0625));
+        EXPECT_EQ(framing.lookAt, (Vec3{0, 0, 0}));
+        EXPECT_NEAR(std::atan2(framing.cameraPosition.y, framing.cameraPosition.z) * 180 / std::numbers::pi, 20.0, 1e-12);
+    }
 }
 
 TEST(TurntableFraming, GroundTouchesTheBoxBottomForAVerticalAxis) {

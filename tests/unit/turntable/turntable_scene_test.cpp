@@ -126,6 +126,7 @@ TEST(TurntableScene, SpinTurnsAboutTheAxisAndFollowsTheLoopRule) {
         const Quaternion expected = quaternionFromAxisAngleDegrees({0, 0, 1}, 90.0 * (frame - 1));
         EXPECT_NEAR(std::abs(dot(model.at(frame).rotation, expected)), 1.0, 1e-12) << "frame " << frame;
         EXPECT_EQ(model.at(frame).translation, loaded.built.framing.modelTranslation);
+        EXPECT_EQ(model.at(frame).pivot, loaded.built.framing.modelPivot);
     }
 }
 
