@@ -10,6 +10,7 @@
 #include "renderer/batch/batch_plan.h"
 #include "renderer/batch/batch_runner.h"
 #include "renderer/batch/job_list.h"
+#include "renderer/batch/plan_file.h"
 #include "renderer/batch/shard.h"
 #include "renderer/scene/scene_overrides.h"
 #include "renderer/sequence/frame_list.h"
@@ -89,6 +90,11 @@ std::vector<BatchJob> collectJobs(const BatchCommand& command) {
     return jobs;
 }
 
+SceneOverrides withoutThreadsOverride(SceneOverrides overrides) {
+    overrides.threads.reset();
+    return overrides;
+}
+
 SceneOverrides commandLineOverrides(const BatchCommand& command) {
     SceneOverrides overrides;
     try {
@@ -103,6 +109,25 @@ SceneOverrides commandLineOverrides(const BatchCommand& command) {
     overrides.maxDepth = command.maxDepth;
     overrides.output = command.output;
     return overrides;
+}
+
+// The batch this run renders: planned here (every scene loaded once), or read from --plan
+// (no scene loaded; only the job list, if given, read again to check the plan against it).
+BatchPlan obtainPlan(const BatchCommand& command) {
+    if (!command.planFile) return planBatch(collectJobs(command), commandLineOverrides(command));
+    if (command.writePlan) throw BatchInputError("--write-plan: expected the batch's scenes, not --plan");
+    SceneOverrides overrides = commandLineOverrides(command);
+    const bool hasJobs = !command.scenes.empty() || command.jobFile;
+    if (!hasJobs && !withoutThreadsOverride(overrides).empty())
+        throw BatchInputError(fmt::format("--plan {}: the plan holds the overrides; give {} only together with the "
+                                          "batch's scenes or job file, to check the plan against them",
+                                          *command.planFile, withoutThreadsOverride(overrides).toString()));
+    BatchPlan plan = readPlanFile(*command.planFile);
+    if (hasJobs) checkPlanMatchesJobs(plan, collectJobs(command), overrides, *command.planFile);
+    // The thread count is this machine's choice: it changes no pixel and is not in the fingerprint.
+    if (command.threads)
+        for (PlannedJob& job : plan.jobs) job.job.overrides.threads = command.threads;
+    return plan;
 }
 
 void printPlan(const BatchPlan& plan, ShardSpec shard) {
@@ -133,6 +158,10 @@ CLI::App* BatchCommand::attach(CLI::App& app) {
     sub->add_option("--job-file", jobFile,
                     "A job file: one scene per line with optional overrides, e.g. 'a.json --frames 1-24x2 --spp 16'");
     sub->add_option("--shard", shard, "Render only shard INDEX/COUNT of all frames of all scenes, INDEX from 0 (e.g. 3/8)");
+    sub->add_option("--plan", planFile,
+                    "Read the batch from this plan file (versor batch --write-plan, versor farm submit) instead of "
+                    "loading every scene to plan it; scenes and --job-file, if given, must match it");
+    sub->add_option("--write-plan", writePlan, "Plan the batch, write the plan to FILE for the workers' --plan, render nothing");
     sub->add_flag("--resume", resume, "Skip frames whose file is complete and was rendered with these same settings");
     sub->add_option("--report", report,
                     "Where the JSON report goes (default batch-report.json, or batch-report.shard-I-of-N.json)");
@@ -159,11 +188,17 @@ int BatchCommand::run() const {
     std::string reportPath;
     try {
         if (shard) shardSpec = ShardSpec::parse(*shard);
-        plan = planBatch(collectJobs(*this), commandLineOverrides(*this));
+        plan = obtainPlan(*this);
         reportPath = report ? *report : defaultReportPath(shardSpec);
     } catch (const BatchInputError& e) {
         fmt::print(stderr, "versor: error: {}\n", e.what());
         return 2;
+    }
+    if (writePlan) {
+        writePlanFile(*writePlan, plan);
+        fmt::print(stderr, "versor: plan of batch {} ({} scene{}, {} frame{}): {}\n", plan.fingerprint, plan.jobs.size(),
+                   plan.jobs.size() == 1 ? "" : "s", plan.units.size(), plan.units.size() == 1 ? "" : "s", *writePlan);
+        return 0;
     }
     if (dryRun) {
         printPlan(plan, shardSpec);

@@ -15,6 +15,10 @@ struct BatchCommand {
     std::vector<std::string> scenes;
     std::optional<std::string> jobFile;
     std::optional<std::string> shard;
+    /// Read the batch from this plan file instead of planning it (renderer/batch/plan_file.h).
+    std::optional<std::string> planFile;
+    /// Plan the batch, write the plan here and render nothing.
+    std::optional<std::string> writePlan;
     bool resume = false;
     std::optional<std::string> report;
     double claimTimeoutSeconds = 120;

@@ -11,6 +11,7 @@
 #include "renderer/batch/batch_error.h"
 #include "renderer/batch/batch_plan.h"
 #include "renderer/batch/batch_report.h"
+#include "renderer/batch/plan_file.h"
 #include "renderer/batch/shard.h"
 #include "renderer/farm/captured_process.h"
 #include "renderer/farm/farm_error.h"
@@ -72,13 +73,29 @@ void writeText(const fs::path& path, const std::string& text) {
     file.commit();
 }
 
-BatchPlan planJob(const FarmJob& job) {
-    BatchPlan plan = planBatch(job.batch.jobs(), job.batch.sceneOverrides());
+// The batch the tasks render: the plan written at submission (plan.json), or for a folder of
+// an older versor without one, the batch planned again. Either way it is checked against the
+// job's arguments now, so that a changed job list or scene is said, not silently rendered.
+BatchPlan planJob(const FarmJob& job, const fs::path& dir) {
+    const fs::path planPath = FarmPaths{dir}.plan();
+    if (!fs::exists(planPath)) {
+        BatchPlan plan = planBatch(job.batch.jobs(), job.batch.sceneOverrides());
+        if (plan.fingerprint != job.fingerprint)
+            fmt::print(stderr,
+                       "versor: warning: the batch has changed since it was submitted (batch {} then, {} now: a scene, "
+                       "the job file or a frame range); reports of the old batch are left out\n",
+                       job.fingerprint, plan.fingerprint);
+        return plan;
+    }
+    BatchPlan plan = readPlanFile(planPath.string());
     if (plan.fingerprint != job.fingerprint)
-        fmt::print(stderr,
-                   "versor: warning: the batch has changed since it was submitted (batch {} then, {} now: a scene, the "
-                   "job file or a frame range); reports of the old batch are left out\n",
-                   job.fingerprint, plan.fingerprint);
+        throw FarmInputError(fmt::format("{}: batch {}, but job.json records batch {}: the farm folder was changed by hand",
+                                         planPath.string(), plan.fingerprint, job.fingerprint));
+    try {
+        checkPlanMatchesJobs(plan, job.batch.jobs(), job.batch.sceneOverrides(), planPath.string());
+    } catch (const BatchInputError& e) {
+        fmt::print(stderr, "versor: warning: {}; its tasks would refuse to start\n", e.what());
+    }
     return plan;
 }
 
@@ -114,7 +131,7 @@ LoadedFarm loadFarm(const std::string& dirText) {
     LoadedFarm farm;
     farm.dir = fs::absolute(dirText).lexically_normal();
     farm.job = readFarmJob(farm.dir);
-    farm.plan = planJob(farm.job);
+    farm.plan = planJob(farm.job, farm.dir);
     farm.attempts = readTaskAttempts(FarmPaths{farm.dir}.reports());
     const std::vector<bool> complete = completeUnitsOnDisk(farm.plan, farm.job.workdir);
     farm.state = computeFarmState(farm.plan, farm.job.shardCount, complete, farm.attempts, queuedShards(farm.job));
@@ -151,11 +168,11 @@ void printStatus(const LoadedFarm& farm) {
 }
 
 // The job `c` asks for, checked, and its folder. Throws BatchInputError and FarmInputError.
-FarmJob prepareJob(const FarmCommand& c, fs::path& dir) {
+FarmJob prepareJob(const FarmCommand& c, fs::path& dir, BatchPlan& plan) {
     const fs::path workdir = fs::current_path();
     FarmJob job;
     job.batch = batchArguments(c, workdir);
-    const BatchPlan plan = planBatch(job.batch.jobs(), job.batch.sceneOverrides());
+    plan = planBatch(job.batch.jobs(), job.batch.sceneOverrides());
     if (c.shards > plan.units.size())
         throw FarmInputError(fmt::format("--shards {}: the batch has only {} frame{}; ask for at most {} shards", c.shards,
                                          plan.units.size(), plan.units.size() == 1 ? "" : "s", plan.units.size()));
@@ -182,8 +199,9 @@ FarmJob prepareJob(const FarmCommand& c, fs::path& dir) {
 int runSubmit(const FarmCommand& c) {
     FarmJob job;
     fs::path dir;
+    BatchPlan plan;
     try {
-        job = prepareJob(c, dir);
+        job = prepareJob(c, dir, plan);
     } catch (const BatchInputError& e) {
         fmt::print(stderr, "versor: error: {}\n", e.what());
         return 2;
@@ -202,6 +220,8 @@ int runSubmit(const FarmCommand& c) {
     requireProgram("sbatch");  // before anything is written
     fs::create_directories(paths.reports());
     fs::create_directories(paths.logs());
+    // Planned once here, for every task (renderer/batch/plan_file.h).
+    writePlanFile(paths.plan().string(), plan);
     writeText(paths.script(), script);
     fs::permissions(paths.script(), fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
     writeFarmJob(dir, job);

@@ -87,26 +87,36 @@ void checkNoSharedOutputs(const BatchPlan& plan) {
 
 BatchPlan planBatch(const std::vector<BatchJob>& jobs, const SceneOverrides& commandLine) {
     BatchPlan plan;
-    std::string identity = "versor-batch 1\n";
-    for (const BatchJob& job : jobs) {
-        PlannedJob planned = planJob(job, commandLine);
-        const std::size_t index = plan.jobs.size();
-        if (planned.failed()) {
-            plan.units.push_back({index, 0});
+    for (const BatchJob& job : jobs) plan.jobs.push_back(planJob(job, commandLine));
+    plan.units = planUnits(plan.jobs);
+    checkNoSharedOutputs(plan);
+    plan.fingerprint = planFingerprint(plan.jobs);
+    return plan;
+}
+
+std::vector<BatchUnit> planUnits(const std::vector<PlannedJob>& jobs) {
+    std::vector<BatchUnit> units;
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        if (jobs[j].failed()) {
+            units.push_back({j, 0});
         } else {
-            for (std::size_t f = 0; f < planned.frames.size(); ++f) plan.units.push_back({index, f});
+            for (std::size_t f = 0; f < jobs[j].frames.size(); ++f) units.push_back({j, f});
         }
+    }
+    return units;
+}
+
+std::string planFingerprint(const std::vector<PlannedJob>& jobs) {
+    std::string identity = "versor-batch 1\n";
+    for (const PlannedJob& planned : jobs) {
         // The thread count is left out: it does not change a pixel, and machines of one farm
         // job may well be given different counts.
         SceneOverrides pixels = planned.job.overrides;
         pixels.threads.reset();
         identity += fmt::format("{}\t{}\t{}\n", planned.job.scenePath, pixels.toString(),
                                 planned.failed() ? "unloadable" : formatFrameList(planned.frames));
-        plan.jobs.push_back(std::move(planned));
     }
-    checkNoSharedOutputs(plan);
-    plan.fingerprint = fingerprint(identity);
-    return plan;
+    return fingerprint(identity);
 }
 
 Scene loadPlannedScene(const PlannedJob& job) {

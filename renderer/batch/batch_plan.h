@@ -62,6 +62,13 @@ struct BatchPlan {
 /// the jobs (`jobs.txt:4: b.json frame 3 writes out/x.0003.exr, as jobs.txt:2 (a.json) does`).
 BatchPlan planBatch(const std::vector<BatchJob>& jobs, const SceneOverrides& commandLine);
 
+/// The units of `jobs` in job order, as BatchPlan::units: one per frame, one for a job whose
+/// scene failed.
+std::vector<BatchUnit> planUnits(const std::vector<PlannedJob>& jobs);
+
+/// The fingerprint of `jobs`, as BatchPlan::fingerprint (see there for what it covers).
+std::string planFingerprint(const std::vector<PlannedJob>& jobs);
+
 /// Loads `job`'s scene with its overrides applied and checks that it still has the planned
 /// frames and outputs. Throws versor::Error (SceneError, IoError, ...) when it fails to load, and
 /// Error when it has changed since it was planned.

@@ -6,6 +6,8 @@
 //
 //     farm/<name>/job.json      this record (written atomically)
 //     farm/<name>/job.sbatch    the array job script (job_script.h)
+//     farm/<name>/plan.json     the batch, planned once at submission (renderer/batch/plan_file.h):
+//                               the tasks read it instead of each loading every scene to plan
 //     farm/<name>/reports/      one batch report per task attempt: <arrayjob>_<task>.json
 //     farm/<name>/logs/         sbatch --output/--error of every task: <arrayjob>_<task>.out/.err
 #pragma once
@@ -107,6 +109,7 @@ struct FarmPaths {
 
     std::filesystem::path jobFile() const { return dir / "job.json"; }
     std::filesystem::path script() const { return dir / "job.sbatch"; }
+    std::filesystem::path plan() const { return dir / "plan.json"; }
     std::filesystem::path reports() const { return dir / "reports"; }
     std::filesystem::path logs() const { return dir / "logs"; }
 };

@@ -76,8 +76,10 @@ std::string makeJobScript(const FarmJob& job, const std::filesystem::path& farmD
         script += ' ';
         script += shellQuote(argument);
     }
-    script += fmt::format(" \\\n    --shard \"${{SLURM_ARRAY_TASK_ID}}/{}\" --resume --quiet \\\n    --report {}\n",
-                          job.shardCount, reportPathPattern(farmDir));
+    // --plan: the batch as planned at submission, so that no task loads every scene to plan it;
+    // the arguments above are still given, for the task to check the job list against the plan.
+    script += fmt::format(" \\\n    --plan {} --shard \"${{SLURM_ARRAY_TASK_ID}}/{}\" --resume --quiet \\\n    --report {}\n",
+                          shellQuote((farmDir / "plan.json").string()), job.shardCount, reportPathPattern(farmDir));
     return script;
 }
 

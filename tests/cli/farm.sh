@@ -50,6 +50,9 @@ grep -qF "submitted Slurm job 101" .stdout || fail "submit did not report job 10
 grep -q '"job_id": "101"' farm/spin/job.json || fail "job.json does not record job 101"
 [[ -x farm/spin/job.sbatch ]] || fail "the script is not executable"
 [[ -d farm/spin/reports && -d farm/spin/logs ]] || fail "no reports/ or logs/"
+# Planned once at submission: every task reads the plan instead of loading every scene.
+grep -q '"format":"versor-batch-plan"' farm/spin/plan.json || fail "no plan.json in the farm folder"
+grep -qF -- "--plan $WORK/farm/spin/plan.json --shard" farm/spin/job.sbatch || fail "the tasks do not read the plan"
 
 # Tasks 0 and 2 run; 1 and 3 never start.
 run_task 101 0

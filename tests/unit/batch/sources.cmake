@@ -5,4 +5,5 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/shard_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/frame_claim_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/batch_runner_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/plan_file_test.cpp
 )

@@ -62,7 +62,7 @@ attempt=${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}
 if [[ "${SLURM_RESTART_COUNT:-0}" != 0 ]]; then attempt+=.r$SLURM_RESTART_COUNT; fi
 cd '/shots/seq 1'
 exec /opt/versor/bin/versor batch '/shots/seq 1/a.json' --job-file /shots/jobs.txt --spp 4 -o 'renders/it'\''s.####.exr' \
-    --shard "${SLURM_ARRAY_TASK_ID}/4" --resume --quiet \
+    --plan /farm/nightly/plan.json --shard "${SLURM_ARRAY_TASK_ID}/4" --resume --quiet \
     --report /farm/nightly/reports/"${attempt}.json"
 )";
     EXPECT_EQ(makeJobScript(exampleJob(), "/farm/nightly"), expected);
