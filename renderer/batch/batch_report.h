@@ -1,9 +1,10 @@
 // The batch report: what one worker did with its shard, as JSON, so that a farm tool (issue 6:
 // merging shard reports, finding what is missing or failed) can read it without parsing logs.
-// It is rewritten atomically after every frame rendered and every failure (after frames that
-// were skipped or left to another worker, at most once a second), so a run that is interrupted
-// or killed still leaves a valid report of what it did; a killed run's "state" stays
-// "running", and the frame it was rendering reads "pending" (its claim file is beside it).
+// It is rewritten atomically after every failure and at the end of every scene, and after
+// frames at most once a second (BatchOptions::reportInterval), so a run that is interrupted
+// still leaves a full report and one that is killed a valid report of what it did but for its
+// last second; a killed run's "state" stays "running", and the frames it was rendering or had
+// just finished read "pending" (the frames on disk, not the report, say what is complete).
 //
 //     {
 //       "format": "versor-batch-report", "version": 1, "versor": "0.1.0",

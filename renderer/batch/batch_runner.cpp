@@ -82,14 +82,17 @@ struct Run {
 
     std::chrono::steady_clock::time_point lastSave{};
 
-    // Rewrites the report. A skipped frame or one left to another worker costs no work to redo,
-    // so after one of those the report is rewritten at most once a second (each rewrite syncs
-    // the file to disk, which would otherwise dominate a resumed batch of small frames); after
-    // anything else, at once.
+    // Rewrites the report: at once after a failure and at the end of each scene and of the run;
+    // after a frame (rendered, skipped or left to another worker), only when the last rewrite is
+    // options.reportInterval old. Each rewrite syncs the file and its folder to disk, 10-15 ms
+    // here and a server round trip or more on a shared file system, so after every frame of
+    // small frames it was a tenth of a farm task's time (benchmarks/farm_overhead.sh). What a
+    // killed worker's report then misses (at most the interval's frames) costs nothing to
+    // redo: its frames are on disk, and the farm's state is taken from the disk.
     void save(bool always = true) {
         if (options.reportPath.empty()) return;
         const auto now = std::chrono::steady_clock::now();
-        if (!always && now - lastSave < std::chrono::seconds(1)) return;
+        if (!always && now - lastSave < options.reportInterval) return;
         report.write(options.reportPath);
         lastSave = now;
     }
@@ -204,7 +207,7 @@ private:
                            std::string("another worker took this frame's claim over while it rendered (this worker "
                                        "stalled for longer than the claim timeout)");
         m_held.reset();  // the frame is written: release its claim
-        m_run.save(record.status == FrameRecordStatus::Rendered);
+        m_run.save(false);
         if (m_run.callbacks.frameFinished)
             m_run.callbacks.frameFinished(m_scene, record, m_run.framesBefore + index, m_run.frameCount);
     }

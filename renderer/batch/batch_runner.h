@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -26,6 +27,9 @@ struct BatchOptions {
     ClaimSettings claims;
     /// Where the report is written (as frames finish and at the end); empty for none.
     std::string reportPath;
+    /// After a frame, the report is rewritten only if its last rewrite is this old (it always
+    /// is after a failure, a scene and the run); zero rewrites it after every frame.
+    std::chrono::milliseconds reportInterval{1000};
     /// Set from any thread (e.g. on Ctrl-C) to stop.
     const std::atomic<bool>* cancel = nullptr;
 };

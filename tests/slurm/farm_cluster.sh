@@ -26,10 +26,11 @@ run_versor farm submit a.json b.json --shards 4 --max-running 2 --threads 1 --fa
 expect_status 0
 job=$(sed -nE 's/^submitted Slurm job ([0-9]+):.*/\1/p' "$WORK/.stdout")
 [[ -n "$job" ]] || fail "no job id in: $(cat "$WORK/.stdout")"
-# Shard 1 holds a.json frames 4-6; cancel it once its report says it rendered one.
+# Shard 1 holds a.json frames 4-6; cancel it once its first frame is on disk (the report is
+# rewritten at most once a second after a frame, so the frame files are what to watch).
 report=farm/spin/reports/${job}_1.json
 deadline=$((SECONDS + 60))
-until [[ -f "$report" ]] && grep -q '"status": "rendered"' "$report"; do
+until [[ -f out/a.0004.exr ]]; do
     ((SECONDS < deadline)) || fail "task ${job}_1 rendered nothing in 60 s: $(array_task_states "$job" | tr '\n' ' ')"
     sleep 0.1
 done
