@@ -1,3 +1,4 @@
 target_sources(unit_tests PRIVATE
+    ${CMAKE_CURRENT_LIST_DIR}/expect_error.h
     ${CMAKE_CURRENT_LIST_DIR}/error_test.cpp
 )

@@ -14,6 +14,7 @@
 #include "renderer/core/error.h"
 #include "renderer/geometry/shapes.h"
 #include "renderer/math/quaternion_interpolation.h"
+#include "tests/unit/core/expect_error.h"
 
 namespace versor {
 namespace {
@@ -49,14 +50,7 @@ void expectMatrixNear(const Mat4& a, const Mat4& b, double tolerance, const std:
             EXPECT_NEAR(a.m[row][col], b.m[row][col], tolerance) << what << ", entry [" << row << "][" << col << "]";
 }
 
-void expectErrorContaining(const auto& f, const std::string& text) {
-    try {
-        f();
-        FAIL() << "no error; expected one containing \"" << text << "\"";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-    }
-}
+using test::expectErrorContaining;
 
 // A turn about a tilted axis with translation and a growing, anisotropic scale; the steps are
 // 10 degrees apart (Embree's true slerp) except the last pair, 2 degrees apart (its nlerp).

@@ -13,19 +13,12 @@
 
 #include "renderer/core/error.h"
 #include "renderer/math/quaternion_interpolation.h"
+#include "tests/unit/core/expect_error.h"
 
 namespace versor {
 namespace {
 
-template <typename F>
-void expectErrorContaining(F&& f, const std::string& needle) {
-    try {
-        f();
-        ADD_FAILURE() << "no exception; expected one mentioning \"" << needle << "\"";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-}
+using test::expectErrorContaining;
 
 TrsTransform pose(const Vec3& position, const Vec3& axis, double degrees) {
     return {position, quaternionFromAxisAngleDegrees(axis, degrees), {1, 1, 1}};

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "renderer/core/error.h"
+#include "tests/unit/core/expect_error.h"
 
 namespace versor {
 namespace {
@@ -18,16 +19,7 @@ double angleBetween(const Vec3f& a, const Vec3& b) {
     return std::acos(std::clamp(dot(Vec3(a), b) / (length(Vec3(a)) * length(b)), -1.0, 1.0));
 }
 
-// Expects `f` to throw versor::Error whose message contains `needle`.
-template <typename F>
-void expectErrorContaining(F&& f, const std::string& needle) {
-    try {
-        f();
-        ADD_FAILURE() << "no exception; expected one mentioning \"" << needle << "\"";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-}
+using test::expectErrorContaining;
 
 Camera makeCamera(ThinLens lens = {}) {
     return Camera(Camera::lookAt({1, 2, 3}, {-2, 0.5, -1}, {0, 1, 0}), 40.0, 320, 200, lens);

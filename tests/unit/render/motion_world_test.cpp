@@ -11,19 +11,12 @@
 
 #include "renderer/core/error.h"
 #include "tests/unit/render/render_test_support.h"
+#include "tests/unit/core/expect_error.h"
 
 namespace versor {
 namespace {
 
-template <typename F>
-void expectErrorContaining(F&& f, const std::string& needle) {
-    try {
-        f();
-        ADD_FAILURE() << "no exception; expected one mentioning \"" << needle << "\"";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
-}
+using test::expectErrorContaining;
 
 TrsTransform at(const Vec3& t, const Vec3& s = {1, 1, 1}) { return {t, Quaternion::identity(), s}; }
 
