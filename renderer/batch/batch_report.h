@@ -1,7 +1,7 @@
 // The batch report: what one worker did with its shard, as JSON, so that a farm tool (issue 6:
 // merging shard reports, finding what is missing or failed) can read it without parsing logs.
-// It is rewritten atomically after every failure and at the end of every scene, and after
-// frames at most once a second (BatchOptions::reportInterval), so a run that is interrupted
+// It is rewritten atomically when the run starts and ends and after every failure, and after
+// frames and scenes done at most once a second (BatchOptions::reportInterval), so a run that is interrupted
 // still leaves a full report and one that is killed a valid report of what it did but for its
 // last second; a killed run's "state" stays "running", and the frames it was rendering or had
 // just finished read "pending" (the frames on disk, not the report, say what is complete).

@@ -82,9 +82,9 @@ struct Run {
 
     std::chrono::steady_clock::time_point lastSave{};
 
-    // Rewrites the report: at once after a failure and at the end of each scene and of the run;
-    // after a frame (rendered, skipped or left to another worker), only when the last rewrite is
-    // options.reportInterval old. Each rewrite syncs the file and its folder to disk, 10-15 ms
+    // Rewrites the report: at once when the run starts and ends and after a failure; after a
+    // frame (rendered, skipped or left to another worker) or a scene done, only when the last
+    // rewrite is options.reportInterval old. Each rewrite syncs the file and its folder to disk, 10-15 ms
     // here and a server round trip or more on a shared file system, so after every frame of
     // small frames it was a tenth of a farm task's time (benchmarks/farm_overhead.sh). What a
     // killed worker's report then misses (at most the interval's frames) costs nothing to
@@ -172,7 +172,7 @@ public:
                 return false;
             }
             m_scene.status = SceneRecordStatus::Done;
-            m_run.save();
+            m_run.save(false);  // as after a frame: the next scene or the run's end writes it
         } catch (const Error& e) {
             m_held.reset();
             fail(e.what(), m_current);

@@ -27,8 +27,9 @@ struct BatchOptions {
     ClaimSettings claims;
     /// Where the report is written (as frames finish and at the end); empty for none.
     std::string reportPath;
-    /// After a frame, the report is rewritten only if its last rewrite is this old (it always
-    /// is after a failure, a scene and the run); zero rewrites it after every frame.
+    /// After a frame or a scene done, the report is rewritten only if its last rewrite is this
+    /// old (it always is at the start and end of the run and after a failure); zero rewrites it
+    /// after every frame.
     std::chrono::milliseconds reportInterval{1000};
     /// Set from any thread (e.g. on Ctrl-C) to stop.
     const std::atomic<bool>* cancel = nullptr;

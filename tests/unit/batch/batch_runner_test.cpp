@@ -222,6 +222,36 @@ TEST(BatchRunner, CancelLeavesNoClaimAndMarksTheRestInterrupted) {
     EXPECT_EQ(nlohmann::json::parse(file)["state"], "interrupted");
 }
 
+// What the report on disk says while frame 3 of 3 renders, with `interval` between rewrites.
+std::vector<std::string> reportDuringLastFrame(BatchFixture& f, std::chrono::milliseconds interval) {
+    const BatchPlan plan = planBatch(f.jobs({f.write("a.json", animatedScene("a", 3))}), {});
+    BatchOptions options;
+    options.reportPath = f.dir.file("report.json");
+    options.reportInterval = interval;
+    std::vector<std::string> statuses;
+    BatchCallbacks callbacks;
+    callbacks.frameStarted = [&](const SceneRecord&, const FrameRecord&, std::size_t index, std::size_t) {
+        if (index != 2) return;
+        std::ifstream file(options.reportPath);
+        const nlohmann::json json = nlohmann::json::parse(file);
+        for (const nlohmann::json& frame : json["scenes"][0]["frames"])
+            statuses.push_back(frame["status"].get<std::string>());
+    };
+    const BatchReport report = runBatch(plan, options, callbacks);
+    std::ifstream file(options.reportPath);
+    EXPECT_EQ(nlohmann::json::parse(file)["totals"]["rendered"], 3) << "the final report is always written";
+    return statuses;
+}
+
+TEST(BatchRunner, TheReportIsRewrittenAfterFramesOnlyOncePerInterval) {
+    BatchFixture everyFrame;
+    EXPECT_EQ(reportDuringLastFrame(everyFrame, std::chrono::milliseconds(0)),
+              (std::vector<std::string>{"rendered", "rendered", "pending"}));
+    BatchFixture hourly;
+    EXPECT_EQ(reportDuringLastFrame(hourly, std::chrono::hours(1)),
+              (std::vector<std::string>{"pending", "pending", "pending"}));
+}
+
 TEST(BatchRunner, AnOutputFolderThatCannotBeCreatedIsFoundBeforeAnythingRuns) {
     BatchFixture f;
     std::ofstream(f.dir.path() / "blocker") << "a file where a folder should be";
