@@ -4,9 +4,12 @@
 # --max-running 2 --threads 1` on a private one-node Slurm cluster (tests/slurm/local_cluster.sh),
 # so that both use the machine's 2 cores. Prints both wall times and, per array task, its wall
 # time (from a wrapper around versor: process start to exit), the time its frames rendered (the
-# report's per-frame render seconds) and the rest: start-up, planning (every scene is loaded
-# once to plan), claims, EXR and report writes. The target: that rest under 5% of the job's
-# render time. See benchmarks/README.md.
+# report's per-frame render seconds) and the rest: start-up, reading the plan that `farm submit`
+# wrote (plan.json; the tasks no longer load every scene to plan), the scene load and world
+# build, each frame's animation update, claim, EXR write (two fsyncs) and the report rewrites
+# (at most once a second). The target: that rest under 5% of the job's render time. Figures and
+# the breakdown in benchmarks/README.md; other helpers' builds inflate the fsyncs, so run it at
+# low load (the load is printed) and more than once.
 set -euo pipefail
 
 usage() {
@@ -128,8 +131,16 @@ while read -r task start end; do
     total_rest=$(awk -v a="$total_rest" -v b="$rest" 'BEGIN { print a + b }')
     total_render=$(awk -v a="$total_render" -v b="$render" 'BEGIN { print a + b }')
 done < <(sort -n task_times)
-echo "per-task overhead (start-up, planning, claims, writes): $total_rest s over $total_render s of rendering:" \
+echo "per-task overhead (start-up, plan, world build, claims, writes): $total_rest s over $total_render s of rendering:" \
     "$(awk -v a="$total_rest" -v b="$total_render" 'BEGIN { printf "%.2f%%", 100 * a / b }') (target < 5%)"
+# What any batch pays beyond path tracing, farm or not (frame writes with their fsyncs, animation
+# updates, the world build): the local one-process batch's own rest. The farm's own share is
+# the tasks' rest less that.
+local_rest=$(awk -v w="$local_wall" -v r="$local_render" 'BEGIN { printf "%.2f", w - r }')
+echo "the local batch's own rest (start-up, world builds, updates, EXR and report writes): $local_rest s," \
+    "$(awk -v a="$local_rest" -v b="$local_render" 'BEGIN { printf "%.2f%%", 100 * a / b }') of its rendering;" \
+    "the farm's own share: $(awk -v t="$total_rest" -v l="$local_rest" -v r="$total_render" \
+        'BEGIN { printf "%.2f s, %.2f%%", t - l, 100 * (t - l) / r }') of the farm's rendering"
 echo "scheduling (farm wall minus the busiest slot's task walls): $(sort -n task_times | awk '
     { w[NR] = $3 - $2; s[NR] = $2; e[NR] = $3 } END {
       # Two slots: the job span less the mean busy time of a slot.
