@@ -47,6 +47,7 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
     bool rayIsDelta = true;  // the camera ray: no light-sampling strategy competes with it
     float rayBsdfPdf = 0.0f;
     Vec3f rayOrigin = cameraRay.origin;
+    Vec3f rayNormal;  // the receiver normal light sampling used at rayOrigin
 
     for (int depth = 0;; ++depth) {
         // This shading point's sampler slots, each request at its own fixed slot so that the
@@ -60,7 +61,8 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
             const Rgb background = m_lights.environmentRadiance(ray.direction);
             if (!isBlack(background)) {
                 const float weight =
-                    rayIsDelta ? 1.0f : powerHeuristic(rayBsdfPdf, m_lights.pdfEnvironment(ray.direction));
+                    rayIsDelta ? 1.0f
+                               : powerHeuristic(rayBsdfPdf, m_lights.pdfEnvironment(rayOrigin, rayNormal, ray.direction));
                 radiance += hadamard(throughput, background) * weight;
             }
             break;
@@ -82,7 +84,8 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
                     // strategy: BSDF sampling alone finds it, with weight 1.
                     const auto light = m_lights.findAreaLight(static_cast<std::uint32_t>(hit->instance), hit->primitive);
                     if (light)
-                        weight = powerHeuristic(rayBsdfPdf, m_lights.pdfAreaLight(*light, rayOrigin, hit->position));
+                        weight = powerHeuristic(rayBsdfPdf,
+                                                m_lights.pdfAreaLight(*light, rayOrigin, rayNormal, hit->position));
                 }
                 radiance += hadamard(throughput, emitter->radiance) * weight;
             }
@@ -104,13 +107,16 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
         const Frame frame = Frame::fromNormal(ns);
         const Vec3f woLocal = frame.toLocal(wo);
         const bool woAbove = dot(wo, ng) > 0.0f;
+        // Non-delta lobes only reflect (see `reflects` below): light sampling may skip every
+        // light below the horizon of the side wo is on.
+        const Vec3f lightSide = woAbove ? ng : -ng;
 
         // Next-event estimation: one light sample, unless the BSDF is purely specular.
         if (flags.hasNonDelta) {
             sampler.setDimension(slots + kLightChoiceSlot);
             const float uLightChoice = sampler.next1D();
             const Vec2f uLightPoint = sampler.next2D();
-            if (const auto sample = m_lights.sample(hit->position, uLightChoice, uLightPoint)) {
+            if (const auto sample = m_lights.sample(hit->position, lightSide, uLightChoice, uLightPoint)) {
                 const Vec3f wiLocal = frame.toLocal(sample->wi);
                 const Rgb f = bsdf.eval(woLocal, wiLocal);
                 // Light must arrive on the geometric side the BSDF reflects to; the shading
@@ -149,6 +155,7 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
         rayIsDelta = scattered->isDelta;
         rayBsdfPdf = scattered->pdf;
         rayOrigin = hit->position;
+        rayNormal = lightSide;
         ray = {offsetRayOrigin(hit->position, ng, wi), wi, ray.time};
 
         // Russian roulette: paths that carry little keep going with probability equal to their

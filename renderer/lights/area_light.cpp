@@ -1,7 +1,9 @@
-// AreaLight: validation and the power; sampling is in the header.
+// AreaLight: validation, the power and the choice of sampling; sampling is in the header.
 #include "renderer/lights/area_light.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -10,7 +12,7 @@
 
 namespace versor {
 
-AreaLight::AreaLight(const EmissiveTriangle& t) : m_triangle(t) {
+AreaLight::AreaLight(const EmissiveTriangle& t, float minSolidAngle) : m_triangle(t), m_minSolidAngle(minSolidAngle) {
     const auto where = [&] {
         return fmt::format("emissive triangle (instance {}, primitive {})", t.instanceId, t.primitiveId);
     };
@@ -28,6 +30,26 @@ AreaLight::AreaLight(const EmissiveTriangle& t) : m_triangle(t) {
         m_area = float(0.5 * twiceArea);
         m_inverseArea = float(2.0 / twiceArea);
     }
+    m_centroid = Vec3f((Vec3(t.p0) + Vec3(t.p1) + Vec3(t.p2)) / 3.0);
+    // Rounded up a little, so the float sphere still contains the float vertices.
+    const double r2 = std::max({lengthSquared(Vec3(t.p0) - Vec3(m_centroid)), lengthSquared(Vec3(t.p1) - Vec3(m_centroid)),
+                                lengthSquared(Vec3(t.p2) - Vec3(m_centroid))});
+    m_boundingRadiusSquared = float(r2 * (1.0 + 1e-5));
+}
+
+float AreaLight::solidAngleDensity(const Vec3f& referencePoint) const {
+    if (!(m_minSolidAngle < std::numeric_limits<float>::infinity())) return 0.0f;
+    // Two cheap upper bounds skip the exact solid angle wherever the triangle is certainly too
+    // small: Omega = integral of h / d^3 dA <= area / h^2 (h the distance to the plane, d >= h),
+    // and the bounding sphere's cone, 2 pi (1 - cos theta) <= 2 pi r^2 / d^2.
+    const Vec3f d = m_centroid - referencePoint;
+    const float h = dot(d, m_normal);
+    if (m_area < m_minSolidAngle * (h * h)) return 0.0f;
+    if (2.0f * std::numbers::pi_v<float> * m_boundingRadiusSquared < m_minSolidAngle * dot(d, d)) return 0.0f;
+    const EmissiveTriangle& t = m_triangle;
+    const double omega = sphericalTriangleSolidAngle(referencePoint, t.p0, t.p1, t.p2);
+    if (!(omega >= double(m_minSolidAngle) && omega <= double(kMaxSolidAngle))) return 0.0f;
+    return float(1.0 / omega);
 }
 
 double AreaLight::power() const {

@@ -1,7 +1,10 @@
-// A triangle area light: uniform sampling of its surface, converted to solid angle at the
-// receiver, and the matching density for a direction that hit it. Sampling and the density are
-// inline (they run at every shading point); the pdf of sample() and pdf() come from one
-// function, so the two MIS strategies see the same density for the same direction, to the bit.
+// A triangle area light: sampling a point on it as seen from a receiver, and the matching
+// density for a direction that hit it. Where the triangle subtends a solid angle large enough to
+// matter (and not so large that the construction gets inaccurate) directions are sampled
+// uniformly in that solid angle (SphericalTriangle); elsewhere points are sampled uniformly by
+// area and converted to solid angle. The choice depends on the receiver point alone, and the
+// pdf of sample() and pdf() come from the same functions, so the two MIS strategies see the
+// same density for the same direction, to the bit.
 #pragma once
 
 #include <cmath>
@@ -10,6 +13,7 @@
 
 #include "renderer/lights/emissive_triangle.h"
 #include "renderer/lights/light_sample.h"
+#include "renderer/lights/spherical_triangle.h"
 #include "renderer/math/vec2.h"
 #include "renderer/sampling/warp.h"
 
@@ -19,8 +23,18 @@ class AreaLight {
 public:
     /// Throws versor::Error (naming the instance and primitive ids) if a vertex is not finite
     /// or the radiance is not finite and non-negative. A zero-area triangle is accepted and has
-    /// zero power; the LightSampler leaves such lights out.
-    explicit AreaLight(const EmissiveTriangle& triangle);
+    /// zero power; the LightSampler leaves such lights out. Directions are sampled by solid
+    /// angle from receivers where the triangle subtends between minSolidAngle and
+    /// kMaxSolidAngle sr, by area elsewhere (minSolidAngle = +infinity: always by area).
+    explicit AreaLight(const EmissiveTriangle& triangle, float minSolidAngle = kDefaultMinSolidAngle);
+
+    /// Below this solid angle (sr) area sampling is as good (1/d^2 and the light's cosine
+    /// barely vary over the triangle) and the spherical construction loses precision; pbrt-v4's
+    /// MinSphericalSampleArea.
+    static constexpr float kDefaultMinSolidAngle = 3e-4f;
+    /// Above this (close to a hemisphere, 2 pi) the construction is numerically unreliable;
+    /// pbrt-v4's MaxSphericalSampleArea.
+    static constexpr float kMaxSolidAngle = 6.22f;
 
     /// The triangle as given (ids, vertices, radiance, sidedness).
     const EmissiveTriangle& triangle() const { return m_triangle; }
@@ -36,18 +50,26 @@ public:
     /// radiance on the emitting side(s), black on the back of a one-sided light.
     Rgb emitted(const Vec3f& w) const;
 
-    /// Samples a point uniformly on the triangle (u in [0, 1)^2) and returns it as a direction
-    /// from referencePoint with its solid-angle density area^-1 * d^2 / |cos theta_light|.
-    /// pdf excludes the light-selection probability and lightIndex is left 0. Returns nullopt
-    /// if the sample carries no light: the back of a one-sided light, a point seen exactly
-    /// edge-on or coinciding with the reference point.
+    /// Samples a point on the triangle (u in [0, 1)^2) and returns it as a direction from
+    /// referencePoint with its solid-angle density: 1 / Omega where solidAngleDensity() is
+    /// positive, else (uniform by area) area^-1 * d^2 / |cos theta_light|. pdf excludes the
+    /// light-selection probability and lightIndex is left 0. Returns nullopt if the sample
+    /// carries no light: the back of a one-sided light, a point seen exactly edge-on or
+    /// coinciding with the reference point.
     std::optional<LightSample> sample(const Vec3f& referencePoint, const Vec2f& u) const {
-        const Vec2f b = sampleUniformTriangle(u);
         const EmissiveTriangle& t = m_triangle;
-        const Vec3f p = t.p0 * b.x + t.p1 * b.y + t.p2 * (1.0f - b.x - b.y);
-        const Geometry g = geometry(referencePoint, p);
+        const float sphericalPdf = solidAngleDensity(referencePoint);
+        std::optional<Vec2f> b;
+        if (sphericalPdf > 0.0f)
+            b = sampleSphericalTriangle(referencePoint, t.p0, t.p1, t.p2, u);
+        else
+            b = sampleUniformTriangle(u);
+        if (!b) return std::nullopt;
+        const Vec3f p = t.p0 * b->x + t.p1 * b->y + t.p2 * (1.0f - b->x - b->y);
+        Geometry g = geometry(referencePoint, p);
         if (g.pdf == 0.0f) return std::nullopt;
         if (!t.twoSided && !(g.cosLight > 0.0f)) return std::nullopt;
+        if (sphericalPdf > 0.0f) g.pdf = sphericalPdf;
         LightSample s;
         s.radiance = t.radiance;
         s.wi = g.wi;
@@ -63,8 +85,19 @@ public:
     /// that point. It counts back-facing directions too (sample() generates them, then rejects
     /// them); 0 where the density would not be finite (edge-on, coincident points).
     float pdf(const Vec3f& referencePoint, const Vec3f& lightPoint) const {
-        return geometry(referencePoint, lightPoint).pdf;
+        const float pdfArea = geometry(referencePoint, lightPoint).pdf;
+        if (pdfArea == 0.0f) return 0.0f;  // sample() rejects these points in either mode
+        const float sphericalPdf = solidAngleDensity(referencePoint);
+        return sphericalPdf > 0.0f ? sphericalPdf : pdfArea;
     }
+
+    /// 1 / (solid angle the triangle subtends at referencePoint) if sample() samples by solid
+    /// angle from there, else 0 (it samples by area). Out of line: one set of bits for both
+    /// sample() and pdf().
+    float solidAngleDensity(const Vec3f& referencePoint) const;
+    /// Centre of the triangle's bounding sphere (the centroid) and that sphere's squared radius.
+    const Vec3f& centroid() const { return m_centroid; }
+    float boundingRadiusSquared() const { return m_boundingRadiusSquared; }
 
 private:
     struct Geometry {
@@ -92,6 +125,9 @@ private:
     Vec3f m_normal;
     float m_area = 0.0f;
     float m_inverseArea = 0.0f;
+    Vec3f m_centroid;
+    float m_boundingRadiusSquared = 0.0f;
+    float m_minSolidAngle = kDefaultMinSolidAngle;
 };
 
 }  // namespace versor

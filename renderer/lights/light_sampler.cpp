@@ -22,9 +22,25 @@ float checkedSceneRadius(float r) {
     return r > 0.0f ? r : 1.0f;
 }
 
+// True if every light is an area light and all lie in one plane facing one way (a rectangle
+// lamp): then power (area) is already nearly what local selection would give, and local
+// selection would only add its cost. The tolerance is loose on purpose; this only picks a
+// strategy, both are unbiased.
+bool isOneFlatEmitter(const std::vector<AreaLight>& lights, std::size_t lightCount) {
+    if (lights.empty() || lights.size() != lightCount) return false;
+    const Vec3f n = lights[0].normal();
+    const Vec3f p = lights[0].centroid();
+    const float scale = std::sqrt(lights[0].boundingRadiusSquared());
+    for (const AreaLight& l : lights) {
+        if (dot(l.normal(), n) < 0.9999f) return false;
+        if (std::abs(dot(l.centroid() - p, n)) > 1e-3f * scale) return false;
+    }
+    return true;
+}
+
 }  // namespace
 
-LightSampler::LightSampler(const LightSet& lights)
+LightSampler::LightSampler(const LightSet& lights, const LightSamplerSettings& settings)
     : m_pointLights(lights.pointLights),
       m_directionalLights(lights.directionalLights),
       m_environment(lights.environment),
@@ -32,7 +48,7 @@ LightSampler::LightSampler(const LightSet& lights)
     std::vector<double> powers;
     m_areaLights.reserve(lights.triangles.size());
     for (const EmissiveTriangle& t : lights.triangles) {
-        AreaLight light(t);  // validates
+        AreaLight light(t, settings.minSolidAngle);  // validates
         if (!(light.power() > 0.0)) continue;
         m_areaKeys.push_back({areaKey(t.instanceId, t.primitiveId), std::uint32_t(m_areaLights.size())});
         powers.push_back(light.power());
@@ -50,10 +66,53 @@ LightSampler::LightSampler(const LightSet& lights)
     if (m_environment) powers.push_back(m_environment->power(m_sceneRadius));
     m_lightCount = powers.size();
     if (!powers.empty()) m_selection.emplace(powers);  // throws for 2^32 or more lights
+    m_localSelection = m_lightCount > 1 && m_lightCount <= std::min(settings.maxLocalLights, kMaxLocalLights) &&
+                       !isOneFlatEmitter(m_areaLights, m_lightCount);
+    if (!m_localSelection) return;
+    m_bounds.reserve(m_lightCount);
+    for (const AreaLight& l : m_areaLights) m_bounds.push_back(LightBounds::area(l));
+    for (const PointLight& l : m_pointLights) m_bounds.push_back(LightBounds::point(l));
+    for (const DirectionalLight& l : m_directionalLights) m_bounds.push_back(LightBounds::directional(l));
+    if (m_environment) m_bounds.push_back(LightBounds::environment(*m_environment, m_sceneRadius));
 }
 
-float LightSampler::selectionProbability(std::size_t lightIndex) const {
-    return m_selection ? m_selection->probability(lightIndex) : 0.0f;
+float LightSampler::selectionProbability(std::size_t lightIndex, const Vec3f& referencePoint,
+                                         const Vec3f& normal) const {
+    if (lightIndex >= m_lightCount) return 0.0f;
+    return probability(lightIndex, referencePoint, normal);
+}
+
+float LightSampler::localWeights(const Vec3f& p, const Vec3f& n, float* weights) const {
+    float sum = 0.0f;
+    for (std::size_t i = 0; i < m_bounds.size(); ++i) {
+        weights[i] = m_bounds[i].importance(p, n);
+        sum += weights[i];
+    }
+    return sum;
+}
+
+std::optional<AliasTable::Sample> LightSampler::chooseLocally(const Vec3f& p, const Vec3f& n, float u) const {
+    float weights[kMaxLocalLights];
+    const float sum = localWeights(p, n, weights);
+    if (!(sum > 0.0f)) return std::nullopt;
+    // Inverse CDF over the few weights. Rounding in the running sum can only move the choice
+    // between neighbouring lights of positive weight; the last one catches u * sum at the top.
+    const float target = piecewise::clampUniform(u) * sum;
+    std::size_t chosen = m_bounds.size();
+    float running = 0.0f;
+    for (std::size_t i = 0; i < m_bounds.size(); ++i) {
+        if (!(weights[i] > 0.0f)) continue;
+        chosen = i;
+        running += weights[i];
+        if (target < running) break;
+    }
+    return AliasTable::Sample{chosen, weights[chosen] / sum};
+}
+
+float LightSampler::localProbability(std::size_t index, const Vec3f& p, const Vec3f& n) const {
+    float weights[kMaxLocalLights];
+    const float sum = localWeights(p, n, weights);
+    return sum > 0.0f ? weights[index] / sum : 0.0f;
 }
 
 std::optional<LightSample> LightSampler::sampleOtherLight(std::size_t index, const Vec3f& referencePoint,
@@ -80,18 +139,23 @@ const AreaLight& LightSampler::areaLight(std::uint32_t lightIndex) const {
     return m_areaLights[lightIndex];
 }
 
-float LightSampler::pdfAreaLight(std::uint32_t lightIndex, const Vec3f& referencePoint, const Vec3f& lightPoint) const {
+float LightSampler::pdfAreaLight(std::uint32_t lightIndex, const Vec3f& referencePoint, const Vec3f& normal,
+                                 const Vec3f& lightPoint) const {
     assert(lightIndex < m_areaLights.size());
-    return m_areaLights[lightIndex].pdf(referencePoint, lightPoint) * m_selection->probability(lightIndex);
+    const float selection = probability(lightIndex, referencePoint, normal);
+    if (selection == 0.0f) return 0.0f;
+    return m_areaLights[lightIndex].pdf(referencePoint, lightPoint) * selection;
 }
 
 Rgb LightSampler::environmentRadiance(const Vec3f& w) const {
     return m_environment ? m_environment->radiance(w) : Rgb{};
 }
 
-float LightSampler::pdfEnvironment(const Vec3f& w) const {
+float LightSampler::pdfEnvironment(const Vec3f& referencePoint, const Vec3f& normal, const Vec3f& w) const {
     if (!m_environment) return 0.0f;
-    return m_environment->pdf(w) * m_selection->probability(m_lightCount - 1);
+    const float selection = probability(m_lightCount - 1, referencePoint, normal);
+    if (selection == 0.0f) return 0.0f;
+    return m_environment->pdf(w) * selection;
 }
 
 }  // namespace versor

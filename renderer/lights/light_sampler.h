@@ -1,12 +1,15 @@
 // The scene's lights for one frame, and the light-selection strategy for next-event estimation:
-// sample() picks a light with probability proportional to its power and samples it; the pdf
-// functions give, for a direction found by BSDF sampling, the density sample() would have
-// produced it with, for multiple importance sampling. Built once per frame; every query is
-// const, allocation-free and safe to call from many threads.
+// sample() picks a light and samples it; the pdf functions give, for a direction found by BSDF
+// sampling, the density sample() would have produced it with, for multiple importance sampling.
+// With a few lights (the usual studio set-up) the pick is local: each light's probability is
+// its LightBounds importance at the shading point (distance, orientation, the receiver's
+// horizon) over the sum of all of them; with many it is by power alone, the same everywhere.
+// Built once per frame; every query is const, allocation-free and safe to call from many threads.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -15,6 +18,7 @@
 #include "renderer/lights/directional_light.h"
 #include "renderer/lights/emissive_triangle.h"
 #include "renderer/lights/environment_light.h"
+#include "renderer/lights/light_bounds.h"
 #include "renderer/lights/light_sample.h"
 #include "renderer/lights/point_light.h"
 #include "renderer/math/vec2.h"
@@ -38,30 +42,62 @@ struct LightSet {
     float sceneRadius = 0.0f;
 };
 
+/// How the LightSampler chooses lights and samples area lights.
+struct LightSamplerSettings {
+    /// Local (per shading point) selection for scenes with at most this many lights; above it,
+    /// by power (local selection costs O(lights) per sample and per MIS lookup). 0: by power.
+    std::size_t maxLocalLights = 16;
+    /// Area lights are sampled by solid angle from receivers where they subtend at least this
+    /// (sr; see AreaLight), by area elsewhere. Off (+infinity) by default: on the turntable
+    /// studio it lowers relative MSE by 28% at equal samples but saves only ~10% at equal
+    /// time, and on the Cornell box it costs more time (up to +55%) than it saves noise.
+    float minSolidAngle = std::numeric_limits<float>::infinity();
+};
+
 class LightSampler {
 public:
+    /// The most lights local selection handles (its weights live on the stack).
+    static constexpr std::size_t kMaxLocalLights = 64;
+
     /// Lights are numbered area lights first (in the order of the triangles that emit), then
     /// point lights, directional lights, and the environment last. Triangles with zero area or
     /// black radiance are not lights (they carry no power; findAreaLight() does not find them).
-    /// Selection is proportional to power() of each light (see each class; directional and
-    /// environment lights count the flux entering the scene's bounding sphere), uniform if all
-    /// powers are zero. Throws versor::Error for an invalid triangle, a triangle id pair given
-    /// twice, a negative or non-finite scene radius, or 2^32 or more lights.
-    explicit LightSampler(const LightSet& lights);
+    /// Selection is local (see LightBounds) if there are 2 to settings.maxLocalLights lights
+    /// (capped at kMaxLocalLights), unless they are the triangles of one flat emitter facing
+    /// one way (where power, i.e. area, is nearly as good and cheaper); otherwise it is
+    /// proportional to power() of each light
+    /// (see each class; directional and environment lights count the flux entering the scene's
+    /// bounding sphere), uniform if all powers are zero. Throws versor::Error for an invalid
+    /// triangle, a triangle id pair given twice, a negative or non-finite scene radius, or 2^32
+    /// or more lights.
+    explicit LightSampler(const LightSet& lights, const LightSamplerSettings& settings = {});
 
     /// Number of lights (the range of lightIndex).
     std::size_t lightCount() const { return m_lightCount; }
     /// Number of area lights; they have indices 0 .. areaLightCount() - 1.
     std::size_t areaLightCount() const { return m_areaLights.size(); }
-    /// The probability that sample() chooses light i (0 for i >= lightCount()).
-    float selectionProbability(std::size_t lightIndex) const;
+    /// True if selection depends on the shading point (few lights), false if by power.
+    bool selectsLocally() const { return m_localSelection; }
+    /// The probability that sample() chooses light i from referencePoint with receiver normal
+    /// `normal` (unit, or zero for none; see sample()); 0 for i >= lightCount().
+    float selectionProbability(std::size_t lightIndex, const Vec3f& referencePoint, const Vec3f& normal) const;
 
     /// Chooses a light with u1D and samples it with u2D (both in [0, 1)), as seen from
-    /// referencePoint. The pdf includes the selection probability. nullopt if there are no
+    /// referencePoint on a surface whose unit normal `normal` points to the side light is
+    /// gathered from (lights wholly behind it are never chosen), or a zero normal if no such
+    /// side is known. The pdf includes the selection probability. nullopt if there are no
     /// lights or the sample carries no light (back of a one-sided emitter, black texel, ...).
-    std::optional<LightSample> sample(const Vec3f& referencePoint, float u1D, const Vec2f& u2D) const {
-        if (!m_selection) return std::nullopt;
-        const AliasTable::Sample chosen = m_selection->sample(u1D);
+    std::optional<LightSample> sample(const Vec3f& referencePoint, const Vec3f& normal, float u1D,
+                                      const Vec2f& u2D) const {
+        if (m_lightCount == 0) return std::nullopt;
+        AliasTable::Sample chosen;
+        if (m_localSelection) {
+            const std::optional<AliasTable::Sample> local = chooseLocally(referencePoint, normal, u1D);
+            if (!local) return std::nullopt;  // no light can reach this point
+            chosen = *local;
+        } else {
+            chosen = m_selection->sample(u1D);
+        }
         // Area lights inline (the common case, at every shading point); the rest out of line.
         std::optional<LightSample> s = chosen.index < m_areaLights.size()
                                            ? m_areaLights[chosen.index].sample(referencePoint, u2D)
@@ -73,6 +109,10 @@ public:
         s->lightIndex = std::uint32_t(chosen.index);
         return s;
     }
+    /// sample() without a receiver normal.
+    std::optional<LightSample> sample(const Vec3f& referencePoint, float u1D, const Vec2f& u2D) const {
+        return sample(referencePoint, Vec3f{}, u1D, u2D);
+    }
 
     /// The light index of the triangle a ray hit, or nullopt if that triangle is not a light.
     /// O(log n) in the number of area lights.
@@ -80,23 +120,40 @@ public:
     /// Area light i (i < areaLightCount()), e.g. for its emitted() radiance at a hit.
     const AreaLight& areaLight(std::uint32_t lightIndex) const;
     /// Solid-angle density, selection included, with which sample() produces the direction from
-    /// referencePoint to lightPoint on area light i (i < areaLightCount()). Bit-identical to the
-    /// pdf of a sample() that returned that lightPoint.
-    float pdfAreaLight(std::uint32_t lightIndex, const Vec3f& referencePoint, const Vec3f& lightPoint) const;
+    /// referencePoint (receiver normal `normal`, as given to sample()) to lightPoint on area
+    /// light i (i < areaLightCount()). Bit-identical to the pdf of a sample() that returned
+    /// that lightPoint for the same point and normal.
+    float pdfAreaLight(std::uint32_t lightIndex, const Vec3f& referencePoint, const Vec3f& normal,
+                       const Vec3f& lightPoint) const;
+    /// pdfAreaLight() without a receiver normal.
+    float pdfAreaLight(std::uint32_t lightIndex, const Vec3f& referencePoint, const Vec3f& lightPoint) const {
+        return pdfAreaLight(lightIndex, referencePoint, Vec3f{}, lightPoint);
+    }
 
     /// The environment, or nullptr if there is none.
     const EnvironmentLight* environment() const { return m_environment ? &*m_environment : nullptr; }
     /// Radiance of an escaped ray travelling in world direction w (black without environment).
     Rgb environmentRadiance(const Vec3f& w) const;
-    /// Solid-angle density, selection included, with which sample() produces world direction
-    /// w from the environment (0 without environment). Bit-identical to sample()'s pdf for w.
-    float pdfEnvironment(const Vec3f& w) const;
+    /// Solid-angle density, selection included, with which sample() from referencePoint with
+    /// receiver normal `normal` produces world direction w from the environment (0 without
+    /// environment). Bit-identical to sample()'s pdf for w.
+    float pdfEnvironment(const Vec3f& referencePoint, const Vec3f& normal, const Vec3f& w) const;
 
 private:
     struct AreaKey {
         std::uint64_t key;  // instanceId << 32 | primitiveId
         std::uint32_t lightIndex;
     };
+
+    // Local selection: light i's weight is its importance at (p, n) and its probability that
+    // over their sum, computed by one out-of-line function for sample() and the pdfs alike.
+    // nullopt if every weight is zero.
+    std::optional<AliasTable::Sample> chooseLocally(const Vec3f& p, const Vec3f& n, float u) const;
+    float localProbability(std::size_t index, const Vec3f& p, const Vec3f& n) const;
+    float localWeights(const Vec3f& p, const Vec3f& n, float* weights) const;
+    float probability(std::size_t index, const Vec3f& p, const Vec3f& n) const {
+        return m_localSelection ? localProbability(index, p, n) : m_selection->probability(index);
+    }
 
     // A point, directional or environment light: index >= areaLightCount().
     std::optional<LightSample> sampleOtherLight(std::size_t index, const Vec3f& referencePoint,
@@ -107,7 +164,9 @@ private:
     std::vector<DirectionalLight> m_directionalLights;
     std::optional<EnvironmentLight> m_environment;
     std::vector<AreaKey> m_areaKeys;  // sorted by key
-    std::optional<AliasTable> m_selection;
+    std::optional<AliasTable> m_selection;  // by power, when not local
+    std::vector<LightBounds> m_bounds;      // per light, when local
+    bool m_localSelection = false;
     float m_sceneRadius = 1.0f;
     std::size_t m_lightCount = 0;
 };

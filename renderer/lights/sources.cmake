@@ -5,10 +5,12 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/alias_table.cpp ${CMAKE_CURRENT_LIST_DIR}/alias_table.h
     ${CMAKE_CURRENT_LIST_DIR}/light_sample.h
     ${CMAKE_CURRENT_LIST_DIR}/emissive_triangle.h
+    ${CMAKE_CURRENT_LIST_DIR}/spherical_triangle.cpp ${CMAKE_CURRENT_LIST_DIR}/spherical_triangle.h
     ${CMAKE_CURRENT_LIST_DIR}/area_light.cpp ${CMAKE_CURRENT_LIST_DIR}/area_light.h
     ${CMAKE_CURRENT_LIST_DIR}/point_light.cpp ${CMAKE_CURRENT_LIST_DIR}/point_light.h
     ${CMAKE_CURRENT_LIST_DIR}/directional_light.cpp ${CMAKE_CURRENT_LIST_DIR}/directional_light.h
     ${CMAKE_CURRENT_LIST_DIR}/environment_map.cpp ${CMAKE_CURRENT_LIST_DIR}/environment_map.h
     ${CMAKE_CURRENT_LIST_DIR}/environment_light.cpp ${CMAKE_CURRENT_LIST_DIR}/environment_light.h
+    ${CMAKE_CURRENT_LIST_DIR}/light_bounds.cpp ${CMAKE_CURRENT_LIST_DIR}/light_bounds.h
     ${CMAKE_CURRENT_LIST_DIR}/light_sampler.cpp ${CMAKE_CURRENT_LIST_DIR}/light_sampler.h
 )

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -18,12 +19,16 @@ using lights_test::UniformRng;
 constexpr float kHalfSize = 1.0f, kHeight = 0.5f;
 const Rgb kRadiance{3.0f, 2.0f, 1.0f};
 
-LightSampler squareSampler(bool twoSided) {
+LightSampler squareSampler(bool twoSided, const LightSamplerSettings& settings = {}) {
     LightSet set;
     set.triangles = lights_test::squareEmitter(kHalfSize, kHeight, kRadiance, twoSided);
     set.sceneRadius = 2.0f;
-    return LightSampler(set);
+    return LightSampler(set, settings);
 }
+
+// The strategies before per-point selection and solid-angle sampling: by power, by area.
+const LightSamplerSettings kByPowerAndArea{0, std::numeric_limits<float>::infinity()};
+const LightSamplerSettings kSolidAngle{16, AreaLight::kDefaultMinSolidAngle};
 
 // Irradiance / radiance at a point on the square's axis, distance kHeight from it, facing it.
 double analyticIrradianceOverRadiance() {
@@ -54,13 +59,16 @@ TEST(AreaLight, ReferenceFormulasAgree) {
 }
 
 TEST(AreaLight, IrradianceBelowSquareEmitterMatchesFormFactor) {
-    const Estimate e = estimateIrradiance(squareSampler(false), {0, 0, 0}, {0, 1, 0}, 1 << 20, 31);
     const double expected = double(kRadiance.x) * analyticIrradianceOverRadiance();
-    // Five standard errors: a correct sampler fails with probability ~6e-7. The standard error
-    // itself must be small (0.15%, so the tolerance is under 0.75%), or the test would not
-    // notice a bias of a percent.
-    EXPECT_LT(e.standardError(), 0.0015 * expected);
-    EXPECT_NEAR(e.mean(), expected, 5.0 * e.standardError());
+    std::uint32_t seed = 31;
+    for (const LightSamplerSettings& settings : {kByPowerAndArea, kSolidAngle}) {
+        const Estimate e = estimateIrradiance(squareSampler(false, settings), {0, 0, 0}, {0, 1, 0}, 1 << 20, seed++);
+        // Five standard errors: a correct sampler fails with probability ~6e-7. The standard
+        // error itself must be small (0.15%, so the tolerance is under 0.75%), or the test
+        // would not notice a bias of a percent.
+        EXPECT_LT(e.standardError(), 0.0015 * expected);
+        EXPECT_NEAR(e.mean(), expected, 5.0 * e.standardError());
+    }
 }
 
 TEST(AreaLight, OneSidedLightSendsNothingBackwards) {
@@ -85,13 +93,16 @@ TEST(AreaLight, TwoSidedLightLightsBothSides) {
         const Estimate e = estimateIrradiance(sampler, point, normal, 1 << 20, 33);
         EXPECT_LT(e.standardError(), 0.0015 * expected);
         EXPECT_NEAR(e.mean(), expected, 5.0 * e.standardError());
+        const Estimate solidAngle = estimateIrradiance(squareSampler(true, kSolidAngle), point, normal, 1 << 18, 34);
+        EXPECT_LT(solidAngle.standardError(), 0.0015 * expected);
+        EXPECT_NEAR(solidAngle.mean(), expected, 5.0 * solidAngle.standardError());
     }
     EXPECT_EQ(sampler.areaLight(0).emitted({0, 1, 0}), kRadiance);
     EXPECT_EQ(sampler.areaLight(0).emitted({0, -1, 0}), kRadiance);
 }
 
-TEST(AreaLight, SamplePdfEqualsPdfLookupForTheSameDirection) {
-    const LightSampler sampler = squareSampler(false);
+TEST(AreaLight, AreaSamplePdfEqualsPdfLookupForTheSameDirection) {
+    const LightSampler sampler = squareSampler(false, kByPowerAndArea);
     UniformRng rng(34);
     int checked = 0;
     for (int i = 0; i < 20000; ++i) {

@@ -132,21 +132,22 @@ TEST(EnvironmentLight, SamplePdfAndRadianceEqualTheLookupOfTheSampledDirection) 
     set.sceneRadius = 3.0f;
     const LightSampler sampler(set);
     const std::uint32_t environmentIndex = 1;
-    ASSERT_LT(sampler.selectionProbability(environmentIndex), 0.99f);
+    const Vec3f point{0.5f, 0.2f, -0.1f};
+    ASSERT_LT(sampler.selectionProbability(environmentIndex, point, {}), 0.99f);
     UniformRng rng(48);
     int environmentSamples = 0;
     for (int i = 0; i < 20000; ++i) {
         const float u1 = rng.next();
-        const std::optional<LightSample> s = sampler.sample({0.5f, 0.2f, -0.1f}, u1, rng.next2());
+        const std::optional<LightSample> s = sampler.sample(point, u1, rng.next2());
         ASSERT_TRUE(s);
         if (s->lightIndex != environmentIndex) continue;
         ++environmentSamples;
         ASSERT_FALSE(s->isDelta);
         ASSERT_TRUE(std::isinf(s->distance));
         ASSERT_NEAR(length(s->wi), 1.0f, 1e-6f);
-        ASSERT_EQ(sampler.pdfEnvironment(s->wi), s->pdf);
+        ASSERT_EQ(sampler.pdfEnvironment(point, {}, s->wi), s->pdf);
         ASSERT_EQ(sampler.environmentRadiance(s->wi), s->radiance);
-        ASSERT_EQ(sampler.environment()->pdf(s->wi) * sampler.selectionProbability(environmentIndex), s->pdf);
+        ASSERT_EQ(sampler.environment()->pdf(s->wi) * sampler.selectionProbability(environmentIndex, point, {}), s->pdf);
     }
     EXPECT_GT(environmentSamples, 1000);
 }

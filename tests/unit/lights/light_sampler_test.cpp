@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -18,6 +19,11 @@ using lights_test::Estimate;
 using lights_test::UniformRng;
 
 constexpr double kPiD = std::numbers::pi;
+
+// The strategies before per-point selection and solid-angle sampling: by power, by area.
+const LightSamplerSettings kByPowerAndArea{0, std::numeric_limits<float>::infinity()};
+// Both new strategies: local selection and solid-angle sampling.
+const LightSamplerSettings kLocalAndSolidAngle{16, AreaLight::kDefaultMinSolidAngle};
 
 // Six lights of every kind, all visible from the origin, with their expected powers.
 struct MixedLights {
@@ -45,9 +51,10 @@ MixedLights mixedLights() {
     return m;
 }
 
-TEST(LightSampler, SelectionIsProportionalToPower) {
+TEST(LightSampler, SelectionIsProportionalToPowerWhenNotLocal) {
     const MixedLights m = mixedLights();
-    const LightSampler sampler(m.set);
+    const LightSampler sampler(m.set, kByPowerAndArea);
+    ASSERT_FALSE(sampler.selectsLocally());
     ASSERT_EQ(sampler.lightCount(), 6u);
     ASSERT_EQ(sampler.areaLightCount(), 3u);
     double total = 0.0;
@@ -55,7 +62,9 @@ TEST(LightSampler, SelectionIsProportionalToPower) {
     std::vector<double> expected;
     for (std::size_t i = 0; i < 6; ++i) {
         expected.push_back(m.powers[i] / total);
-        EXPECT_NEAR(sampler.selectionProbability(i), expected[i], 1e-6 * expected[i]) << "light " << i;
+        // Whatever the point and normal.
+        EXPECT_NEAR(sampler.selectionProbability(i, {0, 0, 0}, {}), expected[i], 1e-6 * expected[i]) << "light " << i;
+        EXPECT_EQ(sampler.selectionProbability(i, {5, -3, 1}, {0, -1, 0}), sampler.selectionProbability(i, {0, 0, 0}, {}));
     }
     std::vector<std::uint64_t> counts(6);
     UniformRng rng(61);
@@ -74,6 +83,7 @@ TEST(LightSampler, SelectionIsProportionalToPower) {
 
 TEST(LightSampler, DeltaLightPdfIsTheSelectionProbability) {
     const LightSampler sampler(mixedLights().set);
+    ASSERT_TRUE(sampler.selectsLocally());
     UniformRng rng(62);
     int deltas = 0;
     for (int i = 0; i < 20000; ++i) {
@@ -82,22 +92,23 @@ TEST(LightSampler, DeltaLightPdfIsTheSelectionProbability) {
         ASSERT_TRUE(s);
         if (!s->isDelta) continue;
         ++deltas;
-        ASSERT_EQ(s->pdf, sampler.selectionProbability(s->lightIndex));
+        ASSERT_EQ(s->pdf, sampler.selectionProbability(s->lightIndex, {0, 0, 0}, {}));
     }
     EXPECT_GT(deltas, 1000);
 }
 
-TEST(LightSampler, MultipleImportanceSamplingWithBsdfSamplesIsUnbiased) {
-    // A one-sided square emitter above a receiver under a constant sky that it partly hides.
-    // Irradiance = L_e * pi F + L_sky * pi (1 - F). Light samples and cosine-weighted
-    // ("BSDF") samples are combined by the power heuristic, which is unbiased only if the pdf
-    // lookups for BSDF-found directions agree with the densities sample() uses.
+// A one-sided square emitter above a receiver under a constant sky that it partly hides.
+// Irradiance = L_e * pi F + L_sky * pi (1 - F). Light samples and cosine-weighted ("BSDF")
+// samples are combined by the power heuristic, which is unbiased only if the pdf lookups for
+// BSDF-found directions agree with the densities sample() uses. receiverNormal is what the
+// path tracer passes (the normal, or zero).
+void expectUnbiasedMis(const LightSamplerSettings& settings, const Vec3f& receiverNormal, std::uint32_t seed) {
     const float emitted = 5.0f, sky = 1.0f;
     LightSet set;
     set.triangles = lights_test::squareEmitter(1.0f, 0.5f, {emitted, emitted, emitted}, false);
     set.environment = EnvironmentLight(Rgb{sky, sky, sky});
     set.sceneRadius = 2.0f;
-    const LightSampler sampler(set);
+    const LightSampler sampler(set, settings);
     const double piF = kPiD * 4.0 * lights_test::cornerRectangleFormFactor(1.0, 1.0, 0.5);
     const double expected = emitted * piF + sky * (kPiD - piF);
 
@@ -119,12 +130,12 @@ TEST(LightSampler, MultipleImportanceSamplingWithBsdfSamplesIsUnbiased) {
     const auto powerHeuristic = [](double a, double b) { return a * a / (a * a + b * b); };
 
     Estimate e;
-    UniformRng rng(63);
+    UniformRng rng(seed);
     const Frame frame = Frame::fromNormal(normal);
     for (int i = 0; i < 200000; ++i) {
         double sum = 0.0;
         const float u1 = rng.next();
-        if (const std::optional<LightSample> s = sampler.sample({0, 0, 0}, u1, rng.next2())) {
+        if (const std::optional<LightSample> s = sampler.sample({0, 0, 0}, receiverNormal, u1, rng.next2())) {
             const float cosine = dot(s->wi, normal);
             double distance;
             const bool isSky = s->lightIndex == 2;
@@ -143,10 +154,10 @@ TEST(LightSampler, MultipleImportanceSamplingWithBsdfSamplesIsUnbiased) {
                 const std::optional<std::uint32_t> light = sampler.findAreaLight(7, std::uint32_t(k));
                 ASSERT_TRUE(light);
                 radiance = sampler.areaLight(*light).emitted(-w).x;
-                pdfLight = sampler.pdfAreaLight(*light, {0, 0, 0}, w * float(distance));
+                pdfLight = sampler.pdfAreaLight(*light, {0, 0, 0}, receiverNormal, w * float(distance));
             } else {
                 radiance = sampler.environmentRadiance(w).x;
-                pdfLight = sampler.pdfEnvironment(w);
+                pdfLight = sampler.pdfEnvironment({0, 0, 0}, receiverNormal, w);
             }
             sum += radiance * cosine / pdfBsdf * powerHeuristic(pdfBsdf, pdfLight);
         }
@@ -156,17 +167,32 @@ TEST(LightSampler, MultipleImportanceSamplingWithBsdfSamplesIsUnbiased) {
     EXPECT_NEAR(e.mean(), expected, 5.0 * e.standardError());
 }
 
-TEST(LightSampler, UniformSelectionWhenAllPowersAreZero) {
+TEST(LightSampler, MultipleImportanceSamplingWithBsdfSamplesIsUnbiased) {
+    expectUnbiasedMis(kByPowerAndArea, {}, 63);
+}
+
+TEST(LightSampler, MultipleImportanceSamplingIsUnbiasedWithLocalSelectionAndSolidAngleSampling) {
+    expectUnbiasedMis(kLocalAndSolidAngle, {}, 65);
+    expectUnbiasedMis(kLocalAndSolidAngle, {0, 1, 0}, 66);
+    expectUnbiasedMis(LightSamplerSettings{}, {0, 1, 0}, 67);
+}
+
+TEST(LightSampler, UniformSelectionByPowerWhenAllPowersAreZero) {
     LightSet set;
     for (int i = 0; i < 3; ++i) set.pointLights.push_back(PointLight({float(i), 1, 0}, {0, 0, 0}));
     set.environment = EnvironmentLight(Rgb{0, 0, 0});
-    const LightSampler sampler(set);
-    ASSERT_EQ(sampler.lightCount(), 4u);
-    for (std::size_t i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(sampler.selectionProbability(i), 0.25f);
+    const LightSampler byPower(set, kByPowerAndArea), local(set);
+    ASSERT_EQ(byPower.lightCount(), 4u);
+    for (std::size_t i = 0; i < 4; ++i) {
+        EXPECT_FLOAT_EQ(byPower.selectionProbability(i, {0, 0, 0}, {}), 0.25f);
+        EXPECT_EQ(local.selectionProbability(i, {0, 0, 0}, {}), 0.0f);  // no light can contribute
+    }
     UniformRng rng(64);
     for (int i = 0; i < 1000; ++i) {
         const float u1 = rng.next();
-        ASSERT_FALSE(sampler.sample({0, 0, 0}, u1, rng.next2()));  // black lights carry nothing
+        const Vec2f u2 = rng.next2();
+        ASSERT_FALSE(byPower.sample({0, 0, 0}, u1, u2));  // black lights carry nothing
+        ASSERT_FALSE(local.sample({0, 0, 0}, u1, u2));
     }
 }
 
@@ -176,9 +202,9 @@ TEST(LightSampler, EmptySceneSamplesNothing) {
     EXPECT_FALSE(sampler.sample({0, 0, 0}, 0.5f, {0.5f, 0.5f}));
     EXPECT_EQ(sampler.environment(), nullptr);
     EXPECT_EQ(sampler.environmentRadiance({0, 1, 0}), Rgb{});
-    EXPECT_EQ(sampler.pdfEnvironment({0, 1, 0}), 0.0f);
+    EXPECT_EQ(sampler.pdfEnvironment({0, 0, 0}, {}, {0, 1, 0}), 0.0f);
     EXPECT_FALSE(sampler.findAreaLight(0, 0));
-    EXPECT_EQ(sampler.selectionProbability(0), 0.0f);
+    EXPECT_EQ(sampler.selectionProbability(0, {0, 0, 0}, {}), 0.0f);
 }
 
 TEST(LightSampler, FindsAreaLightsByInstanceAndPrimitiveId) {

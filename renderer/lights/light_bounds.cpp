@@ -1,0 +1,109 @@
+// LightBounds: see the header.
+#include "renderer/lights/light_bounds.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace versor {
+namespace {
+
+// Where a light passes the exact tests it can contribute, however little: its cosine bounds
+// never go below this, so rounding cannot give it probability 0.
+constexpr float kMinCosineBound = 1e-3f;
+
+// cos(max(0, theta - thetaB)) from cos theta and thetaB's cosine and sine: an upper bound on
+// the cosine to any direction within thetaB of the one at angle theta.
+float cosineBound(float cosTheta, float cosBound, float sinBound) {
+    if (cosTheta >= cosBound) return 1.0f;
+    const float sinTheta = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
+    return std::max(kMinCosineBound, cosTheta * cosBound + sinTheta * sinBound);
+}
+
+// Keeps an estimate finite (and sums of a few of them too) for a receiver almost on the light.
+float capped(float importance) { return std::min(importance, 1e30f); }
+
+bool isZero(const Vec3f& v) { return v.x == 0.0f && v.y == 0.0f && v.z == 0.0f; }
+
+}  // namespace
+
+LightBounds LightBounds::area(const AreaLight& light) {
+    LightBounds b;
+    b.m_kind = Kind::Area;
+    const EmissiveTriangle& t = light.triangle();
+    b.m_twoSided = t.twoSided;
+    b.m_scale = luminance(t.radiance) * light.area();
+    b.m_radiusSquared = light.boundingRadiusSquared();
+    b.m_center = light.centroid();
+    b.m_direction = light.normal();
+    b.m_p0 = t.p0;
+    b.m_p1 = t.p1;
+    b.m_p2 = t.p2;
+    return b;
+}
+
+LightBounds LightBounds::point(const PointLight& light) {
+    LightBounds b;
+    b.m_kind = Kind::Point;
+    b.m_scale = luminance(light.intensity());
+    b.m_center = light.position();
+    return b;
+}
+
+LightBounds LightBounds::directional(const DirectionalLight& light) {
+    LightBounds b;
+    b.m_kind = Kind::Directional;
+    b.m_scale = luminance(light.irradiance());
+    b.m_direction = light.direction();
+    return b;
+}
+
+LightBounds LightBounds::environment(const EnvironmentLight& light, float sceneRadius) {
+    LightBounds b;
+    b.m_kind = Kind::Environment;
+    const double r = double(sceneRadius);
+    b.m_scale = float(light.power(r) / (4.0 * std::numbers::pi * r * r));
+    return b;
+}
+
+float LightBounds::importance(const Vec3f& p, const Vec3f& n) const {
+    const bool hasNormal = !isZero(n);
+    switch (m_kind) {
+    case Kind::Environment:
+        return m_scale;
+    case Kind::Directional: {
+        if (!hasNormal) return m_scale;
+        const float c = -dot(n, m_direction);
+        return c > 0.0f ? m_scale * c : 0.0f;
+    }
+    case Kind::Point: {
+        const Vec3f d = m_center - p;
+        const float d2 = dot(d, d);
+        if (!(d2 > 0.0f)) return 0.0f;
+        const float c = hasNormal ? dot(n, d) / std::sqrt(d2) : 1.0f;
+        return c > 0.0f ? capped(m_scale * c / d2) : 0.0f;
+    }
+    case Kind::Area:
+        break;
+    }
+    // Exact: a one-sided light shows its back to receivers behind or in its plane, and a
+    // triangle whose vertices are all on or below the horizon is entirely below it.
+    if (!m_twoSided && !(dot(p - m_p0, m_direction) > 0.0f)) return 0.0f;
+    if (hasNormal && !(dot(m_p0 - p, n) > 0.0f) && !(dot(m_p1 - p, n) > 0.0f) && !(dot(m_p2 - p, n) > 0.0f))
+        return 0.0f;
+    const Vec3f d = m_center - p;
+    const float d2 = dot(d, d);
+    // Inside the bounding sphere the cosines are bounded by 1 only and d by the radius.
+    if (!(d2 > m_radiusSquared)) return capped(m_scale / m_radiusSquared);
+    const float distance = std::sqrt(d2);
+    const Vec3f w = d * (1.0f / distance);
+    const float sin2 = m_radiusSquared / d2;
+    const float cosBound = std::sqrt(1.0f - sin2), sinBound = std::sqrt(sin2);
+    float cosEmitter = -dot(m_direction, w);
+    if (m_twoSided) cosEmitter = std::abs(cosEmitter);
+    const float emitter = cosineBound(cosEmitter, cosBound, sinBound);
+    const float receiver = hasNormal ? cosineBound(dot(n, w), cosBound, sinBound) : 1.0f;
+    return capped(m_scale * emitter * receiver / d2);
+}
+
+}  // namespace versor

@@ -1,0 +1,47 @@
+// What the light sampler knows about one light to choose among a few lights per shading point:
+// a conservative estimate of the irradiance the light can deliver to a receiver at a point with
+// a given normal (pbrt-v4's LightBounds::Importance for a single light: power times bounds on
+// the emitter's and the receiver's cosines over the light's bounding sphere, over d^2). It is
+// zero exactly where the light cannot contribute: a light entirely below the receiver's
+// horizon, a receiver behind a one-sided emitter; positive everywhere else, which keeps
+// selection by it unbiased.
+#pragma once
+
+#include "renderer/lights/area_light.h"
+#include "renderer/lights/directional_light.h"
+#include "renderer/lights/environment_light.h"
+#include "renderer/lights/point_light.h"
+#include "renderer/math/vec3.h"
+
+namespace versor {
+
+class LightBounds {
+public:
+    /// An area light: its bounding sphere, plane and vertices; scale luminance * area.
+    static LightBounds area(const AreaLight& light);
+    /// A point light: scale luminance(intensity), falling off as 1/d^2.
+    static LightBounds point(const PointLight& light);
+    /// A directional light: scale luminance(irradiance), times the receiver's cosine.
+    static LightBounds directional(const DirectionalLight& light);
+    /// The environment: its power over that of a sphere of the scene's radius, pi L for a
+    /// constant environment of radiance L (what it gives an unoccluded plane). sceneRadius > 0.
+    static LightBounds environment(const EnvironmentLight& light, float sceneRadius);
+
+    /// The estimate, in luminance irradiance units, at receiver point p with unit normal n (the
+    /// side light is gathered from), or the zero vector for a receiver without one (then only
+    /// the distance and the emitter's orientation count). Finite and >= 0.
+    float importance(const Vec3f& p, const Vec3f& n) const;
+
+private:
+    enum class Kind { Area, Point, Directional, Environment };
+
+    Kind m_kind = Kind::Area;
+    bool m_twoSided = false;
+    float m_scale = 0.0f;
+    float m_radiusSquared = 0.0f;
+    Vec3f m_center;         // area: centroid; point: position
+    Vec3f m_direction;      // area: unit normal; directional: unit direction of travel
+    Vec3f m_p0, m_p1, m_p2;  // area: the vertices, for the exact horizon test
+};
+
+}  // namespace versor
