@@ -1,26 +1,20 @@
 #include "renderer/farm/farm_job.h"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <fstream>
 
 #include "renderer/batch/batch_error.h"
 #include "renderer/farm/farm_error.h"
+#include "tests/unit/farm/farm_test_util.h"
 
 namespace versor {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "versor-farm-test.XXXXXX").string();
-        path = mkdtemp(pattern.data());
-    }
-    ~TempDir() { fs::remove_all(path); }
-};
+using farm_test::messageOf;
+using farm_test::TempDir;
 
 FarmJob exampleJob() {
     FarmJob job;
@@ -37,15 +31,6 @@ FarmJob exampleJob() {
     job.slurm.extraArguments = {"--mem=1G"};
     job.submissions = {{"41", "0-3", "submit", "2026-01-01T00:00:00Z"}, {"45", "1,3", "recover", "2026-01-01T01:00:00Z"}};
     return job;
-}
-
-std::string messageOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
 }
 
 TEST(FarmJob, WritesAndReadsBackEveryField) {

@@ -1,7 +1,6 @@
 #include "renderer/farm/task_attempt.h"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <fstream>
 
@@ -12,14 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "versor-farm-test.XXXXXX").string();
-        path = mkdtemp(pattern.data());
-    }
-    ~TempDir() { fs::remove_all(path); }
-};
+using farm_test::TempDir;
 
 TEST(ParseBatchReport, ReadsBackWhatTheBatchWrites) {
     const BatchPlan plan = farm_test::makePlan({3, 0, 2});
