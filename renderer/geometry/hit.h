@@ -31,8 +31,10 @@ struct Hit {
     /// transform keeps it on the outside of a closed mesh.
     Vec3f geometricNormal;
     /// Unit world shading normal: the interpolated vertex normals transformed by the inverse
-    /// transpose, or geometricNormal when the mesh has none (or they interpolate to zero). Flipped
-    /// if needed into geometricNormal's hemisphere, so dot(shadingNormal, geometricNormal) >= 0.
+    /// transpose, or geometricNormal when the mesh has none, when they interpolate to zero, or
+    /// when the triangle's three are equal and along its face within 1e-6 radians (a flat face:
+    /// TriangleRecord::shadesFlat). Flipped if needed into geometricNormal's hemisphere, so
+    /// dot(shadingNormal, geometricNormal) >= 0.
     Vec3f shadingNormal;
     /// Interpolated texture coordinates; (0, 0) when the mesh has none.
     Vec2f uv;

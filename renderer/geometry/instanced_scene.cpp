@@ -180,25 +180,33 @@ bool toUnit(const Vec3f& v, Vec3f& unit) {
     return true;
 }
 
-// m * v with m rounded to float: normals need no more (they are unit directions for shading and
-// offsets), and float spares the latency of double square roots and divisions at every hit.
-Vec3f transformNormal(const Mat3& m, const Vec3f& v) {
-    const auto row = [&](int r) {
-        return float(m.m[r][0]) * v.x + float(m.m[r][1]) * v.y + float(m.m[r][2]) * v.z;
-    };
-    return {row(0), row(1), row(2)};
+// m * v, m a normal matrix rounded to float (row-major): normals need no more (they are unit
+// directions for shading and offsets), and float spares the latency of double square roots and
+// divisions at every hit.
+Vec3f transformNormal(const std::array<float, 9>& m, const Vec3f& v) {
+    return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z,
+            m[6] * v.x + m[7] * v.y + m[8] * v.z};
+}
+
+std::array<float, 9> toFloat(const Mat3& m) {
+    std::array<float, 9> f{};
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) f[3 * row + col] = float(m.m[row][col]);
+    return f;
 }
 
 // The hit on `prototype` placed in the world by worldFromObject, whose linear part's inverse
-// transpose, normalFromObject, turns normals. It reads the mesh directly (the same arithmetic
-// as Prototype::surfaceAt, without building its record) and only interpolates the attributes
-// the mesh has. The position is computed in double from the float vertices (the products of
-// floats are exact there), so it keeps the few-ulp accuracy offsetRayOrigin relies on even far
-// from the origin.
-Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const Mat3& normalFromObject,
+// transpose (rounded to float), normalFromObject, turns normals. It reads the mesh directly (the
+// same arithmetic as Prototype::surfaceAt, without building its record) and only interpolates
+// the attributes the mesh has; the face normal and material slot come precomputed from the
+// prototype's TriangleRecord, and a flat-shaded face's shading normal is its geometric one.
+// The position is computed in double from the float vertices (the products of floats are exact
+// there), so it keeps the few-ulp accuracy offsetRayOrigin relies on even far from the origin.
+Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std::array<float, 9>& normalFromObject,
              const HitPlacement& h) {
     const TriangleMesh& mesh = prototype.mesh();
     const Triangle& tri = mesh.triangles[h.primitive];
+    const TriangleRecord& record = prototype.triangleRecord(h.primitive);
     const Vec3 p0(mesh.positions[tri[0]]), p1(mesh.positions[tri[1]]), p2(mesh.positions[tri[2]]);
     const double b1 = h.b1, b2 = h.b2, b0 = 1.0 - b1 - b2;
     const Vec3 p = p0 * b0 + p1 * b1 + p2 * b2;
@@ -212,19 +220,17 @@ Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const Mat3
     hit.instance = h.instance;
     hit.prototype = h.prototype;
     hit.primitive = h.primitive;
-    hit.materialSlot = mesh.materialSlot(h.primitive);
+    hit.materialSlot = record.materialSlot;
     if (!mesh.uvs.empty()) {
         const Vec2f &t0 = mesh.uvs[tri[0]], &t1 = mesh.uvs[tri[1]], &t2 = mesh.uvs[tri[2]];
         hit.uv = {float(b0 * t0.x + b1 * t1.x + b2 * t2.x), float(b0 * t0.y + b1 * t1.y + b2 * t2.y)};
     }
 
-    // The face normal's cross product in double (exact products of the float edges, so a thin
-    // triangle keeps its direction), rounded once; the rest in float. Embree never reports a
-    // hit on a zero-area triangle; guard against NaN all the same.
-    const Vec3f ng = transformNormal(normalFromObject, Vec3f(cross(p1 - p0, p2 - p0)));
-    if (!toUnit(ng, hit.geometricNormal)) hit.geometricNormal = -normalize(h.direction);
+    // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
+    if (!toUnit(transformNormal(normalFromObject, record.faceNormal), hit.geometricNormal))
+        hit.geometricNormal = -normalize(h.direction);
     const float f0 = float(b0), f1 = h.b1, f2 = h.b2;
-    if (mesh.normals.empty() ||
+    if (record.shadesFlat ||
         !toUnit(transformNormal(normalFromObject, mesh.normals[tri[0]] * f0 + mesh.normals[tri[1]] * f1 +
                                                       mesh.normals[tri[2]] * f2),
                 hit.shadingNormal))
@@ -315,7 +321,7 @@ void InstancedScene::setInstanceMotion(InstanceId id, std::span<const TrsTransfo
     m_device->check(fmt::format("setting the motion of instance \"{}\": rtcSetGeometryTransformQuaternion",
                                 inst.name));
     inst.worldFromObject = toMatrix(checked.front());
-    inst.normalFromObject = transpose(inverse(inst.worldFromObject.linear()));
+    inst.normalFromObject = toFloat(transpose(inverse(inst.worldFromObject.linear())));
     inst.motion = std::move(checked);
     inst.dirty = true;
     m_committed = false;
@@ -337,7 +343,7 @@ void InstancedScene::applyTransform(Instance& inst, const Mat4& worldFromObject)
     const std::array<float, 16> xfm = toEmbreeColumnMajor(worldFromObject);
     rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, xfm.data());
     inst.worldFromObject = worldFromObject;
-    inst.normalFromObject = transpose(inverse(worldFromObject.linear()));
+    inst.normalFromObject = toFloat(transpose(inverse(worldFromObject.linear())));
 }
 
 void InstancedScene::commit() {
@@ -423,7 +429,7 @@ Hit InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, fl
     HitPlacement placement{id, inst.prototype, primitive, b1, b2, t, direction};
     if (inst.motion.empty()) return placeHit(prototype, inst.worldFromObject, inst.normalFromObject, placement);
     const Mat4 worldFromObject = embreeTransformAt(inst, time);
-    return placeHit(prototype, worldFromObject, transpose(inverse(worldFromObject.linear())), placement);
+    return placeHit(prototype, worldFromObject, toFloat(transpose(inverse(worldFromObject.linear()))), placement);
 }
 
 const TriangleMesh& InstancedScene::prototypeMesh(PrototypeId prototype) const {

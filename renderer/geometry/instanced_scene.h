@@ -14,6 +14,7 @@
 // transform.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <memory>
@@ -155,8 +156,9 @@ private:
         PrototypeId prototype{};
         std::string name;
         Mat4 worldFromObject;
-        // Inverse transpose of worldFromObject's linear part: transforms normals.
-        Mat3 normalFromObject;
+        // Inverse transpose of worldFromObject's linear part, rounded to float, row-major:
+        // transforms normals (placeHit uses float for them).
+        std::array<float, 9> normalFromObject{};
         // The time steps of a moving instance; empty for a static one.
         std::vector<TrsTransform> motion;
         // Moved since the last commit().

@@ -10,6 +10,9 @@ static_assert(sizeof(Vec3f) == 3 * sizeof(float), "Embree reads positions as pac
 static_assert(sizeof(Triangle) == 3 * sizeof(std::uint32_t),
               "Embree reads triangles as packed RTC_FORMAT_UINT3");
 
+// sin^2 of the angle below which three equal vertex normals count as the face's own direction.
+constexpr double kFlatSineSquared = 1e-12;
+
 template <typename T>
 T interpolate(const T& a, const T& b, const T& c, double b1, double b2) {
     return a * (1.0 - b1 - b2) + b * b1 + c * b2;
@@ -20,6 +23,7 @@ T interpolate(const T& a, const T& b, const T& c, double b1, double b2) {
 Prototype::Prototype(Device& device, TriangleMesh mesh) : m_mesh(std::move(mesh)) {
     validate(m_mesh);
     m_bounds = versor::bounds(m_mesh);
+    makeRecords();
     // Embree reads every vertex with a 16-byte load, i.e. 4 bytes past the last Vec3f: keep that
     // much spare capacity (reading capacity, not size, so the mesh itself is unchanged).
     m_mesh.positions.reserve(m_mesh.positions.size() + 1);
@@ -53,6 +57,28 @@ void Prototype::build(Device& device, const std::string& what) {
     device.check(what + ": setting up the triangle geometry");
     rtcCommitScene(m_scene);
     device.check(what + ": rtcCommitScene");
+}
+
+void Prototype::makeRecords() {
+    m_records.resize(m_mesh.triangles.size());
+    for (std::size_t i = 0; i < m_records.size(); ++i) {
+        const Triangle& tri = m_mesh.triangles[i];
+        const Vec3 p0(m_mesh.positions[tri[0]]), p1(m_mesh.positions[tri[1]]), p2(m_mesh.positions[tri[2]]);
+        const Vec3 face = cross(p1 - p0, p2 - p0);
+        TriangleRecord& r = m_records[i];
+        r.faceNormal = Vec3f(face);
+        r.materialSlot = m_mesh.materialSlot(i);
+        if (m_mesh.normals.empty()) {
+            r.shadesFlat = true;
+            continue;
+        }
+        const Vec3f &n0 = m_mesh.normals[tri[0]], &n1 = m_mesh.normals[tri[1]], &n2 = m_mesh.normals[tri[2]];
+        if (!(n0 == n1 && n1 == n2)) continue;
+        const Vec3 n(n0);
+        const double nn = dot(n, n), ff = dot(face, face);
+        // Zero normals interpolate to zero, which a hit replaces by the geometric normal too.
+        r.shadesFlat = nn == 0.0 || (ff > 0.0 && lengthSquared(cross(n, face)) < kFlatSineSquared * nn * ff);
+    }
 }
 
 Prototype::~Prototype() {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "renderer/geometry/bounds3f.h"
 #include "renderer/geometry/device.h"
@@ -28,6 +29,21 @@ struct SurfacePoint {
     Vec2f uv;
     /// The triangle's material slot.
     std::uint32_t materialSlot = 0;
+};
+
+/// What hit reconstruction needs of one triangle besides its vertices, worked out once per
+/// prototype so that no hit recomputes it.
+struct TriangleRecord {
+    /// (p1 - p0) x (p2 - p0) in double (exact products of the float edges, so a thin triangle
+    /// keeps its direction), rounded once to float: the object-space face normal, not normalized.
+    Vec3f faceNormal;
+    /// The triangle's material slot.
+    std::uint32_t materialSlot = 0;
+    /// True when the shading normal is the geometric one: the mesh has no normals, its three
+    /// vertex normals are zero, or they are bitwise equal and parallel (or opposite) to
+    /// faceNormal within 1e-6 radians (a flat-shaded face), so that interpolating them would
+    /// only reproduce the face's direction, rounded differently.
+    bool shadesFlat = false;
 };
 
 /// An immutable mesh with its committed Embree scene. Not copyable or movable (Embree holds
@@ -56,11 +72,16 @@ public:
     /// (u, v): position = (1 - b1 - b2) p0 + b1 p1 + b2 p2.
     SurfacePoint surfaceAt(std::uint32_t primitive, float b1, float b2) const;
 
+    /// The precomputed facts of triangle `primitive` (in range).
+    const TriangleRecord& triangleRecord(std::uint32_t primitive) const { return m_records[primitive]; }
+
 private:
     void build(Device& device, const std::string& what);
+    void makeRecords();
 
     TriangleMesh m_mesh;
     Bounds3f m_bounds;
+    std::vector<TriangleRecord> m_records;
     RTCScene m_scene = nullptr;
 };
 

@@ -288,6 +288,38 @@ TEST(InstancedScene, ShadingNormalIsFlippedIntoTheGeometricHemisphere) {
     EXPECT_NEAR(hit->shadingNormal.z, expected.z, 1e-6f);
 }
 
+TEST(InstancedScene, FlatShadedFaceShadesWithItsGeometricNormal) {
+    // Equal vertex normals along the face (a box's or a rectangle's): the shading normal is the
+    // geometric one, bit for bit, under a non-uniform scale and a rotation too.
+    Device device;
+    InstancedScene scene(device);
+    TriangleMesh tri;
+    tri.name = "flat";
+    tri.positions = {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}};
+    tri.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    tri.triangles = {{0, 1, 2}};
+    const PrototypeId flat = scene.addPrototype(tri);
+    tri.name = "tilted";
+    tri.normals = {{0.2f, 0, 1}, {0.2f, 0, 1}, {0.2f, 0, 1}};
+    const PrototypeId tilted = scene.addPrototype(tri);
+    const Mat3 linear = rotationZ(0.3) * Mat3{{{{1, 0.4, 0}, {0, 2, 0}, {0, 0, 0.5}}}};
+    scene.addInstance(flat, Mat4::affine(linear, {0, 0, 0}), "flat");
+    scene.addInstance(tilted, Mat4::affine(linear, {0, 0, -2}), "tilted");
+    scene.commit();
+    const auto hit = scene.intersect({{0.05f, 0.1f, 3}, kDown}, 0, 10);
+    ASSERT_TRUE(hit);
+    EXPECT_EQ(hit->instance, InstanceId{0});
+    EXPECT_EQ(hit->shadingNormal, hit->geometricNormal);
+    EXPECT_NEAR(hit->geometricNormal.z, 1.0f, 0.2f);
+    // Tilted normals are still interpolated and transformed.
+    const auto below = scene.intersect({{0.05f, 0.1f, -1}, kDown}, 0, 10);
+    ASSERT_TRUE(below);
+    EXPECT_EQ(below->instance, InstanceId{1});
+    const Vec3 expected = normalize(transpose(inverse(linear)) * Vec3(0.2, 0, 1));
+    EXPECT_NEAR(length(Vec3(below->shadingNormal) - expected), 0.0, 1e-6);
+    EXPECT_GT(length(below->shadingNormal - below->geometricNormal), 0.1f);
+}
+
 TEST(InstancedScene, HitReportsTheMaterialSlot) {
     Device device;
     InstancedScene scene(device);
