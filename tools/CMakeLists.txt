@@ -9,6 +9,7 @@ add_executable(versor
 )
 target_include_directories(versor PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(versor PRIVATE versor_renderer CLI11::CLI11)
+include(${CMAKE_CURRENT_SOURCE_DIR}/override_options.cmake)
 
 # Each job subcommand lists its own sources (tools/<name>.cmake), so they can grow apart.
 foreach(command turntable batch compare farm)

@@ -96,19 +96,13 @@ SceneOverrides withoutThreadsOverride(SceneOverrides overrides) {
 }
 
 SceneOverrides commandLineOverrides(const BatchCommand& command) {
-    SceneOverrides overrides;
     try {
+        SceneOverrides overrides = command.overrides.sceneOverrides();
         if (command.frames) setOverride(overrides, "--frames", *command.frames);
-        if (command.resolution) setOverride(overrides, "--resolution", *command.resolution);
+        return overrides;
     } catch (const Error& e) {
         throw BatchInputError(e.what());
     }
-    overrides.samplesPerPixel = command.samplesPerPixel;
-    overrides.threads = command.threads;
-    overrides.seed = command.seed;
-    overrides.maxDepth = command.maxDepth;
-    overrides.output = command.output;
-    return overrides;
 }
 
 // The batch this run renders: planned here (every scene loaded once), or read from --plan
@@ -125,8 +119,8 @@ BatchPlan obtainPlan(const BatchCommand& command) {
     BatchPlan plan = readPlanFile(*command.planFile);
     if (hasJobs) checkPlanMatchesJobs(plan, collectJobs(command), overrides, *command.planFile);
     // The thread count is this machine's choice: it changes no pixel and is not in the fingerprint.
-    if (command.threads)
-        for (PlannedJob& job : plan.jobs) job.job.overrides.threads = command.threads;
+    if (command.overrides.threads)
+        for (PlannedJob& job : plan.jobs) job.job.overrides.threads = command.overrides.threads;
     return plan;
 }
 
@@ -170,14 +164,8 @@ CLI::App* BatchCommand::attach(CLI::App& app) {
         ->check(CLI::Range(0.05, 86400.0));
     sub->add_flag("--dry-run", dryRun, "Print the frames this shard would render, and render nothing");
     sub->add_option("--frames", frames, "Frames of every animated scene whose job does not say, e.g. 1-240x2");
-    sub->add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, kMaxSamplesPerPixel));
-    sub->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT, e.g. 1280x720");
-    sub->add_option("--threads", threads, "Worker threads (0 = all); the image does not depend on it")
-        ->check(CLI::Range(0, kMaxThreadsOverride));
-    sub->add_option("--seed", seed, "Seed of every random number");
-    sub->add_option("--max-depth", maxDepth, "Bounces after the first hit (0 = direct light only)")
-        ->check(CLI::Range(0, kMaxDepthOverride));
-    sub->add_option("-o,--output", output, "Output path or pattern for every job that does not say (one scene only)");
+    overrides.attach(*sub, "Worker threads (0 = all); the image does not depend on it",
+                     "Output path or pattern for every job that does not say (one scene only)");
     sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings, errors and the summary");
     return sub;
 }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "tools/override_options.h"
+
 namespace versor::tools {
 
 struct BatchCommand {
@@ -24,12 +26,8 @@ struct BatchCommand {
     double claimTimeoutSeconds = 120;
     bool dryRun = false;
     std::optional<std::string> frames;
-    std::optional<int> samplesPerPixel;
-    std::optional<std::string> resolution;
-    std::optional<int> threads;
-    std::optional<std::uint64_t> seed;
-    std::optional<int> maxDepth;
-    std::optional<std::string> output;
+    /// --spp, --resolution, --threads, --seed, --max-depth, -o.
+    OverrideOptions overrides;
     bool quiet = false;
 
     /// Adds the subcommand and its options to `app`.

@@ -44,12 +44,7 @@ FarmBatchArguments batchArguments(const FarmCommand& c, const fs::path& workdir)
         if (value) batch.overrides.emplace_back(option, fmt::format("{}", *value));
     };
     add("--frames", c.frames);
-    add("--spp", c.samplesPerPixel);
-    add("--resolution", c.resolution);
-    add("--threads", c.threads);
-    add("--seed", c.seed);
-    add("--max-depth", c.maxDepth);
-    add("-o", c.output);
+    for (auto& pair : c.overrides.arguments()) batch.overrides.push_back(std::move(pair));
     batch.claimTimeoutSeconds = c.claimTimeoutSeconds;
     return batch;
 }
@@ -335,12 +330,7 @@ CLI::App* FarmCommand::attach(CLI::App& app) {
                           "One more sbatch option for the script, e.g. --sbatch-arg=--mem=4G (repeatable)");
     submitApp->add_flag("--dry-run", dryRun, "Print the job script and the sbatch command; write and submit nothing");
     submitApp->add_option("--frames", frames, "Frames of every animated scene whose job does not say, e.g. 1-240x2");
-    submitApp->add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, kMaxSamplesPerPixel));
-    submitApp->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT");
-    submitApp->add_option("--threads", threads, "Worker threads per task (0 = all)")->check(CLI::Range(0, kMaxThreadsOverride));
-    submitApp->add_option("--seed", seed, "Seed of every random number");
-    submitApp->add_option("--max-depth", maxDepth, "Bounces after the first hit")->check(CLI::Range(0, kMaxDepthOverride));
-    submitApp->add_option("-o,--output", output, "Output path or pattern (one scene only)");
+    overrides.attach(*submitApp, "Worker threads per task (0 = all)", "Output path or pattern (one scene only)");
     submitApp->add_option("--claim-timeout", claimTimeoutSeconds, "versor batch --claim-timeout, seconds")
         ->check(CLI::Range(0.05, 86400.0));
 

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "tools/override_options.h"
+
 namespace versor::tools {
 
 struct FarmCommand {
@@ -17,12 +19,8 @@ struct FarmCommand {
     std::vector<std::string> scenes;
     std::optional<std::string> jobFile;
     std::optional<std::string> frames;
-    std::optional<int> samplesPerPixel;
-    std::optional<std::string> resolution;
-    std::optional<int> threads;
-    std::optional<std::uint64_t> seed;
-    std::optional<int> maxDepth;
-    std::optional<std::string> output;
+    /// --spp, --resolution, --threads, --seed, --max-depth, -o.
+    OverrideOptions overrides;
     std::optional<double> claimTimeoutSeconds;
     // submit: the job.
     std::size_t shards = 0;

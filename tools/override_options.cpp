@@ -1,0 +1,42 @@
+#include "tools/override_options.h"
+
+#include <fmt/format.h>
+
+namespace versor::tools {
+
+void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp) {
+    command.add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, kMaxSamplesPerPixel));
+    command.add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT, e.g. 1280x720");
+    command.add_option("--threads", threads, threadsHelp)->check(CLI::Range(0, kMaxThreadsOverride));
+    command.add_option("--seed", seed, "Seed of every random number");
+    command.add_option("--max-depth", maxDepth, "Bounces after the first hit (0 = direct light only)")
+        ->check(CLI::Range(0, kMaxDepthOverride));
+    command.add_option("-o,--output", output, outputHelp);
+}
+
+SceneOverrides OverrideOptions::sceneOverrides() const {
+    SceneOverrides overrides;
+    overrides.samplesPerPixel = samplesPerPixel;
+    if (resolution) overrides.resolution = parseResolution(*resolution);
+    overrides.threads = threads;
+    overrides.seed = seed;
+    overrides.maxDepth = maxDepth;
+    overrides.output = output;
+    return overrides;
+}
+
+std::vector<std::pair<std::string, std::string>> OverrideOptions::arguments() const {
+    std::vector<std::pair<std::string, std::string>> result;
+    const auto add = [&](const char* option, const auto& value) {
+        if (value) result.emplace_back(option, fmt::format("{}", *value));
+    };
+    add("--spp", samplesPerPixel);
+    add("--resolution", resolution);
+    add("--threads", threads);
+    add("--seed", seed);
+    add("--max-depth", maxDepth);
+    add("-o", output);
+    return result;
+}
+
+}  // namespace versor::tools

@@ -1,0 +1,37 @@
+// The command-line options that override a scene's settings (--spp, --resolution, --threads,
+// --seed, --max-depth, -o), declared once for `versor batch` and `versor farm submit`, so that
+// their names, limits and help agree and the farm passes them on to the batch it writes into
+// its script exactly as given. `versor render` has the same options and is to use this too;
+// it still declares its own because tools/turntable_command.cpp sets RenderCommand::threads.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "renderer/scene/scene_overrides.h"
+
+namespace versor::tools {
+
+struct OverrideOptions {
+    std::optional<int> samplesPerPixel;
+    std::optional<std::string> resolution;
+    std::optional<int> threads;
+    std::optional<std::uint64_t> seed;
+    std::optional<int> maxDepth;
+    std::optional<std::string> output;
+
+    /// Adds the six options to `command`, with `threadsHelp` and `outputHelp` as the help of
+    /// --threads and -o/--output (which mean a little different things per subcommand).
+    void attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp);
+    /// The overrides the options given set. Throws versor::Error for a bad --resolution.
+    SceneOverrides sceneOverrides() const;
+    /// The options given as (option, value) pairs for `versor batch`, in a fixed order:
+    /// --spp, --resolution, --threads, --seed, --max-depth, -o.
+    std::vector<std::pair<std::string, std::string>> arguments() const;
+};
+
+}  // namespace versor::tools
