@@ -1,8 +1,7 @@
 // The command-line options that override a scene's settings (--spp, --resolution, --threads,
-// --seed, --max-depth, -o), declared once for `versor batch` and `versor farm submit`, so that
-// their names, limits and help agree and the farm passes them on to the batch it writes into
-// its script exactly as given. `versor render` has the same options and is to use this too;
-// it still declares its own because tools/turntable_command.cpp sets RenderCommand::threads.
+// --seed, --max-depth, -o), declared once for `versor render`, `versor batch` and `versor farm
+// submit`, so that their names, limits and help agree and the farm passes them on to the batch
+// it writes into its script exactly as given.
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -59,32 +59,14 @@ struct Totals {
 
 }  // namespace
 
-SceneOverrides RenderCommand::sceneOverrides() const {
-    SceneOverrides overrides;
-    overrides.samplesPerPixel = samplesPerPixel;
-    if (resolution) overrides.resolution = parseResolution(*resolution);
-    overrides.threads = threads;
-    overrides.seed = seed;
-    overrides.maxDepth = maxDepth;
-    overrides.output = output;
-    return overrides;
-}
-
 CLI::App* RenderCommand::attach(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("render", "Render a scene file's frames to OpenEXR");
     sub->add_option("scene", scenePath, "The scene file (JSON; see scenes/README.md)")->required();
     selection.attach(*sub);
     sub->add_flag("--resume", resume, "Skip frames whose file is complete and was rendered with these same settings");
-    sub->add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, kMaxSamplesPerPixel));
-    sub->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT, e.g. 1280x720");
-    sub->add_option("--threads", threads, "Worker threads (0 = all); the image does not depend on it")
-        ->check(CLI::Range(0, kMaxThreadsOverride));
-    sub->add_option("--seed", seed, "Seed of every random number");
-    sub->add_option("--max-depth", maxDepth, "Bounces after the first hit (0 = direct light only)")
-        ->check(CLI::Range(0, kMaxDepthOverride));
-    sub->add_option("-o,--output", output,
-                    "Output EXR path (relative to the current folder); for an animation a pattern such as "
-                    "renders/shot.####.exr, one digit per #");
+    overrides.attach(*sub, "Worker threads (0 = all); the image does not depend on it",
+                     "Output EXR path (relative to the current folder); for an animation a pattern such as "
+                     "renders/shot.####.exr, one digit per #");
     sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings and errors");
     return sub;
 }
@@ -92,11 +74,11 @@ CLI::App* RenderCommand::attach(CLI::App& app) {
 int RenderCommand::run() const {
     const auto start = std::chrono::steady_clock::now();
     Scene scene = loadScene(scenePath);
-    sceneOverrides().applyTo(scene);
+    overrides.sceneOverrides().applyTo(scene);
     SequenceOptions options;
     options.frames = selection.resolve(scene);
     options.resume = resume;
-    options.outputOrigin = output ? "--output" : scenePath + ": /output/path";
+    options.outputOrigin = overrides.output ? "--output" : scenePath + ": /output/path";
     const std::vector<std::int32_t> frames = selectedFrames(scene, options);
     const bool animated = scene.animation.animated;
     const int threads = resolveThreadCount(scene.render.threads);

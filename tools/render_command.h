@@ -3,12 +3,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <cstdint>
-#include <optional>
 #include <string>
 
-#include "renderer/scene/scene_overrides.h"
 #include "tools/frame_selection.h"
+#include "tools/override_options.h"
 
 namespace versor::tools {
 
@@ -16,17 +14,10 @@ struct RenderCommand {
     std::string scenePath;
     FrameSelection selection;
     bool resume = false;
-    std::optional<int> samplesPerPixel;
-    std::optional<std::string> resolution;
-    std::optional<int> threads;
-    std::optional<std::uint64_t> seed;
-    std::optional<int> maxDepth;
-    std::optional<std::string> output;
+    /// --spp, --resolution, --threads, --seed, --max-depth, -o.
+    OverrideOptions overrides;
     bool quiet = false;
 
-    /// The scene settings the options above replace. Throws versor::Error for a bad
-    /// --resolution.
-    SceneOverrides sceneOverrides() const;
     /// Adds the subcommand and its options to `app`.
     CLI::App* attach(CLI::App& app);
     /// Runs it; returns the process exit code. Throws versor::Error for the caller to report.

@@ -265,7 +265,7 @@ int runTurntable(const TurntableCommand& command) {
     }
     RenderCommand render;
     render.scenePath = written.scenePath.string();
-    render.threads = command.threads;
+    render.overrides.threads = command.threads;
     render.quiet = command.quiet;
     if (const int status = render.run(); status != 0) return status;
     if (interrupted()) return 130;
