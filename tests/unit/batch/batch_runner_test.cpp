@@ -14,34 +14,15 @@
 #include "renderer/core/error.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/scene/scene_loader.h"
-#include "tests/unit/image/temp_dir.h"
+#include "tests/unit/batch/batch_test_support.h"
 
 namespace versor {
 namespace {
 
 namespace fs = std::filesystem;
+using test::animatedScene;
 
-// A tiny animated scene with `frames` frames writing to out/<name>.####.exr beside it.
-std::string animatedScene(const std::string& name, int frames) {
-    return fmt::format(R"({{
-  "animation": {{"first_frame": 1, "last_frame": {}}},
-  "camera": {{"position": [0, 1, 4], "look_at": [0, 0.5, 0]}},
-  "film": {{"resolution": [8, 8], "spp": 1}},
-  "output": {{"path": "out/{}.####.exr"}},
-  "materials": {{"white": {{"type": "diffuse"}}}},
-  "objects": [{{"shape": "box", "material": "white", "spin": {{"turns": 1}}}}],
-  "environment": {{"color": [1, 1, 1]}}
-}})",
-                       frames, name);
-}
-
-struct BatchFixture {
-    test::TempDir dir;
-
-    std::string write(const std::string& name, const std::string& text) {
-        std::ofstream(dir.path() / name) << text;
-        return dir.file(name);
-    }
+struct BatchFixture : test::SceneFolder {
     std::vector<BatchJob> jobs(const std::vector<std::string>& paths) {
         std::vector<BatchJob> list;
         for (const std::string& path : paths) list.push_back({path, "command line", {}});

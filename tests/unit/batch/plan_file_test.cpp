@@ -14,33 +14,15 @@
 #include "renderer/batch/batch_error.h"
 #include "renderer/batch/batch_runner.h"
 #include "renderer/core/error.h"
-#include "tests/unit/image/temp_dir.h"
+#include "tests/unit/batch/batch_test_support.h"
 
 namespace versor {
 namespace {
 
 namespace fs = std::filesystem;
+using test::animatedScene;
 
-std::string animatedScene(const std::string& name, int frames) {
-    return fmt::format(R"({{
-  "animation": {{"first_frame": 1, "last_frame": {}}},
-  "camera": {{"position": [0, 1, 4], "look_at": [0, 0.5, 0]}},
-  "film": {{"resolution": [8, 8], "spp": 1}},
-  "output": {{"path": "out/{}.####.exr"}},
-  "materials": {{"white": {{"type": "diffuse"}}}},
-  "objects": [{{"shape": "box", "material": "white", "spin": {{"turns": 1}}}}],
-  "environment": {{"color": [1, 1, 1]}}
-}})",
-                       frames, name);
-}
-
-struct PlanFixture {
-    test::TempDir dir;
-
-    std::string write(const std::string& name, const std::string& text) {
-        std::ofstream(dir.path() / name) << text;
-        return dir.file(name);
-    }
+struct PlanFixture : test::SceneFolder {
     // a.json (4 frames, its own --frames and --seed), a scene that fails to load, b.json (3).
     std::vector<BatchJob> jobs() {
         std::vector<BatchJob> list = {{write("a.json", animatedScene("a", 5)), "jobs.txt:1", {}},

@@ -7,6 +7,7 @@
 #include "renderer/batch/batch_error.h"
 #include "renderer/farm/farm_error.h"
 #include "tests/unit/farm/farm_test_util.h"
+#include "tests/unit/image/temp_dir.h"
 
 namespace versor {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using farm_test::messageOf;
-using farm_test::TempDir;
+using test::TempDir;
 
 FarmJob exampleJob() {
     FarmJob job;
@@ -36,8 +37,8 @@ FarmJob exampleJob() {
 TEST(FarmJob, WritesAndReadsBackEveryField) {
     TempDir dir;
     const FarmJob job = exampleJob();
-    writeFarmJob(dir.path, job);
-    EXPECT_EQ(readFarmJob(dir.path), job);
+    writeFarmJob(dir.path(), job);
+    EXPECT_EQ(readFarmJob(dir.path()), job);
 }
 
 TEST(FarmJob, BatchArgumentsComeBackAsTheCommandLine) {
@@ -57,27 +58,27 @@ TEST(FarmJob, BadOverrideIsABatchInputError) {
 
 TEST(ReadFarmJob, NamesAFolderThatIsNotAFarmFolder) {
     TempDir dir;
-    EXPECT_NE(messageOf([&] { readFarmJob(dir.path / "nope"); }).find("not a farm folder: no such folder"),
+    EXPECT_NE(messageOf([&] { readFarmJob(dir.path() / "nope"); }).find("not a farm folder: no such folder"),
               std::string::npos);
-    EXPECT_NE(messageOf([&] { readFarmJob(dir.path); }).find("holds no job.json"), std::string::npos);
-    std::ofstream(dir.path / "file") << "x";
-    EXPECT_THROW(readFarmJob(dir.path / "file"), FarmInputError);
+    EXPECT_NE(messageOf([&] { readFarmJob(dir.path()); }).find("holds no job.json"), std::string::npos);
+    std::ofstream(dir.path() / "file") << "x";
+    EXPECT_THROW(readFarmJob(dir.path() / "file"), FarmInputError);
 }
 
 TEST(ReadFarmJob, NamesTheFileAndFieldOfACorruptRecord) {
     TempDir dir;
-    std::ofstream(dir.path / "job.json") << "{\"format\": \"versor-farm-job\", \"version\": 1,";
-    const std::string truncated = messageOf([&] { readFarmJob(dir.path); });
-    EXPECT_NE(truncated.find((dir.path / "job.json").string() + ": not valid JSON"), std::string::npos) << truncated;
+    std::ofstream(dir.path() / "job.json") << "{\"format\": \"versor-farm-job\", \"version\": 1,";
+    const std::string truncated = messageOf([&] { readFarmJob(dir.path()); });
+    EXPECT_NE(truncated.find((dir.path() / "job.json").string() + ": not valid JSON"), std::string::npos) << truncated;
 
     nlohmann::ordered_json json = exampleJob().toJson();
     json["shards"] = "four";
-    std::ofstream(dir.path / "job.json", std::ios::trunc) << json.dump();
-    const std::string wrongType = messageOf([&] { readFarmJob(dir.path); });
+    std::ofstream(dir.path() / "job.json", std::ios::trunc) << json.dump();
+    const std::string wrongType = messageOf([&] { readFarmJob(dir.path()); });
     EXPECT_NE(wrongType.find("shards: expected a whole number, found \"four\""), std::string::npos) << wrongType;
 
-    std::ofstream(dir.path / "job.json", std::ios::trunc) << "{\"format\": \"versor-batch-report\"}";
-    EXPECT_NE(messageOf([&] { readFarmJob(dir.path); }).find("expected a versor farm job"), std::string::npos);
+    std::ofstream(dir.path() / "job.json", std::ios::trunc) << "{\"format\": \"versor-batch-report\"}";
+    EXPECT_NE(messageOf([&] { readFarmJob(dir.path()); }).find("expected a versor farm job"), std::string::npos);
 }
 
 }  // namespace

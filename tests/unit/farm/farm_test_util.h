@@ -1,14 +1,10 @@
-// Shared by the farm's unit tests: a fresh temporary folder, the message of an error, and a
+// Shared by the farm's unit tests: the message of an error, and a
 // batch plan and task attempts made by hand, without scene files, so that the farm's state and
 // merge can be checked on any layout of units and reports.
 #pragma once
 
-#include <stdlib.h>
-
 #include <cstddef>
-#include <filesystem>
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,22 +14,6 @@
 #include "renderer/farm/task_attempt.h"
 
 namespace versor::farm_test {
-
-/// A fresh folder under the system's temporary folder, removed with everything in it.
-struct TempDir {
-    std::filesystem::path path;
-    TempDir() {
-        std::string pattern = (std::filesystem::temp_directory_path() / "versor-farm-test.XXXXXX").string();
-        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + pattern);
-        path = pattern;
-    }
-    ~TempDir() {
-        std::error_code error;
-        std::filesystem::remove_all(path, error);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-};
 
 /// What the versor::Error that `f` throws says; "(no error)" when it throws none.
 inline std::string messageOf(const std::function<void()>& f) {

@@ -5,13 +5,14 @@
 #include <fstream>
 
 #include "tests/unit/farm/farm_test_util.h"
+#include "tests/unit/image/temp_dir.h"
 
 namespace versor {
 namespace {
 
 namespace fs = std::filesystem;
 
-using farm_test::TempDir;
+using test::TempDir;
 
 TEST(ParseBatchReport, ReadsBackWhatTheBatchWrites) {
     const BatchPlan plan = farm_test::makePlan({3, 0, 2});
@@ -29,35 +30,35 @@ TEST(ReadTaskAttempts, OrdersByStartTimeAndSkipsTemporaries) {
     TempDir dir;
     const BatchPlan plan = farm_test::makePlan({4});
     farm_test::makeAttempt(plan, {1, 2}, "50_1", FrameRecordStatus::Rendered, "finished", "2026-01-02T00:00:00Z")
-        .report.write((dir.path / "50_1.json").string());
+        .report.write((dir.path() / "50_1.json").string());
     farm_test::makeAttempt(plan, {1, 2}, "41_1", FrameRecordStatus::Interrupted, "interrupted", "2026-01-01T00:00:00Z")
-        .report.write((dir.path / "41_1.json").string());
-    std::ofstream(dir.path / ".41_1.json.123-0.tmp") << "{";
-    std::ofstream(dir.path / "notes.txt") << "not a report";
-    const std::vector<TaskAttempt> attempts = readTaskAttempts(dir.path);
+        .report.write((dir.path() / "41_1.json").string());
+    std::ofstream(dir.path() / ".41_1.json.123-0.tmp") << "{";
+    std::ofstream(dir.path() / "notes.txt") << "not a report";
+    const std::vector<TaskAttempt> attempts = readTaskAttempts(dir.path());
     ASSERT_EQ(attempts.size(), 2u);
     EXPECT_EQ(attempts[0].name, "41_1");
     EXPECT_EQ(attempts[1].name, "50_1");
     EXPECT_EQ(attempts[1].report.shard, (ShardSpec{1, 2}));
-    EXPECT_TRUE(readTaskAttempts(dir.path / "missing").empty());
+    EXPECT_TRUE(readTaskAttempts(dir.path() / "missing").empty());
 }
 
 TEST(ReadTaskAttempts, NamesTheFileOfACorruptReport) {
     TempDir dir;
-    std::ofstream(dir.path / "41_0.json") << "{\"format\": \"versor-batch-report\", \"ver";
+    std::ofstream(dir.path() / "41_0.json") << "{\"format\": \"versor-batch-report\", \"ver";
     try {
-        readTaskAttempts(dir.path);
+        readTaskAttempts(dir.path());
         FAIL() << "expected a ReportFormatError";
     } catch (const ReportFormatError& e) {
-        EXPECT_NE(std::string(e.what()).find((dir.path / "41_0.json").string() + ": not valid JSON"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find((dir.path() / "41_0.json").string() + ": not valid JSON"), std::string::npos)
             << e.what();
     }
     const BatchPlan plan = farm_test::makePlan({2});
     nlohmann::ordered_json json = farm_test::makeAttempt(plan, {0, 1}, "x", FrameRecordStatus::Rendered).report.toJson();
     json["scenes"][0]["frames"][1]["status"] = "done-ish";
-    std::ofstream(dir.path / "41_0.json", std::ios::trunc) << json.dump();
+    std::ofstream(dir.path() / "41_0.json", std::ios::trunc) << json.dump();
     try {
-        readTaskAttempts(dir.path);
+        readTaskAttempts(dir.path());
         FAIL() << "expected a ReportFormatError";
     } catch (const ReportFormatError& e) {
         EXPECT_NE(std::string(e.what()).find("41_0.json: scenes[0].frames[1].status: expected a status"),

@@ -3,36 +3,14 @@
 // unbiased (a mismatch between sample() and the pdf lookups shows up as a biased mean).
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include "tests/unit/render/render_test_support.h"
 
 namespace versor {
 namespace {
 
+using test::expectCoveredPixelsNear;
 using test::renderImage;
 using test::sceneFromJson;
-
-// The mean of each colour channel over all pixels, within `sigmas` standard errors of `expected`
-// (the standard error from the variance layer: pixels are independent).
-void expectMeanNear(const Image& image, const Rgb& expected, double sigmas = 5.0) {
-    const char* names[3] = {"R", "G", "B"};
-    const char* variances[3] = {"variance.R", "variance.G", "variance.B"};
-    const int n = image.width() * image.height();
-    for (int c = 0; c < 3; ++c) {
-        const int value = image.channelIndex(names[c]), variance = image.channelIndex(variances[c]);
-        double sum = 0, varianceSum = 0;
-        for (int y = 0; y < image.height(); ++y) {
-            for (int x = 0; x < image.width(); ++x) {
-                sum += image.at(x, y, value);
-                varianceSum += image.at(x, y, variance);
-            }
-        }
-        const double mean = sum / n, standardError = std::sqrt(varianceSum) / n;
-        EXPECT_GT(standardError, 0.0);
-        EXPECT_NEAR(mean, expected[c], sigmas * standardError + 1e-6) << "channel " << names[c];
-    }
-}
 
 // A diffuse unit sphere inside a box whose 12 triangles all emit L on both sides, seen from
 // close by so that it fills the frame. The sphere sees emitters in every direction and the
@@ -60,7 +38,8 @@ TEST(PathTracerAreaLights, SphereInsideAnEmissiveBoxReflectsAlbedoTimesRadiance)
     for (int depth : {0, 3}) {
         SCOPED_TRACE(depth);
         const Image image = renderImage(sceneFromJson(sphereInEmissiveBox(depth)));
-        expectMeanNear(image, {1.0f, 0.8f, 1.0f});
+        // The emissive box surrounds the camera: every pixel sees geometry.
+        EXPECT_EQ(expectCoveredPixelsNear(image, {1.0f, 0.8f, 1.0f}), image.width() * image.height());
     }
 }
 

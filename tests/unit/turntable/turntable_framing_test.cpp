@@ -28,7 +28,7 @@ struct Case {
 };
 
 // Loads the turntable of a box of `c.size` (2 x 1 x 0.5 times it) centred at `c.centre`.
-Scene loadTurntable(const test::TurntableTempDir& dir, const Case& c, TurntableScene& built) {
+Scene loadTurntable(const test::TempDir& dir, const Case& c, TurntableScene& built) {
     const Vec3 half = 0.5 * c.size * Vec3{2, 1, 0.5};
     test::writeText(dir.file("box.obj"), test::boxObj(c.centre - half, c.centre + half));
     TurntableSpec spec;
@@ -46,7 +46,7 @@ Scene loadTurntable(const test::TurntableTempDir& dir, const Case& c, TurntableS
 void expectFramed(const Case& c) {
     SCOPED_TRACE(fmt::format("size {}, centre ({}, {}, {}), axis ({}, {}, {}), {}x{}, elevation {}", c.size, c.centre.x,
                              c.centre.y, c.centre.z, c.axis.x, c.axis.y, c.axis.z, c.width, c.height, c.elevation));
-    test::TurntableTempDir dir;
+    test::TempDir dir;
     TurntableScene built;
     const Scene scene = loadTurntable(dir, c, built);
     ASSERT_EQ(scene.objects.size(), 5u);
@@ -89,7 +89,7 @@ TEST(TurntableFraming, BoxCornersStayInFrameForEveryAxisAndElevation) {
 TEST(TurntableFraming, ModelFarFromItsOriginTurnsInPlaceAboutItsCentre) {
     const Case offset{1.0, {30, 5, -20}, {0, 1, 0}, 320, 240, 20};
     expectFramed(offset);  // corners in frame at every angle, and the frame filled
-    test::TurntableTempDir dir;
+    test::TempDir dir;
     TurntableScene built;
     const Scene scene = loadTurntable(dir, offset, built);
     EXPECT_EQ(built.framing.modelPivot, offset.centre);

@@ -1,14 +1,11 @@
-// Shared by the turntable tests: a fresh temporary folder, OBJ boxes of any size and place, and
-// the projection of world points through a loaded scene's camera.
+// Shared by the turntable tests: OBJ boxes of any size and place, the projection of world points
+// through a loaded scene's camera, and (from tests/unit/image/temp_dir.h) a temporary folder.
 #pragma once
-
-#include <stdlib.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
@@ -16,30 +13,9 @@
 #include "renderer/math/mat4.h"
 #include "renderer/math/vec3.h"
 #include "renderer/scene/scene.h"
+#include "tests/unit/image/temp_dir.h"
 
 namespace versor::test {
-
-/// A fresh temporary folder, removed with its contents at the end.
-class TurntableTempDir {
-public:
-    TurntableTempDir() {
-        std::string pattern = (std::filesystem::temp_directory_path() / "versor-turntable-test-XXXXXX").string();
-        if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + pattern);
-        m_path = pattern;
-    }
-    ~TurntableTempDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(m_path, ec);
-    }
-    TurntableTempDir(const TurntableTempDir&) = delete;
-    TurntableTempDir& operator=(const TurntableTempDir&) = delete;
-
-    const std::filesystem::path& path() const { return m_path; }
-    std::string file(const std::string& name) const { return (m_path / name).string(); }
-
-private:
-    std::filesystem::path m_path;
-};
 
 /// Writes `text` to `path`.
 inline void writeText(const std::string& path, const std::string& text) {
