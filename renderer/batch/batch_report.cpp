@@ -112,6 +112,18 @@ void BatchReport::write(const std::string& path) const {
     file.commit();
 }
 
+SceneRecord sceneRecordAt(const BatchPlan& plan, std::size_t unit) {
+    const std::size_t index = plan.units[unit].job;
+    const BatchJob& job = plan.jobs[index].job;
+    SceneRecord scene;
+    scene.job = index;
+    scene.path = job.scenePath;
+    scene.origin = job.origin;
+    scene.overrides = job.overrides.toString();
+    scene.units = {unit, unit};
+    return scene;
+}
+
 BatchReport makeBatchReport(const BatchPlan& plan, ShardSpec shard) {
     BatchReport report;
     report.fingerprint = plan.fingerprint;
@@ -125,16 +137,7 @@ BatchReport makeBatchReport(const BatchPlan& plan, ShardSpec shard) {
     report.started = utcTimestamp();
     for (std::size_t u = report.units.begin; u < report.units.end; ++u) {
         const BatchUnit& unit = plan.units[u];
-        if (report.scenes.empty() || report.scenes.back().job != unit.job) {
-            const PlannedJob& job = plan.jobs[unit.job];
-            SceneRecord scene;
-            scene.job = unit.job;
-            scene.path = job.job.scenePath;
-            scene.origin = job.job.origin;
-            scene.overrides = job.job.overrides.toString();
-            scene.units = {u, u};
-            report.scenes.push_back(std::move(scene));
-        }
+        if (report.scenes.empty() || report.scenes.back().job != unit.job) report.scenes.push_back(sceneRecordAt(plan, u));
         SceneRecord& scene = report.scenes.back();
         scene.units.end = u + 1;
         const PlannedJob& job = plan.jobs[unit.job];

@@ -107,6 +107,10 @@ struct BatchReport {
     void write(const std::string& path) const;
 };
 
+/// The record of the scene of `plan`'s unit `unit`, as the first of its units: job, path, origin
+/// and overrides from the plan, units [unit, unit), pending, no frames yet.
+SceneRecord sceneRecordAt(const BatchPlan& plan, std::size_t unit);
+
 /// The report of `shard` of `plan` before anything ran: every scene of the shard pending with
 /// every one of its frames, each output path filled in. Host, pid and start time are this
 /// process's, now.

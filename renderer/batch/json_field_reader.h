@@ -1,6 +1,6 @@
-// Reading the fields of the batch's and the farm's own JSON files (the plan file, and usable by
-// the job record and the reports), so that every complaint names the file, the JSON path of
-// the field ("jobs[1].frames[3]"), what was expected and what was found, the same way.
+// Reading the fields of the batch's and the farm's own JSON files (the plan file, the farm's job
+// record, the batch reports the farm reads back), so that every complaint names the file, the
+// JSON path of the field ("jobs[1].frames[3]"), what was expected and what was found, the same way.
 #pragma once
 
 #include <cstddef>
@@ -66,6 +66,13 @@ public:
         if (!value.is_number_unsigned() && !(value.is_number_integer() && value.get<std::int64_t>() >= 0))
             fail(jsonFieldPath(where, key), fmt::format("expected a whole number, found {}", shortDump(value)));
         return value.get<std::size_t>();
+    }
+
+    /// Any number.
+    double number(const nlohmann::json& object, const std::string& where, const char* key) const {
+        const nlohmann::json& value = member(object, where, key);
+        if (!value.is_number()) fail(jsonFieldPath(where, key), fmt::format("expected a number, found {}", shortDump(value)));
+        return value.get<double>();
     }
 
     /// true or false.

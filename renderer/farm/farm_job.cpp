@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "renderer/batch/batch_error.h"
+#include "renderer/batch/json_field_reader.h"
 #include "renderer/farm/farm_error.h"
 #include "renderer/image/atomic_file.h"
 
@@ -19,65 +20,19 @@ nlohmann::ordered_json optionalJson(const std::optional<std::string>& value) {
     return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
 }
 
-// Reads a field of job.json, naming the file and the field when it is missing or of another type.
-// "scenes[0].path", or "format" at the top level.
-std::string field(const std::string& where, const char* key) {
-    return where == "top level" ? std::string(key) : where + "." + key;
+// Reads the fields of job.json, naming the file and the JSON path of the field in every complaint.
+using FieldReader = JsonFieldReader<FarmInputError>;
+
+std::optional<std::string> optionalText(const FieldReader& read, const nlohmann::json& object, const std::string& where,
+                                        const char* key) {
+    if (read.member(object, where, key).is_null()) return std::nullopt;
+    return read.text(object, where, key);
 }
-
-class FieldReader {
-public:
-    explicit FieldReader(const std::string& origin) : m_origin(origin) {}
-
-    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-        throw FarmInputError(fmt::format("{}: {}: {}", m_origin, where, what));
-    }
-
-    const nlohmann::json& member(const nlohmann::json& object, const std::string& where, const char* key) const {
-        if (!object.is_object()) fail(where, "expected an object");
-        const auto it = object.find(key);
-        if (it == object.end()) fail(where, fmt::format("expected a field \"{}\", found none", key));
-        return *it;
-    }
-
-    std::string text(const nlohmann::json& object, const std::string& where, const char* key) const {
-        const nlohmann::json& value = member(object, where, key);
-        if (!value.is_string()) fail(field(where, key), fmt::format("expected a string, found {}", value.dump()));
-        return value.get<std::string>();
-    }
-
-    std::optional<std::string> optionalText(const nlohmann::json& object, const std::string& where, const char* key) const {
-        const nlohmann::json& value = member(object, where, key);
-        if (value.is_null()) return std::nullopt;
-        return text(object, where, key);
-    }
-
-    std::size_t count(const nlohmann::json& object, const std::string& where, const char* key) const {
-        const nlohmann::json& value = member(object, where, key);
-        if (!value.is_number_integer() || value.get<std::int64_t>() < 0)
-            fail(field(where, key), fmt::format("expected a whole number, found {}", value.dump()));
-        return value.get<std::size_t>();
-    }
-
-    std::vector<std::string> texts(const nlohmann::json& object, const std::string& where, const char* key) const {
-        const nlohmann::json& value = member(object, where, key);
-        if (!value.is_array()) fail(field(where, key), fmt::format("expected an array of strings, found {}", value.dump()));
-        std::vector<std::string> result;
-        for (const nlohmann::json& item : value) {
-            if (!item.is_string()) fail(field(where, key), fmt::format("expected strings, found {}", item.dump()));
-            result.push_back(item.get<std::string>());
-        }
-        return result;
-    }
-
-private:
-    std::string m_origin;
-};
 
 FarmBatchArguments batchFromJson(const FieldReader& read, const nlohmann::json& json) {
     FarmBatchArguments batch;
     batch.scenes = read.texts(json, "batch", "scenes");
-    batch.jobFile = read.optionalText(json, "batch", "job_file");
+    batch.jobFile = optionalText(read, json, "batch", "job_file");
     const nlohmann::json& overrides = read.member(json, "batch", "overrides");
     if (!overrides.is_array()) read.fail("batch.overrides", "expected an array of [option, value] pairs");
     for (const nlohmann::json& pair : overrides) {
@@ -96,8 +51,8 @@ FarmBatchArguments batchFromJson(const FieldReader& read, const nlohmann::json& 
 
 FarmSlurmSettings slurmFromJson(const FieldReader& read, const nlohmann::json& json) {
     FarmSlurmSettings slurm;
-    slurm.partition = read.optionalText(json, "slurm", "partition");
-    slurm.timeLimit = read.optionalText(json, "slurm", "time");
+    slurm.partition = optionalText(read, json, "slurm", "partition");
+    slurm.timeLimit = optionalText(read, json, "slurm", "time");
     if (!read.member(json, "slurm", "max_running").is_null()) slurm.maxRunning = read.count(json, "slurm", "max_running");
     slurm.extraArguments = read.texts(json, "slurm", "sbatch_args");
     return slurm;
@@ -178,19 +133,19 @@ FarmJob FarmJob::fromJson(const nlohmann::json& json, const std::string& origin)
     const FieldReader read(origin);
     if (!json.is_object() || json.value("format", "") != "versor-farm-job")
         read.fail("format", "expected a versor farm job (\"format\": \"versor-farm-job\")");
-    if (read.count(json, "top level", "version") != 1)
+    if (read.count(json, "", "version") != 1)
         read.fail("version", fmt::format("expected version 1, found {}", json["version"].dump()));
     FarmJob job;
-    job.name = read.text(json, "top level", "name");
-    job.versor = read.text(json, "top level", "versor");
-    job.workdir = read.text(json, "top level", "workdir");
-    job.batch = batchFromJson(read, read.member(json, "top level", "batch"));
-    job.shardCount = read.count(json, "top level", "shards");
+    job.name = read.text(json, "", "name");
+    job.versor = read.text(json, "", "versor");
+    job.workdir = read.text(json, "", "workdir");
+    job.batch = batchFromJson(read, read.member(json, "", "batch"));
+    job.shardCount = read.count(json, "", "shards");
     if (job.shardCount == 0) read.fail("shards", "expected at least 1 shard, found 0");
-    job.unitCount = read.count(json, "top level", "units");
-    job.fingerprint = read.text(json, "top level", "fingerprint");
-    job.slurm = slurmFromJson(read, read.member(json, "top level", "slurm"));
-    const nlohmann::json& list = read.member(json, "top level", "submissions");
+    job.unitCount = read.count(json, "", "units");
+    job.fingerprint = read.text(json, "", "fingerprint");
+    job.slurm = slurmFromJson(read, read.member(json, "", "slurm"));
+    const nlohmann::json& list = read.member(json, "", "submissions");
     if (!list.is_array()) read.fail("submissions", "expected an array");
     for (std::size_t i = 0; i < list.size(); ++i) {
         const std::string where = fmt::format("submissions[{}]", i);

@@ -129,12 +129,7 @@ MergedReport mergeFarmReport(const FarmJob& job, const std::filesystem::path& fa
         const BatchUnit& unit = plan.units[u];
         const PlannedJob& job = plan.jobs[unit.job];
         if (batch.scenes.empty() || batch.scenes.back().job != unit.job) {
-            SceneRecord scene;
-            scene.job = unit.job;
-            scene.path = job.job.scenePath;
-            scene.origin = job.job.origin;
-            scene.overrides = job.job.overrides.toString();
-            scene.units = {u, u};
+            SceneRecord scene = sceneRecordAt(plan, u);
             scene.error = job.error;
             const auto seconds = records.sceneSeconds.find(unit.job);
             scene.seconds = seconds == records.sceneSeconds.end() ? 0 : seconds->second;

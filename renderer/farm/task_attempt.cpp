@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "renderer/batch/json_field_reader.h"
+
 namespace versor {
 
 namespace fs = std::filesystem;
@@ -14,64 +16,27 @@ namespace {
 
 bool isCount(const nlohmann::json& value) { return value.is_number_integer() && value.get<std::int64_t>() >= 0; }
 
-// Reads the fields of one report, naming the file and the field in every complaint.
-// "scenes[0].path", or "format" at the top level.
-std::string field(const std::string& where, const char* key) {
-    return where == "top level" ? std::string(key) : where + "." + key;
+// Reads the fields of one report, naming the file and the JSON path of the field in every complaint.
+using ReportReader = JsonFieldReader<ReportFormatError>;
+
+// A [begin, end] pair of unit indices, begin <= end.
+UnitRange readRange(const ReportReader& read, const nlohmann::json& object, const std::string& where, const char* key) {
+    const nlohmann::json& value = read.member(object, where, key);
+    if (!value.is_array() || value.size() != 2 || !isCount(value[0]) || !isCount(value[1]) ||
+        value[1].get<std::size_t>() < value[0].get<std::size_t>())
+        read.fail(jsonFieldPath(where, key), fmt::format("expected [begin, end] units, found {}", value.dump()));
+    return {value[0].get<std::size_t>(), value[1].get<std::size_t>()};
 }
 
-class ReportReader {
-public:
-    explicit ReportReader(const std::string& origin) : m_origin(origin) {}
-
-    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-        throw ReportFormatError(fmt::format("{}: {}: {} (not a versor batch report?)", m_origin, where, what));
-    }
-
-    const nlohmann::json& member(const nlohmann::json& object, const std::string& where, const char* key) const {
-        if (!object.is_object()) fail(where, fmt::format("expected an object, found {}", object.type_name()));
-        const auto it = object.find(key);
-        if (it == object.end()) fail(where, fmt::format("expected a field \"{}\", found none", key));
-        return *it;
-    }
-    std::string text(const nlohmann::json& object, const std::string& where, const char* key, bool nullable = false) const {
-        const nlohmann::json& value = member(object, where, key);
-        if (nullable && value.is_null()) return {};
-        if (!value.is_string())
-            fail(field(where, key), fmt::format("expected a string, found {}", value.dump()));
-        return value.get<std::string>();
-    }
-    std::size_t count(const nlohmann::json& object, const std::string& where, const char* key) const {
-        const nlohmann::json& value = member(object, where, key);
-        if (!value.is_number_integer() || value.get<std::int64_t>() < 0)
-            fail(field(where, key), fmt::format("expected a whole number, found {}", value.dump()));
-        return value.get<std::size_t>();
-    }
-    double number(const nlohmann::json& object, const std::string& where, const char* key) const {
-        const nlohmann::json& value = member(object, where, key);
-        if (!value.is_number())
-            fail(field(where, key), fmt::format("expected a number, found {}", value.dump()));
-        return value.get<double>();
-    }
-    UnitRange range(const nlohmann::json& object, const std::string& where, const char* key) const {
-        const nlohmann::json& value = member(object, where, key);
-        if (!value.is_array() || value.size() != 2 || !isCount(value[0]) || !isCount(value[1]) ||
-            value[1].get<std::size_t>() < value[0].get<std::size_t>())
-            fail(field(where, key), fmt::format("expected [begin, end] units, found {}", value.dump()));
-        return {value[0].get<std::size_t>(), value[1].get<std::size_t>()};
-    }
-    template <typename Status, std::size_t N>
-    Status status(const nlohmann::json& object, const std::string& where, const Status (&all)[N],
-                  const char* (*name)(Status)) const {
-        const std::string found = text(object, where, "status");
-        for (Status s : all)
-            if (found == name(s)) return s;
-        fail(where + ".status", fmt::format("expected a status such as \"{}\", found \"{}\"", name(all[0]), found));
-    }
-
-private:
-    std::string m_origin;
-};
+// The "status" field as one of `all`, by the names `name` gives them.
+template <typename Status, std::size_t N>
+Status readStatus(const ReportReader& read, const nlohmann::json& object, const std::string& where,
+                  const Status (&all)[N], const char* (*name)(Status)) {
+    const std::string found = read.text(object, where, "status");
+    for (Status s : all)
+        if (found == name(s)) return s;
+    read.fail(jsonFieldPath(where, "status"), fmt::format("expected a status such as \"{}\", found \"{}\"", name(all[0]), found));
+}
 
 constexpr FrameRecordStatus kFrameStatuses[] = {
     FrameRecordStatus::Pending, FrameRecordStatus::Rendered,       FrameRecordStatus::CompleteSkipped,
@@ -86,12 +51,12 @@ FrameRecord parseFrame(const ReportReader& read, const nlohmann::json& json, con
     const nlohmann::json& number = read.member(json, where, "frame");
     if (!number.is_number_integer()) read.fail(where + ".frame", fmt::format("expected an integer, found {}", number.dump()));
     frame.frame = number.get<std::int32_t>();
-    frame.status = read.status(json, where, kFrameStatuses, frameRecordStatusName);
+    frame.status = readStatus(read, json, where, kFrameStatuses, frameRecordStatusName);
     frame.seconds = read.number(json, where, "seconds");
     frame.samplesPerSecond = read.number(json, where, "samples_per_second");
     frame.output = read.text(json, where, "output");
-    frame.error = read.text(json, where, "error", true);
-    frame.note = read.text(json, where, "note", true);
+    frame.error = read.textOrNull(json, where, "error");
+    frame.note = read.textOrNull(json, where, "note");
     return frame;
 }
 
@@ -101,9 +66,9 @@ SceneRecord parseScene(const ReportReader& read, const nlohmann::json& json, con
     scene.path = read.text(json, where, "path");
     scene.origin = read.text(json, where, "origin");
     scene.overrides = read.text(json, where, "overrides");
-    scene.units = read.range(json, where, "units");
-    scene.status = read.status(json, where, kSceneStatuses, sceneRecordStatusName);
-    scene.error = read.text(json, where, "error", true);
+    scene.units = readRange(read, json, where, "units");
+    scene.status = readStatus(read, json, where, kSceneStatuses, sceneRecordStatusName);
+    scene.error = read.textOrNull(json, where, "error");
     scene.seconds = read.number(json, where, "seconds");
     const nlohmann::json& frames = read.member(json, where, "frames");
     if (!frames.is_array()) read.fail(where + ".frames", "expected an array");
@@ -116,29 +81,29 @@ SceneRecord parseScene(const ReportReader& read, const nlohmann::json& json, con
 
 BatchReport parseBatchReport(const nlohmann::json& json, const std::string& origin) {
     const ReportReader read(origin);
-    if (read.text(json, "top level", "format") != "versor-batch-report")
+    if (read.text(json, "", "format") != "versor-batch-report")
         read.fail("format", fmt::format("expected \"versor-batch-report\", found {}", json["format"].dump()));
-    if (read.count(json, "top level", "version") != 1)
+    if (read.count(json, "", "version") != 1)
         read.fail("version", fmt::format("expected 1, found {}", json["version"].dump()));
     BatchReport report;
-    report.state = read.text(json, "top level", "state");
-    const nlohmann::json& job = read.member(json, "top level", "job");
+    report.state = read.text(json, "", "state");
+    const nlohmann::json& job = read.member(json, "", "job");
     report.fingerprint = read.text(job, "job", "fingerprint");
     report.jobCount = read.count(job, "job", "jobs");
     report.unitCount = read.count(job, "job", "units");
-    const nlohmann::json& shard = read.member(json, "top level", "shard");
+    const nlohmann::json& shard = read.member(json, "", "shard");
     report.shard = {read.count(shard, "shard", "index"), read.count(shard, "shard", "count")};
     if (report.shard.count == 0 || report.shard.index >= report.shard.count)
         read.fail("shard", fmt::format("expected index < count, found {}", shard.dump()));
-    report.units = read.range(shard, "shard", "units");
-    const nlohmann::json& worker = read.member(json, "top level", "worker");
+    report.units = readRange(read, shard, "shard", "units");
+    const nlohmann::json& worker = read.member(json, "", "worker");
     report.host = read.text(worker, "worker", "host");
     const nlohmann::json& pid = read.member(worker, "worker", "pid");
     if (!pid.is_number_integer()) read.fail("worker.pid", fmt::format("expected an integer, found {}", pid.dump()));
     report.pid = pid.get<std::int64_t>();
     report.started = read.text(worker, "worker", "started");
-    report.finished = read.text(worker, "worker", "finished", true);
-    const nlohmann::json& scenes = read.member(json, "top level", "scenes");
+    report.finished = read.textOrNull(worker, "worker", "finished");
+    const nlohmann::json& scenes = read.member(json, "", "scenes");
     if (!scenes.is_array()) read.fail("scenes", "expected an array");
     for (std::size_t i = 0; i < scenes.size(); ++i)
         report.scenes.push_back(parseScene(read, scenes[i], fmt::format("scenes[{}]", i)));
