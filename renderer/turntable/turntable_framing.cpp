@@ -39,7 +39,6 @@ TurntableFraming frameTurntable(const FramingRequest& request) {
     // the world origin, and the spin turns about it.
     const Vec3 pivot = request.bounds.centre();
     framing.modelPivot = pivot;
-    framing.modelTranslation = -pivot;
 
     framing.groundHeight = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 8; ++i) {

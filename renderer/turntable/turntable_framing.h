@@ -33,10 +33,9 @@ struct FramingRequest {
 
 /// Where everything goes, in world space (y up). The pivot, the box centre, is the world origin.
 struct TurntableFraming {
-    /// The model object's pivot, in model coordinates: its box centre.
+    /// The model object's pivot, in model coordinates: its box centre. The model's translation
+    /// is its negative (rotation identity, scale 1), which puts the pivot at the world origin.
     Vec3 modelPivot;
-    /// The model object's translation, -modelPivot (it keeps rotation identity and scale 1).
-    Vec3 modelTranslation;
     /// The unit spin axis.
     Vec3 axis;
     /// Radius of the sphere about the origin that holds the model at every turn angle.

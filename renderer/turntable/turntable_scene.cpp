@@ -44,7 +44,7 @@ Json modelObject(const TurntableSpec& spec, const TurntableScene& scene) {
         for (const std::string& slot : scene.claySlots) slots[slot] = "clay";
         object["materials"] = slots;
     }
-    object["translation"] = vec(scene.framing.modelTranslation);
+    object["translation"] = vec(-scene.framing.modelPivot);
     object["pivot"] = vec(scene.framing.modelPivot);
     object["spin"] = {{"axis", vec(scene.framing.axis)}, {"turns", spec.turns}};
     return object;

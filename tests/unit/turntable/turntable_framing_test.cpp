@@ -93,7 +93,6 @@ TEST(TurntableFraming, ModelFarFromItsOriginTurnsInPlaceAboutItsCentre) {
     TurntableScene built;
     const Scene scene = loadTurntable(dir, offset, built);
     EXPECT_EQ(built.framing.modelPivot, offset.centre);
-    EXPECT_EQ(built.framing.modelTranslation, -offset.centre);
     // The loaded object keeps its box centre at the world origin through the whole turn.
     const AnimatedTransform& model = scene.objects[1].worldFromObject;
     for (int frame = 1; frame <= 24; ++frame) {
@@ -116,7 +115,7 @@ TEST(TurntableFraming, GroundTouchesTheBoxBottomForAVerticalAxis) {
     const ModelBounds box{{2, 4.5, -2.25}, {4, 5.5, -1.75}};
     const TurntableFraming framing = frameTurntable({box, {0, 2, 0}, 20, 30, 320, 240});
     EXPECT_EQ(framing.groundHeight, -0.5);
-    EXPECT_EQ(framing.modelTranslation.y + box.lower.y, framing.groundHeight);
+    EXPECT_EQ(box.lower.y - framing.modelPivot.y, framing.groundHeight);
 }
 
 TEST(TurntableFraming, GroundStaysUnderATumblingModelAndTouchesIt) {
@@ -126,7 +125,7 @@ TEST(TurntableFraming, GroundStaysUnderATumblingModelAndTouchesIt) {
     double lowest = 1e30;
     for (int step = 0; step < 3600; ++step) {
         const Quaternion q = quaternionFromAxisAngleDegrees(axis, step * 0.1);
-        for (int i = 0; i < 8; ++i) lowest = std::min(lowest, rotate(q, box.corner(i) + framing.modelTranslation).y);
+        for (int i = 0; i < 8; ++i) lowest = std::min(lowest, rotate(q, box.corner(i) - framing.modelPivot).y);
     }
     EXPECT_GE(lowest, framing.groundHeight - 1e-12);
     EXPECT_NEAR(lowest, framing.groundHeight, 1e-5);

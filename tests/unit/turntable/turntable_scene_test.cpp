@@ -125,7 +125,7 @@ TEST(TurntableScene, SpinTurnsAboutTheAxisAndFollowsTheLoopRule) {
         // Two turns over 8 frames, complete at frame 9 (not 8): 90 degrees a frame.
         const Quaternion expected = quaternionFromAxisAngleDegrees({0, 0, 1}, 90.0 * (frame - 1));
         EXPECT_NEAR(std::abs(dot(model.at(frame).rotation, expected)), 1.0, 1e-12) << "frame " << frame;
-        EXPECT_EQ(model.at(frame).translation, loaded.built.framing.modelTranslation);
+        EXPECT_EQ(model.at(frame).translation, -loaded.built.framing.modelPivot);
         EXPECT_EQ(model.at(frame).pivot, loaded.built.framing.modelPivot);
     }
 }
