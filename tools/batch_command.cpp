@@ -209,6 +209,8 @@ int BatchCommand::run() const {
     std::optional<ProgressDisplay> progress;
     BatchCallbacks callbacks;
     callbacks.frameStarted = [&](const SceneRecord& scene, const FrameRecord& frame, std::size_t index, std::size_t count) {
+        // The previous frame may still be committing (its line comes once it is on disk).
+        if (progress) progress->finish();
         progress.emplace(frameLabel(scene, frame, index, count), !quiet);
     };
     callbacks.tileProgress = [&](int done, int total) {

@@ -160,10 +160,14 @@ public:
         for (const FrameRecord& frame : m_scene.frames) sequence.frames.push_back(frame.frame);
         sequence.resume = m_run.options.resume;
         sequence.outputOrigin = m_job.outputOrigin;
+        // Small frames would otherwise wait on the disk for each frame's fsyncs (a tenth of a
+        // farm task's time at 0.3 s a frame, benchmarks/README.md); a frame is still reported
+        // rendered only once it is on disk, and its claim held until then.
+        sequence.overlapFrameWrites = true;
         try {
             const Scene loaded = loadPlannedScene(m_job);
             const SequenceResult result = renderSequence(loaded, sequence, callbacks());
-            m_held.reset();
+            m_held.clear();
             m_scene.seconds = secondsSince(m_start);
             if (result.cancelled) {
                 finishRemaining(m_scene, 0, FrameRecordStatus::Interrupted, "");
@@ -174,8 +178,11 @@ public:
             m_scene.status = SceneRecordStatus::Done;
             m_run.save(false);  // as after a frame: the next scene or the run's end writes it
         } catch (const Error& e) {
-            m_held.reset();
-            fail(e.what(), m_current);
+            m_held.clear();
+            // From the first frame without a final status: frames finish in order, and with
+            // overlapped writes the one that failed may be the frame before m_current (its
+            // commit failed while m_current rendered).
+            fail(e.what(), 0);
         }
         return true;
     }
@@ -191,7 +198,7 @@ private:
                 m_run.callbacks.frameStarted(m_scene, m_scene.frames[index], m_run.framesBefore + index, m_run.frameCount);
         };
         callbacks.claim = [this](std::int32_t, const std::string& path, const std::string& key) {
-            return claimFrame(m_run, m_scene.frames[m_current], path, key, m_held);
+            return claimFrame(m_run, m_scene.frames[m_current], path, key, m_held[m_current]);
         };
         callbacks.frameFinished = [this](const FrameOutcome& outcome, std::size_t index, std::size_t) {
             frameFinished(outcome, index);
@@ -202,11 +209,14 @@ private:
     void frameFinished(const FrameOutcome& outcome, std::size_t index) {
         FrameRecord& record = m_scene.frames[index];
         recordOutcome(record, outcome);
-        if (m_held && record.status == FrameRecordStatus::Rendered && m_held->supersededByOther())
+        const auto held = m_held.find(index);
+        std::unique_ptr<FrameClaim> claim = held == m_held.end() ? nullptr : std::move(held->second);
+        if (held != m_held.end()) m_held.erase(held);
+        if (claim && record.status == FrameRecordStatus::Rendered && claim->supersededByOther())
             record.note += (record.note.empty() ? "" : "; ") +
                            std::string("another worker took this frame's claim over while it rendered (this worker "
                                        "stalled for longer than the claim timeout)");
-        m_held.reset();  // the frame is written: release its claim
+        claim.reset();  // the frame is written: release its claim
         m_run.save(false);
         if (m_run.callbacks.frameFinished)
             m_run.callbacks.frameFinished(m_scene, record, m_run.framesBefore + index, m_run.frameCount);
@@ -234,7 +244,9 @@ private:
     SceneRecord& m_scene;
     const PlannedJob& m_job;
     const std::chrono::steady_clock::time_point m_start = std::chrono::steady_clock::now();
-    std::unique_ptr<FrameClaim> m_held;  // the claim of the frame being rendered
+    // The claims held, by frame index: the frame rendering and the one before it while its
+    // file is committed.
+    std::map<std::size_t, std::unique_ptr<FrameClaim>> m_held;
     std::size_t m_current = 0;           // index of the frame being worked on
 };
 

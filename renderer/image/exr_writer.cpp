@@ -194,6 +194,11 @@ Imf::FrameBuffer makeFrameBuffer(const Image& image, const ExrWriteOptions& opti
 }  // namespace
 
 void writeExr(const std::string& path, const Image& image, const ExrWriteOptions& options) {
+    writeExrUncommitted(path, image, options)->commit();
+}
+
+std::unique_ptr<AtomicFile> writeExrUncommitted(const std::string& path, const Image& image,
+                                                const ExrWriteOptions& options) {
     checkOptions(path, image, options);
     // Iex::BaseExc (OpenEXR's errors) derives from std::exception, as does bad_alloc.
     Imf::Header header;
@@ -205,8 +210,8 @@ void writeExr(const std::string& path, const Image& image, const ExrWriteOptions
     } catch (const std::exception& e) {
         throw IoError(path, e.what());
     }
-    AtomicFile file(path);
-    AtomicFileStream stream(file, path);
+    auto file = std::make_unique<AtomicFile>(path);
+    AtomicFileStream stream(*file, path);
     try {
         Imf::OutputFile out(stream, header);
         out.setFrameBuffer(frameBuffer);
@@ -216,7 +221,7 @@ void writeExr(const std::string& path, const Image& image, const ExrWriteOptions
         throw IoError(path, e.what());
     }
     stream.rethrowFailure();  // a failure inside ~OutputFile, which swallows exceptions
-    file.commit();
+    return file;
 }
 
 }  // namespace versor

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <variant>
 
+#include "renderer/image/atomic_file.h"
 #include "renderer/image/image.h"
 #include "renderer/math/mat4.h"
 
@@ -70,5 +72,12 @@ struct ExrWriteOptions {
 /// Throws IoError(path, reason) for an empty image, a refused attribute, an OpenEXR error or
 /// an OS error (no space, no permission); no file, temporary or final, is left behind.
 void writeExr(const std::string& path, const Image& image, const ExrWriteOptions& options = {});
+
+/// writeExr up to the commit: the whole file is encoded and written under its temporary name,
+/// and nothing is under `path` yet. The caller commits it (AtomicFile::commit: the fsync, the
+/// rename, the folder's fsync; it may do so on another thread, e.g. while the next frame
+/// renders), or drops it to remove the temporary. Throws as writeExr does.
+std::unique_ptr<AtomicFile> writeExrUncommitted(const std::string& path, const Image& image,
+                                                const ExrWriteOptions& options = {});
 
 }  // namespace versor

@@ -38,6 +38,12 @@ std::string previewPath(const std::string& exrPath) {
 
 void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Camera& camera,
                 const OutputSettings& output, const FrameMetadata& metadata) {
+    writeFrameUncommitted(exrPath, frame, camera, output, metadata)->commit();
+}
+
+std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, const RenderedFrame& frame,
+                                                  const Camera& camera, const OutputSettings& output,
+                                                  const FrameMetadata& metadata) {
     const Image image = frame.film.toImage();
     ExrWriteOptions options;
     options.pixelType = output.pixelType;
@@ -64,8 +70,9 @@ void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Ca
         {"worldToCamera", openExrWorldToCamera(camera)},
         {"worldToNDC", openExrWorldToNdc(camera)},
     };
-    writeExr(exrPath, image, options);
+    std::unique_ptr<AtomicFile> exr = writeExrUncommitted(exrPath, image, options);
     if (output.preview) writePreviewPng(previewPath(exrPath), image);
+    return exr;
 }
 
 }  // namespace versor

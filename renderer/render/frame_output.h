@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
+#include "renderer/image/atomic_file.h"
 #include "renderer/integrator/camera.h"
 #include "renderer/render/frame_renderer.h"
 #include "renderer/scene/scene.h"
@@ -42,6 +44,14 @@ Mat4 openExrWorldToNdc(const Camera& camera);
 /// Throws IoError; nothing is left under either name on failure.
 void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Camera& camera,
                 const OutputSettings& output, const FrameMetadata& metadata);
+
+/// writeFrame up to the EXR's commit: the EXR is encoded and written under its temporary name
+/// (nothing is under `exrPath` until the caller commits the file returned, which it may do on
+/// another thread), and the preview, when asked for, is written and committed at once. Throws
+/// IoError; on failure nothing is left under either name.
+std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, const RenderedFrame& frame,
+                                                  const Camera& camera, const OutputSettings& output,
+                                                  const FrameMetadata& metadata);
 
 /// The preview's path for an EXR path: the extension replaced by .png.
 std::string previewPath(const std::string& exrPath);

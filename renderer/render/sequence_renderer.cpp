@@ -1,6 +1,8 @@
 #include "renderer/render/sequence_renderer.h"
 
 #include <chrono>
+#include <future>
+#include <memory>
 #include <optional>
 
 #include <fmt/format.h>
@@ -80,75 +82,145 @@ std::vector<std::int32_t> selectedFrames(const Scene& scene, const SequenceOptio
     return frames;
 }
 
-SequenceResult renderSequence(const Scene& scene, const SequenceOptions& options, const SequenceCallbacks& callbacks) {
-    const std::vector<std::int32_t> frames = selectedFrames(scene, options);
-    // Every path is checked before the first frame renders: a bad pattern fails at once.
-    std::vector<std::string> paths;
-    for (const std::int32_t frame : frames) paths.push_back(frameOutputPath(scene, frame, options.outputOrigin));
+namespace {
 
-    // Built on the first frame that needs rendering, so a resumed, complete sequence costs no
-    // BVH builds.
-    std::optional<RenderWorld> world;
-    std::size_t invalidRays = 0;
-    SequenceResult result;
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-        const std::int32_t frame = frames[i];
-        if (callbacks.cancel && callbacks.cancel->load()) {
-            result.cancelled = true;
-            break;
+// A frame rendered and encoded whose file is being committed on a background thread.
+struct PendingFrame {
+    FrameOutcome outcome;
+    std::size_t index = 0;
+    std::future<void> committed;
+};
+
+// One renderSequence call: the frames in order, each claimed, rendered, written and reported.
+class SequenceRun {
+public:
+    SequenceRun(const Scene& scene, const SequenceOptions& options, const SequenceCallbacks& callbacks)
+        : m_scene(scene), m_options(options), m_callbacks(callbacks), m_frames(selectedFrames(scene, options)) {
+        // Every path is checked before the first frame renders: a bad pattern fails at once.
+        for (const std::int32_t frame : m_frames) m_paths.push_back(frameOutputPath(scene, frame, options.outputOrigin));
+    }
+
+    SequenceResult run() {
+        try {
+            for (std::size_t i = 0; i < m_frames.size() && !m_result.cancelled; ++i)
+                m_result.cancelled = (m_callbacks.cancel && m_callbacks.cancel->load()) || !visit(i);
+            finishPending();
+        } catch (...) {
+            // The frame before the failure is on its way to disk: it is reported first, or its
+            // own failure (the earlier one) is thrown instead.
+            finishPending();
+            throw;
         }
-        if (callbacks.frameStarted) callbacks.frameStarted(frame, i, frames.size());
+        if (m_world) m_result.meshBuilds = m_world->geometry().prototypeBuildCount();
+        return std::move(m_result);
+    }
+
+private:
+    // Frame i: checked, claimed, rendered and written (or its commit started); false when
+    // cancelled while it rendered.
+    bool visit(std::size_t i) {
+        const std::int32_t frame = m_frames[i];
+        // A frame selected twice has one file: the first must be on disk before it is checked.
+        if (m_pending && m_pending->outcome.exrPath == m_paths[i]) finishPending();
+        if (m_callbacks.frameStarted) m_callbacks.frameStarted(frame, i, m_frames.size());
         FrameOutcome outcome;
         outcome.frame = frame;
-        outcome.exrPath = paths[i];
-        outcome.previewPath = scene.output.preview ? previewPath(paths[i]) : "";
-        const std::string key = renderKey(scene, frame);
-        const ClaimDecision decision = options.resume && inspectExistingFrame(paths[i], key).isComplete()
+        outcome.exrPath = m_paths[i];
+        outcome.previewPath = m_scene.output.preview ? previewPath(m_paths[i]) : "";
+        const std::string key = renderKey(m_scene, frame);
+        const ClaimDecision decision = m_options.resume && inspectExistingFrame(m_paths[i], key).isComplete()
                                            ? ClaimDecision::AlreadyComplete
-                                       : callbacks.claim ? callbacks.claim(frame, paths[i], key)
-                                                         : ClaimDecision::Render;
-        if (decision == ClaimDecision::AlreadyComplete) {
-            outcome.skipped = true;
-        } else if (decision == ClaimDecision::LeftToOther) {
-            outcome.leftToOther = true;
-        } else {
-            if (!world) world.emplace(scene);
-            const auto updateStart = std::chrono::steady_clock::now();
-            bool motion = false;
-            const Camera camera = placeFrame(*world, scene, frame, motion);
-            outcome.updateSeconds = secondsSince(updateStart);
-
-            FrameRenderOptions frameOptionsForFrame = frameOptions(scene);
-            // Each frame's own noise unless frozen (then every frame shares the first's).
-            frameOptionsForFrame.frame = scene.render.frozenNoise ? scene.animation.firstFrame : frame;
-            frameOptionsForFrame.cancel = callbacks.cancel;
-            frameOptionsForFrame.progress = callbacks.tileProgress;
-            frameOptionsForFrame.motionBlur = motion;
-            std::optional<RenderedFrame> rendered = renderFrame(*world, camera, frameOptionsForFrame);
-            if (!rendered) {
-                result.cancelled = true;
-                break;
-            }
-            outcome.statistics = rendered->statistics;
-            reportProblems(scene, *world, invalidRays, frame, outcome.statistics);
-
-            FrameMetadata metadata;
-            metadata.scenePath = scene.sourcePath;
-            metadata.sceneHash = scene.sourceHash;
-            metadata.renderKey = key;
-            metadata.frame = frame;
-            metadata.time = scene.animation.timeOf(frame);
-            metadata.samplesPerPixel = scene.output.samplesPerPixel;
-            metadata.seed = scene.render.seed;
-            metadata.embree = world->device().description();
-            metadata.statistics = outcome.statistics;
-            writeFrame(paths[i], *rendered, camera, scene.output, metadata);
+                                       : m_callbacks.claim ? m_callbacks.claim(frame, m_paths[i], key)
+                                                           : ClaimDecision::Render;
+        if (decision != ClaimDecision::Render) {
+            outcome.skipped = decision == ClaimDecision::AlreadyComplete;
+            outcome.leftToOther = decision == ClaimDecision::LeftToOther;
+            finishPending();  // frames are reported in order
+            finish(std::move(outcome), i);
+            return true;
         }
-        result.frames.push_back(outcome);
-        if (callbacks.frameFinished) callbacks.frameFinished(result.frames.back(), i, frames.size());
+        std::unique_ptr<AtomicFile> file = renderAndEncode(i, key, outcome);
+        if (!file) return false;
+        // The previous frame's commit ran while this one rendered and was encoded.
+        finishPending();
+        if (!m_options.overlapFrameWrites) {
+            file->commit();
+            finish(std::move(outcome), i);
+            return true;
+        }
+        // The commit waits on the disk (fsync of the file, rename, fsync of the folder: several
+        // ms here, a server round trip on a shared file system), so it runs beside the next
+        // frame's render. The frame is reported only after it, so a frame reported done is on
+        // disk under its name and survives a crash; the folder's fsync stays per frame for that.
+        m_pending = PendingFrame{std::move(outcome), i,
+                                 std::async(std::launch::async, [committing = std::move(file)] { committing->commit(); })};
+        return true;
     }
-    if (world) result.meshBuilds = world->geometry().prototypeBuildCount();
-    return result;
+
+    // Renders frame i and writes it under its temporary name; null when cancelled.
+    std::unique_ptr<AtomicFile> renderAndEncode(std::size_t i, const std::string& key, FrameOutcome& outcome) {
+        const std::int32_t frame = m_frames[i];
+        // Built on the first frame that needs rendering, so a resumed, complete sequence costs
+        // no BVH builds.
+        if (!m_world) m_world.emplace(m_scene);
+        const auto updateStart = std::chrono::steady_clock::now();
+        bool motion = false;
+        const Camera camera = placeFrame(*m_world, m_scene, frame, motion);
+        outcome.updateSeconds = secondsSince(updateStart);
+
+        FrameRenderOptions frameOptionsForFrame = frameOptions(m_scene);
+        // Each frame's own noise unless frozen (then every frame shares the first's).
+        frameOptionsForFrame.frame = m_scene.render.frozenNoise ? m_scene.animation.firstFrame : frame;
+        frameOptionsForFrame.cancel = m_callbacks.cancel;
+        frameOptionsForFrame.progress = m_callbacks.tileProgress;
+        frameOptionsForFrame.motionBlur = motion;
+        const std::optional<RenderedFrame> rendered = renderFrame(*m_world, camera, frameOptionsForFrame);
+        if (!rendered) return nullptr;
+        outcome.statistics = rendered->statistics;
+        reportProblems(m_scene, *m_world, m_invalidRays, frame, outcome.statistics);
+
+        FrameMetadata metadata;
+        metadata.scenePath = m_scene.sourcePath;
+        metadata.sceneHash = m_scene.sourceHash;
+        metadata.renderKey = key;
+        metadata.frame = frame;
+        metadata.time = m_scene.animation.timeOf(frame);
+        metadata.samplesPerPixel = m_scene.output.samplesPerPixel;
+        metadata.seed = m_scene.render.seed;
+        metadata.embree = m_world->device().description();
+        metadata.statistics = outcome.statistics;
+        return writeFrameUncommitted(m_paths[i], *rendered, camera, m_scene.output, metadata);
+    }
+
+    void finish(FrameOutcome outcome, std::size_t index) {
+        m_result.frames.push_back(std::move(outcome));
+        if (m_callbacks.frameFinished) m_callbacks.frameFinished(m_result.frames.back(), index, m_frames.size());
+    }
+
+    // Waits for the pending frame's commit and reports the frame; throws the commit's error.
+    void finishPending() {
+        if (!m_pending) return;
+        PendingFrame pending = std::move(*m_pending);
+        m_pending.reset();
+        pending.committed.get();
+        finish(std::move(pending.outcome), pending.index);
+    }
+
+    const Scene& m_scene;
+    const SequenceOptions& m_options;
+    const SequenceCallbacks& m_callbacks;
+    const std::vector<std::int32_t> m_frames;
+    std::vector<std::string> m_paths;
+    std::optional<RenderWorld> m_world;
+    std::optional<PendingFrame> m_pending;
+    std::size_t m_invalidRays = 0;
+    SequenceResult m_result;
+};
+
+}  // namespace
+
+SequenceResult renderSequence(const Scene& scene, const SequenceOptions& options, const SequenceCallbacks& callbacks) {
+    return SequenceRun(scene, options, callbacks).run();
 }
 
 }  // namespace versor

@@ -24,6 +24,12 @@ struct SequenceOptions {
     bool resume = false;
     /// Where scene.output.path came from, for messages ("shot.json: /output/path", "--output").
     std::string outputOrigin = "output path";
+    /// Commit each frame's file (its fsync, rename and the folder's fsync: waits on the disk,
+    /// or on a file server) on a background thread while the next frame renders. A frame is
+    /// still reported (frameFinished) only once it is on disk under its name, so frameFinished
+    /// of a frame comes after frameStarted (and the claim) of the next one; frameFinished
+    /// calls stay in frame order. Off: each frame is committed before the next one starts.
+    bool overlapFrameWrites = false;
 };
 
 /// What a SequenceCallbacks::claim callback decides for a frame.
@@ -64,7 +70,7 @@ struct SequenceCallbacks {
     /// output path and its render key (render_key.h). Unset: every such frame is rendered. A
     /// versor::Error it throws stops the sequence as a failed write does.
     std::function<ClaimDecision(std::int32_t frame, const std::string& exrPath, const std::string& renderKey)> claim;
-    /// After a frame is written, skipped or left to another worker.
+    /// After a frame is written (on disk under its name), skipped or left to another worker.
     std::function<void(const FrameOutcome&, std::size_t index, std::size_t count)> frameFinished;
     /// Set from any thread (e.g. on Ctrl-C) to stop; the frame in progress is abandoned and
     /// nothing is written for it, frames already written stay.

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -181,6 +182,25 @@ TEST(BatchRunner, AFrameAnotherWorkerHoldsOrFinishedIsNotRendered) {
     EXPECT_EQ(f.claimFiles(), 1u) << "only the other worker's claim is left";
 }
 
+TEST(BatchRunner, AFrameWhoseWriteFailsWhileTheNextRendersGetsTheError) {
+    BatchFixture f;
+    const BatchPlan plan = planBatch(f.jobs({f.write("a.json", animatedScene("a", 3))}), {});
+    // A folder where frame 2's file goes: its commit (the rename) fails while frame 3 renders.
+    fs::create_directories(f.dir.path() / "out/a.0002.exr/in-the-way");
+    BatchOptions options;
+    options.reportPath = f.dir.file("report.json");
+    const BatchReport report = runBatch(plan, options);
+    const std::vector<FrameRecord>& frames = report.scenes.at(0).frames;
+    EXPECT_EQ(frames[0].status, FrameRecordStatus::Rendered);
+    EXPECT_EQ(frames[1].status, FrameRecordStatus::Failed);
+    EXPECT_NE(frames[1].error.find("a.0002.exr"), std::string::npos) << frames[1].error;
+    EXPECT_EQ(frames[2].status, FrameRecordStatus::Failed);
+    EXPECT_EQ(frames[2].error, "not rendered: frame 2 of the scene failed");
+    EXPECT_FALSE(fs::exists(f.dir.path() / "out/a.0003.exr"));
+    EXPECT_EQ(test::TempDir::list(f.dir.path() / "out"), (std::set<std::string>{"a.0001.exr", "a.0002.exr"}))
+        << "no claim or temporary file is left";
+}
+
 TEST(BatchRunner, CancelLeavesNoClaimAndMarksTheRestInterrupted) {
     BatchFixture f;
     const BatchPlan plan =
@@ -190,11 +210,16 @@ TEST(BatchRunner, CancelLeavesNoClaimAndMarksTheRestInterrupted) {
     options.cancel = &cancel;
     options.reportPath = f.dir.file("report.json");
     BatchCallbacks callbacks;
-    callbacks.frameFinished = [&](const SceneRecord&, const FrameRecord& frame, std::size_t, std::size_t) {
-        if (frame.frame == 2) cancel = true;
+    // Cancelled as frame 3 starts: frame 3 is abandoned, frame 2 (committing while frame 3
+    // started) is still written and reported.
+    callbacks.frameStarted = [&](const SceneRecord&, const FrameRecord& frame, std::size_t, std::size_t) {
+        if (frame.frame == 3) cancel = true;
     };
     const BatchReport report = runBatch(plan, options, callbacks);
     EXPECT_EQ(report.state, "interrupted");
+    EXPECT_EQ(report.scenes[0].frames[1].status, FrameRecordStatus::Rendered);
+    EXPECT_TRUE(fs::exists(f.dir.path() / "out/a.0002.exr"));
+    EXPECT_FALSE(fs::exists(f.dir.path() / "out/a.0003.exr"));
     EXPECT_EQ(report.totals().rendered, 2u);
     EXPECT_EQ(report.totals().interrupted, 3u);
     EXPECT_EQ(report.scenes[1].status, SceneRecordStatus::Interrupted);
@@ -203,15 +228,15 @@ TEST(BatchRunner, CancelLeavesNoClaimAndMarksTheRestInterrupted) {
     EXPECT_EQ(nlohmann::json::parse(file)["state"], "interrupted");
 }
 
-// What the report on disk says while frame 3 of 3 renders, with `interval` between rewrites.
-std::vector<std::string> reportDuringLastFrame(BatchFixture& f, std::chrono::milliseconds interval) {
+// What the report on disk says once frame 3 of 3 is reported, with `interval` between rewrites.
+std::vector<std::string> reportAfterLastFrame(BatchFixture& f, std::chrono::milliseconds interval) {
     const BatchPlan plan = planBatch(f.jobs({f.write("a.json", animatedScene("a", 3))}), {});
     BatchOptions options;
     options.reportPath = f.dir.file("report.json");
     options.reportInterval = interval;
     std::vector<std::string> statuses;
     BatchCallbacks callbacks;
-    callbacks.frameStarted = [&](const SceneRecord&, const FrameRecord&, std::size_t index, std::size_t) {
+    callbacks.frameFinished = [&](const SceneRecord&, const FrameRecord&, std::size_t index, std::size_t) {
         if (index != 2) return;
         std::ifstream file(options.reportPath);
         const nlohmann::json json = nlohmann::json::parse(file);
@@ -226,10 +251,10 @@ std::vector<std::string> reportDuringLastFrame(BatchFixture& f, std::chrono::mil
 
 TEST(BatchRunner, TheReportIsRewrittenAfterFramesOnlyOncePerInterval) {
     BatchFixture everyFrame;
-    EXPECT_EQ(reportDuringLastFrame(everyFrame, std::chrono::milliseconds(0)),
-              (std::vector<std::string>{"rendered", "rendered", "pending"}));
+    EXPECT_EQ(reportAfterLastFrame(everyFrame, std::chrono::milliseconds(0)),
+              (std::vector<std::string>{"rendered", "rendered", "rendered"}));
     BatchFixture hourly;
-    EXPECT_EQ(reportDuringLastFrame(hourly, std::chrono::hours(1)),
+    EXPECT_EQ(reportAfterLastFrame(hourly, std::chrono::hours(1)),
               (std::vector<std::string>{"pending", "pending", "pending"}));
 }
 

@@ -277,6 +277,23 @@ TEST(ExrWriter, ReplacesAnExistingTargetOnSuccessOnly) {
     EXPECT_EQ(TempDir::list(dir.path()), std::set<std::string>{"f.exr"});
 }
 
+TEST(ExrWriter, AnUncommittedFileIsUnderItsNameOnlyOnceCommitted) {
+    const TempDir dir;
+    const std::string target = dir.file("f.exr");
+    Image image(3, 2, {"R", "G", "B"});
+    image.at(2, 1, 1) = 0.25f;
+    std::unique_ptr<AtomicFile> file = writeExrUncommitted(target, image);
+    EXPECT_FALSE(std::filesystem::exists(target));
+    EXPECT_TRUE(std::filesystem::is_regular_file(file->temporaryPath()));
+    file->commit();
+    EXPECT_EQ(readImage(target).at(2, 1, 1), 0.25f);
+    EXPECT_EQ(TempDir::list(dir.path()), std::set<std::string>{"f.exr"});
+    // Dropped uncommitted: the temporary goes, the file there stays as it was.
+    writeExrUncommitted(target, Image(1, 1, {"R", "G", "B"})).reset();
+    EXPECT_EQ(readImage(target).width(), 3);
+    EXPECT_EQ(TempDir::list(dir.path()), std::set<std::string>{"f.exr"});
+}
+
 // The kernel refuses writes past RLIMIT_FSIZE with EFBIG, as a full disk refuses them with
 // ENOSPC: a failure in the middle of the pixel data, after the temporary file exists.
 TEST(ExrWriter, WriteFailureMidFileLeavesNeitherTargetNorTemporary) {

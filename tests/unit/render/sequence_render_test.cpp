@@ -1,11 +1,14 @@
 // Rendering sequences: a frame of an animation is exactly the still of its pose, mesh BVHs are
 // built once for a whole sequence, frames land at their pattern's paths, --resume skips only
-// complete frames of the same settings, and the claim callback decides which frames render.
+// complete frames of the same settings, the claim callback decides which frames render, and
+// overlapped writes change no pixel and report a frame only once it is on disk.
 #include "renderer/render/sequence_renderer.h"
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
+#include <set>
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
@@ -222,6 +225,79 @@ TEST(SequenceRenderer, AnErrorFromTheClaimCallbackStopsTheSequence) {
     EXPECT_THROW(renderSequence(scene, options, callbacks), IoError);
     EXPECT_TRUE(std::filesystem::exists(dir.file("f.0001.exr")));
     EXPECT_FALSE(std::filesystem::exists(dir.file("f.0002.exr")));
+}
+
+TEST(SequenceRenderer, OverlappedWritesGiveTheSameFramesReportedInOrderOnceOnDisk) {
+    test::TempDir dir;
+    const Scene serial = test::sceneFromJson(animatedScene(dir.file("serial.####.exr")));
+    Scene overlapped = test::sceneFromJson(animatedScene(dir.file("overlap.####.exr")));
+    SequenceOptions options;
+    options.frames = {2, 3, 4};
+    renderSequence(serial, options);
+    options.overlapFrameWrites = true;
+    std::vector<std::int32_t> finished;
+    std::vector<std::string> events;
+    SequenceCallbacks callbacks;
+    callbacks.frameStarted = [&](std::int32_t frame, std::size_t, std::size_t) { events.push_back(fmt::format("start {}", frame)); };
+    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t index, std::size_t) {
+        finished.push_back(outcome.frame);
+        events.push_back(fmt::format("finish {}", outcome.frame));
+        EXPECT_EQ(index + 2, std::size_t(outcome.frame));
+        EXPECT_TRUE(readImage(outcome.exrPath).width() > 0) << "reported before it is on disk: " << outcome.exrPath;
+    };
+    const SequenceResult result = renderSequence(overlapped, options, callbacks);
+    EXPECT_EQ(finished, options.frames);
+    // Each frame's commit runs while the next one starts; the last is waited for at the end.
+    EXPECT_EQ(events, (std::vector<std::string>{"start 2", "start 3", "finish 2", "start 4", "finish 3", "finish 4"}));
+    ASSERT_EQ(result.frames.size(), 3u);
+    for (const std::int32_t frame : options.frames) {
+        const Image a = readImage(dir.file(fmt::format("serial.{:04d}.exr", frame)));
+        const Image b = readImage(dir.file(fmt::format("overlap.{:04d}.exr", frame)));
+        ASSERT_EQ(a.data().size(), b.data().size());
+        EXPECT_TRUE(std::equal(a.data().begin(), a.data().end(), b.data().begin())) << "frame " << frame;
+    }
+}
+
+TEST(SequenceRenderer, AFailedOverlappedCommitIsThatFramesErrorAndLeavesNothingBehind) {
+    test::TempDir dir;
+    const Scene scene = test::sceneFromJson(animatedScene(dir.file("f.####.exr")));
+    // A folder where frame 2's file goes: its rename fails, after frame 3 has rendered.
+    std::filesystem::create_directories(dir.path() / "f.0002.exr" / "in-the-way");
+    SequenceOptions options;
+    options.frames = {1, 2, 3};
+    options.overlapFrameWrites = true;
+    std::vector<std::int32_t> finished;
+    SequenceCallbacks callbacks;
+    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t, std::size_t) { finished.push_back(outcome.frame); };
+    try {
+        renderSequence(scene, options, callbacks);
+        FAIL() << "the failed commit was not reported";
+    } catch (const IoError& e) {
+        EXPECT_NE(std::string(e.what()).find("f.0002.exr"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(finished, (std::vector<std::int32_t>{1}));
+    EXPECT_TRUE(std::filesystem::exists(dir.file("f.0001.exr")));
+    EXPECT_FALSE(std::filesystem::exists(dir.file("f.0003.exr")));
+    EXPECT_EQ(test::TempDir::list(dir.path()), (std::set<std::string>{"f.0001.exr", "f.0002.exr"}))
+        << "no temporary file is left";
+}
+
+TEST(SequenceRenderer, CancellingWithAnOverlappedCommitStillWritesAndReportsThatFrame) {
+    test::TempDir dir;
+    const Scene scene = test::sceneFromJson(animatedScene(dir.file("f.####.exr")));
+    std::atomic<bool> cancel{false};
+    SequenceOptions options;
+    options.frames = {1, 2, 3};
+    options.overlapFrameWrites = true;
+    std::vector<std::int32_t> finished;
+    SequenceCallbacks callbacks;
+    callbacks.cancel = &cancel;
+    callbacks.frameStarted = [&](std::int32_t frame, std::size_t, std::size_t) { cancel = frame == 2; };
+    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t, std::size_t) { finished.push_back(outcome.frame); };
+    const SequenceResult result = renderSequence(scene, options, callbacks);
+    EXPECT_TRUE(result.cancelled);
+    EXPECT_EQ(finished, (std::vector<std::int32_t>{1}));
+    EXPECT_EQ(test::TempDir::list(dir.path()), (std::set<std::string>{"f.0001.exr"}));
 }
 
 }  // namespace
