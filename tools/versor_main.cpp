@@ -3,6 +3,7 @@
 // subcommand may define its own exit codes (compare follows idiff's).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <malloc.h>
 #include <fmt/core.h>
 
 #include "renderer/core/error.h"
@@ -16,6 +17,12 @@
 #include "tools/turntable_command.h"
 
 int main(int argc, char** argv) {
+    // Every frame allocates and frees the same few-MiB buffers (the film, the image, the EXR
+    // encoder's). By default glibc hands blocks that large back to the kernel on free, and the
+    // next frame faults every page in again: about 850 faults a frame at 256x256, microseconds
+    // each in a virtual machine, all before the tiles start. Kept in the heap, they are reused.
+    mallopt(M_MMAP_THRESHOLD, 256 << 20);
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
     CLI::App app{"Versor: an offline path tracer for animated orientations.", "versor"};
     app.set_version_flag("--version", std::string("versor ") + versor::kVersion);
     app.require_subcommand(0, 1);
