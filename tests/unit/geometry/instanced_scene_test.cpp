@@ -371,7 +371,14 @@ TEST(InstancedScene, DegenerateRaysMissInsteadOfReturningNaN) {
     EXPECT_FALSE(scene.intersect({{0, 0, 10}, kDown}, -1, 100));
     EXPECT_FALSE(scene.intersect({{0, 0, 10}, kDown}, 0, nan));
     EXPECT_FALSE(scene.occluded({0, 0, 10}, {nan, nan, nan}, 100));
-    EXPECT_EQ(scene.invalidRayCount(), 6u);
+    // Negative components count by their magnitude; -NaN and -inf are untraceable too.
+    EXPECT_FALSE(scene.intersect({{-1e30f, 0, 10}, kDown}, 0, 100));
+    EXPECT_FALSE(scene.occluded({0, 0, 10}, {0, -std::numeric_limits<float>::infinity(), 0}, 100));
+    EXPECT_FALSE(scene.occluded({0, 0, 10}, {0, -nan, -1}, 100));
+    EXPECT_EQ(scene.invalidRayCount(), 9u);
+    // Just below Embree's limit is traceable (and misses: the box is far away).
+    EXPECT_FALSE(scene.intersect({{0, 0, -1.8e18f}, kDown}, 0, 100));
+    EXPECT_EQ(scene.invalidRayCount(), 9u);
     // Infinite tMax is fine.
     EXPECT_TRUE(scene.intersect({{0, 0, 10}, kDown}, 0, std::numeric_limits<float>::infinity()));
     EXPECT_TRUE(scene.occluded({0, 0, 10}, kDown, std::numeric_limits<float>::infinity()));
