@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
+#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -81,20 +82,32 @@ struct Run {
     std::map<std::size_t, FileIdentity> baseline;  // unit -> its file when the batch started
 
     std::chrono::steady_clock::time_point lastSave{};
+    // The rewrite in flight, if any (see save()).
+    std::future<void> writing;
 
     // Rewrites the report: at once when the run starts and ends and after a failure; after a
     // frame (rendered, skipped or left to another worker) or a scene done, only when the last
-    // rewrite is options.reportInterval old. Each rewrite syncs the file and its folder to disk, 10-15 ms
-    // here and a server round trip or more on a shared file system, so after every frame of
-    // small frames it was a tenth of a farm task's time (benchmarks/farm_overhead.sh). What a
-    // killed worker's report then misses (at most the interval's frames) costs nothing to
-    // redo: its frames are on disk, and the farm's state is taken from the disk.
-    void save(bool always = true) {
+    // rewrite is options.reportInterval old. Each rewrite syncs the file and its folder to disk
+    // (1-25 ms here, a server round trip or more on a shared file system), so it runs on a
+    // background thread, beside the render, from a copy of the report: one at a time, each
+    // waiting for the one before (renames stay in order; its error is thrown here). Only the
+    // run's last rewrite is waited for (wait). A report never says more than the disk holds:
+    // a frame is marked rendered only once its file is committed. What a killed worker's report
+    // then misses (at most the interval's frames) costs nothing to redo: its frames are on disk,
+    // and the farm's state is taken from the disk.
+    void save(bool always = true, bool wait = false) {
         if (options.reportPath.empty()) return;
         const auto now = std::chrono::steady_clock::now();
         if (!always && now - lastSave < options.reportInterval) return;
-        report.write(options.reportPath);
+        finishWriting();
+        writing = std::async(std::launch::async,
+                             [snapshot = report, path = options.reportPath] { snapshot.write(path); });
         lastSave = now;
+        if (wait) finishWriting();
+    }
+    // Waits for the rewrite in flight; throws its IoError.
+    void finishWriting() {
+        if (writing.valid()) writing.get();
     }
     bool cancelled() const { return options.cancel && options.cancel->load(); }
 };
@@ -264,7 +277,7 @@ void checkOutputsWritable(const BatchPlan& plan, ShardSpec shard, const std::str
 }
 
 BatchReport runBatch(const BatchPlan& plan, const BatchOptions& options, const BatchCallbacks& callbacks) {
-    Run run{plan, options, callbacks, makeBatchReport(plan, options.shard), 0, 0, {}, {}};
+    Run run{plan, options, callbacks, makeBatchReport(plan, options.shard), 0, 0, {}, {}, {}};
     for (const SceneRecord& scene : run.report.scenes) {
         run.frameCount += scene.frames.size();
         if (!options.resume)
@@ -284,7 +297,7 @@ BatchReport runBatch(const BatchPlan& plan, const BatchOptions& options, const B
     }
     run.report.state = cancelled ? "interrupted" : "finished";
     run.report.finished = utcTimestamp();
-    run.save();
+    run.save(true, true);
     return run.report;
 }
 

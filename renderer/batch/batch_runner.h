@@ -25,7 +25,9 @@ struct BatchOptions {
     /// rendered again, but one another worker finished while this batch ran is never.
     bool resume = false;
     ClaimSettings claims;
-    /// Where the report is written (as frames finish and at the end); empty for none.
+    /// Where the report is written (as frames finish and at the end); empty for none. Rewrites
+    /// during the run land from a background thread, a little after the frames they report;
+    /// the last one is on disk when runBatch returns.
     std::string reportPath;
     /// After a frame or a scene done, the report is rewritten only if its last rewrite is this
     /// old (it always is at the start and end of the run and after a failure); zero rewrites it

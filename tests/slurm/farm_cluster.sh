@@ -14,9 +14,10 @@ elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 slurm_start_cluster 220
 mkdir shot
 cd shot
-# Frames of about half a second each on one thread, so a task is still running when the test
-# cancels it after its first frame.
-write_spin a 6 48 "${FARM_TEST_SPP:-160}"
+# Scene a's frames (shard 1 cancelled among them) of about half a second each on one thread,
+# so that the task is still rendering when the test cancels it after its first frame: at 160
+# spp they took 0.06 s, and the task sometimes finished before the cancel reached it.
+write_spin a 6 48 "${FARM_TEST_SPP:-1280}"
 write_spin b 6 48 "${FARM_TEST_SPP:-160}"
 frames=(a.0001 a.0002 a.0003 a.0004 a.0005 a.0006 b.0001 b.0002 b.0003 b.0004 b.0005 b.0006)
 

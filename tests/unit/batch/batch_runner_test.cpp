@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <set>
+#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -228,8 +230,29 @@ TEST(BatchRunner, CancelLeavesNoClaimAndMarksTheRestInterrupted) {
     EXPECT_EQ(nlohmann::json::parse(file)["state"], "interrupted");
 }
 
-// What the report on disk says once frame 3 of 3 is reported, with `interval` between rewrites.
-std::vector<std::string> reportAfterLastFrame(BatchFixture& f, std::chrono::milliseconds interval) {
+// The frame statuses of the report on disk, once `done` holds for them (rewrites land from a
+// background thread), or as they are after 5 s.
+std::vector<std::string> reportStatusesOnDisk(const std::string& path,
+                                              const std::function<bool(const std::vector<std::string>&)>& done) {
+    std::vector<std::string> statuses;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    do {
+        statuses.clear();
+        std::ifstream file(path);
+        const nlohmann::json json = nlohmann::json::parse(file, nullptr, false);
+        if (json.is_object())
+            for (const nlohmann::json& frame : json["scenes"][0]["frames"]) statuses.push_back(frame["status"].get<std::string>());
+        if (!statuses.empty() && done(statuses)) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    } while (std::chrono::steady_clock::now() < deadline);
+    return statuses;
+}
+
+// What the report on disk says once frame 3 of 3 is reported, with `interval` between
+// rewrites: the rewrite after it, if there is one, or the last one before it (each rewrite
+// waits for the one before, so by then the rewrite after frame 2 has landed if there was one).
+std::vector<std::string> reportAfterLastFrame(BatchFixture& f, std::chrono::milliseconds interval,
+                                              const std::vector<std::string>& expected) {
     const BatchPlan plan = planBatch(f.jobs({f.write("a.json", animatedScene("a", 3))}), {});
     BatchOptions options;
     options.reportPath = f.dir.file("report.json");
@@ -237,11 +260,8 @@ std::vector<std::string> reportAfterLastFrame(BatchFixture& f, std::chrono::mill
     std::vector<std::string> statuses;
     BatchCallbacks callbacks;
     callbacks.frameFinished = [&](const SceneRecord&, const FrameRecord&, std::size_t index, std::size_t) {
-        if (index != 2) return;
-        std::ifstream file(options.reportPath);
-        const nlohmann::json json = nlohmann::json::parse(file);
-        for (const nlohmann::json& frame : json["scenes"][0]["frames"])
-            statuses.push_back(frame["status"].get<std::string>());
+        if (index == 2)
+            statuses = reportStatusesOnDisk(options.reportPath, [&](const auto& now) { return now == expected; });
     };
     const BatchReport report = runBatch(plan, options, callbacks);
     std::ifstream file(options.reportPath);
@@ -251,11 +271,11 @@ std::vector<std::string> reportAfterLastFrame(BatchFixture& f, std::chrono::mill
 
 TEST(BatchRunner, TheReportIsRewrittenAfterFramesOnlyOncePerInterval) {
     BatchFixture everyFrame;
-    EXPECT_EQ(reportAfterLastFrame(everyFrame, std::chrono::milliseconds(0)),
-              (std::vector<std::string>{"rendered", "rendered", "rendered"}));
+    const std::vector<std::string> all{"rendered", "rendered", "rendered"};
+    EXPECT_EQ(reportAfterLastFrame(everyFrame, std::chrono::milliseconds(0), all), all);
     BatchFixture hourly;
-    EXPECT_EQ(reportAfterLastFrame(hourly, std::chrono::hours(1)),
-              (std::vector<std::string>{"pending", "pending", "pending"}));
+    const std::vector<std::string> none{"pending", "pending", "pending"};
+    EXPECT_EQ(reportAfterLastFrame(hourly, std::chrono::hours(1), none), none);
 }
 
 TEST(BatchRunner, AnOutputFolderThatCannotBeCreatedIsFoundBeforeAnythingRuns) {
