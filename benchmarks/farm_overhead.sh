@@ -6,10 +6,11 @@
 # time (from a wrapper around versor: process start to exit), the time its frames rendered (the
 # report's per-frame render seconds) and the rest: start-up, reading the plan that `farm submit`
 # wrote (plan.json; the tasks no longer load every scene to plan), the scene load and world
-# build, each frame's animation update, claim, EXR write (two fsyncs) and the report rewrites
-# (at most once a second). The target: that rest under 5% of the job's render time. Figures and
-# the breakdown in benchmarks/README.md; other helpers' builds inflate the fsyncs, so run it at
-# low load (the load is printed) and more than once.
+# build, each frame's animation update, claim and EXR encode, and the last report (the frames'
+# commits, with their two fsyncs, and the other report rewrites run beside the render). The
+# target: that rest under 5% of the job's render time. Figures and the breakdown in
+# benchmarks/README.md; other helpers' builds inflate it, so run it at low load (the load is
+# printed) and more than once.
 set -euo pipefail
 
 usage() {
