@@ -24,13 +24,14 @@ float powerHeuristic(float a, float b) {
 
 float maxComponent(const Rgb& c) { return std::max({c.x, c.y, c.z}); }
 
-// The kSlotsPerShadingPoint slots of one shading point: the light choice (1D) and the point on
-// the light (2D), the BSDF's lobe choice (1D) and direction (2D), the roulette (1D).
-constexpr std::uint32_t kLightChoiceSlot = 0;  // and kLightChoiceSlot + 1 for the light point
-constexpr std::uint32_t kLobeSlot = 2;
-constexpr std::uint32_t kDirectionSlot = 3;
-constexpr std::uint32_t kRouletteSlot = 4;
-static_assert(kRouletteSlot < kSlotsPerShadingPoint);
+// The kSlotsPerShadingPoint slots of one shading point: the light choice and the point on the
+// light (one 2D sample, see LightSampler::sample), the BSDF's lobe choice (1D) and direction
+// (2D), the roulette (1D).
+constexpr std::uint32_t kLightSlot = 0;
+constexpr std::uint32_t kLobeSlot = 1;
+constexpr std::uint32_t kDirectionSlot = 2;
+constexpr std::uint32_t kRouletteSlot = 3;
+static_assert(kRouletteSlot + 1 == kSlotsPerShadingPoint);
 
 }  // namespace
 
@@ -113,10 +114,8 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
 
         // Next-event estimation: one light sample, unless the BSDF is purely specular.
         if (flags.hasNonDelta) {
-            sampler.setDimension(slots + kLightChoiceSlot);
-            const float uLightChoice = sampler.next1D();
-            const Vec2f uLightPoint = sampler.next2D();
-            if (const auto sample = m_lights.sample(hit->position, lightSide, uLightChoice, uLightPoint)) {
+            sampler.setDimension(slots + kLightSlot);
+            if (const auto sample = m_lights.sample(hit->position, lightSide, sampler.next2D())) {
                 const Vec3f wiLocal = frame.toLocal(sample->wi);
                 const Rgb f = bsdf.eval(woLocal, wiLocal);
                 // Light must arrive on the geometric side the BSDF reflects to; the shading

@@ -56,7 +56,7 @@ struct PathResult {
 /// Sampler slots a path uses: the frame renderer owns slots below kFirstPathSlot (pixel jitter,
 /// lens, shutter time); shading point d starts at kFirstPathSlot + d * kSlotsPerShadingPoint.
 inline constexpr std::uint32_t kFirstPathSlot = 3;
-inline constexpr std::uint32_t kSlotsPerShadingPoint = 5;
+inline constexpr std::uint32_t kSlotsPerShadingPoint = 4;
 
 class PathTracer {
 public:

@@ -16,10 +16,14 @@ namespace versor {
 
 class AliasTable {
 public:
-    /// A chosen item and its probability.
+    /// A chosen item, its probability, and what is left of the random number that chose it.
     struct Sample {
         std::size_t index = 0;
         float probability = 0.0f;
+        /// Where u fell within the share of [0, 1) that chose this item, rescaled to [0, 1):
+        /// uniform on [0, 1) whichever item is chosen, so it can serve as a fresh random number
+        /// (stratified as u was) for sampling the item itself.
+        float remainder = 0.0f;
     };
 
     /// Item i gets probability weights[i] / sum(weights), or 1/n if all weights are zero. Built
@@ -41,8 +45,12 @@ public:
         const double x = double(piecewise::clampUniform(u)) * double(n);
         const std::size_t i = std::min(std::size_t(x), n - 1);
         const Bin& bin = m_bins[i];
-        const std::size_t chosen = (x - double(i)) < double(bin.threshold) ? i : bin.alias;
-        return {chosen, m_bins[chosen].probability};
+        // The in-bin fraction is uniform; below the threshold it keeps bin i, above it the alias,
+        // and either part stretched back over [0, 1) is uniform again.
+        const double fraction = x - double(i), threshold = bin.threshold;
+        if (fraction < threshold) return {i, bin.probability, piecewise::toUnitFloat(fraction / threshold)};
+        return {bin.alias, m_bins[bin.alias].probability,
+                piecewise::toUnitFloat((fraction - threshold) / (1.0 - threshold))};
     }
 
 private:

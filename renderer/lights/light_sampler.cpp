@@ -99,14 +99,17 @@ std::optional<AliasTable::Sample> LightSampler::chooseLocally(const Vec3f& p, co
     // between neighbouring lights of positive weight; the last one catches u * sum at the top.
     const float target = piecewise::clampUniform(u) * sum;
     std::size_t chosen = m_bounds.size();
-    float running = 0.0f;
+    float before = 0.0f, running = 0.0f;
     for (std::size_t i = 0; i < m_bounds.size(); ++i) {
         if (!(weights[i] > 0.0f)) continue;
         chosen = i;
+        before = running;
         running += weights[i];
         if (target < running) break;
     }
-    return AliasTable::Sample{chosen, weights[chosen] / sum};
+    // Where the target fell in the chosen light's share, for sampling the light with it.
+    const double remainder = std::max(0.0, (double(target) - double(before)) / double(weights[chosen]));
+    return AliasTable::Sample{chosen, weights[chosen] / sum, piecewise::toUnitFloat(remainder)};
 }
 
 float LightSampler::localProbability(std::size_t index, const Vec3f& p, const Vec3f& n) const {

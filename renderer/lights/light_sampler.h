@@ -82,26 +82,30 @@ public:
     /// `normal` (unit, or zero for none; see sample()); 0 for i >= lightCount().
     float selectionProbability(std::size_t lightIndex, const Vec3f& referencePoint, const Vec3f& normal) const;
 
-    /// Chooses a light with u1D and samples it with u2D (both in [0, 1)), as seen from
+    /// Chooses a light and samples it with one point u of [0, 1)^2, as seen from
     /// referencePoint on a surface whose unit normal `normal` points to the side light is
     /// gathered from (lights wholly behind it are never chosen), or a zero normal if no such
-    /// side is known. The pdf includes the selection probability. nullopt if there are no
-    /// lights or the sample carries no light (back of a one-sided emitter, black texel, ...).
-    std::optional<LightSample> sample(const Vec3f& referencePoint, const Vec3f& normal, float u1D,
-                                      const Vec2f& u2D) const {
+    /// side is known. u.x chooses the light; what is left of it (its place within the chosen
+    /// light's share of [0, 1), stretched back over [0, 1): uniform whichever light is chosen)
+    /// and u.y sample the light. One stratified 2D sample so serves both, one sampler draw
+    /// fewer per shading point, and the choice is stratified along with the point. The pdf
+    /// includes the selection probability. nullopt if there are no lights or the sample carries
+    /// no light (back of a one-sided emitter, black texel, ...).
+    std::optional<LightSample> sample(const Vec3f& referencePoint, const Vec3f& normal, const Vec2f& u) const {
         if (m_lightCount == 0) return std::nullopt;
         AliasTable::Sample chosen;
         if (m_localSelection) {
-            const std::optional<AliasTable::Sample> local = chooseLocally(referencePoint, normal, u1D);
+            const std::optional<AliasTable::Sample> local = chooseLocally(referencePoint, normal, u.x);
             if (!local) return std::nullopt;  // no light can reach this point
             chosen = *local;
         } else {
-            chosen = m_selection->sample(u1D);
+            chosen = m_selection->sample(u.x);
         }
+        const Vec2f uLight{chosen.remainder, u.y};
         // Area lights inline (the common case, at every shading point); the rest out of line.
         std::optional<LightSample> s = chosen.index < m_areaLights.size()
-                                           ? m_areaLights[chosen.index].sample(referencePoint, u2D)
-                                           : sampleOtherLight(chosen.index, referencePoint, u2D);
+                                           ? m_areaLights[chosen.index].sample(referencePoint, uLight)
+                                           : sampleOtherLight(chosen.index, referencePoint, uLight);
         if (!s) return std::nullopt;
         // The pdf functions compute the same product (multiplication commutes exactly in IEEE).
         s->pdf *= chosen.probability;
@@ -110,8 +114,8 @@ public:
         return s;
     }
     /// sample() without a receiver normal.
-    std::optional<LightSample> sample(const Vec3f& referencePoint, float u1D, const Vec2f& u2D) const {
-        return sample(referencePoint, Vec3f{}, u1D, u2D);
+    std::optional<LightSample> sample(const Vec3f& referencePoint, const Vec2f& u) const {
+        return sample(referencePoint, Vec3f{}, u);
     }
 
     /// The light index of the triangle a ray hit, or nullopt if that triangle is not a light.

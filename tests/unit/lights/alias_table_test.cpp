@@ -75,6 +75,31 @@ TEST(AliasTable, ProbabilityIsTheExactShareOfU) {
         EXPECT_NEAR(double(counts[i]) / double(m), table.probability(i), double(w.size()) / double(m)) << "item " << i;
 }
 
+TEST(AliasTable, RemainderIsUniformOverEachItemsShare) {
+    // The same grid: each of the at most n pieces of [0, 1) that choose an item is stretched
+    // over [0, 1), so 16 equal buckets of an item's remainders hold equal counts to within one
+    // grid point per piece. A remainder that were not rescaled (u itself, or the in-bin
+    // fraction) would pile up in some buckets.
+    const std::vector<double> w = {0.3, 5.0, 1.0, 0.0, 2.7, 9.0, 0.01};
+    const AliasTable table(w);
+    const std::size_t m = w.size() << 16;
+    constexpr int kBuckets = 16;
+    std::vector<std::vector<std::uint64_t>> buckets(w.size(), std::vector<std::uint64_t>(kBuckets));
+    for (std::size_t j = 0; j < m; ++j) {
+        const AliasTable::Sample s = table.sample(float((double(j) + 0.5) / double(m)));
+        ASSERT_GE(s.remainder, 0.0f);
+        ASSERT_LT(s.remainder, 1.0f);
+        ++buckets[s.index][std::size_t(s.remainder * kBuckets)];
+    }
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        std::uint64_t total = 0;
+        for (const std::uint64_t c : buckets[i]) total += c;
+        for (int b = 0; b < kBuckets; ++b)
+            EXPECT_NEAR(double(buckets[i][b]), double(total) / kBuckets, double(w.size()) + 1.0)
+                << "item " << i << ", bucket " << b;
+    }
+}
+
 TEST(AliasTable, AllZeroWeightsAreUniform) {
     const AliasTable table(std::vector<double>(5, 0.0));
     EXPECT_EQ(table.weightSum(), 0.0);

@@ -42,7 +42,7 @@ Estimate estimateIrradiance(const LightSampler& sampler, const Vec3f& point, con
     UniformRng rng(seed);
     for (int i = 0; i < n; ++i) {
         const float u1 = rng.next();
-        const std::optional<LightSample> s = sampler.sample(point, u1, rng.next2());
+        const std::optional<LightSample> s = sampler.sample(point, {u1, rng.next()});
         e.add(s ? double(s->radiance.x) * std::max(0.0f, dot(s->wi, normal)) / double(s->pdf) : 0.0);
     }
     return e;
@@ -76,7 +76,7 @@ TEST(AreaLight, OneSidedLightSendsNothingBackwards) {
     UniformRng rng(32);
     for (int i = 0; i < 10000; ++i) {
         const float u1 = rng.next();
-        ASSERT_FALSE(sampler.sample({0.2f, 2.0f * kHeight, -0.3f}, u1, rng.next2()));
+        ASSERT_FALSE(sampler.sample({0.2f, 2.0f * kHeight, -0.3f}, {u1, rng.next()}));
     }
     const AreaLight& light = sampler.areaLight(0);
     EXPECT_EQ(light.emitted({0, -1, 0}), kRadiance);
@@ -108,7 +108,7 @@ TEST(AreaLight, AreaSamplePdfEqualsPdfLookupForTheSameDirection) {
     for (int i = 0; i < 20000; ++i) {
         const Vec3f ref{4.0f * rng.next() - 2.0f, -rng.next(), 4.0f * rng.next() - 2.0f};
         const float u1 = rng.next();
-        const std::optional<LightSample> s = sampler.sample(ref, u1, rng.next2());
+        const std::optional<LightSample> s = sampler.sample(ref, {u1, rng.next()});
         ASSERT_TRUE(s);
         const std::uint32_t index = s->lightIndex;
         ASSERT_EQ(sampler.findAreaLight(7, sampler.areaLight(index).triangle().primitiveId), index);
@@ -170,7 +170,7 @@ TEST(AreaLight, DegenerateOrBlackTrianglesAreNotLights) {
     EXPECT_EQ(sampler.lightCount(), 0u);
     EXPECT_FALSE(sampler.findAreaLight(7, 0));
     EXPECT_FALSE(sampler.findAreaLight(9, 4));
-    EXPECT_FALSE(sampler.sample({0, 0, 0}, 0.5f, {0.5f, 0.5f}));
+    EXPECT_FALSE(sampler.sample({0, 0, 0}, {0.5f, 0.5f}));
     // Sampling a zero-area triangle directly yields nothing rather than an infinite pdf.
     const AreaLight degenerate(set.triangles[2]);
     EXPECT_EQ(degenerate.area(), 0.0f);

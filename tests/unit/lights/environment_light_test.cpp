@@ -56,7 +56,7 @@ Estimate planeIrradiance(const EnvironmentLight& light, const Vec3f& normal, int
     UniformRng rng(seed);
     for (int i = 0; i < n; ++i) {
         const float u1 = rng.next();
-        const std::optional<LightSample> s = sampler.sample({0, 0, 0}, u1, rng.next2());
+        const std::optional<LightSample> s = sampler.sample({0, 0, 0}, {u1, rng.next()});
         e.add(s ? double(s->radiance.y) * std::max(0.0f, dot(s->wi, normal)) / double(s->pdf) : 0.0);
     }
     return e;
@@ -138,7 +138,7 @@ TEST(EnvironmentLight, SamplePdfAndRadianceEqualTheLookupOfTheSampledDirection) 
     int environmentSamples = 0;
     for (int i = 0; i < 20000; ++i) {
         const float u1 = rng.next();
-        const std::optional<LightSample> s = sampler.sample(point, u1, rng.next2());
+        const std::optional<LightSample> s = sampler.sample(point, {u1, rng.next()});
         ASSERT_TRUE(s);
         if (s->lightIndex != environmentIndex) continue;
         ++environmentSamples;

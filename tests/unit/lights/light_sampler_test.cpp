@@ -70,7 +70,7 @@ TEST(LightSampler, SelectionIsProportionalToPowerWhenNotLocal) {
     UniformRng rng(61);
     for (int i = 0; i < 200000; ++i) {
         const float u1 = rng.next();
-        const std::optional<LightSample> s = sampler.sample({0, 0, 0}, u1, rng.next2());
+        const std::optional<LightSample> s = sampler.sample({0, 0, 0}, {u1, rng.next()});
         ASSERT_TRUE(s);
         ASSERT_LT(s->lightIndex, 6u);
         ASSERT_EQ(s->isDelta, s->lightIndex == 3 || s->lightIndex == 4);
@@ -88,7 +88,7 @@ TEST(LightSampler, DeltaLightPdfIsTheSelectionProbability) {
     int deltas = 0;
     for (int i = 0; i < 20000; ++i) {
         const float u1 = rng.next();
-        const std::optional<LightSample> s = sampler.sample({0, 0, 0}, u1, rng.next2());
+        const std::optional<LightSample> s = sampler.sample({0, 0, 0}, {u1, rng.next()});
         ASSERT_TRUE(s);
         if (!s->isDelta) continue;
         ++deltas;
@@ -135,7 +135,7 @@ void expectUnbiasedMis(const LightSamplerSettings& settings, const Vec3f& receiv
     for (int i = 0; i < 200000; ++i) {
         double sum = 0.0;
         const float u1 = rng.next();
-        if (const std::optional<LightSample> s = sampler.sample({0, 0, 0}, receiverNormal, u1, rng.next2())) {
+        if (const std::optional<LightSample> s = sampler.sample({0, 0, 0}, receiverNormal, {u1, rng.next()})) {
             const float cosine = dot(s->wi, normal);
             double distance;
             const bool isSky = s->lightIndex == 2;
@@ -191,15 +191,15 @@ TEST(LightSampler, UniformSelectionByPowerWhenAllPowersAreZero) {
     for (int i = 0; i < 1000; ++i) {
         const float u1 = rng.next();
         const Vec2f u2 = rng.next2();
-        ASSERT_FALSE(byPower.sample({0, 0, 0}, u1, u2));  // black lights carry nothing
-        ASSERT_FALSE(local.sample({0, 0, 0}, u1, u2));
+        ASSERT_FALSE(byPower.sample({0, 0, 0}, {u1, u2.y}));  // black lights carry nothing
+        ASSERT_FALSE(local.sample({0, 0, 0}, {u1, u2.y}));
     }
 }
 
 TEST(LightSampler, EmptySceneSamplesNothing) {
     const LightSampler sampler(LightSet{});
     EXPECT_EQ(sampler.lightCount(), 0u);
-    EXPECT_FALSE(sampler.sample({0, 0, 0}, 0.5f, {0.5f, 0.5f}));
+    EXPECT_FALSE(sampler.sample({0, 0, 0}, {0.5f, 0.5f}));
     EXPECT_EQ(sampler.environment(), nullptr);
     EXPECT_EQ(sampler.environmentRadiance({0, 1, 0}), Rgb{});
     EXPECT_EQ(sampler.pdfEnvironment({0, 0, 0}, {}, {0, 1, 0}), 0.0f);

@@ -49,7 +49,7 @@ TEST(LightSampler, LocalProbabilitiesSumToOneAndMatchSampledFrequenciesAndPdfs) 
         UniformRng rng(seed++);
         for (int i = 0; i < 200000; ++i) {
             const float u1 = rng.next();
-            const std::optional<LightSample> s = sampler.sample(p, n, u1, rng.next2());
+            const std::optional<LightSample> s = sampler.sample(p, n, {u1, rng.next()});
             ASSERT_TRUE(s);
             ++counts[s->lightIndex];
             // The densities the path tracer looks up for the same point, normal and direction.
@@ -76,7 +76,7 @@ TEST(LightSampler, LightsBehindTheSurfaceGetProbabilityZero) {
     UniformRng rng(81);
     for (int i = 0; i < 1000; ++i) {
         const float u1 = rng.next();
-        const std::optional<LightSample> s = sampler.sample(p, down, u1, rng.next2());
+        const std::optional<LightSample> s = sampler.sample(p, down, {u1, rng.next()});
         ASSERT_TRUE(s);
         ASSERT_EQ(s->lightIndex, kEnvironmentIndex);
     }
@@ -148,7 +148,7 @@ TEST(LightSampler, LocalSamplingIsDeterministic) {
         const Vec3f n = normalize(Vec3f{rng.next() - 0.5f, rng.next() - 0.3f, rng.next() - 0.5f});
         const float u1 = rng.next();
         const Vec2f u2 = rng.next2();
-        const std::optional<LightSample> sa = a.sample(p, n, u1, u2), sb = b.sample(p, n, u1, u2);
+        const std::optional<LightSample> sa = a.sample(p, n, {u1, u2.y}), sb = b.sample(p, n, {u1, u2.y});
         ASSERT_EQ(bool(sa), bool(sb));
         if (!sa) continue;
         ASSERT_EQ(sa->lightIndex, sb->lightIndex);
@@ -157,7 +157,7 @@ TEST(LightSampler, LocalSamplingIsDeterministic) {
         ASSERT_EQ(sa->wi, sb->wi);
         ASSERT_EQ(sa->radiance, sb->radiance);
         // And repeatable on the same sampler.
-        ASSERT_EQ(a.sample(p, n, u1, u2)->lightPoint, sa->lightPoint);
+        ASSERT_EQ(a.sample(p, n, {u1, u2.y})->lightPoint, sa->lightPoint);
     }
 }
 

@@ -20,7 +20,7 @@ TEST(PointLight, IrradianceIsIntensityTimesCosineOverDistanceSquared) {
     const LightSampler sampler(set);
     const Vec3f ref{0.5f, -1.0f, 0.25f};
     const Vec3f normal = normalize(Vec3f{0.2f, 1.0f, 0.1f});
-    const std::optional<LightSample> s = sampler.sample(ref, 0.7f, {0.1f, 0.9f});
+    const std::optional<LightSample> s = sampler.sample(ref, {0.7f, 0.9f});
     ASSERT_TRUE(s);
     EXPECT_TRUE(s->isDelta);
     EXPECT_EQ(s->pdf, 1.0f);

@@ -138,7 +138,7 @@ TEST(AreaLight, SolidAngleSamplePdfEqualsPdfLookupBitForBit) {
         const Vec3f ref{scale * (2.0f * rng.next() - 1.0f), -scale * rng.next(), scale * (2.0f * rng.next() - 1.0f)};
         const Vec3f normal = (i % 2 == 0) ? Vec3f{0, 1, 0} : Vec3f{};
         const float u1 = rng.next();
-        const std::optional<LightSample> s = sampler.sample(ref, normal, u1, rng.next2());
+        const std::optional<LightSample> s = sampler.sample(ref, normal, {u1, rng.next()});
         ASSERT_TRUE(s);
         const AreaLight& light = sampler.areaLight(s->lightIndex);
         const float density = light.solidAngleDensity(ref);
