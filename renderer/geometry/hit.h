@@ -36,9 +36,9 @@ struct Hit {
     /// TriangleRecord::shadesFlat). Flipped if needed into geometricNormal's hemisphere, so
     /// dot(shadingNormal, geometricNormal) >= 0.
     Vec3f shadingNormal;
-    /// Interpolated texture coordinates; (0, 0) when the mesh has none.
-    Vec2f uv;
-    /// Barycentric coordinates of the hit: position = (1 - b1 - b2) p0 + b1 p1 + b2 p2.
+    /// Barycentric coordinates of the hit: position = (1 - b1 - b2) p0 + b1 p1 + b2 p2. Texture
+    /// coordinates come from them on request (InstancedScene::textureCoordinates): most
+    /// materials read none.
     Vec2f barycentrics;
     /// The instance hit.
     InstanceId instance{};

@@ -198,7 +198,8 @@ std::array<float, 9> toFloat(const Mat3& m) {
 // The hit on `prototype` placed in the world by worldFromObject, whose linear part's inverse
 // transpose (rounded to float), normalFromObject, turns normals. It reads the mesh directly (the
 // same arithmetic as Prototype::surfaceAt, without building its record) and only interpolates
-// the attributes the mesh has; the face normal and material slot come precomputed from the
+// the attributes the mesh has, texture coordinates not at all (textureCoordinates() does, for
+// the materials that read them); the face normal and material slot come precomputed from the
 // prototype's TriangleRecord, and a flat-shaded face's shading normal is its geometric one.
 // The position is computed in double from the float vertices (the products of floats are exact
 // there), so it keeps the few-ulp accuracy offsetRayOrigin relies on even far from the origin.
@@ -221,10 +222,6 @@ Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std:
     hit.prototype = h.prototype;
     hit.primitive = h.primitive;
     hit.materialSlot = record.materialSlot;
-    if (!mesh.uvs.empty()) {
-        const Vec2f &t0 = mesh.uvs[tri[0]], &t1 = mesh.uvs[tri[1]], &t2 = mesh.uvs[tri[2]];
-        hit.uv = {float(b0 * t0.x + b1 * t1.x + b2 * t2.x), float(b0 * t0.y + b1 * t1.y + b2 * t2.y)};
-    }
 
     // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
     if (!toUnit(transformNormal(normalFromObject, record.faceNormal), hit.geometricNormal))
@@ -430,6 +427,11 @@ Hit InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, fl
     if (inst.motion.empty()) return placeHit(prototype, inst.worldFromObject, inst.normalFromObject, placement);
     const Mat4 worldFromObject = embreeTransformAt(inst, time);
     return placeHit(prototype, worldFromObject, toFloat(transpose(inverse(worldFromObject.linear()))), placement);
+}
+
+Vec2f InstancedScene::textureCoordinates(const Hit& hit) const {
+    return m_prototypes[static_cast<std::size_t>(hit.prototype)]->textureCoordinatesAt(hit.primitive, hit.barycentrics.x,
+                                                                                       hit.barycentrics.y);
 }
 
 const TriangleMesh& InstancedScene::prototypeMesh(PrototypeId prototype) const {

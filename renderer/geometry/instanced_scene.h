@@ -122,6 +122,9 @@ public:
     /// Number of instances added.
     std::size_t instanceCount() const { return m_instances.size(); }
 
+    /// The texture coordinates at a hit this scene returned; (0, 0) when its mesh has none.
+    Vec2f textureCoordinates(const Hit& hit) const;
+
     /// A prototype's mesh (e.g. to map material slots of hits).
     const TriangleMesh& prototypeMesh(PrototypeId prototype) const;
 

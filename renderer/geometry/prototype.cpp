@@ -94,13 +94,17 @@ SurfacePoint Prototype::surfaceAt(std::uint32_t primitive, float b1, float b2) c
     if (!m_mesh.normals.empty())
         s.shadingNormal = interpolate(Vec3(m_mesh.normals[tri[0]]), Vec3(m_mesh.normals[tri[1]]),
                                       Vec3(m_mesh.normals[tri[2]]), b1, b2);
-    if (!m_mesh.uvs.empty()) {
-        const Vec2f &t0 = m_mesh.uvs[tri[0]], &t1 = m_mesh.uvs[tri[1]], &t2 = m_mesh.uvs[tri[2]];
-        const double w0 = 1.0 - b1 - b2;
-        s.uv = {float(w0 * t0.x + b1 * t1.x + b2 * t2.x), float(w0 * t0.y + b1 * t1.y + b2 * t2.y)};
-    }
+    s.uv = textureCoordinatesAt(primitive, b1, b2);
     s.materialSlot = m_mesh.materialSlot(primitive);
     return s;
+}
+
+Vec2f Prototype::textureCoordinatesAt(std::uint32_t primitive, float b1, float b2) const {
+    if (m_mesh.uvs.empty()) return {0.0f, 0.0f};
+    const Triangle& tri = m_mesh.triangles[primitive];
+    const Vec2f &t0 = m_mesh.uvs[tri[0]], &t1 = m_mesh.uvs[tri[1]], &t2 = m_mesh.uvs[tri[2]];
+    const double w0 = 1.0 - b1 - b2;
+    return {float(w0 * t0.x + b1 * t1.x + b2 * t2.x), float(w0 * t0.y + b1 * t1.y + b2 * t2.y)};
 }
 
 }  // namespace versor

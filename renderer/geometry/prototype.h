@@ -72,6 +72,10 @@ public:
     /// (u, v): position = (1 - b1 - b2) p0 + b1 p1 + b2 p2.
     SurfacePoint surfaceAt(std::uint32_t primitive, float b1, float b2) const;
 
+    /// The interpolated texture coordinates of triangle `primitive` at barycentrics (b1, b2);
+    /// (0, 0) when the mesh has none. surfaceAt(...).uv, without the rest.
+    Vec2f textureCoordinatesAt(std::uint32_t primitive, float b1, float b2) const;
+
     /// The precomputed facts of triangle `primitive` (in range).
     const TriangleRecord& triangleRecord(std::uint32_t primitive) const { return m_records[primitive]; }
 

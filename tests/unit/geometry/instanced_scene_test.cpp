@@ -246,8 +246,8 @@ TEST(InstancedScene, UvsAreInterpolated) {
         const auto hit = scene.intersect({{x, 5, z}, {0, -1, 0}}, 0, 10);
         ASSERT_TRUE(hit);
         EXPECT_FLOAT_EQ(hit->t, 4.0f);
-        EXPECT_NEAR(hit->uv.x, x / 2 + 0.5f, 1e-6f);
-        EXPECT_NEAR(hit->uv.y, 0.5f - z / 2, 1e-6f);
+        EXPECT_NEAR(scene.textureCoordinates(*hit).x, x / 2 + 0.5f, 1e-6f);
+        EXPECT_NEAR(scene.textureCoordinates(*hit).y, 0.5f - z / 2, 1e-6f);
         EXPECT_EQ(hit->geometricNormal, Vec3f(0, 1, 0));
     }
 }
@@ -266,7 +266,7 @@ TEST(InstancedScene, MeshWithoutNormalsOrUvsShadesFlat) {
     ASSERT_TRUE(hit);
     EXPECT_EQ(hit->geometricNormal, Vec3f(0, 0, 1));
     EXPECT_EQ(hit->shadingNormal, Vec3f(0, 0, 1));
-    EXPECT_EQ(hit->uv, Vec2f(0, 0));
+    EXPECT_EQ(scene.textureCoordinates(*hit), Vec2f(0, 0));
     EXPECT_FLOAT_EQ(hit->t, 3.0f);
 }
 
