@@ -15,6 +15,13 @@
 namespace versor {
 namespace {
 
+// Static instances of prototypes with at most this many triangles keep their world face
+// normals (12 bytes a triangle). Those are the scenes where the hit's reconstruction weighs most
+// against Embree's work (a room of boxes and rectangles: about a tenth of the render's
+// instructions); a big mesh's rays cost Embree far more, and 10000 instances of a 256-triangle
+// prop hold only 30 MB of normals.
+constexpr std::size_t kMaxCachedFaceNormals = 256;
+
 // Below this |det| / (|c0| |c1| |c2|) the columns of the linear part are so nearly dependent
 // that the inverse Embree computes in float would be wrong in its first digit or worse.
 constexpr double kMinRelativeDeterminant = 1e-6;
@@ -195,16 +202,23 @@ std::array<float, 9> toFloat(const Mat3& m) {
     return f;
 }
 
+// The unit world normal of a face, or zero when the transformed normal is zero or not finite.
+Vec3f worldFaceNormal(const std::array<float, 9>& normalFromObject, const Vec3f& faceNormal) {
+    Vec3f unit;
+    return toUnit(transformNormal(normalFromObject, faceNormal), unit) ? unit : Vec3f{};
+}
+
 // The hit on `prototype` placed in the world by worldFromObject, whose linear part's inverse
 // transpose (rounded to float), normalFromObject, turns normals. It reads the mesh directly (the
 // same arithmetic as Prototype::surfaceAt, without building its record) and only interpolates
 // the attributes the mesh has, texture coordinates not at all (textureCoordinates() does, for
 // the materials that read them); the face normal and material slot come precomputed from the
-// prototype's TriangleRecord, and a flat-shaded face's shading normal is its geometric one.
+// prototype's TriangleRecord (or its world normal from worldFaceNormals, when the instance keeps
+// them), and a flat-shaded face's shading normal is its geometric one.
 // The position is computed in double from the float vertices (the products of floats are exact
 // there), so it keeps the few-ulp accuracy offsetRayOrigin relies on even far from the origin.
 Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std::array<float, 9>& normalFromObject,
-             const HitPlacement& h) {
+             std::span<const Vec3f> worldFaceNormals, const HitPlacement& h) {
     const TriangleMesh& mesh = prototype.mesh();
     const Triangle& tri = mesh.triangles[h.primitive];
     const TriangleRecord& record = prototype.triangleRecord(h.primitive);
@@ -224,8 +238,9 @@ Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std:
     hit.materialSlot = record.materialSlot;
 
     // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
-    if (!toUnit(transformNormal(normalFromObject, record.faceNormal), hit.geometricNormal))
-        hit.geometricNormal = -normalize(h.direction);
+    hit.geometricNormal = worldFaceNormals.empty() ? worldFaceNormal(normalFromObject, record.faceNormal)
+                                                   : worldFaceNormals[h.primitive];
+    if (hit.geometricNormal == Vec3f{}) hit.geometricNormal = -normalize(h.direction);
     const float f0 = float(b0), f1 = h.b1, f2 = h.b2;
     if (record.shadesFlat ||
         !toUnit(transformNormal(normalFromObject, mesh.normals[tri[0]] * f0 + mesh.normals[tri[1]] * f1 +
@@ -273,7 +288,7 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
     checkTransform(worldFromObject, instanceLabel(name), m_prototypes[index]->bounds());
     const auto id = InstanceId{static_cast<std::uint32_t>(m_instances.size())};
 
-    Instance inst{nullptr, prototype, std::move(name), {}, {}, {}, true, true};
+    Instance inst{nullptr, prototype, std::move(name), {}, {}, {}, {}, true, true};
     inst.geometry = rtcNewGeometry(m_device->handle(), RTC_GEOMETRY_TYPE_INSTANCE);
     const std::string what = fmt::format("adding instance \"{}\"", inst.name);
     m_device->check(what + ": rtcNewGeometry");
@@ -319,6 +334,7 @@ void InstancedScene::setInstanceMotion(InstanceId id, std::span<const TrsTransfo
                                 inst.name));
     inst.worldFromObject = toMatrix(checked.front());
     inst.normalFromObject = toFloat(transpose(inverse(inst.worldFromObject.linear())));
+    inst.worldFaceNormals.clear();  // a moving instance's normals are computed at each hit's time
     inst.motion = std::move(checked);
     inst.dirty = true;
     m_committed = false;
@@ -341,6 +357,12 @@ void InstancedScene::applyTransform(Instance& inst, const Mat4& worldFromObject)
     rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, xfm.data());
     inst.worldFromObject = worldFromObject;
     inst.normalFromObject = toFloat(transpose(inverse(worldFromObject.linear())));
+    inst.worldFaceNormals.clear();
+    const Prototype& prototype = *m_prototypes[static_cast<std::size_t>(inst.prototype)];
+    const std::size_t triangles = prototype.mesh().triangles.size();
+    if (triangles > kMaxCachedFaceNormals) return;
+    for (std::uint32_t i = 0; i < triangles; ++i)
+        inst.worldFaceNormals.push_back(worldFaceNormal(inst.normalFromObject, prototype.triangleRecord(i).faceNormal));
 }
 
 void InstancedScene::commit() {
@@ -424,9 +446,10 @@ Hit InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, fl
     const Instance& inst = m_instances[static_cast<std::size_t>(id)];
     const Prototype& prototype = *m_prototypes[static_cast<std::size_t>(inst.prototype)];
     HitPlacement placement{id, inst.prototype, primitive, b1, b2, t, direction};
-    if (inst.motion.empty()) return placeHit(prototype, inst.worldFromObject, inst.normalFromObject, placement);
+    if (inst.motion.empty())
+        return placeHit(prototype, inst.worldFromObject, inst.normalFromObject, inst.worldFaceNormals, placement);
     const Mat4 worldFromObject = embreeTransformAt(inst, time);
-    return placeHit(prototype, worldFromObject, toFloat(transpose(inverse(worldFromObject.linear()))), placement);
+    return placeHit(prototype, worldFromObject, toFloat(transpose(inverse(worldFromObject.linear()))), {}, placement);
 }
 
 Vec2f InstancedScene::textureCoordinates(const Hit& hit) const {

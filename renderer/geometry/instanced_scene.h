@@ -162,6 +162,10 @@ private:
         // Inverse transpose of worldFromObject's linear part, rounded to float, row-major:
         // transforms normals (placeHit uses float for them).
         std::array<float, 9> normalFromObject{};
+        // A static instance of a small prototype: the unit world normal of each triangle (zero
+        // where it is degenerate), so that a hit reads its geometric normal instead of
+        // transforming and normalizing it. Empty otherwise (see kMaxCachedFaceNormals).
+        std::vector<Vec3f> worldFaceNormals;
         // The time steps of a moving instance; empty for a static one.
         std::vector<TrsTransform> motion;
         // Moved since the last commit().

@@ -218,6 +218,38 @@ TEST(InstancedScene, GeometricNormalIsTheTransformedTriangleNormal) {
     }
 }
 
+TEST(InstancedScene, SmallPrototypesWorldNormalsFollowTheInstanceWhenItMoves) {
+    // A box has few enough triangles for its instance to keep world face normals; they must be
+    // the transformed winding normals, and still be after the instance moves.
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId box = scene.addPrototype(makeBox());
+    ASSERT_LE(scene.prototypeMesh(box).triangles.size(), 256u);
+    Mat4 m = Mat4::affine(rotationZ(1.0) * scale({3, 0.5, 2}), {1, 2, 3});
+    const InstanceId id = scene.addInstance(box, m, "crate");
+    const TriangleMesh& mesh = scene.prototypeMesh(box);
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    const auto expectWindingNormals = [&](const Vec3& centre) {
+        for (int i = 0; i < 100; ++i) {
+            const Vec3 from = normalize(Vec3(uniform(rng), uniform(rng), uniform(rng))) * 20.0 + centre;
+            const auto hit = scene.intersect({Vec3f(from), Vec3f(centre - from)}, 0, 1);
+            ASSERT_TRUE(hit);
+            const Triangle& tri = mesh.triangles[hit->primitive];
+            const Vec3 p0 = transformPoint(m, Vec3(mesh.positions[tri[0]]));
+            const Vec3 p1 = transformPoint(m, Vec3(mesh.positions[tri[1]]));
+            const Vec3 p2 = transformPoint(m, Vec3(mesh.positions[tri[2]]));
+            EXPECT_LT(length(Vec3(hit->geometricNormal) - normalize(cross(p1 - p0, p2 - p0))), 1e-6);
+        }
+    };
+    scene.commit();
+    expectWindingNormals({1, 2, 3});
+    m = Mat4::affine(rotationZ(2.5) * scale({0.5, 2, 1}), {-4, 0, 1});
+    scene.setInstanceTransform(id, m);
+    scene.commit();
+    expectWindingNormals({-4, 0, 1});
+}
+
 TEST(InstancedScene, MirroredInstanceKeepsNormalsOutward) {
     Device device;
     InstancedScene scene(device);
