@@ -94,8 +94,7 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
         }
         if (depth > m_settings.maxDepth) break;
 
-        // Texture coordinates only for the materials that read them.
-        const Bsdf bsdf = shading.uniformBsdf ? *shading.uniformBsdf : shading.bsdfAt(m_scene.textureCoordinates(*hit));
+        const Bsdf bsdf = shading.bsdfAt([&] { return m_scene.textureCoordinates(*hit); });
         const BsdfFlags flags = bsdf.flags();
         if (depth == 0) result.albedo = bsdf.albedo();
 

@@ -27,8 +27,13 @@ struct SurfaceShading {
     /// material (call bsdfAt) and for an emitter.
     std::optional<Bsdf> uniformBsdf;
 
-    /// The BSDF at texture coordinates uv (not for an emitter): uniformBsdf, or makeBsdf.
-    Bsdf bsdfAt(const Vec2f& uv) const { return uniformBsdf ? *uniformBsdf : *makeBsdf(*material, uv); }
+    /// The BSDF at a hit (not on an emitter): uniformBsdf, or makeBsdf at the texture
+    /// coordinates textureCoordinates() returns, which is called only for a textured material
+    /// (most read none, and a hit does not carry them).
+    template <typename TextureCoordinates>
+    Bsdf bsdfAt(const TextureCoordinates& textureCoordinates) const {
+        return uniformBsdf ? *uniformBsdf : *makeBsdf(*material, textureCoordinates());
+    }
 };
 
 class SurfaceMaterials {

@@ -107,8 +107,9 @@ std::optional<AliasTable::Sample> LightSampler::chooseLocally(const Vec3f& p, co
         running += weights[i];
         if (target < running) break;
     }
-    // Where the target fell in the chosen light's share, for sampling the light with it.
-    const double remainder = std::max(0.0, (double(target) - double(before)) / double(weights[chosen]));
+    // Where the target fell in the chosen light's share, for sampling the light with it: the
+    // loop passed `before` (target >= before exactly), and rounding at the top is clamped.
+    const double remainder = (double(target) - double(before)) / double(weights[chosen]);
     return AliasTable::Sample{chosen, weights[chosen] / sum, piecewise::toUnitFloat(remainder)};
 }
 

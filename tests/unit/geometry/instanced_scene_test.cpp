@@ -27,6 +27,27 @@ Mat3 scale(const Vec3& s) { return Mat3{{{{s.x, 0, 0}, {0, s.y, 0}, {0, 0, s.z}}
 
 const Vec3f kDown{0, 0, -1};
 
+// Shoots `rays` rays at `centre` from random points 20 away and expects each to hit the
+// instance of `prototype` placed by m (det > 0) with the world triangle's own winding normal
+// (no inverse transpose involved) as its geometric normal, at a point on that triangle.
+void expectWorldWindingNormals(const InstancedScene& scene, PrototypeId prototype, const Mat4& m, const Vec3& centre,
+                               int rays, std::mt19937& rng) {
+    const TriangleMesh& mesh = scene.prototypeMesh(prototype);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    for (int i = 0; i < rays; ++i) {
+        const Vec3 from = normalize(Vec3(uniform(rng), uniform(rng), uniform(rng))) * 20.0 + centre;
+        const auto hit = scene.intersect({Vec3f(from), Vec3f(centre - from)}, 0, 1);
+        ASSERT_TRUE(hit);
+        const Triangle& tri = mesh.triangles[hit->primitive];
+        const Vec3 p0 = transformPoint(m, Vec3(mesh.positions[tri[0]]));
+        const Vec3 p1 = transformPoint(m, Vec3(mesh.positions[tri[1]]));
+        const Vec3 p2 = transformPoint(m, Vec3(mesh.positions[tri[2]]));
+        const Vec3 expected = normalize(cross(p1 - p0, p2 - p0));
+        EXPECT_LT(length(Vec3(hit->geometricNormal) - expected), 1e-6);
+        EXPECT_NEAR(dot(Vec3(hit->position) - p0, expected), 0.0, 1e-5);
+    }
+}
+
 TEST(InstancedScene, TwoInstancesAreHitAtTheAnalyticDistance) {
     Device device;
     InstancedScene scene(device);
@@ -199,23 +220,8 @@ TEST(InstancedScene, GeometricNormalIsTheTransformedTriangleNormal) {
     const PrototypeId sphere = scene.addPrototype(makeSphere());
     scene.addInstance(sphere, m, "blob");
     scene.commit();
-    const TriangleMesh& mesh = scene.prototypeMesh(sphere);
     std::mt19937 rng(3);
-    std::uniform_real_distribution<double> uniform(-1, 1);
-    for (int i = 0; i < 200; ++i) {
-        const Vec3 from = normalize(Vec3(uniform(rng), uniform(rng), uniform(rng))) * 20.0 + Vec3(1, 2, 3);
-        const auto hit = scene.intersect({Vec3f(from), Vec3f(Vec3(1, 2, 3) - from)}, 0, 1);
-        ASSERT_TRUE(hit);
-        // The world triangle's own winding normal: no inverse transpose involved (det > 0).
-        const Triangle& tri = mesh.triangles[hit->primitive];
-        const Vec3 p0 = transformPoint(m, Vec3(mesh.positions[tri[0]]));
-        const Vec3 p1 = transformPoint(m, Vec3(mesh.positions[tri[1]]));
-        const Vec3 p2 = transformPoint(m, Vec3(mesh.positions[tri[2]]));
-        const Vec3 expected = normalize(cross(p1 - p0, p2 - p0));
-        EXPECT_LT(length(Vec3(hit->geometricNormal) - expected), 1e-6);
-        // And the hit point lies on that triangle.
-        EXPECT_NEAR(dot(Vec3(hit->position) - p0, expected), 0.0, 1e-5);
-    }
+    expectWorldWindingNormals(scene, sphere, m, {1, 2, 3}, 200, rng);
 }
 
 TEST(InstancedScene, SmallPrototypesWorldNormalsFollowTheInstanceWhenItMoves) {
@@ -227,27 +233,13 @@ TEST(InstancedScene, SmallPrototypesWorldNormalsFollowTheInstanceWhenItMoves) {
     ASSERT_LE(scene.prototypeMesh(box).triangles.size(), 256u);
     Mat4 m = Mat4::affine(rotationZ(1.0) * scale({3, 0.5, 2}), {1, 2, 3});
     const InstanceId id = scene.addInstance(box, m, "crate");
-    const TriangleMesh& mesh = scene.prototypeMesh(box);
     std::mt19937 rng(4);
-    std::uniform_real_distribution<double> uniform(-1, 1);
-    const auto expectWindingNormals = [&](const Vec3& centre) {
-        for (int i = 0; i < 100; ++i) {
-            const Vec3 from = normalize(Vec3(uniform(rng), uniform(rng), uniform(rng))) * 20.0 + centre;
-            const auto hit = scene.intersect({Vec3f(from), Vec3f(centre - from)}, 0, 1);
-            ASSERT_TRUE(hit);
-            const Triangle& tri = mesh.triangles[hit->primitive];
-            const Vec3 p0 = transformPoint(m, Vec3(mesh.positions[tri[0]]));
-            const Vec3 p1 = transformPoint(m, Vec3(mesh.positions[tri[1]]));
-            const Vec3 p2 = transformPoint(m, Vec3(mesh.positions[tri[2]]));
-            EXPECT_LT(length(Vec3(hit->geometricNormal) - normalize(cross(p1 - p0, p2 - p0))), 1e-6);
-        }
-    };
     scene.commit();
-    expectWindingNormals({1, 2, 3});
+    expectWorldWindingNormals(scene, box, m, {1, 2, 3}, 100, rng);
     m = Mat4::affine(rotationZ(2.5) * scale({0.5, 2, 1}), {-4, 0, 1});
     scene.setInstanceTransform(id, m);
     scene.commit();
-    expectWindingNormals({-4, 0, 1});
+    expectWorldWindingNormals(scene, box, m, {-4, 0, 1}, 100, rng);
 }
 
 TEST(InstancedScene, MirroredInstanceKeepsNormalsOutward) {
