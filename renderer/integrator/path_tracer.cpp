@@ -144,9 +144,9 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
         const Vec2f uDirection = sampler.next2D();
         const std::optional<BsdfSample> scattered = bsdf.sample(woLocal, uLobe, uDirection);
         if (!scattered || isBlack(scattered->weight)) break;
-        // Renormalized against the frame's rounding, with one division rather than three.
-        const Vec3f inWorld = frame.toWorld(scattered->wi);
-        const Vec3f wi = inWorld * (1.0f / length(inWorld));
+        // Not renormalized: the frame is orthonormal and wi unit to a few ulp, and nothing
+        // downstream needs more (a square root and a division on every bounce's critical path).
+        const Vec3f wi = frame.toWorld(scattered->wi);
         // A reflection that the shading normal sends below the geometric surface (or a
         // refraction that stays above it) would start inside the object: end the path.
         if (((dot(wi, ng) > 0.0f) == woAbove) == scattered->isTransmission) break;

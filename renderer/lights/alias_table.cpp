@@ -66,6 +66,11 @@ AliasTable::AliasTable(std::span<const double> weights) : m_weightSum(checkedSum
         mass[m_bins[i].alias] += 1.0 - t;
     }
     for (std::size_t i = 0; i < n; ++i) m_bins[i].probability = float(mass[i] / double(n));
+    for (Bin& bin : m_bins) {
+        const double t = double(bin.threshold);
+        bin.keepStretch = t > 0.0 ? 1.0 / t : 0.0;
+        bin.aliasStretch = t < 1.0 ? 1.0 / (1.0 - t) : 0.0;
+    }
 }
 
 }  // namespace versor

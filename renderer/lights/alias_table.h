@@ -47,10 +47,12 @@ public:
         const Bin& bin = m_bins[i];
         // The in-bin fraction is uniform; below the threshold it keeps bin i, above it the alias,
         // and either part stretched back over [0, 1) is uniform again.
+        // The stretch multiplies by reciprocals the constructor computed: a division here would
+        // be a long wait at every shading point.
         const double fraction = x - double(i), threshold = bin.threshold;
-        if (fraction < threshold) return {i, bin.probability, piecewise::toUnitFloat(fraction / threshold)};
+        if (fraction < threshold) return {i, bin.probability, piecewise::toUnitFloat(fraction * bin.keepStretch)};
         return {bin.alias, m_bins[bin.alias].probability,
-                piecewise::toUnitFloat((fraction - threshold) / (1.0 - threshold))};
+                piecewise::toUnitFloat((fraction - threshold) * bin.aliasStretch)};
     }
 
 private:
@@ -58,6 +60,8 @@ private:
         float threshold = 1.0f;   // keep this bin's item when the in-bin fraction is below it
         std::uint32_t alias = 0;  // otherwise take this item
         float probability = 0.0f;
+        double keepStretch = 1.0;   // 1 / threshold (0 if the threshold is 0: never kept)
+        double aliasStretch = 0.0;  // 1 / (1 - threshold) (0 if it is 1: never aliased)
     };
 
     std::vector<Bin> m_bins;

@@ -112,10 +112,14 @@ private:
         const float distanceSquared = dot(d, d);
         if (!(distanceSquared > 0.0f)) return g;
         g.distance = std::sqrt(distanceSquared);
-        g.wi = d * (1.0f / g.distance);
-        g.cosLight = -dot(m_normal, g.wi);
-        // p_omega = p_area * d^2 / |cos theta_light|, the Jacobian from area to solid angle.
-        const float pdf = m_inverseArea * distanceSquared / std::abs(g.cosLight);
+        const float inverseDistance = 1.0f / g.distance;
+        g.wi = d * inverseDistance;
+        // p_omega = p_area * d^2 / |cos theta_light|, the Jacobian from area to solid angle,
+        // = p_area * d^3 / |n . d|: that division does not wait for the square root and the
+        // one before it, which are on the path to wi.
+        const float projected = -dot(m_normal, d);  // |d| cos theta_light
+        g.cosLight = projected * inverseDistance;
+        const float pdf = (m_inverseArea * distanceSquared / std::abs(projected)) * g.distance;
         // Edge-on (cos = 0) or overflowing distances give inf or NaN: no finite density there.
         g.pdf = pdf < std::numeric_limits<float>::infinity() ? pdf : 0.0f;
         return g;

@@ -103,14 +103,15 @@ public:
         }
         const Vec2f uLight{chosen.remainder, u.y};
         // Area lights inline (the common case, at every shading point); the rest out of line.
-        std::optional<LightSample> s = chosen.index < m_areaLights.size()
-                                           ? m_areaLights[chosen.index].sample(referencePoint, uLight)
-                                           : sampleOtherLight(chosen.index, referencePoint, uLight);
-        if (!s) return std::nullopt;
-        // The pdf functions compute the same product (multiplication commutes exactly in IEEE).
-        s->pdf *= chosen.probability;
-        if (!(s->pdf > 0.0f)) return std::nullopt;  // underflow: no usable density
-        s->lightIndex = std::uint32_t(chosen.index);
+        // Each branch finishes its own sample: a single optional that either branch's result is
+        // copied into costs a store-forwarding stall per shading point.
+        if (chosen.index < m_areaLights.size()) {
+            std::optional<LightSample> s = m_areaLights[chosen.index].sample(referencePoint, uLight);
+            if (s && !includeSelection(*s, chosen)) s.reset();
+            return s;
+        }
+        std::optional<LightSample> s = sampleOtherLight(chosen.index, referencePoint, uLight);
+        if (s && !includeSelection(*s, chosen)) s.reset();
         return s;
     }
     /// sample() without a receiver normal.
@@ -157,6 +158,15 @@ private:
     float localWeights(const Vec3f& p, const Vec3f& n, float* weights) const;
     float probability(std::size_t index, const Vec3f& p, const Vec3f& n) const {
         return m_localSelection ? localProbability(index, p, n) : m_selection->probability(index);
+    }
+
+    // Folds the choice into a light's own sample; false if the pdf underflows to no usable
+    // density. The pdf functions compute the same product (multiplication commutes exactly in
+    // IEEE), so they agree with sample() to the bit.
+    static bool includeSelection(LightSample& s, const AliasTable::Sample& chosen) {
+        s.pdf *= chosen.probability;
+        s.lightIndex = std::uint32_t(chosen.index);
+        return s.pdf > 0.0f;
     }
 
     // A point, directional or environment light: index >= areaLightCount().

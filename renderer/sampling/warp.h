@@ -41,12 +41,12 @@ inline Vec2f sampleUniformDiskConcentric(const Vec2f& u) {
     if (ox == 0.0f && oy == 0.0f) return {0.0f, 0.0f};
     // The angle is (pi/4)(oy/ox) in the wedges around the x axis and pi/2 - (pi/4)(ox/oy)
     // around y; cos and sin of the latter are sin and cos of (pi/4)(ox/oy), within [-pi/4, pi/4].
-    if (std::abs(ox) > std::abs(oy)) {
-        const warp_detail::SinCos a = warp_detail::sinCosQuarterPi((kPi / 4.0f) * (oy / ox));
-        return {ox * a.cos, ox * a.sin};
-    }
-    const warp_detail::SinCos a = warp_detail::sinCosQuarterPi((kPi / 4.0f) * (ox / oy));
-    return {oy * a.sin, oy * a.cos};
+    // Selects, not a branch: a random u picks the wedge, and a mispredicted branch costs more
+    // than the arithmetic.
+    const bool xWedge = std::abs(ox) > std::abs(oy);
+    const float r = xWedge ? ox : oy, other = xWedge ? oy : ox;
+    const warp_detail::SinCos a = warp_detail::sinCosQuarterPi((kPi / 4.0f) * (other / r));
+    return {r * (xWedge ? a.cos : a.sin), r * (xWedge ? a.sin : a.cos)};
 }
 
 /// Cosine-weighted direction on the +z hemisphere (Malley's method); density cosThetaPdf.
@@ -71,16 +71,13 @@ inline constexpr float uniformSpherePdf() { return 1.0f / (4.0f * kPi); }
 
 /// Uniform barycentrics (b0, b1) on a triangle, b2 = 1 - b0 - b1, by Heitz's low-distortion
 /// map ("A Low-Distortion Map Between Triangle and Square", 2019).
+/// The smaller coordinate is halved and the larger reduced by that half; written with min, max
+/// and selects rather than a branch on u.x < u.y, which a random u mispredicts half the time.
 inline Vec2f sampleUniformTriangle(const Vec2f& u) {
-    float b0, b1;
-    if (u.x < u.y) {
-        b0 = u.x / 2.0f;
-        b1 = u.y - b0;
-    } else {
-        b1 = u.y / 2.0f;
-        b0 = u.x - b1;
-    }
-    return {b0, b1};
+    const float half = std::min(u.x, u.y) / 2.0f;
+    const float rest = std::max(u.x, u.y) - half;
+    const bool xIsSmaller = u.x < u.y;
+    return {xIsSmaller ? half : rest, xIsSmaller ? rest : half};
 }
 
 }  // namespace versor
