@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <exception>
+#include <mutex>
 #include <vector>
 
 #include <Imath/ImathMatrix.h>
@@ -19,6 +20,7 @@
 #include <OpenEXR/ImfMatrixAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
@@ -127,6 +129,8 @@ void checkOptions(const std::string& path, const Image& image, const ExrWriteOpt
         if (!image.findChannel(name))
             throw IoError(
                 path, fmt::format("a pixel type is given for channel \"{}\", which the image lacks", name));
+    if (options.threads < 1)
+        throw IoError(path, fmt::format("the encoding thread count must be at least 1, got {}", options.threads));
     if (!(options.dwaCompressionLevel >= 0.0f) || !std::isfinite(options.dwaCompressionLevel))
         throw IoError(path, fmt::format("DWA compression level must be a finite number >= 0, got {}",
                                         options.dwaCompressionLevel));
@@ -191,6 +195,15 @@ Imf::FrameBuffer makeFrameBuffer(const Image& image, const ExrWriteOptions& opti
     return frameBuffer;
 }
 
+// OpenEXR runs a file's compression tasks on its process-wide thread pool, which starts with no
+// threads (everything on the calling thread). It grows to the most threads any write has asked
+// for and never shrinks, so a write in flight never loses its workers.
+void ensureEncodingThreads(int threads) {
+    static std::mutex mutex;
+    const std::lock_guard lock(mutex);
+    if (Imf::globalThreadCount() < threads) Imf::setGlobalThreadCount(threads);
+}
+
 }  // namespace
 
 void writeExr(const std::string& path, const Image& image, const ExrWriteOptions& options) {
@@ -213,7 +226,11 @@ std::unique_ptr<AtomicFile> writeExrUncommitted(const std::string& path, const I
     auto file = std::make_unique<AtomicFile>(path);
     AtomicFileStream stream(*file, path);
     try {
-        Imf::OutputFile out(stream, header);
+        // With threads, the pool's workers compress while this thread waits; 0 is OpenEXR's
+        // serial path on this thread.
+        const int threads = options.threads > 1 ? options.threads : 0;
+        if (threads > 0) ensureEncodingThreads(threads);
+        Imf::OutputFile out(stream, header, threads);
         out.setFrameBuffer(frameBuffer);
         out.writePixels(image.height());
     } catch (const std::exception& e) {

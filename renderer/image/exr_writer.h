@@ -63,6 +63,11 @@ struct ExrWriteOptions {
     /// "pixelAspectRatio", "screenWindowCenter", "screenWindowWidth", and the multi-part and
     /// tiling names) are refused.
     std::map<std::string, ExrAttributeValue> attributes;
+    /// Threads that compress the pixel data: OpenEXR compresses blocks of scan lines
+    /// independently, so the file is the same byte for byte whatever the count. A renderer
+    /// passes its own thread count: serially, a frame's zip encoding leaves every other core
+    /// idle for as long as it takes (about 20 ms for a 256x256 float RGBA frame here).
+    int threads = 1;
 };
 
 /// Writes `image` as a scan-line OpenEXR file at `path`, atomically: the file appears under

@@ -1,5 +1,6 @@
 #include "renderer/render/frame_output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -48,6 +49,7 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
     ExrWriteOptions options;
     options.pixelType = output.pixelType;
     options.compression = output.compression;
+    options.threads = std::max(1, metadata.statistics.threads);
     for (const std::string& name : image.channelNames())
         if (name == "Z" || name.starts_with("normal.") || name.starts_with("variance."))
             options.channelPixelTypes[name] = ExrPixelType::Float;

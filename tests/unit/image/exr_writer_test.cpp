@@ -300,25 +300,63 @@ TEST(ExrWriter, WriteFailureMidFileLeavesNeitherTargetNorTemporary) {
     const TempDir dir;
     const std::string target = dir.file("big.exr");
     const Image image = testImage(128, 128, {"R", "G", "B"});
-    ExrWriteOptions options;
-    options.compression = ExrCompression::None;  // ~196 kB, far above the limit
+    // About 196 kB either way (random floats do not compress), far above the limit; the
+    // failure surfaces from a serial write and from one whose compression runs on threads.
+    ExrWriteOptions serial;
+    serial.compression = ExrCompression::None;
+    ExrWriteOptions threaded;
+    threaded.compression = ExrCompression::Zip;
+    threaded.threads = 2;
 
-    rlimit saved{};
-    ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
-    const auto previousHandler = ::signal(SIGXFSZ, SIG_IGN);
-    rlimit limited = saved;
-    limited.rlim_cur = 16384;
-    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limited), 0);
-    std::string message;
-    try {
-        writeExr(target, image, options);
-    } catch (const IoError& e) {
-        message = e.what();
+    for (const ExrWriteOptions& options : {serial, threaded}) {
+        rlimit saved{};
+        ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+        const auto previousHandler = ::signal(SIGXFSZ, SIG_IGN);
+        rlimit limited = saved;
+        limited.rlim_cur = 16384;
+        ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limited), 0);
+        std::string message;
+        try {
+            writeExr(target, image, options);
+        } catch (const IoError& e) {
+            message = e.what();
+        }
+        ::setrlimit(RLIMIT_FSIZE, &saved);
+        ::signal(SIGXFSZ, previousHandler);
+
+        EXPECT_EQ(message.rfind(target + ": cannot write: File too large", 0), 0u) << message;
+        EXPECT_TRUE(TempDir::list(dir.path()).empty());
     }
-    ::setrlimit(RLIMIT_FSIZE, &saved);
-    ::signal(SIGXFSZ, previousHandler);
+}
 
-    EXPECT_EQ(message.rfind(target + ": cannot write: File too large", 0), 0u) << message;
+// Zip compresses 16 scan lines per block and PIZ 32, each block on its own: 100 lines are
+// several blocks for every compression, so worker threads really split the work.
+TEST(ExrWriter, EncodingThreadsWriteTheSameBytesAsOneThread) {
+    const TempDir dir;
+    const Image image = testImage(40, 100, {"R", "G", "B", "A"});
+    for (const ExrCompression compression :
+         {ExrCompression::Zip, ExrCompression::Piz, ExrCompression::Dwaa, ExrCompression::None}) {
+        ExrWriteOptions options;
+        options.compression = compression;
+        writeExr(dir.file("serial.exr"), image, options);
+        options.threads = 3;
+        writeExr(dir.file("threaded.exr"), image, options);
+        EXPECT_EQ(readAll(dir.file("threaded.exr")), readAll(dir.file("serial.exr")))
+            << "compression " << static_cast<int>(compression);
+    }
+}
+
+TEST(ExrWriter, AnEncodingThreadCountBelowOneIsAnIoErrorAndWritesNothing) {
+    const TempDir dir;
+    ExrWriteOptions options;
+    options.threads = 0;
+    try {
+        writeExr(dir.file("t.exr"), testImage(2, 2, {"R"}), options);
+        ADD_FAILURE() << "no error";
+    } catch (const IoError& e) {
+        EXPECT_NE(std::string(e.what()).find("encoding thread count must be at least 1, got 0"), std::string::npos)
+            << e.what();
+    }
     EXPECT_TRUE(TempDir::list(dir.path()).empty());
 }
 
