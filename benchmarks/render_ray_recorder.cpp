@@ -5,6 +5,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <vector>
 
 #include "renderer/core/error.h"
 
@@ -13,6 +14,7 @@ namespace versor::bench {
 namespace {
 
 using Intersect1Fn = void (*)(RTCScene, RTCIntersectContext*, RTCRayHit*);
+using Intersect1MFn = void (*)(RTCScene, RTCIntersectContext*, RTCRayHit*, unsigned, size_t);
 using Occluded1Fn = void (*)(RTCScene, RTCIntersectContext*, RTCRay*);
 
 // The next definition after this program's own, i.e. libembree3's, or nullptr (reported by
@@ -23,6 +25,7 @@ Fn nextDefinition(const char* name) {
 }
 
 const Intersect1Fn g_realIntersect1 = nextDefinition<Intersect1Fn>("rtcIntersect1");
+const Intersect1MFn g_realIntersect1M = nextDefinition<Intersect1MFn>("rtcIntersect1M");
 const Occluded1Fn g_realOccluded1 = nextDefinition<Occluded1Fn>("rtcOccluded1");
 
 // One thread's records of one recording.
@@ -66,8 +69,9 @@ bool inKeptBlock(std::uint64_t index, std::size_t stride) {
 }  // namespace
 
 void requireEmbreeFunctions() {
-    if (!g_realIntersect1 || !g_realOccluded1)
-        throw Error("render_benchmark: dlsym(RTLD_NEXT) found no rtcIntersect1/rtcOccluded1 after the program's own: "
+    if (!g_realIntersect1 || !g_realIntersect1M || !g_realOccluded1)
+        throw Error("render_benchmark: dlsym(RTLD_NEXT) found no rtcIntersect1/rtcIntersect1M/rtcOccluded1 after the "
+                    "program's own: "
                     "is the program linked to a shared libembree3?");
 }
 
@@ -121,6 +125,33 @@ RTC_API void rtcIntersect1(RTCScene scene, RTCIntersectContext* context, RTCRayH
     if (keep)
         records.closest.push_back({input, context->flags, rayHit->ray.tfar, rayHit->hit.geomID, rayHit->hit.primID,
                                    rayHit->hit.instID[0]});
+}
+
+// The camera rays, which the renderer traces a pixel's bundle at a time as a coherent stream.
+// Each ray of the stream is recorded as a closest ray of its own: the replay traces it alone
+// through rtcIntersect1, the raw single-ray figure the renderer is compared with.
+RTC_API void rtcIntersect1M(RTCScene scene, RTCIntersectContext* context, RTCRayHit* rayHits, unsigned count,
+                            size_t byteStride) {
+    using namespace versor::bench;
+    if (!g_recording.load(std::memory_order_relaxed)) {
+        g_realIntersect1M(scene, context, rayHits, count, byteStride);
+        return;
+    }
+    ThreadRecords& records = threadRecords();
+    const auto at = [&](unsigned i) {
+        return reinterpret_cast<RTCRayHit*>(reinterpret_cast<char*>(rayHits) + std::size_t(i) * byteStride);
+    };
+    thread_local std::vector<RTCRay> inputs;
+    inputs.resize(count);
+    for (unsigned i = 0; i < count; ++i) inputs[i] = at(i)->ray;
+    g_realIntersect1M(scene, context, rayHits, count, byteStride);
+    noteScene(records, scene);
+    for (unsigned i = 0; i < count; ++i) {
+        if (!inKeptBlock(records.closestSeen++, g_plan.closestStride)) continue;
+        const RTCRayHit& answer = *at(i);
+        records.closest.push_back({inputs[i], context->flags, answer.ray.tfar, answer.hit.geomID, answer.hit.primID,
+                                   answer.hit.instID[0]});
+    }
 }
 
 RTC_API void rtcOccluded1(RTCScene scene, RTCIntersectContext* context, RTCRay* ray) {

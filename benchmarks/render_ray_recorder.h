@@ -1,5 +1,6 @@
 // Records the rays the renderer really traces, at the one place they all pass: Embree's
-// rtcIntersect1 and rtcOccluded1. This benchmark program defines both functions itself, so the
+// rtcIntersect1, rtcIntersect1M (the camera rays, a pixel's bundle per call) and rtcOccluded1.
+// This benchmark program defines these functions itself, so the
 // renderer's calls (renderer/geometry/instanced_scene.cpp) link to these definitions, which
 // copy the ray when recording is on and then forward to libembree3's own functions, found with
 // dlsym(RTLD_NEXT). Nothing in the renderer changes, and the recorded rays are bit for bit what
@@ -17,7 +18,8 @@
 
 namespace versor::bench {
 
-/// One rtcIntersect1 call as the renderer made it, and Embree's answer.
+/// One rtcIntersect1 call as the renderer made it, or one ray of an rtcIntersect1M stream, and
+/// Embree's answer.
 struct ClosestRayRecord {
     RTCRay ray;                 ///< The ray as passed in (tfar is the caller's limit).
     unsigned contextFlags = 0;  ///< RTCIntersectContext::flags of the call.
@@ -51,7 +53,8 @@ struct RecordingPlan {
     std::size_t shadowStride = 1;
 };
 
-/// Throws versor::Error unless libembree3's own rtcIntersect1 and rtcOccluded1 were found.
+/// Throws versor::Error unless libembree3's own rtcIntersect1, rtcIntersect1M and rtcOccluded1
+/// were found.
 void requireEmbreeFunctions();
 
 /// Starts recording on every thread. Not reentrant: one recording at a time, started and

@@ -403,6 +403,54 @@ std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float t
                    rayHit.ray.tfar, ray.direction, ray.time);
 }
 
+void InstancedScene::intersectCoherent(std::span<const Ray> rays, std::span<std::optional<Hit>> hits) const {
+    constexpr float kInfinity = std::numeric_limits<float>::infinity();
+    requireCommitted("intersectCoherent");
+    if (rays.size() != hits.size())
+        throw Error(fmt::format("intersectCoherent: {} rays but room for {} hits", rays.size(), hits.size()));
+    if (rays.size() > kMaxCoherentRays)
+        throw Error(fmt::format("intersectCoherent: {} rays, more than the {} of one call", rays.size(),
+                                kMaxCoherentRays));
+    // Embree's stream entry point: with the coherent flag it gathers the rays into packets of
+    // the machine's width and traverses each packet together.
+    std::array<RTCRayHit, kMaxCoherentRays> rayHits;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+        const Ray& ray = rays[i];
+        RTCRayHit& rayHit = rayHits[i];
+        const bool traceable = isTraceable(ray.origin, ray.direction, 0.0f, kInfinity, ray.time);
+        if (!traceable) m_invalidRays.fetch_add(1, std::memory_order_relaxed);
+        // An untraceable ray goes in as an empty segment (tnear > tfar), which Embree skips;
+        // its origin and direction are zeroed so no NaN reaches the packet arithmetic.
+        rayHit.ray.org_x = traceable ? ray.origin.x : 0.0f;
+        rayHit.ray.org_y = traceable ? ray.origin.y : 0.0f;
+        rayHit.ray.org_z = traceable ? ray.origin.z : 0.0f;
+        rayHit.ray.tnear = traceable ? 0.0f : 1.0f;
+        rayHit.ray.dir_x = traceable ? ray.direction.x : 0.0f;
+        rayHit.ray.dir_y = traceable ? ray.direction.y : 0.0f;
+        rayHit.ray.dir_z = traceable ? ray.direction.z : 1.0f;
+        rayHit.ray.time = traceable ? ray.time : 0.0f;
+        rayHit.ray.tfar = traceable ? kInfinity : 0.0f;
+        rayHit.ray.mask = ~0u;
+        rayHit.ray.id = static_cast<unsigned>(i);
+        rayHit.ray.flags = 0;
+        rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    }
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect1M(m_top, &context, rayHits.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRayHit));
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+        const RTCRayHit& rayHit = rayHits[i];
+        if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+            hits[i].reset();
+            continue;
+        }
+        hits[i] = makeHit(InstanceId{rayHit.hit.instID[0]}, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
+                          rayHit.ray.tfar, rays[i].direction, rays[i].time);
+    }
+}
+
 bool InstancedScene::occluded(const Vec3f& origin, const Vec3f& direction, float tMax, float time) const {
     requireCommitted("occluded");
     if (!isTraceable(origin, direction, 0.0f, tMax, time)) {

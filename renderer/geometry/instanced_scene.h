@@ -105,6 +105,14 @@ public:
     /// A ray whose time is not in [0, 1] (or NaN) is untraceable too.
     std::optional<Hit> intersect(const Ray& ray, float tMin, float tMax) const;
 
+    /// The closest hits of rays that start close together and point alike, such as one pixel's
+    /// camera rays: hits[i] = intersect(rays[i], 0, +infinity), as Embree's packet traversal
+    /// answers it (a bundle of coherent rays costs far less that way than one ray at a time).
+    /// Untraceable rays miss and are counted, as in intersect(). hits.size() must equal
+    /// rays.size(); at most kMaxCoherentRays rays per call.
+    void intersectCoherent(std::span<const Ray> rays, std::span<std::optional<Hit>> hits) const;
+    static constexpr std::size_t kMaxCoherentRays = 64;
+
     /// True if anything lies along origin + t * direction for t in [0, tMax] at ray time `time`
     /// (a shadow ray from an already-offset origin, at the time of the path it serves). Same
     /// rules as intersect().

@@ -40,6 +40,11 @@ PathTracer::PathTracer(const InstancedScene& scene, const SurfaceMaterials& mate
     : m_scene(scene), m_materials(materials), m_lights(lights), m_settings(settings) {}
 
 PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCounts& counts) const {
+    return trace(cameraRay, m_scene.intersect(cameraRay, 0.0f, kInfinity), sampler, counts);
+}
+
+PathResult PathTracer::trace(const Ray& cameraRay, const std::optional<Hit>& firstHit, PixelSampler& sampler,
+                             RayCounts& counts) const {
     PathResult result;
     Rgb radiance{0, 0, 0};
     Rgb throughput{1, 1, 1};
@@ -55,7 +60,7 @@ PathResult PathTracer::trace(const Ray& cameraRay, PixelSampler& sampler, RayCou
         // requests a point skips (no light sampling for specular BSDFs, no lobe choice for
         // single-lobe ones, no roulette before its depth) cost nothing and shift nothing.
         const std::uint32_t slots = kFirstPathSlot + static_cast<std::uint32_t>(depth) * kSlotsPerShadingPoint;
-        const std::optional<Hit> hit = m_scene.intersect(ray, 0.0f, kInfinity);
+        const std::optional<Hit> hit = depth == 0 ? firstHit : m_scene.intersect(ray, 0.0f, kInfinity);
         ++counts.closest;
 
         if (!hit) {

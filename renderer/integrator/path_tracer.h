@@ -68,6 +68,12 @@ public:
     /// ray of the path, shadow rays included, is traced at the camera ray's time.
     PathResult trace(const Ray& ray, PixelSampler& sampler, RayCounts& counts) const;
 
+    /// trace() of a camera ray whose closest hit the caller found already (firstHit, nullopt
+    /// for a miss; counted among the closest rays here), e.g. with one pixel's camera rays
+    /// traced together by InstancedScene::intersectCoherent.
+    PathResult trace(const Ray& ray, const std::optional<Hit>& firstHit, PixelSampler& sampler,
+                     RayCounts& counts) const;
+
 private:
     const InstancedScene& m_scene;
     const SurfaceMaterials& m_materials;

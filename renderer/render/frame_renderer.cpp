@@ -1,7 +1,11 @@
 #include "renderer/render/frame_renderer.h"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <mutex>
+#include <optional>
+#include <span>
 
 #include <pmmintrin.h>
 #include <xmmintrin.h>
@@ -30,6 +34,10 @@ private:
     unsigned int m_saved;
 };
 
+// Camera rays per bundle: one AVX-512 packet, two AVX2 ones.
+constexpr std::uint32_t kBundle = 16;
+static_assert(kBundle <= InstancedScene::kMaxCoherentRays);
+
 }  // namespace
 
 std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera& camera,
@@ -51,38 +59,52 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     const bool complete = runTiles(makeTiles(camera.width(), camera.height(), kTileSize), run, [&](const Tile& tile) {
         const DenormalsFlushedToZero flushed;
         RayCounts tileRays;
+        std::array<CameraRay, kBundle> cameraRays{};
+        std::array<Ray, kBundle> bundle{};
+        std::array<std::optional<Hit>, kBundle> firstHits{};
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x) {
                 // The pixel is hashed once; each sample's sampler only adds its index.
                 const std::uint64_t pixelKey = PixelSampler::pixelKey(options.seed, options.frame,
                                                                       static_cast<std::uint32_t>(x),
                                                                       static_cast<std::uint32_t>(y));
-                for (std::uint32_t s = 0; s < spp; ++s) {
-                    PixelSampler sampler(pixelKey, s);
-                    // The position in the pixel (a box filter), the lens, the shutter time: slots
-                    // 0, 1, 2 in this order (kPixelSlot, kLensSlot, kTimeSlot).
-                    // A pinhole camera ignores the lens sample, so it is not drawn; each request
-                    // sets its slot, so skipping one changes no other number.
-                    const Vec2f jitter = sampler.next2D();
-                    Vec2f lens{0.5f, 0.5f};
-                    if (thinLens) {
-                        sampler.setDimension(kLensSlot);
-                        lens = sampler.next2D();
+                // A pixel's camera rays start together and point alike: they are traced as
+                // bundles (packets, for Embree), then each path goes on alone.
+                for (std::uint32_t first = 0; first < spp; first += kBundle) {
+                    const std::uint32_t count = std::min(kBundle, spp - first);
+                    for (std::uint32_t k = 0; k < count; ++k) {
+                        PixelSampler sampler(pixelKey, first + k);
+                        // The position in the pixel (a box filter), the lens, the shutter time:
+                        // slots 0, 1, 2 in this order (kPixelSlot, kLensSlot, kTimeSlot). A
+                        // pinhole camera ignores the lens sample, so it is not drawn; each
+                        // request sets its slot, so skipping one changes no other number.
+                        const Vec2f jitter = sampler.next2D();
+                        Vec2f lens{0.5f, 0.5f};
+                        if (thinLens) {
+                            sampler.setDimension(kLensSlot);
+                            lens = sampler.next2D();
+                        }
+                        sampler.setDimension(kTimeSlot);
+                        const float time = options.motionBlur ? sampler.next1D() : 0.0f;
+                        cameraRays[k] = camera.generateRay({x + double(jitter.x), y + double(jitter.y)}, lens, time);
+                        bundle[k] = {cameraRays[k].origin, cameraRays[k].direction, time};
                     }
-                    sampler.setDimension(kTimeSlot);
-                    const float time = options.motionBlur ? sampler.next1D() : 0.0f;
-                    const CameraRay cameraRay =
-                        camera.generateRay({x + double(jitter.x), y + double(jitter.y)}, lens, time);
-                    const PathResult path =
-                        tracer.trace({cameraRay.origin, cameraRay.direction, time}, sampler, tileRays);
-                    FilmSample sample;
-                    sample.radiance = path.radiance;
-                    sample.alpha = path.distance == kFilmMissDepth ? 0.0f : 1.0f;
-                    sample.albedo = path.albedo;
-                    sample.normal = path.normal;
-                    sample.depth =
-                        path.distance == kFilmMissDepth ? kFilmMissDepth : path.distance * cameraRay.depthPerUnitDistance;
-                    film.addSample(x, y, sample);
+                    world.geometry().intersectCoherent(std::span(bundle).first(count),
+                                                       std::span(firstHits).first(count));
+                    for (std::uint32_t k = 0; k < count; ++k) {
+                        // The path sets the slot of each of its requests (kFirstPathSlot on).
+                        PixelSampler sampler(pixelKey, first + k);
+                        const PathResult path = tracer.trace(bundle[k], firstHits[k], sampler, tileRays);
+                        FilmSample sample;
+                        sample.radiance = path.radiance;
+                        sample.alpha = path.distance == kFilmMissDepth ? 0.0f : 1.0f;
+                        sample.albedo = path.albedo;
+                        sample.normal = path.normal;
+                        sample.depth = path.distance == kFilmMissDepth
+                                           ? kFilmMissDepth
+                                           : path.distance * cameraRays[k].depthPerUnitDistance;
+                        film.addSample(x, y, sample);
+                    }
                 }
             }
         }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "renderer/core/error.h"
 #include "renderer/geometry/shapes.h"
@@ -443,6 +444,82 @@ TEST(InstancedScene, OccludedAgreesWithIntersect) {
     // Both outcomes are well represented, so agreement means something.
     EXPECT_GT(hits, 300);
     EXPECT_LT(hits, 1700);
+}
+
+// Bundles like a pixel's camera rays: a common origin, directions within a small cone, aimed
+// at the instances; some bundles straddle an instance's silhouette, so hits and misses mix.
+TEST(InstancedScene, CoherentBundlesGetTheHitsOfSingleRays) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId sphere = scene.addPrototype(makeSphere());
+    const PrototypeId box = scene.addPrototype(makeBox());
+    scene.addInstance(sphere, translation({0, 0, 0}), "a");
+    scene.addInstance(box, Mat4::affine(rotationZ(0.3) * scale({2, 1, 1}), {3, 0, 0}), "b");
+    scene.addInstance(sphere, scaleThenTranslate({0.5, 0.5, 0.5}, {-2, 1, 0}), "c");
+    scene.commit();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> uniform(-4, 4), aimJitter(-1.5f, 1.5f), spread(-0.02f, 0.02f);
+    const Vec3f centres[] = {{0, 0, 0}, {3, 0, 0}, {-2, 1, 0}};
+    int hits = 0, misses = 0;
+    for (int bundle = 0; bundle < 200; ++bundle) {
+        const std::size_t count = 1 + bundle % InstancedScene::kMaxCoherentRays;
+        const Vec3f origin{uniform(rng), uniform(rng), 8};
+        const Vec3f aim = centres[bundle % 3] + Vec3f{aimJitter(rng), aimJitter(rng), 0};
+        std::vector<Ray> rays;
+        for (std::size_t i = 0; i < count; ++i)
+            rays.push_back({origin, normalize(aim - origin) + Vec3f{spread(rng), spread(rng), spread(rng)}});
+        std::vector<std::optional<Hit>> coherent(count);
+        scene.intersectCoherent(rays, coherent);
+        for (std::size_t i = 0; i < count; ++i) {
+            const auto single = scene.intersect(rays[i], 0, std::numeric_limits<float>::infinity());
+            ASSERT_EQ(coherent[i].has_value(), single.has_value()) << "bundle " << bundle << " ray " << i;
+            if (!single) {
+                ++misses;
+                continue;
+            }
+            ++hits;
+            EXPECT_EQ(coherent[i]->instance, single->instance);
+            EXPECT_EQ(coherent[i]->primitive, single->primitive);
+            EXPECT_NEAR(coherent[i]->t, single->t, 1e-5f * single->t);
+            EXPECT_LT(length(coherent[i]->position - single->position), 1e-5f);
+            EXPECT_EQ(coherent[i]->geometricNormal, single->geometricNormal);
+        }
+    }
+    EXPECT_GT(hits, 1000);
+    EXPECT_GT(misses, 1000);
+    EXPECT_EQ(scene.invalidRayCount(), 0u);
+}
+
+TEST(InstancedScene, UntraceableRaysInABundleMissAloneAndAreCounted) {
+    Device device;
+    InstancedScene scene(device);
+    scene.addInstance(scene.addPrototype(makeBox()), translation({}), "box");
+    scene.commit();
+    const float nan = std::nanf("");
+    const std::vector<Ray> rays = {{{0, 0, 10}, kDown},        {{0, 0, 10}, {nan, 0, -1}}, {{0.1f, 0, 10}, kDown},
+                                   {{nan, 0, 10}, kDown},      {{0, 0, 10}, kDown, 2.0f},  {{0, 0.1f, 10}, kDown}};
+    std::vector<std::optional<Hit>> hits(rays.size());
+    scene.intersectCoherent(rays, hits);
+    EXPECT_TRUE(hits[0] && hits[2] && hits[5]);
+    EXPECT_FALSE(hits[1] || hits[3] || hits[4]);  // NaN direction, NaN origin, time beyond 1
+    EXPECT_FLOAT_EQ(hits[5]->t, 9.5f);
+    EXPECT_EQ(scene.invalidRayCount(), 3u);
+}
+
+TEST(InstancedScene, CoherentBundlesOfTheWrongSizeAreErrors) {
+    Device device;
+    InstancedScene scene(device);
+    scene.addInstance(scene.addPrototype(makeBox()), translation({}), "box");
+    std::vector<Ray> rays(2, Ray{{0, 0, 10}, kDown});
+    std::vector<std::optional<Hit>> hits(2);
+    EXPECT_THROW(scene.intersectCoherent(rays, hits), Error);  // not committed
+    scene.commit();
+    std::vector<std::optional<Hit>> tooFew(1);
+    EXPECT_THROW(scene.intersectCoherent(rays, tooFew), Error);
+    const std::vector<Ray> tooMany(InstancedScene::kMaxCoherentRays + 1, Ray{{0, 0, 10}, kDown});
+    std::vector<std::optional<Hit>> room(tooMany.size());
+    EXPECT_THROW(scene.intersectCoherent(tooMany, room), Error);
+    scene.intersectCoherent(std::span<const Ray>(), std::span<std::optional<Hit>>());  // nothing to do
 }
 
 TEST(InstancedScene, BoundsCoverTheInstances) {
