@@ -4,7 +4,9 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "renderer/math/vec2.h"
@@ -32,6 +34,14 @@ inline SinCos sinCosQuarterPi(float t) {
     return {s, c};
 }
 
+/// c ? a : b by bit masks. The compiler turns a float ?: into a branch, and where the
+/// condition is a coin toss (which wedge, which half of the square) a mispredicted branch costs
+/// more than the arithmetic on both sides.
+inline float select(bool c, float a, float b) {
+    const std::uint32_t mask = 0u - std::uint32_t(c);
+    return std::bit_cast<float>((std::bit_cast<std::uint32_t>(a) & mask) | (std::bit_cast<std::uint32_t>(b) & ~mask));
+}
+
 }  // namespace warp_detail
 
 /// Uniform point on the unit disk by Shirley and Chiu's concentric map, which keeps strata
@@ -41,12 +51,12 @@ inline Vec2f sampleUniformDiskConcentric(const Vec2f& u) {
     if (ox == 0.0f && oy == 0.0f) return {0.0f, 0.0f};
     // The angle is (pi/4)(oy/ox) in the wedges around the x axis and pi/2 - (pi/4)(ox/oy)
     // around y; cos and sin of the latter are sin and cos of (pi/4)(ox/oy), within [-pi/4, pi/4].
-    // Selects, not a branch: a random u picks the wedge, and a mispredicted branch costs more
-    // than the arithmetic.
+    // Selects, not a branch: a random u picks the wedge.
+    using warp_detail::select;
     const bool xWedge = std::abs(ox) > std::abs(oy);
-    const float r = xWedge ? ox : oy, other = xWedge ? oy : ox;
+    const float r = select(xWedge, ox, oy), other = select(xWedge, oy, ox);
     const warp_detail::SinCos a = warp_detail::sinCosQuarterPi((kPi / 4.0f) * (other / r));
-    return {r * (xWedge ? a.cos : a.sin), r * (xWedge ? a.sin : a.cos)};
+    return {r * select(xWedge, a.cos, a.sin), r * select(xWedge, a.sin, a.cos)};
 }
 
 /// Cosine-weighted direction on the +z hemisphere (Malley's method); density cosThetaPdf.
@@ -71,13 +81,12 @@ inline constexpr float uniformSpherePdf() { return 1.0f / (4.0f * kPi); }
 
 /// Uniform barycentrics (b0, b1) on a triangle, b2 = 1 - b0 - b1, by Heitz's low-distortion
 /// map ("A Low-Distortion Map Between Triangle and Square", 2019).
-/// The smaller coordinate is halved and the larger reduced by that half; written with min, max
-/// and selects rather than a branch on u.x < u.y, which a random u mispredicts half the time.
+/// The map halves the smaller coordinate and takes that half off the larger. Both are u minus
+/// half the smaller coordinate (exactly: m - m/2 is m/2 in floating point), which needs no
+/// branch on u.x < u.y, a branch a random u mispredicts half the time.
 inline Vec2f sampleUniformTriangle(const Vec2f& u) {
-    const float half = std::min(u.x, u.y) / 2.0f;
-    const float rest = std::max(u.x, u.y) - half;
-    const bool xIsSmaller = u.x < u.y;
-    return {xIsSmaller ? half : rest, xIsSmaller ? rest : half};
+    const float halfSmaller = std::min(u.x, u.y) / 2.0f;
+    return {u.x - halfSmaller, u.y - halfSmaller};
 }
 
 }  // namespace versor
