@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -27,6 +28,18 @@ Mat3 rotationZ(double radians) {
 Mat3 scale(const Vec3& s) { return Mat3{{{{s.x, 0, 0}, {0, s.y, 0}, {0, 0, s.z}}}}; }
 
 const Vec3f kDown{0, 0, -1};
+
+// A sphere, a rotated and stretched box and a smaller sphere, committed; their centres.
+const std::array<Vec3f, 3> kThreeInstanceCentres = {{{0, 0, 0}, {3, 0, 0}, {-2, 1, 0}}};
+
+void addThreeInstances(InstancedScene& scene) {
+    const PrototypeId sphere = scene.addPrototype(makeSphere());
+    const PrototypeId box = scene.addPrototype(makeBox());
+    scene.addInstance(sphere, translation({0, 0, 0}), "a");
+    scene.addInstance(box, Mat4::affine(rotationZ(0.3) * scale({2, 1, 1}), {3, 0, 0}), "b");
+    scene.addInstance(sphere, scaleThenTranslate({0.5, 0.5, 0.5}, {-2, 1, 0}), "c");
+    scene.commit();
+}
 
 // Shoots `rays` rays at `centre` from random points 20 away and expects each to hit the
 // instance of `prototype` placed by m (det > 0) with the world triangle's own winding normal
@@ -421,15 +434,10 @@ TEST(InstancedScene, EmptySceneMissesEverything) {
 TEST(InstancedScene, OccludedAgreesWithIntersect) {
     Device device;
     InstancedScene scene(device);
-    const PrototypeId sphere = scene.addPrototype(makeSphere());
-    const PrototypeId box = scene.addPrototype(makeBox());
-    scene.addInstance(sphere, translation({0, 0, 0}), "a");
-    scene.addInstance(box, Mat4::affine(rotationZ(0.3) * scale({2, 1, 1}), {3, 0, 0}), "b");
-    scene.addInstance(sphere, scaleThenTranslate({0.5, 0.5, 0.5}, {-2, 1, 0}), "c");
-    scene.commit();
+    addThreeInstances(scene);
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> uniform(-4, 4), jitter(-1.2f, 1.2f), distance(0, 2);
-    const Vec3f centres[] = {{0, 0, 0}, {3, 0, 0}, {-2, 1, 0}};
+    const std::array<Vec3f, 3>& centres = kThreeInstanceCentres;
     int hits = 0;
     for (int i = 0; i < 2000; ++i) {
         // Aimed near an instance, with tMax in units of the distance to the aim point.
@@ -451,15 +459,10 @@ TEST(InstancedScene, OccludedAgreesWithIntersect) {
 TEST(InstancedScene, CoherentBundlesGetTheHitsOfSingleRays) {
     Device device;
     InstancedScene scene(device);
-    const PrototypeId sphere = scene.addPrototype(makeSphere());
-    const PrototypeId box = scene.addPrototype(makeBox());
-    scene.addInstance(sphere, translation({0, 0, 0}), "a");
-    scene.addInstance(box, Mat4::affine(rotationZ(0.3) * scale({2, 1, 1}), {3, 0, 0}), "b");
-    scene.addInstance(sphere, scaleThenTranslate({0.5, 0.5, 0.5}, {-2, 1, 0}), "c");
-    scene.commit();
+    addThreeInstances(scene);
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> uniform(-4, 4), aimJitter(-1.5f, 1.5f), spread(-0.02f, 0.02f);
-    const Vec3f centres[] = {{0, 0, 0}, {3, 0, 0}, {-2, 1, 0}};
+    const std::array<Vec3f, 3>& centres = kThreeInstanceCentres;
     int hits = 0, misses = 0;
     for (int bundle = 0; bundle < 200; ++bundle) {
         const std::size_t count = 1 + bundle % InstancedScene::kMaxCoherentRays;
