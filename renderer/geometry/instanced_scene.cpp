@@ -37,6 +37,33 @@ bool isTraceable(const Vec3f& origin, const Vec3f& direction, float tMin, float 
     return ok(origin) && ok(direction) && tMin >= 0.0f && !std::isnan(tMax) && time >= 0.0f && time <= 1.0f;
 }
 
+// The segment [tMin, tMax] of origin + t * direction at `time`, as Embree takes it.
+RTCRay toEmbreeRay(const Vec3f& origin, const Vec3f& direction, float tMin, float tMax, float time) {
+    RTCRay ray;
+    ray.org_x = origin.x;
+    ray.org_y = origin.y;
+    ray.org_z = origin.z;
+    ray.tnear = tMin;
+    ray.dir_x = direction.x;
+    ray.dir_y = direction.y;
+    ray.dir_z = direction.z;
+    ray.time = time;
+    ray.tfar = tMax;
+    ray.mask = ~0u;
+    ray.id = 0;
+    ray.flags = 0;
+    return ray;
+}
+
+// A closest-hit query for `ray`, no hit found yet.
+RTCRayHit unanswered(const RTCRay& ray) {
+    RTCRayHit rayHit;
+    rayHit.ray = ray;
+    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    return rayHit;
+}
+
 // Embree's element [4 * col + row] is our m[row][col] (column-major 4x4, bottom row 0 0 0 1).
 std::array<float, 16> toEmbreeColumnMajor(const Mat4& m) {
     std::array<float, 16> xfm{};
@@ -382,21 +409,7 @@ std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float t
     }
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRayHit rayHit;
-    rayHit.ray.org_x = ray.origin.x;
-    rayHit.ray.org_y = ray.origin.y;
-    rayHit.ray.org_z = ray.origin.z;
-    rayHit.ray.tnear = tMin;
-    rayHit.ray.dir_x = ray.direction.x;
-    rayHit.ray.dir_y = ray.direction.y;
-    rayHit.ray.dir_z = ray.direction.z;
-    rayHit.ray.time = ray.time;
-    rayHit.ray.tfar = tMax;
-    rayHit.ray.mask = ~0u;
-    rayHit.ray.id = 0;
-    rayHit.ray.flags = 0;
-    rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    RTCRayHit rayHit = unanswered(toEmbreeRay(ray.origin, ray.direction, tMin, tMax, ray.time));
     rtcIntersect1(m_top, &context, &rayHit);
     if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
     return makeHit(InstanceId{rayHit.hit.instID[0]}, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
@@ -416,25 +429,14 @@ void InstancedScene::intersectCoherent(std::span<const Ray> rays, std::span<std:
     std::array<RTCRayHit, kMaxCoherentRays> rayHits;
     for (std::size_t i = 0; i < rays.size(); ++i) {
         const Ray& ray = rays[i];
-        RTCRayHit& rayHit = rayHits[i];
-        const bool traceable = isTraceable(ray.origin, ray.direction, 0.0f, kInfinity, ray.time);
-        if (!traceable) m_invalidRays.fetch_add(1, std::memory_order_relaxed);
-        // An untraceable ray goes in as an empty segment (tnear > tfar), which Embree skips;
-        // its origin and direction are zeroed so no NaN reaches the packet arithmetic.
-        rayHit.ray.org_x = traceable ? ray.origin.x : 0.0f;
-        rayHit.ray.org_y = traceable ? ray.origin.y : 0.0f;
-        rayHit.ray.org_z = traceable ? ray.origin.z : 0.0f;
-        rayHit.ray.tnear = traceable ? 0.0f : 1.0f;
-        rayHit.ray.dir_x = traceable ? ray.direction.x : 0.0f;
-        rayHit.ray.dir_y = traceable ? ray.direction.y : 0.0f;
-        rayHit.ray.dir_z = traceable ? ray.direction.z : 1.0f;
-        rayHit.ray.time = traceable ? ray.time : 0.0f;
-        rayHit.ray.tfar = traceable ? kInfinity : 0.0f;
-        rayHit.ray.mask = ~0u;
-        rayHit.ray.id = static_cast<unsigned>(i);
-        rayHit.ray.flags = 0;
-        rayHit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rayHit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        if (isTraceable(ray.origin, ray.direction, 0.0f, kInfinity, ray.time)) {
+            rayHits[i] = unanswered(toEmbreeRay(ray.origin, ray.direction, 0.0f, kInfinity, ray.time));
+        } else {
+            // An empty segment (tnear > tfar), which Embree skips, along a harmless line, so no
+            // NaN reaches the packet arithmetic.
+            m_invalidRays.fetch_add(1, std::memory_order_relaxed);
+            rayHits[i] = unanswered(toEmbreeRay({0, 0, 0}, {0, 0, 1}, 1.0f, 0.0f, 0.0f));
+        }
     }
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -459,19 +461,7 @@ bool InstancedScene::occluded(const Vec3f& origin, const Vec3f& direction, float
     }
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    RTCRay ray;
-    ray.org_x = origin.x;
-    ray.org_y = origin.y;
-    ray.org_z = origin.z;
-    ray.tnear = 0.0f;
-    ray.dir_x = direction.x;
-    ray.dir_y = direction.y;
-    ray.dir_z = direction.z;
-    ray.time = time;
-    ray.tfar = tMax;
-    ray.mask = ~0u;
-    ray.id = 0;
-    ray.flags = 0;
+    RTCRay ray = toEmbreeRay(origin, direction, 0.0f, tMax, time);
     rtcOccluded1(m_top, &context, &ray);
     // Embree marks an occluded ray by setting tfar to -infinity.
     return ray.tfar < 0.0f;
