@@ -15,12 +15,12 @@
 namespace versor {
 namespace {
 
-// Static instances of prototypes with at most this many triangles keep their world face
-// normals (12 bytes a triangle). Those are the scenes where the hit's reconstruction weighs most
-// against Embree's work (a room of boxes and rectangles: about a tenth of the render's
-// instructions); a big mesh's rays cost Embree far more, and 10000 instances of a 256-triangle
-// prop hold only 30 MB of normals.
-constexpr std::size_t kMaxCachedFaceNormals = 256;
+// Static instances of prototypes with at most this many triangles keep them placed in the
+// world (InstancedScene::PlacedTriangle, 52 bytes a triangle). Those are the scenes where the
+// hit's reconstruction weighs most against Embree's work (a room of boxes and rectangles: a
+// fifth of the render's own instructions went into it); a big mesh's rays cost Embree far more,
+// and 10000 instances of a 128-triangle prop hold 67 MB.
+constexpr std::size_t kMaxPlacedTriangles = 128;
 
 // Below this |det| / (|c0| |c1| |c2|) the columns of the linear part are so nearly dependent
 // that the inverse Embree computes in float would be wrong in its first digit or worse.
@@ -235,17 +235,44 @@ Vec3f worldFaceNormal(const std::array<float, 9>& normalFromObject, const Vec3f&
     return toUnit(transformNormal(normalFromObject, faceNormal), unit) ? unit : Vec3f{};
 }
 
+// The unit world shading normal at barycentrics (f0, f1, f2) of triangle `tri` of `mesh`: its
+// vertex normals interpolated and turned by normalFromObject, flipped into the geometric
+// normal's hemisphere; the geometric normal itself for a flat-shaded face or where they
+// interpolate to zero.
+Vec3f shadingNormalAt(const TriangleMesh& mesh, const Triangle& tri, bool shadesFlat,
+                      const std::array<float, 9>& normalFromObject, float f0, float f1, float f2,
+                      const Vec3f& geometricNormal) {
+    Vec3f shading;
+    if (shadesFlat ||
+        !toUnit(transformNormal(normalFromObject,
+                                mesh.normals[tri[0]] * f0 + mesh.normals[tri[1]] * f1 + mesh.normals[tri[2]] * f2),
+                shading))
+        return geometricNormal;
+    return dot(shading, geometricNormal) < 0.0f ? -shading : shading;
+}
+
+// The ids and barycentrics every hit carries.
+Hit hitRecord(const HitPlacement& h, std::uint32_t materialSlot) {
+    Hit hit;
+    hit.t = h.t;
+    hit.barycentrics = {h.b1, h.b2};
+    hit.instance = h.instance;
+    hit.prototype = h.prototype;
+    hit.primitive = h.primitive;
+    hit.materialSlot = materialSlot;
+    return hit;
+}
+
 // The hit on `prototype` placed in the world by worldFromObject, whose linear part's inverse
 // transpose (rounded to float), normalFromObject, turns normals. It reads the mesh directly (the
 // same arithmetic as Prototype::surfaceAt, without building its record) and only interpolates
 // the attributes the mesh has, texture coordinates not at all (textureCoordinates() does, for
 // the materials that read them); the face normal and material slot come precomputed from the
-// prototype's TriangleRecord (or its world normal from worldFaceNormals, when the instance keeps
-// them), and a flat-shaded face's shading normal is its geometric one.
+// prototype's TriangleRecord, and a flat-shaded face's shading normal is its geometric one.
 // The position is computed in double from the float vertices (the products of floats are exact
 // there), so it keeps the few-ulp accuracy offsetRayOrigin relies on even far from the origin.
 Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std::array<float, 9>& normalFromObject,
-             std::span<const Vec3f> worldFaceNormals, const HitPlacement& h) {
+             const HitPlacement& h) {
     const TriangleMesh& mesh = prototype.mesh();
     const Triangle& tri = mesh.triangles[h.primitive];
     const TriangleRecord& record = prototype.triangleRecord(h.primitive);
@@ -253,29 +280,15 @@ Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std:
     const double b1 = h.b1, b2 = h.b2, b0 = 1.0 - b1 - b2;
     const Vec3 p = p0 * b0 + p1 * b1 + p2 * b2;
 
-    Hit hit;
-    hit.t = h.t;
+    Hit hit = hitRecord(h, record.materialSlot);
     hit.position = {float(rowDot(worldFromObject, 0, p.x, p.y, p.z, 1.0)),
                     float(rowDot(worldFromObject, 1, p.x, p.y, p.z, 1.0)),
                     float(rowDot(worldFromObject, 2, p.x, p.y, p.z, 1.0))};
-    hit.barycentrics = {h.b1, h.b2};
-    hit.instance = h.instance;
-    hit.prototype = h.prototype;
-    hit.primitive = h.primitive;
-    hit.materialSlot = record.materialSlot;
-
     // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
-    hit.geometricNormal = worldFaceNormals.empty() ? worldFaceNormal(normalFromObject, record.faceNormal)
-                                                   : worldFaceNormals[h.primitive];
+    hit.geometricNormal = worldFaceNormal(normalFromObject, record.faceNormal);
     if (hit.geometricNormal == Vec3f{}) hit.geometricNormal = -normalize(h.direction);
-    const float f0 = float(b0), f1 = h.b1, f2 = h.b2;
-    if (record.shadesFlat ||
-        !toUnit(transformNormal(normalFromObject, mesh.normals[tri[0]] * f0 + mesh.normals[tri[1]] * f1 +
-                                                      mesh.normals[tri[2]] * f2),
-                hit.shadingNormal))
-        hit.shadingNormal = hit.geometricNormal;
-    else if (dot(hit.shadingNormal, hit.geometricNormal) < 0.0f)
-        hit.shadingNormal = -hit.shadingNormal;
+    hit.shadingNormal = shadingNormalAt(mesh, tri, record.shadesFlat, normalFromObject, float(b0), h.b1, h.b2,
+                                        hit.geometricNormal);
     return hit;
 }
 
@@ -361,7 +374,7 @@ void InstancedScene::setInstanceMotion(InstanceId id, std::span<const TrsTransfo
                                 inst.name));
     inst.worldFromObject = toMatrix(checked.front());
     inst.normalFromObject = toFloat(transpose(inverse(inst.worldFromObject.linear())));
-    inst.worldFaceNormals.clear();  // a moving instance's normals are computed at each hit's time
+    inst.placedTriangles.clear();  // a moving instance's hits are placed at each hit's time
     inst.motion = std::move(checked);
     inst.dirty = true;
     m_committed = false;
@@ -384,12 +397,20 @@ void InstancedScene::applyTransform(Instance& inst, const Mat4& worldFromObject)
     rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, xfm.data());
     inst.worldFromObject = worldFromObject;
     inst.normalFromObject = toFloat(transpose(inverse(worldFromObject.linear())));
-    inst.worldFaceNormals.clear();
+    inst.placedTriangles.clear();
     const Prototype& prototype = *m_prototypes[static_cast<std::size_t>(inst.prototype)];
-    const std::size_t triangles = prototype.mesh().triangles.size();
-    if (triangles > kMaxCachedFaceNormals) return;
-    for (std::uint32_t i = 0; i < triangles; ++i)
-        inst.worldFaceNormals.push_back(worldFaceNormal(inst.normalFromObject, prototype.triangleRecord(i).faceNormal));
+    const TriangleMesh& mesh = prototype.mesh();
+    if (mesh.triangles.size() > kMaxPlacedTriangles) return;
+    const auto toWorld = [&](std::uint32_t vertex) {
+        return Vec3f(transformPoint(worldFromObject, Vec3(mesh.positions[vertex])));
+    };
+    for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i) {
+        const Triangle& tri = mesh.triangles[i];
+        const TriangleRecord& record = prototype.triangleRecord(i);
+        inst.placedTriangles.push_back({toWorld(tri[0]), toWorld(tri[1]), toWorld(tri[2]),
+                                        worldFaceNormal(inst.normalFromObject, record.faceNormal),
+                                        record.materialSlot, record.shadesFlat});
+    }
 }
 
 void InstancedScene::commit() {
@@ -483,11 +504,25 @@ Hit InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, fl
                             const Vec3f& direction, float time) const {
     const Instance& inst = m_instances[static_cast<std::size_t>(id)];
     const Prototype& prototype = *m_prototypes[static_cast<std::size_t>(inst.prototype)];
-    HitPlacement placement{id, inst.prototype, primitive, b1, b2, t, direction};
-    if (inst.motion.empty())
-        return placeHit(prototype, inst.worldFromObject, inst.normalFromObject, inst.worldFaceNormals, placement);
+    const HitPlacement placement{id, inst.prototype, primitive, b1, b2, t, direction};
+    if (!inst.placedTriangles.empty()) {
+        // The triangle is in the world already: its position interpolated from the world
+        // vertices in float, as Waechter and Binder's offset assumes (a few ulps of the
+        // coordinates), and no transform at all.
+        const PlacedTriangle& placed = inst.placedTriangles[primitive];
+        const float b0 = 1.0f - b1 - b2;
+        Hit hit = hitRecord(placement, placed.materialSlot);
+        hit.position = placed.p0 * b0 + placed.p1 * b1 + placed.p2 * b2;
+        hit.geometricNormal = placed.normal == Vec3f{} ? -normalize(direction) : placed.normal;
+        hit.shadingNormal = placed.shadesFlat
+                                ? hit.geometricNormal
+                                : shadingNormalAt(prototype.mesh(), prototype.mesh().triangles[primitive], false,
+                                                  inst.normalFromObject, b0, b1, b2, hit.geometricNormal);
+        return hit;
+    }
+    if (inst.motion.empty()) return placeHit(prototype, inst.worldFromObject, inst.normalFromObject, placement);
     const Mat4 worldFromObject = embreeTransformAt(inst, time);
-    return placeHit(prototype, worldFromObject, toFloat(transpose(inverse(worldFromObject.linear()))), {}, placement);
+    return placeHit(prototype, worldFromObject, toFloat(transpose(inverse(worldFromObject.linear()))), placement);
 }
 
 Vec2f InstancedScene::textureCoordinates(const Hit& hit) const {

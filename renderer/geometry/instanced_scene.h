@@ -17,6 +17,7 @@
 #include <array>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -162,6 +163,16 @@ public:
     Bounds3f bounds() const;
 
 private:
+    // A triangle of a static instance of a small prototype, placed in the world once (see
+    // kMaxPlacedTriangles in the .cpp), so that a hit on it reads three vertices and a normal
+    // instead of transforming them.
+    struct PlacedTriangle {
+        Vec3f p0, p1, p2;  // world vertices, transformed in double and rounded once
+        Vec3f normal;      // unit world face normal; zero where the triangle is degenerate
+        std::uint32_t materialSlot = 0;
+        bool shadesFlat = false;  // TriangleRecord::shadesFlat
+    };
+
     struct Instance {
         RTCGeometry geometry = nullptr;
         PrototypeId prototype{};
@@ -170,10 +181,9 @@ private:
         // Inverse transpose of worldFromObject's linear part, rounded to float, row-major:
         // transforms normals (placeHit uses float for them).
         std::array<float, 9> normalFromObject{};
-        // A static instance of a small prototype: the unit world normal of each triangle (zero
-        // where it is degenerate), so that a hit reads its geometric normal instead of
-        // transforming and normalizing it. Empty otherwise (see kMaxCachedFaceNormals).
-        std::vector<Vec3f> worldFaceNormals;
+        // A static instance of a small prototype: each of its triangles placed in the world.
+        // Empty otherwise.
+        std::vector<PlacedTriangle> placedTriangles;
         // The time steps of a moving instance; empty for a static one.
         std::vector<TrsTransform> motion;
         // Moved since the last commit().

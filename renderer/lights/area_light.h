@@ -92,14 +92,21 @@ public:
     }
 
     /// 1 / (solid angle the triangle subtends at referencePoint) if sample() samples by solid
-    /// angle from there, else 0 (it samples by area). Out of line: one set of bits for both
-    /// sample() and pdf().
-    float solidAngleDensity(const Vec3f& referencePoint) const;
+    /// angle from there, else 0 (it samples by area). With solid-angle sampling off (the
+    /// default) that is known without a call at every shading point.
+    float solidAngleDensity(const Vec3f& referencePoint) const {
+        return m_minSolidAngle < std::numeric_limits<float>::infinity() ? solidAngleDensityOrZero(referencePoint)
+                                                                         : 0.0f;
+    }
     /// Centre of the triangle's bounding sphere (the centroid) and that sphere's squared radius.
     const Vec3f& centroid() const { return m_centroid; }
     float boundingRadiusSquared() const { return m_boundingRadiusSquared; }
 
 private:
+    // solidAngleDensity() with solid-angle sampling on. Out of line: one set of bits for both
+    // sample() and pdf().
+    float solidAngleDensityOrZero(const Vec3f& referencePoint) const;
+
     struct Geometry {
         Vec3f wi;
         float distance = 0.0f;

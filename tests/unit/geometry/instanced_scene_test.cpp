@@ -239,12 +239,12 @@ TEST(InstancedScene, GeometricNormalIsTheTransformedTriangleNormal) {
 }
 
 TEST(InstancedScene, SmallPrototypesWorldNormalsFollowTheInstanceWhenItMoves) {
-    // A box has few enough triangles for its instance to keep world face normals; they must be
-    // the transformed winding normals, and still be after the instance moves.
+    // A box has few enough triangles for its instance to keep them placed in the world; their
+    // normals must be the transformed winding normals, and still be after the instance moves.
     Device device;
     InstancedScene scene(device);
     const PrototypeId box = scene.addPrototype(makeBox());
-    ASSERT_LE(scene.prototypeMesh(box).triangles.size(), 256u);
+    ASSERT_LE(scene.prototypeMesh(box).triangles.size(), 128u);
     Mat4 m = Mat4::affine(rotationZ(1.0) * scale({3, 0.5, 2}), {1, 2, 3});
     const InstanceId id = scene.addInstance(box, m, "crate");
     std::mt19937 rng(4);
@@ -254,6 +254,37 @@ TEST(InstancedScene, SmallPrototypesWorldNormalsFollowTheInstanceWhenItMoves) {
     scene.setInstanceTransform(id, m);
     scene.commit();
     expectWorldWindingNormals(scene, box, m, {-4, 0, 1}, 100, rng);
+}
+
+TEST(InstancedScene, SmallPrototypesHitsLieWithinAFewUlpsOfTheExactPointFarFromTheOrigin) {
+    // The hit on a triangle placed in the world is interpolated from its world vertices in
+    // float; ray offsets push by 256 ulps of each coordinate, so it must stay within a few.
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId box = scene.addPrototype(makeBox());
+    const Vec3 centre{3000, -1500, 700};
+    const Mat4 m = Mat4::affine(rotationZ(0.7) * scale({40, 25, 30}), centre);
+    scene.addInstance(box, m, "crate");
+    scene.commit();
+    const TriangleMesh& mesh = scene.prototypeMesh(box);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    for (int i = 0; i < 200; ++i) {
+        const Vec3 from = normalize(Vec3(uniform(rng), uniform(rng), uniform(rng))) * 200.0 + centre;
+        const Vec3 to = centre + Vec3(uniform(rng), uniform(rng), uniform(rng)) * 10.0;
+        const auto hit = scene.intersect({Vec3f(from), Vec3f(to - from)}, 0, 2);
+        ASSERT_TRUE(hit);
+        const Triangle& tri = mesh.triangles[hit->primitive];
+        const double b1 = hit->barycentrics.x, b2 = hit->barycentrics.y;
+        const Vec3 exact = transformPoint(m, Vec3(mesh.positions[tri[0]]) * (1 - b1 - b2) +
+                                                 Vec3(mesh.positions[tri[1]]) * b1 + Vec3(mesh.positions[tri[2]]) * b2);
+        for (int axis = 0; axis < 3; ++axis) {
+            const double got = axis == 0 ? hit->position.x : axis == 1 ? hit->position.y : hit->position.z;
+            const double want = axis == 0 ? exact.x : axis == 1 ? exact.y : exact.z;
+            const double ulp = std::nextafter(float(std::abs(want)), INFINITY) - float(std::abs(want));
+            EXPECT_LE(std::abs(got - want), 4 * ulp) << "axis " << axis << " of ray " << i;
+        }
+    }
 }
 
 TEST(InstancedScene, MirroredInstanceKeepsNormalsOutward) {
@@ -416,6 +447,9 @@ TEST(InstancedScene, DegenerateRaysMissInsteadOfReturningNaN) {
     EXPECT_EQ(scene.invalidRayCount(), 9u);
     // Just below Embree's limit is traceable (and misses: the box is far away).
     EXPECT_FALSE(scene.intersect({{0, 0, -1.8e18f}, kDown}, 0, 100));
+    // So is every component just below it, though their magnitudes sum far beyond it.
+    EXPECT_FALSE(scene.intersect({{1.8e18f, -1.8e18f, 1.8e18f}, kDown}, 0, 100));
+    EXPECT_FALSE(scene.occluded({1.8e18f, 1.8e18f, -1.8e18f}, {0, -1, 0}, 100));
     EXPECT_EQ(scene.invalidRayCount(), 9u);
     // Infinite tMax is fine.
     EXPECT_TRUE(scene.intersect({{0, 0, 10}, kDown}, 0, std::numeric_limits<float>::infinity()));
