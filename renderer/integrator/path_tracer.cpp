@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "renderer/geometry/ray_offset.h"
 #include "renderer/math/frame.h"
@@ -23,6 +24,15 @@ float powerHeuristic(float a, float b) {
 }
 
 float maxComponent(const Rgb& c) { return std::max({c.x, c.y, c.z}); }
+
+// A light sample that the BSDF reflects, its shadow ray not yet traced.
+struct ShadowRay {
+    Vec3f origin, direction;
+    float tMax;
+    // What the sample adds to the path's radiance if nothing blocks the ray: throughput,
+    // BSDF, light and MIS weight over the density.
+    Rgb unoccluded;
+};
 
 // The kSlotsPerShadingPoint slots of one shading point: the light choice and the point on the
 // light (one 2D sample, see LightSampler::sample), the BSDF's lobe choice (1D) and direction
@@ -117,6 +127,12 @@ PathResult PathTracer::trace(const Ray& cameraRay, const std::optional<Hit>& fir
         // light below the horizon of the side wo is on.
         const Vec3f lightSide = woAbove ? ng : -ng;
 
+        // This point's two samples are independent: a light sample, whose shadow ray decides
+        // what it adds, and a BSDF sample, which continues the path. Both are worked out before
+        // the shadow ray is traced, so that the processor computes the continuation while the
+        // light sample's square roots and divisions are still in flight, rather than after
+        // Embree returns.
+        std::optional<ShadowRay> shadowRay;
         // Next-event estimation: one light sample, unless the BSDF is purely specular.
         if (flags.hasNonDelta) {
             sampler.setDimension(slots + kLightSlot);
@@ -129,17 +145,15 @@ PathResult PathTracer::trace(const Ray& cameraRay, const std::optional<Hit>& fir
                 if (!isBlack(f) && reflects) {
                     const Vec3f origin = offsetRayOrigin(hit->position, ng, sample->wi);
                     const float tMax = length(sample->lightPoint - origin) * (1.0f - kShadowRayShortening);
-                    ++counts.shadow;
-                    if (!m_scene.occluded(origin, sample->wi, tMax, ray.time)) {
-                        const float weight =
-                            sample->isDelta ? 1.0f : powerHeuristic(sample->pdf, bsdf.pdf(woLocal, wiLocal));
-                        radiance += hadamard(throughput, hadamard(f, sample->radiance)) * (weight / sample->pdf);
-                    }
+                    const float weight =
+                        sample->isDelta ? 1.0f : powerHeuristic(sample->pdf, bsdf.pdf(woLocal, wiLocal));
+                    shadowRay = ShadowRay{origin, sample->wi, tMax,
+                                          hadamard(throughput, hadamard(f, sample->radiance)) * (weight / sample->pdf)};
                 }
             }
         }
 
-        // Continue the path in a direction sampled from the BSDF.
+        // The direction that continues the path, sampled from the BSDF.
         float uLobe = 0.0f;
         if (flags.usesLobeSample) {
             sampler.setDimension(slots + kLobeSlot);
@@ -148,10 +162,17 @@ PathResult PathTracer::trace(const Ray& cameraRay, const std::optional<Hit>& fir
         sampler.setDimension(slots + kDirectionSlot);
         const Vec2f uDirection = sampler.next2D();
         const std::optional<BsdfSample> scattered = bsdf.sample(woLocal, uLobe, uDirection);
-        if (!scattered || isBlack(scattered->weight)) break;
         // Not renormalized: the frame is orthonormal and wi unit to a few ulp, and nothing
         // downstream needs more (a square root and a division on every bounce's critical path).
-        const Vec3f wi = frame.toWorld(scattered->wi);
+        const Vec3f wi = scattered ? frame.toWorld(scattered->wi) : Vec3f{};
+
+        if (shadowRay) {
+            ++counts.shadow;
+            if (!m_scene.occluded(shadowRay->origin, shadowRay->direction, shadowRay->tMax, ray.time))
+                radiance += shadowRay->unoccluded;
+        }
+
+        if (!scattered || isBlack(scattered->weight)) break;
         // A reflection that the shading normal sends below the geometric surface (or a
         // refraction that stays above it) would start inside the object: end the path.
         if (((dot(wi, ng) > 0.0f) == woAbove) == scattered->isTransmission) break;
