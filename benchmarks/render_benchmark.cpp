@@ -1,11 +1,12 @@
 // The render benchmark (issue 3): how fast Versor renders, and how close its ray tracing comes
 // to raw Embree on the same rays. For each scene (the Cornell box; the same room around a
 // generated 1M-triangle torus knot) it
-//   1. renders the frame with renderFrame on a fixed number of threads and reports samples/s
-//      and closest/shadow rays/s from FrameStatistics;
-//   2. renders it again while recording (a block sample of) the rays the renderer hands to
-//      Embree (render_ray_recorder.h), then replays them through raw rtcIntersect1 /
-//      rtcOccluded1 on the same committed scene and thread count (render_embree_replay.h);
+//   1. renders the frame while recording (a block sample of) the rays the renderer hands to
+//      Embree (render_ray_recorder.h);
+//   2. in each of --renders rounds, renders the frame with renderFrame on a fixed number of
+//      threads (samples/s and closest/shadow rays/s from FrameStatistics), then replays the
+//      recorded rays through raw rtcIntersect1 / rtcOccluded1 on the same committed scene and
+//      thread count (render_embree_replay.h);
 //   3. prints renderer rays/s, raw Embree rays/s and their ratio, per kind and in total.
 // Not a test: ctest never runs it. See README.md, "render_benchmark".
 #include <algorithm>
@@ -117,16 +118,12 @@ void benchmarkScene(Scene scene, const std::string& label, const Options& option
                options.threads, world.device().description());
     std::fflush(stdout);
 
-    std::vector<double> seconds, cpuSeconds;
-    FrameStatistics stats;
-    for (int i = 0; i < options.renders; ++i) {
-        const double cpuStart = processCpuSeconds();
-        stats = renderOnce(world, camera, frame);
-        cpuSeconds.push_back(processCpuSeconds() - cpuStart);
-        seconds.push_back(stats.renderSeconds);
-    }
-    const double renderSeconds = median(seconds), renderCpuSeconds = median(cpuSeconds);
-
+    // The rays are recorded first (after an untimed render that counts them, for the recording
+    // plan), so that every timed render can be followed at once by replays of its rays. The
+    // machine's speed drifts (other tenants, clocks): a render and a replay timed a minute
+    // apart would put that drift into their ratio, a render and the replays right after it
+    // share it. Each round's ratio is computed on its own; the median round is reported.
+    FrameStatistics stats = renderOnce(world, camera, frame);
     RecordingPlan plan;
     plan.closestStride = strideFor(stats.rays.closest, options, plan.blockSize);
     plan.shadowStride = strideFor(stats.rays.shadow, options, plan.blockSize);
@@ -136,17 +133,35 @@ void benchmarkScene(Scene scene, const std::string& label, const Options& option
     if (!recorded.scene || recorded.closest.empty() || recorded.shadow.empty())
         throw Error(fmt::format("{}: recorded no closest or no shadow rays: nothing to replay", label));
 
-    const ReplayTiming closest =
-        replayClosest(recorded.scene, recorded.closest, options.threads, options.passes, ReplayEntry::Embree);
-    const ReplayTiming shadow =
-        replayShadow(recorded.scene, recorded.shadow, options.threads, options.passes, ReplayEntry::Embree);
+    std::vector<double> seconds, cpuSeconds, closestSeconds, shadowSeconds;
+    std::vector<double> closestCpuRatios, shadowCpuRatios, cpuRatios;
+    ReplayTiming closest, shadow;
+    for (int i = 0; i < options.renders; ++i) {
+        const double cpuStart = processCpuSeconds();
+        stats = renderOnce(world, camera, frame);
+        const double renderCpu = processCpuSeconds() - cpuStart;
+        cpuSeconds.push_back(renderCpu);
+        seconds.push_back(stats.renderSeconds);
+        closest = replayClosest(recorded.scene, recorded.closest, options.threads, options.passes, ReplayEntry::Embree);
+        shadow = replayShadow(recorded.scene, recorded.shadow, options.threads, options.passes, ReplayEntry::Embree);
+        closestSeconds.push_back(closest.medianSeconds);
+        shadowSeconds.push_back(shadow.medianSeconds);
+        // Raw Embree's CPU time for this frame's rays of each kind, at this round's rates.
+        const double rawClosestCpu = double(stats.rays.closest) * closest.medianCpuSeconds / double(closest.rays);
+        const double rawShadowCpu = double(stats.rays.shadow) * shadow.medianCpuSeconds / double(shadow.rays);
+        closestCpuRatios.push_back(rawClosestCpu / renderCpu);
+        shadowCpuRatios.push_back(rawShadowCpu / renderCpu);
+        cpuRatios.push_back((rawClosestCpu + rawShadowCpu) / renderCpu);
+    }
+    const double renderSeconds = median(seconds), renderCpuSeconds = median(cpuSeconds);
     const ReplayTiming closestHook =
         replayClosest(recorded.scene, recorded.closest, options.threads, options.passes, ReplayEntry::Hook);
     const ReplayTiming shadowHook =
         replayShadow(recorded.scene, recorded.shadow, options.threads, options.passes, ReplayEntry::Hook);
 
     const double nClosest = double(stats.rays.closest), nShadow = double(stats.rays.shadow);
-    const double rawClosest = closest.raysPerSecond(), rawShadow = shadow.raysPerSecond();
+    const double rawClosest = double(closest.rays) / median(closestSeconds);
+    const double rawShadow = double(shadow.rays) / median(shadowSeconds);
     // Raw Embree's time for this frame's rays, at the measured rate of each kind.
     const double rawFrameSeconds = nClosest / rawClosest + nShadow / rawShadow;
     fmt::print("  render {:.3f} s (median of {}; {} rays did not trace, {} samples not finite)\n", renderSeconds,
@@ -156,17 +171,17 @@ void benchmarkScene(Scene scene, const std::string& label, const Options& option
     printRow("closest rays", nClosest / renderSeconds, rawClosest);
     printRow("shadow rays", nShadow / renderSeconds, rawShadow);
     printRow("all rays", (nClosest + nShadow) / renderSeconds, (nClosest + nShadow) / rawFrameSeconds);
-    fmt::print("  raw Embree = median of {} replays of {} of {} closest and {} of {} shadow rays "
-               "(blocks of {}); replayed answers differing from the render's: {} closest, {} shadow\n",
+    fmt::print("  raw Embree = median over the rounds of the median of {} replays of {} of {} closest and {} of {} "
+               "shadow rays (blocks of {}); replayed answers differing from the render's: {} closest, {} shadow\n",
                options.passes, recorded.closest.size(), recorded.closestSeen, recorded.shadow.size(),
                recorded.shadowSeen, plan.blockSize, closest.mismatches, shadow.mismatches);
-    // The same ratios in CPU time: the share of the render's CPU time raw Embree would need for
-    // the frame's rays. Wall-time ratios swing when other processes share the cores; these less.
-    const double cpuClosest = nClosest * closest.medianCpuSeconds / double(closest.rays);
-    const double cpuShadow = nShadow * shadow.medianCpuSeconds / double(shadow.rays);
-    fmt::print("  ratio in CPU time (render {:.2f} CPU s): closest {:.3f}, shadow {:.3f}, all {:.3f}\n",
-               renderCpuSeconds, cpuClosest / renderCpuSeconds, cpuShadow / renderCpuSeconds,
-               (cpuClosest + cpuShadow) / renderCpuSeconds);
+    // The ratio in CPU time: the share of the render's CPU time raw Embree would need for the
+    // frame's rays. Wall-time ratios swing when other processes share the cores; this less.
+    const auto [lowest, highest] = std::minmax_element(cpuRatios.begin(), cpuRatios.end());
+    fmt::print("  ratio in CPU time (render {:.2f} CPU s): closest {:.3f}, shadow {:.3f}, all {:.3f} (medians of {} "
+               "rounds of a render and its replays; all from {:.3f} to {:.3f})\n",
+               renderCpuSeconds, median(closestCpuRatios), median(shadowCpuRatios), median(cpuRatios),
+               cpuRatios.size(), *lowest, *highest);
     fmt::print("  recording hooks when not recording: {:+.1f}% per closest ray, {:+.1f}% per shadow ray "
                "(replay through the hooks vs. direct)\n\n",
                100.0 * (closestHook.medianSeconds / closest.medianSeconds - 1.0),
