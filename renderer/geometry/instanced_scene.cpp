@@ -251,16 +251,14 @@ Vec3f shadingNormalAt(const TriangleMesh& mesh, const Triangle& tri, bool shades
     return dot(shading, geometricNormal) < 0.0f ? -shading : shading;
 }
 
-// The ids and barycentrics every hit carries.
-Hit hitRecord(const HitPlacement& h, std::uint32_t materialSlot) {
-    Hit hit;
+// The distance, barycentrics and ids every hit carries.
+void setIds(Hit& hit, const HitPlacement& h, std::uint32_t materialSlot) {
     hit.t = h.t;
     hit.barycentrics = {h.b1, h.b2};
     hit.instance = h.instance;
     hit.prototype = h.prototype;
     hit.primitive = h.primitive;
     hit.materialSlot = materialSlot;
-    return hit;
 }
 
 // The hit on `prototype` placed in the world by worldFromObject, whose linear part's inverse
@@ -271,8 +269,8 @@ Hit hitRecord(const HitPlacement& h, std::uint32_t materialSlot) {
 // prototype's TriangleRecord, and a flat-shaded face's shading normal is its geometric one.
 // The position is computed in double from the float vertices (the products of floats are exact
 // there), so it keeps the few-ulp accuracy offsetRayOrigin relies on even far from the origin.
-Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std::array<float, 9>& normalFromObject,
-             const HitPlacement& h) {
+void placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std::array<float, 9>& normalFromObject,
+              const HitPlacement& h, Hit& hit) {
     const TriangleMesh& mesh = prototype.mesh();
     const Triangle& tri = mesh.triangles[h.primitive];
     const TriangleRecord& record = prototype.triangleRecord(h.primitive);
@@ -280,7 +278,7 @@ Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std:
     const double b1 = h.b1, b2 = h.b2, b0 = 1.0 - b1 - b2;
     const Vec3 p = p0 * b0 + p1 * b1 + p2 * b2;
 
-    Hit hit = hitRecord(h, record.materialSlot);
+    setIds(hit, h, record.materialSlot);
     hit.position = {float(rowDot(worldFromObject, 0, p.x, p.y, p.z, 1.0)),
                     float(rowDot(worldFromObject, 1, p.x, p.y, p.z, 1.0)),
                     float(rowDot(worldFromObject, 2, p.x, p.y, p.z, 1.0))};
@@ -289,7 +287,6 @@ Hit placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std:
     if (hit.geometricNormal == Vec3f{}) hit.geometricNormal = -normalize(h.direction);
     hit.shadingNormal = shadingNormalAt(mesh, tri, record.shadesFlat, normalFromObject, float(b0), h.b1, h.b2,
                                         hit.geometricNormal);
-    return hit;
 }
 
 }  // namespace
@@ -424,17 +421,22 @@ void InstancedScene::commit() {
 
 std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float tMax) const {
     requireCommitted("intersect");
+    // One optional, the only thing returned: the hit is written where the caller receives it.
+    // A copy there would read back, 16 bytes at a time, what makeHit had just stored field by
+    // field, and wait for each of those stores (no store-to-load forwarding) at every hit.
+    std::optional<Hit> hit;
     if (!isTraceable(ray.origin, ray.direction, tMin, tMax, ray.time)) {
         m_invalidRays.fetch_add(1, std::memory_order_relaxed);
-        return std::nullopt;
+        return hit;
     }
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit rayHit = unanswered(toEmbreeRay(ray.origin, ray.direction, tMin, tMax, ray.time));
     rtcIntersect1(m_top, &context, &rayHit);
-    if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-    return makeHit(InstanceId{rayHit.hit.instID[0]}, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
-                   rayHit.ray.tfar, ray.direction, ray.time);
+    if (rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID)
+        makeHit(InstanceId{rayHit.hit.instID[0]}, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v, rayHit.ray.tfar,
+                ray.direction, ray.time, hit.emplace());
+    return hit;
 }
 
 void InstancedScene::intersectCoherent(std::span<const Ray> rays, std::span<std::optional<Hit>> hits) const {
@@ -469,8 +471,8 @@ void InstancedScene::intersectCoherent(std::span<const Ray> rays, std::span<std:
             hits[i].reset();
             continue;
         }
-        hits[i] = makeHit(InstanceId{rayHit.hit.instID[0]}, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v,
-                          rayHit.ray.tfar, rays[i].direction, rays[i].time);
+        makeHit(InstanceId{rayHit.hit.instID[0]}, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v, rayHit.ray.tfar,
+                rays[i].direction, rays[i].time, hits[i].emplace());
     }
 }
 
@@ -500,8 +502,8 @@ Mat4 InstancedScene::embreeTransformAt(const Instance& inst, float time) const {
     return m;
 }
 
-Hit InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, float b2, float t,
-                            const Vec3f& direction, float time) const {
+void InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, float b2, float t,
+                             const Vec3f& direction, float time, Hit& hit) const {
     const Instance& inst = m_instances[static_cast<std::size_t>(id)];
     const Prototype& prototype = *m_prototypes[static_cast<std::size_t>(inst.prototype)];
     const HitPlacement placement{id, inst.prototype, primitive, b1, b2, t, direction};
@@ -511,18 +513,21 @@ Hit InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, fl
         // coordinates), and no transform at all.
         const PlacedTriangle& placed = inst.placedTriangles[primitive];
         const float b0 = 1.0f - b1 - b2;
-        Hit hit = hitRecord(placement, placed.materialSlot);
+        setIds(hit, placement, placed.materialSlot);
         hit.position = placed.p0 * b0 + placed.p1 * b1 + placed.p2 * b2;
         hit.geometricNormal = placed.normal == Vec3f{} ? -normalize(direction) : placed.normal;
         hit.shadingNormal = placed.shadesFlat
                                 ? hit.geometricNormal
                                 : shadingNormalAt(prototype.mesh(), prototype.mesh().triangles[primitive], false,
                                                   inst.normalFromObject, b0, b1, b2, hit.geometricNormal);
-        return hit;
+        return;
     }
-    if (inst.motion.empty()) return placeHit(prototype, inst.worldFromObject, inst.normalFromObject, placement);
+    if (inst.motion.empty()) {
+        placeHit(prototype, inst.worldFromObject, inst.normalFromObject, placement, hit);
+        return;
+    }
     const Mat4 worldFromObject = embreeTransformAt(inst, time);
-    return placeHit(prototype, worldFromObject, toFloat(transpose(inverse(worldFromObject.linear()))), placement);
+    placeHit(prototype, worldFromObject, toFloat(transpose(inverse(worldFromObject.linear()))), placement, hit);
 }
 
 Vec2f InstancedScene::textureCoordinates(const Hit& hit) const {

@@ -196,8 +196,9 @@ private:
     void requireCommitted(const char* what) const;
     void applyTransform(Instance& inst, const Mat4& worldFromObject);
     Mat4 embreeTransformAt(const Instance& inst, float time) const;
-    Hit makeHit(InstanceId id, std::uint32_t primitive, float b1, float b2, float t, const Vec3f& direction,
-                float time) const;
+    // Writes every field of `hit` (in place, where the caller keeps it: see intersect()).
+    void makeHit(InstanceId id, std::uint32_t primitive, float b1, float b2, float t, const Vec3f& direction,
+                 float time, Hit& hit) const;
 
     Device* m_device;
     RTCScene m_top = nullptr;
