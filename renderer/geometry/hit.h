@@ -20,10 +20,13 @@ enum class InstanceId : std::uint32_t {};
 struct Hit {
     /// Ray parameter of the hit, in units of the ray direction's length.
     float t = 0;
-    /// World position, interpolated from the triangle's vertices with the hit barycentrics and
-    /// transformed in double precision (more accurate than origin + t * direction, which
-    /// offsetRayOrigin relies on). A moving instance is transformed by Embree's own interpolated
-    /// matrix at the ray's time, so the point lies on the triangle Embree hit.
+    /// World position, interpolated from the triangle's vertices with the hit barycentrics:
+    /// within a few ulps of its coordinates (far more accurate than origin + t * direction),
+    /// which offsetRayOrigin relies on. A static instance of a small prototype interpolates its
+    /// world vertices (transformed in double and rounded once) in float; any other object's
+    /// object-space point is interpolated and transformed in double, a moving instance's by
+    /// Embree's own interpolated matrix at the ray's time, so the point lies on the triangle
+    /// Embree hit.
     Vec3f position;
     /// Unit world normal of the triangle's plane, on the side its object-space winding calls
     /// front ((p1 - p0) x (p2 - p0) transformed by the inverse transpose). Not turned towards the

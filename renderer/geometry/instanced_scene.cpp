@@ -516,6 +516,7 @@ void InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, f
         setIds(hit, placement, placed.materialSlot);
         hit.position = placed.p0 * b0 + placed.p1 * b1 + placed.p2 * b2;
         hit.geometricNormal = placed.normal == Vec3f{} ? -normalize(direction) : placed.normal;
+        // Flat faces tested here, so that they do not read the mesh at all.
         hit.shadingNormal = placed.shadesFlat
                                 ? hit.geometricNormal
                                 : shadingNormalAt(prototype.mesh(), prototype.mesh().triangles[primitive], false,
