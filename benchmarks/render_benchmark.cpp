@@ -213,9 +213,9 @@ int main(int argc, char** argv) {
     app.add_flag("--skip-cornell", options.skipCornell, "Do not benchmark the Cornell box");
     app.add_flag("--skip-dense", options.skipDense, "Do not benchmark the dense mesh");
     app.add_option("--threads", options.threads, "Threads of the render and of the replay")->check(CLI::Range(1, 4096));
-    app.add_option("--renders", options.renders, "Timed renders per scene (the median is reported)")
+    app.add_option("--renders", options.renders, "Rounds per scene, each a timed render and the replays of its rays (medians are reported)")
         ->check(CLI::Range(1, 100));
-    app.add_option("--passes", options.passes, "Timed replays per ray kind (the median is reported)")
+    app.add_option("--passes", options.passes, "Timed replays per ray kind in each round (the median is the round's)")
         ->check(CLI::Range(1, 1000));
     app.add_option("--record", options.recordTarget, "About this many rays of each kind are recorded")
         ->check(CLI::Range(std::size_t{4096}, std::size_t{1} << 30));

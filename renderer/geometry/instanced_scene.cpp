@@ -15,13 +15,6 @@
 namespace versor {
 namespace {
 
-// Static instances of prototypes with at most this many triangles keep them placed in the
-// world (InstancedScene::PlacedTriangle, 52 bytes a triangle). Those are the scenes where the
-// hit's reconstruction weighs most against Embree's work (a room of boxes and rectangles: a
-// fifth of the render's own instructions went into it); a big mesh's rays cost Embree far more,
-// and 10000 instances of a 128-triangle prop hold 67 MB.
-constexpr std::size_t kMaxPlacedTriangles = 128;
-
 // Below this |det| / (|c0| |c1| |c2|) the columns of the linear part are so nearly dependent
 // that the inverse Embree computes in float would be wrong in its first digit or worse.
 constexpr double kMinRelativeDeterminant = 1e-6;

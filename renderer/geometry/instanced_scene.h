@@ -114,6 +114,14 @@ public:
     void intersectCoherent(std::span<const Ray> rays, std::span<std::optional<Hit>> hits) const;
     static constexpr std::size_t kMaxCoherentRays = 64;
 
+    /// Static instances of prototypes with at most this many triangles keep them placed in the
+    /// world (52 bytes a triangle), so that a hit reads its world vertices and normal instead of
+    /// transforming them. Those are the scenes where the hit's reconstruction weighs most
+    /// against Embree's work (a room of boxes and rectangles: a fifth of the renderer's own
+    /// instructions went into it); a big mesh's rays cost Embree far more, and 10000 instances
+    /// of a 128-triangle prop hold 67 MB.
+    static constexpr std::size_t kMaxPlacedTriangles = 128;
+
     /// True if anything lies along origin + t * direction for t in [0, tMax] at ray time `time`
     /// (a shadow ray from an already-offset origin, at the time of the path it serves). Same
     /// rules as intersect().
@@ -164,8 +172,7 @@ public:
 
 private:
     // A triangle of a static instance of a small prototype, placed in the world once (see
-    // kMaxPlacedTriangles in the .cpp), so that a hit on it reads three vertices and a normal
-    // instead of transforming them.
+    // kMaxPlacedTriangles).
     struct PlacedTriangle {
         Vec3f p0, p1, p2;  // world vertices, transformed in double and rounded once
         Vec3f normal;      // unit world face normal; zero where the triangle is degenerate

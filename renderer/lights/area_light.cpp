@@ -37,7 +37,7 @@ AreaLight::AreaLight(const EmissiveTriangle& t, float minSolidAngle) : m_triangl
     m_boundingRadiusSquared = float(r2 * (1.0 + 1e-5));
 }
 
-float AreaLight::solidAngleDensityOrZero(const Vec3f& referencePoint) const {
+float AreaLight::enabledSolidAngleDensity(const Vec3f& referencePoint) const {
     // Two cheap upper bounds skip the exact solid angle wherever the triangle is certainly too
     // small: Omega = integral of h / d^3 dA <= area / h^2 (h the distance to the plane, d >= h),
     // and the bounding sphere's cone, 2 pi (1 - cos theta) <= 2 pi r^2 / d^2.

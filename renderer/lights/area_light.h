@@ -95,8 +95,8 @@ public:
     /// angle from there, else 0 (it samples by area). With solid-angle sampling off (the
     /// default) that is known without a call at every shading point.
     float solidAngleDensity(const Vec3f& referencePoint) const {
-        return m_minSolidAngle < std::numeric_limits<float>::infinity() ? solidAngleDensityOrZero(referencePoint)
-                                                                         : 0.0f;
+        return m_minSolidAngle < std::numeric_limits<float>::infinity() ? enabledSolidAngleDensity(referencePoint)
+                                                                          : 0.0f;
     }
     /// Centre of the triangle's bounding sphere (the centroid) and that sphere's squared radius.
     const Vec3f& centroid() const { return m_centroid; }
@@ -105,7 +105,7 @@ public:
 private:
     // solidAngleDensity() with solid-angle sampling on. Out of line: one set of bits for both
     // sample() and pdf().
-    float solidAngleDensityOrZero(const Vec3f& referencePoint) const;
+    float enabledSolidAngleDensity(const Vec3f& referencePoint) const;
 
     struct Geometry {
         Vec3f wi;

@@ -244,7 +244,7 @@ TEST(InstancedScene, SmallPrototypesWorldNormalsFollowTheInstanceWhenItMoves) {
     Device device;
     InstancedScene scene(device);
     const PrototypeId box = scene.addPrototype(makeBox());
-    ASSERT_LE(scene.prototypeMesh(box).triangles.size(), 128u);
+    ASSERT_LE(scene.prototypeMesh(box).triangles.size(), InstancedScene::kMaxPlacedTriangles);
     Mat4 m = Mat4::affine(rotationZ(1.0) * scale({3, 0.5, 2}), {1, 2, 3});
     const InstanceId id = scene.addInstance(box, m, "crate");
     std::mt19937 rng(4);
@@ -262,6 +262,7 @@ TEST(InstancedScene, SmallPrototypesHitsLieWithinAFewUlpsOfTheExactPointFarFromT
     Device device;
     InstancedScene scene(device);
     const PrototypeId box = scene.addPrototype(makeBox());
+    ASSERT_LE(scene.prototypeMesh(box).triangles.size(), InstancedScene::kMaxPlacedTriangles);
     const Vec3 centre{3000, -1500, 700};
     const Mat4 m = Mat4::affine(rotationZ(0.7) * scale({40, 25, 30}), centre);
     scene.addInstance(box, m, "crate");
@@ -447,7 +448,7 @@ TEST(InstancedScene, DegenerateRaysMissInsteadOfReturningNaN) {
     EXPECT_EQ(scene.invalidRayCount(), 9u);
     // Just below Embree's limit is traceable (and misses: the box is far away).
     EXPECT_FALSE(scene.intersect({{0, 0, -1.8e18f}, kDown}, 0, 100));
-    // So is every component just below it, though their magnitudes sum far beyond it.
+    // So is a ray with every component of its origin just below it.
     EXPECT_FALSE(scene.intersect({{1.8e18f, -1.8e18f, 1.8e18f}, kDown}, 0, 100));
     EXPECT_FALSE(scene.occluded({1.8e18f, 1.8e18f, -1.8e18f}, {0, -1, 0}, 100));
     EXPECT_EQ(scene.invalidRayCount(), 9u);
