@@ -16,6 +16,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-adds, even where -march=native makes them available: the eight-lane
+# shading (renderer/integrator/wide_diffuse_shading.cpp) must round exactly as the scalar code
+# it mirrors, and a native build then renders the same images as the portable one.
+add_compile_options(-ffp-contract=off)
 if(VERSOR_WERROR)
     add_compile_options(-Werror)
 endif()

@@ -12,12 +12,17 @@
 // last one's BSDF ray finds is still counted (its MIS half).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <span>
 
 #include "renderer/film/film.h"
 #include "renderer/geometry/instanced_scene.h"
 #include "renderer/geometry/ray.h"
+#include "renderer/integrator/sampler_slots.h"
 #include "renderer/integrator/surface_materials.h"
+#include "renderer/integrator/wide_diffuse_shading.h"
 #include "renderer/lights/light_sampler.h"
 #include "renderer/math/rgb.h"
 #include "renderer/sampling/pixel_sampler.h"
@@ -28,6 +33,10 @@ struct PathTracerSettings {
     int maxDepth = 8;
     /// Russian roulette may end a path at shading points of this depth and deeper.
     int russianRouletteStartDepth = 3;
+    /// traceBundle() shades diffuse points eight at a time where it can (the processor has
+    /// AVX2; area lights alone, chosen by power). The image is the same to the bit either
+    /// way: off is for tests that check that.
+    bool wideShading = true;
 };
 
 /// Rays traced, for the renderer's statistics.
@@ -53,10 +62,28 @@ struct PathResult {
     float distance = kFilmMissDepth;
 };
 
-/// Sampler slots a path uses: the frame renderer owns slots below kFirstPathSlot (pixel jitter,
-/// lens, shutter time); shading point d starts at kFirstPathSlot + d * kSlotsPerShadingPoint.
-inline constexpr std::uint32_t kFirstPathSlot = 3;
-inline constexpr std::uint32_t kSlotsPerShadingPoint = 4;
+/// A path between two of its shading points: everything the next one needs. The tracer
+/// advances paths one shading point at a time, so a caller can hold several and advance them
+/// together (PathTracer::traceBundle).
+struct PathState {
+    /// The ray to trace next; its origin is offset off the surface it leaves.
+    Ray ray;
+    Rgb radiance{0, 0, 0};
+    Rgb throughput{1, 1, 1};
+    /// How `ray` was chosen, for weighting the light it finds against light sampling.
+    bool rayIsDelta = true;  // the camera ray: no light-sampling strategy competes with it
+    float rayBsdfPdf = 0.0f;
+    /// The shading point `ray` leaves and the receiver normal light sampling used there.
+    Vec3f rayOrigin, rayNormal;
+    /// The shading point `ray` will reach: 0 for the camera ray's hit.
+    int depth = 0;
+    PixelSampler sampler;
+    PathResult result;
+
+    /// A path about to trace camera ray `cameraRay` (unit direction) with `sampler`'s numbers.
+    PathState(const Ray& cameraRay, const PixelSampler& pathSampler)
+        : ray(cameraRay), rayOrigin(cameraRay.origin), sampler(pathSampler) {}
+};
 
 class PathTracer {
 public:
@@ -64,21 +91,50 @@ public:
     PathTracer(const InstancedScene& scene, const SurfaceMaterials& materials, const LightSampler& lights,
                PathTracerSettings settings);
 
-    /// Traces the path of camera ray `ray` (unit direction), counting the rays it shoots. Every
-    /// ray of the path, shadow rays included, is traced at the camera ray's time.
-    PathResult trace(const Ray& ray, PixelSampler& sampler, RayCounts& counts) const;
+    /// The most paths traceBundle() takes at once.
+    static constexpr std::size_t kMaxBundlePaths = 64;
 
-    /// trace() of a camera ray whose closest hit the caller found already (firstHit, nullopt
-    /// for a miss; counted among the closest rays here), e.g. with one pixel's camera rays
-    /// traced together by InstancedScene::intersectCoherent.
-    PathResult trace(const Ray& ray, const std::optional<Hit>& firstHit, PixelSampler& sampler,
+    /// Traces the paths of up to kMaxBundlePaths camera rays (unit directions) of one pixel,
+    /// whose closest hits the caller found already (nullopt for a miss; counted among the
+    /// closest rays here), e.g. with InstancedScene::intersectCoherent. Path i draws its numbers
+    /// from PixelSampler(pixelKey, firstSampleIndex + i) and its result goes to results[i];
+    /// every ray of a path, shadow rays included, is traced at its camera ray's time.
+    ///
+    /// The paths advance together, one shading point each at a time, so that their diffuse
+    /// shading points can be computed eight at once (see wideShading). Each path's result
+    /// depends on its own numbers alone, not on the other paths of the bundle.
+    void traceBundle(std::span<const Ray> rays, std::span<const std::optional<Hit>> firstHits,
+                     std::uint64_t pixelKey, std::uint32_t firstSampleIndex, std::span<PathResult> results,
                      RayCounts& counts) const;
 
 private:
+    // A light sample that the BSDF reflects, its shadow ray not yet traced.
+    struct ShadowRay {
+        Vec3f origin, direction;
+        float tMax;
+        // What the sample adds to the path's radiance if nothing blocks the ray: throughput,
+        // BSDF, light and MIS weight over the density.
+        Rgb unoccluded;
+    };
+
+    // What reaching `hit` (nullopt: the ray escaped) adds to the path: the environment or an
+    // emitter's light, and at depth 0 the distance and normal AOVs. The shading of the hit if
+    // the path goes on to shade it, nullptr if it ends here.
+    const SurfaceShading* arrive(PathState& path, const std::optional<Hit>& hit) const;
+    // The albedo of a diffuse material (shading.diffuse) at `hit`.
+    Rgb diffuseAlbedo(const SurfaceShading& shading, const Hit& hit) const;
+    // Shades `hit` with `bsdf` (of glass if `dielectric`): the light sample (its shadow ray, for
+    // the caller to trace and add) and the BSDF sample that continues the path, which advances
+    // `path` to its next ray. Sets `continues` to false when the path ends here.
+    std::optional<ShadowRay> shade(PathState& path, const Hit& hit, const Bsdf& bsdf, bool dielectric,
+                                   bool& continues) const;
+
     const InstancedScene& m_scene;
     const SurfaceMaterials& m_materials;
     const LightSampler& m_lights;
     PathTracerSettings m_settings;
+    // The lights as the eight-lane kernel reads them, if traceBundle() uses it.
+    std::optional<WideAreaLights> m_wideLights;
 };
 
 }  // namespace versor

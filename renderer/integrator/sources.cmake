@@ -10,5 +10,8 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/material.h
     ${CMAKE_CURRENT_LIST_DIR}/surface_materials.h
+    ${CMAKE_CURRENT_LIST_DIR}/sampler_slots.h
     ${CMAKE_CURRENT_LIST_DIR}/path_tracer.cpp ${CMAKE_CURRENT_LIST_DIR}/path_tracer.h
+    ${CMAKE_CURRENT_LIST_DIR}/wide_diffuse_shading.cpp ${CMAKE_CURRENT_LIST_DIR}/wide_diffuse_shading.h
+    ${CMAKE_CURRENT_LIST_DIR}/wide_area_lights.cpp
 )

@@ -23,6 +23,8 @@ struct SurfaceShading {
     const EmissiveMaterial* emitter = nullptr;
     /// Glass keeps its normals where opaque surfaces are shaded two-sided.
     bool dielectric = false;
+    /// The BSDF is a DiffuseBsdf wherever it is evaluated (a diffuse material, textured or not).
+    bool diffuse = false;
     /// makeBsdf(*material, any uv) for a material without textures; nullopt for a textured
     /// material (call bsdfAt) and for an emitter.
     std::optional<Bsdf> uniformBsdf;
@@ -61,6 +63,7 @@ private:
         s.material = &material;
         s.emitter = material.emissive();
         s.dielectric = material.isDielectric();
+        s.diffuse = std::holds_alternative<DiffuseMaterial>(material.model);
         if (!s.emitter && hasUniformBsdf(material)) s.uniformBsdf = makeBsdf(material, {0.0f, 0.0f});
         return s;
     }

@@ -55,7 +55,7 @@ public:
                 piecewise::toUnitFloat((fraction - threshold) * bin.aliasStretch)};
     }
 
-private:
+    /// One bin of the table: what sample() reads for a u that falls in it.
     struct Bin {
         float threshold = 1.0f;   // keep this bin's item when the in-bin fraction is below it
         std::uint32_t alias = 0;  // otherwise take this item
@@ -63,6 +63,10 @@ private:
         double keepStretch = 1.0;   // 1 / threshold (0 if the threshold is 0: never kept)
         double aliasStretch = 0.0;  // 1 / (1 - threshold) (0 if it is 1: never aliased)
     };
+    /// Bin i (i < size()), for code that samples several u at once the way sample() does.
+    const Bin& bin(std::size_t i) const { return m_bins[i]; }
+
+private:
 
     std::vector<Bin> m_bins;
     double m_weightSum = 0.0;

@@ -98,6 +98,10 @@ public:
         return m_minSolidAngle < std::numeric_limits<float>::infinity() ? enabledSolidAngleDensity(referencePoint)
                                                                           : 0.0f;
     }
+    /// 1 / area(); 0 for a zero-area triangle.
+    float inverseArea() const { return m_inverseArea; }
+    /// True if sample() samples by area from every receiver (solid-angle sampling off).
+    bool samplesByAreaOnly() const { return !(m_minSolidAngle < std::numeric_limits<float>::infinity()); }
     /// Centre of the triangle's bounding sphere (the centroid) and that sphere's squared radius.
     const Vec3f& centroid() const { return m_centroid; }
     float boundingRadiusSquared() const { return m_boundingRadiusSquared; }

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "renderer/lights/alias_table.h"
@@ -78,6 +79,11 @@ public:
     std::size_t areaLightCount() const { return m_areaLights.size(); }
     /// True if selection depends on the shading point (few lights), false if by power.
     bool selectsLocally() const { return m_localSelection; }
+    /// The table sample() chooses lights from when it selects by power; nullptr if local or
+    /// there are no lights.
+    const AliasTable* powerSelection() const { return m_selection && !m_localSelection ? &*m_selection : nullptr; }
+    /// The area lights, light indices 0 .. areaLightCount() - 1.
+    std::span<const AreaLight> areaLights() const { return m_areaLights; }
     /// The probability that sample() chooses light i from referencePoint with receiver normal
     /// `normal` (unit, or zero for none; see sample()); 0 for i >= lightCount().
     float selectionProbability(std::size_t lightIndex, const Vec3f& referencePoint, const Vec3f& normal) const;

@@ -34,9 +34,12 @@ private:
     unsigned int m_saved;
 };
 
-// Camera rays per bundle: one AVX-512 packet, two AVX2 ones.
-constexpr std::uint32_t kBundle = 16;
-static_assert(kBundle <= InstancedScene::kMaxCoherentRays);
+// Camera rays per packet: one AVX-512 packet, two AVX2 ones.
+constexpr std::uint32_t kPacket = 16;
+static_assert(kPacket <= InstancedScene::kMaxCoherentRays);
+// Paths traced together (PathTracer::traceBundle): enough that their diffuse shading points
+// fill most of the eight-lane groups at every depth, as paths end.
+constexpr std::uint32_t kBundle = PathTracer::kMaxBundlePaths;
 
 }  // namespace
 
@@ -62,6 +65,7 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
         std::array<CameraRay, kBundle> cameraRays{};
         std::array<Ray, kBundle> bundle{};
         std::array<std::optional<Hit>, kBundle> firstHits{};
+        std::array<PathResult, kBundle> paths{};
         for (int y = tile.y0; y < tile.y1; ++y) {
             for (int x = tile.x0; x < tile.x1; ++x) {
                 // The pixel is hashed once; each sample's sampler only adds its index.
@@ -69,7 +73,7 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
                                                                       static_cast<std::uint32_t>(x),
                                                                       static_cast<std::uint32_t>(y));
                 // A pixel's camera rays start together and point alike: they are traced as
-                // bundles (packets, for Embree), then each path goes on alone.
+                // Embree packets, and their paths advance together as bundles.
                 for (std::uint32_t first = 0; first < spp; first += kBundle) {
                     const std::uint32_t count = std::min(kBundle, spp - first);
                     for (std::uint32_t k = 0; k < count; ++k) {
@@ -89,12 +93,16 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
                         cameraRays[k] = camera.generateRay({x + double(jitter.x), y + double(jitter.y)}, lens, time);
                         bundle[k] = {cameraRays[k].origin, cameraRays[k].direction, time};
                     }
-                    world.geometry().intersectCoherent(std::span(bundle).first(count),
-                                                       std::span(firstHits).first(count));
+                    for (std::uint32_t packet = 0; packet < count; packet += kPacket) {
+                        const std::uint32_t rays = std::min(kPacket, count - packet);
+                        world.geometry().intersectCoherent(std::span(bundle).subspan(packet, rays),
+                                                           std::span(firstHits).subspan(packet, rays));
+                    }
+                    // The paths set the slot of each of their requests (kFirstPathSlot on).
+                    tracer.traceBundle(std::span(bundle).first(count), std::span(firstHits).first(count), pixelKey,
+                                       first, std::span(paths).first(count), tileRays);
                     for (std::uint32_t k = 0; k < count; ++k) {
-                        // The path sets the slot of each of its requests (kFirstPathSlot on).
-                        PixelSampler sampler(pixelKey, first + k);
-                        const PathResult path = tracer.trace(bundle[k], firstHits[k], sampler, tileRays);
+                        const PathResult& path = paths[k];
                         FilmSample sample;
                         sample.radiance = path.radiance;
                         sample.alpha = path.distance == kFilmMissDepth ? 0.0f : 1.0f;
