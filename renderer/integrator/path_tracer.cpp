@@ -5,9 +5,9 @@
 #include <cassert>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <type_traits>
 #include <utility>
-#include <optional>
 
 #include "renderer/geometry/ray_offset.h"
 #include "renderer/math/frame.h"
@@ -31,7 +31,8 @@ float powerHeuristic(float a, float b) {
 float maxComponent(const Rgb& c) { return std::max({c.x, c.y, c.z}); }
 
 // Room for up to N values of a trivially destructible T, each made only when set: a bundle of
-// a few paths would otherwise pay for zeroing the room of the longest.
+// a few paths would otherwise pay for initializing the room of the longest (PathState's
+// members have initializers).
 template <typename T, std::size_t N>
 union Unconstructed {
     static_assert(std::is_trivially_destructible_v<T>);
@@ -42,7 +43,6 @@ union Unconstructed {
     }
     T items[N];
 };
-
 
 }  // namespace
 

@@ -93,6 +93,9 @@ VERSOR_AVX2 vu reverseBits32(vu x) {
     const __m256i high = _mm256_and_si256(_mm256_srli_epi32(swapped, 4), nibbles);
     return (vu)_mm256_or_si256(_mm256_shuffle_epi8(reversedHigh, low), _mm256_shuffle_epi8(reversedLow, high));
 }
+// hash.h's owenScrambleReversed, step for step, on eight values with one seed. A copy, not a
+// shared template: the scalar one must stay a plain constexpr function for the scalar code, and
+// wide_diffuse_shading_test's bit-for-bit comparison fails if the two ever differ.
 VERSOR_AVX2 vu owenScrambleReversed(vu x, std::uint32_t seed) {
     x ^= x * 0x3d20adeau;
     x += seed;

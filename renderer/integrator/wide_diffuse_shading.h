@@ -21,7 +21,7 @@ class LightSampler;
 
 inline constexpr int kWideLanes = 8;
 
-/// The area lights of a LightSampler laid out for the kernel's gathers, when its light sample
+/// The area lights of a LightSampler in columns the kernel gathers from, when its light sample
 /// is one the kernel reproduces: selection by power (an alias table) among area lights only,
 /// every one sampled by area. Built once per frame.
 class WideAreaLights {
