@@ -38,8 +38,8 @@ union Unconstructed {
     static_assert(std::is_trivially_destructible_v<T>);
     Unconstructed() {}
     template <typename... Args>
-    T& set(std::size_t i, Args&&... args) {
-        return *std::construct_at(&items[i], std::forward<Args>(args)...);
+    void set(std::size_t i, Args&&... args) {
+        std::construct_at(&items[i], std::forward<Args>(args)...);
     }
     T items[N];
 };
@@ -67,14 +67,11 @@ void PathTracer::traceBundle(std::span<const Ray> rays, std::span<const std::opt
         paths.set(i, rays[i], PixelSampler(pixelKey, firstSampleIndex + static_cast<std::uint32_t>(i)));
         active[i] = static_cast<std::uint8_t>(i);
     }
-    const auto finish = [&](std::size_t i) {
-        results[i] = paths.items[i].result;
-        results[i].radiance = paths.items[i].radiance;
-    };
+    const auto finish = [&](std::size_t i) { results[i] = paths.items[i].result; };
     const auto traceShadowRay = [&](PathState& path, const Vec3f& origin, const Vec3f& direction, float tMax,
                                     const Rgb& unoccluded) {
         ++counts.shadow;
-        if (!m_scene.occluded(origin, direction, tMax, path.ray.time)) path.radiance += unoccluded;
+        if (!m_scene.occluded(origin, direction, tMax, path.ray.time)) path.result.radiance += unoccluded;
     };
 
     std::size_t activeCount = count;
@@ -85,9 +82,8 @@ void PathTracer::traceBundle(std::span<const Ray> rays, std::span<const std::opt
         // Inlined at both calls below: a call here would cost more than the copy it saves.
         const auto arriveAt = [&](std::size_t i, const std::optional<Hit>& hit) __attribute__((always_inline)) {
             PathState& path = paths.items[i];
-            assert(path.depth == depth);
             ++counts.closest;
-            const SurfaceShading* shading = arrive(path, hit);
+            const SurfaceShading* shading = arrive(path, hit, depth);
             if (!shading) {
                 finish(i);
                 return;
@@ -122,10 +118,9 @@ void PathTracer::traceBundle(std::span<const Ray> rays, std::span<const std::opt
             const Bsdf bsdf = shading->bsdfAt([&] { return m_scene.textureCoordinates(*hit); });
             if (depth == 0) path.result.albedo = bsdf.albedo();
             bool continues = false;
-            if (const auto shadowRay = shade(path, *hit, bsdf, shading->dielectric, continues))
+            if (const auto shadowRay = shade(path, *hit, depth, bsdf, shading->dielectric, continues))
                 traceShadowRay(path, shadowRay->origin, shadowRay->direction, shadowRay->tMax, shadowRay->unoccluded);
             if (continues) {
-                ++path.depth;
                 active[kept++] = static_cast<std::uint8_t>(i);
             } else {
                 finish(i);
@@ -167,7 +162,6 @@ void PathTracer::traceBundle(std::span<const Ray> rays, std::span<const std::opt
                 path.ray = {{shaded.originX[lane], shaded.originY[lane], shaded.originZ[lane]},
                             {shaded.directionX[lane], shaded.directionY[lane], shaded.directionZ[lane]},
                             path.ray.time};
-                ++path.depth;
                 active[kept++] = static_cast<std::uint8_t>(i);
             }
         }
@@ -175,7 +169,7 @@ void PathTracer::traceBundle(std::span<const Ray> rays, std::span<const std::opt
     }
 }
 
-const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hit>& hit) const {
+const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hit>& hit, int depth) const {
     if (!hit) {
         const Rgb background = m_lights.environmentRadiance(path.ray.direction);
         if (!isBlack(background)) {
@@ -183,13 +177,13 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
                                                  : powerHeuristic(path.rayBsdfPdf,
                                                                   m_lights.pdfEnvironment(path.rayOrigin, path.rayNormal,
                                                                                           path.ray.direction));
-            path.radiance += hadamard(path.throughput, background) * weight;
+            path.result.radiance += hadamard(path.throughput, background) * weight;
         }
         return nullptr;
     }
 
     const SurfaceShading& shading = m_materials.shading(hit->instance, hit->materialSlot);
-    if (path.depth == 0) {
+    if (depth == 0) {
         path.result.distance = hit->t;
         path.result.normal = hit->shadingNormal;
     }
@@ -206,11 +200,11 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
                     weight = powerHeuristic(path.rayBsdfPdf,
                                             m_lights.pdfAreaLight(*light, path.rayOrigin, path.rayNormal, hit->position));
             }
-            path.radiance += hadamard(path.throughput, emitter->radiance) * weight;
+            path.result.radiance += hadamard(path.throughput, emitter->radiance) * weight;
         }
         return nullptr;  // emitters reflect nothing
     }
-    if (path.depth > m_settings.maxDepth) return nullptr;
+    if (depth > m_settings.maxDepth) return nullptr;
     return &shading;
 }
 
@@ -219,14 +213,14 @@ Rgb PathTracer::diffuseAlbedo(const SurfaceShading& shading, const Hit& hit) con
     return std::get<DiffuseBsdf>(shading.bsdfAt([&] { return m_scene.textureCoordinates(hit); }).variant()).albedo();
 }
 
-std::optional<PathTracer::ShadowRay> PathTracer::shade(PathState& path, const Hit& hit, const Bsdf& bsdf,
+std::optional<PathTracer::ShadowRay> PathTracer::shade(PathState& path, const Hit& hit, int depth, const Bsdf& bsdf,
                                                        bool dielectric, bool& continues) const {
     continues = false;
     const BsdfFlags flags = bsdf.flags();
     // This shading point's sampler slots, each request at its own fixed slot so that the
     // requests a point skips (no light sampling for specular BSDFs, no lobe choice for
     // single-lobe ones, no roulette before its depth) cost nothing and shift nothing.
-    const std::uint32_t slots = firstSlotOfShadingPoint(path.depth);
+    const std::uint32_t slots = firstSlotOfShadingPoint(depth);
     PixelSampler& sampler = path.sampler;
 
     // Opaque surfaces are two-sided: shade the side the ray arrived from. Glass keeps its
@@ -296,7 +290,7 @@ std::optional<PathTracer::ShadowRay> PathTracer::shade(PathState& path, const Hi
 
     // Russian roulette: paths that carry little keep going with probability equal to their
     // throughput, and are reweighted, so the estimate stays unbiased.
-    if (path.depth >= m_settings.russianRouletteStartDepth) {
+    if (depth >= m_settings.russianRouletteStartDepth) {
         sampler.setDimension(slots + kRouletteSlot);
         const float uRoulette = sampler.next1D();
         const float survive = std::min(1.0f, maxComponent(path.throughput));

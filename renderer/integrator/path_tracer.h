@@ -62,22 +62,19 @@ struct PathResult {
     float distance = kFilmMissDepth;
 };
 
-/// A path between two of its shading points: everything the next one needs. The tracer
-/// advances paths one shading point at a time, so a caller can hold several and advance them
-/// together (PathTracer::traceBundle).
+/// A path between two of its shading points: everything the next one needs but its depth,
+/// which PathTracer::traceBundle keeps for all its paths at once (they advance together).
 struct PathState {
     /// The ray to trace next; its origin is offset off the surface it leaves.
     Ray ray;
-    Rgb radiance{0, 0, 0};
     Rgb throughput{1, 1, 1};
     /// How `ray` was chosen, for weighting the light it finds against light sampling.
     bool rayIsDelta = true;  // the camera ray: no light-sampling strategy competes with it
     float rayBsdfPdf = 0.0f;
     /// The shading point `ray` leaves and the receiver normal light sampling used there.
     Vec3f rayOrigin, rayNormal;
-    /// The shading point `ray` will reach: 0 for the camera ray's hit.
-    int depth = 0;
     PixelSampler sampler;
+    /// What the path has found so far: its radiance grows at every shading point.
     PathResult result;
 
     /// A path about to trace camera ray `cameraRay` (unit direction) with `sampler`'s numbers.
@@ -117,16 +114,18 @@ private:
         Rgb unoccluded;
     };
 
-    // What reaching `hit` (nullopt: the ray escaped) adds to the path: the environment or an
-    // emitter's light, and at depth 0 the distance and normal AOVs. The shading of the hit if
-    // the path goes on to shade it, nullptr if it ends here.
-    const SurfaceShading* arrive(PathState& path, const std::optional<Hit>& hit) const;
+    // What reaching `hit` (nullopt: the ray escaped), the path's shading point `depth` (0: the
+    // camera ray's hit), adds to the path: the environment or an emitter's light, and at depth 0
+    // the distance and normal AOVs. The shading of the hit if the path goes on to shade it,
+    // nullptr if it ends here.
+    const SurfaceShading* arrive(PathState& path, const std::optional<Hit>& hit, int depth) const;
     // The albedo of a diffuse material (shading.diffuse) at `hit`.
     Rgb diffuseAlbedo(const SurfaceShading& shading, const Hit& hit) const;
-    // Shades `hit` with `bsdf` (of glass if `dielectric`): the light sample (its shadow ray, for
-    // the caller to trace and add) and the BSDF sample that continues the path, which advances
-    // `path` to its next ray. Sets `continues` to false when the path ends here.
-    std::optional<ShadowRay> shade(PathState& path, const Hit& hit, const Bsdf& bsdf, bool dielectric,
+    // Shades `hit`, shading point `depth`, with `bsdf` (of glass if `dielectric`): the light
+    // sample (its shadow ray, for the caller to trace and add) and the BSDF sample that
+    // continues the path, which advances `path` to its next ray. Sets `continues` to false when
+    // the path ends here.
+    std::optional<ShadowRay> shade(PathState& path, const Hit& hit, int depth, const Bsdf& bsdf, bool dielectric,
                                    bool& continues) const;
 
     const InstancedScene& m_scene;

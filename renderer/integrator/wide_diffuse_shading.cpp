@@ -17,7 +17,7 @@
 #include <immintrin.h>
 
 #include "renderer/integrator/sampler_slots.h"
-#include "renderer/sampling/hash.h"
+#include "renderer/sampling/pixel_sampler.h"
 
 // The helpers pass 256- and 512-bit vectors by value; they are always inlined, so the ABI
 // warnings about such arguments without AVX enabled do not apply.
@@ -122,12 +122,11 @@ struct Slot {
     vu index, sobolY;
     std::uint32_t seedX, seedY;
 };
-// PixelSampler::nextSlot after setDimension(slot): the slot number is incremented first.
+// PixelSampler::nextSlot for slot `slot` of eight samples of one pixel.
 VERSOR_AVX2 Slot slotAt(std::uint64_t pixelKey, vu reversedIndex, std::uint32_t slot) {
-    const std::uint64_t key = mixBits64(pixelKey + std::uint64_t(slot + 1) * 0x9e3779b97f4a7c15ULL);
-    const vu index = reverseBits32(owenScrambleReversed(reversedIndex, std::uint32_t(key)));
-    return {index, sobol1Reversed(index), std::uint32_t(key >> 32),
-            std::uint32_t((key * 0xd6e8feb86659fd93ULL) >> 32)};
+    const PixelSampler::SlotSeeds seeds = PixelSampler::slotSeeds(pixelKey, slot);
+    const vu index = reverseBits32(owenScrambleReversed(reversedIndex, seeds.shuffle));
+    return {index, sobol1Reversed(index), seeds.x, seeds.y};
 }
 VERSOR_AVX2 void sample2D(std::uint64_t pixelKey, vu reversedIndex, std::uint32_t slot, vf& u0, vf& u1) {
     const Slot s = slotAt(pixelKey, reversedIndex, slot);

@@ -67,7 +67,6 @@ public:
     const Bin& bin(std::size_t i) const { return m_bins[i]; }
 
 private:
-
     std::vector<Bin> m_bins;
     double m_weightSum = 0.0;
 };

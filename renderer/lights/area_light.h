@@ -95,8 +95,7 @@ public:
     /// angle from there, else 0 (it samples by area). With solid-angle sampling off (the
     /// default) that is known without a call at every shading point.
     float solidAngleDensity(const Vec3f& referencePoint) const {
-        return m_minSolidAngle < std::numeric_limits<float>::infinity() ? enabledSolidAngleDensity(referencePoint)
-                                                                          : 0.0f;
+        return samplesByAreaOnly() ? 0.0f : enabledSolidAngleDensity(referencePoint);
     }
     /// 1 / area(); 0 for a zero-area triangle.
     float inverseArea() const { return m_inverseArea; }

@@ -75,6 +75,20 @@ public:
     /// The sample index this sampler was made for.
     std::uint32_t sampleIndex() const { return m_sampleIndex; }
 
+    /// What slot `slot` of the pixel whose key is `pixelKey` draws with, the same for every
+    /// sample index: the seed of the index shuffle and those of the two coordinates' scrambles.
+    /// For code that draws the slot for several samples at once (the eight-lane shading).
+    struct SlotSeeds {
+        std::uint32_t shuffle, x, y;
+    };
+    static constexpr SlotSeeds slotSeeds(std::uint64_t pixelKey, std::uint32_t slot) {
+        // One SplitMix64 output per slot from the pixel key (of slot + 1, the numbering the
+        // sampler has always hashed, so images stay as they were): its halves seed the shuffle
+        // and the x scramble, and one multiply of it (high half) the y scramble.
+        const std::uint64_t key = mixBits64(pixelKey + (std::uint64_t(slot) + 1) * 0x9e3779b97f4a7c15ULL);
+        return {std::uint32_t(key), std::uint32_t(key >> 32), std::uint32_t((key * 0xd6e8feb86659fd93ULL) >> 32)};
+    }
+
 private:
     // One slot: the sample index shuffled (so slots do not share one sample order) and the seed
     // that Owen-scrambles each coordinate (so slots are independent nets).
@@ -84,16 +98,14 @@ private:
         std::uint32_t seedX, seedY;
     };
 
-    // One 64-bit hash per slot, the slot's SplitMix64 output from the pixel key: its halves
-    // seed the shuffle and the x scramble, and one multiply of it (high half) the y scramble.
-    // The shuffle nestedUniformScramble(i) = reverse(owenScrambleReversed(reverse(i))) starts
-    // from the reversed index the constructor stored; its final reversal and the second
-    // coordinate's table lookups are one set of lookups (sobolPairFromReversed).
+    // The slot's seeds (slotSeeds). The shuffle nestedUniformScramble(i) =
+    // reverse(owenScrambleReversed(reverse(i))) starts from the reversed index the constructor
+    // stored; its final reversal and the second coordinate's table lookups are one set of
+    // lookups (sobolPairFromReversed).
     Slot nextSlot() {
-        const std::uint64_t key = mixBits64(m_pixelKey + std::uint64_t(++m_dimension) * 0x9e3779b97f4a7c15ULL);
-        const std::uint64_t pair = sobolPairFromReversed(owenScrambleReversed(m_reversedIndex, std::uint32_t(key)));
-        return {std::uint32_t(pair), std::uint32_t(pair >> 32), std::uint32_t(key >> 32),
-                std::uint32_t((key * 0xd6e8feb86659fd93ULL) >> 32)};
+        const SlotSeeds seeds = slotSeeds(m_pixelKey, m_dimension++);
+        const std::uint64_t pair = sobolPairFromReversed(owenScrambleReversed(m_reversedIndex, seeds.shuffle));
+        return {std::uint32_t(pair), std::uint32_t(pair >> 32), seeds.x, seeds.y};
     }
 
     // Dimension 0 is the bit reversal of the index, so its Owen scramble
