@@ -28,6 +28,13 @@ struct Hit {
     /// Embree's own interpolated matrix at the ray's time, so the point lies on the triangle
     /// Embree hit.
     Vec3f position;
+    /// An upper bound on the magnitudes of the numbers `position` was computed from: |T| + |L| |v|
+    /// (max norms) for the instance's translation T and linear part L and the triangle's
+    /// object-space vertices v, which also bounds its world vertices. The position's rounding
+    /// error, and that of Embree's ray in the object's space, is a few ulps of it; a coordinate
+    /// near zero can be off by that much, which offsetRayOrigin must clear. It scales with the
+    /// scene's unit.
+    float coordinateScale = 0;
     /// Unit world normal of the triangle's plane, on the side its object-space winding calls
     /// front ((p1 - p0) x (p2 - p0) transformed by the inverse transpose). Not turned towards the
     /// ray: dot(direction, geometricNormal) < 0 means the ray hit the front face. A mirroring

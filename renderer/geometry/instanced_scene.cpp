@@ -244,6 +244,27 @@ Vec3f shadingNormalAt(const TriangleMesh& mesh, const Triangle& tri, bool shades
     return dot(shading, geometricNormal) < 0.0f ? -shading : shading;
 }
 
+double maxNorm(const Vec3& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); }
+
+// Max norm of m's translation column.
+double translationMagnitude(const Mat4& m) {
+    return std::max({std::abs(m.m[0][3]), std::abs(m.m[1][3]), std::abs(m.m[2][3])});
+}
+
+// The operator norm of m's linear part for the max norm: its largest absolute row sum.
+double linearMagnitude(const Mat4& m) {
+    double largest = 0;
+    for (int r = 0; r < 3; ++r)
+        largest = std::max(largest, std::abs(m.m[r][0]) + std::abs(m.m[r][1]) + std::abs(m.m[r][2]));
+    return largest;
+}
+
+// Hit::coordinateScale of a triangle with object-space vertices p0, p1, p2 under a transform
+// with these magnitudes: |T| + |L| max |p_i| bounds every number its world points are made of.
+float coordinateScale(double translation, double linear, const Vec3& p0, const Vec3& p1, const Vec3& p2) {
+    return float(translation + linear * std::max({maxNorm(p0), maxNorm(p1), maxNorm(p2)}));
+}
+
 // The distance, barycentrics and ids every hit carries.
 void setIds(Hit& hit, const HitPlacement& h, std::uint32_t materialSlot) {
     hit.t = h.t;
@@ -263,7 +284,7 @@ void setIds(Hit& hit, const HitPlacement& h, std::uint32_t materialSlot) {
 // The position is computed in double from the float vertices (the products of floats are exact
 // there), so it keeps the few-ulp accuracy offsetRayOrigin relies on even far from the origin.
 void placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std::array<float, 9>& normalFromObject,
-              const HitPlacement& h, Hit& hit) {
+              double translationMagnitude, double linearMagnitude, const HitPlacement& h, Hit& hit) {
     const TriangleMesh& mesh = prototype.mesh();
     const Triangle& tri = mesh.triangles[h.primitive];
     const TriangleRecord& record = prototype.triangleRecord(h.primitive);
@@ -275,6 +296,7 @@ void placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std
     hit.position = {float(rowDot(worldFromObject, 0, p.x, p.y, p.z, 1.0)),
                     float(rowDot(worldFromObject, 1, p.x, p.y, p.z, 1.0)),
                     float(rowDot(worldFromObject, 2, p.x, p.y, p.z, 1.0))};
+    hit.coordinateScale = coordinateScale(translationMagnitude, linearMagnitude, p0, p1, p2);
     // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
     hit.geometricNormal = worldFaceNormal(normalFromObject, record.faceNormal);
     if (hit.geometricNormal == Vec3f{}) hit.geometricNormal = -normalize(h.direction);
@@ -318,7 +340,7 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
     checkTransform(worldFromObject, instanceLabel(name), m_prototypes[index]->bounds());
     const auto id = InstanceId{static_cast<std::uint32_t>(m_instances.size())};
 
-    Instance inst{nullptr, prototype, std::move(name), {}, {}, {}, {}, true, true};
+    Instance inst{nullptr, prototype, std::move(name), {}, {}, 0, 0, {}, {}, true, true};
     inst.geometry = rtcNewGeometry(m_device->handle(), RTC_GEOMETRY_TYPE_INSTANCE);
     const std::string what = fmt::format("adding instance \"{}\"", inst.name);
     m_device->check(what + ": rtcNewGeometry");
@@ -364,6 +386,8 @@ void InstancedScene::setInstanceMotion(InstanceId id, std::span<const TrsTransfo
                                 inst.name));
     inst.worldFromObject = toMatrix(checked.front());
     inst.normalFromObject = toFloat(transpose(inverse(inst.worldFromObject.linear())));
+    inst.translationMagnitude = translationMagnitude(inst.worldFromObject);
+    inst.linearMagnitude = linearMagnitude(inst.worldFromObject);
     inst.placedTriangles.clear();  // a moving instance's hits are placed at each hit's time
     inst.motion = std::move(checked);
     inst.dirty = true;
@@ -387,6 +411,8 @@ void InstancedScene::applyTransform(Instance& inst, const Mat4& worldFromObject)
     rtcSetGeometryTransform(inst.geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, xfm.data());
     inst.worldFromObject = worldFromObject;
     inst.normalFromObject = toFloat(transpose(inverse(worldFromObject.linear())));
+    inst.translationMagnitude = translationMagnitude(worldFromObject);
+    inst.linearMagnitude = linearMagnitude(worldFromObject);
     inst.placedTriangles.clear();
     const Prototype& prototype = *m_prototypes[static_cast<std::size_t>(inst.prototype)];
     const TriangleMesh& mesh = prototype.mesh();
@@ -397,9 +423,11 @@ void InstancedScene::applyTransform(Instance& inst, const Mat4& worldFromObject)
     for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i) {
         const Triangle& tri = mesh.triangles[i];
         const TriangleRecord& record = prototype.triangleRecord(i);
-        inst.placedTriangles.push_back({toWorld(tri[0]), toWorld(tri[1]), toWorld(tri[2]),
-                                        worldFaceNormal(inst.normalFromObject, record.faceNormal),
-                                        record.materialSlot, record.shadesFlat});
+        inst.placedTriangles.push_back(
+            {toWorld(tri[0]), toWorld(tri[1]), toWorld(tri[2]), worldFaceNormal(inst.normalFromObject, record.faceNormal),
+             record.materialSlot, record.shadesFlat,
+             coordinateScale(inst.translationMagnitude, inst.linearMagnitude, Vec3(mesh.positions[tri[0]]),
+                             Vec3(mesh.positions[tri[1]]), Vec3(mesh.positions[tri[2]]))});
     }
 }
 
@@ -508,6 +536,7 @@ void InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, f
         const float b0 = 1.0f - b1 - b2;
         setIds(hit, placement, placed.materialSlot);
         hit.position = placed.p0 * b0 + placed.p1 * b1 + placed.p2 * b2;
+        hit.coordinateScale = placed.coordinateScale;
         hit.geometricNormal = placed.normal == Vec3f{} ? -normalize(direction) : placed.normal;
         // Flat faces tested here, so that they do not read the mesh at all.
         hit.shadingNormal = placed.shadesFlat
@@ -517,11 +546,13 @@ void InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, f
         return;
     }
     if (inst.motion.empty()) {
-        placeHit(prototype, inst.worldFromObject, inst.normalFromObject, placement, hit);
+        placeHit(prototype, inst.worldFromObject, inst.normalFromObject, inst.translationMagnitude,
+                 inst.linearMagnitude, placement, hit);
         return;
     }
     const Mat4 worldFromObject = embreeTransformAt(inst, time);
-    placeHit(prototype, worldFromObject, toFloat(transpose(inverse(worldFromObject.linear()))), placement, hit);
+    placeHit(prototype, worldFromObject, toFloat(transpose(inverse(worldFromObject.linear()))),
+             translationMagnitude(worldFromObject), linearMagnitude(worldFromObject), placement, hit);
 }
 
 Vec2f InstancedScene::textureCoordinates(const Hit& hit) const {

@@ -178,6 +178,7 @@ private:
         Vec3f normal;      // unit world face normal; zero where the triangle is degenerate
         std::uint32_t materialSlot = 0;
         bool shadesFlat = false;  // TriangleRecord::shadesFlat
+        float coordinateScale = 0;  // Hit::coordinateScale of every point on it
     };
 
     struct Instance {
@@ -188,6 +189,9 @@ private:
         // Inverse transpose of worldFromObject's linear part, rounded to float, row-major:
         // transforms normals (placeHit uses float for them).
         std::array<float, 9> normalFromObject{};
+        // Max norms of worldFromObject's translation and linear part, from which its hits'
+        // coordinateScale follows.
+        double translationMagnitude = 0, linearMagnitude = 0;
         // A static instance of a small prototype: each of its triangles placed in the world.
         // Empty otherwise.
         std::vector<PlacedTriangle> placedTriangles;

@@ -2,14 +2,18 @@
 // "A Fast and Robust Method for Avoiding Self-Intersection" (Ray Tracing Gems, 2019, ch. 6): push
 // the hit point off the surface along the geometric normal by a fixed number of float ulps of
 // each coordinate (so the push grows with the coordinate's magnitude, like its rounding error),
-// or by a fixed tiny distance for coordinates near zero, where ulps vanish. The new ray then
-// starts at t = 0.
+// or, for a coordinate much smaller than the numbers it was computed from, by a fixed fraction
+// of those numbers' magnitude. The new ray then starts at t = 0.
 //
 // It assumes the hit point came from barycentric interpolation (Hit::position does), whose error
-// is a few ulps; origin + t * direction can be off by far more. pbrt's per-point error bounds are
-// tighter but would have to be carried through the instance transforms; this needs nothing but
-// the point and the normal. Scale: the fixed push near the origin is 1/65536 along the normal,
-// fine for scenes in metres; geometry thinner than that near the origin can be skipped.
+// is a few ulps of the coordinates it was computed from; origin + t * direction can be off by
+// far more. The paper's near-zero rule pushes by the absolute length 1/65536 wherever a
+// coordinate is below 1/32: right for geometry about one unit across, far too much for a model
+// in millimetres given in metres (scaled by 1e-3, a box 2 mm across rendered 15% darker) and too
+// little for a kilometre-sized one. Here both thresholds are scaled by Hit::coordinateScale, an
+// upper bound on the magnitudes the point was computed from, so the push follows the scene's unit
+// and the offsets are exactly the paper's where that bound is 1. pbrt-v4's per-point error
+// bounds would be tighter still, but would have to be carried through every transform.
 #pragma once
 
 #include <bit>
@@ -24,13 +28,15 @@ namespace versor {
 
 namespace ray_offset_detail {
 
-// The paper's constants: below kOrigin, offset by kFloatScale * n; above, by kIntScale * n ulps.
+// The paper's constants, for coordinates computed from numbers of magnitude `scale`: below
+// scale * kOrigin, offset by scale * kFloatScale * n; above, by kIntScale * n ulps. Both products
+// with `scale` are by powers of two, so they are exact.
 inline constexpr float kOrigin = 1.0f / 32.0f;
 inline constexpr float kFloatScale = 1.0f / 65536.0f;
 inline constexpr float kIntScale = 256.0f;
 
-inline float offsetCoordinate(float p, float n) {
-    if (std::abs(p) < kOrigin) return p + kFloatScale * n;
+inline float offsetCoordinate(float p, float n, float scale) {
+    if (std::abs(p) < scale * kOrigin) return p + (scale * kFloatScale) * n;
     // Moving the bit pattern away from zero grows |p| by ulps; towards zero shrinks it.
     const auto ulps = static_cast<std::int32_t>(kIntScale * n);
     const std::int32_t bits = std::bit_cast<std::int32_t>(p);
@@ -41,16 +47,33 @@ inline float offsetCoordinate(float p, float n) {
 
 /// The origin for a ray leaving a surface at p (with unit geometric normal ng) in `direction`:
 /// p pushed off the surface to the side `direction` points to (ng flipped if dot(direction, ng)
-/// < 0, e.g. for transmission).
-inline Vec3f offsetRayOrigin(const Vec3f& p, const Vec3f& ng, const Vec3f& direction) {
+/// < 0, e.g. for transmission). coordinateScale bounds the magnitudes p was computed from
+/// (Hit::coordinateScale).
+inline Vec3f offsetRayOrigin(const Vec3f& p, const Vec3f& ng, const Vec3f& direction, float coordinateScale) {
     using namespace ray_offset_detail;
     const Vec3f n = dot(direction, ng) < 0.0f ? -ng : ng;
-    return {offsetCoordinate(p.x, n.x), offsetCoordinate(p.y, n.y), offsetCoordinate(p.z, n.z)};
+    return {offsetCoordinate(p.x, n.x, coordinateScale), offsetCoordinate(p.y, n.y, coordinateScale),
+            offsetCoordinate(p.z, n.z, coordinateScale)};
+}
+
+/// Shadow rays stop this fraction of their length short of their target (pbrt's ShadowEpsilon),
+/// so that a target point not quite on its surface after rounding is not hidden by it.
+inline constexpr float kShadowRayShortening = 1e-4f;
+
+/// The end of a shadow ray towards lightPoint, arriving from direction -wi: the point pushed off
+/// the light's surface (normal lightNormal, coordinate bound lightCoordinateScale) to the side
+/// the ray comes from, as the ray's origin is pushed off the receiver (pbrt-v4's SpawnRayTo
+/// offsets both ends). A zero normal (no surface there) leaves the point as it is. The shadow
+/// ray runs from its origin along target - origin, t in [0, 1 - kShadowRayShortening]: it ends
+/// on the receiver's side of the light's surface however far the origin was pushed.
+inline Vec3f shadowRayTarget(const Vec3f& lightPoint, const Vec3f& lightNormal, const Vec3f& wi,
+                             float lightCoordinateScale) {
+    return offsetRayOrigin(lightPoint, lightNormal, -wi, lightCoordinateScale);
 }
 
 /// A ray leaving the hit point in `direction`, to be traced from t = 0.
 inline Ray spawnRay(const Hit& hit, const Vec3f& direction) {
-    return {offsetRayOrigin(hit.position, hit.geometricNormal, direction), direction};
+    return {offsetRayOrigin(hit.position, hit.geometricNormal, direction, hit.coordinateScale), direction};
 }
 
 }  // namespace versor

@@ -17,9 +17,6 @@ namespace versor {
 namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
-// Shadow rays stop this fraction short of the light point, so they do not hit the emitter
-// they aim at (pbrt's ShadowEpsilon).
-constexpr float kShadowRayShortening = 1e-4f;
 
 // Veach's power heuristic (beta = 2) for the strategy with density `a` against one with `b`.
 float powerHeuristic(float a, float b) {
@@ -97,6 +94,7 @@ void PathTracer::traceBundle(std::span<const Ray> rays, std::span<const std::opt
                 points.px[lane] = hit->position.x;
                 points.py[lane] = hit->position.y;
                 points.pz[lane] = hit->position.z;
+                points.coordinateScale[lane] = hit->coordinateScale;
                 points.ngx[lane] = hit->geometricNormal.x;
                 points.ngy[lane] = hit->geometricNormal.y;
                 points.ngz[lane] = hit->geometricNormal.z;
@@ -254,11 +252,13 @@ std::optional<PathTracer::ShadowRay> PathTracer::shade(PathState& path, const Hi
             // normal alone would let light leak through thin walls.
             const bool reflects = (dot(sample->wi, ng) > 0.0f) == woAbove;
             if (!isBlack(f) && reflects) {
-                const Vec3f origin = offsetRayOrigin(hit.position, ng, sample->wi);
-                const float tMax = length(sample->lightPoint - origin) * (1.0f - kShadowRayShortening);
+                const Vec3f origin = offsetRayOrigin(hit.position, ng, sample->wi, hit.coordinateScale);
+                const Vec3f target =
+                    shadowRayTarget(sample->lightPoint, sample->lightNormal, sample->wi, sample->lightCoordinateScale);
+                constexpr float tMax = 1.0f - kShadowRayShortening;
                 const float weight =
                     sample->isDelta ? 1.0f : powerHeuristic(sample->pdf, bsdf.pdf(woLocal, wiLocal));
-                shadowRay = ShadowRay{origin, sample->wi, tMax,
+                shadowRay = ShadowRay{origin, target - origin, tMax,
                                       hadamard(path.throughput, hadamard(f, sample->radiance)) * (weight / sample->pdf)};
             }
         }
@@ -286,7 +286,7 @@ std::optional<PathTracer::ShadowRay> PathTracer::shade(PathState& path, const Hi
     path.rayBsdfPdf = scattered->pdf;
     path.rayOrigin = hit.position;
     path.rayNormal = lightSide;
-    path.ray = {offsetRayOrigin(hit.position, ng, wi), wi, path.ray.time};
+    path.ray = {offsetRayOrigin(hit.position, ng, wi, hit.coordinateScale), wi, path.ray.time};
 
     // Russian roulette: paths that carry little keep going with probability equal to their
     // throughput, and are reweighted, so the estimate stays unbiased.

@@ -16,6 +16,7 @@
 
 #include <immintrin.h>
 
+#include "renderer/geometry/ray_offset.h"
 #include "renderer/integrator/sampler_slots.h"
 #include "renderer/sampling/pixel_sampler.h"
 
@@ -140,14 +141,14 @@ VERSOR_AVX2 vf sample1D(std::uint64_t pixelKey, vu reversedIndex, std::uint32_t 
 
 // ---- Geometry (ray_offset.h, frame.h).
 
-VERSOR_AVX2 vf offsetCoordinate(vf p, vf n) {
+VERSOR_AVX2 vf offsetCoordinate(vf p, vf n, vf scale) {
     const vi ulps = __builtin_convertvector(256.0f * n, vi);
     const vi bits = (vi)p + (p < 0.0f ? -ulps : ulps);
-    return absolute(p) < (1.0f / 32.0f) ? p + (1.0f / 65536.0f) * n : (vf)bits;
+    return absolute(p) < scale * (1.0f / 32.0f) ? p + (scale * (1.0f / 65536.0f)) * n : (vf)bits;
 }
-VERSOR_AVX2 V3 offsetRayOrigin(const V3& p, const V3& ng, const V3& direction) {
+VERSOR_AVX2 V3 offsetRayOrigin(const V3& p, const V3& ng, const V3& direction, vf scale) {
     const V3 n = select(dot(direction, ng) < 0.0f, negated(ng), ng);
-    return {offsetCoordinate(p.x, n.x), offsetCoordinate(p.y, n.y), offsetCoordinate(p.z, n.z)};
+    return {offsetCoordinate(p.x, n.x, scale), offsetCoordinate(p.y, n.y, scale), offsetCoordinate(p.z, n.z, scale)};
 }
 
 struct Frame {
@@ -167,6 +168,8 @@ VERSOR_AVX2 Frame frameFromNormal(const V3& n) {
 struct LightSample {
     vi valid;
     V3 point, wi;
+    V3 normal;            // the light's
+    vf coordinateScale;   // the light's (AreaLight::coordinateScale)
     vf pdf;  // selection included
     V3 radiance;
 };
@@ -222,6 +225,8 @@ VERSOR_AVX2 LightSample sampleLight(const WideAreaLights& lights, const V3& p, v
     s.pdf = pdf * probability;
     s.valid &= s.pdf > 0.0f;
     s.radiance = {at(kRadianceR), at(kRadianceG), at(kRadianceB)};
+    s.normal = {at(kNormalX), at(kNormalY), at(kNormalZ)};
+    s.coordinateScale = at(kCoordinateScale);
 #undef at
     return s;
 }
@@ -234,6 +239,7 @@ __attribute__((target("avx2"))) void shadeDiffuseWide(const WideAreaLights& ligh
     constexpr float kInvPi = std::numbers::inv_pi_v<float>;
     constexpr float kPi = std::numbers::pi_v<float>;
     const V3 p{load(in.px), load(in.py), load(in.pz)};
+    const vf coordinateScale = load(in.coordinateScale);
     const V3 wo{load(in.wox), load(in.woy), load(in.woz)};
     V3 ng{load(in.ngx), load(in.ngy), load(in.ngz)};
     V3 ns{load(in.nsx), load(in.nsy), load(in.nsz)};
@@ -264,8 +270,10 @@ __attribute__((target("avx2"))) void shadeDiffuseWide(const WideAreaLights& ligh
              fB = sameSide ? albedoB * cosine : 0.0f;
     const vi reflects = (dot(light.wi, ng) > 0.0f) == woAbove;
     const vi notBlack = (fR != 0.0f) | (fG != 0.0f) | (fB != 0.0f);
-    const V3 shadowOrigin = offsetRayOrigin(p, ng, light.wi);
-    const V3 toLight{light.point.x - shadowOrigin.x, light.point.y - shadowOrigin.y, light.point.z - shadowOrigin.z};
+    const V3 shadowOrigin = offsetRayOrigin(p, ng, light.wi, coordinateScale);
+    // shadowRayTarget (ray_offset.h).
+    const V3 target = offsetRayOrigin(light.point, light.normal, negated(light.wi), light.coordinateScale);
+    const V3 toTarget{target.x - shadowOrigin.x, target.y - shadowOrigin.y, target.z - shadowOrigin.z};
     // The power heuristic against the BSDF's density for the same direction.
     const vf bsdfPdf = sameSide ? maximum(broadcast(0.0f), absolute(wiLocal.z)) * kInvPi : 0.0f;
     const vf a2 = light.pdf * light.pdf, b2 = bsdfPdf * bsdfPdf;
@@ -276,10 +284,10 @@ __attribute__((target("avx2"))) void shadeDiffuseWide(const WideAreaLights& ligh
     store(out.shadowOriginX, shadowOrigin.x);
     store(out.shadowOriginY, shadowOrigin.y);
     store(out.shadowOriginZ, shadowOrigin.z);
-    store(out.shadowDirectionX, light.wi.x);
-    store(out.shadowDirectionY, light.wi.y);
-    store(out.shadowDirectionZ, light.wi.z);
-    store(out.shadowTMax, squareRoot(dot(toLight, toLight)) * (1.0f - 1e-4f));
+    store(out.shadowDirectionX, toTarget.x);
+    store(out.shadowDirectionY, toTarget.y);
+    store(out.shadowDirectionZ, toTarget.z);
+    store(out.shadowTMax, broadcast(1.0f - kShadowRayShortening));
     store(out.unoccludedR, throughputR * (fR * light.radiance.x) * scale);
     store(out.unoccludedG, throughputG * (fG * light.radiance.y) * scale);
     store(out.unoccludedB, throughputB * (fB * light.radiance.z) * scale);
@@ -310,7 +318,7 @@ __attribute__((target("avx2"))) void shadeDiffuseWide(const WideAreaLights& ligh
     throughputR *= albedoR;
     throughputG *= albedoG;
     throughputB *= albedoB;
-    const V3 origin = offsetRayOrigin(p, ng, wi);
+    const V3 origin = offsetRayOrigin(p, ng, wi, coordinateScale);
 
     // Russian roulette (slot 3).
     if (depth >= rouletteStartDepth && _mm256_movemask_ps((__m256)continues)) {

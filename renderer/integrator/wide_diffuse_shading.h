@@ -38,6 +38,7 @@ public:
         kNormalX, kNormalY, kNormalZ,  // the unit geometric normal
         kInverseArea,
         kTwoSided,  // 1 or 0
+        kCoordinateScale,  // AreaLight::coordinateScale
         kFieldCount
     };
     /// Field `field` of every light, indexed by light (and alias-table bin: one per light).
@@ -70,6 +71,7 @@ private:
 /// come from the sampler alone), and the caller ignores their results.
 struct WideShadingPoints {
     float px[kWideLanes], py[kWideLanes], pz[kWideLanes];     // hit position
+    float coordinateScale[kWideLanes];                        // Hit::coordinateScale
     float ngx[kWideLanes], ngy[kWideLanes], ngz[kWideLanes];  // unit geometric normal
     float nsx[kWideLanes], nsy[kWideLanes], nsz[kWideLanes];  // unit shading normal
     float wox[kWideLanes], woy[kWideLanes], woz[kWideLanes];  // toward the previous vertex

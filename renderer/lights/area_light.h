@@ -77,6 +77,8 @@ public:
         s.pdf = g.pdf;
         s.isDelta = false;
         s.lightPoint = p;
+        s.lightNormal = m_normal;
+        s.lightCoordinateScale = m_coordinateScale;
         return s;
     }
 
@@ -104,6 +106,9 @@ public:
     /// Centre of the triangle's bounding sphere (the centroid) and that sphere's squared radius.
     const Vec3f& centroid() const { return m_centroid; }
     float boundingRadiusSquared() const { return m_boundingRadiusSquared; }
+    /// The largest magnitude of the vertices' coordinates, which bounds the numbers a sampled
+    /// point is computed from (Hit::coordinateScale).
+    float coordinateScale() const { return m_coordinateScale; }
 
 private:
     // solidAngleDensity() with solid-angle sampling on. Out of line: one set of bits for both
@@ -141,6 +146,7 @@ private:
     float m_inverseArea = 0.0f;
     Vec3f m_centroid;
     float m_boundingRadiusSquared = 0.0f;
+    float m_coordinateScale = 0.0f;
     float m_minSolidAngle = kDefaultMinSolidAngle;
 };
 

@@ -30,6 +30,11 @@ struct LightSample {
     /// The target of the shadow ray: the sampled point on the light, or for directional and
     /// environment lights a point along wi beyond the scene's bounding sphere.
     Vec3f lightPoint;
+    /// The unit normal of the light's surface at lightPoint, and Hit::coordinateScale's bound for
+    /// that point, so that the shadow ray can end short of the light's own surface at any scale
+    /// (shadowRayTarget); zero for lights that are not surfaces (point, directional, environment).
+    Vec3f lightNormal;
+    float lightCoordinateScale = 0.0f;
     /// Index of the chosen light in the LightSampler.
     std::uint32_t lightIndex = 0;
 };

@@ -2,13 +2,18 @@
 // the material of each of its slots, and its transform.
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/geometry/shapes.h"
+#include "renderer/math/trs_transform.h"
 #include "renderer/scene/nearest_name.h"
+#include "renderer/scene/object_precision.h"
 #include "renderer/scene/scene_reading.h"
 
 namespace versor {
@@ -146,9 +151,31 @@ std::vector<std::size_t> readSlotMaterials(SceneReading& reading, const JsonNode
     return resolved;
 }
 
+// Warns, at the object, when float precision across it is too low where the scene puts it at
+// some frame (object_precision.h); sampled at five frames over an animation.
+void warnIfImprecise(const SceneReading& reading, const JsonNode& object, const SceneObject& placed,
+                     const Bounds3f& objectBounds) {
+    if (objectBounds.isEmpty()) return;
+    const AnimationSettings& animation = reading.scene.animation;
+    const int samples = placed.worldFromObject.isConstant() ? 1 : 5;
+    double fewest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < samples; ++i) {
+        const double frame =
+            animation.firstFrame + (samples == 1 ? 0.0 : double(animation.lastFrame - animation.firstFrame) * i / 4.0);
+        fewest = std::min(fewest, precisionBitsAcross(objectBounds, toMatrix(placed.worldFromObject.at(frame))));
+    }
+    if (fewest < kMinPrecisionBits)
+        object.warn(fmt::format("\"{}\" keeps only {:.1f} bits of float precision across it (fewer than {:g}): it is "
+                                "small for its distance from the origin, and will render with jagged facets and "
+                                "speckles; move the scene's origin near it (scenes/README.md, \"Precision\")",
+                                placed.name, std::max(fewest, 0.0), kMinPrecisionBits));
+}
+
 }  // namespace
 
 void readObjects(SceneReading& reading, const JsonNode& objects) {
+    // Each mesh's object-space bounds, computed once however many objects place it.
+    std::vector<std::optional<Bounds3f>> meshBounds(reading.scene.meshes.size());
     std::size_t index = 0;
     for (const JsonNode object : objects.elements()) {
         if (!object.isObject()) throw object.expected("an object such as {\"shape\": \"sphere\", \"material\": \"white\"}");
@@ -159,6 +186,9 @@ void readObjects(SceneReading& reading, const JsonNode& objects) {
         placed.name = object.has("name") ? object.required("name").string() : fmt::format("objects/{}", index);
         placed.slotMaterials = readSlotMaterials(reading, object, reading.scene.meshes[placed.mesh]);
         placed.worldFromObject = readObjectTransform(reading, object);
+        if (meshBounds.size() <= placed.mesh) meshBounds.resize(placed.mesh + 1);
+        if (!meshBounds[placed.mesh]) meshBounds[placed.mesh] = bounds(reading.scene.meshes[placed.mesh].mesh);
+        warnIfImprecise(reading, object, placed, *meshBounds[placed.mesh]);
         reading.scene.objects.push_back(std::move(placed));
         ++index;
     }

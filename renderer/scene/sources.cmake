@@ -13,5 +13,6 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/animation_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/material_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/object_reading.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/object_precision.cpp ${CMAKE_CURRENT_LIST_DIR}/object_precision.h
 )
 target_link_libraries(versor_renderer PUBLIC nlohmann_json::nlohmann_json)

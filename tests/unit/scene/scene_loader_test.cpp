@@ -33,6 +33,41 @@ std::string sceneWith(const std::string& objects, const std::string& extra = "")
   "objects": )" + objects + extra + "}";
 }
 
+// An object too small for its distance from the origin keeps few distinct float coordinates:
+// the loader says so, naming it, instead of letting it render as speckles.
+TEST(SceneLoader, WarnsOfAnObjectTooSmallForItsDistanceFromTheOrigin) {
+    CollectingWarningSink sink;
+    const ScopedWarningSink scope(sink);
+    // 1e-3 across at 1e3: 1e-3 over the float spacing 2^-14 there is 16 values, 4 bits.
+    load(sceneWith(R"([{"shape": "box", "material": "white"},
+                       {"name": "speck", "shape": "box", "material": "white", "scale": 1e-3,
+                        "translation": [1000, 0, 0]}])"));
+    ASSERT_EQ(sink.warnings().size(), 1u);
+    EXPECT_EQ(sink.warnings()[0].path, "/objects/1");
+    EXPECT_NE(sink.warnings()[0].message.find("\"speck\" keeps only 4.0 bits"), std::string::npos)
+        << sink.warnings()[0].message;
+}
+
+TEST(SceneLoader, DoesNotWarnOfPrecisionAtTwelveBitsOrMore) {
+    CollectingWarningSink sink;
+    const ScopedWarningSink scope(sink);
+    // 2^-2 across at 1e3 is 2^12 float spacings: 12 bits, just enough; a large floor at the
+    // origin has plenty.
+    load(sceneWith(R"([{"shape": "box", "material": "white", "scale": 0.25, "translation": [1000, 0, 0]},
+                       {"shape": "rectangle", "material": "white", "scale": 30}])"));
+    EXPECT_TRUE(sink.warnings().empty()) << sink.texts()[0];
+}
+
+TEST(SceneLoader, WarnsOfPrecisionAtTheFrameWhereAnAnimatedObjectIsFarthest) {
+    CollectingWarningSink sink;
+    const ScopedWarningSink scope(sink);
+    load(sceneWith(R"([{"name": "drifter", "shape": "box", "material": "white", "scale": 1e-3,
+                        "translation": {"start": [0, 0, 0], "end": [1000, 0, 0]}}])",
+                   R"(, "animation": {"first_frame": 1, "last_frame": 9})"));
+    ASSERT_EQ(sink.warnings().size(), 1u);
+    EXPECT_NE(sink.warnings()[0].message.find("\"drifter\" keeps only 4.0 bits"), std::string::npos);
+}
+
 TEST(SceneLoader, ReadsEverySection) {
     const Scene scene = load(R"({
   "camera": {"position": [0, 1, 4], "look_at": [0, 1, 0], "fov": 30, "aperture": 0.1},
