@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -66,6 +65,20 @@ json scaled(json scene, double k) {
     return scene;
 }
 
+// The scene `scene` moved as a whole by `offset` (camera and objects; no point lights here).
+json translated(json scene, const Vec3& offset) {
+    json& camera = scene["camera"];
+    for (const char* key : {"position", "look_at"})
+        for (int i = 0; i < 3; ++i) camera[key][i] = camera[key][i].get<double>() + offset[i];
+    for (json& object : scene["objects"]) {
+        json translation = object.value("translation", json::array({0, 0, 0}));
+        for (int i = 0; i < 3; ++i) translation[i] = translation[i].get<double>() + offset[i];
+        object["translation"] = translation;
+    }
+    EXPECT_FALSE(scene.contains("lights"));
+    return scene;
+}
+
 struct Settings {
     int width, height, spp;
 };
@@ -96,7 +109,7 @@ Sums sums(const Image& image, int channel, int varianceChannel, int x0, int y0, 
 // The two images' mean colours over the image and over every 8x8 tile differ by at most
 // `sigmas` standard errors of the difference of two independent renders (the sum of both
 // variance AOVs). Both renders use the same seed, so renders that agree differ far less.
-void expectSameImage(const Image& unit, const Image& other, double k) {
+void expectSameImage(const Image& unit, const Image& other, const std::string& otherName) {
     const char* names[3] = {"R", "G", "B"};
     const char* variances[3] = {"variance.R", "variance.G", "variance.B"};
     constexpr double kImageSigmas = 4.0, kTileSigmas = 5.0;
@@ -109,8 +122,8 @@ void expectSameImage(const Image& unit, const Image& other, double k) {
             const double n = double(x1 - x0) * (y1 - y0);
             const double standardError = std::sqrt(a.variance + b.variance) / n;
             EXPECT_LE(std::abs(a.value - b.value) / n, sigmas * standardError + 1e-7)
-                << "scale " << k << ", channel " << names[c] << ", " << where << ": mean " << a.value / n
-                << " at scale 1, " << b.value / n << " at scale " << k;
+                << otherName << ", channel " << names[c] << ", " << where << ": mean " << a.value / n
+                << " as modelled, " << b.value / n << " " << otherName;
         };
         difference(0, 0, unit.width(), unit.height(), kImageSigmas, "whole image");
         for (int y = 0; y + kTile <= unit.height(); y += kTile)
@@ -124,7 +137,7 @@ void expectSameImageAtEveryScale(const std::string& sceneFile, const Settings& s
     const Image unit = render(scene, settings);
     for (const double k : {1e-4, 1e-2, 1e2, 1e4}) {
         SCOPED_TRACE(fmt::format("{} at scale {}", sceneFile, k));
-        expectSameImage(unit, render(scaled(scene, k), settings), k);
+        expectSameImage(unit, render(scaled(scene, k), settings), fmt::format("at scale {}", k));
     }
 }
 
@@ -140,6 +153,23 @@ TEST(ScaleInvariance, StillLifeRendersTheSameAtEveryScale) {
 // An OBJ model turned on a turntable (its first frame) under two area lights.
 TEST(ScaleInvariance, TurntableRendersTheSameAtEveryScale) {
     expectSameImageAtEveryScale("turntable-knot.json", {64, 48, 16});
+}
+
+// Far from the origin every object still keeps 13 or more bits of precision, so the image must
+// hold: rays start pushed off their surface by hundreds of ulps there, and a shadow ray aimed
+// along the unpushed direction would end beyond the lamp it aims at (15% darker before).
+TEST(ScaleInvariance, CornellBoxRendersTheSameFarFromTheOrigin) {
+    const json scene = readJson(kScenes + "/cornell-box.json");
+    const Settings settings{48, 48, 32};
+    expectSameImage(render(scene, settings), render(translated(scene, {1000, -500, 300}), settings),
+                    "moved to (1000, -500, 300)");
+}
+
+TEST(ScaleInvariance, StillLifeRendersTheSameFarFromTheOrigin) {
+    const json scene = readJson(kScenes + "/still-life.json");
+    const Settings settings{64, 40, 32};
+    expectSameImage(render(scene, settings), render(translated(scene, {-700, 200, 900}), settings),
+                    "moved to (-700, 200, 900)");
 }
 
 }  // namespace
