@@ -11,6 +11,7 @@
 #include "renderer/compare/json_report.h"
 #include "renderer/compare/text_report.h"
 #include "renderer/core/error.h"
+#include "renderer/core/run_inputs.h"
 #include "renderer/image/atomic_file.h"
 
 namespace versor::tools {
@@ -107,10 +108,18 @@ int CompareCommand::run() const {
     try {
         if (json && !jsonToStdout && looksLikeImage(*json))
             throw Error(fmt::format("--json {}: that is an image's name; write --json=FILE after the inputs", *json));
+        // Known as inputs before the outputs are probed, so `--html ref.exr` fails before any work;
+        // the images found in folders or by patterns become inputs once paired, below.
+        registerRunInput(test);
+        registerRunInput(reference);
         if (html) probeWritable(*html);
         if (json && !jsonToStdout) probeWritable(*json);
         if (diffOut) probeWritable(fs::path(*diffOut) / ".versor-compare-probe");
         result = compareInputs(test, reference, settings);
+        for (const PairComparison& p : result.pairs) {
+            registerRunInput(p.pair.testPath);
+            registerRunInput(p.pair.referencePath);
+        }
     } catch (const Error& e) {
         fmt::print(stderr, "versor compare: error: {}\n", e.what());
         return kFileError;

@@ -2,7 +2,14 @@
 
 #include <fmt/format.h>
 
+#include "renderer/sequence/frame_file_format.h"
+
 namespace versor::tools {
+
+CLI::Validator frameFileValidator() {
+    return CLI::Validator(
+        [](std::string& path) { return frameExtensionProblem(path).value_or(std::string()); }, "PATH.exr");
+}
 
 void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp) {
     command.add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, kMaxSamplesPerPixel));
@@ -11,7 +18,7 @@ void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, 
     command.add_option("--seed", seed, "Seed of every random number");
     command.add_option("--max-depth", maxDepth, "Bounces after the first hit (0 = direct light only)")
         ->check(CLI::Range(0, kMaxDepthOverride));
-    command.add_option("-o,--output", output, outputHelp);
+    command.add_option("-o,--output", output, outputHelp)->check(frameFileValidator());
 }
 
 SceneOverrides OverrideOptions::sceneOverrides() const {

@@ -15,6 +15,10 @@
 
 namespace versor::tools {
 
+/// A CLI11 check that an output path names an OpenEXR file (renderer/sequence/frame_file_format.h),
+/// so that `-o out.png` is a bad command line (exit 2) saying which extension is accepted.
+CLI::Validator frameFileValidator();
+
 struct OverrideOptions {
     std::optional<int> samplesPerPixel;
     std::optional<std::string> resolution;

@@ -65,8 +65,9 @@ CLI::App* RenderCommand::attach(CLI::App& app) {
     selection.attach(*sub);
     sub->add_flag("--resume", resume, "Skip frames whose file is complete and was rendered with these same settings");
     overrides.attach(*sub, "Worker threads (0 = all); the image does not depend on it",
-                     "Output EXR path (relative to the current folder); for an animation a pattern such as "
-                     "renders/shot.####.exr, one digit per #");
+                     "Output EXR path, ending in .exr (relative to the current folder); for an animation a pattern "
+                     "such as renders/shot.####.exr, one digit per #. Never replaces anything but a regular file "
+                     "that is not one of the render's inputs");
     sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings and errors");
     return sub;
 }

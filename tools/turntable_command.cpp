@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/output_target.h"
 #include "renderer/core/warnings.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/image/atomic_file.h"
@@ -23,6 +24,7 @@
 #include "renderer/turntable/scene_json_format.h"
 #include "renderer/turntable/turntable_scene.h"
 #include "tools/interrupt.h"
+#include "tools/override_options.h"
 #include "tools/render_command.h"
 
 namespace versor::tools {
@@ -125,8 +127,9 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
     sub->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT")->capture_default_str();
     sub->add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, 1 << 24))->capture_default_str();
     sub->add_option("-o,--output", output,
-                    "Frame path pattern (relative to the current folder), e.g. renders/knot.####.exr; default: "
-                    "<model>.####.exr beside the scene file");
+                    "Frame path pattern ending in .exr (relative to the current folder), e.g. renders/knot.####.exr; default: "
+                    "<model>.####.exr beside the scene file")
+        ->check(frameFileValidator());
     sub->add_option("--scene-out", sceneOut, "Where to write the scene file; default renders/<model>-turntable/<model>.json");
     sub->add_option("--env", environmentMap, "An equirectangular HDR environment (e.g. sky.exr) instead of the studio lights");
     sub->add_flag("--clay", clay, "Neutral clay on every part, even where the OBJ's MTL defines a material");
@@ -228,11 +231,23 @@ WrittenScene writeScene(const TurntableCommand& command) {
     return written;
 }
 
+std::string sheetPathOf(const WrittenScene& written) {
+    return (written.frameFolder / (written.stem + "-contact-sheet.png")).string();
+}
+
+PreviewFormat previewFormatOf(const TurntableCommand& command) {
+    return *command.preview == "gif" ? PreviewFormat::Gif : PreviewFormat::Mp4;
+}
+
+std::string previewPathOf(const TurntableCommand& command, const WrittenScene& written) {
+    return (written.frameFolder / (written.stem + previewExtension(previewFormatOf(command)))).string();
+}
+
 void writeSheet(const TurntableCommand& command, const WrittenScene& written, const std::vector<std::string>& framePaths) {
     ContactSheetOptions options;
     options.maxThumbnails = command.sheetFrames;
     options.maxWidth = command.sheetWidth;
-    const std::string sheetPath = (written.frameFolder / (written.stem + "-contact-sheet.png")).string();
+    const std::string sheetPath = sheetPathOf(written);
     const ContactSheetResult sheet = writeContactSheet(framePaths, sheetPath, options);
     if (command.quiet) return;
     std::vector<std::int32_t> shown;
@@ -244,8 +259,8 @@ void writeSheet(const TurntableCommand& command, const WrittenScene& written, co
 void writePreview(const TurntableCommand& command, const WrittenScene& written, const std::vector<std::string>& framePaths) {
     PreviewRequest request;
     request.framePaths = framePaths;
-    request.format = *command.preview == "gif" ? PreviewFormat::Gif : PreviewFormat::Mp4;
-    request.outputPath = (written.frameFolder / (written.stem + previewExtension(request.format))).string();
+    request.format = previewFormatOf(command);
+    request.outputPath = previewPathOf(command, written);
     request.framesPerSecond = written.scene.animation.framesPerSecond;
     const char* searchPath = std::getenv("PATH");
     request.searchPath = searchPath != nullptr ? searchPath : "";
@@ -263,6 +278,10 @@ int runTurntable(const TurntableCommand& command) {
         if (!command.quiet) fmt::print(stderr, "versor: render it with: versor render {}\n", written.scenePath.string());
         return 0;
     }
+    // What is written after the frames is checked before they render (the frames themselves are
+    // checked by the render), so no render time is spent for an output that would be refused.
+    checkOutputTarget(sheetPathOf(written));
+    if (command.preview) checkOutputTarget(previewPathOf(command, written));
     RenderCommand render;
     render.scenePath = written.scenePath.string();
     render.overrides.threads = command.threads;

@@ -177,6 +177,8 @@ public:
         // farm task's time at 0.3 s a frame, benchmarks/README.md); a frame is still reported
         // rendered only once it is on disk, and its claim held until then.
         sequence.overlapFrameWrites = true;
+        // A temporary untouched for a claim's lifetime is a dead worker's, as a claim is.
+        sequence.staleTemporaryAge = m_run.options.claims.timeout;
         try {
             const Scene loaded = loadPlannedScene(m_job);
             const SequenceResult result = renderSequence(loaded, sequence, callbacks());

@@ -1,7 +1,6 @@
 #include "renderer/batch/frame_claim.h"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -21,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/core/error.h"
+#include "renderer/core/this_machine.h"
 #include "renderer/core/utc_timestamp.h"
 
 namespace versor {
@@ -58,20 +58,6 @@ std::string readSmallFile(const fs::path& path) {
     return text.str();
 }
 
-std::string hostName() {
-    char name[256] = {};
-    if (::gethostname(name, sizeof name - 1) != 0) return "unknown-host";
-    return name;
-}
-
-std::string bootId() {
-    std::string id = readSmallFile("/proc/sys/kernel/random/boot_id");
-    while (!id.empty() && (id.back() == '\n' || id.back() == ' ')) id.pop_back();
-    return id;
-}
-
-
-
 std::string holderJson(const ClaimHolder& holder) {
     const nlohmann::ordered_json json = {
         {"host", holder.host}, {"boot_id", holder.bootId}, {"pid", holder.pid}, {"started", holder.started}};
@@ -89,8 +75,6 @@ ClaimHolder parseHolder(const std::string& text) {
     holder.started = json.value("started", "");
     return holder;
 }
-
-bool processRuns(std::int64_t pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 
 ClaimState judge(const fs::path& path, const ClaimHolder& holder, const struct stat& info, const ClaimSettings& settings) {
     static const std::string host = hostName(), boot = bootId();

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "renderer/batch/batch_error.h"
+#include "renderer/core/run_inputs.h"
 
 namespace versor {
 
@@ -153,6 +154,7 @@ std::vector<BatchJob> readJobFile(const std::string& path) {
     std::ostringstream text;
     text << file.rdbuf();
     if (file.bad()) throw IoError(path, "read error");
+    registerRunInput(path);
     return parseJobList(text.str(), path, fs::path(path).parent_path());
 }
 

@@ -52,7 +52,8 @@ std::vector<BatchJob> parseJobList(std::string_view text, const std::string& dis
                                    const std::filesystem::path& baseDir);
 
 /// Reads and parses the job file at `path` (messages name it as given). Throws IoError for a
-/// file that cannot be read and BatchInputError as parseJobList() does.
+/// file that cannot be read and BatchInputError as parseJobList() does. The file becomes an
+/// input of the run (core/run_inputs.h), which no output may replace.
 std::vector<BatchJob> readJobFile(const std::string& path);
 
 }  // namespace versor

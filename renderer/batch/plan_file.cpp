@@ -12,6 +12,7 @@
 #include "renderer/batch/batch_error.h"
 #include "renderer/batch/json_field_reader.h"
 #include "renderer/core/error.h"
+#include "renderer/core/run_inputs.h"
 #include "renderer/image/atomic_file.h"
 
 namespace versor {
@@ -158,6 +159,7 @@ BatchPlan readPlanFile(const std::string& path) {
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) throw IoError(path, "cannot read the batch plan");
+    registerRunInput(path);
     nlohmann::json json;
     try {
         json = nlohmann::json::parse(text.str());

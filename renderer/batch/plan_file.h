@@ -44,7 +44,8 @@ BatchPlan planFromJson(const nlohmann::json& json, const std::string& origin);
 void writePlanFile(const std::string& path, const BatchPlan& plan);
 
 /// Reads the plan file at `path` (messages name it as given). Throws IoError when it does not
-/// exist or cannot be read, BatchInputError when it is not valid JSON or not a plan.
+/// exist or cannot be read, BatchInputError when it is not valid JSON or not a plan. The file
+/// becomes an input of the run (core/run_inputs.h), which no output may replace.
 BatchPlan readPlanFile(const std::string& path);
 
 /// Throws BatchInputError naming `planPath` and the first difference when `jobs` with

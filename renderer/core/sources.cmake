@@ -4,6 +4,9 @@ target_sources(versor_renderer PRIVATE
 target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.cpp ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.h
     ${CMAKE_CURRENT_LIST_DIR}/fingerprint.cpp ${CMAKE_CURRENT_LIST_DIR}/fingerprint.h
+    ${CMAKE_CURRENT_LIST_DIR}/output_target.cpp ${CMAKE_CURRENT_LIST_DIR}/output_target.h
+    ${CMAKE_CURRENT_LIST_DIR}/run_inputs.cpp ${CMAKE_CURRENT_LIST_DIR}/run_inputs.h
+    ${CMAKE_CURRENT_LIST_DIR}/this_machine.cpp ${CMAKE_CURRENT_LIST_DIR}/this_machine.h
     ${CMAKE_CURRENT_LIST_DIR}/utc_timestamp.cpp ${CMAKE_CURRENT_LIST_DIR}/utc_timestamp.h
     ${CMAKE_CURRENT_LIST_DIR}/diagnostic.cpp ${CMAKE_CURRENT_LIST_DIR}/diagnostic.h
     ${CMAKE_CURRENT_LIST_DIR}/warnings.cpp ${CMAKE_CURRENT_LIST_DIR}/warnings.h

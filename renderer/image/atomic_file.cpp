@@ -12,6 +12,8 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/output_target.h"
+#include "renderer/core/this_machine.h"
 
 namespace versor {
 
@@ -30,6 +32,7 @@ std::atomic<unsigned> g_temporaryCounter{0};
 AtomicFile::AtomicFile(std::filesystem::path target) : m_target(std::move(target)) {
     const std::string where = m_target.string();
     if (!m_target.has_filename()) throw IoError(where, "not a file name");
+    checkOutputTarget(where);
     const std::filesystem::path parent = m_target.parent_path();
     if (!parent.empty()) {
         std::error_code ec;
@@ -41,8 +44,8 @@ AtomicFile::AtomicFile(std::filesystem::path target) : m_target(std::move(target
     // O_EXCL makes the name ours even if another process (or a crashed one with a recycled
     // pid) uses the same scheme; retry with the next counter value in that case.
     for (int attempt = 0; attempt < 100; ++attempt) {
-        const std::string name = fmt::format(".{}.{}-{}.tmp", m_target.filename().string(), ::getpid(),
-                                             g_temporaryCounter.fetch_add(1));
+        const std::string name = fmt::format(".{}.{}-{}-{}.tmp", m_target.filename().string(), thisMachineToken(),
+                                             ::getpid(), g_temporaryCounter.fetch_add(1));
         m_temporary = parent / name;
         m_fd = ::open(m_temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (m_fd >= 0) break;
@@ -125,6 +128,16 @@ void AtomicFile::commit() {
     const int fd = m_fd;
     m_fd = -1;
     if (::close(fd) != 0) fail("cannot close", errno);
+    // Again, as late as possible: the target may have become a link, a device or an input
+    // while the file was written.
+    try {
+        checkOutputTarget(m_target.string());
+    } catch (const IoError&) {
+        m_failed = true;
+        ::unlink(m_temporary.c_str());
+        m_temporary.clear();
+        throw;
+    }
     if (::rename(m_temporary.c_str(), m_target.c_str()) != 0)
         fail(fmt::format("cannot rename {} to it", m_temporary.string()), errno);
     m_committed = true;

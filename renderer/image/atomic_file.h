@@ -4,6 +4,9 @@
 // target's directory (same file system, so the rename is atomic); commit() flushes it to disk
 // (fsync), renames it over the target and syncs the directory. Until then the target, if it
 // existed, is untouched; if the AtomicFile is destroyed uncommitted the temporary is removed.
+// Only a regular file that is not one of the run's inputs is ever replaced: the target is
+// checked (renderer/core/output_target.h) before the temporary is made and again before the
+// rename, and refused with an IoError naming it.
 #pragma once
 
 #include <cstddef>
@@ -16,8 +19,11 @@ namespace versor {
 class AtomicFile {
 public:
     /// Creates missing parent directories of `target` and a new temporary file beside it,
-    /// named ".<target name>.<pid>-<n>.tmp" (hidden, and not matching "*.exr" or "*.png", so a
-    /// crash leftover is never taken for a frame). Throws IoError(target, ...) on failure.
+    /// named ".<target name>.<machine>-<pid>-<n>.tmp" (hidden, and not matching "*.exr" or
+    /// "*.png", so a crash leftover is never taken for a frame; the machine (thisMachineToken(),
+    /// core/this_machine.h) and pid let a later run tell a dead writer's leftover from a live
+    /// one's, renderer/sequence/stale_temporaries.h). Throws IoError(target, ...) on failure, and
+    /// when the target must not be replaced (checkOutputTarget), before anything is created.
     explicit AtomicFile(std::filesystem::path target);
     /// Removes the temporary file unless commit() succeeded.
     ~AtomicFile();
@@ -33,8 +39,9 @@ public:
     /// The current write position.
     std::uint64_t tell() const { return m_position; }
 
-    /// Flushes, syncs and closes the temporary file and renames it over the target.
-    /// Throws IoError(target, ...) and removes the temporary on failure.
+    /// Flushes, syncs and closes the temporary file, checks the target again (checkOutputTarget)
+    /// and renames the temporary over it. Throws IoError(target, ...) and removes the temporary
+    /// on failure.
     void commit();
 
     /// The final name.

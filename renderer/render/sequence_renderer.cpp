@@ -1,12 +1,14 @@
 #include "renderer/render/sequence_renderer.h"
 
 #include <chrono>
+#include <filesystem>
 #include <future>
 #include <memory>
 #include <optional>
 
 #include <fmt/format.h>
 
+#include "renderer/core/output_target.h"
 #include "renderer/core/warnings.h"
 #include "renderer/render/frame_output.h"
 #include "renderer/render/frame_poses.h"
@@ -96,11 +98,18 @@ class SequenceRun {
 public:
     SequenceRun(const Scene& scene, const SequenceOptions& options, const SequenceCallbacks& callbacks)
         : m_scene(scene), m_options(options), m_callbacks(callbacks), m_frames(selectedFrames(scene, options)) {
-        // Every path is checked before the first frame renders: a bad pattern fails at once.
-        for (const std::int32_t frame : m_frames) m_paths.push_back(frameOutputPath(scene, frame, options.outputOrigin));
+        // Every path is checked before the first frame renders: a bad pattern, or a frame or
+        // preview that would replace a device, a link or an input, fails at once, not after
+        // the render time was spent (the writer checks again before its rename).
+        for (const std::int32_t frame : m_frames) {
+            m_paths.push_back(frameOutputPath(scene, frame, options.outputOrigin));
+            checkOutputTarget(m_paths.back());
+            if (scene.output.preview) checkOutputTarget(previewPath(m_paths.back()));
+        }
     }
 
     SequenceResult run() {
+        removeLeftoverTemporaries();
         try {
             for (std::size_t i = 0; i < m_frames.size() && !m_result.cancelled; ++i)
                 m_result.cancelled = (m_callbacks.cancel && m_callbacks.cancel->load()) || !visit(i);
@@ -190,6 +199,23 @@ private:
         metadata.embree = m_world->device().description();
         metadata.statistics = outcome.statistics;
         return writeFrameUncommitted(m_paths[i], *rendered, camera, m_scene.output, metadata);
+    }
+
+    // What a killed run left for this sequence's files (renderer/sequence/stale_temporaries.h).
+    // A still whose file name holds '#' or '%' is not a pattern, and its leftovers are not
+    // matched (they stay, harmless: hidden and never taken for a frame).
+    void removeLeftoverTemporaries() const {
+        const std::string& path = m_scene.output.path;
+        std::optional<OutputPattern> frames;
+        if (m_scene.animation.animated)
+            frames = OutputPattern::parse(withDefaultFramePlaceholder(path, 4, m_options.outputOrigin), m_options.outputOrigin);
+        else if (std::filesystem::path(path).filename().string().find_first_of("#%") == std::string::npos)
+            frames = OutputPattern::parse(path, m_options.outputOrigin);
+        if (!frames) return;
+        removeStaleTemporaries(*frames, m_options.staleTemporaryAge);
+        if (m_scene.output.preview)
+            removeStaleTemporaries(OutputPattern::parse(previewPath(frames->text()), m_options.outputOrigin),
+                                   m_options.staleTemporaryAge);
     }
 
     void finish(FrameOutcome outcome, std::size_t index) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -13,6 +14,7 @@
 
 #include "renderer/render/frame_renderer.h"
 #include "renderer/scene/scene.h"
+#include "renderer/sequence/stale_temporaries.h"
 
 namespace versor {
 
@@ -30,6 +32,11 @@ struct SequenceOptions {
     /// of a frame comes after frameStarted (and the claim) of the next one; frameFinished
     /// calls stay in frame order. Off: each frame is committed before the next one starts.
     bool overlapFrameWrites = false;
+    /// Before the first frame, the temporaries a killed run left for the sequence's frames and
+    /// previews are removed when their writer is gone (renderer/sequence/stale_temporaries.h);
+    /// an untouched one counts as a dead writer's after this long. A batch passes its claim
+    /// timeout.
+    std::chrono::milliseconds staleTemporaryAge = kDefaultStaleTemporaryAge;
 };
 
 /// What a SequenceCallbacks::claim callback decides for a frame.
@@ -96,7 +103,9 @@ std::string frameOutputPath(const Scene& scene, std::int32_t frame, const std::s
 std::vector<std::int32_t> selectedFrames(const Scene& scene, const SequenceOptions& options);
 
 /// Renders and writes the selected frames. Throws versor::Error (IoError, EmbreeError,
-/// SequenceError) for a failure that stops the sequence; frames written before it stay.
+/// SequenceError) for a failure that stops the sequence; frames written before it stay. Before
+/// anything renders, every frame's path and preview path is checked (checkOutputTarget,
+/// core/output_target.h): one that may not be replaced throws IoError naming it.
 SequenceResult renderSequence(const Scene& scene, const SequenceOptions& options, const SequenceCallbacks& callbacks = {});
 
 }  // namespace versor

@@ -5,8 +5,10 @@
 #include <fmt/format.h>
 
 #include "renderer/core/fingerprint.h"
+#include "renderer/core/run_inputs.h"
 #include "renderer/image/image_reader.h"
 #include "renderer/scene/json_document.h"
+#include "renderer/sequence/frame_file_format.h"
 #include "renderer/scene/scene_reading.h"
 
 namespace versor {
@@ -49,6 +51,7 @@ void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node)
     OutputSettings& output = scene.output;
     if (const auto path = node.optional("path")) {
         if (path->string().empty()) throw path->expected("an output path such as \"renders/shot.exr\"");
+        if (const std::optional<std::string> problem = frameExtensionProblem(path->string())) throw path->error(*problem);
         output.path = reading.resolve(path->string()).string();
     }
     if (const auto type = node.optional("pixel_type"))
@@ -142,6 +145,7 @@ Scene readScene(const JsonDocument& document, const std::filesystem::path& baseD
     readObjects(reading, root.required("objects"));
     if (const auto lights = root.optional("lights")) readLights(scene, *lights);
     if (const auto environment = root.optional("environment")) readEnvironment(scene, reading, *environment);
+    for (const std::string& input : scene.inputFiles) registerRunInput(input);
     return scene;
 }
 
@@ -149,6 +153,7 @@ Scene readScene(const JsonDocument& document, const std::filesystem::path& baseD
 
 Scene loadScene(const std::string& path) {
     const JsonDocument document = JsonDocument::fromFile(path);
+    registerRunInput(path);
     return readScene(document, std::filesystem::path(path).parent_path());
 }
 

@@ -13,10 +13,12 @@ namespace versor {
 /// Loads the scene file at `path`. Relative paths inside it are resolved against its folder.
 /// Throws SceneError (or IoError for an unreadable scene file); warns through the current
 /// warning sink (core/warnings.h) for what it fixes itself, such as a quaternion that is not of
-/// unit length.
+/// unit length. The scene file and every file it read (Scene::inputFiles) become inputs of the
+/// run (core/run_inputs.h), which no output may replace.
 Scene loadScene(const std::string& path);
 
 /// Loads a scene from text, as if read from a file called `displayName` in folder `baseDir`.
+/// The files it reads become inputs of the run; `displayName` does not (nothing was read there).
 Scene loadSceneFromString(std::string text, const std::string& displayName, const std::string& baseDir);
 
 }  // namespace versor

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/sequence/frame_file_format.h"
 #include "renderer/sequence/frame_list.h"
 
 namespace versor {
@@ -113,6 +114,8 @@ bool setOverride(SceneOverrides& overrides, std::string_view option, std::string
         overrides.maxDepth = requireInteger<int>(where, option, value, 0, kMaxDepthOverride);
     } else if (option == "-o" || option == "--output") {
         if (value.empty()) throw Error(fmt::format("{}{}: expected an output path, found nothing", where, option));
+        if (const std::optional<std::string> problem = frameExtensionProblem(value))
+            throw Error(fmt::format("{}{} \"{}\": {}", where, option, value, *problem));
         overrides.output = std::string(value);
     } else if (option == "--frames") {
         parseFrameList(value, fmt::format("{}{}", where, option));  // only to report a bad list here

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cstddef>
 #include <exception>
@@ -86,21 +87,34 @@ FrameStatus inspectExistingFrame(const std::string& exrPath, std::string_view ex
     }
 }
 
-std::optional<std::string> atomicTemporaryTarget(std::string_view fileName) {
-    // ".<target>.<pid>-<n>.tmp", as AtomicFile names its temporaries.
+std::optional<AtomicTemporaryName> parseAtomicTemporaryName(std::string_view fileName) {
+    // ".<target>.<machine>-<pid>-<n>.tmp" or ".<target>.<pid>-<n>.tmp", as AtomicFile names its
+    // temporaries (now and before it recorded the machine).
     constexpr std::string_view kSuffix = ".tmp";
     if (fileName.size() < 1 + kSuffix.size() || fileName.front() != '.' || !fileName.ends_with(kSuffix)) return std::nullopt;
     const std::string_view inner = fileName.substr(1, fileName.size() - 1 - kSuffix.size());
     const std::size_t dot = inner.rfind('.');
     if (dot == std::string_view::npos || dot == 0) return std::nullopt;
-    const std::string_view counters = inner.substr(dot + 1);
-    const std::size_t dash = counters.find('-');
+    std::string_view counters = inner.substr(dot + 1);
     const auto isNumber = [](std::string_view s) {
         return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
     };
+    const auto isMachine = [](std::string_view s) {
+        return s.size() == 8 && std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+    };
+    AtomicTemporaryName name{std::string(inner.substr(0, dot)), "", 0};
+    if (std::count(counters.begin(), counters.end(), '-') == 2) {
+        const std::size_t dash = counters.find('-');
+        if (!isMachine(counters.substr(0, dash))) return std::nullopt;
+        name.machine = std::string(counters.substr(0, dash));
+        counters.remove_prefix(dash + 1);
+    }
+    const std::size_t dash = counters.find('-');
     if (dash == std::string_view::npos || !isNumber(counters.substr(0, dash)) || !isNumber(counters.substr(dash + 1)))
         return std::nullopt;
-    return std::string(inner.substr(0, dot));
+    const std::string_view pid = counters.substr(0, dash);
+    if (std::from_chars(pid.data(), pid.data() + pid.size(), name.pid).ec != std::errc()) return std::nullopt;
+    return name;
 }
 
 std::vector<std::filesystem::path> leftoverTemporaries(const OutputPattern& pattern) {
@@ -112,9 +126,10 @@ std::vector<std::filesystem::path> leftoverTemporaries(const OutputPattern& patt
     std::filesystem::directory_iterator it(listed, ec);
     for (; !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
         const std::string name = it->path().filename().string();
-        const std::optional<std::string> target = atomicTemporaryTarget(name);
+        const std::optional<AtomicTemporaryName> temporary = parseAtomicTemporaryName(name);
         std::error_code typeError;
-        if (target && pattern.matchesFileName(*target) && it->is_regular_file(typeError)) leftovers.push_back(folder / name);
+        if (temporary && pattern.matchesFileName(temporary->target) && it->is_regular_file(typeError))
+            leftovers.push_back(folder / name);
     }
     if (ec) throw IoError(listed.string(), "cannot list the folder: " + ec.message());
     std::sort(leftovers.begin(), leftovers.end());

@@ -5,6 +5,7 @@
 // temporaries a killed writer left beside the frames (see renderer/image/atomic_file.h).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -56,15 +57,27 @@ const char* frameStateName(FrameState state);
 FrameStatus inspectExistingFrame(const std::string& exrPath, std::string_view expectedRenderKey);
 
 /// The files in `pattern`'s folder that AtomicFile created for one of the pattern's frames and
-/// never committed (".<frame file name>.<pid>-<n>.tmp", any frame the pattern can name), sorted
-/// by name. Each is what a killed or crashed writer left; whether one belongs to a render still
-/// running (in another process, possibly on another machine sharing the folder) cannot be told
-/// from its name, so removing them is the caller's decision. A missing folder has none.
+/// never committed (parseAtomicTemporaryName(), any frame the pattern can name), sorted by
+/// name. Each is what a killed or crashed writer left, or one still writing (in another
+/// process, possibly on another machine sharing the folder): removeStaleTemporaries()
+/// (stale_temporaries.h) decides which may go. A missing folder has none.
 /// Throws IoError(folder, reason) if the folder exists but cannot be listed.
 std::vector<std::filesystem::path> leftoverTemporaries(const OutputPattern& pattern);
 
-/// The target file name that `fileName` (no folder) is an AtomicFile temporary of, when it has
-/// that form (".<target>.<pid>-<n>.tmp", pid and n decimal); nullopt for any other name.
-std::optional<std::string> atomicTemporaryTarget(std::string_view fileName);
+/// What an AtomicFile temporary's name says about it.
+struct AtomicTemporaryName {
+    /// The file name it was to be renamed to.
+    std::string target;
+    /// The writer's machine (thisMachineToken(), core/this_machine.h); empty in the older form
+    /// of the name, which did not record it.
+    std::string machine;
+    /// The writer's process id.
+    std::int64_t pid = 0;
+};
+
+/// What `fileName` (no folder) says when it has the form AtomicFile gives its temporaries:
+/// ".<target>.<machine>-<pid>-<n>.tmp" (machine 8 hex digits, pid and n decimal) or the older
+/// ".<target>.<pid>-<n>.tmp"; nullopt for any other name.
+std::optional<AtomicTemporaryName> parseAtomicTemporaryName(std::string_view fileName);
 
 }  // namespace versor

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/output_target.h"
 #include "renderer/image/image_reader.h"
 #include "renderer/image/png_writer.h"
 #include "renderer/turntable/process_runner.h"
@@ -80,6 +81,9 @@ PreviewOutcome encodePreview(const PreviewRequest& request) {
     const std::optional<fs::path> ffmpeg = findProgram("ffmpeg", request.searchPath);
     if (!ffmpeg) return PreviewOutcome::FfmpegMissing;
     const fs::path output(request.outputPath);
+    // Renamed into place, as the atomic writer does, so checked as it checks (before the work,
+    // and again before the rename).
+    checkOutputTarget(request.outputPath);
     const TemporaryFolder folder(output);
     for (std::size_t i = 0; i < request.framePaths.size(); ++i)
         writePreviewPng((folder.path() / fmt::format("f{:05d}.png", i)).string(), readImage(request.framePaths[i]),
@@ -96,6 +100,7 @@ PreviewOutcome encodePreview(const PreviewRequest& request) {
                                                    : "wrote nothing";
         throw Error(fmt::format("{}: {} {} making the preview{}", request.outputPath, ffmpeg->string(), how, lastLines(log, 8)));
     }
+    checkOutputTarget(request.outputPath);
     fs::rename(encoded, output, ec);
     if (ec) throw IoError(request.outputPath, fmt::format("cannot move the encoded preview into place: {}", ec.message()));
     return PreviewOutcome::Written;

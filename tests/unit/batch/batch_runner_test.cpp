@@ -184,14 +184,18 @@ TEST(BatchRunner, AFrameAnotherWorkerHoldsOrFinishedIsNotRendered) {
     EXPECT_EQ(f.claimFiles(), 1u) << "only the other worker's claim is left";
 }
 
-TEST(BatchRunner, AFrameWhoseWriteFailsWhileTheNextRendersGetsTheError) {
+TEST(BatchRunner, AFrameWhoseWriteFailsWithACommitInFlightGetsTheError) {
     BatchFixture f;
     const BatchPlan plan = planBatch(f.jobs({f.write("a.json", animatedScene("a", 3))}), {});
-    // A folder where frame 2's file goes: its commit (the rename) fails while frame 3 renders.
-    fs::create_directories(f.dir.path() / "out/a.0002.exr/in-the-way");
+    // A folder where frame 2's file goes, made once the paths were checked up front: its write
+    // is refused while frame 1's commit is in flight.
+    BatchCallbacks callbacks;
+    callbacks.frameStarted = [&](const SceneRecord&, const FrameRecord& frame, std::size_t, std::size_t) {
+        if (frame.frame == 2) fs::create_directories(f.dir.path() / "out/a.0002.exr/in-the-way");
+    };
     BatchOptions options;
     options.reportPath = f.dir.file("report.json");
-    const BatchReport report = runBatch(plan, options);
+    const BatchReport report = runBatch(plan, options, callbacks);
     const std::vector<FrameRecord>& frames = report.scenes.at(0).frames;
     EXPECT_EQ(frames[0].status, FrameRecordStatus::Rendered);
     EXPECT_EQ(frames[1].status, FrameRecordStatus::Failed);

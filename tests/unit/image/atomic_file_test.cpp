@@ -1,5 +1,7 @@
 #include "renderer/image/atomic_file.h"
 
+#include <sys/stat.h>
+
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -95,17 +97,41 @@ TEST(AtomicFile, UncreatableParentIsAnIoErrorNamingTheTarget) {
     EXPECT_EQ(TempDir::list(dir.path()), std::set<std::string>{"plain"});
 }
 
-TEST(AtomicFile, FailedRenameRemovesTheTemporary) {
+TEST(AtomicFile, TargetThatBecameAFolderIsRefusedAtCommitAndTheTemporaryRemoved) {
     const TempDir dir;
     const std::string target = dir.file("taken");
-    std::filesystem::create_directory(target);
-    writeText(dir.file("taken/inside"), "keep me");  // a non-empty directory cannot be replaced
     AtomicFile file(target);
     file.write("x", 1);
+    std::filesystem::create_directory(target);
+    writeText(dir.file("taken/inside"), "keep me");
     EXPECT_THROW(file.commit(), IoError);
     EXPECT_EQ(TempDir::list(dir.path()), std::set<std::string>{"taken"});
     EXPECT_EQ(readAll(dir.file("taken/inside")), "keep me");
     EXPECT_THROW(file.write("y", 1), IoError);
+}
+
+TEST(AtomicFile, RefusesATargetThatIsNotARegularFileBeforeCreatingAnything) {
+    const TempDir dir;
+    ASSERT_EQ(::mkfifo(dir.file("pipe.exr").c_str(), 0600), 0);
+    std::filesystem::create_symlink("pipe.exr", dir.file("link.exr"));
+    EXPECT_THROW(AtomicFile{dir.file("pipe.exr")}, IoError);
+    EXPECT_THROW(AtomicFile{dir.file("link.exr")}, IoError);
+    EXPECT_THROW(AtomicFile{"/dev/null"}, IoError);
+    EXPECT_EQ(TempDir::list(dir.path()), (std::set<std::string>{"link.exr", "pipe.exr"}));
+    EXPECT_TRUE(std::filesystem::is_fifo(dir.file("pipe.exr")));
+}
+
+TEST(AtomicFile, RefusesATargetThatBecameALinkBeforeTheRename) {
+    const TempDir dir;
+    writeText(dir.file("elsewhere"), "keep me");
+    const std::string target = dir.file("frame.exr");
+    AtomicFile file(target);
+    file.write("x", 1);
+    std::filesystem::create_symlink("elsewhere", target);
+    EXPECT_THROW(file.commit(), IoError);
+    EXPECT_TRUE(std::filesystem::is_symlink(target));
+    EXPECT_EQ(readAll(dir.file("elsewhere")), "keep me");
+    EXPECT_EQ(TempDir::list(dir.path()), (std::set<std::string>{"elsewhere", "frame.exr"}));
 }
 
 }  // namespace

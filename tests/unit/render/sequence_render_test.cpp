@@ -258,16 +258,20 @@ TEST(SequenceRenderer, OverlappedWritesGiveTheSameFramesReportedInOrderOnceOnDis
     }
 }
 
-TEST(SequenceRenderer, AFailedOverlappedCommitIsThatFramesErrorAndLeavesNothingBehind) {
+TEST(SequenceRenderer, AFailedWriteWithACommitInFlightIsThatFramesErrorAndLeavesNothingBehind) {
     test::TempDir dir;
     const Scene scene = test::sceneFromJson(animatedScene(dir.file("f.####.exr")));
-    // A folder where frame 2's file goes: its rename fails, after frame 3 has rendered.
-    std::filesystem::create_directories(dir.path() / "f.0002.exr" / "in-the-way");
+    // A folder where frame 2's file goes, made once the paths were checked up front: its write
+    // is refused while frame 1's commit is in flight; frame 1 is still written and reported,
+    // nothing of frame 2 is left, and frame 3 never renders.
     SequenceOptions options;
     options.frames = {1, 2, 3};
     options.overlapFrameWrites = true;
     std::vector<std::int32_t> finished;
     SequenceCallbacks callbacks;
+    callbacks.frameStarted = [&](std::int32_t frame, std::size_t, std::size_t) {
+        if (frame == 2) std::filesystem::create_directories(dir.path() / "f.0002.exr" / "in-the-way");
+    };
     callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t, std::size_t) { finished.push_back(outcome.frame); };
     try {
         renderSequence(scene, options, callbacks);

@@ -12,13 +12,16 @@
 #include <iterator>
 #include <memory>
 #include <random>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/this_machine.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/image/exr_writer.h"
 #include "renderer/image/png_writer.h"
@@ -301,17 +304,38 @@ TEST(FrameResume, StateNames) {
     EXPECT_STREQ(frameStateName(FrameState::Stale), "stale");
 }
 
+// The target of `fileName` when it is an atomic writer's temporary.
+std::optional<std::string> targetOf(std::string_view fileName) {
+    const std::optional<AtomicTemporaryName> name = parseAtomicTemporaryName(fileName);
+    return name ? std::optional<std::string>(name->target) : std::nullopt;
+}
+
 TEST(FrameResume, AtomicTemporaryNamesGiveTheirTarget) {
-    EXPECT_EQ(atomicTemporaryTarget(".shot.0001.exr.123-4.tmp"), "shot.0001.exr");
-    EXPECT_EQ(atomicTemporaryTarget(".x.1-0.tmp"), "x");
-    EXPECT_EQ(atomicTemporaryTarget("shot.0001.exr.123-4.tmp"), std::nullopt);   // not hidden
-    EXPECT_EQ(atomicTemporaryTarget(".shot.0001.exr.123.tmp"), std::nullopt);    // no counter
-    EXPECT_EQ(atomicTemporaryTarget(".shot.0001.exr.12a-4.tmp"), std::nullopt);  // pid not decimal
-    EXPECT_EQ(atomicTemporaryTarget(".shot.0001.exr.12-.tmp"), std::nullopt);
-    EXPECT_EQ(atomicTemporaryTarget(".shot.0001.exr.123-4.tmp~"), std::nullopt);
-    EXPECT_EQ(atomicTemporaryTarget("..1-2.tmp"), std::nullopt);  // no target name
-    EXPECT_EQ(atomicTemporaryTarget(".1-2.tmp"), std::nullopt);
-    EXPECT_EQ(atomicTemporaryTarget(".tmp"), std::nullopt);
+    EXPECT_EQ(targetOf(".shot.0001.exr.123-4.tmp"), "shot.0001.exr");
+    EXPECT_EQ(targetOf(".x.1-0.tmp"), "x");
+    EXPECT_EQ(targetOf("shot.0001.exr.123-4.tmp"), std::nullopt);   // not hidden
+    EXPECT_EQ(targetOf(".shot.0001.exr.123.tmp"), std::nullopt);    // no counter
+    EXPECT_EQ(targetOf(".shot.0001.exr.12a-4.tmp"), std::nullopt);  // pid not decimal
+    EXPECT_EQ(targetOf(".shot.0001.exr.12-.tmp"), std::nullopt);
+    EXPECT_EQ(targetOf(".shot.0001.exr.123-4.tmp~"), std::nullopt);
+    EXPECT_EQ(targetOf("..1-2.tmp"), std::nullopt);  // no target name
+    EXPECT_EQ(targetOf(".1-2.tmp"), std::nullopt);
+    EXPECT_EQ(targetOf(".tmp"), std::nullopt);
+}
+
+TEST(FrameResume, AtomicTemporaryNamesGiveTheirWritersMachineAndPid) {
+    const std::optional<AtomicTemporaryName> name = parseAtomicTemporaryName(".shot.0001.exr.0badcafe-4242-7.tmp");
+    ASSERT_TRUE(name);
+    EXPECT_EQ(name->target, "shot.0001.exr");
+    EXPECT_EQ(name->machine, "0badcafe");
+    EXPECT_EQ(name->pid, 4242);
+    const std::optional<AtomicTemporaryName> older = parseAtomicTemporaryName(".shot.0001.exr.4242-7.tmp");
+    ASSERT_TRUE(older);
+    EXPECT_EQ(older->machine, "");
+    EXPECT_EQ(older->pid, 4242);
+    EXPECT_EQ(parseAtomicTemporaryName(".shot.0001.exr.0BADCAFE-4242-7.tmp"), std::nullopt);  // not lower-case hex
+    EXPECT_EQ(parseAtomicTemporaryName(".shot.0001.exr.badcafe-4242-7.tmp"), std::nullopt);   // 7 digits
+    EXPECT_EQ(parseAtomicTemporaryName(".shot.0001.exr.0badcafe-4242-7-1.tmp"), std::nullopt);
 }
 
 TEST(FrameResume, AtomicFileTemporariesAreRecognisedAndNeverComplete) {
@@ -326,7 +350,11 @@ TEST(FrameResume, AtomicFileTemporariesAreRecognisedAndNeverComplete) {
     writer.write(bytes.data(), bytes.size());  // a whole, valid frame, just never committed
     const fs::path temporary = writer.temporaryPath();
     ASSERT_TRUE(fs::exists(temporary));
-    EXPECT_EQ(atomicTemporaryTarget(temporary.filename().string()), "shot.0007.exr");
+    const std::optional<AtomicTemporaryName> name = parseAtomicTemporaryName(temporary.filename().string());
+    ASSERT_TRUE(name);
+    EXPECT_EQ(name->target, "shot.0007.exr");
+    EXPECT_EQ(name->machine, thisMachineToken());
+    EXPECT_EQ(name->pid, ::getpid());
     EXPECT_EQ(leftoverTemporaries(pattern), std::vector<fs::path>{temporary});
     EXPECT_EQ(inspectExistingFrame(pattern.framePath(7), kKey).state, FrameState::Missing);
 }
