@@ -1,10 +1,11 @@
 // The batch report: what one worker did with its shard, as JSON, so that a farm tool (issue 6:
 // merging shard reports, finding what is missing or failed) can read it without parsing logs.
-// It is rewritten atomically when the run starts and ends and after every failure, and after
-// frames and scenes done at most once a second (BatchOptions::reportInterval), so a run that is interrupted
-// still leaves a full report and one that is killed a valid report of what it did but for its
-// last second; a killed run's "state" stays "running", and the frames it was rendering or had
-// just finished read "pending" (the frames on disk, not the report, say what is complete).
+// It is rewritten atomically when the run starts and ends, after every failure and after every
+// frame and scene done (in the background, coalesced: renderer/batch/report_writer.h), so a run
+// that is interrupted still leaves a full report and one that is killed a valid report of what
+// it did but for the frames finished in its last milliseconds; a killed run's "state" stays
+// "running", and the frame it was rendering reads "pending" (the frames on disk say what is
+// complete; `versor farm status` reads them).
 //
 //     {
 //       "format": "versor-batch-report", "version": 1, "versor": "0.1.0",

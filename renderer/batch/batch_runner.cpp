@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cstring>
 #include <filesystem>
-#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -15,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "renderer/batch/report_writer.h"
 #include "renderer/core/error.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/sequence/frame_resume.h"
@@ -81,33 +81,21 @@ struct Run {
     std::size_t framesBefore = 0;
     std::map<std::size_t, FileIdentity> baseline;  // unit -> its file when the batch started
 
-    std::chrono::steady_clock::time_point lastSave{};
-    // The rewrite in flight, if any (see save()).
-    std::future<void> writing;
+    // The report's rewrites (report_writer.h), none without a report path. The report is
+    // rewritten after every change: the run's start and end, a failure, every frame finished
+    // (rendered, skipped or left to another worker), a scene done. In the background, coalesced,
+    // so the render never waits for the disk, and a killed worker's report misses at most the
+    // frames finished during its last rewrite (milliseconds), not a second's worth or more. A
+    // report never says more than the disk holds: a frame is marked rendered only once its
+    // file is committed. `versor farm status` takes the farm's state from the disk.
+    std::unique_ptr<ReportWriter> writer;
 
-    // Rewrites the report: at once when the run starts and ends and after a failure; after a
-    // frame (rendered, skipped or left to another worker) or a scene done, only when the last
-    // rewrite is options.reportInterval old. Each rewrite syncs the file and its folder to disk
-    // (1-25 ms here, a server round trip or more on a shared file system), so it runs on a
-    // background thread, beside the render, from a copy of the report: one at a time, each
-    // waiting for the one before (renames stay in order; its error is thrown here). Only the
-    // run's last rewrite is waited for (wait). A report never says more than the disk holds:
-    // a frame is marked rendered only once its file is committed. What a killed worker's report
-    // then misses (at most the interval's frames) costs nothing to redo: its frames are on disk,
-    // and the farm's state is taken from the disk.
-    void save(bool always = true, bool wait = false) {
-        if (options.reportPath.empty()) return;
-        const auto now = std::chrono::steady_clock::now();
-        if (!always && now - lastSave < options.reportInterval) return;
-        finishWriting();
-        writing = std::async(std::launch::async,
-                             [snapshot = report, path = options.reportPath] { snapshot.write(path); });
-        lastSave = now;
-        if (wait) finishWriting();
-    }
-    // Waits for the rewrite in flight; throws its IoError.
-    void finishWriting() {
-        if (writing.valid()) writing.get();
+    // Asks for a rewrite; with `wait`, returns once it is on disk. Throws the IoError of a
+    // rewrite that failed.
+    void save(bool wait = false) {
+        if (!writer) return;
+        writer->request(report);
+        if (wait) writer->wait();
     }
     bool cancelled() const { return options.cancel && options.cancel->load(); }
 };
@@ -191,7 +179,7 @@ public:
                 return false;
             }
             m_scene.status = SceneRecordStatus::Done;
-            m_run.save(false);  // as after a frame: the next scene or the run's end writes it
+            m_run.save();
         } catch (const Error& e) {
             m_held.clear();
             // From the first frame without a final status: frames finish in order, and with
@@ -232,7 +220,7 @@ private:
                            std::string("another worker took this frame's claim over while it rendered (this worker "
                                        "stalled for longer than the claim timeout)");
         claim.reset();  // the frame is written: release its claim
-        m_run.save(false);
+        m_run.save();
         if (m_run.callbacks.frameFinished)
             m_run.callbacks.frameFinished(m_scene, record, m_run.framesBefore + index, m_run.frameCount);
     }
@@ -279,7 +267,8 @@ void checkOutputsWritable(const BatchPlan& plan, ShardSpec shard, const std::str
 }
 
 BatchReport runBatch(const BatchPlan& plan, const BatchOptions& options, const BatchCallbacks& callbacks) {
-    Run run{plan, options, callbacks, makeBatchReport(plan, options.shard), 0, 0, {}, {}, {}};
+    Run run{plan, options, callbacks, makeBatchReport(plan, options.shard), 0, 0, {}, {}};
+    if (!options.reportPath.empty()) run.writer = std::make_unique<ReportWriter>(options.reportPath);
     for (const SceneRecord& scene : run.report.scenes) {
         run.frameCount += scene.frames.size();
         if (!options.resume)
@@ -299,7 +288,7 @@ BatchReport runBatch(const BatchPlan& plan, const BatchOptions& options, const B
     }
     run.report.state = cancelled ? "interrupted" : "finished";
     run.report.finished = utcTimestamp();
-    run.save(true, true);
+    run.save(true);
     return run.report;
 }
 

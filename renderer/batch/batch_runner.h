@@ -25,14 +25,10 @@ struct BatchOptions {
     /// rendered again, but one another worker finished while this batch ran is never.
     bool resume = false;
     ClaimSettings claims;
-    /// Where the report is written (as frames finish and at the end); empty for none. Rewrites
-    /// during the run land from a background thread, a little after the frames they report;
-    /// the last one is on disk when runBatch returns.
+    /// Where the report is written (at the start, after every frame and at the end); empty for
+    /// none. Rewrites during the run land from a background thread, a little after the frames
+    /// they report (report_writer.h); the last one is on disk when runBatch returns.
     std::string reportPath;
-    /// After a frame or a scene done, the report is rewritten only if its last rewrite is this
-    /// old (it always is at the start and end of the run and after a failure); zero rewrites it
-    /// after every frame.
-    std::chrono::milliseconds reportInterval{1000};
     /// Set from any thread (e.g. on Ctrl-C) to stop.
     const std::atomic<bool>* cancel = nullptr;
 };

@@ -9,5 +9,6 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/json_field_reader.h
     ${CMAKE_CURRENT_LIST_DIR}/plan_file.cpp ${CMAKE_CURRENT_LIST_DIR}/plan_file.h
     ${CMAKE_CURRENT_LIST_DIR}/batch_report.cpp ${CMAKE_CURRENT_LIST_DIR}/batch_report.h
+    ${CMAKE_CURRENT_LIST_DIR}/report_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/report_writer.h
     ${CMAKE_CURRENT_LIST_DIR}/batch_runner.cpp ${CMAKE_CURRENT_LIST_DIR}/batch_runner.h
 )

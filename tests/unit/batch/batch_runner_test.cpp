@@ -252,34 +252,24 @@ std::vector<std::string> reportStatusesOnDisk(const std::string& path,
     return statuses;
 }
 
-// What the report on disk says once frame 3 of 3 is reported, with `interval` between
-// rewrites: the rewrite after it, if there is one, or the last one before it (each rewrite
-// waits for the one before, so by then the rewrite after frame 2 has landed if there was one).
-std::vector<std::string> reportAfterLastFrame(BatchFixture& f, std::chrono::milliseconds interval,
-                                              const std::vector<std::string>& expected) {
+// The report on disk follows every frame, however fast they come: once frame 3 of 3 is
+// reported, and before the run's last rewrite (which runBatch makes after this callback
+// returns), a rewrite that says all three are rendered lands.
+TEST(BatchRunner, TheReportOnDiskFollowsEveryFrame) {
+    BatchFixture f;
     const BatchPlan plan = planBatch(f.jobs({f.write("a.json", animatedScene("a", 3))}), {});
     BatchOptions options;
     options.reportPath = f.dir.file("report.json");
-    options.reportInterval = interval;
+    const std::vector<std::string> all{"rendered", "rendered", "rendered"};
     std::vector<std::string> statuses;
     BatchCallbacks callbacks;
     callbacks.frameFinished = [&](const SceneRecord&, const FrameRecord&, std::size_t index, std::size_t) {
-        if (index == 2)
-            statuses = reportStatusesOnDisk(options.reportPath, [&](const auto& now) { return now == expected; });
+        if (index == 2) statuses = reportStatusesOnDisk(options.reportPath, [&](const auto& now) { return now == all; });
     };
-    const BatchReport report = runBatch(plan, options, callbacks);
+    runBatch(plan, options, callbacks);
+    EXPECT_EQ(statuses, all);
     std::ifstream file(options.reportPath);
     EXPECT_EQ(nlohmann::json::parse(file)["totals"]["rendered"], 3) << "the final report is always written";
-    return statuses;
-}
-
-TEST(BatchRunner, TheReportIsRewrittenAfterFramesOnlyOncePerInterval) {
-    BatchFixture everyFrame;
-    const std::vector<std::string> all{"rendered", "rendered", "rendered"};
-    EXPECT_EQ(reportAfterLastFrame(everyFrame, std::chrono::milliseconds(0), all), all);
-    BatchFixture hourly;
-    const std::vector<std::string> none{"pending", "pending", "pending"};
-    EXPECT_EQ(reportAfterLastFrame(hourly, std::chrono::hours(1), none), none);
 }
 
 TEST(BatchRunner, AnOutputFolderThatCannotBeCreatedIsFoundBeforeAnythingRuns) {
