@@ -142,6 +142,10 @@ run_versor batch --job-file jobs.txt -q --report jobs.txt
 expect_status 1
 expect_stderr_contains "jobs.txt: is an input of this run"
 [[ "$(cat jobs.txt)" == "mesh-scene.json -o sky.exr" ]] || fail "the job file was overwritten by the report"
+run_versor batch --job-file jobs.txt -q --write-plan jobs.txt
+expect_status 1
+expect_stderr_contains "jobs.txt: is an input of this run"
+[[ "$(cat jobs.txt)" == "mesh-scene.json -o sky.exr" ]] || fail "the job file was overwritten by the plan"
 expect_dir_holds . .stderr .stdout jobs.txt mesh-scene.json report.json scene-link.exr scene.copy scene.json sky.copy \
     sky.exr tri.copy tri.exr tri.obj
 
