@@ -8,8 +8,8 @@
 #include "renderer/core/run_inputs.h"
 #include "renderer/image/image_reader.h"
 #include "renderer/scene/json_document.h"
-#include "renderer/sequence/frame_file_format.h"
 #include "renderer/scene/scene_reading.h"
+#include "renderer/sequence/frame_file_format.h"
 
 namespace versor {
 
