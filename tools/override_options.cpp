@@ -8,7 +8,11 @@ namespace versor::tools {
 
 CLI::Validator frameFileValidator() {
     return CLI::Validator(
-        [](std::string& path) { return frameExtensionProblem(path).value_or(std::string()); }, "PATH.exr");
+        [](std::string& path) {
+            const std::optional<std::string> problem = frameExtensionProblem(path);
+            return problem ? fmt::format("\"{}\": {}", path, *problem) : std::string();
+        },
+        "PATH.exr");
 }
 
 void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp) {
