@@ -72,16 +72,16 @@ TEST(OutputTarget, RefusesAnInputOfTheRunByDeviceAndInodeNotByName) {
     EXPECT_EQ(refusal(dir.file("other.exr")), "");
 }
 
-TEST(OutputTarget, AnInputDeletedSinceNoLongerCounts) {
+TEST(OutputTarget, AnInputWhoseNameNoLongerNamesItNoLongerCounts) {
+    // Once an input is deleted its inode may be given to a new file, which is not the input.
+    // Deterministically: the input's inode under another name, its own name gone.
     const TempDir dir;
     const std::string input = dir.file("texture.png");
     writeText(input, "png");
     registerRunInput(input);
-    std::filesystem::remove(input);
-    // A new file may get the deleted input's inode; it is not the input.
-    writeText(dir.file("frame.exr"), "new");
-    EXPECT_EQ(refusal(dir.file("frame.exr")), "");
+    std::filesystem::rename(input, dir.file("frame.exr"));
     EXPECT_EQ(runInputAt(dir.file("frame.exr")), std::nullopt);
+    EXPECT_EQ(refusal(dir.file("frame.exr")), "");
 }
 
 }  // namespace
