@@ -184,14 +184,18 @@ TEST(BatchRunner, AFrameAnotherWorkerHoldsOrFinishedIsNotRendered) {
     EXPECT_EQ(f.claimFiles(), 1u) << "only the other worker's claim is left";
 }
 
-TEST(BatchRunner, AFrameWhoseWriteFailsWhileTheNextRendersGetsTheError) {
+TEST(BatchRunner, AFrameWhoseWriteFailsWithACommitInFlightGetsTheError) {
     BatchFixture f;
     const BatchPlan plan = planBatch(f.jobs({f.write("a.json", animatedScene("a", 3))}), {});
-    // A folder where frame 2's file goes: its commit (the rename) fails while frame 3 renders.
-    fs::create_directories(f.dir.path() / "out/a.0002.exr/in-the-way");
+    // A folder where frame 2's file goes, made once the paths were checked up front: its write
+    // is refused while frame 1's commit is in flight.
+    BatchCallbacks callbacks;
+    callbacks.frameStarted = [&](const SceneRecord&, const FrameRecord& frame, std::size_t, std::size_t) {
+        if (frame.frame == 2) fs::create_directories(f.dir.path() / "out/a.0002.exr/in-the-way");
+    };
     BatchOptions options;
     options.reportPath = f.dir.file("report.json");
-    const BatchReport report = runBatch(plan, options);
+    const BatchReport report = runBatch(plan, options, callbacks);
     const std::vector<FrameRecord>& frames = report.scenes.at(0).frames;
     EXPECT_EQ(frames[0].status, FrameRecordStatus::Rendered);
     EXPECT_EQ(frames[1].status, FrameRecordStatus::Failed);
@@ -248,34 +252,24 @@ std::vector<std::string> reportStatusesOnDisk(const std::string& path,
     return statuses;
 }
 
-// What the report on disk says once frame 3 of 3 is reported, with `interval` between
-// rewrites: the rewrite after it, if there is one, or the last one before it (each rewrite
-// waits for the one before, so by then the rewrite after frame 2 has landed if there was one).
-std::vector<std::string> reportAfterLastFrame(BatchFixture& f, std::chrono::milliseconds interval,
-                                              const std::vector<std::string>& expected) {
+// The report on disk follows every frame, however fast they come: once frame 3 of 3 is
+// reported, and before the run's last rewrite (which runBatch makes after this callback
+// returns), a rewrite that says all three are rendered lands.
+TEST(BatchRunner, TheReportOnDiskFollowsEveryFrame) {
+    BatchFixture f;
     const BatchPlan plan = planBatch(f.jobs({f.write("a.json", animatedScene("a", 3))}), {});
     BatchOptions options;
     options.reportPath = f.dir.file("report.json");
-    options.reportInterval = interval;
+    const std::vector<std::string> all{"rendered", "rendered", "rendered"};
     std::vector<std::string> statuses;
     BatchCallbacks callbacks;
     callbacks.frameFinished = [&](const SceneRecord&, const FrameRecord&, std::size_t index, std::size_t) {
-        if (index == 2)
-            statuses = reportStatusesOnDisk(options.reportPath, [&](const auto& now) { return now == expected; });
+        if (index == 2) statuses = reportStatusesOnDisk(options.reportPath, [&](const auto& now) { return now == all; });
     };
-    const BatchReport report = runBatch(plan, options, callbacks);
+    runBatch(plan, options, callbacks);
+    EXPECT_EQ(statuses, all);
     std::ifstream file(options.reportPath);
     EXPECT_EQ(nlohmann::json::parse(file)["totals"]["rendered"], 3) << "the final report is always written";
-    return statuses;
-}
-
-TEST(BatchRunner, TheReportIsRewrittenAfterFramesOnlyOncePerInterval) {
-    BatchFixture everyFrame;
-    const std::vector<std::string> all{"rendered", "rendered", "rendered"};
-    EXPECT_EQ(reportAfterLastFrame(everyFrame, std::chrono::milliseconds(0), all), all);
-    BatchFixture hourly;
-    const std::vector<std::string> none{"pending", "pending", "pending"};
-    EXPECT_EQ(reportAfterLastFrame(hourly, std::chrono::hours(1), none), none);
 }
 
 TEST(BatchRunner, AnOutputFolderThatCannotBeCreatedIsFoundBeforeAnythingRuns) {
