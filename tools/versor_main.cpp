@@ -8,6 +8,7 @@
 
 #include "renderer/core/error.h"
 #include "renderer/core/version.h"
+#include "renderer/geometry/obj_error.h"
 #include "renderer/scene/scene_error.h"
 #include "tools/batch_command.h"
 #include "tools/compare_command.h"
@@ -58,6 +59,10 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const versor::SceneError& e) {
         // Already "file:line:col: error: ..." with the source line; print it as it is.
+        fmt::print(stderr, "{}\n", e.what());
+        return 1;
+    } catch (const versor::ObjError& e) {
+        // The same compiler style, for a mesh named on the command line (the turntable's model).
         fmt::print(stderr, "{}\n", e.what());
         return 1;
     } catch (const versor::Error& e) {

@@ -27,6 +27,13 @@ std::string location(const Diagnostic& d) {
 ObjError::ObjError(Diagnostic diagnostic)
     : ObjError(asError(diagnostic), location(diagnostic), asError(diagnostic).format()) {}
 
+std::string ObjError::clause() const {
+    std::string text = location(m_diagnostic) + ": " + m_diagnostic.message;
+    if (m_diagnostic.line > 0 && !m_diagnostic.sourceLine.empty())
+        text += fmt::format(" (the line is \"{}\")", m_diagnostic.sourceLine);
+    return text;
+}
+
 // IoError builds "path: what"; splitting the formatted text after its location gives exactly the
 // diagnostic's text.
 ObjError::ObjError(Diagnostic diagnostic, const std::string& location, const std::string& text)

@@ -19,6 +19,10 @@ public:
 
     /// All parts of the error.
     const Diagnostic& diagnostic() const { return m_diagnostic; }
+    /// The error as a clause inside another error's message (the scene's that names the mesh),
+    /// without a second "error:" and excerpt: "meshes/chair.obj:12:7: face index 40 is out of
+    /// range: ... (the line is "f 1 2 40")".
+    std::string clause() const;
 
 private:
     ObjError(Diagnostic diagnostic, const std::string& location, const std::string& text);

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/geometry/obj_error.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/geometry/shapes.h"
 #include "renderer/scene/nearest_name.h"
@@ -78,6 +79,8 @@ std::size_t readMesh(SceneReading& reading, const JsonNode& object) {
     ObjFile obj;
     try {
         obj = loadObj(path);
+    } catch (const ObjError& e) {
+        throw source.error(fmt::format("cannot load mesh: {}", e.clause()));
     } catch (const Error& e) {
         throw source.error(fmt::format("cannot load mesh: {}", e.what()));
     }

@@ -30,7 +30,7 @@ case "$KIND" in
             '  "objects": [ { "shape": "sphere", "material": "gold" } ],' "$last_lines" >scene/scene.json
         where='scene/scene\.json:5:[0-9]+: error: /objects/0/material: '
         what='material "gold" does not exist' ;;
-    missing_obj)  # an object's OBJ file does not exist
+    missing_obj)  # an object's OBJ file does not exist; said once, without a second "error:"
         printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8], "spp": 1 },' \
             '  "materials": { "white": { "type": "diffuse" } },' \
             '  "objects": [ { "mesh": "meshes/absent.obj", "material": "white" } ],' "$last_lines" >scene/scene.json
@@ -51,6 +51,8 @@ run_versor render scene/scene.json -o out/frame.exr
 expect_status 1
 expect_stderr_matches "^$where"
 expect_stderr_contains "$what"
+# One error, said once: no "versor: error:" before it and no second "error:" inside it.
+[[ $(head -1 "$STDERR_FILE" | grep -o 'error:' | wc -l) == 1 ]] || fail "the first line says error: more than once"
 # The offending line is quoted, with a caret under the place.
 line=$(grep -oE "^$where" "$STDERR_FILE" | head -1 | cut -d: -f2)
 expect_stderr_contains "$(sed -n "${line}p" scene/scene.json)"

@@ -10,10 +10,10 @@ echo "not a folder" >blocker
 small=(--frames 2 --resolution 8x6 --spp 1)
 
 case "$KIND" in
-missing_obj)
+missing_obj)  # said once, in the mesh reader's words: no "versor: error: nowhere.obj: error:"
     run_versor turntable nowhere.obj "${small[@]}"
     expect_status 1
-    expect_stderr_contains "nowhere.obj" ;;
+    expect_stderr_matches "^nowhere\.obj: error: cannot open: No such file or directory$" ;;
 malformed_obj)
     printf 'v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n' >bad.obj
     run_versor turntable bad.obj "${small[@]}"
