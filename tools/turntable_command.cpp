@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/input_file.h"
 #include "renderer/core/warnings.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/image/atomic_file.h"
@@ -202,8 +203,13 @@ WrittenScene writeScene(const TurntableCommand& command) {
                                           "`versor render " + scenePath.string() + "`)");
 
     // Checked here, or the loader's message would quote a line of a scene file never written.
-    if (command.environmentMap && !fs::is_regular_file(*command.environmentMap, ec))
-        throw IoError(*command.environmentMap, "--env: there is no such file");
+    if (command.environmentMap) {
+        try {
+            requireRegularFile(*command.environmentMap);
+        } catch (const InputFileError& e) {
+            throw IoError(*command.environmentMap, "--env: " + e.reason());
+        }
+    }
     const ObjFile obj = loadObj(model);
     const fs::path sceneFolder = scenePath.parent_path().empty() ? fs::path(".") : scenePath.parent_path();
     MadeFolders folders;

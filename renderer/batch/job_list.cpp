@@ -3,14 +3,13 @@
 #include <glob.h>
 
 #include <algorithm>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <system_error>
 
 #include <fmt/format.h>
 
 #include "renderer/batch/batch_error.h"
+#include "renderer/core/input_file.h"
 
 namespace versor {
 
@@ -147,13 +146,12 @@ std::vector<BatchJob> parseJobList(std::string_view text, const std::string& dis
 std::vector<BatchJob> readJobFile(const std::string& path) {
     std::error_code error;
     if (fs::is_directory(path, error)) throw IoError(path, "expected a job file, found a folder");
-    std::ifstream file(path, std::ios::binary);
     if (!fs::exists(path, error)) throw BatchInputError(fmt::format("{}: no such job file", path));
-    if (!file) throw IoError(path, "cannot be read");
-    std::ostringstream text;
-    text << file.rdbuf();
-    if (file.bad()) throw IoError(path, "read error");
-    return parseJobList(text.str(), path, fs::path(path).parent_path());
+    try {
+        return parseJobList(readInputFile(path, kMaxJsonInputBytes), path, fs::path(path).parent_path());
+    } catch (const InputFileError& e) {
+        throw IoError(path, "cannot read the job file: " + e.reason());
+    }
 }
 
 }  // namespace versor

@@ -1,10 +1,6 @@
 #include "renderer/batch/plan_file.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <utility>
 
 #include <fmt/format.h>
@@ -12,6 +8,7 @@
 #include "renderer/batch/batch_error.h"
 #include "renderer/batch/json_field_reader.h"
 #include "renderer/core/error.h"
+#include "renderer/core/input_file.h"
 #include "renderer/image/atomic_file.h"
 
 namespace versor {
@@ -153,14 +150,15 @@ void writePlanFile(const std::string& path, const BatchPlan& plan) {
 }
 
 BatchPlan readPlanFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError(path, fmt::format("cannot open the batch plan: {}", std::strerror(errno)));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw IoError(path, "cannot read the batch plan");
+    std::string text;
+    try {
+        text = readInputFile(path, kMaxJsonInputBytes);
+    } catch (const InputFileError& e) {
+        throw IoError(path, "cannot read the batch plan: " + e.reason());
+    }
     nlohmann::json json;
     try {
-        json = nlohmann::json::parse(text.str());
+        json = nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         throw BatchInputError(fmt::format("{}: not a batch plan: not valid JSON: {}", path, e.what()));
     }

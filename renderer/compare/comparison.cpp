@@ -10,6 +10,7 @@
 
 #include "renderer/compare/heat_map.h"
 #include "renderer/compare/thumbnail.h"
+#include "renderer/core/input_file.h"
 #include "renderer/image/image_reader.h"
 
 namespace versor {
@@ -145,6 +146,7 @@ CompareRun compareInputs(const std::string& test, const std::string& reference, 
 
 std::optional<double> exrSamplesPerPixel(const std::string& path) {
     try {
+        requireRegularFile(path);
         Imf::InputFile file(path.c_str());
         if (const auto* spp = file.header().findTypedAttribute<Imf::IntAttribute>("samplesPerPixel"))
             return double(spp->value());

@@ -1,12 +1,10 @@
 #include "renderer/farm/farm_job.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <fmt/format.h>
 
 #include "renderer/batch/batch_error.h"
 #include "renderer/batch/json_field_reader.h"
+#include "renderer/core/input_file.h"
 #include "renderer/farm/farm_error.h"
 #include "renderer/image/atomic_file.h"
 
@@ -164,13 +162,10 @@ FarmJob readFarmJob(const fs::path& dir) {
     if (!fs::exists(paths.jobFile(), error))
         throw FarmInputError(fmt::format("{}: not a farm folder: it holds no job.json (made by versor farm submit)",
                                          dir.string()));
-    std::ifstream in(paths.jobFile(), std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in && !in.eof()) throw IoError(paths.jobFile().string(), "cannot be read");
+    const std::string text = readInputFile(paths.jobFile().string(), kMaxJsonInputBytes);
     nlohmann::json json;
     try {
-        json = nlohmann::json::parse(text.str());
+        json = nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         throw FarmInputError(fmt::format("{}: not valid JSON: {}", paths.jobFile().string(), e.what()));
     }

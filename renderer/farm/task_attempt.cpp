@@ -1,12 +1,11 @@
 #include "renderer/farm/task_attempt.h"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "renderer/batch/json_field_reader.h"
+#include "renderer/core/input_file.h"
 
 namespace versor {
 
@@ -111,13 +110,10 @@ BatchReport parseBatchReport(const nlohmann::json& json, const std::string& orig
 }
 
 BatchReport readBatchReport(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw IoError(path.string(), "cannot be opened");
-    std::ostringstream text;
-    text << in.rdbuf();
+    const std::string text = readInputFile(path.string(), kMaxJsonInputBytes);
     nlohmann::json json;
     try {
-        json = nlohmann::json::parse(text.str());
+        json = nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         throw ReportFormatError(fmt::format("{}: not valid JSON ({}); remove it if a task attempt is not worth keeping",
                                             path.string(), e.what()));

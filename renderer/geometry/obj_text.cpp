@@ -1,14 +1,10 @@
 #include "renderer/geometry/obj_text.h"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <limits>
 
-#include <fmt/format.h>
-
+#include "renderer/core/input_file.h"
 #include "renderer/geometry/obj_error.h"
 
 namespace versor {
@@ -79,20 +75,11 @@ std::optional<std::int32_t> parseObjInteger(std::string_view token) {
 }
 
 std::string readObjText(const std::filesystem::path& path, const std::string& file) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "", "cannot open: is a directory", ""});
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in) {
-        const int error = errno;
-        throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "",
-                                  fmt::format("cannot open: {}", std::strerror(error)), ""});
+    try {
+        return readInputFile(path.string(), kMaxMeshInputBytes);
+    } catch (const InputFileError& e) {
+        throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "", "cannot open: " + e.reason(), ""});
     }
-    std::string text(static_cast<std::size_t>(in.tellg()), '\0');
-    in.seekg(0);
-    if (!in.read(text.data(), static_cast<std::streamsize>(text.size())))
-        throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "", "read error", ""});
-    return text;
 }
 
 Diagnostic objDiagnostic(const std::string& file, const ObjLine& line, int column, std::string message) {

@@ -3,9 +3,6 @@
 #include "renderer/image/exr_file_check.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <exception>
 #include <vector>
 
@@ -18,6 +15,8 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfTestFile.h>
 #include <OpenEXR/ImfTiledInputPart.h>
+
+#include "renderer/core/input_file.h"
 
 namespace versor {
 
@@ -82,12 +81,8 @@ void readTiledPart(Imf::MultiPartInputFile& file, int partNumber) {
 ExrFileCheck checkExrFile(const std::string& path, const std::string& attribute) {
     ExrFileCheck check;
     try {
-        if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-            std::fclose(f);
-        } else {
-            check.problem = std::strerror(errno);
-            return check;
-        }
+        // Not opened at all unless regular: opening a FIFO blocks, a device reads forever.
+        requireRegularFile(path);
         if (!Imf::isOpenExrFile(path.c_str())) {
             check.problem = "not an OpenEXR file";
             return check;
@@ -114,6 +109,8 @@ ExrFileCheck checkExrFile(const std::string& path, const std::string& attribute)
                 readScanlinePart(file, p);
         }
         check.pixelsRead = true;
+    } catch (const InputFileError& e) {
+        check.problem = e.reason();
     } catch (const std::exception& e) {
         check.problem = oneLine(e.what());
     } catch (...) {

@@ -3,19 +3,16 @@
 #include "renderer/image/image_reader.h"
 
 #include <algorithm>
-#include <filesystem>
 
 #include "renderer/core/error.h"
+#include "renderer/core/input_file.h"
 #include "renderer/image/oiio_plugin_loader.h"
 
 namespace versor {
 
 Image readImage(const std::string& path, const ImageReadOptions& options) {
-    std::error_code ec;
-    const std::filesystem::file_status status = std::filesystem::status(path, ec);
-    if (status.type() == std::filesystem::file_type::not_found) throw IoError(path, "file does not exist");
-    if (status.type() == std::filesystem::file_type::directory)
-        throw IoError(path, "is a directory, not an image");
+    // Refused here, before OpenImageIO sees it: it reads /dev/urandom or a FIFO forever.
+    requireRegularFile(path);
 
     const OiioPluginApi* plugin = nullptr;
     try {

@@ -38,7 +38,8 @@ struct ImageReadOptions {
 /// colour is never premultiplied by it: alpha comes back as the file stores it (straight for
 /// PNG, premultiplied for EXR by that format's convention). Channel names are the file's
 /// (OpenImageIO's names: "R","G","B","A", "Y" for grey, EXR layer names kept whole).
-/// Throws IoError(path, reason) for a missing, unreadable, truncated, corrupt or unsupported
+/// Throws IoError(path, reason) for a missing, non-regular (refused before it is opened: a FIFO,
+/// a device, a folder), unreadable, truncated, corrupt or unsupported
 /// file (deep or volume images), with OpenImageIO's own reason in the message, or when the
 /// OpenImageIO module cannot be loaded (the message says where it was looked for).
 Image readImage(const std::string& path, const ImageReadOptions& options = {});

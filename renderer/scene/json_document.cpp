@@ -1,5 +1,6 @@
 #include "renderer/scene/json_document.h"
 
+#include "renderer/core/input_file.h"
 #include "renderer/scene/json_node.h"
 #include "renderer/scene/json_syntax_error.h"
 #include "renderer/scene/json_text.h"
@@ -8,12 +9,8 @@
 
 #include <algorithm>
 #include <cassert>
-#include <cerrno>
-#include <cstdio>
-#include <filesystem>
 #include <iterator>
 #include <limits>
-#include <system_error>
 #include <utility>
 
 namespace versor {
@@ -26,25 +23,12 @@ using json_text::runStartBefore;
 
 constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
 
-struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-};
-
-std::string osReason(int error) { return std::generic_category().message(error); }
-
 std::string readFile(const std::string& path) {
-    std::error_code ignored;
-    if (std::filesystem::is_directory(path, ignored)) {
-        throw IoError(path, "cannot read the scene file: it is a directory");
+    try {
+        return readInputFile(path, kMaxJsonInputBytes);
+    } catch (const InputFileError& e) {
+        throw IoError(path, "cannot read the scene file: " + e.reason());
     }
-    const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-    if (!file) throw IoError(path, "cannot open the scene file: " + osReason(errno));
-    std::string text;
-    char buffer[1 << 16];
-    std::size_t read = 0;
-    while ((read = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, read);
-    if (std::ferror(file.get())) throw IoError(path, "cannot read the scene file: " + osReason(errno));
-    return text;
 }
 
 std::vector<std::uint32_t> lineStartsOf(std::string_view text) {

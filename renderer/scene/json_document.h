@@ -44,8 +44,9 @@ public:
     static constexpr std::size_t kMaxDepth = 256;
 
     /// Reads and parses a file. `path` is kept exactly as given for messages. Throws IoError
-    /// naming the path and the OS reason if the file cannot be read, SceneError if it is not
-    /// valid JSON or repeats a key within one object.
+    /// naming the path and the reason if the file cannot be read, is not a regular file (refused
+    /// before it is opened) or has more than kMaxJsonInputBytes (renderer/core/input_file.h),
+    /// SceneError if it is not valid JSON or repeats a key within one object.
     static JsonDocument fromFile(const std::string& path);
 
     /// Parses `text` as if read from a file named `displayName` (for tests, or for scenes that do

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/input_file.h"
 #include "renderer/image/exr_file_check.h"
 #include "renderer/sequence/sequence_error.h"
 
@@ -75,7 +76,11 @@ FrameStatus inspectExistingFrame(const std::string& exrPath, std::string_view ex
     if (status.type() == std::filesystem::file_type::not_found) return {FrameState::Missing, "no file"};
     if (ec) return partial("cannot be examined: " + ec.message());
     if (status.type() == std::filesystem::file_type::directory) return partial("a folder, not a file");
-    if (status.type() != std::filesystem::file_type::regular) return partial("not a regular file");
+    try {
+        requireRegularFile(exrPath);
+    } catch (const InputFileError& e) {
+        return partial(e.reason());
+    }
     if (const std::string reason = unreadableReason(exrPath); !reason.empty()) return partial("cannot be read: " + reason);
     if (std::filesystem::file_size(exrPath, ec) == 0 && !ec) return partial("an empty file");
     try {

@@ -21,6 +21,11 @@ foreach(kind syntax_error unknown_key missing_material missing_obj missing_envir
     versor_cli_test(bad_scene.${kind} bad_scene ${kind})
 endforeach()
 
+foreach(kind scene_fifo scene_dev_zero inspect_scene_fifo mesh_fifo mtl_fifo texture_dev_urandom environment_fifo
+        job_file_fifo plan_fifo turntable_model_fifo compare_fifo)
+    versor_cli_test(odd_inputs.${kind} odd_inputs ${kind})
+endforeach()
+
 # name and argument: zero, missing and signed sides, a third side, a space, six digits, nothing.
 set(bad_options
     resolution_zero_width --resolution=0x5

@@ -69,7 +69,13 @@ frames_under_a_file)
 missing_env)
     run_versor turntable box.obj "${small[@]}" --env sky-nowhere.exr
     expect_status 1
-    expect_stderr_contains "sky-nowhere.exr: --env: there is no such file" ;;
+    expect_stderr_contains "sky-nowhere.exr: --env: No such file or directory" ;;
+fifo_env)  # refused before it is opened, which would block
+    mkfifo sky.exr
+    run_versor turntable box.obj "${small[@]}" --env sky.exr
+    expect_status 1
+    expect_stderr_contains "sky.exr: --env: not a regular file (a FIFO)"
+    rm sky.exr ;;
 *)
     fail "unknown kind $KIND" ;;
 esac

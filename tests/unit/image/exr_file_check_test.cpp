@@ -8,6 +8,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "renderer/image/exr_writer.h"
 #include "tests/unit/image/temp_dir.h"
@@ -95,6 +96,14 @@ TEST(ExrFileCheck, NonExrAndMissingFilesAreNamedAsSuch) {
     const ExrFileCheck missing = checkExrFile(dir.file("missing.exr"), kKey);
     EXPECT_FALSE(missing.isExr);
     EXPECT_EQ(missing.problem, "No such file or directory");
+}
+
+TEST(ExrFileCheck, FifoIsNotOpened) {
+    const TempDir dir;
+    ASSERT_EQ(::mkfifo(dir.file("frame.exr").c_str(), 0600), 0);
+    const ExrFileCheck fifo = checkExrFile(dir.file("frame.exr"), kKey);
+    EXPECT_FALSE(fifo.isExr);
+    EXPECT_EQ(fifo.problem, "not a regular file (a FIFO)");
 }
 
 TEST(ExrFileCheck, EveryLevelOfATiledMipmappedFileIsRead) {

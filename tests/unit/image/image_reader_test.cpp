@@ -9,6 +9,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "renderer/core/error.h"
 #include "renderer/image/exr_writer.h"
@@ -58,8 +59,17 @@ bool startsWith(const std::string& s, const std::string& prefix) { return s.rfin
 TEST(ImageReader, MissingFileIsAnIoErrorNamingThePath) {
     const TempDir dir;
     const std::string path = dir.file("missing.png");
-    EXPECT_EQ(readError(path), path + ": file does not exist");
-    EXPECT_EQ(readError(dir.path().string()), dir.path().string() + ": is a directory, not an image");
+    EXPECT_EQ(readError(path), path + ": No such file or directory");
+    EXPECT_EQ(readError(dir.path().string()), dir.path().string() + ": not a regular file (a directory)");
+}
+
+// OpenImageIO reads /dev/urandom, or waits on a FIFO, forever: both are refused before it opens them.
+TEST(ImageReader, NonRegularFileIsRefusedBeforeOpenImageIoSeesIt) {
+    const TempDir dir;
+    const std::string fifo = dir.file("texture.png");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_EQ(readError(fifo), fifo + ": not a regular file (a FIFO)");
+    EXPECT_EQ(readError("/dev/urandom"), "/dev/urandom: not a regular file (a character device)");
 }
 
 TEST(ImageReader, TruncatedPngIsAnIoErrorWithOiiosReason) {

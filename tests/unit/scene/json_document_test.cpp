@@ -508,7 +508,7 @@ TEST(JsonDocument, MissingFileNamesThePathAndTheReason) {
         JsonDocument::fromFile(path);
         FAIL() << "no error";
     } catch (const IoError& error) {
-        EXPECT_EQ(std::string(error.what()), path + ": cannot open the scene file: No such file or directory");
+        EXPECT_EQ(std::string(error.what()), path + ": cannot read the scene file: No such file or directory");
     }
 }
 
@@ -518,7 +518,17 @@ TEST(JsonDocument, DirectoryIsNotAFile) {
         JsonDocument::fromFile(path);
         FAIL() << "no error";
     } catch (const IoError& error) {
-        EXPECT_EQ(std::string(error.what()), path + ": cannot read the scene file: it is a directory");
+        EXPECT_EQ(std::string(error.what()), path + ": cannot read the scene file: not a regular file (a directory)");
+    }
+}
+
+// /dev/zero would be read until memory runs out; a FIFO would block the open forever.
+TEST(JsonDocument, DeviceOrFifoIsRefusedBeforeReading) {
+    try {
+        JsonDocument::fromFile("/dev/zero");
+        FAIL() << "no error";
+    } catch (const IoError& error) {
+        EXPECT_EQ(std::string(error.what()), "/dev/zero: cannot read the scene file: not a regular file (a character device)");
     }
 }
 

@@ -17,6 +17,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "renderer/core/error.h"
 #include "renderer/image/atomic_file.h"
@@ -239,6 +240,15 @@ TEST(FrameResume, FolderUnderTheFramesNameIsPartial) {
     const FrameStatus status = inspectExistingFrame(dir.file("shot.0001.exr"), kKey);
     EXPECT_EQ(status.state, FrameState::Partial);
     EXPECT_EQ(status.reason, "a folder, not a file");
+}
+
+// A FIFO under a frame's name is never opened (that would block the resume forever).
+TEST(FrameResume, FifoUnderTheFramesNameIsPartialWithoutBlocking) {
+    const TempDir dir;
+    ASSERT_EQ(::mkfifo(dir.file("shot.0001.exr").c_str(), 0600), 0);
+    const FrameStatus status = inspectExistingFrame(dir.file("shot.0001.exr"), kKey);
+    EXPECT_EQ(status.state, FrameState::Partial);
+    EXPECT_EQ(status.reason, "not a regular file (a FIFO)");
 }
 
 TEST(FrameResume, UnreadableFileIsPartial) {
