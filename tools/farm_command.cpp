@@ -13,6 +13,7 @@
 #include "renderer/batch/batch_report.h"
 #include "renderer/batch/plan_file.h"
 #include "renderer/batch/shard.h"
+#include "renderer/core/json_output.h"
 #include "renderer/farm/captured_process.h"
 #include "renderer/farm/farm_error.h"
 #include "renderer/farm/farm_job.h"
@@ -296,7 +297,7 @@ int runReport(const FarmCommand& c) {
     const MergedReport merged = mergeFarmReport(farm.job, farm.dir, farm.plan, farm.state, std::move(farm.attempts));
     fmt::print("{}", merged.table());
     if (c.jsonPath) {
-        writeText(*c.jsonPath, merged.toJson().dump(2) + "\n");
+        writeText(*c.jsonPath, dumpJson(merged.toJson(), 2) + "\n");
         fmt::print("report: {}\n", *c.jsonPath);
     }
     if (c.htmlPath) {

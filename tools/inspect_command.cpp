@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "renderer/core/json_output.h"
 #include "renderer/render/frame_poses.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/scene/scene_loader.h"
@@ -83,7 +84,7 @@ int InspectCommand::run() const {
     options.frames = selection.resolve(scene);
     const std::vector<std::int32_t> frames = selectedFrames(scene, options);
     if (json) {
-        fmt::print("{}\n", framesJson(scene, frames).dump(2));
+        fmt::print("{}\n", dumpJson(framesJson(scene, frames), 2));
         return 0;
     }
     for (const std::int32_t frame : frames) {

@@ -12,6 +12,7 @@
 
 #include "renderer/core/error.h"
 #include "renderer/core/input_file.h"
+#include "renderer/core/json_output.h"
 #include "renderer/core/warnings.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/image/atomic_file.h"
@@ -210,6 +211,17 @@ WrittenScene writeScene(const TurntableCommand& command) {
             throw IoError(*command.environmentMap, "--env: " + e.reason());
         }
     }
+    // The scene file is JSON, which holds UTF-8 only: a path that is not (a Latin-1 name) could
+    // not be written into it and read back the same.
+    const auto requireUtf8 = [](const std::string& path, const char* what) {
+        if (!isValidUtf8(path))
+            throw IoError(path, fmt::format("{} is not valid UTF-8 (a Latin-1 name?), and the scene file can name only "
+                                            "UTF-8 paths; rename it",
+                                            what));
+    };
+    requireUtf8(command.modelPath, "the model's name");
+    if (command.output) requireUtf8(*command.output, "the --output path");
+    if (command.environmentMap) requireUtf8(*command.environmentMap, "the --env path");
     const ObjFile obj = loadObj(model);
     const fs::path sceneFolder = scenePath.parent_path().empty() ? fs::path(".") : scenePath.parent_path();
     MadeFolders folders;

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include "renderer/batch/frame_claim.h"
+#include "renderer/core/json_output.h"
 #include "renderer/core/version.h"
 #include "renderer/image/atomic_file.h"
 
@@ -106,7 +107,7 @@ nlohmann::ordered_json BatchReport::toJson() const {
 }
 
 void BatchReport::write(const std::string& path) const {
-    const std::string text = toJson().dump(2) + "\n";
+    const std::string text = dumpJson(toJson(), 2) + "\n";
     AtomicFile file(path);
     file.write(text.data(), text.size());
     file.commit();

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/core/error.h"
+#include "renderer/core/json_output.h"
 #include "renderer/core/utc_timestamp.h"
 
 namespace versor {
@@ -75,7 +76,7 @@ std::string bootId() {
 std::string holderJson(const ClaimHolder& holder) {
     const nlohmann::ordered_json json = {
         {"host", holder.host}, {"boot_id", holder.bootId}, {"pid", holder.pid}, {"started", holder.started}};
-    return json.dump() + "\n";
+    return dumpJson(json) + "\n";
 }
 
 // Empty fields for a file that is not (yet) a holder record.

@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "renderer/core/json_output.h"
+
 namespace versor {
 
 /// The JSON path of `key` inside the value at `where` ("jobs[0].scene"; "format" at the top,
@@ -95,7 +97,7 @@ public:
 private:
     // A value as found, cut short: a whole array in a message helps nobody.
     static std::string shortDump(const nlohmann::json& value) {
-        std::string text = value.dump();
+        std::string text = dumpJson(value);
         return text.size() <= 60 ? text : text.substr(0, 57) + "...";
     }
 

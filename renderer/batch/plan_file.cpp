@@ -9,6 +9,7 @@
 #include "renderer/batch/json_field_reader.h"
 #include "renderer/core/error.h"
 #include "renderer/core/input_file.h"
+#include "renderer/core/json_output.h"
 #include "renderer/image/atomic_file.h"
 
 namespace versor {
@@ -40,7 +41,7 @@ SceneOverrides overridesFromJson(const PlanReader& read, const nlohmann::json& j
         const nlohmann::json& pair = pairs[i];
         const std::string at = fmt::format("{}[{}]", path, i);
         if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
-            read.fail(at, fmt::format("expected an [option, value] pair of strings, found {}", pair.dump()));
+            read.fail(at, fmt::format("expected an [option, value] pair of strings, found {}", dumpJson(pair)));
         bool known = false;
         try {
             known = setOverride(overrides, pair[0].get<std::string>(), pair[1].get<std::string>());
@@ -61,7 +62,7 @@ std::vector<std::int32_t> framesFromJson(const PlanReader& read, const nlohmann:
         const bool fits = value.is_number_integer() && value.get<std::int64_t>() >= std::numeric_limits<std::int32_t>::min() &&
                           value.get<std::int64_t>() <= std::numeric_limits<std::int32_t>::max();
         if (!fits)
-            read.fail(fmt::format("{}.frames[{}]", where, i), fmt::format("expected a frame number, found {}", value.dump()));
+            read.fail(fmt::format("{}.frames[{}]", where, i), fmt::format("expected a frame number, found {}", dumpJson(value)));
         frames.push_back(value.get<std::int32_t>());
         if (i > 0 && frames[i] <= frames[i - 1])
             read.fail(fmt::format("{}.frames[{}]", where, i),
@@ -123,7 +124,7 @@ BatchPlan planFromJson(const nlohmann::json& json, const std::string& origin) {
     if (format == json.end() || *format != "versor-batch-plan")
         read.fail("format", "expected a versor batch plan (\"format\": \"versor-batch-plan\")");
     if (read.count(json, "", "version") != 1)
-        read.fail("version", fmt::format("expected version 1, found {}", json["version"].dump()));
+        read.fail("version", fmt::format("expected version 1, found {}", dumpJson(json["version"])));
     BatchPlan plan;
     const std::string recorded = read.text(json, "", "fingerprint");
     const std::size_t unitCount = read.count(json, "", "units");
@@ -143,7 +144,7 @@ BatchPlan planFromJson(const nlohmann::json& json, const std::string& origin) {
 
 void writePlanFile(const std::string& path, const BatchPlan& plan) {
     // Compact: a plan of many frames is read by every task of a farm job.
-    const std::string text = planToJson(plan).dump() + "\n";
+    const std::string text = dumpJson(planToJson(plan)) + "\n";
     AtomicFile file(path);
     file.write(text.data(), text.size());
     file.commit();

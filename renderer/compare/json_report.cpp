@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "renderer/core/json_output.h"
+
 namespace versor {
 
 namespace {
@@ -111,7 +113,7 @@ std::string jsonReport(const CompareRun& run, const CompareOptions& options) {
                               {"mode", options.statistical ? "statistical" : "thresholds"},
                               {"thresholds", thresholdsJson(options)},
                               {"pairs", pairs}};
-    return report.dump(2) + "\n";
+    return dumpJson(report, 2) + "\n";
 }
 
 }  // namespace versor

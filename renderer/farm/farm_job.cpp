@@ -5,6 +5,7 @@
 #include "renderer/batch/batch_error.h"
 #include "renderer/batch/json_field_reader.h"
 #include "renderer/core/input_file.h"
+#include "renderer/core/json_output.h"
 #include "renderer/farm/farm_error.h"
 #include "renderer/image/atomic_file.h"
 
@@ -35,14 +36,14 @@ FarmBatchArguments batchFromJson(const FieldReader& read, const nlohmann::json& 
     if (!overrides.is_array()) read.fail("batch.overrides", "expected an array of [option, value] pairs");
     for (const nlohmann::json& pair : overrides) {
         if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
-            read.fail("batch.overrides", fmt::format("expected an [option, value] pair of strings, found {}", pair.dump()));
+            read.fail("batch.overrides", fmt::format("expected an [option, value] pair of strings, found {}", dumpJson(pair)));
         batch.overrides.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
     }
     const nlohmann::json& timeout = read.member(json, "batch", "claim_timeout");
     if (timeout.is_number()) {
         batch.claimTimeoutSeconds = timeout.get<double>();
     } else if (!timeout.is_null()) {
-        read.fail("batch.claim_timeout", fmt::format("expected a number of seconds or null, found {}", timeout.dump()));
+        read.fail("batch.claim_timeout", fmt::format("expected a number of seconds or null, found {}", dumpJson(timeout)));
     }
     return batch;
 }
@@ -132,7 +133,7 @@ FarmJob FarmJob::fromJson(const nlohmann::json& json, const std::string& origin)
     if (!json.is_object() || json.value("format", "") != "versor-farm-job")
         read.fail("format", "expected a versor farm job (\"format\": \"versor-farm-job\")");
     if (read.count(json, "", "version") != 1)
-        read.fail("version", fmt::format("expected version 1, found {}", json["version"].dump()));
+        read.fail("version", fmt::format("expected version 1, found {}", dumpJson(json["version"])));
     FarmJob job;
     job.name = read.text(json, "", "name");
     job.versor = read.text(json, "", "versor");
@@ -173,7 +174,7 @@ FarmJob readFarmJob(const fs::path& dir) {
 }
 
 void writeFarmJob(const fs::path& dir, const FarmJob& job) {
-    const std::string text = job.toJson().dump(2) + "\n";
+    const std::string text = dumpJson(job.toJson(), 2) + "\n";
     AtomicFile file(FarmPaths{dir}.jobFile().string());
     file.write(text.data(), text.size());
     file.commit();

@@ -6,6 +6,7 @@
 
 #include "renderer/batch/json_field_reader.h"
 #include "renderer/core/input_file.h"
+#include "renderer/core/json_output.h"
 
 namespace versor {
 
@@ -23,7 +24,7 @@ UnitRange readRange(const ReportReader& read, const nlohmann::json& object, cons
     const nlohmann::json& value = read.member(object, where, key);
     if (!value.is_array() || value.size() != 2 || !isCount(value[0]) || !isCount(value[1]) ||
         value[1].get<std::size_t>() < value[0].get<std::size_t>())
-        read.fail(jsonFieldPath(where, key), fmt::format("expected [begin, end] units, found {}", value.dump()));
+        read.fail(jsonFieldPath(where, key), fmt::format("expected [begin, end] units, found {}", dumpJson(value)));
     return {value[0].get<std::size_t>(), value[1].get<std::size_t>()};
 }
 
@@ -48,7 +49,7 @@ FrameRecord parseFrame(const ReportReader& read, const nlohmann::json& json, con
     FrameRecord frame;
     frame.unit = read.count(json, where, "unit");
     const nlohmann::json& number = read.member(json, where, "frame");
-    if (!number.is_number_integer()) read.fail(where + ".frame", fmt::format("expected an integer, found {}", number.dump()));
+    if (!number.is_number_integer()) read.fail(where + ".frame", fmt::format("expected an integer, found {}", dumpJson(number)));
     frame.frame = number.get<std::int32_t>();
     frame.status = readStatus(read, json, where, kFrameStatuses, frameRecordStatusName);
     frame.seconds = read.number(json, where, "seconds");
@@ -81,9 +82,9 @@ SceneRecord parseScene(const ReportReader& read, const nlohmann::json& json, con
 BatchReport parseBatchReport(const nlohmann::json& json, const std::string& origin) {
     const ReportReader read(origin);
     if (read.text(json, "", "format") != "versor-batch-report")
-        read.fail("format", fmt::format("expected \"versor-batch-report\", found {}", json["format"].dump()));
+        read.fail("format", fmt::format("expected \"versor-batch-report\", found {}", dumpJson(json["format"])));
     if (read.count(json, "", "version") != 1)
-        read.fail("version", fmt::format("expected 1, found {}", json["version"].dump()));
+        read.fail("version", fmt::format("expected 1, found {}", dumpJson(json["version"])));
     BatchReport report;
     report.state = read.text(json, "", "state");
     const nlohmann::json& job = read.member(json, "", "job");
@@ -93,12 +94,12 @@ BatchReport parseBatchReport(const nlohmann::json& json, const std::string& orig
     const nlohmann::json& shard = read.member(json, "", "shard");
     report.shard = {read.count(shard, "shard", "index"), read.count(shard, "shard", "count")};
     if (report.shard.count == 0 || report.shard.index >= report.shard.count)
-        read.fail("shard", fmt::format("expected index < count, found {}", shard.dump()));
+        read.fail("shard", fmt::format("expected index < count, found {}", dumpJson(shard)));
     report.units = readRange(read, shard, "shard", "units");
     const nlohmann::json& worker = read.member(json, "", "worker");
     report.host = read.text(worker, "worker", "host");
     const nlohmann::json& pid = read.member(worker, "worker", "pid");
-    if (!pid.is_number_integer()) read.fail("worker.pid", fmt::format("expected an integer, found {}", pid.dump()));
+    if (!pid.is_number_integer()) read.fail("worker.pid", fmt::format("expected an integer, found {}", dumpJson(pid)));
     report.pid = pid.get<std::int64_t>();
     report.started = read.text(worker, "worker", "started");
     report.finished = read.textOrNull(worker, "worker", "finished");

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "renderer/core/json_output.h"
+
 namespace versor {
 
 namespace {
@@ -12,7 +14,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 std::string formatNumber(const Json& value) {
-    if (!value.is_number_float()) return value.dump();
+    if (!value.is_number_float()) return dumpJson(value);
     const double number = value.get<double>();
     assert(std::isfinite(number));
     std::string text = fmt::format("{:.12g}", number == 0.0 ? 0.0 : number);
@@ -29,7 +31,7 @@ std::string inlineForm(const Json& value) {
         for (const auto& [key, member] : value.items()) {
             if (!first) text += ", ";
             first = false;
-            text += Json(key).dump() + ": " + inlineForm(member);
+            text += dumpJson(Json(key)) + ": " + inlineForm(member);
         }
         return text + " }";
     }
@@ -38,7 +40,7 @@ std::string inlineForm(const Json& value) {
         for (std::size_t i = 0; i < value.size(); ++i) text += (i ? ", " : "") + inlineForm(value[i]);
         return text + "]";
     }
-    return value.is_number() ? formatNumber(value) : value.dump();
+    return value.is_number() ? formatNumber(value) : dumpJson(value);
 }
 
 // `value` written from column `column` of a line whose indentation is `indent`; broken lines
@@ -54,7 +56,7 @@ std::string format(const Json& value, int indent, int column, int lineWidth) {
         text += inner;
         int column = indent + 2;
         if (value.is_object()) {
-            const std::string name = Json(key).dump() + ": ";
+            const std::string name = dumpJson(Json(key)) + ": ";
             text += name;
             column += int(name.size());
         }

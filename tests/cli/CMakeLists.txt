@@ -26,6 +26,10 @@ foreach(kind scene_fifo scene_dev_zero inspect_scene_fifo mesh_fifo mtl_fifo tex
     versor_cli_test(odd_inputs.${kind} odd_inputs ${kind})
 endforeach()
 
+foreach(kind inspect_json_latin1 batch_latin1 compare_json_latin1)
+    versor_cli_test(no_crash.${kind} no_crash ${kind})
+endforeach()
+
 # name and argument: zero, missing and signed sides, a third side, a space, six digits, nothing.
 set(bad_options
     resolution_zero_width --resolution=0x5

@@ -14,6 +14,12 @@ missing_obj)  # said once, in the mesh reader's words: no "versor: error: nowher
     run_versor turntable nowhere.obj "${small[@]}"
     expect_status 1
     expect_stderr_matches "^nowhere\.obj: error: cannot open: No such file or directory$" ;;
+latin1_model)  # a name that is not UTF-8 cannot go into the scene file (JSON): said, not a crash
+    cp box.obj "$(printf 'caf\xe9.obj')"
+    run_versor turntable "$(printf 'caf\xe9.obj')" "${small[@]}"
+    expect_status 1
+    expect_stderr_contains "the model's name is not valid UTF-8"
+    rm "$(printf 'caf\xe9.obj')" ;;
 malformed_obj)
     printf 'v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n' >bad.obj
     run_versor turntable bad.obj "${small[@]}"

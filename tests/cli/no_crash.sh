@@ -1,0 +1,46 @@
+# Inputs that used to crash versor (std::terminate, SIGABRT) end in a message, and nothing is
+# left half-written: a file name that is not UTF-8 (Latin-1) in the JSON versor writes.
+# Usage: no_crash.sh VERSOR_EXE KIND
+source "$(dirname "$0")/lib.sh"
+KIND=${2:?usage: $0 VERSOR_EXE KIND}
+
+# A crash is the defect under test: say so rather than only "expected status 1, found 134".
+expect_no_crash() {
+    ((STATUS < 128)) || fail "versor was killed by signal $((STATUS - 128))"
+}
+# The JSON file parses (any byte that is not UTF-8 was replaced, not left to break it).
+expect_valid_json() {
+    python3 -c 'import json, sys; json.load(open(sys.argv[1], encoding="utf-8"))' "$1" ||
+        fail "$1 is not valid UTF-8 JSON"
+}
+latin1=$(printf 'caf\xe9')  # "café" in Latin-1: the byte E9 alone is not UTF-8
+
+case "$KIND" in
+    inspect_json_latin1)  # a valid scene whose file name is Latin-1
+        write_spin cafe 2
+        mv cafe.json "$latin1.json"
+        run_versor inspect --json "$latin1.json"
+        expect_no_crash
+        expect_status 0
+        expect_valid_json .stdout
+        grep -qF 'caf\ufffd.json' .stdout || grep -qF "caf$(printf '\xef\xbf\xbd').json" .stdout ||
+            fail "the scene's path is not in the JSON (with U+FFFD for the Latin-1 byte)" ;;
+    batch_latin1)  # the report carries the path, with U+FFFD for the byte, and is finished
+        write_spin cafe 1
+        mv cafe.json "$latin1.json"
+        run_versor batch "$latin1.json" -q
+        expect_no_crash
+        expect_status 0
+        expect_valid_json batch-report.json
+        grep -q '"state": "finished"' batch-report.json || fail "the report was left unfinished"
+        [[ -f out/cafe.0001.exr ]] || fail "the frame was not rendered" ;;
+    compare_json_latin1)  # compare's JSON report names a Latin-1 input
+        oiiotool --pattern constant:color=0.5,0.5,0.5 8x8 3 -d float -o "$latin1.exr"
+        cp "$latin1.exr" ref.exr
+        run_versor compare "$latin1.exr" ref.exr --json report.json
+        expect_no_crash
+        expect_status 0
+        expect_valid_json report.json ;;
+    *) fail "unknown case $KIND" ;;
+esac
+exit 0
