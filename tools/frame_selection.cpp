@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/usage_error.h"
 #include "renderer/sequence/frame_list.h"
 
 namespace versor::tools {
@@ -17,11 +18,20 @@ std::vector<std::int32_t> FrameSelection::resolve(const Scene& scene) const {
     if (!frames && !frame) return {};
     const std::string option = frames ? "--frames" : "--frame";
     const std::string text = frames ? *frames : std::to_string(*frame);
+    std::vector<std::int32_t> chosen;
+    try {
+        chosen = frames ? parseFrameList(*frames, option) : std::vector<std::int32_t>{*frame};
+    } catch (const Error& e) {
+        throw UsageError(e.what());
+    }
     if (!scene.animation.animated)
-        throw Error(fmt::format("{} {}: {} has no \"animation\" section, so it has one frame only", option, text,
-                                scene.sourcePath));
-    const std::vector<std::int32_t> chosen = frames ? parseFrameList(*frames, option) : std::vector<std::int32_t>{*frame};
-    checkFramesInRange(chosen, scene.animation.firstFrame, scene.animation.lastFrame, text, option);
+        throw UsageError(fmt::format("{} {}: {} has no \"animation\" section, so it has one frame only", option, text,
+                                     scene.sourcePath));
+    try {
+        checkFramesInRange(chosen, scene.animation.firstFrame, scene.animation.lastFrame, text, option);
+    } catch (const Error& e) {
+        throw UsageError(e.what());
+    }
     return chosen;
 }
 

@@ -20,7 +20,7 @@ struct FrameSelection {
     void attach(CLI::App& command);
 
     /// The chosen frames, ascending; empty when neither option was given (all frames). Throws
-    /// versor::Error for a bad list, a frame outside the animation, or frames of a still scene.
+    /// UsageError for a bad list, a frame outside the animation, or frames of a still scene.
     std::vector<std::int32_t> resolve(const Scene& scene) const;
 };
 

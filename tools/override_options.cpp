@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "renderer/core/usage_error.h"
+
 namespace versor::tools {
 
 void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp) {
@@ -17,7 +19,11 @@ void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, 
 SceneOverrides OverrideOptions::sceneOverrides() const {
     SceneOverrides overrides;
     overrides.samplesPerPixel = samplesPerPixel;
-    if (resolution) overrides.resolution = parseResolution(*resolution);
+    try {
+        if (resolution) overrides.resolution = parseResolution(*resolution);
+    } catch (const Error& e) {
+        throw UsageError(e.what());
+    }
     overrides.threads = threads;
     overrides.seed = seed;
     overrides.maxDepth = maxDepth;

@@ -26,7 +26,7 @@ struct OverrideOptions {
     /// Adds the six options to `command`, with `threadsHelp` and `outputHelp` as the help of
     /// --threads and -o/--output (which mean a little different things per subcommand).
     void attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp);
-    /// The overrides the options given set. Throws versor::Error for a bad --resolution.
+    /// The overrides the options given set. Throws UsageError for a bad --resolution.
     SceneOverrides sceneOverrides() const;
     /// The options given as (option, value) pairs for `versor batch`, in a fixed order:
     /// --spp, --resolution, --threads, --seed, --max-depth, -o.

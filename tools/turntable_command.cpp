@@ -13,6 +13,7 @@
 #include "renderer/core/error.h"
 #include "renderer/core/input_file.h"
 #include "renderer/core/json_output.h"
+#include "renderer/core/usage_error.h"
 #include "renderer/core/warnings.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/image/atomic_file.h"
@@ -52,10 +53,10 @@ Vec3 parseAxis(const std::string& text) {
         else parts.push_back(std::stod(part)), start = end + 1;
     }
     if (parts.size() != 3)
-        throw Error(fmt::format("--axis: expected x, y, z or a vector X,Y,Z such as 0,1,0.2, found \"{}\"", text));
+        throw UsageError(fmt::format("--axis: expected x, y, z or a vector X,Y,Z such as 0,1,0.2, found \"{}\"", text));
     const Vec3 axis{parts[0], parts[1], parts[2]};
     if (!(length(axis) > 0) || !std::isfinite(length(axis)))
-        throw Error(fmt::format("--axis: the axis \"{}\" has no direction (or is not finite)", text));
+        throw UsageError(fmt::format("--axis: the axis \"{}\" has no direction (or is not finite)", text));
     return axis;
 }
 
@@ -157,9 +158,14 @@ struct WrittenScene {
 
 TurntableSpec specOf(const TurntableCommand& command) {
     if (!std::isfinite(command.turns) || command.turns == 0.0)
-        throw Error(fmt::format("--turns: expected a finite number of turns other than 0, found {}", command.turns));
+        throw UsageError(fmt::format("--turns: expected a finite number of turns other than 0, found {}", command.turns));
     TurntableSpec spec;
-    const Resolution size = parseResolution(command.resolution);
+    Resolution size;
+    try {
+        size = parseResolution(command.resolution);
+    } catch (const Error& e) {
+        throw UsageError(e.what());
+    }
     spec.width = size.width;
     spec.height = size.height;
     spec.axis = parseAxis(command.axis);

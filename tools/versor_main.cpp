@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/usage_error.h"
 #include "renderer/core/version.h"
 #include "renderer/geometry/obj_error.h"
 #include "renderer/scene/scene_error.h"
@@ -65,6 +66,9 @@ int main(int argc, char** argv) {
         // The same compiler style, for a mesh named on the command line (the turntable's model).
         fmt::print(stderr, "{}\n", e.what());
         return 1;
+    } catch (const versor::UsageError& e) {
+        fmt::print(stderr, "versor: error: {}\n", e.what());
+        return 2;
     } catch (const versor::Error& e) {
         fmt::print(stderr, "versor: error: {}\n", e.what());
         return 1;

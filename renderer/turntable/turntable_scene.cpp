@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/usage_error.h"
 #include "renderer/turntable/studio_setup.h"
 
 namespace versor {
@@ -66,9 +67,9 @@ TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& mod
     const TurntableFraming& framing = scene.framing;
     // The lowest camera that still sees the model from above the ground plane it stands on.
     if (framing.cameraPosition.y <= framing.groundHeight + 1e-3 * framing.radius)
-        throw Error(fmt::format("an elevation of {:g} degrees puts the camera under the ground the model stands on; "
+        throw UsageError(fmt::format("--elevation {:g}: an elevation of {:g} degrees puts the camera under the ground the model stands on; "
                                 "the lowest for this model is about {:.1f}",
-                                spec.elevationDegrees, lowestElevationDegrees(framing)));
+                                     spec.elevationDegrees, spec.elevationDegrees, lowestElevationDegrees(framing)));
     scene.slotCount = std::max<std::size_t>(1, model.mesh.materialSlotNames.size());
     scene.claySlots = slotsWithoutMtl(model);
     if (spec.clay) {

@@ -62,8 +62,8 @@ struct TurntableScene {
 inline constexpr float kClayAlbedo[3] = {0.7f, 0.68f, 0.64f};
 
 /// Builds the turntable scene for `model` (read from `modelFile`, named in messages). Throws
-/// versor::Error for a model without size (see modelBounds) and for a camera elevation that
-/// would put the camera under the ground.
+/// versor::Error for a model without size (see modelBounds), and UsageError (the --elevation
+/// given is bad for this model) for a camera elevation that would put it under the ground.
 TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& model, const std::string& modelFile);
 
 }  // namespace versor

@@ -30,7 +30,8 @@ foreach(kind inspect_json_latin1 batch_latin1 compare_json_latin1)
     versor_cli_test(no_crash.${kind} no_crash ${kind})
 endforeach()
 
-# name and argument: zero, missing and signed sides, a third side, a space, six digits, nothing.
+# name and argument: zero, missing and signed sides, a third side, a space, six digits, nothing,
+# another separator, a reversed range, a zero step.
 set(bad_options
     resolution_zero_width --resolution=0x5
     resolution_zero_height --resolution=5x0
@@ -43,6 +44,9 @@ set(bad_options
     resolution_six_digits --resolution=100000x1
     resolution_beyond_the_scene_limit --resolution=70000x1
     resolution_empty --resolution=
+    resolution_star --resolution=320*240
+    frames_reversed --frames=10-1
+    frames_zero_step --frames=1-10x0
     spp_zero --spp=0
     spp_word --spp=two
     threads_negative --threads=-1

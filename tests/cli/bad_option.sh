@@ -1,5 +1,5 @@
-# A malformed option is refused (exit 2 for what the argument parser rejects, 1 for what is
-# checked after the scene is read) with a message naming the option, and nothing is written.
+# A malformed option is refused with exit 2, whether the argument parser rejects it or it is
+# checked once the scene is read, with a message naming the option, and nothing is written.
 # Usage: bad_option.sh VERSOR_EXE --OPTION=VALUE
 source "$(dirname "$0")/lib.sh"
 ARGUMENT=${2:?usage: $0 VERSOR_EXE --OPTION=VALUE}
@@ -8,6 +8,6 @@ OPTION=${ARGUMENT%%=*}
 mkdir out
 write_small_scene scene.json
 run_versor render scene.json -q -o out/frame.exr "$ARGUMENT"
-expect_status 1 2
+expect_status 2
 expect_stderr_contains "$OPTION"
 expect_empty_dir out

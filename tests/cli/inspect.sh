@@ -29,6 +29,6 @@ expect_status 0
 [[ $(grep -c '^frame ' "$WORK/.stdout") == 3 ]] || fail "the table does not list frames 1-3: $(cat "$WORK/.stdout")"
 
 run_versor inspect keyed.json --frames 2-5
-expect_status 1
+expect_status 2
 expect_stderr_contains "frame 4 is outside the animation (frames 1-3)"
 exit 0

@@ -30,17 +30,17 @@ expect_dir_holds again spin.0003.exr
 [[ $(oiiotool again/spin.0003.exr out/spin.0003.exr --diff 2>&1 | grep -c PASS) == 1 ]] ||
     fail "frame 3 rendered alone differs from frame 3 of the sequence"
 
-# A list with ranges and steps; frames outside the animation and bad lists are errors that
-# quote the list, and nothing is written for them.
+# A list with ranges and steps; frames outside the animation and bad lists are command-line
+# errors (exit 2) that quote the list, and nothing is written for them.
 run_versor render spin.json --frames 1-5x2,6 -o list/f.#.exr
 expect_status 0
 expect_dir_holds list f.1.exr f.3.exr f.5.exr f.6.exr
 run_versor render spin.json --frames 0-3 -o bad/f.#.exr
-expect_status 1
+expect_status 2
 expect_stderr_contains "frame 0 is outside"
 [[ ! -e bad ]] || fail "a rejected frame list created the output folder"
 run_versor render spin.json --frames 2-1x0 -o bad/f.#.exr
-expect_status 1
+expect_status 2
 expect_stderr_contains "--frames"
 run_versor render spin.json --frames 1 --frame 2
 expect_status 2
@@ -61,10 +61,10 @@ run_versor render spin.json --resume --spp 3
 expect_status 0
 expect_stderr_contains "rendered 6 frames"
 
-# A still scene rejects frame options.
+# A still scene rejects frame options (exit 2, a bad command line).
 write_small_scene still.json
 run_versor render still.json --frame 1
-expect_status 1
+expect_status 2
 expect_stderr_contains "has no \"animation\" section"
 
 # Ctrl-C during a later frame: the frames finished before it stay, nothing partial is left.

@@ -1,6 +1,6 @@
 # `versor turntable` refuses bad input with a message that names the problem and the exit code
-# for it (2 for what the argument parser rejects, 1 for the rest), and leaves nothing behind:
-# no scene file, no frames, no folders.
+# for it (2 for every bad command-line value, whether the argument parser or a later check finds
+# it; 1 for the rest), and leaves nothing behind: no scene file, no frames, no folders.
 # Usage: turntable_bad_input.sh VERSOR_EXE KIND
 source "$(dirname "$0")/lib.sh"
 KIND=${2:?usage: $0 VERSOR_EXE KIND}
@@ -38,19 +38,19 @@ single_point)
     expect_stderr_contains "point.obj: every vertex is at the same point" ;;
 bad_axis)
     run_versor turntable box.obj "${small[@]}" --axis up
-    expect_status 1
+    expect_status 2
     expect_stderr_contains "--axis: expected x, y, z or a vector" ;;
 zero_axis)
     run_versor turntable box.obj "${small[@]}" --axis 0,0,0
-    expect_status 1
+    expect_status 2
     expect_stderr_contains "has no direction" ;;
 zero_turns)
     run_versor turntable box.obj "${small[@]}" --turns 0
-    expect_status 1
+    expect_status 2
     expect_stderr_contains "--turns" ;;
 bad_resolution)
     run_versor turntable box.obj --resolution 0x10
-    expect_status 1
+    expect_status 2
     expect_stderr_contains "--resolution" ;;
 elevation_range)
     run_versor turntable box.obj "${small[@]}" --elevation 95
@@ -58,7 +58,7 @@ elevation_range)
     expect_stderr_contains "--elevation" ;;
 camera_under_ground)
     run_versor turntable box.obj "${small[@]}" --elevation -60
-    expect_status 1
+    expect_status 2
     expect_stderr_contains "under the ground" ;;
 bad_preview)
     run_versor turntable box.obj "${small[@]}" --preview avi
