@@ -1,6 +1,7 @@
 #include "tools/inspect_command.h"
 
 #include <cstdio>
+#include <string_view>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -34,25 +35,39 @@ nlohmann::json poseJson(const Pose& pose) {
             {"matrix", matrixJson(pose.matrix)}};
 }
 
-nlohmann::json framesJson(const Scene& scene, const std::vector<std::int32_t>& frames) {
-    nlohmann::json out = {{"scene", scene.sourcePath},
-                          {"animated", scene.animation.animated},
-                          {"first_frame", scene.animation.firstFrame},
-                          {"last_frame", scene.animation.lastFrame},
-                          {"fps", scene.animation.framesPerSecond},
-                          {"frames", nlohmann::json::array()}};
-    for (const std::int32_t frame : frames) {
-        const FramePoses poses = posesAt(scene, frame);
-        nlohmann::json objects = nlohmann::json::array();
-        for (std::size_t i = 0; i < poses.objects.size(); ++i) {
-            nlohmann::json object = poseJson(poses.objects[i]);
-            object["name"] = scene.objects[i].name;
-            objects.push_back(std::move(object));
-        }
-        out["frames"].push_back(
-            {{"frame", frame}, {"t", poses.time}, {"camera", poseJson(poses.camera)}, {"objects", std::move(objects)}});
+nlohmann::json frameJson(const Scene& scene, std::int32_t frame) {
+    const FramePoses poses = posesAt(scene, frame);
+    nlohmann::json objects = nlohmann::json::array();
+    for (std::size_t i = 0; i < poses.objects.size(); ++i) {
+        nlohmann::json object = poseJson(poses.objects[i]);
+        object["name"] = scene.objects[i].name;
+        objects.push_back(std::move(object));
     }
-    return out;
+    return {{"frame", frame}, {"t", poses.time}, {"camera", poseJson(poses.camera)}, {"objects", std::move(objects)}};
+}
+
+// The document {"scene", "animated", ..., "frames": [...]} indented by 2, printed one frame at a
+// time: the text dumpJson() gives for the whole document, without holding every frame's poses
+// at once (a million frames took 9.6 GB as one nlohmann::json).
+void printFramesJson(const Scene& scene, const std::vector<std::int32_t>& frames) {
+    const nlohmann::json head = {{"scene", scene.sourcePath},
+                                 {"animated", scene.animation.animated},
+                                 {"first_frame", scene.animation.firstFrame},
+                                 {"last_frame", scene.animation.lastFrame},
+                                 {"fps", scene.animation.framesPerSecond},
+                                 {"frames", nlohmann::json::array()}};
+    const std::string text = dumpJson(head, 2);
+    // The first match is the key: the members before it (sorted by name) are numbers and booleans.
+    constexpr std::string_view kEmptyFrames = "\"frames\": []";
+    const std::size_t at = text.find(kEmptyFrames);
+    fmt::print("{}", std::string_view(text).substr(0, at + kEmptyFrames.size() - 1));
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        std::string frame = dumpJson(frameJson(scene, frames[i]), 2);
+        std::string nested;
+        for (const char c : frame) nested += c == '\n' ? std::string("\n    ") : std::string(1, c);
+        fmt::print("{}\n    {}", i == 0 ? "" : ",", nested);
+    }
+    fmt::print("{}{}\n", frames.empty() ? "]" : "\n  ]", std::string_view(text).substr(at + kEmptyFrames.size()));
 }
 
 void printPose(const std::string& name, const Pose& pose) {
@@ -84,7 +99,7 @@ int InspectCommand::run() const {
     options.frames = selection.resolve(scene);
     const std::vector<std::int32_t> frames = selectedFrames(scene, options);
     if (json) {
-        fmt::print("{}\n", dumpJson(framesJson(scene, frames), 2));
+        printFramesJson(scene, frames);
         return 0;
     }
     for (const std::int32_t frame : frames) {

@@ -10,6 +10,7 @@
 
 #include <fmt/core.h>
 
+#include "renderer/animation/spin.h"
 #include "renderer/core/error.h"
 #include "renderer/core/input_file.h"
 #include "renderer/core/json_output.h"
@@ -159,6 +160,10 @@ struct WrittenScene {
 TurntableSpec specOf(const TurntableCommand& command) {
     if (!std::isfinite(command.turns) || command.turns == 0.0)
         throw UsageError(fmt::format("--turns: expected a finite number of turns other than 0, found {}", command.turns));
+    // Checked here, before any folder is made, rather than when the scene written is loaded.
+    if (std::abs(command.turns) * 360.0 > kMaxSpinDegrees)
+        throw UsageError(fmt::format("--turns: expected at most {:g} turns ({:.0f} degrees), found {:g}", kMaxSpinDegrees / 360.0,
+                                     kMaxSpinDegrees, command.turns));
     TurntableSpec spec;
     Resolution size;
     try {

@@ -3,10 +3,12 @@
 // subcommand may define its own exit codes (compare follows idiff's).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 #include <malloc.h>
 #include <fmt/core.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/exception_message.h"
 #include "renderer/core/usage_error.h"
 #include "renderer/core/version.h"
 #include "renderer/geometry/obj_error.h"
@@ -71,6 +73,12 @@ int main(int argc, char** argv) {
         return 2;
     } catch (const versor::Error& e) {
         fmt::print(stderr, "versor: error: {}\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        // Nothing but versor::Error should get here; if something does, it is still a message
+        // and exit 1, never std::terminate and a core dump (and unwinding removes what the
+        // command made, as it does for an Error).
+        fmt::print(stderr, "versor: error: {}\n", versor::describeException(e));
         return 1;
     }
 }

@@ -20,6 +20,9 @@ inline constexpr double kMaxSpinKeyDegrees = 120.0;
 /// spin is surely a typo, and its keys would take megabytes.
 inline constexpr int kMaxSpinSegments = 100000;
 
+/// The largest spin, in degrees either way: kMaxSpinSegments segments of kMaxSpinKeyDegrees.
+inline constexpr double kMaxSpinDegrees = kMaxSpinSegments * kMaxSpinKeyDegrees;
+
 /// A turn by `degrees` (any sign, any size; 360 per turn) about `axis` (world space, through
 /// the object's origin, right-handed), after the object's base rotation.
 ///

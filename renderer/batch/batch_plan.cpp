@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "renderer/batch/batch_error.h"
+#include "renderer/core/exception_message.h"
 #include "renderer/core/fingerprint.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/scene/scene_loader.h"
@@ -56,10 +57,12 @@ PlannedJob planJob(const BatchJob& job, const SceneOverrides& commandLine) {
         resolveOutputs(planned, scene, job.overrides);
     } catch (const BatchInputError&) {
         throw;
-    } catch (const Error& e) {
+    } catch (const std::exception& e) {
+        // Whatever the scene throws (a versor::Error, or anything else that escaped, such as an
+        // allocation too large), it is this scene's failure: the batch renders the others.
         planned.frames.clear();
         planned.outputPaths.clear();
-        planned.error = e.what();
+        planned.error = describeException(e);
     }
     return planned;
 }

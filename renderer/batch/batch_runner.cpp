@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/exception_message.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/sequence/frame_resume.h"
 
@@ -190,12 +191,13 @@ public:
             }
             m_scene.status = SceneRecordStatus::Done;
             m_run.save(false);  // as after a frame: the next scene or the run's end writes it
-        } catch (const Error& e) {
+        } catch (const std::exception& e) {
+            // Any exception, not only versor::Error, is this scene's failure: the others render.
             m_held.clear();
             // From the first frame without a final status: frames finish in order, and with
             // overlapped writes the one that failed may be the frame before m_current (its
             // commit failed while m_current rendered).
-            fail(e.what(), 0);
+            fail(describeException(e), 0);
         }
         return true;
     }

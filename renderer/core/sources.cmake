@@ -2,6 +2,7 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/error.cpp ${CMAKE_CURRENT_LIST_DIR}/error.h
     ${CMAKE_CURRENT_LIST_DIR}/input_file.cpp ${CMAKE_CURRENT_LIST_DIR}/input_file.h
     ${CMAKE_CURRENT_LIST_DIR}/json_output.h
+    ${CMAKE_CURRENT_LIST_DIR}/exception_message.cpp ${CMAKE_CURRENT_LIST_DIR}/exception_message.h
     ${CMAKE_CURRENT_LIST_DIR}/usage_error.h
 )
 target_sources(versor_renderer PRIVATE

@@ -2,6 +2,7 @@
 // static form, the start/end form, keyframes and spins (scenes/README.md, "Animation").
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
@@ -203,14 +204,26 @@ RotationTrack readSpin(const SceneReading& reading, const JsonNode& node, const 
     }
     if (node.has("turns") == node.has("degrees"))
         throw node.error("a spin needs exactly one of \"turns\" and \"degrees\"");
-    spin.degrees = node.has("turns") ? 360.0 * node.required("turns").number() : node.required("degrees").number();
+    const JsonNode amount = node.required(node.has("turns") ? "turns" : "degrees");
+    spin.degrees = node.has("turns") ? 360.0 * amount.number() : amount.number();
+    if (std::abs(spin.degrees) > kMaxSpinDegrees)
+        throw amount.error(fmt::format("a spin of at most {:.0f} degrees ({:g} turns) either way is allowed, found {:.0f} degrees",
+                                       kMaxSpinDegrees, kMaxSpinDegrees / 360.0, spin.degrees));
     spin.startFrame = node.has("start_frame") ? node.required("start_frame").number() : animation.firstFrame;
     spin.endFrame = node.has("end_frame") ? node.required("end_frame").number() : animation.lastFrame;
     if (const auto loop = node.optional("loop")) spin.loop = loop->boolean();
     if (spin.endFrame < spin.startFrame || (!spin.loop && spin.endFrame == spin.startFrame))
         throw node.error(fmt::format("a spin's \"end_frame\" ({}) must come after its \"start_frame\" ({}){}", spin.endFrame,
                                      spin.startFrame, spin.loop ? " or equal it" : ""));
-    return RotationTrack(spinKeys(spin, base), RotationInterpolation::Slerp);
+    try {
+        return RotationTrack(spinKeys(spin, base), RotationInterpolation::Slerp);
+    } catch (const std::invalid_argument& e) {
+        // What the checks above leave to spinKeys: a spin so fast over so few frames that two
+        // of its keys fall on the same frame.
+        std::string reason = e.what();
+        if (reason.starts_with("spinKeys: ")) reason.erase(0, 10);
+        throw node.error(reason);
+    }
 }
 
 }  // namespace
@@ -225,6 +238,10 @@ AnimationSettings readAnimation(const JsonNode& node) {
     if (animation.lastFrame < animation.firstFrame)
         throw last.error(fmt::format("the last frame ({}) comes before the first ({})", animation.lastFrame,
                                      animation.firstFrame));
+    const std::int64_t frameCount = std::int64_t(animation.lastFrame) - animation.firstFrame + 1;
+    if (frameCount > kMaxAnimationFrames)
+        throw last.error(fmt::format("an animation may have at most {} frames, found {} (frames {} to {})",
+                                     kMaxAnimationFrames, frameCount, animation.firstFrame, animation.lastFrame));
     if (const auto fps = node.optional("fps")) animation.framesPerSecond = fps->positiveNumber();
     if (const auto shutter = node.optional("shutter")) {
         if (shutter->isNumber()) {

@@ -2,6 +2,7 @@
 // the material of each of its slots, and its transform.
 #include <algorithm>
 #include <cmath>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -74,7 +75,10 @@ std::size_t readMesh(SceneReading& reading, const JsonNode& object) {
     }
 
     const std::filesystem::path path = reading.resolve(source.string());
-    key = std::filesystem::weakly_canonical(path).string();
+    std::error_code canonicalError;
+    key = std::filesystem::weakly_canonical(path, canonicalError).string();
+    // A path the OS refuses (a name too long): loadObj says why, at the mesh's place in the scene.
+    if (canonicalError) key = path.string();
     if (const auto found = reading.meshesBySource.find(key); found != reading.meshesBySource.end()) return found->second;
     ObjFile obj;
     try {

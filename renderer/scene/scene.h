@@ -90,6 +90,12 @@ struct ShutterSettings {
     bool isOpen() const { return close > open; }
 };
 
+/// The most frames an animation may have (last_frame - first_frame + 1): a million, over 11
+/// hours at 24 fps. Every tool lists a sequence's frames (its output paths, a batch's plan and
+/// report, inspect), so a typo of a billion frames is refused when the scene is read instead of
+/// running out of memory.
+inline constexpr std::int64_t kMaxAnimationFrames = 1'000'000;
+
 /// The frames of an animation. Keys are given in frames; frame f is at time
 /// t = (f - firstFrame) / (lastFrame - firstFrame), 0 for a one-frame animation.
 struct AnimationSettings {

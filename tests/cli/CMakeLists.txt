@@ -17,7 +17,8 @@ function(versor_cli_test name script)
     set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 60)
 endfunction()
 
-foreach(kind syntax_error unknown_key missing_material missing_obj missing_environment_map)
+foreach(kind syntax_error unknown_key missing_material missing_obj missing_environment_map billion_frames
+        spin_too_many_turns)
     versor_cli_test(bad_scene.${kind} bad_scene ${kind})
 endforeach()
 
@@ -26,7 +27,7 @@ foreach(kind scene_fifo scene_dev_zero inspect_scene_fifo mesh_fifo mtl_fifo tex
     versor_cli_test(odd_inputs.${kind} odd_inputs ${kind})
 endforeach()
 
-foreach(kind inspect_json_latin1 batch_latin1 compare_json_latin1)
+foreach(kind batch_spin_fails_alone inspect_json_latin1 batch_latin1 compare_json_latin1 mesh_name_too_long)
     versor_cli_test(no_crash.${kind} no_crash ${kind})
 endforeach()
 

@@ -43,6 +43,21 @@ case "$KIND" in
             '  "environment": { "map": "sky/absent.exr" }' '}' >scene/scene.json
         where='scene/scene\.json:6:[0-9]+: error: /environment/map: '
         what='sky/absent.exr' ;;
+    billion_frames)  # a typo of a billion frames is refused, not listed until memory runs out
+        printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8], "spp": 1 },' \
+            '  "animation": { "first_frame": 1, "last_frame": 1000000000 },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "shape": "sphere", "material": "white" } ],' "$last_lines" >scene/scene.json
+        where='scene/scene\.json:4:[0-9]+: error: /animation/last_frame: '
+        what='an animation may have at most 1000000 frames, found 1000000000' ;;
+    spin_too_many_turns)  # beyond the 12,000,000 degrees a spin may turn
+        printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8], "spp": 1 },' \
+            '  "animation": { "first_frame": 1, "last_frame": 2 },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "shape": "sphere", "material": "white", "spin": { "turns": 40000 } } ],' \
+            "$last_lines" >scene/scene.json
+        where='scene/scene\.json:6:[0-9]+: error: /objects/0/spin/turns: '
+        what='a spin of at most 12000000 degrees (33333.3 turns) either way is allowed' ;;
     *) fail "unknown case $KIND" ;;
 esac
 
@@ -59,6 +74,12 @@ expect_stderr_contains "$(sed -n "${line}p" scene/scene.json)"
 expect_stderr_matches '^ +\| +\^$'
 expect_empty_dir out
 [[ ! -e out/frame.exr ]] || fail "out/frame.exr was written"
+
+# inspect reads the scene the same way and reports the same error.
+run_versor inspect scene/scene.json
+expect_status 1
+expect_stderr_matches "^$where"
+expect_stderr_contains "$what"
 
 # With the scene's default output (renders/<scene name>.exr): no folder appears either.
 run_versor render scene/scene.json -q

@@ -24,6 +24,12 @@ json=$(tr -d ' \n' <"$WORK/.stdout")
 # Row-major, translation in the last column: the middle row ends in y = 1.
 [[ "$json" == *'[0.0,1.0,0.0,1.0]'* ]] || fail "frame 2's matrix does not carry y = 1 in its second row: $json"
 
+# Every frame, written one at a time: still one JSON document with the frames in order.
+run_versor inspect keyed.json --json
+expect_status 0
+python3 -c 'import json, sys; d = json.load(sys.stdin); assert [f["frame"] for f in d["frames"]] == [1, 2, 3], d; assert d["last_frame"] == 3 and d["scene"] == "keyed.json", d' <"$WORK/.stdout" ||
+    fail "inspect --json is not one document of frames 1-3: $(cat "$WORK/.stdout")"
+
 run_versor inspect keyed.json
 expect_status 0
 [[ $(grep -c '^frame ' "$WORK/.stdout") == 3 ]] || fail "the table does not list frames 1-3: $(cat "$WORK/.stdout")"

@@ -1,5 +1,7 @@
-# Inputs that used to crash versor (std::terminate, SIGABRT) end in a message, and nothing is
-# left half-written: a file name that is not UTF-8 (Latin-1) in the JSON versor writes.
+# Inputs that used to crash versor (std::terminate, SIGABRT) end in a message and exit 1, and
+# nothing is left half-written: a file name that is not UTF-8 (Latin-1) in the JSON versor
+# writes, a path the OS refuses, and a scene that fails while a batch is planned, which fails
+# alone while the others render.
 # Usage: no_crash.sh VERSOR_EXE KIND
 source "$(dirname "$0")/lib.sh"
 KIND=${2:?usage: $0 VERSOR_EXE KIND}
@@ -16,6 +18,17 @@ expect_valid_json() {
 latin1=$(printf 'caf\xe9')  # "café" in Latin-1: the byte E9 alone is not UTF-8
 
 case "$KIND" in
+    batch_spin_fails_alone)  # a scene the loader refuses fails alone, at planning; the others render
+        write_spin a 2
+        write_spin fast 2
+        sed -i 's/"turns": 1/"turns": 40000/' fast.json
+        write_spin b 1
+        run_versor batch a.json fast.json b.json -q
+        expect_no_crash
+        expect_status 1
+        expect_stderr_contains "scene fast.json (command line) failed"
+        expect_dir_holds out a.0001.exr a.0002.exr b.0001.exr
+        grep -q '"state": "finished"' batch-report.json || fail "the report was not finished" ;;
     inspect_json_latin1)  # a valid scene whose file name is Latin-1
         write_spin cafe 2
         mv cafe.json "$latin1.json"
@@ -41,6 +54,15 @@ case "$KIND" in
         expect_no_crash
         expect_status 0
         expect_valid_json report.json ;;
+    mesh_name_too_long)  # a path the OS refuses (ENAMETOOLONG) is the mesh's error at its place
+        write_small_scene scene.json
+        long=$(printf 'm%.0s' {1..300})
+        sed -i "s|\"shape\": \"sphere\"|\"mesh\": \"$long/a.obj\"|" scene.json
+        run_versor render scene.json -o out/frame.exr
+        expect_no_crash
+        expect_status 1
+        expect_stderr_matches '^scene\.json:[0-9]+:[0-9]+: error: /objects/1/mesh: cannot load mesh: .*/a\.obj: cannot open: File name too long'
+        [[ ! -e out ]] || fail "the output folder was made" ;;
     *) fail "unknown case $KIND" ;;
 esac
 exit 0

@@ -14,6 +14,10 @@ missing_obj)  # said once, in the mesh reader's words: no "versor: error: nowher
     run_versor turntable nowhere.obj "${small[@]}"
     expect_status 1
     expect_stderr_matches "^nowhere\.obj: error: cannot open: No such file or directory$" ;;
+too_many_turns)  # beyond the 12,000,000 degrees a spin may turn: refused before any folder is made
+    run_versor turntable box.obj "${small[@]}" --turns 40000
+    expect_status 2
+    expect_stderr_contains "--turns: expected at most 33333.3 turns (12000000 degrees), found 40000" ;;
 latin1_model)  # a name that is not UTF-8 cannot go into the scene file (JSON): said, not a crash
     cp box.obj "$(printf 'caf\xe9.obj')"
     run_versor turntable "$(printf 'caf\xe9.obj')" "${small[@]}"

@@ -189,6 +189,22 @@ TEST(AnimationLoading, BadAnimationInputIsNamedByItsPlace) {
                   "/animation/shutter/close", "closes before it opens");
 }
 
+// Beyond these limits the loader used to let std::invalid_argument (a spin of too many turns)
+// reach std::terminate, or accept a billion frames that every tool then listed.
+TEST(AnimationLoading, SpinsAndAnimationsBeyondTheirLimitsAreNamedByTheirPlace) {
+    expectErrorAt(animated(R"("spin": {"turns": 40000})"), "/objects/0/spin/turns",
+                  "a spin of at most 12000000 degrees (33333.3 turns) either way is allowed, found 14400000 degrees");
+    expectErrorAt(animated(R"("spin": {"degrees": -12000001})"), "/objects/0/spin/degrees", "at most 12000000 degrees");
+    EXPECT_NO_THROW(load(animated(R"("spin": {"degrees": 12000000})")));
+    // 100,000 keys over one frame fall on the same frame: spinKeys' own check, now located.
+    expectErrorAt(animated(R"("spin": {"degrees": 12000000, "start_frame": 1, "end_frame": 1.0000000000001, "loop": false})"),
+                  "/objects/0/spin", "too fast to key");
+    expectErrorAt(R"({"animation": {"first_frame": 1, "last_frame": 1000000000}, "camera": {}, "objects": []})",
+                  "/animation/last_frame", "an animation may have at most 1000000 frames, found 1000000000");
+    const Scene longest = load(R"({"animation": {"first_frame": -5, "last_frame": 999994}, "camera": {}, "objects": []})");
+    EXPECT_EQ(std::int64_t(longest.animation.lastFrame) - longest.animation.firstFrame + 1, kMaxAnimationFrames);
+}
+
 // The format reference's animated example must stay a scene that loads.
 TEST(AnimationLoading, TheReferenceAnimationExampleLoads) {
     std::ifstream file(std::string(VERSOR_SOURCE_DIR) + "/scenes/README.md");
