@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 
 #include "renderer/animation/spin.h"
+#include "renderer/core/available_memory.h"
 #include "renderer/core/error.h"
 #include "renderer/core/input_file.h"
 #include "renderer/core/json_output.h"
@@ -18,6 +19,7 @@
 #include "renderer/core/warnings.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/image/atomic_file.h"
+#include "renderer/render/frame_memory.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/scene/scene_overrides.h"
@@ -201,6 +203,11 @@ void reportScene(const TurntableCommand& command, const TurntableSpec& spec, con
 // On failure nothing is left: no scene file, no folder this run made.
 WrittenScene writeScene(const TurntableCommand& command) {
     TurntableSpec spec = specOf(command);
+    // The turntable's frames have no AOVs and no preview PNG: checked before anything is made.
+    OutputSettings frameSize;
+    frameSize.width = spec.width;
+    frameSize.height = spec.height;
+    if (const std::optional<std::uint64_t> available = availableMemoryBytes()) checkFrameMemory(frameSize, *available);
     const fs::path model(command.modelPath);
     WrittenScene written;
     written.stem = model.stem().empty() ? "model" : model.stem().string();

@@ -4,6 +4,7 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/json_output.h
     ${CMAKE_CURRENT_LIST_DIR}/exception_message.cpp ${CMAKE_CURRENT_LIST_DIR}/exception_message.h
     ${CMAKE_CURRENT_LIST_DIR}/usage_error.h
+    ${CMAKE_CURRENT_LIST_DIR}/available_memory.cpp ${CMAKE_CURRENT_LIST_DIR}/available_memory.h
 )
 target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.cpp ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.h

@@ -7,7 +7,9 @@
 
 #include <fmt/format.h>
 
+#include "renderer/core/available_memory.h"
 #include "renderer/core/warnings.h"
+#include "renderer/render/frame_memory.h"
 #include "renderer/render/frame_output.h"
 #include "renderer/render/frame_poses.h"
 #include "renderer/render/render_key.h"
@@ -162,7 +164,12 @@ private:
         const std::int32_t frame = m_frames[i];
         // Built on the first frame that needs rendering, so a resumed, complete sequence costs
         // no BVH builds.
-        if (!m_world) m_world.emplace(m_scene);
+        if (!m_world) {
+            // Before anything large is allocated: the world, then the film and image per frame.
+            if (const std::optional<std::uint64_t> available = availableMemoryBytes())
+                checkFrameMemory(m_scene.output, *available);
+            m_world.emplace(m_scene);
+        }
         const auto updateStart = std::chrono::steady_clock::now();
         bool motion = false;
         const Camera camera = placeFrame(*m_world, m_scene, frame, motion);

@@ -7,5 +7,6 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/frame_poses.cpp ${CMAKE_CURRENT_LIST_DIR}/frame_poses.h
     ${CMAKE_CURRENT_LIST_DIR}/render_key.cpp ${CMAKE_CURRENT_LIST_DIR}/render_key.h
     ${CMAKE_CURRENT_LIST_DIR}/sequence_renderer.cpp ${CMAKE_CURRENT_LIST_DIR}/sequence_renderer.h
+    ${CMAKE_CURRENT_LIST_DIR}/frame_memory.cpp ${CMAKE_CURRENT_LIST_DIR}/frame_memory.h
 )
 target_link_libraries(versor_renderer PUBLIC TBB::tbb)

@@ -27,7 +27,8 @@ foreach(kind scene_fifo scene_dev_zero inspect_scene_fifo mesh_fifo mtl_fifo tex
     versor_cli_test(odd_inputs.${kind} odd_inputs ${kind})
 endforeach()
 
-foreach(kind batch_spin_fails_alone inspect_json_latin1 batch_latin1 compare_json_latin1 mesh_name_too_long)
+foreach(kind render_huge_resolution scene_huge_resolution batch_huge_resolution batch_spin_fails_alone
+        inspect_json_latin1 batch_latin1 compare_json_latin1 mesh_name_too_long)
     versor_cli_test(no_crash.${kind} no_crash ${kind})
 endforeach()
 

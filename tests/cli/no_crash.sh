@@ -1,7 +1,7 @@
 # Inputs that used to crash versor (std::terminate, SIGABRT) end in a message and exit 1, and
-# nothing is left half-written: a file name that is not UTF-8 (Latin-1) in the JSON versor
-# writes, a path the OS refuses, and a scene that fails while a batch is planned, which fails
-# alone while the others render.
+# nothing is left half-written: an image too large for the memory there is, a file name that is
+# not UTF-8 (Latin-1) in the JSON versor writes, a path the OS refuses, and scenes that fail while
+# a batch is planned or rendered, which fail alone while the others render.
 # Usage: no_crash.sh VERSOR_EXE KIND
 source "$(dirname "$0")/lib.sh"
 KIND=${2:?usage: $0 VERSOR_EXE KIND}
@@ -18,6 +18,33 @@ expect_valid_json() {
 latin1=$(printf 'caf\xe9')  # "café" in Latin-1: the byte E9 alone is not UTF-8
 
 case "$KIND" in
+    render_huge_resolution)  # 65536x65536: 4.3 billion pixels, about 256 GiB
+        mkdir out
+        write_small_scene scene.json
+        run_versor render scene.json -o out/frame.exr --resolution 65536x65536
+        expect_no_crash
+        expect_status 1
+        expect_stderr_matches '^versor: error: a 65536x65536 frame needs about [0-9.]+ GiB of memory .*, and [0-9.]+ [GMK]iB is available'
+        expect_empty_dir out ;;
+    scene_huge_resolution)  # the scene's own [46341, 46341], just over 2^31 pixels
+        mkdir out
+        write_small_scene scene.json
+        sed -i 's/"resolution": \[16, 16\]/"resolution": [46341, 46341]/' scene.json
+        run_versor render scene.json -o out/frame.exr
+        expect_no_crash
+        expect_status 1
+        expect_stderr_contains "a 46341x46341 frame needs about"
+        expect_empty_dir out ;;
+    batch_huge_resolution)  # the scene too large fails alone; the other renders
+        write_spin small 1
+        write_spin huge 1 46341
+        run_versor batch small.json huge.json -q
+        expect_no_crash
+        expect_status 1
+        expect_dir_holds out small.0001.exr
+        expect_valid_json batch-report.json
+        grep -q '"state": "finished"' batch-report.json || fail "the report was not finished"
+        grep -q 'a 46341x46341 frame needs about' batch-report.json || fail "the report does not say why huge.json failed" ;;
     batch_spin_fails_alone)  # a scene the loader refuses fails alone, at planning; the others render
         write_spin a 2
         write_spin fast 2

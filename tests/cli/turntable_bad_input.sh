@@ -24,6 +24,11 @@ latin1_model)  # a name that is not UTF-8 cannot go into the scene file (JSON): 
     expect_status 1
     expect_stderr_contains "the model's name is not valid UTF-8"
     rm "$(printf 'caf\xe9.obj')" ;;
+huge_resolution)  # more memory than there is: refused before the scene file and folders are made
+    run_versor turntable box.obj --frames 2 --spp 1 --resolution 65536x65536
+    expect_status 1
+    expect_stderr_contains "a 65536x65536 frame needs about"
+    expect_stderr_contains "is available" ;;
 malformed_obj)
     printf 'v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n' >bad.obj
     run_versor turntable bad.obj "${small[@]}"

@@ -7,3 +7,4 @@ target_sources(unit_tests PRIVATE
 )
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/motion_world_test.cpp)
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/motion_blur_render_test.cpp)
+target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/frame_memory_test.cpp)

@@ -1,0 +1,37 @@
+#include "renderer/render/frame_memory.h"
+
+#include <fmt/format.h>
+
+#include "renderer/core/error.h"
+#include "renderer/core/input_file.h"
+
+namespace versor {
+
+std::uint64_t frameMemoryBytes(const OutputSettings& output) {
+    const FilmOptions& aovs = output.aovs;
+    // Film: two 32-bit counts, a double Vec3 radiance sum and a double alpha sum, then the
+    // AOVs' double sums (Vec3 for variance, albedo and normal; a sum and a 32-bit hit count
+    // for depth).
+    std::uint64_t film = 4 + 4 + 24 + 8;
+    if (aovs.variance) film += 24;
+    if (aovs.albedo) film += 24;
+    if (aovs.normal) film += 24;
+    if (aovs.depth) film += 8 + 4;
+    const std::uint64_t channels = 4 + (aovs.albedo ? 3 : 0) + (aovs.normal ? 3 : 0) + (aovs.depth ? 1 : 0) +
+                                   (aovs.variance ? 3 : 0);
+    const std::uint64_t image = 4 * channels;
+    const std::uint64_t encoder = 2 * channels;  // at most every channel as half
+    const std::uint64_t preview = output.preview ? 4 : 0;
+    const std::uint64_t pixels = std::uint64_t(output.width) * std::uint64_t(output.height);
+    return pixels * (film + image + encoder + preview);
+}
+
+void checkFrameMemory(const OutputSettings& output, std::uint64_t available) {
+    const std::uint64_t needed = frameMemoryBytes(output);
+    if (needed <= available) return;
+    throw Error(fmt::format("a {}x{} frame needs about {} of memory (the film, its AOVs, the image and the encoder's "
+                            "buffers), and {} is available; render it smaller (--resolution) or with fewer AOVs",
+                            output.width, output.height, formatBytes(needed), formatBytes(available)));
+}
+
+}  // namespace versor

@@ -1,0 +1,42 @@
+#include "renderer/render/frame_memory.h"
+
+#include <gtest/gtest.h>
+
+#include "renderer/core/error.h"
+
+namespace versor {
+namespace {
+
+OutputSettings sized(int width, int height) {
+    OutputSettings output;
+    output.width = width;
+    output.height = height;
+    return output;
+}
+
+TEST(FrameMemory, CountsTheFilmImageEncoderAndPreviewPerPixel) {
+    OutputSettings output = sized(100, 10);
+    EXPECT_EQ(frameMemoryBytes(output), 1000u * 64);  // film 40, image 4 x 4, halves 2 x 4
+    output.aovs = {true, true, true, true};
+    output.preview = true;
+    // Film 40 + 3 x 24 + 12, 14 channels as float and half, RGBA8 preview.
+    EXPECT_EQ(frameMemoryBytes(output), 1000u * (124 + 56 + 28 + 4));
+    // 65536 x 65536 does not overflow: 256 GiB.
+    EXPECT_EQ(frameMemoryBytes(sized(65536, 65536)), std::uint64_t(64) << 32);
+}
+
+// 65536x65536 used to be a std::bad_alloc reaching std::terminate.
+TEST(FrameMemory, AFrameLargerThanTheMemoryAvailableIsAnErrorSayingBoth) {
+    EXPECT_NO_THROW(checkFrameMemory(sized(64, 64), std::uint64_t(64) * 64 * 64));
+    try {
+        checkFrameMemory(sized(65536, 65536), std::uint64_t(8) << 30);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "a 65536x65536 frame needs about 256.0 GiB of memory (the film, its AOVs, the image and the encoder's "
+                  "buffers), and 8.0 GiB is available; render it smaller (--resolution) or with fewer AOVs");
+    }
+}
+
+}  // namespace
+}  // namespace versor
