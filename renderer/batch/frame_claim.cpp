@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/core/error.h"
+#include "renderer/core/input_file.h"
 #include "renderer/core/json_output.h"
 #include "renderer/core/utc_timestamp.h"
 
@@ -57,6 +58,16 @@ std::string readSmallFile(const fs::path& path) {
     std::ostringstream text;
     text << file.rdbuf();
     return text.str();
+}
+
+// A claim is a small file of ours, but in the user's output folder: whatever else sits under a
+// claim's name (a FIFO would block the open) is read as an unreadable record, judged by its age.
+std::string readClaimRecord(const fs::path& path) {
+    try {
+        return readInputFile(path.string(), 64 << 10);
+    } catch (const InputFileError&) {
+        return "";
+    }
 }
 
 std::string hostName() {
@@ -152,7 +163,7 @@ std::vector<ClaimFile> inspectClaims(const fs::path& framePath, const ClaimSetti
         if (generation == 0) continue;
         struct stat info {};
         if (::stat(entry.path().c_str(), &info) != 0) continue;  // released meanwhile
-        ClaimFile claim{entry.path(), generation, parseHolder(readSmallFile(entry.path())), ClaimState::Live};
+        ClaimFile claim{entry.path(), generation, parseHolder(readClaimRecord(entry.path())), ClaimState::Live};
         claim.state = judge(claim.path, claim.holder, info, settings);
         claims.push_back(std::move(claim));
     }
@@ -210,7 +221,7 @@ ClaimAttempt FrameClaim::acquire(const fs::path& framePath, const ClaimSettings&
         errno = error;
         if (errno != EEXIST) throw IoError(path.string(), fmt::format("cannot create the claim: {}", std::strerror(errno)));
         // Another worker made this generation first: it owns the frame.
-        attempt.holder = parseHolder(readSmallFile(path));
+        attempt.holder = parseHolder(readClaimRecord(path));
         return attempt;
     }
     ClaimHolder self = currentClaimHolder();

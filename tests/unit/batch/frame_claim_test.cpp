@@ -70,6 +70,19 @@ TEST(FrameClaim, OnlyOneHolderUntilReleased) {
     EXPECT_TRUE(FrameClaim::acquire(frame, {}).claim);
 }
 
+// Opening a FIFO for reading would wait for a writer forever: it is read as an unreadable
+// record, and like one it is judged by its age alone (fresh, so it holds the frame).
+TEST(FrameClaim, AFifoUnderAClaimsNameIsJudgedWithoutBeingOpened) {
+    test::TempDir dir;
+    const fs::path frame = dir.path() / "out/shot.0001.exr";
+    fs::create_directories(frame.parent_path());
+    ASSERT_EQ(::mkfifo(claimPath(frame, 1).c_str(), 0600), 0);
+    const std::vector<ClaimFile> claims = inspectClaims(frame, {});
+    ASSERT_EQ(claims.size(), 1u);
+    EXPECT_EQ(claims[0].state, ClaimState::Live);
+    EXPECT_FALSE(FrameClaim::acquire(frame, {}).claim);
+}
+
 TEST(FrameClaim, AFreshClaimOfAnotherMachineHoldsTheFrame) {
     test::TempDir dir;
     const fs::path frame = dir.path() / "f.exr";
