@@ -62,5 +62,5 @@ expect_status 2
 expect_stderr_contains "edited.json: fingerprint: the jobs make batch"
 run_versor batch --plan missing.json
 expect_status 1
-expect_stderr_contains "missing.json: cannot open the batch plan"
+expect_stderr_contains "missing.json: cannot read the batch plan: No such file or directory"
 exit 0
