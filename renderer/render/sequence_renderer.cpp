@@ -130,8 +130,9 @@ private:
         outcome.exrPath = m_paths[i];
         outcome.previewPath = m_scene.output.preview ? previewPath(m_paths[i]) : "";
         const std::string key = renderKey(m_scene, frame);
-        const ClaimDecision decision = m_options.resume && inspectExistingFrame(m_paths[i], key).isComplete()
-                                           ? ClaimDecision::AlreadyComplete
+        const bool complete = m_options.resume && inspectExistingFrame(m_paths[i], key).isComplete();
+        if (!complete) checkMemoryOnce();  // before the claim, which makes the frame's folder
+        const ClaimDecision decision = complete          ? ClaimDecision::AlreadyComplete
                                        : m_callbacks.claim ? m_callbacks.claim(frame, m_paths[i], key)
                                                            : ClaimDecision::Render;
         if (decision != ClaimDecision::Render) {
@@ -159,17 +160,20 @@ private:
         return true;
     }
 
+    // Before the first frame that may render allocates anything large (the world, then the
+    // film and image of each frame): a frame that cannot fit is an error, not a bad_alloc.
+    void checkMemoryOnce() {
+        if (m_memoryChecked) return;
+        if (const std::optional<std::uint64_t> available = availableMemoryBytes()) checkFrameMemory(m_scene.output, *available);
+        m_memoryChecked = true;
+    }
+
     // Renders frame i and writes it under its temporary name; null when cancelled.
     std::unique_ptr<AtomicFile> renderAndEncode(std::size_t i, const std::string& key, FrameOutcome& outcome) {
         const std::int32_t frame = m_frames[i];
         // Built on the first frame that needs rendering, so a resumed, complete sequence costs
         // no BVH builds.
-        if (!m_world) {
-            // Before anything large is allocated: the world, then the film and image per frame.
-            if (const std::optional<std::uint64_t> available = availableMemoryBytes())
-                checkFrameMemory(m_scene.output, *available);
-            m_world.emplace(m_scene);
-        }
+        if (!m_world) m_world.emplace(m_scene);
         const auto updateStart = std::chrono::steady_clock::now();
         bool motion = false;
         const Camera camera = placeFrame(*m_world, m_scene, frame, motion);
@@ -219,6 +223,7 @@ private:
     const std::vector<std::int32_t> m_frames;
     std::vector<std::string> m_paths;
     std::optional<RenderWorld> m_world;
+    bool m_memoryChecked = false;
     std::optional<PendingFrame> m_pending;
     std::size_t m_invalidRays = 0;
     SequenceResult m_result;

@@ -35,13 +35,15 @@ case "$KIND" in
         expect_status 1
         expect_stderr_contains "a 46341x46341 frame needs about"
         expect_empty_dir out ;;
-    batch_huge_resolution)  # the scene too large fails alone; the other renders
+    batch_huge_resolution)  # the scene too large fails alone, making no folder; the other renders
         write_spin small 1
         write_spin huge 1 46341
+        sed -i 's|out/huge|hugeout/huge|' huge.json
         run_versor batch small.json huge.json -q
         expect_no_crash
         expect_status 1
         expect_dir_holds out small.0001.exr
+        [[ ! -e hugeout ]] || fail "the failed scene left its output folder behind"
         expect_valid_json batch-report.json
         grep -q '"state": "finished"' batch-report.json || fail "the report was not finished"
         grep -q 'a 46341x46341 frame needs about' batch-report.json || fail "the report does not say why huge.json failed" ;;
