@@ -53,7 +53,7 @@ Vec3 parseAxis(const std::string& text) {
         const std::size_t end = std::min(text.find(',', start), text.size());
         const std::string part = text.substr(start, end - start);
         if (!std::regex_match(part, number)) parts.clear(), start = text.size() + 1;
-        else parts.push_back(std::stod(part)), start = end + 1;
+        else parts.push_back(std::strtod(part.c_str(), nullptr)), start = end + 1;  // inf, not out_of_range, past DBL_MAX
     }
     if (parts.size() != 3)
         throw UsageError(fmt::format("--axis: expected x, y, z or a vector X,Y,Z such as 0,1,0.2, found \"{}\"", text));

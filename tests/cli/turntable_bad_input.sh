@@ -53,6 +53,10 @@ zero_axis)
     run_versor turntable box.obj "${small[@]}" --axis 0,0,0
     expect_status 2
     expect_stderr_contains "has no direction" ;;
+infinite_axis)  # a number past the largest double is not finite: said, not a std::out_of_range
+    run_versor turntable box.obj "${small[@]}" --axis 1e999,0,0
+    expect_status 2
+    expect_stderr_contains "has no direction (or is not finite)" ;;
 zero_turns)
     run_versor turntable box.obj "${small[@]}" --turns 0
     expect_status 2
