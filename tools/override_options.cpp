@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "renderer/sequence/frame_file_format.h"
+#include "renderer/core/usage_error.h"
 
 namespace versor::tools {
 
@@ -28,7 +29,11 @@ void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, 
 SceneOverrides OverrideOptions::sceneOverrides() const {
     SceneOverrides overrides;
     overrides.samplesPerPixel = samplesPerPixel;
-    if (resolution) overrides.resolution = parseResolution(*resolution);
+    try {
+        if (resolution) overrides.resolution = parseResolution(*resolution);
+    } catch (const Error& e) {
+        throw UsageError(e.what());
+    }
     overrides.threads = threads;
     overrides.seed = seed;
     overrides.maxDepth = maxDepth;

@@ -10,11 +10,17 @@
 
 #include <fmt/core.h>
 
+#include "renderer/animation/spin.h"
+#include "renderer/core/available_memory.h"
 #include "renderer/core/error.h"
 #include "renderer/core/output_target.h"
+#include "renderer/core/input_file.h"
+#include "renderer/core/json_output.h"
+#include "renderer/core/usage_error.h"
 #include "renderer/core/warnings.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/image/atomic_file.h"
+#include "renderer/render/frame_memory.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/scene/scene_overrides.h"
@@ -49,13 +55,13 @@ Vec3 parseAxis(const std::string& text) {
         const std::size_t end = std::min(text.find(',', start), text.size());
         const std::string part = text.substr(start, end - start);
         if (!std::regex_match(part, number)) parts.clear(), start = text.size() + 1;
-        else parts.push_back(std::stod(part)), start = end + 1;
+        else parts.push_back(std::strtod(part.c_str(), nullptr)), start = end + 1;  // inf, not out_of_range, past DBL_MAX
     }
     if (parts.size() != 3)
-        throw Error(fmt::format("--axis: expected x, y, z or a vector X,Y,Z such as 0,1,0.2, found \"{}\"", text));
+        throw UsageError(fmt::format("--axis: expected x, y, z or a vector X,Y,Z such as 0,1,0.2, found \"{}\"", text));
     const Vec3 axis{parts[0], parts[1], parts[2]};
     if (!(length(axis) > 0) || !std::isfinite(length(axis)))
-        throw Error(fmt::format("--axis: the axis \"{}\" has no direction (or is not finite)", text));
+        throw UsageError(fmt::format("--axis: the axis \"{}\" has no direction (or is not finite)", text));
     return axis;
 }
 
@@ -158,9 +164,18 @@ struct WrittenScene {
 
 TurntableSpec specOf(const TurntableCommand& command) {
     if (!std::isfinite(command.turns) || command.turns == 0.0)
-        throw Error(fmt::format("--turns: expected a finite number of turns other than 0, found {}", command.turns));
+        throw UsageError(fmt::format("--turns: expected a finite number of turns other than 0, found {}", command.turns));
+    // Checked here, before any folder is made, rather than when the scene written is loaded.
+    if (std::abs(command.turns) * 360.0 > kMaxSpinDegrees)
+        throw UsageError(fmt::format("--turns: expected at most {:g} turns ({:.0f} degrees), found {:g}", kMaxSpinDegrees / 360.0,
+                                     kMaxSpinDegrees, command.turns));
     TurntableSpec spec;
-    const Resolution size = parseResolution(command.resolution);
+    Resolution size;
+    try {
+        size = parseResolution(command.resolution);
+    } catch (const Error& e) {
+        throw UsageError(e.what());
+    }
     spec.width = size.width;
     spec.height = size.height;
     spec.axis = parseAxis(command.axis);
@@ -191,6 +206,11 @@ void reportScene(const TurntableCommand& command, const TurntableSpec& spec, con
 // On failure nothing is left: no scene file, no folder this run made.
 WrittenScene writeScene(const TurntableCommand& command) {
     TurntableSpec spec = specOf(command);
+    // The turntable's frames have no AOVs and no preview PNG: checked before anything is made.
+    OutputSettings frameSize;
+    frameSize.width = spec.width;
+    frameSize.height = spec.height;
+    if (const std::optional<std::uint64_t> available = availableMemoryBytes()) checkFrameMemory(frameSize, *available);
     const fs::path model(command.modelPath);
     WrittenScene written;
     written.stem = model.stem().empty() ? "model" : model.stem().string();
@@ -205,8 +225,24 @@ WrittenScene writeScene(const TurntableCommand& command) {
                                           "`versor render " + scenePath.string() + "`)");
 
     // Checked here, or the loader's message would quote a line of a scene file never written.
-    if (command.environmentMap && !fs::is_regular_file(*command.environmentMap, ec))
-        throw IoError(*command.environmentMap, "--env: there is no such file");
+    if (command.environmentMap) {
+        try {
+            requireRegularFile(*command.environmentMap);
+        } catch (const InputFileError& e) {
+            throw IoError(*command.environmentMap, "--env: " + e.reason());
+        }
+    }
+    // The scene file is JSON, which holds UTF-8 only: a path that is not (a Latin-1 name) could
+    // not be written into it and read back the same.
+    const auto requireUtf8 = [](const std::string& path, const char* what) {
+        if (!isValidUtf8(path))
+            throw IoError(path, fmt::format("{} is not valid UTF-8 (a Latin-1 name?), and the scene file can name only "
+                                            "UTF-8 paths; rename it",
+                                            what));
+    };
+    requireUtf8(command.modelPath, "the model's name");
+    if (command.output) requireUtf8(*command.output, "the --output path");
+    if (command.environmentMap) requireUtf8(*command.environmentMap, "the --env path");
     const ObjFile obj = loadObj(model);
     const fs::path sceneFolder = scenePath.parent_path().empty() ? fs::path(".") : scenePath.parent_path();
     MadeFolders folders;

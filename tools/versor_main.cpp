@@ -3,11 +3,15 @@
 // subcommand may define its own exit codes (compare follows idiff's).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 #include <malloc.h>
 #include <fmt/core.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/exception_message.h"
+#include "renderer/core/usage_error.h"
 #include "renderer/core/version.h"
+#include "renderer/geometry/obj_error.h"
 #include "renderer/scene/scene_error.h"
 #include "tools/batch_command.h"
 #include "tools/compare_command.h"
@@ -60,8 +64,21 @@ int main(int argc, char** argv) {
         // Already "file:line:col: error: ..." with the source line; print it as it is.
         fmt::print(stderr, "{}\n", e.what());
         return 1;
+    } catch (const versor::ObjError& e) {
+        // The same compiler style, for a mesh named on the command line (the turntable's model).
+        fmt::print(stderr, "{}\n", e.what());
+        return 1;
+    } catch (const versor::UsageError& e) {
+        fmt::print(stderr, "versor: error: {}\n", e.what());
+        return 2;
     } catch (const versor::Error& e) {
         fmt::print(stderr, "versor: error: {}\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        // Nothing but versor::Error should get here; if something does, it is still a message
+        // and exit 1, never std::terminate and a core dump (and unwinding removes what the
+        // command made, as it does for an Error).
+        fmt::print(stderr, "versor: error: {}\n", versor::describeException(e));
         return 1;
     }
 }

@@ -21,6 +21,8 @@
 
 #include "renderer/core/error.h"
 #include "renderer/core/this_machine.h"
+#include "renderer/core/input_file.h"
+#include "renderer/core/json_output.h"
 #include "renderer/core/utc_timestamp.h"
 
 namespace versor {
@@ -51,17 +53,20 @@ void unregisterHeld(const fs::path& path) {
     if (it != g_held.end() && --it->second == 0) g_held.erase(it);
 }
 
-std::string readSmallFile(const fs::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    std::ostringstream text;
-    text << file.rdbuf();
-    return text.str();
+// A claim is a small file of ours, but in the user's output folder: whatever else sits under a
+// claim's name (a FIFO would block the open) is read as an unreadable record, judged by its age.
+std::string readClaimRecord(const fs::path& path) {
+    try {
+        return readInputFile(path.string(), 64 << 10);
+    } catch (const InputFileError&) {
+        return "";
+    }
 }
 
 std::string holderJson(const ClaimHolder& holder) {
     const nlohmann::ordered_json json = {
         {"host", holder.host}, {"boot_id", holder.bootId}, {"pid", holder.pid}, {"started", holder.started}};
-    return json.dump() + "\n";
+    return dumpJson(json) + "\n";
 }
 
 // Empty fields for a file that is not (yet) a holder record.
@@ -135,7 +140,7 @@ std::vector<ClaimFile> inspectClaims(const fs::path& framePath, const ClaimSetti
         if (generation == 0) continue;
         struct stat info {};
         if (::stat(entry.path().c_str(), &info) != 0) continue;  // released meanwhile
-        ClaimFile claim{entry.path(), generation, parseHolder(readSmallFile(entry.path())), ClaimState::Live};
+        ClaimFile claim{entry.path(), generation, parseHolder(readClaimRecord(entry.path())), ClaimState::Live};
         claim.state = judge(claim.path, claim.holder, info, settings);
         claims.push_back(std::move(claim));
     }
@@ -193,7 +198,7 @@ ClaimAttempt FrameClaim::acquire(const fs::path& framePath, const ClaimSettings&
         errno = error;
         if (errno != EEXIST) throw IoError(path.string(), fmt::format("cannot create the claim: {}", std::strerror(errno)));
         // Another worker made this generation first: it owns the frame.
-        attempt.holder = parseHolder(readSmallFile(path));
+        attempt.holder = parseHolder(readClaimRecord(path));
         return attempt;
     }
     ClaimHolder self = currentClaimHolder();

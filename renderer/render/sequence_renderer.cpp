@@ -9,7 +9,9 @@
 #include <fmt/format.h>
 
 #include "renderer/core/output_target.h"
+#include "renderer/core/available_memory.h"
 #include "renderer/core/warnings.h"
+#include "renderer/render/frame_memory.h"
 #include "renderer/render/frame_output.h"
 #include "renderer/render/frame_poses.h"
 #include "renderer/render/render_key.h"
@@ -137,8 +139,9 @@ private:
         outcome.exrPath = m_paths[i];
         outcome.previewPath = m_scene.output.preview ? previewPath(m_paths[i]) : "";
         const std::string key = renderKey(m_scene, frame);
-        const ClaimDecision decision = m_options.resume && inspectExistingFrame(m_paths[i], key).isComplete()
-                                           ? ClaimDecision::AlreadyComplete
+        const bool complete = m_options.resume && inspectExistingFrame(m_paths[i], key).isComplete();
+        if (!complete) checkMemoryOnce();  // before the claim, which makes the frame's folder
+        const ClaimDecision decision = complete          ? ClaimDecision::AlreadyComplete
                                        : m_callbacks.claim ? m_callbacks.claim(frame, m_paths[i], key)
                                                            : ClaimDecision::Render;
         if (decision != ClaimDecision::Render) {
@@ -164,6 +167,14 @@ private:
         m_pending = PendingFrame{std::move(outcome), i,
                                  std::async(std::launch::async, [committing = std::move(file)] { committing->commit(); })};
         return true;
+    }
+
+    // Before the first frame that may render allocates anything large (the world, then the
+    // film and image of each frame): a frame that cannot fit is an error, not a bad_alloc.
+    void checkMemoryOnce() {
+        if (m_memoryChecked) return;
+        if (const std::optional<std::uint64_t> available = availableMemoryBytes()) checkFrameMemory(m_scene.output, *available);
+        m_memoryChecked = true;
     }
 
     // Renders frame i and writes it under its temporary name; null when cancelled.
@@ -238,6 +249,7 @@ private:
     const std::vector<std::int32_t> m_frames;
     std::vector<std::string> m_paths;
     std::optional<RenderWorld> m_world;
+    bool m_memoryChecked = false;
     std::optional<PendingFrame> m_pending;
     std::size_t m_invalidRays = 0;
     SequenceResult m_result;

@@ -5,10 +5,12 @@
 #include <limits>
 #include <optional>
 #include <vector>
+#include <system_error>
 
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/geometry/obj_error.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/geometry/shapes.h"
 #include "renderer/math/trs_transform.h"
@@ -78,11 +80,16 @@ std::size_t readMesh(SceneReading& reading, const JsonNode& object) {
     }
 
     const std::filesystem::path path = reading.resolve(source.string());
-    key = std::filesystem::weakly_canonical(path).string();
+    std::error_code canonicalError;
+    key = std::filesystem::weakly_canonical(path, canonicalError).string();
+    // A path the OS refuses (a name too long): loadObj says why, at the mesh's place in the scene.
+    if (canonicalError) key = path.string();
     if (const auto found = reading.meshesBySource.find(key); found != reading.meshesBySource.end()) return found->second;
     ObjFile obj;
     try {
         obj = loadObj(path);
+    } catch (const ObjError& e) {
+        throw source.error(fmt::format("cannot load mesh: {}", e.clause()));
     } catch (const Error& e) {
         throw source.error(fmt::format("cannot load mesh: {}", e.what()));
     }

@@ -17,11 +17,23 @@ function(versor_cli_test name script)
     set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 60)
 endfunction()
 
-foreach(kind syntax_error unknown_key missing_material missing_obj missing_environment_map)
+foreach(kind syntax_error unknown_key missing_material missing_obj missing_environment_map billion_frames
+        spin_too_many_turns)
     versor_cli_test(bad_scene.${kind} bad_scene ${kind})
 endforeach()
 
-# name and argument: zero, missing and signed sides, a third side, a space, six digits, nothing.
+foreach(kind scene_fifo scene_dev_zero inspect_scene_fifo mesh_fifo mtl_fifo texture_dev_urandom environment_fifo
+        job_file_fifo plan_fifo turntable_model_fifo compare_fifo)
+    versor_cli_test(odd_inputs.${kind} odd_inputs ${kind})
+endforeach()
+
+foreach(kind render_huge_resolution scene_huge_resolution batch_huge_resolution batch_spin_fails_alone
+        inspect_json_latin1 batch_latin1 compare_json_latin1 mesh_name_too_long)
+    versor_cli_test(no_crash.${kind} no_crash ${kind})
+endforeach()
+
+# name and argument: zero, missing and signed sides, a third side, a space, six digits, nothing,
+# another separator, a reversed range, a zero step.
 set(bad_options
     resolution_zero_width --resolution=0x5
     resolution_zero_height --resolution=5x0
@@ -34,6 +46,9 @@ set(bad_options
     resolution_six_digits --resolution=100000x1
     resolution_beyond_the_scene_limit --resolution=70000x1
     resolution_empty --resolution=
+    resolution_star --resolution=320*240
+    frames_reversed --frames=10-1
+    frames_zero_step --frames=1-10x0
     spp_zero --spp=0
     spp_word --spp=two
     threads_negative --threads=-1

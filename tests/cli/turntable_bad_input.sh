@@ -1,6 +1,6 @@
 # `versor turntable` refuses bad input with a message that names the problem and the exit code
-# for it (2 for what the argument parser rejects, 1 for the rest), and leaves nothing behind:
-# no scene file, no frames, no folders.
+# for it (2 for every bad command-line value, whether the argument parser or a later check finds
+# it; 1 for the rest), and leaves nothing behind: no scene file, no frames, no folders.
 # Usage: turntable_bad_input.sh VERSOR_EXE KIND
 source "$(dirname "$0")/lib.sh"
 KIND=${2:?usage: $0 VERSOR_EXE KIND}
@@ -10,10 +10,25 @@ echo "not a folder" >blocker
 small=(--frames 2 --resolution 8x6 --spp 1)
 
 case "$KIND" in
-missing_obj)
+missing_obj)  # said once, in the mesh reader's words: no "versor: error: nowhere.obj: error:"
     run_versor turntable nowhere.obj "${small[@]}"
     expect_status 1
-    expect_stderr_contains "nowhere.obj" ;;
+    expect_stderr_matches "^nowhere\.obj: error: cannot open: No such file or directory$" ;;
+too_many_turns)  # beyond the 12,000,000 degrees a spin may turn: refused before any folder is made
+    run_versor turntable box.obj "${small[@]}" --turns 40000
+    expect_status 2
+    expect_stderr_contains "--turns: expected at most 33333.3 turns (12000000 degrees), found 40000" ;;
+latin1_model)  # a name that is not UTF-8 cannot go into the scene file (JSON): said, not a crash
+    cp box.obj "$(printf 'caf\xe9.obj')"
+    run_versor turntable "$(printf 'caf\xe9.obj')" "${small[@]}"
+    expect_status 1
+    expect_stderr_contains "the model's name is not valid UTF-8"
+    rm "$(printf 'caf\xe9.obj')" ;;
+huge_resolution)  # more memory than there is: refused before the scene file and folders are made
+    run_versor turntable box.obj --frames 2 --spp 1 --resolution 65536x65536
+    expect_status 1
+    expect_stderr_contains "a 65536x65536 frame needs about"
+    expect_stderr_contains "is available" ;;
 malformed_obj)
     printf 'v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n' >bad.obj
     run_versor turntable bad.obj "${small[@]}"
@@ -32,19 +47,23 @@ single_point)
     expect_stderr_contains "point.obj: every vertex is at the same point" ;;
 bad_axis)
     run_versor turntable box.obj "${small[@]}" --axis up
-    expect_status 1
+    expect_status 2
     expect_stderr_contains "--axis: expected x, y, z or a vector" ;;
 zero_axis)
     run_versor turntable box.obj "${small[@]}" --axis 0,0,0
-    expect_status 1
+    expect_status 2
     expect_stderr_contains "has no direction" ;;
+infinite_axis)  # a number past the largest double is not finite: said, not a std::out_of_range
+    run_versor turntable box.obj "${small[@]}" --axis 1e999,0,0
+    expect_status 2
+    expect_stderr_contains "has no direction (or is not finite)" ;;
 zero_turns)
     run_versor turntable box.obj "${small[@]}" --turns 0
-    expect_status 1
+    expect_status 2
     expect_stderr_contains "--turns" ;;
 bad_resolution)
     run_versor turntable box.obj --resolution 0x10
-    expect_status 1
+    expect_status 2
     expect_stderr_contains "--resolution" ;;
 elevation_range)
     run_versor turntable box.obj "${small[@]}" --elevation 95
@@ -52,7 +71,7 @@ elevation_range)
     expect_stderr_contains "--elevation" ;;
 camera_under_ground)
     run_versor turntable box.obj "${small[@]}" --elevation -60
-    expect_status 1
+    expect_status 2
     expect_stderr_contains "under the ground" ;;
 bad_preview)
     run_versor turntable box.obj "${small[@]}" --preview avi
@@ -69,7 +88,13 @@ frames_under_a_file)
 missing_env)
     run_versor turntable box.obj "${small[@]}" --env sky-nowhere.exr
     expect_status 1
-    expect_stderr_contains "sky-nowhere.exr: --env: there is no such file" ;;
+    expect_stderr_contains "sky-nowhere.exr: --env: No such file or directory" ;;
+fifo_env)  # refused before it is opened, which would block
+    mkfifo sky.exr
+    run_versor turntable box.obj "${small[@]}" --env sky.exr
+    expect_status 1
+    expect_stderr_contains "sky.exr: --env: not a regular file (a FIFO)"
+    rm sky.exr ;;
 *)
     fail "unknown kind $KIND" ;;
 esac
