@@ -18,6 +18,7 @@ readonly PACKAGES=(
     nlohmann-json3-dev     # scene files
     libcli11-dev libfmt-dev        # command line and message formatting
     libgtest-dev libbenchmark-dev  # tests and benchmarks
+    python3                # CLI tests that parse JSON output; the compare calibration benchmark
     slurmctld slurmd slurm-client munge iproute2  # a one-node Slurm cluster for the farm tests
 )
 
