@@ -82,7 +82,9 @@ Side patternSide(const std::string& text) {
 }
 
 Side folderSide(const std::string& folder) {
-    static const std::regex numbered(R"((.*[^0-9])?([0-9]{1,9})(\.[^.]+))");
+    // A frame number is set off by '.' or '_' ("shot.0007.exr", "shot_0007.exr", "0007.exr"), as
+    // output patterns write it: a name that merely ends in a digit ("light5.exr") is one file.
+    static const std::regex numbered(R"((|.*[._])([0-9]{1,9})(\.[^.]+))");
     Side side;
     for (const fs::directory_entry& entry : listFolder(folder, true)) {
         const std::string name = entry.path().filename().string();

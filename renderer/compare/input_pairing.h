@@ -5,8 +5,9 @@
 //     renderer/sequence/output_pattern.h): the files of each folder the pattern names, matched
 //     by frame number (so "a.007.exr" and "a.0007.exr" are the same frame);
 //   - two folders: the image files under each (recursively; hidden files, such as AtomicFile's
-//     temporaries, skipped), matched by relative name, where a name ending in a number before
-//     its extension ("shot.0007.exr") is a frame of a sequence and matched by that number.
+//     temporaries, skipped), matched by relative name, where a name whose number before the
+//     extension is set off by '.' or '_' ("shot.0007.exr", "shot_0007.exr", "0007.exr") is a
+//     frame of a sequence and matched by that number; "light5.exr" is a file of its own.
 // A file that one side has and the other lacks becomes a pair with one path empty: the caller
 // reports it (it is a failure).
 #pragma once

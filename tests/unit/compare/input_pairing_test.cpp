@@ -49,6 +49,26 @@ TEST(InputPairing, FoldersMatchByRelativeNameAndSequencesByFrame) {
     EXPECT_FALSE(pairs[2].frame);
 }
 
+TEST(InputPairing, ANameEndingInADigitIsNotAFrame) {
+    test::TempDir dir;
+    for (const char* name : {"A/light5.exr", "A/shot_07.exr", "A/0003.exr"}) touch(dir.path() / name);
+    for (const char* name : {"B/light05.exr", "B/shot_0007.exr", "B/3.exr"}) touch(dir.path() / name);
+    const std::vector<ComparePair> pairs = pairInputs(dir.file("A"), dir.file("B"));
+    ASSERT_EQ(pairs.size(), 4u);
+    EXPECT_EQ(pairs[0].label, "0003.exr");
+    EXPECT_EQ(pairs[0].frame, 3);
+    EXPECT_EQ(pairs[0].referencePath, dir.file("B/3.exr"));
+    // light5 and light05 are two different files, not frame 5 of one sequence.
+    EXPECT_EQ(pairs[1].label, "light05.exr");
+    EXPECT_EQ(pairs[1].testPath, "");
+    EXPECT_FALSE(pairs[1].frame);
+    EXPECT_EQ(pairs[2].label, "light5.exr");
+    EXPECT_EQ(pairs[2].referencePath, "");
+    EXPECT_EQ(pairs[3].label, "shot_07.exr");
+    EXPECT_EQ(pairs[3].frame, 7);
+    EXPECT_EQ(pairs[3].referencePath, dir.file("B/shot_0007.exr"));
+}
+
 TEST(InputPairing, BadInputsAreErrorsNamingThePath) {
     test::TempDir dir;
     touch(dir.path() / "a.exr");
