@@ -51,6 +51,32 @@ void makeThumbnails(const Image& test, const Image& reference, PairComparison& r
     result.heatMapThumbnail = encodePng(width, height, 3, heatMapRgb8(shrunk));
 }
 
+// `image` with an alpha channel A = 1 added: what idiff compares a missing alpha against.
+Image withOpaqueAlpha(const Image& image) {
+    std::vector<std::string> names = image.channelNames();
+    names.push_back("A");
+    Image result(image.width(), image.height(), names);
+    const int alpha = image.channelCount();
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const std::span<const float> from = image.pixel(x, y);
+            std::copy(from.begin(), from.end(), result.pixel(x, y).begin());
+            result.at(x, y, alpha) = 1.0f;
+        }
+    return result;
+}
+
+std::vector<std::string> setNamesOf(const Image& image) {
+    std::vector<std::string> names;
+    for (const ChannelSet& set : channelSets(image))
+        if (set.name != kVarianceSet) names.push_back(set.name);
+    return names;
+}
+
+bool contains(const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 PairComparison unusable(const ComparePair& pair, CompareStatus status, std::string error) {
     PairComparison result;
     result.pair = pair;
@@ -72,27 +98,43 @@ std::string_view statusName(CompareStatus status) {
     return "unreadable";
 }
 
-PairComparison compareImagePair(const Image& test, const Image& reference, const ComparePair& pair,
+PairComparison compareImagePair(const Image& testImage, const Image& referenceImage, const ComparePair& pair,
                                 const CompareOptions& options) {
-    if (test.width() != reference.width() || test.height() != reference.height())
+    if (testImage.width() != referenceImage.width() || testImage.height() != referenceImage.height())
         throw ChannelMismatchError(fmt::format("different sizes: {} is {}x{}, the reference {} is {}x{}", pair.testPath,
-                                               test.width(), test.height(), pair.referencePath, reference.width(),
-                                               reference.height()));
+                                               testImage.width(), testImage.height(), pair.referencePath,
+                                               referenceImage.width(), referenceImage.height()));
     // The statistical test speaks for colour only (the variance is colour's); by default it is
     // the one set compared, since every other set of a noisy render would fail any threshold.
     std::vector<std::string> requested = options.channelSets;
     const bool defaulted = requested.empty();
     if (defaulted && options.statistical) requested = {"rgb"};
-    const std::vector<ChannelSet> sets = selectChannelSets(test, pair.testPath, reference, pair.referencePath, requested);
     PairComparison result;
     result.pair = pair;
-    result.width = test.width();
-    result.height = test.height();
+    result.width = testImage.width();
+    result.height = testImage.height();
+    // An alpha one image lacks is opaque there, as idiff has it; left out, a render whose
+    // coverage went wrong would match a reference without alpha without a word.
+    const bool testAlpha = testImage.findChannel("A").has_value();
+    const bool referenceAlpha = referenceImage.findChannel("A").has_value();
+    Image opaque;
+    if (testAlpha != referenceAlpha) {
+        opaque = withOpaqueAlpha(testAlpha ? referenceImage : testImage);
+        result.notes.push_back(fmt::format("{} has no alpha channel A: compared against A = 1 (opaque), as idiff does",
+                                           testAlpha ? pair.referencePath : pair.testPath));
+        if (defaulted && options.statistical) requested.push_back("A");
+    }
+    const Image& test = testAlpha || !referenceAlpha ? testImage : opaque;
+    const Image& reference = referenceAlpha || !testAlpha ? referenceImage : opaque;
+    const std::vector<ChannelSet> sets = selectChannelSets(test, pair.testPath, reference, pair.referencePath, requested);
     if (defaulted) {
-        result.notCompared = setsNotIn(test, sets);
+        const std::vector<std::string> inTest = setNamesOf(test), inReference = setNamesOf(reference);
+        for (const std::string& name : inTest)
+            if (!contains(inReference, name)) result.notCompared.push_back(name);
+        for (const std::string& name : inReference)
+            if (!contains(inTest, name)) result.notCompared.push_back(name);
         for (const std::string& name : setsNotIn(reference, sets))
-            if (std::find(result.notCompared.begin(), result.notCompared.end(), name) == result.notCompared.end())
-                result.notCompared.push_back(name);
+            if (contains(inTest, name)) result.leftOut.push_back(name);
     }
     for (const ChannelSet& set : sets) {
         std::vector<float> ratios;

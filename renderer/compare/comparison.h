@@ -60,6 +60,10 @@ struct PairComparison {
     std::vector<SetComparison> sets;
     /// Sets only one image has, left out of a default comparison.
     std::vector<std::string> notCompared;
+    /// Sets both images have that a default statistical comparison leaves out (it judges colour).
+    std::vector<std::string> leftOut;
+    /// What the comparison assumed, said in every report (an alpha channel one image lacks).
+    std::vector<std::string> notes;
     /// The heat-map of the set that decided the verdict (the first of the worst), by name.
     std::string heatMapSet;
     std::vector<float> heatMap;
@@ -84,7 +88,9 @@ PairComparison comparePair(const ComparePair& pair, const CompareOptions& option
 CompareRun compareInputs(const std::string& test, const std::string& reference, const CompareOptions& options);
 
 /// Compares two images in memory (the heart of comparePair, for tests and tools that have the
-/// images already). `testSamples`/`referenceSamples` feed the statistical test. Throws
+/// images already). `testSamples`/`referenceSamples` feed the statistical test. An alpha
+/// channel "A" that only one image has is compared against A = 1 (opaque) in the other, as
+/// idiff does, and always compared (also in statistical mode), with a note. Throws
 /// ChannelMismatchError for different sizes or channels.
 PairComparison compareImagePair(const Image& test, const Image& reference, const ComparePair& pair,
                                 const CompareOptions& options);

@@ -56,6 +56,12 @@ std::string statisticalCell(const SetComparison& s) {
                        r.outliers, r.allowedOutliers, r.smallestP, bias, r.biasLimit, r.largestTileZ, r.tileLimit);
 }
 
+// The share of pixels over a threshold; a set judged statistically was not judged by the
+// thresholds, so a percentage there would claim what did not decide anything.
+std::string thresholdShare(const SetComparison& s, std::uint64_t count, double pixels) {
+    return s.statistical ? "&mdash;" : fmt::format("{:.3g}%", 100.0 * double(count) / pixels);
+}
+
 std::string metricsTable(const PairComparison& p) {
     std::string html =
         "<table><tr><th>set</th><th>verdict</th><th>MAE</th><th>RMSE</th><th>PSNR</th><th>relMSE</th><th>max</th>"
@@ -66,18 +72,50 @@ std::string metricsTable(const PairComparison& p) {
         const std::string_view verdict = verdictName(s.verdict.verdict);
         html += fmt::format(
             "<tr><td>{}</td><td class=\"verdict {}\">{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}"
-            "</td><td>{:.4g}</td><td>{}, {}, {}</td><td>{:.3g}%</td><td>{:.3g}%</td><td>{}</td></tr>",
+            "</td><td>{:.4g}</td><td>{}, {}, {}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             escapeHtml(s.set.name), verdict, verdict, m.meanAbsoluteError, m.rootMeanSquareError, m.psnr, m.relativeMse,
-            m.maxAbsoluteError, m.maxX, m.maxY, escapeHtml(m.maxChannel), 100.0 * double(s.counts.failPixels) / pixels,
-            100.0 * double(s.counts.warnPixels) / pixels, escapeHtml(statisticalCell(s)));
+            m.maxAbsoluteError, m.maxX, m.maxY, escapeHtml(m.maxChannel), thresholdShare(s, s.counts.failPixels, pixels),
+            thresholdShare(s, s.counts.warnPixels, pixels), escapeHtml(statisticalCell(s)));
     }
     return html + "</table>";
 }
 
-std::string pairHtml(const PairComparison& p) {
+std::string nameList(const std::vector<std::string>& names) {
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + escapeHtml(n);
+    return list;
+}
+
+// What decided a pair: its error, or the findings of its verdict's severity, else "".
+std::string decidingReason(const PairComparison& p) {
+    if (!p.error.empty()) return p.error;
+    std::string reason;
+    for (const SetComparison& s : p.sets)
+        for (const Finding& f : s.verdict.findings)
+            if (int(f.verdict) == int(p.status))
+                reason += fmt::format("{}{}: {}", reason.empty() ? "" : "; ", s.set.name, f.metric);
+    return reason;
+}
+
+// One row per pair, most severe first, each linking to its section.
+std::string summaryTable(const std::vector<const PairComparison*>& order) {
+    std::string html = "<table class=\"summary\"><tr><th>pair</th><th>verdict</th><th>sets</th><th>decided by</th></tr>";
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const PairComparison& p = *order[i];
+        const std::string_view status = statusName(p.status);
+        std::vector<std::string> sets;
+        for (const SetComparison& s : p.sets) sets.push_back(s.set.name);
+        html += fmt::format("<tr><td><a href=\"#pair{}\">{}</a></td><td class=\"verdict {}\">{}</td><td>{}</td>"
+                            "<td class=\"verdict\">{}</td></tr>",
+                            i, escapeHtml(pairName(p.pair)), status, status, nameList(sets), escapeHtml(decidingReason(p)));
+    }
+    return html + "</table>\n";
+}
+
+std::string pairHtml(const PairComparison& p, std::size_t index) {
     const std::string_view status = statusName(p.status);
-    std::string html = fmt::format("<section class=\"pair {}\"><h2>{} &mdash; <span class=\"{}\">{}</span></h2>", status,
-                                   escapeHtml(pairName(p.pair)), status, status);
+    std::string html = fmt::format("<section class=\"pair {}\" id=\"pair{}\"><h2>{} &mdash; <span class=\"{}\">{}</span></h2>",
+                                   status, index, escapeHtml(pairName(p.pair)), status, status);
     html += fmt::format("<p>test <code>{}</code>, reference <code>{}</code></p>", escapeHtml(p.pair.testPath),
                         escapeHtml(p.pair.referencePath));
     if (!p.error.empty()) return html + fmt::format("<p class=\"{}\">{}</p></section>\n", status, escapeHtml(p.error));
@@ -87,11 +125,12 @@ std::string pairHtml(const PairComparison& p) {
             reasons += fmt::format("<li class=\"{}\">{}: {}: {}</li>", verdictName(f.verdict), escapeHtml(s.set.name),
                                    escapeHtml(f.metric), escapeHtml(f.text));
     if (!reasons.empty()) html += "<ul>" + reasons + "</ul>";
-    if (!p.notCompared.empty()) {
-        std::string names;
-        for (const std::string& n : p.notCompared) names += (names.empty() ? "" : ", ") + escapeHtml(n);
-        html += "<p>not compared (only one image has them): " + names + "</p>";
-    }
+    for (const std::string& note : p.notes) html += "<p>note: " + escapeHtml(note) + "</p>";
+    if (!p.notCompared.empty()) html += "<p>not compared (only one image has them): " + nameList(p.notCompared) + "</p>";
+    if (!p.leftOut.empty())
+        html += "<p>not compared (the statistical test judges colour; name them with --channels to compare them by "
+                "thresholds): " +
+                nameList(p.leftOut) + "</p>";
     return html + figureHtml(p) + metricsTable(p) + "</section>\n";
 }
 
@@ -126,7 +165,8 @@ std::string htmlReport(const CompareRun& run, const CompareOptions& options) {
         escapeHtml(run.testInput), escapeHtml(run.referenceInput), kStyle, escapeHtml(run.testInput),
         escapeHtml(run.referenceInput), status, status, int(run.status), run.pairs.size(), run.pairs.size() == 1 ? "" : "s",
         options.statistical ? "the statistical test (colour) and thresholds (other sets)" : "thresholds");
-    for (const PairComparison* p : order) html += pairHtml(*p);
+    html += summaryTable(order);
+    for (std::size_t i = 0; i < order.size(); ++i) html += pairHtml(*order[i], i);
     return html + "</body></html>\n";
 }
 

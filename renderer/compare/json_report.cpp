@@ -102,6 +102,8 @@ std::string jsonReport(const CompareRun& run, const CompareOptions& options) {
         for (const SetComparison& set : p.sets) sets.push_back(setJson(set));
         pair["channel_sets"] = sets;
         pair["not_compared"] = p.notCompared;
+        pair["left_out"] = p.leftOut;
+        pair["notes"] = p.notes;
         pairs.push_back(pair);
     }
     const ordered_json report{{"test", run.testInput},

@@ -70,6 +70,7 @@ std::vector<std::string> verdictLines(const CompareRun& run) {
                 if (int(f.verdict) == int(p.status))  // the reasons for this verdict, not the lesser ones
                     line += fmt::format("; {}: {}: {}", s.set.name, f.metric, f.text);
         if (line.find("; ") != std::string::npos) line.replace(line.find("; "), 2, ": ");
+        for (const std::string& note : p.notes) line += " (note: " + note + ")";
         lines.push_back(std::move(line));
     }
     return lines;

@@ -78,6 +78,19 @@ TEST(HtmlReport, FailuresFirstAndEverythingEscaped) {
     EXPECT_EQ(html.find("<t>"), std::string::npos);
 }
 
+TEST(HtmlReport, ASummaryTableAtTheTopLinksEveryPair) {
+    const std::string html = htmlReport(handMadeRun(), {});
+    const std::size_t summary = html.find("<table class=\"summary\">");
+    ASSERT_NE(summary, std::string::npos);
+    EXPECT_LT(summary, html.find("<section"));
+    // One row per pair, the worst first, with its verdict and what decided it.
+    EXPECT_NE(html.find("<tr><td><a href=\"#pair0\">frame 2 (a.0002.exr)</a></td><td class=\"verdict failure\">failure"
+                        "</td><td>rgb</td><td class=\"verdict\">rgb: fail</td></tr>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<a href=\"#pair1\">frame 1 (a.0001.exr)</a>"), std::string::npos);
+    EXPECT_NE(html.find("id=\"pair0\"><h2>frame 2 (a.0002.exr)"), std::string::npos);
+}
+
 TEST(TextReport, VerdictLinesNameFrameSetAndMetric) {
     const std::vector<std::string> lines = verdictLines(handMadeRun());
     ASSERT_EQ(lines.size(), 2u);
