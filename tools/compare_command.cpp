@@ -82,7 +82,10 @@ CLI::App* CompareCommand::attach(CLI::App& app) {
     sub->add_option("--fail-relmse", t.failRelativeMse, "Fail if a set's relative MSE is above this")->check(CLI::NonNegativeNumber);
     sub->add_option("--warn-relmse", t.warnRelativeMse, "Warn if a set's relative MSE is above this")->check(CLI::NonNegativeNumber);
     sub->add_flag("--statistical", options.statistical,
-                  "Judge colour by its noise: the reference must carry variance.R/G/B (scene output.aovs \"variance\")");
+                  fmt::format("Judge colour by its noise: the reference must carry variance.R/G/B (scene output.aovs "
+                              "\"variance\") and have at least {:g} samples per pixel and no fewer than the test (else: "
+                              "failure, exit 2)",
+                              kMinimumReferenceSamples));
     sub->add_option("--alpha", options.statisticalOptions.alpha, "Statistical: per-pixel level (default 0.01)")
         ->check(CLI::Range(1e-12, 0.5));
     sub->add_option("--false-alarm", options.statisticalOptions.familyLevel,

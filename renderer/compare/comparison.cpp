@@ -173,6 +173,8 @@ PairComparison comparePair(const ComparePair& pair, const CompareOptions& option
         return compareImagePair(test, reference, pair, withSamples);
     } catch (const ChannelMismatchError& e) {
         return unusable(pair, CompareStatus::Mismatch, e.what());
+    } catch (const NoisyReferenceError& e) {
+        return unusable(pair, CompareStatus::Failure, e.what());
     }
 }
 

@@ -17,6 +17,21 @@ TEST(StatisticalTest, NormalQuantileKnownValues) {
     EXPECT_EQ(twoSidedNormalQuantile(1.0), 0.0);
 }
 
+TEST(StatisticalTest, StudentKnownValues) {
+    EXPECT_NEAR(twoSidedStudentQuantile(0.05, 10), 2.228138852, 1e-7);
+    EXPECT_NEAR(twoSidedStudentQuantile(0.01, 3), 5.840909310, 1e-6);
+    EXPECT_NEAR(twoSidedStudentP(2.0, 5), 0.1019394788, 1e-9);  // closed form for odd dof
+    EXPECT_NEAR(twoSidedStudentP(1.0, 1), 0.5, 1e-12);  // Cauchy: P(|T| > 1) = 1/2
+    // Fractional (Welch-Satterthwaite) degrees of freedom lie between their neighbours.
+    const double between = twoSidedStudentQuantile(1e-3, 7.5);
+    EXPECT_GT(between, twoSidedStudentQuantile(1e-3, 8));
+    EXPECT_LT(between, twoSidedStudentQuantile(1e-3, 7));
+    // Many degrees of freedom, and infinitely many, are the normal.
+    EXPECT_NEAR(twoSidedStudentQuantile(1e-6, 1e9), twoSidedNormalQuantile(1e-6), 1e-9);
+    EXPECT_NEAR(twoSidedStudentQuantile(1e-6, 1e5), twoSidedNormalQuantile(1e-6), 1e-3);
+    EXPECT_EQ(twoSidedStudentP(INFINITY, 4), 0.0);
+}
+
 TEST(StatisticalTest, BinomialQuantileKnownValues) {
     // Binomial(10, 0.5): P(X > 8) = 11/1024 = 0.0107, P(X > 9) = 1/1024.
     EXPECT_EQ(binomialUpperQuantile(10, 0.5, 0.011), 8u);
@@ -121,6 +136,24 @@ TEST(StatisticalTest, SampleCountsScaleTheReferenceVarianceWhenTheTestHasNone) {
     const StatisticalResult scaled = statisticalTest(plain, pair.reference, "ref.exr", kRgb, options);
     EXPECT_EQ(scaled.sampleRatioSource, "samplesPerPixel");
     EXPECT_EQ(scaled.verdict.verdict, Verdict::Match);
+}
+
+TEST(StatisticalTest, AReferenceTooNoisyToJudgeByIsRefused) {
+    const Pair pair = noisyPair(8, 1.0, 4e-3, 1e-4);
+    StatisticalOptions options;
+    options.testSamples = 16;
+    options.referenceSamples = 32;
+    EXPECT_THROW(statisticalTest(pair.test, pair.reference, "ref.exr", kRgb, options), NoisyReferenceError);
+    options.referenceSamples = 64;
+    EXPECT_NO_THROW(statisticalTest(pair.test, pair.reference, "ref.exr", kRgb, options));
+    options.testSamples = 65;
+    try {
+        statisticalTest(pair.test, pair.reference, "ref.exr", kRgb, options);
+        FAIL() << "no error";
+    } catch (const NoisyReferenceError& e) {
+        EXPECT_NE(std::string(e.what()).find("the reference ref.exr has 64 samples per pixel, too noisy"), std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(StatisticalTest, AReferenceWithoutVarianceIsAMismatch) {
