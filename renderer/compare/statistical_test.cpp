@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -136,6 +137,7 @@ public:
         : m_test(test), m_reference(reference), m_ch(ch), m_options(options), m_ratio(sampleRatio),
           m_testDof(options.testSamples && *options.testSamples >= 2 ? *options.testSamples - 1 : 0),
           m_referenceDof(options.referenceSamples && *options.referenceSamples >= 2 ? *options.referenceSamples - 1 : 0),
+          m_outlierZ(twoSidedNormalQuantile(options.alpha)),
           m_weightVariances(std::size_t(test.width()) * std::size_t(test.height()) * ch.test.size()) {
         // The reference's noise scaled to the test's samples, plus the floors, per pixel: the
         // rules-3-and-4 weights are made from the neighbours' values of it.
@@ -144,9 +146,9 @@ public:
                 for (std::size_t c = 0; c < ch.test.size(); ++c) m_weightVariances[index(x, y, c)] = weightVariance(x, y, c);
     }
 
-    // The largest |t| of one pixel, as a share of its own outlier limit, and its p-value
-    // (Sidak over the channels); adds its rule-3-and-4 terms to `sums`.
-    std::pair<double, double> pixel(int x, int y, double alpha, Sums& sums) const {
+    // The pixel's heat-map ratio and its p-value (its smallest channel p, Sidak-corrected over
+    // the channels); adds its rule-3-and-4 terms to `sums`.
+    std::pair<double, double> pixel(int x, int y, Sums& sums) const {
         double smallestP = 1;
         const std::size_t tile = sums.tileOf(x, y);
         for (std::size_t c = 0; c < m_ch.test.size(); ++c) {
@@ -165,7 +167,7 @@ public:
         const double channels = double(m_ch.test.size());
         const double p = -std::expm1(channels * std::log1p(-smallestP));
         // The heat-map: how far past its outlier limit the pixel is, on the normal scale.
-        return {twoSidedNormalQuantile(p) / twoSidedNormalQuantile(alpha), p};
+        return {twoSidedNormalQuantile(p) / m_outlierZ, p};
     }
 
 private:
@@ -187,6 +189,8 @@ private:
 
     // Rules 3 and 4 weigh a pixel's difference by the noise of its eight neighbours, never its
     // own (why: the header), so that the weight is independent of the difference it weighs.
+    // (Their median instead of their mean was measured too: its weights follow the pixel's
+    // noise less well, and the tile rule's false alarms at 0.05 rose from 13 to 36 of 408.)
     double neighbourhoodVariance(int x, int y, std::size_t c) const {
         double sum = 0;
         int count = 0;
@@ -219,6 +223,7 @@ private:
     const StatisticalOptions& m_options;
     double m_ratio;
     double m_testDof, m_referenceDof;
+    double m_outlierZ;  // the normal |z| of p = alpha, the heat-map's unit
     std::vector<double> m_weightVariances;
 };
 
@@ -257,6 +262,7 @@ void judge(const Sums& sums, const std::vector<std::string>& names, const Statis
     // bright path in a tile moves its sum by at most 3 pooled standard errors, since the path
     // is in the pool too.
     const double tileLevel = ruleLevel / double(sums.tileX.size());
+    std::map<double, double> limits;
     double worst = -1;
     for (std::size_t tile = 0; tile < sums.tileCount.size(); ++tile) {
         const std::size_t tx = tile % sums.tilesX, ty = tile / sums.tilesX;
@@ -274,7 +280,10 @@ void judge(const Sums& sums, const std::vector<std::string>& names, const Statis
             const double scatter = std::max(0.0, poolSquares - poolSum * poolSum / poolCount) / (poolCount - 1);
             const double sum = sums.tileX[tile * sums.channels + c];
             const double z = scatter > 0 ? sum / std::sqrt(count * scatter) : sum == 0 ? 0.0 : std::copysign(INFINITY, sum);
-            const double limit = twoSidedStudentQuantile(tileLevel, poolCount - 1);
+            // Pools come in a few sizes (inner, edge, corner): one quantile each.
+            auto [known, added] = limits.try_emplace(poolCount, 0.0);
+            if (added) known->second = twoSidedStudentQuantile(tileLevel, poolCount - 1);
+            const double limit = known->second;
             if (std::abs(z) / limit > worst) {
                 worst = std::abs(z) / limit;
                 result.largestTileZ = z;
@@ -330,7 +339,7 @@ StatisticalResult statisticalTest(const Image& test, const Image& reference, con
     const Evaluation evaluation(test, reference, ch, options, result.sampleRatio);
     for (int y = 0; y < test.height(); ++y) {
         for (int x = 0; x < test.width(); ++x) {
-            const auto [ratio, p] = evaluation.pixel(x, y, options.alpha, sums);
+            const auto [ratio, p] = evaluation.pixel(x, y, sums);
             result.ratios[std::size_t(y) * std::size_t(test.width()) + std::size_t(x)] = float(ratio);
             result.outliers += p < options.alpha;
             if (p < result.smallestP) {

@@ -1,6 +1,6 @@
 // The statistical comparison's verdicts on a fixed set of real renders, so that a regression of
 // its statistics fails here: the Cornell box at 64x64, 64-spp renders of four seeds against one
-// 256-spp reference must all match (the statistics before issue 16 failed three of these four
+// 256-spp reference must all match (the statistics before issue 16 failed all four
 // with "statistical-bias ... z = 4.1-5.6": weighing each difference by the reference's own
 // noise estimate biased the image-wide sum), and the same scene with its light 2% brighter
 // must fail. The full calibration is benchmarks/statistical_calibration.py.
