@@ -75,3 +75,22 @@ run_versor render scene.json --spp 8 --seed 3 -o stat/brighter.exr -q
 run_versor compare stat/brighter.exr stat/ref.exr --statistical
 expect_status 2
 expect_stderr_contains "rgb: statistical-"
+
+# A reference too noisy to judge by is refused, saying what it needs: fewer samples than the
+# test (and fewer than 64).
+run_versor render scene.json --spp 32 --seed 101 -o stat/noisy.exr -q
+expect_status 0
+run_versor render scene.json --spp 48 --seed 4 -o stat/more.exr -q
+expect_status 0
+run_versor compare stat/more.exr stat/noisy.exr --statistical
+expect_status 2
+expect_stderr_contains "noisy.exr has 32 samples per pixel, too noisy to judge by: the statistical test needs a reference of at least 64 samples per pixel and at least as many as the test (48)"
+
+# An alpha only one image has is compared against 1 (opaque), as idiff does, and said so.
+mkdir -p alpha
+oiiotool --pattern constant:color=0.5,0.5,0.5,0.25 16x16 4 -d float -o alpha/rgba.exr
+oiiotool --pattern constant:color=0.5,0.5,0.5 16x16 3 -d float -o alpha/rgb.exr
+run_versor compare alpha/rgba.exr alpha/rgb.exr
+expect_status 2
+expect_stderr_contains "rgba.exr: failure: A: fail: 256 pixels (100%) over the fail threshold"
+expect_stderr_contains "(note: alpha/rgb.exr has no alpha channel A: compared against A = 1 (opaque), as idiff does)"
