@@ -1,8 +1,8 @@
 // The statistical comparison validated on real renders: a small scene rendered at a few
 // samples per pixel must match its high-spp reference for every seed, and small real changes
 // (a light 3% brighter, the ball moved by two pixels, 0.1 units, another material) must fail;
-// a light 2% brighter and the ball moved by 0.4 and 1 pixel are shown, not required (on this
-// build 1 pixel fails, narrowly). The
+// a light 2% brighter and the ball moved by 0.4 and 1 pixel are shown, not required (since
+// issue 16's statistics all three fail too). The
 // figures are printed, for the record (run with --gtest_filter='StatisticalRender*').
 #include <gtest/gtest.h>
 
