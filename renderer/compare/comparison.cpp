@@ -51,7 +51,7 @@ void makeThumbnails(const Image& test, const Image& reference, PairComparison& r
     result.heatMapThumbnail = encodePng(width, height, 3, heatMapRgb8(shrunk));
 }
 
-// `image` with an alpha channel A = 1 added: what idiff compares a missing alpha against.
+// `image` with an alpha channel A = 1 added: opaque, what an image without alpha is.
 Image withOpaqueAlpha(const Image& image) {
     std::vector<std::string> names = image.channelNames();
     names.push_back("A");
@@ -113,14 +113,16 @@ PairComparison compareImagePair(const Image& testImage, const Image& referenceIm
     result.pair = pair;
     result.width = testImage.width();
     result.height = testImage.height();
-    // An alpha one image lacks is opaque there, as idiff has it; left out, a render whose
-    // coverage went wrong would match a reference without alpha without a word.
+    // An alpha one image lacks is opaque there (an image without alpha covers every pixel);
+    // left out, a render whose coverage went wrong would match a reference without alpha
+    // without a word. idiff compares a missing channel as 0 instead, so it fails even an
+    // opaque RGBA image against its RGB copy (measured with OpenImageIO 2.4's idiff).
     const bool testAlpha = testImage.findChannel("A").has_value();
     const bool referenceAlpha = referenceImage.findChannel("A").has_value();
     Image opaque;
     if (testAlpha != referenceAlpha) {
         opaque = withOpaqueAlpha(testAlpha ? referenceImage : testImage);
-        result.notes.push_back(fmt::format("{} has no alpha channel A: compared against A = 1 (opaque), as idiff does",
+        result.notes.push_back(fmt::format("{} has no alpha channel A: compared against A = 1 (opaque; idiff would use 0)",
                                            testAlpha ? pair.referencePath : pair.testPath));
         if (defaulted && options.statistical) requested.push_back("A");
     }

@@ -89,8 +89,8 @@ CompareRun compareInputs(const std::string& test, const std::string& reference, 
 
 /// Compares two images in memory (the heart of comparePair, for tests and tools that have the
 /// images already). `testSamples`/`referenceSamples` feed the statistical test. An alpha
-/// channel "A" that only one image has is compared against A = 1 (opaque) in the other, as
-/// idiff does, and always compared (also in statistical mode), with a note. Throws
+/// channel "A" that only one image has is compared against A = 1 (opaque) in the other (idiff
+/// uses 0), and always compared (also in statistical mode), with a note. Throws
 /// ChannelMismatchError for different sizes or channels.
 PairComparison compareImagePair(const Image& test, const Image& reference, const ComparePair& pair,
                                 const CompareOptions& options);

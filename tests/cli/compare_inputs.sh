@@ -86,11 +86,12 @@ run_versor compare stat/more.exr stat/noisy.exr --statistical
 expect_status 2
 expect_stderr_contains "noisy.exr has 32 samples per pixel, too noisy to judge by: the statistical test needs a reference of at least 64 samples per pixel and at least as many as the test (48)"
 
-# An alpha only one image has is compared against 1 (opaque), as idiff does, and said so.
+# An alpha only one image has is compared against 1 (opaque), and said so; idiff fails the pair too.
 mkdir -p alpha
 oiiotool --pattern constant:color=0.5,0.5,0.5,0.25 16x16 4 -d float -o alpha/rgba.exr
 oiiotool --pattern constant:color=0.5,0.5,0.5 16x16 3 -d float -o alpha/rgb.exr
 run_versor compare alpha/rgba.exr alpha/rgb.exr
 expect_status 2
 expect_stderr_contains "rgba.exr: failure: A: fail: 256 pixels (100%) over the fail threshold"
-expect_stderr_contains "(note: alpha/rgb.exr has no alpha channel A: compared against A = 1 (opaque), as idiff does)"
+expect_stderr_contains "(note: alpha/rgb.exr has no alpha channel A: compared against A = 1 (opaque; idiff would use 0))"
+if idiff alpha/rgba.exr alpha/rgb.exr >/dev/null; then fail "idiff passed an alpha only one image has"; fi

@@ -39,7 +39,7 @@ TEST(Comparison, AnAlphaOnlyOneImageHasIsComparedAgainstOpaque) {
     EXPECT_EQ(findSet(half, "A")->verdict.verdict, Verdict::Failure);
     EXPECT_TRUE(half.notCompared.empty());
     ASSERT_EQ(half.notes.size(), 1u);
-    EXPECT_EQ(half.notes[0], "ref.exr has no alpha channel A: compared against A = 1 (opaque), as idiff does");
+    EXPECT_EQ(half.notes[0], "ref.exr has no alpha channel A: compared against A = 1 (opaque; idiff would use 0)");
     // Opaque everywhere matches, the other way round too, and the note stays.
     const PairComparison opaque = compareImagePair(image(kRgb), image(kRgba, 1.0f), kPair, {});
     EXPECT_EQ(opaque.status, CompareStatus::Match);
