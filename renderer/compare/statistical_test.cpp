@@ -151,6 +151,7 @@ public:
     std::pair<double, double> pixel(int x, int y, Sums& sums) const {
         double smallestP = 1;
         const std::size_t tile = sums.tileOf(x, y);
+        ++sums.tileCount[tile];
         for (std::size_t c = 0; c < m_ch.test.size(); ++c) {
             const float tf = m_test.at(x, y, m_ch.test[c]);
             const float rf = m_reference.at(x, y, m_ch.reference[c]);
@@ -163,7 +164,6 @@ public:
             }
             sums.add(tile, c, (t - r) / std::sqrt(neighbourhoodVariance(x, y, c)), t, r);
         }
-        ++sums.tileCount[tile];
         const double channels = double(m_ch.test.size());
         const double p = -std::expm1(channels * std::log1p(-smallestP));
         // The heat-map: how far past its outlier limit the pixel is, on the normal scale.
