@@ -227,6 +227,28 @@ private:
     std::vector<double> m_weightVariances;
 };
 
+// Rule 3's statistic: the image's weighted sum over the larger of two estimates of its
+// standard error, from the scatter of the pixels' x and from the scatter of the tiles' sums
+// (each tile's sum against its share of the image's). The tiles' estimate also holds where
+// errors are not independent at the scale of a pixel or so heavy-tailed that thousands of
+// pixels do not average them out; measured on the calibration renders, taking the larger cut
+// the false alarms at 0.05 from 23 to 18 of 408 (the sky scene's from 13 to 10 of 136) and
+// left the power table as it was.
+double imageT(const Sums& sums, std::size_t c, double n) {
+    const double t = tStatistic(sums.x[c], sums.x2[c], n);
+    const double tiles = double(sums.tileCount.size());
+    if (!std::isfinite(t) || t == 0 || tiles < 2) return t;
+    const double mean = sums.x[c] / n;
+    double scatter = 0;
+    for (std::size_t k = 0; k < sums.tileCount.size(); ++k) {
+        const double deviation = sums.tileX[k * sums.channels + c] - double(sums.tileCount[k]) * mean;
+        scatter += deviation * deviation;
+    }
+    const double tileError = std::sqrt(scatter * tiles / (tiles - 1));
+    const double pixelError = std::abs(sums.x[c] / t);
+    return tileError > pixelError ? sums.x[c] / tileError : t;
+}
+
 void judge(const Sums& sums, const std::vector<std::string>& names, const StatisticalOptions& options,
            double ruleLevel, StatisticalResult& result) {
     auto fail = [&](std::string metric, std::string text) {
@@ -246,7 +268,7 @@ void judge(const Sums& sums, const std::vector<std::string>& names, const Statis
     const double channels = double(names.size());
     result.biasLimit = twoSidedStudentQuantile(ruleLevel / channels, n - 1);
     for (std::size_t c = 0; c < names.size(); ++c) {
-        result.biasZ.push_back(tStatistic(sums.x[c], sums.x2[c], n));
+        result.biasZ.push_back(imageT(sums, c, n));
         result.relativeBias.push_back(sums.reference[c] != 0 ? sums.test[c] / sums.reference[c] - 1.0 : 0.0);
         if (std::abs(result.biasZ[c]) > result.biasLimit)
             fail("statistical-bias",

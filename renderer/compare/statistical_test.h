@@ -29,10 +29,12 @@
 //   2. a single pixel has p < beta / (4 N) (Bonferroni): one difference no noise explains;
 //   3. a channel's mean weighted difference over the image, x = w (t - r), is significant by
 //      the one-sample t-test, its standard error estimated from the scatter of the N values x
-//      themselves (Student's t with N - 1 degrees of freedom, two-sided at beta / (4 channels)):
-//      a small change everywhere (a light 2% brighter), too small for any one pixel;
-//   4. the same over one kBiasTile-square tile (edge tiles take the remainder), at
-//      beta / (4 tiles channels): a change in one region (an object moved by a pixel or two).
+//      themselves or, when larger, from the scatter of the tiles' sums (Student's t with N - 1
+//      degrees of freedom, two-sided at beta / (4 channels)): a small change everywhere (a
+//      light 2% brighter), too small for any one pixel;
+//   4. the same over one kBiasTile-square tile (edge tiles take the remainder), its standard
+//      error from the scatter of x over its 3 x 3 tile neighbourhood, at beta / (4 tiles
+//      channels): a change in one region (an object moved by a pixel or two).
 // Rules 3 and 4 do not trust the variance channels for the noise of a sum: heavy-tailed pixel
 // errors (rare bright paths) make s^2 / n from 16 or 256 samples a poor estimate per pixel, but
 // the scatter of thousands of independent differences measures their sum's noise directly
