@@ -148,12 +148,7 @@ std::vector<BatchJob> readJobFile(const std::string& path) {
     std::error_code error;
     if (fs::is_directory(path, error)) throw IoError(path, "expected a job file, found a folder");
     if (!fs::exists(path, error)) throw BatchInputError(fmt::format("{}: no such job file", path));
-    std::string text;
-    try {
-        text = readInputFile(path, kMaxJsonInputBytes);
-    } catch (const InputFileError& e) {
-        throw IoError(path, "cannot read the job file: " + e.reason());
-    }
+    const std::string text = readInputDocument(path, kMaxJsonInputBytes, "the job file");
     registerRunInput(path);
     return parseJobList(text, path, fs::path(path).parent_path());
 }

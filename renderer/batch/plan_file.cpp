@@ -152,12 +152,7 @@ void writePlanFile(const std::string& path, const BatchPlan& plan) {
 }
 
 BatchPlan readPlanFile(const std::string& path) {
-    std::string text;
-    try {
-        text = readInputFile(path, kMaxJsonInputBytes);
-    } catch (const InputFileError& e) {
-        throw IoError(path, "cannot read the batch plan: " + e.reason());
-    }
+    const std::string text = readInputDocument(path, kMaxJsonInputBytes, "the batch plan");
     registerRunInput(path);
     nlohmann::json json;
     try {

@@ -7,6 +7,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "renderer/core/error.h"
+
 namespace versor {
 namespace {
 
@@ -27,6 +29,14 @@ private:
 };
 
 }  // namespace
+
+std::string readInputDocument(const std::string& path, std::uintmax_t maxBytes, const std::string& what) {
+    try {
+        return readInputFile(path, maxBytes);
+    } catch (const InputFileError& e) {
+        throw IoError(path, "cannot read " + what + ": " + e.reason());
+    }
+}
 
 const char* fileTypeName(unsigned mode) {
     if (S_ISDIR(mode)) return "a directory";

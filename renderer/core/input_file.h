@@ -42,6 +42,10 @@ void requireRegularFile(const std::string& path);
 /// read, or has more than `maxBytes` bytes (the message gives both sizes).
 std::string readInputFile(const std::string& path, std::uintmax_t maxBytes);
 
+/// readInputFile for a document of the run (a scene, a job file, a plan): its failure is an
+/// IoError "<path>: cannot read <what>: <reason>".
+std::string readInputDocument(const std::string& path, std::uintmax_t maxBytes, const std::string& what);
+
 /// "a FIFO", "a directory", "a character device", ... for a st_mode that is not a regular file.
 const char* fileTypeName(unsigned mode);
 

@@ -24,11 +24,7 @@ using json_text::runStartBefore;
 constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
 
 std::string readFile(const std::string& path) {
-    try {
-        return readInputFile(path, kMaxJsonInputBytes);
-    } catch (const InputFileError& e) {
-        throw IoError(path, "cannot read the scene file: " + e.reason());
-    }
+    return readInputDocument(path, kMaxJsonInputBytes, "the scene file");
 }
 
 std::vector<std::uint32_t> lineStartsOf(std::string_view text) {

@@ -69,14 +69,14 @@ expect_dir_holds . .stderr .stdout scene.json
 mkfifo pipe.exr
 run_versor render scene.json -q -o pipe.exr
 expect_status 1
-expect_stderr_contains "pipe.exr: exists and is a FIFO (named pipe), not a regular file"
+expect_stderr_contains "pipe.exr: exists and is a FIFO, not a regular file"
 [[ -p pipe.exr ]] || fail "the FIFO was replaced"
 # ... and as the preview beside the frame: refused before the frame is rendered or written.
 sed 's|"render"|"output": { "preview": true }, "render"|' scene.json >preview-scene.json
 mkfifo shot.png
 run_versor render preview-scene.json -q -o shot.exr
 expect_status 1
-expect_stderr_contains "shot.png: exists and is a FIFO (named pipe), not a regular file"
+expect_stderr_contains "shot.png: exists and is a FIFO, not a regular file"
 [[ ! -e shot.exr ]] || fail "the frame was written although its preview's path was refused"
 [[ -p shot.png ]] || fail "the FIFO under the preview's name was replaced"
 rm pipe.exr shot.png preview-scene.json

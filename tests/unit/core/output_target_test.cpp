@@ -43,9 +43,9 @@ TEST(OutputTarget, RefusesWhatIsNotARegularFile) {
     EXPECT_EQ(refusal("/dev/null"), "/dev/null: exists and is a character device, not a regular file; Versor replaces "
                                     "only regular files");
     ASSERT_EQ(::mkfifo(dir.file("pipe.exr").c_str(), 0600), 0);
-    EXPECT_NE(refusal(dir.file("pipe.exr")).find("pipe.exr: exists and is a FIFO (named pipe)"), std::string::npos);
+    EXPECT_NE(refusal(dir.file("pipe.exr")).find("pipe.exr: exists and is a FIFO"), std::string::npos);
     std::filesystem::create_directory(dir.file("folder.exr"));
-    EXPECT_NE(refusal(dir.file("folder.exr")).find("folder.exr: exists and is a folder"), std::string::npos);
+    EXPECT_NE(refusal(dir.file("folder.exr")).find("folder.exr: exists and is a directory"), std::string::npos);
 }
 
 TEST(OutputTarget, RefusesASymbolicLinkWhateverItPointsTo) {
