@@ -8,6 +8,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 option(VERSOR_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 option(VERSOR_WERROR "Treat compiler warnings as errors" ON)
+option(VERSOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VERSOR_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -25,6 +27,18 @@ if(VERSOR_WERROR)
 endif()
 if(VERSOR_NATIVE)
     add_compile_options(-march=native)
+endif()
+# Every object and every link of the build, so that a stack crossing from the library into a
+# test or the CLI is checked throughout; an undefined-behaviour report stops the program, so a
+# test that triggers one fails instead of printing a line nobody reads.
+if(VERSOR_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+# Coverage feedback for libFuzzer in every object; the targets themselves link -fsanitize=fuzzer.
+if(VERSOR_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(embree 3.13 REQUIRED)
@@ -44,4 +58,7 @@ add_subdirectory(tools)
 
 enable_testing()
 add_subdirectory(tests)
+if(VERSOR_FUZZ)
+    add_subdirectory(tests/fuzz)
+endif()
 add_subdirectory(benchmarks)
