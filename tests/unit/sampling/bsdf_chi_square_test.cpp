@@ -1,0 +1,131 @@
+// Chi-square tests of BSDF sampling against each BSDF's pdf (tests/unit/sampling/chi_square.h),
+// for every material at several incident angles and roughnesses, each with a self-check that the
+// same samples reject a deliberately wrong density. Smooth glass has only delta lobes, so what
+// is tested there is how often it chooses to reflect: the exact Fresnel reflectance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "renderer/integrator/diffuse_bsdf.h"
+#include "renderer/integrator/fresnel.h"
+#include "renderer/integrator/ggx_distribution.h"
+#include "renderer/integrator/rough_conductor_bsdf.h"
+#include "renderer/integrator/smooth_dielectric_bsdf.h"
+#include "tests/unit/sampling/chi_square.h"
+
+namespace versor {
+namespace {
+
+constexpr std::size_t kSamples = 400000;
+
+// The unit direction at polar angle thetaDegrees from +z, azimuth 30 degrees (off the axes, so
+// no symmetry of the grid hides an error).
+Vec3f incident(double thetaDegrees) {
+    const double t = thetaDegrees * std::numbers::pi / 180.0, p = std::numbers::pi / 6.0;
+    return Vec3f(Vec3{std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)});
+}
+
+template <typename B>
+chi_square::Sampler bsdfSampler(const B& bsdf, const Vec3f& wo) {
+    return [bsdf, wo](const Vec2f& u) -> std::optional<Vec3f> {
+        const std::optional<BsdfSample> s = bsdf.sample(wo, 0.5f, u);
+        if (!s) return std::nullopt;
+        return s->wi;
+    };
+}
+
+// The pdf a sample reports must be the pdf() of its direction (MIS weighs with both).
+template <typename B>
+void expectSamplePdfsMatch(const B& bsdf, const Vec3f& wo) {
+    std::mt19937 engine(99);
+    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+    for (int i = 0; i < 1000; ++i) {
+        const std::optional<BsdfSample> s = bsdf.sample(wo, 0.5f, {uniform(engine), uniform(engine)});
+        if (!s) continue;
+        ASSERT_NEAR(s->pdf, bsdf.pdf(wo, s->wi), 1e-4f * bsdf.pdf(wo, s->wi));
+    }
+}
+
+TEST(BsdfChiSquare, DiffuseSamplingMatchesItsPdfOnBothSides) {
+    const DiffuseBsdf bsdf(Rgb{0.5f, 0.6f, 0.7f});
+    std::uint32_t seed = 1;
+    for (const Vec3f wo : {incident(30.0), -incident(70.0)}) {
+        expectSamplePdfsMatch(bsdf, wo);
+        const chi_square::Grid grid{{0.0f, 0.0f, wo.z > 0.0f ? 1.0f : -1.0f}};
+        const chi_square::Histogram h = chi_square::sampleHistogram(bsdfSampler(bsdf, wo), grid, kSamples, seed++);
+        const chi_square::Outcome right = chi_square::test(h, [&](const Vec3f& wi) { return bsdf.pdf(wo, wi); });
+        EXPECT_FALSE(right.rejected()) << right.describe();
+        EXPECT_NEAR(right.integral, 1.0, 1e-3);
+        // Self-check: uniform over the hemisphere, a cosine factor short, must be rejected.
+        const chi_square::Outcome wrong = chi_square::test(h, [&](const Vec3f& wi) {
+            return wo.z * wi.z > 0.0f ? 0.5 * std::numbers::inv_pi : 0.0;
+        });
+        EXPECT_TRUE(wrong.rejected()) << wrong.describe();
+    }
+}
+
+TEST(BsdfChiSquare, RoughConductorSamplingMatchesItsPdfAtEachRoughnessAndAngle) {
+    std::uint32_t seed = 10;
+    for (const float roughness : {0.2f, 0.5f, 1.0f})
+        for (const double thetaDegrees : {0.0, 45.0, 80.0}) {
+            SCOPED_TRACE(testing::Message() << "roughness " << roughness << ", theta_o " << thetaDegrees);
+            const RoughConductorBsdf bsdf(Rgb{0.9f, 0.6f, 0.3f}, roughness);
+            const Vec3f wo = incident(thetaDegrees);
+            expectSamplePdfsMatch(bsdf, wo);
+            // Rings around the mirror direction, the axis of the lobe.
+            const chi_square::Grid grid{{-wo.x, -wo.y, wo.z}};
+            const chi_square::Histogram h = chi_square::sampleHistogram(bsdfSampler(bsdf, wo), grid, kSamples, seed++);
+            const chi_square::Outcome right = chi_square::test(h, [&](const Vec3f& wi) { return bsdf.pdf(wo, wi); });
+            EXPECT_FALSE(right.rejected()) << right.describe();
+            EXPECT_LE(right.integral, 1.0 + 1e-3);
+            // Self-check: the density of a lobe 10% wider (alpha 1.1 times the BSDF's, as a
+            // roughness mapped to alpha wrongly would give) must be rejected.
+            const GgxDistribution wider(1.1f * bsdf.alpha());
+            const chi_square::Outcome wrong = chi_square::test(h, [&](const Vec3f& wi) -> double {
+                if (!(wi.z > 0.0f)) return 0.0;
+                return wider.maskingG1(wo) * wider.density(normalize(wo + wi)) / (4.0f * wo.z);
+            });
+            EXPECT_TRUE(wrong.rejected()) << wrong.describe();
+        }
+}
+
+TEST(BsdfChiSquare, SmoothDielectricChoosesReflectionWithTheFresnelReflectance) {
+    std::mt19937 engine(30);
+    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+    for (const float ior : {1.5f, 1.0f / 1.33f})
+        for (const double thetaDegrees : {10.0, 45.0, 75.0}) {
+            SCOPED_TRACE(testing::Message() << "ior " << ior << ", theta_o " << thetaDegrees);
+            const SmoothDielectricBsdf bsdf(ior);
+            const Vec3f wo = incident(thetaDegrees);
+            const float reflectance = dielectricFresnel(wo.z, ior).reflectance;
+            double reflected = 0.0;
+            for (std::size_t i = 0; i < kSamples; ++i) {
+                const std::optional<BsdfSample> s = bsdf.sample(wo, uniform(engine), {0.5f, 0.5f});
+                ASSERT_TRUE(s && s->isDelta);
+                ASSERT_EQ(s->pdf, s->isTransmission ? 1.0f - reflectance : reflectance);
+                if (!s->isTransmission) reflected += 1.0;
+            }
+            const std::vector<double> observed{reflected, double(kSamples) - reflected};
+            const auto expectedFor = [&](double f) { return std::vector<double>{f * kSamples, (1.0 - f) * kSamples}; };
+            const chi_square::Outcome right = chi_square::testCounts(observed, expectedFor(reflectance));
+            EXPECT_FALSE(right.rejected()) << right.describe();
+            // Self-check: Schlick's approximation of the reflectance must be rejected. At 45
+            // degrees it is 16% off (0.042 for 0.050 into glass, 0.143 for 0.134 out of water);
+            // near normal incidence both are ((n - 1) / (n + 1))^2 and beyond the critical angle
+            // both are 1, so no test could tell them apart there.
+            if (thetaDegrees == 45.0) {
+                const double r0 = std::pow((ior - 1.0) / (ior + 1.0), 2.0);
+                const double cosine = ior > 1.0f ? wo.z : dielectricFresnel(wo.z, ior).cosThetaT;
+                const double schlick = r0 + (1.0 - r0) * std::pow(1.0 - cosine, 5.0);
+                const chi_square::Outcome wrong = chi_square::testCounts(observed, expectedFor(schlick));
+                EXPECT_TRUE(wrong.rejected()) << wrong.describe() << " (Schlick " << schlick << ", exact " << reflectance << ")";
+            }
+        }
+}
+
+}  // namespace
+}  // namespace versor

@@ -1,0 +1,181 @@
+// Chi-square tests of light sampling against each light's pdf (tests/unit/sampling/chi_square.h):
+// a triangle area light sampled by area and by solid angle (spherical triangle), and the
+// environment, constant and importance-sampled from an image, each with a self-check that the
+// same samples reject a deliberately wrong density. Point and directional lights are deltas:
+// they have one direction and a probability, which tests/unit/lights checks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "renderer/lights/area_light.h"
+#include "renderer/lights/environment_light.h"
+#include "renderer/lights/spherical_triangle.h"
+#include "renderer/math/mat3.h"
+#include "tests/unit/sampling/chi_square.h"
+
+namespace versor {
+namespace {
+
+constexpr std::size_t kSamples = 400000;
+
+// A two-sided light (so no direction is declined for facing away), large and close enough to
+// the receivers below that area and solid-angle sampling differ visibly.
+EmissiveTriangle testTriangle() {
+    EmissiveTriangle t;
+    t.p0 = {-1.0f, 1.0f, -0.5f};
+    t.p1 = {1.5f, 1.2f, -0.2f};
+    t.p2 = {0.2f, 0.8f, 1.4f};
+    t.radiance = {1.0f, 1.0f, 1.0f};
+    t.twoSided = true;
+    return t;
+}
+
+// Where the ray from p along unit w meets the triangle, if it does (Moller-Trumbore, double).
+std::optional<Vec3f> hitTriangle(const EmissiveTriangle& t, const Vec3f& p, const Vec3f& w) {
+    const Vec3 e1 = Vec3(t.p1) - Vec3(t.p0), e2 = Vec3(t.p2) - Vec3(t.p0), d(w);
+    const Vec3 q = cross(d, e2);
+    const double det = dot(e1, q);
+    if (std::abs(det) < 1e-12) return std::nullopt;
+    const Vec3 s = Vec3(p) - Vec3(t.p0);
+    const double b1 = dot(s, q) / det;
+    const Vec3 r = cross(s, e1);
+    const double b2 = dot(d, r) / det, distance = dot(e2, r) / det;
+    if (b1 < 0.0 || b2 < 0.0 || b1 + b2 > 1.0 || distance <= 0.0) return std::nullopt;
+    return Vec3f(Vec3(p) + d * distance);
+}
+
+chi_square::Sampler areaLightSampler(const AreaLight& light, const Vec3f& p) {
+    return [&light, p](const Vec2f& u) -> std::optional<Vec3f> {
+        const std::optional<LightSample> s = light.sample(p, u);
+        if (!s) return std::nullopt;
+        return s->wi;
+    };
+}
+
+// The density pdf() gives the point of the light a direction hits, zero for a miss.
+chi_square::Density areaLightDensity(const AreaLight& light, const Vec3f& p) {
+    return [&light, p](const Vec3f& w) -> double {
+        const std::optional<Vec3f> hit = hitTriangle(light.triangle(), p, w);
+        return hit ? light.pdf(p, *hit) : 0.0;
+    };
+}
+
+// Rings around the direction of the light's centroid.
+chi_square::Grid gridTowards(const AreaLight& light, const Vec3f& p) { return {normalize(light.centroid() - p)}; }
+
+// Integrating a density with a triangle's edges through the cells needs fine steps: Simpson's
+// rule on a step converges only linearly.
+constexpr int kEdgeSteps = 32;
+
+TEST(LightChiSquare, AreaLightSampledByAreaMatchesItsPdf) {
+    const AreaLight light(testTriangle(), std::numeric_limits<float>::infinity());
+    ASSERT_TRUE(light.samplesByAreaOnly());
+    std::uint32_t seed = 40;
+    for (const Vec3f p : {Vec3f{0.1f, 0.0f, 0.2f}, Vec3f{2.0f, -1.5f, 1.0f}}) {
+        const chi_square::Histogram h =
+            chi_square::sampleHistogram(areaLightSampler(light, p), gridTowards(light, p), kSamples, seed++);
+        const chi_square::Outcome right = chi_square::test(h, areaLightDensity(light, p), kEdgeSteps);
+        EXPECT_FALSE(right.rejected()) << right.describe();
+        EXPECT_NEAR(right.integral, 1.0, 2e-3);
+        // Self-check: the area density converted to solid angle without the light's cosine
+        // (d^2 / A instead of d^2 / (A |cos theta_light|)) must be rejected.
+        const chi_square::Outcome wrong = chi_square::test(h, [&](const Vec3f& w) -> double {
+            const std::optional<Vec3f> hit = hitTriangle(light.triangle(), p, w);
+            if (!hit) return 0.0;
+            const Vec3f d = *hit - p;
+            return light.inverseArea() * dot(d, d);
+        }, kEdgeSteps);
+        EXPECT_TRUE(wrong.rejected()) << wrong.describe();
+    }
+}
+
+TEST(LightChiSquare, AreaLightSampledBySolidAngleMatchesItsPdf) {
+    const AreaLight light(testTriangle());
+    const AreaLight byArea(testTriangle(), std::numeric_limits<float>::infinity());
+    std::uint32_t seed = 50;
+    for (const Vec3f p : {Vec3f{0.1f, 0.0f, 0.2f}, Vec3f{-0.5f, 0.4f, 0.9f}}) {
+        ASSERT_GT(light.solidAngleDensity(p), 0.0f) << "the receiver must be in the spherical-sampling range";
+        const chi_square::Histogram h =
+            chi_square::sampleHistogram(areaLightSampler(light, p), gridTowards(light, p), kSamples, seed++);
+        const chi_square::Outcome right = chi_square::test(h, areaLightDensity(light, p), kEdgeSteps);
+        EXPECT_FALSE(right.rejected()) << right.describe();
+        EXPECT_NEAR(right.integral, 1.0, 2e-3);
+        // Self-check: the by-area density, what pdf() would return if it forgot which way the
+        // light samples from this receiver, must be rejected.
+        const chi_square::Outcome wrong = chi_square::test(h, areaLightDensity(byArea, p), kEdgeSteps);
+        EXPECT_TRUE(wrong.rejected()) << wrong.describe();
+    }
+}
+
+// Rotation by `angle` about `axis` (Rodrigues), as worldFromEnvironment.
+Mat3 rotation(const Vec3& axis, double angle) {
+    const double c = std::cos(angle), s = std::sin(angle), t = 1.0 - c;
+    const Vec3 a = normalize(axis);
+    Mat3 m;
+    m.m = {{{t * a.x * a.x + c, t * a.x * a.y - s * a.z, t * a.x * a.z + s * a.y},
+            {t * a.x * a.y + s * a.z, t * a.y * a.y + c, t * a.y * a.z - s * a.x},
+            {t * a.x * a.z - s * a.y, t * a.y * a.z + s * a.x, t * a.z * a.z + c}}};
+    return m;
+}
+
+// A sky: brighter towards the zenith, a small bright sun, a dark band at the horizon, and
+// per-pixel variation so that no two rows are alike.
+std::shared_ptr<const EnvironmentMap> skyMap(std::size_t w, std::size_t h) {
+    std::mt19937 engine(61);
+    std::uniform_real_distribution<float> jitter(0.5f, 1.5f);
+    std::vector<Rgb> pixels;
+    for (std::size_t y = 0; y < h; ++y)
+        for (std::size_t x = 0; x < w; ++x) {
+            float value = jitter(engine) * (1.0f + 3.0f * float(h - y) / float(h));
+            if (y == h / 2) value *= 0.05f;
+            if (x == w / 3 && y == h / 4) value = 200.0f;
+            pixels.push_back(Rgb{value, 0.8f * value, 0.6f * value});
+        }
+    return std::make_shared<const EnvironmentMap>(w, h, std::move(pixels));
+}
+
+chi_square::Sampler environmentSampler(const EnvironmentLight& light) {
+    return [&light](const Vec2f& u) -> std::optional<Vec3f> {
+        const std::optional<LightSample> s = light.sample({0.0f, 0.0f, 0.0f}, u, 1.0f);
+        if (!s) return std::nullopt;
+        return s->wi;
+    };
+}
+
+TEST(LightChiSquare, EnvironmentMapImportanceSamplingMatchesItsPdf) {
+    const auto map = skyMap(24, 12);
+    const EnvironmentLight light(map, rotation({1.0, -2.0, 0.5}, 0.9));
+    // Rings around the world's up axis, which the rotation has tipped away from the map's.
+    const chi_square::Histogram h =
+        chi_square::sampleHistogram(environmentSampler(light), {{0.0f, 1.0f, 0.0f}}, kSamples, 60);
+    const chi_square::Outcome right = chi_square::test(h, [&](const Vec3f& w) { return light.pdf(w); }, kEdgeSteps);
+    EXPECT_FALSE(right.rejected()) << right.describe();
+    EXPECT_NEAR(right.integral, 1.0, 2e-3);
+    // Self-check: the density of the unrotated map, a rotation forgotten in pdf(), must be
+    // rejected.
+    const EnvironmentLight unrotated(map);
+    const chi_square::Outcome wrong = chi_square::test(h, [&](const Vec3f& w) { return unrotated.pdf(w); }, kEdgeSteps);
+    EXPECT_TRUE(wrong.rejected()) << wrong.describe();
+}
+
+TEST(LightChiSquare, ConstantEnvironmentSamplesTheSphereUniformly) {
+    const EnvironmentLight light(Rgb{1.0f, 1.0f, 1.0f});
+    const chi_square::Histogram h =
+        chi_square::sampleHistogram(environmentSampler(light), {normalize(Vec3f{0.3f, 0.8f, -0.52f})}, kSamples, 70);
+    const chi_square::Outcome right = chi_square::test(h, [&](const Vec3f& w) { return light.pdf(w); });
+    EXPECT_FALSE(right.rejected()) << right.describe();
+    EXPECT_NEAR(right.integral, 1.0, 1e-3);
+    // Self-check: a cosine-weighted density about the up axis must be rejected.
+    const chi_square::Outcome wrong =
+        chi_square::test(h, [](const Vec3f& w) { return std::abs(w.y) * 0.5 * std::numbers::inv_pi; });
+    EXPECT_TRUE(wrong.rejected()) << wrong.describe();
+}
+
+}  // namespace
+}  // namespace versor
