@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <utility>
 #include <vector>
 
 #include <OpenEXR/ImfChannelList.h>
@@ -18,6 +19,8 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfTestFile.h>
 #include <OpenEXR/ImfTiledInputPart.h>
+
+#include "renderer/image/exr_header_scan.h"
 
 namespace versor {
 
@@ -93,6 +96,10 @@ ExrFileCheck checkExrFile(const std::string& path, const std::string& attribute)
             return check;
         }
         check.isExr = true;
+        if (std::string problem = exrHeaderSizeProblem(path); !problem.empty()) {
+            check.problem = std::move(problem);
+            return check;
+        }
         Imf::MultiPartInputFile file(path.c_str());
         check.headersRead = true;
         const Imf::Header& first = file.header(0);

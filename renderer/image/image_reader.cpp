@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "renderer/core/error.h"
+#include "renderer/image/exr_header_scan.h"
 #include "renderer/image/oiio_plugin_loader.h"
 
 namespace versor {
@@ -16,6 +17,8 @@ Image readImage(const std::string& path, const ImageReadOptions& options) {
     if (status.type() == std::filesystem::file_type::not_found) throw IoError(path, "file does not exist");
     if (status.type() == std::filesystem::file_type::directory)
         throw IoError(path, "is a directory, not an image");
+    // OpenImageIO reads EXR headers through OpenEXR, which would allocate what they declare.
+    if (std::string problem = exrHeaderSizeProblem(path); !problem.empty()) throw IoError(path, problem);
 
     const OiioPluginApi* plugin = nullptr;
     try {

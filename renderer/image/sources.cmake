@@ -1,6 +1,7 @@
 target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/atomic_file.cpp ${CMAKE_CURRENT_LIST_DIR}/atomic_file.h
     ${CMAKE_CURRENT_LIST_DIR}/exr_file_check.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_file_check.h
+    ${CMAKE_CURRENT_LIST_DIR}/exr_header_scan.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_header_scan.h
     ${CMAKE_CURRENT_LIST_DIR}/exr_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_writer.h
     ${CMAKE_CURRENT_LIST_DIR}/image.cpp ${CMAKE_CURRENT_LIST_DIR}/image.h
     ${CMAKE_CURRENT_LIST_DIR}/image_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/image_reader.h

@@ -1,6 +1,7 @@
 // Fuzz target: how `versor compare` reads its inputs (renderer/compare/comparison.cpp): the
-// image through OpenImageIO (renderer/image/image_reader.h) and the samples-per-pixel header
-// attribute through OpenEXR. A bad file is an IoError, never a crash or another exception.
+// image through OpenImageIO (renderer/image/image_reader.h), then, for an image that read, the
+// samples-per-pixel header attribute through OpenEXR. A bad file is an IoError, never a crash
+// or another exception.
 #include <cstddef>
 #include <cstdint>
 
@@ -14,6 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         versor::readImage(path.string());
     } catch (const versor::Error&) {
+        return 0;
     }
     versor::exrSamplesPerPixel(path.string());
     return 0;
