@@ -1,6 +1,7 @@
 #include "renderer/image/oiio_plugin_loader.h"
 
 #include <dlfcn.h>
+#include <gnu/libc-version.h>
 #include <stdlib.h>
 
 #include <fstream>
@@ -67,9 +68,11 @@ TEST(OiioPluginLoader, FileThatIsNoModuleIsSkippedWithDlopensReason) {
 }
 
 TEST(OiioPluginLoader, LibraryWithoutTheEntryPointIsRefused) {
-    // libdl's own library is a real shared object without versorOiioPluginApi.
+    // libc is a real shared object without versorOiioPluginApi. (Found from a function that
+    // AddressSanitizer does not intercept: dlopen's address would be its interceptor's, in the
+    // test executable, which glibc refuses to load.)
     Dl_info info{};
-    ASSERT_NE(dladdr(reinterpret_cast<void*>(&dlopen), &info), 0);
+    ASSERT_NE(dladdr(reinterpret_cast<void*>(&gnu_get_libc_version), &info), 0);
     const std::string message = loadError({info.dli_fname});
     EXPECT_NE(message.find("no versorOiioPluginApi function"), std::string::npos) << message;
 }
