@@ -156,7 +156,10 @@ nlohmann::ordered_json MergedReport::toJson() const {
         }
     }
     nlohmann::ordered_json submissions = nlohmann::ordered_json::array();
-    for (const auto& s : job.toJson()["submissions"]) submissions.push_back(s);
+    // A named copy: a range-for over a member of the temporary job.toJson() would read it after
+    // its destruction (found by AddressSanitizer, heap-use-after-free).
+    nlohmann::ordered_json jobJson = job.toJson();
+    for (const auto& s : jobJson["submissions"]) submissions.push_back(s);
     nlohmann::ordered_json attemptList = nlohmann::ordered_json::array();
     for (const TaskAttempt& a : attempts)
         attemptList.push_back({{"name", a.name},
