@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <exception>
+#include <utility>
 #include <vector>
 
 #include <OpenEXR/ImfChannelList.h>
@@ -17,6 +18,7 @@
 #include <OpenEXR/ImfTiledInputPart.h>
 
 #include "renderer/core/input_file.h"
+#include "renderer/image/exr_header_scan.h"
 
 namespace versor {
 
@@ -88,6 +90,10 @@ ExrFileCheck checkExrFile(const std::string& path, const std::string& attribute)
             return check;
         }
         check.isExr = true;
+        if (std::string problem = exrHeaderSizeProblem(path); !problem.empty()) {
+            check.problem = std::move(problem);
+            return check;
+        }
         Imf::MultiPartInputFile file(path.c_str());
         check.headersRead = true;
         const Imf::Header& first = file.header(0);

@@ -6,6 +6,7 @@
 
 #include "renderer/core/error.h"
 #include "renderer/core/input_file.h"
+#include "renderer/image/exr_header_scan.h"
 #include "renderer/image/oiio_plugin_loader.h"
 
 namespace versor {
@@ -13,6 +14,8 @@ namespace versor {
 Image readImage(const std::string& path, const ImageReadOptions& options) {
     // Refused here, before OpenImageIO sees it: it reads /dev/urandom or a FIFO forever.
     requireRegularFile(path);
+    // OpenImageIO reads EXR headers through OpenEXR, which would allocate what they declare.
+    if (std::string problem = exrHeaderSizeProblem(path); !problem.empty()) throw IoError(path, problem);
 
     const OiioPluginApi* plugin = nullptr;
     try {
