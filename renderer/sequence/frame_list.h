@@ -25,8 +25,10 @@
 namespace versor {
 
 /// The most frames a list may hold, counted as written (before duplicates are removed), so a
-/// typo such as "1-2000000000" fails at once instead of allocating gigabytes.
-inline constexpr std::size_t kMaxFrameListFrames = 10'000'000;
+/// typo such as "1-2000000000" fails at once instead of allocating gigabytes. An animation has
+/// at most as many frames (scene.h's kMaxAnimationFrames), so no longer list can be rendered;
+/// the list is made whole, so this also bounds its work (about 0.1 s, 8 MB at the limit).
+inline constexpr std::size_t kMaxFrameListFrames = 1'000'000;
 
 /// Parses a frame list (grammar in the file comment). The result is in ascending order with
 /// duplicates removed, whatever order the items were written in: "5,1-3,2" gives 1, 2, 3, 5.

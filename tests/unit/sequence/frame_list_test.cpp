@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <fstream>
 #include <limits>
 #include <random>
 #include <set>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -96,17 +98,28 @@ TEST(FrameList, ThirtyTwoBitExtremesWithoutOverflow) {
     EXPECT_EQ(parseFrameList("-2147483648-2147483647x2147483647"), (Frames{kMin, -1, kMax - 1}));
 }
 
-TEST(FrameList, TenMillionFramesIsTheLimitCountedAsWritten) {
-    EXPECT_EQ(parseFrameList("1-10000000").size(), kMaxFrameListFrames);
-    EXPECT_EQ(parseError("0-10000000"),
-              "--frames \"0-10000000\": more than 10000000 frames: \"0-10000000\" at column 1 brings the count to 10000001");
+TEST(FrameList, AMillionFramesIsTheLimitCountedAsWritten) {
+    EXPECT_EQ(parseFrameList("1-1000000").size(), kMaxFrameListFrames);
+    EXPECT_EQ(parseError("0-1000000"),
+              "--frames \"0-1000000\": more than 1000000 frames: \"0-1000000\" at column 1 brings the count to 1000001");
     // Duplicates count: the limit bounds the work before they are removed.
-    EXPECT_EQ(parseError("1-5000000, 1-5000001"),
-              "--frames \"1-5000000, 1-5000001\": more than 10000000 frames: \"1-5000001\" at column 12 brings the "
-              "count to 10000001");
+    EXPECT_EQ(parseError("1-500000, 1-500001"),
+              "--frames \"1-500000, 1-500001\": more than 1000000 frames: \"1-500001\" at column 11 brings the "
+              "count to 1000001");
     EXPECT_EQ(parseError("-2147483648-2147483647"),
-              "--frames \"-2147483648-2147483647\": more than 10000000 frames: \"-2147483648-2147483647\" at column 1 "
+              "--frames \"-2147483648-2147483647\": more than 1000000 frames: \"-2147483648-2147483647\" at column 1 "
               "brings the count to 4294967296");
+}
+
+// The fuzzer's reproducers (tests/data/fuzz-regressions/frame_list/): lists of 2.8 and 8.2
+// million frames that were made whole and sorted (13 s under ASan) are refused at once.
+TEST(FrameList, TheFuzzersLongListsAreRefusedBeforeTheyAreMade) {
+    for (const char* name : {"2818142-frames.txt", "8208101-frames-out-of-range.txt"}) {
+        std::ifstream in(std::string(VERSOR_SOURCE_DIR) + "/tests/data/fuzz-regressions/frame_list/" + name);
+        std::string text;
+        ASSERT_TRUE(std::getline(in, text)) << name;
+        EXPECT_NE(parseError(text).find("more than 1000000 frames"), std::string::npos) << name;
+    }
 }
 
 TEST(FrameList, StepErrorMessageQuotesTheTextAndPointsAtTheStep) {
