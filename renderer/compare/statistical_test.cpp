@@ -395,18 +395,23 @@ std::uint64_t binomialUpperQuantile(std::uint64_t n, double p, double tail) {
     return k;
 }
 
-double twoSidedNormalQuantile(double p) {
+// The x >= 0 at which a two-sided tail probability tailP(x), decreasing from 1 at 0, falls to
+// p: bracketed by doubling (at few degrees of freedom and small p a Student quantile is in the
+// thousands), then bisected to double precision.
+template <typename TailP>
+double tailQuantile(const TailP& tailP, double p) {
     if (p >= 1) return 0;
     if (p <= 0) return INFINITY;
-    // Bisection on erfc, which is monotonic: 200 halvings of [0, 40] reach double precision.
-    double low = 0, high = 40;
+    double low = 0, high = 1;
+    while (tailP(high) > p && high < 1e300) high *= 2;
     for (int i = 0; i < 200 && high - low > 1e-15 * high; ++i) {
         const double mid = 0.5 * (low + high);
-        (twoSidedP(mid) > p ? low : high) = mid;
+        (tailP(mid) > p ? low : high) = mid;
     }
     return 0.5 * (low + high);
 }
 
+double twoSidedNormalQuantile(double p) { return tailQuantile(twoSidedP, p); }
 
 double twoSidedStudentP(double t, double dof) {
     if (!(dof < 1e7)) return twoSidedP(t);  // the normal limit, also for an unknown (infinite) dof
@@ -415,18 +420,8 @@ double twoSidedStudentP(double t, double dof) {
 }
 
 double twoSidedStudentQuantile(double p, double dof) {
-    if (p >= 1) return 0;
-    if (p <= 0) return INFINITY;
     if (!(dof < 1e7)) return twoSidedNormalQuantile(p);
-    // Bracket, then bisect: at few degrees of freedom and small p the quantile is in the
-    // thousands.
-    double low = 0, high = 1;
-    while (twoSidedStudentP(high, dof) > p && high < 1e300) high *= 2;
-    for (int i = 0; i < 200 && high - low > 1e-14 * high; ++i) {
-        const double mid = 0.5 * (low + high);
-        (twoSidedStudentP(mid, dof) > p ? low : high) = mid;
-    }
-    return 0.5 * (low + high);
+    return tailQuantile([dof](double t) { return twoSidedStudentP(t, dof); }, p);
 }
 
 void checkReferenceSamples(const std::string& referencePath, const StatisticalOptions& options) {

@@ -168,7 +168,8 @@ void warnIfImprecise(const SceneReading& reading, const JsonNode& object, const 
     double fewest = std::numeric_limits<double>::infinity();
     for (int i = 0; i < samples; ++i) {
         const double frame =
-            animation.firstFrame + (samples == 1 ? 0.0 : double(animation.lastFrame - animation.firstFrame) * i / 4.0);
+            animation.firstFrame +
+            (samples == 1 ? 0.0 : double(animation.lastFrame - animation.firstFrame) * i / double(samples - 1));
         fewest = std::min(fewest, precisionBitsAcross(objectBounds, toMatrix(placed.worldFromObject.at(frame))));
     }
     if (fewest < kMinPrecisionBits)

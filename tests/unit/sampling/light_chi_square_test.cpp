@@ -17,6 +17,8 @@
 #include "renderer/lights/environment_light.h"
 #include "renderer/lights/spherical_triangle.h"
 #include "renderer/math/mat3.h"
+#include "renderer/math/quaternion.h"
+#include "renderer/math/rotation_matrix.h"
 #include "tests/unit/sampling/chi_square.h"
 
 namespace versor {
@@ -113,16 +115,8 @@ TEST(LightChiSquare, AreaLightSampledBySolidAngleMatchesItsPdf) {
     }
 }
 
-// Rotation by `angle` about `axis` (Rodrigues), as worldFromEnvironment.
-Mat3 rotation(const Vec3& axis, double angle) {
-    const double c = std::cos(angle), s = std::sin(angle), t = 1.0 - c;
-    const Vec3 a = normalize(axis);
-    Mat3 m;
-    m.m = {{{t * a.x * a.x + c, t * a.x * a.y - s * a.z, t * a.x * a.z + s * a.y},
-            {t * a.x * a.y + s * a.z, t * a.y * a.y + c, t * a.y * a.z - s * a.x},
-            {t * a.x * a.z - s * a.y, t * a.y * a.z + s * a.x, t * a.z * a.z + c}}};
-    return m;
-}
+// Rotation by `angle` radians about `axis`, as worldFromEnvironment.
+Mat3 rotation(const Vec3& axis, double angle) { return toMat3(quaternionFromAxisAngle(axis, angle)); }
 
 // A sky: brighter towards the zenith, a small bright sun, a dark band at the horizon, and
 // per-pixel variation so that no two rows are alike.
