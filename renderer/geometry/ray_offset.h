@@ -16,12 +16,9 @@
 // bounds would be tighter still, but would have to be carried through every transform.
 #pragma once
 
-#include <bit>
-#include <cmath>
-#include <cstdint>
-
 #include "renderer/geometry/hit.h"
 #include "renderer/geometry/ray.h"
+#include "renderer/math/lanes.h"
 #include "renderer/math/vec3.h"
 
 namespace versor {
@@ -35,12 +32,13 @@ inline constexpr float kOrigin = 1.0f / 32.0f;
 inline constexpr float kFloatScale = 1.0f / 65536.0f;
 inline constexpr float kIntScale = 256.0f;
 
-inline float offsetCoordinate(float p, float n, float scale) {
-    if (std::abs(p) < scale * kOrigin) return p + (scale * kFloatScale) * n;
-    // Moving the bit pattern away from zero grows |p| by ulps; towards zero shrinks it.
-    const auto ulps = static_cast<std::int32_t>(kIntScale * n);
-    const std::int32_t bits = std::bit_cast<std::int32_t>(p);
-    return std::bit_cast<float>(bits + (p < 0 ? -ulps : ulps));
+template <typename F>
+F offsetCoordinate(F p, F n, F scale) {
+    // Moving the bit pattern away from zero grows |p| by ulps; towards zero shrinks it. In
+    // unsigned arithmetic, which wraps where a signed sum could overflow.
+    const IntOf<F> ulps = truncateToInt(kIntScale * n);
+    const F byUlps = floatFromBits(bitsOf(p) + UIntOf<F>(select(p < 0.0f, -ulps, ulps)));
+    return select(absolute(p) < scale * kOrigin, p + (scale * kFloatScale) * n, byUlps);
 }
 
 }  // namespace ray_offset_detail
@@ -48,10 +46,12 @@ inline float offsetCoordinate(float p, float n, float scale) {
 /// The origin for a ray leaving a surface at p (with unit geometric normal ng) in `direction`:
 /// p pushed off the surface to the side `direction` points to (ng flipped if dot(direction, ng)
 /// < 0, e.g. for transmission). coordinateScale bounds the magnitudes p was computed from
-/// (Hit::coordinateScale).
-inline Vec3f offsetRayOrigin(const Vec3f& p, const Vec3f& ng, const Vec3f& direction, float coordinateScale) {
-    using namespace ray_offset_detail;
-    const Vec3f n = dot(direction, ng) < 0.0f ? -ng : ng;
+/// (Hit::coordinateScale). Written once for one lane (F = float) and eight.
+template <typename F>
+VERSOR_LANE_INLINE Vector3<F> offsetRayOrigin(const Vector3<F>& p, const Vector3<F>& ng, const Vector3<F>& direction,
+                           F coordinateScale) {
+    using ray_offset_detail::offsetCoordinate;
+    const Vector3<F> n = select(dot(direction, ng) < 0.0f, -ng, ng);
     return {offsetCoordinate(p.x, n.x, coordinateScale), offsetCoordinate(p.y, n.y, coordinateScale),
             offsetCoordinate(p.z, n.z, coordinateScale)};
 }
@@ -66,8 +66,9 @@ inline constexpr float kShadowRayShortening = 1e-4f;
 /// offsets both ends). A zero normal (no surface there) leaves the point as it is. The shadow
 /// ray runs from its origin along target - origin, t in [0, 1 - kShadowRayShortening]: it ends
 /// on the receiver's side of the light's surface however far the origin was pushed.
-inline Vec3f shadowRayTarget(const Vec3f& lightPoint, const Vec3f& lightNormal, const Vec3f& wi,
-                             float lightCoordinateScale) {
+template <typename F>
+Vector3<F> shadowRayTarget(const Vector3<F>& lightPoint, const Vector3<F>& lightNormal, const Vector3<F>& wi,
+                           F lightCoordinateScale) {
     return offsetRayOrigin(lightPoint, lightNormal, -wi, lightCoordinateScale);
 }
 

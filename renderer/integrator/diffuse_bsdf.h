@@ -1,16 +1,16 @@
 // The Lambertian BSDF: light scattered equally in all directions of the hemisphere it arrived
 // from, sampled with the cosine-weighted density so that every sample's weight is the albedo.
-// Evaluation and sampling are inline: they run at nearly every shading point.
+// Evaluation and sampling are inline (renderer/integrator/lambert.h, shared with the eight-lane
+// shading): they run at nearly every shading point.
 #pragma once
 
-#include <cmath>
 #include <optional>
 
 #include "renderer/integrator/bsdf_sample.h"
+#include "renderer/integrator/lambert.h"
 #include "renderer/math/rgb.h"
 #include "renderer/math/vec2.h"
 #include "renderer/math/vec3.h"
-#include "renderer/sampling/warp.h"
 
 namespace versor {
 
@@ -27,25 +27,15 @@ public:
     static void checkAlbedo(const Rgb& albedo);
 
     /// f(wo, wi) |cos theta_i|; zero unless wo and wi are strictly on the same side.
-    Rgb eval(const Vec3f& wo, const Vec3f& wi) const {
-        if (!(wo.z * wi.z > 0.0f)) return {};
-        return m_albedo * (std::abs(wi.z) * kInvPi);
-    }
+    Rgb eval(const Vec3f& wo, const Vec3f& wi) const { return lambertEval(m_albedo, wo, wi); }
     /// |cos theta_i| / pi on wo's side, zero elsewhere.
-    float pdf(const Vec3f& wo, const Vec3f& wi) const {
-        if (!(wo.z * wi.z > 0.0f)) return 0.0f;
-        return cosineHemispherePdf(std::abs(wi.z));
-    }
+    float pdf(const Vec3f& wo, const Vec3f& wi) const { return lambertPdf(wo, wi); }
     /// A cosine-distributed wi on wo's side from u2 (u1 unused); weight = albedo exactly.
     /// Nothing when wo lies in the tangent plane (wo.z == 0).
     std::optional<BsdfSample> sample(const Vec3f& wo, float /*u1*/, const Vec2f& u2) const {
-        if (wo.z == 0.0f) return std::nullopt;
-        Vec3f wi = sampleCosineHemisphere(u2);
-        // The disk's rim maps to the horizon, where the density is zero: not a usable sample.
-        if (wi.z <= 0.0f) return std::nullopt;
-        if (wo.z < 0.0f) wi.z = -wi.z;
-        // f |cos| / pdf = (albedo / pi) |cos| / (|cos| / pi) = albedo.
-        return BsdfSample{wi, m_albedo, cosineHemispherePdf(std::abs(wi.z)), false, false};
+        const LambertSample<float> s = lambertSample(wo, u2);
+        if (!s.valid) return std::nullopt;
+        return BsdfSample{s.wi, m_albedo, s.pdf, false, false};
     }
 
     /// One non-delta lobe.

@@ -20,7 +20,7 @@
 #include "renderer/film/film.h"
 #include "renderer/geometry/instanced_scene.h"
 #include "renderer/geometry/ray.h"
-#include "renderer/integrator/sampler_slots.h"
+#include "renderer/integrator/shading_step.h"
 #include "renderer/integrator/surface_materials.h"
 #include "renderer/integrator/wide_diffuse_shading.h"
 #include "renderer/lights/light_sampler.h"
@@ -105,28 +105,31 @@ public:
                      RayCounts& counts) const;
 
 private:
-    // A light sample that the BSDF reflects, its shadow ray not yet traced.
-    struct ShadowRay {
-        Vec3f origin, direction;
-        float tMax;
-        // What the sample adds to the path's radiance if nothing blocks the ray: throughput,
-        // BSDF, light and MIS weight over the density.
-        Rgb unoccluded;
-    };
+    struct LaneGroups;
+    // What became of a path at a shading point.
+    enum class Visit { kEnded, kContinues, kQueuedForLanes };
 
-    // What reaching `hit` (nullopt: the ray escaped), the path's shading point `depth` (0: the
-    // camera ray's hit), adds to the path: the environment or an emitter's light, and at depth 0
-    // the distance and normal AOVs. The shading of the hit if the path goes on to shade it,
+    // The integrator at one shading point, `depth` (0: the camera ray's hit), in three steps:
+    // arrive() adds what the path found there (the environment or an emitter's light, weighted
+    // against light sampling), shadeSurface() (shading_step.h) samples a light and the BSDF,
+    // and follow() traces the light sample's shadow ray and moves the path to its next ray.
+    Visit visit(PathState& path, const std::optional<Hit>& hit, int depth, std::uint8_t pathIndex, LaneGroups& lanes,
+                RayCounts& counts) const;
+    // What reaching `hit` (nullopt: the ray escaped) adds to the path, and at depth 0 the
+    // distance and normal AOVs. The shading of the hit if the path goes on to shade it,
     // nullptr if it ends here.
     const SurfaceShading* arrive(PathState& path, const std::optional<Hit>& hit, int depth) const;
     // The albedo of a diffuse material (shading.diffuse) at `hit`.
     Rgb diffuseAlbedo(const SurfaceShading& shading, const Hit& hit) const;
-    // Shades `hit`, shading point `depth`, with `bsdf` (of glass if `dielectric`): the light
-    // sample (its shadow ray, for the caller to trace and add) and the BSDF sample that
-    // continues the path, which advances `path` to its next ray. Sets `continues` to false when
-    // the path ends here.
-    std::optional<ShadowRay> shade(PathState& path, const Hit& hit, int depth, const Bsdf& bsdf, bool dielectric,
-                                   bool& continues) const;
+    // Lane `lane` of a shading step's result applied to `path`, whose shading point was at
+    // `position`: the shadow ray traced, the path advanced. False if the path ends.
+    template <typename F>
+    bool follow(PathState& path, const ShadingStepResult<F>& step, std::size_t lane, const Vec3f& position,
+                RayCounts& counts) const;
+    // The eight-lane kernel over the points queued this round, then follow() for each.
+    void shadeQueuedLanes(LaneGroups& lanes, std::span<PathState> paths, std::uint64_t pixelKey, int depth,
+                          std::span<std::uint8_t> active, std::size_t& kept, std::span<PathResult> results,
+                          RayCounts& counts) const;
 
     const InstancedScene& m_scene;
     const SurfaceMaterials& m_materials;

@@ -11,6 +11,10 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/material.h
     ${CMAKE_CURRENT_LIST_DIR}/surface_materials.h
     ${CMAKE_CURRENT_LIST_DIR}/sampler_slots.h
+    ${CMAKE_CURRENT_LIST_DIR}/lambert.h
+    ${CMAKE_CURRENT_LIST_DIR}/multiple_importance.h
+    ${CMAKE_CURRENT_LIST_DIR}/russian_roulette.h
+    ${CMAKE_CURRENT_LIST_DIR}/shading_step.h
     ${CMAKE_CURRENT_LIST_DIR}/path_tracer.cpp ${CMAKE_CURRENT_LIST_DIR}/path_tracer.h
     ${CMAKE_CURRENT_LIST_DIR}/wide_diffuse_shading.cpp ${CMAKE_CURRENT_LIST_DIR}/wide_diffuse_shading.h
     ${CMAKE_CURRENT_LIST_DIR}/wide_area_lights.cpp

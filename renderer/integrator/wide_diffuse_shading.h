@@ -1,19 +1,25 @@
 // Eight diffuse shading points at once, in AVX2 lanes: the path tracer's most common shading
 // point (a Lambertian surface lit by area lights that are chosen by power) computed for eight
-// paths together instead of one after another. Each lane performs exactly the floating-point
-// operations PathTracer::shade performs for one path, in the same order, so its results are
-// bit-identical to the scalar ones (tests/unit/integrator/wide_diffuse_shading_test.cpp checks
-// this); it is a faster way to compute the same image, never a different image.
+// paths together instead of one after another, by the same source as one path's
+// (shading_step.h), so its results are bit-identical to the scalar ones; it is a faster way to
+// compute the same image, never a different image (tests/unit/integrator/
+// wide_diffuse_shading_test.cpp checks whole frames, tests/unit/math/lane_pieces_test.cpp each
+// shared piece).
 //
-// The kernel's translation unit is compiled for x86-64 baseline like the rest, its functions
-// marked for AVX2 one by one, and only called when the processor has AVX2
-// (wideShadingSupported), so the binary still runs on any x86-64.
+// The kernel's translation unit is compiled for x86-64 baseline like the rest, its entry point
+// marked for AVX2 (renderer/math/lanes8.h), and only called when the processor has AVX2
+// (wideShadingSupported), so the binary still runs on any x86-64. Without x86 intrinsics there
+// is no kernel and every point is shaded with one lane.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include "renderer/integrator/shading_step.h"
+#include "renderer/math/lanes.h"
+#include "renderer/math/lane_support.h"
 
 namespace versor {
 
@@ -65,46 +71,26 @@ private:
     std::vector<double> m_keepStretch, m_aliasStretch;
 };
 
-/// Eight shading points of paths of one pixel, all at the same depth, one per lane, structure
-/// of arrays. Lanes beyond the ones in use may hold any (initialized) values: lanes do not
+/// Eight shading points of DiffuseBsdf surfaces of paths of one pixel, all at the same depth,
+/// one per lane. Lanes beyond the ones in use may hold any (initialized) values: lanes do not
 /// mix, whatever a lane holds cannot make the kernel read out of bounds (its light choices
 /// come from the sampler alone), and the caller ignores their results.
-struct WideShadingPoints {
-    float px[kWideLanes], py[kWideLanes], pz[kWideLanes];     // hit position
-    float coordinateScale[kWideLanes];                        // Hit::coordinateScale
-    float ngx[kWideLanes], ngy[kWideLanes], ngz[kWideLanes];  // unit geometric normal
-    float nsx[kWideLanes], nsy[kWideLanes], nsz[kWideLanes];  // unit shading normal
-    float wox[kWideLanes], woy[kWideLanes], woz[kWideLanes];  // toward the previous vertex
-    float albedoR[kWideLanes], albedoG[kWideLanes], albedoB[kWideLanes];  // the DiffuseBsdf's
-    float throughputR[kWideLanes], throughputG[kWideLanes], throughputB[kWideLanes];
-    std::uint32_t sampleIndex[kWideLanes];
-};
-
-/// What PathTracer::shade computes for each lane.
-struct WideShadingResults {
-    // The light sample's shadow ray, where hasShadowRay[i] != 0.
-    std::int32_t hasShadowRay[kWideLanes];
-    float shadowOriginX[kWideLanes], shadowOriginY[kWideLanes], shadowOriginZ[kWideLanes];
-    float shadowDirectionX[kWideLanes], shadowDirectionY[kWideLanes], shadowDirectionZ[kWideLanes];
-    float shadowTMax[kWideLanes];
-    float unoccludedR[kWideLanes], unoccludedG[kWideLanes], unoccludedB[kWideLanes];
-    // The path's next ray and state, where continues[i] != 0.
-    std::int32_t continues[kWideLanes];
-    float originX[kWideLanes], originY[kWideLanes], originZ[kWideLanes];
-    float directionX[kWideLanes], directionY[kWideLanes], directionZ[kWideLanes];
-    float throughputR[kWideLanes], throughputG[kWideLanes], throughputB[kWideLanes];
-    float bsdfPdf[kWideLanes];
-    float lightSideX[kWideLanes], lightSideY[kWideLanes], lightSideZ[kWideLanes];
+struct DiffusePointLanes {
+    ShadingPointLanes<Float8> point;
+    Vector3<Float8> albedo;  // the DiffuseBsdf's
+    UInt8 sampleIndex;       // of each lane's path (its PixelSampler's)
 };
 
 /// True if this processor runs the kernel (it has AVX2).
 bool wideShadingSupported();
 
-/// Shades eight points of DiffuseBsdf surfaces (not glass) at shading depth `depth` of paths of
-/// the pixel whose PixelSampler key is `pixelKey`, with `lights`, as PathTracer::shade does:
-/// the light sample with its MIS weight, the cosine-weighted continuation, and Russian roulette
-/// from `rouletteStartDepth` on. Only call it if wideShadingSupported().
-void shadeDiffuseWide(const WideAreaLights& lights, std::uint64_t pixelKey, int depth, int rouletteStartDepth,
-                      const WideShadingPoints& points, WideShadingResults& results);
+#if VERSOR_HAS_EIGHT_LANES
+/// Shades eight diffuse points at shading depth `depth` of paths of the pixel whose
+/// PixelSampler key is `pixelKey`, with `lights`: shadeSurface (shading_step.h) with the
+/// Lambertian BSDF, the lights by power and the paths' samplers, in eight lanes. Only call it if
+/// wideShadingSupported().
+ShadingStepResult<Float8> shadeDiffuseEightLanes(const WideAreaLights& lights, std::uint64_t pixelKey, int depth,
+                                                 int rouletteStartDepth, const DiffusePointLanes& points);
+#endif
 
 }  // namespace versor

@@ -14,8 +14,8 @@ namespace {
 
 double checkedSum(std::span<const double> weights) {
     if (weights.empty()) throw Error("AliasTable: no weights given (at least one is needed)");
-    if (weights.size() > std::numeric_limits<std::uint32_t>::max())
-        throw Error(fmt::format("AliasTable: {} items is more than the 2^32 - 1 supported", weights.size()));
+    if (weights.size() > std::size_t(std::numeric_limits<std::int32_t>::max()))
+        throw Error(fmt::format("AliasTable: {} items is more than the 2^31 - 1 supported", weights.size()));
     double sum = 0.0;
     for (std::size_t i = 0; i < weights.size(); ++i) {
         if (!(weights[i] >= 0.0) || !std::isfinite(weights[i]))

@@ -11,8 +11,40 @@
 #include <vector>
 
 #include "renderer/lights/piecewise_constant.h"
+#include "renderer/math/lanes.h"
 
 namespace versor {
+
+/// An item chosen from an alias table, with its probability and the rest of the random number.
+template <typename F>
+struct AliasChoice {
+    IntOf<F> index;
+    F probability;
+    F remainder;
+};
+
+/// Walker's choice from u in [0, 1), written once for one lane (F = float) and eight: `table`
+/// reads the bins (binCount(), and threshold, alias, keepStretch, aliasStretch of a bin and the
+/// probability of an item, each of an IntOf<F> index). The in-bin fraction is uniform; below
+/// the threshold it keeps the bin's item, above it the alias, and either part stretched back
+/// over [0, 1) is uniform again. The stretch multiplies by reciprocals computed with the table:
+/// a division here would be a long wait at every shading point.
+template <typename F, typename Table>
+AliasChoice<F> sampleAliasTable(const Table& table, F u) {
+    using D = DoubleOf<F>;
+    using I = IntOf<F>;
+    const std::int32_t bins = table.binCount();
+    const F clamped = minimum(select(u >= 0.0f, u, F{}), splat<F>(piecewise::kOneMinusEpsilon));
+    const D x = toDouble(clamped) * double(bins);
+    const I bin = minimum(truncateToInt(x), splat<I>(bins - 1));
+    const D fraction = x - toDouble(bin);
+    const D threshold = toDouble(table.threshold(bin));
+    const MaskOf<F> keep = narrowMask(fraction < threshold);
+    const I chosen = select(keep, bin, table.alias(bin));
+    const D stretched =
+        select(keep, fraction * table.keepStretch(bin), (fraction - threshold) * table.aliasStretch(bin));
+    return {chosen, table.probability(chosen), minimum(toFloat(stretched), splat<F>(piecewise::kOneMinusEpsilon))};
+}
 
 class AliasTable {
 public:
@@ -27,7 +59,7 @@ public:
     };
 
     /// Item i gets probability weights[i] / sum(weights), or 1/n if all weights are zero. Built
-    /// in O(n) by Vose's method. Throws versor::Error for an empty list, more than 2^32 - 1
+    /// in O(n) by Vose's method. Throws versor::Error for an empty list, more than 2^31 - 1
     /// items, or a negative or non-finite weight.
     explicit AliasTable(std::span<const double> weights);
 
@@ -41,18 +73,8 @@ public:
 
     /// Chooses an item from u in [0, 1). Never returns a zero-weight item (unless all are zero).
     Sample sample(float u) const {
-        const std::size_t n = m_bins.size();
-        const double x = double(piecewise::clampUniform(u)) * double(n);
-        const std::size_t i = std::min(std::size_t(x), n - 1);
-        const Bin& bin = m_bins[i];
-        // The in-bin fraction is uniform; below the threshold it keeps bin i, above it the alias,
-        // and either part stretched back over [0, 1) is uniform again.
-        // The stretch multiplies by reciprocals the constructor computed: a division here would
-        // be a long wait at every shading point.
-        const double fraction = x - double(i), threshold = bin.threshold;
-        if (fraction < threshold) return {i, bin.probability, piecewise::toUnitFloat(fraction * bin.keepStretch)};
-        return {bin.alias, m_bins[bin.alias].probability,
-                piecewise::toUnitFloat((fraction - threshold) * bin.aliasStretch)};
+        const AliasChoice<float> c = sampleAliasTable(Reader{*this}, u);
+        return {std::size_t(c.index), c.probability, c.remainder};
     }
 
     /// One bin of the table: what sample() reads for a u that falls in it.
@@ -67,6 +89,17 @@ public:
     const Bin& bin(std::size_t i) const { return m_bins[i]; }
 
 private:
+    // The table as sampleAliasTable reads it, one lane.
+    struct Reader {
+        const AliasTable& table;
+        std::int32_t binCount() const { return std::int32_t(table.m_bins.size()); }
+        float threshold(std::int32_t i) const { return table.m_bins[std::size_t(i)].threshold; }
+        std::int32_t alias(std::int32_t i) const { return std::int32_t(table.m_bins[std::size_t(i)].alias); }
+        double keepStretch(std::int32_t i) const { return table.m_bins[std::size_t(i)].keepStretch; }
+        double aliasStretch(std::int32_t i) const { return table.m_bins[std::size_t(i)].aliasStretch; }
+        float probability(std::int32_t i) const { return table.m_bins[std::size_t(i)].probability; }
+    };
+
     std::vector<Bin> m_bins;
     double m_weightSum = 0.0;
 };

@@ -14,10 +14,54 @@
 #include "renderer/lights/emissive_triangle.h"
 #include "renderer/lights/light_sample.h"
 #include "renderer/lights/spherical_triangle.h"
+#include "renderer/math/lanes.h"
 #include "renderer/math/vec2.h"
 #include "renderer/sampling/warp.h"
 
 namespace versor {
+
+/// The point of triangle (p0, p1, p2) at barycentrics (b.x, b.y, 1 - b.x - b.y).
+template <typename F>
+Vector3<F> trianglePoint(const Vector3<F>& p0, const Vector3<F>& p1, const Vector3<F>& p2, const Vector2<F>& b) {
+    return p0 * b.x + p1 * b.y + p2 * (1.0f - b.x - b.y);
+}
+
+/// A point of an area light as seen from a receiver: the direction and distance to it, the
+/// cosine at the light, and the solid-angle density of sampling it uniformly by area.
+template <typename F>
+struct AreaLightArrival {
+    Vector3<F> wi;
+    F distance;
+    F cosLight;  // between the light's normal and the direction toward the receiver
+    F pdf;       // 0 where it would not be finite (edge-on, coincident points)
+};
+
+/// The arrival at referencePoint from lightPoint, a point of the triangle with unit normal
+/// `normal` and 1 / area `inverseArea`; written once for one lane and eight.
+template <typename F>
+AreaLightArrival<F> areaLightArrival(const Vector3<F>& normal, F inverseArea, const Vector3<F>& referencePoint,
+                                     const Vector3<F>& lightPoint) {
+    const Vector3<F> d = lightPoint - referencePoint;
+    const F distanceSquared = dot(d, d);
+    const F distance = squareRoot(distanceSquared);
+    const F inverseDistance = 1.0f / distance;
+    // p_omega = p_area * d^2 / |cos theta_light|, the Jacobian from area to solid angle,
+    // = p_area * d^3 / |n . d|: that division does not wait for the square root and the
+    // one before it, which are on the path to wi.
+    const F projected = -dot(normal, d);  // |d| cos theta_light
+    const F pdf = (inverseArea * distanceSquared / absolute(projected)) * distance;
+    // Coincident points, edge-on (cos = 0) or overflowing distances give 0, inf or NaN: no
+    // finite density there.
+    const MaskOf<F> finite = (distanceSquared > 0.0f) & (pdf < std::numeric_limits<float>::infinity());
+    return {d * inverseDistance, distance, projected * inverseDistance, select(finite, pdf, F{})};
+}
+
+/// Whether a point of a light with that arrival carries light to the receiver: a finite
+/// density, and the emitting side (either, if `twoSided`) facing it.
+template <typename F>
+MaskOf<F> arrivalCarriesLight(const AreaLightArrival<F>& g, MaskOf<F> twoSided) {
+    return (g.pdf != 0.0f) & (twoSided | (g.cosLight > 0.0f));
+}
 
 class AreaLight {
 public:
@@ -65,16 +109,14 @@ public:
         else
             b = sampleUniformTriangle(u);
         if (!b) return std::nullopt;
-        const Vec3f p = t.p0 * b->x + t.p1 * b->y + t.p2 * (1.0f - b->x - b->y);
-        Geometry g = geometry(referencePoint, p);
-        if (g.pdf == 0.0f) return std::nullopt;
-        if (!t.twoSided && !(g.cosLight > 0.0f)) return std::nullopt;
-        if (sphericalPdf > 0.0f) g.pdf = sphericalPdf;
+        const Vec3f p = trianglePoint(t.p0, t.p1, t.p2, *b);
+        const AreaLightArrival<float> g = areaLightArrival(m_normal, m_inverseArea, referencePoint, p);
+        if (!arrivalCarriesLight(g, t.twoSided)) return std::nullopt;
         LightSample s;
         s.radiance = t.radiance;
         s.wi = g.wi;
         s.distance = g.distance;
-        s.pdf = g.pdf;
+        s.pdf = sphericalPdf > 0.0f ? sphericalPdf : g.pdf;
         s.isDelta = false;
         s.lightPoint = p;
         s.lightNormal = m_normal;
@@ -87,7 +129,7 @@ public:
     /// that point. It counts back-facing directions too (sample() generates them, then rejects
     /// them); 0 where the density would not be finite (edge-on, coincident points).
     float pdf(const Vec3f& referencePoint, const Vec3f& lightPoint) const {
-        const float pdfArea = geometry(referencePoint, lightPoint).pdf;
+        const float pdfArea = areaLightArrival(m_normal, m_inverseArea, referencePoint, lightPoint).pdf;
         if (pdfArea == 0.0f) return 0.0f;  // sample() rejects these points in either mode
         const float sphericalPdf = solidAngleDensity(referencePoint);
         return sphericalPdf > 0.0f ? sphericalPdf : pdfArea;
@@ -114,31 +156,6 @@ private:
     // solidAngleDensity() with solid-angle sampling on. Out of line: one set of bits for both
     // sample() and pdf().
     float enabledSolidAngleDensity(const Vec3f& referencePoint) const;
-
-    struct Geometry {
-        Vec3f wi;
-        float distance = 0.0f;
-        float cosLight = 0.0f;  // cosine between the light's normal and the direction toward the receiver
-        float pdf = 0.0f;
-    };
-    Geometry geometry(const Vec3f& referencePoint, const Vec3f& lightPoint) const {
-        Geometry g;
-        const Vec3f d = lightPoint - referencePoint;
-        const float distanceSquared = dot(d, d);
-        if (!(distanceSquared > 0.0f)) return g;
-        g.distance = std::sqrt(distanceSquared);
-        const float inverseDistance = 1.0f / g.distance;
-        g.wi = d * inverseDistance;
-        // p_omega = p_area * d^2 / |cos theta_light|, the Jacobian from area to solid angle,
-        // = p_area * d^3 / |n . d|: that division does not wait for the square root and the
-        // one before it, which are on the path to wi.
-        const float projected = -dot(m_normal, d);  // |d| cos theta_light
-        g.cosLight = projected * inverseDistance;
-        const float pdf = (m_inverseArea * distanceSquared / std::abs(projected)) * g.distance;
-        // Edge-on (cos = 0) or overflowing distances give inf or NaN: no finite density there.
-        g.pdf = pdf < std::numeric_limits<float>::infinity() ? pdf : 0.0f;
-        return g;
-    }
 
     EmissiveTriangle m_triangle;
     Vec3f m_normal;

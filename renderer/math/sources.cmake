@@ -5,6 +5,9 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/vec2.h
     ${CMAKE_CURRENT_LIST_DIR}/rgb.h
     ${CMAKE_CURRENT_LIST_DIR}/frame.h
+    ${CMAKE_CURRENT_LIST_DIR}/lanes.h
+    ${CMAKE_CURRENT_LIST_DIR}/lanes8.h
+    ${CMAKE_CURRENT_LIST_DIR}/lane_support.h
     ${CMAKE_CURRENT_LIST_DIR}/degrees.h
     ${CMAKE_CURRENT_LIST_DIR}/quaternion.cpp ${CMAKE_CURRENT_LIST_DIR}/quaternion.h
     ${CMAKE_CURRENT_LIST_DIR}/rotation_matrix.cpp ${CMAKE_CURRENT_LIST_DIR}/rotation_matrix.h

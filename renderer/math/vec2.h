@@ -5,7 +5,7 @@ namespace versor {
 
 template <typename T>
 struct Vector2 {
-    T x = 0, y = 0;
+    T x{}, y{};
 
     constexpr Vector2() = default;
     constexpr Vector2(T x_, T y_) : x(x_), y(y_) {}

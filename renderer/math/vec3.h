@@ -9,7 +9,7 @@ namespace versor {
 
 template <typename T>
 struct Vector3 {
-    T x = 0, y = 0, z = 0;
+    T x{}, y{}, z{};  // zero; {} also zeroes a vector lane type
 
     constexpr Vector3() = default;
     constexpr Vector3(T x_, T y_, T z_) : x(x_), y(y_), z(z_) {}

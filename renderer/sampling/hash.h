@@ -1,10 +1,14 @@
 // Integer hashing for the sampler: a strong 64-bit finalizer to turn structured keys (seed, frame,
 // pixel, dimension) into independent-looking seeds, and the Owen-scrambling permutations of
 // Burley's "Practical Hash-based Owen Scrambling" (JCGT 2020). Everything here is constexpr and
-// branch-free so a seed depends only on its key, never on thread or tile order.
+// branch-free so a seed depends only on its key, never on thread or tile order. The scramble is
+// written once over the unsigned lane type (std::uint32_t for one sample, UInt8 for eight: see
+// renderer/math/lanes.h, which also has the bit reversal).
 #pragma once
 
 #include <cstdint>
+
+#include "renderer/math/lanes.h"
 
 namespace versor {
 
@@ -23,32 +27,13 @@ constexpr std::uint64_t hashCombine(std::uint64_t h, std::uint64_t word) {
     return mixBits64(h ^ mixBits64(word + 0x9e3779b97f4a7c15ULL));
 }
 
-/// Reverses the 32 bits of x (bit 0 <-> bit 31), mapping an integer to its base-2 radical inverse.
-constexpr std::uint32_t reverseBits32(std::uint32_t x) {
-    x = (x << 16) | (x >> 16);
-    x = ((x & 0x00ff00ffu) << 8) | ((x & 0xff00ff00u) >> 8);
-    x = ((x & 0x0f0f0f0fu) << 4) | ((x & 0xf0f0f0f0u) >> 4);
-    x = ((x & 0x33333333u) << 2) | ((x & 0xccccccccu) >> 2);
-    x = ((x & 0x55555555u) << 1) | ((x & 0xaaaaaaaau) >> 1);
-    return x;
-}
-
-/// Reverses the 64 bits of x; for x = (a << 32) | b it gives (reverseBits32(b) << 32) |
-/// reverseBits32(a), two 32-bit reversals for the price of one.
-constexpr std::uint64_t reverseBits64(std::uint64_t x) {
-    x = __builtin_bswap64(x);
-    x = ((x & 0x0f0f0f0f0f0f0f0fULL) << 4) | ((x & 0xf0f0f0f0f0f0f0f0ULL) >> 4);
-    x = ((x & 0x3333333333333333ULL) << 2) | ((x & 0xccccccccccccccccULL) >> 2);
-    x = ((x & 0x5555555555555555ULL) << 1) | ((x & 0xaaaaaaaaaaaaaaaaULL) >> 1);
-    return x;
-}
-
 /// Owen scrambling of a bit-REVERSED 32-bit value: a hash in which every output bit depends only
 /// on the input bits below it (x ^= x * even, x += c, x *= odd all have that property), which is
 /// exactly the structure of a base-2 Owen scramble read in reversed order. This is Vegdahl's
 /// improved Laine-Karras hash ("Building a Better LK Hash", 2021), which mixes far better than
 /// the constants in Burley's paper; like them it wants a well-hashed seed.
-constexpr std::uint32_t owenScrambleReversed(std::uint32_t x, std::uint32_t seed) {
+template <UnsignedLanes U>
+constexpr U owenScrambleReversed(U x, std::uint32_t seed) {
     x ^= x * 0x3d20adeau;
     x += seed;
     x *= (seed >> 16) | 1u;

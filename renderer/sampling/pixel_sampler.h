@@ -6,11 +6,56 @@
 
 #include <cstdint>
 
+#include "renderer/math/lanes.h"
 #include "renderer/math/vec2.h"
 #include "renderer/sampling/hash.h"
 #include "renderer/sampling/sobol.h"
 
 namespace versor {
+
+/// What slot `slot` of the pixel whose key is `pixelKey` draws with, the same for every sample
+/// index: the seed of the index shuffle and those of the two coordinates' scrambles. One scalar
+/// computation serves every sample of the slot (eight lanes of one pixel and depth share it).
+struct SlotSeeds {
+    std::uint32_t shuffle, x, y;
+};
+constexpr SlotSeeds slotSeeds(std::uint64_t pixelKey, std::uint32_t slot) {
+    // One SplitMix64 output per slot from the pixel key (of slot + 1, the numbering the sampler
+    // has always hashed, so images stay as they were): its halves seed the shuffle and the x
+    // scramble, and one multiply of it (high half) the y scramble.
+    const std::uint64_t key = mixBits64(pixelKey + (std::uint64_t(slot) + 1) * 0x9e3779b97f4a7c15ULL);
+    return {std::uint32_t(key), std::uint32_t(key >> 32), std::uint32_t((key * 0xd6e8feb86659fd93ULL) >> 32)};
+}
+
+/// The shuffled sample index of a slot, bit-reversed back: the Sobol index the slot's point is.
+/// The shuffle nestedUniformScramble(i) = reverse(owenScrambleReversed(reverse(i))) starts from
+/// the reversed sample index (`reversedIndex`), which a sampler computes once for all its slots.
+template <UnsignedLanes U>
+constexpr U shuffledSobolIndex(U reversedIndex, const SlotSeeds& seeds) {
+    return reverseBits32(owenScrambleReversed(reversedIndex, seeds.shuffle));
+}
+
+/// A slot's 1D value: the first coordinate of its point. Dimension 0 is the bit reversal of the
+/// index, so its Owen scramble nestedUniformScramble(reverse(j)) reduces to
+/// reverse(owenScrambleReversed(j)).
+template <UnsignedLanes U>
+constexpr FloatOfUInt<U> slotValue1D(U reversedIndex, const SlotSeeds& seeds) {
+    const U index = shuffledSobolIndex(reversedIndex, seeds);
+    return fixedToUnitFloat(reverseBits32(owenScrambleReversed(index, seeds.x)));
+}
+
+/// A slot's 2D point; the second coordinate is scrambled in the reversed domain too.
+template <UnsignedLanes U>
+struct SlotPoint {
+    FloatOfUInt<U> x, y;
+};
+template <UnsignedLanes U>
+constexpr SlotPoint<U> slotPoint2D(U reversedIndex, const SlotSeeds& seeds) {
+    const U index = shuffledSobolIndex(reversedIndex, seeds);
+    const ReversedPair<U> xy =
+        reverseBits32Pair(owenScrambleReversed(index, seeds.x), owenScrambleReversed(sobol1Reversed(index), seeds.y));
+    return {fixedToUnitFloat(xy.first), fixedToUnitFloat(xy.second)};
+}
 
 /// The sample points of one (pixel, sample index): a stream of 1D and 2D values in [0, 1).
 ///
@@ -51,19 +96,12 @@ public:
         : PixelSampler(pixelKey(seed, frame, x, y), sampleIndex) {}
 
     /// A value in [0, 1) from the next dimension slot.
-    float next1D() {
-        const Slot slot = nextSlot();
-        return fixedToUnitFloat(scrambledX(slot));
-    }
+    float next1D() { return slotValue1D(m_reversedIndex, slotSeeds(m_pixelKey, m_dimension++)); }
 
     /// A point in [0, 1)^2 from the next dimension slot.
     Vec2f next2D() {
-        const Slot slot = nextSlot();
-        // Both coordinates are scrambled in the reversed domain and reversed back together.
-        const std::uint64_t reversed = (std::uint64_t(owenScrambleReversed(slot.index, slot.seedX)) << 32) |
-                                       owenScrambleReversed(slot.sobolY, slot.seedY);
-        const std::uint64_t xy = reverseBits64(reversed);  // x in the low half, y in the high half
-        return {fixedToUnitFloat(std::uint32_t(xy)), fixedToUnitFloat(std::uint32_t(xy >> 32))};
+        const SlotPoint<std::uint32_t> p = slotPoint2D(m_reversedIndex, slotSeeds(m_pixelKey, m_dimension++));
+        return {p.x, p.y};
     }
 
     /// The slot the next request will use (the number of requests so far, unless reset).
@@ -75,45 +113,7 @@ public:
     /// The sample index this sampler was made for.
     std::uint32_t sampleIndex() const { return m_sampleIndex; }
 
-    /// What slot `slot` of the pixel whose key is `pixelKey` draws with, the same for every
-    /// sample index: the seed of the index shuffle and those of the two coordinates' scrambles.
-    /// For code that draws the slot for several samples at once (the eight-lane shading).
-    struct SlotSeeds {
-        std::uint32_t shuffle, x, y;
-    };
-    static constexpr SlotSeeds slotSeeds(std::uint64_t pixelKey, std::uint32_t slot) {
-        // One SplitMix64 output per slot from the pixel key (of slot + 1, the numbering the
-        // sampler has always hashed, so images stay as they were): its halves seed the shuffle
-        // and the x scramble, and one multiply of it (high half) the y scramble.
-        const std::uint64_t key = mixBits64(pixelKey + (std::uint64_t(slot) + 1) * 0x9e3779b97f4a7c15ULL);
-        return {std::uint32_t(key), std::uint32_t(key >> 32), std::uint32_t((key * 0xd6e8feb86659fd93ULL) >> 32)};
-    }
-
 private:
-    // One slot: the sample index shuffled (so slots do not share one sample order) and the seed
-    // that Owen-scrambles each coordinate (so slots are independent nets).
-    struct Slot {
-        std::uint32_t index;   // the shuffled sample index
-        std::uint32_t sobolY;  // sobol1Reversed(index): the second coordinate, bit-reversed
-        std::uint32_t seedX, seedY;
-    };
-
-    // The slot's seeds (slotSeeds). The shuffle nestedUniformScramble(i) =
-    // reverse(owenScrambleReversed(reverse(i))) starts from the reversed index the constructor
-    // stored; its final reversal and the second coordinate's table lookups are one set of
-    // lookups (sobolPairFromReversed).
-    Slot nextSlot() {
-        const SlotSeeds seeds = slotSeeds(m_pixelKey, m_dimension++);
-        const std::uint64_t pair = sobolPairFromReversed(owenScrambleReversed(m_reversedIndex, seeds.shuffle));
-        return {std::uint32_t(pair), std::uint32_t(pair >> 32), seeds.x, seeds.y};
-    }
-
-    // Dimension 0 is the bit reversal of the index, so its Owen scramble
-    // nestedUniformScramble(reverse(j)) reduces to reverse(owenScrambleReversed(j)).
-    static std::uint32_t scrambledX(const Slot& slot) {
-        return reverseBits32(owenScrambleReversed(slot.index, slot.seedX));
-    }
-
     std::uint64_t m_pixelKey;
     std::uint32_t m_reversedIndex;
     std::uint32_t m_sampleIndex;

@@ -35,8 +35,8 @@ TEST(Sobol, FirstPointsMatchTheKnownSequence) {
     }
 }
 
-TEST(Sobol, ByteTablesEqualTheGeneratorMatrixForEveryIndexBit) {
-    // The definition, one matrix column per set index bit, against the tables, over indices
+TEST(Sobol, SecondCoordinateEqualsTheGeneratorMatrixForEveryIndexBit) {
+    // The definition, one matrix column per set index bit, against the superset transform, over indices
     // whose high bytes are set (the sampler's shuffled indices are).
     const auto reference = [](std::uint32_t index) {
         std::uint32_t y = 0;
@@ -50,32 +50,6 @@ TEST(Sobol, ByteTablesEqualTheGeneratorMatrixForEveryIndexBit) {
         ASSERT_EQ(sobol02(index).y, reference(index)) << index;
     }
     for (int bit = 0; bit < 32; ++bit) EXPECT_EQ(sobol02(1u << bit).y, reference(1u << bit)) << bit;
-}
-
-TEST(Sobol, ReversedTablesGiveTheReversedSecondCoordinate) {
-    std::mt19937 random(17);
-    for (int i = 0; i < 100000; ++i) {
-        const std::uint32_t index = random();
-        ASSERT_EQ(sobol1Reversed(index), reverseBits32(sobol02(index).y)) << index;
-    }
-    for (int bit = 0; bit < 32; ++bit)
-        EXPECT_EQ(sobol1Reversed(1u << bit), reverseBits32(sobol02(1u << bit).y)) << bit;
-}
-
-TEST(Sobol, PairFromReversedIndexGivesTheIndexAndItsReversedSecondCoordinate) {
-    std::mt19937 random(23);
-    for (int i = 0; i < 100000; ++i) {
-        const std::uint32_t r = random();
-        const std::uint32_t index = reverseBits32(r);
-        const std::uint64_t pair = sobolPairFromReversed(r);
-        ASSERT_EQ(std::uint32_t(pair), index) << r;
-        ASSERT_EQ(std::uint32_t(pair >> 32), sobol1Reversed(index)) << r;
-    }
-    for (int bit = 0; bit < 32; ++bit) {
-        const std::uint64_t pair = sobolPairFromReversed(1u << bit);
-        EXPECT_EQ(std::uint32_t(pair), 1u << (31 - bit)) << bit;
-        EXPECT_EQ(std::uint32_t(pair >> 32), sobol1Reversed(1u << (31 - bit))) << bit;
-    }
 }
 
 TEST(Sobol, EveryAlignedBlockIsAZeroNet) {
@@ -125,17 +99,6 @@ TEST(Sobol, ReverseBitsIsAnInvolution) {
         const std::uint32_t x = rng();
         EXPECT_EQ(reverseBits32(reverseBits32(x)), x);
     }
-}
-
-TEST(Sobol, SixtyFourBitReversalSwapsAndReversesTheHalves) {
-    std::mt19937 rng(5);
-    for (int i = 0; i < 1000; ++i) {
-        const std::uint32_t a = rng(), b = rng();
-        const std::uint64_t r = reverseBits64((std::uint64_t(a) << 32) | b);
-        ASSERT_EQ(std::uint32_t(r), reverseBits32(a));
-        ASSERT_EQ(std::uint32_t(r >> 32), reverseBits32(b));
-    }
-    EXPECT_EQ(reverseBits64(1), 0x8000000000000000ULL);
 }
 
 TEST(Sobol, UnitFloatConversionStaysBelowOne) {
