@@ -12,6 +12,7 @@
 #include "renderer/batch/job_list.h"
 #include "renderer/batch/plan_file.h"
 #include "renderer/batch/shard.h"
+#include "renderer/core/duration_text.h"
 #include "renderer/scene/scene_overrides.h"
 #include "renderer/sequence/frame_list.h"
 #include "tools/interrupt.h"
@@ -20,13 +21,6 @@
 namespace versor::tools {
 
 namespace {
-
-std::string formatSeconds(double seconds) {
-    if (seconds < 60) return fmt::format("{:.1f} s", seconds);
-    const int whole = static_cast<int>(seconds);
-    if (whole < 3600) return fmt::format("{}:{:02d} min", whole / 60, whole % 60);
-    return fmt::format("{}:{:02d}:{:02d} h", whole / 3600, whole / 60 % 60, whole % 60);
-}
 
 // The report's default name: one per shard, so the workers of one farm job never share one.
 std::string defaultReportPath(const ShardSpec& shard) {

@@ -5,17 +5,9 @@
 
 #include <fmt/core.h>
 
+#include "renderer/core/duration_text.h"
+
 namespace versor::tools {
-
-namespace {
-
-std::string formatSeconds(double seconds) {
-    if (seconds < 60) return fmt::format("{:.1f} s", seconds);
-    const int whole = static_cast<int>(seconds);
-    return fmt::format("{}:{:02d} min", whole / 60, whole % 60);
-}
-
-}  // namespace
 
 ProgressDisplay::ProgressDisplay(std::string label, bool enabled)
     : m_label(std::move(label)),

@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include "renderer/core/duration_text.h"
 #include "renderer/core/error.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/render/tile_scheduler.h"
@@ -20,12 +21,6 @@ namespace versor::tools {
 namespace {
 
 std::string millions(double perSecond) { return fmt::format("{:.2f} M", perSecond / 1e6); }
-
-std::string formatSeconds(double seconds) {
-    if (seconds < 60) return fmt::format("{:.1f} s", seconds);
-    const int whole = static_cast<int>(seconds);
-    return fmt::format("{}:{:02d} min", whole / 60, whole % 60);
-}
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

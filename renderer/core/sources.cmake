@@ -15,4 +15,5 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/utc_timestamp.cpp ${CMAKE_CURRENT_LIST_DIR}/utc_timestamp.h
     ${CMAKE_CURRENT_LIST_DIR}/diagnostic.cpp ${CMAKE_CURRENT_LIST_DIR}/diagnostic.h
     ${CMAKE_CURRENT_LIST_DIR}/warnings.cpp ${CMAKE_CURRENT_LIST_DIR}/warnings.h
+    ${CMAKE_CURRENT_LIST_DIR}/duration_text.cpp ${CMAKE_CURRENT_LIST_DIR}/duration_text.h
 )

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "renderer/core/duration_text.h"
 
 namespace versor {
 
@@ -95,13 +96,6 @@ std::string htmlEscape(std::string_view text) {
         }
     }
     return out;
-}
-
-std::string formatSeconds(double seconds) {
-    if (seconds < 60) return fmt::format("{:.1f} s", seconds);
-    const int whole = static_cast<int>(seconds);
-    if (whole < 3600) return fmt::format("{}:{:02d} min", whole / 60, whole % 60);
-    return fmt::format("{}:{:02d}:{:02d} h", whole / 3600, whole / 60 % 60, whole % 60);
 }
 
 }  // namespace
