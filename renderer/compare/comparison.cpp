@@ -12,6 +12,7 @@
 #include "renderer/compare/thumbnail.h"
 #include "renderer/core/input_file.h"
 #include "renderer/image/image_reader.h"
+#include "renderer/image/png_encoder.h"
 
 namespace versor {
 
@@ -49,7 +50,7 @@ void makeThumbnails(const Image& test, const Image& reference, PairComparison& r
     }
     int width = 0, height = 0;
     const std::vector<float> shrunk = shrinkRatios(result.heatMap, result.width, result.height, kThumbnailSide, width, height);
-    result.heatMapThumbnail = encodePng(width, height, 3, heatMapRgb8(shrunk));
+    result.heatMapThumbnail = encodePng(width, height, 3, heatMapRgb8(shrunk), PngCompression::Small);
 }
 
 // `image` with an alpha channel A = 1 added: opaque, what an image without alpha is.

@@ -1,12 +1,8 @@
 #include "renderer/compare/thumbnail.h"
 
 #include <algorithm>
-#include <cstring>
 
-#include <fmt/format.h>
-#include <png.h>
-
-#include "renderer/core/error.h"
+#include "renderer/image/png_encoder.h"
 #include "renderer/image/tone_map.h"
 
 namespace versor {
@@ -29,28 +25,9 @@ Image shrinkColour(const Image& image, int maxSide) {
     return shrunk;
 }
 
-std::vector<unsigned char> encodePng(int width, int height, int channels, std::span<const std::uint8_t> pixels) {
-    // libpng's simplified API reports errors through image.message instead of longjmp.
-    static constexpr png_uint_32 kFormats[] = {PNG_FORMAT_GRAY, PNG_FORMAT_GA, PNG_FORMAT_RGB, PNG_FORMAT_RGBA};
-    png_image image;
-    std::memset(&image, 0, sizeof image);
-    image.version = PNG_IMAGE_VERSION;
-    image.width = png_uint_32(width);
-    image.height = png_uint_32(height);
-    image.format = kFormats[std::clamp(channels, 1, 4) - 1];
-    std::vector<unsigned char> encoded(PNG_IMAGE_PNG_SIZE_MAX(image));
-    png_alloc_size_t size = encoded.size();
-    const int ok = png_image_write_to_memory(&image, encoded.data(), &size, 0, pixels.data(), 0, nullptr);
-    const std::string message = image.message;
-    png_image_free(&image);
-    if (!ok) throw Error(fmt::format("cannot encode a PNG thumbnail: {}", message.empty() ? "libpng failed" : message));
-    encoded.resize(size);
-    return encoded;
-}
-
 std::vector<unsigned char> colourThumbnailPng(const Image& image, int maxSide) {
     const Image shrunk = shrinkColour(image, maxSide);
-    return encodePng(shrunk.width(), shrunk.height(), 3, toneMapToSrgb8(shrunk, {}));
+    return encodePng(shrunk.width(), shrunk.height(), 3, toneMapToSrgb8(shrunk, {}), PngCompression::Small);
 }
 
 std::string base64(std::span<const unsigned char> bytes) {

@@ -1,9 +1,8 @@
 // Small PNG images for the HTML report: a render box-filtered down to thumbnail size, then
-// tone-mapped (tone_map.h) and PNG-encoded in memory; and base64 for embedding PNG bytes in a
-// data URI, so the report is one self-contained file.
+// tone-mapped (tone_map.h) and PNG-encoded in memory (png_encoder.h); and base64 for embedding
+// PNG bytes in a data URI, so the report is one self-contained file.
 #pragma once
 
-#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -18,10 +17,6 @@ inline constexpr int kThumbnailSide = 256;
 /// The colour of `image` (Image::rgbChannels(): R, G, B or a grey channel) averaged over
 /// blocks so that its longer side is at most `maxSide`, as an R, G, B image.
 Image shrinkColour(const Image& image, int maxSide);
-
-/// PNG bytes of 8-bit pixels (1 to 4 channels, interleaved, rows from the top). Throws
-/// versor::Error if libpng fails.
-std::vector<unsigned char> encodePng(int width, int height, int channels, std::span<const std::uint8_t> pixels);
 
 /// A tone-mapped PNG thumbnail of `image`'s colour. Throws versor::Error if it has none.
 std::vector<unsigned char> colourThumbnailPng(const Image& image, int maxSide = kThumbnailSide);

@@ -7,6 +7,7 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/image_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/image_reader.h
     ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_api.h
     ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader.h
+    ${CMAKE_CURRENT_LIST_DIR}/png_encoder.cpp ${CMAKE_CURRENT_LIST_DIR}/png_encoder.h
     ${CMAKE_CURRENT_LIST_DIR}/png_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/png_writer.h
     ${CMAKE_CURRENT_LIST_DIR}/srgb.h
     ${CMAKE_CURRENT_LIST_DIR}/texture.cpp ${CMAKE_CURRENT_LIST_DIR}/texture.h

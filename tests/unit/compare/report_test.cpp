@@ -44,15 +44,6 @@ TEST(Thumbnail, Base64KnownAnswers) {
     EXPECT_EQ(base64(bytes(m)), "TQ==");
 }
 
-TEST(Thumbnail, PngStartsWithItsSignature) {
-    const std::vector<std::uint8_t> pixels(4 * 2 * 3, 128);
-    const std::vector<unsigned char> png = encodePng(4, 2, 3, pixels);
-    ASSERT_GT(png.size(), 8u);
-    EXPECT_EQ(png[1], 'P');
-    EXPECT_EQ(png[2], 'N');
-    EXPECT_EQ(png[3], 'G');
-}
-
 CompareRun handMadeRun() {
     CompareRun run{"out/<t>", "ref", {}, CompareStatus::Failure};
     PairComparison good;

@@ -6,6 +6,7 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/image_reader_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/image_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/png_encoder_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/png_writer_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/texture_test.cpp
 )
