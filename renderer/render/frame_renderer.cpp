@@ -7,32 +7,13 @@
 #include <optional>
 #include <span>
 
-#include <pmmintrin.h>
-#include <xmmintrin.h>
-
+#include "renderer/core/denormals_flushed_to_zero.h"
 #include "renderer/render/tile_scheduler.h"
 #include "renderer/sampling/pixel_sampler.h"
 
 namespace versor {
 
 namespace {
-
-// Flushes denormals to zero while it lives, as Embree recommends for speed, and restores the
-// thread's mode after: a tile may run on the caller's own thread, whose other work must not
-// change. Set for every tile, so every tile computes alike.
-class DenormalsFlushedToZero {
-public:
-    DenormalsFlushedToZero() : m_saved(_mm_getcsr()) {
-        _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-        _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-    }
-    ~DenormalsFlushedToZero() { _mm_setcsr(m_saved); }
-    DenormalsFlushedToZero(const DenormalsFlushedToZero&) = delete;
-    DenormalsFlushedToZero& operator=(const DenormalsFlushedToZero&) = delete;
-
-private:
-    unsigned int m_saved;
-};
 
 // Camera rays per packet: one AVX-512 packet, two AVX2 ones.
 constexpr std::uint32_t kPacket = 16;

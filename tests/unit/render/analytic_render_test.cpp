@@ -6,7 +6,9 @@
 #include <cmath>
 #include <numbers>
 
+#if defined(__x86_64__) || defined(__i386__)
 #include <xmmintrin.h>
+#endif
 
 #include "tests/unit/render/render_test_support.h"
 
@@ -78,6 +80,7 @@ TEST(RenderDeterminism, OneAndTwoThreadsGiveBitIdenticalImages) {
     EXPECT_EQ(renderImage(scene, 1), renderImage(scene, 2));
 }
 
+#if defined(__x86_64__) || defined(__i386__)
 TEST(RenderDeterminism, RenderingLeavesTheCallersFloatingPointModeAlone) {
     // Tiles flush denormals to zero; the calling thread runs tiles too and must get its own
     // mode back, or later arithmetic in the program would silently change.
@@ -86,6 +89,7 @@ TEST(RenderDeterminism, RenderingLeavesTheCallersFloatingPointModeAlone) {
       "materials": {"m": {"type": "diffuse"}}, "objects": [{"shape": "box", "material": "m"}]})"), 1);
     EXPECT_EQ(_mm_getcsr(), before);
 }
+#endif
 
 }  // namespace
 }  // namespace versor
