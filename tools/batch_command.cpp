@@ -13,6 +13,7 @@
 #include "renderer/batch/plan_file.h"
 #include "renderer/batch/shard.h"
 #include "renderer/core/duration_text.h"
+#include "renderer/core/plural.h"
 #include "renderer/scene/scene_overrides.h"
 #include "renderer/sequence/frame_list.h"
 #include "tools/interrupt.h"
@@ -178,8 +179,8 @@ int BatchCommand::run() const {
     }
     if (writePlan) {
         writePlanFile(*writePlan, plan);
-        fmt::print(stderr, "versor: plan of batch {} ({} scene{}, {} frame{}): {}\n", plan.fingerprint, plan.jobs.size(),
-                   plan.jobs.size() == 1 ? "" : "s", plan.units.size(), plan.units.size() == 1 ? "" : "s", *writePlan);
+        fmt::print(stderr, "versor: plan of batch {} ({}, {}): {}\n", plan.fingerprint, plural(plan.jobs.size(), "scene"),
+                   plural(plan.units.size(), "frame"), *writePlan);
         return 0;
     }
     if (dryRun) {
@@ -190,9 +191,8 @@ int BatchCommand::run() const {
 
     const UnitRange range = shardUnits(plan.units.size(), shardSpec);
     if (!quiet)
-        fmt::print(stderr, "versor: batch of {} scene{}, {} frame{} (job {}); shard {}: {} of them\n", plan.jobs.size(),
-                   plan.jobs.size() == 1 ? "" : "s", plan.units.size(), plan.units.size() == 1 ? "" : "s",
-                   plan.fingerprint, shardSpec.toString(), range.size());
+        fmt::print(stderr, "versor: batch of {}, {} (job {}); shard {}: {} of them\n", plural(plan.jobs.size(), "scene"),
+                   plural(plan.units.size(), "frame"), plan.fingerprint, shardSpec.toString(), range.size());
 
     BatchOptions options;
     options.shard = shardSpec;

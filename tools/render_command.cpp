@@ -7,6 +7,7 @@
 
 #include "renderer/core/duration_text.h"
 #include "renderer/core/error.h"
+#include "renderer/core/plural.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/render/tile_scheduler.h"
 #include "renderer/scene/scene_loader.h"
@@ -80,7 +81,7 @@ int RenderCommand::run() const {
     const int threads = resolveThreadCount(scene.render.threads);
     if (!quiet)
         fmt::print(stderr, "versor: rendering {}{} at {}x{}, {} spp, max depth {}, {} threads\n", scenePath,
-                   animated ? fmt::format(", {} frame{} ({})", frames.size(), frames.size() == 1 ? "" : "s",
+                   animated ? fmt::format(", {} ({})", plural(frames.size(), "frame"),
                                           formatFrameList(frames, 6))
                             : "",
                    scene.output.width, scene.output.height, scene.output.samplesPerPixel, scene.render.maxDepth, threads);
@@ -117,8 +118,8 @@ int RenderCommand::run() const {
         } else {
             std::vector<std::int32_t> done;
             for (const FrameOutcome& frame : result.frames) done.push_back(frame.frame);
-            fmt::print(stderr, "versor: interrupted; kept the {} finished frame{} ({}), no partial frame is left\n",
-                       done.size(), done.size() == 1 ? "" : "s", formatFrameList(done, 6));
+            fmt::print(stderr, "versor: interrupted; kept the {} ({}), no partial frame is left\n",
+                       plural(done.size(), "finished frame"), formatFrameList(done, 6));
         }
         return 130;
     }
@@ -130,12 +131,11 @@ int RenderCommand::run() const {
         return 0;
     }
     if (totals.rendered > 0)
-        fmt::print(stderr, "versor: rendered {} frame{} in {} ({:.2f} s per frame): {}\n", totals.rendered,
-                   totals.rendered == 1 ? "" : "s", formatSeconds(secondsSince(start)),
+        fmt::print(stderr, "versor: rendered {} in {} ({:.2f} s per frame): {}\n", plural(totals.rendered, "frame"),
+                   formatSeconds(secondsSince(start)),
                    totals.renderSeconds / double(totals.rendered), totals.rates());
     if (totals.skipped > 0)
-        fmt::print(stderr, "versor: skipped {} frame{} already complete (--resume)\n", totals.skipped,
-                   totals.skipped == 1 ? "" : "s");
+        fmt::print(stderr, "versor: skipped {} already complete (--resume)\n", plural(totals.skipped, "frame"));
     fmt::print(stderr, "versor: frames {} are in {}\n", formatFrameList(frames, 6),
                frames.size() == 1 ? result.frames.front().exrPath
                                   : withDefaultFramePlaceholder(scene.output.path, 4, options.outputOrigin));

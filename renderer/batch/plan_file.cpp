@@ -11,6 +11,7 @@
 #include "renderer/core/run_inputs.h"
 #include "renderer/core/input_file.h"
 #include "renderer/core/json_output.h"
+#include "renderer/core/plural.h"
 #include "renderer/image/atomic_file.h"
 
 namespace versor {
@@ -180,7 +181,7 @@ void checkPlanMatchesJobs(const BatchPlan& plan, const std::vector<BatchJob>& jo
                                 now.toString(), withoutThreads(planned.overrides).toString()));
     }
     if (jobs.size() != plan.jobs.size())
-        changed(fmt::format("it has {} job{} now, {} in the plan", jobs.size(), jobs.size() == 1 ? "" : "s", plan.jobs.size()));
+        changed(fmt::format("it has {} now, {} in the plan", plural(jobs.size(), "job"), plan.jobs.size()));
 }
 
 }  // namespace versor

@@ -6,6 +6,7 @@
 
 #include "renderer/compare/text_report.h"
 #include "renderer/compare/thumbnail.h"
+#include "renderer/core/plural.h"
 
 namespace versor {
 
@@ -161,9 +162,9 @@ std::string htmlReport(const CompareRun& run, const CompareOptions& options) {
     std::string html = fmt::format(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>versor compare: {} against {}</title>"
         "<style>{}</style></head><body>\n<h1>versor compare</h1>\n<p>test <code>{}</code> against reference <code>{}"
-        "</code>: <strong class=\"{}\">{}</strong> (exit {}), {} pair{}, judged by {}.</p>\n",
+        "</code>: <strong class=\"{}\">{}</strong> (exit {}), {}, judged by {}.</p>\n",
         escapeHtml(run.testInput), escapeHtml(run.referenceInput), kStyle, escapeHtml(run.testInput),
-        escapeHtml(run.referenceInput), status, status, int(run.status), run.pairs.size(), run.pairs.size() == 1 ? "" : "s",
+        escapeHtml(run.referenceInput), status, status, int(run.status), plural(run.pairs.size(), "pair"),
         options.statistical ? "the statistical test (colour) and thresholds (other sets)" : "thresholds");
     html += summaryTable(order);
     for (std::size_t i = 0; i < order.size(); ++i) html += pairHtml(*order[i], i);

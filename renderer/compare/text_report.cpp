@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "renderer/core/plural.h"
+
 namespace versor {
 
 namespace {
@@ -55,7 +57,7 @@ std::string textTable(const CompareRun& run) {
     for (const PairComparison& p : run.pairs) ++counts[p.status];
     std::vector<std::string> parts;
     for (const auto& [status, count] : counts) parts.push_back(fmt::format("{} {}", count, statusName(status)));
-    text += fmt::format("{} pair{}: {}; overall: {}\n", run.pairs.size(), run.pairs.size() == 1 ? "" : "s",
+    text += fmt::format("{}: {}; overall: {}\n", plural(run.pairs.size(), "pair"),
                         fmt::join(parts, ", "), statusName(run.status));
     return text;
 }

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "renderer/core/plural.h"
+
 namespace versor {
 
 namespace {
@@ -29,7 +31,7 @@ void add(SetVerdict& verdict, Verdict level, std::string metric, std::string tex
 
 std::string overText(std::uint64_t count, std::uint64_t pixels, const char* kind, double absolute, double relative,
                      double allowedPercent) {
-    return fmt::format("{} pixel{} ({}) over the {} threshold {:g}{}, {:g}% allowed", count, count == 1 ? "" : "s",
+    return fmt::format("{} ({}) over the {} threshold {:g}{}, {:g}% allowed", plural(count, "pixel"),
                        percent(count, pixels), kind, absolute,
                        relative > 0 ? fmt::format(" and {:g} relative", relative) : "", allowedPercent);
 }

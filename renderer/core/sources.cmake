@@ -17,4 +17,5 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/warnings.cpp ${CMAKE_CURRENT_LIST_DIR}/warnings.h
     ${CMAKE_CURRENT_LIST_DIR}/duration_text.cpp ${CMAKE_CURRENT_LIST_DIR}/duration_text.h
     ${CMAKE_CURRENT_LIST_DIR}/denormals_flushed_to_zero.h
+    ${CMAKE_CURRENT_LIST_DIR}/plural.h
 )

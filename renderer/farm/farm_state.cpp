@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "renderer/core/plural.h"
 #include "renderer/render/render_key.h"
 #include "renderer/sequence/frame_list.h"
 #include "renderer/sequence/frame_resume.h"
@@ -103,7 +104,7 @@ std::string describeUnits(const BatchPlan& plan, const std::vector<std::size_t>&
         if (!text.empty()) text += ", ";
         const PlannedJob& planned = plan.jobs[job];
         text += planned.failed() ? planned.job.scenePath + " (fails to load)"
-                                 : fmt::format("{} frame{} {}", planned.job.scenePath, frames.size() == 1 ? "" : "s",
+                                 : fmt::format("{} {} {}", planned.job.scenePath, nounFor(frames.size(), "frame"),
                                                formatFrameList(frames));
     }
     return text;

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "renderer/core/plural.h"
 #include "renderer/core/warnings.h"
 #include "renderer/geometry/obj_error.h"
 #include "renderer/geometry/obj_text.h"
@@ -150,8 +151,8 @@ private:
         d.column = ref.place.column;
         d.sourceLine = ref.place.sourceLine;
         d.message =
-            fmt::format("{} index {} is out of range: the file defines {} {}{}", streamName(ref.stream),
-                        ref.index, total, streamName(ref.stream), total == 1 ? "" : "s");
+            fmt::format("{} index {} is out of range: the file defines {}", streamName(ref.stream),
+                        ref.index, plural(total, streamName(ref.stream)));
         throw ObjError(std::move(d));
     }
 

@@ -6,4 +6,5 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/json_output_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/duration_text_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/denormals_flushed_to_zero_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/plural_test.cpp
 )
