@@ -48,7 +48,7 @@ nlohmann::json frameJson(const Scene& scene, std::int32_t frame) {
 
 // The document {"scene", "animated", ..., "frames": [...]} indented by 2, printed one frame at a
 // time: the text dumpJson() gives for the whole document, without holding every frame's poses
-// at once (a million frames took 9.6 GB as one nlohmann::json).
+// at once (a million frames took gigabytes as one nlohmann::json: benchmarks/README.md).
 void printFramesJson(const Scene& scene, const std::vector<std::int32_t>& frames) {
     const nlohmann::json head = {{"scene", scene.sourcePath},
                                  {"animated", scene.animation.animated},

@@ -23,8 +23,9 @@
 int main(int argc, char** argv) {
     // Every frame allocates and frees the same few-MiB buffers (the film, the image, the EXR
     // encoder's). By default glibc hands blocks that large back to the kernel on free, and the
-    // next frame faults every page in again: about 850 faults a frame at 256x256, microseconds
-    // each in a virtual machine, all before the tiles start. Kept in the heap, they are reused.
+    // next frame faults every page in again (hundreds of faults a frame, benchmarks/README.md),
+    // each costly in a virtual machine, all before the tiles start. Kept in the heap, they are
+    // reused.
     // The price: up to the trim threshold of freed memory stays in the process between frames
     // (and after a scene load's temporaries are freed); blocks above 256 MiB are still returned.
     mallopt(M_MMAP_THRESHOLD, 256 << 20);

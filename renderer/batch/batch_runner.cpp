@@ -162,9 +162,9 @@ public:
         for (const FrameRecord& frame : m_scene.frames) sequence.frames.push_back(frame.frame);
         sequence.resume = m_run.options.resume;
         sequence.outputOrigin = m_job.outputOrigin;
-        // Small frames would otherwise wait on the disk for each frame's fsyncs (a tenth of a
-        // farm task's time at 0.3 s a frame, benchmarks/README.md); a frame is still reported
-        // rendered only once it is on disk, and its claim held until then.
+        // Small frames would otherwise wait on the disk for each frame's fsyncs (a good part of
+        // a farm task's time, benchmarks/README.md); a frame is still reported rendered only
+        // once it is on disk, and its claim held until then.
         sequence.overlapFrameWrites = true;
         // A temporary untouched for a claim's lifetime is a dead worker's, as a claim is.
         sequence.staleTemporaryAge = m_run.options.claims.timeout;

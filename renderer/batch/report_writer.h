@@ -1,9 +1,9 @@
 // Keeping a batch report on disk up to date without making the render wait for the disk. Each
-// rewrite syncs the file and its folder (1-25 ms here, a server round trip or more on a shared
-// file system), so rewrites run on a background thread, one at a time and in order. A request
-// while one runs replaces the one waiting: only the newest state matters, so however fast the
-// frames finish, the report on disk is at most one rewrite behind the run, never a time
-// interval behind it.
+// rewrite syncs the file and its folder (milliseconds, benchmarks/README.md; a server round
+// trip or more on a shared file system), so rewrites run on a background thread, one at a time
+// and in order. A request while one runs replaces the one waiting: only the newest state
+// matters, so however fast the frames finish, the report on disk is at most one rewrite behind
+// the run, never a time interval behind it.
 #pragma once
 
 #include <future>

@@ -1,7 +1,7 @@
 // The two-level scene the renderer traces: prototypes (one BVH per mesh, built once) placed by
 // instances (a transform each) in a top-level Embree scene that is cheap to rebuild every frame.
 // Animating an object means setInstanceTransform + commit, which rebuilds only the top level
-// (2 ms for 1000 moved instances here); tests and the animation code read prototypeBuildCount()
+// (benchmarks/README.md); tests and the animation code read prototypeBuildCount()
 // to prove meshes are built once per sequence. The frame loop is Embree's instanced_geometry
 // tutorial: set transforms, rtcCommitGeometry per moved instance, rtcCommitScene on the top level.
 //
@@ -117,9 +117,8 @@ public:
     /// Static instances of prototypes with at most this many triangles keep them placed in the
     /// world (52 bytes a triangle), so that a hit reads its world vertices and normal instead of
     /// transforming them. Those are the scenes where the hit's reconstruction weighs most
-    /// against Embree's work (a room of boxes and rectangles: a fifth of the renderer's own
-    /// instructions went into it); a big mesh's rays cost Embree far more, and 10000 instances
-    /// of a 128-triangle prop hold 67 MB.
+    /// against Embree's work (a room of boxes and rectangles, benchmarks/README.md); a big mesh's
+    /// rays cost Embree far more, and 10000 instances of a 128-triangle prop hold 67 MB.
     static constexpr std::size_t kMaxPlacedTriangles = 128;
 
     /// True if anything lies along origin + t * direction for t in [0, tMax] at ray time `time`

@@ -52,8 +52,8 @@ class Prototype {
 public:
     /// Validates the mesh (throws versor::Error naming it, see validate()) and builds its BVH:
     /// RTC_BUILD_QUALITY_HIGH, RTC_SCENE_FLAG_ROBUST (watertight: no rays slip between triangles
-    /// that share an edge; measured to cost about 15% of single-ray throughput, 2.3 against 2.7
-    /// Mrays/s on 1000 instanced spheres). Throws EmbreeError if Embree fails.
+    /// that share an edge, at a cost in throughput: benchmarks/README.md). Throws EmbreeError if
+    /// Embree fails.
     Prototype(Device& device, TriangleMesh mesh);
     ~Prototype();
     Prototype(const Prototype&) = delete;

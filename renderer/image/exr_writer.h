@@ -66,7 +66,7 @@ struct ExrWriteOptions {
     /// Threads that compress the pixel data: OpenEXR compresses blocks of scan lines
     /// independently, so the file is the same byte for byte whatever the count. A renderer
     /// passes its own thread count: serially, a frame's zip encoding leaves every other core
-    /// idle for as long as it takes (about 20 ms for a 256x256 float RGBA frame here).
+    /// idle for as long as it takes (benchmarks/README.md).
     int threads = 1;
 };
 

@@ -160,10 +160,11 @@ private:
             finish(std::move(outcome), i);
             return true;
         }
-        // The commit waits on the disk (fsync of the file, rename, fsync of the folder: several
-        // ms here, a server round trip on a shared file system), so it runs beside the next
-        // frame's render. The frame is reported only after it, so a frame reported done is on
-        // disk under its name and survives a crash; the folder's fsync stays per frame for that.
+        // The commit waits on the disk (fsync of the file, rename, fsync of the folder: milliseconds,
+        // benchmarks/README.md; a server round trip on a shared file system), so it runs beside
+        // the next frame's render. The frame is reported only after it, so a frame reported done
+        // is on disk under its name and survives a crash; the folder's fsync stays per frame for
+        // that.
         m_pending = PendingFrame{std::move(outcome), i,
                                  std::async(std::launch::async, [committing = std::move(file)] { committing->commit(); })};
         return true;

@@ -27,8 +27,8 @@ namespace versor {
 /// The most frames a list may hold, counted as written (before duplicates are removed), so a
 /// typo such as "1-2000000000" fails at once instead of allocating gigabytes. An animation has
 /// at most as many frames (scene.h's kMaxAnimationFrames), so no longer list can be rendered;
-/// the list is made whole, so this also bounds its work (at the limit 0.04 s and 12 MB more
-/// than a short list: `versor inspect scenes/turntable-knot.json --frames 1-1000000`).
+/// the list is made whole, so this also bounds its work (small at the limit, see
+/// benchmarks/README.md).
 inline constexpr std::size_t kMaxFrameListFrames = 1'000'000;
 
 /// Parses a frame list (grammar in the file comment). The result is in ascending order with
