@@ -1,5 +1,5 @@
 # Tests on a private one-node Slurm cluster on loopback (local_cluster.sh), the ground the
-# `versor batch --slurm` tests stand on. Label `slurm`; RUN_SERIAL, since each test runs three
+# `versor farm` test (farm_cluster.sh) stands on. Label `slurm`; RUN_SERIAL, since each test runs three
 # daemons and jobs of its own on a small machine. They are skipped (exit 77) only when Slurm or
 # munge is not installed: apt-get install slurmctld slurmd slurm-client munge (and iproute2,
 # for ss, which minimal images lack).

@@ -1,9 +1,9 @@
-# The local Slurm cluster that the `versor batch --slurm` tests stand on, proven with plain
-# sbatch jobs and no versor: an array job with a throttle (--array=0-3%2) runs every task once
-# with its own task id and the task count, never more than two at once; scancel of one task of a
-# running array shows CANCELLED in scontrol and leaves the other running; stopping the cluster
-# with that task still running leaves no process alive and closes the ports. Prints how long
-# each phase took.
+# The local Slurm cluster that the `versor farm` test (farm_cluster.sh) stands on, proven with
+# plain sbatch jobs and no versor: an array job with a throttle (--array=0-3%2) runs every task
+# once with its own task id and the task count, never more than two at once; scancel of one
+# task of a running array shows CANCELLED in scontrol and leaves the other running; stopping
+# the cluster with that task still running leaves no process alive and closes the ports.
+# Prints how long each phase took.
 source "$(dirname "$0")/lib.sh"
 
 elapsed() {

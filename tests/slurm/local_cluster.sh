@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# A private single-node Slurm cluster on loopback, for integration tests of `versor batch
-# --slurm`. Everything it makes lives under one folder DIR (config, munge key and socket, state,
-# spool, logs, the pids it started), so it never touches a system-wide munge or Slurm and two
-# clusters never share anything but the machine:
+# A private single-node Slurm cluster on loopback, for integration tests of `versor farm`
+# (submit, status, recover, report). Everything it makes lives under one folder DIR (config,
+# munge key and socket, state, spool, logs, the pids it started), so it never touches a
+# system-wide munge or Slurm and two clusters never share anything but the machine:
 #
 #   local_cluster.sh check          exit 0 when every program it needs is installed, else 77
 #   local_cluster.sh start DIR      start munged, slurmctld and slurmd; wait for the node to be idle
