@@ -12,6 +12,8 @@
 #include "renderer/batch/job_list.h"
 #include "renderer/batch/plan_file.h"
 #include "renderer/batch/shard.h"
+#include "renderer/core/duration_text.h"
+#include "renderer/core/plural.h"
 #include "renderer/scene/scene_overrides.h"
 #include "renderer/sequence/frame_list.h"
 #include "tools/interrupt.h"
@@ -20,13 +22,6 @@
 namespace versor::tools {
 
 namespace {
-
-std::string formatSeconds(double seconds) {
-    if (seconds < 60) return fmt::format("{:.1f} s", seconds);
-    const int whole = static_cast<int>(seconds);
-    if (whole < 3600) return fmt::format("{}:{:02d} min", whole / 60, whole % 60);
-    return fmt::format("{}:{:02d}:{:02d} h", whole / 3600, whole / 60 % 60, whole % 60);
-}
 
 // The report's default name: one per shard, so the workers of one farm job never share one.
 std::string defaultReportPath(const ShardSpec& shard) {
@@ -184,8 +179,8 @@ int BatchCommand::run() const {
     }
     if (writePlan) {
         writePlanFile(*writePlan, plan);
-        fmt::print(stderr, "versor: plan of batch {} ({} scene{}, {} frame{}): {}\n", plan.fingerprint, plan.jobs.size(),
-                   plan.jobs.size() == 1 ? "" : "s", plan.units.size(), plan.units.size() == 1 ? "" : "s", *writePlan);
+        fmt::print(stderr, "versor: plan of batch {} ({}, {}): {}\n", plan.fingerprint, plural(plan.jobs.size(), "scene"),
+                   plural(plan.units.size(), "frame"), *writePlan);
         return 0;
     }
     if (dryRun) {
@@ -196,9 +191,8 @@ int BatchCommand::run() const {
 
     const UnitRange range = shardUnits(plan.units.size(), shardSpec);
     if (!quiet)
-        fmt::print(stderr, "versor: batch of {} scene{}, {} frame{} (job {}); shard {}: {} of them\n", plan.jobs.size(),
-                   plan.jobs.size() == 1 ? "" : "s", plan.units.size(), plan.units.size() == 1 ? "" : "s",
-                   plan.fingerprint, shardSpec.toString(), range.size());
+        fmt::print(stderr, "versor: batch of {}, {} (job {}); shard {}: {} of them\n", plural(plan.jobs.size(), "scene"),
+                   plural(plan.units.size(), "frame"), plan.fingerprint, shardSpec.toString(), range.size());
 
     BatchOptions options;
     options.shard = shardSpec;
