@@ -35,10 +35,10 @@
 
 #include <cassert>
 #include <cstdint>
-#include <limits>
 #include <string>
 #include <vector>
 
+#include "renderer/geometry/miss_depth.h"
 #include "renderer/image/image.h"
 #include "renderer/math/rgb.h"
 #include "renderer/math/vec3.h"
@@ -52,9 +52,6 @@ struct FilmOptions {
     bool depth = false;     ///< Z
     bool variance = false;  ///< variance.R/G/B
 };
-
-/// The depth of a camera ray that hit nothing.
-inline constexpr float kFilmMissDepth = std::numeric_limits<float>::infinity();
 
 /// One camera-ray sample. AOV fields are ignored unless enabled in the film's FilmOptions.
 struct FilmSample {

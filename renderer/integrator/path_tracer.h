@@ -17,7 +17,7 @@
 #include <optional>
 #include <span>
 
-#include "renderer/film/film.h"
+#include "renderer/geometry/miss_depth.h"
 #include "renderer/geometry/instanced_scene.h"
 #include "renderer/geometry/ray.h"
 #include "renderer/integrator/sampler_slots.h"
