@@ -14,7 +14,6 @@
 #include "renderer/batch/plan_file.h"
 #include "renderer/batch/shard.h"
 #include "renderer/core/json_output.h"
-#include "renderer/farm/captured_process.h"
 #include "renderer/farm/farm_error.h"
 #include "renderer/farm/farm_job.h"
 #include "renderer/farm/farm_state.h"

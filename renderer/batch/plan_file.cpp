@@ -6,10 +6,10 @@
 #include <fmt/format.h>
 
 #include "renderer/batch/batch_error.h"
-#include "renderer/batch/json_field_reader.h"
 #include "renderer/core/error.h"
 #include "renderer/core/run_inputs.h"
 #include "renderer/core/input_file.h"
+#include "renderer/core/json_field_reader.h"
 #include "renderer/core/json_output.h"
 #include "renderer/image/atomic_file.h"
 

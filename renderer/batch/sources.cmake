@@ -6,7 +6,6 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/shard.cpp ${CMAKE_CURRENT_LIST_DIR}/shard.h
     ${CMAKE_CURRENT_LIST_DIR}/frame_claim.cpp ${CMAKE_CURRENT_LIST_DIR}/frame_claim.h
     ${CMAKE_CURRENT_LIST_DIR}/batch_plan.cpp ${CMAKE_CURRENT_LIST_DIR}/batch_plan.h
-    ${CMAKE_CURRENT_LIST_DIR}/json_field_reader.h
     ${CMAKE_CURRENT_LIST_DIR}/plan_file.cpp ${CMAKE_CURRENT_LIST_DIR}/plan_file.h
     ${CMAKE_CURRENT_LIST_DIR}/batch_report.cpp ${CMAKE_CURRENT_LIST_DIR}/batch_report.h
     ${CMAKE_CURRENT_LIST_DIR}/report_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/report_writer.h

@@ -2,9 +2,11 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/error.cpp ${CMAKE_CURRENT_LIST_DIR}/error.h
     ${CMAKE_CURRENT_LIST_DIR}/input_file.cpp ${CMAKE_CURRENT_LIST_DIR}/input_file.h
     ${CMAKE_CURRENT_LIST_DIR}/json_output.h
+    ${CMAKE_CURRENT_LIST_DIR}/json_field_reader.h
     ${CMAKE_CURRENT_LIST_DIR}/exception_message.cpp ${CMAKE_CURRENT_LIST_DIR}/exception_message.h
     ${CMAKE_CURRENT_LIST_DIR}/usage_error.h
     ${CMAKE_CURRENT_LIST_DIR}/available_memory.cpp ${CMAKE_CURRENT_LIST_DIR}/available_memory.h
+    ${CMAKE_CURRENT_LIST_DIR}/process_runner.cpp ${CMAKE_CURRENT_LIST_DIR}/process_runner.h
 )
 target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.cpp ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.h

@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include "renderer/batch/batch_error.h"
-#include "renderer/batch/json_field_reader.h"
 #include "renderer/core/input_file.h"
+#include "renderer/core/json_field_reader.h"
 #include "renderer/core/json_output.h"
 #include "renderer/farm/farm_error.h"
 #include "renderer/image/atomic_file.h"

@@ -1,11 +1,13 @@
 #include "renderer/farm/slurm_client.h"
 
 #include <cctype>
+#include <cstdlib>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
-#include "renderer/farm/captured_process.h"
+#include "renderer/core/process_runner.h"
 
 namespace versor {
 
@@ -53,6 +55,15 @@ std::string stderrExcerpt(const CapturedProcess& run) {
 }
 
 }  // namespace
+
+std::filesystem::path requireProgram(const std::string& name) {
+    const char* path = std::getenv("PATH");
+    const std::string searchPath = path ? path : "";
+    if (std::optional<std::filesystem::path> found = findProgram(name, searchPath)) return *found;
+    throw Error(fmt::format("{} not found on PATH ({}): versor farm needs Slurm's client tools (sbatch, squeue); "
+                            "install slurm-client or run it on a submit host of the cluster",
+                            name, searchPath.empty() ? "empty" : searchPath));
+}
 
 std::string parseSbatchJobId(std::string_view text) {
     const std::string_view line = trim(text.substr(0, text.find('\n')));

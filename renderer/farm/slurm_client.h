@@ -13,6 +13,10 @@
 
 namespace versor {
 
+/// The program `name` on $PATH. Throws versor::Error saying what to install or put on PATH when
+/// there is none: `sbatch not found on PATH (...): versor farm needs Slurm's client tools ...`.
+std::filesystem::path requireProgram(const std::string& name);
+
 /// The job id in what `sbatch --parsable` printed: "1234" or "1234;cluster", with a trailing
 /// newline. Throws versor::Error quoting the text when it holds no job id.
 std::string parseSbatchJobId(std::string_view text);

@@ -5,7 +5,6 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/farm_error.h
     ${CMAKE_CURRENT_LIST_DIR}/farm_job.cpp ${CMAKE_CURRENT_LIST_DIR}/farm_job.h
     ${CMAKE_CURRENT_LIST_DIR}/job_script.cpp ${CMAKE_CURRENT_LIST_DIR}/job_script.h
-    ${CMAKE_CURRENT_LIST_DIR}/captured_process.cpp ${CMAKE_CURRENT_LIST_DIR}/captured_process.h
     ${CMAKE_CURRENT_LIST_DIR}/slurm_client.cpp ${CMAKE_CURRENT_LIST_DIR}/slurm_client.h
     ${CMAKE_CURRENT_LIST_DIR}/task_attempt.cpp ${CMAKE_CURRENT_LIST_DIR}/task_attempt.h
     ${CMAKE_CURRENT_LIST_DIR}/farm_state.cpp ${CMAKE_CURRENT_LIST_DIR}/farm_state.h

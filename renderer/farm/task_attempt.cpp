@@ -4,8 +4,8 @@
 
 #include <fmt/format.h>
 
-#include "renderer/batch/json_field_reader.h"
 #include "renderer/core/input_file.h"
+#include "renderer/core/json_field_reader.h"
 #include "renderer/core/json_output.h"
 
 namespace versor {

@@ -13,9 +13,9 @@
 
 #include "renderer/core/error.h"
 #include "renderer/core/output_target.h"
+#include "renderer/core/process_runner.h"
 #include "renderer/image/image_reader.h"
 #include "renderer/image/png_writer.h"
-#include "renderer/turntable/process_runner.h"
 
 namespace versor {
 

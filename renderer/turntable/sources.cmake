@@ -8,5 +8,4 @@ target_sources(versor_renderer PRIVATE
 target_link_libraries(versor_renderer PUBLIC nlohmann_json::nlohmann_json)
 target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/contact_sheet.cpp ${CMAKE_CURRENT_LIST_DIR}/contact_sheet.h
-    ${CMAKE_CURRENT_LIST_DIR}/process_runner.cpp ${CMAKE_CURRENT_LIST_DIR}/process_runner.h
     ${CMAKE_CURRENT_LIST_DIR}/preview_encoder.cpp ${CMAKE_CURRENT_LIST_DIR}/preview_encoder.h)

@@ -4,4 +4,5 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/output_target_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/input_file_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/json_output_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/process_runner_test.cpp
 )

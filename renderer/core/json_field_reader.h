@@ -1,6 +1,7 @@
-// Reading the fields of the batch's and the farm's own JSON files (the plan file, the farm's job
-// record, the batch reports the farm reads back), so that every complaint names the file, the
-// JSON path of the field ("jobs[1].frames[3]"), what was expected and what was found, the same way.
+// Reading the fields of Versor's own JSON files (the batch's plan file, the farm's job record,
+// the batch reports the farm reads back), so that every complaint names the file, the JSON path
+// of the field ("jobs[1].frames[3]"), what was expected and what was found, the same way. Generic,
+// so in core: the batch and the farm both read with it, and neither includes the other's.
 #pragma once
 
 #include <cstddef>
