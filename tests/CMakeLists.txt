@@ -18,6 +18,8 @@ set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^versor ${P
 add_test(NAME cli.unknown_flag_is_usage_error COMMAND versor --no-such-flag)
 set_tests_properties(cli.unknown_flag_is_usage_error PROPERTIES WILL_FAIL TRUE)
 add_subdirectory(cli)
+# The renderer's module layering, checked on every #include.
+add_subdirectory(layering)
 # The image regression suite: renders checked against references with `versor compare`.
 add_subdirectory(regression)
 # Tests on a private one-node Slurm cluster (label slurm): the farm subcommand's real-cluster tests.

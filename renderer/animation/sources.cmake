@@ -1,4 +1,4 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_animation PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/vector_track.cpp
     ${CMAKE_CURRENT_LIST_DIR}/vector_track.h
     ${CMAKE_CURRENT_LIST_DIR}/rotation_track.cpp

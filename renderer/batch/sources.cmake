@@ -1,6 +1,6 @@
 # renderer/batch: `versor batch`'s logic. Job lists, shards, claims on shared output folders,
 # the report, and the runner that ties them to renderSequence.
-target_sources(versor_renderer PRIVATE
+target_sources(versor_batch PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/batch_error.h
     ${CMAKE_CURRENT_LIST_DIR}/job_list.cpp ${CMAKE_CURRENT_LIST_DIR}/job_list.h
     ${CMAKE_CURRENT_LIST_DIR}/shard.cpp ${CMAKE_CURRENT_LIST_DIR}/shard.h

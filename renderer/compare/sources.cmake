@@ -1,4 +1,4 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_compare PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/channel_set.cpp ${CMAKE_CURRENT_LIST_DIR}/channel_set.h
     ${CMAKE_CURRENT_LIST_DIR}/comparison.cpp ${CMAKE_CURRENT_LIST_DIR}/comparison.h
     ${CMAKE_CURRENT_LIST_DIR}/heat_map.cpp ${CMAKE_CURRENT_LIST_DIR}/heat_map.h
@@ -12,4 +12,4 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/thumbnail.cpp ${CMAKE_CURRENT_LIST_DIR}/thumbnail.h
 )
 # The JSON report; OpenEXR (header attributes) and libpng (thumbnails) come with the image module.
-target_link_libraries(versor_renderer PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(versor_compare PUBLIC nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/error.cpp ${CMAKE_CURRENT_LIST_DIR}/error.h
     ${CMAKE_CURRENT_LIST_DIR}/input_file.cpp ${CMAKE_CURRENT_LIST_DIR}/input_file.h
     ${CMAKE_CURRENT_LIST_DIR}/json_output.h
@@ -8,7 +8,7 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/available_memory.cpp ${CMAKE_CURRENT_LIST_DIR}/available_memory.h
     ${CMAKE_CURRENT_LIST_DIR}/process_runner.cpp ${CMAKE_CURRENT_LIST_DIR}/process_runner.h
 )
-target_sources(versor_renderer PRIVATE
+target_sources(versor_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.cpp ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.h
     ${CMAKE_CURRENT_LIST_DIR}/fingerprint.cpp ${CMAKE_CURRENT_LIST_DIR}/fingerprint.h
     ${CMAKE_CURRENT_LIST_DIR}/output_target.cpp ${CMAKE_CURRENT_LIST_DIR}/output_target.h
@@ -18,3 +18,5 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/diagnostic.cpp ${CMAKE_CURRENT_LIST_DIR}/diagnostic.h
     ${CMAKE_CURRENT_LIST_DIR}/warnings.cpp ${CMAKE_CURRENT_LIST_DIR}/warnings.h
 )
+# JSON output and the JSON field reader.
+target_link_libraries(versor_core PUBLIC nlohmann_json::nlohmann_json)

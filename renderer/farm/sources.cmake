@@ -1,7 +1,7 @@
 # renderer/farm: `versor farm`'s logic. The farm folder and its job.json, the Slurm array script,
 # sbatch and squeue as programs, the task attempts' reports, the job's state from disk and
 # reports, and the merged report.
-target_sources(versor_renderer PRIVATE
+target_sources(versor_farm PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/farm_error.h
     ${CMAKE_CURRENT_LIST_DIR}/farm_job.cpp ${CMAKE_CURRENT_LIST_DIR}/farm_job.h
     ${CMAKE_CURRENT_LIST_DIR}/job_script.cpp ${CMAKE_CURRENT_LIST_DIR}/job_script.h

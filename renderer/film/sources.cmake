@@ -1,3 +1,3 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_film PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/film.cpp ${CMAKE_CURRENT_LIST_DIR}/film.h
 )

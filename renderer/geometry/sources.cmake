@@ -1,4 +1,4 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_geometry PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/bounds3f.h
     ${CMAKE_CURRENT_LIST_DIR}/triangle_mesh.cpp ${CMAKE_CURRENT_LIST_DIR}/triangle_mesh.h
     ${CMAKE_CURRENT_LIST_DIR}/shapes.cpp ${CMAKE_CURRENT_LIST_DIR}/shapes.h
@@ -17,4 +17,4 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/mtl_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/mtl_reader.h
     ${CMAKE_CURRENT_LIST_DIR}/obj_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/obj_loader.h
 )
-target_link_libraries(versor_renderer PUBLIC embree tinyobjloader::tinyobjloader)
+target_link_libraries(versor_geometry PUBLIC embree tinyobjloader::tinyobjloader)

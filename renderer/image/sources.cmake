@@ -1,4 +1,4 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_image PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/atomic_file.cpp ${CMAKE_CURRENT_LIST_DIR}/atomic_file.h
     ${CMAKE_CURRENT_LIST_DIR}/exr_file_check.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_file_check.h
     ${CMAKE_CURRENT_LIST_DIR}/exr_header_scan.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_header_scan.h
@@ -38,9 +38,9 @@ target_include_directories(versor_oiio PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(versor_oiio PRIVATE OpenImageIO::OpenImageIO fmt::fmt)
 set_target_properties(versor_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-add_dependencies(versor_renderer versor_oiio)
+add_dependencies(versor_image versor_oiio)
 set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader.cpp PROPERTIES
                             COMPILE_DEFINITIONS "VERSOR_OIIO_PLUGIN_BUILD_PATH=\"$<TARGET_FILE:versor_oiio>\"")
 
 find_package(PNG REQUIRED)
-target_link_libraries(versor_renderer PUBLIC OpenEXR::OpenEXR Imath::Imath PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(versor_image PUBLIC OpenEXR::OpenEXR Imath::Imath PNG::PNG ${CMAKE_DL_LIBS})

@@ -1,4 +1,4 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_integrator PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/camera.cpp ${CMAKE_CURRENT_LIST_DIR}/camera.h
     ${CMAKE_CURRENT_LIST_DIR}/bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/bsdf_sample.h

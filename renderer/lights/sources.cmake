@@ -1,4 +1,4 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_lights PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/piecewise_constant.h
     ${CMAKE_CURRENT_LIST_DIR}/distribution_1d.cpp ${CMAKE_CURRENT_LIST_DIR}/distribution_1d.h
     ${CMAKE_CURRENT_LIST_DIR}/distribution_2d.cpp ${CMAKE_CURRENT_LIST_DIR}/distribution_2d.h

@@ -1,4 +1,4 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_math PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/vec3.h
     ${CMAKE_CURRENT_LIST_DIR}/mat3.h
     ${CMAKE_CURRENT_LIST_DIR}/mat4.h

@@ -1,4 +1,4 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_render PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/tile_scheduler.cpp ${CMAKE_CURRENT_LIST_DIR}/tile_scheduler.h
     ${CMAKE_CURRENT_LIST_DIR}/render_world.cpp ${CMAKE_CURRENT_LIST_DIR}/render_world.h
     ${CMAKE_CURRENT_LIST_DIR}/frame_renderer.cpp ${CMAKE_CURRENT_LIST_DIR}/frame_renderer.h
@@ -9,4 +9,4 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/sequence_renderer.cpp ${CMAKE_CURRENT_LIST_DIR}/sequence_renderer.h
     ${CMAKE_CURRENT_LIST_DIR}/frame_memory.cpp ${CMAKE_CURRENT_LIST_DIR}/frame_memory.h
 )
-target_link_libraries(versor_renderer PUBLIC TBB::tbb)
+target_link_libraries(versor_render PUBLIC TBB::tbb)

@@ -1,4 +1,4 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_scene PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/json_document.cpp ${CMAKE_CURRENT_LIST_DIR}/json_document.h
     ${CMAKE_CURRENT_LIST_DIR}/json_node.cpp ${CMAKE_CURRENT_LIST_DIR}/json_node.h
     ${CMAKE_CURRENT_LIST_DIR}/json_syntax_error.cpp ${CMAKE_CURRENT_LIST_DIR}/json_syntax_error.h
@@ -15,4 +15,4 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/object_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/object_precision.cpp ${CMAKE_CURRENT_LIST_DIR}/object_precision.h
 )
-target_link_libraries(versor_renderer PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(versor_scene PUBLIC nlohmann_json::nlohmann_json)
