@@ -1,26 +1,20 @@
 #include "tools/farm_command.h"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include <fmt/core.h>
 
 #include "renderer/batch/batch_error.h"
-#include "renderer/batch/batch_plan.h"
-#include "renderer/batch/batch_report.h"
-#include "renderer/batch/plan_file.h"
 #include "renderer/batch/shard.h"
 #include "renderer/core/json_output.h"
 #include "renderer/farm/farm_error.h"
 #include "renderer/farm/farm_job.h"
 #include "renderer/farm/farm_state.h"
+#include "renderer/farm/farm_submission.h"
 #include "renderer/farm/job_script.h"
+#include "renderer/farm/loaded_farm.h"
 #include "renderer/farm/merged_report.h"
-#include "renderer/farm/slurm_client.h"
-#include "renderer/farm/task_attempt.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/turntable/contact_sheet.h"
 
@@ -32,105 +26,31 @@ namespace {
 
 constexpr int kIncomplete = 3;
 
-std::string absoluteText(const fs::path& workdir, const std::string& path) {
-    return fs::path(path).is_absolute() ? path : (workdir / path).lexically_normal().string();
-}
+void printWarning(const std::string& warning) { fmt::print(stderr, "versor: warning: {}\n", warning); }
 
-FarmBatchArguments batchArguments(const FarmCommand& c, const fs::path& workdir) {
-    FarmBatchArguments batch;
-    for (const std::string& scene : c.scenes) batch.scenes.push_back(absoluteText(workdir, scene));
-    if (c.jobFile) batch.jobFile = absoluteText(workdir, *c.jobFile);
+FarmSubmitRequest submitRequest(const FarmCommand& c) {
+    FarmSubmitRequest request;
+    request.batch.scenes = c.scenes;
+    request.batch.jobFile = c.jobFile;
     const auto add = [&](const char* option, const auto& value) {
-        if (value) batch.overrides.emplace_back(option, fmt::format("{}", *value));
+        if (value) request.batch.overrides.emplace_back(option, fmt::format("{}", *value));
     };
     add("--frames", c.frames);
-    for (auto& pair : c.overrides.arguments()) batch.overrides.push_back(std::move(pair));
-    batch.claimTimeoutSeconds = c.claimTimeoutSeconds;
-    return batch;
-}
-
-std::string executablePath(const std::optional<std::string>& given) {
-    if (given) {
-        const fs::path path = fs::absolute(*given);
-        if (::access(path.c_str(), X_OK) != 0)
-            throw FarmInputError(fmt::format("--versor {}: not an executable file", *given));
-        return path.string();
-    }
-    std::error_code error;
-    const fs::path self = fs::read_symlink("/proc/self/exe", error);
-    if (error) throw Error("cannot tell where this versor executable is (/proc/self/exe); give it with --versor PATH");
-    return self.string();
+    for (auto& pair : c.overrides.arguments()) request.batch.overrides.push_back(std::move(pair));
+    request.batch.claimTimeoutSeconds = c.claimTimeoutSeconds;
+    request.shards = c.shards;
+    request.name = c.name;
+    request.farmDir = c.farmDir;
+    request.versor = c.versorPath;
+    request.slurm = {c.partition, c.timeLimit, c.maxRunning, c.sbatchArguments};
+    request.workdir = fs::current_path();
+    return request;
 }
 
 void writeText(const fs::path& path, const std::string& text) {
     AtomicFile file(path);
     file.write(text.data(), text.size());
     file.commit();
-}
-
-// The batch the tasks render: the plan written at submission (plan.json), or for a folder of
-// an older versor without one, the batch planned again. Either way it is checked against the
-// job's arguments now, so that a changed job list or scene is said, not silently rendered.
-BatchPlan planJob(const FarmJob& job, const fs::path& dir) {
-    const fs::path planPath = FarmPaths{dir}.plan();
-    if (!fs::exists(planPath)) {
-        BatchPlan plan = planBatch(job.batch.jobs(), job.batch.sceneOverrides());
-        if (plan.fingerprint != job.fingerprint)
-            fmt::print(stderr,
-                       "versor: warning: the batch has changed since it was submitted (batch {} then, {} now: a scene, "
-                       "the job file or a frame range); reports of the old batch are left out\n",
-                       job.fingerprint, plan.fingerprint);
-        return plan;
-    }
-    BatchPlan plan = readPlanFile(planPath.string());
-    if (plan.fingerprint != job.fingerprint)
-        throw FarmInputError(fmt::format("{}: batch {}, but job.json records batch {}: the farm folder was changed by hand",
-                                         planPath.string(), plan.fingerprint, job.fingerprint));
-    try {
-        checkPlanMatchesJobs(plan, job.batch.jobs(), job.batch.sceneOverrides(), planPath.string());
-    } catch (const BatchInputError& e) {
-        fmt::print(stderr, "versor: warning: {}; its tasks would refuse to start\n", e.what());
-    }
-    return plan;
-}
-
-// The shards Slurm still has queued or running for any submission of `job`; none, with a
-// warning, when squeue is not there to ask.
-std::set<std::size_t> queuedShards(const FarmJob& job) {
-    std::set<std::size_t> shards;
-    std::map<std::string, std::set<std::size_t>> tasks;
-    try {
-        tasks = queuedArrayTasks("versor-" + job.name);
-    } catch (const Error& e) {
-        fmt::print(stderr, "versor: warning: cannot ask Slurm which tasks are still queued: {}\n", e.what());
-        return shards;
-    }
-    for (const FarmSubmission& submission : job.submissions) {
-        const auto it = tasks.find(submission.jobId);
-        if (it != tasks.end())
-            for (std::size_t t : it->second)
-                if (t < job.shardCount) shards.insert(t);
-    }
-    return shards;
-}
-
-struct LoadedFarm {
-    fs::path dir;
-    FarmJob job;
-    BatchPlan plan;
-    std::vector<TaskAttempt> attempts;
-    FarmState state;
-};
-
-LoadedFarm loadFarm(const std::string& dirText) {
-    LoadedFarm farm;
-    farm.dir = fs::absolute(dirText).lexically_normal();
-    farm.job = readFarmJob(farm.dir);
-    farm.plan = planJob(farm.job, farm.dir);
-    farm.attempts = readTaskAttempts(FarmPaths{farm.dir}.reports());
-    const std::vector<bool> complete = completeUnitsOnDisk(farm.plan, farm.job.workdir);
-    farm.state = computeFarmState(farm.plan, farm.job.shardCount, complete, farm.attempts, queuedShards(farm.job));
-    return farm;
 }
 
 void printStatus(const LoadedFarm& farm) {
@@ -162,109 +82,52 @@ void printStatus(const LoadedFarm& farm) {
         fmt::print("to recover: shards {} (versor farm recover {})\n", formatArrayIndices(recover), farm.dir.string());
 }
 
-// The job `c` asks for, checked, and its folder. Throws BatchInputError and FarmInputError.
-FarmJob prepareJob(const FarmCommand& c, fs::path& dir, BatchPlan& plan) {
-    const fs::path workdir = fs::current_path();
-    FarmJob job;
-    job.batch = batchArguments(c, workdir);
-    plan = planBatch(job.batch.jobs(), job.batch.sceneOverrides());
-    if (c.shards > plan.units.size())
-        throw FarmInputError(fmt::format("--shards {}: the batch has only {} frame{}; ask for at most {} shards", c.shards,
-                                         plan.units.size(), plan.units.size() == 1 ? "" : "s", plan.units.size()));
-    job.name = c.name ? *c.name : plan.fingerprint;
-    if (job.name.empty() || job.name.find_first_of(" \t\n/'\"$`\\") != std::string::npos)
-        throw FarmInputError(fmt::format("--name \"{}\": expected a name without spaces, quotes or slashes", job.name));
-    dir = fs::absolute(c.farmDir ? fs::path(*c.farmDir) : fs::path("farm") / job.name).lexically_normal();
-    if (dir.string().find_first_of(" \t\n") != std::string::npos)
-        throw FarmInputError(fmt::format(
-            "--farm-dir {}: expected a path without spaces (sbatch reads the log paths from #SBATCH lines)", dir.string()));
-    if (fs::exists(FarmPaths{dir}.jobFile()))
-        throw FarmInputError(fmt::format("{}: already holds a farm job; see versor farm status {} (or recover), or give "
-                                         "another --farm-dir",
-                                         dir.string(), dir.string()));
-    job.versor = executablePath(c.versorPath);
-    job.workdir = workdir.string();
-    job.shardCount = c.shards;
-    job.unitCount = plan.units.size();
-    job.fingerprint = plan.fingerprint;
-    job.slurm = {c.partition, c.timeLimit, c.maxRunning, c.sbatchArguments};
-    return job;
-}
-
 int runSubmit(const FarmCommand& c) {
-    FarmJob job;
-    fs::path dir;
-    BatchPlan plan;
+    PreparedFarmJob prepared;
     try {
-        job = prepareJob(c, dir, plan);
+        prepared = prepareFarmJob(submitRequest(c));
     } catch (const BatchInputError& e) {
         fmt::print(stderr, "versor: error: {}\n", e.what());
         return 2;
     }
-    std::vector<std::size_t> all(job.shardCount);
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-    const std::string array = arraySpec(all, job.slurm.maxRunning);
-    const FarmPaths paths{dir};
-    const std::string script = makeJobScript(job, dir);
     if (c.dryRun) {
-        fmt::print("{}", script);
-        fmt::print("# versor farm submit would write this to {} and run:\n# sbatch --parsable --array={} {}\n",
-                   paths.script().string(), array, paths.script().string());
+        const std::string script = FarmPaths{prepared.dir}.script().string();
+        fmt::print("{}", prepared.script);
+        fmt::print("# versor farm submit would write this to {} and run:\n# sbatch --parsable --array={} {}\n", script,
+                   prepared.array, script);
         return 0;
     }
-    requireProgram("sbatch");  // before anything is written
-    fs::create_directories(paths.reports());
-    fs::create_directories(paths.logs());
-    // Planned once here, for every task (renderer/batch/plan_file.h).
-    writePlanFile(paths.plan().string(), plan);
-    writeText(paths.script(), script);
-    fs::permissions(paths.script(), fs::perms::owner_exec | fs::perms::group_exec, fs::perm_options::add);
-    writeFarmJob(dir, job);
-    std::string jobId;
-    try {
-        jobId = submitArrayJob(paths.script(), array);
-    } catch (const Error& e) {
-        throw Error(fmt::format("{}\nnothing was submitted; the job folder {} is ready: fix the cause, then run versor "
-                                "farm recover {}",
-                                e.what(), dir.string(), dir.string()));
-    }
-    job.submissions.push_back({jobId, formatArrayIndices(all), "submit", utcTimestamp()});
-    writeFarmJob(dir, job);
-    fmt::print("submitted Slurm job {}: array {} ({} shards of {} frames, batch {}); folder {}\n", jobId, array,
-               job.shardCount, job.unitCount, job.fingerprint, dir.string());
+    const std::string jobId = submitFarmJob(prepared);
+    const FarmJob& job = prepared.job;
+    fmt::print("submitted Slurm job {}: array {} ({} shards of {} frames, batch {}); folder {}\n", jobId, prepared.array,
+               job.shardCount, job.unitCount, job.fingerprint, prepared.dir.string());
     return 0;
 }
 
 int runStatus(const FarmCommand& c) {
-    const LoadedFarm farm = loadFarm(c.dir);
+    const LoadedFarm farm = loadFarm(c.dir, printWarning);
     printStatus(farm);
     return farm.state.complete() ? 0 : kIncomplete;
 }
 
 int runRecover(const FarmCommand& c) {
-    LoadedFarm farm = loadFarm(c.dir);
-    const std::vector<std::size_t> indices = farm.state.shardsToRecover();
-    if (indices.empty()) {
+    LoadedFarm farm = loadFarm(c.dir, printWarning);
+    const FarmRecovery recovery = planRecovery(farm);
+    if (recovery.shards.empty()) {
         fmt::print("nothing to recover: {}\n", farm.state.complete() ? "every shard is complete"
                                                                      : "the shards that are not complete are still queued");
         return 0;
     }
-    const FarmPaths paths{farm.dir};
-    if (!fs::exists(paths.script()))
-        throw FarmInputError(fmt::format("{}: no job script (job.sbatch) to resubmit", farm.dir.string()));
-    const std::string array = arraySpec(indices, farm.job.slurm.maxRunning);
-    for (std::size_t i : indices) {
+    for (std::size_t i : recovery.shards) {
         const ShardState& shard = farm.state.shards[i];
         fmt::print("shard {}: {}; missing {}\n", i, shardStatusName(shard.status), describeUnits(farm.plan, shard.missing));
     }
     if (c.dryRun) {
-        fmt::print("would run: sbatch --parsable --array={} {}\n", array, paths.script().string());
+        fmt::print("would run: sbatch --parsable --array={} {}\n", recovery.array, FarmPaths{farm.dir}.script().string());
         return 0;
     }
-    const std::string jobId = submitArrayJob(paths.script(), array);
-    farm.job.submissions.push_back({jobId, formatArrayIndices(indices), "recover", utcTimestamp()});
-    writeFarmJob(farm.dir, farm.job);
-    fmt::print("resubmitted shards {} as Slurm job {}\n", array, jobId);
+    const std::string jobId = resubmitShards(farm, recovery);
+    fmt::print("resubmitted shards {} as Slurm job {}\n", recovery.array, jobId);
     return 0;
 }
 
@@ -292,7 +155,7 @@ std::vector<std::string> writeSheets(const MergedReport& merged, const fs::path&
 }
 
 int runReport(const FarmCommand& c) {
-    LoadedFarm farm = loadFarm(c.dir);
+    LoadedFarm farm = loadFarm(c.dir, printWarning);
     const MergedReport merged = mergeFarmReport(farm.job, farm.dir, farm.plan, farm.state, std::move(farm.attempts));
     fmt::print("{}", merged.table());
     if (c.jsonPath) {

@@ -7,4 +7,5 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/task_attempt_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/farm_state_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/merged_report_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/farm_submission_test.cpp
 )
