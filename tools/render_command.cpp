@@ -80,6 +80,11 @@ int RenderCommand::run() const {
     options.frames = selection.resolve(scene);
     options.resume = resume;
     options.outputOrigin = overrides.output ? "--output" : scenePath + ": /output/path";
+    return renderSceneFrames(scene, scenePath, options, quiet, start);
+}
+
+int renderSceneFrames(const Scene& scene, const std::string& scenePath, const SequenceOptions& options, bool quiet,
+                      std::chrono::steady_clock::time_point start) {
     const std::vector<std::int32_t> frames = selectedFrames(scene, options);
     const bool animated = scene.animation.animated;
     const int threads = resolveThreadCount(scene.render.threads);

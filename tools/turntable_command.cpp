@@ -1,8 +1,7 @@
 #include "tools/turntable_command.h"
 
-#include <unistd.h>
-
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -26,8 +25,10 @@
 #include "renderer/scene/scene_overrides.h"
 #include "renderer/sequence/frame_list.h"
 #include "renderer/turntable/contact_sheet.h"
+#include "renderer/turntable/made_folders.h"
 #include "renderer/turntable/preview_encoder.h"
 #include "renderer/turntable/scene_json_format.h"
+#include "renderer/turntable/scene_relative_path.h"
 #include "renderer/turntable/turntable_scene.h"
 #include "tools/interrupt.h"
 #include "tools/override_options.h"
@@ -64,54 +65,6 @@ Vec3 parseAxis(const std::string& text) {
         throw UsageError(fmt::format("--axis: the axis \"{}\" has no direction (or is not finite)", text));
     return axis;
 }
-
-// `path` (relative to the current folder) as seen from `folder`, for writing into the scene file;
-// absolute when the two share nothing but the root (a path climbing to "/" helps nobody).
-std::string relativeTo(const fs::path& path, const fs::path& folder) {
-    const fs::path absolute = fs::weakly_canonical(fs::absolute(path));
-    const fs::path base = fs::weakly_canonical(fs::absolute(folder.empty() ? fs::path(".") : folder));
-    const fs::path relative = absolute.lexically_relative(base);
-    const auto ups = std::count(relative.begin(), relative.end(), fs::path(".."));
-    const fs::path below = base.relative_path();
-    const auto depth = std::distance(below.begin(), below.end());
-    if (relative.empty() || (ups > 0 && ups >= depth)) return absolute.generic_string();
-    return relative.generic_string();
-}
-
-// The first folder of `folder`'s chain that does not exist yet (empty if all do), so that a
-// failure can remove exactly the folders this run made.
-fs::path firstMissingFolder(const fs::path& folder) {
-    fs::path missing;
-    for (fs::path p = fs::absolute(folder).lexically_normal(); !p.empty() && !fs::exists(p); p = p.parent_path()) {
-        missing = p;
-        if (p == p.parent_path()) break;
-    }
-    return missing;
-}
-
-// Folders made for the scene file and the frames, removed again unless the run gets far
-// enough to keep them.
-class MadeFolders {
-public:
-    /// `folder` must not be empty (the current folder is ".").
-    void make(const fs::path& folder) {
-        const fs::path missing = firstMissingFolder(folder);
-        std::error_code ec;
-        fs::create_directories(folder, ec);
-        if (ec) throw IoError(folder.string(), fmt::format("cannot create the folder: {}", ec.message()));
-        if (!missing.empty()) m_made.push_back(missing);
-        if (::access(folder.c_str(), W_OK) != 0)
-            throw IoError(folder.string(), "the folder is not writable");
-    }
-    void keep() { m_made.clear(); }
-    ~MadeFolders() {
-        std::error_code ec;
-        for (auto it = m_made.rbegin(); it != m_made.rend(); ++it) fs::remove_all(*it, ec);
-    }
-
-private:
-    std::vector<fs::path> m_made;
-};
 
 std::string describeAxis(const Vec3& a) {
     for (int i = 0; i < 3; ++i)
@@ -248,9 +201,9 @@ WrittenScene writeScene(const TurntableCommand& command) {
     MadeFolders folders;
     folders.make(sceneFolder);
     spec.modelName = stem;
-    spec.modelPath = relativeTo(model, sceneFolder);
-    spec.outputPattern = command.output ? relativeTo(*command.output, sceneFolder) : stem + ".####.exr";
-    if (command.environmentMap) spec.environmentMap = relativeTo(*command.environmentMap, sceneFolder);
+    spec.modelPath = pathSeenFrom(model, sceneFolder);
+    spec.outputPattern = command.output ? pathSeenFrom(*command.output, sceneFolder) : stem + ".####.exr";
+    if (command.environmentMap) spec.environmentMap = pathSeenFrom(*command.environmentMap, sceneFolder);
     const TurntableScene turntable = buildTurntableScene(spec, obj, command.modelPath);
     const std::string text = formatSceneJson(turntable.document);
     // Load what is about to be written, as `versor render` will: a scene file that does not
@@ -318,11 +271,16 @@ int runTurntable(const TurntableCommand& command) {
     // checked by the render), so no render time is spent for an output that would be refused.
     checkOutputTarget(sheetPathOf(written));
     if (command.preview) checkOutputTarget(previewPathOf(command, written));
-    RenderCommand render;
-    render.scenePath = written.scenePath.string();
-    render.overrides.threads = command.threads;
-    render.quiet = command.quiet;
-    if (const int status = render.run(); status != 0) return status;
+    // Rendered as `versor render <scene file>` renders it: loaded from the file just written.
+    const auto start = std::chrono::steady_clock::now();
+    const std::string scenePath = written.scenePath.string();
+    Scene scene = loadScene(scenePath);
+    SceneOverrides overrides;
+    overrides.threads = command.threads;
+    overrides.applyTo(scene);
+    SequenceOptions options;
+    options.outputOrigin = scenePath + ": /output/path";
+    if (const int status = renderSceneFrames(scene, scenePath, options, command.quiet, start); status != 0) return status;
     if (interrupted()) return 130;
 
     std::vector<std::string> framePaths;

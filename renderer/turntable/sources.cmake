@@ -8,4 +8,6 @@ target_sources(versor_turntable PRIVATE
 target_link_libraries(versor_turntable PUBLIC nlohmann_json::nlohmann_json)
 target_sources(versor_turntable PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/contact_sheet.cpp ${CMAKE_CURRENT_LIST_DIR}/contact_sheet.h
-    ${CMAKE_CURRENT_LIST_DIR}/preview_encoder.cpp ${CMAKE_CURRENT_LIST_DIR}/preview_encoder.h)
+    ${CMAKE_CURRENT_LIST_DIR}/preview_encoder.cpp ${CMAKE_CURRENT_LIST_DIR}/preview_encoder.h
+    ${CMAKE_CURRENT_LIST_DIR}/scene_relative_path.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_relative_path.h
+    ${CMAKE_CURRENT_LIST_DIR}/made_folders.cpp ${CMAKE_CURRENT_LIST_DIR}/made_folders.h)
