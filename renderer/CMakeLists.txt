@@ -20,16 +20,16 @@
 #   turntable   core math image geometry             `versor turntable`
 #   farm        core image sequence scene render batch                 `versor farm`
 #
-# compare, batch, turntable and farm are side by side: none includes another (the farm's JSON
-# field reader and process runner are core's). Each module lists its own sources (and the
-# packages it links) in renderer/<module>/sources.cmake.
+# compare, batch and turntable stand side by side, the farm over the batch; none includes a
+# sibling (the JSON field reader and the process runner the farm shares with the batch and the
+# turntable are core's). Each module lists its own sources and the packages it uses itself in
+# renderer/<module>/sources.cmake; what a module links reaches the modules above it.
 include(${PROJECT_SOURCE_DIR}/cmake/versor_modules.cmake)
 
 foreach(module IN LISTS VERSOR_MODULES)
     add_library(versor_${module} STATIC)
     # A module of headers alone (sampling) is an empty archive; the language is not guessed.
     set_target_properties(versor_${module} PROPERTIES LINKER_LANGUAGE CXX)
-    target_link_libraries(versor_${module} PUBLIC fmt::fmt)
     foreach(used IN LISTS VERSOR_MODULE_USES_${module})
         target_link_libraries(versor_${module} PUBLIC versor_${used})
     endforeach()

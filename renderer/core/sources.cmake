@@ -18,5 +18,5 @@ target_sources(versor_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/diagnostic.cpp ${CMAKE_CURRENT_LIST_DIR}/diagnostic.h
     ${CMAKE_CURRENT_LIST_DIR}/warnings.cpp ${CMAKE_CURRENT_LIST_DIR}/warnings.h
 )
-# JSON output and the JSON field reader.
-target_link_libraries(versor_core PUBLIC nlohmann_json::nlohmann_json)
+# fmt for every message; nlohmann_json for JSON output and the JSON field reader.
+target_link_libraries(versor_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json)
