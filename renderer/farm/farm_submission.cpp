@@ -22,9 +22,9 @@ std::string absoluteText(const fs::path& workdir, const std::string& path) {
     return fs::path(path).is_absolute() ? path : (workdir / path).lexically_normal().string();
 }
 
-std::string executablePath(const std::optional<std::string>& given) {
+std::string executablePath(const fs::path& workdir, const std::optional<std::string>& given) {
     if (given) {
-        const fs::path path = fs::absolute(*given);
+        const fs::path path = workdir / *given;
         if (::access(path.c_str(), X_OK) != 0)
             throw FarmInputError(fmt::format("--versor {}: not an executable file", *given));
         return path.string();
@@ -63,8 +63,8 @@ PreparedFarmJob prepareFarmJob(const FarmSubmitRequest& request) {
     job.name = request.name ? *request.name : prepared.plan.fingerprint;
     if (job.name.empty() || job.name.find_first_of(" \t\n/'\"$`\\") != std::string::npos)
         throw FarmInputError(fmt::format("--name \"{}\": expected a name without spaces, quotes or slashes", job.name));
-    prepared.dir =
-        fs::absolute(request.farmDir ? fs::path(*request.farmDir) : fs::path("farm") / job.name).lexically_normal();
+    prepared.dir = (request.workdir / (request.farmDir ? fs::path(*request.farmDir) : fs::path("farm") / job.name))
+                       .lexically_normal();
     const fs::path& dir = prepared.dir;
     if (dir.string().find_first_of(" \t\n") != std::string::npos)
         throw FarmInputError(fmt::format(
@@ -73,7 +73,7 @@ PreparedFarmJob prepareFarmJob(const FarmSubmitRequest& request) {
         throw FarmInputError(fmt::format("{}: already holds a farm job; see versor farm status {} (or recover), or give "
                                          "another --farm-dir",
                                          dir.string(), dir.string()));
-    job.versor = executablePath(request.versor);
+    job.versor = executablePath(request.workdir, request.versor);
     job.workdir = request.workdir.string();
     job.shardCount = request.shards;
     job.unitCount = units;

@@ -29,7 +29,8 @@ struct FarmSubmitRequest {
     /// --versor: the executable the tasks run; default the running one (/proc/self/exe).
     std::optional<std::string> versor;
     FarmSlurmSettings slurm;
-    /// The folder every task works in: the submitter's current folder.
+    /// The folder every task works in, absolute: the submitter's current folder. Every relative
+    /// path of the request is taken from it.
     std::filesystem::path workdir;
 };
 

@@ -66,6 +66,9 @@ TEST(PrepareFarmJob, PlansTheBatchWithAbsolutePathsAndWritesNothing) {
     EXPECT_EQ(prepared.array, "0-1");
     EXPECT_NE(prepared.script.find("--shard \"${SLURM_ARRAY_TASK_ID}/2\""), std::string::npos) << prepared.script;
     EXPECT_FALSE(fs::exists(prepared.dir));
+    // By default the folder is farm/<name> in the workdir, whatever the current folder.
+    f.request.farmDir.reset();
+    EXPECT_EQ(prepareFarmJob(f.request).dir, f.scenes.dir.path() / "farm" / prepared.plan.fingerprint);
 }
 
 TEST(PrepareFarmJob, RefusesMoreShardsThanFramesABadNameAndAnOccupiedFolder) {
