@@ -6,7 +6,8 @@ graph's order; CMake passes them from the one declaration). Fails, naming file:l
 arrow, for an #include "renderer/<other>/..." in a module that does not use <other>, for an
 include of tools/ from the library, and for a folder of renderer/ that is no module. Also fails
 for a module declared to use another whose headers it never includes, so the declaration stays
-what the code does. Exit 0 when all is well, 1 otherwise.
+what the code does, and for a declaration in which a module uses one that is not before it.
+Exit 0 when all is well, 1 otherwise.
 """
 import re
 import sys
@@ -27,6 +28,12 @@ def parse_graph(arguments):
 
 def check(root, graph):
     problems = []
+    below = set()
+    for module, allowed in graph.items():
+        for used in allowed:
+            if used not in below:
+                problems.append(f"{DECLARATION}: {module} uses {used}, which is not below it")
+        below.add(module)
     used_in_code = {module: set() for module in graph}
     for folder in sorted(p for p in root.iterdir() if p.is_dir()):
         if folder.name not in graph:

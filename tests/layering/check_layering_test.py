@@ -74,6 +74,11 @@ class CheckLayering(unittest.TestCase):
         self.write("mid/middle.cpp", '#include "renderer/low/base.h"\n#include "renderer/nowhere/x.h"\n')
         self.expect_failure("mid -> nowhere: renderer/nowhere is no module")
 
+    def test_a_declaration_that_uses_a_module_above_fails(self):
+        result = self.run_checker(["low=high", "mid=low", "side=low", "high=low,mid"])
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("low uses high, which is not below it", result.stderr)
+
     def test_commented_out_includes_are_ignored(self):
         self.write("mid/middle.cpp", '// #include "renderer/side/other.h"\n')
         self.assertEqual(self.run_checker().returncode, 0)
