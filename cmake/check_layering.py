@@ -7,7 +7,7 @@ arrow, for an #include "renderer/<other>/..." in a module that does not use <oth
 include of tools/ from the library, and for a folder of renderer/ that is no module. Also fails
 for a module declared to use another whose headers it never includes, so the declaration stays
 what the code does, and for a declaration in which a module uses one that is not before it.
-Exit 0 when all is well, 1 otherwise.
+Exit 0 when all is well, 1 otherwise, 2 for a bad command line.
 """
 import re
 import sys
