@@ -1,12 +1,14 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/error.cpp ${CMAKE_CURRENT_LIST_DIR}/error.h
     ${CMAKE_CURRENT_LIST_DIR}/input_file.cpp ${CMAKE_CURRENT_LIST_DIR}/input_file.h
     ${CMAKE_CURRENT_LIST_DIR}/json_output.h
+    ${CMAKE_CURRENT_LIST_DIR}/json_field_reader.h
     ${CMAKE_CURRENT_LIST_DIR}/exception_message.cpp ${CMAKE_CURRENT_LIST_DIR}/exception_message.h
     ${CMAKE_CURRENT_LIST_DIR}/usage_error.h
     ${CMAKE_CURRENT_LIST_DIR}/available_memory.cpp ${CMAKE_CURRENT_LIST_DIR}/available_memory.h
+    ${CMAKE_CURRENT_LIST_DIR}/process_runner.cpp ${CMAKE_CURRENT_LIST_DIR}/process_runner.h
 )
-target_sources(versor_renderer PRIVATE
+target_sources(versor_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.cpp ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.h
     ${CMAKE_CURRENT_LIST_DIR}/fingerprint.cpp ${CMAKE_CURRENT_LIST_DIR}/fingerprint.h
     ${CMAKE_CURRENT_LIST_DIR}/output_target.cpp ${CMAKE_CURRENT_LIST_DIR}/output_target.h
@@ -19,3 +21,5 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/denormals_flushed_to_zero.h
     ${CMAKE_CURRENT_LIST_DIR}/plural.h
 )
+# fmt for every message; nlohmann_json for JSON output and the JSON field reader.
+target_link_libraries(versor_core PUBLIC fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,4 +1,4 @@
-target_sources(versor_renderer PRIVATE
+target_sources(versor_geometry PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/bounds3f.h
     ${CMAKE_CURRENT_LIST_DIR}/triangle_mesh.cpp ${CMAKE_CURRENT_LIST_DIR}/triangle_mesh.h
     ${CMAKE_CURRENT_LIST_DIR}/shapes.cpp ${CMAKE_CURRENT_LIST_DIR}/shapes.h
@@ -8,6 +8,7 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/hit.h
     ${CMAKE_CURRENT_LIST_DIR}/ray.h
     ${CMAKE_CURRENT_LIST_DIR}/ray_offset.h
+    ${CMAKE_CURRENT_LIST_DIR}/miss_depth.h
     ${CMAKE_CURRENT_LIST_DIR}/polygon_triangulation.cpp ${CMAKE_CURRENT_LIST_DIR}/polygon_triangulation.h
     ${CMAKE_CURRENT_LIST_DIR}/obj_error.cpp ${CMAKE_CURRENT_LIST_DIR}/obj_error.h
     ${CMAKE_CURRENT_LIST_DIR}/obj_text.cpp ${CMAKE_CURRENT_LIST_DIR}/obj_text.h
@@ -16,4 +17,4 @@ target_sources(versor_renderer PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/mtl_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/mtl_reader.h
     ${CMAKE_CURRENT_LIST_DIR}/obj_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/obj_loader.h
 )
-target_link_libraries(versor_renderer PUBLIC embree tinyobjloader::tinyobjloader)
+target_link_libraries(versor_geometry PUBLIC embree tinyobjloader::tinyobjloader)

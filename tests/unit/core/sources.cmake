@@ -7,4 +7,5 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/duration_text_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/denormals_flushed_to_zero_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/plural_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/process_runner_test.cpp
 )
