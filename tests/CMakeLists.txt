@@ -22,5 +22,7 @@ add_subdirectory(cli)
 add_subdirectory(layering)
 # The image regression suite: renders checked against references with `versor compare`.
 add_subdirectory(regression)
+# The one-lane build (no eight-lane code) renders the same images.
+add_subdirectory(one_lane)
 # Tests on a private one-node Slurm cluster (label slurm): the farm subcommand's real-cluster tests.
 add_subdirectory(slurm)

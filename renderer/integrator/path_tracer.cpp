@@ -62,9 +62,11 @@ struct OneLaneSampler {
 float laneOf(float v, std::size_t) { return v; }
 bool laneOf(bool m, std::size_t) { return m; }
 const Vec3f& laneOf(const Vec3f& v, std::size_t) { return v; }
+#if VERSOR_HAS_EIGHT_LANES
 float laneOf(const Float8& v, std::size_t lane) { return v[lane]; }
 bool laneOf(const Int8& m, std::size_t lane) { return m[lane] != 0; }
 Vec3f laneOf(const Vector3<Float8>& v, std::size_t lane) { return {v.x[lane], v.y[lane], v.z[lane]}; }
+#endif
 
 void setLane(Vector3<Float8>& v, std::size_t lane, const Vec3f& value) {
     v.x[lane] = value.x;

@@ -104,7 +104,7 @@ struct OrientedPoint {
 /// `twoSided`: shade the side the ray arrived from (opaque surfaces); glass keeps its normals,
 /// since which side is inside decides the direction of refraction.
 template <typename F>
-OrientedPoint<F> orient(const ShadingPointLanes<F>& point, bool twoSided) {
+VERSOR_LANE_INLINE OrientedPoint<F> orient(const ShadingPointLanes<F>& point, bool twoSided) {
     using Mask = MaskOf<F>;
     const Vector3<F>& wo = point.wo;
     const Mask flip = twoSided ? Mask(dot(wo, point.geometricNormal) < 0.0f) : maskOf<F>(false);
@@ -120,7 +120,7 @@ OrientedPoint<F> orient(const ShadingPointLanes<F>& point, bool twoSided) {
 /// Next-event estimation: one light sample, weighted by the power heuristic against the BSDF's
 /// density for the same direction, as a shadow ray for the caller to trace.
 template <typename F, typename Bsdf, typename Lights>
-ShadowRayLanes<F> lightSampleRay(const ShadingPointLanes<F>& point, const OrientedPoint<F>& at, const Bsdf& bsdf,
+VERSOR_LANE_INLINE ShadowRayLanes<F> lightSampleRay(const ShadingPointLanes<F>& point, const OrientedPoint<F>& at, const Bsdf& bsdf,
                                  const Lights& lights, const Vector2<F>& u) {
     const LightSampleLanes<F> light = lights.sample(point.position, at.lightSide, u);
     const Vector3<F> wiLocal = at.frame.toLocal(light.wi);
@@ -138,7 +138,7 @@ ShadowRayLanes<F> lightSampleRay(const ShadingPointLanes<F>& point, const Orient
 
 /// The BSDF sample that continues the path, then Russian roulette from its start depth on.
 template <typename F, typename Bsdf, typename Sampler>
-ContinuationLanes<F> continuation(const ShadingPointLanes<F>& point, const OrientedPoint<F>& at, const Bsdf& bsdf,
+VERSOR_LANE_INLINE ContinuationLanes<F> continuation(const ShadingPointLanes<F>& point, const OrientedPoint<F>& at, const Bsdf& bsdf,
                                   const Sampler& sampler, std::uint32_t slots, int depth, int rouletteStartDepth) {
     const F uLobe = bsdf.flags().usesLobeSample ? sampler.value1D(slots + kLobeSlot) : F{};
     const BsdfSampleLanes<F> scattered = bsdf.sample(at.woLocal, uLobe, sampler.point2D(slots + kDirectionSlot));

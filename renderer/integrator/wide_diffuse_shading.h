@@ -3,7 +3,7 @@
 // paths together instead of one after another, by the same source as one path's
 // (shading_step.h), so its results are bit-identical to the scalar ones; it is a faster way to
 // compute the same image, never a different image (tests/unit/integrator/
-// wide_diffuse_shading_test.cpp checks whole frames, tests/unit/math/lane_pieces_test.cpp each
+// wide_diffuse_shading_test.cpp checks whole frames, tests/unit/integrator/lane_pieces_test.cpp each
 // shared piece).
 //
 // The kernel's translation unit is compiled for x86-64 baseline like the rest, its entry point

@@ -2,7 +2,7 @@
 // template over its float lane type F: with F = float it computes one path, as the scalar path
 // tracer calls it; with F = Float8 (renderer/math/lanes8.h, eight AVX2 lanes) it computes eight,
 // lane by lane, with the same IEEE operations in the same order, so both give the same bits
-// (tests/unit/math/lane_pieces_test.cpp checks every shared piece on edge cases).
+// (tests/unit/integrator/lane_pieces_test.cpp checks every shared piece on edge cases).
 //
 // Chosen design: plain templates over GCC's vector extensions. Arithmetic, comparisons and `?:`
 // are spelled the same for `float` and for a GCC vector (a comparison gives a bool for one lane,

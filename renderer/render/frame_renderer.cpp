@@ -22,6 +22,89 @@ static_assert(kPacket <= InstancedScene::kMaxCoherentRays);
 // fill most of the eight-lane groups at every depth, as paths end.
 constexpr std::uint32_t kBundle = PathTracer::kMaxBundlePaths;
 
+// One thread's work on a tile, pixel by pixel: the camera rays of a bundle of a pixel's samples,
+// their first hits as Embree packets, the bundle's paths, and their samples into the film. A
+// pixel's camera rays start together and point alike, so they are traced as packets, and their
+// paths advance together as bundles.
+class TileRenderer {
+public:
+    TileRenderer(const RenderWorld& world, const Camera& camera, const PathTracer& tracer,
+                 const FrameRenderOptions& options, Film& film)
+        : m_world(world), m_camera(camera), m_tracer(tracer), m_options(options), m_film(film),
+          m_thinLens(camera.lens().apertureRadius > 0.0) {}
+
+    void render(const Tile& tile) {
+        const DenormalsFlushedToZero flushed;
+        const auto spp = static_cast<std::uint32_t>(m_options.samplesPerPixel);
+        for (int y = tile.y0; y < tile.y1; ++y)
+            for (int x = tile.x0; x < tile.x1; ++x) {
+                // The pixel is hashed once; each sample's sampler only adds its index.
+                const std::uint64_t pixelKey = PixelSampler::pixelKey(
+                    m_options.seed, m_options.frame, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y));
+                for (std::uint32_t first = 0; first < spp; first += kBundle)
+                    renderBundle(x, y, pixelKey, first, std::min(kBundle, spp - first));
+            }
+    }
+
+    /// The rays this renderer traced so far.
+    const RayCounts& rays() const { return m_rays; }
+
+private:
+    // Samples first .. first + count - 1 of pixel (x, y).
+    void renderBundle(int x, int y, std::uint64_t pixelKey, std::uint32_t first, std::uint32_t count) {
+        for (std::uint32_t k = 0; k < count; ++k) m_bundle[k] = cameraRay(x, y, PixelSampler(pixelKey, first + k), k);
+        for (std::uint32_t packet = 0; packet < count; packet += kPacket) {
+            const std::uint32_t rays = std::min(kPacket, count - packet);
+            m_world.geometry().intersectCoherent(std::span(m_bundle).subspan(packet, rays),
+                                                 std::span(m_firstHits).subspan(packet, rays));
+        }
+        // The paths set the slot of each of their requests (kFirstPathSlot on).
+        m_tracer.traceBundle(std::span(m_bundle).first(count), std::span(m_firstHits).first(count), pixelKey, first,
+                             std::span(m_paths).first(count), m_rays);
+        for (std::uint32_t k = 0; k < count; ++k) m_film.addSample(x, y, filmSample(m_paths[k], m_cameraRays[k]));
+    }
+
+    // Camera ray k of the bundle, drawn with `sampler`: the position in the pixel (a box filter),
+    // the lens, the shutter time, slots 0, 1, 2 in this order (kPixelSlot, kLensSlot,
+    // kTimeSlot). A pinhole camera ignores the lens sample, so it is not drawn; each request
+    // sets its slot, so skipping one changes no other number.
+    Ray cameraRay(int x, int y, PixelSampler sampler, std::uint32_t k) {
+        const Vec2f jitter = sampler.next2D();
+        Vec2f lens{0.5f, 0.5f};
+        if (m_thinLens) {
+            sampler.setDimension(kLensSlot);
+            lens = sampler.next2D();
+        }
+        sampler.setDimension(kTimeSlot);
+        const float time = m_options.motionBlur ? sampler.next1D() : 0.0f;
+        m_cameraRays[k] = m_camera.generateRay({x + double(jitter.x), y + double(jitter.y)}, lens, time);
+        return {m_cameraRays[k].origin, m_cameraRays[k].direction, time};
+    }
+
+    static FilmSample filmSample(const PathResult& path, const CameraRay& cameraRay) {
+        const bool miss = path.distance == kFilmMissDepth;
+        FilmSample sample;
+        sample.radiance = path.radiance;
+        sample.alpha = miss ? 0.0f : 1.0f;
+        sample.albedo = path.albedo;
+        sample.normal = path.normal;
+        sample.depth = miss ? kFilmMissDepth : path.distance * cameraRay.depthPerUnitDistance;
+        return sample;
+    }
+
+    const RenderWorld& m_world;
+    const Camera& m_camera;
+    const PathTracer& m_tracer;
+    const FrameRenderOptions& m_options;
+    Film& m_film;
+    const bool m_thinLens;
+    RayCounts m_rays;
+    std::array<CameraRay, kBundle> m_cameraRays{};
+    std::array<Ray, kBundle> m_bundle{};
+    std::array<std::optional<Hit>, kBundle> m_firstHits{};
+    std::array<PathResult, kBundle> m_paths{};
+};
+
 }  // namespace
 
 std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera& camera,
@@ -37,74 +120,18 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     run.threads = options.threads;
     run.cancel = options.cancel;
     run.progress = options.progress;
-    const auto spp = static_cast<std::uint32_t>(options.samplesPerPixel);
-    const bool thinLens = camera.lens().apertureRadius > 0.0;
-
     const bool complete = runTiles(makeTiles(camera.width(), camera.height(), kTileSize), run, [&](const Tile& tile) {
-        const DenormalsFlushedToZero flushed;
-        RayCounts tileRays;
-        std::array<CameraRay, kBundle> cameraRays{};
-        std::array<Ray, kBundle> bundle{};
-        std::array<std::optional<Hit>, kBundle> firstHits{};
-        std::array<PathResult, kBundle> paths{};
-        for (int y = tile.y0; y < tile.y1; ++y) {
-            for (int x = tile.x0; x < tile.x1; ++x) {
-                // The pixel is hashed once; each sample's sampler only adds its index.
-                const std::uint64_t pixelKey = PixelSampler::pixelKey(options.seed, options.frame,
-                                                                      static_cast<std::uint32_t>(x),
-                                                                      static_cast<std::uint32_t>(y));
-                // A pixel's camera rays start together and point alike: they are traced as
-                // Embree packets, and their paths advance together as bundles.
-                for (std::uint32_t first = 0; first < spp; first += kBundle) {
-                    const std::uint32_t count = std::min(kBundle, spp - first);
-                    for (std::uint32_t k = 0; k < count; ++k) {
-                        PixelSampler sampler(pixelKey, first + k);
-                        // The position in the pixel (a box filter), the lens, the shutter time:
-                        // slots 0, 1, 2 in this order (kPixelSlot, kLensSlot, kTimeSlot). A
-                        // pinhole camera ignores the lens sample, so it is not drawn; each
-                        // request sets its slot, so skipping one changes no other number.
-                        const Vec2f jitter = sampler.next2D();
-                        Vec2f lens{0.5f, 0.5f};
-                        if (thinLens) {
-                            sampler.setDimension(kLensSlot);
-                            lens = sampler.next2D();
-                        }
-                        sampler.setDimension(kTimeSlot);
-                        const float time = options.motionBlur ? sampler.next1D() : 0.0f;
-                        cameraRays[k] = camera.generateRay({x + double(jitter.x), y + double(jitter.y)}, lens, time);
-                        bundle[k] = {cameraRays[k].origin, cameraRays[k].direction, time};
-                    }
-                    for (std::uint32_t packet = 0; packet < count; packet += kPacket) {
-                        const std::uint32_t rays = std::min(kPacket, count - packet);
-                        world.geometry().intersectCoherent(std::span(bundle).subspan(packet, rays),
-                                                           std::span(firstHits).subspan(packet, rays));
-                    }
-                    // The paths set the slot of each of their requests (kFirstPathSlot on).
-                    tracer.traceBundle(std::span(bundle).first(count), std::span(firstHits).first(count), pixelKey,
-                                       first, std::span(paths).first(count), tileRays);
-                    for (std::uint32_t k = 0; k < count; ++k) {
-                        const PathResult& path = paths[k];
-                        FilmSample sample;
-                        sample.radiance = path.radiance;
-                        sample.alpha = path.distance == kFilmMissDepth ? 0.0f : 1.0f;
-                        sample.albedo = path.albedo;
-                        sample.normal = path.normal;
-                        sample.depth = path.distance == kFilmMissDepth
-                                           ? kFilmMissDepth
-                                           : path.distance * cameraRays[k].depthPerUnitDistance;
-                        film.addSample(x, y, sample);
-                    }
-                }
-            }
-        }
+        TileRenderer renderer(world, camera, tracer, options, film);
+        renderer.render(tile);
         std::lock_guard lock(countsMutex);
-        rays += tileRays;
+        rays += renderer.rays();
     });
     if (!complete) return std::nullopt;
 
     FrameStatistics statistics;
     statistics.renderSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    statistics.samples = std::uint64_t(camera.width()) * std::uint64_t(camera.height()) * spp;
+    statistics.samples = std::uint64_t(camera.width()) * std::uint64_t(camera.height()) *
+                         static_cast<std::uint64_t>(options.samplesPerPixel);
     statistics.rays = rays;
     statistics.nonFiniteSamples = film.nonFiniteSampleCount();
     statistics.threads = resolveThreadCount(options.threads);

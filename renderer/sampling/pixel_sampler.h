@@ -27,12 +27,12 @@ constexpr SlotSeeds slotSeeds(std::uint64_t pixelKey, std::uint32_t slot) {
     return {std::uint32_t(key), std::uint32_t(key >> 32), std::uint32_t((key * 0xd6e8feb86659fd93ULL) >> 32)};
 }
 
-/// The shuffled sample index of a slot, bit-reversed back: the Sobol index the slot's point is.
-/// The shuffle nestedUniformScramble(i) = reverse(owenScrambleReversed(reverse(i))) starts from
-/// the reversed sample index (`reversedIndex`), which a sampler computes once for all its slots.
+/// The shuffle of a slot's sample index, nestedUniformScramble(i) =
+/// reverse(owenScrambleReversed(reverse(i))), up to its last reversal: it starts from the
+/// reversed sample index (`reversedIndex`), which a sampler computes once for all its slots.
 template <UnsignedLanes U>
-constexpr U shuffledSobolIndex(U reversedIndex, const SlotSeeds& seeds) {
-    return reverseBits32(owenScrambleReversed(reversedIndex, seeds.shuffle));
+constexpr U shuffledIndexReversed(U reversedIndex, const SlotSeeds& seeds) {
+    return owenScrambleReversed(reversedIndex, seeds.shuffle);
 }
 
 /// A slot's 1D value: the first coordinate of its point. Dimension 0 is the bit reversal of the
@@ -40,7 +40,7 @@ constexpr U shuffledSobolIndex(U reversedIndex, const SlotSeeds& seeds) {
 /// reverse(owenScrambleReversed(j)).
 template <UnsignedLanes U>
 constexpr FloatOfUInt<U> slotValue1D(U reversedIndex, const SlotSeeds& seeds) {
-    const U index = shuffledSobolIndex(reversedIndex, seeds);
+    const U index = reverseBits32(shuffledIndexReversed(reversedIndex, seeds));
     return fixedToUnitFloat(reverseBits32(owenScrambleReversed(index, seeds.x)));
 }
 
@@ -51,9 +51,9 @@ struct SlotPoint {
 };
 template <UnsignedLanes U>
 constexpr SlotPoint<U> slotPoint2D(U reversedIndex, const SlotSeeds& seeds) {
-    const U index = shuffledSobolIndex(reversedIndex, seeds);
-    const ReversedPair<U> xy =
-        reverseBits32Pair(owenScrambleReversed(index, seeds.x), owenScrambleReversed(sobol1Reversed(index), seeds.y));
+    const SobolIndexPair<U> sobol = sobolIndexPairFromReversed(shuffledIndexReversed(reversedIndex, seeds));
+    const ReversedPair<U> xy = reverseBits32Pair(owenScrambleReversed(sobol.index, seeds.x),
+                                                 owenScrambleReversed(sobol.secondReversed, seeds.y));
     return {fixedToUnitFloat(xy.first), fixedToUnitFloat(xy.second)};
 }
 

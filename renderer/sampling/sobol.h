@@ -33,6 +33,49 @@ constexpr U sobol1Reversed(U index) {
     return index;
 }
 
+/// For r, a shuffled Sobol index bit-reversed (as the sampler's shuffle leaves it): the index
+/// itself and sobol1Reversed of it.
+template <UnsignedLanes U>
+struct SobolIndexPair {
+    U index, secondReversed;
+};
+template <UnsignedLanes U>
+constexpr SobolIndexPair<U> sobolIndexPairFromReversed(U r) {
+    const U index = reverseBits32(r);
+    return {index, sobol1Reversed(index)};
+}
+
+namespace sobol_detail {
+
+// Both maps of sobolIndexPairFromReversed are linear over GF(2) in the bits of r, so one lane
+// computes them together by four lookups, byte b of r selecting the XOR of its bits' share:
+// the index in the low half, sobol1Reversed of it in the high half. Eight lanes compute them
+// as written above (a gather per byte would cost more than the bit operations).
+struct PairTables {
+    std::uint64_t fromByte[4][256] = {};
+};
+constexpr PairTables makePairTables() {
+    PairTables tables;
+    for (int b = 0; b < 4; ++b)
+        for (int byte = 0; byte < 256; ++byte)
+            for (int bit = 0; bit < 8; ++bit)
+                if (byte & (1 << bit)) {
+                    const std::uint32_t index = reverseBits32(std::uint32_t(1) << (8 * b + bit));
+                    tables.fromByte[b][byte] ^= (std::uint64_t(sobol1Reversed(index)) << 32) | index;
+                }
+    return tables;
+}
+inline constexpr PairTables kPairTables = makePairTables();
+
+}  // namespace sobol_detail
+
+template <>
+constexpr SobolIndexPair<std::uint32_t> sobolIndexPairFromReversed(std::uint32_t r) {
+    const auto& t = sobol_detail::kPairTables.fromByte;
+    const std::uint64_t pair = t[0][r & 0xffu] ^ t[1][(r >> 8) & 0xffu] ^ t[2][(r >> 16) & 0xffu] ^ t[3][r >> 24];
+    return {std::uint32_t(pair), std::uint32_t(pair >> 32)};
+}
+
 /// Sobol point `index` of dimensions 0 and 1. Dimension 0's generator matrix is the identity
 /// reversed (the van der Corput sequence, a bit reversal).
 constexpr SobolPoint sobol02(std::uint32_t index) { return {reverseBits32(index), reverseBits32(sobol1Reversed(index))}; }

@@ -9,3 +9,8 @@ target_sources(unit_tests PRIVATE
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/camera_motion_test.cpp)
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/path_tracer_area_light_test.cpp)
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/wide_diffuse_shading_test.cpp)
+target_sources(unit_tests PRIVATE
+    ${CMAKE_CURRENT_LIST_DIR}/lane_pieces.h
+    ${CMAKE_CURRENT_LIST_DIR}/lane_pieces_eight.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/lane_pieces_test.cpp
+)

@@ -91,6 +91,20 @@ TEST(Sobol, IndexShuffleMapsTheFirstBlockOntoAnAlignedBlock) {
     }
 }
 
+TEST(Sobol, PairTablesGiveTheIndexAndItsReversedSecondCoordinate) {
+    // One lane's byte tables against the definition they are built from.
+    std::mt19937 random(23);
+    const auto check = [](std::uint32_t r) {
+        const SobolIndexPair<std::uint32_t> pair = sobolIndexPairFromReversed(r);
+        EXPECT_EQ(pair.index, reverseBits32(r)) << r;
+        EXPECT_EQ(pair.secondReversed, sobol1Reversed(reverseBits32(r))) << r;
+    };
+    for (int i = 0; i < 100000; ++i) check(std::uint32_t(random()));
+    for (int bit = 0; bit < 32; ++bit) check(1u << bit);
+    check(0u);
+    check(0xffffffffu);
+}
+
 TEST(Sobol, ReverseBitsIsAnInvolution) {
     EXPECT_EQ(reverseBits32(1u), 0x80000000u);
     EXPECT_EQ(reverseBits32(0x12345678u), 0x1e6a2c48u);
