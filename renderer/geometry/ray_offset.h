@@ -9,7 +9,7 @@
 // is a few ulps of the coordinates it was computed from; origin + t * direction can be off by
 // far more. The paper's near-zero rule pushes by the absolute length 1/65536 wherever a
 // coordinate is below 1/32: right for geometry about one unit across, far too much for a model
-// in millimetres given in metres (scaled by 1e-3, a box 2 mm across rendered 15% darker) and too
+// in millimetres given in metres (scaled by 1e-3, a box 2 mm across rendered visibly darker) and too
 // little for a kilometre-sized one. Here both thresholds are scaled by Hit::coordinateScale, an
 // upper bound on the magnitudes the point was computed from, so the push follows the scene's unit
 // and the offsets are exactly the paper's where that bound is 1. pbrt-v4's per-point error

@@ -50,8 +50,8 @@ struct LightSamplerSettings {
     std::size_t maxLocalLights = 16;
     /// Area lights are sampled by solid angle from receivers where they subtend at least this
     /// (sr; see AreaLight), by area elsewhere. Off (+infinity) by default: on the turntable
-    /// studio it lowers relative MSE by 28% at equal samples but saves only ~10% at equal
-    /// time, and on the Cornell box it costs more time (up to +55%) than it saves noise.
+    /// studio it saves less at equal time than at equal samples, and on the Cornell box it
+    /// costs more time than it saves noise (benchmarks/README.md has the figures).
     float minSolidAngle = std::numeric_limits<float>::infinity();
 };
 
