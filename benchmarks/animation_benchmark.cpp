@@ -23,8 +23,8 @@
 
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include "benchmarks/animation_child_process.h"
 #include "benchmarks/animation_commit_timer.h"
@@ -137,13 +137,14 @@ void printMemory(const Options& options) {
     const double ratio = double(many.peakKilobytes) / double(one.peakKilobytes);
     const double extra =
         (double(many.residentKilobytes) - double(one.residentKilobytes)) / std::max(1, options.scene.instances - 1);
-    fmt::print("memory (a child process per line builds the world and places frame 1; peak = VmHWM, now = VmRSS):\n"
-               "  {:>5} instance:  peak {:8.1f} MiB, now {:8.1f} MiB\n"
-               "  {:>5} instances: peak {:8.1f} MiB, now {:8.1f} MiB\n"
-               "  peak ratio {:.3f} (target <= 1.2: {}); now ratio {:.3f}, {:.1f} KiB more per added instance\n\n",
-               1, one.peakKilobytes / 1024.0, one.residentKilobytes / 1024.0, options.scene.instances,
-               many.peakKilobytes / 1024.0, many.residentKilobytes / 1024.0, ratio, ratio <= 1.2 ? "met" : "NOT met",
-               double(many.residentKilobytes) / double(one.residentKilobytes), extra);
+    fmt::print(
+        "memory (a child process per line builds the world and places frame 1; peak = VmHWM, now = VmRSS):\n"
+        "  {:>5} instance:  peak {:8.1f} MiB, now {:8.1f} MiB\n"
+        "  {:>5} instances: peak {:8.1f} MiB, now {:8.1f} MiB\n"
+        "  peak ratio {:.3f} (target <= 1.2: {}); now ratio {:.3f}, {:.1f} KiB more per added instance\n\n",
+        1, one.peakKilobytes / 1024.0, one.residentKilobytes / 1024.0, options.scene.instances,
+        many.peakKilobytes / 1024.0, many.residentKilobytes / 1024.0, ratio, ratio <= 1.2 ? "met" : "NOT met",
+        double(many.residentKilobytes) / double(one.residentKilobytes), extra);
     std::fflush(stdout);
 }
 
@@ -175,7 +176,8 @@ std::string microseconds(const std::vector<FrameFigures>& frames, double (*get)(
     std::vector<double> values;
     for (const FrameFigures& f : frames) values.push_back(1e6 * get(f));
     return fmt::format("median {:8.1f} us, min {:8.1f}, max {:8.1f}", median(values),
-                       *std::min_element(values.begin(), values.end()), *std::max_element(values.begin(), values.end()));
+                       *std::min_element(values.begin(), values.end()),
+                       *std::max_element(values.begin(), values.end()));
 }
 
 void printTotals(const std::vector<FrameFigures>& frames, double sequenceSeconds) {
@@ -189,9 +191,10 @@ void printTotals(const std::vector<FrameFigures>& frames, double sequenceSeconds
     fmt::print("\ntotal over {} frames: update {:.4f} s, render {:.2f} s, update/render {:.4f}% (target < 1%: {})\n",
                frames.size(), update, render, 100.0 * ratio, ratio < 0.01 ? "met" : "NOT met");
     fmt::print("  of the update: interpolation (posesAt, timed apart) {:.4f} s\n", interpolation);
-    fmt::print("  renderSequence wall time {:.2f} s; besides update and render (the BVH build once, EXR "
-               "writing): {:.2f} s\n",
-               sequenceSeconds, sequenceSeconds - update - render);
+    fmt::print(
+        "  renderSequence wall time {:.2f} s; besides update and render (the BVH build once, EXR "
+        "writing): {:.2f} s\n",
+        sequenceSeconds, sequenceSeconds - update - render);
     fmt::print("per-frame Embree commits (from frame 2; frame 1 shares its clock with the world's build):\n");
     const std::vector<FrameFigures> later(frames.begin() + (frames.size() > 1 ? 1 : 0), frames.end());
     fmt::print("  versor top level     rtcCommitScene:    {}\n",
@@ -226,12 +229,13 @@ int run(const Options& options) {
     GridSceneOptions sceneOptions = options.scene;
     sceneOptions.outputFolder = folder.path.string();
     const Scene scene = makeInstanceGridScene(sceneOptions);
-    fmt::print("{} instances of one {}-triangle mesh ({} triangles), frames {}-{}, {}x{}, {} spp, max depth {}, "
-               "{} threads, {}\nframes written to {}\n\n",
-               options.scene.instances, scene.meshes.back().mesh.triangles.size(), instancedTriangleCount(scene),
-               scene.animation.firstFrame, scene.animation.lastFrame, scene.output.width, scene.output.height,
-               scene.output.samplesPerPixel, scene.render.maxDepth, scene.render.threads, Device().description(),
-               folder.path.string());
+    fmt::print(
+        "{} instances of one {}-triangle mesh ({} triangles), frames {}-{}, {}x{}, {} spp, max depth {}, "
+        "{} threads, {}\nframes written to {}\n\n",
+        options.scene.instances, scene.meshes.back().mesh.triangles.size(), instancedTriangleCount(scene),
+        scene.animation.firstFrame, scene.animation.lastFrame, scene.output.width, scene.output.height,
+        scene.output.samplesPerPixel, scene.render.maxDepth, scene.render.threads, Device().description(),
+        folder.path.string());
 
     // The interpolation alone, before the sequence: what posesAt costs at each frame.
     std::vector<FrameFigures> frames;
@@ -288,7 +292,8 @@ int main(int argc, char** argv) {
     app.add_option("--spp", options.scene.samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, 1 << 20));
     app.add_option("--res", options.scene.resolution, "Image width and height")->check(CLI::Range(1, 65536));
     app.add_option("--threads", options.scene.threads, "Render threads (0: all)")->check(CLI::Range(0, 4096));
-    app.add_option("--knot-segments", options.scene.knotSegments, "Rings along the knot")->check(CLI::Range(3, 1 << 20));
+    app.add_option("--knot-segments", options.scene.knotSegments, "Rings along the knot")
+        ->check(CLI::Range(3, 1 << 20));
     app.add_option("--knot-sides", options.scene.knotSides, "Vertices around each ring")->check(CLI::Range(3, 1 << 16));
     app.add_flag("--skip-memory", options.skipMemory, "Do not measure memory in child processes");
     app.add_flag("--memory-only", options.memoryOnly, "Build the world, print its peak RSS and exit (the child's job)");

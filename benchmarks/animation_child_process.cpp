@@ -99,9 +99,12 @@ std::string runSelf(const std::vector<std::string>& arguments) {
     char buffer[4096];
     for (;;) {
         const ssize_t n = read(output.ends[0], buffer, sizeof buffer);
-        if (n > 0) text.append(buffer, std::size_t(n));
-        else if (n == 0) break;
-        else if (errno != EINTR) throw Error(systemError("reading the child's output", errno));
+        if (n > 0)
+            text.append(buffer, std::size_t(n));
+        else if (n == 0)
+            break;
+        else if (errno != EINTR)
+            throw Error(systemError("reading the child's output", errno));
     }
     int status = 0;
     while (waitpid(pid, &status, 0) < 0)

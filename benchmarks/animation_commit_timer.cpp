@@ -37,8 +37,9 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 void requireCommitFunctions() {
     if (!g_realCommitScene || !g_realCommitGeometry)
-        throw Error("animation_benchmark: dlsym(RTLD_NEXT) found no rtcCommitScene/rtcCommitGeometry after the "
-                    "program's own: is the program linked to a shared libembree3?");
+        throw Error(
+            "animation_benchmark: dlsym(RTLD_NEXT) found no rtcCommitScene/rtcCommitGeometry after the "
+            "program's own: is the program linked to a shared libembree3?");
 }
 
 void clearCommitLog() {

@@ -96,8 +96,8 @@ Scene makeInstanceGridScene(const GridSceneOptions& options) {
     assert(options.instances >= 1 && options.frames >= 2);
     const int side = static_cast<int>(std::ceil(std::sqrt(double(options.instances))));
     const double extent = side * kSpacing + 1.0;
-    Scene scene = loadSceneFromString(baseSceneText(options, extent), "animation_benchmark grid scene",
-                                      options.outputFolder);
+    Scene scene =
+        loadSceneFromString(baseSceneText(options, extent), "animation_benchmark grid scene", options.outputFolder);
 
     MeshAsset asset;
     asset.source = "generated torus knot";

@@ -108,8 +108,9 @@ private:
 // in time and a burst of load from elsewhere hits both alike.
 void registerRound(const Inputs& in, double minTime) {
     const auto add = [&](const char* name, auto operation) {
-        benchmark::RegisterBenchmark(name, [operation](benchmark::State& s) { timeOverInputs(s, operation); })
-            ->MinTime(minTime);
+        benchmark::RegisterBenchmark(name, [operation](benchmark::State& s) {
+            timeOverInputs(s, operation);
+        })->MinTime(minTime);
     };
     add("slerp/versor", [&in](std::size_t i) { return versor::slerp(in.a[i], in.b[i], in.t[i]); });
     add("slerp/imath", [&in](std::size_t i) { return Imath::slerpShortestArc(in.imathA[i], in.imathB[i], in.t[i]); });

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include "benchmarks/render_dense_mesh.h"
 #include "benchmarks/render_embree_replay.h"
@@ -57,7 +57,8 @@ double median(std::vector<double> values) {
 std::size_t materialIndex(const Scene& scene, const std::string& name) {
     for (std::size_t i = 0; i < scene.materials.size(); ++i)
         if (scene.materials[i].name == name) return i;
-    throw Error(fmt::format("{}: the benchmark needs a material named \"{}\", and there is none", scene.sourcePath, name));
+    throw Error(
+        fmt::format("{}: the benchmark needs a material named \"{}\", and there is none", scene.sourcePath, name));
 }
 
 // The dense scene: the room of dense-mesh.json around the generated knot, tilted 30 degrees
@@ -114,8 +115,8 @@ void benchmarkScene(Scene scene, const std::string& label, const Options& option
     const Camera camera = makeCamera(scene);
     const FrameRenderOptions frame = frameOptions(scene, options);
     fmt::print("{}: {}x{}, {} spp, max depth {}, {} triangles, {} threads, {}\n", label, scene.output.width,
-               scene.output.height, frame.samplesPerPixel, scene.render.maxDepth, triangleCount(scene),
-               options.threads, world.device().description());
+               scene.output.height, frame.samplesPerPixel, scene.render.maxDepth, triangleCount(scene), options.threads,
+               world.device().description());
     std::fflush(stdout);
 
     // The rays are recorded first (after an untimed render that counts them, for the recording
@@ -171,21 +172,24 @@ void benchmarkScene(Scene scene, const std::string& label, const Options& option
     printRow("closest rays", nClosest / renderSeconds, rawClosest);
     printRow("shadow rays", nShadow / renderSeconds, rawShadow);
     printRow("all rays", (nClosest + nShadow) / renderSeconds, (nClosest + nShadow) / rawFrameSeconds);
-    fmt::print("  raw Embree = median over the rounds of the median of {} replays of {} of {} closest and {} of {} "
-               "shadow rays (blocks of {}); replayed answers differing from the render's: {} closest, {} shadow\n",
-               options.passes, recorded.closest.size(), recorded.closestSeen, recorded.shadow.size(),
-               recorded.shadowSeen, plan.blockSize, closest.mismatches, shadow.mismatches);
+    fmt::print(
+        "  raw Embree = median over the rounds of the median of {} replays of {} of {} closest and {} of {} "
+        "shadow rays (blocks of {}); replayed answers differing from the render's: {} closest, {} shadow\n",
+        options.passes, recorded.closest.size(), recorded.closestSeen, recorded.shadow.size(), recorded.shadowSeen,
+        plan.blockSize, closest.mismatches, shadow.mismatches);
     // The ratio in CPU time: the share of the render's CPU time raw Embree would need for the
     // frame's rays. Wall-time ratios swing when other processes share the cores; this less.
     const auto [lowest, highest] = std::minmax_element(cpuRatios.begin(), cpuRatios.end());
-    fmt::print("  ratio in CPU time (render {:.2f} CPU s): closest {:.3f}, shadow {:.3f}, all {:.3f} (medians of {} "
-               "rounds of a render and its replays; all from {:.3f} to {:.3f})\n",
-               renderCpuSeconds, median(closestCpuRatios), median(shadowCpuRatios), median(cpuRatios),
-               cpuRatios.size(), *lowest, *highest);
-    fmt::print("  recording hooks when not recording: {:+.1f}% per closest ray, {:+.1f}% per shadow ray "
-               "(replay through the hooks vs. direct)\n\n",
-               100.0 * (closestHook.medianSeconds / closest.medianSeconds - 1.0),
-               100.0 * (shadowHook.medianSeconds / shadow.medianSeconds - 1.0));
+    fmt::print(
+        "  ratio in CPU time (render {:.2f} CPU s): closest {:.3f}, shadow {:.3f}, all {:.3f} (medians of {} "
+        "rounds of a render and its replays; all from {:.3f} to {:.3f})\n",
+        renderCpuSeconds, median(closestCpuRatios), median(shadowCpuRatios), median(cpuRatios), cpuRatios.size(),
+        *lowest, *highest);
+    fmt::print(
+        "  recording hooks when not recording: {:+.1f}% per closest ray, {:+.1f}% per shadow ray "
+        "(replay through the hooks vs. direct)\n\n",
+        100.0 * (closestHook.medianSeconds / closest.medianSeconds - 1.0),
+        100.0 * (shadowHook.medianSeconds / shadow.medianSeconds - 1.0));
     std::fflush(stdout);
 }
 
@@ -213,7 +217,8 @@ int main(int argc, char** argv) {
     app.add_flag("--skip-cornell", options.skipCornell, "Do not benchmark the Cornell box");
     app.add_flag("--skip-dense", options.skipDense, "Do not benchmark the dense mesh");
     app.add_option("--threads", options.threads, "Threads of the render and of the replay")->check(CLI::Range(1, 4096));
-    app.add_option("--renders", options.renders, "Rounds per scene, each a timed render and the replays of its rays (medians are reported)")
+    app.add_option("--renders", options.renders,
+                   "Rounds per scene, each a timed render and the replays of its rays (medians are reported)")
         ->check(CLI::Range(1, 100));
     app.add_option("--passes", options.passes, "Timed replays per ray kind in each round (the median is the round's)")
         ->check(CLI::Range(1, 1000));

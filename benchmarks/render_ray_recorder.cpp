@@ -62,17 +62,16 @@ void noteScene(ThreadRecords& records, RTCScene scene) {
     records.scene = scene;
 }
 
-bool inKeptBlock(std::uint64_t index, std::size_t stride) {
-    return (index / g_plan.blockSize) % stride == 0;
-}
+bool inKeptBlock(std::uint64_t index, std::size_t stride) { return (index / g_plan.blockSize) % stride == 0; }
 
 }  // namespace
 
 void requireEmbreeFunctions() {
     if (!g_realIntersect1 || !g_realIntersect1M || !g_realOccluded1)
-        throw Error("render_benchmark: dlsym(RTLD_NEXT) found no rtcIntersect1/rtcIntersect1M/rtcOccluded1 after the "
-                    "program's own: "
-                    "is the program linked to a shared libembree3?");
+        throw Error(
+            "render_benchmark: dlsym(RTLD_NEXT) found no rtcIntersect1/rtcIntersect1M/rtcOccluded1 after the "
+            "program's own: "
+            "is the program linked to a shared libembree3?");
 }
 
 void startRecording(const RecordingPlan& plan) {
@@ -123,8 +122,8 @@ RTC_API void rtcIntersect1(RTCScene scene, RTCIntersectContext* context, RTCRayH
     g_realIntersect1(scene, context, rayHit);
     noteScene(records, scene);
     if (keep)
-        records.closest.push_back({input, context->flags, rayHit->ray.tfar, rayHit->hit.geomID, rayHit->hit.primID,
-                                   rayHit->hit.instID[0]});
+        records.closest.push_back(
+            {input, context->flags, rayHit->ray.tfar, rayHit->hit.geomID, rayHit->hit.primID, rayHit->hit.instID[0]});
 }
 
 // The camera rays, which the renderer traces a pixel's bundle at a time as a coherent stream.
@@ -149,8 +148,8 @@ RTC_API void rtcIntersect1M(RTCScene scene, RTCIntersectContext* context, RTCRay
     for (unsigned i = 0; i < count; ++i) {
         if (!inKeptBlock(records.closestSeen++, g_plan.closestStride)) continue;
         const RTCRayHit& answer = *at(i);
-        records.closest.push_back({inputs[i], context->flags, answer.ray.tfar, answer.hit.geomID, answer.hit.primID,
-                                   answer.hit.instID[0]});
+        records.closest.push_back(
+            {inputs[i], context->flags, answer.ray.tfar, answer.hit.geomID, answer.hit.primID, answer.hit.instID[0]});
     }
 }
 

@@ -19,6 +19,7 @@ readonly PACKAGES=(
     libcli11-dev libfmt-dev        # command line and message formatting
     libgtest-dev libbenchmark-dev  # tests and benchmarks
     python3                # CLI tests that parse JSON output; the compare calibration benchmark
+    clang-format           # the code's layout (.clang-format), held by the test format.clang_format
     slurmctld slurmd slurm-client munge iproute2  # a one-node Slurm cluster for the farm tests
 )
 

@@ -22,6 +22,8 @@ add_subdirectory(cli)
 add_subdirectory(layering)
 # The image regression suite: renders checked against references with `versor compare`.
 add_subdirectory(regression)
+# The code follows .clang-format.
+add_subdirectory(format)
 # The one-lane build (no eight-lane code) renders the same images.
 add_subdirectory(one_lane)
 # Tests on a private one-node Slurm cluster (label slurm): the farm subcommand's real-cluster tests.

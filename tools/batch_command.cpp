@@ -25,7 +25,8 @@ namespace {
 
 // The report's default name: one per shard, so the workers of one farm job never share one.
 std::string defaultReportPath(const ShardSpec& shard) {
-    return shard.isWhole() ? "batch-report.json" : fmt::format("batch-report.shard-{}-of-{}.json", shard.index, shard.count);
+    return shard.isWhole() ? "batch-report.json"
+                           : fmt::format("batch-report.shard-{}-of-{}.json", shard.index, shard.count);
 }
 
 std::string frameLabel(const SceneRecord& scene, const FrameRecord& frame, std::size_t index, std::size_t count) {
@@ -54,8 +55,8 @@ void printFrame(const SceneRecord& scene, const FrameRecord& frame, std::size_t 
 void printSummary(const BatchReport& report) {
     std::size_t width = 5;
     for (const SceneRecord& scene : report.scenes) width = std::max(width, scene.path.size());
-    fmt::print(stderr, "\n{:<{}}  {:>8}  {:>7}  {:>5}  {:>6}  {:>11}  {}\n", "scene", width, "rendered", "skipped", "other",
-               "failed", "time", "status");
+    fmt::print(stderr, "\n{:<{}}  {:>8}  {:>7}  {:>5}  {:>6}  {:>11}  {}\n", "scene", width, "rendered", "skipped",
+               "other", "failed", "time", "status");
     for (const SceneRecord& scene : report.scenes) {
         std::size_t counts[4] = {};
         for (const FrameRecord& frame : scene.frames) {
@@ -71,8 +72,8 @@ void printSummary(const BatchReport& report) {
     const ReportTotals t = report.totals();
     double seconds = 0;
     for (const SceneRecord& scene : report.scenes) seconds += scene.seconds;
-    fmt::print(stderr, "{:<{}}  {:>8}  {:>7}  {:>5}  {:>6}  {:>11}  {}\n", "total", width, t.rendered, t.completeSkipped,
-               t.claimedByOther, t.failed, formatSeconds(seconds), report.state);
+    fmt::print(stderr, "{:<{}}  {:>8}  {:>7}  {:>5}  {:>6}  {:>11}  {}\n", "total", width, t.rendered,
+               t.completeSkipped, t.claimedByOther, t.failed, formatSeconds(seconds), report.state);
 }
 
 std::vector<BatchJob> collectJobs(const BatchCommand& command) {
@@ -108,9 +109,10 @@ BatchPlan obtainPlan(const BatchCommand& command) {
     SceneOverrides overrides = commandLineOverrides(command);
     const bool hasJobs = !command.scenes.empty() || command.jobFile;
     if (!hasJobs && !withoutThreadsOverride(overrides).empty())
-        throw BatchInputError(fmt::format("--plan {}: the plan holds the overrides; give {} only together with the "
-                                          "batch's scenes or job file, to check the plan against them",
-                                          *command.planFile, withoutThreadsOverride(overrides).toString()));
+        throw BatchInputError(
+            fmt::format("--plan {}: the plan holds the overrides; give {} only together with the "
+                        "batch's scenes or job file, to check the plan against them",
+                        *command.planFile, withoutThreadsOverride(overrides).toString()));
     BatchPlan plan = readPlanFile(*command.planFile);
     if (hasJobs) checkPlanMatchesJobs(plan, collectJobs(command), overrides, *command.planFile);
     // The thread count is this machine's choice: it changes no pixel and is not in the fingerprint.
@@ -146,11 +148,13 @@ CLI::App* BatchCommand::attach(CLI::App& app) {
     sub->add_option("scenes", scenes, "Scene files, folders of them (*.json) or quoted globs ('scenes/*.json')");
     sub->add_option("--job-file", jobFile,
                     "A job file: one scene per line with optional overrides, e.g. 'a.json --frames 1-24x2 --spp 16'");
-    sub->add_option("--shard", shard, "Render only shard INDEX/COUNT of all frames of all scenes, INDEX from 0 (e.g. 3/8)");
+    sub->add_option("--shard", shard,
+                    "Render only shard INDEX/COUNT of all frames of all scenes, INDEX from 0 (e.g. 3/8)");
     sub->add_option("--plan", planFile,
                     "Read the batch from this plan file (versor batch --write-plan, versor farm submit) instead of "
                     "loading every scene to plan it; scenes and --job-file, if given, must match it");
-    sub->add_option("--write-plan", writePlan, "Plan the batch, write the plan to FILE for the workers' --plan, render nothing");
+    sub->add_option("--write-plan", writePlan,
+                    "Plan the batch, write the plan to FILE for the workers' --plan, render nothing");
     sub->add_flag("--resume", resume, "Skip frames whose file is complete and was rendered with these same settings");
     sub->add_option("--report", report,
                     "Where the JSON report goes (default batch-report.json, or batch-report.shard-I-of-N.json)");
@@ -179,8 +183,8 @@ int BatchCommand::run() const {
     }
     if (writePlan) {
         writePlanFile(*writePlan, plan);
-        fmt::print(stderr, "versor: plan of batch {} ({}, {}): {}\n", plan.fingerprint, plural(plan.jobs.size(), "scene"),
-                   plural(plan.units.size(), "frame"), *writePlan);
+        fmt::print(stderr, "versor: plan of batch {} ({}, {}): {}\n", plan.fingerprint,
+                   plural(plan.jobs.size(), "scene"), plural(plan.units.size(), "frame"), *writePlan);
         return 0;
     }
     if (dryRun) {
@@ -191,8 +195,9 @@ int BatchCommand::run() const {
 
     const UnitRange range = shardUnits(plan.units.size(), shardSpec);
     if (!quiet)
-        fmt::print(stderr, "versor: batch of {}, {} (job {}); shard {}: {} of them\n", plural(plan.jobs.size(), "scene"),
-                   plural(plan.units.size(), "frame"), plan.fingerprint, shardSpec.toString(), range.size());
+        fmt::print(stderr, "versor: batch of {}, {} (job {}); shard {}: {} of them\n",
+                   plural(plan.jobs.size(), "scene"), plural(plan.units.size(), "frame"), plan.fingerprint,
+                   shardSpec.toString(), range.size());
 
     BatchOptions options;
     options.shard = shardSpec;
@@ -202,7 +207,8 @@ int BatchCommand::run() const {
     options.cancel = &installInterruptHandler();
     std::optional<ProgressDisplay> progress;
     BatchCallbacks callbacks;
-    callbacks.frameStarted = [&](const SceneRecord& scene, const FrameRecord& frame, std::size_t index, std::size_t count) {
+    callbacks.frameStarted = [&](const SceneRecord& scene, const FrameRecord& frame, std::size_t index,
+                                 std::size_t count) {
         // The previous frame may still be committing (its line comes once it is on disk).
         if (progress) progress->finish();
         progress.emplace(frameLabel(scene, frame, index, count), !quiet);
@@ -210,7 +216,8 @@ int BatchCommand::run() const {
     callbacks.tileProgress = [&](int done, int total) {
         if (progress) progress->update(done, total);
     };
-    callbacks.frameFinished = [&](const SceneRecord& scene, const FrameRecord& frame, std::size_t index, std::size_t count) {
+    callbacks.frameFinished = [&](const SceneRecord& scene, const FrameRecord& frame, std::size_t index,
+                                  std::size_t count) {
         if (progress) progress->finish();
         if (!quiet) printFrame(scene, frame, index, count);
     };

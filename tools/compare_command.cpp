@@ -66,27 +66,35 @@ CLI::App* CompareCommand::attach(CLI::App& app) {
     sub->add_option("reference", reference, "The reference image, frame pattern or folder")->required();
     sub->add_option("--channels", channels, "Channel sets to compare, e.g. rgb,albedo,A (default: all both have)");
     Thresholds& t = options.thresholds;
-    sub->add_option("--fail", t.fail, "A value fails above this absolute difference (default 1e-6)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--fail", t.fail, "A value fails above this absolute difference (default 1e-6)")
+        ->check(CLI::NonNegativeNumber);
     sub->add_option("--fail-relative", t.failRelative, "...and above this share of the mean magnitude (default 0)")
         ->check(CLI::NonNegativeNumber);
     sub->add_option("--fail-percent", t.failPercent, "Percentage of pixels allowed to fail (default 0)")
         ->check(CLI::Range(0.0, 100.0));
-    sub->add_option("--hard-fail", t.hardFail, "Fail if any difference is above this (default inf)")->check(CLI::NonNegativeNumber);
+    sub->add_option("--hard-fail", t.hardFail, "Fail if any difference is above this (default inf)")
+        ->check(CLI::NonNegativeNumber);
     sub->add_option("--allow-failures", t.allowFailures, "This many pixels may fail by any amount (default 0)");
     sub->add_option("--warn", t.warn, "Warning threshold (default: the fail threshold)")
-        ->check(CLI::NonNegativeNumber)->each([this](const std::string&) { warnGiven = true; });
+        ->check(CLI::NonNegativeNumber)
+        ->each([this](const std::string&) { warnGiven = true; });
     sub->add_option("--warn-relative", t.warnRelative, "Relative warning threshold (default: --fail-relative)")
-        ->check(CLI::NonNegativeNumber)->each([this](const std::string&) { warnRelativeGiven = true; });
+        ->check(CLI::NonNegativeNumber)
+        ->each([this](const std::string&) { warnRelativeGiven = true; });
     sub->add_option("--warn-percent", t.warnPercent, "Percentage of pixels allowed to warn (default 0)")
         ->check(CLI::Range(0.0, 100.0));
-    sub->add_option("--hard-warn", t.hardWarn, "Warn if any difference is above this (default inf)")->check(CLI::NonNegativeNumber);
-    sub->add_option("--fail-relmse", t.failRelativeMse, "Fail if a set's relative MSE is above this")->check(CLI::NonNegativeNumber);
-    sub->add_option("--warn-relmse", t.warnRelativeMse, "Warn if a set's relative MSE is above this")->check(CLI::NonNegativeNumber);
-    sub->add_flag("--statistical", options.statistical,
-                  fmt::format("Judge colour by its noise: the reference must carry variance.R/G/B (scene output.aovs "
-                              "\"variance\") and have at least {:g} samples per pixel and no fewer than the test (else: "
-                              "failure, exit 2)",
-                              kMinimumReferenceSamples));
+    sub->add_option("--hard-warn", t.hardWarn, "Warn if any difference is above this (default inf)")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--fail-relmse", t.failRelativeMse, "Fail if a set's relative MSE is above this")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--warn-relmse", t.warnRelativeMse, "Warn if a set's relative MSE is above this")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_flag(
+        "--statistical", options.statistical,
+        fmt::format("Judge colour by its noise: the reference must carry variance.R/G/B (scene output.aovs "
+                    "\"variance\") and have at least {:g} samples per pixel and no fewer than the test (else: "
+                    "failure, exit 2)",
+                    kMinimumReferenceSamples));
     sub->add_option("--alpha", options.statisticalOptions.alpha, "Statistical: per-pixel level (default 0.01)")
         ->check(CLI::Range(1e-12, 0.5));
     sub->add_option("--false-alarm", options.statisticalOptions.familyLevel,

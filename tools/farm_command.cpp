@@ -63,11 +63,12 @@ void printStatus(const LoadedFarm& farm) {
         for (const std::string& name : shard.attempts) attempts += (attempts.empty() ? "" : ", ") + name;
         std::vector<std::size_t> units;
         for (std::size_t u = shard.units.begin; u < shard.units.end; ++u) units.push_back(u);
-        const std::string missing = shard.missing.empty()                  ? ""
-                                    : shard.missing.size() == units.size() ? "; missing all"
-                                                                           : "; missing " + describeUnits(farm.plan, shard.missing);
-        fmt::print("shard {} ({}): {}{}{}{}\n", shard.index, describeUnits(farm.plan, units), shardStatusName(shard.status),
-                   attempts.empty() ? "" : fmt::format("; attempts {}", attempts),
+        const std::string missing = shard.missing.empty() ? ""
+                                    : shard.missing.size() == units.size()
+                                        ? "; missing all"
+                                        : "; missing " + describeUnits(farm.plan, shard.missing);
+        fmt::print("shard {} ({}): {}{}{}{}\n", shard.index, describeUnits(farm.plan, units),
+                   shardStatusName(shard.status), attempts.empty() ? "" : fmt::format("; attempts {}", attempts),
                    shard.lastState.empty() ? "" : fmt::format(" (last {})", shard.lastState), missing);
         for (std::size_t u : shard.missing)
             if (!farm.state.units[u].error.empty())
@@ -99,8 +100,8 @@ int runSubmit(const FarmCommand& c) {
     }
     const std::string jobId = submitFarmJob(prepared);
     const FarmJob& job = prepared.job;
-    fmt::print("submitted Slurm job {}: array {} ({} shards of {} frames, batch {}); folder {}\n", jobId, prepared.array,
-               job.shardCount, job.unitCount, job.fingerprint, prepared.dir.string());
+    fmt::print("submitted Slurm job {}: array {} ({} shards of {} frames, batch {}); folder {}\n", jobId,
+               prepared.array, job.shardCount, job.unitCount, job.fingerprint, prepared.dir.string());
     return 0;
 }
 
@@ -114,16 +115,19 @@ int runRecover(const FarmCommand& c) {
     LoadedFarm farm = loadFarm(c.dir, printWarning);
     const FarmRecovery recovery = planRecovery(farm);
     if (recovery.shards.empty()) {
-        fmt::print("nothing to recover: {}\n", farm.state.complete() ? "every shard is complete"
-                                                                     : "the shards that are not complete are still queued");
+        fmt::print("nothing to recover: {}\n", farm.state.complete()
+                                                   ? "every shard is complete"
+                                                   : "the shards that are not complete are still queued");
         return 0;
     }
     for (std::size_t i : recovery.shards) {
         const ShardState& shard = farm.state.shards[i];
-        fmt::print("shard {}: {}; missing {}\n", i, shardStatusName(shard.status), describeUnits(farm.plan, shard.missing));
+        fmt::print("shard {}: {}; missing {}\n", i, shardStatusName(shard.status),
+                   describeUnits(farm.plan, shard.missing));
     }
     if (c.dryRun) {
-        fmt::print("would run: sbatch --parsable --array={} {}\n", recovery.array, FarmPaths{farm.dir}.script().string());
+        fmt::print("would run: sbatch --parsable --array={} {}\n", recovery.array,
+                   FarmPaths{farm.dir}.script().string());
         return 0;
     }
     const std::string jobId = resubmitShards(farm, recovery);
@@ -137,7 +141,8 @@ std::vector<std::string> writeSheets(const MergedReport& merged, const fs::path&
     for (std::size_t s = 0; s < merged.batch.scenes.size(); ++s) {
         std::vector<std::string> frames;
         for (const FrameRecord& frame : merged.batch.scenes[s].frames)
-            if (merged.state.units[frame.unit].complete) frames.push_back(resolveIn(merged.job.workdir, frame.output).string());
+            if (merged.state.units[frame.unit].complete)
+                frames.push_back(resolveIn(merged.job.workdir, frame.output).string());
         if (frames.empty()) {
             sheets.emplace_back();
             continue;
@@ -177,12 +182,14 @@ CLI::App* FarmCommand::attach(CLI::App& app) {
     farm->require_subcommand(1);
 
     submitApp = farm->add_subcommand("submit", "Write the array job script of a batch and submit it with sbatch");
-    submitApp->add_option("scenes", scenes, "Scene files, folders of them (*.json) or quoted globs, as for versor batch");
+    submitApp->add_option("scenes", scenes,
+                          "Scene files, folders of them (*.json) or quoted globs, as for versor batch");
     submitApp->add_option("--job-file", jobFile, "A job file, as for versor batch");
     submitApp->add_option("--shards", shards, "Split the batch into this many shards, one array task each")
         ->required()
         ->check(CLI::Range(std::size_t{1}, kMaxShardCount));
-    submitApp->add_option("--farm-dir", farmDir, "The job's folder, on a file system every node sees (default farm/NAME)");
+    submitApp->add_option("--farm-dir", farmDir,
+                          "The job's folder, on a file system every node sees (default farm/NAME)");
     submitApp->add_option("--name", name, "The job's name (default: the batch's fingerprint); Slurm's is versor-NAME");
     submitApp->add_option("--versor", versorPath, "The versor executable the tasks run (default: this one)");
     submitApp->add_option("--partition", partition, "sbatch --partition");
@@ -197,10 +204,12 @@ CLI::App* FarmCommand::attach(CLI::App& app) {
     submitApp->add_option("--claim-timeout", claimTimeoutSeconds, "versor batch --claim-timeout, seconds")
         ->check(CLI::Range(0.05, 86400.0));
 
-    statusApp = farm->add_subcommand("status", "Per shard: complete, failed, incomplete, never ran or queued (exit 0 "
-                                               "only when every frame is complete, 3 otherwise)");
+    statusApp = farm->add_subcommand("status",
+                                     "Per shard: complete, failed, incomplete, never ran or queued (exit 0 "
+                                     "only when every frame is complete, 3 otherwise)");
     statusApp->add_option("dir", dir, "The farm folder")->required();
-    recoverApp = farm->add_subcommand("recover", "Resubmit only the shards that are not complete, with the same script");
+    recoverApp =
+        farm->add_subcommand("recover", "Resubmit only the shards that are not complete, with the same script");
     recoverApp->add_option("dir", dir, "The farm folder")->required();
     recoverApp->add_flag("--dry-run", dryRun, "Print the sbatch command; submit nothing");
     reportApp = farm->add_subcommand("report", "One merged report of every shard: a table, JSON, HTML");

@@ -9,7 +9,8 @@
 namespace versor::tools {
 
 void FrameSelection::attach(CLI::App& command) {
-    CLI::Option* list = command.add_option("--frames", frames, "Frames to render, e.g. 1-240x2,300 (ranges, steps, lists)");
+    CLI::Option* list =
+        command.add_option("--frames", frames, "Frames to render, e.g. 1-240x2,300 (ranges, steps, lists)");
     CLI::Option* one = command.add_option("--frame", frame, "One frame to render");
     list->excludes(one);
 }

@@ -86,7 +86,8 @@ void printPose(const std::string& name, const Pose& pose) {
 }  // namespace
 
 CLI::App* InspectCommand::attach(CLI::App& app) {
-    CLI::App* sub = app.add_subcommand("inspect", "Print every frame's interpolated rotations and object-to-world matrices");
+    CLI::App* sub =
+        app.add_subcommand("inspect", "Print every frame's interpolated rotations and object-to-world matrices");
     sub->add_option("scene", scenePath, "The scene file (JSON; see scenes/README.md)")->required();
     selection.attach(*sub);
     sub->add_flag("--json", json, "Machine-readable JSON on stdout (full precision)");

@@ -1,7 +1,7 @@
 #include "tools/interrupt.h"
 
-#include <csignal>
 #include <unistd.h>
+#include <csignal>
 
 namespace versor::tools {
 

@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include "renderer/sequence/frame_file_format.h"
 #include "renderer/core/usage_error.h"
+#include "renderer/sequence/frame_file_format.h"
 
 namespace versor::tools {
 

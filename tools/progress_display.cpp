@@ -1,7 +1,7 @@
 #include "tools/progress_display.h"
 
-#include <cstdio>
 #include <unistd.h>
+#include <cstdio>
 
 #include <fmt/core.h>
 
@@ -10,11 +10,8 @@
 namespace versor::tools {
 
 ProgressDisplay::ProgressDisplay(std::string label, bool enabled)
-    : m_label(std::move(label)),
-      m_enabled(enabled),
-      m_terminal(isatty(fileno(stderr)) != 0),
-      m_start(std::chrono::steady_clock::now()),
-      m_lastDraw(m_start) {}
+    : m_label(std::move(label)), m_enabled(enabled), m_terminal(isatty(fileno(stderr)) != 0),
+      m_start(std::chrono::steady_clock::now()), m_lastDraw(m_start) {}
 
 void ProgressDisplay::update(int done, int total) {
     if (!m_enabled || total <= 0) return;
@@ -38,7 +35,8 @@ void ProgressDisplay::update(int done, int total) {
         const bool quarter = percent / 25 != m_lastPercent / 25;
         if (!quarter && now - m_lastDraw < std::chrono::seconds(10) && done != total) return;
         if (percent == m_lastPercent) return;
-        fmt::print(stderr, "{}: {}% ({} elapsed, {} left)\n", m_label, percent, formatSeconds(elapsed), formatSeconds(eta));
+        fmt::print(stderr, "{}: {}% ({} elapsed, {} left)\n", m_label, percent, formatSeconds(elapsed),
+                   formatSeconds(eta));
     }
     m_lastPercent = percent;
     m_lastDraw = now;

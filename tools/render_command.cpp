@@ -86,10 +86,9 @@ int renderSceneFrames(const Scene& scene, const std::string& scenePath, const Se
     const int threads = resolveThreadCount(scene.render.threads);
     if (!quiet)
         fmt::print(stderr, "versor: rendering {}{} at {}x{}, {} spp, max depth {}, {} threads\n", scenePath,
-                   animated ? fmt::format(", {} ({})", plural(frames.size(), "frame"),
-                                          formatFrameList(frames, 6))
-                            : "",
-                   scene.output.width, scene.output.height, scene.output.samplesPerPixel, scene.render.maxDepth, threads);
+                   animated ? fmt::format(", {} ({})", plural(frames.size(), "frame"), formatFrameList(frames, 6)) : "",
+                   scene.output.width, scene.output.height, scene.output.samplesPerPixel, scene.render.maxDepth,
+                   threads);
 
     std::optional<ProgressDisplay> progress;
     Totals totals;
@@ -105,13 +104,16 @@ int renderSceneFrames(const Scene& scene, const std::string& scenePath, const Se
         if (quiet || !animated) return;
         const std::size_t left = count - index - 1;
         const double perFrame = totals.rendered > 0 ? secondsSince(start) / double(index + 1) : 0.0;
-        const std::string eta = left > 0 ? fmt::format("; {} left, about {}", left, formatSeconds(perFrame * double(left))) : "";
+        const std::string eta =
+            left > 0 ? fmt::format("; {} left, about {}", left, formatSeconds(perFrame * double(left))) : "";
         if (frame.skipped) {
-            fmt::print(stderr, "versor: frame {} ({}/{}): already complete, skipped{}\n", frame.frame, index + 1, count, eta);
+            fmt::print(stderr, "versor: frame {} ({}/{}): already complete, skipped{}\n", frame.frame, index + 1, count,
+                       eta);
         } else {
             const double s = frame.statistics.renderSeconds > 0 ? frame.statistics.renderSeconds : 1e-9;
-            fmt::print(stderr, "versor: frame {} ({}/{}): {:.2f} s, {}samples/s -> {}{}\n", frame.frame, index + 1, count,
-                       frame.statistics.renderSeconds, millions(double(frame.statistics.samples) / s), frame.exrPath, eta);
+            fmt::print(stderr, "versor: frame {} ({}/{}): {:.2f} s, {}samples/s -> {}{}\n", frame.frame, index + 1,
+                       count, frame.statistics.renderSeconds, millions(double(frame.statistics.samples) / s),
+                       frame.exrPath, eta);
         }
     };
     const SequenceResult result = renderSequence(scene, options, callbacks);
@@ -132,13 +134,13 @@ int renderSceneFrames(const Scene& scene, const std::string& scenePath, const Se
     if (!animated) {
         const FrameOutcome& frame = result.frames.front();
         fmt::print(stderr, "versor: rendered in {:.2f} s: {}\n", frame.statistics.renderSeconds, totals.rates());
-        fmt::print(stderr, "versor: wrote {}{}\n", frame.exrPath, frame.previewPath.empty() ? "" : " and " + frame.previewPath);
+        fmt::print(stderr, "versor: wrote {}{}\n", frame.exrPath,
+                   frame.previewPath.empty() ? "" : " and " + frame.previewPath);
         return 0;
     }
     if (totals.rendered > 0)
         fmt::print(stderr, "versor: rendered {} in {} ({:.2f} s per frame): {}\n", plural(totals.rendered, "frame"),
-                   formatSeconds(secondsSince(start)),
-                   totals.renderSeconds / double(totals.rendered), totals.rates());
+                   formatSeconds(secondsSince(start)), totals.renderSeconds / double(totals.rendered), totals.rates());
     if (totals.skipped > 0)
         fmt::print(stderr, "versor: skipped {} already complete (--resume)\n", plural(totals.skipped, "frame"));
     fmt::print(stderr, "versor: frames {} are in {}\n", formatFrameList(frames, 6),

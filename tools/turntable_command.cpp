@@ -12,9 +12,9 @@
 #include "renderer/animation/spin.h"
 #include "renderer/core/available_memory.h"
 #include "renderer/core/error.h"
-#include "renderer/core/output_target.h"
 #include "renderer/core/input_file.h"
 #include "renderer/core/json_output.h"
+#include "renderer/core/output_target.h"
 #include "renderer/core/usage_error.h"
 #include "renderer/core/warnings.h"
 #include "renderer/geometry/obj_loader.h"
@@ -55,8 +55,11 @@ Vec3 parseAxis(const std::string& text) {
     while (start <= text.size()) {
         const std::size_t end = std::min(text.find(',', start), text.size());
         const std::string part = text.substr(start, end - start);
-        if (!std::regex_match(part, number)) parts.clear(), start = text.size() + 1;
-        else parts.push_back(std::strtod(part.c_str(), nullptr)), start = end + 1;  // inf, not out_of_range, past DBL_MAX
+        if (!std::regex_match(part, number))
+            parts.clear(), start = text.size() + 1;
+        else
+            parts.push_back(std::strtod(part.c_str(), nullptr)),
+                start = end + 1;  // inf, not out_of_range, past DBL_MAX
     }
     if (parts.size() != 3)
         throw UsageError(fmt::format("--axis: expected x, y, z or a vector X,Y,Z such as 0,1,0.2, found \"{}\"", text));
@@ -78,29 +81,40 @@ std::string describeAxis(const Vec3& a) {
 CLI::App* TurntableCommand::attach(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("turntable", "Write a turntable scene for an OBJ model and render it");
     sub->add_option("model", modelPath, "The model (Wavefront OBJ; its MTL materials are used)")->required();
-    sub->add_option("--frames", frames, "Frames in the turntable, numbered from 1")->check(CLI::Range(1, 100000))->capture_default_str();
+    sub->add_option("--frames", frames, "Frames in the turntable, numbered from 1")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
     sub->add_option("--turns", turns, "Turns over the frames (negative: the other way)")->capture_default_str();
     sub->add_option("--axis", axis, "Spin axis: x, y, z (signed: -z) or a vector X,Y,Z")->capture_default_str();
     sub->add_option("--elevation", elevation, "Camera height as an angle above the model's centre, degrees")
-        ->check(CLI::Range(-89.0, 89.0))->capture_default_str();
+        ->check(CLI::Range(-89.0, 89.0))
+        ->capture_default_str();
     sub->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT")->capture_default_str();
-    sub->add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, 1 << 24))->capture_default_str();
-    sub->add_option("-o,--output", output,
-                    "Frame path pattern ending in .exr (relative to the current folder), e.g. renders/knot.####.exr; default: "
-                    "<model>.####.exr beside the scene file")
+    sub->add_option("--spp", samplesPerPixel, "Samples per pixel")
+        ->check(CLI::Range(1, 1 << 24))
+        ->capture_default_str();
+    sub->add_option(
+           "-o,--output", output,
+           "Frame path pattern ending in .exr (relative to the current folder), e.g. renders/knot.####.exr; default: "
+           "<model>.####.exr beside the scene file")
         ->check(frameFileValidator());
-    sub->add_option("--scene-out", sceneOut, "Where to write the scene file; default renders/<model>-turntable/<model>.json");
-    sub->add_option("--env", environmentMap, "An equirectangular HDR environment (e.g. sky.exr) instead of the studio lights");
+    sub->add_option("--scene-out", sceneOut,
+                    "Where to write the scene file; default renders/<model>-turntable/<model>.json");
+    sub->add_option("--env", environmentMap,
+                    "An equirectangular HDR environment (e.g. sky.exr) instead of the studio lights");
     sub->add_flag("--clay", clay, "Neutral clay on every part, even where the OBJ's MTL defines a material");
     sub->add_option("--preview", preview, "Also encode a preview with ffmpeg, when it is installed")
         ->check(CLI::IsMember({"mp4", "gif"}));
     sub->add_flag("--no-render", noRender, "Write the scene file only");
     sub->add_flag("--force", force, "Overwrite an existing scene file");
     sub->add_option("--sheet-frames", sheetFrames, "Thumbnails on the contact sheet, evenly spaced (0 = every frame)")
-        ->check(CLI::Range(0, 100000))->capture_default_str();
+        ->check(CLI::Range(0, 100000))
+        ->capture_default_str();
     sub->add_option("--sheet-width", sheetWidth, "The contact sheet's width at most, pixels")
-        ->check(CLI::Range(16, 65536))->capture_default_str();
-    sub->add_option("--threads", threads, "Worker threads (0 = all); the image does not depend on it")->check(CLI::Range(0, 4096));
+        ->check(CLI::Range(16, 65536))
+        ->capture_default_str();
+    sub->add_option("--threads", threads, "Worker threads (0 = all); the image does not depend on it")
+        ->check(CLI::Range(0, 4096));
     sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings and errors");
     return sub;
 }
@@ -117,11 +131,12 @@ struct WrittenScene {
 
 TurntableSpec specOf(const TurntableCommand& command) {
     if (!std::isfinite(command.turns) || command.turns == 0.0)
-        throw UsageError(fmt::format("--turns: expected a finite number of turns other than 0, found {}", command.turns));
+        throw UsageError(
+            fmt::format("--turns: expected a finite number of turns other than 0, found {}", command.turns));
     // Checked here, before any folder is made, rather than when the scene written is loaded.
     if (std::abs(command.turns) * 360.0 > kMaxSpinDegrees)
-        throw UsageError(fmt::format("--turns: expected at most {:g} turns ({:.0f} degrees), found {:g}", kMaxSpinDegrees / 360.0,
-                                     kMaxSpinDegrees, command.turns));
+        throw UsageError(fmt::format("--turns: expected at most {:g} turns ({:.0f} degrees), found {:g}",
+                                     kMaxSpinDegrees / 360.0, kMaxSpinDegrees, command.turns));
     TurntableSpec spec;
     Resolution size;
     try {
@@ -145,13 +160,14 @@ void reportScene(const TurntableCommand& command, const TurntableSpec& spec, con
     if (command.quiet) return;
     const Vec3 size = turntable.bounds.extent();
     const std::size_t clayCount = turntable.claySlots.size();
-    fmt::print(stderr, "versor: {} is {:.4g} x {:.4g} x {:.4g}; materials: {}\n", command.modelPath, size.x, size.y, size.z,
-               clayCount == turntable.slotCount ? std::string(command.clay ? "clay (--clay)" : "clay (no MTL materials)")
-               : clayCount == 0                 ? std::string("from its MTL")
-                                : fmt::format("from its MTL, clay on {} of {} parts", clayCount, turntable.slotCount));
-    fmt::print(stderr, "versor: wrote {}: {} frame{}, {:g} turn{} about {}, camera {:g} degrees up, {}\n", scenePath.string(),
-               spec.frames, spec.frames == 1 ? "" : "s", spec.turns, std::abs(spec.turns) == 1 ? "" : "s",
-               describeAxis(spec.axis), spec.elevationDegrees,
+    fmt::print(
+        stderr, "versor: {} is {:.4g} x {:.4g} x {:.4g}; materials: {}\n", command.modelPath, size.x, size.y, size.z,
+        clayCount == turntable.slotCount ? std::string(command.clay ? "clay (--clay)" : "clay (no MTL materials)")
+        : clayCount == 0                 ? std::string("from its MTL")
+                         : fmt::format("from its MTL, clay on {} of {} parts", clayCount, turntable.slotCount));
+    fmt::print(stderr, "versor: wrote {}: {} frame{}, {:g} turn{} about {}, camera {:g} degrees up, {}\n",
+               scenePath.string(), spec.frames, spec.frames == 1 ? "" : "s", spec.turns,
+               std::abs(spec.turns) == 1 ? "" : "s", describeAxis(spec.axis), spec.elevationDegrees,
                command.environmentMap ? "lit by " + *command.environmentMap : "studio lights");
 }
 
@@ -168,14 +184,18 @@ WrittenScene writeScene(const TurntableCommand& command) {
     WrittenScene written;
     written.stem = model.stem().empty() ? "model" : model.stem().string();
     const std::string& stem = written.stem;
-    written.scenePath = command.sceneOut ? fs::path(*command.sceneOut) : fs::path("renders") / (stem + "-turntable") / (stem + ".json");
+    written.scenePath =
+        command.sceneOut ? fs::path(*command.sceneOut) : fs::path("renders") / (stem + "-turntable") / (stem + ".json");
     const fs::path& scenePath = written.scenePath;
     std::error_code ec;
-    if (fs::is_directory(scenePath, ec)) throw IoError(scenePath.string(), "is a folder; --scene-out names the scene file");
+    if (fs::is_directory(scenePath, ec))
+        throw IoError(scenePath.string(), "is a folder; --scene-out names the scene file");
     if (fs::exists(scenePath, ec) && !command.force)
-        throw IoError(scenePath.string(), "the scene file already exists and may hold your changes; give --force to "
-                                          "overwrite it, or --scene-out for another file (render it as it is with "
-                                          "`versor render " + scenePath.string() + "`)");
+        throw IoError(scenePath.string(),
+                      "the scene file already exists and may hold your changes; give --force to "
+                      "overwrite it, or --scene-out for another file (render it as it is with "
+                      "`versor render " +
+                          scenePath.string() + "`)");
 
     // Checked here, or the loader's message would quote a line of a scene file never written.
     if (command.environmentMap) {
@@ -232,7 +252,8 @@ std::string previewPathOf(const TurntableCommand& command, const WrittenScene& w
     return (written.frameFolder / (written.stem + previewExtension(previewFormatOf(command)))).string();
 }
 
-void writeSheet(const TurntableCommand& command, const WrittenScene& written, const std::vector<std::string>& framePaths) {
+void writeSheet(const TurntableCommand& command, const WrittenScene& written,
+                const std::vector<std::string>& framePaths) {
     ContactSheetOptions options;
     options.maxThumbnails = command.sheetFrames;
     options.maxWidth = command.sheetWidth;
@@ -241,11 +262,12 @@ void writeSheet(const TurntableCommand& command, const WrittenScene& written, co
     if (command.quiet) return;
     std::vector<std::int32_t> shown;
     for (std::size_t index : sheet.shown) shown.push_back(std::int32_t(index) + 1);
-    fmt::print(stderr, "versor: contact sheet of frames {} ({} of {}, {}x{}) -> {}\n", formatFrameList(shown, 8), shown.size(),
-               framePaths.size(), sheet.layout.columns, sheet.layout.rows, sheetPath);
+    fmt::print(stderr, "versor: contact sheet of frames {} ({} of {}, {}x{}) -> {}\n", formatFrameList(shown, 8),
+               shown.size(), framePaths.size(), sheet.layout.columns, sheet.layout.rows, sheetPath);
 }
 
-void writePreview(const TurntableCommand& command, const WrittenScene& written, const std::vector<std::string>& framePaths) {
+void writePreview(const TurntableCommand& command, const WrittenScene& written,
+                  const std::vector<std::string>& framePaths) {
     PreviewRequest request;
     request.framePaths = framePaths;
     request.format = previewFormatOf(command);
@@ -254,9 +276,10 @@ void writePreview(const TurntableCommand& command, const WrittenScene& written, 
     const char* searchPath = std::getenv("PATH");
     request.searchPath = searchPath != nullptr ? searchPath : "";
     if (encodePreview(request) == PreviewOutcome::FfmpegMissing)
-        warn(fmt::format("--preview {}: ffmpeg is not installed (not found on PATH), so there is no preview; the frames "
-                         "and the contact sheet are written",
-                         *command.preview));
+        warn(
+            fmt::format("--preview {}: ffmpeg is not installed (not found on PATH), so there is no preview; the frames "
+                        "and the contact sheet are written",
+                        *command.preview));
     else if (!command.quiet)
         fmt::print(stderr, "versor: preview -> {}\n", request.outputPath);
 }
@@ -264,7 +287,8 @@ void writePreview(const TurntableCommand& command, const WrittenScene& written, 
 int runTurntable(const TurntableCommand& command) {
     const WrittenScene written = writeScene(command);
     if (command.noRender) {
-        if (!command.quiet) fmt::print(stderr, "versor: render it with: versor render {}\n", written.scenePath.string());
+        if (!command.quiet)
+            fmt::print(stderr, "versor: render it with: versor render {}\n", written.scenePath.string());
         return 0;
     }
     // What is written after the frames is checked before they render (the frames themselves are
@@ -280,7 +304,8 @@ int runTurntable(const TurntableCommand& command) {
     overrides.applyTo(scene);
     SequenceOptions options;
     options.outputOrigin = scenePath + ": /output/path";
-    if (const int status = renderSceneFrames(scene, scenePath, options, command.quiet, start); status != 0) return status;
+    if (const int status = renderSceneFrames(scene, scenePath, options, command.quiet, start); status != 0)
+        return status;
     if (interrupted()) return 130;
 
     std::vector<std::string> framePaths;

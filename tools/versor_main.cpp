@@ -1,11 +1,11 @@
 // `versor`: the command-line front end. Parses arguments, dispatches to a subcommand, and turns
 // a versor::Error into a message on stderr and an exit code (0 ok, 1 failure, 2 usage). A
 // subcommand may define its own exit codes (compare follows idiff's).
+#include <fmt/core.h>
+#include <malloc.h>
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
-#include <malloc.h>
-#include <fmt/core.h>
 
 #include "renderer/core/error.h"
 #include "renderer/core/exception_message.h"

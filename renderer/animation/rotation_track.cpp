@@ -48,9 +48,10 @@ bool isValid(const EulerSequence& euler) {
 Quaternion unitRotation(const RotationKey& key, std::size_t index) {
     const double n2 = lengthSquared(key.rotation);
     if (!isFinite(key.rotation) || !(std::abs(n2 - 1.0) <= kUnitTolerance))
-        throw std::invalid_argument(fmt::format("RotationTrack: key {} (frame {}): expected a unit quaternion, found "
-                                                "{} (squared length {})",
-                                                index, key.frame, toString(key.rotation), n2));
+        throw std::invalid_argument(
+            fmt::format("RotationTrack: key {} (frame {}): expected a unit quaternion, found "
+                        "{} (squared length {})",
+                        index, key.frame, toString(key.rotation), n2));
     return std::abs(n2 - 1.0) <= 4.0 * DBL_EPSILON ? key.rotation : normalize(key.rotation);
 }
 
@@ -61,13 +62,15 @@ void checkFrames(const std::vector<RotationKey>& keys) {
             throw std::invalid_argument(
                 fmt::format("RotationTrack: key {}: expected a finite frame, found {}", i, keys[i].frame));
         if (i > 0 && !(keys[i - 1].frame < keys[i].frame))
-            throw std::invalid_argument(fmt::format(
-                "RotationTrack: key {}: expected a frame after key {}'s {}, found {}", i, i - 1, keys[i - 1].frame,
-                keys[i].frame));
-        if (const auto& e = keys[i].eulerRadians; e && !(std::isfinite(e->x) && std::isfinite(e->y) && std::isfinite(e->z)))
-            throw std::invalid_argument(fmt::format("RotationTrack: key {} (frame {}): expected finite Euler angles, "
-                                                    "found ({}, {}, {})",
-                                                    i, keys[i].frame, e->x, e->y, e->z));
+            throw std::invalid_argument(
+                fmt::format("RotationTrack: key {}: expected a frame after key {}'s {}, found {}", i, i - 1,
+                            keys[i - 1].frame, keys[i].frame));
+        if (const auto& e = keys[i].eulerRadians;
+            e && !(std::isfinite(e->x) && std::isfinite(e->y) && std::isfinite(e->z)))
+            throw std::invalid_argument(
+                fmt::format("RotationTrack: key {} (frame {}): expected finite Euler angles, "
+                            "found ({}, {}, {})",
+                            i, keys[i].frame, e->x, e->y, e->z));
     }
 }
 
@@ -88,7 +91,8 @@ RotationTrack::RotationTrack(std::vector<RotationKey> keys, RotationInterpolatio
                              EulerSequence euler)
     : m_keys(std::move(keys)), m_interpolation(interpolation), m_path(path), m_euler(euler) {
     if (!isValid(interpolation))
-        throw std::invalid_argument(fmt::format("RotationTrack: unknown interpolation {}", static_cast<int>(interpolation)));
+        throw std::invalid_argument(
+            fmt::format("RotationTrack: unknown interpolation {}", static_cast<int>(interpolation)));
     if (path != RotationPath::Shortest && path != RotationPath::Long)
         throw std::invalid_argument(fmt::format("RotationTrack: unknown path {}", static_cast<int>(path)));
     if (path == RotationPath::Long && interpolation != RotationInterpolation::Slerp)

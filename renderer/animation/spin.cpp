@@ -42,9 +42,10 @@ std::vector<RotationKey> spinKeys(const Spin& spin, const Quaternion& base) {
         const double frame = k == n ? endOfTurn : spin.startFrame + span * k / n;
         const double degrees = k == n ? spin.degrees : spin.degrees * k / n;
         if (k > 0 && !(keys.back().frame < frame))
-            throw std::invalid_argument(fmt::format("spinKeys: {} degrees over frames {} to {} is too fast to key: keys "
-                                                    "{} and {} fall on the same frame {}",
-                                                    spin.degrees, spin.startFrame, endOfTurn, k - 1, k, frame));
+            throw std::invalid_argument(
+                fmt::format("spinKeys: {} degrees over frames {} to {} is too fast to key: keys "
+                            "{} and {} fall on the same frame {}",
+                            spin.degrees, spin.startFrame, endOfTurn, k - 1, k, frame));
         keys.push_back({frame, quaternionFromAxisAngleDegrees(spin.axis, degrees) * base, std::nullopt});
     }
     return keys;

@@ -32,11 +32,13 @@ void checkKeys(const std::vector<VectorKey>& keys, VectorInterpolation interpola
     for (std::size_t i = 0; i < keys.size(); ++i) {
         const VectorKey& key = keys[i];
         if (!std::isfinite(key.frame))
-            throw std::invalid_argument(fmt::format("VectorTrack: key {}: expected a finite frame, found {}", i, key.frame));
+            throw std::invalid_argument(
+                fmt::format("VectorTrack: key {}: expected a finite frame, found {}", i, key.frame));
         if (!isFinite(key.value))
-            throw std::invalid_argument(fmt::format("VectorTrack: key {} (frame {}): expected a finite value, found "
-                                                    "({}, {}, {})",
-                                                    i, key.frame, key.value.x, key.value.y, key.value.z));
+            throw std::invalid_argument(
+                fmt::format("VectorTrack: key {} (frame {}): expected a finite value, found "
+                            "({}, {}, {})",
+                            i, key.frame, key.value.x, key.value.y, key.value.z));
         if (i > 0 && !(keys[i - 1].frame < key.frame))
             throw std::invalid_argument(fmt::format("VectorTrack: key {}: expected a frame after key {}'s {}, found {}",
                                                     i, i - 1, keys[i - 1].frame, key.frame));

@@ -24,18 +24,19 @@ void resolveOutputs(PlannedJob& planned, const Scene& scene, const SceneOverride
     if (overrides.frames) {
         const std::string origin = own.frames ? planned.job.origin + ": --frames" : "--frames";
         if (!scene.animation.animated)
-            throw BatchInputError(fmt::format("{} {}: {} has no \"animation\" section, so it has one frame only", origin,
-                                              *overrides.frames, planned.job.scenePath));
+            throw BatchInputError(fmt::format("{} {}: {} has no \"animation\" section, so it has one frame only",
+                                              origin, *overrides.frames, planned.job.scenePath));
         try {
             planned.frames = parseFrameList(*overrides.frames, origin);
-            checkFramesInRange(planned.frames, scene.animation.firstFrame, scene.animation.lastFrame, *overrides.frames, origin);
+            checkFramesInRange(planned.frames, scene.animation.firstFrame, scene.animation.lastFrame, *overrides.frames,
+                               origin);
         } catch (const Error& e) {
             throw BatchInputError(fmt::format("{} ({}): {}", planned.job.origin, planned.job.scenePath, e.what()));
         }
     } else {
         planned.frames = selectedFrames(scene, {});
     }
-    planned.outputOrigin = own.output          ? planned.job.origin + ": --output"
+    planned.outputOrigin = own.output         ? planned.job.origin + ": --output"
                            : overrides.output ? std::string("--output")
                                               : scene.sourcePath + ": /output/path";
     try {
@@ -78,10 +79,10 @@ void checkNoSharedOutputs(const BatchPlan& plan) {
             const auto frameText = [](const PlannedJob& p, std::int32_t frame) {
                 return p.animated ? fmt::format(" frame {}", frame) : std::string();
             };
-            throw BatchInputError(fmt::format(
-                "{}: {}{} writes {}, as {} ({}{}) does; give the jobs different outputs (-o)", job.job.origin,
-                job.job.scenePath, frameText(job, job.frames[f]), job.outputPaths[f], first.job.origin,
-                first.job.scenePath, frameText(first, it->second.second)));
+            throw BatchInputError(
+                fmt::format("{}: {}{} writes {}, as {} ({}{}) does; give the jobs different outputs (-o)",
+                            job.job.origin, job.job.scenePath, frameText(job, job.frames[f]), job.outputPaths[f],
+                            first.job.origin, first.job.scenePath, frameText(first, it->second.second)));
         }
     }
 }

@@ -15,7 +15,9 @@ nlohmann::ordered_json textOrNull(const std::string& text) {
     return text.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(text);
 }
 
-nlohmann::ordered_json rangeJson(const UnitRange& range) { return nlohmann::ordered_json::array({range.begin, range.end}); }
+nlohmann::ordered_json rangeJson(const UnitRange& range) {
+    return nlohmann::ordered_json::array({range.begin, range.end});
+}
 
 nlohmann::ordered_json frameJson(const FrameRecord& frame) {
     return {{"unit", frame.unit},
@@ -138,7 +140,8 @@ BatchReport makeBatchReport(const BatchPlan& plan, ShardSpec shard) {
     report.started = utcTimestamp();
     for (std::size_t u = report.units.begin; u < report.units.end; ++u) {
         const BatchUnit& unit = plan.units[u];
-        if (report.scenes.empty() || report.scenes.back().job != unit.job) report.scenes.push_back(sceneRecordAt(plan, u));
+        if (report.scenes.empty() || report.scenes.back().job != unit.job)
+            report.scenes.push_back(sceneRecordAt(plan, u));
         SceneRecord& scene = report.scenes.back();
         scene.units.end = u + 1;
         const PlannedJob& job = plan.jobs[unit.job];

@@ -59,7 +59,8 @@ void checkFolderWritable(const fs::path& folder) {
         if (existing == ".") break;
     }
     if (!fs::is_directory(existing, error))
-        throw IoError(folder.string(), fmt::format("cannot create this output folder: {} is not a folder", existing.string()));
+        throw IoError(folder.string(),
+                      fmt::format("cannot create this output folder: {} is not a folder", existing.string()));
     if (::access(existing.c_str(), W_OK | X_OK) != 0)
         throw IoError(folder.string(), fmt::format("cannot write in {}: {}", existing.string(), std::strerror(errno)));
 }
@@ -69,7 +70,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 }
 
 std::string staleReason(const ClaimFile& claim) {
-    return claim.state == ClaimState::StaleDeadProcess ? "its process is gone" : "not refreshed within the claim timeout";
+    return claim.state == ClaimState::StaleDeadProcess ? "its process is gone"
+                                                       : "not refreshed within the claim timeout";
 }
 
 // The state shared by every scene of one run.
@@ -125,7 +127,8 @@ ClaimDecision claimFrame(Run& run, FrameRecord& record, const std::string& path,
         record.note = fmt::format("took over the claim of {} ({})", stale.holder.describe(), staleReason(stale));
     }
     // Another worker may have finished the frame just before this one claimed it.
-    if (inspectExistingFrame(path, key).isComplete() && (run.options.resume || identityOf(path) != run.baseline[record.unit])) {
+    if (inspectExistingFrame(path, key).isComplete() &&
+        (run.options.resume || identityOf(path) != run.baseline[record.unit])) {
         held.reset();
         record.note = "completed by another worker";
         return ClaimDecision::AlreadyComplete;
@@ -200,7 +203,8 @@ private:
         callbacks.frameStarted = [this](std::int32_t, std::size_t index, std::size_t) {
             m_current = index;
             if (m_run.callbacks.frameStarted)
-                m_run.callbacks.frameStarted(m_scene, m_scene.frames[index], m_run.framesBefore + index, m_run.frameCount);
+                m_run.callbacks.frameStarted(m_scene, m_scene.frames[index], m_run.framesBefore + index,
+                                             m_run.frameCount);
         };
         callbacks.claim = [this](std::int32_t, const std::string& path, const std::string& key) {
             return claimFrame(m_run, m_scene.frames[m_current], path, key, m_held[m_current]);
@@ -219,8 +223,9 @@ private:
         if (held != m_held.end()) m_held.erase(held);
         if (claim && record.status == FrameRecordStatus::Rendered && claim->supersededByOther())
             record.note += (record.note.empty() ? "" : "; ") +
-                           std::string("another worker took this frame's claim over while it rendered (this worker "
-                                       "stalled for longer than the claim timeout)");
+                           std::string(
+                               "another worker took this frame's claim over while it rendered (this worker "
+                               "stalled for longer than the claim timeout)");
         claim.reset();  // the frame is written: release its claim
         m_run.save();
         if (m_run.callbacks.frameFinished)
@@ -252,7 +257,7 @@ private:
     // The claims held, by frame index: the frame rendering and the one before it while its
     // file is committed.
     std::map<std::size_t, std::unique_ptr<FrameClaim>> m_held;
-    std::size_t m_current = 0;           // index of the frame being worked on
+    std::size_t m_current = 0;  // index of the frame being worked on
 };
 
 }  // namespace

@@ -11,8 +11,8 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
-#include <mutex>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -20,9 +20,9 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/core/error.h"
-#include "renderer/core/this_machine.h"
 #include "renderer/core/input_file.h"
 #include "renderer/core/json_output.h"
+#include "renderer/core/this_machine.h"
 #include "renderer/core/utc_timestamp.h"
 
 namespace versor {
@@ -81,7 +81,8 @@ ClaimHolder parseHolder(const std::string& text) {
     return holder;
 }
 
-ClaimState judge(const fs::path& path, const ClaimHolder& holder, const struct stat& info, const ClaimSettings& settings) {
+ClaimState judge(const fs::path& path, const ClaimHolder& holder, const struct stat& info,
+                 const ClaimSettings& settings) {
     static const std::string host = hostName(), boot = bootId();
     if (!holder.host.empty() && holder.host == host && holder.bootId == boot) {
         const bool live = holder.pid == ::getpid() ? heldHere(path) : processRuns(holder.pid);
@@ -96,7 +97,8 @@ ClaimState judge(const fs::path& path, const ClaimHolder& holder, const struct s
 // The generation of a claim file name of `frameName`, or 0.
 std::uint64_t generationOf(const std::string& fileName, const std::string& frameName) {
     const std::string prefix = "." + frameName + ".", suffix = ".claim";
-    if (fileName.size() <= prefix.size() + suffix.size() || !fileName.starts_with(prefix) || !fileName.ends_with(suffix))
+    if (fileName.size() <= prefix.size() + suffix.size() || !fileName.starts_with(prefix) ||
+        !fileName.ends_with(suffix))
         return 0;
     const std::string_view digits(fileName.data() + prefix.size(), fileName.size() - prefix.size() - suffix.size());
     std::uint64_t generation = 0;
@@ -121,7 +123,9 @@ std::string ClaimHolder::describe() const {
     return fmt::format("{} pid {} since {}", host, pid, started);
 }
 
-ClaimHolder currentClaimHolder() { return {hostName(), bootId(), static_cast<std::int64_t>(::getpid()), utcTimestamp()}; }
+ClaimHolder currentClaimHolder() {
+    return {hostName(), bootId(), static_cast<std::int64_t>(::getpid()), utcTimestamp()};
+}
 
 fs::path claimPath(const fs::path& framePath, std::uint64_t generation) {
     return folderOf(framePath) / fmt::format(".{}.{}.claim", framePath.filename().string(), generation);
@@ -144,7 +148,8 @@ std::vector<ClaimFile> inspectClaims(const fs::path& framePath, const ClaimSetti
         claim.state = judge(claim.path, claim.holder, info, settings);
         claims.push_back(std::move(claim));
     }
-    std::sort(claims.begin(), claims.end(), [](const ClaimFile& a, const ClaimFile& b) { return a.generation < b.generation; });
+    std::sort(claims.begin(), claims.end(),
+              [](const ClaimFile& a, const ClaimFile& b) { return a.generation < b.generation; });
     return claims;
 }
 
@@ -196,7 +201,8 @@ ClaimAttempt FrameClaim::acquire(const fs::path& framePath, const ClaimSettings&
         const int error = errno;
         unregisterHeld(path);
         errno = error;
-        if (errno != EEXIST) throw IoError(path.string(), fmt::format("cannot create the claim: {}", std::strerror(errno)));
+        if (errno != EEXIST)
+            throw IoError(path.string(), fmt::format("cannot create the claim: {}", std::strerror(errno)));
         // Another worker made this generation first: it owns the frame.
         attempt.holder = parseHolder(readClaimRecord(path));
         return attempt;
@@ -216,8 +222,8 @@ ClaimAttempt FrameClaim::acquire(const fs::path& framePath, const ClaimSettings&
     return attempt;
 }
 
-FrameClaim::FrameClaim(fs::path framePath, fs::path path, std::uint64_t generation, int fd, std::vector<fs::path> staleFiles,
-                       const ClaimSettings& settings)
+FrameClaim::FrameClaim(fs::path framePath, fs::path path, std::uint64_t generation, int fd,
+                       std::vector<fs::path> staleFiles, const ClaimSettings& settings)
     : m_framePath(std::move(framePath)), m_path(std::move(path)), m_generation(generation), m_fd(fd),
       m_staleFiles(std::move(staleFiles)), m_settings(settings),
       m_heartbeat(std::make_unique<Heartbeat>(fd, settings.effectiveRefreshInterval())) {}

@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include "renderer/batch/batch_error.h"
-#include "renderer/core/run_inputs.h"
 #include "renderer/core/input_file.h"
+#include "renderer/core/run_inputs.h"
 
 namespace versor {
 
@@ -34,7 +34,8 @@ std::vector<std::string> splitWords(std::string_view line, std::string_view wher
             }
             const std::size_t open = i - 1;
             while (i < line.size() && line[i] != c) {
-                if (c == '"' && line[i] == '\\' && i + 1 < line.size() && (line[i + 1] == '"' || line[i + 1] == '\\')) ++i;
+                if (c == '"' && line[i] == '\\' && i + 1 < line.size() && (line[i + 1] == '"' || line[i + 1] == '\\'))
+                    ++i;
                 word += line[i++];
             }
             if (i == line.size())
@@ -55,7 +56,8 @@ std::vector<std::string> globMatches(const std::string& pattern, std::string_vie
         for (std::size_t i = 0; i < matches.gl_pathc; ++i)
             if (fs::is_regular_file(matches.gl_pathv[i])) paths.emplace_back(matches.gl_pathv[i]);
     globfree(&matches);
-    if (status == GLOB_NOSPACE) throw BatchInputError(fmt::format("{}{}: out of memory expanding the pattern", where, pattern));
+    if (status == GLOB_NOSPACE)
+        throw BatchInputError(fmt::format("{}{}: out of memory expanding the pattern", where, pattern));
     if (paths.empty()) throw BatchInputError(fmt::format("{}{}: no scene file matches this pattern", where, pattern));
     return paths;  // glob() sorts them
 }
@@ -75,8 +77,8 @@ std::vector<BatchJob> parseLine(std::string_view line, const std::string& origin
         const std::string& word = words[i];
         if (word.empty() || word[0] != '-') {
             if (scene)
-                throw BatchInputError(fmt::format("{}expected one scene per line, found a second one, \"{}\", after \"{}\"",
-                                                  where, word, *scene));
+                throw BatchInputError(fmt::format(
+                    "{}expected one scene per line, found a second one, \"{}\", after \"{}\"", where, word, *scene));
             scene = word;
             continue;
         }
@@ -88,14 +90,16 @@ std::vector<BatchJob> parseLine(std::string_view line, const std::string& origin
         } else if (i + 1 < words.size()) {
             value = words[++i];
         } else {
-            throw BatchInputError(fmt::format("{}{}: expected a value after it, found the end of the line", where, option));
+            throw BatchInputError(
+                fmt::format("{}{}: expected a value after it, found the end of the line", where, option));
         }
         if (option == "-o" || option == "--output") value = resolve(value);
         try {
             if (!setOverride(overrides, option, value, where))
-                throw BatchInputError(fmt::format("{}unknown option \"{}\"; expected --frames, --frame, --spp, --resolution, "
-                                                  "--threads, --seed, --max-depth or -o/--output",
-                                                  where, option));
+                throw BatchInputError(
+                    fmt::format("{}unknown option \"{}\"; expected --frames, --frame, --spp, --resolution, "
+                                "--threads, --seed, --max-depth or -o/--output",
+                                where, option));
         } catch (const BatchInputError&) {
             throw;
         } catch (const Error& e) {
@@ -104,7 +108,8 @@ std::vector<BatchJob> parseLine(std::string_view line, const std::string& origin
     }
     if (!scene) throw BatchInputError(fmt::format("{}expected a scene file on this line, found only options", where));
     std::vector<BatchJob> jobs;
-    for (std::string& path : expandScenePath(resolve(*scene), where)) jobs.push_back({std::move(path), origin, overrides});
+    for (std::string& path : expandScenePath(resolve(*scene), where))
+        jobs.push_back({std::move(path), origin, overrides});
     return jobs;
 }
 
@@ -118,12 +123,15 @@ std::vector<std::string> expandScenePath(const std::string& argument, std::strin
         std::vector<std::string> paths;
         for (const fs::directory_entry& entry : fs::directory_iterator(argument, error))
             if (entry.path().extension() == ".json" && entry.is_regular_file()) paths.push_back(entry.path().string());
-        if (error) throw BatchInputError(fmt::format("{}{}: cannot list this folder: {}", where, argument, error.message()));
-        if (paths.empty()) throw BatchInputError(fmt::format("{}{}: this folder holds no scene file (*.json)", where, argument));
+        if (error)
+            throw BatchInputError(fmt::format("{}{}: cannot list this folder: {}", where, argument, error.message()));
+        if (paths.empty())
+            throw BatchInputError(fmt::format("{}{}: this folder holds no scene file (*.json)", where, argument));
         std::sort(paths.begin(), paths.end());
         return paths;
     }
-    if (fs::exists(status)) throw BatchInputError(fmt::format("{}{}: expected a scene file, found something else", where, argument));
+    if (fs::exists(status))
+        throw BatchInputError(fmt::format("{}{}: expected a scene file, found something else", where, argument));
     if (hasGlobCharacter(argument)) return globMatches(argument, where);
     throw BatchInputError(fmt::format("{}{}: no such scene file", where, argument));
 }
@@ -136,7 +144,8 @@ std::vector<BatchJob> parseJobList(std::string_view text, const std::string& dis
         std::size_t end = text.find('\n', start);
         if (end == std::string_view::npos) end = text.size();
         ++lineNumber;
-        for (BatchJob& job : parseLine(text.substr(start, end - start), fmt::format("{}:{}", displayName, lineNumber), baseDir))
+        for (BatchJob& job :
+             parseLine(text.substr(start, end - start), fmt::format("{}:{}", displayName, lineNumber), baseDir))
             jobs.push_back(std::move(job));
         start = end + 1;
     }

@@ -7,11 +7,11 @@
 
 #include "renderer/batch/batch_error.h"
 #include "renderer/core/error.h"
-#include "renderer/core/run_inputs.h"
 #include "renderer/core/input_file.h"
 #include "renderer/core/json_field_reader.h"
 #include "renderer/core/json_output.h"
 #include "renderer/core/plural.h"
+#include "renderer/core/run_inputs.h"
 #include "renderer/image/atomic_file.h"
 
 namespace versor {
@@ -50,7 +50,9 @@ SceneOverrides overridesFromJson(const PlanReader& read, const nlohmann::json& j
         } catch (const Error& e) {
             read.fail(at, e.what());
         }
-        if (!known) read.fail(at, fmt::format("expected an override of versor batch, found \"{}\"", pair[0].get<std::string>()));
+        if (!known)
+            read.fail(at,
+                      fmt::format("expected an override of versor batch, found \"{}\"", pair[0].get<std::string>()));
     }
     return overrides;
 }
@@ -61,10 +63,12 @@ std::vector<std::int32_t> framesFromJson(const PlanReader& read, const nlohmann:
     frames.reserve(list.size());
     for (std::size_t i = 0; i < list.size(); ++i) {
         const nlohmann::json& value = list[i];
-        const bool fits = value.is_number_integer() && value.get<std::int64_t>() >= std::numeric_limits<std::int32_t>::min() &&
+        const bool fits = value.is_number_integer() &&
+                          value.get<std::int64_t>() >= std::numeric_limits<std::int32_t>::min() &&
                           value.get<std::int64_t>() <= std::numeric_limits<std::int32_t>::max();
         if (!fits)
-            read.fail(fmt::format("{}.frames[{}]", where, i), fmt::format("expected a frame number, found {}", dumpJson(value)));
+            read.fail(fmt::format("{}.frames[{}]", where, i),
+                      fmt::format("expected a frame number, found {}", dumpJson(value)));
         frames.push_back(value.get<std::int32_t>());
         if (i > 0 && frames[i] <= frames[i - 1])
             read.fail(fmt::format("{}.frames[{}]", where, i),
@@ -84,7 +88,8 @@ PlannedJob jobFromJson(const PlanReader& read, const nlohmann::json& json, const
     planned.outputPaths = read.texts(json, where, "outputs");
     planned.error = read.textOrNull(json, where, "error");
     if (planned.failed() && !planned.frames.empty())
-        read.fail(jsonFieldPath(where, "frames"), "expected no frames for a scene that failed to load (\"error\" is set)");
+        read.fail(jsonFieldPath(where, "frames"),
+                  "expected no frames for a scene that failed to load (\"error\" is set)");
     if (!planned.failed() && planned.frames.empty())
         read.fail(jsonFieldPath(where, "frames"), "expected at least one frame, found none");
     if (planned.outputPaths.size() != planned.frames.size())
@@ -105,14 +110,15 @@ SceneOverrides withoutThreads(SceneOverrides overrides) {
 nlohmann::ordered_json planToJson(const BatchPlan& plan) {
     nlohmann::ordered_json jobs = nlohmann::ordered_json::array();
     for (const PlannedJob& planned : plan.jobs)
-        jobs.push_back({{"scene", planned.job.scenePath},
-                        {"origin", planned.job.origin},
-                        {"overrides", overridePairs(planned.job.overrides)},
-                        {"animated", planned.animated},
-                        {"output_origin", planned.outputOrigin},
-                        {"frames", planned.frames},
-                        {"outputs", planned.outputPaths},
-                        {"error", planned.failed() ? nlohmann::ordered_json(planned.error) : nlohmann::ordered_json(nullptr)}});
+        jobs.push_back(
+            {{"scene", planned.job.scenePath},
+             {"origin", planned.job.origin},
+             {"overrides", overridePairs(planned.job.overrides)},
+             {"animated", planned.animated},
+             {"output_origin", planned.outputOrigin},
+             {"frames", planned.frames},
+             {"outputs", planned.outputPaths},
+             {"error", planned.failed() ? nlohmann::ordered_json(planned.error) : nlohmann::ordered_json(nullptr)}});
     return {{"format", "versor-batch-plan"},
             {"version", 1},
             {"fingerprint", plan.fingerprint},
@@ -132,15 +138,17 @@ BatchPlan planFromJson(const nlohmann::json& json, const std::string& origin) {
     const std::size_t unitCount = read.count(json, "", "units");
     const nlohmann::json& jobs = read.array(json, "", "jobs");
     if (jobs.empty()) read.fail("jobs", "expected at least one job, found none");
-    for (std::size_t j = 0; j < jobs.size(); ++j) plan.jobs.push_back(jobFromJson(read, jobs[j], fmt::format("jobs[{}]", j)));
+    for (std::size_t j = 0; j < jobs.size(); ++j)
+        plan.jobs.push_back(jobFromJson(read, jobs[j], fmt::format("jobs[{}]", j)));
     plan.units = planUnits(plan.jobs);
     if (plan.units.size() != unitCount)
         read.fail("units", fmt::format("expected the jobs' unit count, {}, found {}", plan.units.size(), unitCount));
     plan.fingerprint = planFingerprint(plan.jobs);
     if (plan.fingerprint != recorded)
-        read.fail("fingerprint", fmt::format("the jobs make batch {}, not the {} recorded: the file was edited or damaged; "
-                                             "plan the batch again",
-                                             plan.fingerprint, recorded));
+        read.fail("fingerprint",
+                  fmt::format("the jobs make batch {}, not the {} recorded: the file was edited or damaged; "
+                              "plan the batch again",
+                              plan.fingerprint, recorded));
     return plan;
 }
 
@@ -167,9 +175,10 @@ BatchPlan readPlanFile(const std::string& path) {
 void checkPlanMatchesJobs(const BatchPlan& plan, const std::vector<BatchJob>& jobs, const SceneOverrides& commandLine,
                           const std::string& planPath) {
     const auto changed = [&](const std::string& what) {
-        throw BatchInputError(fmt::format("{}: the batch's job list has changed since this plan was made: {}; plan the "
-                                          "batch again (versor batch --write-plan, or a new versor farm submit)",
-                                          planPath, what));
+        throw BatchInputError(
+            fmt::format("{}: the batch's job list has changed since this plan was made: {}; plan the "
+                        "batch again (versor batch --write-plan, or a new versor farm submit)",
+                        planPath, what));
     };
     for (std::size_t j = 0; j < jobs.size() && j < plan.jobs.size(); ++j) {
         const BatchJob& planned = plan.jobs[j].job;
@@ -177,8 +186,8 @@ void checkPlanMatchesJobs(const BatchPlan& plan, const std::vector<BatchJob>& jo
             changed(fmt::format("job {} is {} now, {} in the plan", j + 1, describeJob(jobs[j]), describeJob(planned)));
         const SceneOverrides now = withoutThreads(jobs[j].overrides.over(commandLine));
         if (now != withoutThreads(planned.overrides))
-            changed(fmt::format("job {}, {}, has the overrides \"{}\" now, \"{}\" in the plan", j + 1, describeJob(jobs[j]),
-                                now.toString(), withoutThreads(planned.overrides).toString()));
+            changed(fmt::format("job {}, {}, has the overrides \"{}\" now, \"{}\" in the plan", j + 1,
+                                describeJob(jobs[j]), now.toString(), withoutThreads(planned.overrides).toString()));
     }
     if (jobs.size() != plan.jobs.size())
         changed(fmt::format("it has {} now, {} in the plan", plural(jobs.size(), "job"), plan.jobs.size()));

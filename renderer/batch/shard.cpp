@@ -23,16 +23,21 @@ std::optional<std::size_t> parseCount(std::string_view text) {
 
 ShardSpec ShardSpec::parse(std::string_view text, std::string_view origin) {
     const std::size_t slash = text.find('/');
-    const std::optional<std::size_t> index = slash == std::string_view::npos ? std::nullopt : parseCount(text.substr(0, slash));
-    const std::optional<std::size_t> count = slash == std::string_view::npos ? std::nullopt : parseCount(text.substr(slash + 1));
+    const std::optional<std::size_t> index =
+        slash == std::string_view::npos ? std::nullopt : parseCount(text.substr(0, slash));
+    const std::optional<std::size_t> count =
+        slash == std::string_view::npos ? std::nullopt : parseCount(text.substr(slash + 1));
     if (!index || !count)
-        throw BatchInputError(fmt::format("{} {}: expected INDEX/COUNT such as 3/8 (shard 3 of 8, numbered from 0)", origin, text));
+        throw BatchInputError(
+            fmt::format("{} {}: expected INDEX/COUNT such as 3/8 (shard 3 of 8, numbered from 0)", origin, text));
     if (*count == 0 || *count > kMaxShardCount)
-        throw BatchInputError(fmt::format("{} {}: the shard count must be from 1 to {}, found {}", origin, text, kMaxShardCount, *count));
+        throw BatchInputError(
+            fmt::format("{} {}: the shard count must be from 1 to {}, found {}", origin, text, kMaxShardCount, *count));
     if (*index >= *count)
-        throw BatchInputError(fmt::format("{} {}: the shard index must be from 0 to {} (shards are numbered from 0, as "
-                                          "Slurm's --array=0-{} numbers its tasks)",
-                                          origin, text, *count - 1, *count - 1));
+        throw BatchInputError(
+            fmt::format("{} {}: the shard index must be from 0 to {} (shards are numbered from 0, as "
+                        "Slurm's --array=0-{} numbers its tasks)",
+                        origin, text, *count - 1, *count - 1));
     return {*index, *count};
 }
 

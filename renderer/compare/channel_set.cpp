@@ -73,7 +73,8 @@ std::vector<ChannelSet> selectChannelSets(const Image& test, const std::string& 
         }
         if (chosen.empty())
             throw ChannelMismatchError(fmt::format("no channel set to compare: {} has {}, the reference {} has {}",
-                                                   testPath, setNames(testSets), referencePath, setNames(referenceSets)));
+                                                   testPath, setNames(testSets), referencePath,
+                                                   setNames(referenceSets)));
         return chosen;
     }
     for (const std::string& name : requested) {

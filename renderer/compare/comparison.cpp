@@ -49,7 +49,8 @@ void makeThumbnails(const Image& test, const Image& reference, PairComparison& r
         result.referenceThumbnail.clear();
     }
     int width = 0, height = 0;
-    const std::vector<float> shrunk = shrinkRatios(result.heatMap, result.width, result.height, kThumbnailSide, width, height);
+    const std::vector<float> shrunk =
+        shrinkRatios(result.heatMap, result.width, result.height, kThumbnailSide, width, height);
     result.heatMapThumbnail = encodePng(width, height, 3, heatMapRgb8(shrunk), PngCompression::Small);
 }
 
@@ -91,11 +92,11 @@ PairComparison unusable(const ComparePair& pair, CompareStatus status, std::stri
 
 std::string_view statusName(CompareStatus status) {
     switch (status) {
-    case CompareStatus::Match: return "match";
-    case CompareStatus::Warning: return "warning";
-    case CompareStatus::Failure: return "failure";
-    case CompareStatus::Mismatch: return "mismatch";
-    case CompareStatus::Unreadable: return "unreadable";
+        case CompareStatus::Match: return "match";
+        case CompareStatus::Warning: return "warning";
+        case CompareStatus::Failure: return "failure";
+        case CompareStatus::Mismatch: return "mismatch";
+        case CompareStatus::Unreadable: return "unreadable";
     }
     return "unreadable";
 }
@@ -124,13 +125,15 @@ PairComparison compareImagePair(const Image& testImage, const Image& referenceIm
     Image opaque;
     if (testAlpha != referenceAlpha) {
         opaque = withOpaqueAlpha(testAlpha ? referenceImage : testImage);
-        result.notes.push_back(fmt::format("{} has no alpha channel A: compared against A = 1 (opaque; idiff would use 0)",
-                                           testAlpha ? pair.referencePath : pair.testPath));
+        result.notes.push_back(
+            fmt::format("{} has no alpha channel A: compared against A = 1 (opaque; idiff would use 0)",
+                        testAlpha ? pair.referencePath : pair.testPath));
         if (defaulted && options.statistical) requested.push_back("A");
     }
     const Image& test = testAlpha || !referenceAlpha ? testImage : opaque;
     const Image& reference = referenceAlpha || !testAlpha ? referenceImage : opaque;
-    const std::vector<ChannelSet> sets = selectChannelSets(test, pair.testPath, reference, pair.referencePath, requested);
+    const std::vector<ChannelSet> sets =
+        selectChannelSets(test, pair.testPath, reference, pair.referencePath, requested);
     if (defaulted) {
         const std::vector<std::string> inTest = setNamesOf(test), inReference = setNamesOf(reference);
         for (const std::string& name : inTest)

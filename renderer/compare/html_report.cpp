@@ -75,8 +75,9 @@ std::string metricsTable(const PairComparison& p) {
             "<tr><td>{}</td><td class=\"verdict {}\">{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.4g}"
             "</td><td>{:.4g}</td><td>{}, {}, {}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             escapeHtml(s.set.name), verdict, verdict, m.meanAbsoluteError, m.rootMeanSquareError, m.psnr, m.relativeMse,
-            m.maxAbsoluteError, m.maxX, m.maxY, escapeHtml(m.maxChannel), thresholdShare(s, s.counts.failPixels, pixels),
-            thresholdShare(s, s.counts.warnPixels, pixels), escapeHtml(statisticalCell(s)));
+            m.maxAbsoluteError, m.maxX, m.maxY, escapeHtml(m.maxChannel),
+            thresholdShare(s, s.counts.failPixels, pixels), thresholdShare(s, s.counts.warnPixels, pixels),
+            escapeHtml(statisticalCell(s)));
     }
     return html + "</table>";
 }
@@ -100,23 +101,26 @@ std::string decidingReason(const PairComparison& p) {
 
 // One row per pair, most severe first, each linking to its section.
 std::string summaryTable(const std::vector<const PairComparison*>& order) {
-    std::string html = "<table class=\"summary\"><tr><th>pair</th><th>verdict</th><th>sets</th><th>decided by</th></tr>";
+    std::string html =
+        "<table class=\"summary\"><tr><th>pair</th><th>verdict</th><th>sets</th><th>decided by</th></tr>";
     for (std::size_t i = 0; i < order.size(); ++i) {
         const PairComparison& p = *order[i];
         const std::string_view status = statusName(p.status);
         std::vector<std::string> sets;
         for (const SetComparison& s : p.sets) sets.push_back(s.set.name);
-        html += fmt::format("<tr><td><a href=\"#pair{}\">{}</a></td><td class=\"verdict {}\">{}</td><td>{}</td>"
-                            "<td class=\"verdict\">{}</td></tr>",
-                            i, escapeHtml(pairName(p.pair)), status, status, nameList(sets), escapeHtml(decidingReason(p)));
+        html += fmt::format(
+            "<tr><td><a href=\"#pair{}\">{}</a></td><td class=\"verdict {}\">{}</td><td>{}</td>"
+            "<td class=\"verdict\">{}</td></tr>",
+            i, escapeHtml(pairName(p.pair)), status, status, nameList(sets), escapeHtml(decidingReason(p)));
     }
     return html + "</table>\n";
 }
 
 std::string pairHtml(const PairComparison& p, std::size_t index) {
     const std::string_view status = statusName(p.status);
-    std::string html = fmt::format("<section class=\"pair {}\" id=\"pair{}\"><h2>{} &mdash; <span class=\"{}\">{}</span></h2>",
-                                   status, index, escapeHtml(pairName(p.pair)), status, status);
+    std::string html =
+        fmt::format("<section class=\"pair {}\" id=\"pair{}\"><h2>{} &mdash; <span class=\"{}\">{}</span></h2>", status,
+                    index, escapeHtml(pairName(p.pair)), status, status);
     html += fmt::format("<p>test <code>{}</code>, reference <code>{}</code></p>", escapeHtml(p.pair.testPath),
                         escapeHtml(p.pair.referencePath));
     if (!p.error.empty()) return html + fmt::format("<p class=\"{}\">{}</p></section>\n", status, escapeHtml(p.error));
@@ -127,11 +131,13 @@ std::string pairHtml(const PairComparison& p, std::size_t index) {
                                    escapeHtml(f.metric), escapeHtml(f.text));
     if (!reasons.empty()) html += "<ul>" + reasons + "</ul>";
     for (const std::string& note : p.notes) html += "<p>note: " + escapeHtml(note) + "</p>";
-    if (!p.notCompared.empty()) html += "<p>not compared (only one image has them): " + nameList(p.notCompared) + "</p>";
+    if (!p.notCompared.empty())
+        html += "<p>not compared (only one image has them): " + nameList(p.notCompared) + "</p>";
     if (!p.leftOut.empty())
-        html += "<p>not compared (the statistical test judges colour; name them with --channels to compare them by "
-                "thresholds): " +
-                nameList(p.leftOut) + "</p>";
+        html +=
+            "<p>not compared (the statistical test judges colour; name them with --channels to compare them by "
+            "thresholds): " +
+            nameList(p.leftOut) + "</p>";
     return html + figureHtml(p) + metricsTable(p) + "</section>\n";
 }
 
@@ -142,12 +148,12 @@ std::string escapeHtml(std::string_view text) {
     escaped.reserve(text.size());
     for (const char c : text) {
         switch (c) {
-        case '&': escaped += "&amp;"; break;
-        case '<': escaped += "&lt;"; break;
-        case '>': escaped += "&gt;"; break;
-        case '"': escaped += "&quot;"; break;
-        case '\'': escaped += "&#39;"; break;
-        default: escaped += c;
+            case '&': escaped += "&amp;"; break;
+            case '<': escaped += "&lt;"; break;
+            case '>': escaped += "&gt;"; break;
+            case '"': escaped += "&quot;"; break;
+            case '\'': escaped += "&#39;"; break;
+            default: escaped += c;
         }
     }
     return escaped;

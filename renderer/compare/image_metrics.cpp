@@ -27,8 +27,8 @@ std::vector<int> channelIndices(const Image& image, std::span<const std::string>
 
 ImageMetrics compareImages(const Image& test, const Image& reference, std::span<const std::string> channels) {
     if (test.width() != reference.width() || test.height() != reference.height())
-        throw Error(fmt::format("the images differ in size: {}x{} against the reference's {}x{}", test.width(), test.height(),
-                                reference.width(), reference.height()));
+        throw Error(fmt::format("the images differ in size: {}x{} against the reference's {}x{}", test.width(),
+                                test.height(), reference.width(), reference.height()));
     const std::vector<int> testChannels = channelIndices(test, channels);
     const std::vector<int> referenceChannels = channelIndices(reference, channels);
     ImageMetrics metrics;
@@ -70,7 +70,8 @@ ImageMetrics compareImages(const Image& test, const Image& reference, std::span<
     const double mse = sumSquare / count;
     metrics.meanAbsoluteError = sumAbs / count;
     metrics.rootMeanSquareError = std::sqrt(mse);
-    metrics.psnr = mse > 0 ? 20.0 * std::log10(peak / metrics.rootMeanSquareError) : std::numeric_limits<double>::infinity();
+    metrics.psnr =
+        mse > 0 ? 20.0 * std::log10(peak / metrics.rootMeanSquareError) : std::numeric_limits<double>::infinity();
     metrics.relativeMse = sumRelative / count;
     metrics.meanRelativeBias = sumReference != 0 ? sumTest / sumReference - 1.0 : (sumTest == 0 ? 0.0 : 1.0);
     return metrics;

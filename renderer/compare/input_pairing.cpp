@@ -70,7 +70,8 @@ Side patternSide(const std::string& text) {
     const std::size_t prefix = digits - padding, suffix = probe.size() - digits - 10;
     const fs::path folder = pattern.folder().empty() ? fs::path(".") : pattern.folder();
     std::error_code error;
-    if (!fs::is_directory(folder, error)) throw IoError(folder.string(), "no such folder (from the pattern " + text + ")");
+    if (!fs::is_directory(folder, error))
+        throw IoError(folder.string(), "no such folder (from the pattern " + text + ")");
     Side side;
     for (const fs::directory_entry& entry : listFolder(folder, false)) {
         const std::string name = entry.path().filename().string();
@@ -115,8 +116,7 @@ std::vector<ComparePair> pairInputs(const std::string& test, const std::string& 
     if (testKind != referenceKind)
         throw Error(fmt::format("cannot compare {} with {}: {} is {}, the reference {} is {}", kindName(testKind),
                                 kindName(referenceKind), test, kindName(testKind), reference, kindName(referenceKind)));
-    if (testKind == InputKind::File)
-        return {{fs::path(test).filename().string(), std::nullopt, test, reference}};
+    if (testKind == InputKind::File) return {{fs::path(test).filename().string(), std::nullopt, test, reference}};
     const Side testSide = testKind == InputKind::Pattern ? patternSide(test) : folderSide(test);
     const Side referenceSide = testKind == InputKind::Pattern ? patternSide(reference) : folderSide(reference);
     if (testSide.empty() && referenceSide.empty())

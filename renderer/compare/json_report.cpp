@@ -72,10 +72,14 @@ ordered_json setJson(const SetComparison& set) {
 
 ordered_json thresholdsJson(const CompareOptions& options) {
     const Thresholds& t = options.thresholds;
-    ordered_json json{{"fail", number(t.fail)},           {"fail_relative", number(t.failRelative)},
-                      {"fail_percent", number(t.failPercent)}, {"hard_fail", number(t.hardFail)},
-                      {"allow_failures", t.allowFailures}, {"warn", number(t.warn)},
-                      {"warn_relative", number(t.warnRelative)}, {"warn_percent", number(t.warnPercent)},
+    ordered_json json{{"fail", number(t.fail)},
+                      {"fail_relative", number(t.failRelative)},
+                      {"fail_percent", number(t.failPercent)},
+                      {"hard_fail", number(t.hardFail)},
+                      {"allow_failures", t.allowFailures},
+                      {"warn", number(t.warn)},
+                      {"warn_relative", number(t.warnRelative)},
+                      {"warn_percent", number(t.warnPercent)},
                       {"hard_warn", number(t.hardWarn)}};
     if (t.failRelativeMse) json["fail_relative_mse"] = number(*t.failRelativeMse);
     if (t.warnRelativeMse) json["warn_relative_mse"] = number(*t.warnRelativeMse);

@@ -46,7 +46,8 @@ double betaFraction(double a, double b, double x) {
 double incompleteBeta(double a, double b, double x) {
     if (x <= 0) return 0;
     if (x >= 1) return 1;
-    const double front = std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x));
+    const double front =
+        std::exp(std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x));
     return x < (a + 1) / (a + b + 2) ? front * betaFraction(a, b, x) / a : 1 - front * betaFraction(b, a, 1 - x) / b;
 }
 
@@ -76,9 +77,11 @@ struct Sums {
     Sums(std::size_t channelCount, int width, int height)
         : channels(channelCount), tilesX(std::size_t(std::max(1, width / kBiasTile))),
           tilesY(std::size_t(std::max(1, height / kBiasTile))), x(channelCount), x2(channelCount), test(channelCount),
-          reference(channelCount), tileX(tilesX * tilesY * channelCount), tileX2(tileX.size()), tileCount(tilesX * tilesY) {}
+          reference(channelCount), tileX(tilesX * tilesY * channelCount), tileX2(tileX.size()),
+          tileCount(tilesX * tilesY) {}
     std::size_t tileOf(int px, int py) const {
-        return std::min(std::size_t(py / kBiasTile), tilesY - 1) * tilesX + std::min(std::size_t(px / kBiasTile), tilesX - 1);
+        return std::min(std::size_t(py / kBiasTile), tilesY - 1) * tilesX +
+               std::min(std::size_t(px / kBiasTile), tilesX - 1);
     }
     void add(std::size_t tile, std::size_t c, double weighted, double t, double r) {
         x[c] += weighted;
@@ -136,14 +139,16 @@ public:
                double sampleRatio)
         : m_test(test), m_reference(reference), m_ch(ch), m_options(options), m_ratio(sampleRatio),
           m_testDof(options.testSamples && *options.testSamples >= 2 ? *options.testSamples - 1 : 0),
-          m_referenceDof(options.referenceSamples && *options.referenceSamples >= 2 ? *options.referenceSamples - 1 : 0),
+          m_referenceDof(options.referenceSamples && *options.referenceSamples >= 2 ? *options.referenceSamples - 1
+                                                                                    : 0),
           m_outlierZ(twoSidedNormalQuantile(options.alpha)),
           m_weightVariances(std::size_t(test.width()) * std::size_t(test.height()) * ch.test.size()) {
         // The reference's noise scaled to the test's samples, plus the floors, per pixel: the
         // rules-3-and-4 weights are made from the neighbours' values of it.
         for (int y = 0; y < test.height(); ++y)
             for (int x = 0; x < test.width(); ++x)
-                for (std::size_t c = 0; c < ch.test.size(); ++c) m_weightVariances[index(x, y, c)] = weightVariance(x, y, c);
+                for (std::size_t c = 0; c < ch.test.size(); ++c)
+                    m_weightVariances[index(x, y, c)] = weightVariance(x, y, c);
     }
 
     // The pixel's heat-map ratio and its p-value (its smallest channel p, Sidak-corrected over
@@ -160,7 +165,8 @@ public:
             const double t = tf, r = rf;
             if (t != r) {
                 const PixelNoise noise = pixelNoise(x, y, c, t, r);
-                smallestP = std::min(smallestP, twoSidedStudentP(std::abs(t - r) / std::sqrt(noise.variance), noise.dof));
+                smallestP =
+                    std::min(smallestP, twoSidedStudentP(std::abs(t - r) / std::sqrt(noise.variance), noise.dof));
             }
             sums.add(tile, c, (t - r) / std::sqrt(neighbourhoodVariance(x, y, c)), t, r);
         }
@@ -249,8 +255,8 @@ double imageT(const Sums& sums, std::size_t c, double n) {
     return tileError > pixelError ? sums.x[c] / tileError : t;
 }
 
-void judge(const Sums& sums, const std::vector<std::string>& names, const StatisticalOptions& options,
-           double ruleLevel, StatisticalResult& result) {
+void judge(const Sums& sums, const std::vector<std::string>& names, const StatisticalOptions& options, double ruleLevel,
+           StatisticalResult& result) {
     auto fail = [&](std::string metric, std::string text) {
         result.verdict.verdict = Verdict::Failure;
         result.verdict.findings.push_back({Verdict::Failure, std::move(metric), std::move(text)});
@@ -301,7 +307,9 @@ void judge(const Sums& sums, const std::vector<std::string>& names, const Statis
             if (poolCount < 2 || count < 1) continue;
             const double scatter = std::max(0.0, poolSquares - poolSum * poolSum / poolCount) / (poolCount - 1);
             const double sum = sums.tileX[tile * sums.channels + c];
-            const double z = scatter > 0 ? sum / std::sqrt(count * scatter) : sum == 0 ? 0.0 : std::copysign(INFINITY, sum);
+            const double z = scatter > 0 ? sum / std::sqrt(count * scatter)
+                             : sum == 0  ? 0.0
+                                         : std::copysign(INFINITY, sum);
             // Pools come in a few sizes (inner, edge, corner): one quantile each.
             auto [known, added] = limits.try_emplace(poolCount, 0.0);
             if (added) known->second = twoSidedStudentQuantile(tileLevel, poolCount - 1);
@@ -338,11 +346,14 @@ StatisticalResult statisticalTest(const Image& test, const Image& reference, con
                                   const ChannelSet& set, const StatisticalOptions& options) {
     const auto referenceVariance = varianceChannels(reference, set);
     if (!referenceVariance)
-        throw ChannelMismatchError(fmt::format("the reference {} has no variance channels for \"{}\" (variance.R, "
-                                               "variance.G, variance.B: render it with \"aovs\": [\"variance\"])",
-                                               referencePath, set.name));
+        throw ChannelMismatchError(
+            fmt::format("the reference {} has no variance channels for \"{}\" (variance.R, "
+                        "variance.G, variance.B: render it with \"aovs\": [\"variance\"])",
+                        referencePath, set.name));
     checkReferenceSamples(referencePath, options);
-    Channels ch{channelIndices(test, set.channels), channelIndices(reference, set.channels), {},
+    Channels ch{channelIndices(test, set.channels),
+                channelIndices(reference, set.channels),
+                {},
                 channelIndices(reference, *referenceVariance)};
     StatisticalResult result;
     if (const auto testVariance = varianceChannels(test, set)) {
@@ -429,7 +440,8 @@ void checkReferenceSamples(const std::string& referencePath, const StatisticalOp
     const double needed = std::max(kMinimumReferenceSamples, options.testSamples.value_or(0));
     if (*options.referenceSamples >= needed) return;
     throw NoisyReferenceError(fmt::format(
-        "the reference {} has {:g} samples per pixel, too noisy to judge by: the statistical test needs a reference of at "
+        "the reference {} has {:g} samples per pixel, too noisy to judge by: the statistical test needs a reference of "
+        "at "
         "least {:g} samples per pixel and at least as many as the test ({:g}); render it with more (\"spp\" or --spp)",
         referencePath, *options.referenceSamples, kMinimumReferenceSamples, options.testSamples.value_or(0)));
 }

@@ -18,7 +18,8 @@ std::string figure(double value) { return fmt::format("{:.4g}", value); }
 std::string shareColumn(const SetComparison& set) {
     if (set.statistical)
         return fmt::format("{}/{} outliers", set.statistical->outliers, set.statistical->allowedOutliers);
-    return fmt::format("{:.3g}%", set.counts.pixels ? 100.0 * double(set.counts.failPixels) / double(set.counts.pixels) : 0.0);
+    return fmt::format("{:.3g}%",
+                       set.counts.pixels ? 100.0 * double(set.counts.failPixels) / double(set.counts.pixels) : 0.0);
 }
 
 }  // namespace
@@ -37,9 +38,9 @@ std::string textTable(const CompareRun& run) {
         }
         for (const SetComparison& s : p.sets) {
             const ImageMetrics& m = s.metrics;
-            rows.push_back({p.pair.label, s.set.name, std::string(verdictName(s.verdict.verdict)), figure(m.meanAbsoluteError),
-                            figure(m.rootMeanSquareError), figure(m.psnr), figure(m.relativeMse), figure(m.maxAbsoluteError),
-                            shareColumn(s)});
+            rows.push_back({p.pair.label, s.set.name, std::string(verdictName(s.verdict.verdict)),
+                            figure(m.meanAbsoluteError), figure(m.rootMeanSquareError), figure(m.psnr),
+                            figure(m.relativeMse), figure(m.maxAbsoluteError), shareColumn(s)});
         }
     }
     std::array<std::size_t, 9> widths{};
@@ -57,8 +58,8 @@ std::string textTable(const CompareRun& run) {
     for (const PairComparison& p : run.pairs) ++counts[p.status];
     std::vector<std::string> parts;
     for (const auto& [status, count] : counts) parts.push_back(fmt::format("{} {}", count, statusName(status)));
-    text += fmt::format("{}: {}; overall: {}\n", plural(run.pairs.size(), "pair"),
-                        fmt::join(parts, ", "), statusName(run.status));
+    text += fmt::format("{}: {}; overall: {}\n", plural(run.pairs.size(), "pair"), fmt::join(parts, ", "),
+                        statusName(run.status));
     return text;
 }
 

@@ -40,9 +40,9 @@ std::string overText(std::uint64_t count, std::uint64_t pixels, const char* kind
 
 std::string_view verdictName(Verdict verdict) {
     switch (verdict) {
-    case Verdict::Match: return "match";
-    case Verdict::Warning: return "warning";
-    case Verdict::Failure: return "failure";
+        case Verdict::Match: return "match";
+        case Verdict::Warning: return "warning";
+        case Verdict::Failure: return "failure";
     }
     return "failure";
 }
@@ -109,7 +109,8 @@ SetVerdict judgeThresholds(const ImageMetrics& metrics, const ThresholdCounts& c
     }
     if (thresholds.failRelativeMse && metrics.relativeMse > *thresholds.failRelativeMse)
         add(verdict, Verdict::Failure, "fail-relmse",
-            fmt::format("relative MSE {:.4g} is over the fail limit {:g}", metrics.relativeMse, *thresholds.failRelativeMse));
+            fmt::format("relative MSE {:.4g} is over the fail limit {:g}", metrics.relativeMse,
+                        *thresholds.failRelativeMse));
     if (verdict.verdict == Verdict::Failure) return verdict;
     // Warnings are always judged (unlike idiff, see the file comment).
     if (double(counts.warnPixels) > thresholds.warnPercent / 100.0 * pixels)
@@ -118,11 +119,12 @@ SetVerdict judgeThresholds(const ImageMetrics& metrics, const ThresholdCounts& c
                      thresholds.warnPercent));
     if (metrics.maxAbsoluteError > thresholds.hardWarn)
         add(verdict, Verdict::Warning, "hard-warn",
-            fmt::format("max error {:g} at {} is over the hard-warn limit {:g}", metrics.maxAbsoluteError, where(metrics),
-                        thresholds.hardWarn));
+            fmt::format("max error {:g} at {} is over the hard-warn limit {:g}", metrics.maxAbsoluteError,
+                        where(metrics), thresholds.hardWarn));
     if (thresholds.warnRelativeMse && metrics.relativeMse > *thresholds.warnRelativeMse)
         add(verdict, Verdict::Warning, "warn-relmse",
-            fmt::format("relative MSE {:.4g} is over the warn limit {:g}", metrics.relativeMse, *thresholds.warnRelativeMse));
+            fmt::format("relative MSE {:.4g} is over the warn limit {:g}", metrics.relativeMse,
+                        *thresholds.warnRelativeMse));
     return verdict;
 }
 

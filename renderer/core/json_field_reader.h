@@ -31,7 +31,8 @@ public:
 
     /// Throws `<origin>: <where>: <what>` (just `<origin>: <what>` when `where` is empty).
     [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-        throw ErrorType(where.empty() ? fmt::format("{}: {}", m_origin, what) : fmt::format("{}: {}: {}", m_origin, where, what));
+        throw ErrorType(where.empty() ? fmt::format("{}: {}", m_origin, what)
+                                      : fmt::format("{}: {}: {}", m_origin, where, what));
     }
 
     /// The field `key` of the object at `where`.
@@ -45,7 +46,8 @@ public:
     /// The field `key` as an array (of any length).
     const nlohmann::json& array(const nlohmann::json& object, const std::string& where, const char* key) const {
         const nlohmann::json& value = member(object, where, key);
-        if (!value.is_array()) fail(jsonFieldPath(where, key), fmt::format("expected an array, found {}", shortDump(value)));
+        if (!value.is_array())
+            fail(jsonFieldPath(where, key), fmt::format("expected an array, found {}", shortDump(value)));
         return value;
     }
 
@@ -74,14 +76,16 @@ public:
     /// Any number.
     double number(const nlohmann::json& object, const std::string& where, const char* key) const {
         const nlohmann::json& value = member(object, where, key);
-        if (!value.is_number()) fail(jsonFieldPath(where, key), fmt::format("expected a number, found {}", shortDump(value)));
+        if (!value.is_number())
+            fail(jsonFieldPath(where, key), fmt::format("expected a number, found {}", shortDump(value)));
         return value.get<double>();
     }
 
     /// true or false.
     bool boolean(const nlohmann::json& object, const std::string& where, const char* key) const {
         const nlohmann::json& value = member(object, where, key);
-        if (!value.is_boolean()) fail(jsonFieldPath(where, key), fmt::format("expected true or false, found {}", shortDump(value)));
+        if (!value.is_boolean())
+            fail(jsonFieldPath(where, key), fmt::format("expected true or false, found {}", shortDump(value)));
         return value.get<bool>();
     }
 

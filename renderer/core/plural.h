@@ -13,8 +13,8 @@ namespace versor {
 /// `noun` as it reads after `count`: as given for 1 and -1, with "s" for any other count
 /// (0 frames, 2 frames, 0.5 turns).
 template <class Count>
-    requires std::is_arithmetic_v<Count> && (!std::is_same_v<Count, bool>)
-std::string nounFor(Count count, std::string_view noun) {
+requires std::is_arithmetic_v<Count> &&(!std::is_same_v<Count, bool>)std::string
+    nounFor(Count count, std::string_view noun) {
     const bool one = count == Count(1) || (std::is_signed_v<Count> && count == Count(-1));
     return one ? std::string(noun) : std::string(noun) + 's';
 }
@@ -22,8 +22,8 @@ std::string nounFor(Count count, std::string_view noun) {
 /// `count` followed by its noun: plural(1, "frame") is "1 frame", plural(3, "frame") "3 frames".
 /// A fraction is written as {:g} writes it: plural(1.5, "turn") is "1.5 turns".
 template <class Count>
-    requires std::is_arithmetic_v<Count> && (!std::is_same_v<Count, bool>)
-std::string plural(Count count, std::string_view noun) {
+requires std::is_arithmetic_v<Count> &&(!std::is_same_v<Count, bool>)std::string
+    plural(Count count, std::string_view noun) {
     if constexpr (std::is_floating_point_v<Count>)
         return fmt::format("{:g} {}", count, nounFor(count, noun));
     else

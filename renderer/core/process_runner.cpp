@@ -55,7 +55,8 @@ pid_t spawn(const std::filesystem::path& executable, const std::vector<std::stri
 ProcessExit waitFor(pid_t pid, const std::filesystem::path& executable) {
     int wstatus = 0;
     while (::waitpid(pid, &wstatus, 0) < 0)
-        if (errno != EINTR) throw Error(fmt::format("{}: lost track of it: {}", executable.string(), std::strerror(errno)));
+        if (errno != EINTR)
+            throw Error(fmt::format("{}: lost track of it: {}", executable.string(), std::strerror(errno)));
     ProcessExit exit;
     if (WIFEXITED(wstatus)) exit.status = WEXITSTATUS(wstatus);
     if (WIFSIGNALED(wstatus)) {
@@ -122,7 +123,8 @@ std::string ProcessExit::describeExit() const {
 ProcessExit runProcess(const std::filesystem::path& executable, const std::vector<std::string>& arguments,
                        const std::filesystem::path& logPath) {
     SpawnActions actions;
-    posix_spawn_file_actions_addopen(actions.get(), STDOUT_FILENO, logPath.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_addopen(actions.get(), STDOUT_FILENO, logPath.c_str(), O_WRONLY | O_CREAT | O_APPEND,
+                                     0644);
     posix_spawn_file_actions_adddup2(actions.get(), STDOUT_FILENO, STDERR_FILENO);
     return waitFor(spawn(executable, arguments, actions), executable);
 }

@@ -36,14 +36,16 @@ FarmBatchArguments batchFromJson(const FieldReader& read, const nlohmann::json& 
     if (!overrides.is_array()) read.fail("batch.overrides", "expected an array of [option, value] pairs");
     for (const nlohmann::json& pair : overrides) {
         if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
-            read.fail("batch.overrides", fmt::format("expected an [option, value] pair of strings, found {}", dumpJson(pair)));
+            read.fail("batch.overrides",
+                      fmt::format("expected an [option, value] pair of strings, found {}", dumpJson(pair)));
         batch.overrides.emplace_back(pair[0].get<std::string>(), pair[1].get<std::string>());
     }
     const nlohmann::json& timeout = read.member(json, "batch", "claim_timeout");
     if (timeout.is_number()) {
         batch.claimTimeoutSeconds = timeout.get<double>();
     } else if (!timeout.is_null()) {
-        read.fail("batch.claim_timeout", fmt::format("expected a number of seconds or null, found {}", dumpJson(timeout)));
+        read.fail("batch.claim_timeout",
+                  fmt::format("expected a number of seconds or null, found {}", dumpJson(timeout)));
     }
     return batch;
 }
@@ -52,7 +54,8 @@ FarmSlurmSettings slurmFromJson(const FieldReader& read, const nlohmann::json& j
     FarmSlurmSettings slurm;
     slurm.partition = optionalText(read, json, "slurm", "partition");
     slurm.timeLimit = optionalText(read, json, "slurm", "time");
-    if (!read.member(json, "slurm", "max_running").is_null()) slurm.maxRunning = read.count(json, "slurm", "max_running");
+    if (!read.member(json, "slurm", "max_running").is_null())
+        slurm.maxRunning = read.count(json, "slurm", "max_running");
     slurm.extraArguments = read.texts(json, "slurm", "sbatch_args");
     return slurm;
 }
@@ -105,7 +108,8 @@ nlohmann::ordered_json FarmJob::toJson() const {
     for (const auto& [option, value] : batch.overrides) overrides.push_back({option, value});
     nlohmann::ordered_json submissionList = nlohmann::ordered_json::array();
     for (const FarmSubmission& s : submissions)
-        submissionList.push_back({{"job_id", s.jobId}, {"array", s.array}, {"kind", s.kind}, {"submitted", s.submitted}});
+        submissionList.push_back(
+            {{"job_id", s.jobId}, {"array", s.array}, {"kind", s.kind}, {"submitted", s.submitted}});
     return {{"format", "versor-farm-job"},
             {"version", 1},
             {"name", name},
@@ -123,7 +127,8 @@ nlohmann::ordered_json FarmJob::toJson() const {
             {"slurm",
              {{"partition", optionalJson(slurm.partition)},
               {"time", optionalJson(slurm.timeLimit)},
-              {"max_running", slurm.maxRunning ? nlohmann::ordered_json(*slurm.maxRunning) : nlohmann::ordered_json(nullptr)},
+              {"max_running",
+               slurm.maxRunning ? nlohmann::ordered_json(*slurm.maxRunning) : nlohmann::ordered_json(nullptr)},
               {"sbatch_args", slurm.extraArguments}}},
             {"submissions", std::move(submissionList)}};
 }
@@ -161,8 +166,8 @@ FarmJob readFarmJob(const fs::path& dir) {
                                          fs::exists(dir, error) ? "it is not a folder" : "no such folder"));
     const FarmPaths paths{dir};
     if (!fs::exists(paths.jobFile(), error))
-        throw FarmInputError(fmt::format("{}: not a farm folder: it holds no job.json (made by versor farm submit)",
-                                         dir.string()));
+        throw FarmInputError(
+            fmt::format("{}: not a farm folder: it holds no job.json (made by versor farm submit)", dir.string()));
     const std::string text = readInputFile(paths.jobFile().string(), kMaxJsonInputBytes);
     nlohmann::json json;
     try {

@@ -83,7 +83,8 @@ bool FarmState::complete() const {
 std::vector<std::size_t> FarmState::shardsToRecover() const {
     std::vector<std::size_t> indices;
     for (const ShardState& shard : shards)
-        if (shard.status != ShardStatus::Complete && shard.status != ShardStatus::Queued) indices.push_back(shard.index);
+        if (shard.status != ShardStatus::Complete && shard.status != ShardStatus::Queued)
+            indices.push_back(shard.index);
     return indices;
 }
 

@@ -67,12 +67,14 @@ PreparedFarmJob prepareFarmJob(const FarmSubmitRequest& request) {
                        .lexically_normal();
     const fs::path& dir = prepared.dir;
     if (dir.string().find_first_of(" \t\n") != std::string::npos)
-        throw FarmInputError(fmt::format(
-            "--farm-dir {}: expected a path without spaces (sbatch reads the log paths from #SBATCH lines)", dir.string()));
+        throw FarmInputError(
+            fmt::format("--farm-dir {}: expected a path without spaces (sbatch reads the log paths from #SBATCH lines)",
+                        dir.string()));
     if (fs::exists(FarmPaths{dir}.jobFile()))
-        throw FarmInputError(fmt::format("{}: already holds a farm job; see versor farm status {} (or recover), or give "
-                                         "another --farm-dir",
-                                         dir.string(), dir.string()));
+        throw FarmInputError(
+            fmt::format("{}: already holds a farm job; see versor farm status {} (or recover), or give "
+                        "another --farm-dir",
+                        dir.string(), dir.string()));
     job.versor = executablePath(request.workdir, request.versor);
     job.workdir = request.workdir.string();
     job.shardCount = request.shards;
@@ -100,9 +102,10 @@ std::string submitFarmJob(PreparedFarmJob& prepared) {
     try {
         jobId = submitArrayJob(paths.script(), prepared.array);
     } catch (const Error& e) {
-        throw Error(fmt::format("{}\nnothing was submitted; the job folder {} is ready: fix the cause, then run versor "
-                                "farm recover {}",
-                                e.what(), dir.string(), dir.string()));
+        throw Error(
+            fmt::format("{}\nnothing was submitted; the job folder {} is ready: fix the cause, then run versor "
+                        "farm recover {}",
+                        e.what(), dir.string(), dir.string()));
     }
     job.submissions.push_back({jobId, formatArrayIndices(everyShard(job.shardCount)), "submit", utcTimestamp()});
     writeFarmJob(dir, job);

@@ -52,12 +52,14 @@ std::string makeJobScript(const FarmJob& job, const std::filesystem::path& farmD
     std::string script = "#!/bin/bash\n";
     script += fmt::format("# Versor farm job \"{}\": batch {} ({} frames) in {} shards, one array task per shard.\n",
                           job.name, job.fingerprint, job.unitCount, job.shardCount);
-    script += "# Written by `versor farm submit`; `versor farm recover` resubmits it for the shards that are\n"
-              "# not complete, with only their indices in --array (given on the sbatch command line).\n";
-    script += fmt::format("# The shard count ({}) is written here on purpose: a recovery submits only some indices\n"
-                          "# (--array=1,3), and then SLURM_ARRAY_TASK_COUNT is that submission's task count, not the\n"
-                          "# job's shard count, and the shards would shift.\n",
-                          job.shardCount);
+    script +=
+        "# Written by `versor farm submit`; `versor farm recover` resubmits it for the shards that are\n"
+        "# not complete, with only their indices in --array (given on the sbatch command line).\n";
+    script += fmt::format(
+        "# The shard count ({}) is written here on purpose: a recovery submits only some indices\n"
+        "# (--array=1,3), and then SLURM_ARRAY_TASK_COUNT is that submission's task count, not the\n"
+        "# job's shard count, and the shards would shift.\n",
+        job.shardCount);
     script += fmt::format("#SBATCH --job-name={}\n", shellQuote("versor-" + job.name));
     script += fmt::format("#SBATCH --output={}\n", (logs / "%A_%a.out").string());
     script += fmt::format("#SBATCH --error={}\n", (logs / "%A_%a.err").string());
@@ -78,8 +80,9 @@ std::string makeJobScript(const FarmJob& job, const std::filesystem::path& farmD
     }
     // --plan: the batch as planned at submission, so that no task loads every scene to plan it;
     // the arguments above are still given, for the task to check the job list against the plan.
-    script += fmt::format(" \\\n    --plan {} --shard \"${{SLURM_ARRAY_TASK_ID}}/{}\" --resume --quiet \\\n    --report {}\n",
-                          shellQuote((farmDir / "plan.json").string()), job.shardCount, reportPathPattern(farmDir));
+    script +=
+        fmt::format(" \\\n    --plan {} --shard \"${{SLURM_ARRAY_TASK_ID}}/{}\" --resume --quiet \\\n    --report {}\n",
+                    shellQuote((farmDir / "plan.json").string()), job.shardCount, reportPathPattern(farmDir));
     return script;
 }
 

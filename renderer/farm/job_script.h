@@ -37,8 +37,8 @@ std::string reportPathPattern(const std::filesystem::path& farmDir);
 /// The script of `job`, whose folder is `farmDir` (absolute). Bash; #SBATCH lines for the
 /// job name, logs (logs/%A_%a.out and .err), partition, time limit and extra sbatch arguments;
 /// then `cd <workdir>` and `exec <versor> batch ... --plan <farmDir>/plan.json --shard
-/// ${SLURM_ARRAY_TASK_ID}/<count> --resume --report <reportPathPattern>`. The array itself is given on the sbatch command
-/// line, since the first submission and each recovery have their own.
+/// ${SLURM_ARRAY_TASK_ID}/<count> --resume --report <reportPathPattern>`. The array itself is given on the sbatch
+/// command line, since the first submission and each recovery have their own.
 std::string makeJobScript(const FarmJob& job, const std::filesystem::path& farmDir);
 
 }  // namespace versor

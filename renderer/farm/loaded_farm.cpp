@@ -19,15 +19,17 @@ BatchPlan reconcileJobPlan(const FarmJob& job, const fs::path& dir, const FarmWa
     if (!fs::exists(planPath)) {
         BatchPlan plan = planBatch(job.batch.jobs(), job.batch.sceneOverrides());
         if (plan.fingerprint != job.fingerprint)
-            warning(fmt::format("the batch has changed since it was submitted (batch {} then, {} now: a scene, the job "
-                                "file or a frame range); reports of the old batch are left out",
-                                job.fingerprint, plan.fingerprint));
+            warning(
+                fmt::format("the batch has changed since it was submitted (batch {} then, {} now: a scene, the job "
+                            "file or a frame range); reports of the old batch are left out",
+                            job.fingerprint, plan.fingerprint));
         return plan;
     }
     BatchPlan plan = readPlanFile(planPath.string());
     if (plan.fingerprint != job.fingerprint)
-        throw FarmInputError(fmt::format("{}: batch {}, but job.json records batch {}: the farm folder was changed by hand",
-                                         planPath.string(), plan.fingerprint, job.fingerprint));
+        throw FarmInputError(
+            fmt::format("{}: batch {}, but job.json records batch {}: the farm folder was changed by hand",
+                        planPath.string(), plan.fingerprint, job.fingerprint));
     try {
         checkPlanMatchesJobs(plan, job.batch.jobs(), job.batch.sceneOverrides(), planPath.string());
     } catch (const BatchInputError& e) {
@@ -61,7 +63,8 @@ LoadedFarm loadFarm(const std::string& dir, const FarmWarning& warning) {
     farm.plan = reconcileJobPlan(farm.job, farm.dir, warning);
     farm.attempts = readTaskAttempts(FarmPaths{farm.dir}.reports());
     const std::vector<bool> complete = completeUnitsOnDisk(farm.plan, farm.job.workdir);
-    farm.state = computeFarmState(farm.plan, farm.job.shardCount, complete, farm.attempts, queuedShards(farm.job, warning));
+    farm.state =
+        computeFarmState(farm.plan, farm.job.shardCount, complete, farm.attempts, queuedShards(farm.job, warning));
     return farm;
 }
 

@@ -33,7 +33,8 @@ UnitRecords collectRecords(const FarmState& state, const std::vector<TaskAttempt
             records.sceneSeconds[scene.job] += scene.seconds;
             for (const FrameRecord& frame : scene.frames) {
                 records.latest[frame.unit] = {attempt.name, frame, attempt.report.state == "running"};
-                if (frame.status == FrameRecordStatus::Rendered) records.firstRender.emplace(frame.unit, FoundRecord{attempt.name, frame, false});
+                if (frame.status == FrameRecordStatus::Rendered)
+                    records.firstRender.emplace(frame.unit, FoundRecord{attempt.name, frame, false});
             }
         }
     }
@@ -54,7 +55,8 @@ FrameRecord finalFrame(std::size_t u, const PlannedJob& job, const BatchUnit& un
             frame.output = job.outputPaths[unit.frameIndex];
         } else {
             frame.status = FrameRecordStatus::CompleteSkipped;
-            frame.note = latest != records.latest.end() ? latest->second.frame.note : "complete on disk; no attempt ran it";
+            frame.note =
+                latest != records.latest.end() ? latest->second.frame.note : "complete on disk; no attempt ran it";
         }
         return frame;
     }
@@ -144,8 +146,9 @@ nlohmann::ordered_json MergedReport::toJson() const {
     for (auto& scene : json["scenes"]) {
         for (auto& frame : scene["frames"]) {
             const UnitState& unit = state.units.at(frame["unit"].get<std::size_t>());
-            frame["attempt"] = unit.complete && !unit.renderedBy.empty() ? nlohmann::ordered_json(unit.renderedBy.front())
-                                                                        : nlohmann::ordered_json(nullptr);
+            frame["attempt"] = unit.complete && !unit.renderedBy.empty()
+                                   ? nlohmann::ordered_json(unit.renderedBy.front())
+                                   : nlohmann::ordered_json(nullptr);
             frame["rendered_by"] = unit.renderedBy;
         }
     }
@@ -168,8 +171,10 @@ nlohmann::ordered_json MergedReport::toJson() const {
     std::size_t complete = 0;
     for (const UnitState& unit : state.units) complete += unit.complete;
     for (const ShardState& s : state.shards)
-        shardList.push_back(
-            {{"index", s.index}, {"status", shardStatusName(s.status)}, {"attempts", s.attempts}, {"missing", s.missing}});
+        shardList.push_back({{"index", s.index},
+                             {"status", shardStatusName(s.status)},
+                             {"attempts", s.attempts},
+                             {"missing", s.missing}});
     json["farm"] = {{"dir", farmDir.string()},
                     {"shards", job.shardCount},
                     {"complete", complete},
@@ -187,8 +192,8 @@ std::string MergedReport::table() const {
     for (const SceneRecord& scene : batch.scenes) width = std::max(width, scene.path.size());
     const auto row = [&](std::string_view name, auto frames, auto rendered, auto skipped, auto missing, auto failed,
                          std::string_view time, std::string_view status) {
-        return fmt::format("{:<{}}  {:>6}  {:>8}  {:>7}  {:>7}  {:>6}  {:>11}  {}\n", name, width, frames, rendered, skipped,
-                           missing, failed, time, status);
+        return fmt::format("{:<{}}  {:>6}  {:>8}  {:>7}  {:>7}  {:>6}  {:>11}  {}\n", name, width, frames, rendered,
+                           skipped, missing, failed, time, status);
     };
     std::string text = row("scene", "frames", "rendered", "skipped", "missing", "failed", "time", "status");
     std::size_t totals[5] = {};
@@ -210,10 +215,10 @@ std::string MergedReport::table() const {
     text += row("total", totals[0], totals[1], totals[2], totals[3], totals[4], formatSeconds(seconds), batch.state);
     for (const ShardState& shard : state.shards) {
         if (shard.status == ShardStatus::Complete) continue;
-        text += fmt::format("shard {}: {}{}: missing {}\n", shard.index, shardStatusName(shard.status),
-                            shard.attempts.empty() ? ""
-                                                   : fmt::format(" (last attempt {}, {})", shard.attempts.back(), shard.lastState),
-                            describeUnits(plan, shard.missing));
+        text += fmt::format(
+            "shard {}: {}{}: missing {}\n", shard.index, shardStatusName(shard.status),
+            shard.attempts.empty() ? "" : fmt::format(" (last attempt {}, {})", shard.attempts.back(), shard.lastState),
+            describeUnits(plan, shard.missing));
     }
     for (std::size_t u : state.renderedTwice()) {
         std::string names;
@@ -230,13 +235,15 @@ std::string MergedReport::html(const std::vector<std::string>& sheets) const {
     for (const UnitState& unit : state.units) complete += unit.complete;
     std::string page = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\">\n";
     page += fmt::format("<title>versor farm {}</title>\n", htmlEscape(job.name));
-    page += "<style>body{font-family:sans-serif}table{border-collapse:collapse}td,th{padding:2px 8px;"
-            "border-bottom:1px solid #ddd;text-align:left}.rendered,.complete-skipped{color:#070}"
-            ".failed,.pending,.interrupted{color:#a00}.twice{background:#fdd}</style></head><body>\n";
-    page += fmt::format("<h1>Farm job {}</h1>\n<p>Batch {}: {} of {} frames complete; {} rendered, {} skipped, {} failed; "
-                        "{} shards, {} task attempts; state {}.</p>\n",
-                        htmlEscape(job.name), batch.fingerprint, complete, state.units.size(), t.rendered,
-                        t.completeSkipped, t.failed, job.shardCount, attempts.size(), batch.state);
+    page +=
+        "<style>body{font-family:sans-serif}table{border-collapse:collapse}td,th{padding:2px 8px;"
+        "border-bottom:1px solid #ddd;text-align:left}.rendered,.complete-skipped{color:#070}"
+        ".failed,.pending,.interrupted{color:#a00}.twice{background:#fdd}</style></head><body>\n";
+    page += fmt::format(
+        "<h1>Farm job {}</h1>\n<p>Batch {}: {} of {} frames complete; {} rendered, {} skipped, {} failed; "
+        "{} shards, {} task attempts; state {}.</p>\n",
+        htmlEscape(job.name), batch.fingerprint, complete, state.units.size(), t.rendered, t.completeSkipped, t.failed,
+        job.shardCount, attempts.size(), batch.state);
     for (std::size_t s = 0; s < batch.scenes.size(); ++s) {
         const SceneRecord& scene = batch.scenes[s];
         page += fmt::format("<h2>{}</h2>\n<p>{}, {}</p>\n", htmlEscape(scene.path), sceneRecordStatusName(scene.status),
@@ -246,16 +253,18 @@ std::string MergedReport::html(const std::vector<std::string>& sheets) const {
             page += fmt::format("<p><img src=\"{}\" alt=\"contact sheet of {}\"></p>\n", htmlEscape(sheets[s]),
                                 htmlEscape(scene.path));
         if (scene.frames.empty()) continue;
-        page += "<table><tr><th>frame</th><th>status</th><th>attempt</th><th>seconds</th><th>output</th><th>note</th></tr>\n";
+        page +=
+            "<table><tr><th>frame</th><th>status</th><th>attempt</th><th>seconds</th><th>output</th><th>note</th></"
+            "tr>\n";
         for (const FrameRecord& frame : scene.frames) {
             const UnitState& unit = state.units[frame.unit];
             std::string by;
             for (const std::string& name : unit.renderedBy) by += (by.empty() ? "" : ", ") + name;
-            page += fmt::format("<tr{}><td>{}</td><td class=\"{}\">{}</td><td>{}</td><td>{:.2f}</td><td>{}</td><td>{}</td></tr>\n",
-                                unit.renderedBy.size() > 1 ? " class=\"twice\"" : "", frame.frame,
-                                frameRecordStatusName(frame.status), frameRecordStatusName(frame.status), htmlEscape(by),
-                                frame.seconds, htmlEscape(frame.output),
-                                htmlEscape(frame.error.empty() ? frame.note : frame.error));
+            page += fmt::format(
+                "<tr{}><td>{}</td><td class=\"{}\">{}</td><td>{}</td><td>{:.2f}</td><td>{}</td><td>{}</td></tr>\n",
+                unit.renderedBy.size() > 1 ? " class=\"twice\"" : "", frame.frame, frameRecordStatusName(frame.status),
+                frameRecordStatusName(frame.status), htmlEscape(by), frame.seconds, htmlEscape(frame.output),
+                htmlEscape(frame.error.empty() ? frame.note : frame.error));
         }
         page += "</table>\n";
     }

@@ -60,9 +60,10 @@ std::filesystem::path requireProgram(const std::string& name) {
     const char* path = std::getenv("PATH");
     const std::string searchPath = path ? path : "";
     if (std::optional<std::filesystem::path> found = findProgram(name, searchPath)) return *found;
-    throw Error(fmt::format("{} not found on PATH ({}): versor farm needs Slurm's client tools (sbatch, squeue); "
-                            "install slurm-client or run it on a submit host of the cluster",
-                            name, searchPath.empty() ? "empty" : searchPath));
+    throw Error(
+        fmt::format("{} not found on PATH ({}): versor farm needs Slurm's client tools (sbatch, squeue); "
+                    "install slurm-client or run it on a submit host of the cluster",
+                    name, searchPath.empty() ? "empty" : searchPath));
 }
 
 std::string parseSbatchJobId(std::string_view text) {

@@ -22,8 +22,8 @@ std::filesystem::path requireProgram(const std::string& name);
 std::string parseSbatchJobId(std::string_view text);
 
 /// Submits `script` as an array job: `sbatch --parsable --array=<arraySpec> <script>` (the
-/// script changes to the job's folder itself). Returns the job id. Throws versor::Error when sbatch is not on PATH, fails (quoting its stderr) or prints
-/// no job id.
+/// script changes to the job's folder itself). Returns the job id. Throws versor::Error when sbatch is not on PATH,
+/// fails (quoting its stderr) or prints no job id.
 std::string submitArrayJob(const std::filesystem::path& script, const std::string& arraySpec);
 
 /// The array tasks in `squeueText` (the output of `squeue -h -r -o %i`), by array job id:

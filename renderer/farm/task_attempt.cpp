@@ -35,12 +35,13 @@ Status readStatus(const ReportReader& read, const nlohmann::json& object, const 
     const std::string found = read.text(object, where, "status");
     for (Status s : all)
         if (found == name(s)) return s;
-    read.fail(jsonFieldPath(where, "status"), fmt::format("expected a status such as \"{}\", found \"{}\"", name(all[0]), found));
+    read.fail(jsonFieldPath(where, "status"),
+              fmt::format("expected a status such as \"{}\", found \"{}\"", name(all[0]), found));
 }
 
-constexpr FrameRecordStatus kFrameStatuses[] = {
-    FrameRecordStatus::Pending, FrameRecordStatus::Rendered,       FrameRecordStatus::CompleteSkipped,
-    FrameRecordStatus::ClaimedByOther, FrameRecordStatus::Failed, FrameRecordStatus::Interrupted};
+constexpr FrameRecordStatus kFrameStatuses[] = {FrameRecordStatus::Pending,         FrameRecordStatus::Rendered,
+                                                FrameRecordStatus::CompleteSkipped, FrameRecordStatus::ClaimedByOther,
+                                                FrameRecordStatus::Failed,          FrameRecordStatus::Interrupted};
 constexpr SceneRecordStatus kSceneStatuses[] = {SceneRecordStatus::Pending, SceneRecordStatus::Rendering,
                                                 SceneRecordStatus::Done, SceneRecordStatus::Failed,
                                                 SceneRecordStatus::Interrupted};
@@ -49,7 +50,8 @@ FrameRecord parseFrame(const ReportReader& read, const nlohmann::json& json, con
     FrameRecord frame;
     frame.unit = read.count(json, where, "unit");
     const nlohmann::json& number = read.member(json, where, "frame");
-    if (!number.is_number_integer()) read.fail(where + ".frame", fmt::format("expected an integer, found {}", dumpJson(number)));
+    if (!number.is_number_integer())
+        read.fail(where + ".frame", fmt::format("expected an integer, found {}", dumpJson(number)));
     frame.frame = number.get<std::int32_t>();
     frame.status = readStatus(read, json, where, kFrameStatuses, frameRecordStatusName);
     frame.seconds = read.number(json, where, "seconds");

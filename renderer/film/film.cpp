@@ -24,10 +24,8 @@ float* putRgb(float* out, const Vec3& v) {
 
 }  // namespace
 
-Film::Film(int width, int height, FilmOptions options)
-    : m_width(width), m_height(height), m_options(options) {
-    if (width <= 0 || height <= 0)
-        throw Error(fmt::format("film size must be positive, got {} x {}", width, height));
+Film::Film(int width, int height, FilmOptions options) : m_width(width), m_height(height), m_options(options) {
+    if (width <= 0 || height <= 0) throw Error(fmt::format("film size must be positive, got {} x {}", width, height));
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
     m_counts.assign(pixels, 0);
     m_dropped.assign(pixels, 0);
@@ -41,7 +39,6 @@ Film::Film(int width, int height, FilmOptions options)
         m_depthHits.assign(pixels, 0);
     }
 }
-
 
 bool Film::isFinite(const FilmSample& s) const {
     if (!versor::isFinite(s.radiance) || !std::isfinite(s.alpha)) return false;

@@ -50,8 +50,7 @@ void recordError(void* userPtr, RTCError code, const char* message) noexcept {
 Device::Device(const std::string& config) : m_errors(std::make_unique<ErrorState>()) {
     m_device = rtcNewDevice(config.empty() ? nullptr : config.c_str());
     if (!m_device)
-        throw EmbreeError(
-            fmt::format("rtcNewDevice(\"{}\"): {}", config, errorName(rtcGetDeviceError(nullptr))));
+        throw EmbreeError(fmt::format("rtcNewDevice(\"{}\"): {}", config, errorName(rtcGetDeviceError(nullptr))));
     rtcSetDeviceErrorFunction(m_device, recordError, m_errors.get());
 }
 

@@ -139,29 +139,33 @@ std::vector<TrsTransform> checkedMotionSteps(std::span<const TrsTransform> steps
         const std::string step = fmt::format("{}, motion step {} of {}", who, k, checked.size());
         TrsTransform& t = checked[k];
         if (!isFinite(t.rotation) || lengthSquared(t.rotation) == 0.0)
-            throw Error(fmt::format("{}: rotation is {}; expected a finite, non-zero quaternion", step,
-                                    toString(t.rotation)));
+            throw Error(
+                fmt::format("{}: rotation is {}; expected a finite, non-zero quaternion", step, toString(t.rotation)));
         t.rotation = normalize(t.rotation, step);
         checkTransform(toMatrix(t), step, objectBounds);
         if (k == 0) continue;
         const TrsTransform& previous = checked[k - 1];
         // Embree lerps the shift -S p and the translation t + p: right only for a fixed pivot.
         if (!(t.pivot == previous.pivot))
-            throw Error(fmt::format("{}: pivot [{}, {}, {}] differs from step {}'s; a pivot cannot move during the "
-                                    "shutter", step, t.pivot.x, t.pivot.y, t.pivot.z, k - 1));
+            throw Error(
+                fmt::format("{}: pivot [{}, {}, {}] differs from step {}'s; a pivot cannot move during the "
+                            "shutter",
+                            step, t.pivot.x, t.pivot.y, t.pivot.z, k - 1));
         const double d = dot(previous.rotation, t.rotation);
         if (std::abs(d) < kMinStepDot)
-            throw Error(fmt::format("{}: turns by a half turn from step {} (quaternion dot product {}); "
-                                    "there is no shorter arc to interpolate along: use more steps",
-                                    step, k - 1, d));
+            throw Error(
+                fmt::format("{}: turns by a half turn from step {} (quaternion dot product {}); "
+                            "there is no shorter arc to interpolate along: use more steps",
+                            step, k - 1, d));
         if (d < 0) t.rotation = -t.rotation;
         for (int axis = 0; axis < 3; ++axis) {
             const double a = axis == 0 ? previous.scale.x : axis == 1 ? previous.scale.y : previous.scale.z;
             const double b = axis == 0 ? t.scale.x : axis == 1 ? t.scale.y : t.scale.z;
             if ((a < 0) != (b < 0))
-                throw Error(fmt::format("{}: scale {} changes sign from step {} ({}) to this one ({}); the "
-                                        "object would pass through flat in between, which cannot be traced",
-                                        step, "xyz"[axis], k - 1, a, b));
+                throw Error(
+                    fmt::format("{}: scale {} changes sign from step {} ({}) to this one ({}); the "
+                                "object would pass through flat in between, which cannot be traced",
+                                step, "xyz"[axis], k - 1, a, b));
         }
     }
     return checked;
@@ -236,10 +240,9 @@ Vec3f shadingNormalAt(const TriangleMesh& mesh, const Triangle& tri, bool shades
                       const std::array<float, 9>& normalFromObject, float f0, float f1, float f2,
                       const Vec3f& geometricNormal) {
     Vec3f shading;
-    if (shadesFlat ||
-        !toUnit(transformNormal(normalFromObject,
-                                mesh.normals[tri[0]] * f0 + mesh.normals[tri[1]] * f1 + mesh.normals[tri[2]] * f2),
-                shading))
+    if (shadesFlat || !toUnit(transformNormal(normalFromObject, mesh.normals[tri[0]] * f0 + mesh.normals[tri[1]] * f1 +
+                                                                    mesh.normals[tri[2]] * f2),
+                              shading))
         return geometricNormal;
     return dot(shading, geometricNormal) < 0.0f ? -shading : shading;
 }
@@ -300,8 +303,8 @@ void placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std
     // Embree never reports a hit on a zero-area triangle; guard against NaN all the same.
     hit.geometricNormal = worldFaceNormal(normalFromObject, record.faceNormal);
     if (hit.geometricNormal == Vec3f{}) hit.geometricNormal = -normalize(h.direction);
-    hit.shadingNormal = shadingNormalAt(mesh, tri, record.shadesFlat, normalFromObject, float(b0), h.b1, h.b2,
-                                        hit.geometricNormal);
+    hit.shadingNormal =
+        shadingNormalAt(mesh, tri, record.shadesFlat, normalFromObject, float(b0), h.b1, h.b2, hit.geometricNormal);
 }
 
 }  // namespace
@@ -335,8 +338,8 @@ PrototypeId InstancedScene::addPrototype(TriangleMesh mesh) {
 InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldFromObject, std::string name) {
     const auto index = static_cast<std::size_t>(prototype);
     if (index >= m_prototypes.size())
-        throw Error(fmt::format("instance \"{}\": no prototype {} (the scene has {})", name, index,
-                                m_prototypes.size()));
+        throw Error(
+            fmt::format("instance \"{}\": no prototype {} (the scene has {})", name, index, m_prototypes.size()));
     checkTransform(worldFromObject, instanceLabel(name), m_prototypes[index]->bounds());
     const auto id = InstanceId{static_cast<std::uint32_t>(m_instances.size())};
 
@@ -382,8 +385,7 @@ void InstancedScene::setInstanceMotion(InstanceId id, std::span<const TrsTransfo
         const RTCQuaternionDecomposition qd = toEmbreeDecomposition(checked[k]);
         rtcSetGeometryTransformQuaternion(inst.geometry, static_cast<unsigned>(k), &qd);
     }
-    m_device->check(fmt::format("setting the motion of instance \"{}\": rtcSetGeometryTransformQuaternion",
-                                inst.name));
+    m_device->check(fmt::format("setting the motion of instance \"{}\": rtcSetGeometryTransformQuaternion", inst.name));
     inst.worldFromObject = toMatrix(checked.front());
     inst.normalFromObject = toFloat(transpose(inverse(inst.worldFromObject.linear())));
     inst.translationMagnitude = translationMagnitude(inst.worldFromObject);
@@ -424,8 +426,8 @@ void InstancedScene::applyTransform(Instance& inst, const Mat4& worldFromObject)
         const Triangle& tri = mesh.triangles[i];
         const TriangleRecord& record = prototype.triangleRecord(i);
         inst.placedTriangles.push_back(
-            {toWorld(tri[0]), toWorld(tri[1]), toWorld(tri[2]), worldFaceNormal(inst.normalFromObject, record.faceNormal),
-             record.materialSlot, record.shadesFlat,
+            {toWorld(tri[0]), toWorld(tri[1]), toWorld(tri[2]),
+             worldFaceNormal(inst.normalFromObject, record.faceNormal), record.materialSlot, record.shadesFlat,
              coordinateScale(inst.translationMagnitude, inst.linearMagnitude, Vec3(mesh.positions[tri[0]]),
                              Vec3(mesh.positions[tri[1]]), Vec3(mesh.positions[tri[2]]))});
     }
@@ -466,8 +468,8 @@ void InstancedScene::intersectCoherent(std::span<const Ray> rays, std::span<std:
     if (rays.size() != hits.size())
         throw Error(fmt::format("intersectCoherent: {} rays but room for {} hits", rays.size(), hits.size()));
     if (rays.size() > kMaxCoherentRays)
-        throw Error(fmt::format("intersectCoherent: {} rays, more than the {} of one call", rays.size(),
-                                kMaxCoherentRays));
+        throw Error(
+            fmt::format("intersectCoherent: {} rays, more than the {} of one call", rays.size(), kMaxCoherentRays));
     // Embree's stream entry point: with the coherent flag it gathers the rays into packets of
     // the machine's width and traverses each packet together.
     std::array<RTCRayHit, kMaxCoherentRays> rayHits;
@@ -556,8 +558,8 @@ void InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, f
 }
 
 Vec2f InstancedScene::textureCoordinates(const Hit& hit) const {
-    return m_prototypes[static_cast<std::size_t>(hit.prototype)]->textureCoordinatesAt(hit.primitive, hit.barycentrics.x,
-                                                                                       hit.barycentrics.y);
+    return m_prototypes[static_cast<std::size_t>(hit.prototype)]->textureCoordinatesAt(
+        hit.primitive, hit.barycentrics.x, hit.barycentrics.y);
 }
 
 const TriangleMesh& InstancedScene::prototypeMesh(PrototypeId prototype) const {
@@ -611,8 +613,7 @@ const InstancedScene::Instance& InstancedScene::instance(InstanceId id) const {
 }
 
 void InstancedScene::requireCommitted(const char* what) const {
-    if (!m_committed)
-        throw Error(fmt::format("InstancedScene::{} called before commit() took the last change", what));
+    if (!m_committed) throw Error(fmt::format("InstancedScene::{} called before commit() took the last change", what));
 }
 
 }  // namespace versor

@@ -176,7 +176,7 @@ private:
         Vec3f p0, p1, p2;  // world vertices, transformed in double and rounded once
         Vec3f normal;      // unit world face normal; zero where the triangle is degenerate
         std::uint32_t materialSlot = 0;
-        bool shadesFlat = false;  // TriangleRecord::shadesFlat
+        bool shadesFlat = false;    // TriangleRecord::shadesFlat
         float coordinateScale = 0;  // Hit::coordinateScale of every point on it
     };
 

@@ -22,8 +22,7 @@ struct MtlBlock {
     std::array<bool, 3> grey{};
 };
 
-const std::map<std::string_view, int> kColourIndex = {
-    {"Kd", 0}, {"Ks", 1}, {"Ke", 2}, {"Ka", -1}, {"Tf", -1}};
+const std::map<std::string_view, int> kColourIndex = {{"Kd", 0}, {"Ks", 1}, {"Ke", 2}, {"Ka", -1}, {"Tf", -1}};
 
 class MtlScanner {
 public:
@@ -49,8 +48,7 @@ private:
             const std::size_t n = numbers(line);
             if (n != 1 && n != 3)
                 fail(line, 0, fmt::format("\"{}\" takes r g b (1 or 3 numbers), found {}", keyword, n));
-            if (n == 1 && colour->second >= 0 && !m_blocks.empty())
-                m_blocks.back().grey[colour->second] = true;
+            if (n == 1 && colour->second >= 0 && !m_blocks.empty()) m_blocks.back().grey[colour->second] = true;
         } else if (keyword == "Ns" || keyword == "Ni" || keyword == "d" || keyword == "Tr") {
             if (numbers(line) != 1) fail(line, 0, fmt::format("\"{}\" takes one number", keyword));
         } else if (keyword == "illum") {
@@ -73,9 +71,7 @@ private:
     std::vector<MtlBlock> m_blocks;
 };
 
-Rgb colour(const tinyobj::real_t (&c)[3], bool grey) {
-    return grey ? Rgb{c[0], c[0], c[0]} : Rgb{c[0], c[1], c[2]};
-}
+Rgb colour(const tinyobj::real_t (&c)[3], bool grey) { return grey ? Rgb{c[0], c[0], c[0]} : Rgb{c[0], c[1], c[2]}; }
 
 std::filesystem::path resolveTexture(const std::filesystem::path& mtlPath, std::string name) {
     if (name.empty()) return {};

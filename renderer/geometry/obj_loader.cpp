@@ -23,8 +23,8 @@ namespace {
 // file of an mtllib line that opens, and forget the usemtl names it does not find.
 class SkipMaterials final : public tinyobj::MaterialReader {
 public:
-    bool operator()(const std::string&, std::vector<tinyobj::material_t>*, std::map<std::string, int>*,
-                    std::string*, std::string*) override {
+    bool operator()(const std::string&, std::vector<tinyobj::material_t>*, std::map<std::string, int>*, std::string*,
+                    std::string*) override {
         return true;
     }
 };
@@ -46,8 +46,8 @@ struct CornerKeyHash {
 
 class MeshBuilder {
 public:
-    MeshBuilder(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes,
-                const ObjScan& scan, const std::string& file)
+    MeshBuilder(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes, const ObjScan& scan,
+                const std::string& file)
         : m_attrib(attrib), m_scan(scan), m_file(file) {
         for (const tinyobj::shape_t& shape : shapes)
             for (const tinyobj::index_t& corner : shape.mesh.indices) {
@@ -75,8 +75,7 @@ public:
         if (m_firstFaceWithoutUv)
             warn(Diagnostic{
                 Severity::Warning, m_file, m_firstFaceWithoutUv, 0, "",
-                "faces without texture coordinates in a mesh that has them get uv (0, 0); this is the first",
-                ""});
+                "faces without texture coordinates in a mesh that has them get uv (0, 0); this is the first", ""});
         return std::move(m_mesh);
     }
 
@@ -98,8 +97,8 @@ private:
         }
         if (m_hasUvs) {
             if (key.vt >= 0) {
-                m_mesh.uvs.push_back({m_attrib.texcoords[2 * std::size_t(key.vt)],
-                                      m_attrib.texcoords[2 * std::size_t(key.vt) + 1]});
+                m_mesh.uvs.push_back(
+                    {m_attrib.texcoords[2 * std::size_t(key.vt)], m_attrib.texcoords[2 * std::size_t(key.vt) + 1]});
             } else {
                 m_mesh.uvs.push_back({0, 0});
                 if (!m_firstFaceWithoutUv) m_firstFaceWithoutUv = m_scan.faces[face].line;
@@ -143,10 +142,9 @@ std::vector<ObjMaterial> readLibraries(const std::filesystem::path& objPath, con
         } catch (const ObjError& e) {
             // A library that cannot be opened is the OBJ's error, at its mtllib line.
             if (e.diagnostic().line > 0) throw;
-            throw ObjError(
-                Diagnostic{Severity::Error, file, library.place.line, library.place.column, "",
-                           fmt::format("material library \"{}\": {}", path.string(), e.diagnostic().message),
-                           library.place.sourceLine});
+            throw ObjError(Diagnostic{Severity::Error, file, library.place.line, library.place.column, "",
+                                      fmt::format("material library \"{}\": {}", path.string(), e.diagnostic().message),
+                                      library.place.sourceLine});
         }
         for (ObjMaterial& m : found) materials.push_back(std::move(m));
     }
@@ -155,11 +153,10 @@ std::vector<ObjMaterial> readLibraries(const std::filesystem::path& objPath, con
     for (ObjMaterial& m : materials) {
         if (const auto it = byName.find(m.name); it != byName.end()) {
             const ObjMaterial& first = unique[it->second];
-            warn(Diagnostic{
-                Severity::Warning, m.file, m.line, 0, "",
-                fmt::format("material \"{}\" is defined again; the first definition ({}:{}) is used", m.name,
-                            first.file, first.line),
-                ""});
+            warn(Diagnostic{Severity::Warning, m.file, m.line, 0, "",
+                            fmt::format("material \"{}\" is defined again; the first definition ({}:{}) is used",
+                                        m.name, first.file, first.line),
+                            ""});
             continue;
         }
         byName.emplace(m.name, unique.size());
@@ -168,18 +165,17 @@ std::vector<ObjMaterial> readLibraries(const std::filesystem::path& objPath, con
     return unique;
 }
 
-void warnUndefinedMaterials(const std::string& file, const ObjScan& scan,
-                            const std::vector<ObjMaterial>& materials) {
+void warnUndefinedMaterials(const std::string& file, const ObjScan& scan, const std::vector<ObjMaterial>& materials) {
     if (scan.libraries.empty()) return;
     std::set<std::string> defined;
     for (const ObjMaterial& m : materials) defined.insert(m.name);
     for (std::size_t i = 0; i < scan.slotNames.size(); ++i) {
         if (scan.slotNames[i].empty() || defined.count(scan.slotNames[i])) continue;
         const ObjScan::Place& place = scan.slotPlaces[i];
-        warn(Diagnostic{Severity::Warning, file, place.line, place.column, "",
-                        fmt::format("material \"{}\" is not defined by any mtllib; the slot keeps its name",
-                                    scan.slotNames[i]),
-                        place.sourceLine});
+        warn(Diagnostic{
+            Severity::Warning, file, place.line, place.column, "",
+            fmt::format("material \"{}\" is not defined by any mtllib; the slot keeps its name", scan.slotNames[i]),
+            place.sourceLine});
     }
 }
 
@@ -190,8 +186,8 @@ ObjFile loadObj(const std::filesystem::path& path) {
     std::string text = readObjText(path, file);
     const ObjScan scan = scanObj(text, file);
     if (scan.faces.empty())
-        throw ObjError(Diagnostic{Severity::Error, file, 0, 0, "",
-                                  "the file has no faces (points and lines are not loaded)", ""});
+        throw ObjError(
+            Diagnostic{Severity::Error, file, 0, 0, "", "the file has no faces (points and lines are not loaded)", ""});
 
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
@@ -209,9 +205,9 @@ ObjFile loadObj(const std::filesystem::path& path) {
     std::size_t faces = 0;
     for (const tinyobj::shape_t& shape : shapes) faces += shape.mesh.num_face_vertices.size();
     if (faces != scan.faces.size())
-        throw ObjError(Diagnostic{
-            Severity::Error, file, 0, 0, "",
-            fmt::format("tinyobjloader read {} faces where the file has {}", faces, scan.faces.size()), ""});
+        throw ObjError(
+            Diagnostic{Severity::Error, file, 0, 0, "",
+                       fmt::format("tinyobjloader read {} faces where the file has {}", faces, scan.faces.size()), ""});
 
     MeshBuilder builder(attrib, shapes, scan, file);
     std::size_t face = 0;

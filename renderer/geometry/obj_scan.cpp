@@ -75,8 +75,7 @@ private:
                 fmt::format("statement \"{}\" is not supported and was ignored (reported once)", keyword)));
     }
 
-    void numbers(const ObjLine& line, std::size_t min, std::size_t max, const char* form,
-                 std::size_t& count) {
+    void numbers(const ObjLine& line, std::size_t min, std::size_t max, const char* form, std::size_t& count) {
         const std::size_t n = line.tokens.size() - 1;
         for (std::size_t i = 1; i < line.tokens.size(); ++i)
             if (!parseObjNumber(line.tokens[i].text))
@@ -110,28 +109,21 @@ private:
             parts[count++] = rest.substr(0, slash);
             if (slash == std::string_view::npos) break;
             rest.remove_prefix(slash + 1);
-            if (count == 3)
-                fail(line, token.column, fmt::format("\"{}\" has more than three indices", token.text));
+            if (count == 3) fail(line, token.column, fmt::format("\"{}\" has more than three indices", token.text));
         }
-        const bool valid =
-            !parts[0].empty() && !(count == 2 && parts[1].empty()) && !(count == 3 && parts[2].empty());
+        const bool valid = !parts[0].empty() && !(count == 2 && parts[1].empty()) && !(count == 3 && parts[2].empty());
         if (!valid)
-            fail(line, token.column,
-                 fmt::format("expected v, v/vt, v//vn or v/vt/vn, found \"{}\"", token.text));
+            fail(line, token.column, fmt::format("expected v, v/vt, v//vn or v/vt/vn, found \"{}\"", token.text));
         index(line, token, parts[0], Stream::Position, m_scan.positionCount);
-        if (count >= 2 && !parts[1].empty())
-            index(line, token, parts[1], Stream::Texcoord, m_scan.texcoordCount);
+        if (count >= 2 && !parts[1].empty()) index(line, token, parts[1], Stream::Texcoord, m_scan.texcoordCount);
         if (count == 3) index(line, token, parts[2], Stream::Normal, m_scan.normalCount);
     }
 
-    void index(const ObjLine& line, const ObjToken& token, std::string_view text, Stream stream,
-               std::size_t defined) {
+    void index(const ObjLine& line, const ObjToken& token, std::string_view text, Stream stream, std::size_t defined) {
         const auto value = parseObjInteger(text);
         if (!value)
-            fail(line, token.column,
-                 fmt::format("expected an index, found \"{}\" in \"{}\"", text, token.text));
-        if (*value == 0)
-            fail(line, token.column, fmt::format("index 0 in \"{}\": OBJ indices start at 1", token.text));
+            fail(line, token.column, fmt::format("expected an index, found \"{}\" in \"{}\"", text, token.text));
+        if (*value == 0) fail(line, token.column, fmt::format("index 0 in \"{}\": OBJ indices start at 1", token.text));
         if (*value < 0 && std::size_t(-std::int64_t(*value)) > defined)
             fail(line, token.column,
                  fmt::format("relative {} index {} reaches before the first one: only {} defined so far",
@@ -150,24 +142,23 @@ private:
         d.line = ref.place.line;
         d.column = ref.place.column;
         d.sourceLine = ref.place.sourceLine;
-        d.message =
-            fmt::format("{} index {} is out of range: the file defines {}", streamName(ref.stream),
-                        ref.index, plural(total, streamName(ref.stream)));
+        d.message = fmt::format("{} index {} is out of range: the file defines {}", streamName(ref.stream), ref.index,
+                                plural(total, streamName(ref.stream)));
         throw ObjError(std::move(d));
     }
 
     void useMaterial(const ObjLine& line) {
         const std::string_view name = line.rest();
         if (name.empty()) fail(line, 0, "usemtl needs a material name");
-        m_currentSlot = static_cast<int>(
-            slotFor(std::string(name), {line.number, line.tokens[1].column, std::string(line.text)}));
+        m_currentSlot =
+            static_cast<int>(slotFor(std::string(name), {line.number, line.tokens[1].column, std::string(line.text)}));
     }
 
     void library(const ObjLine& line) {
         if (line.tokens.size() < 2) fail(line, 0, "mtllib needs a file name");
         for (std::size_t i = 1; i < line.tokens.size(); ++i)
-            m_scan.libraries.push_back({std::string(line.tokens[i].text),
-                                        {line.number, line.tokens[i].column, std::string(line.text)}});
+            m_scan.libraries.push_back(
+                {std::string(line.tokens[i].text), {line.number, line.tokens[i].column, std::string(line.text)}});
     }
 
     std::uint32_t slotFor(const std::string& name, ObjScan::Place place) {

@@ -69,8 +69,7 @@ std::vector<Corner> earClip(std::span<const Vec3> p, const Projection& proj) {
         }
         if (!clipped) {
             // No ear: the rest self-intersects or is degenerate. Fan it rather than drop it.
-            for (std::size_t j = 1; j + 1 < ring.size(); ++j)
-                triangles.push_back({ring[0], ring[j], ring[j + 1]});
+            for (std::size_t j = 1; j + 1 < ring.size(); ++j) triangles.push_back({ring[0], ring[j], ring[j + 1]});
             return triangles;
         }
     }

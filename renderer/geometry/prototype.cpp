@@ -7,8 +7,7 @@ namespace versor {
 namespace {
 
 static_assert(sizeof(Vec3f) == 3 * sizeof(float), "Embree reads positions as packed RTC_FORMAT_FLOAT3");
-static_assert(sizeof(Triangle) == 3 * sizeof(std::uint32_t),
-              "Embree reads triangles as packed RTC_FORMAT_UINT3");
+static_assert(sizeof(Triangle) == 3 * sizeof(std::uint32_t), "Embree reads triangles as packed RTC_FORMAT_UINT3");
 
 // sin^2 of the angle below which three equal vertex normals count as the face's own direction.
 constexpr double kFlatSineSquared = 1e-12;
@@ -46,10 +45,10 @@ void Prototype::build(Device& device, const std::string& what) {
     RTCGeometry geometry = rtcNewGeometry(device.handle(), RTC_GEOMETRY_TYPE_TRIANGLE);
     device.check(what + ": rtcNewGeometry");
     rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_HIGH);
-    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                               m_mesh.positions.data(), 0, sizeof(Vec3f), m_mesh.positions.size());
-    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m_mesh.triangles.data(),
-                               0, sizeof(Triangle), m_mesh.triangles.size());
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m_mesh.positions.data(), 0,
+                               sizeof(Vec3f), m_mesh.positions.size());
+    rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m_mesh.triangles.data(), 0,
+                               sizeof(Triangle), m_mesh.triangles.size());
     rtcCommitGeometry(geometry);
     rtcAttachGeometryByID(m_scene, geometry, 0);
     // The scene holds the geometry from here on.

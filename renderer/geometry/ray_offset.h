@@ -49,7 +49,7 @@ F offsetCoordinate(F p, F n, F scale) {
 /// (Hit::coordinateScale). Written once for one lane (F = float) and eight.
 template <typename F>
 VERSOR_LANE_INLINE Vector3<F> offsetRayOrigin(const Vector3<F>& p, const Vector3<F>& ng, const Vector3<F>& direction,
-                           F coordinateScale) {
+                                              F coordinateScale) {
     using ray_offset_detail::offsetCoordinate;
     const Vector3<F> n = select(dot(direction, ng) < 0.0f, -ng, ng);
     return {offsetCoordinate(p.x, n.x, coordinateScale), offsetCoordinate(p.y, n.y, coordinateScale),

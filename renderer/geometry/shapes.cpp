@@ -22,8 +22,7 @@ struct Icosahedron {
 
 Vec3 fromLongitudeLatitude(double longitude, double latitude) {
     // The inverse of u = atan2(-z, x) / 2pi, v = 1/2 + asin(y) / pi.
-    return {std::cos(latitude) * std::cos(longitude), std::sin(latitude),
-            -std::cos(latitude) * std::sin(longitude)};
+    return {std::cos(latitude) * std::cos(longitude), std::sin(latitude), -std::cos(latitude) * std::sin(longitude)};
 }
 
 Icosahedron makeIcosahedron() {
@@ -101,8 +100,7 @@ private:
         for (int i = 0; i < m_n; ++i)
             for (int j = 0; i + j < m_n; ++j) {
                 m_triangles.push_back({grid[i][j], grid[i + 1][j], grid[i][j + 1]});
-                if (i + j + 1 < m_n)
-                    m_triangles.push_back({grid[i + 1][j], grid[i + 1][j + 1], grid[i][j + 1]});
+                if (i + j + 1 < m_n) m_triangles.push_back({grid[i + 1][j], grid[i + 1][j + 1], grid[i][j + 1]});
             }
     }
 
@@ -143,8 +141,7 @@ void assignSphereUvs(TriangleMesh& mesh) {
             for (std::uint32_t& i : tri)
                 if (!isPole(i) && uv[i].x < 0.5) {
                     auto it = shifted.find(i);
-                    if (it == shifted.end())
-                        it = shifted.emplace(i, copyVertex(i, {uv[i].x + 1, uv[i].y})).first;
+                    if (it == shifted.end()) it = shifted.emplace(i, copyVertex(i, {uv[i].x + 1, uv[i].y})).first;
                     i = it->second;
                 }
         for (int k = 0; k < 3; ++k)
@@ -227,8 +224,7 @@ TriangleMesh makeDisk() {
         mesh.normals.push_back(up);
         mesh.uvs.push_back({(x + 1) / 2, (1 - z) / 2});
     }
-    for (std::uint32_t k = 0; k < kDiskSegments; ++k)
-        mesh.triangles.push_back({0, 1 + k, 1 + (k + 1) % kDiskSegments});
+    for (std::uint32_t k = 0; k < kDiskSegments; ++k) mesh.triangles.push_back({0, 1 + k, 1 + (k + 1) % kDiskSegments});
     return mesh;
 }
 

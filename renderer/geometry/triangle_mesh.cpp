@@ -28,13 +28,11 @@ void validateAttributes(const TriangleMesh& mesh) {
             fail(mesh, fmt::format("position {} is ({}, {}, {}); expected finite coordinates below 1e18", i,
                                    mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z));
     if (!mesh.normals.empty() && mesh.normals.size() != n)
-        fail(mesh, fmt::format("{} normals for {} vertices; expected none or one per vertex",
-                               mesh.normals.size(), n));
+        fail(mesh, fmt::format("{} normals for {} vertices; expected none or one per vertex", mesh.normals.size(), n));
     for (std::size_t i = 0; i < mesh.normals.size(); ++i)
         if (!isFinite(mesh.normals[i])) fail(mesh, fmt::format("normal {} is not finite", i));
     if (!mesh.uvs.empty() && mesh.uvs.size() != n)
-        fail(mesh,
-             fmt::format("{} uvs for {} vertices; expected none or one per vertex", mesh.uvs.size(), n));
+        fail(mesh, fmt::format("{} uvs for {} vertices; expected none or one per vertex", mesh.uvs.size(), n));
     for (std::size_t i = 0; i < mesh.uvs.size(); ++i)
         if (!std::isfinite(mesh.uvs[i].x) || !std::isfinite(mesh.uvs[i].y))
             fail(mesh, fmt::format("uv {} is not finite", i));
@@ -46,8 +44,7 @@ void validateTriangles(const TriangleMesh& mesh) {
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
         for (std::uint32_t index : mesh.triangles[t])
             if (index >= n)
-                fail(mesh,
-                     fmt::format("triangle {} uses vertex {}, but there are only {} vertices", t, index, n));
+                fail(mesh, fmt::format("triangle {} uses vertex {}, but there are only {} vertices", t, index, n));
     if (!mesh.materialSlots.empty() && mesh.materialSlots.size() != mesh.triangles.size())
         fail(mesh, fmt::format("{} material slots for {} triangles; expected none or one per triangle",
                                mesh.materialSlots.size(), mesh.triangles.size()));

@@ -37,9 +37,7 @@ AtomicFile::AtomicFile(std::filesystem::path target) : m_target(std::move(target
     if (!parent.empty()) {
         std::error_code ec;
         std::filesystem::create_directories(parent, ec);
-        if (ec)
-            throw IoError(where,
-                          fmt::format("cannot create directory {}: {}", parent.string(), ec.message()));
+        if (ec) throw IoError(where, fmt::format("cannot create directory {}: {}", parent.string(), ec.message()));
     }
     // O_EXCL makes the name ours even if another process (or a crashed one with a recycled
     // pid) uses the same scheme; retry with the next counter value in that case.
@@ -52,9 +50,8 @@ AtomicFile::AtomicFile(std::filesystem::path target) : m_target(std::move(target
         if (errno != EEXIST) {
             const int error = errno;
             m_temporary.clear();
-            throw IoError(where,
-                          fmt::format("cannot create a temporary file in {}: {}",
-                                      parent.empty() ? std::string(".") : parent.string(), describe(error)));
+            throw IoError(where, fmt::format("cannot create a temporary file in {}: {}",
+                                             parent.empty() ? std::string(".") : parent.string(), describe(error)));
         }
     }
     if (m_fd < 0) {

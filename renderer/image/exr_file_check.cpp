@@ -44,9 +44,9 @@ Imf::FrameBuffer floatSlices(const Imf::ChannelList& channels, const Imath::Box2
         const std::size_t w = std::size_t(region.max.x - region.min.x) / std::size_t(xs) + 2;
         const std::size_t h = std::size_t(region.max.y - region.min.y) / std::size_t(ys) + 2;
         storage.emplace_back(w * h);
-        frameBuffer.insert(c.name(), Imf::Slice::Make(Imf::FLOAT, storage.back().data(), region, sizeof(float),
-                                                      sizeof(float) * w, xs, ys, 0.0, tileCoordinates,
-                                                      tileCoordinates));
+        frameBuffer.insert(
+            c.name(), Imf::Slice::Make(Imf::FLOAT, storage.back().data(), region, sizeof(float), sizeof(float) * w, xs,
+                                       ys, 0.0, tileCoordinates, tileCoordinates));
     }
     return frameBuffer;
 }

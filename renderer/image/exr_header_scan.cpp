@@ -14,9 +14,9 @@
 namespace versor {
 namespace {
 
-constexpr std::uint32_t kMagic = 20000630;     // 0x762f3101, stored little-endian
+constexpr std::uint32_t kMagic = 20000630;  // 0x762f3101, stored little-endian
 constexpr std::uint32_t kMultiPartBit = 0x1000;
-constexpr std::size_t kMaxNameLength = 255;    // with the long-names bit; 31 without
+constexpr std::size_t kMaxNameLength = 255;  // with the long-names bit; 31 without
 
 std::optional<std::uint32_t> readWord(std::istream& in) {
     unsigned char bytes[4];

@@ -120,15 +120,12 @@ void checkOptions(const std::string& path, const Image& image, const ExrWriteOpt
                                         image.height(), image.channelCount()));
     for (const auto& [name, value] : options.attributes) {
         if (name.empty()) throw IoError(path, "header attribute names must not be empty");
-        if (std::find(kReservedAttributes.begin(), kReservedAttributes.end(), name) !=
-            kReservedAttributes.end())
-            throw IoError(
-                path, fmt::format("header attribute \"{}\" is set by the writer and cannot be given", name));
+        if (std::find(kReservedAttributes.begin(), kReservedAttributes.end(), name) != kReservedAttributes.end())
+            throw IoError(path, fmt::format("header attribute \"{}\" is set by the writer and cannot be given", name));
     }
     for (const auto& [name, type] : options.channelPixelTypes)
         if (!image.findChannel(name))
-            throw IoError(
-                path, fmt::format("a pixel type is given for channel \"{}\", which the image lacks", name));
+            throw IoError(path, fmt::format("a pixel type is given for channel \"{}\", which the image lacks", name));
     if (options.threads < 1)
         throw IoError(path, fmt::format("the encoding thread count must be at least 1, got {}", options.threads));
     if (!(options.dwaCompressionLevel >= 0.0f) || !std::isfinite(options.dwaCompressionLevel))
@@ -140,8 +137,7 @@ Imf::Header makeHeader(const Image& image, const ExrWriteOptions& options) {
     Imf::Header header(image.width(), image.height());
     header.compression() = toImf(options.compression);
     header.lineOrder() = Imf::INCREASING_Y;
-    if (options.compression == ExrCompression::Dwaa)
-        header.dwaCompressionLevel() = options.dwaCompressionLevel;
+    if (options.compression == ExrCompression::Dwaa) header.dwaCompressionLevel() = options.dwaCompressionLevel;
     for (const std::string& name : image.channelNames()) {
         const bool half = pixelTypeOf(name, options) == ExrPixelType::Half;
         header.channels().insert(name, Imf::Channel(half ? Imf::HALF : Imf::FLOAT));
@@ -160,8 +156,7 @@ Imath::half toHalf(float v) {
 
 // Half channels are converted into `halves` (all half channels of a pixel side by side);
 // float channels are read in place from the image.
-Imf::FrameBuffer makeFrameBuffer(const Image& image, const ExrWriteOptions& options,
-                                 std::vector<Imath::half>& halves) {
+Imf::FrameBuffer makeFrameBuffer(const Image& image, const ExrWriteOptions& options, std::vector<Imath::half>& halves) {
     const std::size_t width = std::size_t(image.width()), height = std::size_t(image.height());
     const std::size_t channels = std::size_t(image.channelCount());
     std::vector<int> halfChannels;
@@ -183,13 +178,13 @@ Imf::FrameBuffer makeFrameBuffer(const Image& image, const ExrWriteOptions& opti
         const std::string& name = image.channelNames()[c];
         if (nextHalf < perPixel && halfChannels[nextHalf] == c) {
             const std::size_t xStride = perPixel * sizeof(Imath::half);
-            frameBuffer.insert(name, Imf::Slice(Imf::HALF, halfBase + nextHalf * sizeof(Imath::half), xStride,
-                                                xStride * width));
+            frameBuffer.insert(
+                name, Imf::Slice(Imf::HALF, halfBase + nextHalf * sizeof(Imath::half), xStride, xStride * width));
             ++nextHalf;
         } else {
             const std::size_t xStride = channels * sizeof(float);
-            frameBuffer.insert(name, Imf::Slice(Imf::FLOAT, floatBase + std::size_t(c) * sizeof(float),
-                                                xStride, xStride * width));
+            frameBuffer.insert(
+                name, Imf::Slice(Imf::FLOAT, floatBase + std::size_t(c) * sizeof(float), xStride, xStride * width));
         }
     }
     return frameBuffer;

@@ -33,8 +33,7 @@ Image::Image(int width, int height, std::vector<std::string> channelNames)
     }
     const std::uint64_t values = std::uint64_t(width) * std::uint64_t(height) * m_channelNames.size();
     if (values > kMaxValues)
-        throw Error(
-            fmt::format("image of {} x {} x {} channels is too large", width, height, m_channelNames.size()));
+        throw Error(fmt::format("image of {} x {} x {} channels is too large", width, height, m_channelNames.size()));
     m_data.assign(static_cast<std::size_t>(values), 0.0f);
 }
 

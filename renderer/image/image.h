@@ -54,9 +54,7 @@ public:
     float& at(int x, int y, int c) { return m_data[offset(x, y, c)]; }
 
     /// All channels of pixel (x, y), in channel order.
-    std::span<const float> pixel(int x, int y) const {
-        return {&m_data[offset(x, y, 0)], m_channelNames.size()};
-    }
+    std::span<const float> pixel(int x, int y) const { return {&m_data[offset(x, y, 0)], m_channelNames.size()}; }
     std::span<float> pixel(int x, int y) { return {&m_data[offset(x, y, 0)], m_channelNames.size()}; }
 
     /// Every value, interleaved: ((y * width + x) * channelCount + c).
@@ -70,8 +68,7 @@ private:
     // Inline: it is on every pixel access of the film, the writers and textures.
     std::size_t offset(int x, int y, int c) const {
         assert(x >= 0 && x < m_width && y >= 0 && y < m_height && c >= 0 && c < channelCount());
-        return (std::size_t(y) * std::size_t(m_width) + std::size_t(x)) * m_channelNames.size() +
-               std::size_t(c);
+        return (std::size_t(y) * std::size_t(m_width) + std::size_t(x)) * m_channelNames.size() + std::size_t(c);
     }
 
     int m_width = 0;

@@ -45,8 +45,7 @@ std::string oneLine(const std::string& message) {
 
 bool iequals(std::string_view a, std::string_view b) {
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-               return std::tolower(static_cast<unsigned char>(x)) ==
-                      std::tolower(static_cast<unsigned char>(y));
+               return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
            });
 }
 
@@ -131,7 +130,8 @@ void readOpened(OIIO::ImageInput& in, ColorEncoding encoding, OiioDecodedImage& 
     if (spec.deep) throw ReadFailure{"deep images are not supported"};
     if (spec.depth > 1) throw ReadFailure{"volume images are not supported"};
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw ReadFailure{fmt::format("image is empty ({} x {}, {} channels)", spec.width, spec.height, spec.nchannels)};
+        throw ReadFailure{
+            fmt::format("image is empty ({} x {}, {} channels)", spec.width, spec.height, spec.nchannels)};
     out.channelNames = channelNames(spec);
     out.width = spec.width;
     out.height = spec.height;

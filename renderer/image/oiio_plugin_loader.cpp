@@ -38,8 +38,8 @@ const OiioPluginApi* tryLoad(const std::filesystem::path& path, std::string& why
     if (!api) {
         why = fmt::format("no {} function", kOiioPluginEntryPoint);
     } else if (api->abiVersion != kOiioPluginAbiVersion || !api->readImage) {
-        why = fmt::format("interface version {}, this program needs {} (a module from another build)",
-                          api->abiVersion, kOiioPluginAbiVersion);
+        why = fmt::format("interface version {}, this program needs {} (a module from another build)", api->abiVersion,
+                          kOiioPluginAbiVersion);
         api = nullptr;
     }
     if (!api) {

@@ -16,11 +16,11 @@ namespace versor {
 std::vector<unsigned char> encodePng(int width, int height, int channels, std::span<const std::uint8_t> pixels,
                                      PngCompression compression) {
     if (width <= 0 || height <= 0 || channels < 1 || channels > 4)
-        throw Error(fmt::format("a PNG needs a positive size and 1 to 4 channels, got {} x {} x {}", width, height,
-                                channels));
+        throw Error(
+            fmt::format("a PNG needs a positive size and 1 to 4 channels, got {} x {} x {}", width, height, channels));
     if (pixels.size() != std::size_t(width) * std::size_t(height) * std::size_t(channels))
-        throw Error(fmt::format("{} bytes given for {} x {} pixels of {} channels", pixels.size(), width, height,
-                                channels));
+        throw Error(
+            fmt::format("{} bytes given for {} x {} pixels of {} channels", pixels.size(), width, height, channels));
     static constexpr png_uint_32 kFormats[] = {PNG_FORMAT_GRAY, PNG_FORMAT_GA, PNG_FORMAT_RGB, PNG_FORMAT_RGBA};
     png_image image;
     std::memset(&image, 0, sizeof image);

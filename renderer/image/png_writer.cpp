@@ -9,8 +9,7 @@
 
 namespace versor {
 
-void writePng(const std::string& path, int width, int height, int channels,
-              std::span<const std::uint8_t> pixels) {
+void writePng(const std::string& path, int width, int height, int channels, std::span<const std::uint8_t> pixels) {
     // Encoded in memory (an 8-bit preview is small) so that the bytes reach the disk only
     // through AtomicFile.
     std::vector<unsigned char> encoded;

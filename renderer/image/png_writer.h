@@ -15,8 +15,7 @@ namespace versor {
 /// rows from the top) as a PNG at `path`, stored as given and tagged sRGB. The file appears
 /// complete or not at all; missing parent directories are created. Throws IoError(path, ...)
 /// if the sizes do not match the pixels, or libpng or the OS fails.
-void writePng(const std::string& path, int width, int height, int channels,
-              std::span<const std::uint8_t> pixels);
+void writePng(const std::string& path, int width, int height, int channels, std::span<const std::uint8_t> pixels);
 
 /// Writes the colour of `image` tone-mapped to an 8-bit sRGB RGB PNG (see toneMapToSrgb8()).
 /// Throws IoError(path, ...) on any failure, including an image without colour channels.

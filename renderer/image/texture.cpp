@@ -28,8 +28,8 @@ Rgb lerp(const Rgb& a, const Rgb& b, float t) { return a * (1.0f - t) + b * t; }
 Texture::Texture(const Image& image, TextureFilter filter)
     : m_width(image.width()), m_height(image.height()), m_filter(filter) {
     if (image.empty())
-        throw Error(fmt::format("a texture needs a non-empty image, got {} x {} with {} channels",
-                                image.width(), image.height(), image.channelCount()));
+        throw Error(fmt::format("a texture needs a non-empty image, got {} x {} with {} channels", image.width(),
+                                image.height(), image.channelCount()));
     const std::array<int, 3> rgb = image.rgbChannels();
     m_texels.reserve(std::size_t(m_width) * std::size_t(m_height));
     for (int y = 0; y < m_height; ++y)

@@ -42,9 +42,7 @@ public:
     Rgb lookup(const Vec2f& uv) const;
 
     /// Texel (i, j): column i from the left, row j from the TOP, both in range.
-    const Rgb& texel(int i, int j) const {
-        return m_texels[std::size_t(j) * std::size_t(m_width) + std::size_t(i)];
-    }
+    const Rgb& texel(int i, int j) const { return m_texels[std::size_t(j) * std::size_t(m_width) + std::size_t(i)]; }
 
 private:
     int m_width = 0;

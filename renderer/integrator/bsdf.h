@@ -31,8 +31,8 @@ public:
 
     /// Wraps one of the BSDF types (implicit, so `Bsdf b = DiffuseBsdf(albedo);` reads naturally).
     template <typename T>
-        requires(!std::is_same_v<std::remove_cvref_t<T>, Bsdf> && std::is_constructible_v<Variant, T>)
-    Bsdf(T bsdf) : m_bsdf(std::move(bsdf)) {}
+    requires(!std::is_same_v<std::remove_cvref_t<T>, Bsdf> && std::is_constructible_v<Variant, T>) Bsdf(T bsdf)
+        : m_bsdf(std::move(bsdf)) {}
 
     /// f(wo, wi) |cos theta_i| (see the class contract).
     Rgb eval(const Vec3f& wo, const Vec3f& wi) const {

@@ -33,25 +33,28 @@ void checkRigid(const Mat4& m, const std::string& what) {
             if (!std::isfinite(m(i, j)))
                 throw Error(fmt::format("{} has a non-finite entry at row {}, column {}: {}", what, i, j, m(i, j)));
     if (m(3, 0) != 0.0 || m(3, 1) != 0.0 || m(3, 2) != 0.0 || m(3, 3) != 1.0)
-        throw Error(fmt::format("{} must be affine with bottom row (0, 0, 0, 1), found ({}, {}, {}, {})", what,
-                                m(3, 0), m(3, 1), m(3, 2), m(3, 3)));
+        throw Error(fmt::format("{} must be affine with bottom row (0, 0, 0, 1), found ({}, {}, {}, {})", what, m(3, 0),
+                                m(3, 1), m(3, 2), m(3, 3)));
     const Mat3 r = m.linear();
     const Vec3 c[3] = {r.column(0), r.column(1), r.column(2)};
     for (int i = 0; i < 3; ++i)
         if (std::abs(length(c[i]) - 1.0) > kRigidTolerance)
-            throw Error(fmt::format("{} must be a rotation and translation only, but column {} of its linear part "
-                                    "has length {} (a scale); expected 1",
-                                    what, i, length(c[i])));
+            throw Error(
+                fmt::format("{} must be a rotation and translation only, but column {} of its linear part "
+                            "has length {} (a scale); expected 1",
+                            what, i, length(c[i])));
     for (int i = 0; i < 3; ++i)
         for (int j = i + 1; j < 3; ++j)
             if (std::abs(dot(c[i], c[j])) > kRigidTolerance)
-                throw Error(fmt::format("{} must be a rotation and translation only, but columns {} and {} of its "
-                                        "linear part have dot product {} (a shear); expected 0",
-                                        what, i, j, dot(c[i], c[j])));
+                throw Error(
+                    fmt::format("{} must be a rotation and translation only, but columns {} and {} of its "
+                                "linear part have dot product {} (a shear); expected 0",
+                                what, i, j, dot(c[i], c[j])));
     if (determinant(r) < 0.0)
-        throw Error(fmt::format("{} must be a rotation and translation only, but its linear part is a mirror "
-                                "(determinant -1)",
-                                what));
+        throw Error(
+            fmt::format("{} must be a rotation and translation only, but its linear part is a mirror "
+                        "(determinant -1)",
+                        what));
 }
 
 }  // namespace
@@ -61,8 +64,8 @@ Camera::Camera(const Mat4& worldFromCamera, double verticalFovDegrees, int width
       m_verticalFovDegrees(verticalFovDegrees), m_width(width), m_height(height), m_lens(lens) {
     checkRigid(worldFromCamera, "camera: worldFromCamera");
     if (!(verticalFovDegrees > 0.0 && verticalFovDegrees < 180.0))
-        throw Error(fmt::format("camera: vertical field of view must be in (0, 180) degrees, found {}",
-                                verticalFovDegrees));
+        throw Error(
+            fmt::format("camera: vertical field of view must be in (0, 180) degrees, found {}", verticalFovDegrees));
     if (width < 1 || height < 1)
         throw Error(fmt::format("camera: image size must be at least 1 x 1 pixels, found {} x {}", width, height));
     if (!(std::isfinite(lens.apertureRadius) && lens.apertureRadius >= 0.0))
@@ -145,9 +148,7 @@ CameraRay Camera::rayFrom(const Mat3& rotation, const Vec3& position, const Vec2
     return ray;
 }
 
-double Camera::depth(const Vec3& worldPoint) const {
-    return dot(worldPoint - position(), forward());
-}
+double Camera::depth(const Vec3& worldPoint) const { return dot(worldPoint - position(), forward()); }
 
 Vec3 Camera::forward() const { return -normalize(m_rotation.column(2)); }
 

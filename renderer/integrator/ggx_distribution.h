@@ -44,9 +44,7 @@ public:
 
     /// Height-correlated masking-shadowing G2 = 1 / (1 + Lambda(wo) + Lambda(wi)) (Heitz 2014,
     /// "Understanding the Masking-Shadowing Function"); symmetric in its arguments.
-    float maskingShadowingG2(const Vec3f& wo, const Vec3f& wi) const {
-        return 1.0f / (1.0f + lambda(wo) + lambda(wi));
-    }
+    float maskingShadowingG2(const Vec3f& wo, const Vec3f& wi) const { return 1.0f / (1.0f + lambda(wo) + lambda(wi)); }
 
     /// Density of visible normals seen from wo (wo.z > 0): D_wo(h) = G1(wo) max(0, wo.h) D(h) / wo.z.
     float visibleNormalDensity(const Vec3f& wo, const Vec3f& h) const {

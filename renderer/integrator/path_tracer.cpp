@@ -144,8 +144,9 @@ void PathTracer::traceBundle(std::span<const Ray> rays, std::span<const std::opt
             PathState& path = paths.items[i];
             // The hit is passed on where it was made: the camera rays' from the caller, the
             // others' as intersect() returns them, without a copy.
-            const Visit v = depth == 0 ? visit(path, firstHits[i], depth, i, lanes, counts)
-                                       : visit(path, m_scene.intersect(path.ray, 0.0f, kInfinity), depth, i, lanes, counts);
+            const Visit v = depth == 0
+                                ? visit(path, firstHits[i], depth, i, lanes, counts)
+                                : visit(path, m_scene.intersect(path.ray, 0.0f, kInfinity), depth, i, lanes, counts);
             if (v == Visit::kContinues)
                 active[kept++] = i;
             else if (v == Visit::kEnded)
@@ -158,9 +159,9 @@ void PathTracer::traceBundle(std::span<const Ray> rays, std::span<const std::opt
 
 // Inlined at both calls in traceBundle: a call would cost more than the copy of the hit it saves.
 __attribute__((always_inline)) inline PathTracer::Visit PathTracer::visit(PathState& path,
-                                                                         const std::optional<Hit>& hit, int depth,
-                                                                         std::uint8_t pathIndex, LaneGroups& lanes,
-                                                                         RayCounts& counts) const {
+                                                                          const std::optional<Hit>& hit, int depth,
+                                                                          std::uint8_t pathIndex, LaneGroups& lanes,
+                                                                          RayCounts& counts) const {
     ++counts.closest;
     const SurfaceShading* shading = arrive(path, hit, depth);
     if (!shading) return Visit::kEnded;
@@ -184,10 +185,11 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
     if (!hit) {
         const Rgb background = m_lights.environmentRadiance(path.ray.direction);
         if (!isBlack(background)) {
-            const float weight = path.rayIsDelta ? 1.0f
-                                                 : powerHeuristic(path.rayBsdfPdf,
-                                                                  m_lights.pdfEnvironment(path.rayOrigin, path.rayNormal,
-                                                                                          path.ray.direction));
+            const float weight =
+                path.rayIsDelta
+                    ? 1.0f
+                    : powerHeuristic(path.rayBsdfPdf,
+                                     m_lights.pdfEnvironment(path.rayOrigin, path.rayNormal, path.ray.direction));
             path.result.radiance += hadamard(path.throughput, background) * weight;
         }
         return nullptr;
@@ -208,8 +210,8 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
                 // strategy: BSDF sampling alone finds it, with weight 1.
                 const auto light = m_lights.findAreaLight(static_cast<std::uint32_t>(hit->instance), hit->primitive);
                 if (light)
-                    weight = powerHeuristic(path.rayBsdfPdf,
-                                            m_lights.pdfAreaLight(*light, path.rayOrigin, path.rayNormal, hit->position));
+                    weight = powerHeuristic(
+                        path.rayBsdfPdf, m_lights.pdfAreaLight(*light, path.rayOrigin, path.rayNormal, hit->position));
             }
             path.result.radiance += hadamard(path.throughput, emitter->radiance) * weight;
         }

@@ -17,8 +17,8 @@
 #include <optional>
 #include <span>
 
-#include "renderer/geometry/miss_depth.h"
 #include "renderer/geometry/instanced_scene.h"
+#include "renderer/geometry/miss_depth.h"
 #include "renderer/geometry/ray.h"
 #include "renderer/integrator/shading_step.h"
 #include "renderer/integrator/surface_materials.h"
@@ -100,9 +100,8 @@ public:
     /// The paths advance together, one shading point each at a time, so that their diffuse
     /// shading points can be computed eight at once (see wideShading). Each path's result
     /// depends on its own numbers alone, not on the other paths of the bundle.
-    void traceBundle(std::span<const Ray> rays, std::span<const std::optional<Hit>> firstHits,
-                     std::uint64_t pixelKey, std::uint32_t firstSampleIndex, std::span<PathResult> results,
-                     RayCounts& counts) const;
+    void traceBundle(std::span<const Ray> rays, std::span<const std::optional<Hit>> firstHits, std::uint64_t pixelKey,
+                     std::uint32_t firstSampleIndex, std::span<PathResult> results, RayCounts& counts) const;
 
 private:
     struct LaneGroups;

@@ -111,8 +111,11 @@ VERSOR_LANE_INLINE OrientedPoint<F> orient(const ShadingPointLanes<F>& point, bo
     const Vector3<F> ng = select(flip, -point.geometricNormal, point.geometricNormal);
     const Mask woAbove = dot(wo, ng) > 0.0f;
     // The frame made in place: eight lanes of it are 288 bytes, which a copy would move.
-    OrientedPoint<F> at{ng, BasicFrame<F>::fromNormal(select(flip, -point.shadingNormal, point.shadingNormal)), {},
-                        woAbove, select(woAbove, ng, -ng)};
+    OrientedPoint<F> at{ng,
+                        BasicFrame<F>::fromNormal(select(flip, -point.shadingNormal, point.shadingNormal)),
+                        {},
+                        woAbove,
+                        select(woAbove, ng, -ng)};
     at.woLocal = at.frame.toLocal(wo);
     return at;
 }
@@ -120,8 +123,8 @@ VERSOR_LANE_INLINE OrientedPoint<F> orient(const ShadingPointLanes<F>& point, bo
 /// Next-event estimation: one light sample, weighted by the power heuristic against the BSDF's
 /// density for the same direction, as a shadow ray for the caller to trace.
 template <typename F, typename Bsdf, typename Lights>
-VERSOR_LANE_INLINE ShadowRayLanes<F> lightSampleRay(const ShadingPointLanes<F>& point, const OrientedPoint<F>& at, const Bsdf& bsdf,
-                                 const Lights& lights, const Vector2<F>& u) {
+VERSOR_LANE_INLINE ShadowRayLanes<F> lightSampleRay(const ShadingPointLanes<F>& point, const OrientedPoint<F>& at,
+                                                    const Bsdf& bsdf, const Lights& lights, const Vector2<F>& u) {
     const LightSampleLanes<F> light = lights.sample(point.position, at.lightSide, u);
     const Vector3<F> wiLocal = at.frame.toLocal(light.wi);
     const Vector3<F> f = bsdf.eval(at.woLocal, wiLocal);
@@ -131,15 +134,18 @@ VERSOR_LANE_INLINE ShadowRayLanes<F> lightSampleRay(const ShadingPointLanes<F>& 
     const MaskOf<F> traced = light.valid & isNotBlack(f) & reflects;
     if (!anyLane(traced)) return {traced, {}, {}, {}};
     const Vector3<F> origin = offsetRayOrigin(point.position, at.ng, light.wi, point.coordinateScale);
-    const Vector3<F> target = shadowRayTarget(light.lightPoint, light.lightNormal, light.wi, light.lightCoordinateScale);
+    const Vector3<F> target =
+        shadowRayTarget(light.lightPoint, light.lightNormal, light.wi, light.lightCoordinateScale);
     const F weight = select(light.isDelta, splat<F>(1.0f), powerHeuristic(light.pdf, bsdf.pdf(at.woLocal, wiLocal)));
-    return {traced, origin, target - origin, hadamard(point.throughput, hadamard(f, light.radiance)) * (weight / light.pdf)};
+    return {traced, origin, target - origin,
+            hadamard(point.throughput, hadamard(f, light.radiance)) * (weight / light.pdf)};
 }
 
 /// The BSDF sample that continues the path, then Russian roulette from its start depth on.
 template <typename F, typename Bsdf, typename Sampler>
-VERSOR_LANE_INLINE ContinuationLanes<F> continuation(const ShadingPointLanes<F>& point, const OrientedPoint<F>& at, const Bsdf& bsdf,
-                                  const Sampler& sampler, std::uint32_t slots, int depth, int rouletteStartDepth) {
+VERSOR_LANE_INLINE ContinuationLanes<F> continuation(const ShadingPointLanes<F>& point, const OrientedPoint<F>& at,
+                                                     const Bsdf& bsdf, const Sampler& sampler, std::uint32_t slots,
+                                                     int depth, int rouletteStartDepth) {
     const F uLobe = bsdf.flags().usesLobeSample ? sampler.value1D(slots + kLobeSlot) : F{};
     const BsdfSampleLanes<F> scattered = bsdf.sample(at.woLocal, uLobe, sampler.point2D(slots + kDirectionSlot));
     // Not renormalized: the frame is orthonormal and wi unit to a few ulp, and nothing
@@ -156,8 +162,13 @@ VERSOR_LANE_INLINE ContinuationLanes<F> continuation(const ShadingPointLanes<F>&
         continues = continues & notLanes(u >= survive);
         throughput *= 1.0f / survive;
     }
-    return {continues, offsetRayOrigin(point.position, at.ng, wi, point.coordinateScale), wi, throughput,
-            scattered.pdf, scattered.isDelta, at.lightSide};
+    return {continues,
+            offsetRayOrigin(point.position, at.ng, wi, point.coordinateScale),
+            wi,
+            throughput,
+            scattered.pdf,
+            scattered.isDelta,
+            at.lightSide};
 }
 
 /// Shades `point`, shading point `depth` of its path (0: the camera ray's hit), with `bsdf`

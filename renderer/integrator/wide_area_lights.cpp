@@ -27,11 +27,26 @@ std::optional<WideAreaLights> WideAreaLights::from(const LightSampler& lights) {
         const AreaLight& light = areaLights[i];
         const EmissiveTriangle& t = light.triangle();
         const Vec3f& n = light.normal();
-        const float values[kFieldCount] = {t.p0.x, t.p0.y, t.p0.z, t.p1.x, t.p1.y, t.p1.z,
-                                           t.p2.x, t.p2.y, t.p2.z, t.radiance.x, t.radiance.y, t.radiance.z,
-                                           n.x, n.y, n.z, light.inverseArea(), t.twoSided ? 1.0f : 0.0f,
+        const float values[kFieldCount] = {t.p0.x,
+                                           t.p0.y,
+                                           t.p0.z,
+                                           t.p1.x,
+                                           t.p1.y,
+                                           t.p1.z,
+                                           t.p2.x,
+                                           t.p2.y,
+                                           t.p2.z,
+                                           t.radiance.x,
+                                           t.radiance.y,
+                                           t.radiance.z,
+                                           n.x,
+                                           n.y,
+                                           n.z,
+                                           light.inverseArea(),
+                                           t.twoSided ? 1.0f : 0.0f,
                                            light.coordinateScale()};
-        for (int field = 0; field < kFieldCount; ++field) wide.m_columns[std::size_t(field) * wide.m_stride + i] = values[field];
+        for (int field = 0; field < kFieldCount; ++field)
+            wide.m_columns[std::size_t(field) * wide.m_stride + i] = values[field];
     }
     wide.m_threshold.assign(wide.m_stride, 0.0f);
     wide.m_probability.assign(wide.m_stride, 0.0f);

@@ -62,11 +62,12 @@ struct EightLaneLights {
             trianglePoint(columns.at3(W::kP0X, light), columns.at3(W::kP1X, light), columns.at3(W::kP2X, light),
                           sampleUniformTriangle(Vector2<Float8>{chosen.remainder, u.y}));
         const Vector3<Float8> normal = columns.at3(W::kNormalX, light);
-        const AreaLightArrival<Float8> g = areaLightArrival(normal, columns.at(W::kInverseArea, light), referencePoint, point);
+        const AreaLightArrival<Float8> g =
+            areaLightArrival(normal, columns.at(W::kInverseArea, light), referencePoint, point);
         // LightSampler::includeSelection.
         const Float8 pdf = g.pdf * chosen.probability;
         const Int8 valid = arrivalCarriesLight(g, columns.at(W::kTwoSided, light) != 0.0f) & (pdf > 0.0f);
-        return {valid,  g.wi,   columns.at3(W::kRadianceR, light),        pdf, maskOf<Float8>(false),
+        return {valid, g.wi,   columns.at3(W::kRadianceR, light),     pdf, maskOf<Float8>(false),
                 point, normal, columns.at(W::kCoordinateScale, light)};
     }
 };
@@ -76,7 +77,9 @@ struct EightLaneLambert {
     Vector3<Float8> albedo;
 
     static BsdfFlags flags() { return {false, true, false}; }
-    Vector3<Float8> eval(const Vector3<Float8>& wo, const Vector3<Float8>& wi) const { return lambertEval(albedo, wo, wi); }
+    Vector3<Float8> eval(const Vector3<Float8>& wo, const Vector3<Float8>& wi) const {
+        return lambertEval(albedo, wo, wi);
+    }
     Float8 pdf(const Vector3<Float8>& wo, const Vector3<Float8>& wi) const { return lambertPdf(wo, wi); }
     BsdfSampleLanes<Float8> sample(const Vector3<Float8>& wo, Float8 /*uLobe*/, const Vector2<Float8>& u) const {
         const LambertSample<Float8> s = lambertSample(wo, u);
@@ -99,12 +102,13 @@ struct EightLaneSampler {
 
 }  // namespace
 
-VERSOR_EIGHT_LANES ShadingStepResult<Float8> shadeDiffuseEightLanes(const WideAreaLights& lights, std::uint64_t pixelKey,
-                                                                   int depth, int rouletteStartDepth,
-                                                                   const DiffusePointLanes& points) {
+VERSOR_EIGHT_LANES ShadingStepResult<Float8> shadeDiffuseEightLanes(const WideAreaLights& lights,
+                                                                    std::uint64_t pixelKey, int depth,
+                                                                    int rouletteStartDepth,
+                                                                    const DiffusePointLanes& points) {
     const EightLaneSampler sampler{pixelKey, reverseBits32(points.sampleIndex)};
     return shadeSurface(points.point, EightLaneLambert{points.albedo}, true, EightLaneLights{LightColumns{lights}},
-                          sampler, depth, rouletteStartDepth);
+                        sampler, depth, rouletteStartDepth);
 }
 
 bool wideShadingSupported() {

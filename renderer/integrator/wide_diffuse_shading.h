@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "renderer/integrator/shading_step.h"
-#include "renderer/math/lanes.h"
 #include "renderer/math/lane_support.h"
+#include "renderer/math/lanes.h"
 
 namespace versor {
 
@@ -39,11 +39,23 @@ public:
 
     /// The per-light values the kernel reads, each a column over the lights.
     enum Field : int {
-        kP0X, kP0Y, kP0Z, kP1X, kP1Y, kP1Z, kP2X, kP2Y, kP2Z,  // the vertices
-        kRadianceR, kRadianceG, kRadianceB,
-        kNormalX, kNormalY, kNormalZ,  // the unit geometric normal
+        kP0X,
+        kP0Y,
+        kP0Z,
+        kP1X,
+        kP1Y,
+        kP1Z,
+        kP2X,
+        kP2Y,
+        kP2Z,  // the vertices
+        kRadianceR,
+        kRadianceG,
+        kRadianceB,
+        kNormalX,
+        kNormalY,
+        kNormalZ,  // the unit geometric normal
         kInverseArea,
-        kTwoSided,  // 1 or 0
+        kTwoSided,         // 1 or 0
         kCoordinateScale,  // AreaLight::coordinateScale
         kFieldCount
     };

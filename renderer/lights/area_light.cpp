@@ -32,8 +32,9 @@ AreaLight::AreaLight(const EmissiveTriangle& t, float minSolidAngle) : m_triangl
     }
     m_centroid = Vec3f((Vec3(t.p0) + Vec3(t.p1) + Vec3(t.p2)) / 3.0);
     // Rounded up a little, so the float sphere still contains the float vertices.
-    const double r2 = std::max({lengthSquared(Vec3(t.p0) - Vec3(m_centroid)), lengthSquared(Vec3(t.p1) - Vec3(m_centroid)),
-                                lengthSquared(Vec3(t.p2) - Vec3(m_centroid))});
+    const double r2 =
+        std::max({lengthSquared(Vec3(t.p0) - Vec3(m_centroid)), lengthSquared(Vec3(t.p1) - Vec3(m_centroid)),
+                  lengthSquared(Vec3(t.p2) - Vec3(m_centroid))});
     m_boundingRadiusSquared = float(r2 * (1.0 + 1e-5));
     const auto maxNorm = [](const Vec3f& p) { return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}); };
     m_coordinateScale = std::max({maxNorm(t.p0), maxNorm(t.p1), maxNorm(t.p2)});

@@ -61,9 +61,7 @@ double integrateLuminance(std::size_t width, std::size_t height, const std::vect
 }  // namespace
 
 EnvironmentMap::EnvironmentMap(std::size_t width, std::size_t height, std::vector<Rgb> pixels)
-    : m_width(width),
-      m_height(height),
-      m_pixels(checkedPixels(width, height, std::move(pixels))),
+    : m_width(width), m_height(height), m_pixels(checkedPixels(width, height, std::move(pixels))),
       m_distribution(samplingWeights(width, height, m_pixels), width, height),
       m_integratedLuminance(integrateLuminance(width, height, m_pixels)) {}
 

@@ -69,22 +69,20 @@ LightBounds LightBounds::environment(const EnvironmentLight& light, float sceneR
 float LightBounds::importance(const Vec3f& p, const Vec3f& n) const {
     const bool hasNormal = !isZero(n);
     switch (m_kind) {
-    case Kind::Environment:
-        return m_scale;
-    case Kind::Directional: {
-        if (!hasNormal) return m_scale;
-        const float c = -dot(n, m_direction);
-        return c > 0.0f ? m_scale * c : 0.0f;
-    }
-    case Kind::Point: {
-        const Vec3f d = m_center - p;
-        const float d2 = dot(d, d);
-        if (!(d2 > 0.0f)) return 0.0f;
-        const float c = hasNormal ? dot(n, d) / std::sqrt(d2) : 1.0f;
-        return c > 0.0f ? capped(m_scale * c / d2) : 0.0f;
-    }
-    case Kind::Area:
-        break;
+        case Kind::Environment: return m_scale;
+        case Kind::Directional: {
+            if (!hasNormal) return m_scale;
+            const float c = -dot(n, m_direction);
+            return c > 0.0f ? m_scale * c : 0.0f;
+        }
+        case Kind::Point: {
+            const Vec3f d = m_center - p;
+            const float d2 = dot(d, d);
+            if (!(d2 > 0.0f)) return 0.0f;
+            const float c = hasNormal ? dot(n, d) / std::sqrt(d2) : 1.0f;
+            return c > 0.0f ? capped(m_scale * c / d2) : 0.0f;
+        }
+        case Kind::Area: break;
     }
     // Exact: a one-sided light shows its back to receivers behind or in its plane, and a
     // triangle whose vertices are all on or below the horizon is entirely below it.

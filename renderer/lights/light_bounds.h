@@ -39,8 +39,8 @@ private:
     bool m_twoSided = false;
     float m_scale = 0.0f;
     float m_radiusSquared = 0.0f;
-    Vec3f m_center;         // area: centroid; point: position
-    Vec3f m_direction;      // area: unit normal; directional: unit direction of travel
+    Vec3f m_center;          // area: centroid; point: position
+    Vec3f m_direction;       // area: unit normal; directional: unit direction of travel
     Vec3f m_p0, m_p1, m_p2;  // area: the vertices, for the exact horizon test
 };
 

@@ -41,10 +41,8 @@ bool isOneFlatEmitter(const std::vector<AreaLight>& lights, std::size_t lightCou
 }  // namespace
 
 LightSampler::LightSampler(const LightSet& lights, const LightSamplerSettings& settings)
-    : m_pointLights(lights.pointLights),
-      m_directionalLights(lights.directionalLights),
-      m_environment(lights.environment),
-      m_sceneRadius(checkedSceneRadius(lights.sceneRadius)) {
+    : m_pointLights(lights.pointLights), m_directionalLights(lights.directionalLights),
+      m_environment(lights.environment), m_sceneRadius(checkedSceneRadius(lights.sceneRadius)) {
     std::vector<double> powers;
     m_areaLights.reserve(lights.triangles.size());
     for (const EmissiveTriangle& t : lights.triangles) {

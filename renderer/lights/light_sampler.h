@@ -176,14 +176,13 @@ private:
     }
 
     // A point, directional or environment light: index >= areaLightCount().
-    std::optional<LightSample> sampleOtherLight(std::size_t index, const Vec3f& referencePoint,
-                                                const Vec2f& u2D) const;
+    std::optional<LightSample> sampleOtherLight(std::size_t index, const Vec3f& referencePoint, const Vec2f& u2D) const;
 
     std::vector<AreaLight> m_areaLights;
     std::vector<PointLight> m_pointLights;
     std::vector<DirectionalLight> m_directionalLights;
     std::optional<EnvironmentLight> m_environment;
-    std::vector<AreaKey> m_areaKeys;  // sorted by key
+    std::vector<AreaKey> m_areaKeys;        // sorted by key
     std::optional<AliasTable> m_selection;  // by power, when not local
     std::vector<LightBounds> m_bounds;      // per light, when local
     bool m_localSelection = false;

@@ -141,8 +141,7 @@ template <>
 inline constexpr bool kIsVector8<Double8> = true;
 
 template <typename V>
-    requires kIsVector8<V>
-V select(Int8 m, V a, V b) {
+requires kIsVector8<V> V select(Int8 m, V a, V b) {
     if constexpr (sizeof(V) == sizeof(Int8)) {
         return m ? a : b;
     } else {

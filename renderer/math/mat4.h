@@ -12,9 +12,7 @@ namespace versor {
 struct Mat4 {
     std::array<std::array<double, 4>, 4> m{};
 
-    static constexpr Mat4 identity() {
-        return Mat4{{{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}}};
-    }
+    static constexpr Mat4 identity() { return Mat4{{{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}}}; }
     /// The affine transform p -> linear * p + translation.
     static constexpr Mat4 affine(const Mat3& linear, const Vec3& translation) {
         Mat4 r = identity();
@@ -40,8 +38,7 @@ constexpr Mat4 operator*(const Mat4& a, const Mat4& b) {
     Mat4 r;
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j)
-            r.m[i][j] = a.m[i][0] * b.m[0][j] + a.m[i][1] * b.m[1][j] + a.m[i][2] * b.m[2][j] +
-                        a.m[i][3] * b.m[3][j];
+            r.m[i][j] = a.m[i][0] * b.m[0][j] + a.m[i][1] * b.m[1][j] + a.m[i][2] * b.m[2][j] + a.m[i][3] * b.m[3][j];
     return r;
 }
 

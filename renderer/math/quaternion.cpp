@@ -15,8 +15,8 @@ namespace {
 
 [[noreturn]] void throwNotARotation(std::string_view context, const Quaternion& q) {
     const char* problem = isFinite(q) ? "zero length" : "a non-finite component";
-    throw MathError(fmt::format("{}: expected a finite non-zero quaternion, found {} ({})", context,
-                                toString(q), problem));
+    throw MathError(
+        fmt::format("{}: expected a finite non-zero quaternion, found {} ({})", context, toString(q), problem));
 }
 
 void requireFiniteNonZero(const Quaternion& q, std::string_view context) {
@@ -41,8 +41,8 @@ Vec3 direction(const Vec3& v) {
 
 Vec3 rotationAxis(const Vec3& axis, std::string_view context) {
     if (!isFinite(axis) || (axis.x == 0 && axis.y == 0 && axis.z == 0))
-        throw MathError(fmt::format("{}: expected a finite non-zero rotation axis, found ({}, {}, {})", context,
-                                    axis.x, axis.y, axis.z));
+        throw MathError(fmt::format("{}: expected a finite non-zero rotation axis, found ({}, {}, {})", context, axis.x,
+                                    axis.y, axis.z));
     return direction(axis);
 }
 
@@ -85,10 +85,8 @@ Quaternion inverseCarefully(const Quaternion& q) {
     int e = 0;
     const Quaternion r = rescaled(q, e);
     const Quaternion ri = conjugate(r) / lengthSquared(r);
-    const Quaternion result{std::scalbn(ri.x, -e), std::scalbn(ri.y, -e), std::scalbn(ri.z, -e),
-                            std::scalbn(ri.w, -e)};
-    if (!isFinite(result))
-        throw MathError(fmt::format("inverse: the inverse of {} overflows a double", toString(q)));
+    const Quaternion result{std::scalbn(ri.x, -e), std::scalbn(ri.y, -e), std::scalbn(ri.z, -e), std::scalbn(ri.w, -e)};
+    if (!isFinite(result)) throw MathError(fmt::format("inverse: the inverse of {} overflows a double", toString(q)));
     return result;
 }
 
@@ -127,8 +125,7 @@ Quaternion exp(const Quaternion& q) {
     // 0); only phi = 0 needs its limit.
     const double sinc = phi == 0 ? 1.0 : std::sin(phi) / phi;
     const double scale = std::exp(q.w);
-    if (!std::isfinite(scale))
-        throw MathError(fmt::format("exp: e^w overflows a double for {}", toString(q)));
+    if (!std::isfinite(scale)) throw MathError(fmt::format("exp: e^w overflows a double for {}", toString(q)));
     return {q.vectorPart() * (sinc * scale), std::cos(phi) * scale};
 }
 

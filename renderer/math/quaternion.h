@@ -61,10 +61,34 @@ struct Quaternion {
     /// -q: every component negated (the same rotation as q).
     constexpr Quaternion operator-() const { return {-x, -y, -z, -w}; }
     /// Component-wise in-place arithmetic.
-    constexpr Quaternion& operator+=(const Quaternion& q) { x += q.x; y += q.y; z += q.z; w += q.w; return *this; }
-    constexpr Quaternion& operator-=(const Quaternion& q) { x -= q.x; y -= q.y; z -= q.z; w -= q.w; return *this; }
-    constexpr Quaternion& operator*=(double s) { x *= s; y *= s; z *= s; w *= s; return *this; }
-    constexpr Quaternion& operator/=(double s) { x /= s; y /= s; z /= s; w /= s; return *this; }
+    constexpr Quaternion& operator+=(const Quaternion& q) {
+        x += q.x;
+        y += q.y;
+        z += q.z;
+        w += q.w;
+        return *this;
+    }
+    constexpr Quaternion& operator-=(const Quaternion& q) {
+        x -= q.x;
+        y -= q.y;
+        z -= q.z;
+        w -= q.w;
+        return *this;
+    }
+    constexpr Quaternion& operator*=(double s) {
+        x *= s;
+        y *= s;
+        z *= s;
+        w *= s;
+        return *this;
+    }
+    constexpr Quaternion& operator/=(double s) {
+        x /= s;
+        y /= s;
+        z /= s;
+        w /= s;
+        return *this;
+    }
 
     /// Exact component-wise equality (q and -q are the same rotation but not equal).
     friend constexpr bool operator==(const Quaternion&, const Quaternion&) = default;
@@ -84,17 +108,13 @@ constexpr Quaternion operator/(Quaternion q, double s) { return q /= s; }
 /// Hamilton product: a * b = (a_w b_v + b_w a_v + a_v x b_v, a_w b_w - a_v . b_v). As a
 /// rotation, a * b applies b first, then a.
 constexpr Quaternion operator*(const Quaternion& a, const Quaternion& b) {
-    return {a.w * b.x + a.x * b.w + (a.y * b.z - a.z * b.y),
-            a.w * b.y + a.y * b.w + (a.z * b.x - a.x * b.z),
-            a.w * b.z + a.z * b.w + (a.x * b.y - a.y * b.x),
-            a.w * b.w - (a.x * b.x + a.y * b.y + a.z * b.z)};
+    return {a.w * b.x + a.x * b.w + (a.y * b.z - a.z * b.y), a.w * b.y + a.y * b.w + (a.z * b.x - a.x * b.z),
+            a.w * b.z + a.z * b.w + (a.x * b.y - a.y * b.x), a.w * b.w - (a.x * b.x + a.y * b.y + a.z * b.z)};
 }
 
 /// The four-dimensional dot product; for unit quaternions, the cosine of half the angle
 /// between the rotations (up to sign).
-constexpr double dot(const Quaternion& a, const Quaternion& b) {
-    return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
-}
+constexpr double dot(const Quaternion& a, const Quaternion& b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
 
 /// q* = (-v, w); for a unit quaternion, the inverse rotation.
 constexpr Quaternion conjugate(const Quaternion& q) { return {-q.x, -q.y, -q.z, q.w}; }

@@ -126,8 +126,8 @@ SquadKeys squadControlPoints(std::span<const Quaternion> keys) {
 Quaternion squad(const Quaternion& q0, const Quaternion& q1, const Quaternion& s0, const Quaternion& s1, double t) {
     requireFiniteParameter(t, "squad");
     const Quaternion a = slerpArc(normalizeKey(q0, "squad: first key"), normalizeKey(q1, "squad: second key"), t);
-    const Quaternion b = slerpArc(normalizeKey(s0, "squad: first control point"),
-                                  normalizeKey(s1, "squad: second control point"), t);
+    const Quaternion b =
+        slerpArc(normalizeKey(s0, "squad: first control point"), normalizeKey(s1, "squad: second control point"), t);
     return slerpArc(a, b, 2.0 * t * (1.0 - t));
 }
 

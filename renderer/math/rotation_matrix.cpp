@@ -37,8 +37,8 @@ void requireRotation(const Mat3& m, double tolerance) {
     for (int c = 0; c < 3; ++c) {
         const double n2 = lengthSquared(m.column(c));
         if (std::abs(n2 - 1.0) > tolerance)
-            reject(m, fmt::format("column {} has length {} (squared length off 1 by {}, tolerance {}): it is scaled",
-                                  c, std::sqrt(n2), n2 - 1.0, tolerance));
+            reject(m, fmt::format("column {} has length {} (squared length off 1 by {}, tolerance {}): it is scaled", c,
+                                  std::sqrt(n2), n2 - 1.0, tolerance));
     }
     for (int a = 0; a < 3; ++a)
         for (int b = a + 1; b < 3; ++b) {
@@ -98,8 +98,8 @@ Quaternion quaternionFromMatrix(const Mat4& m, double tolerance) {
                 throw MathError(fmt::format("{}: entry ({}, {}) of the 4x4 matrix is {}", kContext, r, c, a[r][c]));
     const Vec3 t = m.translation();
     if (std::abs(t.x) > tolerance || std::abs(t.y) > tolerance || std::abs(t.z) > tolerance)
-        throw MathError(fmt::format("{}: it translates by ({}, {}, {}) (tolerance {})", kContext, t.x, t.y, t.z,
-                                    tolerance));
+        throw MathError(
+            fmt::format("{}: it translates by ({}, {}, {}) (tolerance {})", kContext, t.x, t.y, t.z, tolerance));
     if (std::abs(a[3][0]) > tolerance || std::abs(a[3][1]) > tolerance || std::abs(a[3][2]) > tolerance ||
         std::abs(a[3][3] - 1.0) > tolerance)
         throw MathError(fmt::format("{}: its bottom row is ({}, {}, {}, {}) (expected (0, 0, 0, 1), tolerance {})",

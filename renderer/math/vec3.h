@@ -20,10 +20,30 @@ struct Vector3 {
     constexpr T& operator[](std::size_t i) { return i == 0 ? x : (i == 1 ? y : z); }
 
     constexpr Vector3 operator-() const { return {-x, -y, -z}; }
-    constexpr Vector3& operator+=(const Vector3& v) { x += v.x; y += v.y; z += v.z; return *this; }
-    constexpr Vector3& operator-=(const Vector3& v) { x -= v.x; y -= v.y; z -= v.z; return *this; }
-    constexpr Vector3& operator*=(T s) { x *= s; y *= s; z *= s; return *this; }
-    constexpr Vector3& operator/=(T s) { x /= s; y /= s; z /= s; return *this; }
+    constexpr Vector3& operator+=(const Vector3& v) {
+        x += v.x;
+        y += v.y;
+        z += v.z;
+        return *this;
+    }
+    constexpr Vector3& operator-=(const Vector3& v) {
+        x -= v.x;
+        y -= v.y;
+        z -= v.z;
+        return *this;
+    }
+    constexpr Vector3& operator*=(T s) {
+        x *= s;
+        y *= s;
+        z *= s;
+        return *this;
+    }
+    constexpr Vector3& operator/=(T s) {
+        x /= s;
+        y /= s;
+        z /= s;
+        return *this;
+    }
 
     friend constexpr bool operator==(const Vector3&, const Vector3&) = default;
 };
@@ -32,15 +52,25 @@ using Vec3 = Vector3<double>;
 using Vec3f = Vector3<float>;
 
 template <typename T>
-constexpr Vector3<T> operator+(Vector3<T> a, const Vector3<T>& b) { return a += b; }
+constexpr Vector3<T> operator+(Vector3<T> a, const Vector3<T>& b) {
+    return a += b;
+}
 template <typename T>
-constexpr Vector3<T> operator-(Vector3<T> a, const Vector3<T>& b) { return a -= b; }
+constexpr Vector3<T> operator-(Vector3<T> a, const Vector3<T>& b) {
+    return a -= b;
+}
 template <typename T>
-constexpr Vector3<T> operator*(Vector3<T> v, T s) { return v *= s; }
+constexpr Vector3<T> operator*(Vector3<T> v, T s) {
+    return v *= s;
+}
 template <typename T>
-constexpr Vector3<T> operator*(T s, Vector3<T> v) { return v *= s; }
+constexpr Vector3<T> operator*(T s, Vector3<T> v) {
+    return v *= s;
+}
 template <typename T>
-constexpr Vector3<T> operator/(Vector3<T> v, T s) { return v /= s; }
+constexpr Vector3<T> operator/(Vector3<T> v, T s) {
+    return v /= s;
+}
 
 /// Component-wise product (colours, scales).
 template <typename T>
@@ -49,7 +79,9 @@ constexpr Vector3<T> hadamard(const Vector3<T>& a, const Vector3<T>& b) {
 }
 
 template <typename T>
-constexpr T dot(const Vector3<T>& a, const Vector3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+constexpr T dot(const Vector3<T>& a, const Vector3<T>& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
 /// Right-handed cross product: cross(x, y) = z.
 template <typename T>
@@ -58,16 +90,24 @@ constexpr Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) {
 }
 
 template <typename T>
-constexpr T lengthSquared(const Vector3<T>& v) { return dot(v, v); }
+constexpr T lengthSquared(const Vector3<T>& v) {
+    return dot(v, v);
+}
 
 template <typename T>
-T length(const Vector3<T>& v) { return std::sqrt(dot(v, v)); }
+T length(const Vector3<T>& v) {
+    return std::sqrt(dot(v, v));
+}
 
 /// v / |v|; the caller guarantees v is not zero (use length() to check first).
 template <typename T>
-Vector3<T> normalize(const Vector3<T>& v) { return v / length(v); }
+Vector3<T> normalize(const Vector3<T>& v) {
+    return v / length(v);
+}
 
 template <typename T>
-bool isFinite(const Vector3<T>& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool isFinite(const Vector3<T>& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 }  // namespace versor

@@ -17,8 +17,8 @@ std::uint64_t frameMemoryBytes(const OutputSettings& output) {
     if (aovs.albedo) film += 24;
     if (aovs.normal) film += 24;
     if (aovs.depth) film += 8 + 4;
-    const std::uint64_t channels = 4 + (aovs.albedo ? 3 : 0) + (aovs.normal ? 3 : 0) + (aovs.depth ? 1 : 0) +
-                                   (aovs.variance ? 3 : 0);
+    const std::uint64_t channels =
+        4 + (aovs.albedo ? 3 : 0) + (aovs.normal ? 3 : 0) + (aovs.depth ? 1 : 0) + (aovs.variance ? 3 : 0);
     const std::uint64_t image = 4 * channels;
     const std::uint64_t encoder = 2 * channels;  // at most every channel as half
     const std::uint64_t preview = output.preview ? 4 : 0;
@@ -29,9 +29,10 @@ std::uint64_t frameMemoryBytes(const OutputSettings& output) {
 void checkFrameMemory(const OutputSettings& output, std::uint64_t available) {
     const std::uint64_t needed = frameMemoryBytes(output);
     if (needed <= available) return;
-    throw Error(fmt::format("a {}x{} frame needs about {} of memory (the film, its AOVs, the image and the encoder's "
-                            "buffers), and {} is available; render it smaller (--resolution) or with fewer AOVs",
-                            output.width, output.height, formatBytes(needed), formatBytes(available)));
+    throw Error(
+        fmt::format("a {}x{} frame needs about {} of memory (the film, its AOVs, the image and the encoder's "
+                    "buffers), and {} is available; render it smaller (--resolution) or with fewer AOVs",
+                    output.width, output.height, formatBytes(needed), formatBytes(available)));
 }
 
 }  // namespace versor

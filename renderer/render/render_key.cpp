@@ -28,7 +28,8 @@ std::string renderKey(const Scene& scene, std::int32_t frame) {
     const OutputSettings& out = scene.output;
     const RenderSettings& render = scene.render;
     std::string text = fmt::format(
-        "versor {}|scene {}|{}x{} spp {}|seed {} frozen {}|depth {} rr {}|aovs {}{}{}{}|type {} compression {} preview {}|"
+        "versor {}|scene {}|{}x{} spp {}|seed {} frozen {}|depth {} rr {}|aovs {}{}{}{}|type {} compression {} preview "
+        "{}|"
         "shutter {} {}|frame {}",
         kVersion, scene.sourceHash, out.width, out.height, out.samplesPerPixel, render.seed, render.frozenNoise,
         render.maxDepth, render.russianRouletteStartDepth, out.aovs.albedo, out.aovs.normal, out.aovs.depth,

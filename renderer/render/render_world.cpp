@@ -104,8 +104,8 @@ RenderWorld::RenderWorld(const Scene& scene)
 
     std::vector<const Material*> slots;
     for (const SceneObject& object : scene.objects) {
-        const InstanceId instance =
-            m_geometry.addInstance(prototypes[object.mesh], toMatrix(object.worldFromObject.at(scene.animation.firstFrame)), object.name);
+        const InstanceId instance = m_geometry.addInstance(
+            prototypes[object.mesh], toMatrix(object.worldFromObject.at(scene.animation.firstFrame)), object.name);
         slots.clear();
         for (std::size_t material : object.slotMaterials) slots.push_back(&scene.materials[material]);
         m_materials.addInstance(slots);
@@ -148,8 +148,8 @@ void RenderWorld::setObjectTransforms(std::span<const TrsTransform> transforms) 
 void RenderWorld::setObjectMotion(std::size_t object, std::span<const TrsTransform> steps) {
     const InstanceId instance = instanceOf(object);
     if (steps.size() < 2 || steps.size() > std::size_t(kMaxMotionSteps))
-        throw Error(fmt::format("object \"{}\": motion needs 2 to {} time steps, found {}", m_scene.objects[object].name,
-                                kMaxMotionSteps, steps.size()));
+        throw Error(fmt::format("object \"{}\": motion needs 2 to {} time steps, found {}",
+                                m_scene.objects[object].name, kMaxMotionSteps, steps.size()));
     m_steps.assign(steps.begin(), steps.end());
     if (!standInForZeroScales(m_steps)) {
         m_geometry.setInstanceVisible(instance, false);
@@ -179,8 +179,8 @@ bool RenderWorld::hasMotion() const {
 
 InstanceId RenderWorld::instanceOf(std::size_t object) const {
     if (object >= m_geometry.instanceCount())
-        throw Error(fmt::format("{}: no object {} (the scene has {})", m_scene.sourcePath, object,
-                                m_geometry.instanceCount()));
+        throw Error(
+            fmt::format("{}: no object {} (the scene has {})", m_scene.sourcePath, object, m_geometry.instanceCount()));
     return InstanceId{static_cast<std::uint32_t>(object)};
 }
 
@@ -197,8 +197,7 @@ LightSet RenderWorld::gatherLights() const {
         const TriangleMesh& mesh = m_geometry.prototypeMesh(m_geometry.prototypeOf(object.instance));
         for (std::uint32_t t : object.triangles) {
             const Triangle& tri = mesh.triangles[t];
-            const EmissiveMaterial& emitter =
-                *m_materials.at(object.instance, mesh.materialSlot(t)).emissive();
+            const EmissiveMaterial& emitter = *m_materials.at(object.instance, mesh.materialSlot(t)).emissive();
             // Transformed in double: the light sampler's pdf must match the hit's position,
             // which the geometry module also computes in double.
             EmissiveTriangle e;
@@ -213,7 +212,8 @@ LightSet RenderWorld::gatherLights() const {
             lights.triangles.push_back(e);
         }
     }
-    for (const PointLightSettings& p : m_scene.pointLights) lights.pointLights.emplace_back(Vec3f(p.position), p.intensity);
+    for (const PointLightSettings& p : m_scene.pointLights)
+        lights.pointLights.emplace_back(Vec3f(p.position), p.intensity);
     for (const DirectionalLightSettings& d : m_scene.directionalLights)
         lights.directionalLights.emplace_back(Vec3f(d.direction), d.irradiance);
     const EnvironmentSettings& environment = m_scene.environment;

@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "renderer/core/output_target.h"
 #include "renderer/core/available_memory.h"
+#include "renderer/core/output_target.h"
 #include "renderer/core/warnings.h"
 #include "renderer/render/frame_memory.h"
 #include "renderer/render/frame_output.h"
@@ -30,7 +30,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 // The shutter of `frame` as motion steps of `transform` (two equal steps when it is constant,
 // which places it sharp without sampling its motion).
-std::vector<TrsTransform> shutterSteps(const AnimatedTransform& transform, double frame, const ShutterSettings& shutter) {
+std::vector<TrsTransform> shutterSteps(const AnimatedTransform& transform, double frame,
+                                       const ShutterSettings& shutter) {
     if (transform.isConstant()) return {transform.at(frame), transform.at(frame)};
     return motionSteps(transform, frame + shutter.open, frame + shutter.close);
 }
@@ -62,14 +63,16 @@ Camera placeFrame(RenderWorld& world, const Scene& scene, std::int32_t frame, bo
 
 void reportProblems(const Scene& scene, const RenderWorld& world, std::size_t& invalidSoFar, std::int32_t frame,
                     const FrameStatistics& stats) {
-    const std::string where = scene.animation.animated ? fmt::format("{} frame {}", scene.sourcePath, frame) : scene.sourcePath;
+    const std::string where =
+        scene.animation.animated ? fmt::format("{} frame {}", scene.sourcePath, frame) : scene.sourcePath;
     if (const std::size_t invalid = world.geometry().invalidRayCount(); invalid > invalidSoFar) {
         warn(fmt::format("{}: {} rays had a NaN or out-of-range origin or direction and were treated as misses", where,
                          invalid - invalidSoFar));
         invalidSoFar = invalid;
     }
     if (stats.nonFiniteSamples > 0)
-        warn(fmt::format("{}: {} samples were not finite (NaN or infinity) and were left out", where, stats.nonFiniteSamples));
+        warn(fmt::format("{}: {} samples were not finite (NaN or infinity) and were left out", where,
+                         stats.nonFiniteSamples));
 }
 
 }  // namespace
@@ -141,7 +144,7 @@ private:
         const std::string key = renderKey(m_scene, frame);
         const bool complete = m_options.resume && inspectExistingFrame(m_paths[i], key).isComplete();
         if (!complete) checkMemoryOnce();  // before the claim, which makes the frame's folder
-        const ClaimDecision decision = complete          ? ClaimDecision::AlreadyComplete
+        const ClaimDecision decision = complete            ? ClaimDecision::AlreadyComplete
                                        : m_callbacks.claim ? m_callbacks.claim(frame, m_paths[i], key)
                                                            : ClaimDecision::Render;
         if (decision != ClaimDecision::Render) {
@@ -165,8 +168,9 @@ private:
         // the next frame's render. The frame is reported only after it, so a frame reported done
         // is on disk under its name and survives a crash; the folder's fsync stays per frame for
         // that.
-        m_pending = PendingFrame{std::move(outcome), i,
-                                 std::async(std::launch::async, [committing = std::move(file)] { committing->commit(); })};
+        m_pending =
+            PendingFrame{std::move(outcome), i,
+                         std::async(std::launch::async, [committing = std::move(file)] { committing->commit(); })};
         return true;
     }
 
@@ -174,7 +178,8 @@ private:
     // film and image of each frame): a frame that cannot fit is an error, not a bad_alloc.
     void checkMemoryOnce() {
         if (m_memoryChecked) return;
-        if (const std::optional<std::uint64_t> available = availableMemoryBytes()) checkFrameMemory(m_scene.output, *available);
+        if (const std::optional<std::uint64_t> available = availableMemoryBytes())
+            checkFrameMemory(m_scene.output, *available);
         m_memoryChecked = true;
     }
 
@@ -220,7 +225,8 @@ private:
         const std::string& path = m_scene.output.path;
         std::optional<OutputPattern> frames;
         if (m_scene.animation.animated)
-            frames = OutputPattern::parse(withDefaultFramePlaceholder(path, 4, m_options.outputOrigin), m_options.outputOrigin);
+            frames = OutputPattern::parse(withDefaultFramePlaceholder(path, 4, m_options.outputOrigin),
+                                          m_options.outputOrigin);
         else if (std::filesystem::path(path).filename().string().find_first_of("#%") == std::string::npos)
             frames = OutputPattern::parse(path, m_options.outputOrigin);
         if (!frames) return;

@@ -106,6 +106,7 @@ std::vector<std::int32_t> selectedFrames(const Scene& scene, const SequenceOptio
 /// SequenceError) for a failure that stops the sequence; frames written before it stay. Before
 /// anything renders, every frame's path and preview path is checked (checkOutputTarget,
 /// core/output_target.h): one that may not be replaced throws IoError naming it.
-SequenceResult renderSequence(const Scene& scene, const SequenceOptions& options, const SequenceCallbacks& callbacks = {});
+SequenceResult renderSequence(const Scene& scene, const SequenceOptions& options,
+                              const SequenceCallbacks& callbacks = {});
 
 }  // namespace versor

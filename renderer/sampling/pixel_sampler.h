@@ -80,8 +80,7 @@ class PixelSampler {
 public:
     /// The key of pixel (x, y) of `frame` for a render `seed`: every number the pixel's samplers
     /// return is a function of it, the sample index and the slot.
-    static constexpr std::uint64_t pixelKey(std::uint64_t seed, std::int32_t frame, std::uint32_t x,
-                                            std::uint32_t y) {
+    static constexpr std::uint64_t pixelKey(std::uint64_t seed, std::int32_t frame, std::uint32_t x, std::uint32_t y) {
         const std::uint64_t frameKey = hashCombine(mixBits64(seed), std::uint32_t(frame));
         return hashCombine(frameKey, (std::uint64_t(y) << 32) | x);
     }

@@ -78,7 +78,9 @@ constexpr SobolIndexPair<std::uint32_t> sobolIndexPairFromReversed(std::uint32_t
 
 /// Sobol point `index` of dimensions 0 and 1. Dimension 0's generator matrix is the identity
 /// reversed (the van der Corput sequence, a bit reversal).
-constexpr SobolPoint sobol02(std::uint32_t index) { return {reverseBits32(index), reverseBits32(sobol1Reversed(index))}; }
+constexpr SobolPoint sobol02(std::uint32_t index) {
+    return {reverseBits32(index), reverseBits32(sobol1Reversed(index))};
+}
 
 /// Maps a 32-bit fixed-point fraction to a float in [0, 1): the top 24 bits are exactly
 /// representable, so the result never rounds up to 1 and elementary intervals down to 2^-24

@@ -31,8 +31,8 @@ template <typename F>
 SinCos<F> sinCosQuarterPi(F t) {
     const F z = t * t;
     const F s = ((-1.9515295891e-4f * z + 8.3321608736e-3f) * z - 1.6666654611e-1f) * z * t + t;
-    const F c = ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z -
-                0.5f * z + 1.0f;
+    const F c =
+        ((2.443315711809948e-5f * z - 1.388731625493765e-3f) * z + 4.166664568298827e-2f) * z * z - 0.5f * z + 1.0f;
     return {s, c};
 }
 

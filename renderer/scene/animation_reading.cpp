@@ -50,8 +50,9 @@ TrackOptions readTrackOptions(const JsonNode& owner) {
             options.rotation = readRotationInterpolation(*node);
         } else {
             if (!node->isObject())
-                throw node->expected("a rotation interpolation (\"slerp\", \"nlerp\", \"squad\", \"step\", \"euler\") or "
-                                     "{\"rotation\": ..., \"translation\": ..., \"scale\": ...}");
+                throw node->expected(
+                    "a rotation interpolation (\"slerp\", \"nlerp\", \"squad\", \"step\", \"euler\") or "
+                    "{\"rotation\": ..., \"translation\": ..., \"scale\": ...}");
             node->allowKeys({"rotation", "translation", "scale", "euler_order", "convention"});
             if (const auto r = node->optional("rotation")) options.rotation = readRotationInterpolation(*r);
             if (const auto t = node->optional("translation")) options.translation = readVectorInterpolation(*t);
@@ -67,9 +68,11 @@ TrackOptions readTrackOptions(const JsonNode& owner) {
         }
     }
     if (const auto path = owner.optional("path")) {
-        options.path = path->enumeration<RotationPath>({{"shortest", RotationPath::Shortest}, {"long", RotationPath::Long}});
+        options.path =
+            path->enumeration<RotationPath>({{"shortest", RotationPath::Shortest}, {"long", RotationPath::Long}});
         if (options.path == RotationPath::Long && options.rotation != RotationInterpolation::Slerp)
-            throw path->error("\"path\": \"long\" needs slerp interpolation (the other methods have no long way round)");
+            throw path->error(
+                "\"path\": \"long\" needs slerp interpolation (the other methods have no long way round)");
     }
     return options;
 }
@@ -88,7 +91,8 @@ RotationTrack makeRotationTrack(std::vector<RotationKey> keys, const std::vector
             }
     }
     for (std::size_t i = 0; i < keys.size(); ++i)
-        if (keys[i].eulerRadians && (written[i].order != sequence.order || written[i].convention != sequence.convention))
+        if (keys[i].eulerRadians &&
+            (written[i].order != sequence.order || written[i].convention != sequence.convention))
             keys[i].eulerRadians.reset();
     return RotationTrack(std::move(keys), options.rotation, options.path, sequence);
 }
@@ -133,8 +137,8 @@ double readKeyFrame(const JsonNode& key, std::optional<double> previous) {
     const JsonNode frameNode = key.required("frame");
     const double frame = frameNode.number();
     if (previous && !(frame > *previous))
-        throw frameNode.error(fmt::format("key frames must increase: this key is at frame {}, the one before at {}", frame,
-                                          *previous));
+        throw frameNode.error(
+            fmt::format("key frames must increase: this key is at frame {}, the one before at {}", frame, *previous));
     return frame;
 }
 
@@ -169,7 +173,8 @@ AnimatedTransform readObjectKeyframes(const JsonNode& object) {
     KeyLists keys;
     std::optional<double> previous;
     for (const JsonNode key : keyframes.elements()) {
-        if (!key.isObject()) throw key.expected("a key {\"frame\": f, \"rotation\": ..., \"translation\": ..., \"scale\": ...}");
+        if (!key.isObject())
+            throw key.expected("a key {\"frame\": f, \"rotation\": ..., \"translation\": ..., \"scale\": ...}");
         key.allowKeys({"frame", "translation", "rotation", "scale"});
         const double frame = readKeyFrame(key, previous);
         previous = frame;
@@ -185,7 +190,8 @@ AnimatedTransform readObjectKeyframes(const JsonNode& object) {
     const auto fixedPart = [&](const char* name, bool keyed) -> std::optional<JsonNode> {
         const auto node = object.optional(name);
         if (node && keyed)
-            throw node->keyError(fmt::format("\"{}\" is given in the keys too: give it fixed here or in the keys, not both", name));
+            throw node->keyError(
+                fmt::format("\"{}\" is given in the keys too: give it fixed here or in the keys, not both", name));
         return node;
     };
     if (const auto t = fixedPart("translation", !keys.translation.empty())) fixed.translation = readTranslation(*t);
@@ -207,14 +213,15 @@ RotationTrack readSpin(const SceneReading& reading, const JsonNode& node, const 
     const JsonNode amount = node.required(node.has("turns") ? "turns" : "degrees");
     spin.degrees = node.has("turns") ? 360.0 * amount.number() : amount.number();
     if (std::abs(spin.degrees) > kMaxSpinDegrees)
-        throw amount.error(fmt::format("a spin of at most {:.0f} degrees ({:g} turns) either way is allowed, found {:.0f} degrees",
-                                       kMaxSpinDegrees, kMaxSpinDegrees / 360.0, spin.degrees));
+        throw amount.error(
+            fmt::format("a spin of at most {:.0f} degrees ({:g} turns) either way is allowed, found {:.0f} degrees",
+                        kMaxSpinDegrees, kMaxSpinDegrees / 360.0, spin.degrees));
     spin.startFrame = node.has("start_frame") ? node.required("start_frame").number() : animation.firstFrame;
     spin.endFrame = node.has("end_frame") ? node.required("end_frame").number() : animation.lastFrame;
     if (const auto loop = node.optional("loop")) spin.loop = loop->boolean();
     if (spin.endFrame < spin.startFrame || (!spin.loop && spin.endFrame == spin.startFrame))
-        throw node.error(fmt::format("a spin's \"end_frame\" ({}) must come after its \"start_frame\" ({}){}", spin.endFrame,
-                                     spin.startFrame, spin.loop ? " or equal it" : ""));
+        throw node.error(fmt::format("a spin's \"end_frame\" ({}) must come after its \"start_frame\" ({}){}",
+                                     spin.endFrame, spin.startFrame, spin.loop ? " or equal it" : ""));
     try {
         return RotationTrack(spinKeys(spin, base), RotationInterpolation::Slerp);
     } catch (const std::invalid_argument& e) {
@@ -236,8 +243,8 @@ AnimationSettings readAnimation(const JsonNode& node) {
     const JsonNode last = node.required("last_frame");
     animation.lastFrame = last.integer<std::int32_t>(-1000000000, 1000000000);
     if (animation.lastFrame < animation.firstFrame)
-        throw last.error(fmt::format("the last frame ({}) comes before the first ({})", animation.lastFrame,
-                                     animation.firstFrame));
+        throw last.error(
+            fmt::format("the last frame ({}) comes before the first ({})", animation.lastFrame, animation.firstFrame));
     const std::int64_t frameCount = std::int64_t(animation.lastFrame) - animation.firstFrame + 1;
     if (frameCount > kMaxAnimationFrames)
         throw last.error(fmt::format("an animation may have at most {} frames, found {} (frames {} to {})",
@@ -276,29 +283,33 @@ Vec3 readPivot(const JsonNode& object) {
 AnimatedTransform readTransformTracks(const SceneReading& reading, const JsonNode& object) {
     if (object.has("keyframes")) return readObjectKeyframes(object);
     if (object.has("orientation") && object.has("rotation"))
-        throw object.required("orientation").keyError("give \"rotation\" (fixed) or \"orientation\" (start/end), not both");
+        throw object.required("orientation")
+            .keyError("give \"rotation\" (fixed) or \"orientation\" (start/end), not both");
     if (object.has("orientation") && object.has("spin"))
-        throw object.required("spin").keyError("\"spin\" turns the fixed \"rotation\"; it cannot be combined with \"orientation\"");
+        throw object.required("spin").keyError(
+            "\"spin\" turns the fixed \"rotation\"; it cannot be combined with \"orientation\"");
     const TrackOptions options = readTrackOptions(object);
     AnimatedTransform transform;
     if (const auto t = object.optional("translation"))
         transform.translation = readVectorValue(reading, *t, options.translation, readTranslation);
     if (const auto s = object.optional("scale"))
-        transform.scale = readVectorValue(reading, *s, options.scale,
-                                          s->isObject() ? readAnimatedScale : readStaticScale);
+        transform.scale =
+            readVectorValue(reading, *s, options.scale, s->isObject() ? readAnimatedScale : readStaticScale);
     Quaternion base = Quaternion::identity();
     if (const auto r = object.optional("rotation")) {
         base = readRotation(*r);
         transform.rotation = RotationTrack(base);
     }
     if (const auto o = object.optional("orientation")) {
-        if (!o->isObject()) throw o->expected("{\"start\": rotation, \"end\": rotation} (a fixed rotation is \"rotation\")");
+        if (!o->isObject())
+            throw o->expected("{\"start\": rotation, \"end\": rotation} (a fixed rotation is \"rotation\")");
         const auto keys = readStartEnd(reading, *o, readWrittenRotation);
         if (keys.startFrame == keys.endFrame) {
             transform.rotation = RotationTrack(keys.start.rotation);
         } else {
-            transform.rotation = makeRotationTrack({rotationKey(keys.startFrame, keys.start), rotationKey(keys.endFrame, keys.end)},
-                                                   {keys.start.eulerSequence, keys.end.eulerSequence}, options);
+            transform.rotation =
+                makeRotationTrack({rotationKey(keys.startFrame, keys.start), rotationKey(keys.endFrame, keys.end)},
+                                  {keys.start.eulerSequence, keys.end.eulerSequence}, options);
         }
     } else if (object.has("interpolation") || object.has("path")) {
         if (!object.has("spin") || object.has("path"))
@@ -322,7 +333,8 @@ namespace {
 // A camera key's rotation: "rotation", or "look_at" (with "up") from the key's position.
 std::optional<Quaternion> readCameraAim(const JsonNode& node, const Vec3& position) {
     if (const auto lookAt = node.optional("look_at")) {
-        if (node.has("rotation")) throw node.required("rotation").keyError("give \"look_at\" or \"rotation\", not both");
+        if (node.has("rotation"))
+            throw node.required("rotation").keyError("give \"look_at\" or \"rotation\", not both");
         const Vec3 target = lookAt->vec3();
         const Vec3 up = node.has("up") ? node.required("up").vec3() : Vec3{0, 1, 0};
         try {
@@ -339,16 +351,19 @@ std::optional<Quaternion> readCameraAim(const JsonNode& node, const Vec3& positi
 AnimatedTransform readCameraKeyframes(const JsonNode& camera, std::optional<double>& lookDistance) {
     for (const char* key : {"position", "look_at", "up", "rotation", "orientation"})
         if (camera.has(key))
-            throw camera.required(key).keyError(fmt::format("\"{}\" cannot be combined with \"keyframes\": give it in the keys", key));
+            throw camera.required(key).keyError(
+                fmt::format("\"{}\" cannot be combined with \"keyframes\": give it in the keys", key));
     const JsonNode keyframes = camera.required("keyframes");
     if (!keyframes.isArray() || keyframes.size() == 0)
-        throw keyframes.expected("a list of keys such as [{\"frame\": 1, \"position\": [0, 1, 4], \"look_at\": [0, 1, 0]}, ...]");
+        throw keyframes.expected(
+            "a list of keys such as [{\"frame\": 1, \"position\": [0, 1, 4], \"look_at\": [0, 1, 0]}, ...]");
     const TrackOptions options = readTrackOptions(camera);
     KeyLists keys;
     std::optional<double> previous;
     Vec3 position{0, 0, 0};
     for (const JsonNode key : keyframes.elements()) {
-        if (!key.isObject()) throw key.expected("a key {\"frame\": f, \"position\": ..., \"look_at\": ... or \"rotation\": ...}");
+        if (!key.isObject())
+            throw key.expected("a key {\"frame\": f, \"position\": ..., \"look_at\": ... or \"rotation\": ...}");
         key.allowKeys({"frame", "position", "look_at", "up", "rotation"});
         const double frame = readKeyFrame(key, previous);
         previous = frame;
@@ -394,13 +409,16 @@ AnimatedTransform readCameraTransform(const SceneReading& reading, const JsonNod
     }
     if (const auto o = camera.optional("orientation")) {
         for (const char* key : {"look_at", "rotation"})
-            if (camera.has(key)) throw camera.required(key).keyError(fmt::format("give \"orientation\" or \"{}\", not both", key));
-        if (!o->isObject()) throw o->expected("{\"start\": rotation, \"end\": rotation} (a fixed rotation is \"rotation\")");
+            if (camera.has(key))
+                throw camera.required(key).keyError(fmt::format("give \"orientation\" or \"{}\", not both", key));
+        if (!o->isObject())
+            throw o->expected("{\"start\": rotation, \"end\": rotation} (a fixed rotation is \"rotation\")");
         const auto keys = readStartEnd(reading, *o, readWrittenRotation);
-        transform.rotation = keys.startFrame == keys.endFrame
-                                 ? RotationTrack(keys.start.rotation)
-                                 : makeRotationTrack({rotationKey(keys.startFrame, keys.start), rotationKey(keys.endFrame, keys.end)},
-                                                     {keys.start.eulerSequence, keys.end.eulerSequence}, options);
+        transform.rotation =
+            keys.startFrame == keys.endFrame
+                ? RotationTrack(keys.start.rotation)
+                : makeRotationTrack({rotationKey(keys.startFrame, keys.start), rotationKey(keys.endFrame, keys.end)},
+                                    {keys.start.eulerSequence, keys.end.eulerSequence}, options);
         return transform;
     }
     const std::optional<Quaternion> aimStart = readCameraAim(camera, start);

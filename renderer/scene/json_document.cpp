@@ -23,9 +23,7 @@ using json_text::runStartBefore;
 
 constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
 
-std::string readFile(const std::string& path) {
-    return readInputDocument(path, kMaxJsonInputBytes, "the scene file");
-}
+std::string readFile(const std::string& path) { return readInputDocument(path, kMaxJsonInputBytes, "the scene file"); }
 
 std::vector<std::uint32_t> lineStartsOf(std::string_view text) {
     std::vector<std::uint32_t> starts{0};

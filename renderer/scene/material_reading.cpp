@@ -24,7 +24,8 @@ Material readMaterial(SceneReading& reading, const JsonNode& node) {
                 throw node.required("albedo_texture").keyError("give \"albedo\" or \"albedo_texture\", not both");
             DiffuseMaterial diffuse;
             if (const auto albedo = node.optional("albedo")) diffuse.albedo = readColor(*albedo, true);
-            if (const auto texture = node.optional("albedo_texture")) diffuse.albedoTexture = readTexture(reading, *texture);
+            if (const auto texture = node.optional("albedo_texture"))
+                diffuse.albedoTexture = readTexture(reading, *texture);
             material.model = diffuse;
             break;
         }
@@ -59,7 +60,8 @@ Material readMaterial(SceneReading& reading, const JsonNode& node) {
 }  // namespace
 
 std::shared_ptr<const Texture> loadTexture(SceneReading& reading, const std::string& path) {
-    if (const auto found = reading.texturesByPath.find(path); found != reading.texturesByPath.end()) return found->second;
+    if (const auto found = reading.texturesByPath.find(path); found != reading.texturesByPath.end())
+        return found->second;
     auto texture = std::make_shared<const Texture>(readImage(path));
     reading.texturesByPath.emplace(path, texture);
     reading.scene.inputFiles.push_back(path);
@@ -76,7 +78,8 @@ std::shared_ptr<const Texture> readTexture(SceneReading& reading, const JsonNode
 
 void readMaterials(SceneReading& reading, const JsonNode& materials) {
     for (const JsonNode node : materials.members()) {
-        if (!node.isObject()) throw node.expected("a material object such as {\"type\": \"diffuse\", \"albedo\": [0.8, 0.8, 0.8]}");
+        if (!node.isObject())
+            throw node.expected("a material object such as {\"type\": \"diffuse\", \"albedo\": [0.8, 0.8, 0.8]}");
         reading.materialsByName.emplace(std::string(*node.key()), reading.scene.materials.size());
         reading.scene.materials.push_back(readMaterial(reading, node));
     }

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <vector>
 #include <system_error>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -40,7 +40,8 @@ Material materialFromMtl(const ObjMaterial& mtl, const std::string& meshName, Sc
         material.model = ConductorMaterial{mtl.specular, std::sqrt(alpha)};
     } else {
         DiffuseMaterial diffuse;
-        diffuse.albedo = Rgb{std::min(mtl.diffuse.x, 1.0f), std::min(mtl.diffuse.y, 1.0f), std::min(mtl.diffuse.z, 1.0f)};
+        diffuse.albedo =
+            Rgb{std::min(mtl.diffuse.x, 1.0f), std::min(mtl.diffuse.y, 1.0f), std::min(mtl.diffuse.z, 1.0f)};
         if (!mtl.diffuseMap.empty()) {
             try {
                 diffuse.albedoTexture = loadTexture(reading, mtl.diffuseMap.string());
@@ -66,11 +67,12 @@ std::size_t readMesh(SceneReading& reading, const JsonNode& object) {
         enum class Shape { Sphere, Box, Rectangle, Disk };
         const Shape shape = source.enumeration<Shape>(
             {{"sphere", Shape::Sphere}, {"box", Shape::Box}, {"rectangle", Shape::Rectangle}, {"disk", Shape::Disk}});
-        if (const auto found = reading.meshesBySource.find(key); found != reading.meshesBySource.end()) return found->second;
+        if (const auto found = reading.meshesBySource.find(key); found != reading.meshesBySource.end())
+            return found->second;
         MeshAsset asset;
         asset.source = source.string();
-        asset.mesh = shape == Shape::Sphere ? makeSphere()
-                     : shape == Shape::Box  ? makeBox()
+        asset.mesh = shape == Shape::Sphere      ? makeSphere()
+                     : shape == Shape::Box       ? makeBox()
                      : shape == Shape::Rectangle ? makeRectangle()
                                                  : makeDisk();
         asset.slotMaterials.assign(std::max<std::size_t>(1, asset.mesh.materialSlotNames.size()), std::nullopt);
@@ -84,7 +86,8 @@ std::size_t readMesh(SceneReading& reading, const JsonNode& object) {
     key = std::filesystem::weakly_canonical(path, canonicalError).string();
     // A path the OS refuses (a name too long): loadObj says why, at the mesh's place in the scene.
     if (canonicalError) key = path.string();
-    if (const auto found = reading.meshesBySource.find(key); found != reading.meshesBySource.end()) return found->second;
+    if (const auto found = reading.meshesBySource.find(key); found != reading.meshesBySource.end())
+        return found->second;
     ObjFile obj;
     try {
         obj = loadObj(path);
@@ -140,8 +143,9 @@ std::vector<std::size_t> readSlotMaterials(SceneReading& reading, const JsonNode
         for (const JsonNode entry : perSlot->members()) {
             const auto slot = std::find(slotNames.begin(), slotNames.end(), *entry.key());
             if (slot == slotNames.end())
-                throw entry.keyError(fmt::format("the mesh has no material slot \"{}\"; {}", *entry.key(),
-                                                 names.empty() ? "it has no usemtl names" : nameHint(*entry.key(), names)));
+                throw entry.keyError(
+                    fmt::format("the mesh has no material slot \"{}\"; {}", *entry.key(),
+                                names.empty() ? "it has no usemtl names" : nameHint(*entry.key(), names)));
             slots[std::size_t(slot - slotNames.begin())] = findMaterial(reading, entry);
         }
     }
@@ -149,9 +153,10 @@ std::vector<std::size_t> readSlotMaterials(SceneReading& reading, const JsonNode
     for (std::size_t i = 0; i < slots.size(); ++i) {
         if (!slots[i]) {
             const std::string slotName = i < slotNames.size() && !slotNames[i].empty() ? slotNames[i] : "(default)";
-            throw object.error(fmt::format("no material for the mesh's slot \"{}\": give \"material\", or \"materials\" "
-                                           "by slot name, or define it in the OBJ's MTL file",
-                                           slotName));
+            throw object.error(
+                fmt::format("no material for the mesh's slot \"{}\": give \"material\", or \"materials\" "
+                            "by slot name, or define it in the OBJ's MTL file",
+                            slotName));
         }
         resolved.push_back(*slots[i]);
     }
@@ -173,10 +178,11 @@ void warnIfImprecise(const SceneReading& reading, const JsonNode& object, const 
         fewest = std::min(fewest, precisionBitsAcross(objectBounds, toMatrix(placed.worldFromObject.at(frame))));
     }
     if (fewest < kMinPrecisionBits)
-        object.warn(fmt::format("\"{}\" keeps only {:.1f} bits of float precision across it (fewer than {:g}): it is "
-                                "small for its distance from the origin, and will render with jagged facets and "
-                                "speckles; move the scene's origin near it (scenes/README.md, \"Precision\")",
-                                placed.name, std::max(fewest, 0.0), kMinPrecisionBits));
+        object.warn(
+            fmt::format("\"{}\" keeps only {:.1f} bits of float precision across it (fewer than {:g}): it is "
+                        "small for its distance from the origin, and will render with jagged facets and "
+                        "speckles; move the scene's origin near it (scenes/README.md, \"Precision\")",
+                        placed.name, std::max(fewest, 0.0), kMinPrecisionBits));
 }
 
 }  // namespace
@@ -186,7 +192,8 @@ void readObjects(SceneReading& reading, const JsonNode& objects) {
     std::vector<std::optional<Bounds3f>> meshBounds(reading.scene.meshes.size());
     std::size_t index = 0;
     for (const JsonNode object : objects.elements()) {
-        if (!object.isObject()) throw object.expected("an object such as {\"shape\": \"sphere\", \"material\": \"white\"}");
+        if (!object.isObject())
+            throw object.expected("an object such as {\"shape\": \"sphere\", \"material\": \"white\"}");
         object.allowKeys({"name", "mesh", "shape", "material", "materials", "translation", "rotation", "scale", "pivot",
                           "orientation", "spin", "keyframes", "interpolation", "path"});
         SceneObject placed;

@@ -12,8 +12,7 @@ std::string formatAsError(Diagnostic diagnostic) {
 
 }  // namespace
 
-SceneError::SceneError(Diagnostic diagnostic)
-    : Error(formatAsError(diagnostic)), m_diagnostic(std::move(diagnostic)) {
+SceneError::SceneError(Diagnostic diagnostic) : Error(formatAsError(diagnostic)), m_diagnostic(std::move(diagnostic)) {
     m_diagnostic.severity = Severity::Error;
 }
 

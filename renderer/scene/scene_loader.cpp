@@ -51,11 +51,13 @@ void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node)
     OutputSettings& output = scene.output;
     if (const auto path = node.optional("path")) {
         if (path->string().empty()) throw path->expected("an output path such as \"renders/shot.exr\"");
-        if (const std::optional<std::string> problem = frameExtensionProblem(path->string())) throw path->error(*problem);
+        if (const std::optional<std::string> problem = frameExtensionProblem(path->string()))
+            throw path->error(*problem);
         output.path = reading.resolve(path->string()).string();
     }
     if (const auto type = node.optional("pixel_type"))
-        output.pixelType = type->enumeration<ExrPixelType>({{"half", ExrPixelType::Half}, {"float", ExrPixelType::Float}});
+        output.pixelType =
+            type->enumeration<ExrPixelType>({{"half", ExrPixelType::Half}, {"float", ExrPixelType::Float}});
     if (const auto compression = node.optional("compression"))
         output.compression = compression->enumeration<ExrCompression>({{"zip", ExrCompression::Zip},
                                                                        {"piz", ExrCompression::Piz},
@@ -90,7 +92,8 @@ void readLights(Scene& scene, const JsonNode& lights) {
             light.required("type").enumeration<Type>({{"point", Type::Point}, {"directional", Type::Directional}});
         if (type == Type::Point) {
             light.allowKeys({"type", "position", "intensity"});
-            scene.pointLights.push_back({light.required("position").vec3(), readColor(light.required("intensity"), false)});
+            scene.pointLights.push_back(
+                {light.required("position").vec3(), readColor(light.required("intensity"), false)});
         } else {
             light.allowKeys({"type", "direction", "irradiance"});
             const JsonNode direction = light.required("direction");
@@ -121,7 +124,8 @@ void readEnvironment(Scene& scene, const SceneReading& reading, const JsonNode& 
     } catch (const Error& e) {
         throw map.error(fmt::format("cannot use environment map: {}", e.what()));
     }
-    if (const auto intensity = node.optional("intensity")) environment.intensity = static_cast<float>(intensity->nonNegativeNumber());
+    if (const auto intensity = node.optional("intensity"))
+        environment.intensity = static_cast<float>(intensity->nonNegativeNumber());
     if (const auto rotation = node.optional("rotation")) environment.rotation = readRotation(*rotation);
 }
 
@@ -132,13 +136,15 @@ Scene readScene(const JsonDocument& document, const std::filesystem::path& baseD
     SceneReading reading{scene, baseDir, {}, {}, {}};
     const JsonNode root = document.root();
     if (!root.isObject()) throw root.expected("a scene object {\"camera\": ..., \"objects\": [...], ...}");
-    root.allowKeys({"animation", "camera", "film", "output", "render", "materials", "objects", "lights", "environment"});
+    root.allowKeys(
+        {"animation", "camera", "film", "output", "render", "materials", "objects", "lights", "environment"});
 
     // First: the start/end forms and spins of the camera and objects span its frame range.
     if (const auto animation = root.optional("animation")) scene.animation = readAnimation(*animation);
     readCamera(reading, root.required("camera"));
     if (const auto film = root.optional("film")) readFilm(scene, *film);
-    scene.output.path = (std::filesystem::path("renders") / std::filesystem::path(scene.sourcePath).stem()).string() + ".exr";
+    scene.output.path =
+        (std::filesystem::path("renders") / std::filesystem::path(scene.sourcePath).stem()).string() + ".exr";
     if (const auto output = root.optional("output")) readOutput(scene, reading, *output);
     if (const auto render = root.optional("render")) readRender(scene, *render);
     if (const auto materials = root.optional("materials")) readMaterials(reading, *materials);

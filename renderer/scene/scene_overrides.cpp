@@ -109,7 +109,8 @@ bool setOverride(SceneOverrides& overrides, std::string_view option, std::string
     } else if (option == "--threads") {
         overrides.threads = requireInteger<int>(where, option, value, 0, kMaxThreadsOverride);
     } else if (option == "--seed") {
-        overrides.seed = requireInteger<std::uint64_t>(where, option, value, 0, std::numeric_limits<std::uint64_t>::max());
+        overrides.seed =
+            requireInteger<std::uint64_t>(where, option, value, 0, std::numeric_limits<std::uint64_t>::max());
     } else if (option == "--max-depth") {
         overrides.maxDepth = requireInteger<int>(where, option, value, 0, kMaxDepthOverride);
     } else if (option == "-o" || option == "--output") {

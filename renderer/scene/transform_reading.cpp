@@ -22,8 +22,8 @@ Quaternion readQuaternion(const JsonNode& node) {
     const double len = length(quaternion);
     if (len == 0.0) throw node.error("a quaternion of length 0 is not a rotation; the identity is [0, 0, 0, 1]");
     if (std::abs(len - 1.0) > kUnitLengthTolerance)
-        node.warn(fmt::format("quaternion has length {:.6g}, not 1; normalized to {}", len,
-                              toString(normalize(quaternion))));
+        node.warn(
+            fmt::format("quaternion has length {:.6g}, not 1; normalized to {}", len, toString(normalize(quaternion))));
     return normalize(quaternion);
 }
 
@@ -55,7 +55,8 @@ WrittenRotation readEuler(const JsonNode& node) {
     WrittenRotation written;
     written.rotation = hasDegrees ? quaternionFromEulerDegrees(angleSet, sequence.order, sequence.convention)
                                   : quaternionFromEuler(angleSet, sequence.order, sequence.convention);
-    written.eulerRadians = hasDegrees ? EulerAngles{degreesToRadians(a.x), degreesToRadians(a.y), degreesToRadians(a.z)} : angleSet;
+    written.eulerRadians =
+        hasDegrees ? EulerAngles{degreesToRadians(a.x), degreesToRadians(a.y), degreesToRadians(a.z)} : angleSet;
     written.eulerSequence = sequence;
     return written;
 }
@@ -63,8 +64,12 @@ WrittenRotation readEuler(const JsonNode& node) {
 }  // namespace
 
 EulerOrder readEulerOrder(const JsonNode& node) {
-    return node.enumeration<EulerOrder>({{"XYZ", EulerOrder::XYZ}, {"XZY", EulerOrder::XZY}, {"YXZ", EulerOrder::YXZ},
-                                         {"YZX", EulerOrder::YZX}, {"ZXY", EulerOrder::ZXY}, {"ZYX", EulerOrder::ZYX}});
+    return node.enumeration<EulerOrder>({{"XYZ", EulerOrder::XYZ},
+                                         {"XZY", EulerOrder::XZY},
+                                         {"YXZ", EulerOrder::YXZ},
+                                         {"YZX", EulerOrder::YZX},
+                                         {"ZXY", EulerOrder::ZXY},
+                                         {"ZYX", EulerOrder::ZYX}});
 }
 
 EulerConvention readEulerConvention(const JsonNode& node) {
@@ -97,7 +102,8 @@ WrittenRotation readWrittenRotation(const JsonNode& node) {
 }
 
 Rgb readColor(const JsonNode& node, bool reflectance) {
-    const Vec3 c = node.vec3(reflectance ? "a colour [r, g, b] of 3 numbers in [0, 1]" : "a colour [r, g, b] of 3 numbers >= 0");
+    const Vec3 c =
+        node.vec3(reflectance ? "a colour [r, g, b] of 3 numbers in [0, 1]" : "a colour [r, g, b] of 3 numbers >= 0");
     const double limit = reflectance ? 1.0 : 3.0e38;
     for (int i = 0; i < 3; ++i) {
         if (!(c[i] >= 0.0 && c[i] <= limit)) {
@@ -114,8 +120,9 @@ Vec3 readScale(const JsonNode& node, bool allowZero) {
     if (!allowZero)
         for (int i = 0; i < 3; ++i)
             if (scale[i] == 0.0)
-                throw node.error("a scale of 0 flattens the object to nothing for good (its matrix has no inverse); "
-                                 "only an animated scale may pass through 0");
+                throw node.error(
+                    "a scale of 0 flattens the object to nothing for good (its matrix has no inverse); "
+                    "only an animated scale may pass through 0");
     return scale;
 }
 

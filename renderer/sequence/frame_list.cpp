@@ -67,11 +67,9 @@ private:
     std::string foundAt(std::size_t offset) const {
         std::string text = fmt::format("found {} at column {}", found(offset), column(offset));
         const std::string_view rest = m_text.substr(std::min(offset, m_text.size()));
-        if (!rest.empty() && isSpace(rest.front()))
-            text += " (ranges are written without spaces, e.g. \"1-240x2\")";
+        if (!rest.empty() && isSpace(rest.front())) text += " (ranges are written without spaces, e.g. \"1-240x2\")";
         for (const std::string_view dash : kLookalikeDashes)
-            if (rest.starts_with(dash))
-                text += fmt::format(" (\"{}\" is not the ASCII hyphen-minus \"-\")", dash);
+            if (rest.starts_with(dash)) text += fmt::format(" (\"{}\" is not the ASCII hyphen-minus \"-\")", dash);
         return text;
     }
 
@@ -117,15 +115,14 @@ private:
     void parseItem() {
         skipSpace();
         m_itemStart = m_pos;
-        if (atItemEnd())
-            fail(m_pos, fmt::format("expected a frame or a range, {} (an empty item)", foundAt(m_pos)));
+        if (atItemEnd()) fail(m_pos, fmt::format("expected a frame or a range, {} (an empty item)", foundAt(m_pos)));
         const std::int32_t first = parseFrame("a frame number");
         std::int32_t last = first;
         std::int32_t step = 1;
         const char* allowedNext = "\"-\", \",\" or the end of the list";
         if (m_pos < m_text.size() && m_text[m_pos] == 'x')
-            fail(m_pos, fmt::format("a step needs a range such as \"1-240x2\", found {} after {} at column {}", found(m_pos),
-                                    itemSoFar(), column(m_pos)));
+            fail(m_pos, fmt::format("a step needs a range such as \"1-240x2\", found {} after {} at column {}",
+                                    found(m_pos), itemSoFar(), column(m_pos)));
         if (m_pos < m_text.size() && m_text[m_pos] == '-') {
             ++m_pos;
             last = parseFrame(fmt::format("a number after {}", itemSoFar()));
@@ -140,9 +137,8 @@ private:
         skipSpace();
         if (!atItemEnd()) {
             // Report the offence where it starts: a space inside a range, not the text after it.
-            const std::size_t at = itemEnd < m_pos && !atItemEnd() && (m_text[m_pos] == '-' || m_text[m_pos] == 'x')
-                                       ? itemEnd
-                                       : m_pos;
+            const std::size_t at =
+                itemEnd < m_pos && !atItemEnd() && (m_text[m_pos] == '-' || m_text[m_pos] == 'x') ? itemEnd : m_pos;
             m_pos = itemEnd;
             fail(at, fmt::format("expected {} after {}, {}", allowedNext, itemSoFar(), foundAt(at)));
         }
@@ -215,7 +211,8 @@ void checkFramesInRange(std::span<const std::int32_t> frames, std::int32_t first
     const std::string range = first == last ? fmt::format("frame {}", first) : fmt::format("frames {}-{}", first, last);
     std::string reason = fmt::format("frame {} is outside the animation ({})", outside.front(), range);
     if (outside.size() > 1)
-        reason += fmt::format("; {} frames of the list are outside it: {}", outside.size(), formatFrameList(outside, 4));
+        reason +=
+            fmt::format("; {} frames of the list are outside it: {}", outside.size(), formatFrameList(outside, 4));
     throw SequenceError(std::string(origin), std::string(text), 0, reason);
 }
 

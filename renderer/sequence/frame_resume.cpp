@@ -4,8 +4,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cerrno>
+#include <charconv>
 #include <cstddef>
 #include <exception>
 #include <system_error>
@@ -35,14 +35,16 @@ std::string unreadableReason(const std::string& path) {
 // The render-key verdict of a file whose headers read: nullopt when the key matches.
 std::optional<FrameStatus> checkRenderKey(const ExrFileCheck& check, std::string_view expected) {
     if (!check.hasAttribute)
-        return FrameStatus{FrameState::Stale,
-                           fmt::format("has no {} (written by another program or an older Versor)", kRenderKeyAttribute)};
+        return FrameStatus{FrameState::Stale, fmt::format("has no {} (written by another program or an older Versor)",
+                                                          kRenderKeyAttribute)};
     if (check.attributeType != "string")
         return FrameStatus{FrameState::Stale,
                            fmt::format("{} is of type {}, not a string", kRenderKeyAttribute, check.attributeType)};
     if (expected.empty() || check.attributeValue != expected)
-        return FrameStatus{FrameState::Stale, fmt::format("rendered with other settings: its {} is {}, this render's is {}",
-                                                          kRenderKeyAttribute, quoted(std::string_view(check.attributeValue)), quoted(expected))};
+        return FrameStatus{
+            FrameState::Stale,
+            fmt::format("rendered with other settings: its {} is {}, this render's is {}", kRenderKeyAttribute,
+                        quoted(std::string_view(check.attributeValue)), quoted(expected))};
     return std::nullopt;
 }
 
@@ -82,7 +84,8 @@ FrameStatus inspectExistingFrame(const std::string& exrPath, std::string_view ex
     } catch (const InputFileError& e) {
         return partial(e.reason());
     }
-    if (const std::string reason = unreadableReason(exrPath); !reason.empty()) return partial("cannot be read: " + reason);
+    if (const std::string reason = unreadableReason(exrPath); !reason.empty())
+        return partial("cannot be read: " + reason);
     if (std::filesystem::file_size(exrPath, ec) == 0 && !ec) return partial("an empty file");
     try {
         return inspectOpenExr(exrPath, expectedRenderKey);
@@ -96,7 +99,8 @@ std::optional<AtomicTemporaryName> parseAtomicTemporaryName(std::string_view fil
     // ".<target>.<machine>-<pid>-<n>.tmp" or ".<target>.<pid>-<n>.tmp", as AtomicFile names its
     // temporaries (now and before it recorded the machine).
     constexpr std::string_view kSuffix = ".tmp";
-    if (fileName.size() < 1 + kSuffix.size() || fileName.front() != '.' || !fileName.ends_with(kSuffix)) return std::nullopt;
+    if (fileName.size() < 1 + kSuffix.size() || fileName.front() != '.' || !fileName.ends_with(kSuffix))
+        return std::nullopt;
     const std::string_view inner = fileName.substr(1, fileName.size() - 1 - kSuffix.size());
     const std::size_t dot = inner.rfind('.');
     if (dot == std::string_view::npos || dot == 0) return std::nullopt;
@@ -105,7 +109,8 @@ std::optional<AtomicTemporaryName> parseAtomicTemporaryName(std::string_view fil
         return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
     };
     const auto isMachine = [](std::string_view s) {
-        return s.size() == 8 && std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
+        return s.size() == 8 &&
+               std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
     };
     AtomicTemporaryName name{std::string(inner.substr(0, dot)), "", 0};
     if (std::count(counters.begin(), counters.end(), '-') == 2) {

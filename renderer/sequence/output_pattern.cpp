@@ -14,7 +14,9 @@ namespace {
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 // Characters printf allows between '%' and the conversion: flags, width, precision, length.
-bool isPrintfModifier(char c) { return isDigit(c) || std::string_view("-+ #.'hlLjzt").find(c) != std::string_view::npos; }
+bool isPrintfModifier(char c) {
+    return isDigit(c) || std::string_view("-+ #.'hlLjzt").find(c) != std::string_view::npos;
+}
 
 // Scans the file name of a pattern, collecting the literal text around the one placeholder.
 class PatternScanner {
@@ -36,8 +38,8 @@ public:
                 std::size_t j = i;
                 while (j < m_text.size() && m_text[j] == '#') ++j;
                 if (j - i > std::size_t(kMaxFramePlaceholderWidth))
-                    fail(i, fmt::format("a run of {} \"#\" at column {} asks for more than the {} digits allowed", j - i,
-                                        column(i), kMaxFramePlaceholderWidth));
+                    fail(i, fmt::format("a run of {} \"#\" at column {} asks for more than the {} digits allowed",
+                                        j - i, column(i), kMaxFramePlaceholderWidth));
                 placeholder(i, j, int(j - i));
                 i = j;
             } else if (c == '%') {
@@ -85,8 +87,8 @@ private:
         std::string hint = " (write \"%%\" for a literal \"%\")";
         if (sequence.size() > 2 && sequence.ends_with('d') && isDigit(sequence[1]) && sequence[1] != '0')
             hint = fmt::format(" (frame numbers are padded with zeros only: \"%0{}\")", sequence.substr(1));
-        fail(at, fmt::format("expected \"%d\", \"%0Nd\" or \"%%\", found {} at column {}{}", quoted(sequence), column(at),
-                             hint));
+        fail(at, fmt::format("expected \"%d\", \"%0Nd\" or \"%%\", found {} at column {}{}", quoted(sequence),
+                             column(at), hint));
     }
 
     void literal(char c) { (width > 0 ? suffix : prefix) += c; }
@@ -94,8 +96,8 @@ private:
     void placeholder(std::size_t begin, std::size_t end, int placeholderWidth) {
         if (width > 0)
             fail(begin, fmt::format("expected at most one frame placeholder, found {} at column {} and {} at column {}",
-                                    quoted(m_text.substr(m_firstBegin, m_firstEnd - m_firstBegin)), column(m_firstBegin),
-                                    quoted(m_text.substr(begin, end - begin)), column(begin)));
+                                    quoted(m_text.substr(m_firstBegin, m_firstEnd - m_firstBegin)),
+                                    column(m_firstBegin), quoted(m_text.substr(begin, end - begin)), column(begin)));
         width = placeholderWidth;
         m_firstBegin = begin;
         m_firstEnd = end;
@@ -115,7 +117,8 @@ OutputPattern OutputPattern::parse(std::string text, std::string_view origin) {
     PatternScanner scanner(text, origin);
     if (text.empty()) scanner.fail(0, "the pattern is empty: expected a file path such as \"renders/shot.####.exr\"");
     if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
-        scanner.fail(nul, fmt::format("a path cannot contain a NUL character, found one at column {}", scanner.column(nul)));
+        scanner.fail(nul,
+                     fmt::format("a path cannot contain a NUL character, found one at column {}", scanner.column(nul)));
     const std::size_t slash = text.rfind('/');
     const std::size_t nameBegin = slash == std::string::npos ? 0 : slash + 1;
     const std::string_view name = std::string_view(text).substr(nameBegin);
@@ -151,7 +154,8 @@ bool OutputPattern::matchesFileName(std::string_view fileName) const {
     if (fileName.size() <= m_prefix.size() + m_suffix.size() || !fileName.starts_with(m_prefix) ||
         !fileName.ends_with(m_suffix))
         return false;
-    const std::string_view number = fileName.substr(m_prefix.size(), fileName.size() - m_prefix.size() - m_suffix.size());
+    const std::string_view number =
+        fileName.substr(m_prefix.size(), fileName.size() - m_prefix.size() - m_suffix.size());
     std::int32_t frame = 0;
     const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), frame);
     // Formatting the number back rejects "+7", "007" for "####", and "-0".

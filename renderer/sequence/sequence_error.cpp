@@ -28,12 +28,10 @@ std::string excerpt(std::string_view text, std::size_t column) {
 }  // namespace
 
 SequenceError::SequenceError(std::string origin, std::string text, std::size_t column, std::string reason)
-    : Error(text.empty() && column == 0 ? fmt::format("{}: {}", origin, reason)
-                                         : fmt::format("{} {}: {}{}", origin, quoted(text), reason, excerpt(text, column))),
-      m_origin(std::move(origin)),
-      m_text(std::move(text)),
-      m_column(column),
-      m_reason(std::move(reason)) {}
+    : Error(text.empty() && column == 0
+                ? fmt::format("{}: {}", origin, reason)
+                : fmt::format("{} {}: {}{}", origin, quoted(text), reason, excerpt(text, column))),
+      m_origin(std::move(origin)), m_text(std::move(text)), m_column(column), m_reason(std::move(reason)) {}
 
 std::string quoted(std::string_view text) {
     std::string out = "\"";
@@ -56,7 +54,8 @@ std::string quoted(std::string_view text) {
 
 std::size_t columnAt(std::string_view text, std::size_t offset) {
     const std::string_view before = text.substr(0, std::min(offset, text.size()));
-    return 1 + std::size_t(std::count_if(before.begin(), before.end(), [](char c) { return !isUtf8ContinuationByte(c); }));
+    return 1 +
+           std::size_t(std::count_if(before.begin(), before.end(), [](char c) { return !isUtf8ContinuationByte(c); }));
 }
 
 }  // namespace versor

@@ -29,7 +29,7 @@ inline constexpr std::chrono::milliseconds kDefaultStaleTemporaryAge = std::chro
 /// frame_resume.h) whose writer is gone, by the rules of the file comment; returns the paths
 /// removed, sorted. A file that cannot be removed stays (a later run tries again). No folder,
 /// or a file in its place, has none. Throws IoError if the folder cannot be listed.
-std::vector<std::filesystem::path> removeStaleTemporaries(const OutputPattern& pattern,
-                                                          std::chrono::milliseconds staleAge = kDefaultStaleTemporaryAge);
+std::vector<std::filesystem::path> removeStaleTemporaries(
+    const OutputPattern& pattern, std::chrono::milliseconds staleAge = kDefaultStaleTemporaryAge);
 
 }  // namespace versor

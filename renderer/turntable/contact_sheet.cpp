@@ -46,7 +46,8 @@ std::vector<std::size_t> evenlySpaced(std::size_t count, std::size_t wanted) {
     return indices;
 }
 
-ContactSheetLayout layoutContactSheet(std::size_t count, int frameWidth, int frameHeight, const ContactSheetOptions& options) {
+ContactSheetLayout layoutContactSheet(std::size_t count, int frameWidth, int frameHeight,
+                                      const ContactSheetOptions& options) {
     count = std::max<std::size_t>(count, 1);
     ContactSheetLayout layout;
     double best = 1e300;
@@ -80,8 +81,10 @@ Image downscale(const Image& image, int width, int height) {
             for (int c = 0; c < channels; ++c) {
                 double sum = 0;
                 const Footprint& f = across[std::size_t(x)];
-                for (std::size_t k = 0; k < f.weights.size(); ++k) sum += f.weights[k] * image.at(f.first + int(k), y, c);
-                rows[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)] = sum;
+                for (std::size_t k = 0; k < f.weights.size(); ++k)
+                    sum += f.weights[k] * image.at(f.first + int(k), y, c);
+                rows[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)] =
+                    sum;
             }
     Image result(width, height, image.channelNames());
     for (int y = 0; y < height; ++y)
@@ -91,7 +94,8 @@ Image downscale(const Image& image, int width, int height) {
                 const Footprint& f = down[std::size_t(y)];
                 for (std::size_t k = 0; k < f.weights.size(); ++k)
                     sum += f.weights[k] * rows[(std::size_t(f.first + int(k)) * std::size_t(width) + std::size_t(x)) *
-                                                   std::size_t(channels) + std::size_t(c)];
+                                                   std::size_t(channels) +
+                                               std::size_t(c)];
                 result.at(x, y, c) = float(sum);
             }
     return result;

@@ -41,7 +41,8 @@ std::vector<std::size_t> evenlySpaced(std::size_t count, std::size_t wanted);
 /// The grid for `count` thumbnails of frames frameWidth x frameHeight: the number of columns
 /// whose sheet is nearest a 3:2 landscape with the fewest empty cells, the thumbnails as large as
 /// maxWidth allows (at most the frame's own size), keeping the frame's aspect ratio.
-ContactSheetLayout layoutContactSheet(std::size_t count, int frameWidth, int frameHeight, const ContactSheetOptions& options);
+ContactSheetLayout layoutContactSheet(std::size_t count, int frameWidth, int frameHeight,
+                                      const ContactSheetOptions& options);
 
 /// `image` resampled to width x height (each at most the image's) with a box filter: each output
 /// pixel is the area-weighted mean of the input pixels it covers, in linear values, every channel.

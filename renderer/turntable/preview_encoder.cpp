@@ -32,7 +32,8 @@ public:
         fs::create_directories(parent, ec);
         std::string pattern = (parent / fmt::format(".{}.XXXXXX", target.filename().string())).string();
         if (::mkdtemp(pattern.data()) == nullptr)
-            throw IoError(target.string(), fmt::format("cannot make a temporary folder beside it: {}", std::strerror(errno)));
+            throw IoError(target.string(),
+                          fmt::format("cannot make a temporary folder beside it: {}", std::strerror(errno)));
         m_path = pattern;
     }
     ~TemporaryFolder() {
@@ -54,7 +55,8 @@ std::string lastLines(const fs::path& path, std::size_t count) {
     std::vector<std::string> lines;
     for (std::string line; std::getline(in, line);) lines.push_back(line);
     std::string text;
-    for (std::size_t i = lines.size() > count ? lines.size() - count : 0; i < lines.size(); ++i) text += fmt::format("\n    {}", lines[i]);
+    for (std::size_t i = lines.size() > count ? lines.size() - count : 0; i < lines.size(); ++i)
+        text += fmt::format("\n    {}", lines[i]);
     return text;
 }
 
@@ -64,11 +66,12 @@ const char* previewExtension(PreviewFormat format) { return format == PreviewFor
 
 std::vector<std::string> ffmpegArguments(PreviewFormat format, const std::string& inputPattern, double fps,
                                          const std::string& output) {
-    std::vector<std::string> arguments{"-hide_banner", "-loglevel", "error", "-nostdin", "-y", "-framerate",
-                                       fmt::format("{:g}", fps), "-start_number", "0", "-i", inputPattern};
+    std::vector<std::string> arguments{
+        "-hide_banner",           "-loglevel",     "error", "-nostdin", "-y",        "-framerate",
+        fmt::format("{:g}", fps), "-start_number", "0",     "-i",       inputPattern};
     if (format == PreviewFormat::Mp4) {
-        arguments.insert(arguments.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt", "yuv420p",
-                                           "-crf", "18", "-movflags", "+faststart", "-f", "mp4"});
+        arguments.insert(arguments.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt",
+                                           "yuv420p", "-crf", "18", "-movflags", "+faststart", "-f", "mp4"});
     } else {
         arguments.insert(arguments.end(),
                          {"-vf", "split[a][b];[a]palettegen[p];[b][p]paletteuse", "-loop", "0", "-f", "gif"});
@@ -90,19 +93,21 @@ PreviewOutcome encodePreview(const PreviewRequest& request) {
                         request.toneMap);
     const fs::path encoded = folder.path() / fmt::format("preview{}", previewExtension(request.format));
     const fs::path log = folder.path() / "ffmpeg.log";
-    const std::vector<std::string> arguments =
-        ffmpegArguments(request.format, (folder.path() / "f%05d.png").string(), request.framesPerSecond, encoded.string());
+    const std::vector<std::string> arguments = ffmpegArguments(request.format, (folder.path() / "f%05d.png").string(),
+                                                               request.framesPerSecond, encoded.string());
     const ProcessExit exit = runProcess(*ffmpeg, arguments, log);
     std::error_code ec;
     if (!exit.succeeded() || !fs::is_regular_file(encoded, ec) || fs::file_size(encoded, ec) == 0) {
-        const std::string how = exit.signal != 0 ? fmt::format("was killed by signal {}", exit.signal)
+        const std::string how = exit.signal != 0   ? fmt::format("was killed by signal {}", exit.signal)
                                 : exit.status != 0 ? fmt::format("failed with exit status {}", exit.status)
                                                    : "wrote nothing";
-        throw Error(fmt::format("{}: {} {} making the preview{}", request.outputPath, ffmpeg->string(), how, lastLines(log, 8)));
+        throw Error(fmt::format("{}: {} {} making the preview{}", request.outputPath, ffmpeg->string(), how,
+                                lastLines(log, 8)));
     }
     checkOutputTarget(request.outputPath);
     fs::rename(encoded, output, ec);
-    if (ec) throw IoError(request.outputPath, fmt::format("cannot move the encoded preview into place: {}", ec.message()));
+    if (ec)
+        throw IoError(request.outputPath, fmt::format("cannot move the encoded preview into place: {}", ec.message()));
     return PreviewOutcome::Written;
 }
 

@@ -59,8 +59,9 @@ StudioSetup studioSetup(const TurntableFraming& framing) {
         const double elevation = recipe.elevationDegrees * kRadiansPerDegree;
         StudioLight light;
         light.name = recipe.name;
-        light.position = recipe.distance * r *
-                         Vec3{std::cos(elevation) * std::sin(azimuth), std::sin(elevation), std::cos(elevation) * std::cos(azimuth)};
+        light.position =
+            recipe.distance * r *
+            Vec3{std::cos(elevation) * std::sin(azimuth), std::sin(elevation), std::cos(elevation) * std::cos(azimuth)};
         light.rotation = aimRectangle(-light.position);
         light.width = recipe.width * r;
         light.depth = recipe.depth * r;

@@ -62,14 +62,15 @@ double lowestElevationDegrees(const TurntableFraming& framing) {
 TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& model, const std::string& modelFile) {
     TurntableScene scene;
     scene.bounds = modelBounds(model.mesh, modelFile);
-    scene.framing = frameTurntable({scene.bounds, spec.axis, spec.elevationDegrees, spec.verticalFovDegrees, spec.width,
-                                    spec.height});
+    scene.framing = frameTurntable(
+        {scene.bounds, spec.axis, spec.elevationDegrees, spec.verticalFovDegrees, spec.width, spec.height});
     const TurntableFraming& framing = scene.framing;
     // The lowest camera that still sees the model from above the ground plane it stands on.
     if (framing.cameraPosition.y <= framing.groundHeight + 1e-3 * framing.radius)
-        throw UsageError(fmt::format("--elevation {:g}: an elevation of {:g} degrees puts the camera under the ground the model stands on; "
-                                "the lowest for this model is about {:.1f}",
-                                     spec.elevationDegrees, spec.elevationDegrees, lowestElevationDegrees(framing)));
+        throw UsageError(fmt::format(
+            "--elevation {:g}: an elevation of {:g} degrees puts the camera under the ground the model stands on; "
+            "the lowest for this model is about {:.1f}",
+            spec.elevationDegrees, spec.elevationDegrees, lowestElevationDegrees(framing)));
     scene.slotCount = std::max<std::size_t>(1, model.mesh.materialSlotNames.size());
     scene.claySlots = slotsWithoutMtl(model);
     if (spec.clay) {
@@ -77,27 +78,36 @@ TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& mod
         if (scene.claySlots.empty()) scene.claySlots = {""};
     }
 
-    Json materials = {{"clay", {{"type", "diffuse"}, {"albedo", rgb({kClayAlbedo[0], kClayAlbedo[1], kClayAlbedo[2]})}}},
-                      {"ground", {{"type", "diffuse"}, {"albedo", {0.42, 0.42, 0.43}}}}};
+    Json materials = {
+        {"clay", {{"type", "diffuse"}, {"albedo", rgb({kClayAlbedo[0], kClayAlbedo[1], kClayAlbedo[2]})}}},
+        {"ground", {{"type", "diffuse"}, {"albedo", {0.42, 0.42, 0.43}}}}};
     const StudioSetup studio = studioSetup(framing);
     Json objects = Json::array();
-    objects.push_back({{"name", "ground"}, {"shape", "disk"}, {"material", "ground"},
-                       {"translation", vec(studio.groundCentre)}, {"scale", studio.groundRadius}});
+    objects.push_back({{"name", "ground"},
+                       {"shape", "disk"},
+                       {"material", "ground"},
+                       {"translation", vec(studio.groundCentre)},
+                       {"scale", studio.groundRadius}});
     objects.push_back(modelObject(spec, scene));
     if (!spec.environmentMap) {
         for (const StudioLight& light : studio.lights) {
             materials[light.name] = {{"type", "emissive"}, {"radiance", rgb(light.radiance)}};
             const Quaternion& q = light.rotation;
-            objects.push_back({{"name", light.name}, {"shape", "rectangle"}, {"material", light.name},
-                               {"translation", vec(light.position)}, {"rotation", {q.x, q.y, q.z, q.w}},
+            objects.push_back({{"name", light.name},
+                               {"shape", "rectangle"},
+                               {"material", light.name},
+                               {"translation", vec(light.position)},
+                               {"rotation", {q.x, q.y, q.z, q.w}},
                                {"scale", {light.width, 1.0, light.depth}}});
         }
     }
 
     Json& doc = scene.document;
     doc["animation"] = {{"first_frame", 1}, {"last_frame", spec.frames}, {"fps", 24}};
-    doc["camera"] = {{"position", vec(framing.cameraPosition)}, {"look_at", vec(framing.lookAt)},
-                     {"up", vec(framing.up)}, {"fov", spec.verticalFovDegrees}};
+    doc["camera"] = {{"position", vec(framing.cameraPosition)},
+                     {"look_at", vec(framing.lookAt)},
+                     {"up", vec(framing.up)},
+                     {"fov", spec.verticalFovDegrees}};
     doc["film"] = {{"resolution", {spec.width, spec.height}}, {"spp", spec.samplesPerPixel}};
     doc["output"] = {{"path", spec.outputPattern}};
     doc["render"] = {{"max_depth", spec.maxDepth}, {"seed", spec.seed}};

@@ -19,7 +19,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (versor::parseFrameList(versor::formatFrameList(frames)) != frames) __builtin_trap();
     try {
         versor::checkFramesInRange(frames, 1, 240, versor::fuzz::asText(data, size), "--frames");
-    } catch (const versor::Error&) {
-    }
+    } catch (const versor::Error&) {}
     return 0;
 }

@@ -23,7 +23,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const versor::ScopedWarningSink scope(sink);
     try {
         versor::parseJobList(text, "jobs.txt", versor::fuzz::privateFolder());
-    } catch (const versor::Error&) {
-    }
+    } catch (const versor::Error&) {}
     return 0;
 }

@@ -37,7 +37,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const versor::ScopedWarningSink scope(sink);
     try {
         versor::loadObj(path);
-    } catch (const versor::Error&) {
-    }
+    } catch (const versor::Error&) {}
     return 0;
 }

@@ -48,7 +48,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const versor::ScopedWarningSink scope(sink);
     try {
         versor::loadSceneFromString(std::move(text), "scene.json", versor::fuzz::privateFolder().string());
-    } catch (const versor::Error&) {
-    }
+    } catch (const versor::Error&) {}
     return 0;
 }

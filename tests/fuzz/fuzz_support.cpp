@@ -12,8 +12,7 @@ namespace {
 std::filesystem::path makeFolder() {
     const char* base = std::getenv("TMPDIR");
     std::string pattern = std::string(base && *base ? base : "/tmp") + "/versor-fuzz-XXXXXX";
-    if (!mkdtemp(pattern.data()))
-        throw std::runtime_error("cannot create the fuzzer's temporary folder " + pattern);
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create the fuzzer's temporary folder " + pattern);
     return pattern;
 }
 
@@ -37,8 +36,7 @@ std::filesystem::path writeInput(const std::string& name, std::string_view bytes
     const std::filesystem::path path = privateFolder() / name;
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(bytes.data(), std::streamsize(bytes.size()));
-    if (!out.flush())
-        throw std::runtime_error("cannot write the fuzz input " + path.string());
+    if (!out.flush()) throw std::runtime_error("cannot write the fuzz input " + path.string());
     return path;
 }
 

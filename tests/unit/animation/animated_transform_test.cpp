@@ -23,7 +23,8 @@ Imath::V3d toImath(const Vec3& v) { return {v.x, v.y, v.z}; }
 
 AnimatedTransform turning(const Quaternion& from, const Quaternion& to, double f0, double f1) {
     AnimatedTransform transform;
-    transform.rotation = RotationTrack({{f0, from, std::nullopt}, {f1, to, std::nullopt}}, RotationInterpolation::Slerp);
+    transform.rotation =
+        RotationTrack({{f0, from, std::nullopt}, {f1, to, std::nullopt}}, RotationInterpolation::Slerp);
     return transform;
 }
 
@@ -40,19 +41,20 @@ TEST(AnimatedTransform, SlerpTrackMatchesImathTrsMatrices) {
         const Vec3 s0 = random.vector(0.2, 3), s1 = random.vector(0.2, 3);
         AnimatedTransform transform;
         transform.translation = VectorTrack({{f0, t0}, {f1, t1}}, VectorInterpolation::Linear);
-        transform.rotation = RotationTrack({{f0, q0, std::nullopt}, {f1, q1, std::nullopt}}, RotationInterpolation::Slerp);
+        transform.rotation =
+            RotationTrack({{f0, q0, std::nullopt}, {f1, q1, std::nullopt}}, RotationInterpolation::Slerp);
         transform.scale = VectorTrack({{f0, s0}, {f1, s1}}, VectorInterpolation::Linear);
         for (int k = 0; k < 6; ++k) {
             const double f = k == 0 ? f0 : k == 1 ? f1 : random.uniform(f0, f1);
             const double t = (f - f0) / (f1 - f0);
-            const Mat4 expected = imathTrs((1 - t) * toImath(t0) + t * toImath(t1),
-                                           Imath::slerpShortestArc(toImath(q0), toImath(q1), t),
-                                           (1 - t) * toImath(s0) + t * toImath(s1));
+            const Mat4 expected =
+                imathTrs((1 - t) * toImath(t0) + t * toImath(t1), Imath::slerpShortestArc(toImath(q0), toImath(q1), t),
+                         (1 - t) * toImath(s0) + t * toImath(s1));
             const Mat4 actual = toMatrix(transform.at(f));
             for (int r = 0; r < 4; ++r)
                 for (int c = 0; c < 4; ++c)
-                    ASSERT_NEAR(actual.m[r][c], expected.m[r][c], 1e-9) << "pair " << n << " frame " << f << " [" << r
-                                                                         << "][" << c << "]";
+                    ASSERT_NEAR(actual.m[r][c], expected.m[r][c], 1e-9)
+                        << "pair " << n << " frame " << f << " [" << r << "][" << c << "]";
         }
     }
 }
@@ -82,8 +84,10 @@ TEST(MotionSteps, NinetyDegreeTurnTakesSevenStepsOf15Degrees) {
 TEST(MotionSteps, TurnsWithinTheShutterNeverStepMoreThan15Degrees) {
     Random random(53);
     for (int n = 0; n < 20; ++n) {
-        const std::vector<RotationKey> keys{{0, random.rotation(), {}}, {0.4, random.rotation(), {}},
-                                            {1.1, random.rotation(), {}}, {1.5, random.rotation(), {}}};
+        const std::vector<RotationKey> keys{{0, random.rotation(), {}},
+                                            {0.4, random.rotation(), {}},
+                                            {1.1, random.rotation(), {}},
+                                            {1.5, random.rotation(), {}}};
         AnimatedTransform transform;
         transform.rotation = RotationTrack(keys, n % 2 ? RotationInterpolation::Squad : RotationInterpolation::Slerp);
         const MotionSampling sampling = sampleMotion(transform, 0.2, 1.3);
@@ -156,7 +160,8 @@ TEST(MotionSteps, ExcursionInsideOneStepIsMeasuredAlongItsPath) {
 }
 
 TEST(MotionSteps, ConstantTransformGivesTwoEqualSteps) {
-    const AnimatedTransform still = AnimatedTransform::constant({{1, 2, 3}, normalize(Quaternion(1, 1, 0, 1)), {1, 1, 2}});
+    const AnimatedTransform still =
+        AnimatedTransform::constant({{1, 2, 3}, normalize(Quaternion(1, 1, 0, 1)), {1, 1, 2}});
     const std::vector<TrsTransform> steps = motionSteps(still, 4.75, 5.25);
     ASSERT_EQ(steps.size(), 2u);
     EXPECT_EQ(steps[0], steps[1]);
@@ -173,15 +178,15 @@ TEST(MotionSteps, FastSpinIsCappedAt129Steps) {
     const Vec3 y{0, 1, 0};
     AnimatedTransform transform;
     // 400 degrees in one frame: 400 / 15 = 26.7, so 27 steps of 14.8 degrees, 28 transforms.
-    transform.rotation = RotationTrack(spinKeys({y, 400, 0, 1, false}, Quaternion::identity()),
-                                       RotationInterpolation::Slerp);
+    transform.rotation =
+        RotationTrack(spinKeys({y, 400, 0, 1, false}, Quaternion::identity()), RotationInterpolation::Slerp);
     const MotionSampling fast = sampleMotion(transform, 0, 1);
     EXPECT_EQ(fast.steps.size(), 28u);
     EXPECT_FALSE(fast.capped);
     EXPECT_NEAR(fast.maxStepDegrees, 400.0 / 27, 1e-9);
     // 5000 degrees would need 334 steps; the cap leaves 128 of 39.06 degrees, and says so.
-    transform.rotation = RotationTrack(spinKeys({y, 5000, 0, 1, false}, Quaternion::identity()),
-                                       RotationInterpolation::Slerp);
+    transform.rotation =
+        RotationTrack(spinKeys({y, 5000, 0, 1, false}, Quaternion::identity()), RotationInterpolation::Slerp);
     const MotionSampling capped = sampleMotion(transform, 0, 1);
     ASSERT_EQ(capped.steps.size(), std::size_t(kMaxMotionSteps));
     EXPECT_TRUE(capped.capped);
@@ -195,10 +200,11 @@ TEST(MotionSteps, FastSpinIsCappedAt129Steps) {
 TEST(MotionSteps, StepIIsTheTransformAtItsUniformTime) {
     Random random(54);
     AnimatedTransform transform;
-    transform.rotation = RotationTrack({{0, random.rotation(), {}}, {3, random.rotation(), {}}, {7, random.rotation(), {}}},
-                                       RotationInterpolation::Squad);
-    transform.translation = VectorTrack({{0, random.vector(-1, 1)}, {2, random.vector(-1, 1)}, {9, random.vector(-1, 1)}},
-                                        VectorInterpolation::Smooth);
+    transform.rotation =
+        RotationTrack({{0, random.rotation(), {}}, {3, random.rotation(), {}}, {7, random.rotation(), {}}},
+                      RotationInterpolation::Squad);
+    transform.translation = VectorTrack(
+        {{0, random.vector(-1, 1)}, {2, random.vector(-1, 1)}, {9, random.vector(-1, 1)}}, VectorInterpolation::Smooth);
     transform.scale = VectorTrack({{1, {1, 1, 1}}, {5, {2, 3, 4}}}, VectorInterpolation::Linear);
     const double open = 1.7, close = 4.3;
     const std::vector<TrsTransform> steps = motionSteps(transform, open, close);

@@ -69,8 +69,8 @@ TEST(RotationTrack, NlerpSpeedVariesAsItsFormulaSays) {
     const auto phi = [&](double t) { return std::atan2(t * std::sin(omega), 1 - t + t * std::cos(omega)); };
     std::vector<double> expected;
     for (int f = 0; f < 100; ++f) expected.push_back(2 * (phi((f + 1) / 100.0) - phi(f / 100.0)));
-    const double expectedRatio = *std::max_element(expected.begin(), expected.end()) /
-                                 *std::min_element(expected.begin(), expected.end());
+    const double expectedRatio =
+        *std::max_element(expected.begin(), expected.end()) / *std::min_element(expected.begin(), expected.end());
     const double continuousRatio = 1 / (std::cos(omega / 2) * std::cos(omega / 2));
     ASSERT_GT(expectedRatio, 1.57);  // 1.5769 for steps of 1/100, 1.5888 in the limit
     ASSERT_LT(expectedRatio, continuousRatio);
@@ -325,7 +325,8 @@ TEST(RotationTrack, EulerKeysFrom0To360DegreesMakeAFullTurn) {
     EXPECT_NEAR(angularDistance(track.at(8), Quaternion::identity()), 0, 1e-12);
     for (double step : frameSteps(track, 0, 8)) EXPECT_NEAR(step, kPi / 4, 1e-12);
     // The same two rotations slerped are one rotation (up to rounding in sin 180): no motion.
-    const RotationTrack slerp = twoKeys(track.keys()[0].rotation, track.keys()[1].rotation, RotationInterpolation::Slerp);
+    const RotationTrack slerp =
+        twoKeys(track.keys()[0].rotation, track.keys()[1].rotation, RotationInterpolation::Slerp);
     EXPECT_LT(angularDistance(slerp.at(50), Quaternion::identity()), 1e-15);
 }
 
@@ -351,11 +352,13 @@ TEST(RotationTrack, EulerIntrinsicIsExtrinsicInReverseOrder) {
     const RotationTrack intrinsic = track({EulerOrder::ZYX, EulerConvention::Intrinsic});
     EXPECT_NEAR(angularDistance(extrinsic.at(0.4), intrinsic.at(0.4)), 0, 1e-14);
     // Each sequence composes the blended angles its own way.
-    const EulerAngles mid{std::lerp(start.x, end.x, 0.4), std::lerp(start.y, end.y, 0.4), std::lerp(start.z, end.z, 0.4)};
+    const EulerAngles mid{std::lerp(start.x, end.x, 0.4), std::lerp(start.y, end.y, 0.4),
+                          std::lerp(start.z, end.z, 0.4)};
     for (EulerOrder order : {EulerOrder::XYZ, EulerOrder::YZX, EulerOrder::ZXY})
         for (EulerConvention convention : {EulerConvention::Extrinsic, EulerConvention::Intrinsic})
-            EXPECT_NEAR(angularDistance(track({order, convention}).at(0.4), quaternionFromEuler(mid, order, convention)), 0,
-                        1e-14);
+            EXPECT_NEAR(
+                angularDistance(track({order, convention}).at(0.4), quaternionFromEuler(mid, order, convention)), 0,
+                1e-14);
     EXPECT_GT(angularDistance(extrinsic.at(0.4), track({EulerOrder::XYZ, EulerConvention::Intrinsic}).at(0.4)), 0.03);
 }
 
@@ -379,7 +382,9 @@ TEST(RotationTrack, IsConstantWhenEveryKeyIsOneRotation) {
 TEST(RotationTrack, RejectsKeysThatBreakTheContract) {
     const Quaternion q = Quaternion::identity();
     const auto make = [](std::vector<RotationKey> keys, RotationInterpolation i = RotationInterpolation::Slerp,
-                         RotationPath path = RotationPath::Shortest) { return RotationTrack(std::move(keys), i, path); };
+                         RotationPath path = RotationPath::Shortest) {
+        return RotationTrack(std::move(keys), i, path);
+    };
     EXPECT_THROW(make({}), std::invalid_argument);
     EXPECT_THROW(make({{1, q, {}}, {1, q, {}}}), std::invalid_argument);
     EXPECT_THROW(make({{1, q, {}}, {0, q, {}}}), std::invalid_argument);

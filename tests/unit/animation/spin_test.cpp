@@ -38,8 +38,8 @@ TEST(Spin, FullTurnReturnsToTheStartMatrix) {
         const RotationTrack once = spinTrack({axis, 360, 1, 48, false}, base);
         const Mat4 start = toMat4(base);
         EXPECT_LT(maxDifference(toMat4(loop.at(1)), start), 1e-12);
-        EXPECT_LT(maxDifference(toMat4(loop.at(49)), start), 1e-12);   // endFrame + 1
-        EXPECT_GT(maxDifference(toMat4(loop.at(48)), start), 1e-2);    // one step short
+        EXPECT_LT(maxDifference(toMat4(loop.at(49)), start), 1e-12);  // endFrame + 1
+        EXPECT_GT(maxDifference(toMat4(loop.at(48)), start), 1e-2);   // one step short
         EXPECT_LT(maxDifference(toMat4(once.at(48)), start), 1e-12);  // endFrame
     }
 }

@@ -133,13 +133,16 @@ TEST(VectorTrack, FindsTheSegmentAmongThousandsOfKeys) {
 
 TEST(VectorTrack, IsConstantOnlyWhenEveryKeyIsEqual) {
     EXPECT_TRUE(VectorTrack(Vec3{1, 2, 3}).isConstant());
-    EXPECT_TRUE(VectorTrack({{0, {1, 2, 3}}, {5, {1, 2, 3}}, {9, {1, 2, 3}}}, VectorInterpolation::Smooth).isConstant());
+    EXPECT_TRUE(
+        VectorTrack({{0, {1, 2, 3}}, {5, {1, 2, 3}}, {9, {1, 2, 3}}}, VectorInterpolation::Smooth).isConstant());
     EXPECT_FALSE(VectorTrack({{0, {1, 2, 3}}, {5, {1, 2, 3}}, {9, {1, 2, 4}}}, VectorInterpolation::Step).isConstant());
     EXPECT_EQ(VectorTrack(Vec3{1, 2, 3}).at(-7.5), (Vec3{1, 2, 3}));
 }
 
 TEST(VectorTrack, RejectsKeysThatBreakTheContract) {
-    const auto make = [](std::vector<VectorKey> keys) { return VectorTrack(std::move(keys), VectorInterpolation::Linear); };
+    const auto make = [](std::vector<VectorKey> keys) {
+        return VectorTrack(std::move(keys), VectorInterpolation::Linear);
+    };
     EXPECT_THROW(make({}), std::invalid_argument);
     EXPECT_THROW(make({{1, {0, 0, 0}}, {1, {1, 0, 0}}}), std::invalid_argument);
     EXPECT_THROW(make({{2, {0, 0, 0}}, {1, {1, 0, 0}}}), std::invalid_argument);

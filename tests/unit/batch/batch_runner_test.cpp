@@ -85,9 +85,10 @@ TEST(BatchPlan, OverridesThatDoNotFitAndSharedOutputsAreInputErrors) {
 
     std::vector<BatchJob> twice = f.jobs({a, a});
     twice[1].origin = "jobs.txt:7";
-    EXPECT_EQ(messageOf(twice, {}), fmt::format("jobs.txt:7: {} frame 1 writes {}, as command line ({} frame 1) does; give the "
-                                                "jobs different outputs (-o)",
-                                                a, f.dir.file("out/a.0001.exr"), a));
+    EXPECT_EQ(messageOf(twice, {}),
+              fmt::format("jobs.txt:7: {} frame 1 writes {}, as command line ({} frame 1) does; give the "
+                          "jobs different outputs (-o)",
+                          a, f.dir.file("out/a.0001.exr"), a));
 }
 
 TEST(BatchRunner, AFailingSceneDoesNotStopTheOthersAndTheReportSaysWhat) {
@@ -165,7 +166,8 @@ TEST(BatchRunner, AFrameAnotherWorkerHoldsOrFinishedIsNotRendered) {
     // Frame 1 is held by a live worker elsewhere; frame 3 is finished by another worker while
     // this one renders frame 2.
     fs::create_directories(f.dir.path() / "out");
-    std::ofstream(claimPath(f.dir.path() / "out/a.0001.exr", 1)) << R"({"host": "elsewhere", "pid": 7, "started": "now"})";
+    std::ofstream(claimPath(f.dir.path() / "out/a.0001.exr", 1))
+        << R"({"host": "elsewhere", "pid": 7, "started": "now"})";
     BatchCallbacks callbacks;
     callbacks.frameStarted = [&](const SceneRecord&, const FrameRecord& frame, std::size_t, std::size_t) {
         if (frame.frame != 2) return;
@@ -245,7 +247,8 @@ std::vector<std::string> reportStatusesOnDisk(const std::string& path,
         std::ifstream file(path);
         const nlohmann::json json = nlohmann::json::parse(file, nullptr, false);
         if (json.is_object())
-            for (const nlohmann::json& frame : json["scenes"][0]["frames"]) statuses.push_back(frame["status"].get<std::string>());
+            for (const nlohmann::json& frame : json["scenes"][0]["frames"])
+                statuses.push_back(frame["status"].get<std::string>());
         if (!statuses.empty() && done(statuses)) break;
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     } while (std::chrono::steady_clock::now() < deadline);
@@ -264,7 +267,8 @@ TEST(BatchRunner, TheReportOnDiskFollowsEveryFrame) {
     std::vector<std::string> statuses;
     BatchCallbacks callbacks;
     callbacks.frameFinished = [&](const SceneRecord&, const FrameRecord&, std::size_t index, std::size_t) {
-        if (index == 2) statuses = reportStatusesOnDisk(options.reportPath, [&](const auto& now) { return now == all; });
+        if (index == 2)
+            statuses = reportStatusesOnDisk(options.reportPath, [&](const auto& now) { return now == all; });
     };
     runBatch(plan, options, callbacks);
     EXPECT_EQ(statuses, all);

@@ -28,7 +28,8 @@ using namespace std::chrono_literals;
 // A claim file as another worker would have left it, its modification time `age` ago.
 void plantClaim(const fs::path& path, const std::string& host, std::int64_t pid, std::chrono::seconds age,
                 const std::string& bootId = "other-boot") {
-    std::ofstream(path) << fmt::format(R"({{"host": "{}", "boot_id": "{}", "pid": {}, "started": "then"}})", host, bootId, pid)
+    std::ofstream(path) << fmt::format(R"({{"host": "{}", "boot_id": "{}", "pid": {}, "started": "then"}})", host,
+                                       bootId, pid)
                         << "\n";
     timespec times[2];
     clock_gettime(CLOCK_REALTIME, &times[0]);

@@ -74,8 +74,10 @@ TEST(JobList, ErrorsNameTheLineAndWhatWasFound) {
     const std::filesystem::path base = dir.path();
     EXPECT_EQ(errorOf("a.json\n\nmissing.json --spp 4\n", base),
               "jobs.txt:3: " + (base / "missing.json").string() + ": no such scene file");
-    EXPECT_EQ(errorOf("a.json --spp 0\n", base), "jobs.txt:1: --spp: expected an integer from 1 to 16777216, found \"0\"");
-    EXPECT_EQ(errorOf("# x\na.json --spp\n", base), "jobs.txt:2: --spp: expected a value after it, found the end of the line");
+    EXPECT_EQ(errorOf("a.json --spp 0\n", base),
+              "jobs.txt:1: --spp: expected an integer from 1 to 16777216, found \"0\"");
+    EXPECT_EQ(errorOf("# x\na.json --spp\n", base),
+              "jobs.txt:2: --spp: expected a value after it, found the end of the line");
     EXPECT_THAT_STARTS(errorOf("a.json --sample 4\n", base), "jobs.txt:1: unknown option \"--sample");
     EXPECT_THAT_STARTS(errorOf("a.json a.json\n", base), "jobs.txt:1: expected one scene per line, found a se");
     EXPECT_EQ(errorOf("--spp 4\n", base), "jobs.txt:1: expected a scene file on this line, found only options");

@@ -119,7 +119,9 @@ TEST(PlanFile, AnEditedPlanWhoseFingerprintIsNotItsJobsIsRefused) {
 
     json = f.json(planned);
     json["units"] = 9;
-    EXPECT_NE(messageOf([&] { planFromJson(json, "plan.json"); }).find("plan.json: units: expected the jobs' unit count, 8, found 9"),
+    EXPECT_NE(messageOf([&] {
+                  planFromJson(json, "plan.json");
+              }).find("plan.json: units: expected the jobs' unit count, 8, found 9"),
               std::string::npos);
 }
 
@@ -134,18 +136,29 @@ TEST(PlanFile, ABadFieldIsNamedByFileAndJsonPath) {
     };
     expectMessage([](nlohmann::json& j) { j["jobs"][2]["frames"][1] = "2"; },
                   "p.json: jobs[2].frames[1]: expected a frame number, found \"2\"");
-    expectMessage([](nlohmann::json& j) { j["jobs"][0].erase("scene"); }, "p.json: jobs[0]: expected a field \"scene\"");
-    expectMessage([](nlohmann::json& j) { j["jobs"][0]["overrides"][1] = {"--spp", "0"}; },
-                  "p.json: jobs[0].overrides[1]: --spp: expected an integer");
-    expectMessage([](nlohmann::json& j) { j["jobs"][0]["overrides"][0] = {"--bogus", "1"}; },
-                  "p.json: jobs[0].overrides[0]: expected an override of versor batch, found \"--bogus\"");
+    expectMessage([](nlohmann::json& j) { j["jobs"][0].erase("scene"); },
+                  "p.json: jobs[0]: expected a field \"scene\"");
+    expectMessage(
+        [](nlohmann::json& j) {
+            j["jobs"][0]["overrides"][1] = {"--spp", "0"};
+        },
+        "p.json: jobs[0].overrides[1]: --spp: expected an integer");
+    expectMessage(
+        [](nlohmann::json& j) {
+            j["jobs"][0]["overrides"][0] = {"--bogus", "1"};
+        },
+        "p.json: jobs[0].overrides[0]: expected an override of versor batch, found \"--bogus\"");
     expectMessage([](nlohmann::json& j) { j["jobs"][2]["outputs"].erase(0); },
                   "p.json: jobs[2].outputs: expected one output per frame (3), found 2");
-    expectMessage([](nlohmann::json& j) { j["jobs"][1]["frames"] = {1}; }, "p.json: jobs[1].frames: expected no frames");
-    expectMessage([](nlohmann::json& j) { j["jobs"][2]["animated"] = 1; }, "p.json: jobs[2].animated: expected true or false");
-    expectMessage([](nlohmann::json& j) { j["format"] = "versor-farm-job"; }, "p.json: format: expected a versor batch plan");
+    expectMessage([](nlohmann::json& j) { j["jobs"][1]["frames"] = {1}; },
+                  "p.json: jobs[1].frames: expected no frames");
+    expectMessage([](nlohmann::json& j) { j["jobs"][2]["animated"] = 1; },
+                  "p.json: jobs[2].animated: expected true or false");
+    expectMessage([](nlohmann::json& j) { j["format"] = "versor-farm-job"; },
+                  "p.json: format: expected a versor batch plan");
     expectMessage([](nlohmann::json& j) { j["version"] = 2; }, "p.json: version: expected version 1, found 2");
-    expectMessage([](nlohmann::json& j) { j["jobs"] = nlohmann::json::array(); }, "p.json: jobs: expected at least one job");
+    expectMessage([](nlohmann::json& j) { j["jobs"] = nlohmann::json::array(); },
+                  "p.json: jobs: expected at least one job");
 }
 
 TEST(PlanFile, AMissingOrUnreadableFileIsNamed) {
@@ -169,12 +182,14 @@ TEST(PlanFile, AChangedJobListIsRefusedButAnotherThreadCountIsNot) {
     EXPECT_NO_THROW(checkPlanMatchesJobs(plan, jobs, otherThreads, "plan.json"));
 
     std::vector<BatchJob> reordered = {jobs[2], jobs[1], jobs[0]};
-    EXPECT_NE(messageOf([&] { checkPlanMatchesJobs(plan, reordered, f.commandLine(), "plan.json"); })
-                  .find("plan.json: the batch's job list has changed since this plan was made: job 1 is "),
+    EXPECT_NE(messageOf([&] {
+                  checkPlanMatchesJobs(plan, reordered, f.commandLine(), "plan.json");
+              }).find("plan.json: the batch's job list has changed since this plan was made: job 1 is "),
               std::string::npos);
     std::vector<BatchJob> fewer = {jobs[0], jobs[1]};
-    EXPECT_NE(messageOf([&] { checkPlanMatchesJobs(plan, fewer, f.commandLine(), "plan.json"); })
-                  .find("it has 2 jobs now, 3 in the plan"),
+    EXPECT_NE(messageOf([&] {
+                  checkPlanMatchesJobs(plan, fewer, f.commandLine(), "plan.json");
+              }).find("it has 2 jobs now, 3 in the plan"),
               std::string::npos);
     SceneOverrides moreSamples = f.commandLine();
     moreSamples.samplesPerPixel = 4;
@@ -189,7 +204,8 @@ TEST(PlanFile, AScenesChangedFramesAreStillFoundWhenItsTaskLoadsIt) {
     writePlanFile(f.dir.file("plan.json"), planned);
     f.write("b.json", animatedScene("b", 2));  // frame 3 is gone
     const BatchPlan read = readPlanFile(f.dir.file("plan.json"));
-    EXPECT_NE(messageOf([&] { loadPlannedScene(read.jobs[2]); }).find("changed since the batch started"), std::string::npos);
+    EXPECT_NE(messageOf([&] { loadPlannedScene(read.jobs[2]); }).find("changed since the batch started"),
+              std::string::npos);
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ TEST(SceneOverrides, ParseResolutionAcceptsWidthByHeightOnly) {
     EXPECT_EQ(parseResolution("640x480"), (Resolution{640, 480}));
     EXPECT_EQ(parseResolution("8X4"), (Resolution{8, 4}));
     EXPECT_EQ(parseResolution("65536x1"), (Resolution{65536, 1}));
-    for (const char* bad : {"0x5", "5x0", "12", "8x", "-4x4", "8x4x2", "8x4.5", " 8x4", "100000x1", "70000x1", "", "+8x4", "08x4"})
+    for (const char* bad :
+         {"0x5", "5x0", "12", "8x", "-4x4", "8x4x2", "8x4.5", " 8x4", "100000x1", "70000x1", "", "+8x4", "08x4"})
         EXPECT_THROW(parseResolution(bad), Error) << bad;
     EXPECT_EQ(messageOf([] { parseResolution("8x"); }),
               "--resolution: expected WIDTHxHEIGHT such as 640x480, each side 1 to 65536, found \"8x\"");
@@ -49,11 +50,15 @@ TEST(SceneOverrides, SetOverrideChecksEachValueAndNamesThePlace) {
               "jobs.txt:3: --spp: expected an integer from 1 to 16777216, found \"0\"");
     EXPECT_EQ(messageOf([&] { setOverride(overrides, "--threads", "-1"); }),
               "--threads: expected an integer from 0 to 4096, found \"-1\"");
-    EXPECT_EQ(messageOf([&] { setOverride(overrides, "--seed", "banana"); }).substr(0, 31), "--seed: expected an integer fro");
-    EXPECT_NE(messageOf([&] { setOverride(overrides, "--frames", "2-1", "jobs.txt:4: "); }).find("jobs.txt:4: --frames \"2-1\""),
+    EXPECT_EQ(messageOf([&] { setOverride(overrides, "--seed", "banana"); }).substr(0, 31),
+              "--seed: expected an integer fro");
+    EXPECT_NE(messageOf([&] {
+                  setOverride(overrides, "--frames", "2-1", "jobs.txt:4: ");
+              }).find("jobs.txt:4: --frames \"2-1\""),
               std::string::npos);
-    EXPECT_NE(messageOf([&] { setOverride(overrides, "--resolution", "8", "j:1: "); }).find("j:1: --resolution: expected"),
-              std::string::npos);
+    EXPECT_NE(
+        messageOf([&] { setOverride(overrides, "--resolution", "8", "j:1: "); }).find("j:1: --resolution: expected"),
+        std::string::npos);
 }
 
 TEST(SceneOverrides, OwnFieldsWinOverDefaultsFieldByField) {

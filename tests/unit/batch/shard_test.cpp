@@ -23,8 +23,9 @@ TEST(ShardSpec, ParsesZeroBasedIndexOverCount) {
         ShardSpec::parse("8/8");
         FAIL();
     } catch (const BatchInputError& e) {
-        EXPECT_STREQ(e.what(), "--shard 8/8: the shard index must be from 0 to 7 (shards are numbered from 0, as Slurm's "
-                               "--array=0-7 numbers its tasks)");
+        EXPECT_STREQ(e.what(),
+                     "--shard 8/8: the shard index must be from 0 to 7 (shards are numbered from 0, as Slurm's "
+                     "--array=0-7 numbers its tasks)");
     }
 }
 

@@ -8,8 +8,8 @@ namespace {
 
 Image withChannels(std::vector<std::string> names) { return Image(2, 2, std::move(names)); }
 
-const Image kRender = withChannels({"A", "B", "G", "R", "Z", "albedo.B", "albedo.G", "albedo.R", "variance.B",
-                                    "variance.G", "variance.R"});
+const Image kRender = withChannels(
+    {"A", "B", "G", "R", "Z", "albedo.B", "albedo.G", "albedo.R", "variance.B", "variance.G", "variance.R"});
 
 TEST(ChannelSet, GroupsColourLayersAndLoneChannels) {
     const std::vector<ChannelSet> sets = channelSets(kRender);

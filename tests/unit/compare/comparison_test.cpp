@@ -16,7 +16,9 @@ Image image(std::vector<std::string> names, float alpha = 1.0f) {
         for (int x = 0; x < 16; ++x)
             for (int c = 0; c < result.channelCount(); ++c) {
                 const std::string& name = names[std::size_t(c)];
-                result.at(x, y, c) = name == "A" ? alpha : name.starts_with("variance.") ? 1e-4f : 0.5f + 0.01f * float(x);
+                result.at(x, y, c) = name == "A"                     ? alpha
+                                     : name.starts_with("variance.") ? 1e-4f
+                                                                     : 0.5f + 0.01f * float(x);
             }
     return result;
 }
@@ -76,7 +78,7 @@ TEST(Comparison, StatisticalModeSaysWhichSetsItLeftOutAndWhy) {
     const PairComparison p = compareImagePair(image(names), image(withoutZ), kPair, options);
     EXPECT_EQ(p.status, CompareStatus::Match);
     EXPECT_EQ(p.notCompared, (std::vector<std::string>{"Z"}));  // only the test has it
-    EXPECT_EQ(p.leftOut, (std::vector<std::string>{"A"}));     // both have it
+    EXPECT_EQ(p.leftOut, (std::vector<std::string>{"A"}));      // both have it
     EXPECT_TRUE(p.notes.empty());
     CompareRun run{"test.exr", "ref.exr", {p}, p.status};
     const std::string html = htmlReport(run, options);

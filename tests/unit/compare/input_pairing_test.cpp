@@ -36,7 +36,8 @@ TEST(InputPairing, PatternsMatchByFrameNumberWhateverThePadding) {
 
 TEST(InputPairing, FoldersMatchByRelativeNameAndSequencesByFrame) {
     test::TempDir dir;
-    for (const char* name : {"A/still.exr", "A/shots/s.01.exr", "A/notes.txt", "A/.hidden/x.exr"}) touch(dir.path() / name);
+    for (const char* name : {"A/still.exr", "A/shots/s.01.exr", "A/notes.txt", "A/.hidden/x.exr"})
+        touch(dir.path() / name);
     for (const char* name : {"B/still.exr", "B/shots/s.0001.exr", "B/extra.png"}) touch(dir.path() / name);
     const std::vector<ComparePair> pairs = pairInputs(dir.file("A"), dir.file("B"));
     ASSERT_EQ(pairs.size(), 3u);

@@ -6,8 +6,8 @@
 // figures are printed, for the record (run with --gtest_filter='StatisticalRender*').
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <fmt/format.h>
+#include <cstdio>
 
 #include "renderer/compare/comparison.h"
 #include "renderer/render/sequence_renderer.h"
@@ -20,9 +20,9 @@ namespace {
 struct Variant {
     int spp = 16;
     unsigned seed = 1;
-    double lamp = 12;             // radiance of the area light
-    double ballX = 0;             // the ball's position
-    const char* ball = "white";   // the ball's material
+    double lamp = 12;            // radiance of the area light
+    double ballX = 0;            // the ball's position
+    const char* ball = "white";  // the ball's material
 };
 
 // A diffuse ball on a floor under an area light and a dim sky, 48 x 48, float EXR with variance.
@@ -94,11 +94,12 @@ TEST_F(StatisticalRender, LowSppRendersMatchTheReferenceForEverySeed) {
             const PairComparison p = compare(render(v, fmt::format("s{}-{}", seed, spp)), reference);
             ASSERT_EQ(p.error, "");
             const StatisticalResult& r = figures(p);
-            std::printf("seed %2d, %2d spp: %s, outliers %3llu / %3llu allowed, min p %.2g (limit %.2g), bias z %.2f "
-                        "%.2f %.2f (limit %.2f), region z %.2f (limit %.2f)\n",
-                        seed, spp, std::string(statusName(p.status)).c_str(), (unsigned long long)r.outliers,
-                        (unsigned long long)r.allowedOutliers, r.smallestP, r.extremeLimit, r.biasZ[0], r.biasZ[1],
-                        r.biasZ[2], r.biasLimit, r.largestTileZ, r.tileLimit);
+            std::printf(
+                "seed %2d, %2d spp: %s, outliers %3llu / %3llu allowed, min p %.2g (limit %.2g), bias z %.2f "
+                "%.2f %.2f (limit %.2f), region z %.2f (limit %.2f)\n",
+                seed, spp, std::string(statusName(p.status)).c_str(), (unsigned long long)r.outliers,
+                (unsigned long long)r.allowedOutliers, r.smallestP, r.extremeLimit, r.biasZ[0], r.biasZ[1], r.biasZ[2],
+                r.biasLimit, r.largestTileZ, r.tileLimit);
             EXPECT_EQ(r.sampleRatioSource, "samplesPerPixel");
             passes += p.status == CompareStatus::Match;
         }
@@ -134,11 +135,12 @@ TEST_F(StatisticalRender, SmallRealChangesFail) {
         v.seed = 7;
         const PairComparison p = compare(render(v, fmt::format("change{}", index++)), reference);
         const StatisticalResult& r = figures(p);
-        std::printf("%-20s lamp %.3f ball x %.2f: %s, outliers %llu / %llu, min p %.2g, bias z %.2f %.2f %.2f, "
-                    "region z %.2f (limit %.2f)\n",
-                    change.name, v.lamp, v.ballX, std::string(statusName(p.status)).c_str(),
-                    (unsigned long long)r.outliers, (unsigned long long)r.allowedOutliers, r.smallestP, r.biasZ[0],
-                    r.biasZ[1], r.biasZ[2], r.largestTileZ, r.tileLimit);
+        std::printf(
+            "%-20s lamp %.3f ball x %.2f: %s, outliers %llu / %llu, min p %.2g, bias z %.2f %.2f %.2f, "
+            "region z %.2f (limit %.2f)\n",
+            change.name, v.lamp, v.ballX, std::string(statusName(p.status)).c_str(), (unsigned long long)r.outliers,
+            (unsigned long long)r.allowedOutliers, r.smallestP, r.biasZ[0], r.biasZ[1], r.biasZ[2], r.largestTileZ,
+            r.tileLimit);
         const std::string name = change.name;
         if (name.find("other") == std::string::npos && name.find("less") == std::string::npos) {
             EXPECT_EQ(p.status, CompareStatus::Failure) << change.name;

@@ -21,7 +21,7 @@ TEST(StatisticalTest, StudentKnownValues) {
     EXPECT_NEAR(twoSidedStudentQuantile(0.05, 10), 2.228138852, 1e-7);
     EXPECT_NEAR(twoSidedStudentQuantile(0.01, 3), 5.840909310, 1e-6);
     EXPECT_NEAR(twoSidedStudentP(2.0, 5), 0.1019394788, 1e-9);  // closed form for odd dof
-    EXPECT_NEAR(twoSidedStudentP(1.0, 1), 0.5, 1e-12);  // Cauchy: P(|T| > 1) = 1/2
+    EXPECT_NEAR(twoSidedStudentP(1.0, 1), 0.5, 1e-12);          // Cauchy: P(|T| > 1) = 1/2
     // Fractional (Welch-Satterthwaite) degrees of freedom lie between their neighbours.
     const double between = twoSidedStudentQuantile(1e-3, 7.5);
     EXPECT_GT(between, twoSidedStudentQuantile(1e-3, 8));
@@ -151,7 +151,8 @@ TEST(StatisticalTest, AReferenceTooNoisyToJudgeByIsRefused) {
         statisticalTest(pair.test, pair.reference, "ref.exr", kRgb, options);
         FAIL() << "no error";
     } catch (const NoisyReferenceError& e) {
-        EXPECT_NE(std::string(e.what()).find("the reference ref.exr has 64 samples per pixel, too noisy"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("the reference ref.exr has 64 samples per pixel, too noisy"),
+                  std::string::npos)
             << e.what();
     }
 }

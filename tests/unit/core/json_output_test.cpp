@@ -10,7 +10,8 @@ TEST(JsonOutput, BytesThatAreNotUtf8BecomeTheReplacementCharacter) {
     const nlohmann::json report = {{"path", "caf\xE9.json"}};
     EXPECT_THROW(static_cast<void>(report.dump()), nlohmann::json::type_error);
     EXPECT_EQ(dumpJson(report), "{\"path\":\"caf\xEF\xBF\xBD.json\"}");
-    EXPECT_EQ(dumpJson(nlohmann::ordered_json{{"b", 1}, {"a", "\xFF"}}, 1), "{\n \"b\": 1,\n \"a\": \"\xEF\xBF\xBD\"\n}");
+    EXPECT_EQ(dumpJson(nlohmann::ordered_json{{"b", 1}, {"a", "\xFF"}}, 1),
+              "{\n \"b\": 1,\n \"a\": \"\xEF\xBF\xBD\"\n}");
     EXPECT_EQ(dumpJson(nlohmann::json("caf\xC3\xA9")), "\"caf\xC3\xA9\"");  // valid UTF-8 is kept as it is
 }
 

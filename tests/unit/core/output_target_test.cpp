@@ -40,8 +40,9 @@ TEST(OutputTarget, MissingFilesAndRegularFilesOfOursMayBeWritten) {
 
 TEST(OutputTarget, RefusesWhatIsNotARegularFile) {
     const TempDir dir;
-    EXPECT_EQ(refusal("/dev/null"), "/dev/null: exists and is a character device, not a regular file; Versor replaces "
-                                    "only regular files");
+    EXPECT_EQ(refusal("/dev/null"),
+              "/dev/null: exists and is a character device, not a regular file; Versor replaces "
+              "only regular files");
     ASSERT_EQ(::mkfifo(dir.file("pipe.exr").c_str(), 0600), 0);
     EXPECT_NE(refusal(dir.file("pipe.exr")).find("pipe.exr: exists and is a FIFO"), std::string::npos);
     std::filesystem::create_directory(dir.file("folder.exr"));

@@ -33,9 +33,7 @@ TEST(RunCaptured, ReportsASignal) {
     EXPECT_EQ(run.describeExit(), "killed by signal 9");
 }
 
-TEST(RunCaptured, ThrowsForAProgramThatCannotStart) {
-    EXPECT_THROW(runCaptured("/nonexistent/sbatch", {}), Error);
-}
+TEST(RunCaptured, ThrowsForAProgramThatCannotStart) { EXPECT_THROW(runCaptured("/nonexistent/sbatch", {}), Error); }
 
 TEST(RunProcess, AppendsBothStreamsToTheLogAndReadsNothing) {
     test::TempDir dir;
@@ -60,7 +58,8 @@ TEST(FindProgram, TakesTheFirstExecutableFileOnTheSearchPath) {
     std::filesystem::create_directories(second);
     std::ofstream(second / "tool") << "#!/bin/sh\n";
     EXPECT_FALSE(findProgram("tool", first.string() + ":" + second.string()));
-    std::filesystem::permissions(second / "tool", std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
+    std::filesystem::permissions(second / "tool", std::filesystem::perms::owner_exec,
+                                 std::filesystem::perm_options::add);
     EXPECT_EQ(findProgram("tool", first.string() + ":" + second.string()), second / "tool");
     EXPECT_FALSE(findProgram("tool", ""));
 }

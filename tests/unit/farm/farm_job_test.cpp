@@ -30,7 +30,8 @@ FarmJob exampleJob() {
     job.fingerprint = "00aa11bb22cc33dd";
     job.slurm.maxRunning = 2;
     job.slurm.extraArguments = {"--mem=1G"};
-    job.submissions = {{"41", "0-3", "submit", "2026-01-01T00:00:00Z"}, {"45", "1,3", "recover", "2026-01-01T01:00:00Z"}};
+    job.submissions = {{"41", "0-3", "submit", "2026-01-01T00:00:00Z"},
+                       {"45", "1,3", "recover", "2026-01-01T01:00:00Z"}};
     return job;
 }
 

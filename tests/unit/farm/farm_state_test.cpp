@@ -73,8 +73,8 @@ TEST(FarmState, FlagsAUnitRenderedByTwoAttempts) {
 
 TEST(FarmState, ASceneThatFailsToLoadFailsItsShard) {
     const BatchPlan plan = makePlan({2, 0});
-    const FarmState state =
-        computeFarmState(plan, 2, {true, true, false}, {makeAttempt(plan, {1, 2}, "41_1", FrameRecordStatus::Rendered)}, {});
+    const FarmState state = computeFarmState(plan, 2, {true, true, false},
+                                             {makeAttempt(plan, {1, 2}, "41_1", FrameRecordStatus::Rendered)}, {});
     EXPECT_EQ(state.shards[1].status, ShardStatus::Failed);
     EXPECT_EQ(state.units[2].error, "s1.json:1:1: error: broken");
     EXPECT_EQ(describeUnits(plan, {1, 2}), "s0.json frame 2, s1.json (fails to load)");

@@ -31,8 +31,10 @@ public:
         ::setenv("PATH", (folder.string() + ":" + m_before.value_or("")).c_str(), 1);
     }
     ~FakeSbatch() {
-        if (m_before) ::setenv("PATH", m_before->c_str(), 1);
-        else ::unsetenv("PATH");
+        if (m_before)
+            ::setenv("PATH", m_before->c_str(), 1);
+        else
+            ::unsetenv("PATH");
     }
     FakeSbatch(const FakeSbatch&) = delete;
     FakeSbatch& operator=(const FakeSbatch&) = delete;

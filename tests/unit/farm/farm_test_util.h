@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "renderer/batch/batch_plan.h"
-#include "renderer/core/error.h"
 #include "renderer/batch/batch_report.h"
+#include "renderer/core/error.h"
 #include "renderer/farm/task_attempt.h"
 
 namespace versor::farm_test {

@@ -29,10 +29,10 @@ MergedReport merge(const BatchPlan& plan, std::size_t shards, const std::vector<
 
 TEST(MergedReport, AccountsForEveryUnitWithTheAttemptThatRenderedIt) {
     const BatchPlan plan = makePlan({3, 2});  // shards of 2: [0,2), [2,5)
-    std::vector<TaskAttempt> attempts = {makeAttempt(plan, {0, 2}, "41_0", FrameRecordStatus::Rendered),
-                                         makeAttempt(plan, {1, 2}, "41_1", FrameRecordStatus::Interrupted, "interrupted"),
-                                         makeAttempt(plan, {1, 2}, "45_1", FrameRecordStatus::Rendered, "finished",
-                                                     "2026-01-01T01:00:00Z")};
+    std::vector<TaskAttempt> attempts = {
+        makeAttempt(plan, {0, 2}, "41_0", FrameRecordStatus::Rendered),
+        makeAttempt(plan, {1, 2}, "41_1", FrameRecordStatus::Interrupted, "interrupted"),
+        makeAttempt(plan, {1, 2}, "45_1", FrameRecordStatus::Rendered, "finished", "2026-01-01T01:00:00Z")};
     attempts[2].report.scenes[0].frames[0].status = FrameRecordStatus::CompleteSkipped;  // unit 2 was on disk
     const MergedReport merged = merge(plan, 2, std::vector<bool>(5, true), attempts);
     EXPECT_EQ(merged.batch.state, "finished");
@@ -56,14 +56,15 @@ TEST(MergedReport, AccountsForEveryUnitWithTheAttemptThatRenderedIt) {
 
 TEST(MergedReport, FlagsDoubleRendersInJsonTableAndPage) {
     const BatchPlan plan = makePlan({2});
-    const std::vector<TaskAttempt> attempts = {makeAttempt(plan, {0, 1}, "41_0", FrameRecordStatus::Rendered),
-                                               makeAttempt(plan, {0, 1}, "45_0", FrameRecordStatus::Rendered, "finished",
-                                                           "2026-01-01T01:00:00Z")};
+    const std::vector<TaskAttempt> attempts = {
+        makeAttempt(plan, {0, 1}, "41_0", FrameRecordStatus::Rendered),
+        makeAttempt(plan, {0, 1}, "45_0", FrameRecordStatus::Rendered, "finished", "2026-01-01T01:00:00Z")};
     const MergedReport merged = merge(plan, 1, {true, true}, attempts);
     const nlohmann::ordered_json json = merged.toJson();
     EXPECT_EQ(json["farm"]["rendered_twice"], nlohmann::ordered_json::array({0, 1}));
     EXPECT_EQ(json["scenes"][0]["frames"][1]["rendered_by"], nlohmann::ordered_json::array({"41_0", "45_0"}));
-    EXPECT_NE(merged.table().find("rendered twice: s0.json frame 1 by 41_0, 45_0"), std::string::npos) << merged.table();
+    EXPECT_NE(merged.table().find("rendered twice: s0.json frame 1 by 41_0, 45_0"), std::string::npos)
+        << merged.table();
     EXPECT_NE(merged.html().find("class=\"twice\""), std::string::npos);
 }
 
@@ -82,9 +83,11 @@ TEST(MergedReport, MissingFramesKeepTheLastAttemptsStatus) {
     EXPECT_NE(frames[3].note.find("41_1 stopped before it finished"), std::string::npos) << frames[3].note;
     EXPECT_EQ(merged.batch.scenes[0].status, SceneRecordStatus::Interrupted);
     const std::string table = merged.table();
-    EXPECT_NE(table.find("shard 0: incomplete (last attempt 41_0, finished): missing s0.json frame 2"), std::string::npos)
+    EXPECT_NE(table.find("shard 0: incomplete (last attempt 41_0, finished): missing s0.json frame 2"),
+              std::string::npos)
         << table;
-    EXPECT_NE(table.find("shard 1: incomplete (last attempt 41_1, running): missing s0.json frame 4"), std::string::npos)
+    EXPECT_NE(table.find("shard 1: incomplete (last attempt 41_1, running): missing s0.json frame 4"),
+              std::string::npos)
         << table;
 }
 

@@ -50,11 +50,13 @@ TEST(ReadTaskAttempts, NamesTheFileOfACorruptReport) {
         readTaskAttempts(dir.path());
         FAIL() << "expected a ReportFormatError";
     } catch (const ReportFormatError& e) {
-        EXPECT_NE(std::string(e.what()).find((dir.path() / "41_0.json").string() + ": not valid JSON"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find((dir.path() / "41_0.json").string() + ": not valid JSON"),
+                  std::string::npos)
             << e.what();
     }
     const BatchPlan plan = farm_test::makePlan({2});
-    nlohmann::ordered_json json = farm_test::makeAttempt(plan, {0, 1}, "x", FrameRecordStatus::Rendered).report.toJson();
+    nlohmann::ordered_json json =
+        farm_test::makeAttempt(plan, {0, 1}, "x", FrameRecordStatus::Rendered).report.toJson();
     json["scenes"][0]["frames"][1]["status"] = "done-ish";
     std::ofstream(dir.path() / "41_0.json", std::ios::trunc) << json.dump();
     try {

@@ -23,9 +23,7 @@ FilmSample radianceSample(float r, float g, float b) {
     return s;
 }
 
-float channel(const Image& image, int x, int y, const char* name) {
-    return image.at(x, y, image.channelIndex(name));
-}
+float channel(const Image& image, int x, int y, const char* name) { return image.at(x, y, image.channelIndex(name)); }
 
 TEST(Film, PixelIsTheMeanOfItsSamples) {
     Film film(2, 1);
@@ -118,9 +116,9 @@ TEST(Film, AovChannelsArePresentOnlyWhenEnabled) {
     EXPECT_EQ(Film(1, 1).toImage().channelNames(), (std::vector<std::string>{"R", "G", "B", "A"}));
     EXPECT_EQ(Film(1, 1, {.depth = true}).toImage().channelNames(),
               (std::vector<std::string>{"R", "G", "B", "A", "Z"}));
-    const std::vector<std::string> all = {"R", "G", "B", "A", "albedo.R", "albedo.G",
-                                          "albedo.B",   "normal.X",   "normal.Y",  "normal.Z", "Z",
-                                          "variance.R", "variance.G", "variance.B"};
+    const std::vector<std::string> all = {"R",        "G",          "B",          "A",         "albedo.R",
+                                          "albedo.G", "albedo.B",   "normal.X",   "normal.Y",  "normal.Z",
+                                          "Z",        "variance.R", "variance.G", "variance.B"};
     const Film film(1, 1, {.albedo = true, .normal = true, .depth = true, .variance = true});
     EXPECT_EQ(film.toImage().channelNames(), all);
     EXPECT_EQ(Film::channelNames(film.options()), all);
@@ -188,8 +186,7 @@ TEST(Film, ImageIsBitIdenticalWhateverThePixelOrderAndThreads) {
     for (int tile = 0; tile < 4; ++tile) {
         std::vector<int> order;
         for (int y = (tile / 2) * height / 2; y < (tile / 2 + 1) * height / 2; ++y)
-            for (int x = (tile % 2) * width / 2; x < (tile % 2 + 1) * width / 2; ++x)
-                order.push_back(y * width + x);
+            for (int x = (tile % 2) * width / 2; x < (tile % 2 + 1) * width / 2; ++x) order.push_back(y * width + x);
         std::reverse(order.begin(), order.end());
         threads.emplace_back([&tiled, order, spp] { fill(tiled, order, spp); });
     }

@@ -28,8 +28,7 @@ TriangleMesh triangleSoup(int count, unsigned seed) {
     for (int i = 0; i < count; ++i) {
         const Vec3f c{centre(rng), centre(rng), centre(rng)};
         const auto first = static_cast<std::uint32_t>(mesh.positions.size());
-        for (int k = 0; k < 3; ++k)
-            mesh.positions.push_back(c + Vec3f{offset(rng), offset(rng), offset(rng)});
+        for (int k = 0; k < 3; ++k) mesh.positions.push_back(c + Vec3f{offset(rng), offset(rng), offset(rng)});
         mesh.triangles.push_back({first, first + 1, first + 2});
     }
     return mesh;
@@ -44,18 +43,14 @@ struct Record {
     friend bool operator==(const Record& a, const Record& b) {
         return std::bit_cast<std::uint32_t>(a.t) == std::bit_cast<std::uint32_t>(b.t) &&
                std::bit_cast<std::uint32_t>(a.b1) == std::bit_cast<std::uint32_t>(b.b1) &&
-               std::bit_cast<std::uint32_t>(a.b2) == std::bit_cast<std::uint32_t>(b.b2) &&
-               a.instance == b.instance && a.primitive == b.primitive && a.hit == b.hit;
+               std::bit_cast<std::uint32_t>(a.b2) == std::bit_cast<std::uint32_t>(b.b2) && a.instance == b.instance &&
+               a.primitive == b.primitive && a.hit == b.hit;
     }
 };
 
 Record record(const std::optional<Hit>& hit) {
     if (!hit) return {};
-    return {hit->t,
-            hit->barycentrics.x,
-            hit->barycentrics.y,
-            static_cast<std::uint32_t>(hit->instance),
-            hit->primitive,
+    return {hit->t, hit->barycentrics.x, hit->barycentrics.y, static_cast<std::uint32_t>(hit->instance), hit->primitive,
             true};
 }
 
@@ -111,14 +106,12 @@ TEST(InstancedScene, ConcurrentQueriesMatchSerialOnes) {
     InstancedScene scene(device);
     const PrototypeId sphere = scene.addPrototype(makeSphere());
     for (int i = 0; i < 50; ++i)
-        scene.addInstance(sphere,
-                          Mat4::affine(Mat3::identity(), {(i % 10) * 2.5 - 12, 0, (i / 10) * 2.5 - 6}), "s");
+        scene.addInstance(sphere, Mat4::affine(Mat3::identity(), {(i % 10) * 2.5 - 12, 0, (i / 10) * 2.5 - 6}), "s");
     scene.commit();
     std::mt19937 rng(4);
     std::uniform_real_distribution<float> u(-14, 14);
     std::vector<Ray> rays;
-    for (int i = 0; i < 20000; ++i)
-        rays.push_back({{u(rng), 8, u(rng)}, {u(rng) * 0.05f, -1, u(rng) * 0.05f}});
+    for (int i = 0; i < 20000; ++i) rays.push_back({{u(rng), 8, u(rng)}, {u(rng) * 0.05f, -1, u(rng) * 0.05f}});
     std::vector<Record> serial, parallel(rays.size());
     std::vector<char> serialOccluded, parallelOccluded(rays.size());
     for (const Ray& r : rays) {

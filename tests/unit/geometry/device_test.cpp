@@ -24,8 +24,7 @@ TEST(Device, EmbreeErrorBecomesEmbreeErrorNamingTheCall) {
     Device device;
     // An invalid argument: Embree reports it through the callback instead of crashing.
     EXPECT_EQ(rtcNewGeometry(device.handle(), static_cast<RTCGeometryType>(999)), nullptr);
-    EXPECT_EQ(checkMessage(device, "rtcNewGeometry"),
-              "rtcNewGeometry: RTC_ERROR_UNKNOWN: invalid geometry type");
+    EXPECT_EQ(checkMessage(device, "rtcNewGeometry"), "rtcNewGeometry: RTC_ERROR_UNKNOWN: invalid geometry type");
 }
 
 TEST(Device, CheckForgetsTheErrorItReported) {
@@ -97,7 +96,8 @@ namespace {
 
 TEST(Device, DescriptionNamesEmbreesVersionAndInstructionSet) {
     const Device device;
-    EXPECT_TRUE(std::regex_match(device.description(), std::regex(R"(Embree 3\.13\.\d+, (avx512|avx2|avx|sse4\.2|sse))")))
+    EXPECT_TRUE(
+        std::regex_match(device.description(), std::regex(R"(Embree 3\.13\.\d+, (avx512|avx2|avx|sse4\.2|sse))")))
         << device.description();
 }
 

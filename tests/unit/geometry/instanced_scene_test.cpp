@@ -136,8 +136,7 @@ TEST(InstancedScene, SingularTransformIsAnErrorNamingTheInstance) {
         scene.addInstance(box, scaleThenTranslate({1, 0, 1}, {}), "flattened");
         FAIL() << "a zero scale was accepted";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("instance \"flattened\": transform is singular"),
-                  std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("instance \"flattened\": transform is singular"), std::string::npos)
             << e.what();
     }
     EXPECT_EQ(scene.instanceCount(), 0u);
@@ -165,9 +164,9 @@ TEST(InstancedScene, TransformBeyondEmbreesRangeIsAnError) {
         scene.addInstance(box, scaleThenTranslate({1e19, 1, 1}, {}), "galaxy");
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(
-                      "instance \"galaxy\": transform places the object at coordinates beyond 1e18"),
-                  std::string::npos)
+        EXPECT_NE(
+            std::string(e.what()).find("instance \"galaxy\": transform places the object at coordinates beyond 1e18"),
+            std::string::npos)
             << e.what();
     }
     EXPECT_THROW(scene.addInstance(box, translation({0, -5e18, 0}), "far"), Error);
@@ -534,8 +533,8 @@ TEST(InstancedScene, UntraceableRaysInABundleMissAloneAndAreCounted) {
     scene.addInstance(scene.addPrototype(makeBox()), translation({}), "box");
     scene.commit();
     const float nan = std::nanf("");
-    const std::vector<Ray> rays = {{{0, 0, 10}, kDown},        {{0, 0, 10}, {nan, 0, -1}}, {{0.1f, 0, 10}, kDown},
-                                   {{nan, 0, 10}, kDown},      {{0, 0, 10}, kDown, 2.0f},  {{0, 0.1f, 10}, kDown}};
+    const std::vector<Ray> rays = {{{0, 0, 10}, kDown},   {{0, 0, 10}, {nan, 0, -1}}, {{0.1f, 0, 10}, kDown},
+                                   {{nan, 0, 10}, kDown}, {{0, 0, 10}, kDown, 2.0f},  {{0, 0.1f, 10}, kDown}};
     std::vector<std::optional<Hit>> hits(rays.size());
     scene.intersectCoherent(rays, hits);
     EXPECT_TRUE(hits[0] && hits[2] && hits[5]);
@@ -593,8 +592,7 @@ TEST(InstancedScene, InvalidMeshIsAnErrorNamingIt) {
         scene.addPrototype(mesh);
         FAIL();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("mesh \"broken.obj\": triangle 3 uses vertex 99"),
-                  std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("mesh \"broken.obj\": triangle 3 uses vertex 99"), std::string::npos);
     }
     EXPECT_EQ(scene.prototypeCount(), 0u);
     EXPECT_EQ(scene.prototypeBuildCount(), 0u);

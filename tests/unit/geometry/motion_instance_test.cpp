@@ -137,7 +137,8 @@ TEST(MotionInstance, HitAtTimeMatchesStaticInstanceAtTheInterpolatedTransform) {
                 EXPECT_NEAR(a->position[c], b->position[c], kDistanceTolerance) << "time " << t << ", ray " << i;
                 EXPECT_NEAR(a->geometricNormal[c], b->geometricNormal[c], kNormalTolerance)
                     << "time " << t << ", ray " << i;
-                EXPECT_NEAR(a->shadingNormal[c], b->shadingNormal[c], kNormalTolerance) << "time " << t << ", ray " << i;
+                EXPECT_NEAR(a->shadingNormal[c], b->shadingNormal[c], kNormalTolerance)
+                    << "time " << t << ", ray " << i;
             }
             // The reconstructed point lies where the ray met the surface Embree hit.
             const Vec3f alongRay = ray.origin + ray.direction * a->t;
@@ -172,8 +173,8 @@ TEST(MotionInstance, ShadowRaysSeeTheObjectWhereItIsAtTheirTime) {
 TEST(MotionInstance, StaticInstancesIgnoreTheRayTime) {
     Device device;
     InstancedScene scene(device);
-    scene.addInstance(scene.addPrototype(makeSphere()),
-                      toMatrix(trs({0.1, -0.2, 0.3}, {0, 1, 1}, 35, {1, 2, 0.5})), "still");
+    scene.addInstance(scene.addPrototype(makeSphere()), toMatrix(trs({0.1, -0.2, 0.3}, {0, 1, 1}, 35, {1, 2, 0.5})),
+                      "still");
     scene.commit();
     for (int i = 0; i < 50; ++i) {
         const Vec3f origin{-0.5f + 0.02f * float(i), 0.3f, 5};
@@ -263,7 +264,8 @@ TEST(MotionInstance, RaysOutsideTheShutterAreUntraceable) {
     scene.addInstance(scene.addPrototype(makeBox()), Mat4::identity(), "box");
     scene.commit();
     const Vec3f origin{0, 0, 5}, down{0, 0, -1};
-    for (const float t : {-0.01f, 1.01f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    for (const float t :
+         {-0.01f, 1.01f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
         EXPECT_FALSE(scene.intersect({origin, down, t}, 0, 10)) << "time " << t;
         EXPECT_FALSE(scene.occluded(origin, down, 10, t)) << "time " << t;
     }
@@ -277,23 +279,33 @@ TEST(MotionInstance, UntraceableStepsAreErrorsNamingTheInstanceAndStep) {
     scene.commit();
     const TrsTransform ok{};
     const auto withScale = [](const Vec3& s) { return TrsTransform{{0, 0, 0}, Quaternion::identity(), s}; };
-    expectErrorContaining([&] { scene.setInstanceMotion(id, std::vector<TrsTransform>{ok, withScale({1, 0, 1})}); },
-                          "instance \"crate\", motion step 1 of 2: transform is singular");
     expectErrorContaining(
-        [&] { scene.setInstanceMotion(id, std::vector<TrsTransform>{ok, ok, withScale({1, -1, 1})}); },
+        [&] {
+            scene.setInstanceMotion(id, std::vector<TrsTransform>{ok, withScale({1, 0, 1})});
+        },
+        "instance \"crate\", motion step 1 of 2: transform is singular");
+    expectErrorContaining(
+        [&] {
+            scene.setInstanceMotion(id, std::vector<TrsTransform>{ok, ok, withScale({1, -1, 1})});
+        },
         "instance \"crate\", motion step 2 of 3: scale y changes sign");
     TrsTransform zeroRotation;
     zeroRotation.rotation = {0, 0, 0, 0};
-    expectErrorContaining([&] { scene.setInstanceMotion(id, std::vector<TrsTransform>{zeroRotation, ok}); },
-                          "instance \"crate\", motion step 0 of 2: rotation");
+    expectErrorContaining(
+        [&] {
+            scene.setInstanceMotion(id, std::vector<TrsTransform>{zeroRotation, ok});
+        },
+        "instance \"crate\", motion step 0 of 2: rotation");
     TrsTransform far;
     far.translation.x = std::numeric_limits<double>::infinity();
-    expectErrorContaining([&] { scene.setInstanceMotion(id, std::vector<TrsTransform>{ok, far}); },
-                          "motion step 1 of 2: transform entry [0][3] is inf");
+    expectErrorContaining(
+        [&] {
+            scene.setInstanceMotion(id, std::vector<TrsTransform>{ok, far});
+        },
+        "motion step 1 of 2: transform entry [0][3] is inf");
     TrsTransform halfTurn;
     halfTurn.rotation = quaternionFromAxisAngleDegrees({0, 0, 1}, 180);
-    expectErrorContaining([&] { scene.setInstanceMotion(id, std::vector<TrsTransform>{ok, halfTurn}); },
-                          "half turn");
+    expectErrorContaining([&] { scene.setInstanceMotion(id, std::vector<TrsTransform>{ok, halfTurn}); }, "half turn");
     expectErrorContaining([&] { scene.setInstanceMotion(id, std::vector<TrsTransform>{ok}); },
                           "instance \"crate\": motion needs 2 to 129 time steps, found 1");
     expectErrorContaining([&] { scene.setInstanceMotion(id, std::vector<TrsTransform>(130)); }, "found 130");

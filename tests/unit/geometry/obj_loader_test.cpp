@@ -20,8 +20,7 @@ const std::filesystem::path kData = std::filesystem::path(VERSOR_SOURCE_DIR) / "
 class ScratchDir {
 public:
     ScratchDir() {
-        std::string pattern =
-            (std::filesystem::temp_directory_path() / "versor-geometry-test-XXXXXX").string();
+        std::string pattern = (std::filesystem::temp_directory_path() / "versor-geometry-test-XXXXXX").string();
         if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
         m_path = pattern;
     }
@@ -58,9 +57,7 @@ ObjFile loadText(const std::string& objText) {
     return loadObj(dir.write("t.obj", objText));
 }
 
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 Vec3 geometricNormal(const TriangleMesh& mesh, const Triangle& tri) {
     const Vec3 p0(mesh.positions[tri[0]]), p1(mesh.positions[tri[1]]), p2(mesh.positions[tri[2]]);
@@ -79,11 +76,9 @@ TEST(ObjLoader, CubeWithNormalsAndUvs) {
     EXPECT_DOUBLE_EQ(surfaceArea(mesh), 6.0);
     for (const Triangle& tri : mesh.triangles) {
         const Vec3 ng = geometricNormal(mesh, tri);
-        for (std::uint32_t i : tri)
-            EXPECT_EQ(Vec3(mesh.normals[i]), ng);  // file normals agree with the winding
+        for (std::uint32_t i : tri) EXPECT_EQ(Vec3(mesh.normals[i]), ng);  // file normals agree with the winding
         const Vec3 centre =
-            (Vec3(mesh.positions[tri[0]]) + Vec3(mesh.positions[tri[1]]) + Vec3(mesh.positions[tri[2]])) /
-            3.0;
+            (Vec3(mesh.positions[tri[0]]) + Vec3(mesh.positions[tri[1]]) + Vec3(mesh.positions[tri[2]])) / 3.0;
         EXPECT_GT(dot(ng, centre), 0.0);
     }
     std::set<std::pair<float, float>> uvs;
@@ -172,22 +167,21 @@ TEST(ObjLoader, MissingFileIsAnIoErrorStartingWithThePath) {
 TEST(ObjLoader, MissingMtlIsAnErrorAtItsMtllibLine) {
     const std::string error = loadError(kData / "missing_mtl.obj");
     EXPECT_TRUE(contains(error, (kData / "missing_mtl.obj").string() + ":1:8: error: material library \"" +
-                                    (kData / "nowhere.mtl").string() +
-                                    "\": cannot open: No such file or directory"))
+                                    (kData / "nowhere.mtl").string() + "\": cannot open: No such file or directory"))
         << error;
 }
 
 TEST(ObjLoader, IndexOutOfRangeNamesTheLine) {
     EXPECT_TRUE(contains(textError("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 4\n"),
                          ":5:7: error: position index 4 is out of range: the file defines 3 positions"));
-    EXPECT_TRUE(contains(
-        textError("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n"),
-        ":5:7: error: texture coordinate index 2 is out of range: the file defines 1 texture coordinate"));
+    EXPECT_TRUE(
+        contains(textError("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n"),
+                 ":5:7: error: texture coordinate index 2 is out of range: the file defines 1 texture coordinate"));
     EXPECT_TRUE(contains(textError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n"),
                          ":4:3: error: normal index 1 is out of range: the file defines 0 normals"));
-    EXPECT_TRUE(contains(
-        textError("v 0 0 0\nv 1 0 0\nf -3 1 2\nv 0 1 0\n"),
-        ":3:3: error: relative position index -3 reaches before the first one: only 2 defined so far"));
+    EXPECT_TRUE(
+        contains(textError("v 0 0 0\nv 1 0 0\nf -3 1 2\nv 0 1 0\n"),
+                 ":3:3: error: relative position index -3 reaches before the first one: only 2 defined so far"));
     EXPECT_TRUE(contains(textError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"),
                          ":4:3: error: index 0 in \"0\": OBJ indices start at 1"));
 }
@@ -209,19 +203,19 @@ TEST(ObjLoader, MalformedLinesAreErrors) {
     EXPECT_TRUE(contains(textError("v 0 0\n"), ":1: error: \"v\" takes x y z (3 to 7 numbers), found 2"));
     EXPECT_TRUE(contains(textError("vn 0 0 1 1\n"), ":1:10: error: \"vn\" takes x y z (3 numbers), found 4"));
     EXPECT_TRUE(contains(textError("v 0 0 nan\n"), ":1:7: error: expected a finite number, found \"nan\""));
-    EXPECT_TRUE(contains(textError("v 0 0 0\nv 1 0 0\nf 1 2\n"),
-                         ":3: error: a face needs at least 3 corners, found 2"));
+    EXPECT_TRUE(
+        contains(textError("v 0 0 0\nv 1 0 0\nf 1 2\n"), ":3: error: a face needs at least 3 corners, found 2"));
     EXPECT_TRUE(contains(textError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2/ 3\n"),
                          ":4:5: error: expected v, v/vt, v//vn or v/vt/vn, found \"2/\""));
-    EXPECT_TRUE(contains(textError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n"),
-                         ":4:7: error: expected an index, found \"x\""));
+    EXPECT_TRUE(
+        contains(textError("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n"), ":4:7: error: expected an index, found \"x\""));
     EXPECT_TRUE(contains(textError("usemtl\n"), ":1: error: usemtl needs a material name"));
     EXPECT_TRUE(contains(textError("# nothing\nv 0 0 0\n"), "error: the file has no faces"));
 }
 
 TEST(ObjLoader, WindowsLineEndingsAndCommentsKeepLineNumbers) {
-    EXPECT_TRUE(contains(textError("v 0 0 0 # first\r\nv 1 0 0\r\nv 0 x 0\r\n"),
-                         ":3:5: error: expected a finite number"));
+    EXPECT_TRUE(
+        contains(textError("v 0 0 0 # first\r\nv 1 0 0\r\nv 0 x 0\r\n"), ":3:5: error: expected a finite number"));
     // A comment after a face would make tinyobjloader read "#" as a vertex.
     const ObjFile obj = loadText("v 0 0 0\r\nv 1 0 0\r\nv 0 1 0 # top\r\nf 1 2 3 # the face\r\n");
     EXPECT_EQ(obj.mesh.triangles.size(), 1u);
@@ -268,8 +262,7 @@ TEST(ObjLoader, UnsupportedStatementsWarnOnce) {
     const ScopedWarningSink scope(sink);
     loadText("v 0 0 0\nv 1 0 0\nv 0 1 0\ncstype bspline\ncstype bezier\ng group\ns 1\nf 1 2 3\n");
     ASSERT_EQ(sink.texts().size(), 1u);
-    EXPECT_TRUE(contains(sink.texts()[0],
-                         "t.obj:4:1: warning: statement \"cstype\" is not supported and was ignored"));
+    EXPECT_TRUE(contains(sink.texts()[0], "t.obj:4:1: warning: statement \"cstype\" is not supported and was ignored"));
 }
 
 TEST(ObjLoader, UndefinedMaterialKeepsItsSlotAndWarns) {
@@ -278,13 +271,11 @@ TEST(ObjLoader, UndefinedMaterialKeepsItsSlotAndWarns) {
     CollectingWarningSink sink;
     const ScopedWarningSink scope(sink);
     const ObjFile obj = loadObj(dir.write(
-        "t.obj",
-        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl known\nf 1 2 3\nusemtl mystery\nf 1 3 2\n"));
+        "t.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl known\nf 1 2 3\nusemtl mystery\nf 1 3 2\n"));
     EXPECT_EQ(obj.mesh.materialSlotNames, (std::vector<std::string>{"known", "mystery"}));
     EXPECT_EQ(obj.mesh.materialSlots, (std::vector<std::uint32_t>{0, 1}));
     ASSERT_EQ(sink.texts().size(), 1u);
-    EXPECT_TRUE(
-        contains(sink.texts()[0], "t.obj:7:8: warning: material \"mystery\" is not defined by any mtllib"));
+    EXPECT_TRUE(contains(sink.texts()[0], "t.obj:7:8: warning: material \"mystery\" is not defined by any mtllib"));
 }
 
 TEST(ObjLoader, WindowsSeparatorsInMtllibAreSlashes) {
@@ -300,8 +291,7 @@ TEST(ObjLoader, WindowsSeparatorsInMtllibAreSlashes) {
 TEST(ObjLoader, MalformedMtlNamesTheMtlLine) {
     ScratchDir dir;
     dir.write("m.mtl", "newmtl a\nKd 1 1\n");
-    const std::string error =
-        loadError(dir.write("t.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    const std::string error = loadError(dir.write("t.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
     EXPECT_TRUE(contains(error, "m.mtl:2: error: \"Kd\" takes r g b (1 or 3 numbers), found 2")) << error;
 }
 
@@ -316,8 +306,7 @@ TEST(ObjLoader, DuplicateMaterialKeepsTheFirstAndWarns) {
     ASSERT_EQ(obj.materials.size(), 1u);
     EXPECT_EQ(obj.materials[0].diffuse, Rgb(1, 0, 0));
     ASSERT_EQ(sink.texts().size(), 1u);
-    EXPECT_TRUE(contains(sink.texts()[0], "b.mtl:1: warning: material \"paint\" is defined again"))
-        << sink.texts()[0];
+    EXPECT_TRUE(contains(sink.texts()[0], "b.mtl:1: warning: material \"paint\" is defined again")) << sink.texts()[0];
 }
 
 }  // namespace

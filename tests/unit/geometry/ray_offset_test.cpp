@@ -40,9 +40,7 @@ SelfHits countSelfHits(const Mat4& worldFromObject, bool offset, const Vec3f& ce
     std::mt19937 rng(1234);
     std::uniform_real_distribution<double> uniform(-1, 1);
     const auto randomUnit = [&] { return normalize(Vec3(uniform(rng), uniform(rng), uniform(rng))); };
-    const auto spawn = [&](const Hit& hit, const Vec3f& d) {
-        return offset ? spawnRay(hit, d) : Ray{hit.position, d};
-    };
+    const auto spawn = [&](const Hit& hit, const Vec3f& d) { return offset ? spawnRay(hit, d) : Ray{hit.position, d}; };
     SelfHits count;
     for (int i = 0; i < 2000; ++i) {
         // From outside to inside, in the sphere's object space.
@@ -103,8 +101,7 @@ TEST(RayOffset, SpawnedRaysDoNotRehitASmallSphereFarAway) {
 }
 
 TEST(RayOffset, SpawnedRaysDoNotRehitAStretchedSphere) {
-    expectNoSelfHits(
-        Mat4::affine(rotation({0, 1, 1}, 2.0) * Mat3{{{{3, 0, 0}, {0, 0.2, 0}, {0, 0, 1}}}}, {5, 0, -2}));
+    expectNoSelfHits(Mat4::affine(rotation({0, 1, 1}, 2.0) * Mat3{{{{3, 0, 0}, {0, 0.2, 0}, {0, 0, 1}}}}, {5, 0, -2}));
 }
 
 TEST(RayOffset, WithoutTheOffsetRaysDoRehit) {
@@ -120,8 +117,7 @@ TEST(RayOffset, WithoutTheOffsetRaysDoRehit) {
 
 TEST(RayOffset, MovesToTheSideTheRayLeavesBy) {
     const Vec3f n = Vec3f(normalize(Vec3(1, -2, 0.5)));
-    for (const Vec3f p :
-         {Vec3f{0, 0, 0}, Vec3f{0.01f, -0.02f, 0}, Vec3f{1, 2, 3}, Vec3f{-1000, 5000, -1e6f}}) {
+    for (const Vec3f p : {Vec3f{0, 0, 0}, Vec3f{0.01f, -0.02f, 0}, Vec3f{1, 2, 3}, Vec3f{-1000, 5000, -1e6f}}) {
         const Vec3f out = offsetRayOrigin(p, n, n * 0.1f + Vec3f{0, 0, 1}, 1.0f);
         const Vec3f in = offsetRayOrigin(p, n, -n, 1.0f);
         EXPECT_GT(dot(out - p, n), 0.0f);

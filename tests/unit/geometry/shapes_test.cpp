@@ -191,8 +191,7 @@ TEST(Shapes, DiskIsTheUnitDiskFacingUpWithinTheTessellationError) {
     const double area = surfaceArea(mesh);
     EXPECT_LT(area, kPi);
     EXPECT_GT(area, kPi * (1 - eps) * (1 - eps));
-    for (const Triangle& tri : mesh.triangles)
-        EXPECT_NEAR(dot(geometricNormal(mesh, tri), Vec3(0, 1, 0)), 1.0, 1e-12);
+    for (const Triangle& tri : mesh.triangles) EXPECT_NEAR(dot(geometricNormal(mesh, tri), Vec3(0, 1, 0)), 1.0, 1e-12);
     for (std::size_t i = 1; i < mesh.positions.size(); ++i) {
         const Vec3f p = mesh.positions[i];
         EXPECT_NEAR(length(Vec3(p)), 1.0, 1e-7);

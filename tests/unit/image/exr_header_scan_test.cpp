@@ -28,7 +28,8 @@ TEST(ExrHeaderScan, AttributeLargerThanTheFileIsNamedWithItsSize) {
 
 TEST(ExrHeaderScan, WellFormedFilesAndOtherFilesPassUnjudged) {
     EXPECT_EQ(exrHeaderSizeProblem(std::string(VERSOR_SOURCE_DIR) + "/scenes/environments/sky.exr"), "");
-    EXPECT_EQ(exrHeaderSizeProblem(std::string(VERSOR_SOURCE_DIR) + "/tests/regression/reference/keyed/keyed.0001.exr"), "");
+    EXPECT_EQ(exrHeaderSizeProblem(std::string(VERSOR_SOURCE_DIR) + "/tests/regression/reference/keyed/keyed.0001.exr"),
+              "");
     EXPECT_EQ(exrHeaderSizeProblem(std::string(VERSOR_SOURCE_DIR) + "/tests/data/geometry/cube.obj"), "");
     EXPECT_EQ(exrHeaderSizeProblem(kRegressions + "no-such-file.exr"), "");
 }

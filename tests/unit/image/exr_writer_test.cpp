@@ -116,8 +116,7 @@ TEST(ExrWriter, NonColourChannelsAreExactInHalfWithEveryCompression) {
         writeExr(dir.file("z.exr"), image, options);
         const std::vector<float> read = readBack(dir.file("z.exr"), image);
         for (std::size_t i = 0; i < read.size(); ++i)
-            ASSERT_EQ(read[i], float(Imath::half(image.data()[i])))
-                << "compression " << int(compression) << ", " << i;
+            ASSERT_EQ(read[i], float(Imath::half(image.data()[i]))) << "compression " << int(compression) << ", " << i;
     }
 }
 
@@ -221,8 +220,7 @@ TEST(ExrWriter, RefusesAttributesTheWriterOwns) {
 
 TEST(ExrWriter, LayeredChannelNamesFormLayers) {
     const TempDir dir;
-    const Image image(
-        2, 2, {"R", "G", "B", "albedo.R", "albedo.G", "albedo.B", "normal.X", "normal.Y", "normal.Z"});
+    const Image image(2, 2, {"R", "G", "B", "albedo.R", "albedo.G", "albedo.B", "normal.X", "normal.Y", "normal.Z"});
     writeExr(dir.file("l.exr"), image);
     Imf::InputFile in(dir.file("l.exr").c_str());
     std::set<std::string> layers;

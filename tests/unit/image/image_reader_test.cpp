@@ -169,8 +169,7 @@ TEST(ImageReader, FloatFilesAreReturnedAsStored) {
     image.at(0, 0, 0) = 0.5f;
     image.at(1, 0, 2) = 123.25f;
     writeExr(dir.file("lin.exr"), image);
-    const Image exr =
-        readImage(dir.file("lin.exr"), {ColorEncoding::Srgb});  // Srgb applies to integer files only
+    const Image exr = readImage(dir.file("lin.exr"), {ColorEncoding::Srgb});  // Srgb applies to integer files only
     EXPECT_EQ(exr, image);
     writeWithOiio<float>(dir.file("sky.hdr"), 3, 3.0f);
     EXPECT_EQ(readImage(dir.file("sky.hdr")).at(0, 0, 0), 3.0f);  // RGBE stores 3 exactly

@@ -32,7 +32,8 @@ std::vector<std::uint8_t> ramp(int width, int height, int channels) {
     std::vector<std::uint8_t> pixels;
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
-            for (int c = 0; c < channels; ++c) pixels.push_back(std::uint8_t((x * 3 + y * 5 + c * 40 + x * y / 7) & 255));
+            for (int c = 0; c < channels; ++c)
+                pixels.push_back(std::uint8_t((x * 3 + y * 5 + c * 40 + x * y / 7) & 255));
     return pixels;
 }
 

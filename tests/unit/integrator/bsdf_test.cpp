@@ -112,8 +112,7 @@ TEST(Bsdf, OnlyBsdfsThatSayTheyUseTheLobeSampleDependOnIt) {
             const Vec2f u2 = random.next2D();
             const float u1 = random.next1D();
             const auto a = b.bsdf.sample(wo, u1, u2), c = b.bsdf.sample(wo, 1.0f - u1, u2);
-            if (a.has_value() != c.has_value() || (a && (a->wi != c->wi || a->weight != c->weight)))
-                depends = true;
+            if (a.has_value() != c.has_value() || (a && (a->wi != c->wi || a->weight != c->weight))) depends = true;
         }
         // Index-matched glass (1.0) never reflects, so it may ignore u1 although it uses it.
         if (!b.bsdf.flags().usesLobeSample) {

@@ -70,8 +70,8 @@ TEST(CameraMotion, InBetweenTimesSlerpTheRotationAndLerpThePosition) {
         const double f = time * 2.0 - double(segment);
         const TrsTransform& a = steps[segment];
         const TrsTransform& b = steps[segment + 1];
-        const TrsTransform expected{(1 - f) * a.translation + f * b.translation, slerp(a.rotation, b.rotation, f),
-                                    {1, 1, 1}};
+        const TrsTransform expected{
+            (1 - f) * a.translation + f * b.translation, slerp(a.rotation, b.rotation, f), {1, 1, 1}};
         const Camera still = stillCamera(expected);
         for (const Vec2& raster : kRasters)
             expectRaysNear(camera.generateRay(raster, {}, float(time)), still.generateRay(raster, {}), 1e-6f,
@@ -117,8 +117,9 @@ TEST(CameraMotion, StepsThatAreNotRigidAreErrorsNamingTheStep) {
     expectErrorContaining([&] { camera.setMotion(steps); }, "camera: motion step 1 of 3 must be a rotation");
     steps = panningSteps();
     steps[2].scale = {1, 1, -1};
-    expectErrorContaining([&] { camera.setMotion(steps); }, "motion step 2 of 3 must be a rotation and translation "
-                                                            "only, but its linear part is a mirror");
+    expectErrorContaining([&] { camera.setMotion(steps); },
+                          "motion step 2 of 3 must be a rotation and translation "
+                          "only, but its linear part is a mirror");
     steps = panningSteps();
     steps[0].rotation = {0, 0, 0, 0};
     expectErrorContaining([&] { camera.setMotion(steps); }, "camera: motion step 0 of 3: rotation");

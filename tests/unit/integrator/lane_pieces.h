@@ -79,98 +79,96 @@ struct AliasColumns<float> {
 
 // ---- The pieces, each (name, (kinds of its inputs), number of outputs, body).
 
-#define VERSOR_LANE_PIECES(PIECE)                                                                                 \
-    PIECE(reverseBits32, (kBits), 1, { out[0] = floatFromBits(reverseBits32(bitsIn(in[0]))); })                  \
-    PIECE(reverseBits32Pair, (kBits, kBits), 2, {                                                                 \
-        const auto r = reverseBits32Pair(bitsIn(in[0]), bitsIn(in[1]));                                           \
-        out[0] = floatFromBits(r.first);                                                                          \
-        out[1] = floatFromBits(r.second);                                                                         \
-    })                                                                                                            \
-    PIECE(owenScrambleReversed, (kBits), 1, {                                                                     \
-        out[0] = floatFromBits(owenScrambleReversed(bitsIn(in[0]), 0x9e3779b9u));                                 \
-    })                                                                                                            \
-    PIECE(sobol1Reversed, (kBits), 1, { out[0] = floatFromBits(sobol1Reversed(bitsIn(in[0]))); })                \
-    PIECE(sobolIndexPairFromReversed, (kBits), 2, {                                                               \
-        const auto pair = sobolIndexPairFromReversed(bitsIn(in[0]));                                              \
-        out[0] = floatFromBits(pair.index);                                                                       \
-        out[1] = floatFromBits(pair.secondReversed);                                                              \
-    })                                                                                                            \
-    PIECE(fixedToUnitFloat, (kBits), 1, { out[0] = fixedToUnitFloat(bitsIn(in[0])); })                           \
-    PIECE(slotValue1D, (kBits), 1, { out[0] = slotValue1D(bitsIn(in[0]), slotSeeds(0x1234567890abcdefULL, 7)); }) \
-    PIECE(slotPoint2D, (kBits), 2, {                                                                              \
-        const auto p = slotPoint2D(bitsIn(in[0]), slotSeeds(0xfedcba0987654321ULL, 11));                          \
-        out[0] = p.x;                                                                                             \
-        out[1] = p.y;                                                                                             \
-    })                                                                                                            \
-    PIECE(squareRoot, (kAny), 1, { out[0] = squareRoot(in[0]); })                                                 \
-    PIECE(minimumMaximum, (kAny, kAny), 2, {                                                                      \
-        out[0] = minimum(in[0], in[1]);                                                                           \
-        out[1] = maximum(in[0], in[1]);                                                                           \
-    })                                                                                                            \
-    PIECE(copySign, (kAny), 1, { out[0] = copySign(1.0f, in[0]); })                                               \
-    PIECE(offsetRayOrigin, (kAny, kAny, kAny, kDirection, kDirection, kDirection, kDirection, kDirection,        \
-                            kDirection, kPositive),                                                               \
-          3, { put(out, offsetRayOrigin(vec(in), vec(in + 3), vec(in + 6), in[9])); })                            \
-    PIECE(shadowRayTarget, (kAny, kAny, kAny, kDirection, kDirection, kDirection, kDirection, kDirection,        \
-                            kDirection, kPositive),                                                               \
-          3, { put(out, shadowRayTarget(vec(in), vec(in + 3), vec(in + 6), in[9])); })                            \
-    PIECE(frame, (kDirection, kDirection, kDirection, kAny, kAny, kAny), 6, {                                     \
-        const BasicFrame<F> f = BasicFrame<F>::fromNormal(vec(in));                                               \
-        put(out, f.toLocal(vec(in + 3)));                                                                         \
-        put(out + 3, f.toWorld(vec(in + 3)));                                                                     \
-    })                                                                                                            \
-    PIECE(sinCosQuarterPi, (kDirection), 2, {                                                                     \
-        const auto s = warp_detail::sinCosQuarterPi(in[0] * (kPi / 4.0f));                                        \
-        out[0] = s.sin;                                                                                           \
-        out[1] = s.cos;                                                                                           \
-    })                                                                                                            \
-    PIECE(sampleCosineHemisphere, (kUnit, kUnit), 4, {                                                            \
-        const Vector3<F> w = sampleCosineHemisphere(Vector2<F>{in[0], in[1]});                                    \
-        put(out, w);                                                                                              \
-        out[3] = cosineHemispherePdf(w.z);                                                                        \
-    })                                                                                                            \
-    PIECE(sampleUniformTriangle, (kUnit, kUnit), 2, {                                                             \
-        const Vector2<F> b = sampleUniformTriangle(Vector2<F>{in[0], in[1]});                                     \
-        out[0] = b.x;                                                                                             \
-        out[1] = b.y;                                                                                             \
-    })                                                                                                            \
-    PIECE(lambert, (kDirection, kDirection, kDirection, kDirection, kDirection, kDirection, kUnit, kUnit), 9, {   \
-        const Vector3<F> albedo{splat<F>(0.8f), splat<F>(0.5f), splat<F>(0.25f)};                                 \
-        put(out, lambertEval(albedo, vec(in), vec(in + 3)));                                                      \
-        out[3] = lambertPdf(vec(in), vec(in + 3));                                                                \
-        const LambertSample<F> s = lambertSample(vec(in), Vector2<F>{in[6], in[7]});                              \
-        out[4] = maskAsValue<F>(s.valid);                                                                         \
-        put(out + 5, s.wi);                                                                                       \
-        out[8] = s.pdf;                                                                                           \
-    })                                                                                                            \
-    PIECE(powerHeuristic, (kPositive, kPositive), 1, { out[0] = powerHeuristic(in[0], in[1]); })                 \
-    PIECE(rouletteSurvival, (kPositive, kPositive, kPositive), 1, { out[0] = rouletteSurvival(vec(in)); })       \
-    PIECE(aliasTable, (kUnit), 3, {                                                                               \
-        const AliasChoice<F> c = sampleAliasTable(AliasColumns<F>{}, in[0]);                                      \
-        out[0] = toFloat(c.index);                                                                                \
-        out[1] = c.probability;                                                                                   \
-        out[2] = c.remainder;                                                                                     \
-    })                                                                                                            \
-    PIECE(areaLightArrival, (kAny, kAny, kAny, kDirection, kDirection, kDirection, kPositive, kAny, kAny, kAny), \
-          7, {                                                                                                    \
-        const AreaLightArrival<F> g = areaLightArrival(vec(in + 3), in[6], vec(in), vec(in + 7));                 \
-        put(out, g.wi);                                                                                           \
-        out[3] = g.distance;                                                                                      \
-        out[4] = g.cosLight;                                                                                      \
-        out[5] = g.pdf;                                                                                           \
-        out[6] = maskAsValue<F>(arrivalCarriesLight(g, maskOf<F>(false)));                                        \
-    })                                                                                                            \
-    PIECE(trianglePoint, (kAny, kAny, kAny, kAny, kAny, kAny, kUnit, kUnit), 3, {                                 \
-        const Vector3<F> p0{in[0], in[1], in[2]}, p1{in[3], in[4], in[5]};                                        \
-        put(out, trianglePoint(p0, p1, Vector3<F>{in[2], in[0], in[4]}, Vector2<F>{in[6], in[7]}));              \
+#define VERSOR_LANE_PIECES(PIECE)                                                                                     \
+    PIECE(reverseBits32, (kBits), 1, { out[0] = floatFromBits(reverseBits32(bitsIn(in[0]))); })                       \
+    PIECE(reverseBits32Pair, (kBits, kBits), 2, {                                                                     \
+        const auto r = reverseBits32Pair(bitsIn(in[0]), bitsIn(in[1]));                                               \
+        out[0] = floatFromBits(r.first);                                                                              \
+        out[1] = floatFromBits(r.second);                                                                             \
+    })                                                                                                                \
+    PIECE(owenScrambleReversed, (kBits), 1,                                                                           \
+          { out[0] = floatFromBits(owenScrambleReversed(bitsIn(in[0]), 0x9e3779b9u)); })                              \
+    PIECE(sobol1Reversed, (kBits), 1, { out[0] = floatFromBits(sobol1Reversed(bitsIn(in[0]))); })                     \
+    PIECE(sobolIndexPairFromReversed, (kBits), 2, {                                                                   \
+        const auto pair = sobolIndexPairFromReversed(bitsIn(in[0]));                                                  \
+        out[0] = floatFromBits(pair.index);                                                                           \
+        out[1] = floatFromBits(pair.secondReversed);                                                                  \
+    })                                                                                                                \
+    PIECE(fixedToUnitFloat, (kBits), 1, { out[0] = fixedToUnitFloat(bitsIn(in[0])); })                                \
+    PIECE(slotValue1D, (kBits), 1, { out[0] = slotValue1D(bitsIn(in[0]), slotSeeds(0x1234567890abcdefULL, 7)); })     \
+    PIECE(slotPoint2D, (kBits), 2, {                                                                                  \
+        const auto p = slotPoint2D(bitsIn(in[0]), slotSeeds(0xfedcba0987654321ULL, 11));                              \
+        out[0] = p.x;                                                                                                 \
+        out[1] = p.y;                                                                                                 \
+    })                                                                                                                \
+    PIECE(squareRoot, (kAny), 1, { out[0] = squareRoot(in[0]); })                                                     \
+    PIECE(minimumMaximum, (kAny, kAny), 2, {                                                                          \
+        out[0] = minimum(in[0], in[1]);                                                                               \
+        out[1] = maximum(in[0], in[1]);                                                                               \
+    })                                                                                                                \
+    PIECE(copySign, (kAny), 1, { out[0] = copySign(1.0f, in[0]); })                                                   \
+    PIECE(offsetRayOrigin,                                                                                            \
+          (kAny, kAny, kAny, kDirection, kDirection, kDirection, kDirection, kDirection, kDirection, kPositive), 3,   \
+          { put(out, offsetRayOrigin(vec(in), vec(in + 3), vec(in + 6), in[9])); })                                   \
+    PIECE(shadowRayTarget,                                                                                            \
+          (kAny, kAny, kAny, kDirection, kDirection, kDirection, kDirection, kDirection, kDirection, kPositive), 3,   \
+          { put(out, shadowRayTarget(vec(in), vec(in + 3), vec(in + 6), in[9])); })                                   \
+    PIECE(frame, (kDirection, kDirection, kDirection, kAny, kAny, kAny), 6, {                                         \
+        const BasicFrame<F> f = BasicFrame<F>::fromNormal(vec(in));                                                   \
+        put(out, f.toLocal(vec(in + 3)));                                                                             \
+        put(out + 3, f.toWorld(vec(in + 3)));                                                                         \
+    })                                                                                                                \
+    PIECE(sinCosQuarterPi, (kDirection), 2, {                                                                         \
+        const auto s = warp_detail::sinCosQuarterPi(in[0] * (kPi / 4.0f));                                            \
+        out[0] = s.sin;                                                                                               \
+        out[1] = s.cos;                                                                                               \
+    })                                                                                                                \
+    PIECE(sampleCosineHemisphere, (kUnit, kUnit), 4, {                                                                \
+        const Vector3<F> w = sampleCosineHemisphere(Vector2<F>{in[0], in[1]});                                        \
+        put(out, w);                                                                                                  \
+        out[3] = cosineHemispherePdf(w.z);                                                                            \
+    })                                                                                                                \
+    PIECE(sampleUniformTriangle, (kUnit, kUnit), 2, {                                                                 \
+        const Vector2<F> b = sampleUniformTriangle(Vector2<F>{in[0], in[1]});                                         \
+        out[0] = b.x;                                                                                                 \
+        out[1] = b.y;                                                                                                 \
+    })                                                                                                                \
+    PIECE(lambert, (kDirection, kDirection, kDirection, kDirection, kDirection, kDirection, kUnit, kUnit), 9, {       \
+        const Vector3<F> albedo{splat<F>(0.8f), splat<F>(0.5f), splat<F>(0.25f)};                                     \
+        put(out, lambertEval(albedo, vec(in), vec(in + 3)));                                                          \
+        out[3] = lambertPdf(vec(in), vec(in + 3));                                                                    \
+        const LambertSample<F> s = lambertSample(vec(in), Vector2<F>{in[6], in[7]});                                  \
+        out[4] = maskAsValue<F>(s.valid);                                                                             \
+        put(out + 5, s.wi);                                                                                           \
+        out[8] = s.pdf;                                                                                               \
+    })                                                                                                                \
+    PIECE(powerHeuristic, (kPositive, kPositive), 1, { out[0] = powerHeuristic(in[0], in[1]); })                      \
+    PIECE(rouletteSurvival, (kPositive, kPositive, kPositive), 1, { out[0] = rouletteSurvival(vec(in)); })            \
+    PIECE(aliasTable, (kUnit), 3, {                                                                                   \
+        const AliasChoice<F> c = sampleAliasTable(AliasColumns<F>{}, in[0]);                                          \
+        out[0] = toFloat(c.index);                                                                                    \
+        out[1] = c.probability;                                                                                       \
+        out[2] = c.remainder;                                                                                         \
+    })                                                                                                                \
+    PIECE(areaLightArrival, (kAny, kAny, kAny, kDirection, kDirection, kDirection, kPositive, kAny, kAny, kAny), 7, { \
+        const AreaLightArrival<F> g = areaLightArrival(vec(in + 3), in[6], vec(in), vec(in + 7));                     \
+        put(out, g.wi);                                                                                               \
+        out[3] = g.distance;                                                                                          \
+        out[4] = g.cosLight;                                                                                          \
+        out[5] = g.pdf;                                                                                               \
+        out[6] = maskAsValue<F>(arrivalCarriesLight(g, maskOf<F>(false)));                                            \
+    })                                                                                                                \
+    PIECE(trianglePoint, (kAny, kAny, kAny, kAny, kAny, kAny, kUnit, kUnit), 3, {                                     \
+        const Vector3<F> p0{in[0], in[1], in[2]}, p1{in[3], in[4], in[5]};                                            \
+        put(out, trianglePoint(p0, p1, Vector3<F>{in[2], in[0], in[4]}, Vector2<F>{in[6], in[7]}));                   \
     })
 
 // Each piece as a function template over the float lane type.
-#define VERSOR_DEFINE_LANE_PIECE(name, kinds, outputs, ...)       \
-    template <typename F>                                         \
-    void piece_##name(const F* in, F* out) {                      \
-        using namespace lane_pieces_detail;                       \
-        __VA_ARGS__                                               \
+#define VERSOR_DEFINE_LANE_PIECE(name, kinds, outputs, ...) \
+    template <typename F>                                   \
+    void piece_##name(const F* in, F* out) {                \
+        using namespace lane_pieces_detail;                 \
+        __VA_ARGS__                                         \
     }
 VERSOR_LANE_PIECES(VERSOR_DEFINE_LANE_PIECE)
 #undef VERSOR_DEFINE_LANE_PIECE

@@ -21,13 +21,13 @@ struct AliasColumns<Float8> {
 
 namespace {
 
-#define VERSOR_EIGHT_LANE_PIECE(name, kinds, outputs, ...)                                      \
-    VERSOR_EIGHT_LANES void eight_##name(const float* in, float* out) {                         \
-        Float8 lanesIn[kMaxPieceInputs], lanesOut[kMaxPieceOutputs];                             \
-        for (int i = 0; i < kMaxPieceInputs; ++i) lanesIn[i] = lanes8::load(in + 8 * i);        \
-        for (int o = 0; o < kMaxPieceOutputs; ++o) lanesOut[o] = Float8{};                      \
-        piece_##name<Float8>(lanesIn, lanesOut);                                                 \
-        for (int o = 0; o < kMaxPieceOutputs; ++o) lanes8::store(out + 8 * o, lanesOut[o]);     \
+#define VERSOR_EIGHT_LANE_PIECE(name, kinds, outputs, ...)                                  \
+    VERSOR_EIGHT_LANES void eight_##name(const float* in, float* out) {                     \
+        Float8 lanesIn[kMaxPieceInputs], lanesOut[kMaxPieceOutputs];                        \
+        for (int i = 0; i < kMaxPieceInputs; ++i) lanesIn[i] = lanes8::load(in + 8 * i);    \
+        for (int o = 0; o < kMaxPieceOutputs; ++o) lanesOut[o] = Float8{};                  \
+        piece_##name<Float8>(lanesIn, lanesOut);                                            \
+        for (int o = 0; o < kMaxPieceOutputs; ++o) lanes8::store(out + 8 * o, lanesOut[o]); \
     }
 VERSOR_LANE_PIECES(VERSOR_EIGHT_LANE_PIECE)
 #undef VERSOR_EIGHT_LANE_PIECE
@@ -45,11 +45,12 @@ constexpr int countOf(Kinds...) {
     return int(sizeof...(Kinds));
 }
 
-
-#define VERSOR_KINDS(...) {__VA_ARGS__}
+#define VERSOR_KINDS(...) \
+    { __VA_ARGS__ }
 #define VERSOR_COUNT(...) countOf(__VA_ARGS__)
-#define VERSOR_REGISTER_LANE_PIECE(name, kinds, outputs, ...) \
-    LanePiece{#name, VERSOR_COUNT kinds, VERSOR_KINDS kinds, outputs, &piece_##name<float>, VERSOR_EIGHT_LANES_OF(name)},
+#define VERSOR_REGISTER_LANE_PIECE(name, kinds, outputs, ...)    \
+    LanePiece{#name,   VERSOR_COUNT kinds,   VERSOR_KINDS kinds, \
+              outputs, &piece_##name<float>, VERSOR_EIGHT_LANES_OF(name)},
 
 using enum InputKind;
 const LanePiece kPieces[] = {VERSOR_LANE_PIECES(VERSOR_REGISTER_LANE_PIECE)};

@@ -29,16 +29,31 @@ constexpr float kDenormal = 1e-40f;
 std::vector<float> edgeCases(InputKind kind) {
     switch (kind) {
         case InputKind::kAny:
-            return {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, kDenormal, -kDenormal, std::numeric_limits<float>::min(), 1e-30f,
-                    1.0f / 32.0f, std::nextafter(1.0f / 32.0f, 0.0f), -1.0f / 32.0f, 3e38f, -3e38f, kInf, -kInf, kNaN,
-                    -kNaN, 1e6f, 0x1.fffffep-1f};
-        case InputKind::kUnit:
-            return {0.0f, 0x1.fffffep-1f, 0.5f, 0.25f, 0.75f, kDenormal, 0x1p-24f, 1.0f - 0x1p-23f};
+            return {0.0f,
+                    -0.0f,
+                    1.0f,
+                    -1.0f,
+                    0.5f,
+                    kDenormal,
+                    -kDenormal,
+                    std::numeric_limits<float>::min(),
+                    1e-30f,
+                    1.0f / 32.0f,
+                    std::nextafter(1.0f / 32.0f, 0.0f),
+                    -1.0f / 32.0f,
+                    3e38f,
+                    -3e38f,
+                    kInf,
+                    -kInf,
+                    kNaN,
+                    -kNaN,
+                    1e6f,
+                    0x1.fffffep-1f};
+        case InputKind::kUnit: return {0.0f, 0x1.fffffep-1f, 0.5f, 0.25f, 0.75f, kDenormal, 0x1p-24f, 1.0f - 0x1p-23f};
         case InputKind::kDirection:
-            return {0.0f, -0.0f, 1.0f, -1.0f, kDenormal, -kDenormal, 0.70710677f, -0.70710677f, 1e-20f, -1e-20f,
-                    0x1.fffffep-1f, -0x1.fffffep-1f};
-        case InputKind::kPositive:
-            return {0.0f, kDenormal, 1e-30f, 1.0f, 0.5f, 1e20f, 3e38f, kInf, 1e-19f, 2e19f};
+            return {0.0f,        -0.0f,        1.0f,   -1.0f,   kDenormal,      -kDenormal,
+                    0.70710677f, -0.70710677f, 1e-20f, -1e-20f, 0x1.fffffep-1f, -0x1.fffffep-1f};
+        case InputKind::kPositive: return {0.0f, kDenormal, 1e-30f, 1.0f, 0.5f, 1e20f, 3e38f, kInf, 1e-19f, 2e19f};
         case InputKind::kBits:
             return {std::bit_cast<float>(0u), std::bit_cast<float>(0xffffffffu), std::bit_cast<float>(1u),
                     std::bit_cast<float>(0x80000000u), std::bit_cast<float>(0x7fffffffu)};
@@ -99,8 +114,8 @@ TEST(LanePieces, EightLanesGiveTheBitsOfOneLaneForEveryPiece) {
                     const std::size_t n = edges[std::size_t(i)].size();
                     const bool structured = row < n * n;
                     const std::size_t index = structured ? (i % 2 == 0 ? row % n : row / n % n) : random() % n;
-                    const float value = structured || random() % 2 ? edges[std::size_t(i)][index]
-                                                                   : randomOf(piece.kinds[i], random);
+                    const float value =
+                        structured || random() % 2 ? edges[std::size_t(i)][index] : randomOf(piece.kinds[i], random);
                     rows[lane][i] = value;
                     lanesIn[i * 8 + lane] = value;
                 }

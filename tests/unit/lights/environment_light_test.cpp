@@ -147,7 +147,8 @@ TEST(EnvironmentLight, SamplePdfAndRadianceEqualTheLookupOfTheSampledDirection) 
         ASSERT_NEAR(length(s->wi), 1.0f, 1e-6f);
         ASSERT_EQ(sampler.pdfEnvironment(point, {}, s->wi), s->pdf);
         ASSERT_EQ(sampler.environmentRadiance(s->wi), s->radiance);
-        ASSERT_EQ(sampler.environment()->pdf(s->wi) * sampler.selectionProbability(environmentIndex, point, {}), s->pdf);
+        ASSERT_EQ(sampler.environment()->pdf(s->wi) * sampler.selectionProbability(environmentIndex, point, {}),
+                  s->pdf);
     }
     EXPECT_GT(environmentSamples, 1000);
 }

@@ -64,7 +64,8 @@ TEST(LightSampler, SelectionIsProportionalToPowerWhenNotLocal) {
         expected.push_back(m.powers[i] / total);
         // Whatever the point and normal.
         EXPECT_NEAR(sampler.selectionProbability(i, {0, 0, 0}, {}), expected[i], 1e-6 * expected[i]) << "light " << i;
-        EXPECT_EQ(sampler.selectionProbability(i, {5, -3, 1}, {0, -1, 0}), sampler.selectionProbability(i, {0, 0, 0}, {}));
+        EXPECT_EQ(sampler.selectionProbability(i, {5, -3, 1}, {0, -1, 0}),
+                  sampler.selectionProbability(i, {0, 0, 0}, {}));
     }
     std::vector<std::uint64_t> counts(6);
     UniformRng rng(61);
@@ -167,9 +168,7 @@ void expectUnbiasedMis(const LightSamplerSettings& settings, const Vec3f& receiv
     EXPECT_NEAR(e.mean(), expected, 5.0 * e.standardError());
 }
 
-TEST(LightSampler, MultipleImportanceSamplingWithBsdfSamplesIsUnbiased) {
-    expectUnbiasedMis(kByPowerAndArea, {}, 63);
-}
+TEST(LightSampler, MultipleImportanceSamplingWithBsdfSamplesIsUnbiased) { expectUnbiasedMis(kByPowerAndArea, {}, 63); }
 
 TEST(LightSampler, MultipleImportanceSamplingIsUnbiasedWithLocalSelectionAndSolidAngleSampling) {
     expectUnbiasedMis(kLocalAndSolidAngle, {}, 65);

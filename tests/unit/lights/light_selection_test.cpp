@@ -35,8 +35,9 @@ TEST(LightSampler, LocalProbabilitiesSumToOneAndMatchSampledFrequenciesAndPdfs) 
     const LightSampler sampler(mixedLights());
     ASSERT_TRUE(sampler.selectsLocally());
     std::uint32_t seed = 80;
-    for (const auto& [p, n] : {std::pair{Vec3f{0.3f, 0, -0.2f}, Vec3f{0, 1, 0}}, std::pair{Vec3f{2, 0.2f, 2.5f}, Vec3f{}},
-                               std::pair{Vec3f{-0.5f, 0.4f, 0}, normalize(Vec3f{1, 1, 0})}}) {
+    for (const auto& [p, n] :
+         {std::pair{Vec3f{0.3f, 0, -0.2f}, Vec3f{0, 1, 0}}, std::pair{Vec3f{2, 0.2f, 2.5f}, Vec3f{}},
+          std::pair{Vec3f{-0.5f, 0.4f, 0}, normalize(Vec3f{1, 1, 0})}}) {
         std::vector<double> expected;
         double sum = 0.0;
         for (std::size_t i = 0; i < sampler.lightCount(); ++i) {

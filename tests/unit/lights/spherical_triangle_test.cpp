@@ -116,7 +116,7 @@ TEST(AreaLight, SolidAngleSamplingOnlyWhereTheTriangleLooksLarge) {
     const EmissiveTriangle t{{-1, 0.5f, -1}, {1, 0.5f, -1}, {1, 0.5f, 1}, kWhite, false, 0, 0};
     const AreaLight light(t), areaOnly(t, std::numeric_limits<float>::infinity());
     EXPECT_GT(light.solidAngleDensity({0, 0, 0}), 0.0f);
-    EXPECT_EQ(light.solidAngleDensity({0, -200, 0}), 0.0f);  // ~5e-5 sr: area sampling
+    EXPECT_EQ(light.solidAngleDensity({0, -200, 0}), 0.0f);     // ~5e-5 sr: area sampling
     EXPECT_EQ(light.solidAngleDensity({0.5f, 0.5f, 0}), 0.0f);  // in the plane
     EXPECT_EQ(areaOnly.solidAngleDensity({0, 0, 0}), 0.0f);
     EXPECT_FLOAT_EQ(light.solidAngleDensity({0, 0, 0}),

@@ -58,7 +58,8 @@ TEST(EulerAngles, ExtrinsicTurnsAboutFixedAxesFirstToLast) {
         for (EulerOrder order : kOrders) {
             const auto [i, j, k] = axesOf(order);
             // Extrinsic ABC: q = qC * qB * qA (A applied first).
-            const Quaternion expected = turn(k, angleAbout(a, k)) * turn(j, angleAbout(a, j)) * turn(i, angleAbout(a, i));
+            const Quaternion expected =
+                turn(k, angleAbout(a, k)) * turn(j, angleAbout(a, j)) * turn(i, angleAbout(a, i));
             expectNear(quaternionFromEuler(a, order, EulerConvention::Extrinsic), expected, 1e-15);
         }
     }
@@ -76,7 +77,8 @@ TEST(EulerAngles, IntrinsicTurnsAboutBodyAxesAndEqualsReversedExtrinsic) {
         for (EulerOrder order : kOrders) {
             const auto [i, j, k] = axesOf(order);
             // Intrinsic ABC: q = qA * qB * qC.
-            const Quaternion expected = turn(i, angleAbout(a, i)) * turn(j, angleAbout(a, j)) * turn(k, angleAbout(a, k));
+            const Quaternion expected =
+                turn(i, angleAbout(a, i)) * turn(j, angleAbout(a, j)) * turn(k, angleAbout(a, k));
             const Quaternion q = quaternionFromEuler(a, order, EulerConvention::Intrinsic);
             expectNear(q, expected, 1e-15);
             expectNear(q, quaternionFromEuler(a, reversed(order), EulerConvention::Extrinsic), 0);
@@ -130,8 +132,8 @@ TEST(EulerAngles, AnglesRoundTripAwayFromGimbalLock) {
                 perAxis[axes[1]] = random.uniform(-89, 89);
                 perAxis[axes[2]] = random.uniform(-179, 179);
                 const EulerAngles degrees{perAxis[0], perAxis[1], perAxis[2]};
-                const EulerAngles back = toEulerDegrees(quaternionFromEulerDegrees(degrees, order, convention), order,
-                                                        convention);
+                const EulerAngles back =
+                    toEulerDegrees(quaternionFromEulerDegrees(degrees, order, convention), order, convention);
                 EXPECT_NEAR(back.x, degrees.x, 1e-11) << describe(order, convention);
                 EXPECT_NEAR(back.y, degrees.y, 1e-11) << describe(order, convention);
                 EXPECT_NEAR(back.z, degrees.z, 1e-11) << describe(order, convention);
@@ -156,14 +158,14 @@ TEST(EulerAngles, GimbalLockMakesAZTurnActLikeAnXTurn) {
     EXPECT_NEAR(angularDistance(xyz(30, 90, 40), xyz(-10, 90, 0)), 0.0, 1e-15);
     EXPECT_NEAR(angularDistance(xyz(30, 90, 40), xyz(50, 90, 60)), 0.0, 1e-15);
     EXPECT_NEAR(angularDistance(xyz(30, -90, 40), xyz(70, -90, 0)), 0.0, 1e-15);  // x + z at -90
-    EXPECT_GT(angularDistance(xyz(30, 80, 40), xyz(-10, 80, 0)), 0.1);             // not locked: differ
+    EXPECT_GT(angularDistance(xyz(30, 80, 40), xyz(-10, 80, 0)), 0.1);            // not locked: differ
 }
 
 TEST(EulerAngles, GimbalLockGivesTheDocumentedAnswer) {
     // Third axis 0, the first takes the whole turn, the middle exactly +-90.
-    const EulerAngles a = toEulerDegrees(
-        quaternionFromEulerDegrees({30, 90, 40}, EulerOrder::XYZ, EulerConvention::Extrinsic), EulerOrder::XYZ,
-        EulerConvention::Extrinsic);
+    const EulerAngles a =
+        toEulerDegrees(quaternionFromEulerDegrees({30, 90, 40}, EulerOrder::XYZ, EulerConvention::Extrinsic),
+                       EulerOrder::XYZ, EulerConvention::Extrinsic);
     EXPECT_NEAR(a.x, -10, 1e-12);
     EXPECT_EQ(a.y, 90);
     EXPECT_EQ(a.z, 0);
@@ -201,14 +203,22 @@ TEST(EulerAngles, DifferentTriplesCanBeOneRotation) {
 
 TEST(EulerAngles, RejectsNonFiniteAnglesAndQuaternions) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    expectMathError([&] { quaternionFromEuler({0, nan, 0}, EulerOrder::XYZ, EulerConvention::Extrinsic); },
-                    "quaternionFromEuler", "(0, nan, 0)");
     expectMathError(
-        [&] { quaternionFromEulerDegrees({std::numeric_limits<double>::infinity(), 0, 0}, EulerOrder::ZYX,
-                                         EulerConvention::Intrinsic); },
+        [&] {
+            quaternionFromEuler({0, nan, 0}, EulerOrder::XYZ, EulerConvention::Extrinsic);
+        },
+        "quaternionFromEuler", "(0, nan, 0)");
+    expectMathError(
+        [&] {
+            quaternionFromEulerDegrees({std::numeric_limits<double>::infinity(), 0, 0}, EulerOrder::ZYX,
+                                       EulerConvention::Intrinsic);
+        },
         "quaternionFromEulerDegrees", "inf");
-    expectMathError([&] { toEuler(Quaternion{0, 0, 0, 0}, EulerOrder::XYZ, EulerConvention::Extrinsic); }, "toEuler",
-                    "[0, 0, 0, 0]");
+    expectMathError(
+        [&] {
+            toEuler(Quaternion{0, 0, 0, 0}, EulerOrder::XYZ, EulerConvention::Extrinsic);
+        },
+        "toEuler", "[0, 0, 0, 0]");
 }
 
 }  // namespace

@@ -83,9 +83,9 @@ TEST(Slerp, MovesAtConstantAngularSpeed) {
         const Quaternion a = random.rotation(), b = random.rotation();
         const double whole = angularDistance(a, b);
         EXPECT_LE(worstSpeedError(random, whole, [&](double t) { return slerp(a, b, t); }), 1e-9);
-        EXPECT_LE(worstSpeedError(random, 2 * kPi - whole,
-                                  [&](double t) { return slerp(a, b, t, RotationPath::Long); }),
-                  1e-9);
+        EXPECT_LE(
+            worstSpeedError(random, 2 * kPi - whole, [&](double t) { return slerp(a, b, t, RotationPath::Long); }),
+            1e-9);
     }
 }
 

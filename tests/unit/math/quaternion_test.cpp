@@ -240,8 +240,7 @@ TEST(Quaternion, AxisAngleInDegreesIsExactAtQuarterTurns) {
 }
 
 TEST(Quaternion, AxisAngleRejectsZeroAxisAndNonFiniteValues) {
-    expectMathError([] { quaternionFromAxisAngle({0, 0, 0}, 1.0); }, "quaternionFromAxisAngle", "axis",
-                    "(0, 0, 0)");
+    expectMathError([] { quaternionFromAxisAngle({0, 0, 0}, 1.0); }, "quaternionFromAxisAngle", "axis", "(0, 0, 0)");
     expectMathError([] { quaternionFromAxisAngle({kNaN, 0, 1}, 1.0); }, "axis", "nan");
     expectMathError([] { quaternionFromAxisAngle({0, 0, 1}, kInf); }, "angle", "inf");
     expectMathError([] { quaternionFromAxisAngleDegrees({0, 0, 1}, kNaN); }, "quaternionFromAxisAngleDegrees");

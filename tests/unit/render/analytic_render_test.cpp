@@ -86,7 +86,8 @@ TEST(RenderDeterminism, RenderingLeavesTheCallersFloatingPointModeAlone) {
     // mode back, or later arithmetic in the program would silently change.
     const unsigned int before = _mm_getcsr();
     test::renderImage(sceneFromJson(R"({"camera": {}, "film": {"resolution": [8, 8], "spp": 1},
-      "materials": {"m": {"type": "diffuse"}}, "objects": [{"shape": "box", "material": "m"}]})"), 1);
+      "materials": {"m": {"type": "diffuse"}}, "objects": [{"shape": "box", "material": "m"}]})"),
+                      1);
     EXPECT_EQ(_mm_getcsr(), before);
 }
 #endif

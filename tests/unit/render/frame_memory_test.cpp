@@ -32,9 +32,10 @@ TEST(FrameMemory, AFrameLargerThanTheMemoryAvailableIsAnErrorSayingBoth) {
         checkFrameMemory(sized(65536, 65536), std::uint64_t(8) << 30);
         FAIL() << "no error";
     } catch (const Error& e) {
-        EXPECT_EQ(std::string(e.what()),
-                  "a 65536x65536 frame needs about 256.0 GiB of memory (the film, its AOVs, the image and the encoder's "
-                  "buffers), and 8.0 GiB is available; render it smaller (--resolution) or with fewer AOVs");
+        EXPECT_EQ(
+            std::string(e.what()),
+            "a 65536x65536 frame needs about 256.0 GiB of memory (the film, its AOVs, the image and the encoder's "
+            "buffers), and 8.0 GiB is available; render it smaller (--resolution) or with fewer AOVs");
     }
 }
 

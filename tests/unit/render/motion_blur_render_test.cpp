@@ -207,8 +207,8 @@ TEST(MotionBlurRender, MovingBoxAndCameraMatchTheAverageOfSharpFrames) {
     c.movingObject = 1;
     const Vec3 up{0, 1, 0};
     for (int k = 0; k <= 4; ++k)
-        c.objectSteps.push_back({{-0.7 + 0.35 * k, 0.6, 0.1 * k}, quaternionFromAxisAngleDegrees(up, 10.0 * k),
-                                 {0.5, 0.5, 0.5}});
+        c.objectSteps.push_back(
+            {{-0.7 + 0.35 * k, 0.6, 0.1 * k}, quaternionFromAxisAngleDegrees(up, 10.0 * k), {0.5, 0.5, 0.5}});
     const TrsTransform pose = partsOf(makeCamera(c.scene).worldFromCamera());
     const Quaternion pan = quaternionFromAxisAngleDegrees(up, 8);
     c.cameraSteps = {pose, {pose.translation + Vec3{0.4, 0, 0}, normalize(pan * pose.rotation), {1, 1, 1}}};

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "renderer/core/error.h"
-#include "tests/unit/render/render_test_support.h"
 #include "tests/unit/core/expect_error.h"
+#include "tests/unit/render/render_test_support.h"
 
 namespace versor {
 namespace {
@@ -58,12 +58,18 @@ TEST(MotionWorld, ZeroScaleHidesAnObjectForTheFrame) {
 TEST(MotionWorld, SharpPlacementNeedsOneTransformPerObject) {
     const Scene scene = crateAndLamp();
     RenderWorld world(scene);
-    expectErrorContaining([&] { world.setObjectTransforms(std::vector<TrsTransform>{at({0, 0, 0})}); },
-                          "expected 2 transforms, one per object, found 1");
+    expectErrorContaining(
+        [&] {
+            world.setObjectTransforms(std::vector<TrsTransform>{at({0, 0, 0})});
+        },
+        "expected 2 transforms, one per object, found 1");
     TrsTransform far = at({0, 0, 0});
     far.translation.x = std::numeric_limits<double>::infinity();
-    expectErrorContaining([&] { world.setObjectTransforms(std::vector<TrsTransform>{far, at({0, 3, 0})}); },
-                          "instance \"crate\"");
+    expectErrorContaining(
+        [&] {
+            world.setObjectTransforms(std::vector<TrsTransform>{far, at({0, 3, 0})});
+        },
+        "instance \"crate\"");
 }
 
 TEST(MotionWorld, MovingObjectsAndEqualStepsSharp) {
@@ -90,8 +96,11 @@ TEST(MotionWorld, MovingObjectsAndEqualStepsSharp) {
     // A sharp placement of every object ends the motion.
     world.setObjectTransforms(std::vector<TrsTransform>{at({0, 0, 0}), at({5, 3, 0})});
     EXPECT_FALSE(world.hasMotion());
-    expectErrorContaining([&] { world.setObjectMotion(2, std::vector<TrsTransform>{at({}), at({})}); },
-                          "no object 2 (the scene has 2)");
+    expectErrorContaining(
+        [&] {
+            world.setObjectMotion(2, std::vector<TrsTransform>{at({}), at({})});
+        },
+        "no object 2 (the scene has 2)");
     expectErrorContaining([&] { world.setObjectMotion(0, std::vector<TrsTransform>{}); },
                           "object \"crate\": motion needs 2 to 129 time steps, found 0");
 }
@@ -122,7 +131,9 @@ TEST(MotionWorld, ScaleChangingSignDuringTheShutterIsAnErrorNamingTheObject) {
     const Scene scene = crateAndLamp();
     RenderWorld world(scene);
     expectErrorContaining(
-        [&] { world.setObjectMotion(0, std::vector<TrsTransform>{at({}, {1, 1, 1}), at({}, {1, 1, -1})}); },
+        [&] {
+            world.setObjectMotion(0, std::vector<TrsTransform>{at({}, {1, 1, 1}), at({}, {1, 1, -1})});
+        },
         "instance \"crate\", motion step 1 of 2: scale z changes sign");
 }
 

@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
 #include <atomic>
 #include <filesystem>
 #include <set>
-#include <fmt/format.h>
 
 #include "renderer/core/error.h"
 #include "renderer/image/image_reader.h"
@@ -46,7 +46,9 @@ std::string animatedScene(const std::string& outputPath) {
 }
 
 std::string vec(const Vec3& v) { return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", v.x, v.y, v.z); }
-std::string quat(const Quaternion& q) { return fmt::format("[{:.17g}, {:.17g}, {:.17g}, {:.17g}]", q.x, q.y, q.z, q.w); }
+std::string quat(const Quaternion& q) {
+    return fmt::format("[{:.17g}, {:.17g}, {:.17g}, {:.17g}]", q.x, q.y, q.z, q.w);
+}
 std::string placement(const Pose& pose) {
     return fmt::format(R"("translation": {}, "rotation": {}, "scale": {})", vec(pose.parts.translation),
                        quat(pose.parts.rotation), vec(pose.parts.scale));
@@ -64,7 +66,8 @@ TEST(SequenceRenderer, AFrameOfAnAnimationIsTheStillOfItsPose) {
 
     // The same scene written as a still, every object and the camera at frame 7's pose.
     const FramePoses poses = posesAt(animated, kFrame);
-    const std::string still = fmt::format(R"({{
+    const std::string still =
+        fmt::format(R"({{
   "camera": {{"position": {}, "rotation": {}}},
   "film": {{"resolution": [24, 16], "spp": 4}},
   "output": {{"path": "{}", "pixel_type": "float"}},
@@ -77,9 +80,8 @@ TEST(SequenceRenderer, AFrameOfAnAnimationIsTheStillOfItsPose) {
   ],
   "environment": {{"color": [0.6, 0.7, 0.8]}}
 }})",
-                                          vec(poses.camera.parts.translation), quat(poses.camera.parts.rotation),
-                                          dir.file("still.exr"), placement(poses.objects[0]), placement(poses.objects[1]),
-                                          placement(poses.objects[2]));
+                    vec(poses.camera.parts.translation), quat(poses.camera.parts.rotation), dir.file("still.exr"),
+                    placement(poses.objects[0]), placement(poses.objects[1]), placement(poses.objects[2]));
     renderSequence(test::sceneFromJson(still), {});
 
     const Image a = readImage(dir.file("anim.0007.exr"));
@@ -102,7 +104,8 @@ TEST(SequenceRenderer, BuildsEachMeshOnceForTheWholeSequence) {
     const Scene scene = test::sceneFromJson(animatedScene(dir.file("f.##.exr")));
     const SequenceResult result = renderSequence(scene, {});
     ASSERT_EQ(result.frames.size(), 11u);
-    for (const FrameOutcome& frame : result.frames) EXPECT_TRUE(std::filesystem::exists(frame.exrPath)) << frame.exrPath;
+    for (const FrameOutcome& frame : result.frames)
+        EXPECT_TRUE(std::filesystem::exists(frame.exrPath)) << frame.exrPath;
     EXPECT_EQ(result.frames.back().exrPath, dir.file("f.10.exr"));
     // Three distinct shapes: three BVHs, not 33.
     EXPECT_EQ(scene.meshes.size(), 3u);
@@ -139,7 +142,8 @@ TEST(SequenceRenderer, EachFrameHasItsOwnNoiseUnlessFrozen) {
     const auto sameImage = [&](bool frozen) {
         Scene scene = test::sceneFromJson(animatedScene(dir.file(frozen ? "frozen.#.exr" : "own.#.exr")));
         scene.render.frozenNoise = frozen;
-        for (SceneObject& object : scene.objects) object.worldFromObject = AnimatedTransform::constant(object.worldFromObject.at(0));
+        for (SceneObject& object : scene.objects)
+            object.worldFromObject = AnimatedTransform::constant(object.worldFromObject.at(0));
         scene.camera.worldFromCamera = AnimatedTransform::constant(scene.camera.worldFromCamera.at(0));
         SequenceOptions options;
         options.frames = {3, 4};
@@ -164,10 +168,14 @@ TEST(SequenceRenderer, TheClaimCallbackDecidesWhichFramesRender) {
     SequenceCallbacks callbacks;
     callbacks.claim = [&](std::int32_t frame, const std::string& path, const std::string& key) {
         calls.push_back({frame, path, key});
-        return frame == 1 ? ClaimDecision::LeftToOther : frame == 2 ? ClaimDecision::AlreadyComplete : ClaimDecision::Render;
+        return frame == 1   ? ClaimDecision::LeftToOther
+               : frame == 2 ? ClaimDecision::AlreadyComplete
+                            : ClaimDecision::Render;
     };
     std::vector<std::int32_t> finished;
-    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t, std::size_t) { finished.push_back(outcome.frame); };
+    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t, std::size_t) {
+        finished.push_back(outcome.frame);
+    };
     const SequenceResult result = renderSequence(scene, options, callbacks);
 
     ASSERT_EQ(calls.size(), 3u);
@@ -238,7 +246,9 @@ TEST(SequenceRenderer, OverlappedWritesGiveTheSameFramesReportedInOrderOnceOnDis
     std::vector<std::int32_t> finished;
     std::vector<std::string> events;
     SequenceCallbacks callbacks;
-    callbacks.frameStarted = [&](std::int32_t frame, std::size_t, std::size_t) { events.push_back(fmt::format("start {}", frame)); };
+    callbacks.frameStarted = [&](std::int32_t frame, std::size_t, std::size_t) {
+        events.push_back(fmt::format("start {}", frame));
+    };
     callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t index, std::size_t) {
         finished.push_back(outcome.frame);
         events.push_back(fmt::format("finish {}", outcome.frame));
@@ -272,7 +282,9 @@ TEST(SequenceRenderer, AFailedWriteWithACommitInFlightIsThatFramesErrorAndLeaves
     callbacks.frameStarted = [&](std::int32_t frame, std::size_t, std::size_t) {
         if (frame == 2) std::filesystem::create_directories(dir.path() / "f.0002.exr" / "in-the-way");
     };
-    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t, std::size_t) { finished.push_back(outcome.frame); };
+    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t, std::size_t) {
+        finished.push_back(outcome.frame);
+    };
     try {
         renderSequence(scene, options, callbacks);
         FAIL() << "the failed commit was not reported";
@@ -297,7 +309,9 @@ TEST(SequenceRenderer, CancellingWithAnOverlappedCommitStillWritesAndReportsThat
     SequenceCallbacks callbacks;
     callbacks.cancel = &cancel;
     callbacks.frameStarted = [&](std::int32_t frame, std::size_t, std::size_t) { cancel = frame == 2; };
-    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t, std::size_t) { finished.push_back(outcome.frame); };
+    callbacks.frameFinished = [&](const FrameOutcome& outcome, std::size_t, std::size_t) {
+        finished.push_back(outcome.frame);
+    };
     const SequenceResult result = renderSequence(scene, options, callbacks);
     EXPECT_TRUE(result.cancelled);
     EXPECT_EQ(finished, (std::vector<std::int32_t>{1}));

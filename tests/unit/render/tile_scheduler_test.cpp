@@ -50,9 +50,10 @@ TEST(TileScheduler, CancelStopsBeforeAllTilesRun) {
 
 TEST(TileScheduler, ExceptionFromATileReachesTheCaller) {
     const auto tiles = makeTiles(16, 16, 4);
-    EXPECT_THROW(runTiles(tiles, {}, [](const Tile& t) {
-        if (t.x0 == 4 && t.y0 == 8) throw std::runtime_error("tile failed");
-    }),
+    EXPECT_THROW(runTiles(tiles, {},
+                          [](const Tile& t) {
+                              if (t.x0 == 4 && t.y0 == 8) throw std::runtime_error("tile failed");
+                          }),
                  std::runtime_error);
 }
 

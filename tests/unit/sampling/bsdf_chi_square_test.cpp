@@ -61,9 +61,8 @@ TEST(BsdfChiSquare, DiffuseSamplingMatchesItsPdfOnBothSides) {
         EXPECT_FALSE(right.rejected()) << right.describe();
         EXPECT_NEAR(right.integral, 1.0, 1e-3);
         // Self-check: uniform over the hemisphere, a cosine factor short, must be rejected.
-        const chi_square::Outcome wrong = chi_square::test(h, [&](const Vec3f& wi) {
-            return wo.z * wi.z > 0.0f ? 0.5 * std::numbers::inv_pi : 0.0;
-        });
+        const chi_square::Outcome wrong =
+            chi_square::test(h, [&](const Vec3f& wi) { return wo.z * wi.z > 0.0f ? 0.5 * std::numbers::inv_pi : 0.0; });
         EXPECT_TRUE(wrong.rejected()) << wrong.describe();
     }
 }
@@ -122,7 +121,8 @@ TEST(BsdfChiSquare, SmoothDielectricChoosesReflectionWithTheFresnelReflectance) 
                 const double cosine = ior > 1.0f ? wo.z : dielectricFresnel(wo.z, ior).cosThetaT;
                 const double schlick = r0 + (1.0 - r0) * std::pow(1.0 - cosine, 5.0);
                 const chi_square::Outcome wrong = chi_square::testCounts(observed, expectedFor(schlick));
-                EXPECT_TRUE(wrong.rejected()) << wrong.describe() << " (Schlick " << schlick << ", exact " << reflectance << ")";
+                EXPECT_TRUE(wrong.rejected())
+                    << wrong.describe() << " (Schlick " << schlick << ", exact " << reflectance << ")";
             }
         }
 }

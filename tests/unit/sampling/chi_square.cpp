@@ -39,7 +39,8 @@ double cellMass(const Density& density, const Frame& frame, const Grid& grid, in
     for (int i = 0; i <= steps; ++i) {
         const double s = s0 + i * ds;
         double row = 0.0;
-        for (int j = 0; j <= steps; ++j) row += simpsonWeight(j, steps) * density(gridDirection(frame, s, phi0 + j * dphi));
+        for (int j = 0; j <= steps; ++j)
+            row += simpsonWeight(j, steps) * density(gridDirection(frame, s, phi0 + j * dphi));
         sum += simpsonWeight(i, steps) * row * 4.0 * s;
     }
     return sum * (ds / 3.0) * (dphi / 3.0);
@@ -85,9 +86,10 @@ double upperIncompleteGammaQ(double a, double x) {
 
 std::string Outcome::describe() const {
     if (!impossibleSample.empty()) return impossibleSample;
-    return fmt::format("chi-square {:.1f} with {} degrees of freedom, p = {:.3g} (rejected below {:.3g}); "
-                       "the density integrates to {:.5f}",
-                       statistic, degreesOfFreedom, pValue, kTestSignificance, integral);
+    return fmt::format(
+        "chi-square {:.1f} with {} degrees of freedom, p = {:.3g} (rejected below {:.3g}); "
+        "the density integrates to {:.5f}",
+        statistic, degreesOfFreedom, pValue, kTestSignificance, integral);
 }
 
 Histogram sampleHistogram(const Sampler& sampler, const Grid& grid, std::size_t sampleCount, std::uint32_t seed) {
@@ -127,7 +129,8 @@ Outcome test(const Histogram& histogram, const Density& density, int steps) {
         for (int sector = 0; sector < grid.sectors; ++sector) {
             const double mass = cellMass(density, frame, grid, ring, sector, steps);
             integral += mass;
-            observed.push_back(double(histogram.counts[std::size_t(ring) * std::size_t(grid.sectors) + std::size_t(sector)]));
+            observed.push_back(
+                double(histogram.counts[std::size_t(ring) * std::size_t(grid.sectors) + std::size_t(sector)]));
             expected.push_back(mass * double(histogram.total));
         }
     // What the density leaves out is what the routine must decline.

@@ -87,12 +87,15 @@ TEST(LightChiSquare, AreaLightSampledByAreaMatchesItsPdf) {
         EXPECT_NEAR(right.integral, 1.0, 2e-3);
         // Self-check: the area density converted to solid angle without the light's cosine
         // (d^2 / A instead of d^2 / (A |cos theta_light|)) must be rejected.
-        const chi_square::Outcome wrong = chi_square::test(h, [&](const Vec3f& w) -> double {
-            const std::optional<Vec3f> hit = hitTriangle(light.triangle(), p, w);
-            if (!hit) return 0.0;
-            const Vec3f d = *hit - p;
-            return light.inverseArea() * dot(d, d);
-        }, kEdgeSteps);
+        const chi_square::Outcome wrong = chi_square::test(
+            h,
+            [&](const Vec3f& w) -> double {
+                const std::optional<Vec3f> hit = hitTriangle(light.triangle(), p, w);
+                if (!hit) return 0.0;
+                const Vec3f d = *hit - p;
+                return light.inverseArea() * dot(d, d);
+            },
+            kEdgeSteps);
         EXPECT_TRUE(wrong.rejected()) << wrong.describe();
     }
 }
@@ -148,13 +151,15 @@ TEST(LightChiSquare, EnvironmentMapImportanceSamplingMatchesItsPdf) {
     // Rings around the world's up axis, which the rotation has tipped away from the map's.
     const chi_square::Histogram h =
         chi_square::sampleHistogram(environmentSampler(light), {{0.0f, 1.0f, 0.0f}}, kSamples, 60);
-    const chi_square::Outcome right = chi_square::test(h, [&](const Vec3f& w) { return light.pdf(w); }, kEdgeSteps);
+    const chi_square::Outcome right = chi_square::test(
+        h, [&](const Vec3f& w) { return light.pdf(w); }, kEdgeSteps);
     EXPECT_FALSE(right.rejected()) << right.describe();
     EXPECT_NEAR(right.integral, 1.0, 2e-3);
     // Self-check: the density of the unrotated map, a rotation forgotten in pdf(), must be
     // rejected.
     const EnvironmentLight unrotated(map);
-    const chi_square::Outcome wrong = chi_square::test(h, [&](const Vec3f& w) { return unrotated.pdf(w); }, kEdgeSteps);
+    const chi_square::Outcome wrong = chi_square::test(
+        h, [&](const Vec3f& w) { return unrotated.pdf(w); }, kEdgeSteps);
     EXPECT_TRUE(wrong.rejected()) << wrong.describe();
 }
 

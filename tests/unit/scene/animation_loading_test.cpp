@@ -26,9 +26,11 @@ Scene load(const std::string& text) { return loadSceneFromString(text, "t.json",
 // An animated scene of frames 1-49 with one box whose keys are `object` (spliced in).
 std::string animated(const std::string& object, const std::string& camera = R"({"position": [0, 0, 5]})") {
     return R"({"animation": {"first_frame": 1, "last_frame": 49, "fps": 24},
-  "camera": )" + camera + R"(,
+  "camera": )" +
+           camera + R"(,
   "materials": {"white": {"type": "diffuse"}},
-  "objects": [{"shape": "box", "material": "white", )" + object + "}]}";
+  "objects": [{"shape": "box", "material": "white", )" +
+           object + "}]}";
 }
 
 void expectErrorAt(const std::string& text, const std::string& pointer, const std::string& words) {
@@ -83,7 +85,7 @@ TEST(AnimationLoading, KeyframesMakeOneTrackPerPart) {
         {"frame": 21, "rotation": {"axis": [0, 0, 1], "angle": 90}, "scale": 2}])"));
     const AnimatedTransform& t = scene.objects[0].worldFromObject;
     EXPECT_EQ(t.at(6).translation, (Vec3{5, 0, 0}));
-    EXPECT_EQ(t.at(30).translation, (Vec3{10, 0, 0}));  // held after the last translation key
+    EXPECT_EQ(t.at(30).translation, (Vec3{10, 0, 0}));     // held after the last translation key
     EXPECT_EQ(t.at(20).rotation, Quaternion::identity());  // step holds until the next key
     EXPECT_NEAR(degreesBetween(t.at(21).rotation, quaternionFromAxisAngleDegrees({0, 0, 1}, 90)), 0.0, 1e-12);
     EXPECT_EQ(t.at(1).scale, (Vec3{2, 2, 2}));  // the only scale key holds everywhere
@@ -91,8 +93,10 @@ TEST(AnimationLoading, KeyframesMakeOneTrackPerPart) {
 
 TEST(AnimationLoading, OppositeSignsOfTheEndKeyStillTakeTheShortWay) {
     // 90 degrees about y, written once as q and once as -q: the same motion.
-    const Scene plus = load(animated(R"("orientation": {"start": [0, 0, 0, 1], "end": [0, 0.70710678118654752, 0, 0.70710678118654752]})"));
-    const Scene minus = load(animated(R"("orientation": {"start": [0, 0, 0, 1], "end": [0, -0.70710678118654752, 0, -0.70710678118654752]})"));
+    const Scene plus = load(
+        animated(R"("orientation": {"start": [0, 0, 0, 1], "end": [0, 0.70710678118654752, 0, 0.70710678118654752]})"));
+    const Scene minus = load(animated(
+        R"("orientation": {"start": [0, 0, 0, 1], "end": [0, -0.70710678118654752, 0, -0.70710678118654752]})"));
     for (double f = 1; f <= 49; f += 4) {
         const Mat4 a = toMatrix(plus.objects[0].worldFromObject.at(f));
         const Mat4 b = toMatrix(minus.objects[0].worldFromObject.at(f));
@@ -112,18 +116,21 @@ TEST(AnimationLoading, ALongPathGoesTheOtherWayRound) {
 }
 
 TEST(AnimationLoading, ASpinLoopsWithoutRepeatingItsFirstFrame) {
-    const Scene scene = load(animated(R"("rotation": {"axis": [1, 0, 0], "angle": 30}, "spin": {"axis": [0, 1, 0], "turns": 1})"));
+    const Scene scene =
+        load(animated(R"("rotation": {"axis": [1, 0, 0], "angle": 30}, "spin": {"axis": [0, 1, 0], "turns": 1})"));
     const AnimatedTransform& t = scene.objects[0].worldFromObject;
     const Quaternion base = quaternionFromAxisAngleDegrees({1, 0, 0}, 30);
     // 49 frames of one turn: 360/49 degrees a frame, the turn completing at frame 50.
     EXPECT_NEAR(degreesBetween(t.at(1).rotation, base), 0.0, 1e-12);
-    EXPECT_NEAR(degreesBetween(t.at(2).rotation, quaternionFromAxisAngleDegrees({0, 1, 0}, 360.0 / 49) * base), 0.0, 1e-9);
+    EXPECT_NEAR(degreesBetween(t.at(2).rotation, quaternionFromAxisAngleDegrees({0, 1, 0}, 360.0 / 49) * base), 0.0,
+                1e-9);
     EXPECT_GT(degreesBetween(t.at(49).rotation, base), 360.0 / 49 * 0.99);
 }
 
 TEST(AnimationLoading, ASpinTurnsAboutThePivotWhereverTheOriginIs) {
     // The pivot (2, 0, 1) of the object sits at translation + pivot = (3, 0, 1) at every frame.
-    const Scene scene = load(animated(R"("translation": [1, 0, 0], "pivot": [2, 0, 1], "spin": {"axis": [0, 1, 0], "turns": 1})"));
+    const Scene scene =
+        load(animated(R"("translation": [1, 0, 0], "pivot": [2, 0, 1], "spin": {"axis": [0, 1, 0], "turns": 1})"));
     const AnimatedTransform& t = scene.objects[0].worldFromObject;
     EXPECT_EQ(t.pivot, (Vec3{2, 0, 1}));
     for (const int frame : {1, 13, 30, 49}) {
@@ -135,7 +142,8 @@ TEST(AnimationLoading, ASpinTurnsAboutThePivotWhereverTheOriginIs) {
         EXPECT_NEAR(std::hypot(corner.x, corner.z), std::sqrt(0.5), 1e-12) << "frame " << frame;
     }
     // Keyframed and fixed objects take one too.
-    const Scene keyed = load(animated(R"("pivot": [0, 1, 0], "keyframes": [{"frame": 1, "scale": 1}, {"frame": 49, "scale": 3}])"));
+    const Scene keyed =
+        load(animated(R"("pivot": [0, 1, 0], "keyframes": [{"frame": 1, "scale": 1}, {"frame": 49, "scale": 3}])"));
     EXPECT_EQ(transformPoint(toMatrix(keyed.objects[0].worldFromObject.at(49)), Vec3{0, 1, 0}), (Vec3{0, 1, 0}));
 }
 
@@ -147,8 +155,9 @@ TEST(AnimationLoading, CameraKeysAimAtTheirLookAtPoints) {
     // The camera looks down its -z: at the end that is -x, toward the origin.
     const Vec3 forward = transformVector(toMatrix(end), Vec3{0, 0, -1});
     EXPECT_NEAR(forward.x, -1.0, 1e-12);
-    EXPECT_NEAR(degreesBetween(scene.camera.worldFromCamera.at(25).rotation, quaternionFromAxisAngleDegrees({0, 1, 0}, 45)),
-                0.0, 1e-9);
+    EXPECT_NEAR(
+        degreesBetween(scene.camera.worldFromCamera.at(25).rotation, quaternionFromAxisAngleDegrees({0, 1, 0}, 45)),
+        0.0, 1e-9);
 }
 
 TEST(AnimationLoading, AnAnimatedScaleMayPassThroughZero) {
@@ -158,8 +167,9 @@ TEST(AnimationLoading, AnAnimatedScaleMayPassThroughZero) {
 }
 
 TEST(AnimationLoading, BadAnimationInputIsNamedByItsPlace) {
-    expectErrorAt(animated(R"("keyframes": [{"frame": 5, "rotation": [0, 0, 0, 1]}, {"frame": 5, "rotation": [0, 0, 0, 1]}])"),
-                  "/objects/0/keyframes/1/frame", "must increase");
+    expectErrorAt(
+        animated(R"("keyframes": [{"frame": 5, "rotation": [0, 0, 0, 1]}, {"frame": 5, "rotation": [0, 0, 0, 1]}])"),
+        "/objects/0/keyframes/1/frame", "must increase");
     expectErrorAt(animated(R"("keyframes": [])"), "/objects/0/keyframes", "a list of keys");
     expectErrorAt(animated(R"("keyframes": [{"frame": 1}])"), "/objects/0/keyframes", "no key gives");
     expectErrorAt(animated(R"("keyframes": [{"frame": 1, "rotaton": [0, 0, 0, 1]}])"), "/objects/0/keyframes/0/rotaton",
@@ -167,26 +177,30 @@ TEST(AnimationLoading, BadAnimationInputIsNamedByItsPlace) {
     expectErrorAt(animated(R"("scale": 2, "keyframes": [{"frame": 1, "scale": 1}])"), "/objects/0/scale", "not both");
     expectErrorAt(animated(R"("spin": {"turns": 1}, "keyframes": [{"frame": 1, "scale": 1}])"), "/objects/0/spin",
                   "cannot be combined");
-    expectErrorAt(animated(R"("orientation": {"start": [0, 0, 0, 0], "end": [0, 0, 0, 1]})"), "/objects/0/orientation/start",
-                  "length 0");
+    expectErrorAt(animated(R"("orientation": {"start": [0, 0, 0, 0], "end": [0, 0, 0, 1]})"),
+                  "/objects/0/orientation/start", "length 0");
     expectErrorAt(animated(R"("orientation": {"start": [0, 0, 0, 1]})"), "/objects/0/orientation", "end");
     expectErrorAt(animated(R"("interpolation": "slurp", "orientation": {"start": [0, 0, 0, 1], "end": [0, 0, 0, 1]})"),
                   "/objects/0/interpolation", "slerp");
-    expectErrorAt(animated(R"("path": "long", "interpolation": "squad", "orientation": {"start": [0, 0, 0, 1], "end": [0, 0, 0, 1]})"),
-                  "/objects/0/path", "slerp");
+    expectErrorAt(
+        animated(
+            R"("path": "long", "interpolation": "squad", "orientation": {"start": [0, 0, 0, 1], "end": [0, 0, 0, 1]})"),
+        "/objects/0/path", "slerp");
     expectErrorAt(animated(R"("spin": {"axis": [0, 0, 0], "turns": 1})"), "/objects/0/spin/axis", "zero vector");
     expectErrorAt(animated(R"("pivot": {"start": [0, 0, 0], "end": [1, 0, 0]})"), "/objects/0/pivot", "not animated");
     expectErrorAt(animated(R"("pivot": [1, 2])"), "/objects/0/pivot", "a pivot [x, y, z]");
     expectErrorAt(animated(R"("pivott": [1, 2, 3])"), "/objects/0/pivott", "pivot");
     expectErrorAt(animated(R"("spin": {"turns": 1, "degrees": 360})"), "/objects/0/spin", "exactly one");
-    expectErrorAt(animated(R"("spin": {"turns": 1, "start_frame": 10, "end_frame": 5})"), "/objects/0/spin", "must come after");
+    expectErrorAt(animated(R"("spin": {"turns": 1, "start_frame": 10, "end_frame": 5})"), "/objects/0/spin",
+                  "must come after");
     expectErrorAt(R"({"camera": {}, "materials": {"white": {"type": "diffuse"}},
                       "objects": [{"shape": "box", "material": "white", "translation": {"start": [0, 0, 0], "end": [1, 0, 0]}}]})",
                   "/objects/0/translation", "\"animation\" section");
-    expectErrorAt(R"({"animation": {"first_frame": 5, "last_frame": 2}, "camera": {}, "objects": []})", "/animation/last_frame",
-                  "comes before");
-    expectErrorAt(R"({"animation": {"first_frame": 1, "last_frame": 2, "shutter": {"open": 0.5, "close": 0}}, "camera": {}, "objects": []})",
-                  "/animation/shutter/close", "closes before it opens");
+    expectErrorAt(R"({"animation": {"first_frame": 5, "last_frame": 2}, "camera": {}, "objects": []})",
+                  "/animation/last_frame", "comes before");
+    expectErrorAt(
+        R"({"animation": {"first_frame": 1, "last_frame": 2, "shutter": {"open": 0.5, "close": 0}}, "camera": {}, "objects": []})",
+        "/animation/shutter/close", "closes before it opens");
 }
 
 // Beyond these limits the loader used to let std::invalid_argument (a spin of too many turns)
@@ -197,11 +211,13 @@ TEST(AnimationLoading, SpinsAndAnimationsBeyondTheirLimitsAreNamedByTheirPlace) 
     expectErrorAt(animated(R"("spin": {"degrees": -12000001})"), "/objects/0/spin/degrees", "at most 12000000 degrees");
     EXPECT_NO_THROW(load(animated(R"("spin": {"degrees": 12000000})")));
     // 100,000 keys over one frame fall on the same frame: spinKeys' own check, now located.
-    expectErrorAt(animated(R"("spin": {"degrees": 12000000, "start_frame": 1, "end_frame": 1.0000000000001, "loop": false})"),
-                  "/objects/0/spin", "too fast to key");
+    expectErrorAt(
+        animated(R"("spin": {"degrees": 12000000, "start_frame": 1, "end_frame": 1.0000000000001, "loop": false})"),
+        "/objects/0/spin", "too fast to key");
     expectErrorAt(R"({"animation": {"first_frame": 1, "last_frame": 1000000000}, "camera": {}, "objects": []})",
                   "/animation/last_frame", "an animation may have at most 1000000 frames, found 1000000000");
-    const Scene longest = load(R"({"animation": {"first_frame": -5, "last_frame": 999994}, "camera": {}, "objects": []})");
+    const Scene longest =
+        load(R"({"animation": {"first_frame": -5, "last_frame": 999994}, "camera": {}, "objects": []})");
     EXPECT_EQ(std::int64_t(longest.animation.lastFrame) - longest.animation.firstFrame + 1, kMaxAnimationFrames);
 }
 

@@ -528,7 +528,8 @@ TEST(JsonDocument, DeviceOrFifoIsRefusedBeforeReading) {
         JsonDocument::fromFile("/dev/zero");
         FAIL() << "no error";
     } catch (const IoError& error) {
-        EXPECT_EQ(std::string(error.what()), "/dev/zero: cannot read the scene file: not a regular file (a character device)");
+        EXPECT_EQ(std::string(error.what()),
+                  "/dev/zero: cannot read the scene file: not a regular file (a character device)");
     }
 }
 

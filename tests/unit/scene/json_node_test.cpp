@@ -271,7 +271,8 @@ TEST(JsonNode, RangesWorkWithStandardAlgorithms) {
     const JsonDocument document = parse(R"([1, "two", 3, "four"])");
     const JsonNode::Range elements = document.root().elements();
     EXPECT_EQ(std::ranges::count_if(elements, [](const JsonNode& n) { return n.isString(); }), 2);
-    const auto three = std::ranges::find_if(elements, [](const JsonNode& n) { return n.isNumber() && n.number() == 3; });
+    const auto three =
+        std::ranges::find_if(elements, [](const JsonNode& n) { return n.isNumber() && n.number() == 3; });
     EXPECT_EQ((*three).path(), "/2");
     EXPECT_EQ(std::vector<JsonNode>(elements.begin(), elements.end()).size(), 4u);
 }

@@ -30,7 +30,8 @@ SceneError loadError(const std::string& text) {
 std::string sceneWith(const std::string& objects, const std::string& extra = "") {
     return R"({"camera": {"position": [0, 0, 5]},
   "materials": {"white": {"type": "diffuse", "albedo": [0.8, 0.8, 0.8]}},
-  "objects": )" + objects + extra + "}";
+  "objects": )" +
+           objects + extra + "}";
 }
 
 // An object too small for its distance from the origin keeps few distinct float coordinates:
@@ -111,8 +112,9 @@ TEST(SceneLoader, ReadsEverySection) {
     EXPECT_EQ(scene.objects[1].name, "objects/1");
     EXPECT_EQ(scene.objects[0].worldFromObject.at(0).translation, (Vec3{1, 2, 3}));
     EXPECT_EQ(scene.objects[0].worldFromObject.at(0).scale, (Vec3{0.5, 0.5, 0.5}));
-    EXPECT_NEAR(angularDistance(scene.objects[1].worldFromObject.at(0).rotation,
-                                quaternionFromAxisAngleDegrees({0, 1, 0}, 90)), 0.0, 1e-15);
+    EXPECT_NEAR(
+        angularDistance(scene.objects[1].worldFromObject.at(0).rotation, quaternionFromAxisAngleDegrees({0, 1, 0}, 90)),
+        0.0, 1e-15);
     ASSERT_EQ(scene.pointLights.size(), 1u);
     ASSERT_EQ(scene.directionalLights.size(), 1u);
     EXPECT_EQ(scene.directionalLights[0].direction, (Vec3{0, -1, 0}));
@@ -128,11 +130,14 @@ TEST(SceneLoader, RotationFormsAgree) {
     {"shape": "box", "material": "white", "rotation": {"axis": [0, 1, 0], "angle_rad": 1.5707963267948966}},
     {"shape": "box", "material": "white", "rotation": {"euler": [0, 90, 0], "order": "ZYX", "convention": "intrinsic"}}])"));
     for (const SceneObject& object : scene.objects)
-        EXPECT_NEAR(angularDistance(object.worldFromObject.at(0).rotation, scene.objects[0].worldFromObject.at(0).rotation), 0.0, 1e-12);
+        EXPECT_NEAR(
+            angularDistance(object.worldFromObject.at(0).rotation, scene.objects[0].worldFromObject.at(0).rotation),
+            0.0, 1e-12);
 }
 
 TEST(SceneLoader, MisspelledKeySuggestsTheNearestOne) {
-    const SceneError error = loadError(sceneWith(R"([{"shape": "box", "material": "white", "rotaton": [0, 0, 0, 1]}])"));
+    const SceneError error =
+        loadError(sceneWith(R"([{"shape": "box", "material": "white", "rotaton": [0, 0, 0, 1]}])"));
     EXPECT_EQ(error.file(), "t.json");
     EXPECT_EQ(error.line(), 3);
     EXPECT_EQ(error.pointer(), "/objects/0/rotaton");
@@ -163,7 +168,8 @@ TEST(SceneLoader, MissingRequiredSectionIsAnError) {
 }
 
 TEST(SceneLoader, ZeroQuaternionIsAnError) {
-    const SceneError error = loadError(sceneWith(R"([{"shape": "box", "material": "white", "rotation": [0, 0, 0, 0]}])"));
+    const SceneError error =
+        loadError(sceneWith(R"([{"shape": "box", "material": "white", "rotation": [0, 0, 0, 0]}])"));
     EXPECT_EQ(error.pointer(), "/objects/0/rotation");
     EXPECT_NE(error.message().find("length 0"), std::string::npos) << error.what();
 }
@@ -179,26 +185,29 @@ TEST(SceneLoader, NonUnitQuaternionIsNormalizedWithAWarning) {
 }
 
 TEST(SceneLoader, ZeroAxisAndZeroScaleAreErrors) {
-    EXPECT_EQ(loadError(sceneWith(R"([{"shape": "box", "material": "white", "rotation": {"axis": [0, 0, 0], "angle": 5}}])"))
-                  .pointer(),
-              "/objects/0/rotation/axis");
+    EXPECT_EQ(
+        loadError(sceneWith(R"([{"shape": "box", "material": "white", "rotation": {"axis": [0, 0, 0], "angle": 5}}])"))
+            .pointer(),
+        "/objects/0/rotation/axis");
     EXPECT_EQ(loadError(sceneWith(R"([{"shape": "box", "material": "white", "scale": [1, 0, 1]}])")).pointer(),
               "/objects/0/scale");
 }
 
 TEST(SceneLoader, HugeNumberIsAnError) {
-    const SceneError error = loadError(sceneWith(R"([{"shape": "box", "material": "white", "translation": [1e400, 0, 0]}])"));
+    const SceneError error =
+        loadError(sceneWith(R"([{"shape": "box", "material": "white", "translation": [1e400, 0, 0]}])"));
     EXPECT_EQ(error.line(), 3);
 }
 
 TEST(SceneLoader, ReflectanceAboveOneIsAnError) {
-    const SceneError error = loadError(R"({"camera": {}, "materials": {"m": {"type": "diffuse", "albedo": [0.5, 1.5, 0.5]}}, "objects": []})");
+    const SceneError error = loadError(
+        R"({"camera": {}, "materials": {"m": {"type": "diffuse", "albedo": [0.5, 1.5, 0.5]}}, "objects": []})");
     EXPECT_EQ(error.pointer(), "/materials/m/albedo/1");
 }
 
 TEST(SceneLoader, LookAtAndRotationTogetherAreAnError) {
-    const SceneError error =
-        loadError(R"({"camera": {"position": [0, 0, 1], "look_at": [0, 0, 0], "rotation": [0, 0, 0, 1]}, "objects": []})");
+    const SceneError error = loadError(
+        R"({"camera": {"position": [0, 0, 1], "look_at": [0, 0, 0], "rotation": [0, 0, 0, 1]}, "objects": []})");
     EXPECT_EQ(error.pointer(), "/camera/rotation");
 }
 
@@ -220,8 +229,8 @@ TEST(SceneLoader, MalformedMeshNamesTheLineInTheObjFile) {
 }
 
 TEST(SceneLoader, MissingTextureNamesTheMaterial) {
-    const SceneError error =
-        loadError(R"({"camera": {}, "materials": {"wood": {"type": "diffuse", "albedo_texture": "wood.png"}}, "objects": []})");
+    const SceneError error = loadError(
+        R"({"camera": {}, "materials": {"wood": {"type": "diffuse", "albedo_texture": "wood.png"}}, "objects": []})");
     EXPECT_EQ(error.pointer(), "/materials/wood/albedo_texture");
     EXPECT_NE(error.message().find("wood.png"), std::string::npos) << error.what();
 }

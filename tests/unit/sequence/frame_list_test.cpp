@@ -100,8 +100,9 @@ TEST(FrameList, ThirtyTwoBitExtremesWithoutOverflow) {
 
 TEST(FrameList, AMillionFramesIsTheLimitCountedAsWritten) {
     EXPECT_EQ(parseFrameList("1-1000000").size(), kMaxFrameListFrames);
-    EXPECT_EQ(parseError("0-1000000"),
-              "--frames \"0-1000000\": more than 1000000 frames: \"0-1000000\" at column 1 brings the count to 1000001");
+    EXPECT_EQ(
+        parseError("0-1000000"),
+        "--frames \"0-1000000\": more than 1000000 frames: \"0-1000000\" at column 1 brings the count to 1000001");
     // Duplicates count: the limit bounds the work before they are removed.
     EXPECT_EQ(parseError("1-500000, 1-500001"),
               "--frames \"1-500000, 1-500001\": more than 1000000 frames: \"1-500001\" at column 11 brings the "
@@ -135,10 +136,13 @@ TEST(FrameList, StepErrorMessageQuotesTheTextAndPointsAtTheStep) {
 }
 
 TEST(FrameList, StepMustBeAPositiveInteger) {
-    EXPECT_EQ(parseError("1-20x-2"), "--frames \"1-20x-2\": a step must be a positive integer, found \"-2\" at column 6");
+    EXPECT_EQ(parseError("1-20x-2"),
+              "--frames \"1-20x-2\": a step must be a positive integer, found \"-2\" at column 6");
     EXPECT_EQ(parseError("1-20x"), "--frames \"1-20x\": a step must be a positive integer, found nothing at column 6");
-    EXPECT_EQ(parseError("1-20xa,5"), "--frames \"1-20xa,5\": a step must be a positive integer, found \"a\" at column 6");
-    EXPECT_EQ(parseError("1-20x,5"), "--frames \"1-20x,5\": a step must be a positive integer, found \",\" at column 6");
+    EXPECT_EQ(parseError("1-20xa,5"),
+              "--frames \"1-20xa,5\": a step must be a positive integer, found \"a\" at column 6");
+    EXPECT_EQ(parseError("1-20x,5"),
+              "--frames \"1-20x,5\": a step must be a positive integer, found \",\" at column 6");
     EXPECT_EQ(parseError("1-10x2147483648"),
               "--frames \"1-10x2147483648\": a step must be at most 2147483647, found \"2147483648\" at column 6");
 }
@@ -156,9 +160,12 @@ TEST(FrameList, EmptyTextIsAnError) {
 }
 
 TEST(FrameList, EmptyItemIsAnError) {
-    EXPECT_EQ(parseError("1,,2"), "--frames \"1,,2\": expected a frame or a range, found \",\" at column 3 (an empty item)");
-    EXPECT_EQ(parseError("1,"), "--frames \"1,\": expected a frame or a range, found nothing at column 3 (an empty item)");
-    EXPECT_EQ(parseError(",1"), "--frames \",1\": expected a frame or a range, found \",\" at column 1 (an empty item)");
+    EXPECT_EQ(parseError("1,,2"),
+              "--frames \"1,,2\": expected a frame or a range, found \",\" at column 3 (an empty item)");
+    EXPECT_EQ(parseError("1,"),
+              "--frames \"1,\": expected a frame or a range, found nothing at column 3 (an empty item)");
+    EXPECT_EQ(parseError(",1"),
+              "--frames \",1\": expected a frame or a range, found \",\" at column 1 (an empty item)");
     EXPECT_EQ(parseError("1, ,2"),
               "--frames \"1, ,2\": expected a frame or a range, found \",\" at column 4 (an empty item)");
 }
@@ -166,13 +173,16 @@ TEST(FrameList, EmptyItemIsAnError) {
 TEST(FrameList, JunkIsAnErrorNamingWhatWasExpected) {
     EXPECT_EQ(parseError("abc"), "--frames \"abc\": expected a frame number, found \"abc\" at column 1");
     EXPECT_EQ(parseError("+5"), "--frames \"+5\": expected a frame number, found \"+5\" at column 1");
-    EXPECT_EQ(parseError("5a"), "--frames \"5a\": expected \"-\", \",\" or the end of the list after \"5\", found \"a\" at column 2");
-    EXPECT_EQ(parseError("1-10a, 20"),
-              "--frames \"1-10a, 20\": expected \"x\", \",\" or the end of the list after \"1-10\", found \"a\" at column 5");
+    EXPECT_EQ(parseError("5a"),
+              "--frames \"5a\": expected \"-\", \",\" or the end of the list after \"5\", found \"a\" at column 2");
+    EXPECT_EQ(
+        parseError("1-10a, 20"),
+        "--frames \"1-10a, 20\": expected \"x\", \",\" or the end of the list after \"1-10\", found \"a\" at column 5");
     EXPECT_EQ(parseError("1-10x2y"),
               "--frames \"1-10x2y\": expected \",\" or the end of the list after \"1-10x2\", found \"y\" at column 7");
-    EXPECT_EQ(parseError("1-10X2"),
-              "--frames \"1-10X2\": expected \"x\", \",\" or the end of the list after \"1-10\", found \"X2\" at column 5");
+    EXPECT_EQ(
+        parseError("1-10X2"),
+        "--frames \"1-10X2\": expected \"x\", \",\" or the end of the list after \"1-10\", found \"X2\" at column 5");
     EXPECT_EQ(parseError("1 2"),
               "--frames \"1 2\": expected \"-\", \",\" or the end of the list after \"1\", found \"2\" at column 3");
     EXPECT_EQ(parseError("1;2"),
@@ -192,12 +202,14 @@ TEST(FrameList, StepWithoutARangeIsAnError) {
 }
 
 TEST(FrameList, SpacesInsideARangePointAtTheSpace) {
-    EXPECT_EQ(parseError("1 - 10"),
-              "--frames \"1 - 10\": expected \"-\", \",\" or the end of the list after \"1\", found \" - 10\" at column 2 "
-              "(ranges are written without spaces, e.g. \"1-240x2\")");
-    EXPECT_EQ(parseError("1-10 x2"),
-              "--frames \"1-10 x2\": expected \"x\", \",\" or the end of the list after \"1-10\", found \" x2\" at column 5 "
-              "(ranges are written without spaces, e.g. \"1-240x2\")");
+    EXPECT_EQ(
+        parseError("1 - 10"),
+        "--frames \"1 - 10\": expected \"-\", \",\" or the end of the list after \"1\", found \" - 10\" at column 2 "
+        "(ranges are written without spaces, e.g. \"1-240x2\")");
+    EXPECT_EQ(
+        parseError("1-10 x2"),
+        "--frames \"1-10 x2\": expected \"x\", \",\" or the end of the list after \"1-10\", found \" x2\" at column 5 "
+        "(ranges are written without spaces, e.g. \"1-240x2\")");
     EXPECT_EQ(parseError("1- 10"),
               "--frames \"1- 10\": expected a number after \"1-\", found \" 10\" at column 3 "
               "(ranges are written without spaces, e.g. \"1-240x2\")");
@@ -224,9 +236,10 @@ TEST(FrameList, NumbersBeyondThirtyTwoBitsAreAnError) {
     EXPECT_EQ(parseError("2147483648"),
               "--frames \"2147483648\": a frame number must be from -2147483648 to 2147483647, found \"2147483648\" at "
               "column 1");
-    EXPECT_EQ(parseError("1--2147483649"),
-              "--frames \"1--2147483649\": a frame number must be from -2147483648 to 2147483647, found \"-2147483649\" "
-              "at column 3");
+    EXPECT_EQ(
+        parseError("1--2147483649"),
+        "--frames \"1--2147483649\": a frame number must be from -2147483648 to 2147483647, found \"-2147483649\" "
+        "at column 3");
     // Far beyond 64 bits too: the value saturates rather than wrapping around.
     EXPECT_EQ(parseError("1,99999999999999999999999"),
               "--frames \"1,99999999999999999999999\": a frame number must be from -2147483648 to 2147483647, found "
@@ -285,24 +298,30 @@ TEST(FrameList, FramesInsideTheAnimationPass) {
 TEST(FrameList, FrameOutsideTheAnimationIsNamed) {
     const Frames frames = parseFrameList("0-300");
     const SequenceError error = sequenceErrorOf([&] { checkFramesInRange(frames, 1, 240, "0-300", "--frames"); });
-    EXPECT_STREQ(error.what(),
-                 "--frames \"0-300\": frame 0 is outside the animation (frames 1-240); 61 frames of the list are outside "
-                 "it: 0, 241-300");
+    EXPECT_STREQ(
+        error.what(),
+        "--frames \"0-300\": frame 0 is outside the animation (frames 1-240); 61 frames of the list are outside "
+        "it: 0, 241-300");
     EXPECT_EQ(error.column(), 0u);
-    EXPECT_STREQ(sequenceErrorOf([] { checkFramesInRange(Frames{5, 241}, 1, 240, "5,241"); }).what(),
+    EXPECT_STREQ(sequenceErrorOf([] {
+                     checkFramesInRange(Frames{5, 241}, 1, 240, "5,241");
+                 }).what(),
                  "frame list \"5,241\": frame 241 is outside the animation (frames 1-240)");
 }
 
 TEST(FrameList, RangeCheckWithoutTextOmitsTheQuote) {
-    EXPECT_STREQ(sequenceErrorOf([] { checkFramesInRange(Frames{1, 3}, 1, 1, {}, "--frame"); }).what(),
+    EXPECT_STREQ(sequenceErrorOf([] {
+                     checkFramesInRange(Frames{1, 3}, 1, 1, {}, "--frame");
+                 }).what(),
                  "--frame: frame 3 is outside the animation (frame 1)");
 }
 
 TEST(FrameList, RangeCheckShortensALongListOfOutsiders) {
     const Frames frames = parseFrameList("-20--10x2,-5,1");
     const std::string message = sequenceErrorOf([&] { checkFramesInRange(frames, 0, 10); }).what();
-    EXPECT_EQ(message, "frame list: frame -20 is outside the animation (frames 0-10); 7 frames of the list are outside it: "
-                       "-20--10x2, -5");
+    EXPECT_EQ(message,
+              "frame list: frame -20 is outside the animation (frames 0-10); 7 frames of the list are outside it: "
+              "-20--10x2, -5");
     const Frames scattered{-90, -70, -40, -1, 50, 160, 370};  // no two steps alike: no runs
     EXPECT_NE(std::string(sequenceErrorOf([&] { checkFramesInRange(scattered, 0, 10); }).what())
                   .find("7 frames of the list are outside it: -90, -70, -40, -1, ..."),

@@ -11,8 +11,8 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
-#include <random>
 #include <optional>
+#include <random>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -144,8 +144,9 @@ TEST(FrameResume, DifferentKeyIsStaleNamingBothKeys) {
     writeFrame(path, withKey("0123456789abcdef"));
     const FrameStatus status = inspectExistingFrame(path, kKey);
     EXPECT_EQ(status.state, FrameState::Stale);
-    EXPECT_EQ(status.reason, "rendered with other settings: its versor:renderKey is \"0123456789abcdef\", this render's is "
-                             "\"3f2a9c0d11e4b7a8\"");
+    EXPECT_EQ(status.reason,
+              "rendered with other settings: its versor:renderKey is \"0123456789abcdef\", this render's is "
+              "\"3f2a9c0d11e4b7a8\"");
 }
 
 TEST(FrameResume, MissingKeyIsStale) {
@@ -184,8 +185,8 @@ TEST(FrameResume, FrameCutShortAnywhereIsPartial) {
         const std::vector<char> bytes = readBytes(path);
         const std::size_t size = bytes.size();
         // The last byte, the middle of the pixels, the line offset table, the header.
-        for (const std::size_t cut : {size - 1, size - 100, size / 2, size / 5, std::size_t{400}, std::size_t{10},
-                                      std::size_t{3}}) {
+        for (const std::size_t cut :
+             {size - 1, size - 100, size / 2, size / 5, std::size_t{400}, std::size_t{10}, std::size_t{3}}) {
             std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(cut));
             ASSERT_EQ(fs::file_size(path), cut);
             const FrameStatus status = inspectExistingFrame(path, kKey);
@@ -375,11 +376,11 @@ TEST(FrameResume, LeftoversAreTheTemporariesOfThePatternsFramesOnly) {
     touch(".shot.0001.exr.10-0.tmp");
     touch(".shot.12345.exr.10-1.tmp");
     touch(".shot.-007.exr.99-3.tmp");
-    touch(".shot.001.exr.10-2.tmp");     // not a name the pattern gives
-    touch(".other.0001.exr.10-0.tmp");   // another sequence
-    touch(".shot.0003.png.5-0.tmp");     // the preview's, not the EXR's
-    touch("shot.0002.exr");              // a frame
-    touch(".shot.0004.exr.tmp");         // not the writer's form
+    touch(".shot.001.exr.10-2.tmp");    // not a name the pattern gives
+    touch(".other.0001.exr.10-0.tmp");  // another sequence
+    touch(".shot.0003.png.5-0.tmp");    // the preview's, not the EXR's
+    touch("shot.0002.exr");             // a frame
+    touch(".shot.0004.exr.tmp");        // not the writer's form
     fs::create_directory(dir.file(".shot.0005.exr.1-1.tmp"));
     const fs::path folder = dir.path();
     const std::vector<fs::path> expected = {folder / ".shot.-007.exr.99-3.tmp", folder / ".shot.0001.exr.10-0.tmp",

@@ -23,7 +23,9 @@ using test::sequenceErrorOf;
 constexpr std::int32_t kMin = std::numeric_limits<std::int32_t>::min();
 constexpr std::int32_t kMax = std::numeric_limits<std::int32_t>::max();
 
-std::string path(const std::string& pattern, std::int32_t frame) { return OutputPattern::parse(pattern).framePath(frame); }
+std::string path(const std::string& pattern, std::int32_t frame) {
+    return OutputPattern::parse(pattern).framePath(frame);
+}
 
 // The first line of the message OutputPattern::parse(text) throws.
 std::string parseError(const std::string& text) {
@@ -117,8 +119,9 @@ TEST(OutputPattern, FolderIsThePartBeforeTheLastSlash) {
 }
 
 TEST(OutputPattern, EmptyPatternIsAnError) {
-    EXPECT_EQ(parseError(""), "output pattern \"\": the pattern is empty: expected a file path such as "
-                              "\"renders/shot.####.exr\"");
+    EXPECT_EQ(parseError(""),
+              "output pattern \"\": the pattern is empty: expected a file path such as "
+              "\"renders/shot.####.exr\"");
 }
 
 TEST(OutputPattern, PatternWithoutAFileNameIsAnError) {
@@ -127,8 +130,9 @@ TEST(OutputPattern, PatternWithoutAFileNameIsAnError) {
     EXPECT_EQ(parseError("renders/.."),
               "output pattern \"renders/..\": expected a file name after the last \"/\", found \"..\", a folder, at "
               "column 9");
-    EXPECT_EQ(parseError("."), "output pattern \".\": expected a file name after the last \"/\", found \".\", a folder, "
-                               "at column 1");
+    EXPECT_EQ(parseError("."),
+              "output pattern \".\": expected a file name after the last \"/\", found \".\", a folder, "
+              "at column 1");
 }
 
 TEST(OutputPattern, SecondPlaceholderIsAnErrorPointingAtIt) {
@@ -139,23 +143,29 @@ TEST(OutputPattern, SecondPlaceholderIsAnErrorPointingAtIt) {
                  "    shot.##.%04d.exr\n"
                  "            ^");
     EXPECT_EQ(error.column(), 9u);
-    EXPECT_EQ(parseError("a#b#.exr"),
-              "output pattern \"a#b#.exr\": expected at most one frame placeholder, found \"#\" at column 2 and \"#\" at "
-              "column 4");
-    EXPECT_EQ(parseError("%d_%d"),
-              "output pattern \"%d_%d\": expected at most one frame placeholder, found \"%d\" at column 1 and \"%d\" at "
-              "column 4");
+    EXPECT_EQ(
+        parseError("a#b#.exr"),
+        "output pattern \"a#b#.exr\": expected at most one frame placeholder, found \"#\" at column 2 and \"#\" at "
+        "column 4");
+    EXPECT_EQ(
+        parseError("%d_%d"),
+        "output pattern \"%d_%d\": expected at most one frame placeholder, found \"%d\" at column 1 and \"%d\" at "
+        "column 4");
 }
 
 TEST(OutputPattern, OtherPercentSequencesAreAnError) {
-    EXPECT_EQ(parseError("shot.%s.exr"), "output pattern \"shot.%s.exr\": expected \"%d\", \"%0Nd\" or \"%%\", found "
-                                         "\"%s\" at column 6 (write \"%%\" for a literal \"%\")");
-    EXPECT_EQ(parseError("shot.%5d.exr"), "output pattern \"shot.%5d.exr\": expected \"%d\", \"%0Nd\" or \"%%\", found "
-                                          "\"%5d\" at column 6 (frame numbers are padded with zeros only: \"%05d\")");
-    EXPECT_EQ(parseError("shot.%"), "output pattern \"shot.%\": expected \"%d\", \"%0Nd\" or \"%%\", found \"%\" at "
-                                    "column 6 (write \"%%\" for a literal \"%\")");
-    EXPECT_EQ(parseError("shot.%-04d.exr"), "output pattern \"shot.%-04d.exr\": expected \"%d\", \"%0Nd\" or \"%%\", "
-                                            "found \"%-04d\" at column 6 (write \"%%\" for a literal \"%\")");
+    EXPECT_EQ(parseError("shot.%s.exr"),
+              "output pattern \"shot.%s.exr\": expected \"%d\", \"%0Nd\" or \"%%\", found "
+              "\"%s\" at column 6 (write \"%%\" for a literal \"%\")");
+    EXPECT_EQ(parseError("shot.%5d.exr"),
+              "output pattern \"shot.%5d.exr\": expected \"%d\", \"%0Nd\" or \"%%\", found "
+              "\"%5d\" at column 6 (frame numbers are padded with zeros only: \"%05d\")");
+    EXPECT_EQ(parseError("shot.%"),
+              "output pattern \"shot.%\": expected \"%d\", \"%0Nd\" or \"%%\", found \"%\" at "
+              "column 6 (write \"%%\" for a literal \"%\")");
+    EXPECT_EQ(parseError("shot.%-04d.exr"),
+              "output pattern \"shot.%-04d.exr\": expected \"%d\", \"%0Nd\" or \"%%\", "
+              "found \"%-04d\" at column 6 (write \"%%\" for a literal \"%\")");
     EXPECT_NE(parseError("shot.%0d.exr").find("found \"%0d\" at column 6"), std::string::npos);
     EXPECT_NE(parseError("shot.%004d.exr").find("found \"%004d\" at column 6"), std::string::npos);
     EXPECT_NE(parseError("shot.%04x.exr").find("found \"%04x\" at column 6"), std::string::npos);

@@ -31,7 +31,8 @@ TEST(SequenceError, IsAVersorError) {
 }
 
 TEST(SequenceError, NoColumnMeansNoExcerpt) {
-    EXPECT_STREQ(SequenceError("--frames", "0-300", 0, "frame 0 is outside").what(), "--frames \"0-300\": frame 0 is outside");
+    EXPECT_STREQ(SequenceError("--frames", "0-300", 0, "frame 0 is outside").what(),
+                 "--frames \"0-300\": frame 0 is outside");
     EXPECT_STREQ(SequenceError("--frame", "", 0, "frame 3 is outside").what(), "--frame: frame 3 is outside");
     EXPECT_STREQ(SequenceError("--frames", "", 1, "the list is empty").what(), "--frames \"\": the list is empty");
 }

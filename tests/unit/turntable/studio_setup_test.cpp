@@ -33,7 +33,8 @@ TEST(StudioSetup, ExposureDoesNotDependOnTheModelsSize) {
     ASSERT_EQ(small.lights.size(), 3u);
     for (std::size_t i = 0; i < 3; ++i) {
         EXPECT_EQ(small.lights[i].radiance, large.lights[i].radiance);
-        EXPECT_NEAR(large.lights[i].position.x, 1e6 * small.lights[i].position.x, 1e-9 * std::abs(large.lights[i].position.x));
+        EXPECT_NEAR(large.lights[i].position.x, 1e6 * small.lights[i].position.x,
+                    1e-9 * std::abs(large.lights[i].position.x));
         EXPECT_NEAR(large.lights[i].width, 1e6 * small.lights[i].width, 1e-9 * large.lights[i].width);
     }
     EXPECT_NEAR(large.groundRadius, 1e6 * small.groundRadius, 1e-9 * large.groundRadius);
@@ -48,9 +49,9 @@ TEST(StudioSetup, LightsStayOutOfTheFrame) {
         for (const auto& [w, h] : {std::pair{320, 240}, {1280, 540}, {240, 320}}) {
             const TurntableFraming framing = framingFor(1, elevation, w, h);
             Scene scene;  // only the camera and the film size matter to test::project
-            scene.camera.worldFromCamera = AnimatedTransform::constant(
-                TrsTransform{framing.cameraPosition,
-                             quaternionFromMatrix(Camera::lookAt(framing.cameraPosition, framing.lookAt, framing.up).linear())});
+            scene.camera.worldFromCamera = AnimatedTransform::constant(TrsTransform{
+                framing.cameraPosition,
+                quaternionFromMatrix(Camera::lookAt(framing.cameraPosition, framing.lookAt, framing.up).linear())});
             scene.camera.verticalFovDegrees = framing.verticalFovDegrees;
             scene.output.width = w;
             scene.output.height = h;
@@ -60,7 +61,8 @@ TEST(StudioSetup, LightsStayOutOfTheFrame) {
                     const Vec3 world =
                         light.position + rotate(light.rotation, hadamard(local, Vec3{light.width, 1, light.depth}));
                     EXPECT_FALSE(test::project(scene, 1, world).inside())
-                        << light.name << " point " << i << " is in the frame at elevation " << elevation << ", " << w << "x" << h;
+                        << light.name << " point " << i << " is in the frame at elevation " << elevation << ", " << w
+                        << "x" << h;
                 }
             }
         }

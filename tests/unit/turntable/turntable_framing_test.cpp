@@ -60,8 +60,10 @@ void expectFramed(const Case& c) {
         const Mat4 worldFromObject = toMatrix(model.worldFromObject.at(frame));
         for (int i = 0; i < 8; ++i) {
             const Projected p = project(scene, frame, transformPoint(worldFromObject, built.bounds.corner(i)));
-            ASSERT_TRUE(p.inside()) << "corner " << i << " at frame " << frame << " lands at (" << p.x << ", " << p.y << ")";
-            widest = std::max({widest, std::abs(p.x) * tanHorizontal / tanLimiting, std::abs(p.y) * tanVertical / tanLimiting});
+            ASSERT_TRUE(p.inside()) << "corner " << i << " at frame " << frame << " lands at (" << p.x << ", " << p.y
+                                    << ")";
+            widest = std::max(
+                {widest, std::abs(p.x) * tanHorizontal / tanLimiting, std::abs(p.y) * tanVertical / tanLimiting});
         }
     }
     // The turning sphere, seen from the camera, fills the limiting side but for the margin.
@@ -107,7 +109,8 @@ TEST(TurntableFraming, AnyModelGetsItsOwnBoundingSphere) {
         const TurntableFraming framing = frameTurntable({box, {0, 1, 0}, 20, 30, 320, 240});
         EXPECT_DOUBLE_EQ(framing.radius, std::sqrt(1 + 0.25 + 0.0625));
         EXPECT_EQ(framing.lookAt, (Vec3{0, 0, 0}));
-        EXPECT_NEAR(std::atan2(framing.cameraPosition.y, framing.cameraPosition.z) * 180 / std::numbers::pi, 20.0, 1e-12);
+        EXPECT_NEAR(std::atan2(framing.cameraPosition.y, framing.cameraPosition.z) * 180 / std::numbers::pi, 20.0,
+                    1e-12);
     }
 }
 

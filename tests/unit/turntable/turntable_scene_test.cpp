@@ -160,7 +160,8 @@ TEST(ModelBounds, SinglePointIsRefused) {
         modelBounds(loadObj(kData + "/point.obj").mesh, "point.obj");
         FAIL() << "no error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("point.obj: every vertex is at the same point"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("point.obj: every vertex is at the same point"), std::string::npos)
+            << e.what();
     }
 }
 
