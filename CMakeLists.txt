@@ -31,6 +31,14 @@ endif()
 if(VERSOR_ONE_LANE_ONLY)
     add_compile_definitions(VERSOR_ONE_LANE_ONLY)
 endif()
+# The options of the translation units that compute eight lanes (renderer/math/lanes.h): AVX2 for
+# the whole file, on x86-64 only; empty where there is no eight-lane code. -Wno-psabi: eight
+# doubles (64 bytes) passed by value would travel differently with AVX-512, and GCC says so at
+# every such function; all of them are compiled with these same options, so no call crosses.
+set(VERSOR_EIGHT_LANE_OPTIONS)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT VERSOR_ONE_LANE_ONLY)
+    set(VERSOR_EIGHT_LANE_OPTIONS -mavx2 -Wno-psabi)
+endif()
 if(VERSOR_NATIVE)
     add_compile_options(-march=native)
 endif()

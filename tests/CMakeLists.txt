@@ -22,6 +22,8 @@ add_subdirectory(cli)
 add_subdirectory(layering)
 # The image regression suite: renders checked against references with `versor compare`.
 add_subdirectory(regression)
+# The eight-lane objects define only eight-lane code.
+add_subdirectory(eight_lanes)
 # The code follows .clang-format.
 add_subdirectory(format)
 # The one-lane build (no eight-lane code) renders the same images.

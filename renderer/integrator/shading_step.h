@@ -80,7 +80,7 @@ struct ContinuationLanes {
 };
 
 template <typename F>
-struct ShadingStepResult {
+struct alignas(kIsVector8<F> ? kEightLaneAlignment : alignof(F)) ShadingStepResult {
     ShadowRayLanes<F> shadowRay;
     ContinuationLanes<F> next;
 };

@@ -19,3 +19,6 @@ target_sources(versor_integrator PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/wide_diffuse_shading.cpp ${CMAKE_CURRENT_LIST_DIR}/wide_diffuse_shading.h
     ${CMAKE_CURRENT_LIST_DIR}/wide_area_lights.cpp
 )
+# The eight-lane kernel is AVX2 code as a whole (renderer/math/lanes.h).
+set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/wide_diffuse_shading.cpp PROPERTIES
+    COMPILE_OPTIONS "${VERSOR_EIGHT_LANE_OPTIONS}")

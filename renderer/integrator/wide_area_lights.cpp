@@ -1,4 +1,5 @@
-// WideAreaLights: the LightSampler's area lights and alias table, flattened for the kernel.
+// WideAreaLights: the LightSampler's area lights and alias table, flattened for the kernel; and
+// whether this processor runs the kernel. Compiled for the baseline: it runs on any processor.
 #include "renderer/integrator/wide_diffuse_shading.h"
 
 #include <algorithm>
@@ -7,6 +8,15 @@
 #include "renderer/lights/light_sampler.h"
 
 namespace versor {
+
+bool wideShadingSupported() {
+#if VERSOR_HAS_EIGHT_LANES
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2");
+#else
+    return false;
+#endif
+}
 
 std::optional<WideAreaLights> WideAreaLights::from(const LightSampler& lights) {
     const AliasTable* selection = lights.powerSelection();

@@ -5,11 +5,9 @@
 // order (the project compiles with -ffp-contract=off, so no fused multiply-adds), the same
 // comparisons (renderer/math/lanes.h) and the same integer hashing for the sampler.
 
-// The 256- and 512-bit lane types are passed by value between the inlined pieces; they are all
-// inlined into the kernel (flatten), so the ABI notes about such arguments do not apply. Before
-// the includes: the notes are reported where the pieces are written.
-#pragma GCC diagnostic ignored "-Wpsabi"
-
+// This file is compiled with -mavx2 (VERSOR_EIGHT_LANE_OPTIONS): every function in it is AVX2
+// code, and it defines nothing but the kernel and eight-lane instantiations, which the test
+// eight_lanes.objects_define_only_eight_lane_code holds it to (renderer/math/lanes.h says why).
 #include "renderer/integrator/wide_diffuse_shading.h"
 
 #if VERSOR_HAS_EIGHT_LANES
@@ -102,27 +100,12 @@ struct EightLaneSampler {
 
 }  // namespace
 
-VERSOR_EIGHT_LANES ShadingStepResult<Float8> shadeDiffuseEightLanes(const WideAreaLights& lights,
-                                                                    std::uint64_t pixelKey, int depth,
-                                                                    int rouletteStartDepth,
-                                                                    const DiffusePointLanes& points) {
+ShadingStepResult<Float8> shadeDiffuseEightLanes(const WideAreaLights& lights, std::uint64_t pixelKey, int depth,
+                                                 int rouletteStartDepth, const DiffusePointLanes& points) {
     const EightLaneSampler sampler{pixelKey, reverseBits32(points.sampleIndex)};
     return shadeSurface(points.point, EightLaneLambert{points.albedo}, true, EightLaneLights{LightColumns{lights}},
                         sampler, depth, rouletteStartDepth);
 }
-
-bool wideShadingSupported() {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2");
-}
-
-}  // namespace versor
-
-#else
-
-namespace versor {
-
-bool wideShadingSupported() { return false; }
 
 }  // namespace versor
 

@@ -87,11 +87,16 @@ private:
 /// one per lane. Lanes beyond the ones in use may hold any (initialized) values: lanes do not
 /// mix, whatever a lane holds cannot make the kernel read out of bounds (its light choices
 /// come from the sampler alone), and the caller ignores their results.
-struct DiffusePointLanes {
+struct alignas(kEightLaneAlignment) DiffusePointLanes {
     ShadingPointLanes<Float8> point;
     Vector3<Float8> albedo;  // the DiffuseBsdf's
     UInt8 sampleIndex;       // of each lane's path (its PixelSampler's)
 };
+
+// Laid out alike with and without AVX (see Float8).
+static_assert(sizeof(DiffusePointLanes) % kEightLaneAlignment == 0);
+static_assert(sizeof(ShadingStepResult<Float8>) % kEightLaneAlignment == 0 &&
+              alignof(ShadingStepResult<Float8>) == kEightLaneAlignment);
 
 /// True if this processor runs the kernel (it has AVX2).
 bool wideShadingSupported();

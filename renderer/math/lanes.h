@@ -11,13 +11,17 @@
 // lane") are the overloads below. Mitsuba 3's Dr.Jit arrays and pbrt-v4's one source for CPU and
 // GPU solve a bigger problem (JIT, differentiation, device code); this needs no dependency.
 //
-// Two rules keep the eight-lane code fast and correct:
-//  - The pieces are not marked for AVX2 (they are plain inline templates, compiled for the
-//    baseline in every translation unit); the eight-lane kernel is `flatten`ed, so GCC inlines
-//    the whole call tree into it and compiles it there for AVX2, intrinsics included. An
-//    intrinsic called from a piece's own body would not be allowed (its target is the
-//    baseline), which is why the eight-lane primitives that need one are explicit
-//    specializations of the function templates declared here, defined in lanes8.h.
+// Two rules keep the eight-lane code correct:
+//  - The translation units that compute eight lanes (the kernel, wide_diffuse_shading.cpp, and
+//    its tests) are compiled with -mavx2 as a whole (VERSOR_EIGHT_LANE_OPTIONS in the top
+//    CMakeLists.txt), so every function they compile, the shared pieces included, is AVX2
+//    code. A vector passed by value travels in a register with AVX and in memory without it, so
+//    a call between code compiled with and without AVX would read garbage; marking only some
+//    functions for AVX2 left such calls wherever GCC chose not to inline. Those objects must
+//    define nothing a one-lane caller could link to (the test eight_lanes.objects_define_only_
+//    eight_lane_code checks their symbols), and the renderer calls the kernel only on a
+//    processor with AVX2 (wideShadingSupported). The intrinsic-based primitives are explicit
+//    specializations of function templates declared here, defined in lanes8.h.
 //  - std::min(a, b) is b < a ? b : a, std::max(a, b) is a < b ? b : a: minimum() and maximum()
 //    keep exactly those comparisons, so a NaN gives the same operand in every width.
 #pragma once
@@ -25,13 +29,14 @@
 #include <bit>
 #include <cmath>
 #include <concepts>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
 #include "renderer/math/vec3.h"
 
 /// For a piece GCC would otherwise call out of line with one lane, where the call costs more
-/// than the piece (an eight-lane kernel inlines everything anyway: it is `flatten`ed).
+/// than the piece.
 #define VERSOR_LANE_INLINE [[gnu::always_inline]] inline
 
 namespace versor {
@@ -103,16 +108,19 @@ inline std::int32_t truncateToInt(double x) { return static_cast<std::int32_t>(x
 // translation units include.
 
 // These take and return vectors by value, which GCC notes would pass differently with AVX
-// enabled; they are only ever inlined into code that runs eight lanes, so no call crosses
-// between code compiled with and without it.
+// enabled; only translation units compiled with -mavx2 call them (see above).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
 
-/// Eight floats, 32-bit ints, unsigned ints (one AVX2 register each) and doubles (two).
+/// Eight floats, 32-bit ints, unsigned ints (one AVX2 register each) and doubles (two). Without
+/// AVX, GCC aligns them to 16 bytes, with it to 32: a structure of them that one-lane code lays
+/// out and eight-lane code reads is declared alignas(kEightLaneAlignment) (every one of its
+/// members is a multiple of 32 bytes long, so the offsets agree too).
 using Float8 = float __attribute__((vector_size(32)));
 using Int8 = std::int32_t __attribute__((vector_size(32)));
 using UInt8 = std::uint32_t __attribute__((vector_size(32)));
 using Double8 = double __attribute__((vector_size(64)));
+inline constexpr std::size_t kEightLaneAlignment = 32;
 using Int64x8 = std::int64_t __attribute__((vector_size(64)));
 template <>
 struct FloatOfUIntLanes<UInt8> {

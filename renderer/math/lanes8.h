@@ -1,7 +1,6 @@
 // The eight-lane primitives that need AVX2 instructions, for the translation units that compute
-// eight lanes (the wide shading kernel and its tests) and only for them: each is marked for
-// AVX2 on its own, and only called from functions that are, after a runtime check that the
-// processor has it (see renderer/math/lanes.h for why the shared pieces themselves are not).
+// eight lanes (the wide shading kernel and its tests), which are compiled with -mavx2 as a whole
+// and only called after a runtime check that the processor has it (see renderer/math/lanes.h).
 // Processors without x86 intrinsics have no eight-lane code (renderer/math/lane_support.h).
 #pragma once
 
@@ -9,33 +8,33 @@
 
 #if VERSOR_HAS_EIGHT_LANES
 
+#ifndef __AVX2__
+#error "renderer/math/lanes8.h is for translation units compiled with VERSOR_EIGHT_LANE_OPTIONS (-mavx2)"
+#endif
+
 #include <cstring>
 
 #include <immintrin.h>
 
 #include "renderer/math/lanes.h"
 
-/// The attribute of every function that runs eight lanes: AVX2, with the whole call tree
-/// inlined into it (so the shared pieces it calls are compiled for AVX2 there).
-#define VERSOR_EIGHT_LANES __attribute__((target("avx2"), flatten))
-
 namespace versor {
 
 template <>
-__attribute__((target("avx2"))) inline Float8 squareRoot<Float8>(Float8 x) {
+inline Float8 squareRoot<Float8>(Float8 x) {
     return (Float8)_mm256_sqrt_ps((__m256)x);
 }
 template <>
-__attribute__((target("avx2"))) inline bool anyLane<Int8>(Int8 m) {
+inline bool anyLane<Int8>(Int8 m) {
     return _mm256_movemask_ps((__m256)m) != 0;
 }
 
 // Bit reversal of each lane: the bytes reversed by a shuffle, each byte's nibbles reversed and
 // swapped by two 16-entry table lookups (PSHUFB).
 template <>
-__attribute__((target("avx2"))) inline UInt8 reverseBits32<UInt8>(UInt8 x) {
+inline UInt8 reverseBits32<UInt8>(UInt8 x) {
     // Byte tables in 32-bit words (little-endian), the same in both 128-bit halves.
-    const auto table = [](unsigned a, unsigned b, unsigned c, unsigned d) __attribute__((target("avx2"))) {
+    const auto table = [](unsigned a, unsigned b, unsigned c, unsigned d) {
         return _mm256_setr_epi32(int(a), int(b), int(c), int(d), int(a), int(b), int(c), int(d));
     };
     const __m256i byteSwap = table(0x00010203u, 0x04050607u, 0x08090a0bu, 0x0c0d0e0fu);
@@ -70,15 +69,13 @@ inline void store(float* p, Float8 v) { std::memcpy(p, &v, sizeof v); }
 inline void store(std::int32_t* p, Int8 v) { std::memcpy(p, &v, sizeof v); }
 
 /// base[index] in each lane, from memory.
-__attribute__((target("avx2"))) inline Float8 gather(const float* base, Int8 index) {
-    return (Float8)_mm256_i32gather_ps(base, (__m256i)index, 4);
-}
-__attribute__((target("avx2"))) inline Int8 gather(const std::int32_t* base, Int8 index) {
+inline Float8 gather(const float* base, Int8 index) { return (Float8)_mm256_i32gather_ps(base, (__m256i)index, 4); }
+inline Int8 gather(const std::int32_t* base, Int8 index) {
     // The masked gather with every lane on: GCC 12 warns that the unmasked one reads its
     // undefined source register.
     return (Int8)_mm256_mask_i32gather_epi32(_mm256_setzero_si256(), base, (__m256i)index, _mm256_set1_epi32(-1), 4);
 }
-__attribute__((target("avx2"))) inline Double8 gather(const double* base, Int8 index) {
+inline Double8 gather(const double* base, Int8 index) {
     const __m256i i = (__m256i)index;
     const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
     const __m256d low = _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, _mm256_castsi256_si128(i), all, 8);
@@ -90,10 +87,10 @@ __attribute__((target("avx2"))) inline Double8 gather(const double* base, Int8 i
 }
 /// column[index] in each lane for a column of (at least) eight entries, by a lane permutation
 /// of one register: faster than a gather from memory.
-__attribute__((target("avx2"))) inline Float8 permute(const float* column, Int8 index) {
+inline Float8 permute(const float* column, Int8 index) {
     return (Float8)_mm256_permutevar8x32_ps((__m256)load(column), (__m256i)index);
 }
-__attribute__((target("avx2"))) inline Int8 permute(const std::int32_t* column, Int8 index) {
+inline Int8 permute(const std::int32_t* column, Int8 index) {
     return (Int8)_mm256_permutevar8x32_epi32((__m256i)load(column), (__m256i)index);
 }
 

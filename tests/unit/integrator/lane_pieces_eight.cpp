@@ -1,6 +1,5 @@
-// The shared pieces run with eight lanes, in AVX2 (each entry point `flatten`ed, as the kernel
-// is), and the registry of pieces lane_pieces_test.cpp runs.
-#pragma GCC diagnostic ignored "-Wpsabi"
+// The shared pieces run with eight lanes. Compiled with -mavx2 like the kernel
+// (VERSOR_EIGHT_LANE_OPTIONS); lane_pieces_test.cpp calls these only on a processor with AVX2.
 
 #include "tests/unit/integrator/lane_pieces.h"
 
@@ -19,10 +18,8 @@ struct AliasColumns<Float8> {
     static Float8 probability(Int8 i) { return lanes8::gather(lane_pieces_detail::kProbability, i); }
 };
 
-namespace {
-
 #define VERSOR_EIGHT_LANE_PIECE(name, kinds, outputs, ...)                                  \
-    VERSOR_EIGHT_LANES void eight_##name(const float* in, float* out) {                     \
+    void eight_##name(const float* in, float* out) {                                        \
         Float8 lanesIn[kMaxPieceInputs], lanesOut[kMaxPieceOutputs];                        \
         for (int i = 0; i < kMaxPieceInputs; ++i) lanesIn[i] = lanes8::load(in + 8 * i);    \
         for (int o = 0; o < kMaxPieceOutputs; ++o) lanesOut[o] = Float8{};                  \
@@ -32,34 +29,6 @@ namespace {
 VERSOR_LANE_PIECES(VERSOR_EIGHT_LANE_PIECE)
 #undef VERSOR_EIGHT_LANE_PIECE
 
-}  // namespace
-#define VERSOR_EIGHT_LANES_OF(name) &eight_##name
-#else
-#define VERSOR_EIGHT_LANES_OF(name) nullptr
 #endif
-
-namespace {
-
-template <typename... Kinds>
-constexpr int countOf(Kinds...) {
-    return int(sizeof...(Kinds));
-}
-
-#define VERSOR_KINDS(...) \
-    { __VA_ARGS__ }
-#define VERSOR_COUNT(...) countOf(__VA_ARGS__)
-#define VERSOR_REGISTER_LANE_PIECE(name, kinds, outputs, ...)    \
-    LanePiece{#name,   VERSOR_COUNT kinds,   VERSOR_KINDS kinds, \
-              outputs, &piece_##name<float>, VERSOR_EIGHT_LANES_OF(name)},
-
-using enum InputKind;
-const LanePiece kPieces[] = {VERSOR_LANE_PIECES(VERSOR_REGISTER_LANE_PIECE)};
-
-}  // namespace
-
-const LanePiece* lanePieces(int& count) {
-    count = int(sizeof kPieces / sizeof kPieces[0]);
-    return kPieces;
-}
 
 }  // namespace versor::test

@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <string>
@@ -89,15 +90,31 @@ bool sameBits(float a, float b) {
     return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b) || (std::isnan(a) && std::isnan(b));
 }
 
+// The registry: every piece with one lane and, where this build has them, eight.
+#if VERSOR_HAS_EIGHT_LANES
+#define VERSOR_EIGHT_LANES_OF(name) &eight_##name
+#else
+#define VERSOR_EIGHT_LANES_OF(name) nullptr
+#endif
+template <typename... Kinds>
+constexpr int countOf(Kinds...) {
+    return int(sizeof...(Kinds));
+}
+#define VERSOR_KINDS(...) \
+    { __VA_ARGS__ }
+#define VERSOR_COUNT(...) countOf(__VA_ARGS__)
+#define VERSOR_REGISTER_LANE_PIECE(name, kinds, outputs, ...)    \
+    LanePiece{#name,   VERSOR_COUNT kinds,   VERSOR_KINDS kinds, \
+              outputs, &piece_##name<float>, VERSOR_EIGHT_LANES_OF(name)},
+using enum InputKind;
+const LanePiece kPieces[] = {VERSOR_LANE_PIECES(VERSOR_REGISTER_LANE_PIECE)};
+
 constexpr int kGroups = 1024;  // of eight lanes: 8192 rows per piece
 
 TEST(LanePieces, EightLanesGiveTheBitsOfOneLaneForEveryPiece) {
     if (!wideShadingSupported()) GTEST_SKIP() << "this processor has no AVX2: there are no eight-lane pieces to check";
-    int count = 0;
-    const LanePiece* pieces = lanePieces(count);
-    ASSERT_GE(count, 20);
-    for (int p = 0; p < count; ++p) {
-        const LanePiece& piece = pieces[p];
+    for (std::size_t p = 0; p < std::size(kPieces); ++p) {
+        const LanePiece& piece = kPieces[p];
         ASSERT_NE(piece.eightLanes, nullptr) << piece.name;
         std::mt19937 random(1234u + unsigned(p));
         std::vector<std::vector<float>> edges;
