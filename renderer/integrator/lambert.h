@@ -13,13 +13,13 @@ namespace versor {
 
 /// f(wo, wi) |cos theta_i|; zero unless wo and wi are strictly on the same side.
 template <typename F>
-Vector3<F> lambertEval(const Vector3<F>& albedo, const Vector3<F>& wo, const Vector3<F>& wi) {
+VERSOR_LANE_INLINE Vector3<F> lambertEval(const Vector3<F>& albedo, const Vector3<F>& wo, const Vector3<F>& wi) {
     return select(wo.z * wi.z > 0.0f, albedo * (absolute(wi.z) * kInvPi), Vector3<F>{});
 }
 
 /// |cos theta_i| / pi on wo's side, zero elsewhere.
 template <typename F>
-F lambertPdf(const Vector3<F>& wo, const Vector3<F>& wi) {
+VERSOR_LANE_INLINE F lambertPdf(const Vector3<F>& wo, const Vector3<F>& wi) {
     return select(wo.z * wi.z > 0.0f, cosineHemispherePdf(absolute(wi.z)), F{});
 }
 
@@ -34,7 +34,7 @@ struct LambertSample {
 };
 
 template <typename F>
-LambertSample<F> lambertSample(const Vector3<F>& wo, const Vector2<F>& u) {
+VERSOR_LANE_INLINE LambertSample<F> lambertSample(const Vector3<F>& wo, const Vector2<F>& u) {
     Vector3<F> wi = sampleCosineHemisphere(u);
     const MaskOf<F> valid = (wo.z != 0.0f) & (wi.z > 0.0f);
     wi.z = select(wo.z < 0.0f, -wi.z, wi.z);

@@ -174,8 +174,9 @@ VERSOR_LANE_INLINE ContinuationLanes<F> continuation(const ShadingPointLanes<F>&
 /// Shades `point`, shading point `depth` of its path (0: the camera ray's hit), with `bsdf`
 /// (two-sided unless glass), `lights` and the path's `sampler`.
 template <typename F, typename Bsdf, typename Lights, typename Sampler>
-ShadingStepResult<F> shadeSurface(const ShadingPointLanes<F>& point, const Bsdf& bsdf, bool twoSided,
-                                  const Lights& lights, const Sampler& sampler, int depth, int rouletteStartDepth) {
+VERSOR_LANE_INLINE ShadingStepResult<F> shadeSurface(const ShadingPointLanes<F>& point, const Bsdf& bsdf, bool twoSided,
+                                                     const Lights& lights, const Sampler& sampler, int depth,
+                                                     int rouletteStartDepth) {
     // This point's sampler slots, each request at its own fixed slot, so that the requests a
     // point skips (no light sample for specular BSDFs, no lobe choice for single-lobe ones, no
     // roulette before its depth) cost nothing and shift nothing.

@@ -30,7 +30,7 @@ struct AliasChoice {
 /// over [0, 1) is uniform again. The stretch multiplies by reciprocals computed with the table:
 /// a division here would be a long wait at every shading point.
 template <typename F, typename Table>
-AliasChoice<F> sampleAliasTable(const Table& table, F u) {
+VERSOR_LANE_INLINE AliasChoice<F> sampleAliasTable(const Table& table, F u) {
     using D = DoubleOf<F>;
     using I = IntOf<F>;
     const std::int32_t bins = table.binCount();

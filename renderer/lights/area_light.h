@@ -39,8 +39,9 @@ struct AreaLightArrival {
 /// The arrival at referencePoint from lightPoint, a point of the triangle with unit normal
 /// `normal` and 1 / area `inverseArea`; written once for one lane and eight.
 template <typename F>
-AreaLightArrival<F> areaLightArrival(const Vector3<F>& normal, F inverseArea, const Vector3<F>& referencePoint,
-                                     const Vector3<F>& lightPoint) {
+VERSOR_LANE_INLINE AreaLightArrival<F> areaLightArrival(const Vector3<F>& normal, F inverseArea,
+                                                        const Vector3<F>& referencePoint,
+                                                        const Vector3<F>& lightPoint) {
     const Vector3<F> d = lightPoint - referencePoint;
     const F distanceSquared = dot(d, d);
     const F distance = squareRoot(distanceSquared);

@@ -41,7 +41,7 @@ SinCos<F> sinCosQuarterPi(F t) {
 /// Uniform point on the unit disk by Shirley and Chiu's concentric map, which keeps strata
 /// compact (low-discrepancy points stay well spread).
 template <typename F>
-Vector2<F> sampleUniformDiskConcentric(const Vector2<F>& u) {
+VERSOR_LANE_INLINE Vector2<F> sampleUniformDiskConcentric(const Vector2<F>& u) {
     const F ox = 2.0f * u.x - 1.0f, oy = 2.0f * u.y - 1.0f;
     // The angle is (pi/4)(oy/ox) in the wedges around the x axis and pi/2 - (pi/4)(ox/oy)
     // around y; cos and sin of the latter are sin and cos of (pi/4)(ox/oy), within [-pi/4, pi/4].
@@ -55,7 +55,7 @@ Vector2<F> sampleUniformDiskConcentric(const Vector2<F>& u) {
 
 /// Cosine-weighted direction on the +z hemisphere (Malley's method); density cosThetaPdf.
 template <typename F>
-Vector3<F> sampleCosineHemisphere(const Vector2<F>& u) {
+VERSOR_LANE_INLINE Vector3<F> sampleCosineHemisphere(const Vector2<F>& u) {
     const Vector2<F> d = sampleUniformDiskConcentric(u);
     const F z = squareRoot(maximum(F{}, 1.0f - d.x * d.x - d.y * d.y));
     return {d.x, d.y, z};
