@@ -6,12 +6,12 @@
 #include <chrono>
 #include <ctime>
 
-#include <pmmintrin.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
-#include <xmmintrin.h>
+
+#include "renderer/core/denormals_flushed_to_zero.h"
 
 namespace versor::bench {
 
@@ -20,22 +20,6 @@ namespace {
 // Records per task: the renderer's threads trace a 16x16 tile each, thousands of rays in a
 // row; runs of this length keep the replay's per-thread order as coherent as the render's.
 constexpr std::size_t kGrain = 1024;
-
-// The renderer flushes denormals to zero while tracing (renderer/render/frame_renderer.cpp), as
-// Embree recommends; the replay must run in the same floating-point mode to be comparable.
-class FlushDenormals {
-public:
-    FlushDenormals() : m_saved(_mm_getcsr()) {
-        _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-        _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-    }
-    ~FlushDenormals() { _mm_setcsr(m_saved); }
-    FlushDenormals(const FlushDenormals&) = delete;
-    FlushDenormals& operator=(const FlushDenormals&) = delete;
-
-private:
-    unsigned int m_saved;
-};
 
 RTCIntersectContext makeContext(unsigned flags) {
     RTCIntersectContext context;
@@ -83,7 +67,8 @@ std::size_t runPass(tbb::task_arena& arena, std::span<const Record> records, boo
         tbb::parallel_for(
             tbb::blocked_range<std::size_t>(0, records.size(), kGrain),
             [&](const tbb::blocked_range<std::size_t>& range) {
-                const FlushDenormals flushed;
+                // The renderer's floating-point mode (denormals flushed), for a comparable replay.
+                const DenormalsFlushedToZero flushed;
                 std::size_t bad = 0;
                 for (std::size_t i = range.begin(); i != range.end(); ++i) bad += trace(records[i]) ? 0 : 1;
                 if (check && bad) mismatches.fetch_add(bad, std::memory_order_relaxed);

@@ -15,6 +15,7 @@
 #include "renderer/core/input_file.h"
 #include "renderer/core/json_output.h"
 #include "renderer/core/output_target.h"
+#include "renderer/core/plural.h"
 #include "renderer/core/usage_error.h"
 #include "renderer/core/warnings.h"
 #include "renderer/geometry/obj_loader.h"
@@ -165,9 +166,8 @@ void reportScene(const TurntableCommand& command, const TurntableSpec& spec, con
         clayCount == turntable.slotCount ? std::string(command.clay ? "clay (--clay)" : "clay (no MTL materials)")
         : clayCount == 0                 ? std::string("from its MTL")
                          : fmt::format("from its MTL, clay on {} of {} parts", clayCount, turntable.slotCount));
-    fmt::print(stderr, "versor: wrote {}: {} frame{}, {:g} turn{} about {}, camera {:g} degrees up, {}\n",
-               scenePath.string(), spec.frames, spec.frames == 1 ? "" : "s", spec.turns,
-               std::abs(spec.turns) == 1 ? "" : "s", describeAxis(spec.axis), spec.elevationDegrees,
+    fmt::print(stderr, "versor: wrote {}: {}, {} about {}, camera {:g} degrees up, {}\n", scenePath.string(),
+               plural(spec.frames, "frame"), plural(spec.turns, "turn"), describeAxis(spec.axis), spec.elevationDegrees,
                command.environmentMap ? "lit by " + *command.environmentMap : "studio lights");
 }
 

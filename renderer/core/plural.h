@@ -10,20 +10,22 @@
 
 namespace versor {
 
+/// A number that counts something: any arithmetic type but bool.
+template <class T>
+concept CountNumber = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
+
 /// `noun` as it reads after `count`: as given for 1 and -1, with "s" for any other count
 /// (0 frames, 2 frames, 0.5 turns).
-template <class Count>
-requires std::is_arithmetic_v<Count> &&(!std::is_same_v<Count, bool>)std::string
-    nounFor(Count count, std::string_view noun) {
+template <CountNumber Count>
+std::string nounFor(Count count, std::string_view noun) {
     const bool one = count == Count(1) || (std::is_signed_v<Count> && count == Count(-1));
     return one ? std::string(noun) : std::string(noun) + 's';
 }
 
 /// `count` followed by its noun: plural(1, "frame") is "1 frame", plural(3, "frame") "3 frames".
 /// A fraction is written as {:g} writes it: plural(1.5, "turn") is "1.5 turns".
-template <class Count>
-requires std::is_arithmetic_v<Count> &&(!std::is_same_v<Count, bool>)std::string
-    plural(Count count, std::string_view noun) {
+template <CountNumber Count>
+std::string plural(Count count, std::string_view noun) {
     if constexpr (std::is_floating_point_v<Count>)
         return fmt::format("{:g} {}", count, nounFor(count, noun));
     else

@@ -6,6 +6,7 @@
 
 #include "renderer/batch/plan_file.h"
 #include "renderer/core/error.h"
+#include "renderer/core/plural.h"
 #include "renderer/core/utc_timestamp.h"
 #include "renderer/farm/farm_error.h"
 #include "renderer/farm/job_script.h"
@@ -58,8 +59,8 @@ PreparedFarmJob prepareFarmJob(const FarmSubmitRequest& request) {
     prepared.plan = planBatch(job.batch.jobs(), job.batch.sceneOverrides());
     const std::size_t units = prepared.plan.units.size();
     if (request.shards > units)
-        throw FarmInputError(fmt::format("--shards {}: the batch has only {} frame{}; ask for at most {} shards",
-                                         request.shards, units, units == 1 ? "" : "s", units));
+        throw FarmInputError(fmt::format("--shards {}: the batch has only {}; ask for at most {} shards",
+                                         request.shards, plural(units, "frame"), units));
     job.name = request.name ? *request.name : prepared.plan.fingerprint;
     if (job.name.empty() || job.name.find_first_of(" \t\n/'\"$`\\") != std::string::npos)
         throw FarmInputError(fmt::format("--name \"{}\": expected a name without spaces, quotes or slashes", job.name));
