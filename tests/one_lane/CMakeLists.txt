@@ -5,4 +5,5 @@
 add_test(NAME one_lane.builds_and_renders_the_same_images
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_and_compare.sh ${PROJECT_SOURCE_DIR}
             ${CMAKE_BINARY_DIR}/one-lane $<TARGET_FILE:versor> ${CMAKE_GENERATOR})
-set_tests_properties(one_lane.builds_and_renders_the_same_images PROPERTIES LABELS one_lane TIMEOUT 1800)
+# COST: started first, so that its build overlaps the other tests instead of coming after them.
+set_tests_properties(one_lane.builds_and_renders_the_same_images PROPERTIES LABELS one_lane TIMEOUT 1800 COST 10000)
