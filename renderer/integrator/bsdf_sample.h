@@ -3,6 +3,7 @@
 // renderer/math/frame.h) and point AWAY from the surface.
 #pragma once
 
+#include "renderer/math/lanes.h"
 #include "renderer/math/rgb.h"
 #include "renderer/math/vec3.h"
 
@@ -23,6 +24,15 @@ struct BsdfSample {
     bool isDelta = false;
     /// True when wi is on the other side of the surface from wo (refraction).
     bool isTransmission = false;
+};
+
+/// A BSDF sample (BsdfSample) in lanes.
+template <typename F>
+struct BsdfSampleLanes {
+    MaskOf<F> valid;  // false: no sample (the path ends)
+    Vector3<F> wi, weight;
+    F pdf;
+    MaskOf<F> isDelta, isTransmission;
 };
 
 /// Which kinds of lobes a BSDF has, for the integrator to decide whether light sampling is

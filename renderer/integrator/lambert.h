@@ -4,6 +4,7 @@
 // Directions are local (normal +z) and point away from the surface.
 #pragma once
 
+#include "renderer/integrator/bsdf_sample.h"
 #include "renderer/math/lanes.h"
 #include "renderer/math/vec2.h"
 #include "renderer/math/vec3.h"
@@ -41,5 +42,20 @@ VERSOR_LANE_INLINE LambertSample<F> lambertSample(const Vector3<F>& wo, const Ve
     // f |cos| / pdf = (albedo / pi) |cos| / (|cos| / pi) = albedo.
     return {valid, wi, cosineHemispherePdf(absolute(wi.z))};
 }
+
+/// The Lambertian BSDF of `albedo` as shadeSurface (shading_step.h) takes a BSDF: one lane or
+/// eight, every lane diffuse.
+template <typename F>
+struct LambertLanes {
+    Vector3<F> albedo;
+
+    static BsdfFlags flags() { return {false, true, false}; }
+    Vector3<F> eval(const Vector3<F>& wo, const Vector3<F>& wi) const { return lambertEval(albedo, wo, wi); }
+    F pdf(const Vector3<F>& wo, const Vector3<F>& wi) const { return lambertPdf(wo, wi); }
+    BsdfSampleLanes<F> sample(const Vector3<F>& wo, F /*uLobe*/, const Vector2<F>& u) const {
+        const LambertSample<F> s = lambertSample(wo, u);
+        return {s.valid, s.wi, albedo, s.pdf, maskOf<F>(false), maskOf<F>(false)};
+    }
+};
 
 }  // namespace versor

@@ -43,20 +43,6 @@ struct OneLaneLights {
     }
 };
 
-// The path's own sampler.
-struct OneLaneSampler {
-    PixelSampler& sampler;
-
-    float value1D(std::uint32_t slot) const {
-        sampler.setDimension(slot);
-        return sampler.next1D();
-    }
-    Vec2f point2D(std::uint32_t slot) const {
-        sampler.setDimension(slot);
-        return sampler.next2D();
-    }
-};
-
 // ---- Lane `lane` of a value of one lane (itself) or eight.
 
 float laneOf(float v, std::size_t) { return v; }
@@ -72,6 +58,12 @@ void setLane(Vector3<Float8>& v, std::size_t lane, const Vec3f& value) {
     v.x[lane] = value.x;
     v.y[lane] = value.y;
     v.z[lane] = value.z;
+}
+
+// The shading point a path reached at `hit`, as the shading step reads it.
+ShadingPointLanes<float> shadingPointOf(const PathState& path, const Hit& hit) {
+    return {hit.position,        hit.geometricNormal, hit.shadingNormal,
+            hit.coordinateScale, -path.ray.direction, path.throughput};
 }
 
 // Room for up to N values of a trivially destructible T, each made only when set: a bundle of
@@ -102,11 +94,13 @@ struct PathTracer::LaneGroups {
         DiffusePointLanes& group = groups[count / kWideLanes];
         const std::size_t lane = count % kWideLanes;
         pathOfLane[count++] = pathIndex;
+        // From the hit directly, lane by lane, as shadingPointOf reads it: building one lane's
+        // point first and copying it cost more than the copy saves (benchmarks/README.md).
         ShadingPointLanes<Float8>& point = group.point;
         setLane(point.position, lane, hit.position);
-        point.coordinateScale[lane] = hit.coordinateScale;
         setLane(point.geometricNormal, lane, hit.geometricNormal);
         setLane(point.shadingNormal, lane, hit.shadingNormal);
+        point.coordinateScale[lane] = hit.coordinateScale;
         setLane(point.wo, lane, -path.ray.direction);
         setLane(point.throughput, lane, path.throughput);
         setLane(group.albedo, lane, albedo);
@@ -173,11 +167,9 @@ __attribute__((always_inline)) inline PathTracer::Visit PathTracer::visit(PathSt
     }
     const Bsdf bsdf = shading->bsdfAt([&] { return m_scene.textureCoordinates(*hit); });
     if (depth == 0) path.result.albedo = bsdf.albedo();
-    const ShadingPointLanes<float> point{hit->position,        hit->geometricNormal, hit->shadingNormal,
-                                         hit->coordinateScale, -path.ray.direction,  path.throughput};
     const ShadingStepResult<float> step =
-        shadeSurface(point, OneLaneBsdf{bsdf}, !shading->dielectric, OneLaneLights{m_lights},
-                     OneLaneSampler{path.sampler}, depth, m_settings.russianRouletteStartDepth);
+        shadeSurface(shadingPointOf(path, *hit), OneLaneBsdf{bsdf}, !shading->dielectric, OneLaneLights{m_lights},
+                     path.sampler.slots(), depth, m_settings.russianRouletteStartDepth);
     return follow(path, step, 0, hit->position, counts) ? Visit::kContinues : Visit::kEnded;
 }
 

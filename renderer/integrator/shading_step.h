@@ -31,15 +31,6 @@
 
 namespace versor {
 
-/// A BSDF sample (BsdfSample) in lanes.
-template <typename F>
-struct BsdfSampleLanes {
-    MaskOf<F> valid;  // false: no sample (the path ends)
-    Vector3<F> wi, weight;
-    F pdf;
-    MaskOf<F> isDelta, isTransmission;
-};
-
 /// A light sample (LightSample) in lanes.
 template <typename F>
 struct LightSampleLanes {

@@ -70,41 +70,12 @@ struct EightLaneLights {
     }
 };
 
-// The Lambertian BSDF of eight points (DiffuseBsdf).
-struct EightLaneLambert {
-    Vector3<Float8> albedo;
-
-    static BsdfFlags flags() { return {false, true, false}; }
-    Vector3<Float8> eval(const Vector3<Float8>& wo, const Vector3<Float8>& wi) const {
-        return lambertEval(albedo, wo, wi);
-    }
-    Float8 pdf(const Vector3<Float8>& wo, const Vector3<Float8>& wi) const { return lambertPdf(wo, wi); }
-    BsdfSampleLanes<Float8> sample(const Vector3<Float8>& wo, Float8 /*uLobe*/, const Vector2<Float8>& u) const {
-        const LambertSample<Float8> s = lambertSample(wo, u);
-        return {s.valid, s.wi, albedo, s.pdf, maskOf<Float8>(false), maskOf<Float8>(false)};
-    }
-};
-
-// PixelSampler for eight sample indices of one pixel. The eight points are at the same depth of
-// paths of the same pixel, so a slot's seeds are one scalar computation for all of them.
-struct EightLaneSampler {
-    std::uint64_t pixelKey;
-    UInt8 reversedIndex;
-
-    Float8 value1D(std::uint32_t slot) const { return slotValue1D(reversedIndex, slotSeeds(pixelKey, slot)); }
-    Vector2<Float8> point2D(std::uint32_t slot) const {
-        const SlotPoint<UInt8> p = slotPoint2D(reversedIndex, slotSeeds(pixelKey, slot));
-        return {p.x, p.y};
-    }
-};
-
 }  // namespace
 
 ShadingStepResult<Float8> shadeDiffuseEightLanes(const WideAreaLights& lights, std::uint64_t pixelKey, int depth,
                                                  int rouletteStartDepth, const DiffusePointLanes& points) {
-    const EightLaneSampler sampler{pixelKey, reverseBits32(points.sampleIndex)};
-    return shadeSurface(points.point, EightLaneLambert{points.albedo}, true, EightLaneLights{LightColumns{lights}},
-                        sampler, depth, rouletteStartDepth);
+    return shadeSurface(points.point, LambertLanes<Float8>{points.albedo}, true, EightLaneLights{LightColumns{lights}},
+                        SlotSampler<UInt8>{pixelKey, reverseBits32(points.sampleIndex)}, depth, rouletteStartDepth);
 }
 
 }  // namespace versor

@@ -77,7 +77,6 @@ inline float blend(bool c, float a, float b) {
     return std::bit_cast<float>((std::bit_cast<std::uint32_t>(a) & mask) | (std::bit_cast<std::uint32_t>(b) & ~mask));
 }
 inline std::int32_t select(bool c, std::int32_t a, std::int32_t b) { return c ? a : b; }
-inline std::uint32_t select(bool c, std::uint32_t a, std::uint32_t b) { return c ? a : b; }
 inline double select(bool c, double a, double b) { return c ? a : b; }
 
 inline float absolute(float x) { return std::abs(x); }

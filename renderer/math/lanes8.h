@@ -55,18 +55,12 @@ inline Float8 load(const float* p) {
     std::memcpy(&v, p, sizeof v);
     return v;
 }
-inline UInt8 load(const std::uint32_t* p) {
-    UInt8 v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
 inline Int8 load(const std::int32_t* p) {
     Int8 v;
     std::memcpy(&v, p, sizeof v);
     return v;
 }
 inline void store(float* p, Float8 v) { std::memcpy(p, &v, sizeof v); }
-inline void store(std::int32_t* p, Int8 v) { std::memcpy(p, &v, sizeof v); }
 
 /// base[index] in each lane, from memory.
 inline Float8 gather(const float* base, Int8 index) { return (Float8)_mm256_i32gather_ps(base, (__m256i)index, 4); }

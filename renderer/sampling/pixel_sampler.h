@@ -46,16 +46,28 @@ constexpr FloatOfUInt<U> slotValue1D(U reversedIndex, const SlotSeeds& seeds) {
 
 /// A slot's 2D point; the second coordinate is scrambled in the reversed domain too.
 template <UnsignedLanes U>
-struct SlotPoint {
-    FloatOfUInt<U> x, y;
-};
-template <UnsignedLanes U>
-constexpr SlotPoint<U> slotPoint2D(U reversedIndex, const SlotSeeds& seeds) {
+constexpr Vector2<FloatOfUInt<U>> slotPoint2D(U reversedIndex, const SlotSeeds& seeds) {
     const SobolIndexPair<U> sobol = sobolIndexPairFromReversed(shuffledIndexReversed(reversedIndex, seeds));
     const ReversedPair<U> xy = reverseBits32Pair(owenScrambleReversed(sobol.index, seeds.x),
                                                  owenScrambleReversed(sobol.secondReversed, seeds.y));
     return {fixedToUnitFloat(xy.first), fixedToUnitFloat(xy.second)};
 }
+
+/// The slots of one sample of a pixel (U = std::uint32_t) or of eight samples of one pixel
+/// (U = UInt8, one sample index a lane), each request at the slot it names: what the shading
+/// step (renderer/integrator/shading_step.h) draws its numbers from.
+template <UnsignedLanes U>
+struct SlotSampler {
+    std::uint64_t pixelKey;
+    U reversedIndex;  // reverseBits32 of the sample index
+
+    constexpr FloatOfUInt<U> value1D(std::uint32_t slot) const {
+        return slotValue1D(reversedIndex, slotSeeds(pixelKey, slot));
+    }
+    constexpr Vector2<FloatOfUInt<U>> point2D(std::uint32_t slot) const {
+        return slotPoint2D(reversedIndex, slotSeeds(pixelKey, slot));
+    }
+};
 
 /// The sample points of one (pixel, sample index): a stream of 1D and 2D values in [0, 1).
 ///
@@ -95,13 +107,13 @@ public:
         : PixelSampler(pixelKey(seed, frame, x, y), sampleIndex) {}
 
     /// A value in [0, 1) from the next dimension slot.
-    float next1D() { return slotValue1D(m_reversedIndex, slotSeeds(m_pixelKey, m_dimension++)); }
+    float next1D() { return slots().value1D(m_dimension++); }
 
     /// A point in [0, 1)^2 from the next dimension slot.
-    Vec2f next2D() {
-        const SlotPoint<std::uint32_t> p = slotPoint2D(m_reversedIndex, slotSeeds(m_pixelKey, m_dimension++));
-        return {p.x, p.y};
-    }
+    Vec2f next2D() { return slots().point2D(m_dimension++); }
+
+    /// This sample's slots, for code that names the slot of each request.
+    constexpr SlotSampler<std::uint32_t> slots() const { return {m_pixelKey, m_reversedIndex}; }
 
     /// The slot the next request will use (the number of requests so far, unless reset).
     std::uint32_t dimension() const { return m_dimension; }

@@ -7,7 +7,7 @@
 set -euo pipefail
 source_dir=$1 build_dir=$2 versor=$3 generator=$4
 cmake -S "$source_dir" -B "$build_dir" -G "$generator" -DCMAKE_BUILD_TYPE=Release -DVERSOR_ONE_LANE_ONLY=ON \
-    ${CMAKE_CXX_COMPILER_LAUNCHER:+-DCMAKE_CXX_COMPILER_LAUNCHER=$CMAKE_CXX_COMPILER_LAUNCHER} > "$build_dir.configure.log"
+    > "$build_dir.configure.log"
 cmake --build "$build_dir" --target versor -j "$(nproc)" > "$build_dir.build.log"
 one_lane=$build_dir/bin/versor
 work=$(mktemp -d)

@@ -79,22 +79,13 @@ struct AliasColumns<float> {
     static float probability(std::int32_t i) { return lane_pieces_detail::kProbability[i]; }
 };
 
-/// The shading step's collaborators for the shadingStep piece, the same for both widths: a
-/// Lambertian BSDF, one one-sided triangle light, and sampler numbers taken from the inputs.
+/// The shading step's collaborators for the shadingStep piece, the same for both widths (with
+/// the Lambertian BSDF, LambertLanes): one one-sided triangle light, and sampler numbers taken
+/// from the inputs.
 template <typename F>
-struct StepLambert {
-    static BsdfFlags flags() { return {false, true, false}; }
-    Vector3<F> eval(const Vector3<F>& wo, const Vector3<F>& wi) const {
-        return lambertEval(Vector3<F>{splat<F>(0.8f), splat<F>(0.5f), splat<F>(0.25f)}, wo, wi);
-    }
-    F pdf(const Vector3<F>& wo, const Vector3<F>& wi) const { return lambertPdf(wo, wi); }
-    BsdfSampleLanes<F> sample(const Vector3<F>& wo, F, const Vector2<F>& u) const {
-        const LambertSample<F> s = lambertSample(wo, u);
-        return {
-            s.valid,         s.wi, Vector3<F>{splat<F>(0.8f), splat<F>(0.5f), splat<F>(0.25f)}, s.pdf, maskOf<F>(false),
-            maskOf<F>(false)};
-    }
-};
+Vector3<F> stepAlbedo() {
+    return {splat<F>(0.8f), splat<F>(0.5f), splat<F>(0.25f)};
+}
 template <typename F>
 struct StepLight {
     LightSampleLanes<F> sample(const Vector3<F>& p, const Vector3<F>&, const Vector2<F>& u) const {
@@ -219,8 +210,8 @@ void putWhere(F* out, MaskOf<F> keep, const Vector3<F>& value) {
           21, {                                                                                                        \
               const ShadingPointLanes<F> point{vec(in), vec(in + 3), vec(in + 6),                                      \
                                                in[12],  vec(in + 9), Vector3<F>{in[13], in[14], in[15]}};              \
-              const ShadingStepResult<F> r =                                                                           \
-                  shadeSurface(point, StepLambert<F>{}, true, StepLight<F>{}, StepSampler<F>{in + 16}, 5, 3);          \
+              const ShadingStepResult<F> r = shadeSurface(point, LambertLanes<F>{stepAlbedo<F>()}, true,               \
+                                                          StepLight<F>{}, StepSampler<F>{in + 16}, 5, 3);              \
               const MaskOf<F> traced = r.shadowRay.traced, continues = r.next.continues;                               \
               out[0] = maskAsValue<F>(traced);                                                                         \
               putWhere(out + 1, traced, r.shadowRay.origin);                                                           \
