@@ -5,12 +5,14 @@ target_sources(versor_image PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/exr_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_writer.h
     ${CMAKE_CURRENT_LIST_DIR}/image.cpp ${CMAKE_CURRENT_LIST_DIR}/image.h
     ${CMAKE_CURRENT_LIST_DIR}/image_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/image_reader.h
+    ${CMAKE_CURRENT_LIST_DIR}/mip_pyramid.cpp ${CMAKE_CURRENT_LIST_DIR}/mip_pyramid.h
     ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_api.h
     ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader.h
     ${CMAKE_CURRENT_LIST_DIR}/png_encoder.cpp ${CMAKE_CURRENT_LIST_DIR}/png_encoder.h
     ${CMAKE_CURRENT_LIST_DIR}/png_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/png_writer.h
     ${CMAKE_CURRENT_LIST_DIR}/srgb.h
     ${CMAKE_CURRENT_LIST_DIR}/texture.cpp ${CMAKE_CURRENT_LIST_DIR}/texture.h
+    ${CMAKE_CURRENT_LIST_DIR}/texture_map.cpp ${CMAKE_CURRENT_LIST_DIR}/texture_map.h
     ${CMAKE_CURRENT_LIST_DIR}/tone_map.cpp ${CMAKE_CURRENT_LIST_DIR}/tone_map.h
 )
 

@@ -14,45 +14,91 @@ namespace {
 
 // u mod 1 in [0, 1]; it can round up to exactly 1 for tiny negative u, which the callers
 // handle as the periodic boundary it is.
-float wrapUnit(float u) {
-    if (!std::isfinite(u)) return 0.0f;
-    return u - std::floor(u);
+float wrapUnit(float u) { return u - std::floor(u); }
+
+// u mirrored into [0, 1]: period 2, the second half flipped.
+float mirrorUnit(float u) {
+    const float m = u - 2.0f * std::floor(0.5f * u);  // in [0, 2]
+    return m <= 1.0f ? m : 2.0f - m;
 }
 
-int wrapIndex(int i, int n) { return i < 0 ? i + n : (i >= n ? i - n : i); }
+// Where in [0, 1] coordinate u reads, for a wrap mode: clamping stops a little outside the
+// image, which reads the edge texels all the same and keeps texel indices far from overflow.
+float wrapCoordinate(float u, TextureWrap wrap) {
+    if (!std::isfinite(u)) return 0.0f;
+    switch (wrap) {
+        case TextureWrap::Repeat: return wrapUnit(u);
+        case TextureWrap::Clamp: return std::clamp(u, -1.0f, 2.0f);
+        case TextureWrap::Mirror: return mirrorUnit(u);
+    }
+    return 0.0f;
+}
 
-Rgb lerp(const Rgb& a, const Rgb& b, float t) { return a * (1.0f - t) + b * t; }
+// Texel index i of a row of n as the wrap mode reads it. Repeat gets i in [-1, n] and wraps
+// it; the others clamp, which for mirroring is right because the mirror image of texel -1 is
+// texel 0 and that of texel n is texel n - 1.
+int wrapIndex(int i, int n, TextureWrap wrap) {
+    if (wrap == TextureWrap::Repeat) return i < 0 ? i + n : (i >= n ? i - n : i);
+    return std::clamp(i, 0, n - 1);
+}
 
-}  // namespace
+Rgba lerp(const Rgba& a, const Rgba& b, float t) { return a * (1.0f - t) + b * t; }
 
-Texture::Texture(const Image& image, TextureFilter filter)
-    : m_width(image.width()), m_height(image.height()), m_filter(filter) {
+Rgba nearest(const MipLevel& level, float u, float down, TextureWrap wrap) {
+    const int i = wrapIndex(std::min(int(std::floor(u * float(level.width))), level.width - 1), level.width, wrap);
+    const int j =
+        wrapIndex(std::min(int(std::floor(down * float(level.height))), level.height - 1), level.height, wrap);
+    return level.texel(i, j);
+}
+
+Rgba bilinear(const MipLevel& level, float u, float down, TextureWrap wrap) {
+    // Continuous texel coordinates whose integer points are texel centres.
+    const float s = u * float(level.width) - 0.5f;
+    const float t = down * float(level.height) - 0.5f;
+    const float s0 = std::floor(s), t0 = std::floor(t);
+    const float fs = s - s0, ft = t - t0;
+    const int i0 = wrapIndex(int(s0), level.width, wrap), i1 = wrapIndex(int(s0) + 1, level.width, wrap);
+    const int j0 = wrapIndex(int(t0), level.height, wrap), j1 = wrapIndex(int(t0) + 1, level.height, wrap);
+    return lerp(lerp(level.texel(i0, j0), level.texel(i1, j0), fs), lerp(level.texel(i0, j1), level.texel(i1, j1), fs),
+                ft);
+}
+
+MipLevel fullSizeLevel(const Image& image) {
     if (image.empty())
         throw Error(fmt::format("a texture needs a non-empty image, got {} x {} with {} channels", image.width(),
                                 image.height(), image.channelCount()));
     const std::array<int, 3> rgb = image.rgbChannels();
-    m_texels.reserve(std::size_t(m_width) * std::size_t(m_height));
-    for (int y = 0; y < m_height; ++y)
-        for (int x = 0; x < m_width; ++x)
-            m_texels.emplace_back(image.at(x, y, rgb[0]), image.at(x, y, rgb[1]), image.at(x, y, rgb[2]));
+    const std::optional<int> alpha = image.findChannel("A");
+    MipLevel level{image.width(), image.height(), {}};
+    level.texels.reserve(std::size_t(level.width) * std::size_t(level.height));
+    for (int y = 0; y < level.height; ++y)
+        for (int x = 0; x < level.width; ++x)
+            level.texels.push_back({image.at(x, y, rgb[0]), image.at(x, y, rgb[1]), image.at(x, y, rgb[2]),
+                                    alpha ? image.at(x, y, *alpha) : 1.0f});
+    return level;
 }
 
-Rgb Texture::lookup(const Vec2f& uv) const {
-    const float u = wrapUnit(uv.x);
-    const float down = 1.0f - wrapUnit(uv.y);  // distance from the top edge, in [0, 1]
-    if (m_filter == TextureFilter::Nearest) {
-        const int i = std::min(int(u * float(m_width)), m_width - 1);
-        const int j = std::min(int(down * float(m_height)), m_height - 1);
-        return texel(i, j);
+}  // namespace
+
+Texture::Texture(const Image& image) : m_levels(buildMipPyramid(fullSizeLevel(image))) {}
+
+Rgba Texture::lookup(const Vec2f& uv, const TextureSampling& sampling, float footprint) const {
+    const float u = wrapCoordinate(uv.x, sampling.wrap);
+    const float down = 1.0f - wrapCoordinate(uv.y, sampling.wrap);  // from the top edge
+    switch (sampling.filter) {
+        case TextureFilter::Nearest: return nearest(level(0), u, down, sampling.wrap);
+        case TextureFilter::Bilinear: return bilinear(level(0), u, down, sampling.wrap);
+        case TextureFilter::Trilinear: break;
     }
-    // Continuous texel coordinates whose integer points are texel centres.
-    const float s = u * float(m_width) - 0.5f;
-    const float t = down * float(m_height) - 0.5f;
-    const float s0 = std::floor(s), t0 = std::floor(t);
-    const float fs = s - s0, ft = t - t0;
-    const int i0 = wrapIndex(int(s0), m_width), i1 = wrapIndex(int(s0) + 1, m_width);
-    const int j0 = wrapIndex(int(t0), m_height), j1 = wrapIndex(int(t0) + 1, m_height);
-    return lerp(lerp(texel(i0, j0), texel(i1, j0), fs), lerp(texel(i0, j1), texel(i1, j1), fs), ft);
+    // The level whose texels are `footprint` wide: level k's are 2^k full-size texels wide.
+    const float texels = footprint * std::sqrt(float(width()) * float(height()));
+    if (!(texels > 1.0f)) return bilinear(level(0), u, down, sampling.wrap);  // also NaN
+    const float lod = std::min(std::log2(texels), float(levelCount() - 1));
+    const int lower = std::min(int(lod), levelCount() - 1);
+    const int upper = std::min(lower + 1, levelCount() - 1);
+    const Rgba near = bilinear(level(lower), u, down, sampling.wrap);
+    if (upper == lower) return near;
+    return lerp(near, bilinear(level(upper), u, down, sampling.wrap), lod - float(lower));
 }
 
 }  // namespace versor

@@ -1,6 +1,7 @@
-// An RGB texture: an Image's colour looked up at texture coordinates, bilinear or nearest,
-// repeating outside [0, 1). There are no mipmaps, so a texture seen small aliases; that is
-// accepted for now (camera-ray supersampling averages it out at the cost of noise).
+// A texture: an Image's four channels (colour and alpha) with a mip pyramid built once, looked up
+// at texture coordinates with a wrap mode, a filter, and a footprint that picks the mip level.
+// The values are stored as given: decoding sRGB colour is the reader's job (readImage with the
+// encoding the material's use asks for), so a data map (roughness, normals) keeps its numbers.
 //
 // uv convention, as OBJ and OpenGL use it: (0, 0) is the BOTTOM-left corner of the image and
 // (1, 1) the top-right, so v = 1 is the top edge of row 0 (images store row 0 at the top).
@@ -11,44 +12,69 @@
 #include <vector>
 
 #include "renderer/image/image.h"
+#include "renderer/image/mip_pyramid.h"
 #include "renderer/math/rgb.h"
 #include "renderer/math/vec2.h"
 
 namespace versor {
 
-/// How a texture is filtered between texel centres.
+/// How a texture is filtered.
 enum class TextureFilter {
-    /// Interpolates the four nearest texel centres (wrapping across the edges).
+    /// Bilinear in the two mip levels the footprint falls between, blended (the default).
+    Trilinear,
+    /// Interpolates the four nearest texel centres of the full-size image; no mipmaps.
     Bilinear,
-    /// The texel containing the point.
+    /// The texel of the full-size image containing the point; no mipmaps.
     Nearest,
+};
+
+/// What a lookup outside [0, 1) reads.
+enum class TextureWrap {
+    /// The image tiles the plane with period 1 (the default).
+    Repeat,
+    /// The edge texels extend outwards.
+    Clamp,
+    /// The image tiles the plane flipped in every other period, so edges meet their mirror.
+    Mirror,
+};
+
+/// How to look a texture up: the wrap mode and the filter.
+struct TextureSampling {
+    TextureWrap wrap = TextureWrap::Repeat;
+    TextureFilter filter = TextureFilter::Trilinear;
 };
 
 class Texture {
 public:
-    /// Copies the colour of `image` (Image::rgbChannels(): R, G, B, or grey replicated).
-    /// Throws versor::Error for an empty image or one without colour channels.
-    explicit Texture(const Image& image, TextureFilter filter = TextureFilter::Bilinear);
+    /// Copies `image`'s colour (Image::rgbChannels(): R, G, B, or grey replicated) and its "A"
+    /// channel (1 where there is none), and builds the mip pyramid (mip_pyramid.h). Throws
+    /// versor::Error for an empty image or one without colour channels.
+    explicit Texture(const Image& image);
 
-    /// Texels per row.
-    int width() const { return m_width; }
-    /// Rows of texels.
-    int height() const { return m_height; }
-    /// The filter lookup() applies.
-    TextureFilter filter() const { return m_filter; }
+    /// Texels per row of the full-size image.
+    int width() const { return level(0).width; }
+    /// Rows of texels of the full-size image.
+    int height() const { return level(0).height; }
+    /// Mip levels, the full-size image included; the last is 1 x 1.
+    int levelCount() const { return static_cast<int>(m_levels.size()); }
+    /// Mip level `k` (0 the full-size image), in range.
+    const MipLevel& level(int k) const { return m_levels[static_cast<std::size_t>(k)]; }
 
-    /// The colour at `uv`, repeating with period 1 in u and v. A non-finite coordinate is
-    /// taken as 0 so that a degenerate uv gives a texel, never a NaN or a crash.
-    Rgb lookup(const Vec2f& uv) const;
+    /// The four channels at `uv` as `sampling` says. `footprint` is the width, in uv units, of
+    /// the surface patch the lookup stands for (0 for a point): trilinear filtering reads the
+    /// level whose texels are that wide, log2(footprint * sqrt(width * height)), clamped to the
+    /// pyramid; below one texel it is the full-size image, bilinear. A non-finite coordinate is
+    /// taken as 0 so that a degenerate uv gives a texel, never a NaN or a crash; so is a
+    /// non-finite or negative footprint.
+    Rgba lookup(const Vec2f& uv, const TextureSampling& sampling = {}, float footprint = 0.0f) const;
 
-    /// Texel (i, j): column i from the left, row j from the TOP, both in range.
-    const Rgb& texel(int i, int j) const { return m_texels[std::size_t(j) * std::size_t(m_width) + std::size_t(i)]; }
+    /// The colour (R, G, B) at `uv`, as lookup().
+    Rgb lookupRgb(const Vec2f& uv, const TextureSampling& sampling = {}, float footprint = 0.0f) const {
+        return lookup(uv, sampling, footprint).rgb();
+    }
 
 private:
-    int m_width = 0;
-    int m_height = 0;
-    TextureFilter m_filter;
-    std::vector<Rgb> m_texels;  // row 0 at the top, as in the image
+    std::vector<MipLevel> m_levels;
 };
 
 }  // namespace versor

@@ -2,23 +2,21 @@
 // BSDF each one becomes at a shading point.
 #pragma once
 
-#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
 
-#include "renderer/image/texture.h"
+#include "renderer/image/texture_map.h"
 #include "renderer/integrator/bsdf.h"
 #include "renderer/math/rgb.h"
-#include "renderer/math/vec2.h"
 
 namespace versor {
 
 /// Lambertian reflection; the albedo comes from a texture when one is given.
 struct DiffuseMaterial {
     Rgb albedo{0.8f, 0.8f, 0.8f};
-    /// Shared by every material that names the same file.
-    std::shared_ptr<const Texture> albedoTexture;
+    /// Its texture (sRGB-decoded colour) is shared by every material that names the same file.
+    std::optional<TextureMap> albedoTexture;
 };
 
 /// A rough metal: GGX microfacets, `color` the reflectance at normal incidence (Schlick).
@@ -50,12 +48,13 @@ struct Material {
     bool isDielectric() const { return std::holds_alternative<DielectricMaterial>(model); }
 };
 
-/// The BSDF of a non-emissive material at texture coordinates uv; nothing for an emitter.
-inline std::optional<Bsdf> makeBsdf(const Material& material, const Vec2f& uv) {
+/// The BSDF of a non-emissive material where its textures are read at `point`; nothing for an
+/// emitter.
+inline std::optional<Bsdf> makeBsdf(const Material& material, const TexturePoint& point) {
     struct Visitor {
-        const Vec2f& uv;
+        const TexturePoint& point;
         std::optional<Bsdf> operator()(const DiffuseMaterial& m) const {
-            return DiffuseBsdf(m.albedoTexture ? m.albedoTexture->lookup(uv) : m.albedo);
+            return DiffuseBsdf(m.albedoTexture ? m.albedoTexture->lookup(point).rgb() : m.albedo);
         }
         std::optional<Bsdf> operator()(const ConductorMaterial& m) const {
             return RoughConductorBsdf(m.color, m.roughness);
@@ -63,11 +62,12 @@ inline std::optional<Bsdf> makeBsdf(const Material& material, const Vec2f& uv) {
         std::optional<Bsdf> operator()(const DielectricMaterial& m) const { return SmoothDielectricBsdf(m.ior); }
         std::optional<Bsdf> operator()(const EmissiveMaterial&) const { return std::nullopt; }
     };
-    return std::visit(Visitor{uv}, material.model);
+    return std::visit(Visitor{point}, material.model);
 }
 
-/// True when makeBsdf(material, uv) is the same for every uv (no texture feeds it), so it can be
-/// made once. Keep it beside makeBsdf: a model that gains a texture must answer false here.
+/// True when makeBsdf(material, point) is the same for every point (no texture feeds it), so it
+/// can be made once. Keep it beside makeBsdf: a model that gains a texture must answer false
+/// here.
 inline bool hasUniformBsdf(const Material& material) {
     // One overload per model, like makeBsdf's visitor, so a new model must decide here too.
     struct Visitor {

@@ -165,7 +165,7 @@ __attribute__((always_inline)) inline PathTracer::Visit PathTracer::visit(PathSt
         lanes.queue(pathIndex, path, *hit, albedo);
         return Visit::kQueuedForLanes;
     }
-    const Bsdf bsdf = shading->bsdfAt([&] { return m_scene.textureCoordinates(*hit); });
+    const Bsdf bsdf = shading->bsdfAt([&] { return TexturePoint{m_scene.textureCoordinates(*hit)}; });
     if (depth == 0) path.result.albedo = bsdf.albedo();
     const ShadingStepResult<float> step =
         shadeSurface(shadingPointOf(path, *hit), OneLaneBsdf{bsdf}, !shading->dielectric, OneLaneLights{m_lights},
@@ -215,7 +215,8 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
 
 Rgb PathTracer::diffuseAlbedo(const SurfaceShading& shading, const Hit& hit) const {
     if (shading.uniformBsdf) return std::get<DiffuseBsdf>(shading.uniformBsdf->variant()).albedo();
-    return std::get<DiffuseBsdf>(shading.bsdfAt([&] { return m_scene.textureCoordinates(hit); }).variant()).albedo();
+    const Bsdf bsdf = shading.bsdfAt([&] { return TexturePoint{m_scene.textureCoordinates(hit)}; });
+    return std::get<DiffuseBsdf>(bsdf.variant()).albedo();
 }
 
 template <typename F>

@@ -25,16 +25,16 @@ struct SurfaceShading {
     bool dielectric = false;
     /// The BSDF is a DiffuseBsdf wherever it is evaluated (a diffuse material, textured or not).
     bool diffuse = false;
-    /// makeBsdf(*material, any uv) for a material without textures; nullopt for a textured
+    /// makeBsdf(*material, any point) for a material without textures; nullopt for a textured
     /// material (call bsdfAt) and for an emitter.
     std::optional<Bsdf> uniformBsdf;
 
-    /// The BSDF at a hit (not on an emitter): uniformBsdf, or makeBsdf at the texture
-    /// coordinates textureCoordinates() returns, which is called only for a textured material
-    /// (most read none, and a hit does not carry them).
-    template <typename TextureCoordinates>
-    Bsdf bsdfAt(const TextureCoordinates& textureCoordinates) const {
-        return uniformBsdf ? *uniformBsdf : *makeBsdf(*material, textureCoordinates());
+    /// The BSDF at a hit (not on an emitter): uniformBsdf, or makeBsdf at the TexturePoint
+    /// texturePoint() returns, which is called only for a textured material (most read none,
+    /// and a hit does not carry texture coordinates).
+    template <typename TexturePointAt>
+    Bsdf bsdfAt(const TexturePointAt& texturePoint) const {
+        return uniformBsdf ? *uniformBsdf : *makeBsdf(*material, texturePoint());
     }
 };
 
@@ -64,7 +64,7 @@ private:
         s.emitter = material.emissive();
         s.dielectric = material.isDielectric();
         s.diffuse = std::holds_alternative<DiffuseMaterial>(material.model);
-        if (!s.emitter && hasUniformBsdf(material)) s.uniformBsdf = makeBsdf(material, {0.0f, 0.0f});
+        if (!s.emitter && hasUniformBsdf(material)) s.uniformBsdf = makeBsdf(material, TexturePoint{});
         return s;
     }
 

@@ -1,4 +1,7 @@
 // Reading the "materials" object and the textures its materials name.
+#include <algorithm>
+#include <utility>
+
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
@@ -25,7 +28,7 @@ Material readMaterial(SceneReading& reading, const JsonNode& node) {
             DiffuseMaterial diffuse;
             if (const auto albedo = node.optional("albedo")) diffuse.albedo = readColor(*albedo, true);
             if (const auto texture = node.optional("albedo_texture"))
-                diffuse.albedoTexture = readTexture(reading, *texture);
+                diffuse.albedoTexture = readTextureMap(reading, *texture, ColorEncoding::Srgb);
             material.model = diffuse;
             break;
         }
@@ -59,21 +62,51 @@ Material readMaterial(SceneReading& reading, const JsonNode& node) {
 
 }  // namespace
 
-std::shared_ptr<const Texture> loadTexture(SceneReading& reading, const std::string& path) {
-    if (const auto found = reading.texturesByPath.find(path); found != reading.texturesByPath.end())
+std::shared_ptr<const Texture> loadTexture(SceneReading& reading, const std::string& path, ColorEncoding encoding) {
+    const auto key = std::pair(path, encoding);
+    if (const auto found = reading.texturesByPath.find(key); found != reading.texturesByPath.end())
         return found->second;
-    auto texture = std::make_shared<const Texture>(readImage(path));
-    reading.texturesByPath.emplace(path, texture);
-    reading.scene.inputFiles.push_back(path);
+    auto texture = std::make_shared<const Texture>(readImage(path, {encoding}));
+    const bool readBefore =
+        std::ranges::any_of(reading.texturesByPath, [&](const auto& t) { return t.first.first == path; });
+    reading.texturesByPath.emplace(key, texture);
+    if (!readBefore) reading.scene.inputFiles.push_back(path);
     return texture;
 }
 
-std::shared_ptr<const Texture> readTexture(SceneReading& reading, const JsonNode& node) {
-    try {
-        return loadTexture(reading, reading.resolve(node.string()).string());
-    } catch (const Error& e) {
-        throw node.error(fmt::format("cannot use texture: {}", e.what()));
+TextureMap readTextureMap(SceneReading& reading, const JsonNode& node, ColorEncoding encoding) {
+    if (!node.isString() && !node.isObject())
+        throw node.expected("a texture file name, or an object such as {\"file\": \"wood.png\", \"wrap\": \"clamp\"}");
+    TextureMap map;
+    const JsonNode file = node.isString() ? node : node.required("file");
+    if (node.isObject()) {
+        node.allowKeys({"file", "wrap", "filter", "offset", "rotation", "scale"});
+        if (const auto wrap = node.optional("wrap"))
+            map.sampling.wrap = wrap->enumeration<TextureWrap>(
+                {{"repeat", TextureWrap::Repeat}, {"clamp", TextureWrap::Clamp}, {"mirror", TextureWrap::Mirror}});
+        if (const auto filter = node.optional("filter"))
+            map.sampling.filter = filter->enumeration<TextureFilter>({{"trilinear", TextureFilter::Trilinear},
+                                                                      {"bilinear", TextureFilter::Bilinear},
+                                                                      {"nearest", TextureFilter::Nearest}});
+        const auto offset = node.optional("offset");
+        const auto rotation = node.optional("rotation");
+        const auto scale = node.optional("scale");
+        Vec2 scaleFactors{1, 1};
+        if (scale) {
+            if (scale->isNumber())
+                scaleFactors = {scale->number(), scale->number()};
+            else
+                scaleFactors = scale->vec2("a number or an array of 2 numbers [u, v]");
+        }
+        map.transform = TextureTransform(offset ? offset->vec2("an array of 2 numbers [u, v]") : Vec2{0, 0},
+                                         rotation ? rotation->number() : 0.0, scaleFactors);
     }
+    try {
+        map.texture = loadTexture(reading, reading.resolve(file.string()).string(), encoding);
+    } catch (const Error& e) {
+        throw file.error(fmt::format("cannot use texture: {}", e.what()));
+    }
+    return map;
 }
 
 void readMaterials(SceneReading& reading, const JsonNode& materials) {

@@ -44,7 +44,8 @@ Material materialFromMtl(const ObjMaterial& mtl, const std::string& meshName, Sc
             Rgb{std::min(mtl.diffuse.x, 1.0f), std::min(mtl.diffuse.y, 1.0f), std::min(mtl.diffuse.z, 1.0f)};
         if (!mtl.diffuseMap.empty()) {
             try {
-                diffuse.albedoTexture = loadTexture(reading, mtl.diffuseMap.string());
+                diffuse.albedoTexture =
+                    TextureMap{loadTexture(reading, mtl.diffuseMap.string(), ColorEncoding::Srgb), {}, {}};
             } catch (const Error& e) {
                 throw meshNode.error(fmt::format("material \"{}\" ({}:{}): cannot use its map_Kd: {}", mtl.name,
                                                  mtl.file, mtl.line, e.what()));

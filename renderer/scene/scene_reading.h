@@ -7,8 +7,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "renderer/animation/animated_transform.h"
+#include "renderer/image/image_reader.h"
+#include "renderer/image/texture_map.h"
 #include "renderer/math/euler_angles.h"
 #include "renderer/scene/json_node.h"
 #include "renderer/scene/scene.h"
@@ -22,8 +25,9 @@ struct SceneReading {
     std::filesystem::path baseDir;
     /// Material names to indices into scene.materials.
     std::map<std::string, std::size_t, std::less<>> materialsByName;
-    /// Textures by resolved path, so materials naming one file share it.
-    std::map<std::string, std::shared_ptr<const Texture>> texturesByPath;
+    /// Textures by resolved path and colour encoding, so materials naming one file for the same
+    /// use (colour or data) share it.
+    std::map<std::pair<std::string, ColorEncoding>, std::shared_ptr<const Texture>> texturesByPath;
     /// Meshes by resolved path or shape name, so objects naming one source share its BVH.
     std::map<std::string, std::size_t> meshesBySource;
 
@@ -74,11 +78,14 @@ AnimatedTransform readCameraTransform(const SceneReading& reading, const JsonNod
 /// The "materials" object.
 void readMaterials(SceneReading& reading, const JsonNode& materials);
 
-/// The texture at resolved `path`, loaded once per path. Throws versor::Error (IoError).
-std::shared_ptr<const Texture> loadTexture(SceneReading& reading, const std::string& path);
+/// The texture at resolved `path` read with `encoding` (ColorEncoding::Srgb for a colour map,
+/// Linear for a data map), loaded once per path and encoding. Throws versor::Error (IoError).
+std::shared_ptr<const Texture> loadTexture(SceneReading& reading, const std::string& path, ColorEncoding encoding);
 
-/// The texture file `node` names, loaded once per path; errors point at `node`.
-std::shared_ptr<const Texture> readTexture(SceneReading& reading, const JsonNode& node);
+/// The texture map `node` gives: a file name, or an object with "file" and optional "wrap",
+/// "filter", "offset", "rotation", "scale" (scenes/README.md, "Textures"); the file is read with
+/// `encoding` (see loadTexture). Errors point at the offending value.
+TextureMap readTextureMap(SceneReading& reading, const JsonNode& node, ColorEncoding encoding);
 
 /// The "objects" array (meshes are loaded here, once per file or shape).
 void readObjects(SceneReading& reading, const JsonNode& objects);

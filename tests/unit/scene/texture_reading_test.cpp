@@ -1,0 +1,102 @@
+// Textures as scene materials name them: the file shared, decoded as its use says, and the
+// wrap mode, filter and transform of each use; every bad value located.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <variant>
+
+#include "renderer/image/png_writer.h"
+#include "renderer/image/srgb.h"
+#include "renderer/scene/scene_loader.h"
+#include "tests/unit/image/temp_dir.h"
+#include "tests/unit/scene/scene_test_support.h"
+
+namespace versor {
+namespace {
+
+using test::sceneErrorOf;
+
+class TextureReading : public ::testing::Test {
+protected:
+    // grey.png: 2 x 1, both texels code 128 in R, G and B.
+    void SetUp() override {
+        const std::array<std::uint8_t, 6> codes{128, 128, 128, 128, 128, 128};
+        writePng(m_dir.file("grey.png"), 2, 1, 3, codes);
+    }
+
+    // A scene whose materials are `materials` (an object's inside), with no objects.
+    Scene load(const std::string& materials) const {
+        return loadSceneFromString(R"({"camera": {}, "materials": {)" + materials + R"(}, "objects": []})", "t.json",
+                                   m_dir.path().string());
+    }
+    SceneError loadError(const std::string& materials) const {
+        return sceneErrorOf([&] { load(materials); });
+    }
+    static const TextureMap& albedoMap(const Scene& scene, std::size_t material) {
+        return *std::get<DiffuseMaterial>(scene.materials[material].model).albedoTexture;
+    }
+
+    test::TempDir m_dir;
+};
+
+TEST_F(TextureReading, AColourMapIsDecodedFromSrgbAndSharedBetweenItsUses) {
+    const Scene scene = load(R"("a": {"type": "diffuse", "albedo_texture": "grey.png"},
+                                "b": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "wrap": "mirror"}})");
+    const TextureMap& a = albedoMap(scene, 0);
+    const TextureMap& b = albedoMap(scene, 1);
+    EXPECT_EQ(a.texture, b.texture) << "one file, one texture";
+    EXPECT_EQ(a.sampling.wrap, TextureWrap::Repeat);
+    EXPECT_EQ(b.sampling.wrap, TextureWrap::Mirror);
+    EXPECT_EQ(a.texture->lookup({0.5f, 0.5f}).r, float(srgbToLinear(128.0 / 255.0)));
+    EXPECT_EQ(std::ranges::count_if(scene.inputFiles, [](const std::string& f) { return f.ends_with("grey.png"); }), 1);
+}
+
+TEST_F(TextureReading, ReadsTheWrapFilterAndTransformOfEachUse) {
+    const Scene scene = load(R"("a": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "wrap": "clamp",
+                                      "filter": "nearest", "offset": [0.5, 0.25], "rotation": 90, "scale": [2, 3]}},
+                                "b": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "scale": 2}})");
+    const TextureMap& a = albedoMap(scene, 0);
+    EXPECT_EQ(a.sampling.wrap, TextureWrap::Clamp);
+    EXPECT_EQ(a.sampling.filter, TextureFilter::Nearest);
+    const TextureTransform expected({0.5, 0.25}, 90.0, {2, 3});
+    EXPECT_EQ(a.transform.apply({0.1f, 0.7f}), expected.apply({0.1f, 0.7f}));
+    EXPECT_FALSE(a.transform.isIdentity());
+    const TextureMap& b = albedoMap(scene, 1);
+    EXPECT_EQ(b.sampling.filter, TextureFilter::Trilinear);
+    EXPECT_EQ(b.transform.apply({0.25f, 1.0f}), (Vec2f{0.5f, 1.0f}));  // one number scales both axes
+    EXPECT_TRUE(albedoMap(load(R"("a": {"type": "diffuse", "albedo_texture": "grey.png"})"), 0).transform.isIdentity());
+}
+
+TEST_F(TextureReading, BadValuesAreLocated) {
+    const auto errorAt = [&](const std::string& texture) {
+        return loadError(R"("m": {"type": "diffuse", "albedo_texture": )" + texture + "}");
+    };
+    SceneError e = errorAt(R"({"file": "grey.png", "wrap": "wrap"})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/wrap");
+    EXPECT_NE(e.message().find("\"mirror\""), std::string::npos) << e.what();
+    e = errorAt(R"({"file": "grey.png", "filter": "cubic"})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/filter");
+    e = errorAt(R"({"file": "grey.png", "offset": [1, 2, 3]})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/offset");
+    EXPECT_NE(e.message().find("2 numbers"), std::string::npos) << e.what();
+    e = errorAt(R"({"file": "grey.png", "scale": [1]})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/scale");
+    e = errorAt(R"({"file": "grey.png", "rotation": [90]})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/rotation");
+    e = errorAt(R"({"wrap": "clamp"})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture");
+    EXPECT_NE(e.message().find("file"), std::string::npos) << e.what();
+    e = errorAt(R"({"file": "grey.png", "wrap_s": "clamp"})");
+    EXPECT_NE(e.message().find("wrap_s"), std::string::npos) << e.what();
+    e = errorAt("3");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture");
+    e = errorAt(R"({"file": "missing.png"})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/file");
+    EXPECT_NE(e.message().find("missing.png"), std::string::npos) << e.what();
+}
+
+}  // namespace
+}  // namespace versor
