@@ -562,6 +562,22 @@ Vec2f InstancedScene::textureCoordinates(const Hit& hit) const {
         hit.primitive, hit.barycentrics.x, hit.barycentrics.y);
 }
 
+float InstancedScene::uvLengthPerWorldLength(const Hit& hit) const {
+    const TriangleMesh& mesh = m_prototypes[static_cast<std::size_t>(hit.prototype)]->mesh();
+    if (mesh.uvs.empty()) return 0.0f;
+    const Triangle& tri = mesh.triangles[hit.primitive];
+    const Vec2f uv1 = mesh.uvs[tri[1]] - mesh.uvs[tri[0]], uv2 = mesh.uvs[tri[2]] - mesh.uvs[tri[0]];
+    const double uvArea = std::abs(double(uv1.x) * double(uv2.y) - double(uv1.y) * double(uv2.x));
+    const Mat3 linear = instance(hit.instance).worldFromObject.linear();
+    const auto worldEdge = [&](int k) {
+        const Vec3f e = mesh.positions[tri[k]] - mesh.positions[tri[0]];
+        return linear * Vec3{e.x, e.y, e.z};
+    };
+    const double worldArea = length(cross(worldEdge(1), worldEdge(2)));  // both areas doubled
+    if (!(worldArea > 0.0)) return 0.0f;
+    return static_cast<float>(std::sqrt(uvArea / worldArea));
+}
+
 const TriangleMesh& InstancedScene::prototypeMesh(PrototypeId prototype) const {
     const auto index = static_cast<std::size_t>(prototype);
     if (index >= m_prototypes.size())

@@ -140,6 +140,11 @@ public:
 
     /// The texture coordinates at a hit this scene returned; (0, 0) when its mesh has none.
     Vec2f textureCoordinates(const Hit& hit) const;
+    /// Texture-space length per world length on the triangle of a hit this scene returned:
+    /// sqrt(uv area / world area), what turns a ray cone's width into a texture footprint
+    /// (ray_cone.h). 0 when the mesh has no uvs or the triangle no area. A moving instance is
+    /// measured at its worldFromObject() (the pose it was added with), not at the ray's time.
+    float uvLengthPerWorldLength(const Hit& hit) const;
 
     /// A prototype's mesh (e.g. to map material slots of hits).
     const TriangleMesh& prototypeMesh(PrototypeId prototype) const;

@@ -148,6 +148,8 @@ CameraRay Camera::rayFrom(const Mat3& rotation, const Vec3& position, const Vec2
     return ray;
 }
 
+double Camera::pixelSpreadAngle() const { return std::atan(2.0 * m_halfHeight / double(m_height)); }
+
 double Camera::depth(const Vec3& worldPoint) const { return dot(worldPoint - position(), forward()); }
 
 Vec3 Camera::forward() const { return -normalize(m_rotation.column(2)); }

@@ -100,6 +100,9 @@ public:
     int height() const { return m_height; }
     /// Full vertical field of view in degrees.
     double verticalFovDegrees() const { return m_verticalFovDegrees; }
+    /// The angle one pixel spans at the image centre, in radians: the spread of a ray cone
+    /// through a pixel (Akenine-Moller et al. 2019, eq. 30: atan(2 tan(fov / 2) / height)).
+    double pixelSpreadAngle() const;
     /// The thin-lens parameters (aperture 0: pinhole).
     const ThinLens& lens() const { return m_lens; }
     /// The camera's position in world space.

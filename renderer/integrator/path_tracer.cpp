@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "renderer/integrator/multiple_importance.h"
+#include "renderer/integrator/ray_cone.h"
 
 namespace versor {
 
@@ -159,13 +160,14 @@ __attribute__((always_inline)) inline PathTracer::Visit PathTracer::visit(PathSt
     ++counts.closest;
     const SurfaceShading* shading = arrive(path, hit, depth);
     if (!shading) return Visit::kEnded;
+    path.coneWidth += hit->t * m_settings.pixelSpreadAngle;
     if (m_wideLights && shading->diffuse) {
-        const Rgb albedo = diffuseAlbedo(*shading, *hit);
+        const Rgb albedo = diffuseAlbedo(*shading, path, *hit);
         if (depth == 0) path.result.albedo = albedo;
         lanes.queue(pathIndex, path, *hit, albedo);
         return Visit::kQueuedForLanes;
     }
-    const Bsdf bsdf = shading->bsdfAt([&] { return TexturePoint{m_scene.textureCoordinates(*hit)}; });
+    const Bsdf bsdf = shading->bsdfAt([&] { return texturePoint(path, *hit); });
     if (depth == 0) path.result.albedo = bsdf.albedo();
     const ShadingStepResult<float> step =
         shadeSurface(shadingPointOf(path, *hit), OneLaneBsdf{bsdf}, !shading->dielectric, OneLaneLights{m_lights},
@@ -213,10 +215,15 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
     return &shading;
 }
 
-Rgb PathTracer::diffuseAlbedo(const SurfaceShading& shading, const Hit& hit) const {
+Rgb PathTracer::diffuseAlbedo(const SurfaceShading& shading, const PathState& path, const Hit& hit) const {
     if (shading.uniformBsdf) return std::get<DiffuseBsdf>(shading.uniformBsdf->variant()).albedo();
-    const Bsdf bsdf = shading.bsdfAt([&] { return TexturePoint{m_scene.textureCoordinates(hit)}; });
-    return std::get<DiffuseBsdf>(bsdf.variant()).albedo();
+    return std::get<DiffuseBsdf>(shading.bsdfAt([&] { return texturePoint(path, hit); }).variant()).albedo();
+}
+
+TexturePoint PathTracer::texturePoint(const PathState& path, const Hit& hit) const {
+    return {m_scene.textureCoordinates(hit),
+            textureFootprint(path.coneWidth, dot(path.ray.direction, hit.geometricNormal),
+                             m_scene.uvLengthPerWorldLength(hit))};
 }
 
 template <typename F>

@@ -37,6 +37,10 @@ struct PathTracerSettings {
     /// AVX2; area lights alone, chosen by power). The image is the same to the bit either
     /// way: off is for tests that check that.
     bool wideShading = true;
+    /// The spread angle of the ray cone through a pixel (Camera::pixelSpreadAngle), in
+    /// radians, from which textures pick their mip level (ray_cone.h). 0 reads them at full
+    /// size.
+    float pixelSpreadAngle = 0.0f;
 };
 
 /// Rays traced, for the renderer's statistics.
@@ -74,6 +78,8 @@ struct PathState {
     /// The shading point `ray` leaves and the receiver normal light sampling used there.
     Vec3f rayOrigin, rayNormal;
     PixelSampler sampler;
+    /// The width of the path's ray cone where `ray` starts (ray_cone.h): 0 for the camera ray.
+    float coneWidth = 0.0f;
     /// What the path has found so far: its radiance grows at every shading point.
     PathResult result;
 
@@ -118,8 +124,10 @@ private:
     // distance and normal AOVs. The shading of the hit if the path goes on to shade it,
     // nullptr if it ends here.
     const SurfaceShading* arrive(PathState& path, const std::optional<Hit>& hit, int depth) const;
-    // The albedo of a diffuse material (shading.diffuse) at `hit`.
-    Rgb diffuseAlbedo(const SurfaceShading& shading, const Hit& hit) const;
+    // The albedo of a diffuse material (shading.diffuse) at `hit`, which `path` reached.
+    Rgb diffuseAlbedo(const SurfaceShading& shading, const PathState& path, const Hit& hit) const;
+    // Where textures are read at `hit`: its uv and the footprint of the path's ray cone there.
+    TexturePoint texturePoint(const PathState& path, const Hit& hit) const;
     // Lane `lane` of a shading step's result applied to `path`, whose shading point was at
     // `position`: the shadow ray traced, the path advanced. False if the path ends.
     template <typename F>

@@ -16,6 +16,7 @@ target_sources(versor_integrator PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/russian_roulette.h
     ${CMAKE_CURRENT_LIST_DIR}/shading_step.h
     ${CMAKE_CURRENT_LIST_DIR}/path_tracer.cpp ${CMAKE_CURRENT_LIST_DIR}/path_tracer.h
+    ${CMAKE_CURRENT_LIST_DIR}/ray_cone.h
     ${CMAKE_CURRENT_LIST_DIR}/wide_diffuse_shading.cpp ${CMAKE_CURRENT_LIST_DIR}/wide_diffuse_shading.h
     ${CMAKE_CURRENT_LIST_DIR}/wide_area_lights.cpp
 )

@@ -111,7 +111,9 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
                                          const FrameRenderOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     const LightSampler lights(world.gatherLights());
-    const PathTracer tracer(world.geometry(), world.materials(), lights, options.pathTracer);
+    PathTracerSettings settings = options.pathTracer;
+    settings.pixelSpreadAngle = static_cast<float>(camera.pixelSpreadAngle());
+    const PathTracer tracer(world.geometry(), world.materials(), lights, settings);
     Film film(camera.width(), camera.height(), options.aovs);
 
     std::mutex countsMutex;

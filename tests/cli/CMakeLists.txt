@@ -74,3 +74,6 @@ versor_cli_test(inspect_prints_poses inspect)
 foreach(command turntable batch compare farm)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${command}.cmake)
 endforeach()
+
+# Mipmaps keep a distant textured model from sparkling on a turntable.
+versor_cli_test(texture_mipmaps texture_mipmaps)

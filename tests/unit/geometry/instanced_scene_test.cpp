@@ -92,6 +92,33 @@ TEST(InstancedScene, TwoInstancesAreHitAtTheAnalyticDistance) {
     EXPECT_EQ(scene.prototypeOf(right), box);
 }
 
+// One triangle in the z = 0 plane, its uvs half its size: 0.5 texture lengths per world length.
+TriangleMesh halfSizeUvTriangle(bool withUvs) {
+    TriangleMesh mesh;
+    mesh.name = "triangle";
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    if (withUvs) mesh.uvs = {{0, 0}, {0.5f, 0}, {0, 0.5f}};
+    mesh.triangles = {{0, 1, 2}};
+    return mesh;
+}
+
+TEST(InstancedScene, UvLengthPerWorldLengthIsTheRootOfTheTrianglesAreaRatio) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId textured = scene.addPrototype(halfSizeUvTriangle(true));
+    scene.addInstance(textured, translation({0, 0, 0}), "as is");
+    scene.addInstance(textured, scaleThenTranslate({2, 2, 2}, {10, 0, 0}), "twice the size");
+    scene.addInstance(scene.addPrototype(halfSizeUvTriangle(false)), translation({20, 0, 0}), "no uvs");
+    scene.commit();
+    const auto asIs = scene.intersect({{0.2f, 0.2f, 10}, kDown}, 0, 100);
+    const auto twice = scene.intersect({{10.2f, 0.2f, 10}, kDown}, 0, 100);
+    const auto noUvs = scene.intersect({{20.2f, 0.2f, 10}, kDown}, 0, 100);
+    ASSERT_TRUE(asIs && twice && noUvs);
+    EXPECT_FLOAT_EQ(scene.uvLengthPerWorldLength(*asIs), 0.5f);
+    EXPECT_FLOAT_EQ(scene.uvLengthPerWorldLength(*twice), 0.25f);
+    EXPECT_EQ(scene.uvLengthPerWorldLength(*noUvs), 0.0f);
+}
+
 TEST(InstancedScene, MovingAnInstanceMovesTheHitWithoutRebuildingThePrototype) {
     Device device;
     InstancedScene scene(device);

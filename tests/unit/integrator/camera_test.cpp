@@ -156,5 +156,11 @@ TEST(Camera, RejectsTransformsThatAreNotRigidAndBadParameters) {
     EXPECT_NO_THROW(Camera(id, 45.0, 8, 8, {0.0, 0.0}));  // a pinhole ignores the focus distance
 }
 
+TEST(Camera, PixelSpreadAngleIsTheAngleOfOnePixelAtTheCentre) {
+    // 90 degrees over 100 rows: the image plane at z = -1 is 2 high, a pixel 0.02.
+    const Camera camera(Mat4::identity(), 90.0, 50, 100);
+    EXPECT_DOUBLE_EQ(camera.pixelSpreadAngle(), std::atan(0.02));
+}
+
 }  // namespace
 }  // namespace versor
