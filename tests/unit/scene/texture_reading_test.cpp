@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <fstream>
 #include <string>
 #include <variant>
 
+#include "renderer/image/exr_writer.h"
 #include "renderer/image/png_writer.h"
 #include "renderer/image/srgb.h"
 #include "renderer/scene/scene_loader.h"
@@ -36,7 +38,7 @@ protected:
         return sceneErrorOf([&] { load(materials); });
     }
     static const TextureMap& albedoMap(const Scene& scene, std::size_t material) {
-        return *std::get<DiffuseMaterial>(scene.materials[material].model).albedoTexture;
+        return std::get<DiffuseMaterial>(scene.materials[material].model).albedoTexture.value();
     }
 
     test::TempDir m_dir;
@@ -52,6 +54,26 @@ TEST_F(TextureReading, AColourMapIsDecodedFromSrgbAndSharedBetweenItsUses) {
     EXPECT_EQ(b.sampling.wrap, TextureWrap::Mirror);
     EXPECT_EQ(a.texture->lookup({0.5f, 0.5f}).r, float(srgbToLinear(128.0 / 255.0)));
     EXPECT_EQ(std::ranges::count_if(scene.inputFiles, [](const std::string& f) { return f.ends_with("grey.png"); }), 1);
+}
+
+TEST_F(TextureReading, AFloatColourMapIsLinearAlready) {
+    Image half(1, 1, {"R", "G", "B"});
+    half.at(0, 0, 0) = half.at(0, 0, 1) = half.at(0, 0, 2) = 0.5f;
+    writeExr(m_dir.file("half.exr"), half);
+    const Scene scene = load(R"("a": {"type": "diffuse", "albedo_texture": "half.exr"})");
+    EXPECT_EQ(albedoMap(scene, 0).texture->lookup({0.5f, 0.5f}).r, 0.5f);
+}
+
+TEST_F(TextureReading, AnMtlsMapAndASceneMaterialNamingOneFileShareIt) {
+    std::ofstream(m_dir.file("tri.obj")) << "mtllib tri.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                            "usemtl paint\nf 1/1 2/2 3/3\n";
+    std::ofstream(m_dir.file("tri.mtl")) << "newmtl paint\nKd 1 1 1\nmap_Kd grey.png\n";
+    const Scene scene = loadSceneFromString(
+        R"({"camera": {}, "materials": {"a": {"type": "diffuse", "albedo_texture": "grey.png"}},
+            "objects": [{"mesh": "tri.obj"}]})",
+        "t.json", m_dir.path().string());
+    ASSERT_EQ(scene.materials.size(), 2u);
+    EXPECT_EQ(albedoMap(scene, 0).texture, albedoMap(scene, 1).texture);
 }
 
 TEST_F(TextureReading, ReadsTheWrapFilterAndTransformOfEachUse) {
