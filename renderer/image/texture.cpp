@@ -44,21 +44,24 @@ int wrapIndex(int i, int n, TextureWrap wrap) {
 
 Rgba lerp(const Rgba& a, const Rgba& b, float t) { return a * (1.0f - t) + b * t; }
 
-Rgba nearest(const MipLevel& level, float u, float down, TextureWrap wrap) {
-    const int i = wrapIndex(std::min(int(std::floor(u * float(level.width))), level.width - 1), level.width, wrap);
-    const int j =
-        wrapIndex(std::min(int(std::floor(down * float(level.height))), level.height - 1), level.height, wrap);
+Rgba nearest(const MipLevel& level, float u, float down, const TextureSampling& sampling) {
+    const int i =
+        wrapIndex(std::min(int(std::floor(u * float(level.width))), level.width - 1), level.width, sampling.wrapU);
+    const int j = wrapIndex(std::min(int(std::floor(down * float(level.height))), level.height - 1), level.height,
+                            sampling.wrapV);
     return level.texel(i, j);
 }
 
-Rgba bilinear(const MipLevel& level, float u, float down, TextureWrap wrap) {
+Rgba bilinear(const MipLevel& level, float u, float down, const TextureSampling& sampling) {
     // Continuous texel coordinates whose integer points are texel centres.
     const float s = u * float(level.width) - 0.5f;
     const float t = down * float(level.height) - 0.5f;
     const float s0 = std::floor(s), t0 = std::floor(t);
     const float fs = s - s0, ft = t - t0;
-    const int i0 = wrapIndex(int(s0), level.width, wrap), i1 = wrapIndex(int(s0) + 1, level.width, wrap);
-    const int j0 = wrapIndex(int(t0), level.height, wrap), j1 = wrapIndex(int(t0) + 1, level.height, wrap);
+    const int i0 = wrapIndex(int(s0), level.width, sampling.wrapU);
+    const int i1 = wrapIndex(int(s0) + 1, level.width, sampling.wrapU);
+    const int j0 = wrapIndex(int(t0), level.height, sampling.wrapV);
+    const int j1 = wrapIndex(int(t0) + 1, level.height, sampling.wrapV);
     return lerp(lerp(level.texel(i0, j0), level.texel(i1, j0), fs), lerp(level.texel(i0, j1), level.texel(i1, j1), fs),
                 ft);
 }
@@ -83,22 +86,22 @@ MipLevel fullSizeLevel(const Image& image) {
 Texture::Texture(const Image& image) : m_levels(buildMipPyramid(fullSizeLevel(image))) {}
 
 Rgba Texture::lookup(const Vec2f& uv, const TextureSampling& sampling, float footprint) const {
-    const float u = wrapCoordinate(uv.x, sampling.wrap);
-    const float down = 1.0f - wrapCoordinate(uv.y, sampling.wrap);  // from the top edge
+    const float u = wrapCoordinate(uv.x, sampling.wrapU);
+    const float down = 1.0f - wrapCoordinate(uv.y, sampling.wrapV);  // from the top edge
     switch (sampling.filter) {
-        case TextureFilter::Nearest: return nearest(level(0), u, down, sampling.wrap);
-        case TextureFilter::Bilinear: return bilinear(level(0), u, down, sampling.wrap);
+        case TextureFilter::Nearest: return nearest(level(0), u, down, sampling);
+        case TextureFilter::Bilinear: return bilinear(level(0), u, down, sampling);
         case TextureFilter::Trilinear: break;
     }
     // The level whose texels are `footprint` wide: level k's are 2^k full-size texels wide.
     const float texels = footprint * std::sqrt(float(width()) * float(height()));
-    if (!(texels > 1.0f)) return bilinear(level(0), u, down, sampling.wrap);  // also NaN
+    if (!(texels > 1.0f)) return bilinear(level(0), u, down, sampling);  // also NaN
     const float lod = std::min(std::log2(texels), float(levelCount() - 1));
     const int lower = std::min(int(lod), levelCount() - 1);
     const int upper = std::min(lower + 1, levelCount() - 1);
-    const Rgba near = bilinear(level(lower), u, down, sampling.wrap);
+    const Rgba near = bilinear(level(lower), u, down, sampling);
     if (upper == lower) return near;
-    return lerp(near, bilinear(level(upper), u, down, sampling.wrap), lod - float(lower));
+    return lerp(near, bilinear(level(upper), u, down, sampling), lod - float(lower));
 }
 
 }  // namespace versor

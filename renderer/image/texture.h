@@ -1,5 +1,5 @@
 // A texture: an Image's four channels (colour and alpha) with a mip pyramid built once, looked up
-// at texture coordinates with a wrap mode, a filter, and a footprint that picks the mip level.
+// at texture coordinates with wrap modes, a filter, and a footprint that picks the mip level.
 // The values are stored as given: decoding sRGB colour is the reader's job (readImage with the
 // encoding the material's use asks for), so a data map (roughness, normals) keeps its numbers.
 //
@@ -38,9 +38,11 @@ enum class TextureWrap {
     Mirror,
 };
 
-/// How to look a texture up: the wrap mode and the filter.
+/// How to look a texture up: the wrap mode along u and along v (glTF's wrapS and wrapT), and
+/// the filter.
 struct TextureSampling {
-    TextureWrap wrap = TextureWrap::Repeat;
+    TextureWrap wrapU = TextureWrap::Repeat;
+    TextureWrap wrapV = TextureWrap::Repeat;
     TextureFilter filter = TextureFilter::Trilinear;
 };
 

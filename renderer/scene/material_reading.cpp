@@ -81,9 +81,20 @@ TextureMap readTextureMap(SceneReading& reading, const JsonNode& node, ColorEnco
     const JsonNode file = node.isString() ? node : node.required("file");
     if (node.isObject()) {
         node.allowKeys({"file", "wrap", "filter", "offset", "rotation", "scale"});
-        if (const auto wrap = node.optional("wrap"))
-            map.sampling.wrap = wrap->enumeration<TextureWrap>(
-                {{"repeat", TextureWrap::Repeat}, {"clamp", TextureWrap::Clamp}, {"mirror", TextureWrap::Mirror}});
+        if (const auto wrap = node.optional("wrap")) {
+            const auto modeOf = [](const JsonNode& mode) {
+                return mode.enumeration<TextureWrap>(
+                    {{"repeat", TextureWrap::Repeat}, {"clamp", TextureWrap::Clamp}, {"mirror", TextureWrap::Mirror}});
+            };
+            if (wrap->isArray()) {
+                if (wrap->size() != 2)
+                    throw wrap->expected("a wrap mode, or two [along u, along v], such as [\"repeat\", \"clamp\"]");
+                map.sampling.wrapU = modeOf(wrap->element(0));
+                map.sampling.wrapV = modeOf(wrap->element(1));
+            } else {
+                map.sampling.wrapU = map.sampling.wrapV = modeOf(*wrap);
+            }
+        }
         if (const auto filter = node.optional("filter"))
             map.sampling.filter = filter->enumeration<TextureFilter>({{"trilinear", TextureFilter::Trilinear},
                                                                       {"bilinear", TextureFilter::Bilinear},

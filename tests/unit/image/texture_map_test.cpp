@@ -50,7 +50,8 @@ TEST(TextureTransform, TheExtensionsExampleReadsTheLowerLeftQuadrantTurnedClockw
 TEST(TextureMap, LooksUpThroughItsTransformAndSampling) {
     Image image(2, 1, {"R", "G", "B"});
     image.at(0, 0, 0) = 1.0f;  // left texel red, right texel black
-    TextureMap map{std::make_shared<const Texture>(image), {TextureWrap::Clamp, TextureFilter::Nearest}, {}};
+    TextureMap map{
+        std::make_shared<const Texture>(image), {TextureWrap::Clamp, TextureWrap::Clamp, TextureFilter::Nearest}, {}};
     EXPECT_EQ(map.lookup({{-3.0f, 0.5f}}).r, 1.0f);
     EXPECT_EQ(map.lookup({{3.0f, 0.5f}}).r, 0.0f);
     map.transform = TextureTransform({0.5, 0}, 0.0, {1, 1});  // reads half a width to the right

@@ -23,7 +23,7 @@ Image numberedImage() {
     return image;
 }
 
-const TextureSampling kNearest{TextureWrap::Repeat, TextureFilter::Nearest};
+const TextureSampling kNearest{TextureWrap::Repeat, TextureWrap::Repeat, TextureFilter::Nearest};
 
 // The centre of texel (column i, row j from the top), in uv with v up.
 Vec2f centre(int i, int j) { return {(float(i) + 0.5f) / 4.0f, 1.0f - (float(j) + 0.5f) / 2.0f}; }
@@ -105,7 +105,7 @@ TEST(Texture, KeepsAlphaAndGivesOneWithoutIt) {
 
 TEST(Texture, ClampExtendsTheEdgeTexels) {
     const Texture texture(numberedImage());
-    const TextureSampling clamp{TextureWrap::Clamp, TextureFilter::Bilinear};
+    const TextureSampling clamp{TextureWrap::Clamp, TextureWrap::Clamp, TextureFilter::Bilinear};
     // Left of the first column's centre the row reads column 0, not a blend with column 3.
     EXPECT_EQ(texture.lookup({0.0f, 0.75f}, clamp).r, 0.0f);
     EXPECT_EQ(texture.lookup({-5.0f, 0.75f}, clamp).r, 0.0f);
@@ -113,14 +113,19 @@ TEST(Texture, ClampExtendsTheEdgeTexels) {
     EXPECT_EQ(texture.lookup({1e30f, 0.75f}, clamp).r, 3.0f);
     EXPECT_EQ(texture.lookup({0.125f, 1.0f}, clamp).r, 0.0f);    // top row
     EXPECT_EQ(texture.lookup({0.125f, -3.0f}, clamp).r, 10.0f);  // bottom row
-    const TextureSampling clampNearest{TextureWrap::Clamp, TextureFilter::Nearest};
+    const TextureSampling clampNearest{TextureWrap::Clamp, TextureWrap::Clamp, TextureFilter::Nearest};
     EXPECT_EQ(texture.lookup({-0.01f, 0.74f}, clampNearest).r, 0.0f);
     EXPECT_EQ(texture.lookup({1.3f, 0.74f}, clampNearest).r, 3.0f);
+    // Each axis has its own mode: clamped along u, repeating along v (clamped, v = 2.26 would
+    // read the top row and v = -0.26 the bottom one).
+    const TextureSampling clampU{TextureWrap::Clamp, TextureWrap::Repeat, TextureFilter::Nearest};
+    EXPECT_EQ(texture.lookup({-0.5f, 2.26f}, clampU).r, 10.0f);
+    EXPECT_EQ(texture.lookup({1.5f, -0.26f}, clampU).r, 3.0f);
 }
 
 TEST(Texture, MirrorFlipsEveryOtherPeriod) {
     const Texture texture(numberedImage());
-    const TextureSampling mirror{TextureWrap::Mirror, TextureFilter::Bilinear};
+    const TextureSampling mirror{TextureWrap::Mirror, TextureWrap::Mirror, TextureFilter::Bilinear};
     const Vec2f inside = centre(1, 0);  // u = 0.375
     // u = 1.625 mirrors to 2 - 1.625 = 0.375; u = -0.375 to 0.375; u = 2.375 is a period on.
     EXPECT_EQ(texture.lookup({1.625f, inside.y}, mirror), texture.lookup(inside, mirror));
@@ -129,7 +134,7 @@ TEST(Texture, MirrorFlipsEveryOtherPeriod) {
     // At the seam u = 1 the edge meets its mirror image: column 3, unblended.
     EXPECT_EQ(texture.lookup({1.0f, 0.75f}, mirror).r, 3.0f);
     EXPECT_EQ(texture.lookup({0.0f, 0.75f}, mirror).r, 0.0f);
-    const TextureSampling mirrorNearest{TextureWrap::Mirror, TextureFilter::Nearest};
+    const TextureSampling mirrorNearest{TextureWrap::Mirror, TextureWrap::Mirror, TextureFilter::Nearest};
     EXPECT_EQ(texture.lookup({1.1f, 0.74f}, mirrorNearest).r, 3.0f);  // 0.9: the last column
     EXPECT_EQ(texture.lookup({-0.1f, 0.74f}, mirrorNearest).r, 0.0f);
 }
@@ -159,7 +164,8 @@ TEST(Texture, TrilinearReadsTheLevelAsWideAsTheFootprint) {
     // A footprint that is not a number reads the full-size image.
     EXPECT_EQ(texture.lookup(white, {}, std::numeric_limits<float>::quiet_NaN()).r, 1.0f);
     // Bilinear and nearest ignore the footprint.
-    EXPECT_EQ(texture.lookup(white, {TextureWrap::Repeat, TextureFilter::Bilinear}, 100.0f).r, 1.0f);
+    EXPECT_EQ(texture.lookup(white, {TextureWrap::Repeat, TextureWrap::Repeat, TextureFilter::Bilinear}, 100.0f).r,
+              1.0f);
     EXPECT_EQ(texture.lookup(white, kNearest, 100.0f).r, 1.0f);
 }
 

@@ -50,8 +50,10 @@ TEST_F(TextureReading, AColourMapIsDecodedFromSrgbAndSharedBetweenItsUses) {
     const TextureMap& a = albedoMap(scene, 0);
     const TextureMap& b = albedoMap(scene, 1);
     EXPECT_EQ(a.texture, b.texture) << "one file, one texture";
-    EXPECT_EQ(a.sampling.wrap, TextureWrap::Repeat);
-    EXPECT_EQ(b.sampling.wrap, TextureWrap::Mirror);
+    EXPECT_EQ(a.sampling.wrapU, TextureWrap::Repeat);
+    EXPECT_EQ(a.sampling.wrapV, TextureWrap::Repeat);
+    EXPECT_EQ(b.sampling.wrapU, TextureWrap::Mirror);
+    EXPECT_EQ(b.sampling.wrapV, TextureWrap::Mirror);
     EXPECT_EQ(a.texture->lookup({0.5f, 0.5f}).r, float(srgbToLinear(128.0 / 255.0)));
     EXPECT_EQ(std::ranges::count_if(scene.inputFiles, [](const std::string& f) { return f.ends_with("grey.png"); }), 1);
 }
@@ -79,15 +81,19 @@ TEST_F(TextureReading, AnMtlsMapAndASceneMaterialNamingOneFileShareIt) {
 TEST_F(TextureReading, ReadsTheWrapFilterAndTransformOfEachUse) {
     const Scene scene = load(R"("a": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "wrap": "clamp",
                                       "filter": "nearest", "offset": [0.5, 0.25], "rotation": 90, "scale": [2, 3]}},
-                                "b": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "scale": 2}})");
+                                "b": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "scale": 2,
+                                      "wrap": ["mirror", "clamp"]}})");
     const TextureMap& a = albedoMap(scene, 0);
-    EXPECT_EQ(a.sampling.wrap, TextureWrap::Clamp);
+    EXPECT_EQ(a.sampling.wrapU, TextureWrap::Clamp);
+    EXPECT_EQ(a.sampling.wrapV, TextureWrap::Clamp);
     EXPECT_EQ(a.sampling.filter, TextureFilter::Nearest);
     const TextureTransform expected({0.5, 0.25}, 90.0, {2, 3});
     EXPECT_EQ(a.transform.apply({0.1f, 0.7f}), expected.apply({0.1f, 0.7f}));
     EXPECT_FALSE(a.transform.isIdentity());
     const TextureMap& b = albedoMap(scene, 1);
     EXPECT_EQ(b.sampling.filter, TextureFilter::Trilinear);
+    EXPECT_EQ(b.sampling.wrapU, TextureWrap::Mirror);
+    EXPECT_EQ(b.sampling.wrapV, TextureWrap::Clamp);
     EXPECT_EQ(b.transform.apply({0.25f, 1.0f}), (Vec2f{0.5f, 1.0f}));  // one number scales both axes
     EXPECT_TRUE(albedoMap(load(R"("a": {"type": "diffuse", "albedo_texture": "grey.png"})"), 0).transform.isIdentity());
 }
@@ -99,6 +105,11 @@ TEST_F(TextureReading, BadValuesAreLocated) {
     SceneError e = errorAt(R"({"file": "grey.png", "wrap": "wrap"})");
     EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/wrap");
     EXPECT_NE(e.message().find("\"mirror\""), std::string::npos) << e.what();
+    e = errorAt(R"({"file": "grey.png", "wrap": ["clamp", "wrap"]})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/wrap/1");
+    e = errorAt(R"({"file": "grey.png", "wrap": ["clamp"]})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/wrap");
+    EXPECT_NE(e.message().find("along v"), std::string::npos) << e.what();
     e = errorAt(R"({"file": "grey.png", "filter": "cubic"})");
     EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/filter");
     e = errorAt(R"({"file": "grey.png", "offset": [1, 2, 3]})");
