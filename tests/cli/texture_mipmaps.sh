@@ -45,6 +45,6 @@ for filter in trilinear bilinear; do
 done
 mipmapped=$(flicker trilinear) || fail "could not measure the flicker of the mipmapped frames"
 full_size=$(flicker bilinear) || fail "could not measure the flicker of the full-size frames"
-# Measured: 3.4e-3 against 3.2e-2 (a ninth). A third is the most the mipmapped one may keep.
+# Measured: 3.5e-3 against 3.2e-2 (a ninth). A third is the most the mipmapped one may keep.
 awk -v m="$mipmapped" -v f="$full_size" 'BEGIN { exit !(f > 0 && m < f / 3) }' ||
     fail "expected mipmaps to cut the flicker to under a third: $mipmapped with, $full_size without"
