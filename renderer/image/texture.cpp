@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -66,7 +67,9 @@ Rgba bilinear(const MipLevel& level, float u, float down, const TextureSampling&
                 ft);
 }
 
-MipLevel fullSizeLevel(const Image& image) {
+// The texels of `given`, which is released on return.
+MipLevel fullSizeLevel(Image&& given) {
+    const Image image = std::move(given);
     if (image.empty())
         throw Error(fmt::format("a texture needs a non-empty image, got {} x {} with {} channels", image.width(),
                                 image.height(), image.channelCount()));
@@ -83,7 +86,7 @@ MipLevel fullSizeLevel(const Image& image) {
 
 }  // namespace
 
-Texture::Texture(const Image& image) : m_levels(buildMipPyramid(fullSizeLevel(image))) {}
+Texture::Texture(Image image) : m_levels(buildMipPyramid(fullSizeLevel(std::move(image)))) {}
 
 Rgba Texture::lookup(const Vec2f& uv, const TextureSampling& sampling, float footprint) const {
     const float u = wrapCoordinate(uv.x, sampling.wrapU);

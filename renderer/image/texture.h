@@ -50,8 +50,10 @@ class Texture {
 public:
     /// Copies `image`'s colour (Image::rgbChannels(): R, G, B, or grey replicated) and its "A"
     /// channel (1 where there is none), and builds the mip pyramid (mip_pyramid.h). Throws
-    /// versor::Error for an empty image or one without colour channels.
-    explicit Texture(const Image& image);
+    /// versor::Error for an empty image or one without colour channels. Taken by value and
+    /// released before the pyramid is built: given a temporary (readImage's), the image and
+    /// the pyramid are never in memory together.
+    explicit Texture(Image image);
 
     /// Texels per row of the full-size image.
     int width() const { return level(0).width; }
