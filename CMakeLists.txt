@@ -38,6 +38,14 @@ endif()
 set(VERSOR_EIGHT_LANE_OPTIONS)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND NOT VERSOR_ONE_LANE_ONLY)
     set(VERSOR_EIGHT_LANE_OPTIONS -mavx2 -Wno-psabi)
+    # GCC's generic tuning copies a struct by 16-byte pieces, so every copy of an eight-lane
+    # vector (a Vector3<Float8> into a returned struct) took two loads and two stores, some of
+    # them through general registers; whole registers halve that (benchmarks/README.md).
+    include(CheckCXXCompilerFlag)
+    check_cxx_compiler_flag("-mavx2 -mmove-max=256 -mstore-max=256" VERSOR_HAS_MOVE_MAX)
+    if(VERSOR_HAS_MOVE_MAX)
+        list(APPEND VERSOR_EIGHT_LANE_OPTIONS -mmove-max=256 -mstore-max=256)
+    endif()
 endif()
 if(VERSOR_NATIVE)
     add_compile_options(-march=native)

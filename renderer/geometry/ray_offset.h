@@ -67,8 +67,8 @@ inline constexpr float kShadowRayShortening = 1e-4f;
 /// ray runs from its origin along target - origin, t in [0, 1 - kShadowRayShortening]: it ends
 /// on the receiver's side of the light's surface however far the origin was pushed.
 template <typename F>
-Vector3<F> shadowRayTarget(const Vector3<F>& lightPoint, const Vector3<F>& lightNormal, const Vector3<F>& wi,
-                           F lightCoordinateScale) {
+VERSOR_LANE_INLINE Vector3<F> shadowRayTarget(const Vector3<F>& lightPoint, const Vector3<F>& lightNormal,
+                                              const Vector3<F>& wi, F lightCoordinateScale) {
     return offsetRayOrigin(lightPoint, lightNormal, -wi, lightCoordinateScale);
 }
 

@@ -16,33 +16,6 @@ namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-// ---- One path's collaborators of shadeSurface (shading_step.h).
-
-// Any material's BSDF.
-struct OneLaneBsdf {
-    const Bsdf& bsdf;
-
-    BsdfFlags flags() const { return bsdf.flags(); }
-    Rgb eval(const Vec3f& wo, const Vec3f& wi) const { return bsdf.eval(wo, wi); }
-    float pdf(const Vec3f& wo, const Vec3f& wi) const { return bsdf.pdf(wo, wi); }
-    BsdfSampleLanes<float> sample(const Vec3f& wo, float uLobe, const Vec2f& u) const {
-        const std::optional<BsdfSample> s = bsdf.sample(wo, uLobe, u);
-        if (!s) return {false, {}, {}, 0.0f, false, false};
-        return {true, s->wi, s->weight, s->pdf, s->isDelta, s->isTransmission};
-    }
-};
-
-// Every kind of light, chosen as the LightSampler chooses.
-struct OneLaneLights {
-    const LightSampler& lights;
-
-    LightSampleLanes<float> sample(const Vec3f& referencePoint, const Vec3f& normal, const Vec2f& u) const {
-        const std::optional<LightSample> s = lights.sample(referencePoint, normal, u);
-        if (!s) return {false, {}, {}, 0.0f, false, {}, {}, 0.0f};
-        return {true, s->wi, s->radiance, s->pdf, s->isDelta, s->lightPoint, s->lightNormal, s->lightCoordinateScale};
-    }
-};
-
 // ---- Lane `lane` of a value of one lane (itself) or eight.
 
 float laneOf(float v, std::size_t) { return v; }
@@ -85,13 +58,18 @@ union Unconstructed {
 // The diffuse shading points of one round, packed eight to a group for the kernel, and which
 // path each lane belongs to.
 struct PathTracer::LaneGroups {
-    // Zeroed once, so that a last group's unused lanes hold values of earlier points or zeros.
-    std::array<DiffusePointLanes, kMaxBundlePaths / kWideLanes> groups{};
+    // Each group zeroed when a bundle first uses it, so that a last group's unused lanes hold
+    // values of earlier points or zeros; a bundle with no diffuse point (or no kernel) pays
+    // nothing: zeroing all eight groups up front cost 0.7% of the turntable's instructions.
+    Unconstructed<DiffusePointLanes, kMaxBundlePaths / kWideLanes> groups;
+    std::size_t groupsMade = 0;
     std::array<std::uint8_t, kMaxBundlePaths> pathOfLane;
     std::size_t count = 0;
 
     void queue(std::uint8_t pathIndex, const PathState& path, const Hit& hit, const Rgb& albedo) {
-        DiffusePointLanes& group = groups[count / kWideLanes];
+        const std::size_t groupIndex = count / kWideLanes;
+        if (groupIndex == groupsMade) groups.set(groupsMade++);
+        DiffusePointLanes& group = groups.items[groupIndex];
         const std::size_t lane = count % kWideLanes;
         pathOfLane[count++] = pathIndex;
         // From the hit directly, lane by lane, as shadingPointOf reads it: building one lane's
@@ -146,7 +124,8 @@ void PathTracer::traceBundle(std::span<const Ray> rays, std::span<const std::opt
             else if (v == Visit::kEnded)
                 results[i] = path.result;
         }
-        shadeQueuedLanes(lanes, std::span(paths.items, count), pixelKey, depth, active, kept, results, counts);
+        if (lanes.count > 0)
+            shadeQueuedLanes(lanes, std::span(paths.items, count), pixelKey, depth, active, kept, results, counts);
         activeCount = kept;
     }
 }
@@ -168,8 +147,8 @@ __attribute__((always_inline)) inline PathTracer::Visit PathTracer::visit(PathSt
     const Bsdf bsdf = shading->bsdfAt([&] { return m_scene.textureCoordinates(*hit); });
     if (depth == 0) path.result.albedo = bsdf.albedo();
     const ShadingStepResult<float> step =
-        shadeSurface(shadingPointOf(path, *hit), OneLaneBsdf{bsdf}, !shading->dielectric, OneLaneLights{m_lights},
-                     path.sampler.slots(), depth, m_settings.russianRouletteStartDepth);
+        shadeSurface(shadingPointOf(path, *hit), bsdf, !shading->dielectric, m_lights, path.sampler.slots(), depth,
+                     m_settings.russianRouletteStartDepth);
     return follow(path, step, 0, hit->position, counts) ? Visit::kContinues : Visit::kEnded;
 }
 
@@ -213,7 +192,10 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
     return &shading;
 }
 
-Rgb PathTracer::diffuseAlbedo(const SurfaceShading& shading, const Hit& hit) const {
+// Inlined into visit(): out of line, its call cost 2 M of the 355 M instructions of the Cornell
+// box at 64x64, 16 spp.
+__attribute__((always_inline)) inline Rgb PathTracer::diffuseAlbedo(const SurfaceShading& shading,
+                                                                    const Hit& hit) const {
     if (shading.uniformBsdf) return std::get<DiffuseBsdf>(shading.uniformBsdf->variant()).albedo();
     return std::get<DiffuseBsdf>(shading.bsdfAt([&] { return m_scene.textureCoordinates(hit); }).variant()).albedo();
 }
@@ -239,12 +221,12 @@ bool PathTracer::follow(PathState& path, const ShadingStepResult<F>& step, std::
     return true;
 }
 
-void PathTracer::shadeQueuedLanes(LaneGroups& lanes, std::span<PathState> paths, std::uint64_t pixelKey, int depth,
-                                  std::span<std::uint8_t> active, std::size_t& kept, std::span<PathResult> results,
-                                  RayCounts& counts) const {
+__attribute__((always_inline)) inline void PathTracer::shadeQueuedLanes(
+    LaneGroups& lanes, std::span<PathState> paths, std::uint64_t pixelKey, int depth, std::span<std::uint8_t> active,
+    std::size_t& kept, std::span<PathResult> results, RayCounts& counts) const {
 #if VERSOR_HAS_EIGHT_LANES
     for (std::size_t group = 0; group * kWideLanes < lanes.count; ++group) {
-        const DiffusePointLanes& points = lanes.groups[group];
+        const DiffusePointLanes& points = lanes.groups.items[group];
         const ShadingStepResult<Float8> step =
             shadeDiffuseEightLanes(*m_wideLights, pixelKey, depth, m_settings.russianRouletteStartDepth, points);
         const std::size_t used = std::min<std::size_t>(kWideLanes, lanes.count - group * kWideLanes);

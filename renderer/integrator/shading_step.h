@@ -14,11 +14,16 @@
 // implementation:
 //  - Bsdf: flags() (BsdfFlags, the same for every lane), eval(wo, wi) -> Vector3<F>,
 //    pdf(wo, wi) -> F, sample(wo, uLobe, u) -> BsdfSampleLanes<F>; directions local.
-//  - Lights: sample(referencePoint, receiverNormal, u) -> LightSampleLanes<F> (LightSampler::sample).
+//  - Lights: sample(referencePoint, receiverNormal, u) -> LightSampleLanes<F>.
+// With one lane, the two samples may come as std::optional<BsdfSample> and
+// std::optional<LightSample>, which name the fields alike, so Bsdf and LightSampler serve as
+// they are: the step reads them where they were returned instead of copying them into lanes
+// (the copies cost the turntable 0.5% of its instructions).
 //  - Sampler: value1D(slot) -> F and point2D(slot) -> Vector2<F> of the path's sample.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "renderer/geometry/ray_offset.h"
 #include "renderer/integrator/bsdf_sample.h"
@@ -41,6 +46,25 @@ struct LightSampleLanes {
     Vector3<F> lightPoint, lightNormal;
     F lightCoordinateScale;
 };
+
+/// Which lanes of a sample hold one, and the sample's fields: a lane structure's own, or with one
+/// lane an optional's (only read when it holds a value).
+template <typename Sample>
+VERSOR_LANE_INLINE auto lanesWithSample(const Sample& sample) {
+    return sample.valid;
+}
+template <typename Sample>
+VERSOR_LANE_INLINE bool lanesWithSample(const std::optional<Sample>& sample) {
+    return sample.has_value();
+}
+template <typename Sample>
+VERSOR_LANE_INLINE const Sample& fieldsOf(const Sample& sample) {
+    return sample;
+}
+template <typename Sample>
+VERSOR_LANE_INLINE const Sample& fieldsOf(const std::optional<Sample>& sample) {
+    return *sample;
+}
 
 /// A shading point of a path: the hit, the direction back along the ray, the throughput.
 template <typename F>
@@ -116,13 +140,16 @@ VERSOR_LANE_INLINE OrientedPoint<F> orient(const ShadingPointLanes<F>& point, bo
 template <typename F, typename Bsdf, typename Lights>
 VERSOR_LANE_INLINE ShadowRayLanes<F> lightSampleRay(const ShadingPointLanes<F>& point, const OrientedPoint<F>& at,
                                                     const Bsdf& bsdf, const Lights& lights, const Vector2<F>& u) {
-    const LightSampleLanes<F> light = lights.sample(point.position, at.lightSide, u);
+    const auto sampled = lights.sample(point.position, at.lightSide, u);
+    const MaskOf<F> found = lanesWithSample(sampled);
+    if (!anyLane(found)) return {found, {}, {}, {}};
+    const auto& light = fieldsOf(sampled);
     const Vector3<F> wiLocal = at.frame.toLocal(light.wi);
     const Vector3<F> f = bsdf.eval(at.woLocal, wiLocal);
     // Light must arrive on the geometric side the BSDF reflects to; the shading normal alone
     // would let light leak through thin walls.
     const MaskOf<F> reflects = (dot(light.wi, at.ng) > 0.0f) == at.woAbove;
-    const MaskOf<F> traced = light.valid & isNotBlack(f) & reflects;
+    const MaskOf<F> traced = found & isNotBlack(f) & reflects;
     if (!anyLane(traced)) return {traced, {}, {}, {}};
     const Vector3<F> origin = offsetRayOrigin(point.position, at.ng, light.wi, point.coordinateScale);
     const Vector3<F> target =
@@ -138,14 +165,17 @@ VERSOR_LANE_INLINE ContinuationLanes<F> continuation(const ShadingPointLanes<F>&
                                                      const Bsdf& bsdf, const Sampler& sampler, std::uint32_t slots,
                                                      int depth, int rouletteStartDepth) {
     const F uLobe = bsdf.flags().usesLobeSample ? sampler.value1D(slots + kLobeSlot) : F{};
-    const BsdfSampleLanes<F> scattered = bsdf.sample(at.woLocal, uLobe, sampler.point2D(slots + kDirectionSlot));
+    const auto sampled = bsdf.sample(at.woLocal, uLobe, sampler.point2D(slots + kDirectionSlot));
+    const MaskOf<F> found = lanesWithSample(sampled);
+    if (!anyLane(found)) return ContinuationLanes<F>{};  // continues nowhere
+    const auto& scattered = fieldsOf(sampled);
     // Not renormalized: the frame is orthonormal and wi unit to a few ulp, and nothing
     // downstream needs more (a square root and a division on every bounce's critical path).
     const Vector3<F> wi = at.frame.toWorld(scattered.wi);
     // A reflection that the shading normal sends below the geometric surface (or a refraction
     // that stays above it) would start inside the object: the path ends.
     const MaskOf<F> staysOnItsSide = ((dot(wi, at.ng) > 0.0f) == at.woAbove) != scattered.isTransmission;
-    MaskOf<F> continues = scattered.valid & isNotBlack(scattered.weight) & staysOnItsSide;
+    MaskOf<F> continues = found & isNotBlack(scattered.weight) & staysOnItsSide;
     Vector3<F> throughput = hadamard(point.throughput, scattered.weight);
     if (depth >= rouletteStartDepth && anyLane(continues)) {
         const F u = sampler.value1D(slots + kRouletteSlot);

@@ -39,14 +39,16 @@ constexpr U shuffledIndexReversed(U reversedIndex, const SlotSeeds& seeds) {
 /// index, so its Owen scramble nestedUniformScramble(reverse(j)) reduces to
 /// reverse(owenScrambleReversed(j)).
 template <UnsignedLanes U>
-constexpr FloatOfUInt<U> slotValue1D(U reversedIndex, const SlotSeeds& seeds) {
+VERSOR_LANE_INLINE constexpr FloatOfUInt<U> slotValue1D(U reversedIndex, const SlotSeeds& seeds) {
     const U index = reverseBits32(shuffledIndexReversed(reversedIndex, seeds));
     return fixedToUnitFloat(reverseBits32(owenScrambleReversed(index, seeds.x)));
 }
 
-/// A slot's 2D point; the second coordinate is scrambled in the reversed domain too.
+/// A slot's 2D point; the second coordinate is scrambled in the reversed domain too. Always
+/// inlined: out of line, its calls cost the one-lane path tracer 2% of its instructions on the
+/// turntable (5.5 M of 298 M at 64x48, 16 spp).
 template <UnsignedLanes U>
-constexpr Vector2<FloatOfUInt<U>> slotPoint2D(U reversedIndex, const SlotSeeds& seeds) {
+VERSOR_LANE_INLINE constexpr Vector2<FloatOfUInt<U>> slotPoint2D(U reversedIndex, const SlotSeeds& seeds) {
     const SobolIndexPair<U> sobol = sobolIndexPairFromReversed(shuffledIndexReversed(reversedIndex, seeds));
     const ReversedPair<U> xy = reverseBits32Pair(owenScrambleReversed(sobol.index, seeds.x),
                                                  owenScrambleReversed(sobol.secondReversed, seeds.y));
@@ -61,10 +63,10 @@ struct SlotSampler {
     std::uint64_t pixelKey;
     U reversedIndex;  // reverseBits32 of the sample index
 
-    constexpr FloatOfUInt<U> value1D(std::uint32_t slot) const {
+    VERSOR_LANE_INLINE constexpr FloatOfUInt<U> value1D(std::uint32_t slot) const {
         return slotValue1D(reversedIndex, slotSeeds(pixelKey, slot));
     }
-    constexpr Vector2<FloatOfUInt<U>> point2D(std::uint32_t slot) const {
+    VERSOR_LANE_INLINE constexpr Vector2<FloatOfUInt<U>> point2D(std::uint32_t slot) const {
         return slotPoint2D(reversedIndex, slotSeeds(pixelKey, slot));
     }
 };
