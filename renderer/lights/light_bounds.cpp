@@ -50,6 +50,17 @@ LightBounds LightBounds::point(const PointLight& light) {
     return b;
 }
 
+LightBounds LightBounds::spot(const SpotLight& light) {
+    LightBounds b;
+    b.m_kind = Kind::Spot;
+    b.m_scale = luminance(light.intensity());
+    b.m_center = light.position();
+    b.m_direction = light.direction();
+    b.m_cosInner = light.cosInner();
+    b.m_cosOuter = light.cosOuter();
+    return b;
+}
+
 LightBounds LightBounds::directional(const DirectionalLight& light) {
     LightBounds b;
     b.m_kind = Kind::Directional;
@@ -75,12 +86,18 @@ float LightBounds::importance(const Vec3f& p, const Vec3f& n) const {
             const float c = -dot(n, m_direction);
             return c > 0.0f ? m_scale * c : 0.0f;
         }
-        case Kind::Point: {
+        case Kind::Point:
+        case Kind::Spot: {
             const Vec3f d = m_center - p;
             const float d2 = dot(d, d);
             if (!(d2 > 0.0f)) return 0.0f;
             const float c = hasNormal ? dot(n, d) / std::sqrt(d2) : 1.0f;
-            return c > 0.0f ? capped(m_scale * c / d2) : 0.0f;
+            if (!(c > 0.0f)) return 0.0f;
+            if (m_kind == Kind::Point) return capped(m_scale * c / d2);
+            // The same falloff, of the same float direction, as SpotLight::sample: a point the
+            // light reaches never gets weight 0.
+            const Vec3f wi = d / std::sqrt(d2);
+            return capped(m_scale * spotFalloff(-dot(wi, m_direction), m_cosInner, m_cosOuter) * c / d2);
         }
         case Kind::Area: break;
     }

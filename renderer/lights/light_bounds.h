@@ -11,6 +11,7 @@
 #include "renderer/lights/directional_light.h"
 #include "renderer/lights/environment_light.h"
 #include "renderer/lights/point_light.h"
+#include "renderer/lights/spot_light.h"
 #include "renderer/math/vec3.h"
 
 namespace versor {
@@ -21,6 +22,9 @@ public:
     static LightBounds area(const AreaLight& light);
     /// A point light: scale luminance(intensity), falling off as 1/d^2.
     static LightBounds point(const PointLight& light);
+    /// A spot light: as a point light, times its falloff toward the receiver, which is exact
+    /// (a delta light has one direction to each point): zero outside its cone.
+    static LightBounds spot(const SpotLight& light);
     /// A directional light: scale luminance(irradiance), times the receiver's cosine.
     static LightBounds directional(const DirectionalLight& light);
     /// The environment: its power over that of a sphere of the scene's radius, pi L for a
@@ -33,15 +37,16 @@ public:
     float importance(const Vec3f& p, const Vec3f& n) const;
 
 private:
-    enum class Kind { Area, Point, Directional, Environment };
+    enum class Kind { Area, Point, Spot, Directional, Environment };
 
     Kind m_kind = Kind::Area;
     bool m_twoSided = false;
     float m_scale = 0.0f;
     float m_radiusSquared = 0.0f;
-    Vec3f m_center;          // area: centroid; point: position
-    Vec3f m_direction;       // area: unit normal; directional: unit direction of travel
-    Vec3f m_p0, m_p1, m_p2;  // area: the vertices, for the exact horizon test
+    float m_cosInner = 1.0f, m_cosOuter = 1.0f;  // spot: its cone
+    Vec3f m_center;                              // area: centroid; point, spot: position
+    Vec3f m_direction;                           // area: unit normal; spot: axis; directional: travel
+    Vec3f m_p0, m_p1, m_p2;                      // area: the vertices, for the exact horizon test
 };
 
 }  // namespace versor

@@ -41,7 +41,7 @@ bool isOneFlatEmitter(const std::vector<AreaLight>& lights, std::size_t lightCou
 }  // namespace
 
 LightSampler::LightSampler(const LightSet& lights, const LightSamplerSettings& settings)
-    : m_pointLights(lights.pointLights), m_directionalLights(lights.directionalLights),
+    : m_pointLights(lights.pointLights), m_spotLights(lights.spotLights), m_directionalLights(lights.directionalLights),
       m_environment(lights.environment), m_sceneRadius(checkedSceneRadius(lights.sceneRadius)) {
     std::vector<double> powers;
     m_areaLights.reserve(lights.triangles.size());
@@ -60,6 +60,7 @@ LightSampler::LightSampler(const LightSet& lights, const LightSamplerSettings& s
                                 duplicate->key >> 32, duplicate->key & 0xffffffffu));
 
     for (const PointLight& l : m_pointLights) powers.push_back(l.power());
+    for (const SpotLight& l : m_spotLights) powers.push_back(l.power());
     for (const DirectionalLight& l : m_directionalLights) powers.push_back(l.power(m_sceneRadius));
     if (m_environment) powers.push_back(m_environment->power(m_sceneRadius));
     m_lightCount = powers.size();
@@ -70,6 +71,7 @@ LightSampler::LightSampler(const LightSet& lights, const LightSamplerSettings& s
     m_bounds.reserve(m_lightCount);
     for (const AreaLight& l : m_areaLights) m_bounds.push_back(LightBounds::area(l));
     for (const PointLight& l : m_pointLights) m_bounds.push_back(LightBounds::point(l));
+    for (const SpotLight& l : m_spotLights) m_bounds.push_back(LightBounds::spot(l));
     for (const DirectionalLight& l : m_directionalLights) m_bounds.push_back(LightBounds::directional(l));
     if (m_environment) m_bounds.push_back(LightBounds::environment(*m_environment, m_sceneRadius));
 }
@@ -123,6 +125,8 @@ std::optional<LightSample> LightSampler::sampleOtherLight(std::size_t index, con
     index -= m_areaLights.size();
     if (index < m_pointLights.size()) return m_pointLights[index].sample(referencePoint);
     index -= m_pointLights.size();
+    if (index < m_spotLights.size()) return m_spotLights[index].sample(referencePoint);
+    index -= m_spotLights.size();
     if (index < m_directionalLights.size()) return m_directionalLights[index].sample(referencePoint, m_sceneRadius);
     assert(m_environment && index == m_directionalLights.size());
     return m_environment->sample(referencePoint, u2D, m_sceneRadius);

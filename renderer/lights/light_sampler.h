@@ -22,6 +22,7 @@
 #include "renderer/lights/light_bounds.h"
 #include "renderer/lights/light_sample.h"
 #include "renderer/lights/point_light.h"
+#include "renderer/lights/spot_light.h"
 #include "renderer/math/vec2.h"
 #include "renderer/math/vec3.h"
 
@@ -33,6 +34,8 @@ struct LightSet {
     std::vector<EmissiveTriangle> triangles;
     /// Point lights, world space.
     std::vector<PointLight> pointLights;
+    /// Spot lights, world space.
+    std::vector<SpotLight> spotLights;
     /// Directional lights, world space.
     std::vector<DirectionalLight> directionalLights;
     /// The environment, if any (nothing arrives from escaped rays otherwise).
@@ -61,8 +64,9 @@ public:
     static constexpr std::size_t kMaxLocalLights = 64;
 
     /// Lights are numbered area lights first (in the order of the triangles that emit), then
-    /// point lights, directional lights, and the environment last. Triangles with zero area or
-    /// black radiance are not lights (they carry no power; findAreaLight() does not find them).
+    /// point lights, spot lights, directional lights, and the environment last. Triangles with
+    /// zero area or black radiance are not lights (they carry no power; findAreaLight() does
+    /// not find them).
     /// Selection is local (see LightBounds) if there are 2 to settings.maxLocalLights lights
     /// (capped at kMaxLocalLights), unless they are the triangles of one flat emitter facing
     /// one way (where power, i.e. area, is nearly as good and cheaper); otherwise it is
@@ -175,11 +179,12 @@ private:
         return s.pdf > 0.0f;
     }
 
-    // A point, directional or environment light: index >= areaLightCount().
+    // A point, spot, directional or environment light: index >= areaLightCount().
     std::optional<LightSample> sampleOtherLight(std::size_t index, const Vec3f& referencePoint, const Vec2f& u2D) const;
 
     std::vector<AreaLight> m_areaLights;
     std::vector<PointLight> m_pointLights;
+    std::vector<SpotLight> m_spotLights;
     std::vector<DirectionalLight> m_directionalLights;
     std::optional<EnvironmentLight> m_environment;
     std::vector<AreaKey> m_areaKeys;        // sorted by key

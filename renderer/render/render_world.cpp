@@ -214,6 +214,9 @@ LightSet RenderWorld::gatherLights() const {
     }
     for (const PointLightSettings& p : m_scene.pointLights)
         lights.pointLights.emplace_back(Vec3f(p.position), p.intensity);
+    for (const SpotLightSettings& s : m_scene.spotLights)
+        lights.spotLights.emplace_back(Vec3f(s.position), Vec3f(s.direction), s.intensity, float(s.innerAngle),
+                                       float(s.outerAngle));
     for (const DirectionalLightSettings& d : m_scene.directionalLights)
         lights.directionalLights.emplace_back(Vec3f(d.direction), d.irradiance);
     const EnvironmentSettings& environment = m_scene.environment;

@@ -119,6 +119,16 @@ struct PointLightSettings {
     Rgb intensity;
 };
 
+/// A point light pointing along unit `direction`, radiating `intensity` (W/sr) on its axis and
+/// inside the cone of half-angle innerAngle, falling off to zero at outerAngle (radians).
+struct SpotLightSettings {
+    Vec3 position;
+    Vec3 direction;
+    Rgb intensity;
+    double innerAngle = 0.0;
+    double outerAngle = 0.0;
+};
+
 /// A light from infinitely far away travelling along `direction`, giving `irradiance` (W/m^2)
 /// on a surface facing it.
 struct DirectionalLightSettings {
@@ -152,6 +162,7 @@ struct Scene {
     std::vector<MeshAsset> meshes;
     std::vector<SceneObject> objects;
     std::vector<PointLightSettings> pointLights;
+    std::vector<SpotLightSettings> spotLights;
     std::vector<DirectionalLightSettings> directionalLights;
     EnvironmentSettings environment;
 };

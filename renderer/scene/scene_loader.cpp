@@ -85,25 +85,6 @@ void readRender(Scene& scene, const JsonNode& node) {
     if (const auto frozen = node.optional("frozen_noise")) render.frozenNoise = frozen->boolean();
 }
 
-void readLights(Scene& scene, const JsonNode& lights) {
-    for (const JsonNode light : lights.elements()) {
-        enum class Type { Point, Directional };
-        const Type type =
-            light.required("type").enumeration<Type>({{"point", Type::Point}, {"directional", Type::Directional}});
-        if (type == Type::Point) {
-            light.allowKeys({"type", "position", "intensity"});
-            scene.pointLights.push_back(
-                {light.required("position").vec3(), readColor(light.required("intensity"), false)});
-        } else {
-            light.allowKeys({"type", "direction", "irradiance"});
-            const JsonNode direction = light.required("direction");
-            const Vec3 d = direction.vec3("a direction [x, y, z] the light travels in");
-            if (length(d) == 0.0) throw direction.error("a light direction must not be the zero vector");
-            scene.directionalLights.push_back({normalize(d), readColor(light.required("irradiance"), false)});
-        }
-    }
-}
-
 void readEnvironment(Scene& scene, const SceneReading& reading, const JsonNode& node) {
     node.allowKeys({"color", "map", "intensity", "rotation"});
     EnvironmentSettings& environment = scene.environment;

@@ -60,6 +60,9 @@ Rgb readColor(const JsonNode& node, bool reflectance);
 /// The "animation" section.
 AnimationSettings readAnimation(const JsonNode& node);
 
+/// The "lights" array.
+void readLights(Scene& scene, const JsonNode& lights);
+
 /// An object's placement over the frames: static "translation"/"rotation"/"scale", their
 /// start/end forms ("orientation" for the rotation), "keyframes", or a "spin" (scenes/README.md,
 /// "Animation"). Needs scene.animation read first.

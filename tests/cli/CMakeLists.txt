@@ -18,7 +18,7 @@ function(versor_cli_test name script)
 endfunction()
 
 foreach(kind syntax_error unknown_key missing_material missing_obj missing_environment_map billion_frames
-        spin_too_many_turns)
+        spin_too_many_turns spot_cone_too_wide)
     versor_cli_test(bad_scene.${kind} bad_scene ${kind})
 endforeach()
 

@@ -6,7 +6,7 @@ source "$(dirname "$0")/lib.sh"
 KIND=${2:?usage: $0 VERSOR_EXE KIND}
 
 mkdir scene out
-# Line 1-2 and the last lines are the same in every case; the defect sits on line 3, 5 or 6.
+# Line 1-2 and the last lines are the same in every case; the defect sits on line 3, 5, 6 or 7.
 first_lines='{
   "camera": { "position": [0, 1, 4], "look_at": [0, 0.5, 0], "fov": 40 },'
 last_lines='  "environment": { "color": [0.5, 0.5, 0.5] }
@@ -58,6 +58,15 @@ case "$KIND" in
             "$last_lines" >scene/scene.json
         where='scene/scene\.json:6:[0-9]+: error: /objects/0/spin/turns: '
         what='a spin of at most 12000000 degrees (33333.3 turns) either way is allowed' ;;
+    spot_cone_too_wide)  # a spot light's cone beyond a hemisphere
+        printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8], "spp": 1 },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "shape": "sphere", "material": "white" } ],' \
+            '  "lights": [ { "type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0],' \
+            '      "power": 100, "cone_angle": 120 } ],' \
+            "$last_lines" >scene/scene.json
+        where='scene/scene\.json:7:[0-9]+: error: /lights/0/cone_angle: '
+        what='found the number 120' ;;
     *) fail "unknown case $KIND" ;;
 esac
 

@@ -1,0 +1,98 @@
+// The "lights" array: spot lights, power in watts, and every bad value an error at its JSON
+// path saying what was expected.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "renderer/scene/scene_loader.h"
+#include "tests/unit/scene/scene_test_support.h"
+
+namespace versor {
+namespace {
+
+using test::sceneErrorOf;
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+// A scene with nothing but a camera and these lights.
+Scene loadLights(const std::string& lights, const std::string& extra = "") {
+    return loadSceneFromString(R"({"camera": {}, "objects": [], "lights": )" + lights + extra + "}", "t.json", ".");
+}
+
+SceneError lightsError(const std::string& lights, const std::string& extra = "") {
+    return sceneErrorOf([&] { loadLights(lights, extra); });
+}
+
+void expectErrorAt(const SceneError& error, const std::string& pointer, const std::string& text) {
+    EXPECT_EQ(error.file(), "t.json");
+    EXPECT_EQ(error.pointer(), pointer) << error.what();
+    EXPECT_NE(error.message().find(text), std::string::npos) << error.what();
+}
+
+TEST(LightLoading, ReadsASpotLightWithItsBlendAsTheInnerCone) {
+    const Scene scene = loadLights(R"([
+      {"type": "spot", "position": [0, 3, 0], "direction": [0, -2, 0], "intensity": [5, 5, 5],
+       "cone_angle": 30, "blend": 0.25},
+      {"type": "spot", "position": [0, 3, 0], "direction": [1, 0, 0], "intensity": [1, 1, 1],
+       "cone_angle": 40, "inner_cone_angle": 10},
+      {"type": "spot", "position": [0, 3, 0], "direction": [1, 0, 0], "intensity": [1, 1, 1], "cone_angle": 20}])");
+    ASSERT_EQ(scene.spotLights.size(), 3u);
+    const SpotLightSettings& spot = scene.spotLights[0];
+    EXPECT_EQ(spot.position, (Vec3{0, 3, 0}));
+    EXPECT_EQ(spot.direction, (Vec3{0, -1, 0}));
+    EXPECT_EQ(spot.intensity, (Rgb{5, 5, 5}));
+    EXPECT_NEAR(spot.outerAngle, 30 * kDegree, 1e-15);
+    EXPECT_NEAR(spot.innerAngle, 30 * 0.75 * kDegree, 1e-15);  // inner = outer (1 - blend)
+    EXPECT_NEAR(scene.spotLights[1].innerAngle, 10 * kDegree, 1e-15);
+    EXPECT_NEAR(scene.spotLights[2].innerAngle, 20 * 0.85 * kDegree, 1e-15);  // Blender's default blend 0.15
+}
+
+TEST(LightLoading, PowerInWattsIsIntensityTimesFourPiForPointAndSpotLights) {
+    const Scene scene = loadLights(R"([
+      {"type": "point", "position": [0, 3, 0], "power": 100},
+      {"type": "point", "position": [0, 3, 0], "power": [10, 20, 40]},
+      {"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "power": 50, "cone_angle": 30}])");
+    ASSERT_EQ(scene.pointLights.size(), 2u);
+    ASSERT_EQ(scene.spotLights.size(), 1u);
+    const double fourPi = 4.0 * std::numbers::pi;
+    // The intensity integrated over the sphere gives back the watts (of a point light; a spot
+    // light, as Blender's, is that point light masked by its cone).
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(scene.pointLights[0].intensity[c] * fourPi, 100.0, 1e-4);
+    EXPECT_NEAR(scene.pointLights[1].intensity.x * fourPi, 10.0, 1e-5);
+    EXPECT_NEAR(scene.pointLights[1].intensity.z * fourPi, 40.0, 1e-5);
+    EXPECT_NEAR(scene.spotLights[0].intensity.y * fourPi, 50.0, 1e-4);
+}
+
+TEST(LightLoading, IntensityAndPowerAreOneOrTheOther) {
+    expectErrorAt(lightsError(R"([{"type": "point", "position": [0, 3, 0], "intensity": [1, 1, 1], "power": 5}])"),
+                  "/lights/0/power", "either \"intensity\" or \"power\", not both");
+    expectErrorAt(lightsError(R"([{"type": "point", "position": [0, 3, 0]}])"), "/lights/0",
+                  "a point light needs \"intensity\" (W/sr) or \"power\" (W)");
+    expectErrorAt(lightsError(R"([{"type": "point", "position": [0, 3, 0], "power": -1}])"), "/lights/0/power",
+                  "found the number -1");
+    expectErrorAt(
+        lightsError(R"([{"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "cone_angle": 30}])"),
+        "/lights/0", "a spot light needs \"intensity\"");
+}
+
+TEST(LightLoading, BadSpotConesAreErrorsAtTheirKeys) {
+    const std::string spot =
+        R"([{"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "intensity": [1, 1, 1], )";
+    expectErrorAt(lightsError(spot + R"("cone_angle": 95}])"), "/lights/0/cone_angle", "found the number 95");
+    expectErrorAt(lightsError(spot + R"("cone_angle": 30, "blend": 1.5}])"), "/lights/0/blend", "found the number 1.5");
+    expectErrorAt(lightsError(spot + R"("cone_angle": 30, "inner_cone_angle": 35}])"), "/lights/0/inner_cone_angle",
+                  "found the number 35");
+    expectErrorAt(lightsError(spot + R"("cone_angle": 30, "blend": 0.1, "inner_cone_angle": 20}])"),
+                  "/lights/0/inner_cone_angle", "either \"blend\" or \"inner_cone_angle\", not both");
+    expectErrorAt(lightsError(spot + R"("blend": 0.1}])"), "/lights/0", "cone_angle");
+    expectErrorAt(
+        lightsError(R"([{"type": "spot", "position": [0, 3, 0], "direction": [0, 0, 0], "intensity": [1, 1, 1],
+                                   "cone_angle": 30}])"),
+        "/lights/0/direction", "zero vector");
+    expectErrorAt(lightsError(spot + R"("cone_angle": 30, "radius": 1}])"), "/lights/0/radius", "radius");
+}
+
+}  // namespace
+}  // namespace versor
