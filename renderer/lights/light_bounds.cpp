@@ -66,6 +66,9 @@ LightBounds LightBounds::directional(const DirectionalLight& light) {
     b.m_kind = Kind::Directional;
     b.m_scale = luminance(light.irradiance());
     b.m_direction = light.direction();
+    const double oneMinusCos = light.oneMinusCosHalfAngle();
+    b.m_cosDisc = float(1.0 - oneMinusCos);
+    b.m_sinDisc = float(std::sqrt(oneMinusCos * (2.0 - oneMinusCos)));
     return b;
 }
 
@@ -84,7 +87,10 @@ float LightBounds::importance(const Vec3f& p, const Vec3f& n) const {
         case Kind::Directional: {
             if (!hasNormal) return m_scale;
             const float c = -dot(n, m_direction);
-            return c > 0.0f ? m_scale * c : 0.0f;
+            if (m_sinDisc == 0.0f) return c > 0.0f ? m_scale * c : 0.0f;
+            // Some of the disc is above the horizon while its centre is less than 90 degrees
+            // plus its half-angle from the normal: cos > cos(90 + theta) = -sin theta.
+            return c > -m_sinDisc ? m_scale * cosineBound(c, m_cosDisc, m_sinDisc) : 0.0f;
         }
         case Kind::Point:
         case Kind::Spot: {

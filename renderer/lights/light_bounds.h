@@ -25,7 +25,9 @@ public:
     /// A spot light: as a point light, times its falloff toward the receiver, which is exact
     /// (a delta light has one direction to each point): zero outside its cone.
     static LightBounds spot(const SpotLight& light);
-    /// A directional light: scale luminance(irradiance), times the receiver's cosine.
+    /// A directional light: scale luminance(irradiance), times the receiver's cosine; for a
+    /// sun, times a bound on the cosine to any point of its disc (zero only for a receiver
+    /// that has the whole disc below its horizon).
     static LightBounds directional(const DirectionalLight& light);
     /// The environment: its power over that of a sphere of the scene's radius, pi L for a
     /// constant environment of radiance L (what it gives an unoccluded plane). sceneRadius > 0.
@@ -44,6 +46,7 @@ private:
     float m_scale = 0.0f;
     float m_radiusSquared = 0.0f;
     float m_cosInner = 1.0f, m_cosOuter = 1.0f;  // spot: its cone
+    float m_cosDisc = 1.0f, m_sinDisc = 0.0f;    // directional: a sun's disc's half-angle
     Vec3f m_center;                              // area: centroid; point, spot: position
     Vec3f m_direction;                           // area: unit normal; spot: axis; directional: travel
     Vec3f m_p0, m_p1, m_p2;                      // area: the vertices, for the exact horizon test

@@ -127,7 +127,8 @@ std::optional<LightSample> LightSampler::sampleOtherLight(std::size_t index, con
     index -= m_pointLights.size();
     if (index < m_spotLights.size()) return m_spotLights[index].sample(referencePoint);
     index -= m_spotLights.size();
-    if (index < m_directionalLights.size()) return m_directionalLights[index].sample(referencePoint, m_sceneRadius);
+    if (index < m_directionalLights.size())
+        return m_directionalLights[index].sample(referencePoint, u2D, m_sceneRadius);
     assert(m_environment && index == m_directionalLights.size());
     return m_environment->sample(referencePoint, u2D, m_sceneRadius);
 }

@@ -218,7 +218,7 @@ LightSet RenderWorld::gatherLights() const {
         lights.spotLights.emplace_back(Vec3f(s.position), Vec3f(s.direction), s.intensity, float(s.innerAngle),
                                        float(s.outerAngle));
     for (const DirectionalLightSettings& d : m_scene.directionalLights)
-        lights.directionalLights.emplace_back(Vec3f(d.direction), d.irradiance);
+        lights.directionalLights.emplace_back(Vec3f(d.direction), d.irradiance, float(d.angularDiameter));
     const EnvironmentSettings& environment = m_scene.environment;
     if (m_environmentMap)
         lights.environment.emplace(m_environmentMap, toMat3(environment.rotation));

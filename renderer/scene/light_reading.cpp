@@ -74,9 +74,13 @@ void readLights(Scene& scene, const JsonNode& lights) {
         } else if (type == Type::Spot) {
             readSpotLight(scene, light);
         } else {
-            light.allowKeys({"type", "direction", "irradiance"});
-            const Vec3 direction = readDirection(light, "a direction [x, y, z] the light travels in");
-            scene.directionalLights.push_back({direction, readColor(light.required("irradiance"), false)});
+            light.allowKeys({"type", "direction", "irradiance", "angular_diameter"});
+            DirectionalLightSettings sun;
+            sun.direction = readDirection(light, "a direction [x, y, z] the light travels in");
+            sun.irradiance = readColor(light.required("irradiance"), false);
+            if (const auto diameter = light.optional("angular_diameter"))
+                sun.angularDiameter = radians(diameter->number(0.0, 180.0));
+            scene.directionalLights.push_back(sun);
         }
     }
 }

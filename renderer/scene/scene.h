@@ -130,10 +130,11 @@ struct SpotLightSettings {
 };
 
 /// A light from infinitely far away travelling along `direction`, giving `irradiance` (W/m^2)
-/// on a surface facing it.
+/// on a surface facing it; from a disc `angularDiameter` (radians) across, or parallel if 0.
 struct DirectionalLightSettings {
     Vec3 direction;
     Rgb irradiance;
+    double angularDiameter = 0.0;
 };
 
 /// Radiance arriving from infinitely far away: a constant colour, or an equirectangular image

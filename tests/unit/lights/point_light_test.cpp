@@ -61,7 +61,7 @@ TEST(DirectionalLight, ArrivesAgainstItsDirectionWithItsIrradiance) {
     EXPECT_NEAR(light.direction().x, r, 1e-7f);
     EXPECT_NEAR(light.direction().y, -r, 1e-7f);
     const Vec3f ref{0.5f, 0.0f, -1.0f};
-    const std::optional<LightSample> s = light.sample(ref, 10.0f);
+    const std::optional<LightSample> s = light.sample(ref, {0.3f, 0.6f}, 10.0f);
     ASSERT_TRUE(s);
     EXPECT_TRUE(s->isDelta);
     EXPECT_EQ(s->pdf, 1.0f);

@@ -1,5 +1,5 @@
-// Tiny renders of the lights whose answer is known: a spot light lights nothing outside its
-// cone.
+// Tiny renders of the lights whose answer is known: a sun with an angular diameter gives a
+// plane facing it the irradiance it states, and a spot light lights nothing outside its cone.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,8 +10,24 @@
 namespace versor {
 namespace {
 
+using test::expectCoveredPixelsNear;
 using test::renderImage;
 using test::sceneFromJson;
+
+TEST(LightRender, PlaneFacingASunReceivesItsIrradiance) {
+    // L = albedo / pi * E, whatever the disc's size: irradiance is that of the whole disc.
+    const Scene scene = sceneFromJson(R"({
+      "camera": {"position": [0, 2, 0], "look_at": [0, 0, 0], "up": [0, 0, -1], "fov": 30},
+      "film": {"resolution": [16, 16], "spp": 16},
+      "output": {"aovs": ["variance"]},
+      "materials": {"m": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+      "objects": [{"shape": "rectangle", "material": "m", "scale": 10}],
+      "lights": [{"type": "directional", "direction": [0, -1, 0], "irradiance": [3, 2, 1], "angular_diameter": 40}]
+    })");
+    const Image image = renderImage(scene);
+    const double k = 0.5 / std::numbers::pi;
+    EXPECT_EQ(expectCoveredPixelsNear(image, Rgb(Vec3{3 * k, 2 * k, 1 * k})), 16 * 16);
+}
 
 TEST(LightRender, SpotLightLightsItsConeAndNothingOutside) {
     // Straight down from 2 m with a 10 degree hard-edged cone: a disc of radius 2 tan 10 = 0.35

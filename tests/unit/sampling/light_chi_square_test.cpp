@@ -1,10 +1,12 @@
 // Chi-square tests of light sampling against each light's pdf (tests/unit/sampling/chi_square.h):
 // a triangle area light sampled by area and by solid angle (spherical triangle), and the
 // environment, constant and importance-sampled from an image, each with a self-check that the
-// same samples reject a deliberately wrong density. Point and directional lights are deltas:
-// they have one direction and a probability, which tests/unit/lights checks.
+// same samples reject a deliberately wrong density; and a sun's disc. Point, spot and parallel
+// directional lights are deltas: they have one direction and a probability, which
+// tests/unit/lights checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -14,8 +16,10 @@
 #include <vector>
 
 #include "renderer/lights/area_light.h"
+#include "renderer/lights/directional_light.h"
 #include "renderer/lights/environment_light.h"
 #include "renderer/lights/spherical_triangle.h"
+#include "renderer/math/frame.h"
 #include "renderer/math/mat3.h"
 #include "renderer/math/quaternion.h"
 #include "renderer/math/rotation_matrix.h"
@@ -174,6 +178,59 @@ TEST(LightChiSquare, ConstantEnvironmentSamplesTheSphereUniformly) {
     const chi_square::Outcome wrong =
         chi_square::test(h, [](const Vec3f& w) { return std::abs(w.y) * 0.5 * std::numbers::inv_pi; });
     EXPECT_TRUE(wrong.rejected()) << wrong.describe();
+}
+
+// A sun's directions binned by where they fall in its disc: 1 - cos of the angle to the centre
+// over that of the edge (its square chord in double, precise even for the real sun's 0.53
+// degrees, which the sphere grid above would hold in one cell) in kDiscRings equal bins, times
+// kDiscSectors of the angle about the centre. Uniform by solid angle puts 1 / (rings * sectors)
+// of the samples in every bin, exactly: no quadrature of the disc's edge.
+constexpr int kDiscRings = 20, kDiscSectors = 20;
+
+TEST(LightChiSquare, SunSamplesItsDiscUniformlyBySolidAngle) {
+    std::uint32_t seed = 80;
+    for (const double diameterDegrees : {0.53, 60.0, 150.0}) {
+        const Vec3 centre = -Vec3(normalize(Vec3f{0.4f, -1.0f, 0.3f}));
+        const DirectionalLight sun(Vec3f(-centre), {1.0f, 1.0f, 1.0f},
+                                   float(diameterDegrees * std::numbers::pi / 180.0));
+        const double halfAngle = 0.5 * diameterDegrees * std::numbers::pi / 180.0;
+        const double edge = 1.0 - std::cos(halfAngle);
+        const Frame frame = Frame::fromNormal(Vec3f(centre));
+        std::vector<double> observed(kDiscRings * kDiscSectors, 0.0);
+        std::vector<double> thetaOfRing(kDiscRings + 1);  // for the self-check
+        for (int r = 0; r <= kDiscRings; ++r) thetaOfRing[r] = std::acos(1.0 - edge * r / kDiscRings);
+        int outside = 0;
+        std::mt19937 engine(seed++);
+        const auto uniform = [&] { return float(engine() >> 8) * 0x1p-24f; };
+        for (std::size_t n = 0; n < kSamples; ++n) {
+            const float u0 = uniform();
+            const std::optional<LightSample> s = sun.sample({0.0f, 0.0f, 0.0f}, {u0, uniform()}, 1.0f);
+            ASSERT_TRUE(s);
+            const Vec3 w(s->wi), chord = w - centre;
+            const double place = 0.5 * dot(chord, chord) / edge;
+            // Float directions carry rounding of ~1e-7 rad: a hair past the edge is the edge.
+            if (place > 1.0 + 1e-3) ++outside;
+            const Vec3f local = frame.toLocal(s->wi);
+            double phi = std::atan2(double(local.y), double(local.x));
+            if (phi < 0.0) phi += 2.0 * std::numbers::pi;
+            const int ring = std::min(int(place * kDiscRings), kDiscRings - 1);
+            const int sector = std::min(int(phi / (2.0 * std::numbers::pi) * kDiscSectors), kDiscSectors - 1);
+            observed[ring * kDiscSectors + sector] += 1.0;
+        }
+        EXPECT_EQ(outside, 0) << diameterDegrees << " degrees";
+        const std::vector<double> uniformExpected(observed.size(), double(kSamples) / double(observed.size()));
+        const chi_square::Outcome right = chi_square::testCounts(observed, uniformExpected);
+        EXPECT_FALSE(right.rejected()) << diameterDegrees << " degrees: " << right.describe();
+        // Self-check: directions uniform in the angle from the centre instead of in solid angle
+        // (too many near the centre) must be rejected.
+        std::vector<double> byAngle(observed.size());
+        for (int r = 0; r < kDiscRings; ++r)
+            for (int k = 0; k < kDiscSectors; ++k)
+                byAngle[r * kDiscSectors + k] =
+                    double(kSamples) * (thetaOfRing[r + 1] - thetaOfRing[r]) / halfAngle / kDiscSectors;
+        const chi_square::Outcome wrong = chi_square::testCounts(observed, byAngle);
+        EXPECT_TRUE(wrong.rejected()) << diameterDegrees << " degrees: " << wrong.describe();
+    }
 }
 
 }  // namespace

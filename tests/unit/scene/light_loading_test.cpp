@@ -1,5 +1,6 @@
-// The "lights" array: spot lights, power in watts, and every bad value an error at its JSON
-// path saying what was expected.
+// The "lights" array and the environment's lighting keys: spot lights, a sun's angular diameter,
+// power in watts, and every bad value an error at its
+// JSON path saying what was expected.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -92,6 +93,21 @@ TEST(LightLoading, BadSpotConesAreErrorsAtTheirKeys) {
                                    "cone_angle": 30}])"),
         "/lights/0/direction", "zero vector");
     expectErrorAt(lightsError(spot + R"("cone_angle": 30, "radius": 1}])"), "/lights/0/radius", "radius");
+}
+
+TEST(LightLoading, ReadsASunsAngularDiameterInDegrees) {
+    const Scene scene = loadLights(R"([
+      {"type": "directional", "direction": [0, -1, 0], "irradiance": [1, 1, 1], "angular_diameter": 0.53},
+      {"type": "directional", "direction": [0, -1, 0], "irradiance": [1, 1, 1]}])");
+    ASSERT_EQ(scene.directionalLights.size(), 2u);
+    EXPECT_NEAR(scene.directionalLights[0].angularDiameter, 0.53 * kDegree, 1e-15);
+    EXPECT_EQ(scene.directionalLights[1].angularDiameter, 0.0) << "parallel light by default";
+    expectErrorAt(lightsError(R"([{"type": "directional", "direction": [0, -1, 0], "irradiance": [1, 1, 1],
+                                   "angular_diameter": 200}])"),
+                  "/lights/0/angular_diameter", "found the number 200");
+    expectErrorAt(lightsError(R"([{"type": "directional", "direction": [0, -1, 0], "irradiance": [1, 1, 1],
+                                   "angular_diameter": -1}])"),
+                  "/lights/0/angular_diameter", "found the number -1");
 }
 
 }  // namespace
