@@ -175,6 +175,7 @@ __attribute__((always_inline)) inline PathTracer::Visit PathTracer::visit(PathSt
 
 const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hit>& hit, int depth) const {
     if (!hit) {
+        if (depth == 0 && !m_lights.cameraSeesEnvironment()) return nullptr;
         const Rgb background = m_lights.environmentRadiance(path.ray.direction);
         if (!isBlack(background)) {
             const float weight =

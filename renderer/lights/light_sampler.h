@@ -40,6 +40,9 @@ struct LightSet {
     std::vector<DirectionalLight> directionalLights;
     /// The environment, if any (nothing arrives from escaped rays otherwise).
     std::optional<EnvironmentLight> environment;
+    /// False: camera rays that escape see black (a turntable's plain background) while every
+    /// other ray sees the environment, which so still lights the scene.
+    bool environmentCameraVisible = true;
     /// Radius of a sphere bounding the scene's geometry (finite, >= 0). It sizes the power of
     /// directional and environment lights and places their shadow-ray targets. 0 (an empty or
     /// point-sized scene) is treated as 1, which keeps those lights selectable.
@@ -145,6 +148,8 @@ public:
         return pdfAreaLight(lightIndex, referencePoint, Vec3f{}, lightPoint);
     }
 
+    /// Whether camera rays that escape see the environment (LightSet::environmentCameraVisible).
+    bool cameraSeesEnvironment() const { return m_cameraSeesEnvironment; }
     /// The environment, or nullptr if there is none.
     const EnvironmentLight* environment() const { return m_environment ? &*m_environment : nullptr; }
     /// Radiance of an escaped ray travelling in world direction w (black without environment).
@@ -191,6 +196,7 @@ private:
     std::optional<AliasTable> m_selection;  // by power, when not local
     std::vector<LightBounds> m_bounds;      // per light, when local
     bool m_localSelection = false;
+    bool m_cameraSeesEnvironment = true;
     float m_sceneRadius = 1.0f;
     std::size_t m_lightCount = 0;
 };

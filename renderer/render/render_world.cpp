@@ -224,6 +224,7 @@ LightSet RenderWorld::gatherLights() const {
         lights.environment.emplace(m_environmentMap, toMat3(environment.rotation));
     else if (!isBlack(environment.color))
         lights.environment.emplace(environment.color);
+    lights.environmentCameraVisible = environment.cameraVisible;
 
     const Bounds3f bounds = worldBounds(m_geometry);
     lights.sceneRadius = bounds.isEmpty() ? 0.0f : 0.5f * length(bounds.upper - bounds.lower);

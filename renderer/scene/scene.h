@@ -138,13 +138,16 @@ struct DirectionalLightSettings {
 };
 
 /// Radiance arriving from infinitely far away: a constant colour, or an equirectangular image
-/// scaled by `intensity` and turned by `rotation`.
+/// scaled by `intensity` and turned by `rotation`; hidden from camera rays if not cameraVisible.
 struct EnvironmentSettings {
     Rgb color{0, 0, 0};
     std::optional<Image> image;
     std::string imagePath;
     float intensity = 1.0f;
     Quaternion rotation = Quaternion::identity();
+    /// False: camera rays that miss see black, while every other ray still sees (and is lit
+    /// by) the environment.
+    bool cameraVisible = true;
 };
 
 struct Scene {

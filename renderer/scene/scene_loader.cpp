@@ -86,8 +86,9 @@ void readRender(Scene& scene, const JsonNode& node) {
 }
 
 void readEnvironment(Scene& scene, const SceneReading& reading, const JsonNode& node) {
-    node.allowKeys({"color", "map", "intensity", "rotation"});
+    node.allowKeys({"color", "map", "intensity", "rotation", "camera_visible"});
     EnvironmentSettings& environment = scene.environment;
+    if (const auto visible = node.optional("camera_visible")) environment.cameraVisible = visible->boolean();
     if (node.has("color") == node.has("map"))
         throw node.error("an environment needs exactly one of \"color\" and \"map\" (an equirectangular image)");
     if (const auto color = node.optional("color")) {

@@ -1,9 +1,12 @@
 // Tiny renders of the lights whose answer is known: a sun with an angular diameter gives a
-// plane facing it the irradiance it states, and a spot light lights nothing outside its cone.
+// plane facing it the irradiance it states, a spot light lights nothing outside its cone, and
+// an environment hidden from the camera leaves the background black but lights the scene as
+// a visible one does.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "tests/unit/render/render_test_support.h"
 
@@ -48,6 +51,38 @@ TEST(LightRender, SpotLightLightsItsConeAndNothingOutside) {
     const double expected = 0.5 / std::numbers::pi * 8.0 / 4.0;
     for (const auto& [x, y] : {std::pair{7, 7}, std::pair{8, 8}})
         EXPECT_NEAR(image.at(x, y, r), expected, 0.005 * expected);
+}
+
+TEST(LightRender, EnvironmentHiddenFromTheCameraStillLightsTheScene) {
+    const std::string scene = R"({
+      "camera": {"position": [0, 1, 4], "look_at": [0, 0.5, 0]},
+      "film": {"resolution": [24, 16], "spp": 4},
+      "materials": {"m": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+      "objects": [{"shape": "sphere", "material": "m", "translation": [0, 0.5, 0], "scale": 0.5},
+                  {"shape": "rectangle", "material": "m", "scale": 3}],
+      "environment": {"color": [0.5, 0.7, 1.0])";
+    const Image visible = renderImage(sceneFromJson(scene + "}}"));
+    const Image hidden = renderImage(sceneFromJson(scene + R"(, "camera_visible": false}})"));
+    const int a = visible.channelIndex("A");
+    int background = 0, covered = 0;
+    for (int y = 0; y < visible.height(); ++y)
+        for (int x = 0; x < visible.width(); ++x) {
+            for (const char* channel : {"R", "G", "B"}) {
+                const int c = visible.channelIndex(channel);
+                if (visible.at(x, y, a) == 0.0f) {
+                    // The sky: the environment's colour when visible, black when hidden.
+                    EXPECT_GT(visible.at(x, y, c), 0.4f);
+                    EXPECT_EQ(hidden.at(x, y, c), 0.0f) << "pixel " << x << ", " << y;
+                } else if (visible.at(x, y, a) == 1.0f) {
+                    // Covered pixels: the same paths, lit the same, to the bit.
+                    EXPECT_EQ(hidden.at(x, y, c), visible.at(x, y, c)) << "pixel " << x << ", " << y;
+                }
+            }
+            background += visible.at(x, y, a) == 0.0f;
+            covered += visible.at(x, y, a) == 1.0f;
+        }
+    EXPECT_GT(background, 50);
+    EXPECT_GT(covered, 50);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // The "lights" array and the environment's lighting keys: spot lights, a sun's angular diameter,
-// power in watts, and every bad value an error at its
+// power in watts, an environment hidden from the camera, and every bad value an error at its
 // JSON path saying what was expected.
 #include <gtest/gtest.h>
 
@@ -108,6 +108,14 @@ TEST(LightLoading, ReadsASunsAngularDiameterInDegrees) {
     expectErrorAt(lightsError(R"([{"type": "directional", "direction": [0, -1, 0], "irradiance": [1, 1, 1],
                                    "angular_diameter": -1}])"),
                   "/lights/0/angular_diameter", "found the number -1");
+}
+
+TEST(LightLoading, AnEnvironmentCanBeHiddenFromTheCamera) {
+    EXPECT_TRUE(loadLights("[]", R"(, "environment": {"color": [1, 1, 1]})").environment.cameraVisible);
+    EXPECT_FALSE(loadLights("[]", R"(, "environment": {"color": [1, 1, 1], "camera_visible": false})")
+                     .environment.cameraVisible);
+    expectErrorAt(lightsError("[]", R"(, "environment": {"color": [1, 1, 1], "camera_visible": "no"})"),
+                  "/environment/camera_visible", "found a string \"no\"");
 }
 
 }  // namespace
