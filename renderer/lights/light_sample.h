@@ -12,10 +12,11 @@ namespace versor {
 /// A light sample seen from a reference point. For every kind of light the path tracer's
 /// contribution is bsdf(wo, wi) * radiance * |cos(wi, n)| / pdf, if the shadow ray is unoccluded.
 struct LightSample {
-    /// For area and environment lights, the radiance arriving at the reference point from wi
-    /// (before the BSDF and the receiver's cosine). For delta lights (point, directional), which
-    /// have no solid-angle density, the irradiance on a surface facing the light (W/m^2); then
-    /// `pdf` is a probability and the formula above still holds.
+    /// For area and environment lights and a sun's disc, the radiance arriving at the
+    /// reference point from wi (before the BSDF and the receiver's cosine). For delta lights
+    /// (point, spot, parallel directional), which have no solid-angle density, the irradiance
+    /// on a surface facing the light (W/m^2); then `pdf` is a probability and the formula above
+    /// still holds.
     Rgb radiance;
     /// Unit direction from the reference point toward the light.
     Vec3f wi;
@@ -25,7 +26,8 @@ struct LightSample {
     /// Solid-angle density of wi (per steradian) including the probability of choosing this
     /// light; for delta lights the probability alone. Always > 0 and finite.
     float pdf = 0.0f;
-    /// True for point and directional lights: no other strategy can sample them, so no MIS.
+    /// True for point, spot and directional lights (a sun's disc too, though it has a density):
+    /// no other strategy can find them, BSDF-sampled rays never hit them, so no MIS.
     bool isDelta = false;
     /// The target of the shadow ray: the sampled point on the light, or for directional and
     /// environment lights a point along wi beyond the scene's bounding sphere.
