@@ -26,7 +26,7 @@ public:
     /// what a surface facing the disc's centre receives from the whole disc: the disc's radiance
     /// is irradiance / (pi sin^2 theta), theta half the diameter (the cosine-weighted solid angle
     /// of the disc, not its solid angle 2 pi (1 - cos theta): they differ by a factor
-    /// (1 + cos theta) / 2, 1 - 7e-6 for the sun but 0.93 for a 60 degree disc).
+    /// (1 + cos theta) / 2, 1 - 5.3e-6 for the sun but 0.93 for a 60 degree disc).
     DirectionalLight(const Vec3f& direction, const Rgb& irradiance, float angularDiameter = 0.0f);
 
     /// Unit direction in which the light travels.
