@@ -118,5 +118,16 @@ TEST(LightLoading, AnEnvironmentCanBeHiddenFromTheCamera) {
                   "/environment/camera_visible", "found a string \"no\"");
 }
 
+// The file also seeds the scene loader's fuzzing corpus (tests/fuzz/make_corpus.sh) with every
+// kind of light and key.
+TEST(LightLoading, AFileWithEveryKindOfLightLoads) {
+    const Scene scene = loadScene(test::dataPath("lights.json"));
+    EXPECT_EQ(scene.pointLights.size(), 2u);
+    EXPECT_EQ(scene.spotLights.size(), 2u);
+    ASSERT_EQ(scene.directionalLights.size(), 2u);
+    EXPECT_GT(scene.directionalLights[0].angularDiameter, 0.0);
+    EXPECT_FALSE(scene.environment.cameraVisible);
+}
+
 }  // namespace
 }  // namespace versor
