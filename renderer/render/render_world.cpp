@@ -214,13 +214,17 @@ LightSet RenderWorld::gatherLights() const {
     }
     for (const PointLightSettings& p : m_scene.pointLights)
         lights.pointLights.emplace_back(Vec3f(p.position), p.intensity);
+    for (const SpotLightSettings& s : m_scene.spotLights)
+        lights.spotLights.emplace_back(Vec3f(s.position), Vec3f(s.direction), s.intensity, float(s.innerAngle),
+                                       float(s.outerAngle));
     for (const DirectionalLightSettings& d : m_scene.directionalLights)
-        lights.directionalLights.emplace_back(Vec3f(d.direction), d.irradiance);
+        lights.directionalLights.emplace_back(Vec3f(d.direction), d.irradiance, float(d.angularDiameter));
     const EnvironmentSettings& environment = m_scene.environment;
     if (m_environmentMap)
         lights.environment.emplace(m_environmentMap, toMat3(environment.rotation));
     else if (!isBlack(environment.color))
         lights.environment.emplace(environment.color);
+    lights.environmentCameraVisible = environment.cameraVisible;
 
     const Bounds3f bounds = worldBounds(m_geometry);
     lights.sceneRadius = bounds.isEmpty() ? 0.0f : 0.5f * length(bounds.upper - bounds.lower);
