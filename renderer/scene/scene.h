@@ -119,21 +119,35 @@ struct PointLightSettings {
     Rgb intensity;
 };
 
+/// A point light pointing along unit `direction`, radiating `intensity` (W/sr) on its axis and
+/// inside the cone of half-angle innerAngle, falling off to zero at outerAngle (radians).
+struct SpotLightSettings {
+    Vec3 position;
+    Vec3 direction;
+    Rgb intensity;
+    double innerAngle = 0.0;
+    double outerAngle = 0.0;
+};
+
 /// A light from infinitely far away travelling along `direction`, giving `irradiance` (W/m^2)
-/// on a surface facing it.
+/// on a surface facing it; from a disc `angularDiameter` (radians) across, or parallel if 0.
 struct DirectionalLightSettings {
     Vec3 direction;
     Rgb irradiance;
+    double angularDiameter = 0.0;
 };
 
 /// Radiance arriving from infinitely far away: a constant colour, or an equirectangular image
-/// scaled by `intensity` and turned by `rotation`.
+/// scaled by `intensity` and turned by `rotation`; hidden from camera rays if not cameraVisible.
 struct EnvironmentSettings {
     Rgb color{0, 0, 0};
     std::optional<Image> image;
     std::string imagePath;
     float intensity = 1.0f;
     Quaternion rotation = Quaternion::identity();
+    /// False: camera rays that miss see black, while every other ray still sees (and is lit
+    /// by) the environment.
+    bool cameraVisible = true;
 };
 
 struct Scene {
@@ -152,6 +166,7 @@ struct Scene {
     std::vector<MeshAsset> meshes;
     std::vector<SceneObject> objects;
     std::vector<PointLightSettings> pointLights;
+    std::vector<SpotLightSettings> spotLights;
     std::vector<DirectionalLightSettings> directionalLights;
     EnvironmentSettings environment;
 };
