@@ -15,3 +15,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/override_options.cmake)
 foreach(command turntable batch compare farm)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${command}.cmake)
 endforeach()
+
+# Regenerates renderer/integrator/ggx_albedo_table.inc (see the program's comment); not installed.
+add_executable(generate_ggx_albedo_table generate_ggx_albedo_table.cpp)
+target_include_directories(generate_ggx_albedo_table PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(generate_ggx_albedo_table PRIVATE versor_renderer)

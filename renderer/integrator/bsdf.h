@@ -10,6 +10,7 @@
 
 #include "renderer/integrator/bsdf_sample.h"
 #include "renderer/integrator/diffuse_bsdf.h"
+#include "renderer/integrator/principled_bsdf.h"
 #include "renderer/integrator/rough_conductor_bsdf.h"
 #include "renderer/integrator/smooth_dielectric_bsdf.h"
 
@@ -27,7 +28,7 @@ namespace versor {
 ///  - no NaN or infinity for any unit wo, wi, including grazing (z = 0) and normal (z = 1).
 class Bsdf {
 public:
-    using Variant = std::variant<DiffuseBsdf, RoughConductorBsdf, SmoothDielectricBsdf>;
+    using Variant = std::variant<DiffuseBsdf, RoughConductorBsdf, SmoothDielectricBsdf, PrincipledBsdf>;
 
     /// Wraps one of the BSDF types (implicit, so `Bsdf b = DiffuseBsdf(albedo);` reads naturally).
     template <typename T>

@@ -1,4 +1,4 @@
-// What a surface does with light: the four material models a scene can give an object, and the
+// What a surface does with light: the five material models a scene can give an object, and the
 // BSDF each one becomes at a shading point.
 #pragma once
 
@@ -34,6 +34,13 @@ struct DielectricMaterial {
     float ior = 1.5f;
 };
 
+/// glTF's metallic-roughness material (PrincipledBsdf); the base colour comes from a texture
+/// when one is given.
+struct PrincipledMaterial {
+    PrincipledParameters parameters;
+    std::shared_ptr<const Texture> baseColorTexture;
+};
+
 /// A light-emitting surface that reflects nothing: every object made of it is an area light.
 struct EmissiveMaterial {
     /// Emitted radiance, W / (m^2 sr) per channel.
@@ -44,7 +51,7 @@ struct EmissiveMaterial {
 
 struct Material {
     std::string name;
-    std::variant<DiffuseMaterial, ConductorMaterial, DielectricMaterial, EmissiveMaterial> model;
+    std::variant<DiffuseMaterial, ConductorMaterial, DielectricMaterial, PrincipledMaterial, EmissiveMaterial> model;
 
     const EmissiveMaterial* emissive() const { return std::get_if<EmissiveMaterial>(&model); }
     bool isDielectric() const { return std::holds_alternative<DielectricMaterial>(model); }
@@ -61,6 +68,12 @@ inline std::optional<Bsdf> makeBsdf(const Material& material, const Vec2f& uv) {
             return RoughConductorBsdf(m.color, m.roughness);
         }
         std::optional<Bsdf> operator()(const DielectricMaterial& m) const { return SmoothDielectricBsdf(m.ior); }
+        std::optional<Bsdf> operator()(const PrincipledMaterial& m) const {
+            if (!m.baseColorTexture) return PrincipledBsdf(m.parameters);
+            PrincipledParameters p = m.parameters;
+            p.baseColor = m.baseColorTexture->lookup(uv);
+            return PrincipledBsdf(p);
+        }
         std::optional<Bsdf> operator()(const EmissiveMaterial&) const { return std::nullopt; }
     };
     return std::visit(Visitor{uv}, material.model);
@@ -74,6 +87,7 @@ inline bool hasUniformBsdf(const Material& material) {
         bool operator()(const DiffuseMaterial& m) const { return !m.albedoTexture; }
         bool operator()(const ConductorMaterial&) const { return true; }
         bool operator()(const DielectricMaterial&) const { return true; }
+        bool operator()(const PrincipledMaterial& m) const { return !m.baseColorTexture; }
         bool operator()(const EmissiveMaterial&) const { return true; }
     };
     return std::visit(Visitor{}, material.model);

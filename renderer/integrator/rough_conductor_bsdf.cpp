@@ -17,14 +17,6 @@ float alphaOf(float roughness) {
     return r == 0.0f ? 0.0f : std::max(r * r, RoughConductorBsdf::kMinAlpha);
 }
 
-// The BSDF is two-sided: work with both directions mirrored into the upper hemisphere.
-Vec3f upper(const Vec3f& w) { return {w.x, w.y, std::abs(w.z)}; }
-
-// h = normalize(o + i), summed in double (exact for float inputs of similar size): at grazing wo
-// the x and y of o and i nearly cancel, and in float the lost digits would change D(h) of a
-// narrow lobe by tens of percent.
-Vec3f halfVector(const Vec3f& o, const Vec3f& i) { return Vec3f(normalize(Vec3(o) + Vec3(i))); }
-
 }  // namespace
 
 RoughConductorBsdf::RoughConductorBsdf(const Rgb& f0, float roughness)
@@ -38,8 +30,8 @@ void RoughConductorBsdf::checkParameters(const Rgb& f0, float roughness) {
 
 Rgb RoughConductorBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
     if (isMirror() || !(wo.z * wi.z > 0.0f)) return {};
-    const Vec3f o = upper(wo), i = upper(wi);
-    const Vec3f h = halfVector(o, i);
+    const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
+    const Vec3f h = reflectionHalfVector(o, i);
     // f |cos_i| = F D G2 / (4 |cos_o|).
     const float scale = m_ggx.density(h) * m_ggx.maskingShadowingG2(o, i) / (4.0f * o.z);
     return fresnelSchlick(m_f0, dot(o, h)) * scale;
@@ -47,8 +39,8 @@ Rgb RoughConductorBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
 
 float RoughConductorBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
     if (isMirror() || !(wo.z * wi.z > 0.0f)) return 0.0f;
-    const Vec3f o = upper(wo), i = upper(wi);
-    const Vec3f h = halfVector(o, i);
+    const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
+    const Vec3f h = reflectionHalfVector(o, i);
     // D_wo(h) / (4 wo.h) with D_wo(h) = G1(wo) (wo.h) D(h) / cos_o: the wo.h factors cancel.
     return m_ggx.maskingG1(o) * m_ggx.density(h) / (4.0f * o.z);
 }
@@ -56,7 +48,7 @@ float RoughConductorBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
 std::optional<BsdfSample> RoughConductorBsdf::sample(const Vec3f& wo, float, const Vec2f& u2) const {
     if (wo.z == 0.0f) return std::nullopt;
     const float side = wo.z > 0.0f ? 1.0f : -1.0f;
-    const Vec3f o = upper(wo);
+    const Vec3f o = mirroredToUpperHemisphere(wo);
     if (isMirror()) {
         return BsdfSample{{-wo.x, -wo.y, wo.z}, fresnelSchlick(m_f0, o.z), 1.0f, true, false};
     }
@@ -67,7 +59,7 @@ std::optional<BsdfSample> RoughConductorBsdf::sample(const Vec3f& wo, float, con
     if (!(i.z > 0.0f)) return std::nullopt;  // single scattering: the ray would enter the surface
     // pdf and weight use the half vector of the rounded wi, exactly as pdf() and eval() do, so
     // that MIS sees the same density from both strategies.
-    const Vec3f h = halfVector(o, i);
+    const Vec3f h = reflectionHalfVector(o, i);
     const float g1 = m_ggx.maskingG1(o);
     const float pdf = g1 * m_ggx.density(h) / (4.0f * o.z);
     if (!(pdf > 0.0f)) return std::nullopt;

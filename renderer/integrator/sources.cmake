@@ -5,7 +5,11 @@ target_sources(versor_integrator PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/bsdf_checks.h
     ${CMAKE_CURRENT_LIST_DIR}/fresnel.h
     ${CMAKE_CURRENT_LIST_DIR}/ggx_distribution.h
+    ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo.cpp ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo.h
+    ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_table.inc
+    ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_quadrature.cpp ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_quadrature.h
     ${CMAKE_CURRENT_LIST_DIR}/diffuse_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/diffuse_bsdf.h
+    ${CMAKE_CURRENT_LIST_DIR}/principled_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/principled_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/material.h

@@ -9,13 +9,36 @@ namespace versor {
 
 namespace {
 
+// glTF's metallic-roughness parameters, each optional with glTF's default.
+PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
+    node.allowKeys(
+        {"type", "base_color", "base_color_texture", "metallic", "roughness", "ior", "specular", "specular_color"});
+    if (node.has("base_color") && node.has("base_color_texture"))
+        throw node.required("base_color_texture").keyError("give \"base_color\" or \"base_color_texture\", not both");
+    PrincipledMaterial principled;
+    PrincipledParameters& p = principled.parameters;
+    if (const auto color = node.optional("base_color")) p.baseColor = readColor(*color, true);
+    if (const auto texture = node.optional("base_color_texture"))
+        principled.baseColorTexture = readTexture(reading, *texture);
+    const auto unit = [&](const char* key, float& value) {
+        if (const auto n = node.optional(key)) value = static_cast<float>(n->number(0.0, 1.0));
+    };
+    unit("metallic", p.metallic);
+    unit("roughness", p.roughness);
+    unit("specular", p.specular);
+    if (const auto ior = node.optional("ior")) p.ior = static_cast<float>(ior->number(1.0, 4.0));
+    if (const auto color = node.optional("specular_color")) p.specularColor = readColor(*color, false);
+    return principled;
+}
+
 Material readMaterial(SceneReading& reading, const JsonNode& node) {
     Material material;
     material.name = std::string(*node.key());
-    enum class Type { Diffuse, Conductor, Dielectric, Emissive };
+    enum class Type { Diffuse, Conductor, Dielectric, Principled, Emissive };
     const Type type = node.required("type").enumeration<Type>({{"diffuse", Type::Diffuse},
                                                                {"conductor", Type::Conductor},
                                                                {"dielectric", Type::Dielectric},
+                                                               {"principled", Type::Principled},
                                                                {"emissive", Type::Emissive}});
     switch (type) {
         case Type::Diffuse: {
@@ -45,6 +68,7 @@ Material readMaterial(SceneReading& reading, const JsonNode& node) {
             material.model = dielectric;
             break;
         }
+        case Type::Principled: material.model = readPrincipled(reading, node); break;
         case Type::Emissive: {
             node.allowKeys({"type", "radiance", "two_sided"});
             EmissiveMaterial emissive;

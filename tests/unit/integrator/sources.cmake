@@ -5,6 +5,8 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/ggx_distribution_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/principled_bsdf_test.cpp
 )
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/camera_motion_test.cpp)
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/path_tracer_area_light_test.cpp)

@@ -13,6 +13,7 @@
 #include "renderer/integrator/diffuse_bsdf.h"
 #include "renderer/integrator/fresnel.h"
 #include "renderer/integrator/ggx_distribution.h"
+#include "renderer/integrator/principled_bsdf.h"
 #include "renderer/integrator/rough_conductor_bsdf.h"
 #include "renderer/integrator/smooth_dielectric_bsdf.h"
 #include "tests/unit/sampling/chi_square.h"
@@ -88,6 +89,39 @@ TEST(BsdfChiSquare, RoughConductorSamplingMatchesItsPdfAtEachRoughnessAndAngle) 
                 if (!(wi.z > 0.0f)) return 0.0;
                 return wider.maskingG1(wo) * wider.density(normalize(wo + wi)) / (4.0f * wo.z);
             });
+            EXPECT_TRUE(wrong.rejected()) << wrong.describe();
+        }
+}
+
+// The principled BSDF samples a mixture of lobes, chosen by u1: its non-delta samples (with a
+// smooth coat, the mirror lobe is declined here) must follow pdf(), whose integral is then the
+// probability of the non-delta lobes.
+TEST(BsdfChiSquare, PrincipledSamplingMatchesItsPdfAtEachRoughnessAndAngle) {
+    std::uint32_t seed = 40;
+    for (const float roughness : {0.0f, 0.3f, 1.0f})
+        for (const double thetaDegrees : {0.0, 60.0, 85.0}) {
+            SCOPED_TRACE(testing::Message() << "roughness " << roughness << ", theta_o " << thetaDegrees);
+            PrincipledParameters p;
+            p.baseColor = {0.8f, 0.5f, 0.2f};
+            p.metallic = 0.3f;
+            p.roughness = roughness;
+            const PrincipledBsdf bsdf(p);
+            const Vec3f wo = incident(thetaDegrees);
+            std::mt19937 lobe(seed);
+            std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+            const chi_square::Sampler sampler = [&](const Vec2f& u) -> std::optional<Vec3f> {
+                const std::optional<BsdfSample> s = bsdf.sample(wo, uniform(lobe), u);
+                if (!s || s->isDelta) return std::nullopt;
+                return s->wi;
+            };
+            const chi_square::Grid grid{{-wo.x, -wo.y, wo.z}};
+            const chi_square::Histogram h = chi_square::sampleHistogram(sampler, grid, kSamples, seed++);
+            const chi_square::Outcome right = chi_square::test(h, [&](const Vec3f& wi) { return bsdf.pdf(wo, wi); });
+            EXPECT_FALSE(right.rejected()) << right.describe();
+            EXPECT_NEAR(right.integral, 1.0 - double(h.declined) / double(h.total), 5e-3);
+            // Self-check: the cosine lobe alone, the specular lobe's share left out, is rejected.
+            const chi_square::Outcome wrong =
+                chi_square::test(h, [&](const Vec3f& wi) { return wi.z > 0.0f ? wi.z * std::numbers::inv_pi : 0.0; });
             EXPECT_TRUE(wrong.rejected()) << wrong.describe();
         }
 }

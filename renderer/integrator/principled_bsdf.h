@@ -1,0 +1,101 @@
+// The principled BSDF: glTF 2.0's metallic-roughness material (with KHR_materials_ior and
+// KHR_materials_specular) as one energy-conserving, reciprocal BSDF.
+//
+// glTF defines the material as mix(dielectric, metal, metallic), where the metal is a GGX lobe
+// with Schlick's Fresnel from the base colour and the dielectric is the same GGX lobe with
+// Schlick's Fresnel from the ior (f0 = ((ior - 1) / (ior + 1))^2 times specular_color, times
+// specular; f90 = specular) layered over a Lambertian base of the base colour. Both lobes share
+// the microfacet distribution, and Schlick's form is linear in f0 and f90, so the specular part is
+// one GGX lobe with f0 = mix(f0_dielectric, base colour, metallic) and f90 = mix(specular, 1,
+// metallic).
+//
+// Where glTF's reference weights the base by 1 - F(v.h), which is neither energy-conserving nor
+// reciprocal for rough lobes, Versor follows Kulla and Conty (2017), as OpenPBR and Blender 4's
+// Principled BSDF do:
+//  - the energy single scattering loses, 1 - E1(mu) at F = 1, comes back in a diffuse-shaped,
+//    reciprocal lobe (1 - E1(mu_o)) (1 - E1(mu_i)) / (pi (1 - E1_avg)), tinted by the Fresnel
+//    average as their paper derives, so a white metal reflects everything at every roughness;
+//  - the Lambertian base under the dielectric's specular is scaled by
+//    (1 - Es(mu_o)) (1 - Es(mu_i)) / (1 - Es_avg), Es the dielectric specular's albedo, which is
+//    reciprocal and lets through exactly the energy the specular does not reflect (Kelemen and
+//    Szirmay-Kalos 2001): a white dielectric reflects everything too.
+// The albedos come from tables (ggx_albedo.h). Sampling picks the specular lobe (visible
+// normals) or the cosine-shaped lobes (the base and the multiple-scattering term) in proportion
+// to their albedos at wo, and every sample's pdf is pdf(wo, wi) of the same direction, computed
+// by the same function, so MIS sees one density.
+//
+// Not yet: transmission, clearcoat, emission, normal maps and alpha (issue 18's later parts).
+// Two-sided like the other opaque BSDFs: it reflects into wo's hemisphere.
+#pragma once
+
+#include <optional>
+
+#include "renderer/integrator/bsdf_sample.h"
+#include "renderer/integrator/ggx_albedo.h"
+#include "renderer/integrator/ggx_distribution.h"
+#include "renderer/math/rgb.h"
+#include "renderer/math/vec2.h"
+#include "renderer/math/vec3.h"
+
+namespace versor {
+
+/// The parameters, as glTF names them.
+struct PrincipledParameters {
+    Rgb baseColor{0.8f, 0.8f, 0.8f};
+    float metallic = 0.0f;
+    /// Perceptual roughness; GGX alpha = roughness^2 (0: a mirror-smooth coat, a delta lobe).
+    float roughness = 0.5f;
+    /// The dielectric's index of refraction (KHR_materials_ior), >= 1.
+    float ior = 1.5f;
+    /// KHR_materials_specular: the strength of the dielectric's specular and its f0 tint.
+    float specular = 1.0f;
+    Rgb specularColor{1.0f, 1.0f, 1.0f};
+};
+
+class PrincipledBsdf {
+public:
+    /// Parameters out of range are clamped (NaN colour channels to 0, a NaN roughness to 1, a
+    /// NaN or sub-1 ior to 1), so construction never fails and can run per shading point.
+    explicit PrincipledBsdf(const PrincipledParameters& parameters);
+
+    /// f(wo, wi) |cos theta_i|; zero unless wo and wi are on the same side.
+    Rgb eval(const Vec3f& wo, const Vec3f& wi) const;
+    /// Solid-angle density of sample() returning wi, the delta lobe (roughness 0) left out.
+    float pdf(const Vec3f& wo, const Vec3f& wi) const;
+    /// u1 picks the lobe, u2 the direction in it.
+    std::optional<BsdfSample> sample(const Vec3f& wo, float u1, const Vec2f& u2) const;
+
+    BsdfFlags flags() const { return {isSmooth(), true, true}; }
+    /// The base colour, for the albedo AOV.
+    Rgb albedo() const { return m_baseColor; }
+
+private:
+    // What the lobes need of one direction's cosine mu (see principled_bsdf.cpp).
+    struct AtCosine {
+        Rgb specularAlbedo;    // single scattering: f0 A(mu) + f90 B(mu)
+        float lostToMultiple;  // 1 - E1(mu), E1 = A + B
+        Rgb passedToBase;      // 1 - Es(mu), Es the dielectric specular's whole albedo
+    };
+    AtCosine atCosine(float mu) const;
+    // The probability of sampling the specular lobe rather than the cosine-shaped ones, from wo.
+    float specularChoice(const AtCosine& o) const;
+    bool isSmooth() const { return m_ggx.alpha() == 0.0f; }
+
+    Rgb m_baseColor;
+    float m_roughness;
+    GgxDistribution m_ggx;
+    // The specular lobe's Schlick Fresnel, metal and dielectric mixed.
+    Rgb m_f0, m_f90;
+    // The dielectric's own, for the base's share.
+    Rgb m_dielectricF0;
+    float m_dielectricF90;
+    // Kulla and Conty's Fresnel factors of the multiple-scattering lobe: the dielectric's, and
+    // the metal and dielectric mixed.
+    Rgb m_dielectricMultipleFresnel, m_multipleFresnel;
+    // 1 - E1_avg, the base's normalisation (1 - m) baseColor / (pi (1 - Es_avg)), and its weight
+    // (1 - m) baseColor (0 where it has no energy to pass).
+    float m_lostToMultipleAverage;
+    Rgb m_baseScale, m_baseAlbedoWeight;
+};
+
+}  // namespace versor

@@ -1,0 +1,68 @@
+// The "principled" material: glTF's metallic-roughness parameters read with glTF's defaults, and
+// every bad value an error at its JSON path.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <variant>
+
+#include "renderer/scene/scene_loader.h"
+#include "tests/unit/scene/scene_test_support.h"
+
+namespace versor {
+namespace {
+
+using test::sceneErrorOf;
+
+Scene loadMaterial(const std::string& material) {
+    return loadSceneFromString(R"({"camera": {}, "objects": [], "materials": {"p": )" + material + "}}", "t.json", ".");
+}
+
+const PrincipledMaterial& principledOf(const Scene& scene) {
+    return std::get<PrincipledMaterial>(scene.materials.at(0).model);
+}
+
+TEST(PrincipledLoading, ReadsEveryParameter) {
+    const Scene scene = loadMaterial(R"({"type": "principled", "base_color": [0.9, 0.5, 0.1], "metallic": 0.25,
+        "roughness": 0.4, "ior": 1.8, "specular": 0.5, "specular_color": [1, 2, 0.5]})");
+    const PrincipledParameters& p = principledOf(scene).parameters;
+    EXPECT_EQ(p.baseColor, (Rgb{0.9f, 0.5f, 0.1f}));
+    EXPECT_EQ(p.metallic, 0.25f);
+    EXPECT_EQ(p.roughness, 0.4f);
+    EXPECT_EQ(p.ior, 1.8f);
+    EXPECT_EQ(p.specular, 0.5f);
+    EXPECT_EQ(p.specularColor, (Rgb{1.0f, 2.0f, 0.5f})) << "KHR_materials_specular allows a colour above 1";
+}
+
+TEST(PrincipledLoading, DefaultsAreGltfs) {
+    const PrincipledParameters& p = principledOf(loadMaterial(R"({"type": "principled"})")).parameters;
+    const PrincipledParameters defaults;
+    EXPECT_EQ(p.baseColor, defaults.baseColor);
+    EXPECT_EQ(p.metallic, 0.0f);
+    EXPECT_EQ(p.roughness, 0.5f);
+    EXPECT_EQ(p.ior, 1.5f);
+    EXPECT_EQ(p.specular, 1.0f);
+    EXPECT_EQ(p.specularColor, (Rgb{1.0f, 1.0f, 1.0f}));
+}
+
+TEST(PrincipledLoading, BadValuesAreLocatedErrors) {
+    struct Case {
+        std::string material, pointer, text;
+    };
+    for (const Case& c : {
+             Case{R"({"type": "principled", "metallic": 1.5})", "/materials/p/metallic", "1.5"},
+             Case{R"({"type": "principled", "roughness": -0.1})", "/materials/p/roughness", "-0.1"},
+             Case{R"({"type": "principled", "ior": 0.5})", "/materials/p/ior", "0.5"},
+             Case{R"({"type": "principled", "base_color": [2, 0, 0]})", "/materials/p/base_color/0", "2"},
+             Case{R"({"type": "principled", "metalic": 1})", "/materials/p/metalic", "did you mean \"metallic\"?"},
+             Case{R"({"type": "principled", "base_color": [1, 1, 1], "base_color_texture": "x.png"})",
+                  "/materials/p/base_color_texture", "not both"},
+         }) {
+        SCOPED_TRACE(c.material);
+        const SceneError error = sceneErrorOf([&] { loadMaterial(c.material); });
+        EXPECT_EQ(error.pointer(), c.pointer);
+        EXPECT_NE(error.message().find(c.text), std::string::npos) << error.what();
+    }
+}
+
+}  // namespace
+}  // namespace versor
