@@ -46,10 +46,12 @@ protected:
 
 TEST_F(TextureReading, AColourMapIsDecodedFromSrgbAndSharedBetweenItsUses) {
     const Scene scene = load(R"("a": {"type": "diffuse", "albedo_texture": "grey.png"},
-                                "b": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "wrap": "mirror"}})");
+                                "b": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "wrap": "mirror"}},
+                                "c": {"type": "principled", "base_color_texture": "grey.png"})");
     const TextureMap& a = albedoMap(scene, 0);
     const TextureMap& b = albedoMap(scene, 1);
     EXPECT_EQ(a.texture, b.texture) << "one file, one texture";
+    EXPECT_EQ(std::get<PrincipledMaterial>(scene.materials[2].model).baseColorTexture.value().texture, a.texture);
     EXPECT_EQ(a.sampling.wrapU, TextureWrap::Repeat);
     EXPECT_EQ(a.sampling.wrapV, TextureWrap::Repeat);
     EXPECT_EQ(b.sampling.wrapU, TextureWrap::Mirror);
