@@ -20,6 +20,8 @@ struct MtlBlock {
     int line = 0;
     // Colours given as one number: Kd, Ks, Ke; MTL means grey, tinyobjloader reads (r, 0, 0).
     std::array<bool, 3> grey{};
+    // Whether the PBR extension's Pr and Pm were given (tinyobjloader reads 0 for both when not).
+    bool roughness = false, metallic = false;
 };
 
 const std::map<std::string_view, int> kColourIndex = {{"Kd", 0}, {"Ks", 1}, {"Ke", 2}, {"Ka", -1}, {"Tf", -1}};
@@ -43,7 +45,7 @@ private:
         const std::string_view keyword = line.tokens[0].text;
         if (keyword == "newmtl") {
             if (line.rest().empty()) fail(line, 0, "newmtl needs a material name");
-            m_blocks.push_back({std::string(line.rest()), line.number, {}});
+            m_blocks.push_back({std::string(line.rest()), line.number, {}, false, false});
         } else if (const auto colour = kColourIndex.find(keyword); colour != kColourIndex.end()) {
             const std::size_t n = numbers(line);
             if (n != 1 && n != 3)
@@ -51,6 +53,9 @@ private:
             if (n == 1 && colour->second >= 0 && !m_blocks.empty()) m_blocks.back().grey[colour->second] = true;
         } else if (keyword == "Ns" || keyword == "Ni" || keyword == "d" || keyword == "Tr") {
             if (numbers(line) != 1) fail(line, 0, fmt::format("\"{}\" takes one number", keyword));
+        } else if (keyword == "Pr" || keyword == "Pm") {
+            if (numbers(line) != 1) fail(line, 0, fmt::format("\"{}\" takes one number", keyword));
+            if (!m_blocks.empty()) (keyword == "Pr" ? m_blocks.back().roughness : m_blocks.back().metallic) = true;
         } else if (keyword == "illum") {
             if (line.tokens.size() != 2 || !parseObjInteger(line.tokens[1].text))
                 fail(line, line.tokens.size() > 1 ? line.tokens[1].column : 0, "\"illum\" takes one integer");
@@ -116,6 +121,8 @@ std::vector<ObjMaterial> readMtl(const std::filesystem::path& path, const std::s
         out.ior = m.ior;
         out.dissolve = m.dissolve;
         out.illum = m.illum;
+        if (b.roughness) out.roughness = m.roughness;
+        if (b.metallic) out.metallic = m.metallic;
         out.diffuseMap = resolveTexture(path, m.diffuse_texname);
         out.file = file;
         out.line = b.line;

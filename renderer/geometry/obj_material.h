@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "renderer/math/rgb.h"
@@ -28,6 +29,8 @@ struct ObjMaterial {
     float dissolve = 1;
     /// illum: the illumination model number.
     int illum = 0;
+    /// Pr and Pm, the PBR extension's roughness and metallic, where the file gives them.
+    std::optional<float> roughness, metallic;
     /// map_Kd: the diffuse texture, resolved against the MTL file's directory (Windows '\'
     /// separators turned into '/'); empty when there is none. Not checked for existence.
     std::filesystem::path diffuseMap;

@@ -22,6 +22,44 @@ namespace versor {
 
 namespace {
 
+// The diffuse map of an MTL material, loaded once per file.
+std::shared_ptr<const Texture> mapKdOf(const ObjMaterial& mtl, SceneReading& reading, const JsonNode& meshNode) {
+    if (mtl.diffuseMap.empty()) return nullptr;
+    try {
+        return loadTexture(reading, mtl.diffuseMap.string());
+    } catch (const Error& e) {
+        throw meshNode.error(
+            fmt::format("material \"{}\" ({}:{}): cannot use its map_Kd: {}", mtl.name, mtl.file, mtl.line, e.what()));
+    }
+}
+
+// Kd, clamped to a reflectance.
+Rgb diffuseOf(const ObjMaterial& mtl) {
+    return {std::min(mtl.diffuse.x, 1.0f), std::min(mtl.diffuse.y, 1.0f), std::min(mtl.diffuse.z, 1.0f)};
+}
+
+// The GGX roughness of a Phong exponent: Beckmann's alpha^2 = 2 / (Ns + 2) and roughness =
+// sqrt(alpha) (alpha = roughness^2).
+float roughnessOfShininess(float ns) { return std::sqrt(std::sqrt(2.0f / (std::max(ns, 0.0f) + 2.0f))); }
+
+// A principled material from Kd (base colour, map_Kd), Ks (the dielectric coat: its strength
+// glTF's specular factor, its tint the specular colour), Ns or Pr (roughness), Pm (metallic), Ni.
+PrincipledMaterial principledFromMtl(const ObjMaterial& mtl, SceneReading& reading, const JsonNode& meshNode) {
+    PrincipledMaterial principled;
+    PrincipledParameters& p = principled.parameters;
+    p.baseColor = diffuseOf(mtl);
+    principled.baseColorTexture = mapKdOf(mtl, reading, meshNode);
+    p.metallic = std::clamp(mtl.metallic.value_or(0.0f), 0.0f, 1.0f);
+    p.roughness = std::clamp(mtl.roughness.value_or(roughnessOfShininess(mtl.shininess)), 0.0f, 1.0f);
+    p.ior = mtl.ior > 1.0f ? mtl.ior : 1.5f;
+    const float strength = std::max({mtl.specular.x, mtl.specular.y, mtl.specular.z});
+    if (strength > 0.0f) {
+        p.specular = std::min(strength, 1.0f);
+        p.specularColor = mtl.specular * (1.0f / strength);
+    }
+    return principled;
+}
+
 // How an MTL material maps onto Versor's models; the rules are listed in scenes/README.md.
 Material materialFromMtl(const ObjMaterial& mtl, const std::string& meshName, SceneReading& reading,
                          const JsonNode& meshNode) {
@@ -29,28 +67,18 @@ Material materialFromMtl(const ObjMaterial& mtl, const std::string& meshName, Sc
     material.name = meshName + ":" + mtl.name;
     // Illumination models 4, 6, 7 and 9 are the MTL standard's glass and refraction models.
     const bool glass = mtl.dissolve < 1.0f || mtl.illum == 4 || mtl.illum == 6 || mtl.illum == 7 || mtl.illum == 9;
+    const bool pbr = mtl.roughness || mtl.metallic;
+    const bool specular = !isBlack(mtl.specular), diffuse = !isBlack(mtl.diffuse) || !mtl.diffuseMap.empty();
     if (!isBlack(mtl.emission)) {
         material.model = EmissiveMaterial{mtl.emission, false};
     } else if (glass) {
         material.model = DielectricMaterial{mtl.ior > 1.0f ? mtl.ior : 1.5f};
-    } else if (!isBlack(mtl.specular) && (isBlack(mtl.diffuse) || mtl.illum == 3)) {
-        // The Phong exponent matches a Beckmann/GGX alpha^2 = 2 / (Ns + 2), and roughness is
-        // sqrt(alpha) (conductors use alpha = roughness^2).
-        const float alpha = std::sqrt(2.0f / (std::max(mtl.shininess, 0.0f) + 2.0f));
-        material.model = ConductorMaterial{mtl.specular, std::sqrt(alpha)};
+    } else if (!pbr && specular && (!diffuse || mtl.illum == 3)) {
+        material.model = ConductorMaterial{mtl.specular, roughnessOfShininess(mtl.shininess)};
+    } else if (pbr || specular) {
+        material.model = principledFromMtl(mtl, reading, meshNode);
     } else {
-        DiffuseMaterial diffuse;
-        diffuse.albedo =
-            Rgb{std::min(mtl.diffuse.x, 1.0f), std::min(mtl.diffuse.y, 1.0f), std::min(mtl.diffuse.z, 1.0f)};
-        if (!mtl.diffuseMap.empty()) {
-            try {
-                diffuse.albedoTexture = loadTexture(reading, mtl.diffuseMap.string());
-            } catch (const Error& e) {
-                throw meshNode.error(fmt::format("material \"{}\" ({}:{}): cannot use its map_Kd: {}", mtl.name,
-                                                 mtl.file, mtl.line, e.what()));
-            }
-        }
-        material.model = diffuse;
+        material.model = DiffuseMaterial{diffuseOf(mtl), mapKdOf(mtl, reading, meshNode)};
     }
     return material;
 }

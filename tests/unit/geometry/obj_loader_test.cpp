@@ -295,6 +295,19 @@ TEST(ObjLoader, MalformedMtlNamesTheMtlLine) {
     EXPECT_TRUE(contains(error, "m.mtl:2: error: \"Kd\" takes r g b (1 or 3 numbers), found 2")) << error;
 }
 
+TEST(ObjLoader, PbrKeysAreReadOnlyWhereGivenAndCheckedAsOneNumber) {
+    ScratchDir dir;
+    dir.write("m.mtl", "newmtl a\nPr 0.25\nnewmtl b\nKd 1 1 1\n");
+    const ObjFile obj = loadObj(dir.write("t.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    ASSERT_EQ(obj.materials.size(), 2u);
+    EXPECT_EQ(obj.materials[0].roughness, 0.25f);
+    EXPECT_FALSE(obj.materials[0].metallic.has_value());
+    EXPECT_FALSE(obj.materials[1].roughness.has_value());
+    dir.write("bad.mtl", "newmtl a\nPm 1 0\n");
+    const std::string error = loadError(dir.write("u.obj", "mtllib bad.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    EXPECT_TRUE(contains(error, "bad.mtl:2: error: \"Pm\" takes one number")) << error;
+}
+
 TEST(ObjLoader, DuplicateMaterialKeepsTheFirstAndWarns) {
     ScratchDir dir;
     dir.write("a.mtl", "newmtl paint\nKd 1 0 0\n");

@@ -2,6 +2,8 @@
 // every bad value an error at its JSON path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <variant>
 
@@ -62,6 +64,33 @@ TEST(PrincipledLoading, BadValuesAreLocatedErrors) {
         EXPECT_EQ(error.pointer(), c.pointer);
         EXPECT_NE(error.message().find(c.text), std::string::npos) << error.what();
     }
+}
+
+// MTL files: Kd with Ks is a plastic (Ks the coat's strength and tint, Ns its roughness), the
+// PBR extension's Pr and Pm make a principled material of them, and Ks alone stays a metal.
+TEST(PrincipledLoading, MtlPlasticsAndPbrKeysBecomePrincipledMaterials) {
+    const std::string dir = std::string(VERSOR_SOURCE_DIR) + "/tests/data/loader";
+    const Scene scene =
+        loadSceneFromString(R"({"camera": {}, "objects": [{"mesh": "mtl_models.obj"}]})", "t.json", dir);
+    const auto slot = [&](const std::string& name) -> const Material& {
+        const auto& names = scene.meshes.at(0).mesh.materialSlotNames;
+        const std::size_t i = std::size_t(std::find(names.begin(), names.end(), name) - names.begin());
+        return scene.materials.at(scene.objects.at(0).slotMaterials.at(i));
+    };
+    const auto* plastic = std::get_if<PrincipledMaterial>(&slot("plastic").model);
+    ASSERT_NE(plastic, nullptr);
+    EXPECT_EQ(plastic->parameters.baseColor, (Rgb{0.8f, 0.1f, 0.1f}));
+    EXPECT_EQ(plastic->parameters.metallic, 0.0f);
+    EXPECT_EQ(plastic->parameters.specular, 0.5f);
+    EXPECT_EQ(plastic->parameters.specularColor, (Rgb{1.0f, 0.5f, 1.0f}));
+    EXPECT_FLOAT_EQ(plastic->parameters.roughness, std::sqrt(std::sqrt(2.0f / 102.0f)));
+    EXPECT_EQ(plastic->parameters.ior, 1.4f);
+    const auto* pbr = std::get_if<PrincipledMaterial>(&slot("pbr").model);
+    ASSERT_NE(pbr, nullptr);
+    EXPECT_EQ(pbr->parameters.roughness, 0.3f);
+    EXPECT_EQ(pbr->parameters.metallic, 1.0f);
+    EXPECT_EQ(pbr->parameters.baseColor, (Rgb{0.9f, 0.8f, 0.7f}));
+    EXPECT_TRUE(std::holds_alternative<ConductorMaterial>(slot("chrome").model));
 }
 
 }  // namespace
