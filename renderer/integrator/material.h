@@ -34,13 +34,6 @@ struct DielectricMaterial {
     float ior = 1.5f;
 };
 
-/// glTF's metallic-roughness material (PrincipledBsdf); the base colour comes from a texture
-/// when one is given.
-struct PrincipledMaterial {
-    PrincipledParameters parameters;
-    std::shared_ptr<const Texture> baseColorTexture;
-};
-
 /// A light-emitting surface that reflects nothing: every object made of it is an area light.
 struct EmissiveMaterial {
     /// Emitted radiance, W / (m^2 sr) per channel.
@@ -49,11 +42,28 @@ struct EmissiveMaterial {
     bool twoSided = false;
 };
 
+/// glTF's metallic-roughness material (PrincipledBsdf); the base colour comes from a texture
+/// when one is given. With `emission` (glTF's emissive factor times KHR_materials_
+/// emissive_strength) it is also an area light, from its front face, that reflects as well.
+struct PrincipledMaterial {
+    PrincipledParameters parameters;
+    std::shared_ptr<const Texture> baseColorTexture;
+    std::optional<EmissiveMaterial> emission;
+};
+
 struct Material {
     std::string name;
     std::variant<DiffuseMaterial, ConductorMaterial, DielectricMaterial, PrincipledMaterial, EmissiveMaterial> model;
 
-    const EmissiveMaterial* emissive() const { return std::get_if<EmissiveMaterial>(&model); }
+    /// What the surface emits, or nullptr: an emissive material's whole model, or a principled
+    /// material's emission.
+    const EmissiveMaterial* emissive() const {
+        if (const auto* principled = std::get_if<PrincipledMaterial>(&model))
+            return principled->emission ? &*principled->emission : nullptr;
+        return std::get_if<EmissiveMaterial>(&model);
+    }
+    /// False for an emissive material, which reflects nothing.
+    bool reflects() const { return !std::holds_alternative<EmissiveMaterial>(model); }
     bool isDielectric() const { return std::holds_alternative<DielectricMaterial>(model); }
 };
 

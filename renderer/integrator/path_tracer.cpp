@@ -187,7 +187,7 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
             }
             path.result.radiance += hadamard(path.throughput, emitter->radiance) * weight;
         }
-        return nullptr;  // emitters reflect nothing
+        if (!shading.reflects) return nullptr;
     }
     if (depth > m_settings.maxDepth) return nullptr;
     return &shading;

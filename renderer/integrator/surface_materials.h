@@ -19,17 +19,19 @@ namespace versor {
 /// its emitter part, whether it is glass, and its BSDF when that does not vary over the surface.
 struct SurfaceShading {
     const Material* material = nullptr;
-    /// The emissive model, or nullptr.
+    /// What the surface emits, or nullptr.
     const EmissiveMaterial* emitter = nullptr;
+    /// False for a surface that only emits; a principled material may emit and reflect.
+    bool reflects = true;
     /// Glass keeps its normals where opaque surfaces are shaded two-sided.
     bool dielectric = false;
     /// The BSDF is a DiffuseBsdf wherever it is evaluated (a diffuse material, textured or not).
     bool diffuse = false;
     /// makeBsdf(*material, any uv) for a material without textures; nullopt for a textured
-    /// material (call bsdfAt) and for an emitter.
+    /// material (call bsdfAt) and for a surface that only emits.
     std::optional<Bsdf> uniformBsdf;
 
-    /// The BSDF at a hit (not on an emitter): uniformBsdf, or makeBsdf at the texture
+    /// The BSDF at a hit (where the surface reflects): uniformBsdf, or makeBsdf at the texture
     /// coordinates textureCoordinates() returns, which is called only for a textured material
     /// (most read none, and a hit does not carry them).
     template <typename TextureCoordinates>
@@ -64,7 +66,8 @@ private:
         s.emitter = material.emissive();
         s.dielectric = material.isDielectric();
         s.diffuse = std::holds_alternative<DiffuseMaterial>(material.model);
-        if (!s.emitter && hasUniformBsdf(material)) s.uniformBsdf = makeBsdf(material, {0.0f, 0.0f});
+        s.reflects = material.reflects();
+        if (s.reflects && hasUniformBsdf(material)) s.uniformBsdf = makeBsdf(material, {0.0f, 0.0f});
         return s;
     }
 

@@ -11,8 +11,8 @@ namespace {
 
 // glTF's metallic-roughness parameters, each optional with glTF's default.
 PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
-    node.allowKeys(
-        {"type", "base_color", "base_color_texture", "metallic", "roughness", "ior", "specular", "specular_color"});
+    node.allowKeys({"type", "base_color", "base_color_texture", "metallic", "roughness", "ior", "specular",
+                    "specular_color", "emission", "emission_strength"});
     if (node.has("base_color") && node.has("base_color_texture"))
         throw node.required("base_color_texture").keyError("give \"base_color\" or \"base_color_texture\", not both");
     PrincipledMaterial principled;
@@ -28,6 +28,12 @@ PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
     unit("specular", p.specular);
     if (const auto ior = node.optional("ior")) p.ior = static_cast<float>(ior->number(1.0, 4.0));
     if (const auto color = node.optional("specular_color")) p.specularColor = readColor(*color, false);
+    // glTF's emissiveFactor (a colour in [0, 1]) times KHR_materials_emissive_strength.
+    Rgb emission{};
+    if (const auto color = node.optional("emission")) emission = readColor(*color, true);
+    if (const auto strength = node.optional("emission_strength"))
+        emission *= static_cast<float>(strength->number(0.0, 1e9));
+    if (!isBlack(emission)) principled.emission = EmissiveMaterial{emission, false};
     return principled;
 }
 

@@ -48,5 +48,21 @@ TEST(PrincipledRender, BlackMaterialRendersBlack) {
     EXPECT_GT(expectCoveredPixelsNear(renderImage(scene), {0.0f, 0.0f, 0.0f}, 0.0), 20);
 }
 
+// An emitting principled surface shows its emission and still reflects: in a white furnace a
+// white emitting sphere is the environment plus its emission.
+TEST(PrincipledRender, EmissionAddsToWhatTheSurfaceReflects) {
+    const Scene scene = sceneFromJson(R"({
+      "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},
+      "film": {"resolution": [16, 16], "spp": 16},
+      "output": {"aovs": ["variance"]},
+      "render": {"max_depth": 64, "rr_start_depth": 64, "seed": 9},
+      "materials": {"m": {"type": "principled", "base_color": [1, 1, 1], "roughness": 0.4,
+                          "emission": [1, 0.5, 0.25], "emission_strength": 2}},
+      "objects": [{"shape": "sphere", "material": "m"}],
+      "environment": {"color": [2, 2, 2]}
+    })");
+    EXPECT_GT(expectCoveredPixelsNear(renderImage(scene), {4.0f, 3.0f, 2.5f}), 60);
+}
+
 }  // namespace
 }  // namespace versor

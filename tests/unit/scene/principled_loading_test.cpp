@@ -35,6 +35,15 @@ TEST(PrincipledLoading, ReadsEveryParameter) {
     EXPECT_EQ(p.specularColor, (Rgb{1.0f, 2.0f, 0.5f})) << "KHR_materials_specular allows a colour above 1";
 }
 
+TEST(PrincipledLoading, EmissionIsTheFactorTimesTheStrengthAndMakesTheMaterialALight) {
+    const Scene scene = loadMaterial(R"({"type": "principled", "emission": [1, 0.5, 0], "emission_strength": 4})");
+    ASSERT_NE(scene.materials.at(0).emissive(), nullptr);
+    EXPECT_EQ(scene.materials.at(0).emissive()->radiance, (Rgb{4.0f, 2.0f, 0.0f}));
+    EXPECT_TRUE(scene.materials.at(0).reflects());
+    EXPECT_EQ(loadMaterial(R"({"type": "principled", "emission_strength": 4})").materials.at(0).emissive(), nullptr)
+        << "a strength of no colour emits nothing";
+}
+
 TEST(PrincipledLoading, DefaultsAreGltfs) {
     const PrincipledParameters& p = principledOf(loadMaterial(R"({"type": "principled"})")).parameters;
     const PrincipledParameters defaults;
