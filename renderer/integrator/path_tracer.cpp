@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "renderer/integrator/multiple_importance.h"
+#include "renderer/integrator/ray_cone.h"
 
 namespace versor {
 
@@ -138,13 +139,14 @@ __attribute__((always_inline)) inline PathTracer::Visit PathTracer::visit(PathSt
     ++counts.closest;
     const SurfaceShading* shading = arrive(path, hit, depth);
     if (!shading) return Visit::kEnded;
+    path.coneWidth += hit->t * m_settings.pixelSpreadAngle;
     if (m_wideLights && shading->diffuse) {
-        const Rgb albedo = diffuseAlbedo(*shading, *hit);
+        const Rgb albedo = diffuseAlbedo(*shading, path, *hit);
         if (depth == 0) path.result.albedo = albedo;
         lanes.queue(pathIndex, path, *hit, albedo);
         return Visit::kQueuedForLanes;
     }
-    const Bsdf bsdf = shading->bsdfAt([&] { return m_scene.textureCoordinates(*hit); });
+    const Bsdf bsdf = shading->bsdfAt([&] { return texturePoint(path, *hit); });
     if (depth == 0) path.result.albedo = bsdf.albedo();
     const ShadingStepResult<float> step =
         shadeSurface(shadingPointOf(path, *hit), bsdf, !shading->dielectric, m_lights, path.sampler.slots(), depth,
@@ -196,9 +198,15 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
 // Inlined into visit(): out of line, its call cost 2 M of the 355 M instructions of the Cornell
 // box at 64x64, 16 spp.
 __attribute__((always_inline)) inline Rgb PathTracer::diffuseAlbedo(const SurfaceShading& shading,
-                                                                    const Hit& hit) const {
+                                                                    const PathState& path, const Hit& hit) const {
     if (shading.uniformBsdf) return std::get<DiffuseBsdf>(shading.uniformBsdf->variant()).albedo();
-    return std::get<DiffuseBsdf>(shading.bsdfAt([&] { return m_scene.textureCoordinates(hit); }).variant()).albedo();
+    return std::get<DiffuseBsdf>(shading.bsdfAt([&] { return texturePoint(path, hit); }).variant()).albedo();
+}
+
+TexturePoint PathTracer::texturePoint(const PathState& path, const Hit& hit) const {
+    return {m_scene.textureCoordinates(hit),
+            textureFootprint(path.coneWidth, dot(path.ray.direction, hit.geometricNormal),
+                             m_scene.uvLengthPerWorldLength(hit))};
 }
 
 template <typename F>

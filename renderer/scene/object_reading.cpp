@@ -22,11 +22,11 @@ namespace versor {
 
 namespace {
 
-// The diffuse map of an MTL material, loaded once per file.
-std::shared_ptr<const Texture> mapKdOf(const ObjMaterial& mtl, SceneReading& reading, const JsonNode& meshNode) {
-    if (mtl.diffuseMap.empty()) return nullptr;
+// The diffuse map of an MTL material (a colour map), loaded once per file.
+std::optional<TextureMap> mapKdOf(const ObjMaterial& mtl, SceneReading& reading, const JsonNode& meshNode) {
+    if (mtl.diffuseMap.empty()) return std::nullopt;
     try {
-        return loadTexture(reading, mtl.diffuseMap.string());
+        return TextureMap{loadTexture(reading, mtl.diffuseMap.string(), ColorEncoding::Srgb), {}, {}};
     } catch (const Error& e) {
         throw meshNode.error(
             fmt::format("material \"{}\" ({}:{}): cannot use its map_Kd: {}", mtl.name, mtl.file, mtl.line, e.what()));

@@ -1,0 +1,137 @@
+// Textures as scene materials name them: the file shared, decoded as its use says, and the
+// wrap mode, filter and transform of each use; every bad value located.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <variant>
+
+#include "renderer/image/exr_writer.h"
+#include "renderer/image/png_writer.h"
+#include "renderer/image/srgb.h"
+#include "renderer/scene/scene_loader.h"
+#include "tests/unit/image/temp_dir.h"
+#include "tests/unit/scene/scene_test_support.h"
+
+namespace versor {
+namespace {
+
+using test::sceneErrorOf;
+
+class TextureReading : public ::testing::Test {
+protected:
+    // grey.png: 2 x 1, both texels code 128 in R, G and B.
+    void SetUp() override {
+        const std::array<std::uint8_t, 6> codes{128, 128, 128, 128, 128, 128};
+        writePng(m_dir.file("grey.png"), 2, 1, 3, codes);
+    }
+
+    // A scene whose materials are `materials` (an object's inside), with no objects.
+    Scene load(const std::string& materials) const {
+        return loadSceneFromString(R"({"camera": {}, "materials": {)" + materials + R"(}, "objects": []})", "t.json",
+                                   m_dir.path().string());
+    }
+    SceneError loadError(const std::string& materials) const {
+        return sceneErrorOf([&] { load(materials); });
+    }
+    static const TextureMap& albedoMap(const Scene& scene, std::size_t material) {
+        return std::get<DiffuseMaterial>(scene.materials[material].model).albedoTexture.value();
+    }
+
+    test::TempDir m_dir;
+};
+
+TEST_F(TextureReading, AColourMapIsDecodedFromSrgbAndSharedBetweenItsUses) {
+    const Scene scene = load(R"("a": {"type": "diffuse", "albedo_texture": "grey.png"},
+                                "b": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "wrap": "mirror"}},
+                                "c": {"type": "principled", "base_color_texture": "grey.png"})");
+    const TextureMap& a = albedoMap(scene, 0);
+    const TextureMap& b = albedoMap(scene, 1);
+    EXPECT_EQ(a.texture, b.texture) << "one file, one texture";
+    EXPECT_EQ(std::get<PrincipledMaterial>(scene.materials[2].model).baseColorTexture.value().texture, a.texture);
+    EXPECT_EQ(a.sampling.wrapU, TextureWrap::Repeat);
+    EXPECT_EQ(a.sampling.wrapV, TextureWrap::Repeat);
+    EXPECT_EQ(b.sampling.wrapU, TextureWrap::Mirror);
+    EXPECT_EQ(b.sampling.wrapV, TextureWrap::Mirror);
+    EXPECT_EQ(a.texture->lookup({0.5f, 0.5f}).r, float(srgbToLinear(128.0 / 255.0)));
+    EXPECT_EQ(std::ranges::count_if(scene.inputFiles, [](const std::string& f) { return f.ends_with("grey.png"); }), 1);
+}
+
+TEST_F(TextureReading, AFloatColourMapIsLinearAlready) {
+    Image half(1, 1, {"R", "G", "B"});
+    half.at(0, 0, 0) = half.at(0, 0, 1) = half.at(0, 0, 2) = 0.5f;
+    writeExr(m_dir.file("half.exr"), half);
+    const Scene scene = load(R"("a": {"type": "diffuse", "albedo_texture": "half.exr"})");
+    EXPECT_EQ(albedoMap(scene, 0).texture->lookup({0.5f, 0.5f}).r, 0.5f);
+}
+
+TEST_F(TextureReading, AnMtlsMapAndASceneMaterialNamingOneFileShareIt) {
+    std::ofstream(m_dir.file("tri.obj")) << "mtllib tri.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                            "usemtl paint\nf 1/1 2/2 3/3\n";
+    std::ofstream(m_dir.file("tri.mtl")) << "newmtl paint\nKd 1 1 1\nmap_Kd grey.png\n";
+    const Scene scene = loadSceneFromString(
+        R"({"camera": {}, "materials": {"a": {"type": "diffuse", "albedo_texture": "grey.png"}},
+            "objects": [{"mesh": "tri.obj"}]})",
+        "t.json", m_dir.path().string());
+    ASSERT_EQ(scene.materials.size(), 2u);
+    EXPECT_EQ(albedoMap(scene, 0).texture, albedoMap(scene, 1).texture);
+}
+
+TEST_F(TextureReading, ReadsTheWrapFilterAndTransformOfEachUse) {
+    const Scene scene = load(R"("a": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "wrap": "clamp",
+                                      "filter": "nearest", "offset": [0.5, 0.25], "rotation": 90, "scale": [2, 3]}},
+                                "b": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "scale": 2,
+                                      "wrap": ["mirror", "clamp"]}})");
+    const TextureMap& a = albedoMap(scene, 0);
+    EXPECT_EQ(a.sampling.wrapU, TextureWrap::Clamp);
+    EXPECT_EQ(a.sampling.wrapV, TextureWrap::Clamp);
+    EXPECT_EQ(a.sampling.filter, TextureFilter::Nearest);
+    const TextureTransform expected({0.5, 0.25}, 90.0, {2, 3});
+    EXPECT_EQ(a.transform.apply({0.1f, 0.7f}), expected.apply({0.1f, 0.7f}));
+    EXPECT_FALSE(a.transform.isIdentity());
+    const TextureMap& b = albedoMap(scene, 1);
+    EXPECT_EQ(b.sampling.filter, TextureFilter::Trilinear);
+    EXPECT_EQ(b.sampling.wrapU, TextureWrap::Mirror);
+    EXPECT_EQ(b.sampling.wrapV, TextureWrap::Clamp);
+    EXPECT_EQ(b.transform.apply({0.25f, 1.0f}), (Vec2f{0.5f, 1.0f}));  // one number scales both axes
+    EXPECT_TRUE(albedoMap(load(R"("a": {"type": "diffuse", "albedo_texture": "grey.png"})"), 0).transform.isIdentity());
+}
+
+TEST_F(TextureReading, BadValuesAreLocated) {
+    const auto errorAt = [&](const std::string& texture) {
+        return loadError(R"("m": {"type": "diffuse", "albedo_texture": )" + texture + "}");
+    };
+    SceneError e = errorAt(R"({"file": "grey.png", "wrap": "wrap"})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/wrap");
+    EXPECT_NE(e.message().find("\"mirror\""), std::string::npos) << e.what();
+    e = errorAt(R"({"file": "grey.png", "wrap": ["clamp", "wrap"]})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/wrap/1");
+    e = errorAt(R"({"file": "grey.png", "wrap": ["clamp"]})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/wrap");
+    EXPECT_NE(e.message().find("along v"), std::string::npos) << e.what();
+    e = errorAt(R"({"file": "grey.png", "filter": "cubic"})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/filter");
+    e = errorAt(R"({"file": "grey.png", "offset": [1, 2, 3]})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/offset");
+    EXPECT_NE(e.message().find("2 numbers"), std::string::npos) << e.what();
+    e = errorAt(R"({"file": "grey.png", "scale": [1]})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/scale");
+    e = errorAt(R"({"file": "grey.png", "rotation": [90]})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/rotation");
+    e = errorAt(R"({"wrap": "clamp"})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture");
+    EXPECT_NE(e.message().find("file"), std::string::npos) << e.what();
+    e = errorAt(R"({"file": "grey.png", "wrap_s": "clamp"})");
+    EXPECT_NE(e.message().find("wrap_s"), std::string::npos) << e.what();
+    e = errorAt("3");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture");
+    e = errorAt(R"({"file": "missing.png"})");
+    EXPECT_EQ(e.pointer(), "/materials/m/albedo_texture/file");
+    EXPECT_NE(e.message().find("missing.png"), std::string::npos) << e.what();
+}
+
+}  // namespace
+}  // namespace versor
