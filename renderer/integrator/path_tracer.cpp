@@ -67,7 +67,10 @@ struct PathTracer::LaneGroups {
     std::array<std::uint8_t, kMaxBundlePaths> pathOfLane;
     std::size_t count = 0;
 
-    void queue(std::uint8_t pathIndex, const PathState& path, const Hit& hit, const Rgb& albedo) {
+    // Always inlined into visit(): GCC called it out of line once visit() grew, which cost the
+    // Cornell box 1.4% of its instructions.
+    __attribute__((always_inline)) void queue(std::uint8_t pathIndex, const PathState& path, const Hit& hit,
+                                              const Rgb& albedo) {
         const std::size_t groupIndex = count / kWideLanes;
         if (groupIndex == groupsMade) groups.set(groupsMade++);
         DiffusePointLanes& group = groups.items[groupIndex];
