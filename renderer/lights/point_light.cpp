@@ -22,16 +22,21 @@ PointLight::PointLight(const Vec3f& position, const Rgb& intensity) : m_position
 double PointLight::power() const { return 4.0 * std::numbers::pi * double(luminance(m_intensity)); }
 
 std::optional<LightSample> PointLight::sample(const Vec3f& referencePoint) const {
-    const Vec3f d = m_position - referencePoint;
+    return sampleFrom(m_position, m_intensity, referencePoint);
+}
+
+std::optional<LightSample> PointLight::sampleFrom(const Vec3f& position, const Rgb& intensity,
+                                                  const Vec3f& referencePoint) {
+    const Vec3f d = position - referencePoint;
     const float distanceSquared = dot(d, d);
-    if (!(distanceSquared > 0.0f) || isBlack(m_intensity)) return std::nullopt;
+    if (!(distanceSquared > 0.0f) || isBlack(intensity)) return std::nullopt;
     LightSample s;
     s.distance = std::sqrt(distanceSquared);
     s.wi = d / s.distance;
-    s.radiance = m_intensity / distanceSquared;
+    s.radiance = intensity / distanceSquared;
     s.pdf = 1.0f;
     s.isDelta = true;
-    s.lightPoint = m_position;
+    s.lightPoint = position;
     return s;
 }
 

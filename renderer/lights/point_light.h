@@ -29,6 +29,11 @@ public:
     /// or the intensity is black.
     std::optional<LightSample> sample(const Vec3f& referencePoint) const;
 
+    /// What a light at `position` of `intensity` (W/sr in every direction) sends to
+    /// `referencePoint`: the point light's sample, and the spot light's before its falloff.
+    static std::optional<LightSample> sampleFrom(const Vec3f& position, const Rgb& intensity,
+                                                 const Vec3f& referencePoint);
+
 private:
     Vec3f m_position;
     Rgb m_intensity;

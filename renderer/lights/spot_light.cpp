@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/lights/point_light.h"
 
 namespace versor {
 
@@ -42,18 +43,12 @@ double SpotLight::power() const {
 }
 
 std::optional<LightSample> SpotLight::sample(const Vec3f& referencePoint) const {
-    const Vec3f d = m_position - referencePoint;
-    const float distanceSquared = dot(d, d);
-    if (!(distanceSquared > 0.0f) || isBlack(m_intensity)) return std::nullopt;
-    LightSample s;
-    s.distance = std::sqrt(distanceSquared);
-    s.wi = d / s.distance;
-    const float falloff = spotFalloff(-dot(s.wi, m_direction), m_cosInner, m_cosOuter);
+    // A point light masked by its cone.
+    std::optional<LightSample> s = PointLight::sampleFrom(m_position, m_intensity, referencePoint);
+    if (!s) return std::nullopt;
+    const float falloff = spotFalloff(-dot(s->wi, m_direction), m_cosInner, m_cosOuter);
     if (!(falloff > 0.0f)) return std::nullopt;
-    s.radiance = m_intensity * (falloff / distanceSquared);
-    s.pdf = 1.0f;
-    s.isDelta = true;
-    s.lightPoint = m_position;
+    s->radiance *= falloff;
     return s;
 }
 
