@@ -3,6 +3,7 @@
 // heap pointer. Adding a type means adding it to Bsdf::Variant; every call site stays the same.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <type_traits>
 #include <utility>
@@ -37,29 +38,43 @@ public:
 
     /// f(wo, wi) |cos theta_i| (see the class contract).
     Rgb eval(const Vec3f& wo, const Vec3f& wi) const {
-        return std::visit([&](const auto& b) { return b.eval(wo, wi); }, m_bsdf);
+        return visitInline([&](const auto& b) { return b.eval(wo, wi); });
     }
     /// Solid-angle density of sample() returning wi.
     float pdf(const Vec3f& wo, const Vec3f& wi) const {
-        return std::visit([&](const auto& b) { return b.pdf(wo, wi); }, m_bsdf);
+        return visitInline([&](const auto& b) { return b.pdf(wo, wi); });
     }
     /// u1 picks among lobes (glass: reflect or refract), u2 the direction within a lobe.
     std::optional<BsdfSample> sample(const Vec3f& wo, float u1, const Vec2f& u2) const {
-        return std::visit([&](const auto& b) { return b.sample(wo, u1, u2); }, m_bsdf);
+        return visitInline([&](const auto& b) { return b.sample(wo, u1, u2); });
     }
     /// Which kinds of lobes the wrapped BSDF has.
     BsdfFlags flags() const {
-        return std::visit([](const auto& b) { return b.flags(); }, m_bsdf);
+        return visitInline([](const auto& b) { return b.flags(); });
     }
     /// The colour for the albedo AOV (diffuse albedo, conductor F0, white for glass).
     Rgb albedo() const {
-        return std::visit([](const auto& b) { return b.albedo(); }, m_bsdf);
+        return visitInline([](const auto& b) { return b.albedo(); });
     }
 
     /// The concrete BSDF, for code that needs its parameters.
     const Variant& variant() const { return m_bsdf; }
 
 private:
+    // std::visit as a chain of index tests, which GCC inlines into the path tracer; its jump
+    // table through an out-of-line function cost the turntable 0.3% of its instructions once
+    // there were four types.
+    template <std::size_t I = 0, typename Fn>
+    auto visitInline(const Fn& fn) const
+        -> decltype(fn(std::declval<const std::variant_alternative_t<0, Variant>&>())) {
+        if constexpr (I + 1 == std::variant_size_v<Variant>) {
+            return fn(*std::get_if<I>(&m_bsdf));
+        } else {
+            if (m_bsdf.index() == I) return fn(*std::get_if<I>(&m_bsdf));
+            return visitInline<I + 1>(fn);
+        }
+    }
+
     Variant m_bsdf;
 };
 
