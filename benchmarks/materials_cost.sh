@@ -40,8 +40,6 @@ cd "$(dirname "$0")/.."
 versor="$build/bin/versor"
 [[ -x "$versor" ]] || { echo "materials_cost.sh: no $versor; build first" >&2; exit 1; }
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-
 # The Lambert twin, beside the original so that its relative paths (the sky) still resolve.
 lambert=scenes/.materials-lambert-$$.json
 trap 'rm -rf "$work"; rm -f "$lambert"' EXIT

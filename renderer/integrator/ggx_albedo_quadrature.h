@@ -8,7 +8,8 @@ namespace versor {
 
 /// A and B at cos theta_o = cosTheta in [0, 1] and `roughness` in [0, 1], by the midpoint rule on
 /// `steps` x `steps` cells of the microfacet normal's distribution (its CDF in theta_h, and
-/// azimuth). Error about 1e-5 at 1024 steps.
+/// azimuth). At 1024 steps it differs from 4096 steps by at most 8.6e-6 (16 nodes from grazing
+/// to normal incidence, roughness 1/31 to 1).
 GgxAlbedo ggxAlbedoByQuadrature(double cosTheta, double roughness, int steps);
 
 /// The GGX alpha the BSDFs use for `roughness` > 0: roughness^2, at least

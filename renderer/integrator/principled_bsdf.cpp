@@ -68,6 +68,10 @@ PrincipledBsdf::PrincipledBsdf(const PrincipledParameters& p)
                           m_baseScale.z > 0.0f ? baseWeight.z : 0.0f};
 }
 
+Vec3f PrincipledBsdf::halfVectorOf(const Vec3f& o, const Vec3f& i) const {
+    return isSmooth() ? Vec3f{} : reflectionHalfVector(o, i);
+}
+
 PrincipledBsdf::AtCosine PrincipledBsdf::atCosine(float mu) const {
     const GgxAlbedo e = ggxAlbedo(mu, m_roughness);
     const float lost = std::max(0.0f, 1.0f - e.total());
@@ -88,40 +92,43 @@ float PrincipledBsdf::specularChoice(const AtCosine& o) const {
     return sum > 0.0f ? specular / sum : 1.0f;
 }
 
-Rgb PrincipledBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
-    if (!(wo.z * wi.z > 0.0f)) return {};
-    const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
+Rgb PrincipledBsdf::evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const AtCosine& atO) const {
     Rgb f{};
-    if (!isSmooth()) {
-        // f |cos_i| = F D G2 / (4 |cos_o|), as RoughConductorBsdf.
-        const Vec3f h = reflectionHalfVector(o, i);
+    // f |cos_i| = F D G2 / (4 |cos_o|), as RoughConductorBsdf.
+    if (!isSmooth())
         f = schlick(m_f0, m_f90, dot(o, h)) * (m_ggx.density(h) * m_ggx.maskingShadowingG2(o, i) / (4.0f * o.z));
-    }
-    const AtCosine atO = atCosine(o.z), atI = atCosine(i.z);
+    const AtCosine atI = atCosine(i.z);
     if (m_lostToMultipleAverage > 0.0f)
         f += m_multipleFresnel * (atO.lostToMultiple * atI.lostToMultiple * i.z * kInvPi / m_lostToMultipleAverage);
     f += hadamard(m_baseScale, hadamard(atO.passedToBase, atI.passedToBase)) * i.z;
     return f;
 }
 
+float PrincipledBsdf::pdfUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, float specularChoice) const {
+    float density = (1.0f - specularChoice) * cosineHemispherePdf(i.z);
+    // G1(wo) D(h) / (4 cos_o), as RoughConductorBsdf::pdf.
+    if (!isSmooth()) density += specularChoice * (m_ggx.maskingG1(o) * m_ggx.density(h) / (4.0f * o.z));
+    return density;
+}
+
+Rgb PrincipledBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
+    if (!(wo.z * wi.z > 0.0f)) return {};
+    const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
+    return evalUpper(o, i, halfVectorOf(o, i), atCosine(o.z));
+}
+
 float PrincipledBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
     if (!(wo.z * wi.z > 0.0f)) return 0.0f;
     const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
-    const float choice = specularChoice(atCosine(o.z));
-    float density = (1.0f - choice) * cosineHemispherePdf(i.z);
-    if (!isSmooth()) {
-        // G1(wo) D(h) / (4 cos_o), as RoughConductorBsdf::pdf.
-        const Vec3f h = reflectionHalfVector(o, i);
-        density += choice * (m_ggx.maskingG1(o) * m_ggx.density(h) / (4.0f * o.z));
-    }
-    return density;
+    return pdfUpper(o, i, halfVectorOf(o, i), specularChoice(atCosine(o.z)));
 }
 
 std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, const Vec2f& u2) const {
     if (wo.z == 0.0f) return std::nullopt;
     const float side = wo.z > 0.0f ? 1.0f : -1.0f;
     const Vec3f o = mirroredToUpperHemisphere(wo);
-    const float choice = specularChoice(atCosine(o.z));
+    const AtCosine atO = atCosine(o.z);
+    const float choice = specularChoice(atO);
     Vec3f i;
     if (u1 < choice) {
         if (isSmooth()) {
@@ -136,11 +143,12 @@ std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, cons
         i = sampleCosineHemisphere(u2);
     }
     if (!(i.z > 0.0f)) return std::nullopt;
-    const Vec3f wi{i.x, i.y, side * i.z};
-    // The density of the mixture (every non-delta lobe could have produced wi), by pdf() itself.
-    const float density = pdf(wo, wi);
+    // The density of the mixture (every non-delta lobe could have produced wi), computed as
+    // pdf() computes it, from the same o, i, h and choice: the same bits.
+    const Vec3f h = halfVectorOf(o, i);
+    const float density = pdfUpper(o, i, h, choice);
     if (!(density > 0.0f)) return std::nullopt;
-    return BsdfSample{wi, eval(wo, wi) * (1.0f / density), density, false, false};
+    return BsdfSample{{i.x, i.y, side * i.z}, evalUpper(o, i, h, atO) * (1.0f / density), density, false, false};
 }
 
 }  // namespace versor

@@ -77,6 +77,12 @@ private:
         Rgb passedToBase;      // 1 - Es(mu), Es the dielectric specular's whole albedo
     };
     AtCosine atCosine(float mu) const;
+    // eval and pdf for o and i mirrored into the upper hemisphere, h their half vector (unused
+    // when smooth): sample() computes o's share once and reaches the bits eval and pdf do.
+    Rgb evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const AtCosine& atO) const;
+    float pdfUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, float specularChoice) const;
+    // The half vector the specular lobe needs; none for the smooth (delta) coat.
+    Vec3f halfVectorOf(const Vec3f& o, const Vec3f& i) const;
     // The probability of sampling the specular lobe rather than the cosine-shaped ones, from wo.
     float specularChoice(const AtCosine& o) const;
     bool isSmooth() const { return m_ggx.alpha() == 0.0f; }
