@@ -20,9 +20,16 @@ struct MtlBlock {
     int line = 0;
     // Colours given as one number: Kd, Ks, Ke; MTL means grey, tinyobjloader reads (r, 0, 0).
     std::array<bool, 3> grey{};
-    // Whether the PBR extension's Pr and Pm were given (tinyobjloader reads 0 for both when not).
-    bool roughness = false, metallic = false;
+    // Which of the PBR extension's numbers were given (tinyobjloader reads 0 when not).
+    bool roughness = false, metallic = false, clearcoat = false, clearcoatRoughness = false, sheen = false,
+         anisotropy = false;
 };
+
+// The PBR extension's numbers, and where a block records that the file gave one. tinyobjloader
+// reads "Pc" as clearcoat_thickness.
+const std::map<std::string_view, bool MtlBlock::*> kPbrNumbers = {
+    {"Pr", &MtlBlock::roughness},           {"Pm", &MtlBlock::metallic}, {"Pc", &MtlBlock::clearcoat},
+    {"Pcr", &MtlBlock::clearcoatRoughness}, {"Ps", &MtlBlock::sheen},    {"aniso", &MtlBlock::anisotropy}};
 
 const std::map<std::string_view, int> kColourIndex = {{"Kd", 0}, {"Ks", 1}, {"Ke", 2}, {"Ka", -1}, {"Tf", -1}};
 
@@ -45,7 +52,7 @@ private:
         const std::string_view keyword = line.tokens[0].text;
         if (keyword == "newmtl") {
             if (line.rest().empty()) fail(line, 0, "newmtl needs a material name");
-            m_blocks.push_back({std::string(line.rest()), line.number, {}, false, false});
+            m_blocks.push_back({std::string(line.rest()), line.number});
         } else if (const auto colour = kColourIndex.find(keyword); colour != kColourIndex.end()) {
             const std::size_t n = numbers(line);
             if (n != 1 && n != 3)
@@ -53,9 +60,9 @@ private:
             if (n == 1 && colour->second >= 0 && !m_blocks.empty()) m_blocks.back().grey[colour->second] = true;
         } else if (keyword == "Ns" || keyword == "Ni" || keyword == "d" || keyword == "Tr") {
             if (numbers(line) != 1) fail(line, 0, fmt::format("\"{}\" takes one number", keyword));
-        } else if (keyword == "Pr" || keyword == "Pm") {
+        } else if (const auto given = kPbrNumbers.find(keyword); given != kPbrNumbers.end()) {
             if (numbers(line) != 1) fail(line, 0, fmt::format("\"{}\" takes one number", keyword));
-            if (!m_blocks.empty()) (keyword == "Pr" ? m_blocks.back().roughness : m_blocks.back().metallic) = true;
+            if (!m_blocks.empty()) m_blocks.back().*(given->second) = true;
         } else if (keyword == "illum") {
             if (line.tokens.size() != 2 || !parseObjInteger(line.tokens[1].text))
                 fail(line, line.tokens.size() > 1 ? line.tokens[1].column : 0, "\"illum\" takes one integer");
@@ -78,12 +85,19 @@ private:
 
 Rgb colour(const tinyobj::real_t (&c)[3], bool grey) { return grey ? Rgb{c[0], c[0], c[0]} : Rgb{c[0], c[1], c[2]}; }
 
-std::filesystem::path resolveTexture(const std::filesystem::path& mtlPath, std::string name) {
-    if (name.empty()) return {};
+std::optional<ObjTexture> textureOf(const std::filesystem::path& mtlPath, std::string name,
+                                    const tinyobj::texture_option_t& options) {
+    if (name.empty()) return std::nullopt;
     for (char& c : name)
         if (c == '\\') c = '/';
-    const std::filesystem::path texture(name);
-    return texture.is_absolute() ? texture : (mtlPath.parent_path() / texture).lexically_normal();
+    const std::filesystem::path file(name);
+    ObjTexture texture;
+    texture.file = file.is_absolute() ? file : (mtlPath.parent_path() / file).lexically_normal();
+    texture.scale = {options.scale[0], options.scale[1]};
+    texture.offset = {options.origin_offset[0], options.origin_offset[1]};
+    texture.clamp = options.clamp;
+    texture.bumpMultiplier = options.bump_multiplier;
+    return texture;
 }
 
 }  // namespace
@@ -123,7 +137,17 @@ std::vector<ObjMaterial> readMtl(const std::filesystem::path& path, const std::s
         out.illum = m.illum;
         if (b.roughness) out.roughness = m.roughness;
         if (b.metallic) out.metallic = m.metallic;
-        out.diffuseMap = resolveTexture(path, m.diffuse_texname);
+        if (b.clearcoat) out.clearcoat = m.clearcoat_thickness;
+        if (b.clearcoatRoughness) out.clearcoatRoughness = m.clearcoat_roughness;
+        if (b.sheen) out.sheen = m.sheen;
+        if (b.anisotropy) out.anisotropy = m.anisotropy;
+        out.diffuseMap = textureOf(path, m.diffuse_texname, m.diffuse_texopt);
+        out.roughnessMap = textureOf(path, m.roughness_texname, m.roughness_texopt);
+        out.metallicMap = textureOf(path, m.metallic_texname, m.metallic_texopt);
+        out.emissionMap = textureOf(path, m.emissive_texname, m.emissive_texopt);
+        out.normalMap = textureOf(path, m.normal_texname, m.normal_texopt);
+        out.bumpMap = textureOf(path, m.bump_texname, m.bump_texopt);
+        out.alphaMap = textureOf(path, m.alpha_texname, m.alpha_texopt);
         out.file = file;
         out.line = b.line;
         materials.push_back(std::move(out));

@@ -24,9 +24,9 @@ namespace {
 
 // The diffuse map of an MTL material (a colour map), loaded once per file.
 std::optional<TextureMap> mapKdOf(const ObjMaterial& mtl, SceneReading& reading, const JsonNode& meshNode) {
-    if (mtl.diffuseMap.empty()) return std::nullopt;
+    if (!mtl.diffuseMap) return std::nullopt;
     try {
-        return TextureMap{loadTexture(reading, mtl.diffuseMap.string(), ColorEncoding::Srgb), {}, {}};
+        return TextureMap{loadTexture(reading, mtl.diffuseMap->file.string(), ColorEncoding::Srgb), {}, {}};
     } catch (const Error& e) {
         throw meshNode.error(
             fmt::format("material \"{}\" ({}:{}): cannot use its map_Kd: {}", mtl.name, mtl.file, mtl.line, e.what()));
@@ -68,7 +68,7 @@ Material materialFromMtl(const ObjMaterial& mtl, const std::string& meshName, Sc
     // Illumination models 4, 6, 7 and 9 are the MTL standard's glass and refraction models.
     const bool glass = mtl.dissolve < 1.0f || mtl.illum == 4 || mtl.illum == 6 || mtl.illum == 7 || mtl.illum == 9;
     const bool pbr = mtl.roughness || mtl.metallic;
-    const bool specular = !isBlack(mtl.specular), diffuse = !isBlack(mtl.diffuse) || !mtl.diffuseMap.empty();
+    const bool specular = !isBlack(mtl.specular), diffuse = !isBlack(mtl.diffuse) || mtl.diffuseMap.has_value();
     if (!isBlack(mtl.emission)) {
         material.model = EmissiveMaterial{mtl.emission, false};
     } else if (glass) {

@@ -134,7 +134,8 @@ TEST(ObjLoader, TwoMaterialsFromTheMtl) {
     EXPECT_EQ(red.ior, 1.5f);
     EXPECT_EQ(red.dissolve, 1.0f);
     EXPECT_EQ(red.illum, 2);
-    EXPECT_EQ(red.diffuseMap, kData / "textures/red.png");
+    ASSERT_TRUE(red.diffuseMap);
+    EXPECT_EQ(red.diffuseMap->file, kData / "textures/red.png");
     EXPECT_EQ(red.file, (kData / "two_materials.mtl").string());
     EXPECT_EQ(red.line, 2);
     const ObjMaterial& blue = obj.materials[1];
@@ -142,7 +143,8 @@ TEST(ObjLoader, TwoMaterialsFromTheMtl) {
     EXPECT_EQ(blue.emission, Rgb(1, 2, 3));
     EXPECT_EQ(blue.dissolve, 0.25f);
     EXPECT_EQ(blue.illum, 4);
-    EXPECT_EQ(blue.diffuseMap, (kData / "../shared/blue.png").lexically_normal());
+    ASSERT_TRUE(blue.diffuseMap);
+    EXPECT_EQ(blue.diffuseMap->file, (kData / "../shared/blue.png").lexically_normal());
     EXPECT_EQ(blue.line, 11);
 }
 
@@ -306,6 +308,39 @@ TEST(ObjLoader, PbrKeysAreReadOnlyWhereGivenAndCheckedAsOneNumber) {
     dir.write("bad.mtl", "newmtl a\nPm 1 0\n");
     const std::string error = loadError(dir.write("u.obj", "mtllib bad.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
     EXPECT_TRUE(contains(error, "bad.mtl:2: error: \"Pm\" takes one number")) << error;
+}
+
+TEST(ObjLoader, PbrExtensionMapsAndTextureOptionsAreRead) {
+    ScratchDir dir;
+    dir.write("m.mtl",
+              "newmtl a\nPc 0.75\nPcr 0.125\nPs 0.5\nmap_Pr rough.png\nmap_Pm -clamp on metal.png\n"
+              "map_Ke glow.png\nnorm normal.png\nmap_Bump -bm 0.5 bump.png\nmap_d cutout.png\n"
+              "map_Kd -s 2 4 1 -o 0.25 0.5 0 wood.png\nnewmtl b\nKd 1 1 1\n");
+    const ObjFile obj = loadObj(dir.write("t.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    ASSERT_EQ(obj.materials.size(), 2u);
+    const ObjMaterial& a = obj.materials[0];
+    EXPECT_EQ(a.clearcoat, 0.75f);
+    EXPECT_EQ(a.clearcoatRoughness, 0.125f);
+    EXPECT_EQ(a.sheen, 0.5f);
+    EXPECT_FALSE(a.anisotropy.has_value());
+    const auto file = [&](const std::optional<ObjTexture>& t) { return t ? t->file.filename().string() : ""; };
+    EXPECT_EQ(file(a.roughnessMap), "rough.png");
+    EXPECT_EQ(file(a.metallicMap), "metal.png");
+    EXPECT_EQ(file(a.emissionMap), "glow.png");
+    EXPECT_EQ(file(a.normalMap), "normal.png");
+    EXPECT_EQ(file(a.bumpMap), "bump.png");
+    EXPECT_EQ(file(a.alphaMap), "cutout.png");
+    ASSERT_TRUE(a.metallicMap && a.bumpMap && a.diffuseMap && a.roughnessMap);
+    EXPECT_TRUE(a.metallicMap->clamp);
+    EXPECT_FALSE(a.roughnessMap->clamp);
+    EXPECT_EQ(a.bumpMap->bumpMultiplier, 0.5f);
+    EXPECT_EQ(a.diffuseMap->scale, Vec2f(2, 4));
+    EXPECT_EQ(a.diffuseMap->offset, Vec2f(0.25f, 0.5f));
+    const ObjMaterial& b = obj.materials[1];
+    EXPECT_FALSE(b.clearcoat || b.clearcoatRoughness || b.sheen || b.roughnessMap || b.normalMap || b.alphaMap);
+    dir.write("bad.mtl", "newmtl a\nPcr\n");
+    const std::string error = loadError(dir.write("u.obj", "mtllib bad.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+    EXPECT_TRUE(contains(error, "bad.mtl:2: error: \"Pcr\" takes one number")) << error;
 }
 
 TEST(ObjLoader, DuplicateMaterialKeepsTheFirstAndWarns) {
