@@ -22,11 +22,23 @@ namespace versor {
 
 namespace {
 
-// The diffuse map of an MTL material (a colour map), loaded once per file.
+// A texture an MTL material names, loaded once per file, with its -s, -o and -clamp options.
+TextureMap textureMapOf(const ObjTexture& texture, ColorEncoding encoding, SceneReading& reading) {
+    TextureMap map{loadTexture(reading, texture.file.string(), encoding), {}, {}};
+    if (texture.clamp) map.sampling.wrapU = map.sampling.wrapV = TextureWrap::Clamp;
+    // MTL scales and offsets (u, v) with v up; TextureTransform works on glTF's (u, 1 - v), where
+    // the same map is a scale s and the offset (o_u, 1 - s_v - o_v).
+    if (texture.scale != Vec2f{1, 1} || texture.offset != Vec2f{0, 0})
+        map.transform = TextureTransform(Vec2{texture.offset.x, 1.0 - texture.scale.y - texture.offset.y}, 0.0,
+                                         Vec2{texture.scale.x, texture.scale.y});
+    return map;
+}
+
+// The diffuse map of an MTL material (a colour map).
 std::optional<TextureMap> mapKdOf(const ObjMaterial& mtl, SceneReading& reading, const JsonNode& meshNode) {
     if (!mtl.diffuseMap) return std::nullopt;
     try {
-        return TextureMap{loadTexture(reading, mtl.diffuseMap->file.string(), ColorEncoding::Srgb), {}, {}};
+        return textureMapOf(*mtl.diffuseMap, ColorEncoding::Srgb, reading);
     } catch (const Error& e) {
         throw meshNode.error(
             fmt::format("material \"{}\" ({}:{}): cannot use its map_Kd: {}", mtl.name, mtl.file, mtl.line, e.what()));

@@ -80,6 +80,22 @@ TEST_F(TextureReading, AnMtlsMapAndASceneMaterialNamingOneFileShareIt) {
     EXPECT_EQ(albedoMap(scene, 0).texture, albedoMap(scene, 1).texture);
 }
 
+TEST_F(TextureReading, AnMtlsScaleOffsetAndClampOptionsApplyInObjsTextureSpace) {
+    std::ofstream(m_dir.file("tri.obj")) << "mtllib tri.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                            "usemtl paint\nf 1/1 2/2 3/3\n";
+    std::ofstream(m_dir.file("tri.mtl"))
+        << "newmtl paint\nKd 1 1 1\nmap_Kd -s 2 3 1 -o 0.25 0.5 0 -clamp on grey.png\n";
+    const Scene scene =
+        loadSceneFromString(R"({"camera": {}, "objects": [{"mesh": "tri.obj"}]})", "t.json", m_dir.path().string());
+    const TextureMap& map = albedoMap(scene, 0);
+    EXPECT_EQ(map.sampling.wrapU, TextureWrap::Clamp);
+    EXPECT_EQ(map.sampling.wrapV, TextureWrap::Clamp);
+    // MTL's uv' = s uv + o, with v up as OBJ's texture coordinates have it.
+    const Vec2f moved = map.transform.apply({0.125f, 0.25f});
+    EXPECT_FLOAT_EQ(moved.x, 2 * 0.125f + 0.25f);
+    EXPECT_FLOAT_EQ(moved.y, 3 * 0.25f + 0.5f);
+}
+
 TEST_F(TextureReading, ReadsTheWrapFilterAndTransformOfEachUse) {
     const Scene scene = load(R"("a": {"type": "diffuse", "albedo_texture": {"file": "grey.png", "wrap": "clamp",
                                       "filter": "nearest", "offset": [0.5, 0.25], "rotation": 90, "scale": [2, 3]}},
