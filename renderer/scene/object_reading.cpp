@@ -81,7 +81,13 @@ Material materialFromMtl(const ObjMaterial& mtl, const std::string& meshName, Sc
     const bool glass = mtl.dissolve < 1.0f || mtl.illum == 4 || mtl.illum == 6 || mtl.illum == 7 || mtl.illum == 9;
     const bool pbr = mtl.roughness || mtl.metallic;
     const bool specular = !isBlack(mtl.specular), diffuse = !isBlack(mtl.diffuse) || mtl.diffuseMap.has_value();
-    if (!isBlack(mtl.emission)) {
+    const bool emits = !isBlack(mtl.emission);
+    if (emits && (diffuse || specular || pbr) && !glass) {
+        // A surface that glows and reflects, as glTF's emissive factor on a material.
+        PrincipledMaterial principled = principledFromMtl(mtl, reading, meshNode);
+        principled.emission = EmissiveMaterial{mtl.emission, false};
+        material.model = std::move(principled);
+    } else if (emits) {
         material.model = EmissiveMaterial{mtl.emission, false};
     } else if (glass) {
         material.model = DielectricMaterial{mtl.ior > 1.0f ? mtl.ior : 1.5f};
@@ -92,6 +98,11 @@ Material materialFromMtl(const ObjMaterial& mtl, const std::string& meshName, Sc
     } else {
         material.model = DiffuseMaterial{diffuseOf(mtl), mapKdOf(mtl, reading, meshNode)};
     }
+    // PBR extension keys Versor has no lobe for: said once per material, not silently dropped.
+    for (const auto& [given, key] : {std::pair{mtl.sheen, "Ps (sheen)"}, std::pair{mtl.anisotropy, "aniso"}})
+        if (given.value_or(0.0f) != 0.0f)
+            meshNode.warn(fmt::format("material \"{}\" ({}:{}): {} is not supported; it renders without it", mtl.name,
+                                      mtl.file, mtl.line, key));
     return material;
 }
 

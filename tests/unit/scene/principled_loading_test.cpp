@@ -7,6 +7,7 @@
 #include <string>
 #include <variant>
 
+#include "renderer/core/warnings.h"
 #include "renderer/scene/scene_loader.h"
 #include "tests/unit/scene/scene_test_support.h"
 
@@ -79,6 +80,8 @@ TEST(PrincipledLoading, BadValuesAreLocatedErrors) {
 // PBR extension's Pr and Pm make a principled material of them, and Ks alone stays a metal.
 TEST(PrincipledLoading, MtlPlasticsAndPbrKeysBecomePrincipledMaterials) {
     const std::string dir = std::string(VERSOR_SOURCE_DIR) + "/tests/data/loader";
+    CollectingWarningSink sink;
+    const ScopedWarningSink scope(sink);
     const Scene scene =
         loadSceneFromString(R"({"camera": {}, "objects": [{"mesh": "mtl_models.obj"}]})", "t.json", dir);
     const auto slot = [&](const std::string& name) -> const Material& {
@@ -100,6 +103,18 @@ TEST(PrincipledLoading, MtlPlasticsAndPbrKeysBecomePrincipledMaterials) {
     EXPECT_EQ(pbr->parameters.metallic, 1.0f);
     EXPECT_EQ(pbr->parameters.baseColor, (Rgb{0.9f, 0.8f, 0.7f}));
     EXPECT_TRUE(std::holds_alternative<ConductorMaterial>(slot("chrome").model));
+    // Ke with a reflecting Kd: a principled material that also emits, not a bare light.
+    const auto* glowing = std::get_if<PrincipledMaterial>(&slot("glowing paint").model);
+    ASSERT_NE(glowing, nullptr);
+    EXPECT_EQ(glowing->parameters.baseColor, (Rgb{0.5f, 0.5f, 0.5f}));
+    ASSERT_TRUE(glowing->emission);
+    EXPECT_EQ(glowing->emission->radiance, (Rgb{2.0f, 1.0f, 0.5f}));
+    // Sheen has no lobe: the material renders without it, and the loader says so once.
+    EXPECT_TRUE(std::holds_alternative<PrincipledMaterial>(slot("velvet").model));
+    ASSERT_EQ(sink.warnings().size(), 1u);
+    EXPECT_EQ(sink.warnings()[0].path, "/objects/0/mesh");
+    EXPECT_NE(sink.warnings()[0].message.find("material \"velvet\" ("), std::string::npos) << sink.texts()[0];
+    EXPECT_NE(sink.warnings()[0].message.find("Ps (sheen) is not supported"), std::string::npos) << sink.texts()[0];
 }
 
 }  // namespace
