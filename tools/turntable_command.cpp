@@ -22,6 +22,8 @@
 #include "renderer/image/atomic_file.h"
 #include "renderer/render/frame_memory.h"
 #include "renderer/render/sequence_renderer.h"
+#include "renderer/scene/rotation_text.h"
+#include "renderer/scene/scene_error.h"
 #include "renderer/scene/scene_loader.h"
 #include "renderer/scene/scene_overrides.h"
 #include "renderer/sequence/frame_list.h"
@@ -30,6 +32,7 @@
 #include "renderer/turntable/preview_encoder.h"
 #include "renderer/turntable/scene_json_format.h"
 #include "renderer/turntable/scene_relative_path.h"
+#include "renderer/turntable/turntable_framing.h"
 #include "renderer/turntable/turntable_scene.h"
 #include "tools/interrupt.h"
 #include "tools/override_options.h"
@@ -70,6 +73,35 @@ Vec3 parseAxis(const std::string& text) {
     return axis;
 }
 
+// The rotation that turns the model axis `text` names (x, y, z, signed) onto the studio's +y.
+// z up becomes y up as Blender's and glTF's exporters turn it: (x, y, z) -> (x, z, -y), so a
+// Z-up model's -y (its front in Blender) faces the camera's +z side.
+Quaternion upRotation(const std::string& text) {
+    static const std::regex named(R"(([+-]?)([xyz]))");
+    std::smatch match;
+    if (!std::regex_match(text, match, named))
+        throw UsageError(
+            fmt::format("--up: expected x, y, z, -x, -y or -z (the model's axis that points up), found \"{}\"", text));
+    const bool negative = match[1] == "-";
+    switch (match[2].str()[0]) {
+        case 'x': return quaternionFromAxisAngleDegrees({0, 0, 1}, negative ? -90.0 : 90.0);
+        case 'z': return quaternionFromAxisAngleDegrees({1, 0, 0}, negative ? 90.0 : -90.0);
+        default: return negative ? quaternionFromAxisAngleDegrees({1, 0, 0}, 180.0) : Quaternion::identity();
+    }
+}
+
+// The model's rotation before it spins: --up's, then --rotate's (in the studio's axes).
+Quaternion restRotationOf(const TurntableCommand& command) {
+    const Quaternion up = upRotation(command.up);
+    if (!command.rotate) return up;
+    try {
+        return parseRotationText(*command.rotate, "--rotate") * up;
+    } catch (const SceneError& e) {
+        throw UsageError(fmt::format("--rotate {}: {}{}", *command.rotate,
+                                     e.pointer().empty() ? "" : "at " + e.pointer() + ": ", e.message()));
+    }
+}
+
 std::string describeAxis(const Vec3& a) {
     for (int i = 0; i < 3; ++i)
         if (a[std::size_t(i)] != 0 && a[std::size_t((i + 1) % 3)] == 0 && a[std::size_t((i + 2) % 3)] == 0)
@@ -87,8 +119,28 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
         ->capture_default_str();
     sub->add_option("--turns", turns, "Turns over the frames (negative: the other way)")->capture_default_str();
     sub->add_option("--axis", axis, "Spin axis: x, y, z (signed: -z) or a vector X,Y,Z")->capture_default_str();
+    sub->add_option("--up", up, "The model's axis that points up in the studio: x, y, z, -x, -y or -z")
+        ->capture_default_str();
+    sub->add_option("--rotate", rotate,
+                    "A rotation of the model after --up, before it spins, in any form a scene file takes: "
+                    "'[x, y, z, w]', '{\"axis\": [0, 1, 0], \"angle\": 45}', '{\"euler\": [0, 45, 0]}'");
     sub->add_option("--elevation", elevation, "Camera height as an angle above the model's centre, degrees")
         ->check(CLI::Range(-89.0, 89.0))
+        ->capture_default_str();
+    sub->add_option("--margin", margin,
+                    "Room left on the model's tightest side, as a fraction of the way from the image centre to its "
+                    "edge")
+        ->check(CLI::Range(0.0, 0.9))
+        ->capture_default_str();
+    CLI::Option* fovOption =
+        sub->add_option("--fov", fov, "Vertical field of view, degrees (default 30)")->check(CLI::Range(1.0, 179.0));
+    sub->add_option("--focal-length", focalLength,
+                    "Instead of --fov: a lens in mm on a 36 mm film across the image's longer side, as Blender's")
+        ->check(CLI::Range(1.0, 100000.0))
+        ->excludes(fovOption);
+    sub->add_option("--seed", seed, "Seed of the random numbers")->capture_default_str();
+    sub->add_option("--max-depth", maxDepth, "Bounces a path may make")
+        ->check(CLI::Range(0, 1024))
         ->capture_default_str();
     sub->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT")->capture_default_str();
     sub->add_option("--spp", samplesPerPixel, "Samples per pixel")
@@ -148,6 +200,13 @@ TurntableSpec specOf(const TurntableCommand& command) {
     spec.width = size.width;
     spec.height = size.height;
     spec.axis = parseAxis(command.axis);
+    spec.rest = restRotationOf(command);
+    spec.margin = command.margin;
+    if (command.fov) spec.verticalFovDegrees = *command.fov;
+    if (command.focalLength)
+        spec.verticalFovDegrees = verticalFovOfFocalLength(*command.focalLength, spec.width, spec.height);
+    spec.seed = command.seed;
+    spec.maxDepth = command.maxDepth;
     spec.frames = command.frames;
     spec.turns = command.turns;
     spec.elevationDegrees = command.elevation;
@@ -182,11 +241,13 @@ WrittenScene writeScene(const TurntableCommand& command) {
     if (const std::optional<std::uint64_t> available = availableMemoryBytes()) checkFrameMemory(frameSize, *available);
     const fs::path model(command.modelPath);
     WrittenScene written;
-    written.stem = model.stem().empty() ? "model" : model.stem().string();
-    const std::string& stem = written.stem;
-    written.scenePath =
-        command.sceneOut ? fs::path(*command.sceneOut) : fs::path("renders") / (stem + "-turntable") / (stem + ".json");
+    const std::string modelStem = model.stem().empty() ? "model" : model.stem().string();
+    written.scenePath = command.sceneOut ? fs::path(*command.sceneOut)
+                                         : fs::path("renders") / (modelStem + "-turntable") / (modelStem + ".json");
     const fs::path& scenePath = written.scenePath;
+    // Frames, sheet and preview are named after the scene file (the model's name by default).
+    written.stem = scenePath.stem().empty() ? modelStem : scenePath.stem().string();
+    const std::string& stem = written.stem;
     std::error_code ec;
     if (fs::is_directory(scenePath, ec))
         throw IoError(scenePath.string(), "is a folder; --scene-out names the scene file");
@@ -220,7 +281,7 @@ WrittenScene writeScene(const TurntableCommand& command) {
     const fs::path sceneFolder = scenePath.parent_path().empty() ? fs::path(".") : scenePath.parent_path();
     MadeFolders folders;
     folders.make(sceneFolder);
-    spec.modelName = stem;
+    spec.modelName = modelStem;
     spec.modelPath = pathSeenFrom(model, sceneFolder);
     spec.outputPattern = command.output ? pathSeenFrom(*command.output, sceneFolder) : stem + ".####.exr";
     if (command.environmentMap) spec.environmentMap = pathSeenFrom(*command.environmentMap, sceneFolder);

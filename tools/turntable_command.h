@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -15,7 +16,14 @@ struct TurntableCommand {
     int frames = 48;
     double turns = 1;
     std::string axis = "y";
+    std::string up = "y";
+    std::optional<std::string> rotate;
     double elevation = 20;
+    double margin = 0.05;
+    std::optional<double> fov;
+    std::optional<double> focalLength;
+    std::uint64_t seed = 1;
+    int maxDepth = 6;
     std::string resolution = "320x240";
     int samplesPerPixel = 32;
     std::optional<std::string> output;

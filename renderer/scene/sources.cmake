@@ -4,6 +4,7 @@ target_sources(versor_scene PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/json_syntax_error.cpp ${CMAKE_CURRENT_LIST_DIR}/json_syntax_error.h
     ${CMAKE_CURRENT_LIST_DIR}/json_text.h
     ${CMAKE_CURRENT_LIST_DIR}/nearest_name.cpp ${CMAKE_CURRENT_LIST_DIR}/nearest_name.h
+    ${CMAKE_CURRENT_LIST_DIR}/rotation_text.cpp ${CMAKE_CURRENT_LIST_DIR}/rotation_text.h
     ${CMAKE_CURRENT_LIST_DIR}/scene_error.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_error.h
     ${CMAKE_CURRENT_LIST_DIR}/scene.h
     ${CMAKE_CURRENT_LIST_DIR}/scene_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/scene_loader.h

@@ -47,8 +47,37 @@ Json modelObject(const TurntableSpec& spec, const TurntableScene& scene) {
     }
     object["translation"] = vec(-scene.framing.modelPivot);
     object["pivot"] = vec(scene.framing.modelPivot);
+    const Quaternion& q = spec.rest;
+    if (q != Quaternion::identity()) object["rotation"] = {q.x, q.y, q.z, q.w};
     object["spin"] = {{"axis", vec(scene.framing.axis)}, {"turns", spec.turns}};
     return object;
+}
+
+// The vertices the model's faces use, in double.
+std::vector<Vec3> usedVertices(const TriangleMesh& mesh) {
+    std::vector<bool> used(mesh.positions.size(), false);
+    for (const auto& triangle : mesh.triangles)
+        for (const std::uint32_t index : triangle) used[index] = true;
+    std::vector<Vec3> points;
+    for (std::size_t i = 0; i < used.size(); ++i)
+        if (used[i]) points.push_back(Vec3(mesh.positions[i]));
+    return points;
+}
+
+// The spin angle of each frame, as the scene's looping spin turns it (scenes/README.md, "Spin"):
+// frame f at turns * 2 pi (f - 1) / frames. A large model is checked at fewer frames, evenly
+// spread, so that framing stays well under a second (points x angles at most about 2e7).
+std::vector<double> spinAngles(const TurntableSpec& spec, std::size_t pointCount) {
+    const std::size_t budget = std::max<std::size_t>(16, std::size_t(2e7) / std::max<std::size_t>(1, pointCount));
+    const std::size_t samples = std::min<std::size_t>(std::size_t(spec.frames), budget);
+    std::vector<double> angles;
+    for (std::size_t i = 0; i < samples; ++i) {
+        const double frameIndex = samples == std::size_t(spec.frames)
+                                      ? double(i)
+                                      : std::round(double(i) * double(spec.frames - 1) / double(samples - 1));
+        angles.push_back(spec.turns * 2.0 * std::numbers::pi * frameIndex / double(spec.frames));
+    }
+    return angles;
 }
 
 // Above the ground: sin(e) d > groundHeight, d the camera's distance from the pivot.
@@ -62,8 +91,17 @@ double lowestElevationDegrees(const TurntableFraming& framing) {
 TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& model, const std::string& modelFile) {
     TurntableScene scene;
     scene.bounds = modelBounds(model.mesh, modelFile);
-    scene.framing = frameTurntable(
-        {scene.bounds, spec.axis, spec.elevationDegrees, spec.verticalFovDegrees, spec.width, spec.height});
+    FramingRequest request;
+    request.points = usedVertices(model.mesh);
+    request.rest = spec.rest;
+    request.axis = spec.axis;
+    request.spinAngles = spinAngles(spec, request.points.size());
+    request.elevationDegrees = spec.elevationDegrees;
+    request.verticalFovDegrees = spec.verticalFovDegrees;
+    request.width = spec.width;
+    request.height = spec.height;
+    request.margin = spec.margin;
+    scene.framing = frameTurntable(request);
     const TurntableFraming& framing = scene.framing;
     // The lowest camera that still sees the model from above the ground plane it stands on.
     if (framing.cameraPosition.y <= framing.groundHeight + 1e-3 * framing.radius)

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "renderer/geometry/obj_loader.h"
+#include "renderer/math/quaternion.h"
 #include "renderer/math/vec3.h"
 #include "renderer/turntable/model_bounds.h"
 #include "renderer/turntable/turntable_framing.h"
@@ -35,8 +36,12 @@ struct TurntableSpec {
     /// Turns over the frames (any non-zero number; negative turns clockwise seen from +axis).
     double turns = 1;
     Vec3 axis{0, 1, 0};
+    /// The model's rotation before it spins: which of its axes is up, and any turn asked for.
+    Quaternion rest = Quaternion::identity();
     double elevationDegrees = 20;
     double verticalFovDegrees = 30;
+    /// The room left on the tightest side of the frame (FramingRequest::margin).
+    double margin = 0.05;
     int width = 320;
     int height = 240;
     int samplesPerPixel = 32;

@@ -70,4 +70,22 @@ expect_status 0
 grep -qF '"material": "clay"' clay.json || fail "--clay did not put clay on the model"
 grep -qF '"map": "' clay.json || fail "--env is not in the scene"
 grep -q 'emissive' clay.json && fail "--env kept the studio lights"
+
+# --up z stands a Z-up model upright (its z onto the studio's y, as Blender's exporters turn it);
+# --rotate turns it after that; frames and sheet are named after --scene-out's file, not the model.
+printf 'v -0.2 -0.1 0\nv 0.2 -0.1 0\nv -0.2 0.1 0\nv 0.2 0.1 0\nv -0.2 -0.1 1.5\nv 0.2 -0.1 1.5\nv -0.2 0.1 1.5\nv 0.2 0.1 1.5\n' >figure.obj
+printf 'f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n' >>figure.obj
+run_versor turntable figure.obj --up z --rotate '{"axis": [0, 1, 0], "angle": 90}' --frames 2 --resolution 40x30 --spp 1 \
+    --scene-out standing/shot.json --seed 7 --max-depth 3 --focal-length 50 --margin 0.1
+expect_status 0
+expect_dir_holds standing shot.json shot.0001.exr shot.0002.exr shot-contact-sheet.png
+# Rx(-90) then Ry(90): the quaternion (-1/2, 1/2, 1/2, 1/2).
+grep -qF '"rotation": [-0.5, 0.5, 0.5, 0.5]' standing/shot.json || fail "--up z --rotate: not the rest rotation expected: $(grep rotation standing/shot.json | head -1)"
+grep -qF '"seed": 7' standing/shot.json || fail "--seed is not in the scene"
+grep -qF '"max_depth": 3' standing/shot.json || fail "--max-depth is not in the scene"
+# 50 mm on 36 mm film across 40 pixels: 2 atan(18/50 * 30/40) = 30.22 degrees vertically.
+grep -qE '"fov": 30\.219' standing/shot.json || fail "--focal-length 50 is not a 30.22 degree field of view: $(grep fov standing/shot.json)"
+# Standing, the model's height (1.5) is the studio's: the ground is 0.75 under the pivot.
+grep -qE '"translation": \[0, -0\.75(0*[0-9]*)?, 0\]' standing/shot.json ||
+    fail "the ground is not under a standing model: $(grep -m1 '"translation"' standing/shot.json)"
 exit 0

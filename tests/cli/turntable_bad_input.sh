@@ -73,6 +73,23 @@ camera_under_ground)
     run_versor turntable box.obj "${small[@]}" --elevation -60
     expect_status 2
     expect_stderr_contains "under the ground" ;;
+bad_up)
+    run_versor turntable box.obj "${small[@]}" --up w
+    expect_status 2
+    expect_stderr_contains "--up: expected x, y, z, -x, -y or -z (the model's axis that points up), found \"w\"" ;;
+bad_rotate)  # located in the rotation's own text, as a scene file's error is
+    run_versor turntable box.obj "${small[@]}" --rotate '{"axis": [0, 1, 0], "angel": 90}'
+    expect_status 2
+    expect_stderr_contains "--rotate"
+    expect_stderr_contains "angel" ;;
+fov_and_focal_length)
+    run_versor turntable box.obj "${small[@]}" --fov 40 --focal-length 50
+    expect_status 2
+    expect_stderr_contains "--focal-length" ;;
+bad_margin)
+    run_versor turntable box.obj "${small[@]}" --margin 1.5
+    expect_status 2
+    expect_stderr_contains "--margin" ;;
 bad_preview)
     run_versor turntable box.obj "${small[@]}" --preview avi
     expect_status 2

@@ -13,7 +13,7 @@ namespace {
 
 TurntableFraming framingFor(double size, double elevation, int width = 320, int height = 240) {
     const ModelBounds box{size * Vec3{-1, -0.5, -0.25}, size * Vec3{1, 0.5, 0.25}};
-    return frameTurntable({box, {0, 1, 0}, elevation, 30, width, height});
+    return frameTurntable(test::boxRequest(box, {0, 1, 0}, elevation, 30, width, height));
 }
 
 TEST(StudioSetup, LightsFaceThePivotWithHorizontalSides) {

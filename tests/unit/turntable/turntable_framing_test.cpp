@@ -51,30 +51,41 @@ void expectFramed(const Case& c) {
     const Scene scene = loadTurntable(dir, c, built);
     ASSERT_EQ(scene.objects.size(), 5u);
     const SceneObject& model = scene.objects[1];
-    // The farthest a corner reaches from the image centre, as a tangent over the limiting side's.
-    double widest = 0;
-    const double tanVertical = std::tan(15.0 * std::numbers::pi / 180.0);
-    const double tanHorizontal = tanVertical * double(c.width) / double(c.height);
-    const double tanLimiting = std::min(tanVertical, tanHorizontal);
+    // At every frame the corners stay within the frame less the margin, and the farthest reaches
+    // exactly that far on its side: the framing is tight, not a bounding sphere's.
+    const double fill = 1.0 - TurntableSpec{}.margin;
+    for (int frame = 1; frame <= 24; ++frame) {
+        const Mat4 worldFromObject = toMatrix(model.worldFromObject.at(frame));
+        double widest = 0;
+        for (int i = 0; i < 8; ++i) {
+            const Projected p = project(scene, frame, transformPoint(worldFromObject, built.bounds.corner(i)));
+            ASSERT_TRUE(p.inFront);
+            widest = std::max({widest, std::abs(p.x), std::abs(p.y)});
+        }
+        EXPECT_LE(widest, fill + 1e-9) << "frame " << frame;
+        if (frame == 1) {
+            EXPECT_GE(widest, 0.5 * fill) << "a speck in the middle of the frame";
+        }
+    }
+    // Between frames a corner may cross into the margin, never out of the frame.
     for (double frame = 1; frame <= 24.75; frame += 0.25) {
         const Mat4 worldFromObject = toMatrix(model.worldFromObject.at(frame));
         for (int i = 0; i < 8; ++i) {
             const Projected p = project(scene, frame, transformPoint(worldFromObject, built.bounds.corner(i)));
             ASSERT_TRUE(p.inside()) << "corner " << i << " at frame " << frame << " lands at (" << p.x << ", " << p.y
                                     << ")";
-            widest = std::max(
-                {widest, std::abs(p.x) * tanHorizontal / tanLimiting, std::abs(p.y) * tanVertical / tanLimiting});
         }
     }
-    // The turning sphere, seen from the camera, fills the limiting side but for the margin.
-    const Vec3 eye = scene.camera.worldFromCamera.at(1).translation;
-    const double distance = length(eye);
-    const double sphere = std::tan(std::asin(built.framing.radius / distance));
-    const double fill = sphere / tanLimiting;
-    EXPECT_GE(fill, 0.9);
-    EXPECT_LT(fill, 1.0);
-    // And the box itself reaches across most of the frame's narrower side, not a speck in the middle.
-    EXPECT_GE(widest, 0.6);
+    // The tightest frame of the turn touches the margin.
+    double tightest = 0;
+    for (int frame = 1; frame <= 24; ++frame) {
+        const Mat4 worldFromObject = toMatrix(model.worldFromObject.at(frame));
+        for (int i = 0; i < 8; ++i) {
+            const Projected p = project(scene, frame, transformPoint(worldFromObject, built.bounds.corner(i)));
+            tightest = std::max({tightest, std::abs(p.x), std::abs(p.y)});
+        }
+    }
+    EXPECT_NEAR(tightest, fill, 1e-9);
 }
 
 TEST(TurntableFraming, BoxCornersStayInFrameAtEveryTurnAngleAndSize) {
@@ -106,7 +117,7 @@ TEST(TurntableFraming, ModelFarFromItsOriginTurnsInPlaceAboutItsCentre) {
 TEST(TurntableFraming, AnyModelGetsItsOwnBoundingSphere) {
     for (const Vec3& lower : {Vec3{-1, -0.5, -0.25}, Vec3{4, -7, 2}}) {
         const ModelBounds box{lower, lower + Vec3{2, 1, 0.5}};
-        const TurntableFraming framing = frameTurntable({box, {0, 1, 0}, 20, 30, 320, 240});
+        const TurntableFraming framing = frameTurntable(test::boxRequest(box, {0, 1, 0}, 20));
         EXPECT_DOUBLE_EQ(framing.radius, std::sqrt(1 + 0.25 + 0.0625));
         EXPECT_EQ(framing.lookAt, (Vec3{0, 0, 0}));
         EXPECT_NEAR(std::atan2(framing.cameraPosition.y, framing.cameraPosition.z) * 180 / std::numbers::pi, 20.0,
@@ -116,7 +127,7 @@ TEST(TurntableFraming, AnyModelGetsItsOwnBoundingSphere) {
 
 TEST(TurntableFraming, GroundTouchesTheBoxBottomForAVerticalAxis) {
     const ModelBounds box{{2, 4.5, -2.25}, {4, 5.5, -1.75}};
-    const TurntableFraming framing = frameTurntable({box, {0, 2, 0}, 20, 30, 320, 240});
+    const TurntableFraming framing = frameTurntable(test::boxRequest(box, {0, 2, 0}, 20));
     EXPECT_EQ(framing.groundHeight, -0.5);
     EXPECT_EQ(box.lower.y - framing.modelPivot.y, framing.groundHeight);
 }
@@ -124,7 +135,7 @@ TEST(TurntableFraming, GroundTouchesTheBoxBottomForAVerticalAxis) {
 TEST(TurntableFraming, GroundStaysUnderATumblingModelAndTouchesIt) {
     const ModelBounds box{{-1, -0.5, -0.25}, {1, 0.5, 0.25}};
     const Vec3 axis = normalize(Vec3{1, 0, 1});
-    const TurntableFraming framing = frameTurntable({box, axis, 20, 30, 320, 240});
+    const TurntableFraming framing = frameTurntable(test::boxRequest(box, axis, 20));
     double lowest = 1e30;
     for (int step = 0; step < 3600; ++step) {
         const Quaternion q = quaternionFromAxisAngleDegrees(axis, step * 0.1);
@@ -133,6 +144,35 @@ TEST(TurntableFraming, GroundStaysUnderATumblingModelAndTouchesIt) {
     EXPECT_GE(lowest, framing.groundHeight - 1e-12);
     EXPECT_NEAR(lowest, framing.groundHeight, 1e-5);
     EXPECT_LT(framing.groundHeight, -0.5);  // lower than the box's bottom at rest
+}
+
+TEST(TurntableFraming, RestRotationStandsAZUpModelOnTheGroundAndTurnsAboutItsCentre) {
+    // 0.4 x 0.2 x 1.5, z up, its base at z = 2: standing, 1.5 tall about its centre.
+    const ModelBounds box{{-0.2, -0.1, 2}, {0.2, 0.1, 3.5}};
+    FramingRequest request = test::boxRequest(box, {0, 1, 0}, 20);
+    request.rest = quaternionFromAxisAngleDegrees({1, 0, 0}, -90);
+    const TurntableFraming framing = frameTurntable(request);
+    EXPECT_NEAR(framing.groundHeight, -0.75, 1e-12);
+    EXPECT_EQ(framing.modelPivot, box.centre()) << "a quarter turn maps the box onto a box: the same centre";
+    // Taller than wide: the height limits, and the top and bottom reach the margin exactly.
+    const double tanHalf = std::tan(15.0 * std::numbers::pi / 180.0);
+    const double d = length(framing.cameraPosition);
+    const Vec3 w = framing.cameraPosition / d;
+    const Vec3 up = normalize(cross(w, cross(Vec3{0, 1, 0}, w)));
+    double highest = 0;
+    for (int i = 0; i < 8; ++i) {
+        const Vec3 p = rotate(request.rest, box.corner(i) - framing.modelPivot);
+        highest = std::max(highest, std::abs(dot(p, up)) / (d - dot(p, w)) / tanHalf);
+    }
+    EXPECT_NEAR(highest, 1.0 - request.margin, 1e-12);
+}
+
+TEST(TurntableFraming, FocalLengthSpansTheLongerSideOfA36mmFilm) {
+    const double degrees = 180.0 / std::numbers::pi;
+    EXPECT_NEAR(verticalFovOfFocalLength(50, 320, 240), 2 * std::atan(18.0 / 50 * 0.75) * degrees, 1e-12);
+    EXPECT_NEAR(verticalFovOfFocalLength(50, 240, 320), 2 * std::atan(18.0 / 50) * degrees, 1e-12);
+    EXPECT_NEAR(horizontalFovDegrees(verticalFovOfFocalLength(35, 1920, 1080), 1920, 1080),
+                2 * std::atan(18.0 / 35) * degrees, 1e-9);
 }
 
 }  // namespace

@@ -13,6 +13,8 @@
 #include "renderer/math/mat4.h"
 #include "renderer/math/vec3.h"
 #include "renderer/scene/scene.h"
+#include "renderer/turntable/model_bounds.h"
+#include "renderer/turntable/turntable_framing.h"
 #include "tests/unit/image/temp_dir.h"
 
 namespace versor::test {
@@ -33,6 +35,20 @@ inline std::string boxObj(const Vec3& lower, const Vec3& upper) {
     // Corner i has bit 0 = x, bit 1 = y, bit 2 = z; OBJ indices start at 1.
     text += "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
     return text;
+}
+
+/// A framing request for the eight corners of `box` (scenes rendered from a box OBJ frame the
+/// same points), spun about `axis`, seen at frame angle 0 only.
+inline FramingRequest boxRequest(const ModelBounds& box, const Vec3& axis, double elevation, double fov = 30,
+                                 int width = 320, int height = 240) {
+    FramingRequest request;
+    for (int i = 0; i < 8; ++i) request.points.push_back(box.corner(i));
+    request.axis = axis;
+    request.elevationDegrees = elevation;
+    request.verticalFovDegrees = fov;
+    request.width = width;
+    request.height = height;
+    return request;
 }
 
 /// Where a world point lands in the image of `scene`'s camera at `frame`: normalized device
