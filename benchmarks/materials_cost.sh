@@ -65,7 +65,7 @@ for ((run = 1; run <= runs; ++run)); do
     p=$(cpu_seconds scenes/materials.json)
     l=$(cpu_seconds "$lambert")
     awk -v p="$p" -v l="$l" -v n="$samples" -v r="$run" 'BEGIN {
-        printf "run %d: principled %.2f Msamples/CPU s, Lambert %.2f Msamples/CPU s, ratio %.3f\n",
+        printf "run %d: principled %.2f M samples/CPU s, Lambert %.2f M samples/CPU s, ratio %.3f\n",
                r, n / p / 1e6, n / l / 1e6, l / p }'
     awk -v p="$p" -v l="$l" 'BEGIN { print l / p }' >>"$work/ratios"
 done

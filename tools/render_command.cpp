@@ -21,6 +21,7 @@ namespace versor::tools {
 
 namespace {
 
+// Millions, spelled as batch and the benchmarks spell them: "1.45 M samples/s".
 std::string millions(double perSecond) { return fmt::format("{:.2f} M", perSecond / 1e6); }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -48,7 +49,7 @@ struct Totals {
 
     std::string rates() const {
         const double s = renderSeconds > 0 ? renderSeconds : 1e-9;
-        return fmt::format("{}samples/s, {}rays/s ({}closest + {}shadow)", millions(double(samples) / s),
+        return fmt::format("{} samples/s, {} rays/s ({} closest + {} shadow)", millions(double(samples) / s),
                            millions(double(rays) / s), millions(double(closest) / s), millions(double(shadow) / s));
     }
 };
@@ -111,7 +112,7 @@ int renderSceneFrames(const Scene& scene, const std::string& scenePath, const Se
                        eta);
         } else {
             const double s = frame.statistics.renderSeconds > 0 ? frame.statistics.renderSeconds : 1e-9;
-            fmt::print(stderr, "versor: frame {} ({}/{}): {:.2f} s, {}samples/s -> {}{}\n", frame.frame, index + 1,
+            fmt::print(stderr, "versor: frame {} ({}/{}): {:.2f} s, {} samples/s -> {}{}\n", frame.frame, index + 1,
                        count, frame.statistics.renderSeconds, millions(double(frame.statistics.samples) / s),
                        frame.exrPath, eta);
         }
@@ -143,7 +144,8 @@ int renderSceneFrames(const Scene& scene, const std::string& scenePath, const Se
                    formatSeconds(secondsSince(start)), totals.renderSeconds / double(totals.rendered), totals.rates());
     if (totals.skipped > 0)
         fmt::print(stderr, "versor: skipped {} already complete (--resume)\n", plural(totals.skipped, "frame"));
-    fmt::print(stderr, "versor: frames {} are in {}\n", formatFrameList(frames, 6),
+    fmt::print(stderr, "versor: {} {} {} in {}\n", frames.size() == 1 ? "frame" : "frames", formatFrameList(frames, 6),
+               frames.size() == 1 ? "is" : "are",
                frames.size() == 1 ? result.frames.front().exrPath
                                   : withDefaultFramePlaceholder(scene.output.path, 4, options.outputOrigin));
     return 0;

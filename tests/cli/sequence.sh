@@ -27,6 +27,8 @@ cmp -s out/spin.0001.exr out/spin.0002.exr && fail "frames 1 and 2 are identical
 run_versor render spin.json --frame 3 -o again/spin.%04d.exr --threads 1
 expect_status 0
 expect_dir_holds again spin.0003.exr
+expect_stderr_contains "frame 3 is in again/spin.0003.exr"
+expect_stderr_contains " M samples/s, "
 [[ $(oiiotool again/spin.0003.exr out/spin.0003.exr --diff 2>&1 | grep -c PASS) == 1 ]] ||
     fail "frame 3 rendered alone differs from frame 3 of the sequence"
 
