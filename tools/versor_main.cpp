@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "renderer/core/command_line.h"
 #include "renderer/core/error.h"
 #include "renderer/core/exception_message.h"
 #include "renderer/core/usage_error.h"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
     // (and after a scene load's temporaries are freed); blocks above 256 MiB are still returned.
     mallopt(M_MMAP_THRESHOLD, 256 << 20);
     mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    versor::recordCommandLine(argc, argv);
     CLI::App app{"Versor: an offline path tracer for animated orientations.", "versor"};
     app.set_version_flag("--version", std::string("versor ") + versor::kVersion);
     app.require_subcommand(0, 1);

@@ -57,8 +57,7 @@ struct ExrWriteOptions {
     /// DWAA quality: lower is closer to lossless; OpenEXR's default is 45.
     float dwaCompressionLevel = 45.0f;
     /// Extra header attributes by name, e.g. "renderTimeSeconds" (float), "samplesPerPixel"
-    /// (int), "frame" (int), "time" (double), "worldToCamera" (Mat4), "versor:seed"
-    /// (string, since a 64-bit seed does not fit any EXR number type). The names the writer
+    /// (int), "frame" (int), "time" (double), "worldToCamera" (Mat4). The names the writer
     /// sets itself ("channels", "compression", "dataWindow", "displayWindow", "lineOrder",
     /// "pixelAspectRatio", "screenWindowCenter", "screenWindowWidth", and the multi-part and
     /// tiling names) are refused.

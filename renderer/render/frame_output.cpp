@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -62,7 +64,12 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
         {"versor:scene", metadata.scenePath},
         {"versor:sceneHash", metadata.sceneHash},
         {"versor:renderKey", metadata.renderKey},
-        {"versor:seed", std::to_string(metadata.seed)},
+        // An EXR number is at most 32 bits: a seed beyond that is written as its decimal text.
+        {"versor:seed", metadata.seed <= std::uint64_t(std::numeric_limits<std::int32_t>::max())
+                            ? ExrAttributeValue(static_cast<int>(metadata.seed))
+                            : ExrAttributeValue(std::to_string(metadata.seed))},
+        {"versor:maxDepth", metadata.maxDepth},
+        {"versor:resolution", fmt::format("{}x{}", metadata.width, metadata.height)},
         {"versor:threads", stats.threads},
         {"versor:embree", metadata.embree},
         {"frame", metadata.frame},
@@ -72,6 +79,7 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
         {"worldToCamera", openExrWorldToCamera(camera)},
         {"worldToNDC", openExrWorldToNdc(camera)},
     };
+    if (!metadata.commandLine.empty()) options.attributes["versor:commandLine"] = metadata.commandLine;
     std::unique_ptr<AtomicFile> exr = writeExrUncommitted(exrPath, image, options);
     if (output.preview) writePreviewPng(previewPath(exrPath), image);
     return exr;

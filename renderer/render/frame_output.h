@@ -24,7 +24,11 @@ struct FrameMetadata {
     /// The animation time of the frame in [0, 1] (0 for a still).
     double time = 0;
     int samplesPerPixel = 0;
+    int maxDepth = 0;
+    int width = 0, height = 0;
     std::uint64_t seed = 0;
+    /// How the process was started (recordedCommandLine()); not written when empty.
+    std::string commandLine;
     /// Embree's version and instruction set (Device::description()).
     std::string embree;
     FrameStatistics statistics;

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/available_memory.h"
+#include "renderer/core/command_line.h"
 #include "renderer/core/output_target.h"
 #include "renderer/core/warnings.h"
 #include "renderer/render/frame_memory.h"
@@ -213,6 +214,10 @@ private:
         metadata.time = m_scene.animation.timeOf(frame);
         metadata.samplesPerPixel = m_scene.output.samplesPerPixel;
         metadata.seed = m_scene.render.seed;
+        metadata.maxDepth = m_scene.render.maxDepth;
+        metadata.width = m_scene.output.width;
+        metadata.height = m_scene.output.height;
+        metadata.commandLine = recordedCommandLine();
         metadata.embree = m_world->device().description();
         metadata.statistics = outcome.statistics;
         return writeFrameUncommitted(m_paths[i], *rendered, camera, m_scene.output, metadata);

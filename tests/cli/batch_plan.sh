@@ -33,9 +33,7 @@ expect_dir_holds planned a.0001.exr a.0002.exr a.0003.exr a.0004.exr b.0001.exr 
 run_versor batch --job-file own.txt --spp 1 -q --threads 1
 expect_status 0
 for f in a.0001 a.0004 b.0003; do
-    exr_blank_attribute "planned/$f.exr" p.exr renderTimeSeconds float
-    exr_blank_attribute "own/$f.exr" o.exr renderTimeSeconds float
-    cmp -s p.exr o.exr || fail "$f.exr from the plan differs from the self-planned run's"
+    expect_same_exr "planned/$f.exr" "own/$f.exr" renderTimeSeconds versor:commandLine
 done
 
 # A changed job list: another override, another scene order.

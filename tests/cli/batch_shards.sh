@@ -32,8 +32,6 @@ fingerprints=$(grep -h '"fingerprint"' batch-report.shard-*-of-3.json | sort -u 
 run_versor batch --job-file whole.txt -q --threads 1
 expect_status 0
 for f in a.0001 a.0002 a.0003 a.0004 b.0001 b.0002 b.0003; do
-    exr_blank_attribute "sharded/$f.exr" "s.exr" renderTimeSeconds float
-    exr_blank_attribute "whole/$f.exr" "w.exr" renderTimeSeconds float
-    cmp -s s.exr w.exr || fail "$f.exr of the shards differs from the unsharded run's"
+    expect_same_exr "sharded/$f.exr" "whole/$f.exr" renderTimeSeconds versor:commandLine
 done
 exit 0

@@ -71,19 +71,17 @@ attribute_of() {
     sed -n "s/^    $2: //p" <<<"$1"
 }
 
-# Copies an OpenEXR file to a second path with the value of one header attribute set to zero
-# bytes, so that two files that differ only in that attribute compare equal with cmp. An
-# attribute is stored as name NUL, type name NUL, a 4-byte size, then the value.
-exr_blank_attribute() {
-    local src=$1 dst=$2 name=$3 type=$4
-    local found offset size
-    [[ "$dst" == "$src" ]] || cp "$src" "$dst"
-    found=$(grep -obaF -- "$name" "$dst" | head -1 | cut -d: -f1)
-    [[ -n "$found" ]] || fail "$src has no attribute $name"
-    offset=$((found + ${#name} + 1 + ${#type} + 1))
-    size=$(od -An -tu4 -j "$offset" -N 4 --endian=little "$dst" | tr -d ' ')
-    [[ "$size" -gt 0 && "$size" -le 64 ]] || fail "$src: attribute $name has an unexpected size \"$size\""
-    head -c "$size" /dev/zero | dd of="$dst" bs=1 seek=$((offset + 4)) conv=notrunc status=none
+# Fails unless the OpenEXR files A and B have the same pixels, bit for bit, and the same header
+# but for the attributes named after them (how the frame was made: threads, time, the command
+# line). Compares every channel exactly and the header as oiiotool lists it.
+# Usage: expect_same_exr A B [ATTRIBUTE...]
+expect_same_exr() {
+    local a=$1 b=$2
+    shift 2
+    local skip="^[^ ]|^    ($(IFS='|'; echo "${*:-^}")):"
+    idiff -q -fail 0 -failpercent 0 -warn 0 "$a" "$b" >/dev/null 2>&1 || fail "$a and $b differ in their pixels"
+    diff <(oiiotool --info -v "$a" | grep -vE "$skip") <(oiiotool --info -v "$b" | grep -vE "$skip") >header.diff ||
+        fail "$a and $b differ in their headers beyond $*: $(cat header.diff)"
 }
 
 # A small, fast scene: a diffuse sphere on a floor under a grey sky, at 16x16 and 4 spp, so

@@ -1,7 +1,7 @@
 # The image does not depend on the thread count: --threads 1 and --threads 2 give the same
-# pixels, bit for bit. The files differ only in the values of two header attributes that record
-# how the frame was made (versor:threads, renderTimeSeconds): both values are zeroed in copies and
-# the copies are compared byte for byte with cmp, so any other header or pixel difference fails.
+# pixels, bit for bit. The files differ only in the header attributes that record how the frame
+# was made (versor:threads, renderTimeSeconds, versor:commandLine): any other header or pixel
+# difference fails.
 source "$(dirname "$0")/lib.sh"
 
 # Glass, a rough metal, a diffuse floor, an area light and a sky: every kind of scattering, with
@@ -33,9 +33,7 @@ for threads in 1 2; do
     expect_status 0
     recorded=$(attribute_of "$(oiiotool --info -v "t$threads.exr")" versor:threads)
     [[ "$recorded" == "$threads" ]] || fail "t$threads.exr records versor:threads $recorded"
-    exr_blank_attribute "t$threads.exr" "s$threads.exr" versor:threads int
-    exr_blank_attribute "s$threads.exr" "s$threads.exr" renderTimeSeconds float
 done
 # Guard against a degenerate image that would match whatever the threads did.
 oiiotool --stats t1.exr | grep -qE 'Max: +[0-9.]*[1-9]' || fail "t1.exr is black"
-cmp s1.exr s2.exr || fail "--threads 1 and --threads 2 differ in more than the versor:threads and renderTimeSeconds values"
+expect_same_exr t1.exr t2.exr versor:threads renderTimeSeconds versor:commandLine

@@ -7,9 +7,11 @@
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
+#include "renderer/core/command_line.h"
 #include "renderer/math/rotation_matrix.h"
 #include "renderer/render/render_key.h"
 #include "renderer/render/sequence_renderer.h"
@@ -28,6 +30,22 @@ const char* kScene = R"({
   "objects": [{"shape": "sphere", "material": "white", "translation": [0, 1, 0]}],
   "environment": {"color": [1, 1, 1]}
 })";
+
+TEST(FrameOutput, ASeedBeyondThirtyTwoBitsIsWrittenAsTextAndTheCommandLineAsRecorded) {
+    test::TempDir dir;
+    Scene scene = test::sceneFromJson(kScene);
+    scene.output.path = dir.file("frame.exr");
+    scene.render.seed = std::uint64_t(1) << 40;
+    const char* argv[] = {"versor", "render", "my scene.json", "--seed", "1099511627776"};
+    recordCommandLine(5, argv);
+    const SequenceResult result = renderSequence(scene, {});
+    recordCommandLine(0, argv);
+    Imf::InputFile file(result.frames.at(0).exrPath.c_str());
+    const Imf::Header& header = file.header();
+    EXPECT_EQ(header.typedAttribute<Imf::StringAttribute>("versor:seed").value(), "1099511627776");
+    EXPECT_EQ(header.typedAttribute<Imf::StringAttribute>("versor:commandLine").value(),
+              "versor render 'my scene.json' --seed 1099511627776");
+}
 
 TEST(FrameOutput, WorldToNdcMapsTheLookAtPointToTheImageCentre) {
     const Scene scene = test::sceneFromJson(kScene);
@@ -62,7 +80,10 @@ TEST(FrameOutput, HeaderRecordsSceneSettingsAndCamera) {
     const auto text = [&](const char* name) { return header.typedAttribute<Imf::StringAttribute>(name).value(); };
     EXPECT_EQ(text("versor:scene"), "test.json");
     EXPECT_EQ(text("versor:sceneHash"), scene.sourceHash);
-    EXPECT_EQ(text("versor:seed"), "99");
+    EXPECT_EQ(header.typedAttribute<Imf::IntAttribute>("versor:seed").value(), 99);
+    EXPECT_EQ(header.typedAttribute<Imf::IntAttribute>("versor:maxDepth").value(), scene.render.maxDepth);
+    EXPECT_EQ(text("versor:resolution"), "16x8");
+    EXPECT_EQ(header.find("versor:commandLine"), header.end()) << "no command line was recorded";
     EXPECT_EQ(text("versor:renderKey"), renderKey(scene, 0));
     EXPECT_EQ(text("versor:embree").rfind("Embree 3.", 0), 0u);
     EXPECT_FALSE(text("versor:gitRevision").empty());
