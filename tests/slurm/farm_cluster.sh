@@ -84,11 +84,9 @@ t4=$EPOCHREALTIME
 "$VERSOR" batch --job-file local.txt --threads 1 -q --report local-report.json 2>/dev/null || fail "the local batch failed"
 t5=$EPOCHREALTIME
 for f in "${frames[@]}"; do
-    exr_blank_attribute "out/$f.exr" farm.exr renderTimeSeconds float
-    exr_blank_attribute "local/out/$f.exr" local.exr renderTimeSeconds float
     [[ -z "${FARM_TEST_DEBUG:-}" ]] || cp "out/$f.exr" "$FARM_TEST_DEBUG/farm.$f.exr"
     [[ -z "${FARM_TEST_DEBUG:-}" ]] || cp "local/out/$f.exr" "$FARM_TEST_DEBUG/local.$f.exr"
-    cmp -s farm.exr local.exr || fail "$f.exr of the farm differs from the local batch's"
+    expect_same_exr "out/$f.exr" "local/out/$f.exr" renderTimeSeconds versor:commandLine
 done
 echo "farm job of 4 tasks (2 at once, one cancelled): $(elapsed "$t0" "$t1") s; recovery: $(elapsed "$t2" "$t3") s;" \
     "local batch: $(elapsed "$t4" "$t5") s"
