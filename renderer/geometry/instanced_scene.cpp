@@ -562,6 +562,15 @@ Vec2f InstancedScene::textureCoordinates(const Hit& hit) const {
         hit.primitive, hit.barycentrics.x, hit.barycentrics.y);
 }
 
+VertexTangent InstancedScene::worldTangent(const Hit& hit, float time) const {
+    const VertexTangent object = m_prototypes[static_cast<std::size_t>(hit.prototype)]->tangentAt(
+        hit.primitive, hit.barycentrics.x, hit.barycentrics.y);
+    const Mat3 linear = worldFromObjectAt(hit.instance, time).linear();
+    // A mirror turns cross(normal, tangent) around (cross(M a, M b) = det(M) M^-T cross(a, b)).
+    const float sign = determinant(linear) < 0 ? -object.sign : object.sign;
+    return {Vec3f(linear * Vec3(object.direction)), sign};
+}
+
 float InstancedScene::uvLengthPerWorldLength(const Hit& hit) const {
     const TriangleMesh& mesh = m_prototypes[static_cast<std::size_t>(hit.prototype)]->mesh();
     if (mesh.uvs.empty()) return 0.0f;

@@ -140,6 +140,13 @@ public:
 
     /// The texture coordinates at a hit this scene returned; (0, 0) when its mesh has none.
     Vec2f textureCoordinates(const Hit& hit) const;
+    /// The world tangent at a hit this scene returned on a ray at `time`, for normal mapping:
+    /// the mesh's interpolated tangent (Prototype::tangentAt) turned like a direction by the
+    /// linear part of the instance's transform at that time, not normalized, and its sign
+    /// flipped under a mirroring transform, so that sign * cross(shadingNormal, direction)
+    /// points along increasing v in the world as it does on the mesh. The mesh must have
+    /// tangents.
+    VertexTangent worldTangent(const Hit& hit, float time) const;
     /// Texture-space length per world length on the triangle of a hit this scene returned:
     /// sqrt(uv area / world area), what turns a ray cone's width into a texture footprint
     /// (ray_cone.h). 0 when the mesh has no uvs or the triangle no area. A moving instance is

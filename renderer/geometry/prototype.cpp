@@ -106,4 +106,10 @@ Vec2f Prototype::textureCoordinatesAt(std::uint32_t primitive, float b1, float b
     return {float(w0 * t0.x + b1 * t1.x + b2 * t2.x), float(w0 * t0.y + b1 * t1.y + b2 * t2.y)};
 }
 
+VertexTangent Prototype::tangentAt(std::uint32_t primitive, float b1, float b2) const {
+    const Triangle& tri = m_mesh.triangles[primitive];
+    const VertexTangent &t0 = m_mesh.tangents[tri[0]], &t1 = m_mesh.tangents[tri[1]], &t2 = m_mesh.tangents[tri[2]];
+    return {Vec3f(interpolate(Vec3(t0.direction), Vec3(t1.direction), Vec3(t2.direction), b1, b2)), t0.sign};
+}
+
 }  // namespace versor

@@ -76,6 +76,11 @@ public:
     /// (0, 0) when the mesh has none. surfaceAt(...).uv, without the rest.
     Vec2f textureCoordinatesAt(std::uint32_t primitive, float b1, float b2) const;
 
+    /// The interpolated tangent of triangle `primitive` at barycentrics (b1, b2), not
+    /// normalized (MikkTSpace interpolates it so), with the triangle's handedness (its vertices
+    /// share one: tangent_generation.h). The mesh must have tangents.
+    VertexTangent tangentAt(std::uint32_t primitive, float b1, float b2) const;
+
     /// The precomputed facts of triangle `primitive` (in range).
     const TriangleRecord& triangleRecord(std::uint32_t primitive) const { return m_records[primitive]; }
 

@@ -4,6 +4,7 @@ target_sources(versor_geometry PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/shapes.cpp ${CMAKE_CURRENT_LIST_DIR}/shapes.h
     ${CMAKE_CURRENT_LIST_DIR}/device.cpp ${CMAKE_CURRENT_LIST_DIR}/device.h
     ${CMAKE_CURRENT_LIST_DIR}/prototype.cpp ${CMAKE_CURRENT_LIST_DIR}/prototype.h
+    ${CMAKE_CURRENT_LIST_DIR}/tangent_generation.cpp ${CMAKE_CURRENT_LIST_DIR}/tangent_generation.h
     ${CMAKE_CURRENT_LIST_DIR}/instanced_scene.cpp ${CMAKE_CURRENT_LIST_DIR}/instanced_scene.h
     ${CMAKE_CURRENT_LIST_DIR}/hit.h
     ${CMAKE_CURRENT_LIST_DIR}/ray.h

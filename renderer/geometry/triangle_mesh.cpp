@@ -36,6 +36,12 @@ void validateAttributes(const TriangleMesh& mesh) {
     for (std::size_t i = 0; i < mesh.uvs.size(); ++i)
         if (!std::isfinite(mesh.uvs[i].x) || !std::isfinite(mesh.uvs[i].y))
             fail(mesh, fmt::format("uv {} is not finite", i));
+    if (!mesh.tangents.empty() && mesh.tangents.size() != n)
+        fail(mesh,
+             fmt::format("{} tangents for {} vertices; expected none or one per vertex", mesh.tangents.size(), n));
+    for (std::size_t i = 0; i < mesh.tangents.size(); ++i)
+        if (!isFinite(mesh.tangents[i].direction) || (mesh.tangents[i].sign != 1.0f && mesh.tangents[i].sign != -1.0f))
+            fail(mesh, fmt::format("tangent {} is not finite or its sign is not +1 or -1", i));
 }
 
 void validateTriangles(const TriangleMesh& mesh) {

@@ -18,6 +18,14 @@ namespace versor {
 /// geometric normal (p1 - p0) x (p2 - p0) points out of the front face.
 using Triangle = std::array<std::uint32_t, 3>;
 
+/// A vertex's tangent for normal maps, in MikkTSpace's convention: `direction` the unit
+/// direction of increasing u, orthogonal to the vertex normal, and `sign` (+1 or -1) the
+/// handedness, so that the bitangent (increasing v) is sign * cross(normal, direction).
+struct VertexTangent {
+    Vec3f direction;
+    float sign = 1.0f;
+};
+
 /// An indexed triangle mesh in its object space.
 struct TriangleMesh {
     /// Names the mesh in error messages: the file it came from or the shape it was built as.
@@ -28,6 +36,9 @@ struct TriangleMesh {
     std::vector<Vec3f> normals;
     /// Empty (uv = (0, 0) everywhere) or one per vertex.
     std::vector<Vec2f> uvs;
+    /// Empty or one per vertex: only a mesh that a normal map is read on has them
+    /// (generateTangents, tangent_generation.h).
+    std::vector<VertexTangent> tangents;
     /// The triangles, indexing all vertex arrays at once.
     std::vector<Triangle> triangles;
     /// Empty (every triangle uses slot 0) or one material slot per triangle.
@@ -40,10 +51,10 @@ struct TriangleMesh {
 };
 
 /// Throws versor::Error naming the mesh and the first offending element unless: there is at
-/// least one triangle; every index is in range; positions, normals and uvs are finite; the
-/// attribute arrays are empty or one per vertex; material slots are one per triangle (or none)
-/// and each names an existing slot; and coordinates stay below 1e18 in magnitude (Embree silently
-/// drops primitives beyond 1.844e18).
+/// least one triangle; every index is in range; positions, normals, uvs and tangents are finite
+/// (a tangent's sign +1 or -1); the attribute arrays are empty or one per vertex; material slots
+/// are one per triangle (or none) and each names an existing slot; and coordinates stay below
+/// 1e18 in magnitude (Embree silently drops primitives beyond 1.844e18).
 void validate(const TriangleMesh& mesh);
 
 /// The bounds of the vertices that triangles use.

@@ -8,6 +8,7 @@
 
 #include "renderer/image/texture_map.h"
 #include "renderer/integrator/bsdf.h"
+#include "renderer/integrator/normal_mapping.h"
 #include "renderer/math/rgb.h"
 
 namespace versor {
@@ -47,7 +48,16 @@ struct PrincipledMaterial {
     PrincipledParameters parameters;
     /// Its texture (sRGB-decoded colour) is shared by every material that names the same file.
     std::optional<TextureMap> baseColorTexture;
+    /// glTF's metallicRoughnessTexture (linear data): its G channel multiplies
+    /// parameters.roughness and its B channel parameters.metallic.
+    std::optional<TextureMap> metallicRoughnessTexture;
     std::optional<EmissiveMaterial> emission;
+    /// glTF's emissiveTexture (sRGB-decoded colour), multiplying emission->radiance where a
+    /// path finds the surface (present only with `emission`).
+    std::optional<TextureMap> emissionTexture;
+    /// glTF's normalTexture (linear data, normal_mapping.h); the meshes it is read on have
+    /// tangents.
+    std::optional<NormalMap> normalMap;
 };
 
 struct Material {
@@ -60,6 +70,16 @@ struct Material {
         if (const auto* principled = std::get_if<PrincipledMaterial>(&model))
             return principled->emission ? &*principled->emission : nullptr;
         return std::get_if<EmissiveMaterial>(&model);
+    }
+    /// The texture a principled material's emission is multiplied by, or nullptr.
+    const TextureMap* emissionTexture() const {
+        const auto* principled = std::get_if<PrincipledMaterial>(&model);
+        return principled && principled->emissionTexture ? &*principled->emissionTexture : nullptr;
+    }
+    /// The normal map of a principled material, or nullptr.
+    const NormalMap* normalMap() const {
+        const auto* principled = std::get_if<PrincipledMaterial>(&model);
+        return principled && principled->normalMap ? &*principled->normalMap : nullptr;
     }
     /// False for an emissive material, which reflects nothing.
     bool reflects() const { return !std::holds_alternative<EmissiveMaterial>(model); }
@@ -79,9 +99,15 @@ inline std::optional<Bsdf> makeBsdf(const Material& material, const TexturePoint
         }
         std::optional<Bsdf> operator()(const DielectricMaterial& m) const { return SmoothDielectricBsdf(m.ior); }
         std::optional<Bsdf> operator()(const PrincipledMaterial& m) const {
-            if (!m.baseColorTexture) return PrincipledBsdf(m.parameters);
+            if (!m.baseColorTexture && !m.metallicRoughnessTexture) return PrincipledBsdf(m.parameters);
             PrincipledParameters p = m.parameters;
-            p.baseColor = m.baseColorTexture->lookup(point).rgb();
+            if (m.baseColorTexture) p.baseColor = m.baseColorTexture->lookup(point).rgb();
+            if (m.metallicRoughnessTexture) {
+                // glTF's packing: roughness in G, metallic in B (R is free, e.g. for occlusion).
+                const Rgba texel = m.metallicRoughnessTexture->lookup(point);
+                p.roughness *= texel.g;
+                p.metallic *= texel.b;
+            }
             return PrincipledBsdf(p);
         }
         std::optional<Bsdf> operator()(const EmissiveMaterial&) const { return std::nullopt; }
@@ -89,8 +115,9 @@ inline std::optional<Bsdf> makeBsdf(const Material& material, const TexturePoint
     return std::visit(Visitor{point}, material.model);
 }
 
-/// True when makeBsdf(material, point) is the same for every point (no texture feeds it), so it
-/// can be made once. Keep it beside makeBsdf: a model that gains a texture must answer false
+/// True when no texture is read where the material is shaded: makeBsdf(material, point) is the
+/// same for every point (no texture feeds it), so it can be made once, and no normal map turns
+/// the shading normal. Keep it beside makeBsdf: a model that gains a texture must answer false
 /// here.
 inline bool hasUniformBsdf(const Material& material) {
     // One overload per model, like makeBsdf's visitor, so a new model must decide here too.
@@ -98,7 +125,9 @@ inline bool hasUniformBsdf(const Material& material) {
         bool operator()(const DiffuseMaterial& m) const { return !m.albedoTexture; }
         bool operator()(const ConductorMaterial&) const { return true; }
         bool operator()(const DielectricMaterial&) const { return true; }
-        bool operator()(const PrincipledMaterial& m) const { return !m.baseColorTexture; }
+        bool operator()(const PrincipledMaterial& m) const {
+            return !m.baseColorTexture && !m.metallicRoughnessTexture && !m.normalMap;
+        }
         bool operator()(const EmissiveMaterial&) const { return true; }
     };
     return std::visit(Visitor{}, material.model);

@@ -70,7 +70,7 @@ struct PathTracer::LaneGroups {
     // Always inlined into visit(): GCC called it out of line once visit() grew, which cost the
     // Cornell box 1.4% of its instructions.
     __attribute__((always_inline)) void queue(std::uint8_t pathIndex, const PathState& path, const Hit& hit,
-                                              const Rgb& albedo) {
+                                              const Vec3f& shadingNormal, const Rgb& albedo) {
         const std::size_t groupIndex = count / kWideLanes;
         if (groupIndex == groupsMade) groups.set(groupsMade++);
         DiffusePointLanes& group = groups.items[groupIndex];
@@ -81,7 +81,7 @@ struct PathTracer::LaneGroups {
         ShadingPointLanes<Float8>& point = group.point;
         setLane(point.position, lane, hit.position);
         setLane(point.geometricNormal, lane, hit.geometricNormal);
-        setLane(point.shadingNormal, lane, hit.shadingNormal);
+        setLane(point.shadingNormal, lane, shadingNormal);
         point.coordinateScale[lane] = hit.coordinateScale;
         setLane(point.wo, lane, -path.ray.direction);
         setLane(point.throughput, lane, path.throughput);
@@ -144,16 +144,19 @@ __attribute__((always_inline)) inline PathTracer::Visit PathTracer::visit(PathSt
     if (!shading) return Visit::kEnded;
     path.coneWidth += hit->t * m_settings.pixelSpreadAngle;
     if (m_wideLights && shading->diffuse) {
-        const Rgb albedo = diffuseAlbedo(*shading, path, *hit);
+        // The normal a normal map gives reaches the kernel too.
+        Vec3f shadingNormal = hit->shadingNormal;
+        const Rgb albedo = diffuseAlbedo(*shading, path, *hit, depth, shadingNormal);
         if (depth == 0) path.result.albedo = albedo;
-        lanes.queue(pathIndex, path, *hit, albedo);
+        lanes.queue(pathIndex, path, *hit, shadingNormal, albedo);
         return Visit::kQueuedForLanes;
     }
-    const Bsdf bsdf = shading->bsdfAt([&] { return texturePoint(path, *hit); });
+    ShadingPointLanes<float> point = shadingPointOf(path, *hit);
+    const Bsdf bsdf = shading->uniformBsdf ? *shading->uniformBsdf
+                                           : texturedSurface(*shading, path, *hit, depth, point.shadingNormal);
     if (depth == 0) path.result.albedo = bsdf.albedo();
-    const ShadingStepResult<float> step =
-        shadeSurface(shadingPointOf(path, *hit), bsdf, !shading->dielectric, m_lights, path.sampler.slots(), depth,
-                     m_settings.russianRouletteStartDepth);
+    const ShadingStepResult<float> step = shadeSurface(
+        point, bsdf, !shading->dielectric, m_lights, path.sampler.slots(), depth, m_settings.russianRouletteStartDepth);
     return follow(path, step, 0, hit->position, counts) ? Visit::kContinues : Visit::kEnded;
 }
 
@@ -190,7 +193,14 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
                     weight = powerHeuristic(
                         path.rayBsdfPdf, m_lights.pdfAreaLight(*light, path.rayOrigin, path.rayNormal, hit->position));
             }
-            path.result.radiance += hadamard(path.throughput, emitter->radiance) * weight;
+            Rgb radiance = emitter->radiance;
+            if (shading.emissionTexture) {
+                // Not a light (RenderWorld::gatherLights), so the weight above is 1; the cone's
+                // width is the hit's (visit() widens path.coneWidth after this).
+                const TexturePoint at = texturePoint(path, *hit, path.coneWidth + hit->t * m_settings.pixelSpreadAngle);
+                radiance = hadamard(radiance, shading.emissionTexture->lookup(at).rgb());
+            }
+            path.result.radiance += hadamard(path.throughput, radiance) * weight;
         }
         if (!shading.reflects) return nullptr;
     }
@@ -200,16 +210,28 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
 
 // Inlined into visit(): out of line, its call cost 2 M of the 355 M instructions of the Cornell
 // box at 64x64, 16 spp.
-__attribute__((always_inline)) inline Rgb PathTracer::diffuseAlbedo(const SurfaceShading& shading,
-                                                                    const PathState& path, const Hit& hit) const {
+__attribute__((always_inline)) inline Rgb PathTracer::diffuseAlbedo(const SurfaceShading& shading, PathState& path,
+                                                                    const Hit& hit, int depth,
+                                                                    Vec3f& shadingNormal) const {
     if (shading.uniformBsdf) return std::get<DiffuseBsdf>(shading.uniformBsdf->variant()).albedo();
-    return std::get<DiffuseBsdf>(shading.bsdfAt([&] { return texturePoint(path, hit); }).variant()).albedo();
+    return std::get<DiffuseBsdf>(texturedSurface(shading, path, hit, depth, shadingNormal).variant()).albedo();
 }
 
-TexturePoint PathTracer::texturePoint(const PathState& path, const Hit& hit) const {
-    return {m_scene.textureCoordinates(hit),
-            textureFootprint(path.coneWidth, dot(path.ray.direction, hit.geometricNormal),
-                             m_scene.uvLengthPerWorldLength(hit))};
+Bsdf PathTracer::texturedSurface(const SurfaceShading& shading, PathState& path, const Hit& hit, int depth,
+                                 Vec3f& shadingNormal) const {
+    const TexturePoint point = texturePoint(path, hit, path.coneWidth);
+    if (const NormalMap* normalMap = shading.normalMap) {
+        shadingNormal = mappedShadingNormal(hit.shadingNormal, hit.geometricNormal, -path.ray.direction,
+                                            m_scene.worldTangent(hit, path.ray.time),
+                                            tangentSpaceNormal(normalMap->map.lookup(point).rgb(), normalMap->scale));
+        if (depth == 0) path.result.normal = shadingNormal;
+    }
+    return *makeBsdf(*shading.material, point);
+}
+
+TexturePoint PathTracer::texturePoint(const PathState& path, const Hit& hit, float coneWidth) const {
+    return {m_scene.textureCoordinates(hit), textureFootprint(coneWidth, dot(path.ray.direction, hit.geometricNormal),
+                                                              m_scene.uvLengthPerWorldLength(hit))};
 }
 
 template <typename F>

@@ -124,10 +124,18 @@ private:
     // distance and normal AOVs. The shading of the hit if the path goes on to shade it,
     // nullptr if it ends here.
     const SurfaceShading* arrive(PathState& path, const std::optional<Hit>& hit, int depth) const;
-    // The albedo of a diffuse material (shading.diffuse) at `hit`, which `path` reached.
-    Rgb diffuseAlbedo(const SurfaceShading& shading, const PathState& path, const Hit& hit) const;
-    // Where textures are read at `hit`: its uv and the footprint of the path's ray cone there.
-    TexturePoint texturePoint(const PathState& path, const Hit& hit) const;
+    // The albedo of a diffuse material (shading.diffuse) at `hit`, which `path` reached at
+    // `depth`; a textured one's as texturedSurface gives it, `shadingNormal` with it.
+    Rgb diffuseAlbedo(const SurfaceShading& shading, PathState& path, const Hit& hit, int depth,
+                      Vec3f& shadingNormal) const;
+    // The BSDF at `hit` of a material that reads textures there (no uniformBsdf), and with a
+    // normal map the normal it gives, written to `shadingNormal` and, at depth 0, to the
+    // normal AOV. Out of line: the untextured materials' path stays as short as it was.
+    Bsdf texturedSurface(const SurfaceShading& shading, PathState& path, const Hit& hit, int depth,
+                         Vec3f& shadingNormal) const;
+    // Where textures are read at `hit`: its uv and the footprint there of the path's ray cone,
+    // `coneWidth` wide at the hit.
+    TexturePoint texturePoint(const PathState& path, const Hit& hit, float coneWidth) const;
     // Lane `lane` of a shading step's result applied to `path`, whose shading point was at
     // `position`: the shadow ray traced, the path advanced. False if the path ends.
     template <typename F>

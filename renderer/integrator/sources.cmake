@@ -13,6 +13,7 @@ target_sources(versor_integrator PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/material.h
+    ${CMAKE_CURRENT_LIST_DIR}/normal_mapping.cpp ${CMAKE_CURRENT_LIST_DIR}/normal_mapping.h
     ${CMAKE_CURRENT_LIST_DIR}/surface_materials.h
     ${CMAKE_CURRENT_LIST_DIR}/sampler_slots.h
     ${CMAKE_CURRENT_LIST_DIR}/lambert.h

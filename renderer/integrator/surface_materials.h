@@ -21,23 +21,21 @@ struct SurfaceShading {
     const Material* material = nullptr;
     /// What the surface emits, or nullptr.
     const EmissiveMaterial* emitter = nullptr;
+    /// The texture the emitter's radiance is multiplied by, or nullptr (Material::emissionTexture).
+    const TextureMap* emissionTexture = nullptr;
     /// False for a surface that only emits; a principled material may emit and reflect.
     bool reflects = true;
     /// Glass keeps its normals where opaque surfaces are shaded two-sided.
     bool dielectric = false;
     /// The BSDF is a DiffuseBsdf wherever it is evaluated (a diffuse material, textured or not).
     bool diffuse = false;
-    /// makeBsdf(*material, any point) for a material without textures; nullopt for a textured
-    /// material (call bsdfAt) and for a surface that only emits.
+    /// makeBsdf(*material, any point) for a material that reads no texture where it is shaded
+    /// (hasUniformBsdf); nullopt for a textured material (makeBsdf at the hit's TexturePoint,
+    /// which only then is worked out: most read none, and a hit does not carry texture
+    /// coordinates) and for a surface that only emits.
     std::optional<Bsdf> uniformBsdf;
-
-    /// The BSDF at a hit (where the surface reflects): uniformBsdf, or makeBsdf at the
-    /// TexturePoint texturePoint() returns, which is called only for a textured material (most
-    /// read none, and a hit does not carry texture coordinates).
-    template <typename TexturePointAt>
-    Bsdf bsdfAt(const TexturePointAt& texturePoint) const {
-        return uniformBsdf ? *uniformBsdf : *makeBsdf(*material, texturePoint());
-    }
+    /// The normal map, or nullptr (Material::normalMap); only a textured material has one.
+    const NormalMap* normalMap = nullptr;
 };
 
 class SurfaceMaterials {
@@ -64,6 +62,8 @@ private:
         SurfaceShading s;
         s.material = &material;
         s.emitter = material.emissive();
+        s.emissionTexture = material.emissionTexture();
+        s.normalMap = material.normalMap();
         s.dielectric = material.isDielectric();
         s.diffuse = std::holds_alternative<DiffuseMaterial>(material.model);
         s.reflects = material.reflects();

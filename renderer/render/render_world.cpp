@@ -113,7 +113,8 @@ RenderWorld::RenderWorld(const Scene& scene)
         const TriangleMesh& mesh = scene.meshes[object.mesh].mesh;
         EmissiveObject emissive{instance, {}};
         for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-            if (slots[mesh.materialSlot(t)]->emissive()) emissive.triangles.push_back(static_cast<std::uint32_t>(t));
+            if (const Material* m = slots[mesh.materialSlot(t)]; m->emissive() && !m->emissionTexture())
+                emissive.triangles.push_back(static_cast<std::uint32_t>(t));
         if (!emissive.triangles.empty()) m_emissiveObjects.push_back(std::move(emissive));
     }
     m_geometry.commit();

@@ -62,7 +62,9 @@ public:
     /// environment. Moving emitters are left out of next-event estimation: the light sampler
     /// needs fixed world triangles, and a moving emitter's triangles are somewhere else at
     /// every ray time. BSDF-sampled rays still find them, with MIS weight 1 (no competing
-    /// strategy), which keeps the estimate unbiased at the cost of more noise near them.
+    /// strategy), which keeps the estimate unbiased at the cost of more noise near them. So are
+    /// emitters whose emission a texture modulates (Material::emissionTexture): an area light
+    /// emits one radiance over its triangle, and a texture's would not match it.
     LightSet gatherLights() const;
 
     const InstancedScene& geometry() const { return m_geometry; }
@@ -71,7 +73,8 @@ public:
     const Device& device() const { return m_device; }
 
 private:
-    // The triangles of one object that are made of an emissive material.
+    // The triangles of one object that are made of an emissive material without an emission
+    // texture: the ones next-event estimation samples.
     struct EmissiveObject {
         InstanceId instance;
         std::vector<std::uint32_t> triangles;

@@ -15,7 +15,8 @@ namespace {
 // glTF's metallic-roughness parameters, each optional with glTF's default.
 PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
     node.allowKeys({"type", "base_color", "base_color_texture", "metallic", "roughness", "ior", "specular",
-                    "specular_color", "emission", "emission_strength"});
+                    "specular_color", "emission", "emission_strength", "metallic_roughness_texture", "emission_texture",
+                    "normal_map", "normal_scale"});
     if (node.has("base_color") && node.has("base_color_texture"))
         throw node.required("base_color_texture").keyError("give \"base_color\" or \"base_color_texture\", not both");
     PrincipledMaterial principled;
@@ -26,17 +27,36 @@ PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
     const auto unit = [&](const char* key, float& value) {
         if (const auto n = node.optional(key)) value = static_cast<float>(n->number(0.0, 1.0));
     };
+    // With glTF's metallicRoughnessTexture, metallic and roughness are factors of its B and G
+    // channels, which default (as glTF's do) to 1: the texture's values as they are.
+    if (const auto texture = node.optional("metallic_roughness_texture")) {
+        principled.metallicRoughnessTexture = readTextureMap(reading, *texture, ColorEncoding::Linear);
+        p.metallic = p.roughness = 1.0f;
+    }
     unit("metallic", p.metallic);
     unit("roughness", p.roughness);
     unit("specular", p.specular);
     if (const auto ior = node.optional("ior")) p.ior = static_cast<float>(ior->number(1.0, 4.0));
     if (const auto color = node.optional("specular_color")) p.specularColor = readColor(*color, false);
-    // glTF's emissiveFactor (a colour in [0, 1]) times KHR_materials_emissive_strength.
-    Rgb emission{};
+    // glTF's emissiveFactor (a colour in [0, 1]) times KHR_materials_emissive_strength, times
+    // the emissive texture where there is one. With a texture the factor defaults to white (a
+    // texture alone shows as it is); glTF's default, black, would hide it.
+    std::optional<TextureMap> emissionTexture;
+    if (const auto texture = node.optional("emission_texture"))
+        emissionTexture = readTextureMap(reading, *texture, ColorEncoding::Srgb);
+    Rgb emission = emissionTexture ? Rgb{1, 1, 1} : Rgb{};
     if (const auto color = node.optional("emission")) emission = readColor(*color, true);
     if (const auto strength = node.optional("emission_strength"))
         emission *= static_cast<float>(strength->number(0.0, 1e9));
     if (!isBlack(emission)) principled.emission = EmissiveMaterial{emission, false};
+    if (principled.emission) principled.emissionTexture = std::move(emissionTexture);
+    if (node.has("normal_scale") && !node.has("normal_map"))
+        throw node.required("normal_scale").keyError("\"normal_scale\" scales a \"normal_map\", and there is none");
+    if (const auto map = node.optional("normal_map")) {
+        principled.normalMap = NormalMap{readTextureMap(reading, *map, ColorEncoding::Linear)};
+        if (const auto scale = node.optional("normal_scale"))
+            principled.normalMap->scale = static_cast<float>(scale->number(-1e3, 1e3));
+    }
     return principled;
 }
 

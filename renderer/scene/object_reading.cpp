@@ -13,6 +13,7 @@
 #include "renderer/geometry/obj_error.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/geometry/shapes.h"
+#include "renderer/geometry/tangent_generation.h"
 #include "renderer/math/trs_transform.h"
 #include "renderer/scene/nearest_name.h"
 #include "renderer/scene/object_precision.h"
@@ -191,6 +192,28 @@ std::vector<std::size_t> readSlotMaterials(SceneReading& reading, const JsonNode
     return resolved;
 }
 
+// Generates the tangents of the object's mesh (once, whatever objects share it) if a material
+// it shows has a normal map, which needs them; a mesh without uvs cannot have any.
+void giveTangentsForNormalMaps(SceneReading& reading, const JsonNode& object, const SceneObject& placed) {
+    TriangleMesh& mesh = reading.scene.meshes[placed.mesh].mesh;
+    const auto mapsNormals = [&](std::size_t material) { return reading.scene.materials[material].normalMap(); };
+    if (!mesh.tangents.empty() || std::none_of(placed.slotMaterials.begin(), placed.slotMaterials.end(), mapsNormals))
+        return;
+    std::vector<bool> slotUsed(placed.slotMaterials.size(), false);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) slotUsed[mesh.materialSlot(t)] = true;
+    for (std::size_t slot = 0; slot < placed.slotMaterials.size(); ++slot) {
+        const Material& material = reading.scene.materials[placed.slotMaterials[slot]];
+        if (!slotUsed[slot] || !material.normalMap()) continue;
+        if (mesh.uvs.empty())
+            throw object.error(
+                fmt::format("material \"{}\" has a \"normal_map\", which needs texture coordinates, "
+                            "but mesh \"{}\" has none (an OBJ's vt lines)",
+                            material.name, mesh.name));
+        generateTangents(mesh);
+        return;
+    }
+}
+
 // Warns, at the object, when float precision across it is too low where the scene puts it at
 // some frame (object_precision.h); sampled at five frames over an animation.
 void warnIfImprecise(const SceneReading& reading, const JsonNode& object, const SceneObject& placed,
@@ -228,6 +251,7 @@ void readObjects(SceneReading& reading, const JsonNode& objects) {
         placed.mesh = readMesh(reading, object);
         placed.name = object.has("name") ? object.required("name").string() : fmt::format("objects/{}", index);
         placed.slotMaterials = readSlotMaterials(reading, object, reading.scene.meshes[placed.mesh]);
+        giveTangentsForNormalMaps(reading, object, placed);
         placed.worldFromObject = readObjectTransform(reading, object);
         if (meshBounds.size() <= placed.mesh) meshBounds.resize(placed.mesh + 1);
         if (!meshBounds[placed.mesh]) meshBounds[placed.mesh] = bounds(reading.scene.meshes[placed.mesh].mesh);

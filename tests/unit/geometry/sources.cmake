@@ -12,3 +12,4 @@ target_sources(unit_tests PRIVATE
 # The determinism test builds BVHs under TBB arenas of different sizes.
 target_link_libraries(unit_tests PRIVATE TBB::tbb)
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/motion_instance_test.cpp)
+target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/tangent_generation_test.cpp)

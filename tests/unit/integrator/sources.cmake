@@ -20,3 +20,4 @@ target_sources(unit_tests PRIVATE
 # The eight-lane pieces are AVX2 code as a whole, as the kernel is (renderer/math/lanes.h).
 set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/lane_pieces_eight.cpp PROPERTIES
     COMPILE_OPTIONS "${VERSOR_EIGHT_LANE_OPTIONS}")
+target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/normal_mapping_test.cpp)

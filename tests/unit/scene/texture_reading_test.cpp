@@ -100,6 +100,48 @@ TEST_F(TextureReading, ReadsTheWrapFilterAndTransformOfEachUse) {
     EXPECT_TRUE(albedoMap(load(R"("a": {"type": "diffuse", "albedo_texture": "grey.png"})"), 0).transform.isIdentity());
 }
 
+// glTF's metallicRoughnessTexture is data: read linear, its factors (metallic, roughness)
+// defaulting to glTF's 1 so the texture's values are used as they are.
+TEST_F(TextureReading, AMetallicRoughnessMapIsLinearAndItsFactorsDefaultToOne) {
+    const Scene scene = load(R"("a": {"type": "principled", "metallic_roughness_texture": "grey.png"},
+                                "b": {"type": "principled", "metallic_roughness_texture": "grey.png",
+                                      "metallic": 0.5, "roughness": 0.25})");
+    const auto& a = std::get<PrincipledMaterial>(scene.materials[0].model);
+    ASSERT_TRUE(a.metallicRoughnessTexture);
+    EXPECT_EQ(a.metallicRoughnessTexture->texture->lookup({0.5f, 0.5f}).g, 128.0f / 255.0f) << "not sRGB-decoded";
+    EXPECT_EQ(a.parameters.metallic, 1.0f);
+    EXPECT_EQ(a.parameters.roughness, 1.0f);
+    const auto& b = std::get<PrincipledMaterial>(scene.materials[1].model);
+    EXPECT_EQ(b.parameters.metallic, 0.5f);
+    EXPECT_EQ(b.parameters.roughness, 0.25f);
+    EXPECT_FALSE(hasUniformBsdf(scene.materials[0])) << "the texture varies the BSDF";
+}
+
+// The emission texture is colour (sRGB-decoded) and multiplies emission x emission_strength,
+// whose colour defaults to white beside a texture; a black factor emits nothing.
+TEST_F(TextureReading, AnEmissionMapIsSrgbAndMultipliesTheEmission) {
+    const Scene scene = load(R"("a": {"type": "principled", "emission_texture": "grey.png", "emission_strength": 3},
+                                "b": {"type": "principled", "emission_texture": "grey.png", "emission": [0, 0, 0]})");
+    const Material& a = scene.materials[0];
+    ASSERT_NE(a.emissive(), nullptr);
+    EXPECT_EQ(a.emissive()->radiance, (Rgb{3, 3, 3}));
+    ASSERT_NE(a.emissionTexture(), nullptr);
+    EXPECT_EQ(a.emissionTexture()->texture->lookup({0.5f, 0.5f}).r, float(srgbToLinear(128.0 / 255.0)));
+    EXPECT_TRUE(hasUniformBsdf(a)) << "emission is not part of the BSDF";
+    EXPECT_EQ(scene.materials[1].emissive(), nullptr);
+    EXPECT_EQ(scene.materials[1].emissionTexture(), nullptr);
+}
+
+TEST_F(TextureReading, BadPrincipledMapsAreLocated) {
+    SceneError e = loadError(R"("m": {"type": "principled", "metallic_roughness_texture": 1})");
+    EXPECT_EQ(e.pointer(), "/materials/m/metallic_roughness_texture");
+    e = loadError(R"("m": {"type": "principled", "emission_texture": {"file": "missing.png"}})");
+    EXPECT_EQ(e.pointer(), "/materials/m/emission_texture/file");
+    EXPECT_NE(e.message().find("missing.png"), std::string::npos) << e.what();
+    e = loadError(R"("m": {"type": "principled", "emission_texture": "missing.png", "emission": [0, 0, 0]})");
+    EXPECT_EQ(e.pointer(), "/materials/m/emission_texture") << "read even where nothing emits";
+}
+
 TEST_F(TextureReading, BadValuesAreLocated) {
     const auto errorAt = [&](const std::string& texture) {
         return loadError(R"("m": {"type": "diffuse", "albedo_texture": )" + texture + "}");
