@@ -92,7 +92,8 @@ struct PathTracer::LaneGroups {
 
 PathTracer::PathTracer(const InstancedScene& scene, const SurfaceMaterials& materials, const LightSampler& lights,
                        PathTracerSettings settings)
-    : m_scene(scene), m_materials(materials), m_lights(lights), m_settings(settings) {
+    : m_scene(scene), m_materials(materials), m_lights(lights), m_settings(settings),
+      m_hasShapeLights(lights.hasShapeLights()) {
     if (settings.wideShading && wideShadingSupported()) m_wideLights = WideAreaLights::from(lights);
 }
 
@@ -158,6 +159,8 @@ __attribute__((always_inline)) inline PathTracer::Visit PathTracer::visit(PathSt
 }
 
 const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hit>& hit, int depth) const {
+    if (m_hasShapeLights) [[unlikely]]
+        addShapeLights(path, hit ? hit->t : kInfinity, depth);
     if (!hit) {
         if (depth == 0 && !m_lights.cameraSeesEnvironment()) return nullptr;
         const Rgb background = m_lights.environmentRadiance(path.ray.direction);
@@ -196,6 +199,15 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
     }
     if (depth > m_settings.maxDepth) return nullptr;
     return &shading;
+}
+
+void PathTracer::addShapeLights(PathState& path, float tMax, int depth) const {
+    m_lights.forEachShapeLightCrossing(
+        path.ray.origin, path.ray.direction, tMax, depth == 0, path.rayOrigin, path.rayNormal,
+        [&](const LightSampler::ShapeLightCrossing& crossing) {
+            const float weight = path.rayIsDelta ? 1.0f : powerHeuristic(path.rayBsdfPdf, crossing.pdf);
+            path.result.radiance += hadamard(path.throughput, crossing.radiance) * weight;
+        });
 }
 
 // Inlined into visit(): out of line, its call cost 2 M of the 355 M instructions of the Cornell

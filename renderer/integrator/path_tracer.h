@@ -124,6 +124,12 @@ private:
     // distance and normal AOVs. The shading of the hit if the path goes on to shade it,
     // nullptr if it ends here.
     const SurfaceShading* arrive(PathState& path, const std::optional<Hit>& hit, int depth) const;
+    // The sphere and disk lights path.ray crosses before t = tMax (its hit, or +infinity if it
+    // escaped), weighted against light sampling as an emitter hit is: they are not geometry,
+    // so the ray finds them here. Camera rays (depth 0) skip those hidden from the camera.
+    // Out of line and cold: scenes without such lights pay one test per ray, not a call site
+    // that costs arrive() registers (1.2 M instructions on the Cornell box at 64x64, 16 spp).
+    __attribute__((noinline, cold)) void addShapeLights(PathState& path, float tMax, int depth) const;
     // The albedo of a diffuse material (shading.diffuse) at `hit`, which `path` reached.
     Rgb diffuseAlbedo(const SurfaceShading& shading, const PathState& path, const Hit& hit) const;
     // Where textures are read at `hit`: its uv and the footprint of the path's ray cone there.
@@ -144,6 +150,9 @@ private:
     PathTracerSettings m_settings;
     // The lights as the eight-lane kernel reads them, if traceBundle() uses it.
     std::optional<WideAreaLights> m_wideLights;
+    // The light sampler has sphere or disk lights, which every ray is tested against (a
+    // member, not m_lights.hasShapeLights(): arrive() reads it at every shading point).
+    bool m_hasShapeLights = false;
 };
 
 }  // namespace versor

@@ -61,6 +61,30 @@ LightBounds LightBounds::spot(const SpotLight& light) {
     return b;
 }
 
+LightBounds LightBounds::sphere(const SphereLight& light) {
+    LightBounds b;
+    b.m_kind = Kind::Sphere;
+    const float r = light.radius();
+    b.m_scale = luminance(light.radiance()) * std::numbers::pi_v<float> * r * r;
+    b.m_radius = r;
+    b.m_radiusSquared = r * r;
+    b.m_center = light.center();
+    return b;
+}
+
+LightBounds LightBounds::disk(const DiskLight& light) {
+    LightBounds b;
+    b.m_kind = Kind::Disk;
+    b.m_twoSided = light.twoSided();
+    b.m_scale = luminance(light.radiance()) * light.area();
+    b.m_radius = light.radius();
+    // Rounded up a little, as an area light's, so the float sphere contains the float disc.
+    b.m_radiusSquared = light.radius() * light.radius() * (1.0f + 1e-5f);
+    b.m_center = light.center();
+    b.m_direction = light.normal();
+    return b;
+}
+
 LightBounds LightBounds::directional(const DirectionalLight& light) {
     LightBounds b;
     b.m_kind = Kind::Directional;
@@ -105,6 +129,29 @@ float LightBounds::importance(const Vec3f& p, const Vec3f& n) const {
             const Vec3f wi = d / std::sqrt(d2);
             return capped(m_scale * spotFalloff(-dot(wi, m_direction), m_cosInner, m_cosOuter) * c / d2);
         }
+        case Kind::Sphere: {
+            const Vec3f d = m_center - p;
+            const float d2 = dot(d, d);
+            // Exact: the inside is dark, and a sphere wholly below the horizon is out of sight.
+            if (!(d2 > m_radiusSquared)) return 0.0f;
+            if (hasNormal && !(dot(d, n) > -m_radius)) return 0.0f;
+            const float distance = std::sqrt(d2);
+            const float sin2 = m_radiusSquared / d2;
+            const float receiver =
+                hasNormal ? cosineBound(dot(n, d) / distance, std::sqrt(1.0f - sin2), std::sqrt(sin2)) : 1.0f;
+            return capped(m_scale * receiver / d2);
+        }
+        case Kind::Disk: {
+            // Exact: a one-sided disc shows its back to receivers behind or in its plane, and
+            // its highest point over the receiver's plane is the centre's height plus r times
+            // the sine between the two normals.
+            if (!m_twoSided && !(dot(p - m_center, m_direction) > 0.0f)) return 0.0f;
+            if (hasNormal) {
+                const float c = dot(m_direction, n);
+                if (!(dot(m_center - p, n) + m_radius * std::sqrt(std::max(0.0f, 1.0f - c * c)) > 0.0f)) return 0.0f;
+            }
+            return boundedImportance(p, n, hasNormal);
+        }
         case Kind::Area: break;
     }
     // Exact: a one-sided light shows its back to receivers behind or in its plane, and a
@@ -112,6 +159,10 @@ float LightBounds::importance(const Vec3f& p, const Vec3f& n) const {
     if (!m_twoSided && !(dot(p - m_p0, m_direction) > 0.0f)) return 0.0f;
     if (hasNormal && !(dot(m_p0 - p, n) > 0.0f) && !(dot(m_p1 - p, n) > 0.0f) && !(dot(m_p2 - p, n) > 0.0f))
         return 0.0f;
+    return boundedImportance(p, n, hasNormal);
+}
+
+float LightBounds::boundedImportance(const Vec3f& p, const Vec3f& n, bool hasNormal) const {
     const Vec3f d = m_center - p;
     const float d2 = dot(d, d);
     // Inside the bounding sphere the cosines are bounded by 1 only and d by the radius.

@@ -9,8 +9,10 @@
 
 #include "renderer/lights/area_light.h"
 #include "renderer/lights/directional_light.h"
+#include "renderer/lights/disk_light.h"
 #include "renderer/lights/environment_light.h"
 #include "renderer/lights/point_light.h"
+#include "renderer/lights/sphere_light.h"
 #include "renderer/lights/spot_light.h"
 #include "renderer/math/vec3.h"
 
@@ -25,6 +27,13 @@ public:
     /// A spot light: as a point light, times its falloff toward the receiver, which is exact
     /// (a delta light has one direction to each point): zero outside its cone.
     static LightBounds spot(const SpotLight& light);
+    /// A sphere light: scale luminance * pi r^2 (its intensity in every direction), over d^2,
+    /// times a bound on the receiver's cosine over the sphere's cone; zero inside or on the
+    /// sphere (which is dark there) and for a receiver with the whole sphere below its horizon.
+    static LightBounds sphere(const SphereLight& light);
+    /// A disk light: as an area light, over its bounding sphere (centre and radius), with the
+    /// exact tests of its back (one-sided) and of the receiver's horizon.
+    static LightBounds disk(const DiskLight& light);
     /// A directional light: scale luminance(irradiance), times the receiver's cosine; for a
     /// sun, times a bound on the cosine to any point of its disc (zero only for a receiver
     /// that has the whole disc below its horizon).
@@ -39,7 +48,11 @@ public:
     float importance(const Vec3f& p, const Vec3f& n) const;
 
 private:
-    enum class Kind { Area, Point, Spot, Directional, Environment };
+    enum class Kind { Area, Point, Spot, Sphere, Disk, Directional, Environment };
+
+    // The estimate of a light within the bounding sphere (m_center, m_radiusSquared) whose
+    // emitter faces m_direction (both ways if m_twoSided), once the exact tests passed.
+    float boundedImportance(const Vec3f& p, const Vec3f& n, bool hasNormal) const;
 
     Kind m_kind = Kind::Area;
     bool m_twoSided = false;
@@ -47,8 +60,9 @@ private:
     float m_radiusSquared = 0.0f;
     float m_cosInner = 1.0f, m_cosOuter = 1.0f;  // spot: its cone
     float m_cosDisc = 1.0f, m_sinDisc = 0.0f;    // directional: a sun's disc's half-angle
-    Vec3f m_center;                              // area: centroid; point, spot: position
-    Vec3f m_direction;                           // area: unit normal; spot: axis; directional: travel
+    float m_radius = 0.0f;                       // sphere, disk: the radius
+    Vec3f m_center;                              // area: centroid; point, spot, sphere, disk: position
+    Vec3f m_direction;                           // area, disk: unit normal; spot: axis; directional: travel
     Vec3f m_p0, m_p1, m_p2;                      // area: the vertices, for the exact horizon test
 };
 

@@ -41,9 +41,9 @@ bool isOneFlatEmitter(const std::vector<AreaLight>& lights, std::size_t lightCou
 }  // namespace
 
 LightSampler::LightSampler(const LightSet& lights, const LightSamplerSettings& settings)
-    : m_pointLights(lights.pointLights), m_spotLights(lights.spotLights), m_directionalLights(lights.directionalLights),
-      m_environment(lights.environment), m_cameraSeesEnvironment(lights.environmentCameraVisible),
-      m_sceneRadius(checkedSceneRadius(lights.sceneRadius)) {
+    : m_pointLights(lights.pointLights), m_spotLights(lights.spotLights), m_sphereLights(lights.sphereLights),
+      m_diskLights(lights.diskLights), m_directionalLights(lights.directionalLights), m_environment(lights.environment),
+      m_cameraSeesEnvironment(lights.environmentCameraVisible), m_sceneRadius(checkedSceneRadius(lights.sceneRadius)) {
     std::vector<double> powers;
     m_areaLights.reserve(lights.triangles.size());
     for (const EmissiveTriangle& t : lights.triangles) {
@@ -62,6 +62,8 @@ LightSampler::LightSampler(const LightSet& lights, const LightSamplerSettings& s
 
     for (const PointLight& l : m_pointLights) powers.push_back(l.power());
     for (const SpotLight& l : m_spotLights) powers.push_back(l.power());
+    for (const SphereLight& l : m_sphereLights) powers.push_back(l.power());
+    for (const DiskLight& l : m_diskLights) powers.push_back(l.power());
     for (const DirectionalLight& l : m_directionalLights) powers.push_back(l.power(m_sceneRadius));
     if (m_environment) powers.push_back(m_environment->power(m_sceneRadius));
     m_lightCount = powers.size();
@@ -73,6 +75,8 @@ LightSampler::LightSampler(const LightSet& lights, const LightSamplerSettings& s
     for (const AreaLight& l : m_areaLights) m_bounds.push_back(LightBounds::area(l));
     for (const PointLight& l : m_pointLights) m_bounds.push_back(LightBounds::point(l));
     for (const SpotLight& l : m_spotLights) m_bounds.push_back(LightBounds::spot(l));
+    for (const SphereLight& l : m_sphereLights) m_bounds.push_back(LightBounds::sphere(l));
+    for (const DiskLight& l : m_diskLights) m_bounds.push_back(LightBounds::disk(l));
     for (const DirectionalLight& l : m_directionalLights) m_bounds.push_back(LightBounds::directional(l));
     if (m_environment) m_bounds.push_back(LightBounds::environment(*m_environment, m_sceneRadius));
 }
@@ -128,6 +132,10 @@ std::optional<LightSample> LightSampler::sampleOtherLight(std::size_t index, con
     index -= m_pointLights.size();
     if (index < m_spotLights.size()) return m_spotLights[index].sample(referencePoint);
     index -= m_spotLights.size();
+    if (index < m_sphereLights.size()) return m_sphereLights[index].sample(referencePoint, u2D);
+    index -= m_sphereLights.size();
+    if (index < m_diskLights.size()) return m_diskLights[index].sample(referencePoint, u2D);
+    index -= m_diskLights.size();
     if (index < m_directionalLights.size())
         return m_directionalLights[index].sample(referencePoint, u2D, m_sceneRadius);
     assert(m_environment && index == m_directionalLights.size());
@@ -153,6 +161,24 @@ float LightSampler::pdfAreaLight(std::uint32_t lightIndex, const Vec3f& referenc
     const float selection = probability(lightIndex, referencePoint, normal);
     if (selection == 0.0f) return 0.0f;
     return m_areaLights[lightIndex].pdf(referencePoint, lightPoint) * selection;
+}
+
+float LightSampler::pdfSphereLight(std::size_t sphereIndex, const Vec3f& referencePoint, const Vec3f& normal) const {
+    assert(sphereIndex < m_sphereLights.size());
+    const std::size_t index = m_areaLights.size() + m_pointLights.size() + m_spotLights.size() + sphereIndex;
+    const float selection = probability(index, referencePoint, normal);
+    if (selection == 0.0f) return 0.0f;
+    return m_sphereLights[sphereIndex].pdf(referencePoint) * selection;
+}
+
+float LightSampler::pdfDiskLight(std::size_t diskIndex, const Vec3f& referencePoint, const Vec3f& normal,
+                                 const Vec3f& lightPoint) const {
+    assert(diskIndex < m_diskLights.size());
+    const std::size_t index =
+        m_areaLights.size() + m_pointLights.size() + m_spotLights.size() + m_sphereLights.size() + diskIndex;
+    const float selection = probability(index, referencePoint, normal);
+    if (selection == 0.0f) return 0.0f;
+    return m_diskLights[diskIndex].pdf(referencePoint, lightPoint) * selection;
 }
 
 Rgb LightSampler::environmentRadiance(const Vec3f& w) const {

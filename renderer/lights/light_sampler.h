@@ -17,11 +17,13 @@
 #include "renderer/lights/alias_table.h"
 #include "renderer/lights/area_light.h"
 #include "renderer/lights/directional_light.h"
+#include "renderer/lights/disk_light.h"
 #include "renderer/lights/emissive_triangle.h"
 #include "renderer/lights/environment_light.h"
 #include "renderer/lights/light_bounds.h"
 #include "renderer/lights/light_sample.h"
 #include "renderer/lights/point_light.h"
+#include "renderer/lights/sphere_light.h"
 #include "renderer/lights/spot_light.h"
 #include "renderer/math/vec2.h"
 #include "renderer/math/vec3.h"
@@ -36,6 +38,10 @@ struct LightSet {
     std::vector<PointLight> pointLights;
     /// Spot lights, world space.
     std::vector<SpotLight> spotLights;
+    /// Sphere and disk lights, world space: emitters that are not scene geometry, which rays
+    /// find through LightSampler::forEachShapeLightCrossing.
+    std::vector<SphereLight> sphereLights;
+    std::vector<DiskLight> diskLights;
     /// Directional lights, world space.
     std::vector<DirectionalLight> directionalLights;
     /// The environment, if any (nothing arrives from escaped rays otherwise).
@@ -67,7 +73,8 @@ public:
     static constexpr std::size_t kMaxLocalLights = 64;
 
     /// Lights are numbered area lights first (in the order of the triangles that emit), then
-    /// point lights, spot lights, directional lights, and the environment last. Triangles with
+    /// point lights, spot lights, sphere lights, disk lights, directional lights, and the
+    /// environment last. Triangles with
     /// zero area or black radiance are not lights (they carry no power; findAreaLight() does
     /// not find them).
     /// Selection is local (see LightBounds) if there are 2 to settings.maxLocalLights lights
@@ -148,6 +155,52 @@ public:
         return pdfAreaLight(lightIndex, referencePoint, Vec3f{}, lightPoint);
     }
 
+    /// True if there are sphere or disk lights, which rays must be tested against
+    /// (forEachShapeLightCrossing) since the scene's geometry does not hold them.
+    bool hasShapeLights() const { return !m_sphereLights.empty() || !m_diskLights.empty(); }
+
+    /// A sphere or disk light that a ray crosses on its emitting side: the radiance it sends
+    /// back along the ray, and the solid-angle density, selection included, with which
+    /// sample() from the ray's shading point would have produced that direction (for MIS).
+    struct ShapeLightCrossing {
+        Rgb radiance;
+        float pdf = 0.0f;
+    };
+    /// Calls visit(ShapeLightCrossing) for every sphere and disk light that the ray from
+    /// `origin` along `direction` meets from outside (sphere) or on an emitting face (disk)
+    /// at t in (0, tMax), skipping those hidden from camera rays if cameraRay. The densities
+    /// are those of sample() from referencePoint with receiver normal `normal` (the shading
+    /// point the ray left, before its origin was pushed off the surface); they are not needed
+    /// for a camera ray, which no light sample competes with, and are 0 then. Shape lights do
+    /// not occlude each other: a ray through a sphere light sees what is behind it too, as it
+    /// does the scene (they are not geometry, and no light sample is blocked by them).
+    template <typename Visit>
+    void forEachShapeLightCrossing(const Vec3f& origin, const Vec3f& direction, float tMax, bool cameraRay,
+                                   const Vec3f& referencePoint, const Vec3f& normal, Visit&& visit) const {
+        for (std::size_t i = 0; i < m_sphereLights.size(); ++i) {
+            const SphereLight& light = m_sphereLights[i];
+            if (cameraRay && !light.cameraVisible()) continue;
+            if (!light.intersect(origin, direction, tMax)) continue;
+            const float pdf = cameraRay ? 0.0f : pdfSphereLight(i, referencePoint, normal);
+            visit(ShapeLightCrossing{light.radiance(), pdf});
+        }
+        for (std::size_t i = 0; i < m_diskLights.size(); ++i) {
+            const DiskLight& light = m_diskLights[i];
+            if (cameraRay && !light.cameraVisible()) continue;
+            const std::optional<Vec3f> point = light.intersect(origin, direction, tMax);
+            if (!point) continue;
+            const float pdf = cameraRay ? 0.0f : pdfDiskLight(i, referencePoint, normal, *point);
+            visit(ShapeLightCrossing{light.radiance(), pdf});
+        }
+    }
+    /// Solid-angle density, selection included, with which sample() produces a direction
+    /// towards sphere light i (of LightSet::sphereLights) from referencePoint with receiver
+    /// normal `normal`; bit-identical to sample()'s pdf for it.
+    float pdfSphereLight(std::size_t sphereIndex, const Vec3f& referencePoint, const Vec3f& normal) const;
+    /// The same for the direction to lightPoint on disk light i (of LightSet::diskLights).
+    float pdfDiskLight(std::size_t diskIndex, const Vec3f& referencePoint, const Vec3f& normal,
+                       const Vec3f& lightPoint) const;
+
     /// Whether camera rays that escape see the environment (LightSet::environmentCameraVisible).
     bool cameraSeesEnvironment() const { return m_cameraSeesEnvironment; }
     /// The environment, or nullptr if there is none.
@@ -184,12 +237,14 @@ private:
         return s.pdf > 0.0f;
     }
 
-    // A point, spot, directional or environment light: index >= areaLightCount().
+    // A point, spot, sphere, disk, directional or environment light: index >= areaLightCount().
     std::optional<LightSample> sampleOtherLight(std::size_t index, const Vec3f& referencePoint, const Vec2f& u2D) const;
 
     std::vector<AreaLight> m_areaLights;
     std::vector<PointLight> m_pointLights;
     std::vector<SpotLight> m_spotLights;
+    std::vector<SphereLight> m_sphereLights;
+    std::vector<DiskLight> m_diskLights;
     std::vector<DirectionalLight> m_directionalLights;
     std::optional<EnvironmentLight> m_environment;
     std::vector<AreaKey> m_areaKeys;        // sorted by key

@@ -9,6 +9,8 @@ target_sources(versor_lights PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/area_light.cpp ${CMAKE_CURRENT_LIST_DIR}/area_light.h
     ${CMAKE_CURRENT_LIST_DIR}/point_light.cpp ${CMAKE_CURRENT_LIST_DIR}/point_light.h
     ${CMAKE_CURRENT_LIST_DIR}/spot_light.cpp ${CMAKE_CURRENT_LIST_DIR}/spot_light.h
+    ${CMAKE_CURRENT_LIST_DIR}/sphere_light.cpp ${CMAKE_CURRENT_LIST_DIR}/sphere_light.h
+    ${CMAKE_CURRENT_LIST_DIR}/disk_light.cpp ${CMAKE_CURRENT_LIST_DIR}/disk_light.h
     ${CMAKE_CURRENT_LIST_DIR}/directional_light.cpp ${CMAKE_CURRENT_LIST_DIR}/directional_light.h
     ${CMAKE_CURRENT_LIST_DIR}/environment_map.cpp ${CMAKE_CURRENT_LIST_DIR}/environment_map.h
     ${CMAKE_CURRENT_LIST_DIR}/environment_light.cpp ${CMAKE_CURRENT_LIST_DIR}/environment_light.h

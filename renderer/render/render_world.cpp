@@ -217,6 +217,11 @@ LightSet RenderWorld::gatherLights() const {
     for (const SpotLightSettings& s : m_scene.spotLights)
         lights.spotLights.emplace_back(Vec3f(s.position), Vec3f(s.direction), s.intensity, float(s.innerAngle),
                                        float(s.outerAngle));
+    for (const SphereLightSettings& l : m_scene.sphereLights)
+        lights.sphereLights.emplace_back(Vec3f(l.position), float(l.radius), l.radiance, l.cameraVisible);
+    for (const DiskLightSettings& l : m_scene.diskLights)
+        lights.diskLights.emplace_back(Vec3f(l.position), Vec3f(l.direction), float(l.radius), l.radiance, l.twoSided,
+                                       l.cameraVisible);
     for (const DirectionalLightSettings& d : m_scene.directionalLights)
         lights.directionalLights.emplace_back(Vec3f(d.direction), d.irradiance, float(d.angularDiameter));
     const EnvironmentSettings& environment = m_scene.environment;

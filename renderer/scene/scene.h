@@ -129,6 +129,27 @@ struct SpotLightSettings {
     double outerAngle = 0.0;
 };
 
+/// A sphere of `radius` around `position` whose surface emits `radiance` (W/(m^2 sr))
+/// outwards; hidden from camera rays if not cameraVisible.
+struct SphereLightSettings {
+    Vec3 position;
+    double radius = 0.0;
+    Rgb radiance;
+    bool cameraVisible = true;
+};
+
+/// A disc of `radius` around `position` facing unit `direction`, emitting `radiance`
+/// (W/(m^2 sr)) from that face, or from both if twoSided; hidden from camera rays if not
+/// cameraVisible.
+struct DiskLightSettings {
+    Vec3 position;
+    Vec3 direction;
+    double radius = 0.0;
+    Rgb radiance;
+    bool twoSided = false;
+    bool cameraVisible = true;
+};
+
 /// A light from infinitely far away travelling along `direction`, giving `irradiance` (W/m^2)
 /// on a surface facing it; from a disc `angularDiameter` (radians) across, or parallel if 0.
 struct DirectionalLightSettings {
@@ -167,6 +188,8 @@ struct Scene {
     std::vector<SceneObject> objects;
     std::vector<PointLightSettings> pointLights;
     std::vector<SpotLightSettings> spotLights;
+    std::vector<SphereLightSettings> sphereLights;
+    std::vector<DiskLightSettings> diskLights;
     std::vector<DirectionalLightSettings> directionalLights;
     EnvironmentSettings environment;
 };

@@ -5,6 +5,7 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/area_light_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/point_light_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/spot_light_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/shape_light_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/sun_light_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/environment_light_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/light_sampler_test.cpp

@@ -1,7 +1,8 @@
 // Chi-square tests of light sampling against each light's pdf (tests/unit/sampling/chi_square.h):
 // a triangle area light sampled by area and by solid angle (spherical triangle), and the
-// environment, constant and importance-sampled from an image, each with a self-check that the
-// same samples reject a deliberately wrong density; and a sun's disc. Point, spot and parallel
+// environment, constant and importance-sampled from an image, a sphere light's cone and a disk
+// light's disc, each with a self-check that the same samples reject a deliberately wrong
+// density; and a sun's disc. Point, spot and parallel
 // directional lights are deltas: they have one direction and a probability, which
 // tests/unit/lights checks.
 #include <gtest/gtest.h>
@@ -17,7 +18,9 @@
 
 #include "renderer/lights/area_light.h"
 #include "renderer/lights/directional_light.h"
+#include "renderer/lights/disk_light.h"
 #include "renderer/lights/environment_light.h"
+#include "renderer/lights/sphere_light.h"
 #include "renderer/lights/spherical_triangle.h"
 #include "renderer/math/frame.h"
 #include "renderer/math/mat3.h"
@@ -230,6 +233,73 @@ TEST(LightChiSquare, SunSamplesItsDiscUniformlyBySolidAngle) {
                     double(kSamples) * (thetaOfRing[r + 1] - thetaOfRing[r]) / halfAngle / kDiscSectors;
         const chi_square::Outcome wrong = chi_square::testCounts(observed, byAngle);
         EXPECT_TRUE(wrong.rejected()) << diameterDegrees << " degrees: " << wrong.describe();
+    }
+}
+
+template <typename Light>
+chi_square::Sampler shapeLightSampler(const Light& light, const Vec3f& p) {
+    return [&light, p](const Vec2f& u) -> std::optional<Vec3f> {
+        const std::optional<LightSample> s = light.sample(p, u);
+        if (!s) return std::nullopt;
+        return s->wi;
+    };
+}
+
+TEST(LightChiSquare, SphereLightSamplesItsConeUniformly) {
+    const SphereLight light({0.2f, 1.0f, -0.3f}, 0.5f, {1.0f, 1.0f, 1.0f});
+    std::uint32_t seed = 90;
+    // Close (a cone of 42 degrees) and farther (14.5 degrees).
+    for (const float distance : {0.75f, 2.0f}) {
+        const Vec3f axis = normalize(Vec3f{0.3f, 1.0f, 0.2f});
+        const Vec3f p = light.center() - axis * distance;
+        // Rings about a pole off the cone's axis: rings about the axis would run along the
+        // cone's edge, where the quadrature's error, the same in every cell of that ring, adds up.
+        const Vec3f pole = normalize(axis + Vec3f{0.1f, 0.0f, -0.15f});
+        const chi_square::Histogram h =
+            chi_square::sampleHistogram(shapeLightSampler(light, p), {pole}, kSamples, seed++);
+        EXPECT_EQ(h.declined, 0u);
+        const chi_square::Outcome right = chi_square::test(
+            h, [&](const Vec3f& w) -> double { return light.intersect(p, w, 1e30f) ? light.pdf(p) : 0.0; }, kEdgeSteps);
+        EXPECT_FALSE(right.rejected()) << distance << ": " << right.describe();
+        EXPECT_NEAR(right.integral, 1.0, 2e-3);
+        // Self-check: uniform by area over the visible cap (its area 2 pi r^2 (1 - r / D)),
+        // converted to solid angle, must be rejected.
+        const double r = light.radius(), capArea = 2.0 * std::numbers::pi * r * r * (1.0 - r / distance);
+        const chi_square::Outcome wrong = chi_square::test(
+            h,
+            [&](const Vec3f& w) -> double {
+                const std::optional<float> t = light.intersect(p, w, 1e30f);
+                if (!t) return 0.0;
+                const Vec3 hit = Vec3(p) + Vec3(w) * double(*t);
+                const Vec3 normal = normalize(hit - Vec3(light.center()));
+                return double(*t) * double(*t) / (-dot(normal, Vec3(w)) * capArea);
+            },
+            kEdgeSteps);
+        EXPECT_TRUE(wrong.rejected()) << distance << ": " << wrong.describe();
+    }
+}
+
+TEST(LightChiSquare, DiskLightSampledByAreaMatchesItsPdf) {
+    const DiskLight light({0.0f, 1.0f, 0.0f}, {0.2f, -1.0f, 0.1f}, 0.8f, {1.0f, 1.0f, 1.0f});
+    std::uint32_t seed = 100;
+    for (const Vec3f p : {Vec3f{0.1f, 0.3f, 0.2f}, Vec3f{1.5f, -0.5f, 1.0f}}) {
+        const chi_square::Histogram h =
+            chi_square::sampleHistogram(shapeLightSampler(light, p), {normalize(light.center() - p)}, kSamples, seed++);
+        const auto density = [&](bool withCosine) {
+            return [&, withCosine](const Vec3f& w) -> double {
+                const std::optional<Vec3f> hit = light.intersect(p, w, 1e30f);
+                if (!hit) return 0.0;
+                if (withCosine) return light.pdf(p, *hit);
+                const Vec3f d = *hit - p;
+                return dot(d, d) / light.area();
+            };
+        };
+        const chi_square::Outcome right = chi_square::test(h, density(true), kEdgeSteps);
+        EXPECT_FALSE(right.rejected()) << right.describe();
+        EXPECT_NEAR(right.integral, 1.0, 2e-3);
+        // Self-check: the area density converted without the light's cosine must be rejected.
+        const chi_square::Outcome wrong = chi_square::test(h, density(false), kEdgeSteps);
+        EXPECT_TRUE(wrong.rejected()) << wrong.describe();
     }
 }
 

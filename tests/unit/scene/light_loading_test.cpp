@@ -1,5 +1,5 @@
-// The "lights" array and the environment's lighting keys: spot lights, a sun's angular diameter,
-// power in watts, an environment hidden from the camera, and every bad value an error at its
+// The "lights" array and the environment's lighting keys: spot lights, sphere and disk lights,
+// a sun's angular diameter, power in watts, an environment hidden from the camera, and every bad value an error at its
 // JSON path saying what was expected.
 #include <gtest/gtest.h>
 
@@ -95,6 +95,69 @@ TEST(LightLoading, BadSpotConesAreErrorsAtTheirKeys) {
     expectErrorAt(lightsError(spot + R"("cone_angle": 30, "radius": 1}])"), "/lights/0/radius", "radius");
 }
 
+TEST(LightLoading, ReadsSphereAndDiskLights) {
+    const Scene scene = loadLights(R"([
+      {"type": "sphere", "position": [1, 2, 3], "radius": 0.5, "radiance": [4, 5, 6], "camera_visible": false},
+      {"type": "disk", "position": [0, 3, 0], "direction": [0, -2, 0], "radius": 0.25, "radiance": [1, 2, 3],
+       "two_sided": true}])");
+    ASSERT_EQ(scene.sphereLights.size(), 1u);
+    ASSERT_EQ(scene.diskLights.size(), 1u);
+    const SphereLightSettings& sphere = scene.sphereLights[0];
+    EXPECT_EQ(sphere.position, (Vec3{1, 2, 3}));
+    EXPECT_EQ(sphere.radius, 0.5);
+    EXPECT_EQ(sphere.radiance, (Rgb{4, 5, 6}));
+    EXPECT_FALSE(sphere.cameraVisible);
+    const DiskLightSettings& disk = scene.diskLights[0];
+    EXPECT_EQ(disk.direction, (Vec3{0, -1, 0}));
+    EXPECT_EQ(disk.radius, 0.25);
+    EXPECT_EQ(disk.radiance, (Rgb{1, 2, 3}));
+    EXPECT_TRUE(disk.twoSided);
+    EXPECT_TRUE(disk.cameraVisible) << "visible by default";
+    EXPECT_FALSE(loadLights(R"([{"type": "disk", "position": [0, 3, 0], "direction": [0, -1, 0], "radius": 1,
+                                "radiance": [1, 1, 1]}])")
+                     .diskLights[0]
+                     .twoSided)
+        << "one-sided by default";
+}
+
+TEST(LightLoading, PowerInWattsOfSphereAndDiskLightsIsPiTimesAreaTimesRadiance) {
+    // Blender's convention: a point lamp of radius r and power P is a sphere of radiance
+    // P / (4 pi^2 r^2); a disk area lamp emits P / (pi^2 r^2) from its front.
+    const Scene scene = loadLights(R"([
+      {"type": "sphere", "position": [0, 2, 0], "radius": 0.5, "power": 100},
+      {"type": "disk", "position": [0, 2, 0], "direction": [0, -1, 0], "radius": 0.5, "power": [10, 20, 40]},
+      {"type": "disk", "position": [0, 2, 0], "direction": [0, -1, 0], "radius": 0.5, "power": 10, "two_sided": true}])");
+    const double pi = std::numbers::pi;
+    EXPECT_NEAR(scene.sphereLights[0].radiance.x, 100.0 / (4.0 * pi * pi * 0.25), 1e-5);
+    EXPECT_NEAR(scene.diskLights[0].radiance.x, 10.0 / (pi * pi * 0.25), 1e-5);
+    EXPECT_NEAR(scene.diskLights[0].radiance.z, 40.0 / (pi * pi * 0.25), 1e-5);
+    EXPECT_NEAR(scene.diskLights[1].radiance.x, 10.0 / (2.0 * pi * pi * 0.25), 1e-5) << "split over both faces";
+}
+
+TEST(LightLoading, BadSphereAndDiskLightsAreErrorsAtTheirKeys) {
+    expectErrorAt(lightsError(R"([{"type": "sphere", "position": [0, 3, 0], "radius": 0, "power": 5}])"),
+                  "/lights/0/radius", "found the number 0");
+    expectErrorAt(lightsError(R"([{"type": "sphere", "position": [0, 3, 0], "radius": 1e9, "power": 5}])"),
+                  "/lights/0/radius", "found the number");
+    expectErrorAt(lightsError(R"([{"type": "sphere", "position": [0, 3, 0], "power": 5}])"), "/lights/0", "radius");
+    expectErrorAt(lightsError(R"([{"type": "sphere", "position": [0, 3, 0], "radius": 1}])"), "/lights/0",
+                  "a sphere light needs \"radiance\" (W/(m^2 sr)) or \"power\" (W)");
+    expectErrorAt(
+        lightsError(R"([{"type": "sphere", "position": [0, 3, 0], "radius": 1, "radiance": [1, 1, 1], "power": 5}])"),
+        "/lights/0/power", "either \"radiance\" or \"power\", not both");
+    expectErrorAt(lightsError(R"([{"type": "sphere", "position": [0, 3, 0], "radius": 1, "power": 5,
+                                   "direction": [0, 1, 0]}])"),
+                  "/lights/0/direction", "direction");
+    expectErrorAt(lightsError(R"([{"type": "disk", "position": [0, 3, 0], "direction": [0, 0, 0], "radius": 1,
+                                   "power": 5}])"),
+                  "/lights/0/direction", "zero vector");
+    expectErrorAt(lightsError(R"([{"type": "disk", "position": [0, 3, 0], "radius": 1, "power": 5}])"), "/lights/0",
+                  "direction");
+    expectErrorAt(lightsError(R"([{"type": "disk", "position": [0, 3, 0], "direction": [0, -1, 0], "radius": 1,
+                                   "power": 5, "two_sided": 1}])"),
+                  "/lights/0/two_sided", "found the number 1");
+}
+
 TEST(LightLoading, ReadsASunsAngularDiameterInDegrees) {
     const Scene scene = loadLights(R"([
       {"type": "directional", "direction": [0, -1, 0], "irradiance": [1, 1, 1], "angular_diameter": 0.53},
@@ -124,6 +187,8 @@ TEST(LightLoading, AFileWithEveryKindOfLightLoads) {
     const Scene scene = loadScene(test::dataPath("lights.json"));
     EXPECT_EQ(scene.pointLights.size(), 2u);
     EXPECT_EQ(scene.spotLights.size(), 2u);
+    EXPECT_EQ(scene.sphereLights.size(), 2u);
+    EXPECT_EQ(scene.diskLights.size(), 2u);
     ASSERT_EQ(scene.directionalLights.size(), 2u);
     EXPECT_GT(scene.directionalLights[0].angularDiameter, 0.0);
     EXPECT_FALSE(scene.environment.cameraVisible);
