@@ -79,9 +79,19 @@ Material readMaterial(SceneReading& reading, const JsonNode& node) {
         }
         case Type::Principled: material.model = readPrincipled(reading, node); break;
         case Type::Emissive: {
-            node.allowKeys({"type", "radiance", "two_sided"});
+            node.allowKeys({"type", "radiance", "power", "two_sided"});
             EmissiveMaterial emissive;
-            emissive.radiance = readColor(node.required("radiance"), false);
+            const std::optional<JsonNode> power = node.optional("power");
+            if (power && node.has("radiance")) throw power->keyError("give either \"radiance\" or \"power\", not both");
+            if (power) {
+                // Resolved per object once the objects are read (resolveEmitterPower); this
+                // material is about to be scene.materials' next one.
+                const double w = power->isNumber() ? power->nonNegativeNumber() : 0.0;
+                reading.emitterWatts[reading.scene.materials.size()] =
+                    power->isNumber() ? Vec3{w, w, w} : Vec3(readColor(*power, false));
+            } else {
+                emissive.radiance = readColor(node.required("radiance"), false);
+            }
             if (const auto twoSided = node.optional("two_sided")) emissive.twoSided = twoSided->boolean();
             material.model = emissive;
             break;

@@ -115,7 +115,7 @@ Scene readScene(const JsonDocument& document, const std::filesystem::path& baseD
     Scene scene;
     scene.sourcePath = document.fileName();
     scene.sourceHash = fingerprint(document.text());
-    SceneReading reading{scene, baseDir, {}, {}, {}};
+    SceneReading reading{scene, baseDir, {}, {}, {}, {}};
     const JsonNode root = document.root();
     if (!root.isObject()) throw root.expected("a scene object {\"camera\": ..., \"objects\": [...], ...}");
     root.allowKeys(
@@ -131,6 +131,7 @@ Scene readScene(const JsonDocument& document, const std::filesystem::path& baseD
     if (const auto render = root.optional("render")) readRender(scene, *render);
     if (const auto materials = root.optional("materials")) readMaterials(reading, *materials);
     readObjects(reading, root.required("objects"));
+    resolveEmitterPower(reading);
     if (const auto lights = root.optional("lights")) readLights(scene, *lights);
     if (const auto environment = root.optional("environment")) readEnvironment(scene, reading, *environment);
     for (const std::string& input : scene.inputFiles) registerRunInput(input);

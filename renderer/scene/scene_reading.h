@@ -30,6 +30,9 @@ struct SceneReading {
     std::map<std::pair<std::string, ColorEncoding>, std::shared_ptr<const Texture>> texturesByPath;
     /// Meshes by resolved path or shape name, so objects naming one source share its BVH.
     std::map<std::string, std::size_t> meshesBySource;
+    /// The emissive materials given a "power" (watts per channel), by index into
+    /// scene.materials: resolveEmitterPower turns each into a radiance per object.
+    std::map<std::size_t, Vec3> emitterWatts;
 
     /// `relative` resolved against the scene's folder (absolute paths stay as they are).
     std::filesystem::path resolve(const std::string& relative) const;
@@ -66,6 +69,11 @@ AnimationSettings readAnimation(const JsonNode& node);
 
 /// The "lights" array.
 void readLights(Scene& scene, const JsonNode& lights);
+
+/// Gives every object that uses an emissive material with a "power" its own copy of that
+/// material, of radiance P / (pi A sides), A the world-space area of the object's triangles
+/// made of it at the first frame (scenes/README.md, "Emitters in watts"). After readObjects.
+void resolveEmitterPower(SceneReading& reading);
 
 /// An object's placement over the frames: static "translation"/"rotation"/"scale", their
 /// start/end forms ("orientation" for the rotation), "keyframes", or a "spin" (scenes/README.md,

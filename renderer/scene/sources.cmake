@@ -13,6 +13,7 @@ target_sources(versor_scene PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/animation_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/light_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/material_reading.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/emitter_power.cpp
     ${CMAKE_CURRENT_LIST_DIR}/object_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/object_precision.cpp ${CMAKE_CURRENT_LIST_DIR}/object_precision.h
 )

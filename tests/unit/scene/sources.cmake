@@ -6,6 +6,7 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/nearest_name_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/principled_loading_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/light_loading_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/emitter_power_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/scene_loader_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/animation_loading_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/texture_reading_test.cpp
