@@ -2,7 +2,8 @@
 // straight below one is lit by light sampling and by BSDF rays that cross the light, weighted
 // by the power heuristic: a density that disagreed between the two (or a light that the rays
 // missed) would bias the mean. A mirror floor shows the light by BSDF rays alone. And a light
-// hidden from the camera is absent from camera rays only.
+// hidden from the camera is absent from camera rays only. A white glossy floor under a light
+// that fills its sky reflects its radiance, through MIS of glossy BSDF rays.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,6 +73,38 @@ TEST(ShapeLightRender, MirrorFloorShowsTheDiskLightsRadiance) {
         R"({"type": "disk", "position": [0, 1, 0], "direction": [0, -1, 0], "radius": 0.5, "radiance": [3, 2, 1]})";
     const Image image = renderImage(sceneFromJson(floorUnder(kMirror, "[" + disk + "]")));
     EXPECT_EQ(expectCoveredPixelsNear(image, {2.7f, 1.8f, 0.9f}, 1e-3), 16 * 16);
+}
+
+// The mean of the covered pixels' channel c.
+double coveredMean(const Image& image, const char* channel) {
+    const int a = image.channelIndex("A"), c = image.channelIndex(channel);
+    double sum = 0.0;
+    int covered = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            if (image.at(x, y, a) == 1.0f) {
+                sum += image.at(x, y, c);
+                ++covered;
+            }
+    return covered > 0 ? sum / covered : 0.0;
+}
+
+TEST(ShapeLightRender, GlossyFloorUnderAVastLightReflectsItsRadiance) {
+    // A white principled floor (directional albedo 1 within 0.35%, scenes/README.md) under a
+    // light that fills its sky: it reflects the light's radiance. Its glossy lobe finds the
+    // light by both strategies, weighted against each other: the MIS weights of glossy BSDF
+    // rays are what is tested. The sphere's cone misses the 2.6 degrees above the horizon,
+    // the disc's far edge 0.06 degrees: under 0.3% of a cosine-weighted sky.
+    const std::string white =
+        R"({"type": "principled", "base_color": [1, 1, 1], "metallic": 0.5, "roughness": 0.3, "specular": 1})";
+    const std::string sphere = R"({"type": "sphere", "position": [0, 1001, 0], "radius": 1000, "radiance": [2, 2, 2]})";
+    const std::string disk = R"({"type": "disk", "position": [0, 1, 0], "direction": [0, -1, 0], "radius": 1000,
+                                 "radiance": [2, 2, 2]})";
+    for (const std::string& light : {sphere, disk}) {
+        SCOPED_TRACE(light);
+        const Image image = renderImage(sceneFromJson(floorUnder(white, "[" + light + "]")));
+        EXPECT_NEAR(coveredMean(image, "R"), 2.0, 0.015 * 2.0);
+    }
 }
 
 TEST(ShapeLightRender, ALightHiddenFromTheCameraIsMissingFromCameraRaysOnly) {
