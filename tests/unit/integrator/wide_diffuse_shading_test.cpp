@@ -1,7 +1,8 @@
 // The eight-lane diffuse shading must be a faster way to the same image: frames rendered with
 // it and without it must agree to the bit, in every channel, on scenes where it shades most
 // points (the Cornell box) and where its paths mix with glass and metal ones and its lights are
-// many unequal triangles, two-sided ones among them.
+// many unequal triangles, two-sided ones among them. Scenes with sphere or disk lights, which
+// it does not sample, it leaves to the scalar shading.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -81,6 +82,24 @@ TEST(WideDiffuseShading, MixedMaterialsAndManyUnequalLightsAreBitIdenticalToScal
       ]
     })");
     expectSameImageWithAndWithoutWideShading(scene);
+}
+
+TEST(WideDiffuseShading, LeavesScenesWithSphereOrDiskLightsToScalarShading) {
+    // The kernel samples triangles alone; with a sphere or disk light among them (chosen by
+    // power, as the kernel chooses) it must decline, or it would never sample those.
+    LightSet set;
+    EmissiveTriangle t;
+    t.p0 = {0, 1, 0};
+    t.p1 = {1, 1, 0};
+    t.p2 = {0, 1, 1};
+    t.radiance = {1, 1, 1};
+    set.triangles.push_back(t);
+    ASSERT_TRUE(WideAreaLights::from(LightSampler(set, LightSamplerSettings{0})).has_value());
+    set.sphereLights.push_back(SphereLight({0, 2, 0}, 0.5f, {1, 1, 1}));
+    EXPECT_FALSE(WideAreaLights::from(LightSampler(set, LightSamplerSettings{0})).has_value());
+    set.sphereLights.clear();
+    set.diskLights.push_back(DiskLight({0, 2, 0}, {0, -1, 0}, 0.5f, {1, 1, 1}));
+    EXPECT_FALSE(WideAreaLights::from(LightSampler(set, LightSamplerSettings{0})).has_value());
 }
 
 }  // namespace
