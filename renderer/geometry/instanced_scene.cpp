@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "renderer/animation/animated_transform.h"
+#include "renderer/geometry/keyed_context.h"
 #include "renderer/math/quaternion.h"
 
 namespace versor {
@@ -30,8 +31,10 @@ bool isTraceable(const Vec3f& origin, const Vec3f& direction, float tMin, float 
     return ok(origin) && ok(direction) && tMin >= 0.0f && !std::isnan(tMax) && time >= 0.0f && time <= 1.0f;
 }
 
-// The segment [tMin, tMax] of origin + t * direction at `time`, as Embree takes it.
-RTCRay toEmbreeRay(const Vec3f& origin, const Vec3f& direction, float tMin, float tMax, float time) {
+// The segment [tMin, tMax] of origin + t * direction at `time`, as Embree takes it; `sample`
+// is the RayKey's part that is the ray's own (keyed_context.h).
+RTCRay toEmbreeRay(const Vec3f& origin, const Vec3f& direction, float tMin, float tMax, float time,
+                   std::uint32_t sample) {
     RTCRay ray;
     ray.org_x = origin.x;
     ray.org_y = origin.y;
@@ -43,7 +46,7 @@ RTCRay toEmbreeRay(const Vec3f& origin, const Vec3f& direction, float tMin, floa
     ray.time = time;
     ray.tfar = tMax;
     ray.mask = ~0u;
-    ray.id = 0;
+    ray.id = sample;
     ray.flags = 0;
     return ray;
 }
@@ -329,8 +332,8 @@ InstancedScene::~InstancedScene() {
     if (m_top) rtcReleaseScene(m_top);
 }
 
-PrototypeId InstancedScene::addPrototype(TriangleMesh mesh) {
-    m_prototypes.push_back(std::make_unique<Prototype>(*m_device, std::move(mesh)));
+PrototypeId InstancedScene::addPrototype(TriangleMesh mesh, const HitFilter* filter) {
+    m_prototypes.push_back(std::make_unique<Prototype>(*m_device, std::move(mesh), filter));
     ++m_prototypeBuildCount;
     return PrototypeId{static_cast<std::uint32_t>(m_prototypes.size() - 1)};
 }
@@ -442,7 +445,7 @@ void InstancedScene::commit() {
     m_committed = true;
 }
 
-std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float tMax) const {
+std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float tMax, const RayKey& key) const {
     requireCommitted("intersect");
     // One optional, the only thing returned: the hit is written where the caller receives it.
     // A copy there would read back, 16 bytes at a time, what makeHit had just stored field by
@@ -452,17 +455,17 @@ std::optional<Hit> InstancedScene::intersect(const Ray& ray, float tMin, float t
         m_invalidRays.fetch_add(1, std::memory_order_relaxed);
         return hit;
     }
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRayHit rayHit = unanswered(toEmbreeRay(ray.origin, ray.direction, tMin, tMax, ray.time));
-    rtcIntersect1(m_top, &context, &rayHit);
+    KeyedIntersectContext context = keyedContext(key);
+    RTCRayHit rayHit = unanswered(toEmbreeRay(ray.origin, ray.direction, tMin, tMax, ray.time, key.sample));
+    rtcIntersect1(m_top, &context.embree, &rayHit);
     if (rayHit.hit.geomID != RTC_INVALID_GEOMETRY_ID)
         makeHit(InstanceId{rayHit.hit.instID[0]}, rayHit.hit.primID, rayHit.hit.u, rayHit.hit.v, rayHit.ray.tfar,
                 ray.direction, ray.time, hit.emplace());
     return hit;
 }
 
-void InstancedScene::intersectCoherent(std::span<const Ray> rays, std::span<std::optional<Hit>> hits) const {
+void InstancedScene::intersectCoherent(std::span<const Ray> rays, std::span<std::optional<Hit>> hits,
+                                       const RayKey& firstKey) const {
     constexpr float kInfinity = std::numeric_limits<float>::infinity();
     requireCommitted("intersectCoherent");
     if (rays.size() != hits.size())
@@ -476,18 +479,18 @@ void InstancedScene::intersectCoherent(std::span<const Ray> rays, std::span<std:
     for (std::size_t i = 0; i < rays.size(); ++i) {
         const Ray& ray = rays[i];
         if (isTraceable(ray.origin, ray.direction, 0.0f, kInfinity, ray.time)) {
-            rayHits[i] = unanswered(toEmbreeRay(ray.origin, ray.direction, 0.0f, kInfinity, ray.time));
+            rayHits[i] = unanswered(toEmbreeRay(ray.origin, ray.direction, 0.0f, kInfinity, ray.time,
+                                                firstKey.sample + static_cast<std::uint32_t>(i)));
         } else {
             // An empty segment (tnear > tfar), which Embree skips, along a harmless line, so no
             // NaN reaches the packet arithmetic.
             m_invalidRays.fetch_add(1, std::memory_order_relaxed);
-            rayHits[i] = unanswered(toEmbreeRay({0, 0, 0}, {0, 0, 1}, 1.0f, 0.0f, 0.0f));
+            rayHits[i] = unanswered(toEmbreeRay({0, 0, 0}, {0, 0, 1}, 1.0f, 0.0f, 0.0f, 0));
         }
     }
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-    rtcIntersect1M(m_top, &context, rayHits.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRayHit));
+    KeyedIntersectContext context = keyedContext(firstKey);
+    context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect1M(m_top, &context.embree, rayHits.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRayHit));
     for (std::size_t i = 0; i < rays.size(); ++i) {
         const RTCRayHit& rayHit = rayHits[i];
         if (rayHit.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
@@ -499,16 +502,16 @@ void InstancedScene::intersectCoherent(std::span<const Ray> rays, std::span<std:
     }
 }
 
-bool InstancedScene::occluded(const Vec3f& origin, const Vec3f& direction, float tMax, float time) const {
+bool InstancedScene::occluded(const Vec3f& origin, const Vec3f& direction, float tMax, float time,
+                              const RayKey& key) const {
     requireCommitted("occluded");
     if (!isTraceable(origin, direction, 0.0f, tMax, time)) {
         m_invalidRays.fetch_add(1, std::memory_order_relaxed);
         return false;
     }
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    RTCRay ray = toEmbreeRay(origin, direction, 0.0f, tMax, time);
-    rtcOccluded1(m_top, &context, &ray);
+    KeyedIntersectContext context = keyedContext(key);
+    RTCRay ray = toEmbreeRay(origin, direction, 0.0f, tMax, time, key.sample);
+    rtcOccluded1(m_top, &context.embree, &ray);
     // Embree marks an occluded ray by setting tfar to -infinity.
     return ray.tfar < 0.0f;
 }
@@ -560,6 +563,11 @@ void InstancedScene::makeHit(InstanceId id, std::uint32_t primitive, float b1, f
 Vec2f InstancedScene::textureCoordinates(const Hit& hit) const {
     return m_prototypes[static_cast<std::size_t>(hit.prototype)]->textureCoordinatesAt(
         hit.primitive, hit.barycentrics.x, hit.barycentrics.y);
+}
+
+Vec2f InstancedScene::textureCoordinates(InstanceId id, std::uint32_t primitive, const Vec2f& barycentrics) const {
+    return m_prototypes[static_cast<std::size_t>(m_instances[static_cast<std::size_t>(id)].prototype)]
+        ->textureCoordinatesAt(primitive, barycentrics.x, barycentrics.y);
 }
 
 float InstancedScene::uvLengthPerWorldLength(const Hit& hit) const {

@@ -27,6 +27,7 @@
 #include "renderer/geometry/bounds3f.h"
 #include "renderer/geometry/device.h"
 #include "renderer/geometry/hit.h"
+#include "renderer/geometry/hit_filter.h"
 #include "renderer/geometry/prototype.h"
 #include "renderer/geometry/ray.h"
 #include "renderer/geometry/triangle_mesh.h"
@@ -52,8 +53,10 @@ public:
 
     /// Builds the mesh's BVH now (RTC_BUILD_QUALITY_HIGH, committed once, never rebuilt) and
     /// returns its id. Throws versor::Error for an invalid mesh (see validate()), EmbreeError
-    /// if Embree fails.
-    PrototypeId addPrototype(TriangleMesh mesh);
+    /// if Embree fails. With a `filter` (which must outlive the scene), every instance of the
+    /// prototype is hit only where the filter keeps the candidate hit, by every query below
+    /// (hit_filter.h); without one, its triangles are opaque and cost nothing more.
+    PrototypeId addPrototype(TriangleMesh mesh, const HitFilter* filter = nullptr);
 
     /// Places a prototype with the transform p_world = worldFromObject * p_object; `name` (the
     /// scene object's) is for error messages. The id is the instance's Embree geometry ID
@@ -103,15 +106,18 @@ public:
     /// versor::Error unless commit() followed the last change. A ray Embree cannot trace (a NaN
     /// or a component beyond 1.8e18 in origin or direction, tMin < 0 or NaN, tMax NaN) misses and
     /// is counted in invalidRayCount() rather than crashing Embree.
-    /// A ray whose time is not in [0, 1] (or NaN) is untraceable too.
-    std::optional<Hit> intersect(const Ray& ray, float tMin, float tMax) const;
+    /// A ray whose time is not in [0, 1] (or NaN) is untraceable too. `key` names the ray to the
+    /// prototypes' hit filters (RayKey).
+    std::optional<Hit> intersect(const Ray& ray, float tMin, float tMax, const RayKey& key = {}) const;
 
     /// The closest hits of rays that start close together and point alike, such as one pixel's
     /// camera rays: hits[i] = intersect(rays[i], 0, +infinity), as Embree's packet traversal
     /// answers it (a bundle of coherent rays costs far less that way than one ray at a time).
     /// Untraceable rays miss and are counted, as in intersect(). hits.size() must equal
-    /// rays.size(); at most kMaxCoherentRays rays per call.
-    void intersectCoherent(std::span<const Ray> rays, std::span<std::optional<Hit>> hits) const;
+    /// rays.size(); at most kMaxCoherentRays rays per call. Ray i is keyed as `firstKey` with
+    /// sample firstKey.sample + i (a pixel's consecutive samples).
+    void intersectCoherent(std::span<const Ray> rays, std::span<std::optional<Hit>> hits,
+                           const RayKey& firstKey = {}) const;
     static constexpr std::size_t kMaxCoherentRays = 64;
 
     /// Static instances of prototypes with at most this many triangles keep them placed in the
@@ -123,8 +129,9 @@ public:
 
     /// True if anything lies along origin + t * direction for t in [0, tMax] at ray time `time`
     /// (a shadow ray from an already-offset origin, at the time of the path it serves). Same
-    /// rules as intersect().
-    bool occluded(const Vec3f& origin, const Vec3f& direction, float tMax, float time = 0.0f) const;
+    /// rules as intersect(), `key` too.
+    bool occluded(const Vec3f& origin, const Vec3f& direction, float tMax, float time = 0.0f,
+                  const RayKey& key = {}) const;
 
     /// How many rays intersect() and occluded() refused as untraceable since construction: a
     /// renderer bug upstream (a NaN direction), which the renderer should report.
@@ -140,6 +147,9 @@ public:
 
     /// The texture coordinates at a hit this scene returned; (0, 0) when its mesh has none.
     Vec2f textureCoordinates(const Hit& hit) const;
+    /// The texture coordinates on triangle `primitive` of an instance's prototype at
+    /// barycentrics as Hit::barycentrics (a candidate hit's, hit_filter.h); all in range.
+    Vec2f textureCoordinates(InstanceId instance, std::uint32_t primitive, const Vec2f& barycentrics) const;
     /// Texture-space length per world length on the triangle of a hit this scene returned:
     /// sqrt(uv area / world area), what turns a ray cone's width into a texture footprint
     /// (ray_cone.h). 0 when the mesh has no uvs or the triangle no area. A moving instance is

@@ -3,6 +3,8 @@
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 
+#include "renderer/geometry/keyed_context.h"
+
 namespace versor {
 namespace {
 
@@ -17,9 +19,35 @@ T interpolate(const T& a, const T& b, const T& c, double b1, double b2) {
     return a * (1.0 - b1 - b2) + b * b1 + c * b2;
 }
 
+// Embree's filter function of a filtered prototype's geometry, for both kinds of query: each
+// candidate still valid goes to the prototype's HitFilter, and one it refuses is marked invalid,
+// which makes Embree ignore the hit and traverse on. Under an instance, Embree passes the ray
+// in the instance's object space and the hit's instance id in instID[0]; the sign of the
+// object-space dot product with the face normal is the world one's (the normal turns by the
+// inverse transpose, the direction by the matrix).
+template <bool kShadowRays>
+void filterCandidates(const RTCFilterFunctionNArguments* args) {
+    const Prototype& prototype = *static_cast<const Prototype*>(args->geometryUserPtr);
+    const HitFilter& filter = *prototype.hitFilter();
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const std::uint32_t primitive = RTCHitN_primID(args->hit, args->N, i);
+        const Vec3f direction{RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                              RTCRayN_dir_z(args->ray, args->N, i)};
+        const CandidateHit candidate{InstanceId{RTCHitN_instID(args->hit, args->N, i, 0)},
+                                     primitive,
+                                     {RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)},
+                                     dot(direction, prototype.triangleRecord(primitive).faceNormal) > 0.0f,
+                                     kShadowRays,
+                                     rayKeyOf(*args, i)};
+        if (!filter.keeps(candidate)) args->valid[i] = 0;
+    }
+}
+
 }  // namespace
 
-Prototype::Prototype(Device& device, TriangleMesh mesh) : m_mesh(std::move(mesh)) {
+Prototype::Prototype(Device& device, TriangleMesh mesh, const HitFilter* filter)
+    : m_mesh(std::move(mesh)), m_filter(filter) {
     validate(m_mesh);
     m_bounds = versor::bounds(m_mesh);
     makeRecords();
@@ -49,6 +77,11 @@ void Prototype::build(Device& device, const std::string& what) {
                                sizeof(Vec3f), m_mesh.positions.size());
     rtcSetSharedGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m_mesh.triangles.data(), 0,
                                sizeof(Triangle), m_mesh.triangles.size());
+    if (m_filter) {
+        rtcSetGeometryUserData(geometry, this);
+        rtcSetGeometryIntersectFilterFunction(geometry, filterCandidates<false>);
+        rtcSetGeometryOccludedFilterFunction(geometry, filterCandidates<true>);
+    }
     rtcCommitGeometry(geometry);
     rtcAttachGeometryByID(m_scene, geometry, 0);
     // The scene holds the geometry from here on.

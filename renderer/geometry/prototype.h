@@ -9,6 +9,7 @@
 
 #include "renderer/geometry/bounds3f.h"
 #include "renderer/geometry/device.h"
+#include "renderer/geometry/hit_filter.h"
 #include "renderer/geometry/triangle_mesh.h"
 #include "renderer/math/vec2.h"
 #include "renderer/math/vec3.h"
@@ -53,8 +54,11 @@ public:
     /// Validates the mesh (throws versor::Error naming it, see validate()) and builds its BVH:
     /// RTC_BUILD_QUALITY_HIGH, RTC_SCENE_FLAG_ROBUST (watertight: no rays slip between triangles
     /// that share an edge, at a cost in throughput: benchmarks/README.md). Throws EmbreeError if
-    /// Embree fails.
-    Prototype(Device& device, TriangleMesh mesh);
+    /// Embree fails. With a `filter` (which must outlive the prototype), every candidate hit on
+    /// its triangles, of closest-hit and occlusion queries alike, counts only if the filter
+    /// keeps it (hit_filter.h); the queries must then come from InstancedScene, whose context
+    /// carries the ray keys.
+    Prototype(Device& device, TriangleMesh mesh, const HitFilter* filter = nullptr);
     ~Prototype();
     Prototype(const Prototype&) = delete;
     Prototype& operator=(const Prototype&) = delete;
@@ -79,6 +83,9 @@ public:
     /// The precomputed facts of triangle `primitive` (in range).
     const TriangleRecord& triangleRecord(std::uint32_t primitive) const { return m_records[primitive]; }
 
+    /// The filter given at construction, or nullptr.
+    const HitFilter* hitFilter() const { return m_filter; }
+
 private:
     void build(Device& device, const std::string& what);
     void makeRecords();
@@ -86,6 +93,7 @@ private:
     TriangleMesh m_mesh;
     Bounds3f m_bounds;
     std::vector<TriangleRecord> m_records;
+    const HitFilter* m_filter = nullptr;
     RTCScene m_scene = nullptr;
 };
 

@@ -6,6 +6,8 @@ target_sources(versor_geometry PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/prototype.cpp ${CMAKE_CURRENT_LIST_DIR}/prototype.h
     ${CMAKE_CURRENT_LIST_DIR}/instanced_scene.cpp ${CMAKE_CURRENT_LIST_DIR}/instanced_scene.h
     ${CMAKE_CURRENT_LIST_DIR}/hit.h
+    ${CMAKE_CURRENT_LIST_DIR}/hit_filter.h
+    ${CMAKE_CURRENT_LIST_DIR}/keyed_context.h
     ${CMAKE_CURRENT_LIST_DIR}/ray.h
     ${CMAKE_CURRENT_LIST_DIR}/ray_offset.h
     ${CMAKE_CURRENT_LIST_DIR}/miss_depth.h

@@ -8,6 +8,7 @@
 
 #include "renderer/image/texture_map.h"
 #include "renderer/integrator/bsdf.h"
+#include "renderer/integrator/surface_coverage.h"
 #include "renderer/math/rgb.h"
 
 namespace versor {
@@ -48,6 +49,8 @@ struct PrincipledMaterial {
     /// Its texture (sRGB-decoded colour) is shared by every material that names the same file.
     std::optional<TextureMap> baseColorTexture;
     std::optional<EmissiveMaterial> emission;
+    /// glTF's alpha and doubleSided (MaterialHitFilter applies them).
+    SurfaceCoverage coverage;
 };
 
 struct Material {

@@ -120,9 +120,9 @@ void PathTracer::traceBundle(std::span<const Ray> rays, std::span<const std::opt
             PathState& path = paths.items[i];
             // The hit is passed on where it was made: the camera rays' from the caller, the
             // others' as intersect() returns them, without a copy.
-            const Visit v = depth == 0
-                                ? visit(path, firstHits[i], depth, i, lanes, counts)
-                                : visit(path, m_scene.intersect(path.ray, 0.0f, kInfinity), depth, i, lanes, counts);
+            const Visit v = depth == 0 ? visit(path, firstHits[i], depth, i, lanes, counts)
+                                       : visit(path, m_scene.intersect(path.ray, 0.0f, kInfinity, path.key), depth, i,
+                                               lanes, counts);
             if (v == Visit::kContinues)
                 active[kept++] = i;
             else if (v == Visit::kEnded)
@@ -215,11 +215,13 @@ TexturePoint PathTracer::texturePoint(const PathState& path, const Hit& hit) con
 template <typename F>
 bool PathTracer::follow(PathState& path, const ShadingStepResult<F>& step, std::size_t lane, const Vec3f& position,
                         RayCounts& counts) const {
+    // The shadow ray and the next one leave the shading point: the path's next vertex.
+    ++path.key.segment;
     const ShadowRayLanes<F>& shadow = step.shadowRay;
     if (laneOf(shadow.traced, lane)) {
         ++counts.shadow;
         if (!m_scene.occluded(laneOf(shadow.origin, lane), laneOf(shadow.direction, lane), kShadowRayTMax,
-                              path.ray.time))
+                              path.ray.time, path.key))
             path.result.radiance += laneOf(shadow.unoccluded, lane);
     }
     const ContinuationLanes<F>& next = step.next;

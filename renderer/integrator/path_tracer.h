@@ -78,6 +78,10 @@ struct PathState {
     /// The shading point `ray` leaves and the receiver normal light sampling used there.
     Vec3f rayOrigin, rayNormal;
     PixelSampler sampler;
+    /// Who `ray` is to surfaces that let rays through by chance (hit_filter.h): the sampler's
+    /// pixel and sample, and as segment the index of the path vertex `ray` leaves, which the
+    /// shadow ray from that vertex shares.
+    RayKey key;
     /// The width of the path's ray cone where `ray` starts (ray_cone.h): 0 for the camera ray.
     float coneWidth = 0.0f;
     /// What the path has found so far: its radiance grows at every shading point.
@@ -85,7 +89,8 @@ struct PathState {
 
     /// A path about to trace camera ray `cameraRay` (unit direction) with `sampler`'s numbers.
     PathState(const Ray& cameraRay, const PixelSampler& pathSampler)
-        : ray(cameraRay), rayOrigin(cameraRay.origin), sampler(pathSampler) {}
+        : ray(cameraRay), rayOrigin(cameraRay.origin),
+          sampler(pathSampler), key{pathSampler.slots().pixelKey, pathSampler.sampleIndex(), 0} {}
 };
 
 class PathTracer {

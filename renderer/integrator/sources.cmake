@@ -14,6 +14,8 @@ target_sources(versor_integrator PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/material.h
     ${CMAKE_CURRENT_LIST_DIR}/surface_materials.h
+    ${CMAKE_CURRENT_LIST_DIR}/surface_coverage.h
+    ${CMAKE_CURRENT_LIST_DIR}/material_hit_filter.cpp ${CMAKE_CURRENT_LIST_DIR}/material_hit_filter.h
     ${CMAKE_CURRENT_LIST_DIR}/sampler_slots.h
     ${CMAKE_CURRENT_LIST_DIR}/lambert.h
     ${CMAKE_CURRENT_LIST_DIR}/multiple_importance.h

@@ -56,7 +56,8 @@ private:
         for (std::uint32_t packet = 0; packet < count; packet += kPacket) {
             const std::uint32_t rays = std::min(kPacket, count - packet);
             m_world.geometry().intersectCoherent(std::span(m_bundle).subspan(packet, rays),
-                                                 std::span(m_firstHits).subspan(packet, rays));
+                                                 std::span(m_firstHits).subspan(packet, rays),
+                                                 RayKey{pixelKey, first + packet, 0});
         }
         // The paths set the slot of each of their requests (kFirstPathSlot on).
         m_tracer.traceBundle(std::span(m_bundle).first(count), std::span(m_firstHits).first(count), pixelKey, first,

@@ -98,9 +98,14 @@ bool hasZeroScale(const TrsTransform& t) { return t.scale.x == 0 || t.scale.y ==
 
 RenderWorld::RenderWorld(const Scene& scene)
     : m_scene(scene), m_geometry(m_device), m_environmentMap(makeEnvironmentMap(scene.environment)) {
+    std::vector<bool> filtered(scene.meshes.size(), false);
+    for (const SceneObject& object : scene.objects)
+        for (std::size_t material : object.slotMaterials)
+            if (MaterialHitFilter::isNeededBy(scene.materials[material])) filtered[object.mesh] = true;
     std::vector<PrototypeId> prototypes;
     prototypes.reserve(scene.meshes.size());
-    for (const MeshAsset& asset : scene.meshes) prototypes.push_back(m_geometry.addPrototype(asset.mesh));
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i)
+        prototypes.push_back(m_geometry.addPrototype(scene.meshes[i].mesh, filtered[i] ? &m_hitFilter : nullptr));
 
     std::vector<const Material*> slots;
     for (const SceneObject& object : scene.objects) {

@@ -12,6 +12,7 @@
 
 #include "renderer/geometry/device.h"
 #include "renderer/geometry/instanced_scene.h"
+#include "renderer/integrator/material_hit_filter.h"
 #include "renderer/integrator/surface_materials.h"
 #include "renderer/lights/environment_map.h"
 #include "renderer/lights/light_sampler.h"
@@ -83,6 +84,9 @@ private:
     Device m_device;
     InstancedScene m_geometry;
     SurfaceMaterials m_materials;
+    // Given to the prototypes of the meshes that some object covers with a material rays may
+    // pass through (alpha, single-sided), and to no other.
+    MaterialHitFilter m_hitFilter{m_geometry, m_materials};
     std::vector<EmissiveObject> m_emissiveObjects;
     std::shared_ptr<const EnvironmentMap> m_environmentMap;
     // Scratch for setObjectMotion, kept to reuse its capacity from frame to frame.

@@ -12,10 +12,38 @@ namespace versor {
 
 namespace {
 
+// glTF's alphaMode, alpha (baseColorFactor's fourth number), alphaCutoff and doubleSided; but
+// double_sided defaults to true, the two-sided shading every Versor material has always had.
+// A key that would do nothing in the mode given is an error rather than silently ignored.
+SurfaceCoverage readCoverage(const JsonNode& node, bool emits) {
+    SurfaceCoverage coverage;
+    if (const auto mode = node.optional("alpha_mode"))
+        coverage.alphaMode = mode->enumeration<AlphaMode>(
+            {{"opaque", AlphaMode::Opaque}, {"mask", AlphaMode::Mask}, {"blend", AlphaMode::Blend}});
+    if (const auto alpha = node.optional("alpha")) {
+        if (coverage.alphaMode == AlphaMode::Opaque)
+            throw alpha->keyError(
+                "\"alpha\" needs \"alpha_mode\": \"mask\" or \"blend\" (an opaque surface ignores it)");
+        coverage.alpha = static_cast<float>(alpha->number(0.0, 1.0));
+    }
+    if (const auto cutoff = node.optional("alpha_cutoff")) {
+        if (coverage.alphaMode != AlphaMode::Mask)
+            throw cutoff->keyError("\"alpha_cutoff\" needs \"alpha_mode\": \"mask\"");
+        coverage.alphaCutoff = static_cast<float>(cutoff->number(0.0, 1.0));
+    }
+    // Next-event estimation samples an emitter's whole triangles, so the light of a cut-away
+    // or passed-through part would still arrive that way: a bias, refused rather than hidden.
+    if (emits && coverage.alphaMode != AlphaMode::Opaque)
+        throw node.required("alpha_mode").error("an emitting material (\"emission\") must be \"opaque\"");
+    if (const auto doubleSided = node.optional("double_sided")) coverage.doubleSided = doubleSided->boolean();
+    return coverage;
+}
+
 // glTF's metallic-roughness parameters, each optional with glTF's default.
 PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
     node.allowKeys({"type", "base_color", "base_color_texture", "metallic", "roughness", "ior", "specular",
-                    "specular_color", "emission", "emission_strength"});
+                    "specular_color", "emission", "emission_strength", "alpha", "alpha_mode", "alpha_cutoff",
+                    "double_sided"});
     if (node.has("base_color") && node.has("base_color_texture"))
         throw node.required("base_color_texture").keyError("give \"base_color\" or \"base_color_texture\", not both");
     PrincipledMaterial principled;
@@ -37,6 +65,7 @@ PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
     if (const auto strength = node.optional("emission_strength"))
         emission *= static_cast<float>(strength->number(0.0, 1e9));
     if (!isBlack(emission)) principled.emission = EmissiveMaterial{emission, false};
+    principled.coverage = readCoverage(node, principled.emission.has_value());
     return principled;
 }
 

@@ -3,6 +3,7 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/shapes_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/device_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/instanced_scene_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/hit_filter_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/prototype_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/ray_offset_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/build_determinism_test.cpp

@@ -2,6 +2,7 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/tile_scheduler_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/analytic_render_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/principled_render_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/alpha_render_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/light_render_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/instancing_render_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/frame_output_test.cpp

@@ -5,6 +5,7 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/json_node_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/nearest_name_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/principled_loading_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/alpha_loading_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/light_loading_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/scene_loader_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/animation_loading_test.cpp

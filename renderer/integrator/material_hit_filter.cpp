@@ -1,0 +1,41 @@
+#include "renderer/integrator/material_hit_filter.h"
+
+#include <variant>
+
+#include "renderer/sampling/hash.h"
+#include "renderer/sampling/sobol.h"
+
+namespace versor {
+
+bool MaterialHitFilter::isNeededBy(const Material& material) {
+    const auto* principled = std::get_if<PrincipledMaterial>(&material.model);
+    return principled && principled->coverage.letsRaysThrough();
+}
+
+bool MaterialHitFilter::keeps(const CandidateHit& candidate) const noexcept {
+    // Every instance of a filtered prototype comes here, opaque slots included.
+    const TriangleMesh& mesh = m_scene.prototypeMesh(m_scene.prototypeOf(candidate.instance));
+    const Material& material = m_materials.at(candidate.instance, mesh.materialSlot(candidate.primitive));
+    const auto* principled = std::get_if<PrincipledMaterial>(&material.model);
+    if (!principled) return true;
+    const SurfaceCoverage& coverage = principled->coverage;
+    if (candidate.backFace && !coverage.doubleSided) return false;
+    if (coverage.alphaMode == AlphaMode::Opaque) return true;
+    float alpha = coverage.alpha;
+    if (const auto& texture = principled->baseColorTexture) {
+        const Vec2f uv = m_scene.textureCoordinates(candidate.instance, candidate.primitive, candidate.barycentrics);
+        alpha *= texture->lookup({uv, 0.0f}).a;
+    }
+    if (coverage.alphaMode == AlphaMode::Mask) return alpha >= coverage.alphaCutoff;
+    return blendDraw(candidate) < alpha;
+}
+
+float MaterialHitFilter::blendDraw(const CandidateHit& candidate) {
+    const RayKey& key = candidate.key;
+    std::uint64_t h = hashCombine(key.pixel, (std::uint64_t(key.sample) << 32) | key.segment);
+    h = hashCombine(h, (std::uint64_t(candidate.instance) << 33) | (std::uint64_t(candidate.primitive) << 1) |
+                           (candidate.shadowRay ? 1u : 0u));
+    return fixedToUnitFloat(std::uint32_t(h >> 32));
+}
+
+}  // namespace versor
