@@ -2,6 +2,7 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/camera_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/bsdf_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/diffuse_bsdf_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/material_hit_filter_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/ggx_distribution_test.cpp
