@@ -34,6 +34,8 @@ struct CandidateHit {
     InstanceId instance{};
     /// Index of the triangle within the instance's prototype mesh.
     std::uint32_t primitive = 0;
+    /// The triangle's material slot, as Hit::materialSlot.
+    std::uint32_t materialSlot = 0;
     /// As Hit::barycentrics.
     Vec2f barycentrics;
     /// The ray meets the triangle's back face: dot(direction, geometric normal) > 0 for the normal

@@ -32,12 +32,14 @@ void filterCandidates(const RTCFilterFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         const std::uint32_t primitive = RTCHitN_primID(args->hit, args->N, i);
+        const TriangleRecord& record = prototype.triangleRecord(primitive);
         const Vec3f direction{RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
                               RTCRayN_dir_z(args->ray, args->N, i)};
         const CandidateHit candidate{InstanceId{RTCHitN_instID(args->hit, args->N, i, 0)},
                                      primitive,
+                                     record.materialSlot,
                                      {RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i)},
-                                     dot(direction, prototype.triangleRecord(primitive).faceNormal) > 0.0f,
+                                     dot(direction, record.faceNormal) > 0.0f,
                                      kShadowRays,
                                      rayKeyOf(*args, i)};
         if (!filter.keeps(candidate)) args->valid[i] = 0;

@@ -14,9 +14,7 @@ bool MaterialHitFilter::isNeededBy(const Material& material) {
 
 bool MaterialHitFilter::keeps(const CandidateHit& candidate) const noexcept {
     // Every instance of a filtered prototype comes here, opaque slots included.
-    const TriangleMesh& mesh = m_scene.prototypeMesh(m_scene.prototypeOf(candidate.instance));
-    const Material& material = m_materials.at(candidate.instance, mesh.materialSlot(candidate.primitive));
-    const auto* principled = std::get_if<PrincipledMaterial>(&material.model);
+    const PrincipledMaterial* principled = m_materials.shading(candidate.instance, candidate.materialSlot).passable;
     if (!principled) return true;
     const SurfaceCoverage& coverage = principled->coverage;
     if (candidate.backFace && !coverage.doubleSided) return false;

@@ -27,6 +27,9 @@ struct SurfaceShading {
     bool dielectric = false;
     /// The BSDF is a DiffuseBsdf wherever it is evaluated (a diffuse material, textured or not).
     bool diffuse = false;
+    /// The material when it is a principled one whose surface rays may pass through (its
+    /// coverage's letsRaysThrough(): MaterialHitFilter reads it), else nullptr.
+    const PrincipledMaterial* passable = nullptr;
     /// makeBsdf(*material, any point) for a material without textures; nullopt for a textured
     /// material (call bsdfAt) and for a surface that only emits.
     std::optional<Bsdf> uniformBsdf;
@@ -67,6 +70,8 @@ private:
         s.dielectric = material.isDielectric();
         s.diffuse = std::holds_alternative<DiffuseMaterial>(material.model);
         s.reflects = material.reflects();
+        if (const auto* principled = std::get_if<PrincipledMaterial>(&material.model))
+            if (principled->coverage.letsRaysThrough()) s.passable = principled;
         if (s.reflects && hasUniformBsdf(material)) s.uniformBsdf = makeBsdf(material, TexturePoint{});
         return s;
     }

@@ -85,6 +85,7 @@ TEST(HitFilter, SeesTheTriangleAndBarycentricsOfTheHitItKeeps) {
     ASSERT_TRUE(hit);
     EXPECT_EQ(filter.last.instance, floors.upper);
     EXPECT_EQ(filter.last.primitive, hit->primitive);
+    EXPECT_EQ(filter.last.materialSlot, hit->materialSlot);
     EXPECT_EQ(filter.last.barycentrics.x, hit->barycentrics.x);
     EXPECT_EQ(filter.last.barycentrics.y, hit->barycentrics.y);
     EXPECT_FALSE(filter.last.backFace);
