@@ -9,6 +9,7 @@
 #include "renderer/image/texture_map.h"
 #include "renderer/integrator/bsdf.h"
 #include "renderer/integrator/normal_mapping.h"
+#include "renderer/integrator/surface_coverage.h"
 #include "renderer/math/rgb.h"
 
 namespace versor {
@@ -58,6 +59,8 @@ struct PrincipledMaterial {
     /// glTF's normalTexture (linear data, normal_mapping.h); the meshes it is read on have
     /// tangents.
     std::optional<NormalMap> normalMap;
+    /// glTF's alpha and doubleSided (MaterialHitFilter applies them).
+    SurfaceCoverage coverage;
 };
 
 struct Material {
