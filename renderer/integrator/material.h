@@ -52,6 +52,9 @@ struct PrincipledMaterial {
     /// glTF's metallicRoughnessTexture (linear data): its G channel multiplies
     /// parameters.roughness and its B channel parameters.metallic.
     std::optional<TextureMap> metallicRoughnessTexture;
+    /// Separate roughness and metallic maps (linear data, their first channel multiplying the
+    /// factor), as Substance exports and MTL's map_Pr and map_Pm give them.
+    std::optional<TextureMap> roughnessTexture, metallicTexture;
     std::optional<EmissiveMaterial> emission;
     /// glTF's emissiveTexture (sRGB-decoded colour), multiplying emission->radiance where a
     /// path finds the surface (present only with `emission`).
@@ -102,7 +105,8 @@ inline std::optional<Bsdf> makeBsdf(const Material& material, const TexturePoint
         }
         std::optional<Bsdf> operator()(const DielectricMaterial& m) const { return SmoothDielectricBsdf(m.ior); }
         std::optional<Bsdf> operator()(const PrincipledMaterial& m) const {
-            if (!m.baseColorTexture && !m.metallicRoughnessTexture) return PrincipledBsdf(m.parameters);
+            if (!m.baseColorTexture && !m.metallicRoughnessTexture && !m.roughnessTexture && !m.metallicTexture)
+                return PrincipledBsdf(m.parameters);
             PrincipledParameters p = m.parameters;
             if (m.baseColorTexture) p.baseColor = m.baseColorTexture->lookup(point).rgb();
             if (m.metallicRoughnessTexture) {
@@ -111,6 +115,8 @@ inline std::optional<Bsdf> makeBsdf(const Material& material, const TexturePoint
                 p.roughness *= texel.g;
                 p.metallic *= texel.b;
             }
+            if (m.roughnessTexture) p.roughness *= m.roughnessTexture->lookup(point).r;
+            if (m.metallicTexture) p.metallic *= m.metallicTexture->lookup(point).r;
             return PrincipledBsdf(p);
         }
         std::optional<Bsdf> operator()(const EmissiveMaterial&) const { return std::nullopt; }
@@ -129,7 +135,8 @@ inline bool hasUniformBsdf(const Material& material) {
         bool operator()(const ConductorMaterial&) const { return true; }
         bool operator()(const DielectricMaterial&) const { return true; }
         bool operator()(const PrincipledMaterial& m) const {
-            return !m.baseColorTexture && !m.metallicRoughnessTexture && !m.normalMap;
+            return !m.baseColorTexture && !m.metallicRoughnessTexture && !m.roughnessTexture && !m.metallicTexture &&
+                   !m.normalMap;
         }
         bool operator()(const EmissiveMaterial&) const { return true; }
     };

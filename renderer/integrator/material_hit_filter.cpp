@@ -20,9 +20,10 @@ bool MaterialHitFilter::keeps(const CandidateHit& candidate) const noexcept {
     if (candidate.backFace && !coverage.doubleSided) return false;
     if (coverage.alphaMode == AlphaMode::Opaque) return true;
     float alpha = coverage.alpha;
-    if (const auto& texture = principled->baseColorTexture) {
+    if (coverage.alphaTexture || principled->baseColorTexture) {
         const Vec2f uv = m_scene.textureCoordinates(candidate.instance, candidate.primitive, candidate.barycentrics);
-        alpha *= texture->lookup({uv, 0.0f}).a;
+        alpha *= coverage.alphaTexture ? coverage.alphaTexture->lookup({uv, 0.0f}).r
+                                       : principled->baseColorTexture->lookup({uv, 0.0f}).a;
     }
     if (coverage.alphaMode == AlphaMode::Mask) return alpha >= coverage.alphaCutoff;
     return blendDraw(candidate) < alpha;

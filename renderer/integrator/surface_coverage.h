@@ -5,6 +5,10 @@
 // means).
 #pragma once
 
+#include <optional>
+
+#include "renderer/image/texture_map.h"
+
 namespace versor {
 
 enum class AlphaMode {
@@ -19,8 +23,11 @@ enum class AlphaMode {
 
 struct SurfaceCoverage {
     AlphaMode alphaMode = AlphaMode::Opaque;
-    /// In [0, 1]; multiplied by the base colour texture's alpha where there is one.
+    /// In [0, 1]; multiplied by alphaTexture's first channel where there is one, else by the
+    /// base colour texture's alpha where there is one.
     float alpha = 1.0f;
+    /// An alpha map of its own (linear data; MTL's map_d).
+    std::optional<TextureMap> alphaTexture;
     /// In [0, 1]; only Mask reads it.
     float alphaCutoff = 0.5f;
     /// False: rays pass through the back face (the side its winding does not call front),

@@ -1,5 +1,6 @@
 // Reading the "materials" object and the textures its materials name.
 #include <algorithm>
+#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
@@ -41,9 +42,26 @@ SurfaceCoverage readCoverage(const JsonNode& node, bool emits) {
 
 // glTF's metallic-roughness parameters, each optional with glTF's default.
 PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
-    node.allowKeys({"type", "base_color", "base_color_texture", "metallic", "roughness", "ior", "specular",
-                    "specular_color", "emission", "emission_strength", "metallic_roughness_texture", "emission_texture",
-                    "normal_map", "normal_scale", "alpha", "alpha_mode", "alpha_cutoff", "double_sided"});
+    node.allowKeys({"type",
+                    "base_color",
+                    "base_color_texture",
+                    "metallic",
+                    "roughness",
+                    "ior",
+                    "specular",
+                    "specular_color",
+                    "emission",
+                    "emission_strength",
+                    "metallic_roughness_texture",
+                    "emission_texture",
+                    "normal_map",
+                    "normal_scale",
+                    "alpha",
+                    "alpha_mode",
+                    "alpha_cutoff",
+                    "double_sided",
+                    "roughness_texture",
+                    "metallic_texture"});
     if (node.has("base_color") && node.has("base_color_texture"))
         throw node.required("base_color_texture").keyError("give \"base_color\" or \"base_color_texture\", not both");
     PrincipledMaterial principled;
@@ -59,6 +77,18 @@ PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
     if (const auto texture = node.optional("metallic_roughness_texture")) {
         principled.metallicRoughnessTexture = readTextureMap(reading, *texture, ColorEncoding::Linear);
         p.metallic = p.roughness = 1.0f;
+    }
+    // Separate maps (Substance's, MTL's map_Pr and map_Pm): the first channel of each, its
+    // factor defaulting to 1 as well. One packed map or separate ones, not both.
+    for (const auto& [key, texture, factor] :
+         {std::tuple{"roughness_texture", &principled.roughnessTexture, &p.roughness},
+          std::tuple{"metallic_texture", &principled.metallicTexture, &p.metallic}}) {
+        const auto map = node.optional(key);
+        if (!map) continue;
+        if (principled.metallicRoughnessTexture)
+            throw map->keyError(fmt::format("give \"metallic_roughness_texture\" or \"{}\", not both", key));
+        *texture = readTextureMap(reading, *map, ColorEncoding::Linear);
+        *factor = 1.0f;
     }
     unit("metallic", p.metallic);
     unit("roughness", p.roughness);

@@ -108,6 +108,21 @@ TEST_F(PrincipledMapsRender, MetallicRoughnessTextureReadsRoughnessFromGreenAndM
     EXPECT_FALSE(roughDielectric == smoothMetal);
 }
 
+// Separate roughness and metallic maps (Substance's, MTL's map_Pr and map_Pm) multiply their
+// factors by their first channel: a red texel of 255 keeps the factor, 0 clears it.
+TEST_F(PrincipledMapsRender, SeparateRoughnessAndMetallicMapsReadTheirFirstChannel) {
+    writeTexel("full.png", 255, 0, 0);
+    writeTexel("none.png", 0, 255, 255);
+    const std::string base = R"({"type": "principled", "base_color": [0.9, 0.6, 0.2], )";
+    const Image roughDielectric = renderImage(
+        sphere(base + R"("roughness_texture": "full.png", "metallic_texture": "none.png", "roughness": 0.4})"));
+    const Image smoothMetal = renderImage(
+        sphere(base + R"("roughness_texture": "none.png", "metallic_texture": "full.png", "metallic": 0.8})"));
+    EXPECT_TRUE(roughDielectric == renderImage(sphere(base + R"("metallic": 0, "roughness": 0.4})")));
+    EXPECT_TRUE(smoothMetal == renderImage(sphere(base + R"("metallic": 0.8, "roughness": 0})")));
+    EXPECT_FALSE(roughDielectric == smoothMetal);
+}
+
 // Seen directly, an emitter that reflects nothing shows its emission times the texel: 128 codes
 // decoded from sRGB, times the factor and the strength.
 TEST_F(PrincipledMapsRender, EmissionTextureMultipliesTheEmissionWhereThePathFindsIt) {

@@ -156,6 +156,10 @@ TEST_F(TextureReading, BadPrincipledMapsAreLocated) {
     EXPECT_NE(e.message().find("missing.png"), std::string::npos) << e.what();
     e = loadError(R"("m": {"type": "principled", "emission_texture": "missing.png", "emission": [0, 0, 0]})");
     EXPECT_EQ(e.pointer(), "/materials/m/emission_texture") << "read even where nothing emits";
+    e = loadError(
+        R"("m": {"type": "principled", "metallic_roughness_texture": "grey.png", "roughness_texture": "grey.png"})");
+    EXPECT_EQ(e.pointer(), "/materials/m/roughness_texture");
+    EXPECT_NE(e.message().find("not both"), std::string::npos) << e.what();
 }
 
 TEST_F(TextureReading, BadValuesAreLocated) {
