@@ -44,6 +44,8 @@ struct BsdfFlags {
     /// sample() chooses among lobes with its u1 argument; when false it ignores u1, so the
     /// integrator need not draw one.
     bool usesLobeSample = false;
+    /// A non-delta lobe refracts: light sampling must gather from both sides of the surface.
+    bool hasNonDeltaTransmission = false;
 };
 
 }  // namespace versor

@@ -63,7 +63,13 @@ struct Material {
     }
     /// False for an emissive material, which reflects nothing.
     bool reflects() const { return !std::holds_alternative<EmissiveMaterial>(model); }
-    bool isDielectric() const { return std::holds_alternative<DielectricMaterial>(model); }
+    /// Glass, or a principled material that transmits: either refracts, so which side is inside
+    /// matters (SurfaceShading::dielectric).
+    bool isDielectric() const {
+        if (const auto* principled = std::get_if<PrincipledMaterial>(&model))
+            return principled->parameters.transmission > 0.0f;
+        return std::holds_alternative<DielectricMaterial>(model);
+    }
 };
 
 /// The BSDF of a non-emissive material where its textures are read at `point`; nothing for an

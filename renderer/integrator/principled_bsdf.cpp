@@ -4,7 +4,10 @@
 #include <cmath>
 
 #include "renderer/integrator/bsdf_checks.h"
+#include "renderer/integrator/fresnel.h"
 #include "renderer/integrator/rough_conductor_bsdf.h"
+#include "renderer/integrator/rough_dielectric_lobe.h"
+#include "renderer/integrator/smooth_dielectric_bsdf.h"
 #include "renderer/sampling/warp.h"
 
 namespace versor {
@@ -38,20 +41,26 @@ PrincipledBsdf::PrincipledBsdf(const PrincipledParameters& p)
     const float metallic = clampOr(p.metallic, 0.0f, 1.0f, 0.0f);
     const float ior = std::max(1.0f, std::isnan(p.ior) ? 1.0f : p.ior);
     const float specular = clampOr(p.specular, 0.0f, 1.0f, 0.0f);
+    const float transmission = clampOr(p.transmission, 0.0f, 1.0f, 0.0f);
+    // The share of the opaque dielectric (the Schlick specular over the Lambert base).
+    const float opaqueDielectric = (1.0f - metallic) * (1.0f - transmission);
+    m_ior = std::min(ior, SmoothDielectricBsdf::kMaxIor);
+    m_interfaceWeight = (1.0f - metallic) * transmission;
+    m_refractionTint = m_baseColor * m_interfaceWeight;
     // KHR_materials_specular: f0 = min(((ior - 1) / (ior + 1))^2 specular_color, 1) specular.
     const float r = (ior - 1.0f) / (ior + 1.0f);
     m_dielectricF0 = clampUnitColour(p.specularColor * (r * r)) * specular;
     m_dielectricF90 = specular;
     const Rgb one{1.0f, 1.0f, 1.0f};
-    m_f0 = m_dielectricF0 * (1.0f - metallic) + m_baseColor * metallic;
-    m_f90 = Rgb{m_dielectricF90, m_dielectricF90, m_dielectricF90} * (1.0f - metallic) + one * metallic;
+    m_f0 = m_dielectricF0 * opaqueDielectric + m_baseColor * metallic;
+    m_f90 = Rgb{m_dielectricF90, m_dielectricF90, m_dielectricF90} * opaqueDielectric + one * metallic;
 
     const GgxAlbedo average = ggxAverageAlbedo(m_roughness);
     const float e1Average = average.total();
     m_lostToMultipleAverage = std::max(0.0f, 1.0f - e1Average);
     m_dielectricMultipleFresnel =
         multipleScatteringFresnel(m_dielectricF0, Rgb{m_dielectricF90, m_dielectricF90, m_dielectricF90}, e1Average);
-    m_multipleFresnel = m_dielectricMultipleFresnel * (1.0f - metallic) +
+    m_multipleFresnel = m_dielectricMultipleFresnel * opaqueDielectric +
                         multipleScatteringFresnel(m_baseColor, one, e1Average) * metallic;
     // Es_avg of the dielectric, single and multiple scattering, for the base's normalisation.
     const Rgb dielectricAverage = m_dielectricF0 * average.a + Rgb{1, 1, 1} * (m_dielectricF90 * average.b) +
@@ -59,11 +68,11 @@ PrincipledBsdf::PrincipledBsdf(const PrincipledParameters& p)
     const auto baseScale = [](float weight, float passedAverage) {
         return passedAverage > 0.0f ? weight * kInvPi / passedAverage : 0.0f;
     };
-    const Rgb baseWeight = m_baseColor * (1.0f - metallic);
+    const Rgb baseWeight = m_baseColor * opaqueDielectric;
     m_baseScale = {baseScale(baseWeight.x, 1.0f - dielectricAverage.x),
                    baseScale(baseWeight.y, 1.0f - dielectricAverage.y),
                    baseScale(baseWeight.z, 1.0f - dielectricAverage.z)};
-    // The base's albedo from wo is (1 - m) baseColor (1 - Es(mu_o)) where it has energy at all.
+    // The base's albedo from wo is its weight times (1 - Es(mu_o)) where it has energy at all.
     m_baseAlbedoWeight = {m_baseScale.x > 0.0f ? baseWeight.x : 0.0f, m_baseScale.y > 0.0f ? baseWeight.y : 0.0f,
                           m_baseScale.z > 0.0f ? baseWeight.z : 0.0f};
 }
@@ -79,20 +88,27 @@ PrincipledBsdf::AtCosine PrincipledBsdf::atCosine(float mu) const {
         m_dielectricF0 * e.a + Rgb{1, 1, 1} * (m_dielectricF90 * e.b) + m_dielectricMultipleFresnel * lost;
     const Rgb passed{std::max(0.0f, 1.0f - dielectric.x), std::max(0.0f, 1.0f - dielectric.y),
                      std::max(0.0f, 1.0f - dielectric.z)};
-    return {m_f0 * e.a + m_f90 * e.b, lost, passed};
+    return {m_f0 * e.a + m_f90 * e.b, lost, passed, mu};
 }
 
-float PrincipledBsdf::specularChoice(const AtCosine& o) const {
+PrincipledBsdf::LobeChoice PrincipledBsdf::lobeChoice(const AtCosine& o, float eta) const {
     const float specular = mean(o.specularAlbedo);
     // The cosine-shaped lobes' albedos from wo: their normalisations make them the Fresnel
     // factor times 1 - E1(mu_o), and the base's weight times 1 - Es(mu_o).
     const float cosineShaped = (m_lostToMultipleAverage > 0.0f ? mean(m_multipleFresnel) * o.lostToMultiple : 0.0f) +
                                mean(hadamard(m_baseAlbedoWeight, o.passedToBase));
-    const float sum = specular + cosineShaped;
-    return sum > 0.0f ? specular / sum : 1.0f;
+    // The interface's, as a smooth one's: reflected F, refracted (1 - F) times the tint.
+    float interface = 0.0f;
+    if (transmits()) {
+        const float f = dielectricFresnel(o.cosine, eta).reflectance;
+        interface = m_interfaceWeight * (f + (1.0f - f) * mean(m_baseColor));
+    }
+    const float sum = specular + cosineShaped + interface;
+    if (!(sum > 0.0f)) return {1.0f, 0.0f};
+    return {specular / sum, interface / sum};
 }
 
-Rgb PrincipledBsdf::evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const AtCosine& atO) const {
+Rgb PrincipledBsdf::evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const AtCosine& atO, float eta) const {
     Rgb f{};
     // f |cos_i| = F D G2 / (4 |cos_o|), as RoughConductorBsdf.
     if (!isSmooth())
@@ -101,26 +117,66 @@ Rgb PrincipledBsdf::evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, co
     if (m_lostToMultipleAverage > 0.0f)
         f += m_multipleFresnel * (atO.lostToMultiple * atI.lostToMultiple * i.z * kInvPi / m_lostToMultipleAverage);
     f += hadamard(m_baseScale, hadamard(atO.passedToBase, atI.passedToBase)) * i.z;
+    // The rough interface's reflection, untinted.
+    if (transmits() && !isDeltaInterface()) {
+        const float reflected = m_interfaceWeight * RoughDielectricLobe(m_ggx, eta).eval(o, i);
+        f += Rgb{reflected, reflected, reflected};
+    }
     return f;
 }
 
-float PrincipledBsdf::pdfUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, float specularChoice) const {
-    float density = (1.0f - specularChoice) * cosineHemispherePdf(i.z);
+float PrincipledBsdf::pdfUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const LobeChoice& choice,
+                               float eta) const {
+    float density = (1.0f - choice.specular - choice.interface) * cosineHemispherePdf(i.z);
     // G1(wo) D(h) / (4 cos_o), as RoughConductorBsdf::pdf.
-    if (!isSmooth()) density += specularChoice * (m_ggx.maskingG1(o) * m_ggx.density(h) / (4.0f * o.z));
+    if (!isSmooth()) density += choice.specular * (m_ggx.maskingG1(o) * m_ggx.density(h) / (4.0f * o.z));
+    if (choice.interface > 0.0f && !isDeltaInterface())
+        density += choice.interface * RoughDielectricLobe(m_ggx, eta).pdf(o, i);
     return density;
 }
 
+Rgb PrincipledBsdf::evalRefraction(const Vec3f& o, const Vec3f& i, float eta) const {
+    return m_refractionTint * RoughDielectricLobe(m_ggx, eta).eval(o, i);
+}
+
+float PrincipledBsdf::pdfRefraction(const Vec3f& o, const Vec3f& i, const LobeChoice& choice, float eta) const {
+    return choice.interface * RoughDielectricLobe(m_ggx, eta).pdf(o, i);
+}
+
+BsdfSample PrincipledBsdf::sampleDeltaInterface(const Vec3f& wo, float u, float choice, float eta) const {
+    const DielectricFresnel fresnel = dielectricFresnel(std::abs(wo.z), eta);
+    if (u < fresnel.reflectance) {
+        const float weight = m_interfaceWeight / choice;
+        return BsdfSample{{-wo.x, -wo.y, wo.z}, {weight, weight, weight}, choice * fresnel.reflectance, true, false};
+    }
+    if (eta == 1.0f) return BsdfSample{-wo, m_refractionTint * (1.0f / choice), choice, true, true};
+    // As SmoothDielectricBsdf: Snell's law, and the radiance scaling 1 / eta^2.
+    const Vec3f wi{-wo.x / eta, -wo.y / eta, wo.z > 0.0f ? -fresnel.cosThetaT : fresnel.cosThetaT};
+    return BsdfSample{wi, m_refractionTint * (1.0f / (eta * eta * choice)), choice * (1.0f - fresnel.reflectance),
+                      true, true};
+}
+
 Rgb PrincipledBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
-    if (!(wo.z * wi.z > 0.0f)) return {};
+    const float eta = transmits() ? etaFrom(wo) : 1.0f;
+    if (!(wo.z * wi.z > 0.0f)) {
+        if (!(wo.z * wi.z < 0.0f) || !transmits() || isDeltaInterface()) return {};
+        const float side = wo.z > 0.0f ? 1.0f : -1.0f;
+        return evalRefraction({wo.x, wo.y, side * wo.z}, {wi.x, wi.y, side * wi.z}, eta);
+    }
     const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
-    return evalUpper(o, i, halfVectorOf(o, i), atCosine(o.z));
+    return evalUpper(o, i, halfVectorOf(o, i), atCosine(o.z), eta);
 }
 
 float PrincipledBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
-    if (!(wo.z * wi.z > 0.0f)) return 0.0f;
+    const float eta = transmits() ? etaFrom(wo) : 1.0f;
+    if (!(wo.z * wi.z > 0.0f)) {
+        if (!(wo.z * wi.z < 0.0f) || !transmits() || isDeltaInterface()) return 0.0f;
+        const float side = wo.z > 0.0f ? 1.0f : -1.0f;
+        const Vec3f o{wo.x, wo.y, side * wo.z};
+        return pdfRefraction(o, {wi.x, wi.y, side * wi.z}, lobeChoice(atCosine(o.z), eta), eta);
+    }
     const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
-    return pdfUpper(o, i, halfVectorOf(o, i), specularChoice(atCosine(o.z)));
+    return pdfUpper(o, i, halfVectorOf(o, i), lobeChoice(atCosine(o.z), eta), eta);
 }
 
 std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, const Vec2f& u2) const {
@@ -128,17 +184,32 @@ std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, cons
     const float side = wo.z > 0.0f ? 1.0f : -1.0f;
     const Vec3f o = mirroredToUpperHemisphere(wo);
     const AtCosine atO = atCosine(o.z);
-    const float choice = specularChoice(atO);
+    const float eta = transmits() ? etaFrom(wo) : 1.0f;
+    const LobeChoice choice = lobeChoice(atO, eta);
     Vec3f i;
-    if (u1 < choice) {
+    if (u1 < choice.specular) {
         if (isSmooth()) {
             // The mirror lobe: h is the normal.
-            return BsdfSample{{-wo.x, -wo.y, wo.z}, schlick(m_f0, m_f90, o.z) * (1.0f / choice), choice, true, false};
+            return BsdfSample{
+                {-wo.x, -wo.y, wo.z}, schlick(m_f0, m_f90, o.z) * (1.0f / choice.specular), choice.specular, true, false};
         }
         const Vec3f m = m_ggx.sampleVisibleNormal(o, u2);
         const float oDotM = dot(o, m);
         if (!(oDotM > 0.0f)) return std::nullopt;
         i = m * (2.0f * oDotM) - o;
+    } else if (u1 < choice.specular + choice.interface) {
+        // The interface, with u1's place in its share choosing reflection or refraction.
+        const float u = (u1 - choice.specular) / choice.interface;
+        if (isDeltaInterface()) return sampleDeltaInterface(wo, u, choice.interface, eta);
+        const std::optional<Vec3f> sampled = RoughDielectricLobe(m_ggx, eta).sample(o, u, u2);
+        if (!sampled) return std::nullopt;
+        i = *sampled;
+        if (i.z < 0.0f) {
+            const float density = pdfRefraction(o, i, choice, eta);
+            if (!(density > 0.0f)) return std::nullopt;
+            return BsdfSample{
+                {i.x, i.y, side * i.z}, evalRefraction(o, i, eta) * (1.0f / density), density, false, true};
+        }
     } else {
         i = sampleCosineHemisphere(u2);
     }
@@ -146,9 +217,9 @@ std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, cons
     // The density of the mixture (every non-delta lobe could have produced wi), computed as
     // pdf() computes it, from the same o, i, h and choice: the same bits.
     const Vec3f h = halfVectorOf(o, i);
-    const float density = pdfUpper(o, i, h, choice);
+    const float density = pdfUpper(o, i, h, choice, eta);
     if (!(density > 0.0f)) return std::nullopt;
-    return BsdfSample{{i.x, i.y, side * i.z}, evalUpper(o, i, h, atO) * (1.0f / density), density, false, false};
+    return BsdfSample{{i.x, i.y, side * i.z}, evalUpper(o, i, h, atO, eta) * (1.0f / density), density, false, false};
 }
 
 }  // namespace versor

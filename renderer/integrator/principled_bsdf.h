@@ -24,8 +24,18 @@
 // to their albedos at wo, and every sample's pdf is pdf(wo, wi) of the same direction, computed
 // by the same function, so MIS sees one density.
 //
-// Not yet: transmission, clearcoat, emission, normal maps and alpha (issue 18's later parts).
-// Two-sided like the other opaque BSDFs: it reflects into wo's hemisphere.
+// Transmission (KHR_materials_transmission) replaces the share `transmission` of the dielectric
+// (the specular and the base under it) by a real rough interface of the material's ior, not
+// glTF's thin-walled default: RoughDielectricLobe, reflection and refraction by the exact Fresnel
+// with GGX alpha = roughness^2, the refraction tinted by the base colour, as glTF tints its
+// specular BTDF. Its reflection has no specular / specular_color (those shape glTF's Schlick
+// term, which an exact Fresnel replaces). Roughness 0 (or ior 1) makes it a delta lobe sampled
+// as SmoothDielectricBsdf is: with transmission 1, metallic 0 and a white base the two agree to
+// the bit. A transmissive material keeps its geometric-normal orientation (SurfaceShading treats
+// it as glass), so wo.z < 0 means wo is inside, where eta is 1 / ior. The refraction is in
+// radiance mode (see rough_dielectric_lobe.h): f(wo, wi) / n_o^2 = f(wi, wo) / n_i^2. The rough
+// interface is single-scattering, without compensation: it loses energy at high roughness.
+// The reflecting lobes stay two-sided: they reflect into wo's hemisphere.
 #pragma once
 
 #include <optional>
@@ -50,6 +60,8 @@ struct PrincipledParameters {
     /// KHR_materials_specular: the strength of the dielectric's specular and its f0 tint.
     float specular = 1.0f;
     Rgb specularColor{1.0f, 1.0f, 1.0f};
+    /// KHR_materials_transmission: the share of the dielectric that is a refracting interface.
+    float transmission = 0.0f;
 };
 
 class PrincipledBsdf {
@@ -58,14 +70,17 @@ public:
     /// NaN or sub-1 ior to 1), so construction never fails and can run per shading point.
     explicit PrincipledBsdf(const PrincipledParameters& parameters);
 
-    /// f(wo, wi) |cos theta_i|; zero unless wo and wi are on the same side.
+    /// f(wo, wi) |cos theta_i|; zero unless wo and wi are on the same side or the material
+    /// transmits through a rough interface.
     Rgb eval(const Vec3f& wo, const Vec3f& wi) const;
     /// Solid-angle density of sample() returning wi, the delta lobe (roughness 0) left out.
     float pdf(const Vec3f& wo, const Vec3f& wi) const;
     /// u1 picks the lobe, u2 the direction in it.
     std::optional<BsdfSample> sample(const Vec3f& wo, float u1, const Vec2f& u2) const;
 
-    BsdfFlags flags() const { return {isSmooth(), true, true}; }
+    BsdfFlags flags() const {
+        return {isSmooth() || (transmits() && m_ior == 1.0f), true, true, transmits() && !isDeltaInterface()};
+    }
     /// The base colour, for the albedo AOV.
     Rgb albedo() const { return m_baseColor; }
 
@@ -75,17 +90,32 @@ private:
         Rgb specularAlbedo;    // single scattering: f0 A(mu) + f90 B(mu)
         float lostToMultiple;  // 1 - E1(mu), E1 = A + B
         Rgb passedToBase;      // 1 - Es(mu), Es the dielectric specular's whole albedo
+        float cosine;          // mu
     };
     AtCosine atCosine(float mu) const;
     // eval and pdf for o and i mirrored into the upper hemisphere, h their half vector (unused
     // when smooth): sample() computes o's share once and reaches the bits eval and pdf do.
-    Rgb evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const AtCosine& atO) const;
-    float pdfUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, float specularChoice) const;
+    // The probabilities of sampling the specular lobe and the dielectric interface from wo; the
+    // cosine-shaped lobes have the rest.
+    struct LobeChoice {
+        float specular;
+        float interface = 0.0f;
+    };
+    // o on the upper side; eta = n beyond the interface / n on o's side (1 when not transmitting).
+    Rgb evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const AtCosine& atO, float eta) const;
+    float pdfUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const LobeChoice& choice, float eta) const;
+    // The refraction through the rough interface (i.z < 0), f |cos_i| and density.
+    Rgb evalRefraction(const Vec3f& o, const Vec3f& i, float eta) const;
+    float pdfRefraction(const Vec3f& o, const Vec3f& i, const LobeChoice& choice, float eta) const;
     // The half vector the specular lobe needs; none for the smooth (delta) coat.
     Vec3f halfVectorOf(const Vec3f& o, const Vec3f& i) const;
-    // The probability of sampling the specular lobe rather than the cosine-shaped ones, from wo.
-    float specularChoice(const AtCosine& o) const;
+    LobeChoice lobeChoice(const AtCosine& o, float eta) const;
+    // The sample of the delta interface: reflection or refraction of wo by the exact Fresnel.
+    BsdfSample sampleDeltaInterface(const Vec3f& wo, float u, float choice, float eta) const;
+    float etaFrom(const Vec3f& wo) const { return wo.z > 0.0f ? m_ior : 1.0f / m_ior; }
     bool isSmooth() const { return m_ggx.alpha() == 0.0f; }
+    bool transmits() const { return m_interfaceWeight > 0.0f; }
+    bool isDeltaInterface() const { return isSmooth() || m_ior == 1.0f; }
 
     Rgb m_baseColor;
     float m_roughness;
@@ -102,6 +132,11 @@ private:
     // (1 - m) baseColor (0 where it has no energy to pass).
     float m_lostToMultipleAverage;
     Rgb m_baseScale, m_baseAlbedoWeight;
+    // The interface's index of refraction, its weight (1 - metallic) transmission, and the
+    // refraction's tint, that weight times the base colour.
+    float m_ior;
+    float m_interfaceWeight;
+    Rgb m_refractionTint;
 };
 
 }  // namespace versor

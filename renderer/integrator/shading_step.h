@@ -111,8 +111,8 @@ struct OrientedPoint {
     BasicFrame<F> frame;
     Vector3<F> woLocal;
     MaskOf<F> woAbove;  // wo on ng's side
-    /// Non-delta lobes only reflect (see lightSampleRay): light sampling may skip every light
-    /// below the horizon of the side wo is on.
+    /// Where non-delta lobes only reflect (see lightSampleRay), light sampling may skip every
+    /// light below the horizon of the side wo is on; zero (no side) where one refracts.
     Vector3<F> lightSide;
 };
 
@@ -147,9 +147,11 @@ VERSOR_LANE_INLINE ShadowRayLanes<F> lightSampleRay(const ShadingPointLanes<F>& 
     const Vector3<F> wiLocal = at.frame.toLocal(light.wi);
     const Vector3<F> f = bsdf.eval(at.woLocal, wiLocal);
     // Light must arrive on the geometric side the BSDF reflects to; the shading normal alone
-    // would let light leak through thin walls.
-    const MaskOf<F> reflects = (dot(light.wi, at.ng) > 0.0f) == at.woAbove;
-    const MaskOf<F> traced = found & isNotBlack(f) & reflects;
+    // would let light leak through thin walls. A refracting BSDF takes light from the far side
+    // too, where the shading frame agrees that it is the far side.
+    MaskOf<F> onItsSide = (dot(light.wi, at.ng) > 0.0f) == at.woAbove;
+    if (bsdf.flags().hasNonDeltaTransmission) onItsSide = onItsSide != (wiLocal.z * at.woLocal.z < 0.0f);
+    const MaskOf<F> traced = found & isNotBlack(f) & onItsSide;
     if (!anyLane(traced)) return {traced, {}, {}, {}};
     const Vector3<F> origin = offsetRayOrigin(point.position, at.ng, light.wi, point.coordinateScale);
     const Vector3<F> target =
@@ -202,7 +204,8 @@ VERSOR_LANE_INLINE ShadingStepResult<F> shadeSurface(const ShadingPointLanes<F>&
     // point skips (no light sample for specular BSDFs, no lobe choice for single-lobe ones, no
     // roulette before its depth) cost nothing and shift nothing.
     const std::uint32_t slots = firstSlotOfShadingPoint(depth);
-    const OrientedPoint<F> at = orient(point, twoSided);
+    OrientedPoint<F> at = orient(point, twoSided);
+    if (bsdf.flags().hasNonDeltaTransmission) at.lightSide = Vector3<F>{};
     // This point's two samples are independent: a light sample, whose shadow ray decides what
     // it adds, and a BSDF sample, which continues the path. Both are worked out before the
     // shadow ray is traced (by the caller), so that the processor computes the continuation

@@ -10,6 +10,7 @@ target_sources(versor_integrator PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_quadrature.cpp ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_quadrature.h
     ${CMAKE_CURRENT_LIST_DIR}/diffuse_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/diffuse_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/principled_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/principled_bsdf.h
+    ${CMAKE_CURRENT_LIST_DIR}/rough_dielectric_lobe.cpp ${CMAKE_CURRENT_LIST_DIR}/rough_dielectric_lobe.h
     ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/rough_conductor_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/material.h

@@ -126,6 +126,54 @@ TEST(BsdfChiSquare, PrincipledSamplingMatchesItsPdfAtEachRoughnessAndAngle) {
         }
 }
 
+// A transmitting principled material (a rough interface beside the specular and the base) from
+// outside (entering) and inside (leaving): every sample, reflected or refracted, follows pdf().
+// The grid's pole is the macro-surface's refraction of wo, or its mirror beyond the critical
+// angle.
+TEST(BsdfChiSquare, PrincipledTransmissionSamplingMatchesItsPdfFromBothSides) {
+    std::uint32_t seed = 60;
+    for (const float roughness : {0.3f, 0.7f})
+        for (const double thetaDegrees : {30.0, 65.0})
+            for (const float side : {1.0f, -1.0f}) {
+                SCOPED_TRACE(testing::Message() << "roughness " << roughness << ", theta_o " << thetaDegrees
+                                                << (side > 0.0f ? ", entering" : ", leaving"));
+                const auto material = [&](float ior) {
+                    PrincipledParameters p;
+                    p.baseColor = {0.9f, 0.7f, 0.4f};
+                    p.roughness = roughness;
+                    p.ior = ior;
+                    p.transmission = 0.8f;
+                    return PrincipledBsdf(p);
+                };
+                const PrincipledBsdf bsdf = material(1.5f);
+                Vec3f wo = incident(thetaDegrees);
+                wo.z *= side;
+                std::mt19937 lobe(seed);
+                std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+                const chi_square::Sampler sampler = [&](const Vec2f& u) -> std::optional<Vec3f> {
+                    const std::optional<BsdfSample> s = bsdf.sample(wo, uniform(lobe), u);
+                    if (!s) return std::nullopt;
+                    return s->wi;
+                };
+                const float eta = side > 0.0f ? 1.5f : 1.0f / 1.5f;
+                const DielectricFresnel fresnel = dielectricFresnel(std::abs(wo.z), eta);
+                const Vec3f pole = fresnel.reflectance < 1.0f
+                                       ? Vec3f{-wo.x / eta, -wo.y / eta, -side * fresnel.cosThetaT}
+                                       : Vec3f{-wo.x, -wo.y, wo.z};
+                const chi_square::Grid grid{normalize(pole)};
+                const chi_square::Histogram h = chi_square::sampleHistogram(sampler, grid, kSamples, seed++);
+                const chi_square::Outcome right =
+                    chi_square::test(h, [&](const Vec3f& wi) { return bsdf.pdf(wo, wi); });
+                EXPECT_FALSE(right.rejected()) << right.describe();
+                EXPECT_NEAR(right.integral, 1.0 - double(h.declined) / double(h.total), 5e-3);
+                // Self-check: the density of an interface of ior 1.3 must be rejected.
+                const PrincipledBsdf wrongIor = material(1.3f);
+                const chi_square::Outcome wrong =
+                    chi_square::test(h, [&](const Vec3f& wi) { return wrongIor.pdf(wo, wi); });
+                EXPECT_TRUE(wrong.rejected()) << wrong.describe();
+            }
+}
+
 TEST(BsdfChiSquare, SmoothDielectricChoosesReflectionWithTheFresnelReflectance) {
     std::mt19937 engine(30);
     std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
