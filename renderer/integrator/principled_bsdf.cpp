@@ -33,11 +33,20 @@ Rgb multipleScatteringFresnel(const Rgb& f0, const Rgb& f90, float e1Average) {
 
 float mean(const Rgb& c) { return (c.x + c.y + c.z) * (1.0f / 3.0f); }
 
+// glTF's clear coat: ior 1.5, f0 = 0.04, f90 = 1.
+constexpr float kCoatF0 = 0.04f;
+float schlick(float f0, float cosine) {
+    const float m = 1.0f - std::clamp(cosine, 0.0f, 1.0f);
+    const float m5 = (m * m) * (m * m) * m;
+    return f0 + (1.0f - f0) * m5;
+}
+
 }  // namespace
 
 PrincipledBsdf::PrincipledBsdf(const PrincipledParameters& p)
     : m_baseColor(clampUnitColour(p.baseColor)), m_roughness(clampOr(p.roughness, 0.0f, 1.0f, 1.0f)),
-      m_ggx(alphaOf(m_roughness)) {
+      m_ggx(alphaOf(m_roughness)), m_clearcoat(clampOr(p.clearcoat, 0.0f, 1.0f, 0.0f)),
+      m_coatRoughness(clampOr(p.clearcoatRoughness, 0.0f, 1.0f, 1.0f)), m_coatGgx(alphaOf(m_coatRoughness)) {
     const float metallic = clampOr(p.metallic, 0.0f, 1.0f, 0.0f);
     const float ior = std::max(1.0f, std::isnan(p.ior) ? 1.0f : p.ior);
     const float specular = clampOr(p.specular, 0.0f, 1.0f, 0.0f);
@@ -73,6 +82,13 @@ PrincipledBsdf::PrincipledBsdf(const PrincipledParameters& p)
                    baseScale(baseWeight.y, 1.0f - dielectricAverage.y),
                    baseScale(baseWeight.z, 1.0f - dielectricAverage.z)};
     // The base's albedo from wo is its weight times (1 - Es(mu_o)) where it has energy at all.
+    if (isCoated()) {
+        // Ec is linear in mu between the table's cosine nodes, so its least value is at one.
+        float least = 1.0f;
+        for (int k = 0; k < kGgxAlbedoCosines; ++k)
+            least = std::min(least, coatAlbedo(float(k) / float(kGgxAlbedoCosines - 1)));
+        m_belowCoatNormalisation = 1.0f / (1.0f - least);
+    }
     m_baseAlbedoWeight = {m_baseScale.x > 0.0f ? baseWeight.x : 0.0f, m_baseScale.y > 0.0f ? baseWeight.y : 0.0f,
                           m_baseScale.z > 0.0f ? baseWeight.z : 0.0f};
 }
@@ -156,7 +172,74 @@ BsdfSample PrincipledBsdf::sampleDeltaInterface(const Vec3f& wo, float u, float 
                       true, true};
 }
 
+float PrincipledBsdf::coatAlbedo(float mu) const {
+    const GgxAlbedo e = ggxAlbedo(mu, m_coatRoughness);
+    return m_clearcoat * (kCoatF0 * e.a + e.b);
+}
+
+float PrincipledBsdf::belowCoatScale(const Vec3f& wo, const Vec3f& wi) const {
+    return (1.0f - coatAlbedo(std::abs(wo.z))) * (1.0f - coatAlbedo(std::abs(wi.z))) * m_belowCoatNormalisation;
+}
+
 Rgb PrincipledBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
+    if (!isCoated()) return evalBelowCoat(wo, wi);
+    Rgb f = evalBelowCoat(wo, wi) * belowCoatScale(wo, wi);
+    if (wo.z * wi.z > 0.0f && !isSmoothCoat()) {
+        const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
+        const Vec3f h = reflectionHalfVector(o, i);
+        const float coat = m_clearcoat * schlick(kCoatF0, dot(o, h)) * m_coatGgx.density(h) *
+                           m_coatGgx.maskingShadowingG2(o, i) / (4.0f * o.z);
+        f += Rgb{coat, coat, coat};
+    }
+    return f;
+}
+
+float PrincipledBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
+    if (!isCoated()) return pdfBelowCoat(wo, wi);
+    const float choice = coatAlbedo(std::abs(wo.z));
+    float density = (1.0f - choice) * pdfBelowCoat(wo, wi);
+    if (wo.z * wi.z > 0.0f && !isSmoothCoat()) {
+        const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
+        density += choice * (m_coatGgx.maskingG1(o) * m_coatGgx.density(reflectionHalfVector(o, i)) / (4.0f * o.z));
+    }
+    return density;
+}
+
+// The coat is chosen with the probability of its albedo at wo; every non-delta sample then takes
+// pdf() and eval() of its direction, so that its pdf is pdf()'s to the bit.
+std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, const Vec2f& u2) const {
+    if (!isCoated()) return sampleBelowCoat(wo, u1, u2);
+    if (wo.z == 0.0f) return std::nullopt;
+    const float choice = coatAlbedo(std::abs(wo.z));
+    Vec3f wi;
+    if (u1 < choice) {
+        const Vec3f o = mirroredToUpperHemisphere(wo);
+        if (isSmoothCoat()) {
+            const float weight = m_clearcoat * schlick(kCoatF0, o.z) / choice;
+            return BsdfSample{{-wo.x, -wo.y, wo.z}, {weight, weight, weight}, choice, true, false};
+        }
+        const Vec3f m = m_coatGgx.sampleVisibleNormal(o, u2);
+        const float oDotM = dot(o, m);
+        if (!(oDotM > 0.0f)) return std::nullopt;
+        const Vec3f i = m * (2.0f * oDotM) - o;
+        if (!(i.z > 0.0f)) return std::nullopt;
+        wi = {i.x, i.y, wo.z > 0.0f ? i.z : -i.z};
+    } else {
+        std::optional<BsdfSample> below = sampleBelowCoat(wo, (u1 - choice) / (1.0f - choice), u2);
+        if (!below) return std::nullopt;
+        if (below->isDelta) {
+            below->weight *= belowCoatScale(wo, below->wi) / (1.0f - choice);
+            below->pdf *= 1.0f - choice;
+            return below;
+        }
+        wi = below->wi;
+    }
+    const float density = pdf(wo, wi);
+    if (!(density > 0.0f)) return std::nullopt;
+    return BsdfSample{wi, eval(wo, wi) * (1.0f / density), density, false, wo.z * wi.z < 0.0f};
+}
+
+Rgb PrincipledBsdf::evalBelowCoat(const Vec3f& wo, const Vec3f& wi) const {
     const float eta = transmits() ? etaFrom(wo) : 1.0f;
     if (!(wo.z * wi.z > 0.0f)) {
         if (!(wo.z * wi.z < 0.0f) || !transmits() || isDeltaInterface()) return {};
@@ -167,7 +250,7 @@ Rgb PrincipledBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
     return evalUpper(o, i, halfVectorOf(o, i), atCosine(o.z), eta);
 }
 
-float PrincipledBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
+float PrincipledBsdf::pdfBelowCoat(const Vec3f& wo, const Vec3f& wi) const {
     const float eta = transmits() ? etaFrom(wo) : 1.0f;
     if (!(wo.z * wi.z > 0.0f)) {
         if (!(wo.z * wi.z < 0.0f) || !transmits() || isDeltaInterface()) return 0.0f;
@@ -179,7 +262,7 @@ float PrincipledBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
     return pdfUpper(o, i, halfVectorOf(o, i), lobeChoice(atCosine(o.z), eta), eta);
 }
 
-std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, const Vec2f& u2) const {
+std::optional<BsdfSample> PrincipledBsdf::sampleBelowCoat(const Vec3f& wo, float u1, const Vec2f& u2) const {
     if (wo.z == 0.0f) return std::nullopt;
     const float side = wo.z > 0.0f ? 1.0f : -1.0f;
     const Vec3f o = mirroredToUpperHemisphere(wo);

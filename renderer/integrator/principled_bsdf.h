@@ -36,6 +36,26 @@
 // radiance mode (see rough_dielectric_lobe.h): f(wo, wi) / n_o^2 = f(wi, wo) / n_i^2. The rough
 // interface is single-scattering, without compensation: it loses energy at high roughness.
 // The reflecting lobes stay two-sided: they reflect into wo's hemisphere.
+//
+// The clear coat (KHR_materials_clearcoat) is a GGX lobe over all of the above, of weight
+// `clearcoat`, perceptual roughness `clearcoat_roughness` and Schlick's Fresnel with f0 = 0.04,
+// f90 = 1 (glTF's, ior 1.5); its albedo is Ec(mu) = clearcoat (0.04 A(mu) + B(mu)) from the {A, B}
+// table. glTF's reference weights what lies under it by 1 - clearcoat F(v.h), which is neither
+// reciprocal nor energy-conserving for a rough coat; Versor scales it by
+//     (1 - Ec(mu_o)) (1 - Ec(mu_i)) / (1 - Ec_min),
+// Ec_min the least of Ec over mu: reciprocal (symmetric in o and i) and never above 1 whatever
+// the layer under it does, since (1 - Ec(mu_i)) / (1 - Ec_min) <= 1. Kelemen's normalisation by
+// 1 - Ec_avg (the base's under the specular) is exact only for a Lambertian layer and gains up to
+// 5% over a mirror-like one (a white smooth metal under a smooth coat at normal incidence), so
+// Versor gives up exactness there: a white Lambertian layer under the coat keeps
+// 1 - (1 - Ec(mu_o)) (Ec_avg - Ec_min) / (1 - Ec_min), at most 4.6% short. Over a mirror-like
+// layer the loss grows at grazing angles, where the factor takes the coat's transmittance twice in
+// one direction whose internal reflections a real layer would give back: a white smooth metal
+// under a smooth coat returns 0.77 at 80 degrees (measured in principled_clearcoat_test.cpp), so
+// a tabulated albedo of the layered whole would be the exact fix. pbrt-v4's CoatedDiffuse instead simulates the layers by a
+// stochastic random walk (exact but noisy and costly per evaluation); Mitsuba 3's principled adds
+// its clearcoat lobe without taking its energy from the base. The coat is two-sided like the
+// reflecting lobes, and a transmitting material's refraction passes it on both sides.
 #pragma once
 
 #include <optional>
@@ -62,6 +82,9 @@ struct PrincipledParameters {
     Rgb specularColor{1.0f, 1.0f, 1.0f};
     /// KHR_materials_transmission: the share of the dielectric that is a refracting interface.
     float transmission = 0.0f;
+    /// KHR_materials_clearcoat: the coat's weight and perceptual roughness (0: a delta lobe).
+    float clearcoat = 0.0f;
+    float clearcoatRoughness = 0.0f;
 };
 
 class PrincipledBsdf {
@@ -79,12 +102,23 @@ public:
     std::optional<BsdfSample> sample(const Vec3f& wo, float u1, const Vec2f& u2) const;
 
     BsdfFlags flags() const {
-        return {isSmooth() || (transmits() && m_ior == 1.0f), true, true, transmits() && !isDeltaInterface()};
+        return {isSmooth() || (transmits() && m_ior == 1.0f) || (isCoated() && isSmoothCoat()), true, true,
+                transmits() && !isDeltaInterface()};
     }
     /// The base colour, for the albedo AOV.
     Rgb albedo() const { return m_baseColor; }
 
 private:
+    // All but the coat: eval, pdf and sample as the public ones, of the layer under the coat.
+    Rgb evalBelowCoat(const Vec3f& wo, const Vec3f& wi) const;
+    float pdfBelowCoat(const Vec3f& wo, const Vec3f& wi) const;
+    std::optional<BsdfSample> sampleBelowCoat(const Vec3f& wo, float u1, const Vec2f& u2) const;
+    // The coat's albedo Ec(mu) and the factor (1 - Ec(mu_o)) (1 - Ec(mu_i)) / (1 - Ec_min) of what
+    // lies under it.
+    float coatAlbedo(float mu) const;
+    float belowCoatScale(const Vec3f& wo, const Vec3f& wi) const;
+    bool isCoated() const { return m_clearcoat > 0.0f; }
+    bool isSmoothCoat() const { return m_coatGgx.alpha() == 0.0f; }
     // What the lobes need of one direction's cosine mu (see principled_bsdf.cpp).
     struct AtCosine {
         Rgb specularAlbedo;    // single scattering: f0 A(mu) + f90 B(mu)
@@ -137,6 +171,11 @@ private:
     float m_ior;
     float m_interfaceWeight;
     Rgb m_refractionTint;
+    // The coat: its weight, roughness, distribution and 1 / (1 - Ec_min).
+    float m_clearcoat;
+    float m_coatRoughness;
+    GgxDistribution m_coatGgx;
+    float m_belowCoatNormalisation = 1.0f;
 };
 
 }  // namespace versor

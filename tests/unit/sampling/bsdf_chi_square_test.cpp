@@ -174,6 +174,43 @@ TEST(BsdfChiSquare, PrincipledTransmissionSamplingMatchesItsPdfFromBothSides) {
             }
 }
 
+// A clear coat over a rough principled base: the coat's lobe, chosen by its albedo at wo, and
+// the base's lobes follow pdf() together.
+TEST(BsdfChiSquare, PrincipledClearcoatSamplingMatchesItsPdf) {
+    std::uint32_t seed = 80;
+    for (const float coatRoughness : {0.1f, 0.5f})
+        for (const double thetaDegrees : {20.0, 70.0}) {
+            SCOPED_TRACE(testing::Message() << "coat roughness " << coatRoughness << ", theta_o " << thetaDegrees);
+            const auto material = [&](float clearcoat) {
+                PrincipledParameters p;
+                p.baseColor = {0.2f, 0.3f, 0.8f};
+                p.roughness = 0.6f;
+                p.clearcoat = clearcoat;
+                p.clearcoatRoughness = coatRoughness;
+                return PrincipledBsdf(p);
+            };
+            const PrincipledBsdf bsdf = material(1.0f);
+            const Vec3f wo = incident(thetaDegrees);
+            std::mt19937 lobe(seed);
+            std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+            const chi_square::Sampler sampler = [&](const Vec2f& u) -> std::optional<Vec3f> {
+                const std::optional<BsdfSample> s = bsdf.sample(wo, uniform(lobe), u);
+                if (!s) return std::nullopt;
+                return s->wi;
+            };
+            const chi_square::Grid grid{{-wo.x, -wo.y, wo.z}};
+            const chi_square::Histogram h = chi_square::sampleHistogram(sampler, grid, kSamples, seed++);
+            const chi_square::Outcome right = chi_square::test(h, [&](const Vec3f& wi) { return bsdf.pdf(wo, wi); });
+            EXPECT_FALSE(right.rejected()) << right.describe();
+            EXPECT_NEAR(right.integral, 1.0 - double(h.declined) / double(h.total), 5e-3);
+            // Self-check: the density without the coat's lobe must be rejected.
+            const PrincipledBsdf uncoated = material(0.0f);
+            const chi_square::Outcome wrong =
+                chi_square::test(h, [&](const Vec3f& wi) { return uncoated.pdf(wo, wi); });
+            EXPECT_TRUE(wrong.rejected()) << wrong.describe();
+        }
+}
+
 TEST(BsdfChiSquare, SmoothDielectricChoosesReflectionWithTheFresnelReflectance) {
     std::mt19937 engine(30);
     std::uniform_real_distribution<float> uniform(0.0f, 1.0f);

@@ -27,7 +27,7 @@ namespace versor::chi_square {
 /// self-checks), and the family-wise significance level: each test rejects at
 /// kSignificance / kTestCount (Bonferroni), so a correct suite fails by chance with odds below
 /// 1 in 100 for any seed, and the fixed seeds make it deterministic besides.
-inline constexpr int kTestCount = 43;
+inline constexpr int kTestCount = 47;
 inline constexpr double kSignificance = 0.01;
 inline constexpr double kTestSignificance = kSignificance / kTestCount;
 
