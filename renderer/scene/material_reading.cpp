@@ -15,7 +15,8 @@ namespace {
 // glTF's metallic-roughness parameters, each optional with glTF's default.
 PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
     node.allowKeys({"type", "base_color", "base_color_texture", "metallic", "roughness", "ior", "specular",
-                    "specular_color", "emission", "emission_strength"});
+                    "specular_color", "emission", "emission_strength", "transmission", "clearcoat",
+                    "clearcoat_roughness"});
     if (node.has("base_color") && node.has("base_color_texture"))
         throw node.required("base_color_texture").keyError("give \"base_color\" or \"base_color_texture\", not both");
     PrincipledMaterial principled;
@@ -29,6 +30,9 @@ PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
     unit("metallic", p.metallic);
     unit("roughness", p.roughness);
     unit("specular", p.specular);
+    unit("transmission", p.transmission);
+    unit("clearcoat", p.clearcoat);
+    unit("clearcoat_roughness", p.clearcoatRoughness);
     if (const auto ior = node.optional("ior")) p.ior = static_cast<float>(ior->number(1.0, 4.0));
     if (const auto color = node.optional("specular_color")) p.specularColor = readColor(*color, false);
     // glTF's emissiveFactor (a colour in [0, 1]) times KHR_materials_emissive_strength.

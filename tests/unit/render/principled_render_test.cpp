@@ -34,6 +34,22 @@ TEST(PrincipledRender, WhiteFurnaceSphereVanishesIntoTheEnvironmentAtEveryRoughn
         }
 }
 
+// Smooth clear glass made with `transmission` loses nothing: it vanishes into the furnace too,
+// which it does only if its inside is known (SurfaceShading::dielectric) and a refraction out
+// of it scales radiance by eta^2 where one in scales it by 1 / eta^2.
+TEST(PrincipledRender, SmoothTransmittingSphereVanishesIntoTheEnvironment) {
+    const Scene scene = sceneFromJson(R"({
+      "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},
+      "film": {"resolution": [16, 16], "spp": 16},
+      "output": {"aovs": ["variance"]},
+      "render": {"max_depth": 64, "rr_start_depth": 64, "seed": 7},
+      "materials": {"m": {"type": "principled", "base_color": [1, 1, 1], "roughness": 0, "transmission": 1}},
+      "objects": [{"shape": "sphere", "material": "m"}],
+      "environment": {"color": [2, 2, 2]}
+    })");
+    EXPECT_GT(expectCoveredPixelsNear(renderImage(scene), {2.0f, 2.0f, 2.0f}), 60);
+}
+
 // A black material (no base colour, no specular) shows the black of an object that reflects
 // nothing: every covered pixel exactly zero.
 TEST(PrincipledRender, BlackMaterialRendersBlack) {

@@ -25,7 +25,8 @@ const PrincipledMaterial& principledOf(const Scene& scene) {
 
 TEST(PrincipledLoading, ReadsEveryParameter) {
     const Scene scene = loadMaterial(R"({"type": "principled", "base_color": [0.9, 0.5, 0.1], "metallic": 0.25,
-        "roughness": 0.4, "ior": 1.8, "specular": 0.5, "specular_color": [1, 2, 0.5]})");
+        "roughness": 0.4, "ior": 1.8, "specular": 0.5, "specular_color": [1, 2, 0.5], "transmission": 0.75,
+        "clearcoat": 0.5, "clearcoat_roughness": 0.125})");
     const PrincipledParameters& p = principledOf(scene).parameters;
     EXPECT_EQ(p.baseColor, (Rgb{0.9f, 0.5f, 0.1f}));
     EXPECT_EQ(p.metallic, 0.25f);
@@ -33,6 +34,10 @@ TEST(PrincipledLoading, ReadsEveryParameter) {
     EXPECT_EQ(p.ior, 1.8f);
     EXPECT_EQ(p.specular, 0.5f);
     EXPECT_EQ(p.specularColor, (Rgb{1.0f, 2.0f, 0.5f})) << "KHR_materials_specular allows a colour above 1";
+    EXPECT_EQ(p.transmission, 0.75f);
+    EXPECT_EQ(p.clearcoat, 0.5f);
+    EXPECT_EQ(p.clearcoatRoughness, 0.125f);
+    EXPECT_TRUE(scene.materials.at(0).isDielectric()) << "a transmitting material keeps its sides, as glass";
 }
 
 TEST(PrincipledLoading, EmissionIsTheFactorTimesTheStrengthAndMakesTheMaterialALight) {
@@ -53,6 +58,9 @@ TEST(PrincipledLoading, DefaultsAreGltfs) {
     EXPECT_EQ(p.ior, 1.5f);
     EXPECT_EQ(p.specular, 1.0f);
     EXPECT_EQ(p.specularColor, (Rgb{1.0f, 1.0f, 1.0f}));
+    EXPECT_EQ(p.transmission, 0.0f);
+    EXPECT_EQ(p.clearcoat, 0.0f);
+    EXPECT_EQ(p.clearcoatRoughness, 0.0f);
 }
 
 TEST(PrincipledLoading, BadValuesAreLocatedErrors) {
@@ -63,6 +71,10 @@ TEST(PrincipledLoading, BadValuesAreLocatedErrors) {
              Case{R"({"type": "principled", "metallic": 1.5})", "/materials/p/metallic", "1.5"},
              Case{R"({"type": "principled", "roughness": -0.1})", "/materials/p/roughness", "-0.1"},
              Case{R"({"type": "principled", "ior": 0.5})", "/materials/p/ior", "0.5"},
+             Case{R"({"type": "principled", "transmission": 1.25})", "/materials/p/transmission", "1.25"},
+             Case{R"({"type": "principled", "clearcoat": -1})", "/materials/p/clearcoat", "-1"},
+             Case{R"({"type": "principled", "clearcoat_roughness": 2})", "/materials/p/clearcoat_roughness", "2"},
+             Case{R"({"type": "principled", "clearcoat": "yes"})", "/materials/p/clearcoat", "number"},
              Case{R"({"type": "principled", "base_color": [2, 0, 0]})", "/materials/p/base_color/0", "2"},
              Case{R"({"type": "principled", "metalic": 1})", "/materials/p/metalic", "did you mean \"metallic\"?"},
              Case{R"({"type": "principled", "base_color": [1, 1, 1], "base_color_texture": "x.png"})",
