@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # What the principled material costs: scenes/materials.json (a plastic row and a gold row of
-# spheres, every one principled) against the same scene with every principled material replaced
+# spheres, a glass and a clear-coated one, every one principled) against the same scene with every principled material replaced
 # by a diffuse one of its base colour, rendered alternately so that load from other processes
 # falls on both. Prints each run's samples per second (process CPU time, user + system, which
 # other jobs disturb less than wall time) and the median ratio principled / Lambert. Not a test.
