@@ -9,6 +9,7 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/principled_bsdf_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/principled_transmission_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/principled_clearcoat_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/transmission_light_sampling_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/ray_cone_test.cpp
 )
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/camera_motion_test.cpp)
