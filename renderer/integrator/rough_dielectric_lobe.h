@@ -15,7 +15,7 @@
 // reflections) is at most 1.
 //
 // Single scattering only: the energy the microfacets pass between each other is lost (measured
-// in principled_bsdf_test.cpp's RoughTransmissionFurnace; no compensation yet).
+// in principled_transmission_test.cpp, FurnaceOfClearGlassIsAtMostOne; no compensation yet).
 #pragma once
 
 #include <optional>
