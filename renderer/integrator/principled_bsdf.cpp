@@ -82,15 +82,37 @@ PrincipledBsdf::PrincipledBsdf(const PrincipledParameters& p)
                    baseScale(baseWeight.y, 1.0f - dielectricAverage.y),
                    baseScale(baseWeight.z, 1.0f - dielectricAverage.z)};
     // The base's albedo from wo is its weight times (1 - Es(mu_o)) where it has energy at all.
-    if (isCoated()) {
-        // Ec is linear in mu between the table's cosine nodes, so its least value is at one.
-        float least = 1.0f;
-        for (int k = 0; k < kGgxAlbedoCosines; ++k)
-            least = std::min(least, coatAlbedo(float(k) / float(kGgxAlbedoCosines - 1)));
-        m_belowCoatNormalisation = 1.0f / (1.0f - least);
-    }
     m_baseAlbedoWeight = {m_baseScale.x > 0.0f ? baseWeight.x : 0.0f, m_baseScale.y > 0.0f ? baseWeight.y : 0.0f,
                           m_baseScale.z > 0.0f ? baseWeight.z : 0.0f};
+    if (!isCoated()) return;
+    // Ec, 1 - Es and 1 - E1 are linear in mu between the table's cosine nodes: Ec's least value is
+    // at a node, and Simpson's rule on each segment integrates their products times 2 mu (cubics)
+    // exactly.
+    constexpr int kSegments = kGgxAlbedoCosines - 1;
+    float least = 1.0f;
+    for (int k = 0; k <= kSegments; ++k) least = std::min(least, coatAlbedo(float(k) / float(kSegments)));
+    const float normalisation = 1.0f - least;
+    m_belowCoatNormalisation = 1.0f / normalisation;
+    double baseIntegral[3] = {0.0, 0.0, 0.0}, multipleIntegral = 0.0;
+    for (int k = 0; k < kSegments; ++k) {
+        const float m0 = float(k) / float(kSegments), m1 = float(k + 1) / float(kSegments);
+        const float mus[3] = {m0, 0.5f * (m0 + m1), m1};
+        const double simpson[3] = {1.0, 4.0, 1.0};
+        for (int j = 0; j < 3; ++j) {
+            const AtCosine at = atCosine(mus[j]);
+            const double w = simpson[j] * double(m1 - m0) / 6.0 * 2.0 * double(mus[j]) * (1.0 - coatAlbedo(mus[j]));
+            for (int c = 0; c < 3; ++c) baseIntegral[c] += double(at.passedToBase[c]) * w;
+            multipleIntegral += double(at.lostToMultiple) * w;
+        }
+    }
+    // The cosine-shaped lobes under the coat, g(mu_o) g(mu_i) with g = 1 - Es or 1 - E1, take the
+    // exact normalisation of g (1 - Ec) instead of 1 - Ec_min: they then pass on exactly what the
+    // coat lets through (see the header).
+    for (int c = 0; c < 3; ++c)
+        if (m_baseScale[c] > 0.0f && baseIntegral[c] > 0.0)
+            m_baseScale[c] *= float(double(normalisation) * double(1.0f - dielectricAverage[c]) / baseIntegral[c]);
+    if (m_lostToMultipleAverage > 0.0f && multipleIntegral > 0.0)
+        m_lostToMultipleAverage = float(multipleIntegral / double(normalisation));
 }
 
 Vec3f PrincipledBsdf::halfVectorOf(const Vec3f& o, const Vec3f& i) const {
@@ -168,8 +190,8 @@ BsdfSample PrincipledBsdf::sampleDeltaInterface(const Vec3f& wo, float u, float 
     if (eta == 1.0f) return BsdfSample{-wo, m_refractionTint * (1.0f / choice), choice, true, true};
     // As SmoothDielectricBsdf: Snell's law, and the radiance scaling 1 / eta^2.
     const Vec3f wi{-wo.x / eta, -wo.y / eta, wo.z > 0.0f ? -fresnel.cosThetaT : fresnel.cosThetaT};
-    return BsdfSample{wi, m_refractionTint * (1.0f / (eta * eta * choice)), choice * (1.0f - fresnel.reflectance),
-                      true, true};
+    return BsdfSample{wi, m_refractionTint * (1.0f / (eta * eta * choice)), choice * (1.0f - fresnel.reflectance), true,
+                      true};
 }
 
 float PrincipledBsdf::coatAlbedo(float mu) const {
@@ -273,8 +295,11 @@ std::optional<BsdfSample> PrincipledBsdf::sampleBelowCoat(const Vec3f& wo, float
     if (u1 < choice.specular) {
         if (isSmooth()) {
             // The mirror lobe: h is the normal.
-            return BsdfSample{
-                {-wo.x, -wo.y, wo.z}, schlick(m_f0, m_f90, o.z) * (1.0f / choice.specular), choice.specular, true, false};
+            return BsdfSample{{-wo.x, -wo.y, wo.z},
+                              schlick(m_f0, m_f90, o.z) * (1.0f / choice.specular),
+                              choice.specular,
+                              true,
+                              false};
         }
         const Vec3f m = m_ggx.sampleVisibleNormal(o, u2);
         const float oDotM = dot(o, m);

@@ -41,19 +41,24 @@
 // `clearcoat`, perceptual roughness `clearcoat_roughness` and Schlick's Fresnel with f0 = 0.04,
 // f90 = 1 (glTF's, ior 1.5); its albedo is Ec(mu) = clearcoat (0.04 A(mu) + B(mu)) from the {A, B}
 // table. glTF's reference weights what lies under it by 1 - clearcoat F(v.h), which is neither
-// reciprocal nor energy-conserving for a rough coat; Versor scales it by
-//     (1 - Ec(mu_o)) (1 - Ec(mu_i)) / (1 - Ec_min),
-// Ec_min the least of Ec over mu: reciprocal (symmetric in o and i) and never above 1 whatever
-// the layer under it does, since (1 - Ec(mu_i)) / (1 - Ec_min) <= 1. Kelemen's normalisation by
-// 1 - Ec_avg (the base's under the specular) is exact only for a Lambertian layer and gains up to
-// 5% over a mirror-like one (a white smooth metal under a smooth coat at normal incidence), so
-// Versor gives up exactness there: a white Lambertian layer under the coat keeps
-// 1 - (1 - Ec(mu_o)) (Ec_avg - Ec_min) / (1 - Ec_min), at most 4.6% short. Over a mirror-like
-// layer the loss grows at grazing angles, where the factor takes the coat's transmittance twice in
-// one direction whose internal reflections a real layer would give back: a white smooth metal
-// under a smooth coat returns 0.77 at 80 degrees (measured in principled_clearcoat_test.cpp), so
-// a tabulated albedo of the layered whole would be the exact fix. pbrt-v4's CoatedDiffuse instead simulates the layers by a
-// stochastic random walk (exact but noisy and costly per evaluation); Mitsuba 3's principled adds
+// reciprocal nor energy-conserving for a rough coat. Versor scales every lobe under the coat by
+// (1 - Ec(mu_o)) (1 - Ec(mu_i)), symmetric in o and i, normalised so that it passes on what the
+// coat lets through and no more:
+//  - the cosine-shaped lobes (the Lambert base and the multiple-scattering lobe, each
+//    g(mu_o) g(mu_i) with g = 1 - Es or 1 - E1) by the exact integral of g (1 - Ec) 2 mu, so that
+//    from wo they return exactly 1 - Ec(mu_o) times what they return without the coat;
+//  - the directional lobes (the specular and the interface) by 1 - Ec_min, the least of
+//    1 - Ec over mu, since their energy goes where no integral can know in advance: that never
+//    adds energy ((1 - Ec(mu_i)) / (1 - Ec_min) <= 1), where Kelemen's 1 - Ec_avg (as the base's
+//    under the specular) would gain up to 5% over a mirror-like layer.
+// So a coated material returns at most Ec(mu_o) + (1 - Ec(mu_o)) times what the layer under it
+// returns, and a white material under a coat all but what its directional lobes lose. That loss
+// is small for a rough layer and grows at grazing angles over a mirror-like one, where the factor
+// takes the coat's transmittance twice in one direction whose internal reflections a real layer
+// would give back: a white smooth metal under a smooth coat returns 0.77 at 80 degrees (measured
+// in principled_clearcoat_test.cpp); a tabulated albedo of the layered whole would be the exact
+// fix. pbrt-v4's CoatedDiffuse instead simulates the layers by a stochastic random walk (exact
+// but noisy and costly per evaluation); Mitsuba 3's principled adds
 // its clearcoat lobe without taking its energy from the base. The coat is two-sided like the
 // reflecting lobes, and a transmitting material's refraction passes it on both sides.
 #pragma once
@@ -114,7 +119,7 @@ private:
     float pdfBelowCoat(const Vec3f& wo, const Vec3f& wi) const;
     std::optional<BsdfSample> sampleBelowCoat(const Vec3f& wo, float u1, const Vec2f& u2) const;
     // The coat's albedo Ec(mu) and the factor (1 - Ec(mu_o)) (1 - Ec(mu_i)) / (1 - Ec_min) of what
-    // lies under it.
+    // lies under it (the cosine-shaped lobes' own normalisations make up the rest, see above).
     float coatAlbedo(float mu) const;
     float belowCoatScale(const Vec3f& wo, const Vec3f& wi) const;
     bool isCoated() const { return m_clearcoat > 0.0f; }

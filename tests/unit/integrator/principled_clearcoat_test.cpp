@@ -1,5 +1,6 @@
 // The principled BSDF's clear coat (KHR_materials_clearcoat): a GGX lobe of f0 0.04 over the
-// rest, which it scales by (1 - Ec(mu_o)) (1 - Ec(mu_i)) / (1 - Ec_min) (principled_bsdf.h).
+// rest, which it scales by (1 - Ec(mu_o)) (1 - Ec(mu_i)), normalised per kind of lobe
+// (principled_bsdf.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,13 +56,14 @@ TEST(PrincipledClearcoat, CoatAloneReflectsItsTabulatedAlbedo) {
         }
 }
 
-// Under a coat, a white material returns at most everything. A Lambertian-like layer loses at most
-// what the normalisation by 1 - Ec_min gives up, under 5%; a mirror-like layer (a smooth metal,
-// or a smooth dielectric's specular at grazing angles) loses more at grazing angles, where the factor takes the coat's transmittance
+// Under a coat, a white material returns at most everything. A white dielectric returns all of
+// it up to 45 degrees (its base and multiple-scattering lobes are normalised exactly; only its
+// specular loses, a little); a mirror-like layer (a smooth metal, or a smooth dielectric's
+// specular) loses more at grazing angles, where the factor takes the coat's transmittance
 // 1 - Ec(mu) twice in one direction that the layers' internal reflections would give back
 // (measured, 2^16 samples: smooth metal under a smooth coat 1.000 / 0.998 / 0.772 at 0 / 45 / 80
-// degrees; a smooth dielectric 0.894 at 80; a dielectric of roughness 0.5 under a smooth coat
-// 0.958 at 0 degrees, the least below 60).
+// degrees; a smooth dielectric 1.000 / 0.999 / 0.906; a dielectric of roughness 0.5 under a
+// smooth coat 0.999 / 0.997 / 0.981; a metal of roughness 0.5 0.986 / 0.969 / 0.943).
 TEST(PrincipledClearcoat, WhiteFurnaceUnderACoatIsAtMostOne) {
     const int n = 1 << 16;
     unsigned seed = 10;
@@ -76,7 +78,10 @@ TEST(PrincipledClearcoat, WhiteFurnaceUnderACoatIsAtMostOne) {
                     std::printf("coated white furnace: metallic %.0f roughness %.1f coat %.1f theta %2.0f: %.4f\n",
                                 metallic, roughness, coatRoughness, theta, a.mean);
                     EXPECT_LE(a.mean, 1.0 + 4.0 * a.stdError + 1e-6);
-                    EXPECT_GE(a.mean, (theta < 60.0 ? 0.95 : 0.76) - 4.0 * a.stdError);
+                    EXPECT_GE(a.mean, (theta < 60.0 ? 0.96 : 0.76) - 4.0 * a.stdError);
+                    if (metallic == 0.0f && theta < 60.0) {
+                        EXPECT_NEAR(a.mean, 1.0, 0.004 + 4.0 * a.stdError);
+                    }
                 }
 }
 

@@ -117,8 +117,8 @@ TEST(PrincipledTransmission, FurnaceOfClearGlassIsAtMostOne) {
     for (const float roughness : {0.0f, 0.3f, 0.7f, 1.0f})
         for (const double theta : {0.0, 45.0, 80.0})
             for (const float side : {1.0f, -1.0f}) {
-                SCOPED_TRACE(testing::Message() << "roughness " << roughness << ", theta_o " << theta << ", side "
-                                                << side);
+                SCOPED_TRACE(testing::Message()
+                             << "roughness " << roughness << ", theta_o " << theta << ", side " << side);
                 const PrincipledBsdf bsdf(glass(roughness));
                 Vec3f wo = test::direction(theta, 20);
                 wo.z *= side;

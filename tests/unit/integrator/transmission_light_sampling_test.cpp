@@ -40,8 +40,8 @@ struct FixedSampler {
 
 ShadowRayLanes<float> lightSampleThrough(const PrincipledParameters& p, bool twoSided, const LightBelow& light) {
     const ShadingPointLanes<float> point{
-        {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f}, 1.0f,
-        normalize(Vec3f{-0.3f, 0.1f, 1.0f}), {1.0f, 1.0f, 1.0f}};
+        {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f}, 1.0f, normalize(Vec3f{-0.3f, 0.1f, 1.0f}),
+        {1.0f, 1.0f, 1.0f}};
     const Bsdf bsdf = PrincipledBsdf(p);
     return shadeSurface(point, bsdf, twoSided, light, FixedSampler{}, 0, 100).shadowRay;
 }
