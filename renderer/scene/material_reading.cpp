@@ -61,7 +61,10 @@ PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
                     "alpha_cutoff",
                     "double_sided",
                     "roughness_texture",
-                    "metallic_texture"});
+                    "metallic_texture",
+                    "transmission",
+                    "clearcoat",
+                    "clearcoat_roughness"});
     if (node.has("base_color") && node.has("base_color_texture"))
         throw node.required("base_color_texture").keyError("give \"base_color\" or \"base_color_texture\", not both");
     PrincipledMaterial principled;
@@ -93,6 +96,9 @@ PrincipledMaterial readPrincipled(SceneReading& reading, const JsonNode& node) {
     unit("metallic", p.metallic);
     unit("roughness", p.roughness);
     unit("specular", p.specular);
+    unit("transmission", p.transmission);
+    unit("clearcoat", p.clearcoat);
+    unit("clearcoat_roughness", p.clearcoatRoughness);
     if (const auto ior = node.optional("ior")) p.ior = static_cast<float>(ior->number(1.0, 4.0));
     if (const auto color = node.optional("specular_color")) p.specularColor = readColor(*color, false);
     // glTF's emissiveFactor (a colour in [0, 1]) times KHR_materials_emissive_strength, times
