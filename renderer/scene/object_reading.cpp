@@ -35,15 +35,24 @@ TextureMap textureMapOf(const ObjTexture& texture, ColorEncoding encoding, Scene
     return map;
 }
 
-// The diffuse map of an MTL material (a colour map).
-std::optional<TextureMap> mapKdOf(const ObjMaterial& mtl, SceneReading& reading, const JsonNode& meshNode) {
-    if (!mtl.diffuseMap) return std::nullopt;
+// The texture an MTL statement names (map_Kd, map_Pr, ...), or none; an error names the
+// material and the statement.
+std::optional<TextureMap> mtlTexture(const std::optional<ObjTexture>& texture, const char* statement,
+                                     ColorEncoding encoding, const ObjMaterial& mtl, SceneReading& reading,
+                                     const JsonNode& meshNode) {
+    if (!texture) return std::nullopt;
     try {
-        return textureMapOf(*mtl.diffuseMap, ColorEncoding::Srgb, reading);
+        return textureMapOf(*texture, encoding, reading);
     } catch (const Error& e) {
-        throw meshNode.error(
-            fmt::format("material \"{}\" ({}:{}): cannot use its map_Kd: {}", mtl.name, mtl.file, mtl.line, e.what()));
+        throw meshNode.error(fmt::format("material \"{}\" ({}:{}): cannot use its {}: {}", mtl.name, mtl.file, mtl.line,
+                                         statement, e.what()));
     }
+}
+
+// Whether every texel is grey (R = G = B): a height map, not a normal map's colours.
+bool isGreyscale(const Texture& texture) {
+    const MipLevel& full = texture.level(0);
+    return std::all_of(full.texels.begin(), full.texels.end(), [](const Rgba& t) { return t.r == t.g && t.g == t.b; });
 }
 
 // Kd, clamped to a reflectance.
@@ -55,20 +64,72 @@ Rgb diffuseOf(const ObjMaterial& mtl) {
 // sqrt(alpha) (alpha = roughness^2).
 float roughnessOfShininess(float ns) { return std::sqrt(std::sqrt(2.0f / (std::max(ns, 0.0f) + 2.0f))); }
 
+// The normal map of an MTL material: `norm`, or a `map_Bump` that holds colours (Blender writes
+// its normal maps there), at the strength -bm; a greyscale map_Bump is a height map, which Versor
+// does not render (said in a warning).
+std::optional<NormalMap> mtlNormalMap(const ObjMaterial& mtl, SceneReading& reading, const JsonNode& meshNode) {
+    if (mtl.normalMap)
+        return NormalMap{*mtlTexture(mtl.normalMap, "norm", ColorEncoding::Linear, mtl, reading, meshNode),
+                         mtl.normalMap->bumpMultiplier};
+    std::optional<TextureMap> bump = mtlTexture(mtl.bumpMap, "map_Bump", ColorEncoding::Linear, mtl, reading, meshNode);
+    if (!bump) return std::nullopt;
+    if (isGreyscale(*bump->texture)) {
+        meshNode.warn(
+            fmt::format("material \"{}\" ({}:{}): its map_Bump {} is greyscale, a height map, which is not "
+                        "supported (only normal maps are); it renders without it",
+                        mtl.name, mtl.file, mtl.line, mtl.bumpMap->file.string()));
+        return std::nullopt;
+    }
+    return NormalMap{*bump, mtl.bumpMap->bumpMultiplier};
+}
+
 // A principled material from Kd (base colour, map_Kd), Ks (the dielectric coat: its strength
-// glTF's specular factor, its tint the specular colour), Ns or Pr (roughness), Pm (metallic), Ni.
+// glTF's specular factor, its tint the specular colour), Ns or Pr (roughness; map_Pr), Pm
+// (metallic; map_Pm), Ni, Pc and Pcr (clearcoat), Ke and map_Ke (emission), norm or map_Bump (a
+// normal map), and d and map_d (alpha, blended).
 PrincipledMaterial principledFromMtl(const ObjMaterial& mtl, SceneReading& reading, const JsonNode& meshNode) {
+    const auto texture = [&](const std::optional<ObjTexture>& t, const char* statement, ColorEncoding encoding) {
+        return mtlTexture(t, statement, encoding, mtl, reading, meshNode);
+    };
     PrincipledMaterial principled;
     PrincipledParameters& p = principled.parameters;
     p.baseColor = diffuseOf(mtl);
-    principled.baseColorTexture = mapKdOf(mtl, reading, meshNode);
-    p.metallic = std::clamp(mtl.metallic.value_or(0.0f), 0.0f, 1.0f);
-    p.roughness = std::clamp(mtl.roughness.value_or(roughnessOfShininess(mtl.shininess)), 0.0f, 1.0f);
+    principled.baseColorTexture = texture(mtl.diffuseMap, "map_Kd", ColorEncoding::Srgb);
+    principled.roughnessTexture = texture(mtl.roughnessMap, "map_Pr", ColorEncoding::Linear);
+    principled.metallicTexture = texture(mtl.metallicMap, "map_Pm", ColorEncoding::Linear);
+    // Beside its map a number is the map's factor, 1 when not given (as glTF's).
+    p.metallic = std::clamp(mtl.metallic.value_or(principled.metallicTexture ? 1.0f : 0.0f), 0.0f, 1.0f);
+    p.roughness = std::clamp(
+        mtl.roughness.value_or(principled.roughnessTexture ? 1.0f : roughnessOfShininess(mtl.shininess)), 0.0f, 1.0f);
     p.ior = mtl.ior > 1.0f ? mtl.ior : 1.5f;
     const float strength = std::max({mtl.specular.x, mtl.specular.y, mtl.specular.z});
     if (strength > 0.0f) {
         p.specular = std::min(strength, 1.0f);
         p.specularColor = mtl.specular * (1.0f / strength);
+    }
+    p.clearcoat = std::clamp(mtl.clearcoat.value_or(0.0f), 0.0f, 1.0f);
+    p.clearcoatRoughness = std::clamp(mtl.clearcoatRoughness.value_or(0.0f), 0.0f, 1.0f);
+    // Ke, times map_Ke where there is one (Ke white beside it when not given).
+    std::optional<TextureMap> emissionMap = texture(mtl.emissionMap, "map_Ke", ColorEncoding::Srgb);
+    const Rgb emission = emissionMap && isBlack(mtl.emission) ? Rgb{1, 1, 1} : mtl.emission;
+    if (!isBlack(emission)) {
+        principled.emission = EmissiveMaterial{emission, false};
+        principled.emissionTexture = std::move(emissionMap);
+    }
+    principled.normalMap = mtlNormalMap(mtl, reading, meshNode);
+    // d is opacity (Blender reads it as alpha): blended, times map_d's first channel. Not on an
+    // emitter: light sampling would still find the parts cut away (scenes/README.md).
+    if (mtl.dissolve < 1.0f || mtl.alphaMap) {
+        if (principled.emission) {
+            meshNode.warn(
+                fmt::format("material \"{}\" ({}:{}): it emits (Ke or map_Ke), so its d and map_d are "
+                            "ignored: an emitter is opaque",
+                            mtl.name, mtl.file, mtl.line));
+        } else {
+            principled.coverage.alphaTexture = texture(mtl.alphaMap, "map_d", ColorEncoding::Linear);
+            principled.coverage.alphaMode = AlphaMode::Blend;
+            principled.coverage.alpha = std::clamp(mtl.dissolve, 0.0f, 1.0f);
+        }
     }
     return principled;
 }
@@ -79,25 +140,33 @@ Material materialFromMtl(const ObjMaterial& mtl, const std::string& meshName, Sc
     Material material;
     material.name = meshName + ":" + mtl.name;
     // Illumination models 4, 6, 7 and 9 are the MTL standard's glass and refraction models.
-    const bool glass = mtl.dissolve < 1.0f || mtl.illum == 4 || mtl.illum == 6 || mtl.illum == 7 || mtl.illum == 9;
-    const bool pbr = mtl.roughness || mtl.metallic;
+    const bool glass = mtl.illum == 4 || mtl.illum == 6 || mtl.illum == 7 || mtl.illum == 9;
+    const bool pbr = mtl.roughness || mtl.metallic || mtl.clearcoat || mtl.clearcoatRoughness || mtl.roughnessMap ||
+                     mtl.metallicMap || mtl.normalMap || mtl.bumpMap;
     const bool specular = !isBlack(mtl.specular), diffuse = !isBlack(mtl.diffuse) || mtl.diffuseMap.has_value();
-    const bool emits = !isBlack(mtl.emission);
-    if (emits && (diffuse || specular || pbr) && !glass) {
-        // A surface that glows and reflects, as glTF's emissive factor on a material.
-        PrincipledMaterial principled = principledFromMtl(mtl, reading, meshNode);
-        principled.emission = EmissiveMaterial{mtl.emission, false};
-        material.model = std::move(principled);
-    } else if (emits) {
+    const bool emits = !isBlack(mtl.emission) || mtl.emissionMap;
+    const bool seeThrough = mtl.dissolve < 1.0f || mtl.alphaMap;
+    if (glass && !emits) {
+        if (mtl.roughness) {
+            // Rough glass: the principled material's transmission, clear (Kd is no tint here).
+            PrincipledMaterial principled = principledFromMtl(mtl, reading, meshNode);
+            principled.parameters.baseColor = {1, 1, 1};
+            principled.baseColorTexture.reset();
+            principled.parameters.transmission = 1.0f;
+            principled.coverage = {};
+            material.model = std::move(principled);
+        } else {
+            material.model = DielectricMaterial{mtl.ior > 1.0f ? mtl.ior : 1.5f};
+        }
+    } else if (emits && !diffuse && !specular && !pbr && !seeThrough && !mtl.emissionMap) {
         material.model = EmissiveMaterial{mtl.emission, false};
-    } else if (glass) {
-        material.model = DielectricMaterial{mtl.ior > 1.0f ? mtl.ior : 1.5f};
-    } else if (!pbr && specular && (!diffuse || mtl.illum == 3)) {
+    } else if (!pbr && !emits && !seeThrough && specular && (!diffuse || mtl.illum == 3)) {
         material.model = ConductorMaterial{mtl.specular, roughnessOfShininess(mtl.shininess)};
-    } else if (pbr || specular) {
+    } else if (pbr || specular || emits || seeThrough) {
         material.model = principledFromMtl(mtl, reading, meshNode);
     } else {
-        material.model = DiffuseMaterial{diffuseOf(mtl), mapKdOf(mtl, reading, meshNode)};
+        material.model = DiffuseMaterial{
+            diffuseOf(mtl), mtlTexture(mtl.diffuseMap, "map_Kd", ColorEncoding::Srgb, mtl, reading, meshNode)};
     }
     // PBR extension keys Versor has no lobe for: said once per material, not silently dropped.
     for (const auto& [given, key] : {std::pair{mtl.sheen, "Ps (sheen)"}, std::pair{mtl.anisotropy, "aniso"}})

@@ -9,6 +9,7 @@
 #include <string>
 #include <variant>
 
+#include "renderer/core/warnings.h"
 #include "renderer/image/exr_writer.h"
 #include "renderer/image/png_writer.h"
 #include "renderer/image/srgb.h"
@@ -94,6 +95,57 @@ TEST_F(TextureReading, AnMtlsScaleOffsetAndClampOptionsApplyInObjsTextureSpace) 
     const Vec2f moved = map.transform.apply({0.125f, 0.25f});
     EXPECT_FLOAT_EQ(moved.x, 2 * 0.125f + 0.25f);
     EXPECT_FLOAT_EQ(moved.y, 3 * 0.25f + 0.5f);
+}
+
+// The PBR extension's maps and numbers, d and map_d, and rough glass map onto the principled
+// material (scenes/README.md); a greyscale map_Bump is a height map, said and left out.
+TEST_F(TextureReading, AnMtlsPbrMapsAndNumbersBecomeThePrincipledMaterials) {
+    const std::array<std::uint8_t, 3> bluish{128, 128, 255};
+    writePng(m_dir.file("normal.png"), 1, 1, 3, bluish);
+    std::ofstream(m_dir.file("m.obj")) << "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                          "usemtl maps\nf 1/1 2/2 3/3\nusemtl cutout\nf 1/1 2/2 3/3\n"
+                                          "usemtl frosted\nf 1/1 2/2 3/3\nusemtl embossed\nf 1/1 2/2 3/3\n"
+                                          "usemtl sign\nf 1/1 2/2 3/3\n";
+    std::ofstream(m_dir.file("m.mtl"))
+        << "newmtl maps\nKd 0.5 0.5 0.5\nmap_Pr grey.png\nPm 0.5\nmap_Pm grey.png\nPc 0.75\nPcr 0.25\n"
+           "map_Bump -bm 0.5 normal.png\n"
+           "newmtl cutout\nKd 0.2 0.6 0.2\nd 0.5\nmap_d grey.png\n"
+           "newmtl frosted\nKd 0 0 0\nillum 4\nNi 1.45\nPr 0.3\n"
+           "newmtl embossed\nKd 0.5 0.5 0.5\nmap_Bump grey.png\n"
+           "newmtl sign\nKd 0.1 0.1 0.1\nmap_Ke grey.png\n";
+    CollectingWarningSink sink;
+    const ScopedWarningSink scope(sink);
+    const Scene scene =
+        loadSceneFromString(R"({"camera": {}, "objects": [{"mesh": "m.obj"}]})", "t.json", m_dir.path().string());
+    const auto slot = [&](const std::string& name) -> const PrincipledMaterial& {
+        const auto& names = scene.meshes.at(0).mesh.materialSlotNames;
+        const std::size_t i = std::size_t(std::find(names.begin(), names.end(), name) - names.begin());
+        return std::get<PrincipledMaterial>(scene.materials.at(scene.objects.at(0).slotMaterials.at(i)).model);
+    };
+    const PrincipledMaterial& maps = slot("maps");
+    ASSERT_TRUE(maps.roughnessTexture && maps.metallicTexture && maps.normalMap);
+    EXPECT_EQ(maps.parameters.roughness, 1.0f) << "map_Pr without Pr: the map's values as they are";
+    EXPECT_EQ(maps.parameters.metallic, 0.5f) << "Pm beside map_Pm is its factor";
+    EXPECT_EQ(maps.parameters.clearcoat, 0.75f);
+    EXPECT_EQ(maps.parameters.clearcoatRoughness, 0.25f);
+    EXPECT_EQ(maps.normalMap->scale, 0.5f) << "map_Bump's -bm";
+    EXPECT_EQ(maps.roughnessTexture->texture->lookup({0.5f, 0.5f}).r, 128.0f / 255.0f) << "data maps stay linear";
+    const PrincipledMaterial& cutout = slot("cutout");
+    EXPECT_EQ(cutout.coverage.alphaMode, AlphaMode::Blend);
+    EXPECT_EQ(cutout.coverage.alpha, 0.5f);
+    EXPECT_TRUE(cutout.coverage.alphaTexture.has_value());
+    const PrincipledMaterial& frosted = slot("frosted");
+    EXPECT_EQ(frosted.parameters.transmission, 1.0f);
+    EXPECT_EQ(frosted.parameters.roughness, 0.3f);
+    EXPECT_EQ(frosted.parameters.ior, 1.45f);
+    EXPECT_EQ(frosted.parameters.baseColor, (Rgb{1, 1, 1})) << "clear glass: Kd 0 is no tint";
+    EXPECT_FALSE(slot("embossed").normalMap.has_value());
+    const PrincipledMaterial& sign = slot("sign");
+    ASSERT_TRUE(sign.emission && sign.emissionTexture);
+    EXPECT_EQ(sign.emission->radiance, (Rgb{1, 1, 1})) << "map_Ke alone: Ke is white beside it";
+    ASSERT_EQ(sink.warnings().size(), 1u);
+    EXPECT_NE(sink.texts()[0].find("material \"embossed\""), std::string::npos) << sink.texts()[0];
+    EXPECT_NE(sink.texts()[0].find("greyscale, a height map"), std::string::npos) << sink.texts()[0];
 }
 
 TEST_F(TextureReading, ReadsTheWrapFilterAndTransformOfEachUse) {
