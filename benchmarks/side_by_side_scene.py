@@ -212,6 +212,30 @@ class BlenderScene:
               flush=True)
 
 
+def run(prog, frames, default_res, default_spp, versor_scene, cycles, compare):
+    """The command line every scene file takes (cycles_side_by_side.sh drives it): versor-scene
+    DIR, cycles DIR, compare DIR, frames; --res W H and --spp N for the first two."""
+    import argparse
+
+    parser = argparse.ArgumentParser(prog=prog)
+    commands = parser.add_subparsers(dest="command", required=True)
+    scene_parser = commands.add_parser("versor-scene")
+    cycles_parser = commands.add_parser("cycles")
+    cycles_parser.add_argument("--threads", type=int, default=2)
+    compare_parser = commands.add_parser("compare")
+    commands.add_parser("frames")
+    for p in (scene_parser, cycles_parser, compare_parser):
+        p.add_argument("dir")
+    for p in (scene_parser, cycles_parser):
+        p.add_argument("--res", type=int, nargs=2, default=list(default_res))
+        p.add_argument("--spp", type=int, default=default_spp)
+    args, _unknown = parser.parse_known_args(command_line())  # Blender's own flags too
+    if args.command == "frames":
+        print(frames)
+        return
+    {"versor-scene": versor_scene, "cycles": cycles, "compare": compare}[args.command](args)
+
+
 def ensure_directory(path):
     os.makedirs(path, exist_ok=True)
     return path

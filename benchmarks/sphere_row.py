@@ -17,7 +17,6 @@
 # two-sided emissive quad: a constant environment is the same in both without any map convention
 # to match, and the quad gives every roughness a highlight that BSDF and light sampling can both
 # find (a sun would not: Versor's sun is seen by shading only).
-import argparse
 import json
 import math
 import os
@@ -154,24 +153,4 @@ def compare(args):
         print(f"{name:26s} {a.mean():8.4f} {b.mean():8.4f} {100 * (a.mean() / b.mean() - 1):+6.1f}% {relmse:8.4f}")
 
 
-def main():
-    parser = argparse.ArgumentParser(prog="sphere_row.py")
-    commands = parser.add_subparsers(dest="command", required=True)
-    scene_parser = commands.add_parser("versor-scene")
-    cycles_parser = commands.add_parser("cycles")
-    cycles_parser.add_argument("--threads", type=int, default=2)
-    compare_parser = commands.add_parser("compare")
-    commands.add_parser("frames")
-    for p in (scene_parser, cycles_parser, compare_parser):
-        p.add_argument("dir")
-    for p in (scene_parser, cycles_parser):
-        p.add_argument("--res", type=int, nargs=2, default=[480, 320])
-        p.add_argument("--spp", type=int, default=256)
-    args, _unknown = parser.parse_known_args(common.command_line())  # Blender's own flags too
-    if args.command == "frames":
-        print(1)
-        return
-    {"versor-scene": versor_scene, "cycles": cycles, "compare": compare}[args.command](args)
-
-
-main()
+common.run("sphere_row.py", 1, (480, 320), 256, versor_scene, cycles, compare)

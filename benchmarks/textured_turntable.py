@@ -15,7 +15,6 @@
 # The texture is a 1024 x 1024 checker of 16 tiles a side in eight colours with thin dark lines,
 # fine enough that the distant knot needs filtering: Versor filters it by ray cones over a mip
 # pyramid, Cycles (without OSL's texture cache) bilinearly at full size.
-import argparse
 import json
 import math
 import os
@@ -167,24 +166,4 @@ def compare(args):
           f"({100 * (a.mean() / b.mean() - 1):+.1f}%), relMSE {relmse:.4f}")
 
 
-def main():
-    parser = argparse.ArgumentParser(prog="textured_turntable.py")
-    commands = parser.add_subparsers(dest="command", required=True)
-    scene_parser = commands.add_parser("versor-scene")
-    cycles_parser = commands.add_parser("cycles")
-    cycles_parser.add_argument("--threads", type=int, default=2)
-    compare_parser = commands.add_parser("compare")
-    commands.add_parser("frames")
-    for p in (scene_parser, cycles_parser, compare_parser):
-        p.add_argument("dir")
-    for p in (scene_parser, cycles_parser):
-        p.add_argument("--res", type=int, nargs=2, default=[256, 256])
-        p.add_argument("--spp", type=int, default=16)
-    args, _unknown = parser.parse_known_args(common.command_line())  # Blender's own flags too
-    if args.command == "frames":
-        print(FRAMES)
-        return
-    {"versor-scene": versor_scene, "cycles": cycles, "compare": compare}[args.command](args)
-
-
-main()
+common.run("textured_turntable.py", FRAMES, (256, 256), 16, versor_scene, cycles, compare)
