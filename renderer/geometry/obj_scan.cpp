@@ -62,7 +62,15 @@ private:
         if (line.tokens.back().text == "\\")
             fail(line, line.tokens.back().column, "line continuation with \"\\\" is not supported");
         const std::string_view keyword = line.tokens[0].text;
-        if (keyword == "v") return numbers(line, 3, 7, "x y z", m_scan.positionCount);
+        if (keyword == "v") {
+            numbers(line, 3, 7, "x y z", m_scan.positionCount);
+            // "v x y z r g b" (MeshLab's, ZBrush's): colours Versor does not shade with.
+            if (line.tokens.size() >= 7 && m_warned.insert("vertex colours").second)
+                warn(objDiagnostic(m_file, line, line.tokens[4].column,
+                                   "vertex colours (\"v x y z r g b\") are not used: the mesh is shaded with its "
+                                   "materials' colours (reported once)"));
+            return;
+        }
         if (keyword == "vn") return numbers(line, 3, 3, "x y z", m_scan.normalCount);
         if (keyword == "vt") return numbers(line, 1, 3, "u [v [w]]", m_scan.texcoordCount);
         if (keyword == "f") return face(line);

@@ -343,6 +343,17 @@ TEST(ObjLoader, PbrExtensionMapsAndTextureOptionsAreRead) {
     EXPECT_TRUE(contains(error, "bad.mtl:2: error: \"Pcr\" takes one number")) << error;
 }
 
+TEST(ObjLoader, VertexColoursAreSaidOnceNotDroppedSilently) {
+    ScratchDir dir;
+    CollectingWarningSink sink;
+    const ScopedWarningSink scope(sink);
+    const ObjFile obj = loadObj(dir.write("t.obj", "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nf 1 2 3\n"));
+    EXPECT_EQ(obj.mesh.positions.size(), 3u);
+    ASSERT_EQ(sink.texts().size(), 1u);
+    EXPECT_TRUE(contains(sink.texts()[0], "t.obj:1:9: warning: vertex colours")) << sink.texts()[0];
+    EXPECT_TRUE(contains(sink.texts()[0], "(reported once)")) << sink.texts()[0];
+}
+
 TEST(ObjLoader, DuplicateMaterialKeepsTheFirstAndWarns) {
     ScratchDir dir;
     dir.write("a.mtl", "newmtl paint\nKd 1 0 0\n");
