@@ -1,6 +1,7 @@
 # The `versor` executable: one thin main that dispatches to a file per subcommand.
 add_executable(versor
     versor_main.cpp
+    command_line_errors.cpp command_line_errors.h
     render_command.cpp render_command.h
     inspect_command.cpp inspect_command.h
     frame_selection.cpp frame_selection.h

@@ -17,6 +17,7 @@
 #include "renderer/scene/scene_overrides.h"
 #include "renderer/sequence/frame_list.h"
 #include "tools/interrupt.h"
+#include "tools/number_range.h"
 #include "tools/progress_display.h"
 
 namespace versor::tools {
@@ -145,6 +146,9 @@ void printPlan(const BatchPlan& plan, ShardSpec shard) {
 
 CLI::App* BatchCommand::attach(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("batch", "Render many scene files, or one shard of them, with a JSON report");
+    sub->footer(
+        "Exit codes: 0 every frame done, 1 something failed (the report says what), 2 the input is wrong and nothing "
+        "was written, 130 interrupted.");
     sub->add_option("scenes", scenes, "Scene files, folders of them (*.json) or quoted globs ('scenes/*.json')");
     sub->add_option("--job-file", jobFile,
                     "A job file: one scene per line with optional overrides, e.g. 'a.json --frames 1-24x2 --spp 16'");
@@ -160,7 +164,7 @@ CLI::App* BatchCommand::attach(CLI::App& app) {
                     "Where the JSON report goes (default batch-report.json, or batch-report.shard-I-of-N.json)");
     sub->add_option("--claim-timeout", claimTimeoutSeconds,
                     "Seconds after which a claim that is not refreshed is taken for a dead worker's (default 120)")
-        ->check(CLI::Range(0.05, 86400.0));
+        ->check(numberRange(0.05, 86400.0));
     sub->add_flag("--dry-run", dryRun, "Print the frames this shard would render, and render nothing");
     sub->add_option("--frames", frames, "Frames of every animated scene whose job does not say, e.g. 1-240x2");
     overrides.attach(*sub, "Worker threads (0 = all); the image does not depend on it",

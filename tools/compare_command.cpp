@@ -13,6 +13,7 @@
 #include "renderer/core/error.h"
 #include "renderer/core/run_inputs.h"
 #include "renderer/image/atomic_file.h"
+#include "tools/number_range.h"
 
 namespace versor::tools {
 
@@ -58,10 +59,11 @@ bool looksLikeImage(const std::string& path) {
 }  // namespace
 
 CLI::App* CompareCommand::attach(CLI::App& app) {
-    CLI::App* sub = app.add_subcommand(
-        "compare",
-        "Compare images, frame sequences (a.####.exr) or folders against references; exit 0 match, 1 warning, "
-        "2 failure, 3 different sizes or channels, 4 unreadable or unwritable file");
+    CLI::App* sub =
+        app.add_subcommand("compare", "Compare images, frame sequences (a.####.exr) or folders against references");
+    sub->footer(
+        "Exit codes (idiff's): 0 match, 1 warning, 2 failure (also a bad command line), 3 different sizes or "
+        "channels, 4 unreadable or unwritable file.");
     sub->add_option("test", test, "The image, frame pattern or folder to check")->required();
     sub->add_option("reference", reference, "The reference image, frame pattern or folder")->required();
     sub->add_option("--channels", channels, "Channel sets to compare, e.g. rgb,albedo,A (default: all both have)");
@@ -71,7 +73,7 @@ CLI::App* CompareCommand::attach(CLI::App& app) {
     sub->add_option("--fail-relative", t.failRelative, "...and above this share of the mean magnitude (default 0)")
         ->check(CLI::NonNegativeNumber);
     sub->add_option("--fail-percent", t.failPercent, "Percentage of pixels allowed to fail (default 0)")
-        ->check(CLI::Range(0.0, 100.0));
+        ->check(numberRange(0.0, 100.0));
     sub->add_option("--hard-fail", t.hardFail, "Fail if any difference is above this (default inf)")
         ->check(CLI::NonNegativeNumber);
     sub->add_option("--allow-failures", t.allowFailures, "This many pixels may fail by any amount (default 0)");
@@ -82,7 +84,7 @@ CLI::App* CompareCommand::attach(CLI::App& app) {
         ->check(CLI::NonNegativeNumber)
         ->each([this](const std::string&) { warnRelativeGiven = true; });
     sub->add_option("--warn-percent", t.warnPercent, "Percentage of pixels allowed to warn (default 0)")
-        ->check(CLI::Range(0.0, 100.0));
+        ->check(numberRange(0.0, 100.0));
     sub->add_option("--hard-warn", t.hardWarn, "Warn if any difference is above this (default inf)")
         ->check(CLI::NonNegativeNumber);
     sub->add_option("--fail-relmse", t.failRelativeMse, "Fail if a set's relative MSE is above this")
@@ -96,10 +98,10 @@ CLI::App* CompareCommand::attach(CLI::App& app) {
                     "failure, exit 2)",
                     kMinimumReferenceSamples));
     sub->add_option("--alpha", options.statisticalOptions.alpha, "Statistical: per-pixel level (default 0.01)")
-        ->check(CLI::Range(1e-12, 0.5));
+        ->check(numberRange(1e-12, 0.5));
     sub->add_option("--false-alarm", options.statisticalOptions.familyLevel,
                     "Statistical: chance that two renders of one scene are called different (default 1e-3)")
-        ->check(CLI::Range(1e-15, 0.5));
+        ->check(numberRange(1e-15, 0.5));
     sub->add_option("--diff-out", diffOut, "Write a heat-map PNG per pair into this folder");
     sub->add_option("--html", html, "Write a self-contained HTML report to this file");
     sub->add_option("--json", json, "Print a JSON report (or write it to FILE: --json=FILE)")->expected(0, 1);

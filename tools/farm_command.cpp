@@ -17,6 +17,7 @@
 #include "renderer/farm/merged_report.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/turntable/contact_sheet.h"
+#include "tools/number_range.h"
 
 namespace versor::tools {
 
@@ -179,6 +180,9 @@ int runReport(const FarmCommand& c) {
 
 CLI::App* FarmCommand::attach(CLI::App& app) {
     CLI::App* farm = app.add_subcommand("farm", "Render a batch on a Slurm cluster: one array task per shard");
+    farm->footer(
+        "Exit codes: 0 done, 1 error, 2 bad command line or not a farm folder; status also 3 when some frame is not "
+        "complete.");
     farm->require_subcommand(1);
 
     submitApp = farm->add_subcommand("submit", "Write the array job script of a batch and submit it with sbatch");
@@ -187,14 +191,14 @@ CLI::App* FarmCommand::attach(CLI::App& app) {
     submitApp->add_option("--job-file", jobFile, "A job file, as for versor batch");
     submitApp->add_option("--shards", shards, "Split the batch into this many shards, one array task each")
         ->required()
-        ->check(CLI::Range(std::size_t{1}, kMaxShardCount));
+        ->check(numberRange(std::size_t{1}, kMaxShardCount));
     submitApp->add_option("--farm-dir", farmDir,
                           "The job's folder, on a file system every node sees (default farm/NAME)");
     submitApp->add_option("--name", name, "The job's name (default: the batch's fingerprint); Slurm's is versor-NAME");
     submitApp->add_option("--versor", versorPath, "The versor executable the tasks run (default: this one)");
     submitApp->add_option("--partition", partition, "sbatch --partition");
     submitApp->add_option("--max-running", maxRunning, "At most this many tasks at once (--array=...%K)")
-        ->check(CLI::Range(std::size_t{1}, kMaxShardCount));
+        ->check(numberRange(std::size_t{1}, kMaxShardCount));
     submitApp->add_option("--time", timeLimit, "sbatch --time of each task, e.g. 30 or 2:00:00");
     submitApp->add_option("--sbatch-arg", sbatchArguments,
                           "One more sbatch option for the script, e.g. --sbatch-arg=--mem=4G (repeatable)");
@@ -202,7 +206,7 @@ CLI::App* FarmCommand::attach(CLI::App& app) {
     submitApp->add_option("--frames", frames, "Frames of every animated scene whose job does not say, e.g. 1-240x2");
     overrides.attach(*submitApp, "Worker threads per task (0 = all)", "Output path or pattern (one scene only)");
     submitApp->add_option("--claim-timeout", claimTimeoutSeconds, "versor batch --claim-timeout, seconds")
-        ->check(CLI::Range(0.05, 86400.0));
+        ->check(numberRange(0.05, 86400.0));
 
     statusApp = farm->add_subcommand("status",
                                      "Per shard: complete, failed, incomplete, never ran or queued (exit 0 "

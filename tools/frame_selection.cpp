@@ -8,10 +8,10 @@
 
 namespace versor::tools {
 
-void FrameSelection::attach(CLI::App& command) {
-    CLI::Option* list =
-        command.add_option("--frames", frames, "Frames to render, e.g. 1-240x2,300 (ranges, steps, lists)");
-    CLI::Option* one = command.add_option("--frame", frame, "One frame to render");
+void FrameSelection::attach(CLI::App& command, const std::string& verb) {
+    CLI::Option* list = command.add_option("--frames", frames,
+                                           fmt::format("Frames to {}, e.g. 1-240x2,300 (ranges, steps, lists)", verb));
+    CLI::Option* one = command.add_option("--frame", frame, fmt::format("One frame to {}", verb));
     list->excludes(one);
 }
 

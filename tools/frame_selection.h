@@ -16,8 +16,9 @@ struct FrameSelection {
     std::optional<std::string> frames;
     std::optional<std::int32_t> frame;
 
-    /// Adds --frames and --frame (mutually exclusive) to `command`.
-    void attach(CLI::App& command);
+    /// Adds --frames and --frame (mutually exclusive) to `command`, whose help says what it does
+    /// with them: "Frames to <verb>".
+    void attach(CLI::App& command, const std::string& verb);
 
     /// The chosen frames, ascending; empty when neither option was given (all frames). Throws
     /// UsageError for a bad list, a frame outside the animation, or frames of a still scene.

@@ -88,8 +88,9 @@ void printPose(const std::string& name, const Pose& pose) {
 CLI::App* InspectCommand::attach(CLI::App& app) {
     CLI::App* sub =
         app.add_subcommand("inspect", "Print every frame's interpolated rotations and object-to-world matrices");
+    sub->footer("Exit codes: 0 done, 1 error, 2 bad command line.");
     sub->add_option("scene", scenePath, "The scene file (JSON; see scenes/README.md)")->required();
-    selection.attach(*sub);
+    selection.attach(*sub, "inspect");
     sub->add_flag("--json", json, "Machine-readable JSON on stdout (full precision)");
     return sub;
 }

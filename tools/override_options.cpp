@@ -4,6 +4,7 @@
 
 #include "renderer/core/usage_error.h"
 #include "renderer/sequence/frame_file_format.h"
+#include "tools/number_range.h"
 
 namespace versor::tools {
 
@@ -17,12 +18,12 @@ CLI::Validator frameFileValidator() {
 }
 
 void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp) {
-    command.add_option("--spp", samplesPerPixel, "Samples per pixel")->check(CLI::Range(1, kMaxSamplesPerPixel));
+    command.add_option("--spp", samplesPerPixel, "Samples per pixel")->check(numberRange(1, kMaxSamplesPerPixel));
     command.add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT, e.g. 1280x720");
-    command.add_option("--threads", threads, threadsHelp)->check(CLI::Range(0, kMaxThreadsOverride));
+    command.add_option("--threads", threads, threadsHelp)->check(numberRange(0, kMaxThreadsOverride));
     command.add_option("--seed", seed, "Seed of every random number");
     command.add_option("--max-depth", maxDepth, "Bounces after the first hit (0 = direct light only)")
-        ->check(CLI::Range(0, kMaxDepthOverride));
+        ->check(numberRange(0, kMaxDepthOverride));
     command.add_option("-o,--output", output, outputHelp)->check(frameFileValidator());
 }
 

@@ -58,8 +58,11 @@ struct Totals {
 
 CLI::App* RenderCommand::attach(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("render", "Render a scene file's frames to OpenEXR");
+    sub->footer(
+        "Exit codes: 0 done, 1 error, 2 bad command line (also a value found bad only once the scene is read), 130 "
+        "interrupted.");
     sub->add_option("scene", scenePath, "The scene file (JSON; see scenes/README.md)")->required();
-    selection.attach(*sub);
+    selection.attach(*sub, "render");
     sub->add_flag("--resume", resume, "Skip frames whose file is complete and was rendered with these same settings");
     overrides.attach(*sub, "Worker threads (0 = all); the image does not depend on it",
                      "Output EXR path, ending in .exr (relative to the current folder); for an animation a pattern "

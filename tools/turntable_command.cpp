@@ -35,6 +35,7 @@
 #include "renderer/turntable/turntable_framing.h"
 #include "renderer/turntable/turntable_scene.h"
 #include "tools/interrupt.h"
+#include "tools/number_range.h"
 #include "tools/override_options.h"
 #include "tools/render_command.h"
 
@@ -113,9 +114,12 @@ std::string describeAxis(const Vec3& a) {
 
 CLI::App* TurntableCommand::attach(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("turntable", "Write a turntable scene for an OBJ model and render it");
+    sub->footer(
+        "Exit codes: 0 done (also when --preview found no ffmpeg, a warning), 1 error, 2 bad command line, 130 "
+        "interrupted.");
     sub->add_option("model", modelPath, "The model (Wavefront OBJ; its MTL materials are used)")->required();
     sub->add_option("--frames", frames, "Frames in the turntable, numbered from 1")
-        ->check(CLI::Range(1, 100000))
+        ->check(numberRange(1, 100000))
         ->capture_default_str();
     sub->add_option("--turns", turns, "Turns over the frames (negative: the other way)")->capture_default_str();
     sub->add_option("--axis", axis, "Spin axis: x, y, z (signed: -z) or a vector X,Y,Z")->capture_default_str();
@@ -125,26 +129,26 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
                     "A rotation of the model after --up, before it spins, in any form a scene file takes: "
                     "'[x, y, z, w]', '{\"axis\": [0, 1, 0], \"angle\": 45}', '{\"euler\": [0, 45, 0]}'");
     sub->add_option("--elevation", elevation, "Camera height as an angle above the model's centre, degrees")
-        ->check(CLI::Range(-89.0, 89.0))
+        ->check(numberRange(-89.0, 89.0))
         ->capture_default_str();
     sub->add_option("--margin", margin,
                     "Room left on the model's tightest side, as a fraction of the way from the image centre to its "
                     "edge")
-        ->check(CLI::Range(0.0, 0.9))
+        ->check(numberRange(0.0, 0.9))
         ->capture_default_str();
     CLI::Option* fovOption =
-        sub->add_option("--fov", fov, "Vertical field of view, degrees (default 30)")->check(CLI::Range(1.0, 179.0));
+        sub->add_option("--fov", fov, "Vertical field of view, degrees (default 30)")->check(numberRange(1.0, 179.0));
     sub->add_option("--focal-length", focalLength,
                     "Instead of --fov: a lens in mm on a 36 mm film across the image's longer side, as Blender's")
-        ->check(CLI::Range(1.0, 100000.0))
+        ->check(numberRange(1.0, 100000.0))
         ->excludes(fovOption);
     sub->add_option("--seed", seed, "Seed of the random numbers")->capture_default_str();
     sub->add_option("--max-depth", maxDepth, "Bounces a path may make")
-        ->check(CLI::Range(0, 1024))
+        ->check(numberRange(0, 1024))
         ->capture_default_str();
     sub->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT")->capture_default_str();
     sub->add_option("--spp", samplesPerPixel, "Samples per pixel")
-        ->check(CLI::Range(1, 1 << 24))
+        ->check(numberRange(1, 1 << 24))
         ->capture_default_str();
     sub->add_option(
            "-o,--output", output,
@@ -161,13 +165,13 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
     sub->add_flag("--no-render", noRender, "Write the scene file only");
     sub->add_flag("--force", force, "Overwrite an existing scene file");
     sub->add_option("--sheet-frames", sheetFrames, "Thumbnails on the contact sheet, evenly spaced (0 = every frame)")
-        ->check(CLI::Range(0, 100000))
+        ->check(numberRange(0, 100000))
         ->capture_default_str();
     sub->add_option("--sheet-width", sheetWidth, "The contact sheet's width at most, pixels")
-        ->check(CLI::Range(16, 65536))
+        ->check(numberRange(16, 65536))
         ->capture_default_str();
     sub->add_option("--threads", threads, "Worker threads (0 = all); the image does not depend on it")
-        ->check(CLI::Range(0, 4096));
+        ->check(numberRange(0, 4096));
     sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings and errors");
     return sub;
 }

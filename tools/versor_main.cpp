@@ -15,6 +15,7 @@
 #include "renderer/geometry/obj_error.h"
 #include "renderer/scene/scene_error.h"
 #include "tools/batch_command.h"
+#include "tools/command_line_errors.h"
 #include "tools/compare_command.h"
 #include "tools/farm_command.h"
 #include "tools/inspect_command.h"
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 2;
+        return versor::tools::reportCommandLineError(app, e);
     }
     try {
         if (renderApp->parsed()) return render.run();

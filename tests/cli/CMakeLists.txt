@@ -59,6 +59,7 @@ while(bad_options)
     versor_cli_test(bad_option.${name} bad_option "${argument}")
 endwhile()
 
+versor_cli_test(command_line_errors command_line_errors)
 versor_cli_test(overrides_reach_the_frame overrides)
 versor_cli_test(thread_count_does_not_change_the_image threads)
 versor_cli_test(interrupt_leaves_nothing interrupt)
