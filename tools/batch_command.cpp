@@ -122,7 +122,10 @@ BatchPlan obtainPlan(const BatchCommand& command) {
     return plan;
 }
 
-void printPlan(const BatchPlan& plan, ShardSpec shard) {
+// Lists what the shard would render; returns whether every scene of it loads (a dry run exits
+// as the real run would: 1 when one fails, the located error said as the run says it).
+bool printPlan(const BatchPlan& plan, ShardSpec shard) {
+    bool allLoad = true;
     const UnitRange range = shardUnits(plan.units.size(), shard);
     fmt::print("shard {} of job {}: units {}-{} of {}\n", shard.toString(), plan.fingerprint, range.begin, range.end,
                plan.units.size());
@@ -133,13 +136,20 @@ void printPlan(const BatchPlan& plan, ShardSpec shard) {
         for (; end < range.end && plan.units[end].job == job; ++end)
             if (!plan.jobs[job].failed()) frames.push_back(plan.jobs[job].frames[plan.units[end].frameIndex]);
         const PlannedJob& planned = plan.jobs[job];
-        if (planned.failed())
+        if (planned.failed()) {
+            allLoad = false;
             fmt::print("{}: fails to load\n", planned.job.scenePath);
-        else
-            fmt::print("{}: frames {} -> {}\n", planned.job.scenePath, formatFrameList(frames),
-                       planned.outputPaths[plan.units[u].frameIndex]);
+            fmt::print(stderr, "versor: error: scene {} ({}) failed: {}\n", planned.job.scenePath, planned.job.origin,
+                       planned.error);
+        } else {
+            const std::string& first = planned.outputPaths[plan.units[u].frameIndex];
+            const std::string& last = planned.outputPaths[plan.units[end - 1].frameIndex];
+            fmt::print("{}: frames {} -> {}{}\n", planned.job.scenePath, formatFrameList(frames), first,
+                       frames.size() > 1 ? " ... " + last : "");
+        }
         u = end;
     }
+    return allLoad;
 }
 
 }  // namespace
@@ -191,17 +201,25 @@ int BatchCommand::run() const {
                    plural(plan.jobs.size(), "scene"), plural(plan.units.size(), "frame"), *writePlan);
         return 0;
     }
-    if (dryRun) {
-        printPlan(plan, shardSpec);
-        return 0;
-    }
+    if (dryRun) return printPlan(plan, shardSpec) ? 0 : 1;
     checkOutputsWritable(plan, shardSpec, reportPath);
 
     const UnitRange range = shardUnits(plan.units.size(), shardSpec);
-    if (!quiet)
-        fmt::print(stderr, "versor: batch of {}, {} (job {}); shard {}: {} of them\n",
-                   plural(plan.jobs.size(), "scene"), plural(plan.units.size(), "frame"), plan.fingerprint,
-                   shardSpec.toString(), range.size());
+    if (!quiet) {
+        // Frames that will render: a scene that failed to load holds a unit but no frame, and
+        // the counter ([i/n]) counts only frames.
+        const auto framesIn = [&](std::size_t begin, std::size_t end) {
+            return std::size_t(std::count_if(plan.units.begin() + std::ptrdiff_t(begin),
+                                             plan.units.begin() + std::ptrdiff_t(end),
+                                             [&](const BatchUnit& unit) { return !plan.jobs[unit.job].failed(); }));
+        };
+        const std::size_t failed = std::size_t(
+            std::count_if(plan.jobs.begin(), plan.jobs.end(), [](const PlannedJob& job) { return job.failed(); }));
+        fmt::print(stderr, "versor: batch of {}, {} (job {}){}; shard {}: {} of them\n",
+                   plural(plan.jobs.size(), "scene"), plural(framesIn(0, plan.units.size()), "frame"), plan.fingerprint,
+                   failed > 0 ? fmt::format(", {} failing to load", failed) : "", shardSpec.toString(),
+                   framesIn(range.begin, range.end));
+    }
 
     BatchOptions options;
     options.shard = shardSpec;

@@ -36,6 +36,24 @@ expect_stderr_contains "scene broken.json (command line) failed"
 expect_stderr_matches '^broken.json +0 +0 +0 +1 .* failed$'
 expect_dir_holds out a.0001.exr a.0002.exr a.0003.exr b.0001.exr b.0002.exr
 grep -q '"path": "broken.json"' batch-report.json || fail "the report does not name the failed scene"
+# The header counts the frames that render (the counter's n), not the broken scene's unit.
+run_versor batch a.json broken.json b.json --report counted.json
+expect_stderr_contains "batch of 3 scenes, 5 frames (job "
+expect_stderr_contains "1 failing to load; shard 0/1: 5 of them"
+expect_stderr_contains "[5/5] b.json frame 2"
+
+# A dry run says what the run would: each job's frames from first to last output, the located
+# error of a scene that does not load, and exit 1 for it as the run exits.
+rm -rf out
+run_versor batch a.json broken.json b.json --dry-run
+expect_status 1
+grep -qF "a.json: frames 1-3 -> out/a.0001.exr ... out/a.0003.exr" "$WORK/.stdout" ||
+    fail "the dry run does not show a.json's frames and outputs: $(cat "$WORK/.stdout")"
+grep -qF "broken.json: fails to load" "$WORK/.stdout" || fail "the dry run does not list broken.json"
+expect_stderr_contains "versor: error: scene broken.json (command line) failed: broken.json:1:"
+[[ ! -e out ]] || fail "a dry run wrote frames"
+run_versor batch a.json b.json --dry-run
+expect_status 0
 
 # A job file: per-job overrides win over the command line's, paths are relative to the job file.
 mkdir -p jobs/scenes

@@ -18,9 +18,9 @@ expect_stderr_contains "(2 scenes, 7 frames): plan.json"
 for i in 0 1 2; do
     run_versor batch --plan plan.json --shard $i/3 --dry-run
     expect_status 0
-    sed 's/ of job [0-9a-f]*//; s#planned/#X/#' .stdout >from_plan.txt
+    sed 's/ of job [0-9a-f]*//; s#planned/#X/#g' .stdout >from_plan.txt
     run_versor batch --job-file own.txt --spp 1 --shard $i/3 --dry-run
-    sed 's/ of job [0-9a-f]*//; s#own/#X/#' .stdout >own_plan.txt
+    sed 's/ of job [0-9a-f]*//; s#own/#X/#g' .stdout >own_plan.txt
     cmp -s from_plan.txt own_plan.txt || fail "shard $i/3 from the plan lists $(cat from_plan.txt), planned itself $(cat own_plan.txt)"
 done
 
