@@ -17,6 +17,14 @@ Vec3f RoughDielectricLobe::refractionHalfVector(const Vec3f& o, const Vec3f& i) 
     return h;
 }
 
+std::optional<RoughDielectricLobe::Refraction> RoughDielectricLobe::refraction(const Vec3f& o, const Vec3f& i) const {
+    if (!(i.z < 0.0f)) return std::nullopt;
+    const Vec3f h = refractionHalfVector(o, i);
+    if (h.z == 0.0f) return std::nullopt;
+    const float oDotH = dot(o, h), iDotH = dot(i, h);
+    return Refraction{h, oDotH, iDotH, 1.0f - dielectricFresnel(oDotH, m_eta).reflectance, iDotH + oDotH / m_eta};
+}
+
 float RoughDielectricLobe::eval(const Vec3f& o, const Vec3f& i) const {
     if (i.z > 0.0f) {
         const Vec3f h = reflectionHalfVector(o, i);
@@ -24,15 +32,11 @@ float RoughDielectricLobe::eval(const Vec3f& o, const Vec3f& i) const {
         // F D G2 / (4 cos_o), as the conductor's.
         return f * m_ggx.density(h) * m_ggx.maskingShadowingG2(o, i) / (4.0f * o.z);
     }
-    if (!(i.z < 0.0f)) return 0.0f;
-    const Vec3f h = refractionHalfVector(o, i);
-    if (h.z == 0.0f) return 0.0f;
-    const float oDotH = dot(o, h), iDotH = dot(i, h);
-    const float transmitted = 1.0f - dielectricFresnel(oDotH, m_eta).reflectance;
-    const float denominator = iDotH + oDotH / m_eta;
+    const std::optional<Refraction> r = refraction(o, i);
+    if (!r) return 0.0f;
     // (1 - F) D G2 |i.h| |o.h| / (|cos_i| cos_o denominator^2) / eta^2, times |cos_i|.
-    return transmitted * m_ggx.density(h) * m_ggx.maskingShadowingG2(o, i) * (-iDotH) * oDotH /
-           (o.z * denominator * denominator * m_eta * m_eta);
+    return r->transmitted * m_ggx.density(r->h) * m_ggx.maskingShadowingG2(o, i) * (-r->iDotH) * r->oDotH /
+           (o.z * r->denominator * r->denominator * m_eta * m_eta);
 }
 
 float RoughDielectricLobe::pdf(const Vec3f& o, const Vec3f& i) const {
@@ -42,13 +46,9 @@ float RoughDielectricLobe::pdf(const Vec3f& o, const Vec3f& i) const {
         // The visible normals' density times the reflection's Jacobian 1 / (4 o.h), times F.
         return f * m_ggx.maskingG1(o) * m_ggx.density(h) / (4.0f * o.z);
     }
-    if (!(i.z < 0.0f)) return 0.0f;
-    const Vec3f h = refractionHalfVector(o, i);
-    if (h.z == 0.0f) return 0.0f;
-    const float oDotH = dot(o, h), iDotH = dot(i, h);
-    const float transmitted = 1.0f - dielectricFresnel(oDotH, m_eta).reflectance;
-    const float denominator = iDotH + oDotH / m_eta;
-    return transmitted * m_ggx.visibleNormalDensity(o, h) * (-iDotH) / (denominator * denominator);
+    const std::optional<Refraction> r = refraction(o, i);
+    if (!r) return 0.0f;
+    return r->transmitted * m_ggx.visibleNormalDensity(o, r->h) * (-r->iDotH) / (r->denominator * r->denominator);
 }
 
 std::optional<Vec3f> RoughDielectricLobe::sample(const Vec3f& o, float uLobe, const Vec2f& u2) const {

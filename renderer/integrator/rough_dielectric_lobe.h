@@ -44,6 +44,14 @@ private:
     // The refraction's half vector, turned to +z; zero when o and i cannot be joined by one
     // (i on o's side of it, or o behind it).
     Vec3f refractionHalfVector(const Vec3f& o, const Vec3f& i) const;
+    // What eval and pdf share of a refraction: its half vector, o.h and i.h, the Fresnel
+    // transmittance 1 - F(o.h) and the Jacobian's denominator i.h + o.h / eta; none when o and
+    // i cannot be joined by one.
+    struct Refraction {
+        Vec3f h;
+        float oDotH, iDotH, transmitted, denominator;
+    };
+    std::optional<Refraction> refraction(const Vec3f& o, const Vec3f& i) const;
 
     GgxDistribution m_ggx;
     float m_eta;
