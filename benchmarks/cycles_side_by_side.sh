@@ -55,6 +55,7 @@ for value in "$runs" "$threads" "${size[@]:1}" "${spp[@]:1}"; do
 done
 
 cd "$(dirname "$0")/.."
+source benchmarks/run_statistics.sh
 versor="$build/bin/versor"
 python=/usr/bin/python3
 [[ -x "$versor" ]] || { echo "cycles_side_by_side.sh: no $versor (build it: ninja -C $build versor)" >&2; exit 1; }
@@ -90,8 +91,6 @@ timed() {
     render=$(grep -oE 'rendered( [0-9]+ frames)? in [0-9.]+ s' "$log" | tail -n 1 | grep -oE '[0-9.]+ s$' | cut -d' ' -f1)
     tail -n 1 "$dir/seconds" | awk -v r="${render:-nan}" '{ printf "%s %.2f %s\n", $1, $2 + $3, r }'
 }
-median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-load1() { cut -d' ' -f1 /proc/loadavg; }
 
 echo "versor: $("$versor" --version 2>/dev/null | head -n 1)"
 echo "blender: $(blender --version 2>/dev/null | head -n 1)"

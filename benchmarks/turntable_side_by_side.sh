@@ -37,6 +37,7 @@ done
 [[ "$threads" =~ ^[1-9][0-9]*$ ]] || { echo "turntable_side_by_side.sh: --threads must be a positive integer, found '$threads'" >&2; exit 2; }
 
 cd "$(dirname "$0")/.."
+source benchmarks/run_statistics.sh
 versor="$build/bin/versor"
 cycles_script=/work/shared/bench/cycles_cornell.py
 [[ -x "$versor" ]] || { echo "turntable_side_by_side.sh: no $versor (build it: ninja -C $build versor)" >&2; exit 1; }
@@ -47,7 +48,6 @@ command -v blender > /dev/null || { echo "turntable_side_by_side.sh: blender is 
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
-load1() { cut -d' ' -f1 /proc/loadavg; }
 
 # timed LOG COMMAND...: runs the command with its output in LOG, prints its wall seconds and its
 # CPU seconds (user + system, its children included).
@@ -62,9 +62,6 @@ timed() {
     tail -n 1 "$scratch/seconds" | awk '{ printf "%s %.2f\n", $1, $2 + $3 }'
 }
 
-median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-minimum() { printf '%s\n' "$@" | sort -g | head -n 1; }
-maximum() { printf '%s\n' "$@" | sort -g | tail -n 1; }
 
 # compare NAME FRAMES VERSOR_ARGS -- CYCLES_ARGS: the alternating runs and the summary of one scene.
 compare() {
