@@ -84,6 +84,17 @@ bool sameAngles(const EulerAngles& a, const EulerAngles& b) { return a.x == b.x 
 
 }  // namespace
 
+std::string_view toString(RotationInterpolation interpolation) {
+    switch (interpolation) {
+        case RotationInterpolation::Slerp: return "slerp";
+        case RotationInterpolation::Nlerp: return "nlerp";
+        case RotationInterpolation::Squad: return "squad";
+        case RotationInterpolation::Step: return "step";
+        case RotationInterpolation::Euler: return "euler";
+    }
+    return "?";
+}
+
 RotationTrack::RotationTrack(const Quaternion& constant)
     : RotationTrack({RotationKey{0.0, constant, std::nullopt}}, RotationInterpolation::Slerp) {}
 

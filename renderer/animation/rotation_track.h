@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "renderer/math/euler_angles.h"
@@ -27,6 +28,9 @@ enum class RotationInterpolation {
     Step,   ///< holds each key's rotation until the next key's frame
     Euler,  ///< linear blend of the keys' Euler angles: uneven speed, and gimbal lock
 };
+
+/// The scene format's name of a method: "slerp", "nlerp", "squad", "step" or "euler".
+std::string_view toString(RotationInterpolation interpolation);
 
 /// The Euler sequence an Euler-interpolated track blends angles in.
 struct EulerSequence {
@@ -74,6 +78,9 @@ public:
     std::span<const RotationKey> keys() const { return m_keys; }
     RotationInterpolation interpolation() const { return m_interpolation; }
     RotationPath path() const { return m_path; }
+    /// The sequence the keys' eulerRadians are in, which an Euler track blends in (for the
+    /// other methods, the one an Euler blend of these keys would use).
+    EulerSequence eulerSequence() const { return m_euler; }
 
 private:
     // The squad control points, Euler angles and constancy, from the checked, chained keys.

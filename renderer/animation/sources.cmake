@@ -7,4 +7,6 @@ target_sources(versor_animation PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/spin.h
     ${CMAKE_CURRENT_LIST_DIR}/animated_transform.cpp
     ${CMAKE_CURRENT_LIST_DIR}/animated_transform.h
+    ${CMAKE_CURRENT_LIST_DIR}/great_arc.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/great_arc.h
 )
