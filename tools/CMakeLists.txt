@@ -4,6 +4,9 @@ add_executable(versor
     command_line_errors.cpp command_line_errors.h
     render_command.cpp render_command.h
     inspect_command.cpp inspect_command.h
+    inspect_great_arcs.cpp inspect_great_arcs.h
+    readable_number.cpp readable_number.h
+    name_choice.h
     frame_selection.cpp frame_selection.h
     progress_display.cpp progress_display.h
     interrupt.cpp interrupt.h

@@ -1,5 +1,6 @@
 # `versor inspect`: per frame, t and each object's interpolated quaternion and row-major
-# object-to-world matrix, as a table or as JSON; frames outside the animation are an error.
+# object-to-world matrix, as a table (numbers as a person writes them) or as JSON; frames outside
+# the animation are an error. The Euler angles and great arcs: inspect_rotations.sh.
 source "$(dirname "$0")/lib.sh"
 
 # A quarter turn about +y over frames 1-3 (45 degrees at frame 2), moving up 2 units.
@@ -33,6 +34,21 @@ python3 -c 'import json, sys; d = json.load(sys.stdin); assert [f["frame"] for f
 run_versor inspect keyed.json
 expect_status 0
 [[ $(grep -c '^frame ' "$WORK/.stdout") == 3 ]] || fail "the table does not list frames 1-3: $(cat "$WORK/.stdout")"
+
+# The table writes numbers as a person does: six decimals without trailing zeros, never -0 (the
+# quaternion's zero x, z and the matrix's rounding noise were "-0.000000").
+run_versor inspect keyed.json --frame 2
+expect_status 0
+table=$(cat "$WORK/.stdout")
+grep -qF 'frame 2  t = 0.5' <<<"$table" || fail "no frame 2 at t = 0.5: $table"
+grep -qF 'box                  q [0, 0.382683, 0, 0.92388]  t [0, 1, 0]' <<<"$table" ||
+    fail "frame 2's quaternion and translation are not as a person writes them: $table"
+grep -qF 'euler [0, 45, 0] XYZ extrinsic' <<<"$table" || fail "frame 2 is not 45 degrees about y: $table"
+grep -qF 'slerp frames 1-3 at 0.5: turned 45 of 90 deg, off the great arc 0 (Euler blend 0)' <<<"$table" ||
+    fail "frame 2 is not half way along the great arc: $table"
+grep -qF '|   0.707107   0          0.707107   0        |' <<<"$table" ||
+    fail "the matrix's first row is not lined up at the decimal point: $table"
+if grep -qE -- '-0(\.0*)?([^.0-9]|$)' <<<"$table"; then fail "the table prints -0: $table"; fi
 
 run_versor inspect keyed.json --frames 2-5
 expect_status 2
