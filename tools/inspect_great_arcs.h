@@ -20,16 +20,9 @@ class InspectedGreatArcs {
 public:
     explicit InspectedGreatArcs(const Scene& scene);
 
-    /// The number of transforms: the camera (index 0), then Scene::objects (index i + 1).
-    std::size_t size() const { return m_tracks.size(); }
-
-    /// Transform `index` at `frame` against its great arc, or nothing when its rotation never
-    /// changes.
-    std::optional<GreatArcPosition> at(std::size_t index, double frame) const;
-
-    /// The table's line for transform `index` at `frame` (without indent or newline), e.g.
-    /// "slerp frames 1-48 at 0.5: turned 45 of 90 deg, off the great arc 0 (Euler blend 33.67)",
-    /// or nothing when its rotation never changes.
+    /// The table's line for transform `index` (the camera is 0, Scene::objects[i] is i + 1) at
+    /// `frame`, without indent or newline: "slerp frames 1-48 at 0.5: turned 45 of 90 deg, off
+    /// the great arc 0 (Euler blend 33.67)"; nothing when its rotation never changes.
     std::optional<std::string> text(std::size_t index, double frame) const;
 
     /// The JSON object of `great_arc` for transform `index` at `frame` (null when its rotation
@@ -42,6 +35,10 @@ public:
     nlohmann::json largestOff(const std::vector<std::int32_t>& frames) const;
 
 private:
+    // Transform `index` at `frame` against its great arc, or nothing when its rotation never
+    // changes.
+    std::optional<GreatArcPosition> at(std::size_t index, double frame) const;
+
     struct Track {
         std::string name;
         const RotationTrack* rotation;
