@@ -130,6 +130,17 @@ std::string numbersText(std::initializer_list<double> values) {
     return text;
 }
 
+// Euler angles in degrees as numbersText writes them, but a half turn is always 180: -180 and
+// 180 are one angle, and rounding noise would make the table flicker between them.
+std::string anglesText(std::initializer_list<double> degrees) {
+    std::string text;
+    for (const double d : degrees) {
+        const std::string angle = readableNumber(d, 6);
+        text += (text.empty() ? "" : ", ") + (angle == "-180" ? std::string("180") : angle);
+    }
+    return text;
+}
+
 void printPose(const Inspection& inspection, const std::string& name, const Pose& pose, std::size_t index,
                double frame) {
     const Quaternion& q = pose.parts.rotation;
@@ -140,7 +151,7 @@ void printPose(const Inspection& inspection, const std::string& name, const Pose
     fmt::print("\n");
     const EulerSequence& euler = inspection.euler;
     const EulerAngles a = toEulerDegrees(q, euler.order, euler.convention);
-    fmt::print("  {:<20}   euler [{}] {} {}\n", "", numbersText({a.x, a.y, a.z}), toString(euler.order),
+    fmt::print("  {:<20}   euler [{}] {} {}\n", "", anglesText({a.x, a.y, a.z}), toString(euler.order),
                conventionName(euler.convention));
     if (const auto arc = inspection.greatArcs.text(index, frame)) fmt::print("  {:<20}   {}\n", "", *arc);
     for (int r = 0; r < 4; ++r) {

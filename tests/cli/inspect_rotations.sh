@@ -80,6 +80,13 @@ run_versor inspect "$SCENES/gimbal-lock.json" --frame 25
 extrinsic=$(grep -o 'euler \[[^]]*\]' "$WORK/.stdout")
 [[ "$intrinsic" == "$extrinsic" ]] || fail "intrinsic ZYX is not extrinsic XYZ: $intrinsic against $extrinsic"
 
+# Past 90 degrees about y, extrinsic XYZ turns x and z by a half turn, which the table always
+# writes as 180 (rounding made it -180 on every other frame).
+run_versor inspect "$SCENES/turntable-knot.json" --frames 14-16
+expect_status 0
+[[ $(grep -c 'euler \[-160, [0-9.]*, 180\]' "$WORK/.stdout") == 3 ]] ||
+    fail "the knot's half turns about z are not all 180: $(grep 'euler \[' "$WORK/.stdout")"
+
 # The scene's names, with the loader's did-you-mean; a bad value is a bad command line.
 run_versor inspect "$SCENES/gimbal-lock.json" --euler xyz
 expect_status 2
