@@ -52,14 +52,15 @@ nlohmann::json InspectedGreatArcs::json(std::size_t index, double frame) const {
     if (!p) return nullptr;
     const RotationTrack& rotation = *m_tracks[index].rotation;
     const auto keys = rotation.keys();
-    return {{"interpolation", toString(rotation.interpolation())},
-            {"path", rotation.path() == RotationPath::Long ? "long" : "shortest"},
-            {"key_frames", {keys[p->segment].frame, keys[p->segment + 1].frame}},
-            {"fraction", withoutNegativeZero(p->fraction)},
-            {"arc_degrees", degreesJson(p->arcRadians)},
-            {"turned_degrees", degreesJson(p->turnedRadians)},
-            {"off_degrees", degreesJson(p->offRadians)},
-            {"euler_blend_off_degrees", degreesJson(p->eulerBlendOffRadians)}};
+    return {
+        {"interpolation", toString(rotation.interpolation())},
+        {"path", rotation.path() == RotationPath::Long ? "long" : "shortest"},
+        {"key_frames", {withoutNegativeZero(keys[p->segment].frame), withoutNegativeZero(keys[p->segment + 1].frame)}},
+        {"fraction", withoutNegativeZero(p->fraction)},
+        {"arc_degrees", degreesJson(p->arcRadians)},
+        {"turned_degrees", degreesJson(p->turnedRadians)},
+        {"off_degrees", degreesJson(p->offRadians)},
+        {"euler_blend_off_degrees", degreesJson(p->eulerBlendOffRadians)}};
 }
 
 nlohmann::json InspectedGreatArcs::largestOff(const std::vector<std::int32_t>& frames) const {

@@ -71,6 +71,8 @@ set_tests_properties(cli.example_scenes_render PROPERTIES LABELS "cli;slow" TIME
 versor_cli_test(sequence_frames_resume_and_interrupt sequence)
 versor_cli_test(inspect_prints_poses inspect)
 versor_cli_test(inspect_rotations inspect_rotations ${PROJECT_SOURCE_DIR}/scenes)
+# Twelve Euler sequences, each inspected and pasted back: about 20 s on a busy machine.
+set_tests_properties(cli.inspect_rotations PROPERTIES TIMEOUT 120)
 
 # Each job subcommand registers its own tests (tests/cli/<name>.cmake).
 foreach(command turntable batch compare farm)
