@@ -16,6 +16,7 @@
 #include "renderer/core/plural.h"
 #include "renderer/scene/scene_overrides.h"
 #include "renderer/sequence/frame_list.h"
+#include "tools/batch_dry_run.h"
 #include "tools/interrupt.h"
 #include "tools/number_range.h"
 #include "tools/progress_display.h"
@@ -34,19 +35,21 @@ std::string frameLabel(const SceneRecord& scene, const FrameRecord& frame, std::
     return fmt::format("[{}/{}] {} frame {}", index + 1, count, scene.path, frame.frame);
 }
 
-void printFrame(const SceneRecord& scene, const FrameRecord& frame, std::size_t index, std::size_t count) {
+// A finished frame's line; `eta` is the whole batch's time left (FramesRemaining::text()).
+void printFrame(const SceneRecord& scene, const FrameRecord& frame, std::size_t index, std::size_t count,
+                const std::string& eta) {
     const std::string label = frameLabel(scene, frame, index, count);
     switch (frame.status) {
         case FrameRecordStatus::Rendered:
-            fmt::print(stderr, "versor: {}: {:.2f} s, {:.2f} M samples/s -> {}\n", label, frame.seconds,
-                       frame.samplesPerSecond / 1e6, frame.output);
+            fmt::print(stderr, "versor: {}: {:.2f} s, {:.2f} M samples/s -> {}{}\n", label, frame.seconds,
+                       frame.samplesPerSecond / 1e6, frame.output, eta);
             break;
         case FrameRecordStatus::CompleteSkipped:
-            fmt::print(stderr, "versor: {}: already complete, skipped{}\n", label,
-                       frame.note.empty() ? "" : " (" + frame.note + ")");
+            fmt::print(stderr, "versor: {}: already complete, skipped{}{}\n", label,
+                       frame.note.empty() ? "" : " (" + frame.note + ")", eta);
             break;
         case FrameRecordStatus::ClaimedByOther:
-            fmt::print(stderr, "versor: {}: {}, left to it\n", label, frame.note);
+            fmt::print(stderr, "versor: {}: {}, left to it{}\n", label, frame.note, eta);
             break;
         default: break;
     }
@@ -122,36 +125,6 @@ BatchPlan obtainPlan(const BatchCommand& command) {
     return plan;
 }
 
-// Lists what the shard would render; returns whether every scene of it loads (a dry run exits
-// as the real run would: 1 when one fails, the located error said as the run says it).
-bool printPlan(const BatchPlan& plan, ShardSpec shard) {
-    bool allLoad = true;
-    const UnitRange range = shardUnits(plan.units.size(), shard);
-    fmt::print("shard {} of job {}: units {}-{} of {}\n", shard.toString(), plan.fingerprint, range.begin, range.end,
-               plan.units.size());
-    for (std::size_t u = range.begin; u < range.end;) {
-        const std::size_t job = plan.units[u].job;
-        std::vector<std::int32_t> frames;
-        std::size_t end = u;
-        for (; end < range.end && plan.units[end].job == job; ++end)
-            if (!plan.jobs[job].failed()) frames.push_back(plan.jobs[job].frames[plan.units[end].frameIndex]);
-        const PlannedJob& planned = plan.jobs[job];
-        if (planned.failed()) {
-            allLoad = false;
-            fmt::print("{}: fails to load\n", planned.job.scenePath);
-            fmt::print(stderr, "versor: error: scene {} ({}) failed: {}\n", planned.job.scenePath, planned.job.origin,
-                       planned.error);
-        } else {
-            const std::string& first = planned.outputPaths[plan.units[u].frameIndex];
-            const std::string& last = planned.outputPaths[plan.units[end - 1].frameIndex];
-            fmt::print("{}: frames {} -> {}{}\n", planned.job.scenePath, formatFrameList(frames), first,
-                       frames.size() > 1 ? " ... " + last : "");
-        }
-        u = end;
-    }
-    return allLoad;
-}
-
 }  // namespace
 
 CLI::App* BatchCommand::attach(CLI::App& app) {
@@ -161,7 +134,8 @@ CLI::App* BatchCommand::attach(CLI::App& app) {
         "was written, 130 interrupted.");
     sub->add_option("scenes", scenes, "Scene files, folders of them (*.json) or quoted globs ('scenes/*.json')");
     sub->add_option("--job-file", jobFile,
-                    "A job file: one scene per line with optional overrides, e.g. 'a.json --frames 1-24x2 --spp 16'");
+                    "A job file: one scene per line with optional overrides, e.g. 'a.json --frames 1-24x2 --spp 16 -o "
+                    "out/a.####.exr'; its relative paths (scenes and -o) are relative to the job file's folder");
     sub->add_option("--shard", shard,
                     "Render only shard INDEX/COUNT of all frames of all scenes, INDEX from 0 (e.g. 3/8)");
     sub->add_option("--plan", planFile,
@@ -175,10 +149,22 @@ CLI::App* BatchCommand::attach(CLI::App& app) {
     sub->add_option("--claim-timeout", claimTimeoutSeconds,
                     "Seconds after which a claim that is not refreshed is taken for a dead worker's (default 120)")
         ->check(numberRange(0.05, 86400.0));
-    sub->add_flag("--dry-run", dryRun, "Print the frames this shard would render, and render nothing");
+    CLI::Option* dryRunFlag = sub->add_flag(
+        "--dry-run", dryRun,
+        "Print the frames this shard would render and where they go (with --resume: which are complete), render "
+        "nothing");
+    sub->add_flag("--estimate", estimate,
+                  "Each scene's time, from a probe render of its first frame to render at a "
+                  "reduced resolution (then sample count; at most 524288 samples) that writes nothing. Measured "
+                  "(benchmarks/batch_estimate_accuracy.sh, 5 runs on a shared 2-core machine): median error 10% "
+                  "per scene, 12% for the whole batch; off by as much as the machine's speed changes between the "
+                  "estimate and the run (65% in one run)")
+        ->needs(dryRunFlag);
     sub->add_option("--frames", frames, "Frames of every animated scene whose job does not say, e.g. 1-240x2");
     overrides.attach(*sub, "Worker threads (0 = all); the image does not depend on it",
-                     "Output path or pattern for every job that does not say (one scene only)");
+                     "Output path or pattern for every job that does not say (one scene only), relative to the "
+                     "current folder; a job file's -o is relative to the job file, a scene's /output/path to the "
+                     "scene file");
     sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings, errors and the summary");
     return sub;
 }
@@ -201,18 +187,18 @@ int BatchCommand::run() const {
                    plural(plan.jobs.size(), "scene"), plural(plan.units.size(), "frame"), *writePlan);
         return 0;
     }
-    if (dryRun) return printPlan(plan, shardSpec) ? 0 : 1;
+    if (dryRun) return printDryRun(plan, shardSpec, {resume, estimate, &installInterruptHandler()});
     checkOutputsWritable(plan, shardSpec, reportPath);
 
     const UnitRange range = shardUnits(plan.units.size(), shardSpec);
+    // Frames that will render: a scene that failed to load holds a unit but no frame, and
+    // the counter ([i/n]) counts only frames.
+    const auto framesIn = [&](std::size_t begin, std::size_t end) {
+        return std::size_t(std::count_if(plan.units.begin() + std::ptrdiff_t(begin),
+                                         plan.units.begin() + std::ptrdiff_t(end),
+                                         [&](const BatchUnit& unit) { return !plan.jobs[unit.job].failed(); }));
+    };
     if (!quiet) {
-        // Frames that will render: a scene that failed to load holds a unit but no frame, and
-        // the counter ([i/n]) counts only frames.
-        const auto framesIn = [&](std::size_t begin, std::size_t end) {
-            return std::size_t(std::count_if(plan.units.begin() + std::ptrdiff_t(begin),
-                                             plan.units.begin() + std::ptrdiff_t(end),
-                                             [&](const BatchUnit& unit) { return !plan.jobs[unit.job].failed(); }));
-        };
         const std::size_t failed = std::size_t(
             std::count_if(plan.jobs.begin(), plan.jobs.end(), [](const PlannedJob& job) { return job.failed(); }));
         fmt::print(stderr, "versor: batch of {}, {} (job {}){}; shard {}: {} of them\n",
@@ -228,6 +214,7 @@ int BatchCommand::run() const {
     options.reportPath = reportPath;
     options.cancel = &installInterruptHandler();
     std::optional<ProgressDisplay> progress;
+    FramesRemaining remaining(framesIn(range.begin, range.end), std::chrono::steady_clock::now());
     BatchCallbacks callbacks;
     callbacks.frameStarted = [&](const SceneRecord& scene, const FrameRecord& frame, std::size_t index,
                                  std::size_t count) {
@@ -241,10 +228,14 @@ int BatchCommand::run() const {
     callbacks.frameFinished = [&](const SceneRecord& scene, const FrameRecord& frame, std::size_t index,
                                   std::size_t count) {
         if (progress) progress->finish();
-        if (!quiet) printFrame(scene, frame, index, count);
+        remaining.finished(frame.status == FrameRecordStatus::Rendered);
+        if (!quiet) printFrame(scene, frame, index, count, remaining.text());
     };
     callbacks.sceneFailed = [&](const SceneRecord& scene) {
         if (progress) progress->finish();
+        // Its frames that did not finish will not: they leave the batch's time left.
+        for (const FrameRecord& frame : scene.frames)
+            if (frame.status == FrameRecordStatus::Failed) remaining.finished(false);
         fmt::print(stderr, "versor: error: scene {} ({}) failed: {}\n", scene.path, scene.origin, scene.error);
     };
     const BatchReport result = runBatch(plan, options, callbacks);

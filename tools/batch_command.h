@@ -25,6 +25,8 @@ struct BatchCommand {
     std::optional<std::string> report;
     double claimTimeoutSeconds = 120;
     bool dryRun = false;
+    /// With dryRun: a probe render per scene estimates its time (tools/batch_dry_run.h).
+    bool estimate = false;
     std::optional<std::string> frames;
     /// --spp, --resolution, --threads, --seed, --max-depth, -o.
     OverrideOptions overrides;

@@ -47,4 +47,20 @@ void ProgressDisplay::finish() {
     m_drawn = false;
 }
 
+FramesRemaining::FramesRemaining(std::size_t total, std::chrono::steady_clock::time_point start)
+    : m_total(total), m_start(start) {}
+
+void FramesRemaining::finished(bool rendered) {
+    ++m_finished;
+    m_rendered += rendered;
+}
+
+std::string FramesRemaining::text() const {
+    const std::size_t left = m_total > m_finished ? m_total - m_finished : 0;
+    if (left == 0) return "";
+    if (m_rendered == 0) return fmt::format("; {} left", left);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+    return fmt::format("; {} left, about {}", left, formatSeconds(elapsed / double(m_rendered) * double(left)));
+}
+
 }  // namespace versor::tools

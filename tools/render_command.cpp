@@ -80,6 +80,7 @@ int RenderCommand::run() const {
     options.frames = selection.resolve(scene);
     options.resume = resume;
     options.outputOrigin = overrides.output ? "--output" : scenePath + ": /output/path";
+    options.outputBasis = overrides.output ? "relative to the current folder" : sceneOutputBasis(scenePath);
     return renderSceneFrames(scene, scenePath, options, quiet, start);
 }
 
@@ -102,14 +103,13 @@ int renderSceneFrames(const Scene& scene, const std::string& scenePath, const Se
         progress.emplace(animated ? fmt::format("frame {} ({}/{})", frame, index + 1, count) : "render", !quiet);
     };
     callbacks.tileProgress = [&](int done, int total) { progress->update(done, total); };
+    FramesRemaining remaining(frames.size(), start);
     callbacks.frameFinished = [&](const FrameOutcome& frame, std::size_t index, std::size_t count) {
         progress->finish();
         totals.add(frame);
+        remaining.finished(!frame.skipped);
         if (quiet || !animated) return;
-        const std::size_t left = count - index - 1;
-        const double perFrame = totals.rendered > 0 ? secondsSince(start) / double(index + 1) : 0.0;
-        const std::string eta =
-            left > 0 ? fmt::format("; {} left, about {}", left, formatSeconds(perFrame * double(left))) : "";
+        const std::string eta = remaining.text();
         if (frame.skipped) {
             fmt::print(stderr, "versor: frame {} ({}/{}): already complete, skipped{}\n", frame.frame, index + 1, count,
                        eta);

@@ -123,6 +123,13 @@ std::string planFingerprint(const std::vector<PlannedJob>& jobs) {
     return fingerprint(identity);
 }
 
+std::string outputPathBasis(const PlannedJob& job) {
+    if (job.outputOrigin == job.job.origin + ": --output")
+        return "relative to the job file " + job.job.origin.substr(0, job.job.origin.rfind(':'));
+    if (job.outputOrigin == "--output") return "relative to the current folder";
+    return sceneOutputBasis(job.job.scenePath);
+}
+
 Scene loadPlannedScene(const PlannedJob& job) {
     Scene scene = loadScene(job.job.scenePath);
     job.job.overrides.applyTo(scene);

@@ -69,6 +69,11 @@ std::vector<BatchUnit> planUnits(const std::vector<PlannedJob>& jobs);
 /// The fingerprint of `jobs`, as BatchPlan::fingerprint (see there for what it covers).
 std::string planFingerprint(const std::vector<PlannedJob>& jobs);
 
+/// What `job`'s output paths were resolved against, for messages about them: "relative to the job
+/// file jobs/night.txt" (its line's -o), "relative to the current folder" (the command line's -o),
+/// or the scene file's /output/path (see sceneOutputBasis()).
+std::string outputPathBasis(const PlannedJob& job);
+
 /// Loads `job`'s scene with its overrides applied and checks that it still has the planned
 /// frames and outputs. Throws versor::Error (SceneError, IoError, ...) when it fails to load, and
 /// Error when it has changed since it was planned.

@@ -10,7 +10,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <set>
 
 #include <fmt/format.h>
 
@@ -49,7 +48,8 @@ fs::path folderOf(const std::string& path) {
     return parent.empty() ? fs::path(".") : parent;
 }
 
-void checkFolderWritable(const fs::path& folder) {
+// `basis` says what a relative path was resolved against (outputPathBasis()).
+void checkFolderWritable(const fs::path& folder, const std::string& basis) {
     // The nearest part of the path that exists must be a folder we may create entries in.
     fs::path existing = folder;
     std::error_code error;
@@ -59,10 +59,11 @@ void checkFolderWritable(const fs::path& folder) {
         if (existing == ".") break;
     }
     if (!fs::is_directory(existing, error))
-        throw IoError(folder.string(),
-                      fmt::format("cannot create this output folder: {} is not a folder", existing.string()));
+        throw IoError(folder.string(), fmt::format("cannot create this output folder: {} is not a folder ({})",
+                                                   existing.string(), basis));
     if (::access(existing.c_str(), W_OK | X_OK) != 0)
-        throw IoError(folder.string(), fmt::format("cannot write in {}: {}", existing.string(), std::strerror(errno)));
+        throw IoError(folder.string(),
+                      fmt::format("cannot write in {}: {} ({})", existing.string(), std::strerror(errno), basis));
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -165,6 +166,7 @@ public:
         for (const FrameRecord& frame : m_scene.frames) sequence.frames.push_back(frame.frame);
         sequence.resume = m_run.options.resume;
         sequence.outputOrigin = m_job.outputOrigin;
+        sequence.outputBasis = outputPathBasis(m_job);
         // Small frames would otherwise wait on the disk for each frame's fsyncs (a good part of
         // a farm task's time, benchmarks/README.md); a frame is still reported rendered only
         // once it is on disk, and its claim held until then.
@@ -263,14 +265,15 @@ private:
 }  // namespace
 
 void checkOutputsWritable(const BatchPlan& plan, ShardSpec shard, const std::string& reportPath) {
-    std::set<fs::path> folders;
+    std::map<fs::path, std::string> folders;  // each folder, with the basis of the first path in it
     const UnitRange range = shardUnits(plan.units.size(), shard);
     for (std::size_t u = range.begin; u < range.end; ++u) {
         const PlannedJob& job = plan.jobs[plan.units[u].job];
-        if (!job.failed()) folders.insert(folderOf(job.outputPaths[plan.units[u].frameIndex]));
+        if (!job.failed())
+            folders.try_emplace(folderOf(job.outputPaths[plan.units[u].frameIndex]), outputPathBasis(job));
     }
-    if (!reportPath.empty()) folders.insert(folderOf(reportPath));
-    for (const fs::path& folder : folders) checkFolderWritable(folder);
+    if (!reportPath.empty()) folders.try_emplace(folderOf(reportPath), "the report, relative to the current folder");
+    for (const auto& [folder, basis] : folders) checkFolderWritable(folder, basis);
 }
 
 BatchReport runBatch(const BatchPlan& plan, const BatchOptions& options, const BatchCallbacks& callbacks) {

@@ -10,4 +10,5 @@ target_sources(versor_batch PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/batch_report.cpp ${CMAKE_CURRENT_LIST_DIR}/batch_report.h
     ${CMAKE_CURRENT_LIST_DIR}/report_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/report_writer.h
     ${CMAKE_CURRENT_LIST_DIR}/batch_runner.cpp ${CMAKE_CURRENT_LIST_DIR}/batch_runner.h
+    ${CMAKE_CURRENT_LIST_DIR}/batch_estimate.cpp ${CMAKE_CURRENT_LIST_DIR}/batch_estimate.h
 )

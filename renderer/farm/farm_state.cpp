@@ -5,9 +5,8 @@
 #include <fmt/format.h>
 
 #include "renderer/core/plural.h"
-#include "renderer/render/render_key.h"
+#include "renderer/render/sequence_renderer.h"
 #include "renderer/sequence/frame_list.h"
-#include "renderer/sequence/frame_resume.h"
 
 namespace versor {
 
@@ -135,7 +134,7 @@ std::vector<bool> completeUnitsOnDisk(const BatchPlan& plan, const std::filesyst
         if (!scenes[unit.job]) continue;
         const std::int32_t frame = job.frames[unit.frameIndex];
         const std::string path = resolveIn(workdir, job.outputPaths[unit.frameIndex]).string();
-        complete[u] = inspectExistingFrame(path, renderKey(*scenes[unit.job], frame)).isComplete();
+        complete[u] = frameAlreadyComplete(*scenes[unit.job], frame, path);
     }
     return complete;
 }

@@ -5,11 +5,13 @@
 #include <future>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include "renderer/core/available_memory.h"
 #include "renderer/core/command_line.h"
+#include "renderer/core/error.h"
 #include "renderer/core/output_target.h"
 #include "renderer/core/warnings.h"
 #include "renderer/render/frame_memory.h"
@@ -76,11 +78,31 @@ void reportProblems(const Scene& scene, const RenderWorld& world, std::size_t& i
                          stats.nonFiniteSamples));
 }
 
+// How frame `frame` of a sequence is path-traced.
+FrameRenderOptions sequenceFrameOptions(const Scene& scene, std::int32_t frame, bool motion,
+                                        const std::atomic<bool>* cancel) {
+    FrameRenderOptions options = frameOptions(scene);
+    // Each frame's own noise unless frozen (then every frame shares the first's).
+    options.frame = scene.render.frozenNoise ? scene.animation.firstFrame : frame;
+    options.cancel = cancel;
+    options.motionBlur = motion;
+    return options;
+}
+
 }  // namespace
 
 std::string frameOutputPath(const Scene& scene, std::int32_t frame, const std::string& origin) {
     if (!scene.animation.animated) return scene.output.path;
     return OutputPattern::parse(withDefaultFramePlaceholder(scene.output.path, 4, origin), origin).framePath(frame);
+}
+
+std::string sceneOutputBasis(const std::string& scenePath) {
+    return fmt::format("relative to the scene file {}, or renders/ in the current folder when it has no /output/path",
+                       scenePath);
+}
+
+bool frameAlreadyComplete(const Scene& scene, std::int32_t frame, const std::string& exrPath) {
+    return inspectExistingFrame(exrPath, renderKey(scene, frame)).isComplete();
 }
 
 std::vector<std::int32_t> selectedFrames(const Scene& scene, const SequenceOptions& options) {
@@ -109,8 +131,8 @@ public:
         // the render time was spent (the writer checks again before its rename).
         for (const std::int32_t frame : m_frames) {
             m_paths.push_back(frameOutputPath(scene, frame, options.outputOrigin));
-            checkOutputTarget(m_paths.back());
-            if (scene.output.preview) checkOutputTarget(previewPath(m_paths.back()));
+            checkTarget(m_paths.back());
+            if (scene.output.preview) checkTarget(previewPath(m_paths.back()));
         }
     }
 
@@ -131,6 +153,19 @@ public:
     }
 
 private:
+    // checkOutputTarget(), its error saying what a relative path was resolved against.
+    void checkTarget(const std::string& path) const {
+        try {
+            checkOutputTarget(path);
+        } catch (const IoError& e) {
+            if (m_options.outputBasis.empty()) throw;
+            const std::string_view message = e.what();
+            const std::string prefix = path + ": ";
+            const std::string_view reason = message.starts_with(prefix) ? message.substr(prefix.size()) : message;
+            throw IoError(path, fmt::format("{} ({})", reason, m_options.outputBasis));
+        }
+    }
+
     // Frame i: checked, claimed, rendered and written (or its commit started); false when
     // cancelled while it rendered.
     bool visit(std::size_t i) {
@@ -143,7 +178,7 @@ private:
         outcome.exrPath = m_paths[i];
         outcome.previewPath = m_scene.output.preview ? previewPath(m_paths[i]) : "";
         const std::string key = renderKey(m_scene, frame);
-        const bool complete = m_options.resume && inspectExistingFrame(m_paths[i], key).isComplete();
+        const bool complete = m_options.resume && frameAlreadyComplete(m_scene, frame, m_paths[i]);
         if (!complete) checkMemoryOnce();  // before the claim, which makes the frame's folder
         const ClaimDecision decision = complete            ? ClaimDecision::AlreadyComplete
                                        : m_callbacks.claim ? m_callbacks.claim(frame, m_paths[i], key)
@@ -195,12 +230,8 @@ private:
         const Camera camera = placeFrame(*m_world, m_scene, frame, motion);
         outcome.updateSeconds = secondsSince(updateStart);
 
-        FrameRenderOptions frameOptionsForFrame = frameOptions(m_scene);
-        // Each frame's own noise unless frozen (then every frame shares the first's).
-        frameOptionsForFrame.frame = m_scene.render.frozenNoise ? m_scene.animation.firstFrame : frame;
-        frameOptionsForFrame.cancel = m_callbacks.cancel;
+        FrameRenderOptions frameOptionsForFrame = sequenceFrameOptions(m_scene, frame, motion, m_callbacks.cancel);
         frameOptionsForFrame.progress = m_callbacks.tileProgress;
-        frameOptionsForFrame.motionBlur = motion;
         const std::optional<RenderedFrame> rendered = renderFrame(*m_world, camera, frameOptionsForFrame);
         if (!rendered) return nullptr;
         outcome.statistics = rendered->statistics;
@@ -271,6 +302,22 @@ private:
 
 SequenceResult renderSequence(const Scene& scene, const SequenceOptions& options, const SequenceCallbacks& callbacks) {
     return SequenceRun(scene, options, callbacks).run();
+}
+
+std::optional<FrameProbe> probeFrame(const Scene& scene, std::int32_t frame, const std::atomic<bool>* cancel) {
+    FrameProbe probe;
+    const auto worldStart = std::chrono::steady_clock::now();
+    RenderWorld world(scene);
+    probe.worldSeconds = secondsSince(worldStart);
+    const auto placeStart = std::chrono::steady_clock::now();
+    bool motion = false;
+    const Camera camera = placeFrame(world, scene, frame, motion);
+    probe.placeSeconds = secondsSince(placeStart);
+    const std::optional<RenderedFrame> rendered =
+        renderFrame(world, camera, sequenceFrameOptions(scene, frame, motion, cancel));
+    if (!rendered) return std::nullopt;
+    probe.statistics = rendered->statistics;
+    return probe;
 }
 
 }  // namespace versor

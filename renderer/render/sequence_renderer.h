@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct SequenceOptions {
     bool resume = false;
     /// Where scene.output.path came from, for messages ("shot.json: /output/path", "--output").
     std::string outputOrigin = "output path";
+    /// What a relative output path was resolved against, added to the error for an output that
+    /// may not be written ("relative to the current folder"); empty for nothing.
+    std::string outputBasis;
     /// Commit each frame's file (its fsync, rename and the folder's fsync: waits on the disk,
     /// or on a file server) on a background thread while the next frame renders. A frame is
     /// still reported (frameFinished) only once it is on disk under its name, so frameFinished
@@ -94,10 +98,35 @@ struct SequenceResult {
     std::size_t meshBuilds = 0;
 };
 
+/// What rendering one frame of a sequence costs, measured by probeFrame().
+struct FrameProbe {
+    /// Building the world (every mesh's BVH): once per renderSequence() call.
+    double worldSeconds = 0;
+    /// Placing the frame (animation, instance transforms, top-level commit): once per frame.
+    double placeSeconds = 0;
+    /// The path tracing: its time, samples and rays.
+    FrameStatistics statistics;
+};
+
+/// Renders frame `frame` of `scene` as renderSequence() does (the world built, the frame placed
+/// and path-traced with the same options) and times each part; writes nothing, so that a probe
+/// of a reduced copy of the scene estimates the real render without touching its outputs.
+/// nullopt when cancelled. Throws versor::Error as renderSequence() does.
+std::optional<FrameProbe> probeFrame(const Scene& scene, std::int32_t frame, const std::atomic<bool>* cancel = nullptr);
+
 /// The file frame `frame` of `scene` is written to: the plain output path for a still, else the
 /// output pattern's path for the frame (a pattern without '#' or %d gets ".####" before its
 /// extension). Throws SequenceError for an invalid pattern, naming `origin`.
 std::string frameOutputPath(const Scene& scene, std::int32_t frame, const std::string& origin = "output path");
+
+/// Whether --resume skips frame `frame` of `scene` because its file `exrPath` is complete and was
+/// written for these same settings (inspectExistingFrame() with renderKey(), frame_resume.h):
+/// the one rule of renderSequence(), `versor batch --dry-run --resume` and `versor farm status`.
+bool frameAlreadyComplete(const Scene& scene, std::int32_t frame, const std::string& exrPath);
+
+/// The basis of a scene file's own output path, for SequenceOptions::outputBasis: "relative to
+/// the scene file shot.json, or renders/ in the current folder when it has no /output/path".
+std::string sceneOutputBasis(const std::string& scenePath);
 
 /// The frames `options` selects: its list, or all of the animation.
 std::vector<std::int32_t> selectedFrames(const Scene& scene, const SequenceOptions& options);

@@ -7,4 +7,5 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/frame_claim_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/batch_runner_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/plan_file_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/batch_estimate_test.cpp
 )
