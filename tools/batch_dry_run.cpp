@@ -84,7 +84,11 @@ int printDryRun(const BatchPlan& plan, ShardSpec shard, const DryRunOptions& opt
         std::string error = job.error;
         if (!job.failed()) {
             try {
-                if (!inspectJob(job, listing, options)) return 130;
+                if (!inspectJob(job, listing, options)) {
+                    fmt::print(stderr, "versor: interrupted during {}'s probe; nothing was written\n",
+                               job.job.scenePath);
+                    return 130;
+                }
             } catch (const std::exception& e) {
                 error = describeException(e);
             }
