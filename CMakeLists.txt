@@ -66,6 +66,11 @@ endif()
 find_package(embree 3.13 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenImageIO REQUIRED)
+# OpenColorIO through pkg-config: Debian 12's libopencolorio-dev puts its CMake config straight
+# in /usr/share/cmake, where find_package does not look and from where its targets would point at
+# /include and /lib; its OpenColorIO.pc is right.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OpenColorIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 find_package(OpenEXR REQUIRED)
 find_package(Imath REQUIRED)
 find_package(tinyobjloader REQUIRED)

@@ -12,6 +12,7 @@ readonly PACKAGES=(
     libtbb-dev             # parallel tiles
     libopenimageio-dev     # reading textures and environment maps (loaded as a module)
     libpng-dev             # PNG previews
+    libopencolorio-dev     # display views (standard, filmic) for PNG/JPEG/TIFF pictures
     openimageio-tools      # idiff/oiiotool: an independent check of our image metrics
     libopenexr-dev libimath-dev   # EXR frames; Imath's Quat is the quaternion test oracle
     libtinyobjloader-dev   # OBJ/MTL meshes

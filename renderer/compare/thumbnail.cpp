@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
+#include "renderer/image/display_transform.h"
 #include "renderer/image/png_encoder.h"
-#include "renderer/image/tone_map.h"
 
 namespace versor {
 
@@ -27,7 +27,10 @@ Image shrinkColour(const Image& image, int maxSide) {
 
 std::vector<unsigned char> colourThumbnailPng(const Image& image, int maxSide) {
     const Image shrunk = shrinkColour(image, maxSide);
-    return encodePng(shrunk.width(), shrunk.height(), 3, toneMapToSrgb8(shrunk, {}), PngCompression::Small);
+    // The default (filmic) view at exposure 0, as the preview PNGs: thumbnails are for telling
+    // images apart at a glance, and a highlight clipped flat would hide the difference.
+    const DisplayPixels display = toDisplay(shrunk, {}, DisplayAlpha::Drop);
+    return encodePng(shrunk.width(), shrunk.height(), 3, displayCodes8(display.values), PngCompression::Small);
 }
 
 std::string base64(std::span<const unsigned char> bytes) {

@@ -1,6 +1,6 @@
 // Small PNG images for the HTML report: a render box-filtered down to thumbnail size, then
-// tone-mapped (tone_map.h) and PNG-encoded in memory (png_encoder.h); and base64 for embedding
-// PNG bytes in a data URI, so the report is one self-contained file.
+// through the default display view (display_transform.h) and PNG-encoded in memory (png_encoder.h); and base64 for
+// embedding PNG bytes in a data URI, so the report is one self-contained file.
 #pragma once
 
 #include <span>
@@ -18,7 +18,8 @@ inline constexpr int kThumbnailSide = 256;
 /// blocks so that its longer side is at most `maxSide`, as an R, G, B image.
 Image shrinkColour(const Image& image, int maxSide);
 
-/// A tone-mapped PNG thumbnail of `image`'s colour. Throws versor::Error if it has none.
+/// A PNG thumbnail, through the default (filmic) display view, of `image`'s colour. Throws versor::Error if it has
+/// none.
 std::vector<unsigned char> colourThumbnailPng(const Image& image, int maxSide = kThumbnailSide);
 
 /// Standard base64 (RFC 4648, with '=' padding).

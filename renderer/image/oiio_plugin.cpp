@@ -1,6 +1,7 @@
-// libversor_oiio: readImage()'s work through OpenImageIO, in a module of its own that the
-// renderer loads only when it reads an image (see oiio_plugin_api.h). Failures are thrown as
-// ReadFailure inside the module and returned as OiioDecodedImage::error at its edge.
+// libversor_oiio: readImage()'s work and JPEG/TIFF encoding through OpenImageIO, in a module of
+// its own that the renderer loads only when it needs one (see oiio_plugin_api.h). Failures are
+// thrown as ReadFailure or EncodeFailure inside the module and returned as the answer's error at
+// its edge.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
@@ -22,6 +24,10 @@ namespace versor {
 namespace {
 
 struct ReadFailure {
+    std::string reason;
+};
+
+struct EncodeFailure {
     std::string reason;
 };
 
@@ -171,7 +177,76 @@ void readImage(const std::string& path, ColorEncoding encoding, OiioDecodedImage
     }
 }
 
-constexpr OiioPluginApi kApi{kOiioPluginAbiVersion, &readImage};
+// A file in memory for ImageOutput, readable and writable at any offset. OpenImageIO 2.4's own
+// IOVecOutput only appends, and libtiff seeks back to write a directory's offset: its TIFFs
+// come out with the header pointing at the wrong place.
+class MemoryFile final : public OIIO::Filesystem::IOProxy {
+public:
+    explicit MemoryFile(std::vector<unsigned char>& bytes) : IOProxy("", Write), m_bytes(bytes) {}
+    const char* proxytype() const override { return "versor-memory"; }
+    size_t read(void* buffer, size_t size) override {
+        const size_t n = pread(buffer, size, m_pos);
+        m_pos += int64_t(n);
+        return n;
+    }
+    size_t write(const void* buffer, size_t size) override {
+        const size_t n = pwrite(buffer, size, m_pos);
+        m_pos += int64_t(n);
+        return n;
+    }
+    size_t pread(void* buffer, size_t size, int64_t offset) override {
+        if (offset < 0 || size_t(offset) >= m_bytes.size()) return 0;
+        const size_t n = std::min(size, m_bytes.size() - size_t(offset));
+        std::copy_n(m_bytes.begin() + offset, n, static_cast<unsigned char*>(buffer));
+        return n;
+    }
+    size_t pwrite(const void* buffer, size_t size, int64_t offset) override {
+        if (offset < 0) return 0;
+        if (size_t(offset) + size > m_bytes.size()) m_bytes.resize(size_t(offset) + size);
+        std::copy_n(static_cast<const unsigned char*>(buffer), size, m_bytes.begin() + offset);
+        return size;
+    }
+    size_t size() const override { return m_bytes.size(); }
+
+private:
+    std::vector<unsigned char>& m_bytes;
+};
+
+void encodeImage(const OiioEncodeRequest& request, OiioEncodedImage& out) {
+    out = OiioEncodedImage{};
+    try {
+        const bool wide = !request.codes16.empty();
+        OIIO::ImageSpec spec(request.width, request.height, request.channels,
+                             wide ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+        // Tagged sRGB in the JPEG only: for a TIFF in memory, OpenImageIO 2.4 then writes the
+        // Exif directory so that the file's main directory comes out without its image size.
+        if (request.format == "jpeg") spec.attribute("oiio:ColorSpace", "sRGB");
+        if (request.channels == 4) spec.alpha_channel = 3;
+        // JPEG at quality 95: no visible blocking in smooth renders at a modest size. TIFF
+        // losslessly, with zip (deflate).
+        spec.attribute("compression", request.format == "jpeg" ? "jpeg:95" : "zip");
+        MemoryFile memory(out.bytes);
+        // A name only to pick the format: the bytes go to `memory`.
+        std::unique_ptr<OIIO::ImageOutput> output = OIIO::ImageOutput::create("picture." + request.format, &memory);
+        if (!output) throw EncodeFailure{oneLine(OIIO::geterror())};
+        // Without proxy support the plugin would write a file of that name in the current folder.
+        if (!output->supports("ioproxy")) throw EncodeFailure{"this OpenImageIO cannot encode it in memory"};
+        const void* pixels = wide ? static_cast<const void*>(request.codes16.data()) : request.codes8.data();
+        if (!output->open("picture." + request.format, spec) || !output->write_image(spec.format, pixels) ||
+            !output->close())
+            throw EncodeFailure{oneLine(output->geterror())};
+        out.ok = true;
+    } catch (const EncodeFailure& failure) {
+        out.error = "cannot encode " + request.format + ": " + failure.reason;
+    } catch (const std::exception& e) {
+        out.error = e.what();
+    } catch (...) {
+        out.error = "unknown exception in OpenImageIO";
+    }
+    if (!out.ok) out.bytes = {};
+}
+
+constexpr OiioPluginApi kApi{kOiioPluginAbiVersion, &readImage, &encodeImage};
 
 }  // namespace
 

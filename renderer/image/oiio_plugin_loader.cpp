@@ -37,7 +37,7 @@ const OiioPluginApi* tryLoad(const std::filesystem::path& path, std::string& why
     const OiioPluginApi* api = entry ? entry() : nullptr;
     if (!api) {
         why = fmt::format("no {} function", kOiioPluginEntryPoint);
-    } else if (api->abiVersion != kOiioPluginAbiVersion || !api->readImage) {
+    } else if (api->abiVersion != kOiioPluginAbiVersion || !api->readImage || !api->encodeImage) {
         why = fmt::format("interface version {}, this program needs {} (a module from another build)", api->abiVersion,
                           kOiioPluginAbiVersion);
         api = nullptr;

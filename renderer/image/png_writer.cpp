@@ -29,15 +29,4 @@ void writePng(const std::string& path, int width, int height, int channels, std:
     }
 }
 
-void writePreviewPng(const std::string& path, const Image& image, const ToneMapOptions& options) {
-    if (image.empty()) throw IoError(path, "cannot write a preview of an empty image");
-    std::vector<std::uint8_t> codes;
-    try {
-        codes = toneMapToSrgb8(image, options);
-    } catch (const Error& e) {
-        throw IoError(path, e.what());
-    }
-    writePng(path, image.width(), image.height(), 3, codes);
-}
-
 }  // namespace versor

@@ -1,13 +1,10 @@
-// Writing 8-bit PNG files with libpng, atomically (see atomic_file.h): the tone-mapped
-// sRGB previews users look at while a sequence renders.
+// Writing 8-bit PNG files with libpng, atomically (see atomic_file.h), from pixels already
+// encoded (pictures of renders go through display_image_file.h).
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <string>
-
-#include "renderer/image/image.h"
-#include "renderer/image/tone_map.h"
 
 namespace versor {
 
@@ -16,9 +13,5 @@ namespace versor {
 /// complete or not at all; missing parent directories are created. Throws IoError(path, ...)
 /// if the sizes do not match the pixels, or libpng or the OS fails.
 void writePng(const std::string& path, int width, int height, int channels, std::span<const std::uint8_t> pixels);
-
-/// Writes the colour of `image` tone-mapped to an 8-bit sRGB RGB PNG (see toneMapToSrgb8()).
-/// Throws IoError(path, ...) on any failure, including an image without colour channels.
-void writePreviewPng(const std::string& path, const Image& image, const ToneMapOptions& options = {});
 
 }  // namespace versor

@@ -1,5 +1,7 @@
 target_sources(versor_image PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/atomic_file.cpp ${CMAKE_CURRENT_LIST_DIR}/atomic_file.h
+    ${CMAKE_CURRENT_LIST_DIR}/display_image_file.cpp ${CMAKE_CURRENT_LIST_DIR}/display_image_file.h
+    ${CMAKE_CURRENT_LIST_DIR}/display_transform.cpp ${CMAKE_CURRENT_LIST_DIR}/display_transform.h
     ${CMAKE_CURRENT_LIST_DIR}/exr_file_check.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_file_check.h
     ${CMAKE_CURRENT_LIST_DIR}/exr_header_scan.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_header_scan.h
     ${CMAKE_CURRENT_LIST_DIR}/exr_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_writer.h
@@ -13,7 +15,6 @@ target_sources(versor_image PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/srgb.h
     ${CMAKE_CURRENT_LIST_DIR}/texture.cpp ${CMAKE_CURRENT_LIST_DIR}/texture.h
     ${CMAKE_CURRENT_LIST_DIR}/texture_map.cpp ${CMAKE_CURRENT_LIST_DIR}/texture_map.h
-    ${CMAKE_CURRENT_LIST_DIR}/tone_map.cpp ${CMAKE_CURRENT_LIST_DIR}/tone_map.h
 )
 
 # Debian 12's OpenImageIO export lists /usr/include/opencv4 as an include directory although
@@ -44,6 +45,16 @@ set_target_properties(versor_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BI
 add_dependencies(versor_image versor_oiio)
 set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader.cpp PROPERTIES
                             COMPILE_DEFINITIONS "VERSOR_OIIO_PLUGIN_BUILD_PATH=\"$<TARGET_FILE:versor_oiio>\"")
+
+# The OpenColorIO config, compiled in as a string (display_transform.h): a build tree and an
+# installed versor then use the same one and there is no file to lose at run time. Editing the
+# config re-runs CMake.
+set(_ocio_config ${CMAKE_CURRENT_LIST_DIR}/ocio/versor.ocio)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_ocio_config})
+file(READ ${_ocio_config} VERSOR_OCIO_CONFIG)
+configure_file(${CMAKE_CURRENT_LIST_DIR}/ocio/versor_ocio_config.h.in
+               ${PROJECT_BINARY_DIR}/generated/renderer/image/versor_ocio_config.h @ONLY)
+target_link_libraries(versor_image PRIVATE PkgConfig::OpenColorIO)
 
 find_package(PNG REQUIRED)
 target_link_libraries(versor_image PUBLIC OpenEXR::OpenEXR Imath::Imath PNG::PNG ${CMAKE_DL_LIBS})

@@ -1,7 +1,9 @@
 // The sRGB transfer functions (IEC 61966-2-1), exactly as specified, piecewise: a linear
 // segment near black and a 2.4 power above it. Used to decode 8/16-bit colour textures to
-// linear and to encode tone-mapped previews. Evaluated in double so that each float result is
-// the correctly rounded value of the double computation, the same on every run.
+// linear; the encoding direction serves the tests (sRGB textures, and the codes the standard
+// display view must give), as pictures are encoded by OpenColorIO (display_transform.h).
+// Evaluated in double so that each float result is the correctly rounded value of the double
+// computation, the same on every run.
 #pragma once
 
 #include <cmath>

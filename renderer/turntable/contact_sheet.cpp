@@ -121,8 +121,9 @@ ContactSheetResult writeContactSheet(const std::vector<std::string>& framePaths,
                                     frame.height(), framePaths[result.shown[0]], frameWidth, frameHeight));
         }
         const ContactSheetLayout& layout = result.layout;
-        const std::vector<std::uint8_t> thumb =
-            toneMapToSrgb8(downscale(frame, layout.thumbWidth, layout.thumbHeight), options.toneMap);
+        const std::vector<std::uint8_t> thumb = displayCodes8(
+            toDisplay(downscale(frame, layout.thumbWidth, layout.thumbHeight), options.display, DisplayAlpha::Drop)
+                .values);
         const int left = options.gutter + int(cell) % layout.columns * (layout.thumbWidth + options.gutter);
         const int top = options.gutter + int(cell) / layout.columns * (layout.thumbHeight + options.gutter);
         for (int y = 0; y < layout.thumbHeight; ++y)

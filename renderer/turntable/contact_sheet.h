@@ -1,4 +1,4 @@
-// The contact sheet of a turntable: a grid of tone-mapped thumbnails of some or all of its
+// The contact sheet of a turntable: a grid of thumbnails, through a display view, of of some or all of its
 // frames, evenly spaced over the turn, written as one PNG so the whole turn can be judged at a
 // glance (and shown in a README).
 #pragma once
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "renderer/image/display_transform.h"
 #include "renderer/image/image.h"
-#include "renderer/image/tone_map.h"
 
 namespace versor {
 
@@ -21,7 +21,8 @@ struct ContactSheetOptions {
     int maxWidth = 1024;
     /// Pixels between thumbnails and around the edge.
     int gutter = 4;
-    ToneMapOptions toneMap;
+    /// The view and exposure of the thumbnails.
+    DisplayOptions display;
 };
 
 /// Where the thumbnails go: `columns` x `rows` cells of thumbWidth x thumbHeight.

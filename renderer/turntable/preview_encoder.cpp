@@ -88,9 +88,12 @@ PreviewOutcome encodePreview(const PreviewRequest& request) {
     // and again before the rename).
     checkOutputTarget(request.outputPath);
     const TemporaryFolder folder(output);
-    for (std::size_t i = 0; i < request.framePaths.size(); ++i)
-        writePreviewPng((folder.path() / fmt::format("f{:05d}.png", i)).string(), readImage(request.framePaths[i]),
-                        request.toneMap);
+    for (std::size_t i = 0; i < request.framePaths.size(); ++i) {
+        // RGB only: neither an MP4 nor a GIF preview shows the turntable's alpha.
+        const Image frame = readImage(request.framePaths[i]);
+        writePng((folder.path() / fmt::format("f{:05d}.png", i)).string(), frame.width(), frame.height(), 3,
+                 displayCodes8(toDisplay(frame, request.display, DisplayAlpha::Drop).values));
+    }
     const fs::path encoded = folder.path() / fmt::format("preview{}", previewExtension(request.format));
     const fs::path log = folder.path() / "ffmpeg.log";
     const std::vector<std::string> arguments = ffmpegArguments(request.format, (folder.path() / "f%05d.png").string(),

@@ -1,4 +1,4 @@
-// The turntable's moving preview: its frames tone-mapped to PNG in a temporary folder and
+// The turntable's moving preview: its frames through a display view to PNG in a temporary folder and
 // encoded by ffmpeg, when ffmpeg is installed, to an H.264 MP4 (yuv420p, the format every
 // player takes) or an animated GIF (with a palette made for the frames). ffmpeg is not a
 // dependency of Versor: without it there is simply no preview.
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/image/tone_map.h"
+#include "renderer/image/display_transform.h"
 
 namespace versor {
 
@@ -25,7 +25,8 @@ struct PreviewRequest {
     std::string outputPath;
     PreviewFormat format = PreviewFormat::Mp4;
     double framesPerSecond = 24;
-    ToneMapOptions toneMap;
+    /// The view and exposure of the frames.
+    DisplayOptions display;
     /// Where to look for ffmpeg: a PATH-style folder list (the caller passes $PATH).
     std::string searchPath;
 };

@@ -1,5 +1,7 @@
 target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/atomic_file_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/display_image_file_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/display_transform_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/exr_file_check_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/exr_header_scan_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/exr_writer_test.cpp
