@@ -3,18 +3,27 @@
 #include <fmt/format.h>
 
 #include "renderer/core/usage_error.h"
-#include "renderer/sequence/frame_file_format.h"
+#include "renderer/scene/nearest_name.h"
 #include "tools/number_range.h"
 
 namespace versor::tools {
 
-CLI::Validator frameFileValidator() {
+CLI::Validator frameFileValidator(FrameFormats allowed) {
     return CLI::Validator(
-        [](std::string& path) {
-            const std::optional<std::string> problem = frameExtensionProblem(path);
+        [allowed](std::string& path) {
+            const std::optional<std::string> problem = frameExtensionProblem(path, allowed);
             return problem ? fmt::format("\"{}\": {}", path, *problem) : std::string();
         },
-        "PATH.exr");
+        allowed == FrameFormats::ExrOnly ? "PATH.exr" : "PATH.exr|png|jpg|tif");
+}
+
+CLI::Validator displayViewValidator() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            if (parseDisplayView(text)) return {};
+            return fmt::format("no view \"{}\"; {}", text, nameHint(text, kDisplayViewNames));
+        },
+        "standard|filmic");
 }
 
 void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp) {
@@ -25,6 +34,16 @@ void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, 
     command.add_option("--max-depth", maxDepth, "Bounces after the first hit (0 = direct light only)")
         ->check(numberRange(0, kMaxDepthOverride));
     command.add_option("-o,--output", output, outputHelp)->check(frameFileValidator());
+    command
+        .add_option("--view", view,
+                    "Display view of .png/.jpg/.tif frames and preview PNGs: filmic (default; rolls highlights "
+                    "off, the ACES 1.0 SDR-video transform) or standard (clipped sRGB); EXR frames stay "
+                    "scene-linear")
+        ->check(displayViewValidator());
+    command
+        .add_option("--exposure", exposure,
+                    "Exposure in stops for the same pictures: values are multiplied by 2^EV before the view")
+        ->check(numberRange(-kMaxExposureStops, kMaxExposureStops));
 }
 
 SceneOverrides OverrideOptions::sceneOverrides() const {
@@ -39,6 +58,8 @@ SceneOverrides OverrideOptions::sceneOverrides() const {
     overrides.seed = seed;
     overrides.maxDepth = maxDepth;
     overrides.output = output;
+    if (view) overrides.view = parseDisplayView(*view);
+    overrides.exposure = exposure;
     return overrides;
 }
 
@@ -53,6 +74,8 @@ std::vector<std::pair<std::string, std::string>> OverrideOptions::arguments() co
     add("--seed", seed);
     add("--max-depth", maxDepth);
     add("-o", output);
+    add("--view", view);
+    add("--exposure", exposure);
     return result;
 }
 

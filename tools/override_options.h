@@ -1,5 +1,5 @@
 // The command-line options that override a scene's settings (--spp, --resolution, --threads,
-// --seed, --max-depth, -o), declared once for `versor render`, `versor batch` and `versor farm
+// --seed, --max-depth, -o, --view, --exposure), declared once for `versor render`, `versor batch` and `versor farm
 // submit`, so that their names, limits and help agree and the farm passes them on to the batch
 // it writes into its script exactly as given.
 #pragma once
@@ -12,12 +12,17 @@
 #include <vector>
 
 #include "renderer/scene/scene_overrides.h"
+#include "renderer/sequence/frame_file_format.h"
 
 namespace versor::tools {
 
-/// A CLI11 check that an output path names an OpenEXR file (renderer/sequence/frame_file_format.h),
-/// so that `-o out.png` is a bad command line (exit 2) saying which extension is accepted.
-CLI::Validator frameFileValidator();
+/// A CLI11 check that an output path names a frame format Versor writes (`allowed` of them,
+/// renderer/sequence/frame_file_format.h), so that `-o out.gif` is a bad command line (exit 2)
+/// saying which extensions are accepted.
+CLI::Validator frameFileValidator(FrameFormats allowed = FrameFormats::Any);
+
+/// A CLI11 check that a --view value names a view, with a did-you-mean (exit 2 otherwise).
+CLI::Validator displayViewValidator();
 
 struct OverrideOptions {
     std::optional<int> samplesPerPixel;
@@ -26,14 +31,16 @@ struct OverrideOptions {
     std::optional<std::uint64_t> seed;
     std::optional<int> maxDepth;
     std::optional<std::string> output;
+    std::optional<std::string> view;
+    std::optional<double> exposure;
 
-    /// Adds the six options to `command`, with `threadsHelp` and `outputHelp` as the help of
+    /// Adds the eight options to `command`, with `threadsHelp` and `outputHelp` as the help of
     /// --threads and -o/--output (which mean a little different things per subcommand).
     void attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp);
     /// The overrides the options given set. Throws UsageError for a bad --resolution.
     SceneOverrides sceneOverrides() const;
     /// The options given as (option, value) pairs for `versor batch`, in a fixed order:
-    /// --spp, --resolution, --threads, --seed, --max-depth, -o.
+    /// --spp, --resolution, --threads, --seed, --max-depth, -o, --view, --exposure.
     std::vector<std::pair<std::string, std::string>> arguments() const;
 };
 

@@ -57,7 +57,8 @@ struct Totals {
 }  // namespace
 
 CLI::App* RenderCommand::attach(CLI::App& app) {
-    CLI::App* sub = app.add_subcommand("render", "Render a scene file's frames to OpenEXR");
+    CLI::App* sub =
+        app.add_subcommand("render", "Render a scene file's frames to OpenEXR, or to PNG/JPEG/TIFF pictures");
     sub->footer(
         "Exit codes: 0 done, 1 error, 2 bad command line (also a value found bad only once the scene is read), 130 "
         "interrupted.");
@@ -65,7 +66,8 @@ CLI::App* RenderCommand::attach(CLI::App& app) {
     selection.attach(*sub, "render");
     sub->add_flag("--resume", resume, "Skip frames whose file is complete and was rendered with these same settings");
     overrides.attach(*sub, "Worker threads (0 = all); the image does not depend on it",
-                     "Output EXR path, ending in .exr (relative to the current folder); for an animation a pattern "
+                     "Output path (relative to the current folder): .exr for the scene-linear OpenEXR, or .png, .jpg, "
+                     ".tif for a picture through --view at --exposure; for an animation a pattern "
                      "such as renders/shot.####.exr, one digit per #. Never replaces anything but a regular file "
                      "that is not one of the render's inputs");
     sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings and errors");

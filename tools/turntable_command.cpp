@@ -153,8 +153,8 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
     sub->add_option(
            "-o,--output", output,
            "Frame path pattern ending in .exr (relative to the current folder), e.g. renders/knot.####.exr; default: "
-           "<model>.####.exr beside the scene file")
-        ->check(frameFileValidator());
+           "<model>.####.exr beside the scene file; EXR only, the sheet and preview are made from its values")
+        ->check(frameFileValidator(FrameFormats::ExrOnly));
     sub->add_option("--scene-out", sceneOut,
                     "Where to write the scene file; default renders/<model>-turntable/<model>.json");
     sub->add_option("--env", environmentMap,
@@ -169,6 +169,12 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
         ->capture_default_str();
     sub->add_option("--sheet-width", sheetWidth, "The contact sheet's width at most, pixels")
         ->check(numberRange(16, 65536))
+        ->capture_default_str();
+    sub->add_option("--view", view, "Display view of the contact sheet and preview: filmic or standard")
+        ->check(displayViewValidator())
+        ->capture_default_str();
+    sub->add_option("--exposure", exposure, "Exposure in stops of the contact sheet and preview")
+        ->check(numberRange(-kMaxExposureStops, kMaxExposureStops))
         ->capture_default_str();
     sub->add_option("--threads", threads, "Worker threads (0 = all); the image does not depend on it")
         ->check(numberRange(0, 4096));
@@ -317,11 +323,16 @@ std::string previewPathOf(const TurntableCommand& command, const WrittenScene& w
     return (written.frameFolder / (written.stem + previewExtension(previewFormatOf(command)))).string();
 }
 
+DisplayOptions displayOptionsOf(const TurntableCommand& command) {
+    return {*parseDisplayView(command.view), command.exposure};  // both checked by the parser
+}
+
 void writeSheet(const TurntableCommand& command, const WrittenScene& written,
                 const std::vector<std::string>& framePaths) {
     ContactSheetOptions options;
     options.maxThumbnails = command.sheetFrames;
     options.maxWidth = command.sheetWidth;
+    options.display = displayOptionsOf(command);
     const std::string sheetPath = sheetPathOf(written);
     const ContactSheetResult sheet = writeContactSheet(framePaths, sheetPath, options);
     if (command.quiet) return;
@@ -338,6 +349,7 @@ void writePreview(const TurntableCommand& command, const WrittenScene& written,
     request.format = previewFormatOf(command);
     request.outputPath = previewPathOf(command, written);
     request.framesPerSecond = written.scene.animation.framesPerSecond;
+    request.display = displayOptionsOf(command);
     const char* searchPath = std::getenv("PATH");
     request.searchPath = searchPath != nullptr ? searchPath : "";
     if (encodePreview(request) == PreviewOutcome::FfmpegMissing)

@@ -35,6 +35,8 @@ struct TurntableCommand {
     bool force = false;
     std::size_t sheetFrames = 12;
     int sheetWidth = 1024;
+    std::string view = "filmic";
+    double exposure = 0;
     std::optional<int> threads;
     bool quiet = false;
 

@@ -10,8 +10,8 @@
 
 #include "renderer/core/git_revision.h"
 #include "renderer/core/version.h"
+#include "renderer/image/display_image_file.h"
 #include "renderer/image/exr_writer.h"
-#include "renderer/image/png_writer.h"
 #include "renderer/math/degrees.h"
 
 namespace versor {
@@ -39,6 +39,10 @@ std::string previewPath(const std::string& exrPath) {
     return std::filesystem::path(exrPath).replace_extension(".png").string();
 }
 
+bool hasPreview(const std::string& framePath, const OutputSettings& output) {
+    return output.preview && !displayFileFormatOf(framePath);
+}
+
 void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Camera& camera,
                 const OutputSettings& output, const FrameMetadata& metadata) {
     writeFrameUncommitted(exrPath, frame, camera, output, metadata)->commit();
@@ -48,6 +52,8 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
                                                   const Camera& camera, const OutputSettings& output,
                                                   const FrameMetadata& metadata) {
     const Image image = frame.film.toImage();
+    if (const std::optional<DisplayFileFormat> picture = displayFileFormatOf(exrPath))
+        return writeDisplayImageUncommitted(exrPath, *picture, image, output.display);
     ExrWriteOptions options;
     options.pixelType = output.pixelType;
     options.compression = output.compression;
@@ -81,7 +87,8 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
     };
     if (!metadata.commandLine.empty()) options.attributes["versor:commandLine"] = metadata.commandLine;
     std::unique_ptr<AtomicFile> exr = writeExrUncommitted(exrPath, image, options);
-    if (output.preview) writePreviewPng(previewPath(exrPath), image);
+    if (hasPreview(exrPath, output))
+        writeDisplayImage(previewPath(exrPath), DisplayFileFormat::Png, image, output.display);
     return exr;
 }
 

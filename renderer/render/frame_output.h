@@ -1,6 +1,7 @@
 // Writing a rendered frame: the EXR with the channels the scene asks for and metadata that makes
-// the file explain itself, plus the optional tone-mapped PNG preview beside it. Both writes are
-// atomic (temporary file, then rename), so a crash never leaves a truncated frame.
+// the file explain itself, plus the optional PNG preview beside it; or, when the frame's path
+// names a picture (.png, .jpg, .tif), that picture through the scene's display view instead.
+// Every write is atomic (temporary file, then rename), so a crash never leaves a truncated frame.
 #pragma once
 
 #include <cstdint>
@@ -43,9 +44,9 @@ Mat4 openExrWorldToCamera(const Camera& camera);
 Mat4 openExrWorldToNdc(const Camera& camera);
 
 /// Writes `frame` to `exrPath` with the scene's output settings, and the preview PNG (same path
-/// with .png) when the scene asks for one. Colour and albedo use the scene's pixel type; depth,
-/// normals and variance are always float (half would round depths and flush small variances).
-/// Throws IoError; nothing is left under either name on failure.
+/// with .png) when hasPreview(). A picture path gets the picture (RGB(A) only, no metadata). Colour and albedo use the
+/// scene's pixel type; depth, normals and variance are always float (half would round depths and flush small
+/// variances). Throws IoError; nothing is left under either name on failure.
 void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Camera& camera,
                 const OutputSettings& output, const FrameMetadata& metadata);
 
@@ -59,5 +60,9 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
 
 /// The preview's path for an EXR path: the extension replaced by .png.
 std::string previewPath(const std::string& exrPath);
+
+/// Whether the frame at `framePath` gets a preview PNG beside it: the scene asks for previews and
+/// the frame is an EXR (a picture frame already is one).
+bool hasPreview(const std::string& framePath, const OutputSettings& output);
 
 }  // namespace versor

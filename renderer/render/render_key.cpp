@@ -33,7 +33,10 @@ std::string renderKey(const Scene& scene, std::int32_t frame) {
         "shutter {} {}|frame {}",
         kVersion, scene.sourceHash, out.width, out.height, out.samplesPerPixel, render.seed, render.frozenNoise,
         render.maxDepth, render.russianRouletteStartDepth, out.aovs.albedo, out.aovs.normal, out.aovs.depth,
-        out.aovs.variance, static_cast<int>(out.pixelType), static_cast<int>(out.compression), out.preview,
+        out.aovs.variance, static_cast<int>(out.pixelType), static_cast<int>(out.compression),
+        // The view and exposure make the preview, not the EXR: they count only with a preview.
+        out.preview ? fmt::format("true view {} exposure {}", displayViewName(out.display.view), out.display.exposure)
+                    : "false",
         scene.animation.shutter.open, scene.animation.shutter.close, frame);
     for (const std::string& input : scene.inputFiles) {
         text += '|';

@@ -14,9 +14,9 @@ namespace versor {
 /// covers: Versor's version; the scene file's contents hash; the size and modification time of
 /// every input file (Scene::inputFiles; rewriting a mesh or texture makes its frames stale);
 /// resolution, samples per pixel, seed, frozen noise, max depth, Russian-roulette depth, AOVs,
-/// pixel type, compression, preview; the shutter; and the frame. The thread count is not part
-/// of it (it does not change the pixels), nor the git revision (a rebuild of the same version
-/// renders the same images).
+/// pixel type, compression, preview (with its view and exposure); the shutter; and the frame. The thread count is not
+/// part of it (it does not change the pixels), nor the git revision (a rebuild of the same version renders the same
+/// images).
 std::string renderKey(const Scene& scene, std::int32_t frame);
 
 }  // namespace versor

@@ -110,7 +110,7 @@ public:
         for (const std::int32_t frame : m_frames) {
             m_paths.push_back(frameOutputPath(scene, frame, options.outputOrigin));
             checkOutputTarget(m_paths.back());
-            if (scene.output.preview) checkOutputTarget(previewPath(m_paths.back()));
+            if (hasPreview(m_paths.back(), scene.output)) checkOutputTarget(previewPath(m_paths.back()));
         }
     }
 
@@ -141,7 +141,7 @@ private:
         FrameOutcome outcome;
         outcome.frame = frame;
         outcome.exrPath = m_paths[i];
-        outcome.previewPath = m_scene.output.preview ? previewPath(m_paths[i]) : "";
+        outcome.previewPath = hasPreview(m_paths[i], m_scene.output) ? previewPath(m_paths[i]) : "";
         const std::string key = renderKey(m_scene, frame);
         const bool complete = m_options.resume && inspectExistingFrame(m_paths[i], key).isComplete();
         if (!complete) checkMemoryOnce();  // before the claim, which makes the frame's folder
@@ -236,7 +236,7 @@ private:
             frames = OutputPattern::parse(path, m_options.outputOrigin);
         if (!frames) return;
         removeStaleTemporaries(*frames, m_options.staleTemporaryAge);
-        if (m_scene.output.preview)
+        if (hasPreview(frames->text(), m_scene.output))
             removeStaleTemporaries(OutputPattern::parse(previewPath(frames->text()), m_options.outputOrigin),
                                    m_options.staleTemporaryAge);
     }

@@ -11,6 +11,7 @@
 #include "renderer/animation/animated_transform.h"
 #include "renderer/film/film.h"
 #include "renderer/geometry/triangle_mesh.h"
+#include "renderer/image/display_transform.h"
 #include "renderer/image/exr_writer.h"
 #include "renderer/image/image.h"
 #include "renderer/integrator/camera.h"
@@ -58,15 +59,18 @@ struct OutputSettings {
     int width = 640;
     int height = 480;
     int samplesPerPixel = 64;
-    /// The EXR path, resolved against the scene file's folder. For an animation, a pattern
-    /// whose run of '#' (or %04d) is the frame number (renderer/sequence/output_pattern.h).
+    /// The frame path, resolved against the scene file's folder: an EXR, or a picture (.png,
+    /// .jpg, .tif; renderer/sequence/frame_file_format.h) through `display`. For an animation, a
+    /// pattern whose run of '#' (or %04d) is the frame number (renderer/sequence/output_pattern.h).
     std::string path;
     ExrPixelType pixelType = ExrPixelType::Half;
     ExrCompression compression = ExrCompression::Zip;
     /// The AOVs written beside R, G, B, A.
     FilmOptions aovs;
-    /// Also write a tone-mapped PNG beside the EXR.
+    /// Also write a PNG through `display` beside each EXR frame (a picture frame has none).
     bool preview = false;
+    /// The view and exposure of every picture made of the render: picture frames and previews.
+    DisplayOptions display;
 };
 
 struct RenderSettings {

@@ -47,10 +47,11 @@ void readFilm(Scene& scene, const JsonNode& node) {
 }
 
 void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node) {
-    node.allowKeys({"path", "pixel_type", "compression", "aovs", "preview"});
+    node.allowKeys({"path", "pixel_type", "compression", "aovs", "preview", "view", "exposure"});
     OutputSettings& output = scene.output;
     if (const auto path = node.optional("path")) {
-        if (path->string().empty()) throw path->expected("an output path such as \"renders/shot.exr\"");
+        if (path->string().empty())
+            throw path->expected("an output path such as \"renders/shot.exr\" or \"renders/shot.png\"");
         if (const std::optional<std::string> problem = frameExtensionProblem(path->string()))
             throw path->error(*problem);
         output.path = reading.resolve(path->string()).string();
@@ -73,6 +74,11 @@ void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node)
         }
     }
     if (const auto preview = node.optional("preview")) output.preview = preview->boolean();
+    if (const auto view = node.optional("view"))
+        output.display.view =
+            view->enumeration<DisplayView>({{"standard", DisplayView::Standard}, {"filmic", DisplayView::Filmic}});
+    if (const auto exposure = node.optional("exposure"))
+        output.display.exposure = exposure->number(-kMaxExposureStops, kMaxExposureStops);
 }
 
 void readRender(Scene& scene, const JsonNode& node) {

@@ -1,12 +1,14 @@
 #include "renderer/scene/scene_overrides.h"
 
 #include <charconv>
+#include <cmath>
 #include <limits>
 #include <tuple>
 
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/scene/nearest_name.h"
 #include "renderer/sequence/frame_file_format.h"
 #include "renderer/sequence/frame_list.h"
 
@@ -62,6 +64,22 @@ Resolution parseResolution(std::string_view text, std::string_view origin) {
     return {*width, *height};
 }
 
+DisplayView parseDisplayViewOption(std::string_view text, std::string_view origin) {
+    if (const std::optional<DisplayView> view = parseDisplayView(text)) return *view;
+    throw Error(fmt::format("{}: no view \"{}\"; {}", origin, text, nameHint(text, kDisplayViewNames)));
+}
+
+double parseExposure(std::string_view text, std::string_view origin) {
+    double value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, error] = std::from_chars(text.data(), end, value);
+    if (text.empty() || error != std::errc() || ptr != end || !std::isfinite(value) ||
+        std::abs(value) > kMaxExposureStops)
+        throw Error(fmt::format("{}: expected a number of stops from {} to {}, found \"{}\"", origin,
+                                -kMaxExposureStops, kMaxExposureStops, text));
+    return value;
+}
+
 void SceneOverrides::applyTo(Scene& scene) const {
     if (samplesPerPixel) scene.output.samplesPerPixel = *samplesPerPixel;
     if (resolution) std::tie(scene.output.width, scene.output.height) = std::tie(resolution->width, resolution->height);
@@ -69,6 +87,8 @@ void SceneOverrides::applyTo(Scene& scene) const {
     if (seed) scene.render.seed = *seed;
     if (maxDepth) scene.render.maxDepth = *maxDepth;
     if (output) scene.output.path = *output;
+    if (view) scene.output.display.view = *view;
+    if (exposure) scene.output.display.exposure = *exposure;
 }
 
 SceneOverrides SceneOverrides::over(const SceneOverrides& defaults) const {
@@ -79,6 +99,8 @@ SceneOverrides SceneOverrides::over(const SceneOverrides& defaults) const {
     if (!merged.seed) merged.seed = defaults.seed;
     if (!merged.maxDepth) merged.maxDepth = defaults.maxDepth;
     if (!merged.output) merged.output = defaults.output;
+    if (!merged.view) merged.view = defaults.view;
+    if (!merged.exposure) merged.exposure = defaults.exposure;
     if (!merged.frames) merged.frames = defaults.frames;
     return merged;
 }
@@ -98,6 +120,8 @@ std::string SceneOverrides::toString() const {
     if (seed) add("--seed", std::to_string(*seed));
     if (maxDepth) add("--max-depth", std::to_string(*maxDepth));
     if (output) add("--output", quoted(*output));
+    if (view) add("--view", std::string(displayViewName(*view)));
+    if (exposure) add("--exposure", fmt::format("{}", *exposure));
     return text;
 }
 
@@ -118,6 +142,10 @@ bool setOverride(SceneOverrides& overrides, std::string_view option, std::string
         if (const std::optional<std::string> problem = frameExtensionProblem(value))
             throw Error(fmt::format("{}{} \"{}\": {}", where, option, value, *problem));
         overrides.output = std::string(value);
+    } else if (option == "--view") {
+        overrides.view = parseDisplayViewOption(value, fmt::format("{}{}", where, option));
+    } else if (option == "--exposure") {
+        overrides.exposure = parseExposure(value, fmt::format("{}{}", where, option));
     } else if (option == "--frames") {
         parseFrameList(value, fmt::format("{}{}", where, option));  // only to report a bad list here
         overrides.frames = std::string(value);

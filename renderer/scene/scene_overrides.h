@@ -33,6 +33,14 @@ struct Resolution {
 /// "8x"`.
 Resolution parseResolution(std::string_view text, std::string_view origin = "--resolution");
 
+/// The view called `text` ("standard", "filmic"). Throws Error naming `origin`: `--view: no view
+/// "filmc"; did you mean "filmic"?`.
+DisplayView parseDisplayViewOption(std::string_view text, std::string_view origin = "--view");
+
+/// An exposure in stops, a finite number within +-kMaxExposureStops. Throws Error naming
+/// `origin`: `--exposure: expected a number of stops from -64 to 64, found "nan"`.
+double parseExposure(std::string_view text, std::string_view origin = "--exposure");
+
 /// Overrides of a scene's settings; an empty field leaves the scene's value.
 struct SceneOverrides {
     std::optional<int> samplesPerPixel;
@@ -42,6 +50,9 @@ struct SceneOverrides {
     std::optional<int> maxDepth;
     /// The output path or pattern, used as given (the caller resolves a relative one).
     std::optional<std::string> output;
+    /// The display view and exposure (stops) of the pictures made of the render.
+    std::optional<DisplayView> view;
+    std::optional<double> exposure;
     /// A frame list ("1-24x2"; renderer/sequence/frame_list.h), kept as text so messages can
     /// quote it. Not applied by applyTo(): the caller resolves it against the animation.
     std::optional<std::string> frames;
@@ -64,8 +75,8 @@ struct SceneOverrides {
 };
 
 /// Sets the field of `overrides` that the command-line option `option` names ("--spp",
-/// "--resolution", "--threads", "--seed", "--max-depth", "-o" or "--output", "--frames",
-/// "--frame") from its text, checking it as `versor render` does. Returns false for an option
+/// "--resolution", "--threads", "--seed", "--max-depth", "-o" or "--output", "--view",
+/// "--exposure", "--frames", "--frame") from its text, checking it as `versor render` does. Returns false for an option
 /// that is not one of these (nothing is set). Throws Error for a bad value, e.g. `--spp: expected
 /// an integer from 1 to 16777216, found "0"`; `where` (e.g. "jobs.txt:3: ") prefixes the message.
 bool setOverride(SceneOverrides& overrides, std::string_view option, std::string_view value,

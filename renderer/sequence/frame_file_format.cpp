@@ -5,21 +5,40 @@
 
 #include <fmt/format.h>
 
+#include "renderer/image/display_image_file.h"
+
 namespace versor {
 
-std::optional<std::string> frameExtensionProblem(std::string_view path) {
+namespace {
+
+std::string_view extensionOf(std::string_view path) {
     const std::size_t slash = path.rfind('/');
     const std::string_view name = slash == std::string_view::npos ? path : path.substr(slash + 1);
     const std::size_t dot = name.rfind('.');
-    const std::string_view extension =
-        dot == std::string_view::npos || dot == 0 ? std::string_view{} : name.substr(dot);
-    const bool isExr = std::equal(extension.begin(), extension.end(), kFrameExtension.begin(), kFrameExtension.end(),
-                                  [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
-    if (isExr) return std::nullopt;
+    return dot == std::string_view::npos || dot == 0 ? std::string_view{} : name.substr(dot);
+}
+
+bool isExr(std::string_view extension) {
+    constexpr std::string_view kExr = ".exr";
+    return std::equal(extension.begin(), extension.end(), kExr.begin(), kExr.end(),
+                      [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
+}
+
+}  // namespace
+
+bool isPictureFramePath(std::string_view path) { return displayFileFormatOf(path).has_value(); }
+
+std::optional<std::string> frameExtensionProblem(std::string_view path, FrameFormats allowed) {
+    const std::string_view extension = extensionOf(path);
+    if (isExr(extension) || (allowed == FrameFormats::Any && isPictureFramePath(path))) return std::nullopt;
+    const std::string found = extension.empty() ? std::string("no extension") : fmt::format("\"{}\"", extension);
+    if (allowed == FrameFormats::ExrOnly)
+        return fmt::format("expected a file name ending in .exr (these frames are written as OpenEXR only), found {}",
+                           found);
     return fmt::format(
-        "expected a file name ending in {} (frames are written as OpenEXR only; for a tone-mapped PNG "
-        "beside each frame, set \"preview\": true in the scene's \"output\"), found {}",
-        kFrameExtension, extension.empty() ? std::string("no extension") : fmt::format("\"{}\"", extension));
+        "expected a file name ending in .exr (scene-linear OpenEXR), .png, .jpg, .jpeg, .tif or .tiff (a picture "
+        "through the display view), found {}",
+        found);
 }
 
 }  // namespace versor

@@ -15,6 +15,7 @@
 #include "renderer/core/error.h"
 #include "renderer/core/input_file.h"
 #include "renderer/image/exr_file_check.h"
+#include "renderer/sequence/frame_file_format.h"
 #include "renderer/sequence/sequence_error.h"
 
 namespace versor {
@@ -87,6 +88,8 @@ FrameStatus inspectExistingFrame(const std::string& exrPath, std::string_view ex
     if (const std::string reason = unreadableReason(exrPath); !reason.empty())
         return partial("cannot be read: " + reason);
     if (std::filesystem::file_size(exrPath, ec) == 0 && !ec) return partial("an empty file");
+    if (isPictureFramePath(exrPath))
+        return {FrameState::Complete, "a picture, written atomically (pictures record no render key)"};
     try {
         return inspectOpenExr(exrPath, expectedRenderKey);
     } catch (const std::exception& e) {

@@ -1,7 +1,9 @@
 // Deciding whether `versor render --resume` may skip a frame because its file is already there
 // and right: the file must be a readable OpenEXR image in every pixel, written for exactly the
 // settings of this render (its "versor:renderKey" header attribute, a hash of everything that
-// affects the pixels, equals the render's). Anything else is rendered again. Also lists the
+// affects the pixels, equals the render's). Anything else is rendered again. A picture frame
+// (.png, .jpg, .tif) records no render key: any non-empty regular file under its name counts as
+// complete (the atomic writer never leaves a partial one there), whatever settings made it. Also lists the
 // temporaries a killed writer left beside the frames (see renderer/image/atomic_file.h).
 #pragma once
 
@@ -50,7 +52,8 @@ const char* frameStateName(FrameState state);
 /// a regular file that opens as OpenEXR (else Partial); its header has a string
 /// kRenderKeyAttribute equal to `expectedRenderKey` (else Stale; an empty expected key matches
 /// nothing); every channel of every pixel of every part and level reads without error, i.e.
-/// the file is not cut short (else Partial). Pixels are read a strip at a time, so memory stays
+/// the file is not cut short (else Partial). For a picture path (isPictureFramePath()) a
+/// non-empty regular file is Complete and the key is not looked at. Pixels are read a strip at a time, so memory stays
 /// small for any frame size. Only `exrPath` itself is looked at: a temporary of the atomic
 /// writer beside it never makes a frame Complete. Never throws for anything about the file;
 /// every problem becomes a state with its reason.

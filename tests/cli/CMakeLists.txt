@@ -64,6 +64,7 @@ versor_cli_test(overrides_reach_the_frame overrides)
 versor_cli_test(thread_count_does_not_change_the_image threads)
 versor_cli_test(interrupt_leaves_nothing interrupt)
 versor_cli_test(output_paths output_paths)
+versor_cli_test(pictures pictures)
 
 # Every example scene under scenes/ loads and renders at tiny settings.
 versor_cli_test(example_scenes_render example_scenes ${PROJECT_SOURCE_DIR}/scenes)

@@ -4,7 +4,8 @@
 # anything: only a regular file that is not one of the run's inputs is ever replaced. A device,
 # a FIFO, a symbolic link or an input (by device and inode: a hard link is the same file) is
 # refused, exit 1, naming it, before anything is rendered, and left exactly as it was. A frame
-# path must end in .exr (exit 2 on the command line): no other format is written under its name.
+# path must end in a format Versor writes (exit 2 on the command line): no other format is
+# written under its name.
 source "$(dirname "$0")/lib.sh"
 
 write_small_scene scene.json
@@ -41,23 +42,24 @@ expect_empty_dir out/frame.exr
 expect_dir_holds . .stderr .stdout blocker new out scene.json
 rm -r blocker new out
 
-# A frame is OpenEXR, so its name must say so: out.png and out.jpg are bad command lines, and
-# nothing is written under them. /dev/null is not even looked at.
-for name in out.png out.jpg out /dev/null; do
+# A frame's name says its format (.exr, or a .png/.jpg/.tif picture): out.gif and a name without
+# an extension are bad command lines, and nothing is written under them. /dev/null is not even
+# looked at. The turntable's frames are EXR only.
+for name in out.gif out /dev/null; do
     run_versor render scene.json -q -o "$name"
     expect_status 2
-    expect_stderr_contains "expected a file name ending in .exr"
+    expect_stderr_contains "expected a file name ending in .exr (scene-linear OpenEXR), .png, .jpg"
 done
 [[ -c /dev/null ]] || fail "/dev/null is no longer a character device"
 run_versor turntable scene.json -o spin.png
 expect_status 2
-expect_stderr_contains "expected a file name ending in .exr"
-sed 's|"render"|"output": { "path": "frame.png" }, "render"|' scene.json >png-scene.json
+expect_stderr_contains "expected a file name ending in .exr (these frames are written as OpenEXR only)"
+sed 's|"render"|"output": { "path": "frame.bmp" }, "render"|' scene.json >png-scene.json
 run_versor render png-scene.json -q
 expect_status 1
 expect_stderr_contains "/output/path"
 expect_stderr_contains "expected a file name ending in .exr"
-echo "scene.json -o frame.jpg" >jobs.txt
+echo "scene.json -o frame.gif" >jobs.txt
 run_versor batch --job-file jobs.txt -q --report report.json
 expect_status 2
 expect_stderr_contains "jobs.txt:1"

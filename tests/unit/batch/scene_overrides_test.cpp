@@ -3,6 +3,7 @@
 // command line's, and their canonical text.
 #include "renderer/scene/scene_overrides.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "renderer/core/error.h"
@@ -59,6 +60,27 @@ TEST(SceneOverrides, SetOverrideChecksEachValueAndNamesThePlace) {
     EXPECT_NE(
         messageOf([&] { setOverride(overrides, "--resolution", "8", "j:1: "); }).find("j:1: --resolution: expected"),
         std::string::npos);
+}
+
+TEST(SceneOverrides, ViewAndExposureAreCheckedAppliedAndWritten) {
+    SceneOverrides overrides;
+    EXPECT_TRUE(setOverride(overrides, "--view", "standard"));
+    EXPECT_TRUE(setOverride(overrides, "--exposure", "-1.5"));
+    EXPECT_TRUE(setOverride(overrides, "-o", "out/x.####.png"));
+    EXPECT_EQ(overrides.toString(), "--output \"out/x.####.png\" --view standard --exposure -1.5");
+    Scene scene;
+    overrides.applyTo(scene);
+    EXPECT_EQ(scene.output.display.view, DisplayView::Standard);
+    EXPECT_EQ(scene.output.display.exposure, -1.5);
+    EXPECT_EQ(messageOf([&] { setOverride(overrides, "--view", "filmc", "jobs.txt:2: "); }),
+              "jobs.txt:2: --view: no view \"filmc\"; did you mean \"filmic\"?");
+    EXPECT_EQ(messageOf([&] { setOverride(overrides, "--view", "log"); }),
+              "--view: no view \"log\"; expected one of \"standard\", \"filmic\"");
+    for (const char* bad : {"nan", "inf", "-inf", "65", "1e3", "", "1x", " 1"})
+        EXPECT_EQ(messageOf([&] { setOverride(overrides, "--exposure", bad); }),
+                  fmt::format("--exposure: expected a number of stops from -64 to 64, found \"{}\"", bad))
+            << bad;
+    EXPECT_EQ(parseExposure("64"), 64.0);
 }
 
 TEST(SceneOverrides, OwnFieldsWinOverDefaultsFieldByField) {

@@ -2,6 +2,10 @@
 // and carries OpenEXR's standard camera matrices in their own (RenderMan) conventions.
 #include "renderer/render/frame_output.h"
 
+#include <fstream>
+#include <set>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include <OpenEXR/ImfChannelList.h>
@@ -63,6 +67,35 @@ TEST(FrameOutput, WorldToNdcMapsTheLookAtPointToTheImageCentre) {
     const Vec3 above{0, 1.5, 0};
     const double wa = ndc.m[3][1] * above.y + ndc.m[3][2] * above.z + ndc.m[3][3];
     EXPECT_LT((ndc.m[1][1] * above.y + ndc.m[1][2] * above.z + ndc.m[1][3]) / wa, 0.5);
+}
+
+TEST(FrameOutput, APicturePathGetsThePictureAloneThroughTheView) {
+    test::TempDir dir;
+    Scene scene = test::sceneFromJson(kScene);
+    scene.output.path = dir.file("frame.png");
+    scene.output.display.view = DisplayView::Standard;
+    const SequenceResult result = renderSequence(scene, {});
+    ASSERT_EQ(result.frames.size(), 1u);
+    EXPECT_EQ(result.frames[0].previewPath, "");  // a picture frame is its own preview
+    EXPECT_EQ(test::TempDir::list(dir.path()), std::set<std::string>{"frame.png"});
+    std::ifstream file(scene.output.path, std::ios::binary);
+    char signature[8] = {};
+    file.read(signature, 8);
+    EXPECT_EQ(std::string(signature + 1, 3), "PNG");
+}
+
+TEST(FrameOutput, ThePreviewsViewAndExposureArePartOfTheRenderKeyOnlyWithAPreview) {
+    Scene scene = test::sceneFromJson(kScene);
+    const std::string withPreview = renderKey(scene, 0);
+    scene.output.display.exposure = 1;
+    EXPECT_NE(renderKey(scene, 0), withPreview);
+    scene.output.display.exposure = 0;
+    scene.output.display.view = DisplayView::Standard;
+    EXPECT_NE(renderKey(scene, 0), withPreview);
+    scene.output.preview = false;
+    const std::string withoutPreview = renderKey(scene, 0);
+    scene.output.display.view = DisplayView::Filmic;
+    EXPECT_EQ(renderKey(scene, 0), withoutPreview);
 }
 
 TEST(FrameOutput, HeaderRecordsSceneSettingsAndCamera) {

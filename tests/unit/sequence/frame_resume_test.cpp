@@ -238,6 +238,24 @@ TEST(FrameResume, FileThatIsNotAnExrIsPartial) {
     EXPECT_EQ(inspectExistingFrame(empty, kKey).reason, "an empty file");
 }
 
+// A picture records no render key: any complete file under its name is done, an empty one or a
+// folder is not.
+TEST(FrameResume, PictureFrameThatExistsIsCompleteWhateverItsKey) {
+    const TempDir dir;
+    const std::string png = dir.file("shot.0001.png");
+    writePng(png, 2, 2, 3, std::vector<std::uint8_t>(12, 128));
+    const FrameStatus status = inspectExistingFrame(png, kKey);
+    EXPECT_EQ(status.state, FrameState::Complete) << status.reason;
+    EXPECT_EQ(status.reason, "a picture, written atomically (pictures record no render key)");
+    EXPECT_TRUE(inspectExistingFrame(png, "another key").isComplete());
+    const std::string empty = dir.file("shot.0002.jpg");
+    std::ofstream{empty};
+    EXPECT_EQ(inspectExistingFrame(empty, kKey).state, FrameState::Partial);
+    fs::create_directory(dir.file("shot.0003.tif"));
+    EXPECT_EQ(inspectExistingFrame(dir.file("shot.0003.tif"), kKey).state, FrameState::Partial);
+    EXPECT_EQ(inspectExistingFrame(dir.file("shot.0004.png"), kKey).state, FrameState::Missing);
+}
+
 TEST(FrameResume, FolderUnderTheFramesNameIsPartial) {
     const TempDir dir;
     fs::create_directory(dir.file("shot.0001.exr"));
