@@ -26,16 +26,34 @@ constexpr std::string_view kConfigName = "renderer/image/ocio/versor.ocio (compi
 // ACES transforms are not made for values near the float maximum.
 constexpr float kLargestInput = 65504.0f;
 
+constexpr const char* kDisplay = "sRGB";
+
+// The config of `text`, validated, with the display and both views. Throws Error naming `name`.
+OCIO::ConstConfigRcPtr loadConfig(std::string_view text, std::string_view name) {
+    OCIO::ConstConfigRcPtr config;
+    try {
+        std::istringstream stream{std::string(text)};
+        config = OCIO::Config::CreateFromStream(stream);
+        config->validate();
+    } catch (const std::exception& e) {
+        throw Error(fmt::format("{}: not a usable OpenColorIO config: {}", name, e.what()));
+    }
+    for (const std::string_view view : kDisplayViewNames) {
+        bool found = false;
+        for (int i = 0; i < config->getNumViews(kDisplay); ++i) found = found || view == config->getView(kDisplay, i);
+        if (!found) throw Error(fmt::format("{}: the display \"{}\" has no view \"{}\"", name, kDisplay, view));
+    }
+    return config;
+}
+
 // One CPU processor per view, made on first use and shared: OCIO processors are safe to apply
 // from several threads at once.
 OCIO::ConstCPUProcessorRcPtr makeProcessor(DisplayView view) {
+    const OCIO::ConstConfigRcPtr config = loadConfig(shippedOcioConfig(), kConfigName);
     try {
-        std::istringstream text{std::string(shippedOcioConfig())};
-        const OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromStream(text);
-        config->validate();
         OCIO::DisplayViewTransformRcPtr transform = OCIO::DisplayViewTransform::Create();
         transform->setSrc(OCIO::ROLE_SCENE_LINEAR);
-        transform->setDisplay("sRGB");
+        transform->setDisplay(kDisplay);
         transform->setView(std::string(displayViewName(view)).c_str());
         return config->getProcessor(transform)->getOptimizedCPUProcessor(OCIO::OPTIMIZATION_DEFAULT);
     } catch (const std::exception& e) {
@@ -64,6 +82,8 @@ std::vector<Code> quantise(std::span<const float> values, double top) {
 }  // namespace
 
 std::string_view shippedOcioConfig() { return kVersorOcioConfig; }
+
+void checkOcioConfig(std::string_view text, std::string_view name) { loadConfig(text, name); }
 
 std::string_view displayViewName(DisplayView view) { return kDisplayViewNames[static_cast<int>(view)]; }
 

@@ -76,4 +76,10 @@ std::vector<std::uint16_t> displayCodes16(std::span<const float> values);
 /// The shipped config's text, as compiled in.
 std::string_view shippedOcioConfig();
 
+/// Checks that `text` is an OpenColorIO config that validates and has the display "sRGB" with
+/// both views; throws versor::Error "<name>: ..." saying what is wrong otherwise. The shipped
+/// config goes through the same check (named "renderer/image/ocio/versor.ocio (compiled into
+/// versor)") before its first use. The environment variable OCIO is never consulted.
+void checkOcioConfig(std::string_view text, std::string_view name);
+
 }  // namespace versor

@@ -222,6 +222,9 @@ void encodeImage(const OiioEncodeRequest& request, OiioEncodedImage& out) {
         // Exif directory so that the file's main directory comes out without its image size.
         if (request.format == "jpeg") spec.attribute("oiio:ColorSpace", "sRGB");
         if (request.channels == 4) spec.alpha_channel = 3;
+        // No date: OpenImageIO would stamp the current time into the file, and the same render
+        // must give the same bytes.
+        spec.attribute("DateTime", "");
         // JPEG at quality 95: no visible blocking in smooth renders at a modest size. TIFF
         // losslessly, with zip (deflate).
         spec.attribute("compression", request.format == "jpeg" ? "jpeg:95" : "zip");

@@ -1,10 +1,19 @@
 # Pictures for people to look at: `-o out.png|.jpg|.tif` writes that format through the display
 # view (--view standard|filmic) at --exposure, instead of the EXR; PNG and TIFF keep alpha, JPEG
-# drops it; the same command gives the same bytes; a picture sequence resumes; bad views and
-# exposures are bad command lines (exit 2) or located scene errors (exit 1).
+# drops it; the same command gives the same bytes, also from a copy of the executable elsewhere;
+# a picture sequence resumes; bad views and exposures are bad command lines (exit 2) or located
+# scene errors (exit 1).
 source "$(dirname "$0")/lib.sh"
 
 write_small_scene scene.json
+
+# Runs a copy of versor (not $VERSOR) as run_versor does.
+run_versor_copy() {
+    set +e
+    "$@" >"$WORK/.stdout" 2>"$STDERR_FILE"
+    STATUS=$?
+    set -e
+}
 
 # oiiotool's one-line summary of a file, without its name: "16 x 16, 4 channel, uint8 png".
 summary() { oiiotool --info "$1" | sed -E 's/^[^:]*: *//; s/  +/ /g'; }
@@ -25,6 +34,19 @@ run_versor render scene.json -q -o out.TIFF
 expect_status 0
 expect_summary out.TIFF "16 x 16, 4 channel, uint16 tiff"
 expect_dir_holds . .stderr .stdout scene.json out.png out.jpg out.TIFF
+
+# The config is compiled in: a copy of the executable and its module elsewhere (as installed)
+# makes the same pictures, and OpenColorIO's own $OCIO variable is never read.
+mkdir installed
+cp "$VERSOR" "$(dirname "$VERSOR")/libversor_oiio.so" installed/
+for name in installed.png installed.TIFF installed.jpg; do
+    OCIO=/nonexistent/config.ocio run_versor_copy installed/versor render scene.json -q -o "$name"
+    expect_status 0
+done
+cmp -s out.png installed.png || fail "the copied executable made another PNG"
+cmp -s out.TIFF installed.TIFF || fail "the copied executable made another TIFF"
+cmp -s out.jpg installed.jpg || fail "the copied executable made another JPEG"
+rm -r installed installed.png installed.TIFF installed.jpg
 
 # The same render gives the same bytes; the view and the exposure change them.
 run_versor render scene.json -q -o again.png --threads 1

@@ -111,11 +111,30 @@ TEST(DisplayTransform, BadExposureAndColourlessImagesAreRefused) {
     EXPECT_THROW(toDisplay(Image(1, 1, {"R", "G"}), {}, DisplayAlpha::Drop), Error);
 }
 
-TEST(DisplayTransform, ShippedConfigDefinesBothViews) {
-    const std::string_view config = shippedOcioConfig();
-    EXPECT_NE(config.find("ocio_profile_version: 2.1"), std::string_view::npos);
-    EXPECT_NE(config.find("{name: standard, colorspace: sRGB Standard}"), std::string_view::npos);
-    EXPECT_NE(config.find("{name: filmic, colorspace: sRGB Filmic}"), std::string_view::npos);
+std::string checkMessage(std::string_view text) {
+    try {
+        checkOcioConfig(text, "my.ocio");
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(DisplayTransform, ShippedConfigIsValidWithBothViews) {
+    EXPECT_EQ(checkMessage(shippedOcioConfig()), "(no error)");
+    EXPECT_NE(shippedOcioConfig().find("ocio_profile_version: 2.1"), std::string_view::npos);
+}
+
+TEST(DisplayTransform, ABrokenConfigIsAnErrorNamingIt) {
+    EXPECT_EQ(checkMessage("").rfind("my.ocio: not a usable OpenColorIO config: ", 0), 0u) << checkMessage("");
+    EXPECT_EQ(checkMessage("ocio_profile_version: [").rfind("my.ocio: not a usable OpenColorIO config: ", 0), 0u);
+    std::string withoutFilmic(shippedOcioConfig());
+    const std::string view = "    - !<View> {name: filmic, colorspace: sRGB Filmic}\n";
+    ASSERT_NE(withoutFilmic.find(view), std::string::npos);
+    withoutFilmic.erase(withoutFilmic.find(view), view.size());
+    withoutFilmic.replace(withoutFilmic.find("active_views: [standard, filmic]"),
+                          std::string_view("active_views: [standard, filmic]").size(), "active_views: [standard]");
+    EXPECT_EQ(checkMessage(withoutFilmic), "my.ocio: the display \"sRGB\" has no view \"filmic\"");
 }
 
 }  // namespace
