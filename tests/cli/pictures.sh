@@ -98,6 +98,17 @@ expect_stderr_contains "skipped 2 frames already complete (--resume)"
 expect_dir_holds seq s.0001.png s.0002.png s.0003.png
 cmp -s seq/s.0001.png first.png || fail "a skipped frame was rewritten"
 
+# The turntable's contact sheet goes through the view and exposure too (its frames stay EXR).
+cp "$(dirname "$0")/../data/turntable/offset_box.obj" box.obj
+run_versor turntable box.obj --frames 2 --resolution 24x16 --spp 1 -q
+expect_status 0
+cp renders/box-turntable/box-contact-sheet.png filmic-sheet.png
+run_versor turntable box.obj --frames 2 --resolution 24x16 --spp 1 -q --force --view standard --exposure 1
+expect_status 0
+expect_summary renders/box-turntable/box.0001.exr "24 x 16, 4 channel, half openexr"
+cmp -s filmic-sheet.png renders/box-turntable/box-contact-sheet.png &&
+    fail "--view standard --exposure 1 gave the turntable the same contact sheet"
+
 # Bad views and exposures: exit 2 on the command line, with a suggestion; located in a scene.
 run_versor render scene.json -q -o bad.png --view filmc
 expect_status 2
