@@ -58,7 +58,7 @@ struct ContactSheetResult {
 };
 
 /// Reads the frames at `framePaths` (chosen as evenlySpaced says), scales each down in linear
-/// light, tone-maps it to sRGB and writes the grid to `sheetPath` as an 8-bit PNG, atomically.
+/// light, puts it through options.display to sRGB and writes the grid to `sheetPath` as an 8-bit PNG, atomically.
 /// Every frame must have the first one's size. Throws IoError for a frame that cannot be read or
 /// the sheet that cannot be written, versor::Error for a frame of another size or no frames.
 ContactSheetResult writeContactSheet(const std::vector<std::string>& framePaths, const std::string& sheetPath,

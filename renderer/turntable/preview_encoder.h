@@ -45,11 +45,12 @@ enum class PreviewOutcome {
 std::vector<std::string> ffmpegArguments(PreviewFormat format, const std::string& inputPattern, double fps,
                                          const std::string& output);
 
-/// Writes the preview: finds ffmpeg (PreviewOutcome::FfmpegMissing, without touching anything,
-/// if there is none), tone-maps the frames to PNGs in a hidden temporary folder beside the output,
-/// runs ffmpeg on them into that folder and renames the result over `outputPath`; the temporary
-/// folder is removed whatever happens. Throws IoError for a frame that cannot be read or a file
-/// that cannot be written, versor::Error when ffmpeg fails (with the end of what it printed).
+/// Writes the preview: finds ffmpeg (PreviewOutcome::FfmpegMissing, without touching anything, if
+/// there is none), writes the frames through request.display as PNGs in a hidden temporary folder
+/// beside the output, runs ffmpeg on them into that folder and renames the result over
+/// `outputPath`; the temporary folder is removed whatever happens. Throws IoError for a frame that
+/// cannot be read or a file that cannot be written, versor::Error when ffmpeg fails (with the end
+/// of what it printed).
 PreviewOutcome encodePreview(const PreviewRequest& request);
 
 }  // namespace versor

@@ -1,7 +1,7 @@
-# `versor turntable --preview`: ffmpeg is run on tone-mapped frames when it is on PATH (here a
-# fake that records its arguments and writes the output file), the preview replaces nothing
-# until it is complete, a failing ffmpeg is an error that says so, and without ffmpeg the run
-# still succeeds with a warning, the frames and the contact sheet.
+# `versor turntable --preview`: ffmpeg is run on the frames as display-view PNGs when it is on
+# PATH (here a fake that records its arguments and writes the output file), the preview replaces
+# nothing until it is complete, a failing ffmpeg is an error that says so, and without ffmpeg the
+# run still succeeds with a warning, the frames and the contact sheet.
 source "$(dirname "$0")/lib.sh"
 DATA=$(realpath "$(dirname "$0")/../data/turntable")
 cp "$DATA/offset_box.obj" box.obj
