@@ -132,7 +132,7 @@ public:
         for (const std::int32_t frame : m_frames) {
             m_paths.push_back(frameOutputPath(scene, frame, options.outputOrigin));
             checkTarget(m_paths.back());
-            if (scene.output.preview) checkTarget(previewPath(m_paths.back()));
+            if (hasPreview(m_paths.back(), scene.output)) checkTarget(previewPath(m_paths.back()));
         }
     }
 
@@ -176,7 +176,7 @@ private:
         FrameOutcome outcome;
         outcome.frame = frame;
         outcome.exrPath = m_paths[i];
-        outcome.previewPath = m_scene.output.preview ? previewPath(m_paths[i]) : "";
+        outcome.previewPath = hasPreview(m_paths[i], m_scene.output) ? previewPath(m_paths[i]) : "";
         const std::string key = renderKey(m_scene, frame);
         const bool complete = m_options.resume && frameAlreadyComplete(m_scene, frame, m_paths[i]);
         if (!complete) checkMemoryOnce();  // before the claim, which makes the frame's folder
@@ -267,7 +267,7 @@ private:
             frames = OutputPattern::parse(path, m_options.outputOrigin);
         if (!frames) return;
         removeStaleTemporaries(*frames, m_options.staleTemporaryAge);
-        if (m_scene.output.preview)
+        if (hasPreview(frames->text(), m_scene.output))
             removeStaleTemporaries(OutputPattern::parse(previewPath(frames->text()), m_options.outputOrigin),
                                    m_options.staleTemporaryAge);
     }
