@@ -1,5 +1,7 @@
 #include "renderer/film/film.h"
 
+#include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -38,6 +40,12 @@ Film::Film(int width, int height, FilmOptions options) : m_width(width), m_heigh
         m_depthSum.assign(pixels, 0.0);
         m_depthHits.assign(pixels, 0);
     }
+    if (options.shadowCatcher) {
+        m_catcherCounts.assign(pixels, 0);
+        m_catcherBackgroundSum.assign(pixels, Vec3{});
+        m_catcherLitSum.assign(pixels, 0.0);
+        m_catcherUnshadowedSum.assign(pixels, 0.0);
+    }
 }
 
 bool Film::isFinite(const FilmSample& s) const {
@@ -46,6 +54,9 @@ bool Film::isFinite(const FilmSample& s) const {
     if (m_options.normal && !versor::isFinite(s.normal)) return false;
     // +inf is a miss; NaN and -inf are bugs upstream.
     if (m_options.depth && !(std::isfinite(s.depth) || s.depth == kFilmMissDepth)) return false;
+    const ShadowCatch& c = s.catcher;
+    if (c.caught && !(versor::isFinite(c.background) && std::isfinite(c.lit) && std::isfinite(c.unshadowed)))
+        return false;
     return true;
 }
 
@@ -74,6 +85,13 @@ bool Film::addSample(int x, int y, const FilmSample& sample) {
         m_depthSum[i] += double(sample.depth);
         ++m_depthHits[i];
     }
+    if (sample.catcher.caught) {
+        assert(m_options.shadowCatcher);
+        ++m_catcherCounts[i];
+        m_catcherBackgroundSum[i] += toDouble(sample.catcher.background);
+        m_catcherLitSum[i] += double(sample.catcher.lit);
+        m_catcherUnshadowedSum[i] += double(sample.catcher.unshadowed);
+    }
     return true;
 }
 
@@ -98,8 +116,17 @@ Image Film::toImage() const {
     float* out = image.data().data();
     for (std::size_t i = 0; i < m_counts.size(); ++i) {
         const std::uint32_t n = m_counts[i];
-        out = putRgb(out, meanOf(m_radianceSum[i], n));
-        *out++ = n == 0 ? 0.0f : static_cast<float>(m_alphaSum[i] / double(n));
+        Vec3 radianceSum = m_radianceSum[i];
+        double alphaSum = m_alphaSum[i];
+        if (m_options.shadowCatcher && m_catcherCounts[i] > 0) {
+            // The light that still arrives; all of it where none arrives at all (no shadow).
+            const double unshadowed = m_catcherUnshadowedSum[i];
+            const double kept = unshadowed > 0.0 ? std::clamp(m_catcherLitSum[i] / unshadowed, 0.0, 1.0) : 1.0;
+            radianceSum += m_catcherBackgroundSum[i] * kept;
+            alphaSum += double(m_catcherCounts[i]) * (1.0 - kept);
+        }
+        out = putRgb(out, meanOf(radianceSum, n));
+        *out++ = n == 0 ? 0.0f : static_cast<float>(alphaSum / double(n));
         if (m_options.albedo) out = putRgb(out, meanOf(m_albedoSum[i], n));
         if (m_options.normal) out = putRgb(out, meanOf(m_normalSum[i], n));
         if (m_options.depth) {

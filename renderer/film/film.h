@@ -28,6 +28,16 @@
 //                                    were kept (unknown) (FilmOptions::variance)
 // A pixel without any kept sample is 0 in every channel.
 //
+// Shadow catchers (FilmOptions::shadowCatcher): of a pixel's samples that hit one, the film
+// keeps the sum of the background seen behind the catcher and the sums of the light arriving
+// at their hits with occluders (L) and without (U). Their shadow's opacity is 1 - L / U (0
+// where U is 0), a ratio of the pixel's sums, so it converges to the opacity of the shadow
+// (Cycles' definition) rather than to the mean of single samples' ratios, which with one
+// light sample each would be the mere fraction of light samples blocked. The catcher's
+// samples then add opacity to A and background * L / U to R, G, B (the shadow darkening the
+// background; black over a transparent one, which is premultiplied alpha). The ratio's bias
+// falls as 1 / samples. The variance channel counts these samples' R, G, B as black.
+//
 // Non-finite samples: a sample with a NaN or infinite radiance, or a non-finite value in an
 // enabled AOV (NaN depth, since +inf depth means a miss), is dropped whole and counted, so one
 // bad path cannot poison a pixel; nonFiniteSampleCount() lets the renderer warn about it.
@@ -39,6 +49,7 @@
 #include <vector>
 
 #include "renderer/geometry/miss_depth.h"
+#include "renderer/geometry/shadow_catch.h"
 #include "renderer/image/image.h"
 #include "renderer/math/rgb.h"
 #include "renderer/math/vec3.h"
@@ -51,6 +62,9 @@ struct FilmOptions {
     bool normal = false;    ///< normal.X/Y/Z
     bool depth = false;     ///< Z
     bool variance = false;  ///< variance.R/G/B
+    /// Keeps what shadow catchers catch (FilmSample::catcher) for R, G, B and A; no channel of
+    /// its own. The renderer sets it for a scene with a shadow catcher.
+    bool shadowCatcher = false;
 };
 
 /// One camera-ray sample. AOV fields are ignored unless enabled in the film's FilmOptions.
@@ -65,6 +79,9 @@ struct FilmSample {
     Vec3f normal;
     /// Distance from the camera to the first hit along the ray; kFilmMissDepth for a miss.
     float depth = kFilmMissDepth;
+    /// A camera ray that hit a shadow catcher (FilmOptions::shadowCatcher); its radiance and
+    /// alpha are then what reached the ray before the catcher (0 and 0 for most).
+    ShadowCatch catcher;
 };
 
 class Film {
@@ -119,6 +136,12 @@ private:
     std::vector<Vec3> m_normalSum;
     std::vector<double> m_depthSum;
     std::vector<std::uint32_t> m_depthHits;
+    // Shadow catchers' samples: how many, their background's sum, the sums of the light arriving
+    // with occluders and without them.
+    std::vector<std::uint32_t> m_catcherCounts;
+    std::vector<Vec3> m_catcherBackgroundSum;
+    std::vector<double> m_catcherLitSum;
+    std::vector<double> m_catcherUnshadowedSum;
 };
 
 }  // namespace versor

@@ -12,6 +12,7 @@ target_sources(versor_geometry PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/ray.h
     ${CMAKE_CURRENT_LIST_DIR}/ray_offset.h
     ${CMAKE_CURRENT_LIST_DIR}/miss_depth.h
+    ${CMAKE_CURRENT_LIST_DIR}/shadow_catch.h
     ${CMAKE_CURRENT_LIST_DIR}/polygon_triangulation.cpp ${CMAKE_CURRENT_LIST_DIR}/polygon_triangulation.h
     ${CMAKE_CURRENT_LIST_DIR}/obj_error.cpp ${CMAKE_CURRENT_LIST_DIR}/obj_error.h
     ${CMAKE_CURRENT_LIST_DIR}/obj_text.cpp ${CMAKE_CURRENT_LIST_DIR}/obj_text.h

@@ -143,6 +143,10 @@ __attribute__((always_inline)) inline PathTracer::Visit PathTracer::visit(PathSt
     ++counts.closest;
     const SurfaceShading* shading = arrive(path, hit, depth);
     if (!shading) return Visit::kEnded;
+    if (depth == 0 && shading->shadowCatcher) [[unlikely]] {
+        catchShadow(path, *hit, counts);
+        return Visit::kEnded;
+    }
     path.coneWidth += hit->t * m_settings.pixelSpreadAngle;
     if (m_wideLights && shading->diffuse) {
         // The normal a normal map gives reaches the kernel too.
@@ -165,7 +169,11 @@ const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hi
     if (m_hasShapeLights) [[unlikely]]
         addShapeLights(path, hit ? hit->t : kInfinity, depth);
     if (!hit) {
-        if (depth == 0 && !m_lights.cameraSeesEnvironment()) return nullptr;
+        if (depth == 0) {
+            // The camera ray's weight is 1 and its throughput 1: what it sees is added as it is.
+            path.result.radiance += m_lights.cameraBackground(path.ray.direction);
+            return nullptr;
+        }
         const Rgb background = m_lights.environmentRadiance(path.ray.direction);
         if (!isBlack(background)) {
             const float weight =
@@ -218,6 +226,29 @@ void PathTracer::addShapeLights(PathState& path, float tMax, int depth) const {
             const float weight = path.rayIsDelta ? 1.0f : powerHeuristic(path.rayBsdfPdf, crossing.pdf);
             path.result.radiance += hadamard(path.throughput, crossing.radiance) * weight;
         });
+}
+
+void PathTracer::catchShadow(PathState& path, const Hit& hit, RayCounts& counts) const {
+    // The camera sees the background here, as where it misses: no distance or normal.
+    path.result.distance = kFilmMissDepth;
+    path.result.normal = Vec3f{};
+    ShadowCatch& caught = path.result.catcher;
+    caught.caught = true;
+    caught.background = m_lights.cameraBackground(path.ray.direction);
+    // The light arriving on the side the camera sees, whatever the material does with it.
+    const Vec3f n = dot(path.ray.direction, hit.geometricNormal) < 0.0f ? hit.geometricNormal : -hit.geometricNormal;
+    const std::optional<LightSample> light =
+        m_lights.sample(hit.position, n, path.sampler.slots().point2D(firstSlotOfShadingPoint(0) + kLightSlot));
+    if (!light) return;
+    const float cosine = dot(light->wi, n);
+    if (!(cosine > 0.0f)) return;
+    const float arriving = luminance(light->radiance) * cosine / light->pdf;
+    caught.unshadowed = arriving;
+    ++path.key.segment;
+    ++counts.shadow;
+    const Vec3f origin = offsetRayOrigin(hit.position, n, light->wi, hit.coordinateScale);
+    const Vec3f target = shadowRayTarget(light->lightPoint, light->lightNormal, light->wi, light->lightCoordinateScale);
+    if (!m_scene.occluded(origin, target - origin, kShadowRayTMax, path.ray.time, path.key)) caught.lit = arriving;
 }
 
 // Inlined into visit(): out of line, its call cost 2 M of the 355 M instructions of the Cornell

@@ -20,6 +20,7 @@
 #include "renderer/geometry/instanced_scene.h"
 #include "renderer/geometry/miss_depth.h"
 #include "renderer/geometry/ray.h"
+#include "renderer/geometry/shadow_catch.h"
 #include "renderer/integrator/shading_step.h"
 #include "renderer/integrator/surface_materials.h"
 #include "renderer/integrator/wide_diffuse_shading.h"
@@ -64,6 +65,9 @@ struct PathResult {
     Vec3f normal;
     /// Ray parameter of the first hit (the camera ray is unit length); kFilmMissDepth for a miss.
     float distance = kFilmMissDepth;
+    /// Where the camera ray hit a shadow catcher: what it caught (the path ends there, its
+    /// radiance what it met before, its first hit reported as a miss).
+    ShadowCatch catcher;
 };
 
 /// A path between two of its shading points: everything the next one needs but its depth,
@@ -135,6 +139,11 @@ private:
     // Out of line and cold: scenes without such lights pay one test per ray, not a call site
     // that costs arrive() registers (1.2 M instructions on the Cornell box at 64x64, 16 spp).
     __attribute__((noinline, cold)) void addShapeLights(PathState& path, float tMax, int depth) const;
+    // A camera ray's hit on a shadow catcher: the background behind it, and one light sample's
+    // irradiance there with and without its shadow ray's occluders (ShadowCatch). The sample
+    // is drawn from the shading point's light slot, as shading it would draw it. Out of line
+    // and cold, as addShapeLights.
+    __attribute__((noinline, cold)) void catchShadow(PathState& path, const Hit& hit, RayCounts& counts) const;
     // The albedo of a diffuse material (shading.diffuse) at `hit`, which `path` reached at
     // `depth`; a textured one's as texturedSurface gives it, `shadingNormal` with it.
     Rgb diffuseAlbedo(const SurfaceShading& shading, PathState& path, const Hit& hit, int depth,

@@ -39,16 +39,26 @@ struct SurfaceShading {
     std::optional<Bsdf> uniformBsdf;
     /// The normal map, or nullptr (Material::normalMap); only a textured material has one.
     const NormalMap* normalMap = nullptr;
+    /// The surface is a shadow catcher's (SceneObject::shadowCatcher): camera rays that hit it
+    /// see the background and record its shadow; other rays see its material.
+    bool shadowCatcher = false;
 };
 
 class SurfaceMaterials {
 public:
     /// Appends the slots of the next instance (instances are added in InstanceId order). The
     /// materials must outlive this table and not change while it is used.
-    void addInstance(std::span<const Material* const> slotMaterials) {
+    void addInstance(std::span<const Material* const> slotMaterials, bool shadowCatcher = false) {
         m_firstSlot.push_back(static_cast<std::uint32_t>(m_slots.size()));
-        for (const Material* material : slotMaterials) m_slots.push_back(shadingOf(*material));
+        for (const Material* material : slotMaterials) {
+            m_slots.push_back(shadingOf(*material));
+            m_slots.back().shadowCatcher = shadowCatcher;
+        }
+        m_hasShadowCatcher = m_hasShadowCatcher || shadowCatcher;
     }
+
+    /// Whether some instance is a shadow catcher (the film then keeps what they catch).
+    bool hasShadowCatcher() const { return m_hasShadowCatcher; }
 
     /// The material of slot `slot` of `instance`; both in range.
     const Material& at(InstanceId instance, std::uint32_t slot) const { return *shading(instance, slot).material; }
@@ -78,6 +88,7 @@ private:
 
     std::vector<std::uint32_t> m_firstSlot;
     std::vector<SurfaceShading> m_slots;
+    bool m_hasShadowCatcher = false;
 };
 
 }  // namespace versor

@@ -43,7 +43,8 @@ bool isOneFlatEmitter(const std::vector<AreaLight>& lights, std::size_t lightCou
 LightSampler::LightSampler(const LightSet& lights, const LightSamplerSettings& settings)
     : m_pointLights(lights.pointLights), m_spotLights(lights.spotLights), m_sphereLights(lights.sphereLights),
       m_diskLights(lights.diskLights), m_directionalLights(lights.directionalLights), m_environment(lights.environment),
-      m_cameraSeesEnvironment(lights.environmentCameraVisible), m_sceneRadius(checkedSceneRadius(lights.sceneRadius)) {
+      m_cameraSeesEnvironment(lights.environmentCameraVisible), m_cameraBackground(lights.cameraBackground),
+      m_sceneRadius(checkedSceneRadius(lights.sceneRadius)) {
     std::vector<double> powers;
     m_areaLights.reserve(lights.triangles.size());
     for (const EmissiveTriangle& t : lights.triangles) {

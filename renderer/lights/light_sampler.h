@@ -49,6 +49,9 @@ struct LightSet {
     /// False: camera rays that escape see black (a turntable's plain background) while every
     /// other ray sees the environment, which so still lights the scene.
     bool environmentCameraVisible = true;
+    /// What camera rays that escape see instead of the environment (a studio backdrop), while
+    /// every other ray sees the environment; with environmentCameraVisible only.
+    std::optional<Rgb> cameraBackground;
     /// Radius of a sphere bounding the scene's geometry (finite, >= 0). It sizes the power of
     /// directional and environment lights and places their shadow-ray targets. 0 (an empty or
     /// point-sized scene) is treated as 1, which keeps those lights selectable.
@@ -203,6 +206,12 @@ public:
 
     /// Whether camera rays that escape see the environment (LightSet::environmentCameraVisible).
     bool cameraSeesEnvironment() const { return m_cameraSeesEnvironment; }
+    /// What a camera ray that escapes in world direction w sees: black where the camera does
+    /// not see the environment, else LightSet::cameraBackground or the environment's radiance.
+    Rgb cameraBackground(const Vec3f& w) const {
+        if (!m_cameraSeesEnvironment) return Rgb{};
+        return m_cameraBackground ? *m_cameraBackground : environmentRadiance(w);
+    }
     /// The environment, or nullptr if there is none.
     const EnvironmentLight* environment() const { return m_environment ? &*m_environment : nullptr; }
     /// Radiance of an escaped ray travelling in world direction w (black without environment).
@@ -252,6 +261,7 @@ private:
     std::vector<LightBounds> m_bounds;      // per light, when local
     bool m_localSelection = false;
     bool m_cameraSeesEnvironment = true;
+    std::optional<Rgb> m_cameraBackground;
     float m_sceneRadius = 1.0f;
     std::size_t m_lightCount = 0;
 };

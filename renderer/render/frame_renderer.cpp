@@ -90,6 +90,7 @@ private:
         sample.albedo = path.albedo;
         sample.normal = path.normal;
         sample.depth = miss ? kFilmMissDepth : path.distance * cameraRay.depthPerUnitDistance;
+        sample.catcher = path.catcher;
         return sample;
     }
 
@@ -115,7 +116,9 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     PathTracerSettings settings = options.pathTracer;
     settings.pixelSpreadAngle = static_cast<float>(camera.pixelSpreadAngle());
     const PathTracer tracer(world.geometry(), world.materials(), lights, settings);
-    Film film(camera.width(), camera.height(), options.aovs);
+    FilmOptions filmOptions = options.aovs;
+    filmOptions.shadowCatcher = world.materials().hasShadowCatcher();
+    Film film(camera.width(), camera.height(), filmOptions);
 
     std::mutex countsMutex;
     RayCounts rays;

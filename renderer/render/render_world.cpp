@@ -113,7 +113,7 @@ RenderWorld::RenderWorld(const Scene& scene)
             prototypes[object.mesh], toMatrix(object.worldFromObject.at(scene.animation.firstFrame)), object.name);
         slots.clear();
         for (std::size_t material : object.slotMaterials) slots.push_back(&scene.materials[material]);
-        m_materials.addInstance(slots);
+        m_materials.addInstance(slots, object.shadowCatcher);
 
         const TriangleMesh& mesh = scene.meshes[object.mesh].mesh;
         EmissiveObject emissive{instance, {}};
@@ -236,6 +236,7 @@ LightSet RenderWorld::gatherLights() const {
     else if (!isBlack(environment.color))
         lights.environment.emplace(environment.color);
     lights.environmentCameraVisible = environment.cameraVisible;
+    lights.cameraBackground = environment.background;
 
     const Bounds3f bounds = worldBounds(m_geometry);
     lights.sceneRadius = bounds.isEmpty() ? 0.0f : 0.5f * length(bounds.upper - bounds.lower);

@@ -328,6 +328,18 @@ void warnIfImprecise(const SceneReading& reading, const JsonNode& object, const 
                         placed.name, std::max(fewest, 0.0), kMinPrecisionBits));
 }
 
+// A camera ray that hits a shadow catcher sees what lies behind it, never its light: an emitting
+// catcher would be a light the camera cannot see, which is refused rather than guessed at.
+void requireNoEmitter(const SceneReading& reading, const JsonNode& catcher, const SceneObject& placed) {
+    if (!placed.shadowCatcher) return;
+    for (const std::size_t material : placed.slotMaterials)
+        if (reading.scene.materials[material].emissive())
+            throw catcher.error(
+                fmt::format("\"{}\" is a shadow catcher and cannot emit light, but its material \"{}\" does; give it a "
+                            "material that only reflects",
+                            placed.name, reading.scene.materials[material].name));
+}
+
 }  // namespace
 
 void readObjects(SceneReading& reading, const JsonNode& objects) {
@@ -338,11 +350,15 @@ void readObjects(SceneReading& reading, const JsonNode& objects) {
         if (!object.isObject())
             throw object.expected("an object such as {\"shape\": \"sphere\", \"material\": \"white\"}");
         object.allowKeys({"name", "mesh", "shape", "material", "materials", "translation", "rotation", "scale", "pivot",
-                          "orientation", "spin", "keyframes", "interpolation", "path"});
+                          "orientation", "spin", "keyframes", "interpolation", "path", "shadow_catcher"});
         SceneObject placed;
         placed.mesh = readMesh(reading, object);
         placed.name = object.has("name") ? object.required("name").string() : fmt::format("objects/{}", index);
         placed.slotMaterials = readSlotMaterials(reading, object, reading.scene.meshes[placed.mesh]);
+        if (const auto catcher = object.optional("shadow_catcher")) {
+            placed.shadowCatcher = catcher->boolean();
+            requireNoEmitter(reading, *catcher, placed);
+        }
         giveTangentsForNormalMaps(reading, object, placed);
         placed.worldFromObject = readObjectTransform(reading, object);
         if (meshBounds.size() <= placed.mesh) meshBounds.resize(placed.mesh + 1);

@@ -41,6 +41,9 @@ struct SceneObject {
     std::vector<std::size_t> slotMaterials;
     /// Where the object is at every frame (constant for a still object).
     AnimatedTransform worldFromObject;
+    /// Camera rays that hit it see the background behind it, and the shadows it receives
+    /// become the pixel's alpha; every other ray sees its material (scenes/README.md).
+    bool shadowCatcher = false;
 };
 
 struct CameraSettings {
@@ -169,6 +172,8 @@ struct EnvironmentSettings {
     /// False: camera rays that miss see black, while every other ray still sees (and is lit
     /// by) the environment.
     bool cameraVisible = true;
+    /// What camera rays that miss see instead of the environment, which still lights the scene.
+    std::optional<Rgb> background;
 };
 
 struct Scene {

@@ -86,9 +86,16 @@ void readRender(Scene& scene, const JsonNode& node) {
 }
 
 void readEnvironment(Scene& scene, const SceneReading& reading, const JsonNode& node) {
-    node.allowKeys({"color", "map", "intensity", "rotation", "camera_visible"});
+    node.allowKeys({"color", "map", "intensity", "rotation", "camera_visible", "background"});
     EnvironmentSettings& environment = scene.environment;
     if (const auto visible = node.optional("camera_visible")) environment.cameraVisible = visible->boolean();
+    if (const auto background = node.optional("background")) {
+        if (!environment.cameraVisible)
+            throw background->error(
+                "\"camera_visible\": false already makes the background black and transparent; give either it or "
+                "\"background\", not both");
+        environment.background = readColor(*background, false);
+    }
     if (node.has("color") == node.has("map"))
         throw node.error("an environment needs exactly one of \"color\" and \"map\" (an equirectangular image)");
     if (const auto color = node.optional("color")) {

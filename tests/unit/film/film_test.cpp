@@ -136,6 +136,36 @@ TEST(Film, AlphaIsTheCoverageOfTheSamples) {
     EXPECT_EQ(channel(film.toImage(), 0, 0, "A"), 0.25f);
 }
 
+// A catcher's samples: a miss's alpha and radiance, and what they caught.
+FilmSample caughtSample(const Rgb& background, float lit, float unshadowed) {
+    FilmSample s;
+    s.alpha = 0.0f;
+    s.catcher = {true, background, lit, unshadowed};
+    return s;
+}
+
+TEST(Film, ShadowCatcherOpacityIsOneMinusTheRatioOfThePixelsSums) {
+    Film film(3, 1, {.shadowCatcher = true});
+    const Rgb background{0.2f, 0.4f, 0.8f};
+    // Pixel 0: light samples of unequal weight. The ratio of sums keeps 3 / (3 + 1) = 0.75 of
+    // the light; the mean of the samples' own ratios (1 and 0) would say 0.5.
+    film.addSample(0, 0, caughtSample(background, 3, 3));
+    film.addSample(0, 0, caughtSample(background, 0, 1));
+    // Pixel 1: half its samples on the model (alpha 1, radiance 1), half on the catcher in full shadow.
+    FilmSample model = radianceSample(1, 1, 1);
+    film.addSample(1, 0, model);
+    film.addSample(1, 0, caughtSample(background, 0, 2));
+    // Pixel 2: no light arrives at all, so there is no shadow.
+    film.addSample(2, 0, caughtSample(background, 0, 0));
+    const Image image = film.toImage();
+    EXPECT_FLOAT_EQ(channel(image, 0, 0, "A"), 0.25f);
+    EXPECT_FLOAT_EQ(channel(image, 0, 0, "B"), 0.8f * 0.75f);
+    EXPECT_FLOAT_EQ(channel(image, 1, 0, "A"), 1.0f);
+    EXPECT_FLOAT_EQ(channel(image, 1, 0, "R"), 0.5f);
+    EXPECT_EQ(channel(image, 2, 0, "A"), 0.0f);
+    EXPECT_FLOAT_EQ(channel(image, 2, 0, "G"), 0.4f);
+}
+
 TEST(Film, AlbedoAndNormalAreMeansAndDepthAveragesHitsOnly) {
     Film film(2, 1, {.albedo = true, .normal = true, .depth = true});
     FilmSample hit = radianceSample(0, 0, 0);

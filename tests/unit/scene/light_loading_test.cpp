@@ -181,6 +181,18 @@ TEST(LightLoading, AnEnvironmentCanBeHiddenFromTheCamera) {
                   "/environment/camera_visible", "found a string \"no\"");
 }
 
+TEST(LightLoading, AnEnvironmentCanShowTheCameraABackgroundOfItsOwn) {
+    EXPECT_FALSE(loadLights("[]", R"(, "environment": {"color": [1, 1, 1]})").environment.background);
+    const Scene scene = loadLights("[]", R"(, "environment": {"color": [1, 1, 1], "background": [0.2, 0.3, 0.4]})");
+    EXPECT_EQ(scene.environment.background, (Rgb{0.2f, 0.3f, 0.4f}));
+    EXPECT_EQ(scene.environment.color, (Rgb{1, 1, 1})) << "the environment still lights the scene";
+    expectErrorAt(lightsError("[]", R"(, "environment": {"color": [1, 1, 1], "background": [0.2, -1, 0.4]})"),
+                  "/environment/background/1", "expected a value >= 0");
+    expectErrorAt(
+        lightsError("[]", R"(, "environment": {"color": [1, 1, 1], "background": [0, 0, 0], "camera_visible": false})"),
+        "/environment/background", "give either it or \"background\", not both");
+}
+
 // The file also seeds the scene loader's fuzzing corpus (tests/fuzz/make_corpus.sh) with every
 // kind of light and key.
 TEST(LightLoading, AFileWithEveryKindOfLightLoads) {

@@ -268,6 +268,23 @@ TEST(SceneLoader, ObjectMaterialsOverrideSlotsByName) {
     EXPECT_NE(error.message().find("did you mean \"lamp\"?"), std::string::npos) << error.what();
 }
 
+TEST(SceneLoader, AnObjectMayBeAShadowCatcherThatDoesNotEmit) {
+    const Scene scene = load(sceneWith(R"([{"shape": "disk", "material": "white", "shadow_catcher": true},
+                                          {"shape": "sphere", "material": "white"}])"));
+    EXPECT_TRUE(scene.objects[0].shadowCatcher);
+    EXPECT_FALSE(scene.objects[1].shadowCatcher);
+    const SceneError notBoolean =
+        loadError(sceneWith(R"([{"shape": "disk", "material": "white", "shadow_catcher": 1}])"));
+    EXPECT_EQ(notBoolean.pointer(), "/objects/0/shadow_catcher");
+    const SceneError emits = loadError(R"({"camera": {},
+      "materials": {"lamp": {"type": "emissive", "radiance": [1, 1, 1]}},
+      "objects": [{"name": "floor", "shape": "disk", "material": "lamp", "shadow_catcher": true}]})");
+    EXPECT_EQ(emits.pointer(), "/objects/0/shadow_catcher");
+    EXPECT_NE(emits.message().find("\"floor\" is a shadow catcher and cannot emit light, but its material \"lamp\""),
+              std::string::npos)
+        << emits.what();
+}
+
 TEST(SceneLoader, ShapeWithoutMaterialIsAnError) {
     const SceneError error = loadError(sceneWith(R"([{"shape": "sphere"}])"));
     EXPECT_EQ(error.pointer(), "/objects/0");
