@@ -32,6 +32,7 @@
 #include "renderer/turntable/preview_encoder.h"
 #include "renderer/turntable/scene_json_format.h"
 #include "renderer/turntable/scene_relative_path.h"
+#include "renderer/turntable/turntable_background.h"
 #include "renderer/turntable/turntable_framing.h"
 #include "renderer/turntable/turntable_scene.h"
 #include "tools/interrupt.h"
@@ -160,6 +161,15 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
     sub->add_option("--env", environmentMap,
                     "An equirectangular HDR environment (e.g. sky.exr) instead of the studio lights");
     sub->add_flag("--clay", clay, "Neutral clay on every part, even where the OBJ's MTL defines a material");
+    sub->add_option("--ground", ground,
+                    "What the model stands on: disk (a dark ground), shadow-catcher (only the model's shadow shows, "
+                    "as alpha, for compositing a product shot) or none")
+        ->check(CLI::IsMember({"none", "disk", "shadow-catcher"}))
+        ->capture_default_str();
+    sub->add_option("--background", background,
+                    "What the camera sees behind the model and ground, the lighting unchanged: transparent (alpha 0, "
+                    "black: premultiplied), a linear colour R,G,B such as 0.2,0.2,0.25 or an sRGB hex colour such "
+                    "as #334455 (default: the studio's near-black, or the --env map)");
     sub->add_option("--preview", preview, "Also encode a preview with ffmpeg, when it is installed")
         ->check(CLI::IsMember({"mp4", "gif"}));
     sub->add_flag("--no-render", noRender, "Write the scene file only");
@@ -216,6 +226,10 @@ TurntableSpec specOf(const TurntableCommand& command) {
     spec.elevationDegrees = command.elevation;
     spec.samplesPerPixel = command.samplesPerPixel;
     spec.clay = command.clay;
+    spec.ground = command.ground == "none"   ? TurntableGround::None
+                  : command.ground == "disk" ? TurntableGround::Disk
+                                             : TurntableGround::ShadowCatcher;
+    if (command.background) spec.background = parseTurntableBackground(*command.background);
     return spec;
 }
 

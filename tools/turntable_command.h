@@ -30,6 +30,8 @@ struct TurntableCommand {
     std::optional<std::string> sceneOut;
     std::optional<std::string> environmentMap;
     bool clay = false;
+    std::string ground = "disk";
+    std::optional<std::string> background;
     std::optional<std::string> preview;
     bool noRender = false;
     bool force = false;

@@ -104,7 +104,8 @@ TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& mod
     scene.framing = frameTurntable(request);
     const TurntableFraming& framing = scene.framing;
     // The lowest camera that still sees the model from above the ground plane it stands on.
-    if (framing.cameraPosition.y <= framing.groundHeight + 1e-3 * framing.radius)
+    if (spec.ground != TurntableGround::None &&
+        framing.cameraPosition.y <= framing.groundHeight + 1e-3 * framing.radius)
         throw UsageError(fmt::format(
             "--elevation {:g}: an elevation of {:g} degrees puts the camera under the ground the model stands on; "
             "the lowest for this model is about {:.1f}",
@@ -117,15 +118,20 @@ TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& mod
     }
 
     Json materials = {
-        {"clay", {{"type", "diffuse"}, {"albedo", rgb({kClayAlbedo[0], kClayAlbedo[1], kClayAlbedo[2]})}}},
-        {"ground", {{"type", "diffuse"}, {"albedo", {0.42, 0.42, 0.43}}}}};
+        {"clay", {{"type", "diffuse"}, {"albedo", rgb({kClayAlbedo[0], kClayAlbedo[1], kClayAlbedo[2]})}}}};
     const StudioSetup studio = studioSetup(framing);
     Json objects = Json::array();
-    objects.push_back({{"name", "ground"},
+    if (spec.ground != TurntableGround::None) {
+        materials["ground"] = {{"type", "diffuse"},
+                               {"albedo", rgb({kGroundAlbedo[0], kGroundAlbedo[1], kGroundAlbedo[2]})}};
+        Json ground = {{"name", "ground"},
                        {"shape", "disk"},
                        {"material", "ground"},
                        {"translation", vec(studio.groundCentre)},
-                       {"scale", studio.groundRadius}});
+                       {"scale", studio.groundRadius}};
+        if (spec.ground == TurntableGround::ShadowCatcher) ground["shadow_catcher"] = true;
+        objects.push_back(ground);
+    }
     objects.push_back(modelObject(spec, scene));
     if (!spec.environmentMap) {
         for (const StudioLight& light : studio.lights) {
@@ -151,10 +157,16 @@ TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& mod
     doc["render"] = {{"max_depth", spec.maxDepth}, {"seed", spec.seed}};
     doc["materials"] = materials;
     doc["objects"] = objects;
+    Json& environment = doc["environment"];
     if (spec.environmentMap)
-        doc["environment"] = {{"map", *spec.environmentMap}, {"intensity", 1.0}};
+        environment = {{"map", *spec.environmentMap}, {"intensity", 1.0}};
     else
-        doc["environment"] = {{"color", {0.035, 0.037, 0.042}}};
+        environment = {{"color", rgb({kStudioBackdrop[0], kStudioBackdrop[1], kStudioBackdrop[2]})}};
+    // What the camera sees changes; what lights the model does not.
+    if (spec.background.kind == TurntableBackground::Kind::Color)
+        environment["background"] = rgb(spec.background.color);
+    else if (spec.background.kind == TurntableBackground::Kind::Transparent)
+        environment["camera_visible"] = false;
     return scene;
 }
 

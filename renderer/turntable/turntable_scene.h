@@ -15,9 +15,21 @@
 #include "renderer/math/quaternion.h"
 #include "renderer/math/vec3.h"
 #include "renderer/turntable/model_bounds.h"
+#include "renderer/turntable/turntable_background.h"
 #include "renderer/turntable/turntable_framing.h"
 
 namespace versor {
+
+/// What the model stands on (--ground).
+enum class TurntableGround {
+    /// Nothing: the model floats in front of the background.
+    None,
+    /// A dark disk that takes the model's shadow and lights it a little from below.
+    Disk,
+    /// The same disk as a shadow catcher (scenes/README.md): the camera sees the background
+    /// through it, and the model's shadow on it as alpha, for compositing a product shot.
+    ShadowCatcher,
+};
 
 /// What the turntable is to be. Paths are written into the scene as given, so they must be
 /// relative to the scene file's folder (or absolute).
@@ -49,6 +61,9 @@ struct TurntableSpec {
     std::uint64_t seed = 1;
     /// Clay on every part even where the OBJ's MTL defines a material.
     bool clay = false;
+    TurntableGround ground = TurntableGround::Disk;
+    /// What the camera sees behind the model and ground; the lighting does not change with it.
+    TurntableBackground background;
 };
 
 /// The document and what was decided on the way, for the command's messages.
@@ -65,6 +80,11 @@ struct TurntableScene {
 
 /// The neutral grey-beige diffuse albedo of the clay material.
 inline constexpr float kClayAlbedo[3] = {0.7f, 0.68f, 0.64f};
+/// The ground's diffuse albedo: dark enough that the clay stands out from it (README.md,
+/// "Turntables", has the figures measured).
+inline constexpr float kGroundAlbedo[3] = {0.12f, 0.12f, 0.125f};
+/// The studio's backdrop, the radiance of its uniform environment: a near-black blue-grey.
+inline constexpr float kStudioBackdrop[3] = {0.035f, 0.037f, 0.042f};
 
 /// Builds the turntable scene for `model` (read from `modelFile`, named in messages). Throws
 /// versor::Error for a model without size (see modelBounds), and UsageError (the --elevation

@@ -90,6 +90,15 @@ bad_margin)
     run_versor turntable box.obj "${small[@]}" --margin 1.5
     expect_status 2
     expect_stderr_contains "--margin" ;;
+bad_ground)
+    run_versor turntable box.obj "${small[@]}" --ground floor
+    expect_status 2
+    expect_stderr_contains "--ground"
+    expect_stderr_contains "floor" ;;
+bad_background)  # refused before any folder is made
+    run_versor turntable box.obj "${small[@]}" --background 0.2,0.2
+    expect_status 2
+    expect_stderr_contains "--background: expected transparent, a linear colour R,G,B such as 0.2,0.2,0.25, or an sRGB hex colour such as #334455, found \"0.2,0.2\"" ;;
 bad_preview)
     run_versor turntable box.obj "${small[@]}" --preview avi
     expect_status 2

@@ -2,6 +2,7 @@
 target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/scene_json_format_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/studio_setup_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/turntable_background_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/turntable_framing_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/turntable_scene_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/scene_relative_path_test.cpp

@@ -113,6 +113,57 @@ TEST(TurntableScene, EnvironmentMapReplacesTheLights) {
         EXPECT_FALSE(std::holds_alternative<EmissiveMaterial>(material.model)) << material.name;
 }
 
+TEST(TurntableScene, GroundNoneLeavesOutTheGroundAndLetsTheCameraLookUp) {
+    TurntableSpec spec = specFor("offset_box.obj");
+    spec.ground = TurntableGround::None;
+    spec.elevationDegrees = -40;  // under the ground there would be
+    const Loaded loaded = buildAndLoad(spec);
+    ASSERT_EQ(loaded.scene.objects.size(), 4u);
+    EXPECT_EQ(loaded.scene.objects[0].name, "model");
+    EXPECT_FALSE(loaded.built.document["materials"].contains("ground"));
+}
+
+TEST(TurntableScene, ShadowCatcherGroundIsTheDiskAsACatcher) {
+    TurntableSpec spec = specFor("offset_box.obj");
+    const Loaded disk = buildAndLoad(spec);
+    EXPECT_FALSE(disk.scene.objects[0].shadowCatcher);
+    spec.ground = TurntableGround::ShadowCatcher;
+    const Loaded catcher = buildAndLoad(spec);
+    EXPECT_EQ(catcher.scene.objects[0].name, "ground");
+    EXPECT_TRUE(catcher.scene.objects[0].shadowCatcher);
+    EXPECT_FALSE(catcher.scene.objects[1].shadowCatcher);
+    EXPECT_EQ(catcher.built.document["objects"][0]["scale"], disk.built.document["objects"][0]["scale"]);
+}
+
+TEST(TurntableScene, GroundIsDarkerThanTheClay) {
+    const Loaded loaded = buildAndLoad(specFor("offset_box.obj"));
+    const Rgb ground =
+        std::get<DiffuseMaterial>(loaded.scene.materials[loaded.scene.objects[0].slotMaterials[0]].model).albedo;
+    EXPECT_EQ(ground, (Rgb{kGroundAlbedo[0], kGroundAlbedo[1], kGroundAlbedo[2]}));
+    EXPECT_LT(luminance(ground) * 4.0f, kClayAlbedo[1]) << "the clay would not stand out from it";
+}
+
+TEST(TurntableScene, BackgroundChangesWhatTheCameraSeesNotTheLight) {
+    TurntableSpec spec = specFor("offset_box.obj");
+    const Rgb studio{kStudioBackdrop[0], kStudioBackdrop[1], kStudioBackdrop[2]};
+    const Loaded plain = buildAndLoad(spec);
+    EXPECT_EQ(plain.scene.environment.color, studio);
+    EXPECT_FALSE(plain.scene.environment.background);
+    EXPECT_TRUE(plain.scene.environment.cameraVisible);
+
+    spec.background = {TurntableBackground::Kind::Color, {0.25f, 0.5f, 1.0f}};
+    const Loaded coloured = buildAndLoad(spec);
+    EXPECT_EQ(coloured.scene.environment.color, studio);
+    EXPECT_EQ(coloured.scene.environment.background, (Rgb{0.25f, 0.5f, 1.0f}));
+
+    spec.background = {TurntableBackground::Kind::Transparent, {}};
+    spec.environmentMap = std::string(VERSOR_SOURCE_DIR) + "/scenes/environments/sky.exr";
+    const Loaded transparent = buildAndLoad(spec);
+    EXPECT_TRUE(transparent.scene.environment.image.has_value());
+    EXPECT_FALSE(transparent.scene.environment.cameraVisible);
+    EXPECT_FALSE(transparent.scene.environment.background);
+}
+
 TEST(TurntableScene, SpinTurnsAboutTheAxisAndFollowsTheLoopRule) {
     TurntableSpec spec = specFor("offset_box.obj");
     spec.axis = {0, 0, 2};
