@@ -256,6 +256,7 @@ WrittenScene writeScene(const TurntableCommand& command) {
     OutputSettings frameSize;
     frameSize.width = spec.width;
     frameSize.height = spec.height;
+    frameSize.aovs.shadowCatcher = spec.ground == TurntableGround::ShadowCatcher;
     if (const std::optional<std::uint64_t> available = availableMemoryBytes()) checkFrameMemory(frameSize, *available);
     const fs::path model(command.modelPath);
     WrittenScene written;

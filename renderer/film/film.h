@@ -63,7 +63,8 @@ struct FilmOptions {
     bool depth = false;     ///< Z
     bool variance = false;  ///< variance.R/G/B
     /// Keeps what shadow catchers catch (FilmSample::catcher) for R, G, B and A; no channel of
-    /// its own. The renderer sets it for a scene with a shadow catcher.
+    /// its own. The renderer sets it for a scene with a shadow catcher (and the scene loader,
+    /// so that the frame's memory is counted before it renders).
     bool shadowCatcher = false;
 };
 

@@ -17,6 +17,8 @@ std::uint64_t frameMemoryBytes(const OutputSettings& output) {
     if (aovs.albedo) film += 24;
     if (aovs.normal) film += 24;
     if (aovs.depth) film += 8 + 4;
+    // A shadow catcher's: a 32-bit count, a double Vec3 background sum, two double light sums.
+    if (aovs.shadowCatcher) film += 4 + 24 + 8 + 8;
     const std::uint64_t channels =
         4 + (aovs.albedo ? 3 : 0) + (aovs.normal ? 3 : 0) + (aovs.depth ? 1 : 0) + (aovs.variance ? 3 : 0);
     const std::uint64_t image = 4 * channels;

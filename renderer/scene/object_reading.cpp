@@ -357,6 +357,7 @@ void readObjects(SceneReading& reading, const JsonNode& objects) {
         placed.slotMaterials = readSlotMaterials(reading, object, reading.scene.meshes[placed.mesh]);
         if (const auto catcher = object.optional("shadow_catcher")) {
             placed.shadowCatcher = catcher->boolean();
+            if (placed.shadowCatcher) reading.scene.output.aovs.shadowCatcher = true;
             requireNoEmitter(reading, *catcher, placed);
         }
         giveTangentsForNormalMaps(reading, object, placed);

@@ -21,6 +21,9 @@ TEST(FrameMemory, CountsTheFilmImageEncoderAndPreviewPerPixel) {
     output.preview = true;
     // Film 40 + 3 x 24 + 12, 14 channels as float and half, RGBA8 preview.
     EXPECT_EQ(frameMemoryBytes(output), 1000u * (124 + 56 + 28 + 4));
+    // A shadow catcher's sums: no channel, 44 bytes of film.
+    output.aovs.shadowCatcher = true;
+    EXPECT_EQ(frameMemoryBytes(output), 1000u * (124 + 44 + 56 + 28 + 4));
     // 65536 x 65536 does not overflow: 256 GiB.
     EXPECT_EQ(frameMemoryBytes(sized(65536, 65536)), std::uint64_t(64) << 32);
 }

@@ -273,6 +273,8 @@ TEST(SceneLoader, AnObjectMayBeAShadowCatcherThatDoesNotEmit) {
                                           {"shape": "sphere", "material": "white"}])"));
     EXPECT_TRUE(scene.objects[0].shadowCatcher);
     EXPECT_FALSE(scene.objects[1].shadowCatcher);
+    EXPECT_TRUE(scene.output.aovs.shadowCatcher) << "the film's memory for it is counted";
+    EXPECT_FALSE(load(sceneWith(R"([{"shape": "disk", "material": "white"}])")).output.aovs.shadowCatcher);
     const SceneError notBoolean =
         loadError(sceneWith(R"([{"shape": "disk", "material": "white", "shadow_catcher": 1}])"));
     EXPECT_EQ(notBoolean.pointer(), "/objects/0/shadow_catcher");
