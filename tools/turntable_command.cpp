@@ -243,9 +243,13 @@ void reportScene(const TurntableCommand& command, const TurntableSpec& spec, con
         clayCount == turntable.slotCount ? std::string(command.clay ? "clay (--clay)" : "clay (no MTL materials)")
         : clayCount == 0                 ? std::string("from its MTL")
                          : fmt::format("from its MTL, clay on {} of {} parts", clayCount, turntable.slotCount));
-    fmt::print(stderr, "versor: wrote {}: {}, {} about {}, camera {:g} degrees up, {}\n", scenePath.string(),
+    const std::string ground = spec.ground == TurntableGround::None            ? ", no ground"
+                               : spec.ground == TurntableGround::ShadowCatcher ? ", a shadow-catcher ground"
+                                                                               : "";
+    const std::string background = command.background ? ", background " + *command.background : "";
+    fmt::print(stderr, "versor: wrote {}: {}, {} about {}, camera {:g} degrees up, {}{}{}\n", scenePath.string(),
                plural(spec.frames, "frame"), plural(spec.turns, "turn"), describeAxis(spec.axis), spec.elevationDegrees,
-               command.environmentMap ? "lit by " + *command.environmentMap : "studio lights");
+               command.environmentMap ? "lit by " + *command.environmentMap : "studio lights", ground, background);
 }
 
 // Builds the scene, checks it loads, and writes it (refusing to overwrite it without --force).

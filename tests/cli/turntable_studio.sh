@@ -41,8 +41,9 @@ read -r corner < <(pixels floating/box.0001.exr)
 [[ "$corner" == "0 0 0.033111572 0.132812500 0.318603516 0.000000000" ]] || fail "the corner is not the background: $corner"
 
 # With --env the map lights the model and --background replaces it for the camera only.
-run_versor turntable box.obj --env "$SKY" --background 0.2,0.2,0.25 --no-render --scene-out sky/box.json -q
+run_versor turntable box.obj --env "$SKY" --background 0.2,0.2,0.25 --ground shadow-catcher --no-render --scene-out sky/box.json
 expect_status 0
+expect_stderr_contains "degrees up, lit by $SKY, a shadow-catcher ground, background 0.2,0.2,0.25"
 grep -qF '"map": "' sky/box.json || fail "--env is not in the scene"
 grep -qF '"background": [0.2, 0.2, 0.25]' sky/box.json || fail "--background 0.2,0.2,0.25 is not in the scene"
 exit 0
