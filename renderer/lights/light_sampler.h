@@ -204,10 +204,9 @@ public:
     float pdfDiskLight(std::size_t diskIndex, const Vec3f& referencePoint, const Vec3f& normal,
                        const Vec3f& lightPoint) const;
 
-    /// Whether camera rays that escape see the environment (LightSet::environmentCameraVisible).
-    bool cameraSeesEnvironment() const { return m_cameraSeesEnvironment; }
     /// What a camera ray that escapes in world direction w sees: black where the camera does
-    /// not see the environment, else LightSet::cameraBackground or the environment's radiance.
+    /// not see the environment (LightSet::environmentCameraVisible), else
+    /// LightSet::cameraBackground or the environment's radiance.
     Rgb cameraBackground(const Vec3f& w) const {
         if (!m_cameraSeesEnvironment) return Rgb{};
         return m_cameraBackground ? *m_cameraBackground : environmentRadiance(w);
