@@ -88,6 +88,26 @@ TEST(ShadowCatcherRender, OtherRaysSeeTheCatchersMaterial) {
     EXPECT_GT(at(plain, 30, 16, "R"), 0.2f);
 }
 
+TEST(ShadowCatcherRender, ALightsOwnPanelCastsNoShadowOnTheCatcher) {
+    // A lamp panel hangs between the catcher and the environment: it blocks the sky behind it,
+    // but that is no shadow to catch, so with nothing else in the scene the catcher stays
+    // wholly transparent (before, every environment sample through the panel left a speck).
+    // The camera looks under the panel, so every pixel is the catcher's or the background's.
+    const Scene scene = sceneFromJson(R"({
+      "camera": {"position": [0, 1, 6], "look_at": [0, 0, 0], "fov": 20},
+      "film": {"resolution": [24, 24], "spp": 32},
+      "materials": {"ground": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]},
+                    "lamp": {"type": "emissive", "radiance": [2, 2, 2]}},
+      "objects": [{"shape": "rectangle", "material": "ground", "scale": 20, "shadow_catcher": true},
+                  {"shape": "rectangle", "material": "lamp", "translation": [0, 1.5, 0], "scale": 2,
+                   "rotation": [1, 0, 0, 0]}],
+      "environment": {"color": [0.5, 0.5, 0.5], "camera_visible": false}
+    })");
+    const Image image = renderImage(scene);
+    for (int y = 0; y < 24; ++y)
+        for (int x = 0; x < 24; ++x) EXPECT_EQ(at(image, x, y, "A"), 0.0f) << x << ", " << y;
+}
+
 TEST(ShadowCatcherRender, ImagesAreBitIdenticalAtAnyThreadCountAndWithTheEightLaneKernel) {
     // Lit by an area light, so that the plane's and sphere's diffuse points go to the eight-lane
     // kernel where the processor has it.
