@@ -1,7 +1,9 @@
 #include "renderer/turntable/contact_sheet.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -101,6 +103,19 @@ Image downscale(const Image& image, int width, int height) {
     return result;
 }
 
+void layOverCheckerboard(Image& image) {
+    const std::optional<int> alpha = image.findChannel("A");
+    if (!alpha) return;
+    const std::array<int, 3> rgb = image.rgbChannels();
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const float a = image.at(x, y, *alpha);
+            if (a == 1.0f) continue;
+            const float check = (x / kCheckerSize + y / kCheckerSize) % 2 == 0 ? 0.1f : 0.2f;
+            for (const int c : rgb) image.at(x, y, c) += (1.0f - a) * check;
+        }
+}
+
 ContactSheetResult writeContactSheet(const std::vector<std::string>& framePaths, const std::string& sheetPath,
                                      const ContactSheetOptions& options) {
     if (framePaths.empty()) throw Error(fmt::format("{}: a contact sheet needs at least one frame", sheetPath));
@@ -121,9 +136,10 @@ ContactSheetResult writeContactSheet(const std::vector<std::string>& framePaths,
                                     frame.height(), framePaths[result.shown[0]], frameWidth, frameHeight));
         }
         const ContactSheetLayout& layout = result.layout;
-        const std::vector<std::uint8_t> thumb = displayCodes8(
-            toDisplay(downscale(frame, layout.thumbWidth, layout.thumbHeight), options.display, DisplayAlpha::Drop)
-                .values);
+        Image small = downscale(frame, layout.thumbWidth, layout.thumbHeight);
+        layOverCheckerboard(small);
+        const std::vector<std::uint8_t> thumb =
+            displayCodes8(toDisplay(small, options.display, DisplayAlpha::Drop).values);
         const int left = options.gutter + int(cell) % layout.columns * (layout.thumbWidth + options.gutter);
         const int top = options.gutter + int(cell) / layout.columns * (layout.thumbHeight + options.gutter);
         for (int y = 0; y < layout.thumbHeight; ++y)

@@ -49,6 +49,14 @@ ContactSheetLayout layoutContactSheet(std::size_t count, int frameWidth, int fra
 /// pixel is the area-weighted mean of the input pixels it covers, in linear values, every channel.
 Image downscale(const Image& image, int width, int height);
 
+/// A frame with transparent parts (alpha below 1: a shadow catcher's ground over a transparent
+/// background) laid over a grey checkerboard of kCheckerSize-pixel squares, linear 0.1 and 0.2,
+/// so that its shadow shows on the sheet instead of vanishing into black. The colour is taken
+/// as premultiplied (as Versor writes it): RGB + (1 - A) checker. Pixels whose alpha is 1, and
+/// images without an "A" channel, are left as they are.
+inline constexpr int kCheckerSize = 8;
+void layOverCheckerboard(Image& image);
+
 /// What writeContactSheet did.
 struct ContactSheetResult {
     /// Indices (into the frame paths given) of the frames shown, in order, left to right and top
