@@ -80,4 +80,11 @@ int reportCommandLineError(CLI::App& app, const CLI::ParseError& error) {
     return 2;
 }
 
+int reportUsageError(CLI::App& app, const std::string& message) {
+    CLI::App* command = commandParsed(app);
+    fmt::print(stderr, "versor: error: {}{}\n", prefixOf(app, *command), message);
+    fmt::print(stderr, "versor: `{} --help` lists the options\n", commandName(app, *command));
+    return 2;
+}
+
 }  // namespace versor::tools

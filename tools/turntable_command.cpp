@@ -36,6 +36,7 @@
 #include "renderer/turntable/turntable_framing.h"
 #include "renderer/turntable/turntable_scene.h"
 #include "tools/interrupt.h"
+#include "tools/name_choice.h"
 #include "tools/number_range.h"
 #include "tools/override_options.h"
 #include "tools/render_command.h"
@@ -164,14 +165,14 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
     sub->add_option("--ground", ground,
                     "What the model stands on: disk (a dark ground), shadow-catcher (only the model's shadow shows, "
                     "as alpha, for compositing a product shot) or none")
-        ->check(CLI::IsMember({"none", "disk", "shadow-catcher"}))
+        ->check(nameChoice({"none", "disk", "shadow-catcher"}))
         ->capture_default_str();
     sub->add_option("--background", background,
                     "What the camera sees behind the model and ground, the lighting unchanged: transparent (alpha 0, "
                     "black: premultiplied), a linear colour R,G,B such as 0.2,0.2,0.25 or an sRGB hex colour such "
                     "as #334455 (default: the studio's near-black, or the --env map)");
     sub->add_option("--preview", preview, "Also encode a preview with ffmpeg, when it is installed")
-        ->check(CLI::IsMember({"mp4", "gif"}));
+        ->check(nameChoice({"mp4", "gif"}));
     sub->add_flag("--no-render", noRender, "Write the scene file only");
     sub->add_flag("--force", force, "Overwrite an existing scene file");
     sub->add_option("--sheet-frames", sheetFrames, "Thumbnails on the contact sheet, evenly spaced (0 = every frame)")

@@ -73,8 +73,7 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "{}\n", e.what());
         return 1;
     } catch (const versor::UsageError& e) {
-        fmt::print(stderr, "versor: error: {}\n", e.what());
-        return 2;
+        return versor::tools::reportUsageError(app, e.what());
     } catch (const versor::Error& e) {
         fmt::print(stderr, "versor: error: {}\n", e.what());
         return 1;

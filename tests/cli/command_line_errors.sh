@@ -24,6 +24,15 @@ run_versor render scene.json --spp 0
 expect_status 2
 expect_stderr_contains 'versor: error: render: --spp: expected 1 to 16777216, found 0'
 
+# A bad value found only once the command runs reads the same: the subcommand, then the help.
+run_versor turntable model.obj --background '#12345'
+expect_status 2
+expect_stderr_contains 'versor: error: turntable: --background: expected transparent'
+expect_stderr_contains 'versor: `versor turntable --help` lists the options'
+run_versor turntable model.obj --ground floor
+expect_status 2
+expect_stderr_contains 'versor: error: turntable: --ground: expected one of "none", "disk", "shadow-catcher", found "floor"'
+
 for command in render inspect turntable batch compare farm; do
     run_versor "$command" --help
     expect_status 0
