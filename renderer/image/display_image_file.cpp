@@ -1,11 +1,10 @@
 #include "renderer/image/display_image_file.h"
 
-#include <algorithm>
-#include <cctype>
 #include <exception>
 #include <vector>
 
 #include "renderer/core/error.h"
+#include "renderer/core/file_extension.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/image/oiio_plugin_loader.h"
 #include "renderer/image/png_encoder.h"
@@ -13,17 +12,6 @@
 namespace versor {
 
 namespace {
-
-std::string lowerExtension(std::string_view path) {
-    const std::size_t slash = path.rfind('/');
-    const std::string_view name = slash == std::string_view::npos ? path : path.substr(slash + 1);
-    const std::size_t dot = name.rfind('.');
-    if (dot == std::string_view::npos || dot == 0) return {};
-    std::string extension(name.substr(dot));
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
-    return extension;
-}
 
 std::vector<unsigned char> encode(DisplayFileFormat format, const Image& image, const DisplayOptions& options) {
     const DisplayAlpha alpha = format == DisplayFileFormat::Jpeg ? DisplayAlpha::Drop : DisplayAlpha::Keep;
@@ -49,7 +37,7 @@ std::vector<unsigned char> encode(DisplayFileFormat format, const Image& image, 
 }  // namespace
 
 std::optional<DisplayFileFormat> displayFileFormatOf(std::string_view path) {
-    const std::string extension = lowerExtension(path);
+    const std::string extension = lowerCaseFileExtension(path);
     if (extension == ".png") return DisplayFileFormat::Png;
     if (extension == ".jpg" || extension == ".jpeg") return DisplayFileFormat::Jpeg;
     if (extension == ".tif" || extension == ".tiff") return DisplayFileFormat::Tiff;
