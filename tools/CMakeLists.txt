@@ -24,3 +24,8 @@ endforeach()
 add_executable(generate_ggx_albedo_table generate_ggx_albedo_table.cpp)
 target_include_directories(generate_ggx_albedo_table PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(generate_ggx_albedo_table PRIVATE versor_renderer)
+
+# Regenerates renderer/integrator/dielectric_albedo_table.inc (see the program's comment); not installed.
+add_executable(generate_dielectric_albedo_table generate_dielectric_albedo_table.cpp)
+target_include_directories(generate_dielectric_albedo_table PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(generate_dielectric_albedo_table PRIVATE versor_renderer)

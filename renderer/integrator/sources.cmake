@@ -8,6 +8,9 @@ target_sources(versor_integrator PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo.cpp ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo.h
     ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_table.inc
     ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_quadrature.cpp ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_quadrature.h
+    ${CMAKE_CURRENT_LIST_DIR}/dielectric_albedo.cpp ${CMAKE_CURRENT_LIST_DIR}/dielectric_albedo.h
+    ${CMAKE_CURRENT_LIST_DIR}/dielectric_albedo_table.inc
+    ${CMAKE_CURRENT_LIST_DIR}/dielectric_albedo_quadrature.cpp ${CMAKE_CURRENT_LIST_DIR}/dielectric_albedo_quadrature.h
     ${CMAKE_CURRENT_LIST_DIR}/diffuse_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/diffuse_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/principled_bsdf.cpp ${CMAKE_CURRENT_LIST_DIR}/principled_bsdf.h
     ${CMAKE_CURRENT_LIST_DIR}/rough_dielectric_lobe.cpp ${CMAKE_CURRENT_LIST_DIR}/rough_dielectric_lobe.h

@@ -7,6 +7,7 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/smooth_dielectric_bsdf_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/ggx_distribution_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/dielectric_albedo_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/principled_bsdf_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/principled_transmission_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/principled_clearcoat_test.cpp
