@@ -33,8 +33,10 @@
 // as SmoothDielectricBsdf is: with transmission 1, metallic 0 and a white base the two agree to
 // the bit. A transmissive material keeps its geometric-normal orientation (SurfaceShading treats
 // it as glass), so wo.z < 0 means wo is inside, where eta is 1 / ior. The refraction is in
-// radiance mode (see rough_dielectric_lobe.h): f(wo, wi) / n_o^2 = f(wi, wo) / n_i^2. The rough
-// interface is single-scattering, without compensation: it loses energy at high roughness.
+// radiance mode (see rough_dielectric_lobe.h). The rough interface is compensated for the energy
+// single scattering loses, dividing by its albedo at wo (dielectric_albedo.h): clear glass returns
+// everything at every roughness, at the price of reciprocity, f(wo, wi) E(mu_o) / n_o^2 =
+// f(wi, wo) E(mu_i) / n_i^2.
 // The reflecting lobes stay two-sided: they reflect into wo's hemisphere.
 //
 // The clear coat (KHR_materials_clearcoat) is a GGX lobe over all of the above, of weight

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "renderer/integrator/dielectric_albedo.h"
 #include "renderer/integrator/fresnel.h"
 
 namespace versor {
@@ -26,6 +27,10 @@ std::optional<RoughDielectricLobe::Refraction> RoughDielectricLobe::refraction(c
 }
 
 float RoughDielectricLobe::eval(const Vec3f& o, const Vec3f& i) const {
+    return singleScattering(o, i) / roughDielectricAlbedo(o.z, m_ggx.alpha(), m_eta);
+}
+
+float RoughDielectricLobe::singleScattering(const Vec3f& o, const Vec3f& i) const {
     if (i.z > 0.0f) {
         const Vec3f h = reflectionHalfVector(o, i);
         const float f = dielectricFresnel(dot(o, h), m_eta).reflectance;

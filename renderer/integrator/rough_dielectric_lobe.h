@@ -10,12 +10,19 @@
 //
 // Transport mode: radiance (Versor traces from the camera). The refraction carries 1 / eta^2,
 // as SmoothDielectricBsdf's does, so with n_o and n_i the indices of wo's and wi's sides the
-// BSDF obeys f(wo, wi) / n_o^2 = f(wi, wo) / n_i^2 (Veach's generalized reciprocity), and a
-// furnace conserves L / n^2: the mean of weight * eta^2 over refractions (plus the weight of
-// reflections) is at most 1.
+// single-scattering BSDF obeys f(wo, wi) / n_o^2 = f(wi, wo) / n_i^2 (Veach's generalized
+// reciprocity), and a furnace conserves L / n^2: the mean of weight * eta^2 over refractions
+// (plus the weight of reflections) is its albedo E(mu_o) (dielectric_albedo.h), at most 1.
 //
-// Single scattering only: the energy the microfacets pass between each other is lost (measured
-// in principled_transmission_test.cpp, FurnaceOfClearGlassIsAtMostOne; no compensation yet).
+// Energy compensation: eval divides by E(mu_o), reflection and refraction together, so the lobe
+// returns all it receives at every incidence (the white furnace returns 1, entering and leaving;
+// principled_transmission_test.cpp, FurnaceOfClearGlassReturnsEverything), standing for the
+// light that single scattering loses between the microfacets and would leave after more bounces
+// (the 1 / E scale of Cycles' glass and of Turquin 2019). It keeps the single-scattering lobe's
+// shape and the Fresnel split of reflection and refraction, and sample() and pdf() stay those of
+// single scattering. The price: a 1 / E(mu_o) scale is not reciprocal, f(wo, wi) E(mu_o) / n_o^2
+// = f(wi, wo) E(mu_i) / n_i^2 instead; Versor only traces from the camera, so the energy matters
+// and the symmetry does not. A smooth interface is not this lobe (its E is 1).
 #pragma once
 
 #include <optional>
@@ -31,7 +38,7 @@ public:
     /// ggx with alpha > 0; eta > 0 and != 1 (an index-matched interface is a delta, the caller's).
     RoughDielectricLobe(const GgxDistribution& ggx, float eta) : m_ggx(ggx), m_eta(eta) {}
 
-    /// f(o, i) |cos theta_i| of the reflection (i.z > 0) or the refraction (i.z < 0).
+    /// f(o, i) |cos theta_i| of the reflection (i.z > 0) or the refraction (i.z < 0), compensated.
     float eval(const Vec3f& o, const Vec3f& i) const;
     /// The solid-angle density with which sample() returns i.
     float pdf(const Vec3f& o, const Vec3f& i) const;
@@ -52,6 +59,9 @@ private:
         float oDotH, iDotH, transmitted, denominator;
     };
     std::optional<Refraction> refraction(const Vec3f& o, const Vec3f& i) const;
+
+    // f(o, i) |cos theta_i| of single scattering, which eval compensates.
+    float singleScattering(const Vec3f& o, const Vec3f& i) const;
 
     GgxDistribution m_ggx;
     float m_eta;

@@ -85,11 +85,13 @@ TEST(PrincipledClearcoat, WhiteFurnaceUnderACoatIsAtMostOne) {
                 }
 }
 
+// With transmission the interface under the coat is smooth: a rough one's energy compensation is
+// not reciprocal (rough_dielectric_lobe.h; its own test undoes it, principled_transmission_test).
 TEST(PrincipledClearcoat, IsReciprocalWithTransmissionToo) {
     test::RandomDirections random(7);
     for (const float transmission : {0.0f, 0.6f})
         for (const float coatRoughness : {0.1f, 0.6f}) {
-            PrincipledParameters p = coated(0.3f, 0.4f, coatRoughness);
+            PrincipledParameters p = coated(0.3f, transmission > 0.0f ? 0.0f : 0.4f, coatRoughness);
             p.baseColor = {0.7f, 0.3f, 0.5f};
             p.clearcoat = 0.8f;
             p.transmission = transmission;

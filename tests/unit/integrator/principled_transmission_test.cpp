@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "renderer/integrator/dielectric_albedo.h"
 #include "renderer/integrator/material.h"
 #include "renderer/integrator/principled_bsdf.h"
 #include "renderer/integrator/smooth_dielectric_bsdf.h"
@@ -77,24 +78,31 @@ TEST(PrincipledTransmission, RoughSamplesCarryTheirOwnPdfToTheBitOnBothSides) {
         }
 }
 
-// Radiance mode: f(wo, wi) / n_o^2 = f(wi, wo) / n_i^2 for a refraction, f(wo, wi) = f(wi, wo)
-// for a reflection (n_o, n_i the indices of wo's and wi's sides).
-TEST(PrincipledTransmission, IsReciprocalWithTheIndicesSquared) {
+// Radiance mode: single scattering has f(wo, wi) / n_o^2 = f(wi, wo) / n_i^2 for a refraction,
+// f(wo, wi) = f(wi, wo) for a reflection (n_o, n_i the indices of wo's and wi's sides); the
+// energy compensation divides by E(mu_o) of wo's side (rough_dielectric_lobe.h), so undoing it
+// each way must give that back. Clear, tinted glass: the interface is the only lobe.
+TEST(PrincipledTransmission, IsReciprocalWithTheIndicesSquaredOnceUncompensated) {
     test::RandomDirections random(13);
     for (const float roughness : {0.3f, 0.7f, 1.0f}) {
-        PrincipledParameters p = glass(roughness, 0.7f);
+        PrincipledParameters p = glass(roughness);
         p.baseColor = {0.7f, 0.3f, 0.5f};
         const PrincipledBsdf bsdf(p);
-        int refractions = 0;
+        const float alpha = roughness * roughness;
+        const auto albedo = [alpha](const Vec3f& w) {
+            return roughDielectricAlbedo(std::abs(w.z), alpha, etaOfRefraction(w, 1.5f));
+        };
+        int refractions = 0, uneven = 0;
         for (int k = 0; k < 4000; ++k) {
             const Vec3f wo = random.next(), wi = random.next();
             if (std::abs(wo.z) < 1e-2f || std::abs(wi.z) < 1e-2f) continue;
-            const Rgb forward = bsdf.eval(wo, wi) * (1.0f / std::abs(wi.z));
-            const Rgb backward = bsdf.eval(wi, wo) * (1.0f / std::abs(wo.z));
+            const Rgb forward = bsdf.eval(wo, wi) * (albedo(wo) / std::abs(wi.z));
+            const Rgb backward = bsdf.eval(wi, wo) * (albedo(wi) / std::abs(wo.z));
             const bool refraction = wo.z * wi.z < 0.0f;
             const float nO = wo.z > 0.0f ? 1.0f : 1.5f, nI = wi.z > 0.0f ? 1.0f : 1.5f;
             const float scale = refraction ? (nI * nI) / (nO * nO) : 1.0f;
             if (refraction && forward.x > 0.0f) ++refractions;
+            if (std::abs(albedo(wo) - albedo(wi)) > 1e-3f) ++uneven;
             // Near the critical angle 1 - F cancels to a few digits: an absolute floor of 1e-6.
             for (int c = 0; c < 3; ++c)
                 ASSERT_LE(std::abs(forward[c] * scale - backward[c]),
@@ -102,46 +110,50 @@ TEST(PrincipledTransmission, IsReciprocalWithTheIndicesSquared) {
                     << roughness << " " << k << " " << forward[c] << " " << backward[c];
         }
         EXPECT_GT(refractions, 300);
+        // The pairs whose compensations differ, where the check above has something to undo.
+        EXPECT_GT(uneven, 1000);
     }
 }
 
 // The furnace of a transmitting surface conserves L / n^2: a refraction's weight counts eta^2
-// times. Clear glass returns at most everything; smooth, exactly everything; rough, it loses
-// what single scattering loses, most from inside, where every facet beyond the critical angle
-// reflects and rough facets shadow much of that (figures printed; measured, 2^17 samples:
-// roughness 0.3: 0.999 / 0.992 entering / leaving at 0 degrees, 0.947 / 0.894 at 80; 0.7: 0.970 /
-// 0.762 and 0.844 / 0.673; 1: 0.892 / 0.416 and 0.709 / 0.496).
-TEST(PrincipledTransmission, FurnaceOfClearGlassIsAtMostOne) {
+// times. With the energy compensation clear glass returns everything at every roughness, from
+// outside and from inside, where single scattering lost up to 58% (roughness 1, leaving at normal
+// incidence). Measured with 2^17 samples each (figures printed): within 0.74% everywhere, the
+// worst at roughness 1 leaving at normal incidence (standard error there 0.3%, the table's 0.35%).
+TEST(PrincipledTransmission, FurnaceOfClearGlassReturnsEverything) {
     const int n = 1 << 17;
     unsigned seed = 20;
-    for (const float roughness : {0.0f, 0.3f, 0.7f, 1.0f})
-        for (const double theta : {0.0, 45.0, 80.0})
-            for (const float side : {1.0f, -1.0f}) {
-                SCOPED_TRACE(testing::Message()
-                             << "roughness " << roughness << ", theta_o " << theta << ", side " << side);
-                const PrincipledBsdf bsdf(glass(roughness));
-                Vec3f wo = test::direction(theta, 20);
-                wo.z *= side;
-                test::RandomDirections random(seed++);
-                double sum = 0.0, sumSq = 0.0;
-                for (int k = 0; k < n; ++k) {
-                    const auto s = bsdf.sample(wo, random.next1D(), random.next2D());
-                    if (!s) continue;
-                    const float eta = etaOfRefraction(wo, 1.5f);
-                    const double w = double(s->weight.x) * (s->isTransmission ? eta * eta : 1.0f);
-                    sum += w;
-                    sumSq += w * w;
+    for (const float ior : {1.33f, 1.5f, 2.0f})
+        for (const float roughness : {0.0f, 0.3f, 0.7f, 1.0f})
+            for (const double theta : {0.0, 45.0, 80.0})
+                for (const float side : {1.0f, -1.0f}) {
+                    SCOPED_TRACE(testing::Message() << "ior " << ior << ", roughness " << roughness << ", theta_o "
+                                                    << theta << ", side " << side);
+                    PrincipledParameters p = glass(roughness);
+                    p.ior = ior;
+                    const PrincipledBsdf bsdf(p);
+                    Vec3f wo = test::direction(theta, 20);
+                    wo.z *= side;
+                    test::RandomDirections random(seed++);
+                    const float eta = etaOfRefraction(wo, ior);
+                    double sum = 0.0, sumSq = 0.0;
+                    for (int k = 0; k < n; ++k) {
+                        const auto s = bsdf.sample(wo, random.next1D(), random.next2D());
+                        if (!s) continue;
+                        const double w = double(s->weight.x) * (s->isTransmission ? eta * eta : 1.0f);
+                        sum += w;
+                        sumSq += w * w;
+                    }
+                    const double mean = sum / n, stdError = std::sqrt(std::max(0.0, sumSq / n - mean * mean) / n);
+                    std::printf("clear glass furnace: ior %.2f roughness %.1f theta_o %2.0f %s: %.4f +- %.4f\n", ior,
+                                roughness, theta, side > 0 ? "entering" : "leaving ", mean, stdError);
+                    if (roughness == 0.0f) {
+                        EXPECT_NEAR(mean, 1.0, 1e-6);
+                    } else {
+                        EXPECT_LT(stdError, 0.004);
+                        EXPECT_NEAR(mean, 1.0, 0.01);
+                    }
                 }
-                const double mean = sum / n, stdError = std::sqrt(std::max(0.0, sumSq / n - mean * mean) / n);
-                std::printf("clear glass furnace: roughness %.1f theta_o %2.0f %s: %.4f\n", roughness, theta,
-                            side > 0 ? "entering" : "leaving ", mean);
-                EXPECT_LE(mean, 1.0 + 4.0 * stdError + 1e-6);
-                if (roughness == 0.0f) {
-                    EXPECT_NEAR(mean, 1.0, 1e-6);
-                }
-                // What single scattering keeps, a lower bound of the figures above.
-                EXPECT_GT(mean, roughness <= 0.3f ? 0.88 : 0.4);
-            }
 }
 
 TEST(PrincipledTransmission, TransmittingPrincipledMaterialIsShadedAsGlass) {
