@@ -17,6 +17,8 @@
 
 namespace versor {
 
+class BsdfFromWo;
+
 /// Any of Versor's BSDFs. All directions are in the local shading frame (normal = +z) and point
 /// AWAY from the surface: wo towards the viewer (the previous path vertex), wi towards the light.
 ///
@@ -57,6 +59,10 @@ public:
         return visitInline([](const auto& b) { return b.albedo(); });
     }
 
+    /// The BSDF from one wo, as the shading step (shading_step.h) calls it; `wo` and this Bsdf
+    /// must outlive the result.
+    BsdfFromWo from(const Vec3f& wo) const;
+
     /// The concrete BSDF, for code that needs its parameters.
     const Variant& variant() const { return m_bsdf; }
 
@@ -77,5 +83,35 @@ private:
 
     Variant m_bsdf;
 };
+
+/// A Bsdf's eval, pdf and sample from one direction wo: a shading point calls them all with the
+/// same wo, and the principled BSDF's values of wo alone (its albedo-table lookups, lobe choice
+/// and coat share) then are computed once instead of in each call. The other types take wo as
+/// they are.
+class BsdfFromWo {
+public:
+    BsdfFromWo(const Bsdf& bsdf, const Vec3f& wo)
+        : m_bsdf(bsdf), m_wo(wo), m_principled(std::get_if<PrincipledBsdf>(&bsdf.variant())),
+          m_principledFromWo(m_principled ? m_principled->from(wo) : PrincipledBsdf::FromWo{}) {}
+
+    BsdfFlags flags() const { return m_bsdf.flags(); }
+    Rgb eval(const Vec3f& wi) const {
+        return m_principled ? m_principled->eval(m_principledFromWo, wi) : m_bsdf.eval(m_wo, wi);
+    }
+    float pdf(const Vec3f& wi) const {
+        return m_principled ? m_principled->pdf(m_principledFromWo, wi) : m_bsdf.pdf(m_wo, wi);
+    }
+    std::optional<BsdfSample> sample(float u1, const Vec2f& u2) const {
+        return m_principled ? m_principled->sample(m_principledFromWo, u1, u2) : m_bsdf.sample(m_wo, u1, u2);
+    }
+
+private:
+    const Bsdf& m_bsdf;
+    const Vec3f& m_wo;
+    const PrincipledBsdf* m_principled;
+    PrincipledBsdf::FromWo m_principledFromWo;  // only where m_principled
+};
+
+inline BsdfFromWo Bsdf::from(const Vec3f& wo) const { return {*this, wo}; }
 
 }  // namespace versor

@@ -50,12 +50,22 @@ struct LambertLanes {
     Vector3<F> albedo;
 
     static BsdfFlags flags() { return {false, true, false}; }
-    Vector3<F> eval(const Vector3<F>& wo, const Vector3<F>& wi) const { return lambertEval(albedo, wo, wi); }
-    F pdf(const Vector3<F>& wo, const Vector3<F>& wi) const { return lambertPdf(wo, wi); }
-    BsdfSampleLanes<F> sample(const Vector3<F>& wo, F /*uLobe*/, const Vector2<F>& u) const {
-        const LambertSample<F> s = lambertSample(wo, u);
-        return {s.valid, s.wi, albedo, s.pdf, maskOf<F>(false), maskOf<F>(false)};
-    }
+
+    /// The BSDF from one wo, as the shading step calls it.
+    struct FromWo {
+        const Vector3<F>& albedo;
+        const Vector3<F>& wo;
+
+        static BsdfFlags flags() { return LambertLanes::flags(); }
+        Vector3<F> eval(const Vector3<F>& wi) const { return lambertEval(albedo, wo, wi); }
+        F pdf(const Vector3<F>& wi) const { return lambertPdf(wo, wi); }
+        BsdfSampleLanes<F> sample(F /*uLobe*/, const Vector2<F>& u) const {
+            const LambertSample<F> s = lambertSample(wo, u);
+            return {s.valid, s.wi, albedo, s.pdf, maskOf<F>(false), maskOf<F>(false)};
+        }
+    };
+    /// `wo` must outlive the result, which refers to it.
+    FromWo from(const Vector3<F>& wo) const { return {albedo, wo}; }
 };
 
 }  // namespace versor

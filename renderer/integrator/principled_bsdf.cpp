@@ -199,15 +199,30 @@ float PrincipledBsdf::coatAlbedo(float mu) const {
     return m_clearcoat * (kCoatF0 * e.a + e.b);
 }
 
-float PrincipledBsdf::belowCoatScale(const Vec3f& wo, const Vec3f& wi) const {
-    return (1.0f - coatAlbedo(std::abs(wo.z))) * (1.0f - coatAlbedo(std::abs(wi.z))) * m_belowCoatNormalisation;
+float PrincipledBsdf::belowCoatScale(const FromWo& from, const Vec3f& wi) const {
+    return (1.0f - from.coatChoice) * (1.0f - coatAlbedo(std::abs(wi.z))) * m_belowCoatNormalisation;
 }
 
-Rgb PrincipledBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
-    if (!isCoated()) return evalBelowCoat(wo, wi);
-    Rgb f = evalBelowCoat(wo, wi) * belowCoatScale(wo, wi);
+PrincipledBsdf::FromWo PrincipledBsdf::from(const Vec3f& wo) const {
+    const Vec3f o = mirroredToUpperHemisphere(wo);
+    const AtCosine atO = atCosine(o.z);
+    const float eta = transmits() ? etaFrom(wo) : 1.0f;
+    return {wo, o, atO, eta, lobeChoice(atO, eta), isCoated() ? coatAlbedo(o.z) : 0.0f};
+}
+
+Rgb PrincipledBsdf::eval(const Vec3f& wo, const Vec3f& wi) const { return eval(from(wo), wi); }
+float PrincipledBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const { return pdf(from(wo), wi); }
+std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, const Vec2f& u2) const {
+    return sample(from(wo), u1, u2);
+}
+
+Rgb PrincipledBsdf::eval(const FromWo& from, const Vec3f& wi) const {
+    if (!isCoated()) return evalBelowCoat(from, wi);
+    const Vec3f& wo = from.wo;
+    Rgb f = evalBelowCoat(from, wi) * belowCoatScale(from, wi);
     if (wo.z * wi.z > 0.0f && !isSmoothCoat()) {
-        const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
+        const Vec3f& o = from.o;
+        const Vec3f i = mirroredToUpperHemisphere(wi);
         const Vec3f h = reflectionHalfVector(o, i);
         const float coat = m_clearcoat * schlick(kCoatF0, dot(o, h)) * m_coatGgx.density(h) *
                            m_coatGgx.maskingShadowingG2(o, i) / (4.0f * o.z);
@@ -216,12 +231,14 @@ Rgb PrincipledBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
     return f;
 }
 
-float PrincipledBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
-    if (!isCoated()) return pdfBelowCoat(wo, wi);
-    const float choice = coatAlbedo(std::abs(wo.z));
-    float density = (1.0f - choice) * pdfBelowCoat(wo, wi);
+float PrincipledBsdf::pdf(const FromWo& from, const Vec3f& wi) const {
+    if (!isCoated()) return pdfBelowCoat(from, wi);
+    const Vec3f& wo = from.wo;
+    const float choice = from.coatChoice;
+    float density = (1.0f - choice) * pdfBelowCoat(from, wi);
     if (wo.z * wi.z > 0.0f && !isSmoothCoat()) {
-        const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
+        const Vec3f& o = from.o;
+        const Vec3f i = mirroredToUpperHemisphere(wi);
         density += choice * (m_coatGgx.maskingG1(o) * m_coatGgx.density(reflectionHalfVector(o, i)) / (4.0f * o.z));
     }
     return density;
@@ -229,13 +246,14 @@ float PrincipledBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
 
 // The coat is chosen with the probability of its albedo at wo; every non-delta sample then takes
 // pdf() and eval() of its direction, so that its pdf is pdf()'s to the bit.
-std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, const Vec2f& u2) const {
-    if (!isCoated()) return sampleBelowCoat(wo, u1, u2);
+std::optional<BsdfSample> PrincipledBsdf::sample(const FromWo& from, float u1, const Vec2f& u2) const {
+    if (!isCoated()) return sampleBelowCoat(from, u1, u2);
+    const Vec3f& wo = from.wo;
     if (wo.z == 0.0f) return std::nullopt;
-    const float choice = coatAlbedo(std::abs(wo.z));
+    const float choice = from.coatChoice;
     Vec3f wi;
     if (u1 < choice) {
-        const Vec3f o = mirroredToUpperHemisphere(wo);
+        const Vec3f& o = from.o;
         if (isSmoothCoat()) {
             const float weight = m_clearcoat * schlick(kCoatF0, o.z) / choice;
             return BsdfSample{{-wo.x, -wo.y, wo.z}, {weight, weight, weight}, choice, true, false};
@@ -247,50 +265,51 @@ std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, cons
         if (!(i.z > 0.0f)) return std::nullopt;
         wi = {i.x, i.y, wo.z > 0.0f ? i.z : -i.z};
     } else {
-        std::optional<BsdfSample> below = sampleBelowCoat(wo, (u1 - choice) / (1.0f - choice), u2);
+        std::optional<BsdfSample> below = sampleBelowCoat(from, (u1 - choice) / (1.0f - choice), u2);
         if (!below) return std::nullopt;
         if (below->isDelta) {
-            below->weight *= belowCoatScale(wo, below->wi) / (1.0f - choice);
+            below->weight *= belowCoatScale(from, below->wi) / (1.0f - choice);
             below->pdf *= 1.0f - choice;
             return below;
         }
         wi = below->wi;
     }
-    const float density = pdf(wo, wi);
+    const float density = pdf(from, wi);
     if (!(density > 0.0f)) return std::nullopt;
-    return BsdfSample{wi, eval(wo, wi) * (1.0f / density), density, false, wo.z * wi.z < 0.0f};
+    return BsdfSample{wi, eval(from, wi) * (1.0f / density), density, false, wo.z * wi.z < 0.0f};
 }
 
-Rgb PrincipledBsdf::evalBelowCoat(const Vec3f& wo, const Vec3f& wi) const {
-    const float eta = transmits() ? etaFrom(wo) : 1.0f;
+// A refraction's o, wo with z made positive, is from.o: wo.z * wi.z < 0 rules out wo.z = 0.
+Rgb PrincipledBsdf::evalBelowCoat(const FromWo& from, const Vec3f& wi) const {
+    const Vec3f& wo = from.wo;
     if (!(wo.z * wi.z > 0.0f)) {
         if (!(wo.z * wi.z < 0.0f) || !transmits() || isDeltaInterface()) return {};
         const float side = wo.z > 0.0f ? 1.0f : -1.0f;
-        return evalRefraction({wo.x, wo.y, side * wo.z}, {wi.x, wi.y, side * wi.z}, eta);
+        return evalRefraction(from.o, {wi.x, wi.y, side * wi.z}, from.eta);
     }
-    const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
-    return evalUpper(o, i, halfVectorOf(o, i), atCosine(o.z), eta);
+    const Vec3f i = mirroredToUpperHemisphere(wi);
+    return evalUpper(from.o, i, halfVectorOf(from.o, i), from.atO, from.eta);
 }
 
-float PrincipledBsdf::pdfBelowCoat(const Vec3f& wo, const Vec3f& wi) const {
-    const float eta = transmits() ? etaFrom(wo) : 1.0f;
+float PrincipledBsdf::pdfBelowCoat(const FromWo& from, const Vec3f& wi) const {
+    const Vec3f& wo = from.wo;
     if (!(wo.z * wi.z > 0.0f)) {
         if (!(wo.z * wi.z < 0.0f) || !transmits() || isDeltaInterface()) return 0.0f;
         const float side = wo.z > 0.0f ? 1.0f : -1.0f;
-        const Vec3f o{wo.x, wo.y, side * wo.z};
-        return pdfRefraction(o, {wi.x, wi.y, side * wi.z}, lobeChoice(atCosine(o.z), eta), eta);
+        return pdfRefraction(from.o, {wi.x, wi.y, side * wi.z}, from.choice, from.eta);
     }
-    const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
-    return pdfUpper(o, i, halfVectorOf(o, i), lobeChoice(atCosine(o.z), eta), eta);
+    const Vec3f i = mirroredToUpperHemisphere(wi);
+    return pdfUpper(from.o, i, halfVectorOf(from.o, i), from.choice, from.eta);
 }
 
-std::optional<BsdfSample> PrincipledBsdf::sampleBelowCoat(const Vec3f& wo, float u1, const Vec2f& u2) const {
+std::optional<BsdfSample> PrincipledBsdf::sampleBelowCoat(const FromWo& from, float u1, const Vec2f& u2) const {
+    const Vec3f& wo = from.wo;
     if (wo.z == 0.0f) return std::nullopt;
     const float side = wo.z > 0.0f ? 1.0f : -1.0f;
-    const Vec3f o = mirroredToUpperHemisphere(wo);
-    const AtCosine atO = atCosine(o.z);
-    const float eta = transmits() ? etaFrom(wo) : 1.0f;
-    const LobeChoice choice = lobeChoice(atO, eta);
+    const Vec3f& o = from.o;
+    const AtCosine& atO = from.atO;
+    const float eta = from.eta;
+    const LobeChoice& choice = from.choice;
     Vec3f i;
     if (u1 < choice.specular) {
         if (isSmooth()) {

@@ -98,12 +98,20 @@ public:
     /// NaN or sub-1 ior to 1), so construction never fails and can run per shading point.
     explicit PrincipledBsdf(const PrincipledParameters& parameters);
 
+    /// What eval, pdf and sample need of wo alone (its albedos, the lobe choice, the coat's
+    /// share): a shading point's calls share one wo, so from() computes them once for all.
+    struct FromWo;
+    FromWo from(const Vec3f& wo) const;
+
     /// f(wo, wi) |cos theta_i|; zero unless wo and wi are on the same side or the material
     /// transmits through a rough interface.
+    Rgb eval(const FromWo& from, const Vec3f& wi) const;
     Rgb eval(const Vec3f& wo, const Vec3f& wi) const;
     /// Solid-angle density of sample() returning wi, the delta lobe (roughness 0) left out.
+    float pdf(const FromWo& from, const Vec3f& wi) const;
     float pdf(const Vec3f& wo, const Vec3f& wi) const;
     /// u1 picks the lobe, u2 the direction in it.
+    std::optional<BsdfSample> sample(const FromWo& from, float u1, const Vec2f& u2) const;
     std::optional<BsdfSample> sample(const Vec3f& wo, float u1, const Vec2f& u2) const;
 
     BsdfFlags flags() const {
@@ -115,13 +123,13 @@ public:
 
 private:
     // All but the coat: eval, pdf and sample as the public ones, of the layer under the coat.
-    Rgb evalBelowCoat(const Vec3f& wo, const Vec3f& wi) const;
-    float pdfBelowCoat(const Vec3f& wo, const Vec3f& wi) const;
-    std::optional<BsdfSample> sampleBelowCoat(const Vec3f& wo, float u1, const Vec2f& u2) const;
+    Rgb evalBelowCoat(const FromWo& from, const Vec3f& wi) const;
+    float pdfBelowCoat(const FromWo& from, const Vec3f& wi) const;
+    std::optional<BsdfSample> sampleBelowCoat(const FromWo& from, float u1, const Vec2f& u2) const;
     // The coat's albedo Ec(mu) and the factor (1 - Ec(mu_o)) (1 - Ec(mu_i)) / (1 - Ec_min) of what
     // lies under it (the cosine-shaped lobes' own normalisations make up the rest, see above).
     float coatAlbedo(float mu) const;
-    float belowCoatScale(const Vec3f& wo, const Vec3f& wi) const;
+    float belowCoatScale(const FromWo& from, const Vec3f& wi) const;
     bool isCoated() const { return m_clearcoat > 0.0f; }
     bool isSmoothCoat() const { return m_coatGgx.alpha() == 0.0f; }
     // What the lobes need of one direction's cosine mu (see principled_bsdf.cpp).
@@ -140,6 +148,18 @@ private:
         float specular;
         float interface = 0.0f;
     };
+
+public:
+    struct FromWo {
+        Vec3f wo;
+        Vec3f o;  // wo mirrored into the upper hemisphere
+        AtCosine atO;
+        float eta;  // etaFrom(wo) when transmitting, else 1
+        LobeChoice choice;
+        float coatChoice = 0.0f;  // the coat's albedo at wo, the probability of sampling it
+    };
+
+private:
     // o on the upper side; eta = n beyond the interface / n on o's side (1 when not transmitting).
     Rgb evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const AtCosine& atO, float eta) const;
     float pdfUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const LobeChoice& choice, float eta) const;

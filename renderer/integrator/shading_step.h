@@ -12,8 +12,9 @@
 //
 // The step is a template over its three collaborators, each with a one-lane and an eight-lane
 // implementation:
-//  - Bsdf: flags() (BsdfFlags, the same for every lane), eval(wo, wi) -> Vector3<F>,
-//    pdf(wo, wi) -> F, sample(wo, uLobe, u) -> BsdfSampleLanes<F>; directions local.
+//  - Bsdf: flags() (BsdfFlags, the same for every lane) and from(wo), the BSDF from the point's
+//    wo, which has flags(), eval(wi) -> Vector3<F>, pdf(wi) -> F and sample(uLobe, u) ->
+//    BsdfSampleLanes<F>; directions local. (What a BSDF needs of wo alone it computes once.)
 //  - Lights: sample(referencePoint, receiverNormal, u) -> LightSampleLanes<F>.
 // With one lane, the two samples may come as std::optional<BsdfSample> and
 // std::optional<LightSample>, which name the fields alike, so Bsdf and LightSampler serve as
@@ -137,15 +138,15 @@ VERSOR_LANE_INLINE OrientedPoint<F> orient(const ShadingPointLanes<F>& point, bo
 
 /// Next-event estimation: one light sample, weighted by the power heuristic against the BSDF's
 /// density for the same direction, as a shadow ray for the caller to trace.
-template <typename F, typename Bsdf, typename Lights>
+template <typename F, typename OneWoBsdf, typename Lights>
 VERSOR_LANE_INLINE ShadowRayLanes<F> lightSampleRay(const ShadingPointLanes<F>& point, const OrientedPoint<F>& at,
-                                                    const Bsdf& bsdf, const Lights& lights, const Vector2<F>& u) {
+                                                    const OneWoBsdf& bsdf, const Lights& lights, const Vector2<F>& u) {
     const auto sampled = lights.sample(point.position, at.lightSide, u);
     const MaskOf<F> found = lanesWithSample(sampled);
     if (!anyLane(found)) return {found, {}, {}, {}};
     const auto& light = fieldsOf(sampled);
     const Vector3<F> wiLocal = at.frame.toLocal(light.wi);
-    const Vector3<F> f = bsdf.eval(at.woLocal, wiLocal);
+    const Vector3<F> f = bsdf.eval(wiLocal);
     // Light must arrive on the geometric side the BSDF reflects to; the shading normal alone
     // would let light leak through thin walls. A refracting BSDF takes light from the far side
     // too, where the shading frame agrees that it is the far side.
@@ -156,18 +157,18 @@ VERSOR_LANE_INLINE ShadowRayLanes<F> lightSampleRay(const ShadingPointLanes<F>& 
     const Vector3<F> origin = offsetRayOrigin(point.position, at.ng, light.wi, point.coordinateScale);
     const Vector3<F> target =
         shadowRayTarget(light.lightPoint, light.lightNormal, light.wi, light.lightCoordinateScale);
-    const F weight = select(light.isDelta, splat<F>(1.0f), powerHeuristic(light.pdf, bsdf.pdf(at.woLocal, wiLocal)));
+    const F weight = select(light.isDelta, splat<F>(1.0f), powerHeuristic(light.pdf, bsdf.pdf(wiLocal)));
     return {traced, origin, target - origin,
             hadamard(point.throughput, hadamard(f, light.radiance)) * (weight / light.pdf)};
 }
 
 /// The BSDF sample that continues the path, then Russian roulette from its start depth on.
-template <typename F, typename Bsdf, typename Sampler>
+template <typename F, typename OneWoBsdf, typename Sampler>
 VERSOR_LANE_INLINE ContinuationLanes<F> continuation(const ShadingPointLanes<F>& point, const OrientedPoint<F>& at,
-                                                     const Bsdf& bsdf, const Sampler& sampler, std::uint32_t slots,
+                                                     const OneWoBsdf& bsdf, const Sampler& sampler, std::uint32_t slots,
                                                      int depth, int rouletteStartDepth) {
     const F uLobe = bsdf.flags().usesLobeSample ? sampler.value1D(slots + kLobeSlot) : F{};
-    const auto sampled = bsdf.sample(at.woLocal, uLobe, sampler.point2D(slots + kDirectionSlot));
+    const auto sampled = bsdf.sample(uLobe, sampler.point2D(slots + kDirectionSlot));
     const MaskOf<F> found = lanesWithSample(sampled);
     if (!anyLane(found)) return ContinuationLanes<F>{};  // continues nowhere
     const auto& scattered = fieldsOf(sampled);
@@ -210,9 +211,10 @@ VERSOR_LANE_INLINE ShadingStepResult<F> shadeSurface(const ShadingPointLanes<F>&
     // it adds, and a BSDF sample, which continues the path. Both are worked out before the
     // shadow ray is traced (by the caller), so that the processor computes the continuation
     // while the light sample's square roots and divisions are still in flight.
-    return {bsdf.flags().hasNonDelta ? lightSampleRay(point, at, bsdf, lights, sampler.point2D(slots + kLightSlot))
+    const auto fromWo = bsdf.from(at.woLocal);
+    return {bsdf.flags().hasNonDelta ? lightSampleRay(point, at, fromWo, lights, sampler.point2D(slots + kLightSlot))
                                      : ShadowRayLanes<F>{maskOf<F>(false), {}, {}, {}},
-            continuation(point, at, bsdf, sampler, slots, depth, rouletteStartDepth)};
+            continuation(point, at, fromWo, sampler, slots, depth, rouletteStartDepth)};
 }
 
 }  // namespace versor
