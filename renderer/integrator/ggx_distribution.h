@@ -45,13 +45,16 @@ public:
     }
 
     /// Smith masking G1(w) = 1 / (1 + Lambda(w)).
-    T maskingG1(const Vector3<T>& w) const { return T(1) / (T(1) + lambda(w)); }
+    T maskingG1(const Vector3<T>& w) const { return maskingG1OfLambda(lambda(w)); }
+    static T maskingG1OfLambda(T lambdaW) { return T(1) / (T(1) + lambdaW); }
 
     /// Height-correlated masking-shadowing G2 = 1 / (1 + Lambda(wo) + Lambda(wi)) (Heitz 2014,
     /// "Understanding the Masking-Shadowing Function"); symmetric in its arguments.
     T maskingShadowingG2(const Vector3<T>& wo, const Vector3<T>& wi) const {
-        return T(1) / (T(1) + lambda(wo) + lambda(wi));
+        return maskingShadowingG2(lambda(wo), wi);
     }
+    /// The same with Lambda(wo) given, for callers that pair one wo with several wi.
+    T maskingShadowingG2(T lambdaWo, const Vector3<T>& wi) const { return T(1) / (T(1) + lambdaWo + lambda(wi)); }
 
     /// Density of visible normals seen from wo (wo.z > 0): D_wo(h) = G1(wo) max(0, wo.h) D(h) / wo.z.
     T visibleNormalDensity(const Vector3<T>& wo, const Vector3<T>& h) const {

@@ -146,11 +146,15 @@ PrincipledBsdf::LobeChoice PrincipledBsdf::lobeChoice(const AtCosine& o, float e
     return {specular / sum, interface / sum};
 }
 
-Rgb PrincipledBsdf::evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const AtCosine& atO, float eta) const {
+Rgb PrincipledBsdf::evalUpper(const FromWo& from, const Vec3f& i, const Vec3f& h) const {
+    const Vec3f& o = from.o;
+    const AtCosine& atO = from.atO;
+    const float eta = from.eta;
     Rgb f{};
     // f |cos_i| = F D G2 / (4 |cos_o|), as RoughConductorBsdf.
     if (!isSmooth())
-        f = schlick(m_f0, m_f90, dot(o, h)) * (m_ggx.density(h) * m_ggx.maskingShadowingG2(o, i) / (4.0f * o.z));
+        f = schlick(m_f0, m_f90, dot(o, h)) *
+            (m_ggx.density(h) * m_ggx.maskingShadowingG2(from.lambdaO, i) / (4.0f * o.z));
     const AtCosine atI = atCosine(i.z);
     if (m_lostToMultipleAverage > 0.0f)
         f += m_multipleFresnel * (atO.lostToMultiple * atI.lostToMultiple * i.z * kInvPi / m_lostToMultipleAverage);
@@ -163,13 +167,14 @@ Rgb PrincipledBsdf::evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, co
     return f;
 }
 
-float PrincipledBsdf::pdfUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const LobeChoice& choice,
-                               float eta) const {
+float PrincipledBsdf::pdfUpper(const FromWo& from, const Vec3f& i, const Vec3f& h) const {
+    const Vec3f& o = from.o;
+    const LobeChoice& choice = from.choice;
     float density = (1.0f - choice.specular - choice.interface) * cosineHemispherePdf(i.z);
     // G1(wo) D(h) / (4 cos_o), as RoughConductorBsdf::pdf.
-    if (!isSmooth()) density += choice.specular * (m_ggx.maskingG1(o) * m_ggx.density(h) / (4.0f * o.z));
+    if (!isSmooth()) density += choice.specular * (from.maskingO * m_ggx.density(h) / (4.0f * o.z));
     if (choice.interface > 0.0f && !isDeltaInterface())
-        density += choice.interface * RoughDielectricLobe(m_ggx, eta).pdf(o, i);
+        density += choice.interface * RoughDielectricLobe(m_ggx, from.eta).pdf(o, i);
     return density;
 }
 
@@ -207,7 +212,19 @@ PrincipledBsdf::FromWo PrincipledBsdf::from(const Vec3f& wo) const {
     const Vec3f o = mirroredToUpperHemisphere(wo);
     const AtCosine atO = atCosine(o.z);
     const float eta = transmits() ? etaFrom(wo) : 1.0f;
-    return {wo, o, atO, eta, lobeChoice(atO, eta), isCoated() ? coatAlbedo(o.z) : 0.0f};
+    FromWo from{wo, o, atO, eta, lobeChoice(atO, eta)};
+    if (!isSmooth()) {
+        from.lambdaO = m_ggx.lambda(o);
+        from.maskingO = GgxDistribution::maskingG1OfLambda(from.lambdaO);
+    }
+    if (isCoated()) {
+        from.coatChoice = coatAlbedo(o.z);
+        if (!isSmoothCoat()) {
+            from.coatLambdaO = m_coatGgx.lambda(o);
+            from.coatMaskingO = GgxDistribution::maskingG1OfLambda(from.coatLambdaO);
+        }
+    }
+    return from;
 }
 
 Rgb PrincipledBsdf::eval(const Vec3f& wo, const Vec3f& wi) const { return eval(from(wo), wi); }
@@ -225,7 +242,7 @@ Rgb PrincipledBsdf::eval(const FromWo& from, const Vec3f& wi) const {
         const Vec3f i = mirroredToUpperHemisphere(wi);
         const Vec3f h = reflectionHalfVector(o, i);
         const float coat = m_clearcoat * schlick(kCoatF0, dot(o, h)) * m_coatGgx.density(h) *
-                           m_coatGgx.maskingShadowingG2(o, i) / (4.0f * o.z);
+                           m_coatGgx.maskingShadowingG2(from.coatLambdaO, i) / (4.0f * o.z);
         f += Rgb{coat, coat, coat};
     }
     return f;
@@ -239,7 +256,7 @@ float PrincipledBsdf::pdf(const FromWo& from, const Vec3f& wi) const {
     if (wo.z * wi.z > 0.0f && !isSmoothCoat()) {
         const Vec3f& o = from.o;
         const Vec3f i = mirroredToUpperHemisphere(wi);
-        density += choice * (m_coatGgx.maskingG1(o) * m_coatGgx.density(reflectionHalfVector(o, i)) / (4.0f * o.z));
+        density += choice * (from.coatMaskingO * m_coatGgx.density(reflectionHalfVector(o, i)) / (4.0f * o.z));
     }
     return density;
 }
@@ -288,7 +305,7 @@ Rgb PrincipledBsdf::evalBelowCoat(const FromWo& from, const Vec3f& wi) const {
         return evalRefraction(from.o, {wi.x, wi.y, side * wi.z}, from.eta);
     }
     const Vec3f i = mirroredToUpperHemisphere(wi);
-    return evalUpper(from.o, i, halfVectorOf(from.o, i), from.atO, from.eta);
+    return evalUpper(from, i, halfVectorOf(from.o, i));
 }
 
 float PrincipledBsdf::pdfBelowCoat(const FromWo& from, const Vec3f& wi) const {
@@ -299,7 +316,7 @@ float PrincipledBsdf::pdfBelowCoat(const FromWo& from, const Vec3f& wi) const {
         return pdfRefraction(from.o, {wi.x, wi.y, side * wi.z}, from.choice, from.eta);
     }
     const Vec3f i = mirroredToUpperHemisphere(wi);
-    return pdfUpper(from.o, i, halfVectorOf(from.o, i), from.choice, from.eta);
+    return pdfUpper(from, i, halfVectorOf(from.o, i));
 }
 
 std::optional<BsdfSample> PrincipledBsdf::sampleBelowCoat(const FromWo& from, float u1, const Vec2f& u2) const {
@@ -307,7 +324,6 @@ std::optional<BsdfSample> PrincipledBsdf::sampleBelowCoat(const FromWo& from, fl
     if (wo.z == 0.0f) return std::nullopt;
     const float side = wo.z > 0.0f ? 1.0f : -1.0f;
     const Vec3f& o = from.o;
-    const AtCosine& atO = from.atO;
     const float eta = from.eta;
     const LobeChoice& choice = from.choice;
     Vec3f i;
@@ -344,9 +360,9 @@ std::optional<BsdfSample> PrincipledBsdf::sampleBelowCoat(const FromWo& from, fl
     // The density of the mixture (every non-delta lobe could have produced wi), computed as
     // pdf() computes it, from the same o, i, h and choice: the same bits.
     const Vec3f h = halfVectorOf(o, i);
-    const float density = pdfUpper(o, i, h, choice, eta);
+    const float density = pdfUpper(from, i, h);
     if (!(density > 0.0f)) return std::nullopt;
-    return BsdfSample{{i.x, i.y, side * i.z}, evalUpper(o, i, h, atO, eta) * (1.0f / density), density, false, false};
+    return BsdfSample{{i.x, i.y, side * i.z}, evalUpper(from, i, h) * (1.0f / density), density, false, false};
 }
 
 }  // namespace versor

@@ -140,8 +140,6 @@ private:
         float cosine;          // mu
     };
     AtCosine atCosine(float mu) const;
-    // eval and pdf for o and i mirrored into the upper hemisphere, h their half vector (unused
-    // when smooth): sample() computes o's share once and reaches the bits eval and pdf do.
     // The probabilities of sampling the specular lobe and the dielectric interface from wo; the
     // cosine-shaped lobes have the rest.
     struct LobeChoice {
@@ -154,15 +152,20 @@ public:
         Vec3f wo;
         Vec3f o;  // wo mirrored into the upper hemisphere
         AtCosine atO;
-        float eta;  // etaFrom(wo) when transmitting, else 1
+        // n beyond the interface / n on o's side: etaFrom(wo) when transmitting, else 1.
+        float eta;
         LobeChoice choice;
         float coatChoice = 0.0f;  // the coat's albedo at wo, the probability of sampling it
+        // Smith's Lambda(o) and G1(o) of the specular lobe and of the coat (0 where smooth).
+        float lambdaO = 0.0f, maskingO = 0.0f;
+        float coatLambdaO = 0.0f, coatMaskingO = 0.0f;
     };
 
 private:
-    // o on the upper side; eta = n beyond the interface / n on o's side (1 when not transmitting).
-    Rgb evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const AtCosine& atO, float eta) const;
-    float pdfUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const LobeChoice& choice, float eta) const;
+    // eval and pdf for i mirrored into the upper hemisphere, from from.o, h their half vector
+    // (unused when smooth): sample() reaches the bits eval and pdf do.
+    Rgb evalUpper(const FromWo& from, const Vec3f& i, const Vec3f& h) const;
+    float pdfUpper(const FromWo& from, const Vec3f& i, const Vec3f& h) const;
     // The refraction through the rough interface (i.z < 0), f |cos_i| and density.
     Rgb evalRefraction(const Vec3f& o, const Vec3f& i, float eta) const;
     float pdfRefraction(const Vec3f& o, const Vec3f& i, const LobeChoice& choice, float eta) const;
