@@ -46,6 +46,7 @@ public:
 
     /// Smith masking G1(w) = 1 / (1 + Lambda(w)).
     T maskingG1(const Vector3<T>& w) const { return maskingG1OfLambda(lambda(w)); }
+    /// The same of a Lambda(w) computed once, for callers that need it again.
     static T maskingG1OfLambda(T lambdaW) { return T(1) / (T(1) + lambdaW); }
 
     /// Height-correlated masking-shadowing G2 = 1 / (1 + Lambda(wo) + Lambda(wi)) (Heitz 2014,

@@ -148,6 +148,7 @@ private:
     };
 
 public:
+    // Defined here, after the private types it holds; from() fills it.
     struct FromWo {
         Vec3f wo;
         Vec3f o;  // wo mirrored into the upper hemisphere
