@@ -146,11 +146,15 @@ PrincipledBsdf::LobeChoice PrincipledBsdf::lobeChoice(const AtCosine& o, float e
     return {specular / sum, interface / sum};
 }
 
-Rgb PrincipledBsdf::evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const AtCosine& atO, float eta) const {
+Rgb PrincipledBsdf::evalUpper(const FromWo& from, const Vec3f& i, const Vec3f& h) const {
+    const Vec3f& o = from.o;
+    const AtCosine& atO = from.atO;
+    const float eta = from.eta;
     Rgb f{};
     // f |cos_i| = F D G2 / (4 |cos_o|), as RoughConductorBsdf.
     if (!isSmooth())
-        f = schlick(m_f0, m_f90, dot(o, h)) * (m_ggx.density(h) * m_ggx.maskingShadowingG2(o, i) / (4.0f * o.z));
+        f = schlick(m_f0, m_f90, dot(o, h)) *
+            (m_ggx.density(h) * m_ggx.maskingShadowingG2(from.lambdaO, i) / (4.0f * o.z));
     const AtCosine atI = atCosine(i.z);
     if (m_lostToMultipleAverage > 0.0f)
         f += m_multipleFresnel * (atO.lostToMultiple * atI.lostToMultiple * i.z * kInvPi / m_lostToMultipleAverage);
@@ -163,13 +167,14 @@ Rgb PrincipledBsdf::evalUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, co
     return f;
 }
 
-float PrincipledBsdf::pdfUpper(const Vec3f& o, const Vec3f& i, const Vec3f& h, const LobeChoice& choice,
-                               float eta) const {
+float PrincipledBsdf::pdfUpper(const FromWo& from, const Vec3f& i, const Vec3f& h) const {
+    const Vec3f& o = from.o;
+    const LobeChoice& choice = from.choice;
     float density = (1.0f - choice.specular - choice.interface) * cosineHemispherePdf(i.z);
     // G1(wo) D(h) / (4 cos_o), as RoughConductorBsdf::pdf.
-    if (!isSmooth()) density += choice.specular * (m_ggx.maskingG1(o) * m_ggx.density(h) / (4.0f * o.z));
+    if (!isSmooth()) density += choice.specular * (from.maskingO * m_ggx.density(h) / (4.0f * o.z));
     if (choice.interface > 0.0f && !isDeltaInterface())
-        density += choice.interface * RoughDielectricLobe(m_ggx, eta).pdf(o, i);
+        density += choice.interface * RoughDielectricLobe(m_ggx, from.eta).pdf(o, i);
     return density;
 }
 
@@ -199,43 +204,73 @@ float PrincipledBsdf::coatAlbedo(float mu) const {
     return m_clearcoat * (kCoatF0 * e.a + e.b);
 }
 
-float PrincipledBsdf::belowCoatScale(const Vec3f& wo, const Vec3f& wi) const {
-    return (1.0f - coatAlbedo(std::abs(wo.z))) * (1.0f - coatAlbedo(std::abs(wi.z))) * m_belowCoatNormalisation;
+float PrincipledBsdf::belowCoatScale(const FromWo& from, const Vec3f& wi) const {
+    return (1.0f - from.coatChoice) * (1.0f - coatAlbedo(std::abs(wi.z))) * m_belowCoatNormalisation;
 }
 
-Rgb PrincipledBsdf::eval(const Vec3f& wo, const Vec3f& wi) const {
-    if (!isCoated()) return evalBelowCoat(wo, wi);
-    Rgb f = evalBelowCoat(wo, wi) * belowCoatScale(wo, wi);
+PrincipledBsdf::FromWo PrincipledBsdf::from(const Vec3f& wo) const {
+    const Vec3f o = mirroredToUpperHemisphere(wo);
+    const AtCosine atO = atCosine(o.z);
+    const float eta = transmits() ? etaFrom(wo) : 1.0f;
+    FromWo from{wo, o, atO, eta, lobeChoice(atO, eta)};
+    if (!isSmooth()) {
+        from.lambdaO = m_ggx.lambda(o);
+        from.maskingO = GgxDistribution::maskingG1OfLambda(from.lambdaO);
+    }
+    if (isCoated()) {
+        from.coatChoice = coatAlbedo(o.z);
+        if (!isSmoothCoat()) {
+            from.coatLambdaO = m_coatGgx.lambda(o);
+            from.coatMaskingO = GgxDistribution::maskingG1OfLambda(from.coatLambdaO);
+        }
+    }
+    return from;
+}
+
+Rgb PrincipledBsdf::eval(const Vec3f& wo, const Vec3f& wi) const { return eval(from(wo), wi); }
+float PrincipledBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const { return pdf(from(wo), wi); }
+std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, const Vec2f& u2) const {
+    return sample(from(wo), u1, u2);
+}
+
+Rgb PrincipledBsdf::eval(const FromWo& from, const Vec3f& wi) const {
+    if (!isCoated()) return evalBelowCoat(from, wi);
+    const Vec3f& wo = from.wo;
+    Rgb f = evalBelowCoat(from, wi) * belowCoatScale(from, wi);
     if (wo.z * wi.z > 0.0f && !isSmoothCoat()) {
-        const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
+        const Vec3f& o = from.o;
+        const Vec3f i = mirroredToUpperHemisphere(wi);
         const Vec3f h = reflectionHalfVector(o, i);
         const float coat = m_clearcoat * schlick(kCoatF0, dot(o, h)) * m_coatGgx.density(h) *
-                           m_coatGgx.maskingShadowingG2(o, i) / (4.0f * o.z);
+                           m_coatGgx.maskingShadowingG2(from.coatLambdaO, i) / (4.0f * o.z);
         f += Rgb{coat, coat, coat};
     }
     return f;
 }
 
-float PrincipledBsdf::pdf(const Vec3f& wo, const Vec3f& wi) const {
-    if (!isCoated()) return pdfBelowCoat(wo, wi);
-    const float choice = coatAlbedo(std::abs(wo.z));
-    float density = (1.0f - choice) * pdfBelowCoat(wo, wi);
+float PrincipledBsdf::pdf(const FromWo& from, const Vec3f& wi) const {
+    if (!isCoated()) return pdfBelowCoat(from, wi);
+    const Vec3f& wo = from.wo;
+    const float choice = from.coatChoice;
+    float density = (1.0f - choice) * pdfBelowCoat(from, wi);
     if (wo.z * wi.z > 0.0f && !isSmoothCoat()) {
-        const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
-        density += choice * (m_coatGgx.maskingG1(o) * m_coatGgx.density(reflectionHalfVector(o, i)) / (4.0f * o.z));
+        const Vec3f& o = from.o;
+        const Vec3f i = mirroredToUpperHemisphere(wi);
+        density += choice * (from.coatMaskingO * m_coatGgx.density(reflectionHalfVector(o, i)) / (4.0f * o.z));
     }
     return density;
 }
 
 // The coat is chosen with the probability of its albedo at wo; every non-delta sample then takes
 // pdf() and eval() of its direction, so that its pdf is pdf()'s to the bit.
-std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, const Vec2f& u2) const {
-    if (!isCoated()) return sampleBelowCoat(wo, u1, u2);
+std::optional<BsdfSample> PrincipledBsdf::sample(const FromWo& from, float u1, const Vec2f& u2) const {
+    if (!isCoated()) return sampleBelowCoat(from, u1, u2);
+    const Vec3f& wo = from.wo;
     if (wo.z == 0.0f) return std::nullopt;
-    const float choice = coatAlbedo(std::abs(wo.z));
+    const float choice = from.coatChoice;
     Vec3f wi;
     if (u1 < choice) {
-        const Vec3f o = mirroredToUpperHemisphere(wo);
+        const Vec3f& o = from.o;
         if (isSmoothCoat()) {
             const float weight = m_clearcoat * schlick(kCoatF0, o.z) / choice;
             return BsdfSample{{-wo.x, -wo.y, wo.z}, {weight, weight, weight}, choice, true, false};
@@ -247,50 +282,50 @@ std::optional<BsdfSample> PrincipledBsdf::sample(const Vec3f& wo, float u1, cons
         if (!(i.z > 0.0f)) return std::nullopt;
         wi = {i.x, i.y, wo.z > 0.0f ? i.z : -i.z};
     } else {
-        std::optional<BsdfSample> below = sampleBelowCoat(wo, (u1 - choice) / (1.0f - choice), u2);
+        std::optional<BsdfSample> below = sampleBelowCoat(from, (u1 - choice) / (1.0f - choice), u2);
         if (!below) return std::nullopt;
         if (below->isDelta) {
-            below->weight *= belowCoatScale(wo, below->wi) / (1.0f - choice);
+            below->weight *= belowCoatScale(from, below->wi) / (1.0f - choice);
             below->pdf *= 1.0f - choice;
             return below;
         }
         wi = below->wi;
     }
-    const float density = pdf(wo, wi);
+    const float density = pdf(from, wi);
     if (!(density > 0.0f)) return std::nullopt;
-    return BsdfSample{wi, eval(wo, wi) * (1.0f / density), density, false, wo.z * wi.z < 0.0f};
+    return BsdfSample{wi, eval(from, wi) * (1.0f / density), density, false, wo.z * wi.z < 0.0f};
 }
 
-Rgb PrincipledBsdf::evalBelowCoat(const Vec3f& wo, const Vec3f& wi) const {
-    const float eta = transmits() ? etaFrom(wo) : 1.0f;
+// A refraction's o, wo with z made positive, is from.o: wo.z * wi.z < 0 rules out wo.z = 0.
+Rgb PrincipledBsdf::evalBelowCoat(const FromWo& from, const Vec3f& wi) const {
+    const Vec3f& wo = from.wo;
     if (!(wo.z * wi.z > 0.0f)) {
         if (!(wo.z * wi.z < 0.0f) || !transmits() || isDeltaInterface()) return {};
         const float side = wo.z > 0.0f ? 1.0f : -1.0f;
-        return evalRefraction({wo.x, wo.y, side * wo.z}, {wi.x, wi.y, side * wi.z}, eta);
+        return evalRefraction(from.o, {wi.x, wi.y, side * wi.z}, from.eta);
     }
-    const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
-    return evalUpper(o, i, halfVectorOf(o, i), atCosine(o.z), eta);
+    const Vec3f i = mirroredToUpperHemisphere(wi);
+    return evalUpper(from, i, halfVectorOf(from.o, i));
 }
 
-float PrincipledBsdf::pdfBelowCoat(const Vec3f& wo, const Vec3f& wi) const {
-    const float eta = transmits() ? etaFrom(wo) : 1.0f;
+float PrincipledBsdf::pdfBelowCoat(const FromWo& from, const Vec3f& wi) const {
+    const Vec3f& wo = from.wo;
     if (!(wo.z * wi.z > 0.0f)) {
         if (!(wo.z * wi.z < 0.0f) || !transmits() || isDeltaInterface()) return 0.0f;
         const float side = wo.z > 0.0f ? 1.0f : -1.0f;
-        const Vec3f o{wo.x, wo.y, side * wo.z};
-        return pdfRefraction(o, {wi.x, wi.y, side * wi.z}, lobeChoice(atCosine(o.z), eta), eta);
+        return pdfRefraction(from.o, {wi.x, wi.y, side * wi.z}, from.choice, from.eta);
     }
-    const Vec3f o = mirroredToUpperHemisphere(wo), i = mirroredToUpperHemisphere(wi);
-    return pdfUpper(o, i, halfVectorOf(o, i), lobeChoice(atCosine(o.z), eta), eta);
+    const Vec3f i = mirroredToUpperHemisphere(wi);
+    return pdfUpper(from, i, halfVectorOf(from.o, i));
 }
 
-std::optional<BsdfSample> PrincipledBsdf::sampleBelowCoat(const Vec3f& wo, float u1, const Vec2f& u2) const {
+std::optional<BsdfSample> PrincipledBsdf::sampleBelowCoat(const FromWo& from, float u1, const Vec2f& u2) const {
+    const Vec3f& wo = from.wo;
     if (wo.z == 0.0f) return std::nullopt;
     const float side = wo.z > 0.0f ? 1.0f : -1.0f;
-    const Vec3f o = mirroredToUpperHemisphere(wo);
-    const AtCosine atO = atCosine(o.z);
-    const float eta = transmits() ? etaFrom(wo) : 1.0f;
-    const LobeChoice choice = lobeChoice(atO, eta);
+    const Vec3f& o = from.o;
+    const float eta = from.eta;
+    const LobeChoice& choice = from.choice;
     Vec3f i;
     if (u1 < choice.specular) {
         if (isSmooth()) {
@@ -325,9 +360,9 @@ std::optional<BsdfSample> PrincipledBsdf::sampleBelowCoat(const Vec3f& wo, float
     // The density of the mixture (every non-delta lobe could have produced wi), computed as
     // pdf() computes it, from the same o, i, h and choice: the same bits.
     const Vec3f h = halfVectorOf(o, i);
-    const float density = pdfUpper(o, i, h, choice, eta);
+    const float density = pdfUpper(from, i, h);
     if (!(density > 0.0f)) return std::nullopt;
-    return BsdfSample{{i.x, i.y, side * i.z}, evalUpper(o, i, h, atO, eta) * (1.0f / density), density, false, false};
+    return BsdfSample{{i.x, i.y, side * i.z}, evalUpper(from, i, h) * (1.0f / density), density, false, false};
 }
 
 }  // namespace versor
