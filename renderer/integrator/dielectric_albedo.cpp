@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "renderer/integrator/table_cell.h"
+
 namespace versor {
 namespace {
 
@@ -10,17 +12,6 @@ namespace {
 constexpr float kTable[2][kDielectricAlbedoIors][kDielectricAlbedoRoughnesses][kDielectricAlbedoCosines] = {
 #include "renderer/integrator/dielectric_albedo_table.inc"
 };
-
-// The node below x in [0, 1] on n nodes and the fraction of the way to the next; NaN is 0.
-struct Between {
-    int index;
-    float fraction;
-};
-Between between(float x, int n) {
-    const float scaled = std::clamp(std::isnan(x) ? 0.0f : x, 0.0f, 1.0f) * float(n - 1);
-    const int index = std::min(int(scaled), n - 2);
-    return {index, scaled - float(index)};
-}
 
 float mix(float p, float q, float t) { return p + (q - p) * t; }
 
@@ -34,9 +25,9 @@ double dielectricAlbedoIorOf(int k) {
 float roughDielectricAlbedo(float cosTheta, float alpha, float eta) {
     const int side = eta > 1.0f ? 0 : 1;
     const float ior = side == 0 ? eta : 1.0f / eta;
-    const Between c = between(cosTheta, kDielectricAlbedoCosines);
-    const Between r = between(std::sqrt(alpha), kDielectricAlbedoRoughnesses);
-    const Between x = between((ior - 1.0f) / (ior + 1.0f) / float(kDielectricAlbedoMaxX), kDielectricAlbedoIors);
+    const TableCell c = tableCell(cosTheta, kDielectricAlbedoCosines);
+    const TableCell r = tableCell(std::sqrt(alpha), kDielectricAlbedoRoughnesses);
+    const TableCell x = tableCell((ior - 1.0f) / (ior + 1.0f) / float(kDielectricAlbedoMaxX), kDielectricAlbedoIors);
     const auto atIor = [&](int k) {
         const float* low = kTable[side][k][r.index];
         const float* high = kTable[side][k][r.index + 1];

@@ -37,28 +37,17 @@ double roughDielectricAlbedoByQuadrature(double cosTheta, double roughness, doub
     // E = integral of D (o.h) / cos_o (F G2(o, i_r) + (1 - F) G2(o, i_t)) dw_h, over o.h > 0, with
     // the cells of ggxAlbedoByQuadrature (see there).
     double sum = 0.0;
-    for (int ti = 0; ti < steps; ++ti) {
-        const double s = (ti + 0.5) / steps;
-        const double t = 1.0 - std::pow(1.0 - s, 4.0);
-        const double dt = 4.0 * std::pow(1.0 - s, 3.0);
-        const double cosH = std::sqrt((1.0 - t) / (1.0 - t + alpha * alpha * t));
-        const double sinH = std::sqrt(std::max(0.0, 1.0 - cosH * cosH));
-        for (int pi = 0; pi < steps; ++pi) {
-            const double phi = std::numbers::pi * (pi + 0.5) / steps;
-            const Vec3 h{sinH * std::cos(phi), sinH * std::sin(phi), cosH};
-            const double oDotH = dot(o, h);
-            if (!(oDotH > 0.0)) continue;
-            const Fresnel f = fresnel(oDotH, eta);
-            double kept = 0.0;
-            const Vec3 reflected = h * (2.0 * oDotH) - o;
-            if (reflected.z > 0.0) kept += f.reflectance * ggx.maskingShadowingG2(o, reflected);
-            if (f.reflectance < 1.0) {
-                const Vec3 refracted = o * (-1.0 / eta) + h * (oDotH / eta - f.cosT);
-                if (refracted.z < 0.0) kept += (1.0 - f.reflectance) * ggx.maskingShadowingG2(o, refracted);
-            }
-            sum += dt * kept * oDotH / (o.z * cosH);
+    forEachHalfVectorCell(alpha, steps, o, [&](const Vec3& h, double oDotH, double dt, double cosH) {
+        const Fresnel f = fresnel(oDotH, eta);
+        double kept = 0.0;
+        const Vec3 reflected = h * (2.0 * oDotH) - o;
+        if (reflected.z > 0.0) kept += f.reflectance * ggx.maskingShadowingG2(o, reflected);
+        if (f.reflectance < 1.0) {
+            const Vec3 refracted = o * (-1.0 / eta) + h * (oDotH / eta - f.cosT);
+            if (refracted.z < 0.0) kept += (1.0 - f.reflectance) * ggx.maskingShadowingG2(o, refracted);
         }
-    }
+        sum += dt * kept * oDotH / (o.z * cosH);
+    });
     return std::min(1.0, sum / (double(steps) * double(steps)));
 }
 

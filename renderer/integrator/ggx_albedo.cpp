@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "renderer/integrator/table_cell.h"
+
 namespace versor {
 namespace {
 
@@ -37,17 +39,6 @@ constexpr std::array<GgxAlbedo, kGgxAlbedoRoughnesses> makeAverages() {
 
 constexpr std::array<GgxAlbedo, kGgxAlbedoRoughnesses> kAverages = makeAverages();
 
-// The node below x in [0, 1] on n nodes and the fraction of the way to the next; NaN is 0.
-struct Between {
-    int index;
-    float fraction;
-};
-Between between(float x, int n) {
-    const float scaled = std::clamp(std::isnan(x) ? 0.0f : x, 0.0f, 1.0f) * float(n - 1);
-    const int index = std::min(int(scaled), n - 2);
-    return {index, scaled - float(index)};
-}
-
 GgxAlbedo mix(const GgxAlbedo& p, const GgxAlbedo& q, float t) {
     return {p.a + (q.a - p.a) * t, p.b + (q.b - p.b) * t};
 }
@@ -55,7 +46,7 @@ GgxAlbedo mix(const GgxAlbedo& p, const GgxAlbedo& q, float t) {
 }  // namespace
 
 GgxAlbedo ggxAlbedo(float cosTheta, float roughness) {
-    const Between r = between(roughness, kGgxAlbedoRoughnesses), c = between(cosTheta, kGgxAlbedoCosines);
+    const TableCell r = tableCell(roughness, kGgxAlbedoRoughnesses), c = tableCell(cosTheta, kGgxAlbedoCosines);
     const GgxAlbedo* low = kTable[r.index];
     const GgxAlbedo* high = kTable[r.index + 1];
     return mix(mix(low[c.index], low[c.index + 1], c.fraction), mix(high[c.index], high[c.index + 1], c.fraction),
@@ -63,7 +54,7 @@ GgxAlbedo ggxAlbedo(float cosTheta, float roughness) {
 }
 
 GgxAlbedo ggxAverageAlbedo(float roughness) {
-    const Between r = between(roughness, kGgxAlbedoRoughnesses);
+    const TableCell r = tableCell(roughness, kGgxAlbedoRoughnesses);
     return mix(kAverages[r.index], kAverages[r.index + 1], r.fraction);
 }
 

@@ -28,25 +28,14 @@ GgxAlbedo ggxAlbedoByQuadrature(double cosTheta, double roughness, int steps) {
     // incidence it concentrates on the steepest microfacets (t -> 1), so the cells are taken
     // uniform in s with t = 1 - (1 - s)^4, dt = 4 (1 - s)^3 ds.
     double a = 0.0, b = 0.0;
-    for (int ti = 0; ti < steps; ++ti) {
-        const double s = (ti + 0.5) / steps;
-        const double t = 1.0 - std::pow(1.0 - s, 4.0);
-        const double dt = 4.0 * std::pow(1.0 - s, 3.0);
-        const double cosH = std::sqrt((1.0 - t) / (1.0 - t + alpha * alpha * t));
-        const double sinH = std::sqrt(std::max(0.0, 1.0 - cosH * cosH));
-        for (int pi = 0; pi < steps; ++pi) {
-            const double phi = std::numbers::pi * (pi + 0.5) / steps;
-            const Vec3 h{sinH * std::cos(phi), sinH * std::sin(phi), cosH};
-            const double oDotH = dot(o, h);
-            if (!(oDotH > 0.0)) continue;
-            const Vec3 i = h * (2.0 * oDotH) - o;
-            if (!(i.z > 0.0)) continue;
-            const double value = dt * ggx.maskingShadowingG2(o, i) * oDotH / (o.z * cosH);
-            const double w = std::pow(1.0 - oDotH, 5.0);
-            a += value * (1.0 - w);
-            b += value * w;
-        }
-    }
+    forEachHalfVectorCell(alpha, steps, o, [&](const Vec3& h, double oDotH, double dt, double cosH) {
+        const Vec3 i = h * (2.0 * oDotH) - o;
+        if (!(i.z > 0.0)) return;
+        const double value = dt * ggx.maskingShadowingG2(o, i) * oDotH / (o.z * cosH);
+        const double w = std::pow(1.0 - oDotH, 5.0);
+        a += value * (1.0 - w);
+        b += value * w;
+    });
     // Each cell is (1 / steps) in s and (pi / steps) in phi, doubled, over 2 pi.
     const double cell = 1.0 / (double(steps) * double(steps));
     return {float(std::min(1.0, a * cell)), float(std::min(1.0, b * cell))};

@@ -6,6 +6,7 @@ target_sources(versor_integrator PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/fresnel.h
     ${CMAKE_CURRENT_LIST_DIR}/ggx_distribution.h
     ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo.cpp ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo.h
+    ${CMAKE_CURRENT_LIST_DIR}/table_cell.h
     ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_table.inc
     ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_quadrature.cpp ${CMAKE_CURRENT_LIST_DIR}/ggx_albedo_quadrature.h
     ${CMAKE_CURRENT_LIST_DIR}/dielectric_albedo.cpp ${CMAKE_CURRENT_LIST_DIR}/dielectric_albedo.h
