@@ -11,6 +11,7 @@
 #include "renderer/core/duration_text.h"
 #include "renderer/core/exception_message.h"
 #include "renderer/core/plural.h"
+#include "renderer/core/seconds_since.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/sequence/frame_list.h"
 
@@ -36,7 +37,7 @@ bool inspectJob(const PlannedJob& job, JobListing& listing, const DryRunOptions&
     if (!options.resume && !options.estimate) return true;
     const auto loadStart = std::chrono::steady_clock::now();
     Scene scene = loadPlannedScene(job);
-    const double loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loadStart).count();
+    const double loadSeconds = secondsSince(loadStart);
     if (options.resume) {
         listing.toRender.clear();
         for (const std::size_t f : listing.frameIndices)

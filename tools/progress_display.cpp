@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include "renderer/core/duration_text.h"
+#include "renderer/core/seconds_since.h"
 
 namespace versor::tools {
 
@@ -59,7 +60,7 @@ std::string FramesRemaining::text() const {
     const std::size_t left = m_total > m_finished ? m_total - m_finished : 0;
     if (left == 0) return "";
     if (m_rendered == 0) return fmt::format("; {} left", left);
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+    const double elapsed = secondsSince(m_start);
     return fmt::format("; {} left, about {}", left, formatSeconds(elapsed / double(m_rendered) * double(left)));
 }
 

@@ -8,6 +8,7 @@
 #include "renderer/core/duration_text.h"
 #include "renderer/core/error.h"
 #include "renderer/core/plural.h"
+#include "renderer/core/seconds_since.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/render/tile_scheduler.h"
 #include "renderer/scene/scene_loader.h"
@@ -23,10 +24,6 @@ namespace {
 
 // Millions, spelled as batch and the benchmarks spell them: "1.45 M samples/s".
 std::string millions(double perSecond) { return fmt::format("{:.2f} M", perSecond / 1e6); }
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Totals over the frames rendered (not skipped), for the closing lines.
 struct Totals {

@@ -16,6 +16,7 @@
 #include "renderer/batch/report_writer.h"
 #include "renderer/core/error.h"
 #include "renderer/core/exception_message.h"
+#include "renderer/core/seconds_since.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/sequence/frame_resume.h"
 
@@ -64,10 +65,6 @@ void checkFolderWritable(const fs::path& folder, const std::string& basis) {
     if (::access(existing.c_str(), W_OK | X_OK) != 0)
         throw IoError(folder.string(),
                       fmt::format("cannot write in {}: {} ({})", existing.string(), std::strerror(errno), basis));
-}
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 std::string staleReason(const ClaimFile& claim) {

@@ -6,6 +6,7 @@ target_sources(versor_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/json_field_reader.h
     ${CMAKE_CURRENT_LIST_DIR}/exception_message.cpp ${CMAKE_CURRENT_LIST_DIR}/exception_message.h
     ${CMAKE_CURRENT_LIST_DIR}/usage_error.h
+    ${CMAKE_CURRENT_LIST_DIR}/seconds_since.h
     ${CMAKE_CURRENT_LIST_DIR}/file_extension.h
     ${CMAKE_CURRENT_LIST_DIR}/available_memory.cpp ${CMAKE_CURRENT_LIST_DIR}/available_memory.h
     ${CMAKE_CURRENT_LIST_DIR}/process_runner.cpp ${CMAKE_CURRENT_LIST_DIR}/process_runner.h

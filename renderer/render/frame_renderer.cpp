@@ -8,6 +8,7 @@
 #include <span>
 
 #include "renderer/core/denormals_flushed_to_zero.h"
+#include "renderer/core/seconds_since.h"
 #include "renderer/render/tile_scheduler.h"
 #include "renderer/sampling/pixel_sampler.h"
 
@@ -135,7 +136,7 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     if (!complete) return std::nullopt;
 
     FrameStatistics statistics;
-    statistics.renderSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    statistics.renderSeconds = secondsSince(start);
     statistics.samples = std::uint64_t(camera.width()) * std::uint64_t(camera.height()) *
                          static_cast<std::uint64_t>(options.samplesPerPixel);
     statistics.rays = rays;

@@ -13,6 +13,7 @@
 #include "renderer/core/command_line.h"
 #include "renderer/core/error.h"
 #include "renderer/core/output_target.h"
+#include "renderer/core/seconds_since.h"
 #include "renderer/core/warnings.h"
 #include "renderer/render/frame_memory.h"
 #include "renderer/render/frame_output.h"
@@ -26,10 +27,6 @@
 namespace versor {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // The shutter of `frame` as motion steps of `transform` (two equal steps when it is constant,
 // which places it sharp without sampling its motion).
