@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "renderer/animation/key_segment.h"
 #include "renderer/core/error.h"
 
 namespace versor {
@@ -22,17 +23,6 @@ RotationTrack eulerBlendOf(const RotationTrack& track) {
     const std::span<const RotationKey> keys = track.keys();
     return RotationTrack(std::vector<RotationKey>(keys.begin(), keys.end()), RotationInterpolation::Euler,
                          RotationPath::Shortest, track.eulerSequence());
-}
-
-// The segment (its first key's index) and the fraction through it, computed as
-// RotationTrack::at computes them, so a slerp track's rotation is the reference bit for bit.
-std::pair<std::size_t, double> segmentAt(std::span<const RotationKey> keys, double frame) {
-    if (frame <= keys.front().frame) return {0, 0.0};
-    if (frame >= keys.back().frame) return {keys.size() - 2, 1.0};
-    const auto next = std::upper_bound(keys.begin(), keys.end(), frame,
-                                       [](double f, const RotationKey& key) { return f < key.frame; });
-    const std::size_t i = static_cast<std::size_t>(next - keys.begin()) - 1;
-    return {i, (frame - keys[i].frame) / (keys[i + 1].frame - keys[i].frame)};
 }
 
 }  // namespace
@@ -47,7 +37,8 @@ GreatArcPosition GreatArcMeter::at(double frame) const {
     if (!std::isfinite(frame))
         throw MathError(fmt::format("GreatArcMeter::at: expected a finite frame, found {}", frame));
     const std::span<const RotationKey> keys = m_track.keys();
-    const auto [segment, fraction] = segmentAt(keys, frame);
+    // Found as RotationTrack::at finds it, so a slerp track's rotation is the reference bit for bit.
+    const auto [segment, fraction] = keySegmentAt(keys, frame);
     const Quaternion& a = keys[segment].rotation;
     const Quaternion& b = keys[segment + 1].rotation;
     const double shortArc = angularDistance(a, b);

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "renderer/animation/key_segment.h"
 #include "renderer/core/error.h"
 
 namespace versor {
@@ -175,15 +176,12 @@ Quaternion RotationTrack::at(double frame) const {
     if (m_constant || frame <= m_keys.front().frame) return keyValue(0);
     if (frame >= m_keys.back().frame) return keyValue(m_keys.size() - 1);
 
-    // The last key at or before the frame; the clamps above leave it in [0, size - 2].
-    const auto next = std::upper_bound(m_keys.begin(), m_keys.end(), frame,
-                                       [](double f, const RotationKey& key) { return f < key.frame; });
-    const std::size_t i = static_cast<std::size_t>(next - m_keys.begin()) - 1;
+    // The clamps above leave the segment's first key in [0, size - 2].
+    const auto [i, u] = keySegmentAt(std::span<const RotationKey>(m_keys), frame);
     if (m_interpolation == RotationInterpolation::Step) return m_keys[i].rotation;
 
-    // frame - f[i] is exactly 0 at f[i], and x / x = 1; rounding is monotonic, so u stays in
-    // [0, 1]. At the ends the key itself is returned, not an interpolant that rounds near it.
-    const double u = (frame - m_keys[i].frame) / (m_keys[i + 1].frame - m_keys[i].frame);
+    // u is exactly 0 at f[i], and x / x = 1 at f[i + 1]. At the ends the key itself is returned,
+    // not an interpolant that rounds near it.
     if (u == 0.0) return keyValue(i);
     if (u == 1.0) return keyValue(i + 1);
     const Quaternion& a = m_keys[i].rotation;

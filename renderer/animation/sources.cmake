@@ -7,6 +7,7 @@ target_sources(versor_animation PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/spin.h
     ${CMAKE_CURRENT_LIST_DIR}/animated_transform.cpp
     ${CMAKE_CURRENT_LIST_DIR}/animated_transform.h
+    ${CMAKE_CURRENT_LIST_DIR}/key_segment.h
     ${CMAKE_CURRENT_LIST_DIR}/great_arc.cpp
     ${CMAKE_CURRENT_LIST_DIR}/great_arc.h
 )

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "renderer/animation/key_segment.h"
 #include "renderer/core/error.h"
 
 namespace versor {
@@ -73,17 +74,12 @@ Vec3 VectorTrack::at(double frame) const {
     if (m_constant || frame <= m_keys.front().frame) return m_keys.front().value;
     if (frame >= m_keys.back().frame) return m_keys.back().value;
 
-    // The last key at or before the frame; the clamps above leave it in [0, size - 2].
-    const auto next = std::upper_bound(m_keys.begin(), m_keys.end(), frame,
-                                       [](double f, const VectorKey& key) { return f < key.frame; });
-    const std::size_t i = static_cast<std::size_t>(next - m_keys.begin()) - 1;
+    // The clamps above leave the segment's first key in [0, size - 2].
+    const auto [i, u] = keySegmentAt(std::span<const VectorKey>(m_keys), frame);
     const VectorKey& k0 = m_keys[i];
     const VectorKey& k1 = m_keys[i + 1];
     if (m_interpolation == VectorInterpolation::Step || frame == k0.frame) return k0.value;
-
-    // Rounding is monotonic, so frame in [k0, k1) gives u in [0, 1].
     const double length = k1.frame - k0.frame;
-    const double u = (frame - k0.frame) / length;
     if (m_interpolation == VectorInterpolation::Linear) return lerp(k0.value, k1.value, u);
 
     // Cubic Hermite on [0, 1] with the tangents scaled from per frame to per segment:
