@@ -2,6 +2,7 @@
 
 namespace versor {
 
-IoError::IoError(const std::string& path, const std::string& what) : Error(path + ": " + what) {}
+IoError::IoError(const std::string& path, const std::string& what)
+    : Error(path + ": " + what), m_path(path), m_reason(what) {}
 
 }  // namespace versor

@@ -25,6 +25,13 @@ public:
 class IoError : public Error {
 public:
     IoError(const std::string& path, const std::string& what);
+    /// The file, and what went wrong with it (the message without "path: "), for a caller that
+    /// says more about the same failure.
+    const std::string& path() const { return m_path; }
+    const std::string& reason() const { return m_reason; }
+
+private:
+    std::string m_path, m_reason;
 };
 
 }  // namespace versor

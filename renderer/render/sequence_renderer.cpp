@@ -5,7 +5,6 @@
 #include <future>
 #include <memory>
 #include <optional>
-#include <string_view>
 
 #include <fmt/format.h>
 
@@ -156,10 +155,7 @@ private:
             checkOutputTarget(path);
         } catch (const IoError& e) {
             if (m_options.outputBasis.empty()) throw;
-            const std::string_view message = e.what();
-            const std::string prefix = path + ": ";
-            const std::string_view reason = message.starts_with(prefix) ? message.substr(prefix.size()) : message;
-            throw IoError(path, fmt::format("{} ({})", reason, m_options.outputBasis));
+            throw IoError(e.path(), fmt::format("{} ({})", e.reason(), m_options.outputBasis));
         }
     }
 
