@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <regex>
+#include <vector>
 
 #include <fmt/core.h>
 
@@ -14,6 +16,7 @@
 #include "renderer/core/error.h"
 #include "renderer/core/input_file.h"
 #include "renderer/core/json_output.h"
+#include "renderer/core/number_list.h"
 #include "renderer/core/output_target.h"
 #include "renderer/core/plural.h"
 #include "renderer/core/usage_error.h"
@@ -50,27 +53,16 @@ namespace fs = std::filesystem;
 // "x", "y", "z" (optionally signed) or three numbers "X,Y,Z", not all zero.
 Vec3 parseAxis(const std::string& text) {
     static const std::regex named(R"(([+-]?)([xyzXYZ]))");
-    static const std::regex number(R"(\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*)");
     std::smatch match;
     if (std::regex_match(text, match, named)) {
         const double sign = match[1] == "-" ? -1.0 : 1.0;
         const char c = char(std::tolower(match[2].str()[0]));
         return sign * Vec3{c == 'x' ? 1.0 : 0.0, c == 'y' ? 1.0 : 0.0, c == 'z' ? 1.0 : 0.0};
     }
-    std::vector<double> parts;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-        const std::size_t end = std::min(text.find(',', start), text.size());
-        const std::string part = text.substr(start, end - start);
-        if (!std::regex_match(part, number))
-            parts.clear(), start = text.size() + 1;
-        else
-            parts.push_back(std::strtod(part.c_str(), nullptr)),
-                start = end + 1;  // inf, not out_of_range, past DBL_MAX
-    }
-    if (parts.size() != 3)
+    const std::optional<std::vector<double>> parts = parseNumberList(text);
+    if (!parts || parts->size() != 3)
         throw UsageError(fmt::format("--axis: expected x, y, z or a vector X,Y,Z such as 0,1,0.2, found \"{}\"", text));
-    const Vec3 axis{parts[0], parts[1], parts[2]};
+    const Vec3 axis{(*parts)[0], (*parts)[1], (*parts)[2]};
     if (!(length(axis) > 0) || !std::isfinite(length(axis)))
         throw UsageError(fmt::format("--axis: the axis \"{}\" has no direction (or is not finite)", text));
     return axis;

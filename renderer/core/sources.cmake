@@ -10,6 +10,7 @@ target_sources(versor_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/file_extension.h
     ${CMAKE_CURRENT_LIST_DIR}/available_memory.cpp ${CMAKE_CURRENT_LIST_DIR}/available_memory.h
     ${CMAKE_CURRENT_LIST_DIR}/process_runner.cpp ${CMAKE_CURRENT_LIST_DIR}/process_runner.h
+    ${CMAKE_CURRENT_LIST_DIR}/number_list.cpp ${CMAKE_CURRENT_LIST_DIR}/number_list.h
 )
 target_sources(versor_core PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.cpp ${CMAKE_CURRENT_LIST_DIR}/caret_excerpt.h

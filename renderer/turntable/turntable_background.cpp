@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <regex>
+#include <vector>
 
 #include <fmt/format.h>
 
+#include "renderer/core/number_list.h"
 #include "renderer/core/usage_error.h"
 #include "renderer/image/srgb.h"
 
@@ -41,26 +44,20 @@ TurntableBackground parseTurntableBackground(const std::string& text) {
         return background;
     }
     static const std::regex hex(R"(#([0-9a-fA-F]{3}|[0-9a-fA-F]{6}))");
-    static const std::regex linear(
-        R"(\s*(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*,\s*(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*,\s*(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?\s*)");
     std::smatch match;
     background.kind = TurntableBackground::Kind::Color;
     if (std::regex_match(text, match, hex)) {
         background.color = hexColor(match[1].str());
         return background;
     }
-    if (!std::regex_match(text, linear)) throw badBackground(text);
-    const char* at = text.c_str();
-    double channel[3];
-    for (double& c : channel) {
-        char* end = nullptr;
-        c = std::strtod(at, &end);
-        at = end + 1;  // past the comma
-    }
-    for (const double c : channel)
+    const std::optional<std::vector<double>> channel = parseNumberList(text);
+    if (!channel || channel->size() != 3) throw badBackground(text);
+    for (const double c : *channel) {
+        if (!(c >= 0.0)) throw badBackground(text);
         if (!std::isfinite(float(c)))
             throw UsageError(fmt::format("--background: the colour \"{}\" has a value too large for a float", text));
-    background.color = Rgb(float(channel[0]), float(channel[1]), float(channel[2]));
+    }
+    background.color = Rgb(float((*channel)[0]), float((*channel)[1]), float((*channel)[2]));
     return background;
 }
 
