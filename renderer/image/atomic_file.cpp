@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -145,6 +146,18 @@ void AtomicFile::commit() {
     if (dir >= 0) {
         ::fsync(dir);
         ::close(dir);
+    }
+}
+
+std::unique_ptr<AtomicFile> atomicFileHolding(const std::filesystem::path& target, const void* data, std::size_t size) {
+    try {
+        auto file = std::make_unique<AtomicFile>(target);
+        file->write(data, size);
+        return file;
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw IoError(target.string(), e.what());
     }
 }
 

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 namespace versor {
@@ -64,5 +65,9 @@ private:
     std::uint64_t m_bufferStart = 0;  // file offset of m_buffer[0]
     std::vector<unsigned char> m_buffer;
 };
+
+/// A new AtomicFile for `target` holding the `size` bytes at `data` (a file encoded in memory,
+/// such as a picture), not yet committed. Throws IoError(target, ...) on any failure.
+std::unique_ptr<AtomicFile> atomicFileHolding(const std::filesystem::path& target, const void* data, std::size_t size);
 
 }  // namespace versor

@@ -60,15 +60,7 @@ std::unique_ptr<AtomicFile> writeDisplayImageUncommitted(const std::string& path
     } catch (const std::exception& e) {
         throw IoError(path, e.what());
     }
-    try {
-        auto file = std::make_unique<AtomicFile>(path);
-        file->write(bytes.data(), bytes.size());
-        return file;
-    } catch (const Error&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw IoError(path, e.what());
-    }
+    return atomicFileHolding(path, bytes.data(), bytes.size());
 }
 
 }  // namespace versor

@@ -18,15 +18,7 @@ void writePng(const std::string& path, int width, int height, int channels, std:
     } catch (const std::exception& e) {
         throw IoError(path, e.what());
     }
-    try {
-        AtomicFile file(path);
-        file.write(encoded.data(), encoded.size());
-        file.commit();
-    } catch (const Error&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw IoError(path, e.what());
-    }
+    atomicFileHolding(path, encoded.data(), encoded.size())->commit();
 }
 
 }  // namespace versor
