@@ -1,6 +1,5 @@
 #include "tools/inspect_command.h"
 
-#include <array>
 #include <cstdio>
 #include <initializer_list>
 #include <string_view>
@@ -21,20 +20,14 @@ namespace versor::tools {
 
 namespace {
 
-constexpr std::array kEulerOrders{EulerOrder::XYZ, EulerOrder::XZY, EulerOrder::YXZ,
-                                  EulerOrder::YZX, EulerOrder::ZXY, EulerOrder::ZYX};
-
 // The options' names are checked by nameChoice before this runs.
 EulerSequence eulerSequenceNamed(std::string_view order, std::string_view convention) {
     EulerSequence sequence;
     for (const EulerOrder o : kEulerOrders)
         if (toString(o) == order) sequence.order = o;
-    sequence.convention = convention == "intrinsic" ? EulerConvention::Intrinsic : EulerConvention::Extrinsic;
+    sequence.convention =
+        convention == toString(EulerConvention::Intrinsic) ? EulerConvention::Intrinsic : EulerConvention::Extrinsic;
     return sequence;
-}
-
-std::string_view conventionName(EulerConvention convention) {
-    return convention == EulerConvention::Intrinsic ? "intrinsic" : "extrinsic";
 }
 
 // Everything printed besides the poses themselves, fixed for the whole run.
@@ -64,7 +57,7 @@ nlohmann::json eulerRotationJson(const Quaternion& q, const EulerSequence& euler
     const EulerAngles a = toEulerDegrees(q, euler.order, euler.convention);
     return {{"euler", numbersJson({a.x, a.y, a.z})},
             {"order", toString(euler.order)},
-            {"convention", conventionName(euler.convention)}};
+            {"convention", toString(euler.convention)}};
 }
 
 // Transform `index` of Inspection::greatArcs: the camera is 0, object i is i + 1.
@@ -152,7 +145,7 @@ void printPose(const Inspection& inspection, const std::string& name, const Pose
     const EulerSequence& euler = inspection.euler;
     const EulerAngles a = toEulerDegrees(q, euler.order, euler.convention);
     fmt::print("  {:<20}   euler [{}] {} {}\n", "", anglesText({a.x, a.y, a.z}), toString(euler.order),
-               conventionName(euler.convention));
+               toString(euler.convention));
     if (const auto arc = inspection.greatArcs.text(index, frame)) fmt::print("  {:<20}   {}\n", "", *arc);
     for (int r = 0; r < 4; ++r) {
         std::string row;
@@ -195,7 +188,7 @@ CLI::App* InspectCommand::attach(CLI::App& app) {
         ->check(nameChoice(orders));
     sub->add_option("--euler-convention", eulerConvention,
                     "extrinsic (fixed axes, the default) or intrinsic (the body's axes), as in scene files")
-        ->check(nameChoice({"extrinsic", "intrinsic"}));
+        ->check(nameChoice({toString(EulerConvention::Extrinsic), toString(EulerConvention::Intrinsic)}));
     return sub;
 }
 

@@ -126,4 +126,8 @@ std::string_view toString(EulerOrder order) {
     return "?";
 }
 
+std::string_view toString(EulerConvention convention) {
+    return convention == EulerConvention::Intrinsic ? "intrinsic" : "extrinsic";
+}
+
 }  // namespace versor

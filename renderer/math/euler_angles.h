@@ -30,6 +30,10 @@ namespace versor {
 /// The sequence of axes of a Tait-Bryan rotation (all three axes distinct).
 enum class EulerOrder { XYZ, XZY, YXZ, YZX, ZXY, ZYX };
 
+/// Every order, in declaration order (for listing them, as `versor inspect --euler` does).
+inline constexpr EulerOrder kEulerOrders[] = {EulerOrder::XYZ, EulerOrder::XZY, EulerOrder::YXZ,
+                                              EulerOrder::YZX, EulerOrder::ZXY, EulerOrder::ZYX};
+
 /// Whether an Euler sequence turns about the fixed world axes or about the turning body's.
 enum class EulerConvention { Extrinsic, Intrinsic };
 
@@ -59,5 +63,8 @@ EulerAngles toEulerDegrees(const Quaternion& q, EulerOrder order, EulerConventio
 
 /// "XYZ", "XZY", ...
 std::string_view toString(EulerOrder order);
+
+/// "extrinsic" or "intrinsic", as scene files write it.
+std::string_view toString(EulerConvention convention);
 
 }  // namespace versor
