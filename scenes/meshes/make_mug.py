@@ -32,6 +32,20 @@ def arc(centre, radius, start, end, steps):
     return out
 
 
+def ring_quads(first, rings, sides):
+    """The quads between consecutive rings of `sides` vertices each (vertex first + ring * sides
+    + j), closed around each ring: (a, b, c, d) runs along a ring, then to the next."""
+    faces = []
+    for i in range(rings - 1):
+        for j in range(sides):
+            a = first + i * sides + j
+            b = first + i * sides + (j + 1) % sides
+            c = first + (i + 1) * sides + (j + 1) % sides
+            d = first + (i + 1) * sides + j
+            faces.append((a, b, c, d))
+    return faces
+
+
 def profile():
     """(r, z) points with normals, from the base's centre round the outside, over the rim and
     down the inside to the floor's centre; the lathe's surface faces the way the normals point."""
@@ -48,7 +62,7 @@ def profile():
     return pts
 
 
-def lathe(lines, first):
+def lathe(first):
     pts = profile()
     vertices, normals = [], []
     for (r, z), (nr, nz) in pts:
@@ -57,21 +71,13 @@ def lathe(lines, first):
             c, s = math.cos(a), math.sin(a)
             vertices.append((r * c, r * s, z))
             normals.append((nr * c, nr * s, nz))
-    faces = []
-    for i in range(len(pts) - 1):
-        for j in range(SIDES):
-            a = first + i * SIDES + j
-            b = first + i * SIDES + (j + 1) % SIDES
-            c = first + (i + 1) * SIDES + (j + 1) % SIDES
-            d = first + (i + 1) * SIDES + j
-            # Counter-clockwise seen from the side the normals face: (angle, then profile)
-            # crossed gives the profile's outward side, as the normals are chosen.
-            faces.append((a, b, c, d))
-    return vertices, normals, faces
+    # Counter-clockwise seen from the side the normals face: (angle, then profile) crossed
+    # gives the profile's outward side, as the normals are chosen.
+    return vertices, normals, ring_quads(first, len(pts), SIDES)
 
 
 def handle(first):
-    vertices, normals, faces = [], [], []
+    vertices, normals = [], []
     centre = (RADIUS - 0.02, 0.0, HANDLE_HEIGHT)
     for i in range(HANDLE_SEGMENTS + 1):
         u = math.radians(-100 + 200 * i / HANDLE_SEGMENTS)
@@ -82,18 +88,11 @@ def handle(first):
             n = (math.cos(v) * out[0], math.sin(v), math.cos(v) * out[2])
             normals.append(n)
             vertices.append(tuple(p + HANDLE_TUBE * x for p, x in zip(line, n)))
-    for i in range(HANDLE_SEGMENTS):
-        for j in range(HANDLE_SIDES):
-            a = first + i * HANDLE_SIDES + j
-            b = first + i * HANDLE_SIDES + (j + 1) % HANDLE_SIDES
-            c = first + (i + 1) * HANDLE_SIDES + (j + 1) % HANDLE_SIDES
-            d = first + (i + 1) * HANDLE_SIDES + j
-            faces.append((a, b, c, d))
-    return vertices, normals, faces
+    return vertices, normals, ring_quads(first, HANDLE_SEGMENTS + 1, HANDLE_SIDES)
 
 
 def main():
-    body_v, body_n, body_f = lathe([], 0)
+    body_v, body_n, body_f = lathe(0)
     handle_v, handle_n, handle_f = handle(len(body_v))
     lines = ["# A mug, Z-up (base on z = 0, handle towards +x); written by make_mug.py", "o mug"]
     lines += [f"v {x:.5f} {y:.5f} {z:.5f}" for x, y, z in body_v + handle_v]
