@@ -248,21 +248,24 @@ void PathTracer::catchShadow(PathState& path, const Hit& hit, RayCounts& counts)
     ++counts.shadow;
     const Vec3f origin = offsetRayOrigin(hit.position, n, light->wi, hit.coordinateScale);
     const Vec3f target = shadowRayTarget(light->lightPoint, light->lightNormal, light->wi, light->lightCoordinateScale);
-    if (!blockedByNonEmitter(origin, target - origin, path)) caught.lit = arriving;
+    if (!blockedExceptByLights(origin, target - origin, path)) caught.lit = arriving;
 }
 
-bool PathTracer::blockedByNonEmitter(const Vec3f& origin, const Vec3f& toTarget, const PathState& path) const {
+bool PathTracer::blockedExceptByLights(const Vec3f& origin, const Vec3f& toTarget, const PathState& path) const {
     // A light's own geometry (the turntable's panels) blocks the light behind it, but that is
     // not a shadow to catch: the catcher would wear speckled shadows of every panel against
-    // the environment. So the segment is followed through emitters, from just past each one.
-    // (A shadow ray past kMaxEmittersCrossed emitters counts as blocked.)
+    // the environment. So the segment is followed through lights, from just past each one.
+    // A surface that glows and also reflects (a principled material's emission: a lit screen,
+    // a lamp's shade) is part of the model and casts its shadow. (A shadow ray past
+    // kMaxEmittersCrossed lights counts as blocked.)
     constexpr int kMaxEmittersCrossed = 8;
     float tMin = 0.0f;
     for (int crossed = 0; crossed <= kMaxEmittersCrossed; ++crossed) {
         const std::optional<Hit> hit =
             m_scene.intersect({origin, toTarget, path.ray.time}, tMin, kShadowRayTMax, path.key);
         if (!hit) return false;
-        if (!m_materials.shading(hit->instance, hit->materialSlot).emitter) return true;
+        const SurfaceShading& surface = m_materials.shading(hit->instance, hit->materialSlot);
+        if (!surface.emitter || surface.reflects) return true;
         tMin = std::nextafter(hit->t, kInfinity) * (1.0f + 1e-5f);
     }
     return true;

@@ -144,9 +144,10 @@ private:
     // is drawn from the shading point's light slot, as shading it would draw it. Out of line
     // and cold, as addShapeLights.
     __attribute__((noinline, cold)) void catchShadow(PathState& path, const Hit& hit, RayCounts& counts) const;
-    /// Whether something that does not emit light lies on the shadow-catcher's shadow ray
+    /// Whether something that is not a light alone (an emitter that does not reflect) lies on
+    /// the shadow-catcher's shadow ray
     /// origin + t toTarget, t in [0, kShadowRayTMax].
-    bool blockedByNonEmitter(const Vec3f& origin, const Vec3f& toTarget, const PathState& path) const;
+    bool blockedExceptByLights(const Vec3f& origin, const Vec3f& toTarget, const PathState& path) const;
     // The albedo of a diffuse material (shading.diffuse) at `hit`, which `path` reached at
     // `depth`; a textured one's as texturedSurface gives it, `shadingNormal` with it.
     Rgb diffuseAlbedo(const SurfaceShading& shading, PathState& path, const Hit& hit, int depth,

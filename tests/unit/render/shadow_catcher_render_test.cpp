@@ -108,6 +108,18 @@ TEST(ShadowCatcherRender, ALightsOwnPanelCastsNoShadowOnTheCatcher) {
         for (int x = 0; x < 24; ++x) EXPECT_EQ(at(image, x, y, "A"), 0.0f) << x << ", " << y;
 }
 
+TEST(ShadowCatcherRender, AGlowingPartOfTheModelStillCastsItsShadow) {
+    // Only a light's own geometry is looked through: a principled material that glows also
+    // reflects, so it is part of the model, and its umbra is caught as the clay sphere's is.
+    std::string scene = sphereOverPlane(true, kTransparent);
+    const std::string clay = R"("clay": {"type": "diffuse", "albedo": [0.7, 0.7, 0.7]})";
+    scene.replace(scene.find(clay), clay.size(),
+                  R"("clay": {"type": "principled", "base_color": [0.7, 0.7, 0.7], "emission": [0.2, 0.2, 0.2]})");
+    const Image image = renderImage(sceneFromJson(scene));
+    for (int y = 14; y < 18; ++y)
+        for (int x = 14; x < 18; ++x) EXPECT_GT(at(image, x, y, "A"), 0.8f) << x << ", " << y;
+}
+
 TEST(ShadowCatcherRender, ImagesAreBitIdenticalAtAnyThreadCountAndWithTheEightLaneKernel) {
     // Lit by an area light, so that the plane's and sphere's diffuse points go to the eight-lane
     // kernel where the processor has it.
