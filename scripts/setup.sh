@@ -16,6 +16,7 @@ readonly PACKAGES=(
     openimageio-tools      # idiff/oiiotool: an independent check of our image metrics
     libopenexr-dev libimath-dev   # EXR frames; Imath's Quat is the quaternion test oracle
     libtinyobjloader-dev   # OBJ/MTL meshes
+    libtinygltf-dev        # glTF 2.0 scenes
     nlohmann-json3-dev     # scene files
     libcli11-dev libfmt-dev        # command line and message formatting
     libgtest-dev libbenchmark-dev  # tests and benchmarks

@@ -28,13 +28,13 @@ struct FineSampling {
     std::vector<double> cumulative;     // path length in radians from open to each of them
 };
 
-FineSampling sampleFinely(const RotationTrack& rotation, double open, double close) {
+FineSampling sampleFinely(const AnimatedTransform& transform, double open, double close) {
     FineSampling fine;
     fine.rotations.reserve(kFineSteps + 1);
     fine.cumulative.reserve(kFineSteps + 1);
     double length = 0;
     for (int j = 0; j <= kFineSteps; ++j) {
-        fine.rotations.push_back(rotation.at(stepTime(open, close, j, kFineSteps + 1)));
+        fine.rotations.push_back(transform.rotationAt(stepTime(open, close, j, kFineSteps + 1)));
         if (j > 0) length += angularDistance(fine.rotations[j - 1], fine.rotations[j]);
         fine.cumulative.push_back(length);
     }
@@ -43,11 +43,11 @@ FineSampling sampleFinely(const RotationTrack& rotation, double open, double clo
 
 // The widest step, in radians, of `n` uniform steps: each step's path runs from the rotation
 // at its start through the fine samples strictly inside it to the rotation at its end.
-double widestStep(const RotationTrack& rotation, const FineSampling& fine, double open, double close, int n) {
+double widestStep(const AnimatedTransform& transform, const FineSampling& fine, double open, double close, int n) {
     double widest = 0;
-    Quaternion start = rotation.at(open);
+    Quaternion start = transform.rotationAt(open);
     for (int i = 0; i + 1 < n; ++i) {
-        const Quaternion end = rotation.at(stepTime(open, close, i + 1, n));
+        const Quaternion end = transform.rotationAt(stepTime(open, close, i + 1, n));
         // Step i covers fine positions i M / (n - 1) to (i + 1) M / (n - 1); a and b are the
         // first and last fine samples strictly inside (there are at least 7, as M / (n - 1) >= 8).
         const int a = i * kFineSteps / (n - 1) + 1;
@@ -63,16 +63,31 @@ double widestStep(const RotationTrack& rotation, const FineSampling& fine, doubl
 }  // namespace
 
 AnimatedTransform AnimatedTransform::constant(const TrsTransform& transform) {
-    return {VectorTrack(transform.translation), RotationTrack(transform.rotation), VectorTrack(transform.scale),
-            transform.pivot};
+    AnimatedTransform constant;
+    constant.translation = VectorTrack(transform.translation);
+    constant.rotation = RotationTrack(transform.rotation);
+    constant.scale = VectorTrack(transform.scale);
+    constant.pivot = transform.pivot;
+    return constant;
 }
 
 TrsTransform AnimatedTransform::at(double frame) const {
-    return {translation.at(frame), rotation.at(frame), scale.at(frame), pivot};
+    const TrsTransform own{translation.at(frame), rotation.at(frame), scale.at(frame), pivot};
+    TrsTransform placed = parent ? composeTrs(parent->at(frame), own) : own;
+    if (dropsScale) placed.scale = {1, 1, 1};
+    return placed;
+}
+
+Quaternion AnimatedTransform::rotationAt(double frame) const {
+    return parent ? normalize(parent->rotationAt(frame) * rotation.at(frame)) : rotation.at(frame);
 }
 
 bool AnimatedTransform::isConstant() const {
-    return translation.isConstant() && rotation.isConstant() && scale.isConstant();
+    return translation.isConstant() && rotation.isConstant() && scale.isConstant() && (!parent || parent->isConstant());
+}
+
+bool AnimatedTransform::rotationIsConstant() const {
+    return rotation.isConstant() && (!parent || parent->rotationIsConstant());
 }
 
 MotionSampling sampleMotion(const AnimatedTransform& transform, double open, double close) {
@@ -81,8 +96,8 @@ MotionSampling sampleMotion(const AnimatedTransform& transform, double open, dou
             fmt::format("motionSteps: expected finite shutter frames open < close, found {} and {}", open, close));
     MotionSampling result;
     int n = 2;
-    if (!transform.rotation.isConstant()) {
-        const FineSampling fine = sampleFinely(transform.rotation, open, close);
+    if (!transform.rotationIsConstant()) {
+        const FineSampling fine = sampleFinely(transform, open, close);
         // Within rounding of the limit counts as within it, so that exactly 90 degrees in 6
         // steps of 15 is not pushed to 7.
         const double limit = degreesToRadians(kMaxMotionStepDegrees) * (1.0 + 1e-9);
@@ -91,7 +106,7 @@ MotionSampling sampleMotion(const AnimatedTransform& transform, double open, dou
         const double lowerBound = std::ceil(fine.cumulative.back() / limit) + 1.0;
         n = static_cast<int>(std::clamp(lowerBound, 2.0, double(kMaxMotionSteps)));
         for (;; ++n) {
-            const double widest = widestStep(transform.rotation, fine, open, close, n);
+            const double widest = widestStep(transform, fine, open, close, n);
             result.maxStepDegrees = radiansToDegrees(widest);
             if (widest <= limit) break;
             if (n == kMaxMotionSteps) {

@@ -4,6 +4,7 @@
 // motion onto the uniform time steps Embree's motion blur takes.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "renderer/animation/rotation_track.h"
@@ -18,15 +19,31 @@ struct AnimatedTransform {
     VectorTrack scale{Vec3{1, 1, 1}};
     /// The object-space point rotation and scale keep in place; the same at every frame.
     Vec3 pivot{0, 0, 0};
+    /// The transform this one is relative to (a glTF node's parent), or none: the tracks above
+    /// are then in the world. Shared by the children of one parent. The chain must compose
+    /// into translation-rotation-scale parts at every frame (see composeTrs), which the glTF
+    /// reader checks.
+    std::shared_ptr<const AnimatedTransform> parent;
+    /// at() gives scale 1 whatever the tracks and the parent say, while the position stays where
+    /// the scaled parent puts it: a camera's pose under a scaled glTF node (a camera is rigid,
+    /// and glTF viewers ignore its node's scale).
+    bool dropsScale = false;
 
     /// A transform that never changes.
     static AnimatedTransform constant(const TrsTransform& transform);
 
-    /// The parts at `frame` (fractional frames are in-between times, e.g. inside a shutter).
+    /// The parts at `frame` (fractional frames are in-between times, e.g. inside a shutter),
+    /// composed with the parent's when there is one. Without a parent, exactly the tracks'
+    /// values.
     TrsTransform at(double frame) const;
 
-    /// True when no track changes over the frames.
+    /// at(frame).rotation, without evaluating the translation and scale.
+    Quaternion rotationAt(double frame) const;
+
+    /// True when no track changes over the frames, the parent's included.
     bool isConstant() const;
+    /// True when the rotation, the parent's included, is the same at every frame.
+    bool rotationIsConstant() const;
 };
 
 /// The most a rotation may turn between two consecutive motion-blur time steps. Embree slerps

@@ -49,6 +49,9 @@ struct PrincipledMaterial {
     PrincipledParameters parameters;
     /// Its texture (sRGB-decoded colour) is shared by every material that names the same file.
     std::optional<TextureMap> baseColorTexture;
+    /// Multiplies the base colour texture's colour: glTF's baseColorFactor beside a texture (the
+    /// scene format gives one or the other, and leaves it white).
+    Rgb baseColorTextureFactor{1.0f, 1.0f, 1.0f};
     /// glTF's metallicRoughnessTexture (linear data): its G channel multiplies
     /// parameters.roughness and its B channel parameters.metallic.
     std::optional<TextureMap> metallicRoughnessTexture;
@@ -114,7 +117,8 @@ inline std::optional<Bsdf> makeBsdf(const Material& material, const TexturePoint
             if (!m.baseColorTexture && !m.metallicRoughnessTexture && !m.roughnessTexture && !m.metallicTexture)
                 return PrincipledBsdf(m.parameters);
             PrincipledParameters p = m.parameters;
-            if (m.baseColorTexture) p.baseColor = m.baseColorTexture->lookup(point).rgb();
+            if (m.baseColorTexture)
+                p.baseColor = hadamard(m.baseColorTexture->lookup(point).rgb(), m.baseColorTextureFactor);
             if (m.metallicRoughnessTexture) {
                 // glTF's packing: roughness in G, metallic in B (R is free, e.g. for occlusion).
                 const Rgba texel = m.metallicRoughnessTexture->lookup(point);

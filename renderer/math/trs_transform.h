@@ -35,4 +35,23 @@ inline Mat4 toMatrix(const TrsTransform& t) {
     return Mat4::affine(rs, t.translation + (t.pivot - rs * t.pivot));
 }
 
+/// The parts of toMatrix(parent) * toMatrix(child), for a parent without a pivot (a glTF node):
+/// rotation Rp Rc (normalized), scale Sp * Sc per axis, the child's pivot, and the translation
+/// that puts it all in place. The product has such parts only when the parent's scale is
+/// uniform or the child's rotation is the identity (a non-uniform scale above a rotation
+/// shears, which no TrsTransform holds); the caller ensures one of them.
+inline TrsTransform composeTrs(const TrsTransform& parent, const TrsTransform& child) {
+    const Vec3 scaledChildOffset{parent.scale.x * (child.translation.x + child.pivot.x),
+                                 parent.scale.y * (child.translation.y + child.pivot.y),
+                                 parent.scale.z * (child.translation.z + child.pivot.z)};
+    TrsTransform composed;
+    composed.rotation = normalize(parent.rotation * child.rotation);
+    composed.scale = {parent.scale.x * child.scale.x, parent.scale.y * child.scale.y, parent.scale.z * child.scale.z};
+    composed.pivot = child.pivot;
+    // x -> tp + Rp Sp (tc + p + Rc Sc (x - p)): the composed pivot form's translation t solves
+    // t + p = tp + Rp Sp (tc + p).
+    composed.translation = parent.translation + rotate(parent.rotation, scaledChildOffset) - child.pivot;
+    return composed;
+}
+
 }  // namespace versor

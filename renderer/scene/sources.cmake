@@ -17,5 +17,12 @@ target_sources(versor_scene PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/emitter_power.cpp
     ${CMAKE_CURRENT_LIST_DIR}/object_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/object_precision.cpp ${CMAKE_CURRENT_LIST_DIR}/object_precision.h
+    ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_file.cpp ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_file.h
+    ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_accessor.cpp ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_accessor.h
+    ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_mesh.cpp ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_mesh.h
+    ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_material.cpp ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_material.h
+    ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_animation.cpp ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_animation.h
+    ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_scene.cpp ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_scene.h
 )
-target_link_libraries(versor_scene PUBLIC nlohmann_json::nlohmann_json)
+# Debian's TinyGLTF is a shared library (with stb_image for the images inside glTF files).
+target_link_libraries(versor_scene PUBLIC nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)

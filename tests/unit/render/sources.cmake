@@ -7,6 +7,7 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/light_render_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/shape_light_render_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/shadow_catcher_render_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/gltf_render_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/instancing_render_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/frame_output_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/sequence_render_test.cpp

@@ -1,0 +1,35 @@
+// A glTF 2.0 file as a Versor scene: its node hierarchy placed as objects (each mesh primitive
+// one shared prototype), its materials, its animations as tracks, its first camera and its
+// KHR_lights_punctual lights; what the file does not give (a camera, lights, the resolution)
+// is filled in as scenes/README.md, "glTF files", says.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "renderer/scene/scene.h"
+
+namespace versor {
+
+/// What may be chosen in a glTF file, each by index or by name.
+struct GltfChoices {
+    /// The scene to render; the file's default scene (or its first) when empty.
+    std::optional<std::string> scene;
+    /// The animation to play; every animation together (as glTF viewers play them) when empty.
+    std::optional<std::string> animation;
+    /// The camera's name or index; the first camera met walking the scene when empty.
+    std::optional<std::string> camera;
+    /// Keyframe times are seconds; frame f is at time f / framesPerSecond.
+    double framesPerSecond = 24.0;
+};
+
+/// Loads the .gltf or .glb file at `path`. Throws IoError for an unreadable file and SceneError,
+/// naming the file and the JSON pointer, for everything wrong in it; warns for what it leaves out
+/// (skins, morph targets, unsupported extensions), each warning naming what is rendered instead.
+/// The file and every file it read become inputs of the run (core/run_inputs.h).
+Scene loadGltfScene(const std::string& path, const GltfChoices& choices = {});
+
+/// True for a path whose extension is .gltf or .glb (any case).
+bool isGltfPath(const std::string& path);
+
+}  // namespace versor

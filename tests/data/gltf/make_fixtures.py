@@ -1,0 +1,267 @@
+#!/usr/bin/env python3
+"""Writes the glTF fixtures of the tests (tests/unit/scene/gltf_*_test.cpp, the fuzz seed corpus).
+
+Each file tests one thing; the bad ones are a good file with one defect, named after it. Run from
+anywhere: `python3 tests/data/gltf/make_fixtures.py`; the files are committed, so a change here
+shows as a change to them.
+"""
+import base64
+import copy
+import json
+import math
+import pathlib
+import struct
+
+HERE = pathlib.Path(__file__).resolve().parent
+FLOAT, UBYTE, USHORT, UINT = 5126, 5121, 5123, 5125
+
+
+class Builder:
+    """A glTF document with one buffer, filled by add(), written as a base64 data URI."""
+
+    def __init__(self):
+        self.doc = {"asset": {"version": "2.0", "generator": "Versor tests/data/gltf/make_fixtures.py"},
+                    "buffers": [], "bufferViews": [], "accessors": []}
+        self.data = bytearray()
+
+    def add(self, fmt, values, component, kind, count, minmax=False):
+        while len(self.data) % 4:
+            self.data.append(0)
+        offset = len(self.data)
+        self.data += struct.pack("<" + fmt * len(values), *values)
+        self.doc["bufferViews"].append({"buffer": 0, "byteOffset": offset, "byteLength": len(self.data) - offset})
+        accessor = {"bufferView": len(self.doc["bufferViews"]) - 1, "componentType": component, "count": count,
+                    "type": kind}
+        if minmax:
+            n = len(values) // count
+            accessor["min"] = [min(values[i::n]) for i in range(n)]
+            accessor["max"] = [max(values[i::n]) for i in range(n)]
+        self.doc["accessors"].append(accessor)
+        return len(self.doc["accessors"]) - 1
+
+    def floats(self, values, kind, count, minmax=False):
+        return self.add("f", values, FLOAT, kind, count, minmax)
+
+    def finish(self):
+        doc = copy.deepcopy(self.doc)
+        doc["buffers"] = [{"byteLength": len(self.data),
+                           "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(self.data)).decode()}]
+        return doc
+
+
+def f32(x):
+    return struct.unpack("<f", struct.pack("<f", x))[0]
+
+
+def quad(builder):
+    """A unit square in the xy plane facing +z, two triangles, indexed."""
+    positions = builder.floats([-0.5, -0.5, 0, 0.5, -0.5, 0, 0.5, 0.5, 0, -0.5, 0.5, 0], "VEC3", 4, minmax=True)
+    normals = builder.floats([0, 0, 1] * 4, "VEC3", 4)
+    uvs = builder.floats([0, 1, 1, 1, 1, 0, 0, 0], "VEC2", 4)
+    indices = builder.add("H", [0, 1, 2, 0, 2, 3], USHORT, "SCALAR", 6)
+    return {"attributes": {"POSITION": positions, "NORMAL": normals, "TEXCOORD_0": uvs}, "indices": indices,
+            "material": 0}
+
+
+def red_material():
+    return {"name": "red", "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.1, 0.1, 1], "metallicFactor": 0,
+                                                    "roughnessFactor": 0.5}}
+
+
+def hierarchy():
+    """A parent (turned, moved, scaled uniformly) with two children that share one mesh."""
+    b = Builder()
+    b.doc["meshes"] = [{"name": "square", "primitives": [quad(b)]}]
+    b.doc["materials"] = [red_material()]
+    s = math.sqrt(0.5)
+    b.doc["nodes"] = [
+        {"name": "parent", "translation": [1, 2, 3], "rotation": [0, s, 0, s], "scale": [2, 2, 2], "children": [1, 2]},
+        {"name": "left", "mesh": 0, "translation": [-1, 0, 0], "rotation": [s, 0, 0, s]},
+        {"name": "right", "mesh": 0, "translation": [1, 0, 0], "scale": [1, 3, 1]},
+    ]
+    b.doc["scenes"] = [{"nodes": [0]}]
+    b.doc["scene"] = 0
+    return b.finish()
+
+
+# Rotation keys about random-looking axes, with a negative dot product between keys 1 and 2
+# and steps of 179 and 181 degrees about y (the second is the short way round the other side).
+def axis_angle(axis, degrees):
+    n = math.sqrt(sum(a * a for a in axis))
+    h = math.radians(degrees) / 2
+    return [f32(axis[0] / n * math.sin(h)), f32(axis[1] / n * math.sin(h)), f32(axis[2] / n * math.sin(h)),
+            f32(math.cos(h))]
+
+
+ROTATION_KEYS = [axis_angle([0.3, 1, -0.2], 10), [-v for v in axis_angle([0.3, 1, -0.2], 60)],
+                 axis_angle([1, 0.2, 0.5], 120), axis_angle([0, 1, 0], 0), axis_angle([0, 1, 0], 179),
+                 axis_angle([0, 1, 0], 360)]
+ROTATION_TIMES = [0.0, 0.5, 1.0, 1.25, 1.5, 2.0]
+
+
+def animated():
+    """One node turning through ROTATION_KEYS (LINEAR), moving in STEPs, scaling LINEARly."""
+    b = Builder()
+    b.doc["meshes"] = [{"name": "square", "primitives": [quad(b)]}]
+    b.doc["materials"] = [red_material()]
+    b.doc["nodes"] = [{"name": "spinner", "mesh": 0}]
+    b.doc["scenes"] = [{"nodes": [0]}]
+    times = b.floats(ROTATION_TIMES, "SCALAR", len(ROTATION_TIMES), minmax=True)
+    rotations = b.floats([c for q in ROTATION_KEYS for c in q], "VEC4", len(ROTATION_KEYS))
+    step_times = b.floats([0.0, 1.0], "SCALAR", 2, minmax=True)
+    steps = b.floats([0, 0, 0, 0, 1, 0], "VEC3", 2)
+    scales = b.floats([1, 1, 1, 2, 2, 2], "VEC3", 2)
+    b.doc["animations"] = [{"name": "spin", "samplers": [
+        {"input": times, "output": rotations, "interpolation": "LINEAR"},
+        {"input": step_times, "output": steps, "interpolation": "STEP"},
+        {"input": step_times, "output": scales}],
+        "channels": [{"sampler": 0, "target": {"node": 0, "path": "rotation"}},
+                     {"sampler": 1, "target": {"node": 0, "path": "translation"}},
+                     {"sampler": 2, "target": {"node": 0, "path": "scale"}}]}]
+    return b.finish()
+
+
+def studio():
+    """A square lit by a point, a spot and a sun, seen by a perspective camera: the equivalent of
+    studio.json beside it, for the render test."""
+    b = Builder()
+    b.doc["meshes"] = [{"name": "square", "primitives": [quad(b)]}]
+    b.doc["materials"] = [red_material()]
+    b.doc["cameras"] = [{"name": "front", "type": "perspective",
+                         "perspective": {"yfov": math.radians(40), "aspectRatio": 4 / 3, "znear": 0.01}}]
+    b.doc["extensionsUsed"] = ["KHR_lights_punctual"]
+    b.doc["extensions"] = {"KHR_lights_punctual": {"lights": [
+        {"type": "point", "color": [1, 1, 1], "intensity": 683 * 2},
+        {"type": "directional", "color": [1, 0.5, 0.25], "intensity": 683}]}}
+    b.doc["nodes"] = [
+        {"name": "square", "mesh": 0},
+        {"name": "camera", "camera": 0, "translation": [0, 0, 3]},
+        {"name": "bulb", "translation": [0.5, 0.5, 1], "extensions": {"KHR_lights_punctual": {"light": 0}}},
+        {"name": "sun", "extensions": {"KHR_lights_punctual": {"light": 1}}},
+    ]
+    b.doc["scenes"] = [{"nodes": [0, 1, 2, 3]}]
+    return b.finish()
+
+
+def glb(doc):
+    """The document as a GLB: its buffer moved into the binary chunk."""
+    doc = copy.deepcopy(doc)
+    data = base64.b64decode(doc["buffers"][0]["uri"].split(",", 1)[1])
+    doc["buffers"][0] = {"byteLength": len(data)}
+    text = json.dumps(doc, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    data += b"\0" * (-len(data) % 4)
+    body = struct.pack("<II", len(text), 0x4E4F534A) + text + struct.pack("<II", len(data), 0x004E4942) + data
+    return b"glTF" + struct.pack("<II", 2, 12 + len(body)) + body
+
+
+def bad_inputs(good):
+    """One defect each, named by the file."""
+    def edit(change):
+        doc = copy.deepcopy(good)
+        change(doc)
+        return doc
+
+    def set_accessor_count(doc):
+        doc["accessors"][doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"]]["count"] = 400
+
+    def wrong_type(doc):
+        doc["accessors"][doc["meshes"][0]["primitives"][0]["attributes"]["POSITION"]]["type"] = "VEC2"
+
+    def cycle(doc):
+        doc["nodes"][1]["children"] = [0]
+        doc["scenes"][0]["nodes"] = [2]
+
+    def two_parents(doc):
+        doc["nodes"][1]["children"] = [2]
+
+    def missing_bin(doc):
+        doc["buffers"][0]["uri"] = "missing.bin"
+
+    def short_bin(doc):
+        doc["buffers"][0]["uri"] = "short.bin"
+
+    def bad_index(doc):
+        doc["meshes"][0]["primitives"][0]["indices"] = 99
+
+    return {
+        "bad-accessor-past-buffer.gltf": edit(set_accessor_count),
+        "bad-position-type.gltf": edit(wrong_type),
+        "bad-cycle.gltf": edit(cycle),
+        "bad-two-parents.gltf": edit(two_parents),
+        "bad-missing-bin.gltf": edit(missing_bin),
+        "bad-short-bin.gltf": edit(short_bin),
+        "bad-accessor-index.gltf": edit(bad_index),
+    }
+
+
+def bad_geometry():
+    """Defects inside the buffer: an index past the vertices, a NaN position."""
+    out = {}
+    b = Builder()
+    positions = b.floats([0, 0, 0, 1, 0, 0, 0, 1, 0], "VEC3", 3)
+    indices = b.add("H", [0, 1, 7], USHORT, "SCALAR", 3)
+    b.doc["meshes"] = [{"primitives": [{"attributes": {"POSITION": positions}, "indices": indices}]}]
+    b.doc["nodes"] = [{"mesh": 0}]
+    out["bad-index-past-vertices.gltf"] = b.finish()
+    b = Builder()
+    positions = b.floats([0, 0, 0, 1, math.nan, 0, 0, 1, 0], "VEC3", 3)
+    b.doc["meshes"] = [{"primitives": [{"attributes": {"POSITION": positions}}]}]
+    b.doc["nodes"] = [{"mesh": 0}]
+    out["bad-nan-position.gltf"] = b.finish()
+    return out
+
+
+def bad_animations():
+    """Defects in an animation: times that go back, a CUBICSPLINE of too few values, a zero key."""
+    out = {}
+    for name, times, values, interpolation in [
+            ("bad-times-decrease.gltf", [0.0, 1.0, 0.5], [0, 0, 0, 1] * 3, "LINEAR"),
+            ("bad-cubicspline-count.gltf", [0.0, 1.0], [0, 0, 0, 1] * 2, "CUBICSPLINE"),
+            ("bad-zero-quaternion.gltf", [0.0, 1.0], [0, 0, 0, 1, 0, 0, 0, 0], "LINEAR")]:
+        b = Builder()
+        b.doc["meshes"] = [{"primitives": [quad(b)]}]
+        b.doc["materials"] = [red_material()]
+        b.doc["nodes"] = [{"mesh": 0}]
+        t = b.floats(times, "SCALAR", len(times))
+        v = b.floats(values, "VEC4", len(values) // 4)
+        b.doc["animations"] = [{"samplers": [{"input": t, "output": v, "interpolation": interpolation}],
+                                "channels": [{"sampler": 0, "target": {"node": 0, "path": "rotation"}}]}]
+        out[name] = b.finish()
+    return out
+
+
+# quad() as an OBJ, for the scene file that must render as studio.gltf does: the same vertices in
+# the same order (v flipped, as Versor's v runs up the image), the same two triangles.
+SQUARE_OBJ = """# quad() of make_fixtures.py
+v -0.5 -0.5 0
+v 0.5 -0.5 0
+v 0.5 0.5 0
+v -0.5 0.5 0
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+vn 0 0 1
+f 1/1/1 2/2/1 3/3/1
+f 1/1/1 3/3/1 4/4/1
+"""
+
+
+def write(name, doc):
+    (HERE / name).write_text(json.dumps(doc, indent=1) + "\n")
+
+
+def main():
+    write("hierarchy.gltf", hierarchy())
+    write("animated.gltf", animated())
+    write("studio.gltf", studio())
+    (HERE / "studio.glb").write_bytes(glb(studio()))
+    (HERE / "short.bin").write_bytes(b"\0" * 16)
+    (HERE / "square.obj").write_text(SQUARE_OBJ)
+    for name, doc in {**bad_inputs(hierarchy()), **bad_geometry(), **bad_animations()}.items():
+        write(name, doc)
+
+
+if __name__ == "__main__":
+    main()

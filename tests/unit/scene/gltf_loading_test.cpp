@@ -1,0 +1,176 @@
+// Reading glTF files (renderer/scene/gltf/): the node hierarchy, shared meshes, animations as the
+// same tracks a scene file's keys make, cameras and lights in Versor's units, GLB, and a clear
+// error at the right JSON pointer for each defect in tests/data/gltf (made by make_fixtures.py).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "renderer/core/warnings.h"
+#include "renderer/scene/gltf/gltf_accessor.h"
+#include "renderer/scene/gltf/gltf_scene.h"
+#include "renderer/scene/scene_loader.h"
+#include "tests/unit/scene/scene_test_support.h"
+
+namespace versor {
+namespace {
+
+using test::sceneErrorOf;
+
+std::string fixture(const std::string& name) { return std::string(VERSOR_SOURCE_DIR) + "/tests/data/gltf/" + name; }
+
+const SceneObject& objectNamed(const Scene& scene, const std::string& name) {
+    for (const SceneObject& object : scene.objects)
+        if (object.name == name) return object;
+    ADD_FAILURE() << "no object " << name;
+    return scene.objects.front();
+}
+
+void expectMatricesNear(const Mat4& a, const Mat4& b, double tolerance) {
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) EXPECT_NEAR(a(r, c), b(r, c), tolerance) << "row " << r << ", column " << c;
+}
+
+TEST(GltfLoading, ChildrenArePlacedByTheirParentsTransformAndShareTheirMesh) {
+    const Scene scene = loadGltfScene(fixture("hierarchy.gltf"));
+    ASSERT_EQ(scene.objects.size(), 2u);
+    const SceneObject& left = objectNamed(scene, "left");
+    const SceneObject& right = objectNamed(scene, "right");
+    EXPECT_EQ(left.mesh, right.mesh);
+    EXPECT_EQ(scene.meshes.size(), 1u);
+    // The parent: T(1, 2, 3) R_y(90) S(2); each child's own TRS after it (column vectors).
+    const double s = std::sqrt(0.5);
+    const Mat4 parent = toMatrix({{1, 2, 3}, normalize(Quaternion{0, s, 0, s}), {2, 2, 2}, {}});
+    expectMatricesNear(toMatrix(left.worldFromObject.at(0)),
+                       parent * toMatrix({{-1, 0, 0}, normalize(Quaternion{s, 0, 0, s}), {1, 1, 1}, {}}), 1e-12);
+    expectMatricesNear(toMatrix(right.worldFromObject.at(0)),
+                       parent * toMatrix({{1, 0, 0}, Quaternion::identity(), {1, 3, 1}, {}}), 1e-12);
+    EXPECT_FALSE(scene.animation.animated);
+}
+
+// The fixture's rotation keys, the numbers as the file stores them (floats, not quite unit),
+// written as a scene file's keyframes at 24 frames per second.
+std::string keyframesAsJson() {
+    const GltfFile file = GltfFile::read(fixture("animated.gltf"));
+    const tinygltf::AnimationSampler& sampler = file.model().animations[0].samplers[0];
+    const AccessorValues times = readAccessor(file, sampler.input, "", {"times", TINYGLTF_TYPE_SCALAR, {5126}});
+    const AccessorValues values = readAccessor(file, sampler.output, "", {"keys", TINYGLTF_TYPE_VEC4, {5126}});
+    std::string keys;
+    for (std::size_t k = 0; k < times.count(); ++k)
+        keys += fmt::format("{}{{\"frame\": {:.17g}, \"rotation\": [{:.17g}, {:.17g}, {:.17g}, {:.17g}]}}",
+                            keys.empty() ? "" : ", ", times.values[k] * 24, values.at(k, 0), values.at(k, 1),
+                            values.at(k, 2), values.at(k, 3));
+    return fmt::format(R"({{"animation": {{"first_frame": 0, "last_frame": 48}},
+        "camera": {{"position": [0, 0, 5], "look_at": [0, 0, 0]}},
+        "materials": {{"clay": {{"type": "diffuse"}}}},
+        "objects": [{{"shape": "sphere", "material": "clay", "keyframes": [{}]}}]}})",
+                       keys);
+}
+
+TEST(GltfLoading, ARotationChannelIsTheSameSlerpTrackAsTheSameKeysInAScene) {
+    const Scene gltf = loadGltfScene(fixture("animated.gltf"));
+    EXPECT_TRUE(gltf.animation.animated);
+    EXPECT_EQ(gltf.animation.firstFrame, 0);
+    EXPECT_EQ(gltf.animation.lastFrame, 48);  // 2 s at 24 fps
+    const RotationTrack& track = gltf.objects[0].worldFromObject.rotation;
+    ASSERT_EQ(track.keys().size(), 6u);
+    EXPECT_EQ(track.keys()[1].frame, 12.0);  // 0.5 s
+    const Scene json = loadSceneFromString(keyframesAsJson(), "keys.json", ".");
+    for (double frame = -2; frame <= 50; frame += 0.25) {
+        const Quaternion a = gltf.objects[0].worldFromObject.at(frame).rotation;
+        const Quaternion b = json.objects[0].worldFromObject.at(frame).rotation;
+        EXPECT_EQ(a, b) << "frame " << frame;
+    }
+    // Keys 0 and 1 point into opposite hemispheres: the track takes the short way, 50 degrees.
+    const Quaternion k0 = track.at(0), k1 = track.at(12), mid = track.at(6);
+    EXPECT_NEAR(angularDistance(k0, mid) + angularDistance(mid, k1), angularDistance(k0, k1), 1e-12);
+    EXPECT_NEAR(angularDistance(k0, k1), 50.0 * std::numbers::pi / 180.0, 1e-6);
+}
+
+TEST(GltfLoading, StepHoldsAndLinearScalesBetweenKeys) {
+    const Scene scene = loadGltfScene(fixture("animated.gltf"));
+    const AnimatedTransform& placed = scene.objects[0].worldFromObject;
+    EXPECT_EQ(placed.at(23.9).translation, (Vec3{0, 0, 0}));
+    EXPECT_EQ(placed.at(24).translation, (Vec3{0, 1, 0}));
+    EXPECT_EQ(placed.at(12).scale, (Vec3{1.5, 1.5, 1.5}));
+}
+
+TEST(GltfLoading, CameraAndLightsAreInVersorsUnits) {
+    const Scene scene = loadGltfScene(fixture("studio.gltf"));
+    EXPECT_NEAR(scene.camera.verticalFovDegrees, 40.0, 1e-12);
+    EXPECT_EQ(scene.output.width, 640);
+    EXPECT_EQ(scene.output.height, 480);  // aspectRatio 4:3
+    EXPECT_EQ(scene.camera.worldFromCamera.at(0).translation, (Vec3{0, 0, 3}));
+    ASSERT_EQ(scene.pointLights.size(), 1u);
+    // 1366 candela are 2 W/sr at 683 lm/W; 683 lux are 1 W/m^2.
+    EXPECT_EQ(scene.pointLights[0].intensity, (Rgb{2, 2, 2}));
+    EXPECT_EQ(scene.pointLights[0].position, (Vec3{0.5, 0.5, 1}));
+    ASSERT_EQ(scene.directionalLights.size(), 1u);
+    EXPECT_EQ(scene.directionalLights[0].irradiance, (Rgb{1, 0.5f, 0.25f}));
+    EXPECT_EQ(scene.directionalLights[0].direction, (Vec3{0, 0, -1}));  // a light shines down its -z
+    const auto& principled = std::get<PrincipledMaterial>(scene.materials[scene.objects[0].slotMaterials[0]].model);
+    EXPECT_EQ(principled.parameters.baseColor, (Rgb{0.8f, 0.1f, 0.1f}));
+    EXPECT_EQ(principled.parameters.roughness, 0.5f);
+    EXPECT_FALSE(principled.coverage.doubleSided);  // glTF's default
+}
+
+TEST(GltfLoading, AGlbHoldsTheSameSceneAsItsGltf) {
+    const Scene text = loadGltfScene(fixture("studio.gltf"));
+    const Scene binary = loadScene(fixture("studio.glb"));
+    ASSERT_EQ(binary.meshes.size(), text.meshes.size());
+    EXPECT_EQ(binary.meshes[0].mesh.positions, text.meshes[0].mesh.positions);
+    EXPECT_EQ(binary.meshes[0].mesh.triangles, text.meshes[0].mesh.triangles);
+    EXPECT_EQ(binary.pointLights[0].intensity, text.pointLights[0].intensity);
+}
+
+TEST(GltfLoading, WithoutLightsTheDefaultStudioLightsTheModel) {
+    const Scene scene = loadGltfScene(fixture("hierarchy.gltf"));
+    EXPECT_EQ(scene.directionalLights.size(), 1u);
+    EXPECT_GT(scene.environment.color.x, 0.0f);
+}
+
+struct BadFile {
+    const char* file;
+    const char* pointer;
+    const char* message;
+};
+
+class GltfBadInput : public testing::TestWithParam<BadFile> {};
+
+TEST_P(GltfBadInput, IsAnErrorAtItsJsonPointer) {
+    const BadFile bad = GetParam();
+    const SceneError error = sceneErrorOf([&] { loadScene(fixture(bad.file)); });
+    EXPECT_EQ(error.file(), fixture(bad.file));
+    EXPECT_EQ(error.pointer(), bad.pointer) << error.what();
+    EXPECT_NE(error.message().find(bad.message), std::string::npos) << error.what();
+    if (!std::string(bad.pointer).empty()) {
+        EXPECT_GT(error.line(), 0) << error.what();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fixtures, GltfBadInput,
+    testing::Values(BadFile{"bad-accessor-past-buffer.gltf", "/accessors/0", "run past the end of buffer view 0"},
+                    BadFile{"bad-position-type.gltf", "/accessors/0", "POSITION needs a VEC3 accessor of FLOAT"},
+                    BadFile{"bad-cycle.gltf", "/nodes/0", "the hierarchy has a cycle"},
+                    BadFile{"bad-two-parents.gltf", "/nodes/1/children/0", "already has parent 0"},
+                    BadFile{"bad-missing-bin.gltf", "", "missing.bin"}, BadFile{"bad-short-bin.gltf", "", "short.bin"},
+                    BadFile{"bad-accessor-index.gltf", "", "primitive indices accessor out of bounds"},
+                    BadFile{"bad-index-past-vertices.gltf", "/meshes/0/primitives/0/indices",
+                            "index 2 is 7, past the primitive's 3 vertices"},
+                    BadFile{"bad-nan-position.gltf", "/meshes/0/primitives/0/attributes/POSITION", "expected finite"},
+                    BadFile{"bad-times-decrease.gltf", "/accessors/4", "strictly increase"},
+                    BadFile{"bad-cubicspline-count.gltf", "/animations/0/samplers/0/output", "need 6 values"},
+                    BadFile{"bad-zero-quaternion.gltf", "/accessors/5", "zero quaternion"}),
+    [](const testing::TestParamInfo<BadFile>& info) {
+        std::string name = info.param.file;
+        name = name.substr(4, name.size() - 9);  // "bad-" and ".gltf" off
+        for (char& c : name)
+            if (c == '-') c = '_';
+        return name;
+    });
+
+}  // namespace
+}  // namespace versor
