@@ -26,7 +26,8 @@ bool isValid(RotationInterpolation interpolation) {
         case RotationInterpolation::Nlerp:
         case RotationInterpolation::Squad:
         case RotationInterpolation::Step:
-        case RotationInterpolation::Euler: return true;
+        case RotationInterpolation::Euler:
+        case RotationInterpolation::CubicSpline: return true;
     }
     return false;
 }
@@ -92,6 +93,7 @@ std::string_view toString(RotationInterpolation interpolation) {
         case RotationInterpolation::Squad: return "squad";
         case RotationInterpolation::Step: return "step";
         case RotationInterpolation::Euler: return "euler";
+        case RotationInterpolation::CubicSpline: return "cubicspline";
     }
     return "?";
 }
@@ -120,6 +122,20 @@ RotationTrack::RotationTrack(std::vector<RotationKey> keys, RotationInterpolatio
         // its motion, so its keys are kept as given.
         if (path == RotationPath::Shortest && i > 0 && dot(q, m_keys[i - 1].rotation) < 0) q = -q;
         m_keys[i].rotation = q;
+    }
+    precompute();
+}
+
+RotationTrack::RotationTrack(std::vector<RotationKey> keys, std::vector<QuaternionTangents> tangents)
+    : m_keys(std::move(keys)), m_interpolation(RotationInterpolation::CubicSpline), m_tangents(std::move(tangents)) {
+    checkFrames(m_keys);
+    if (m_tangents.size() != m_keys.size())
+        throw std::invalid_argument(fmt::format("RotationTrack: expected {} tangent pairs, one per key, found {}",
+                                                m_keys.size(), m_tangents.size()));
+    for (std::size_t i = 0; i < m_keys.size(); ++i) {
+        m_keys[i].rotation = unitRotation(m_keys[i], i);
+        if (!isFinite(m_tangents[i].in) || !isFinite(m_tangents[i].out))
+            throw std::invalid_argument(fmt::format("RotationTrack: key {}: expected finite tangents", i));
     }
     precompute();
 }
@@ -159,6 +175,9 @@ void RotationTrack::precompute() {
             if (m_interpolation == RotationInterpolation::Euler)
                 m_constant = m_constant && sameAngles(m_eulerRadians[i], m_eulerRadians[0]);
         }
+        const Quaternion zero{0, 0, 0, 0};
+        for (std::size_t i = 0; i < m_tangents.size() && m_constant; ++i)
+            m_constant = m_tangents[i].in == zero && m_tangents[i].out == zero;
     }
 }
 
@@ -204,6 +223,15 @@ Quaternion RotationTrack::at(double frame) const {
             const EulerAngles& e1 = m_eulerRadians[i + 1];
             const EulerAngles e{std::lerp(e0.x, e1.x, u), std::lerp(e0.y, e1.y, u), std::lerp(e0.z, e1.z, u)};
             return normalize(quaternionFromEuler(e, m_euler.order, m_euler.convention));
+        }
+        case RotationInterpolation::CubicSpline: {
+            const double length = m_keys[i + 1].frame - m_keys[i].frame;
+            const double u2 = u * u, u3 = u2 * u;
+            const double h01 = 3.0 * u2 - 2.0 * u3, h10 = u3 - 2.0 * u2 + u, h11 = u3 - u2;
+            const Quaternion p =
+                (1.0 - h01) * a + (h10 * length) * m_tangents[i].out + h01 * b + (h11 * length) * m_tangents[i + 1].in;
+            const double n2 = lengthSquared(p);
+            return n2 > 0.0 && std::isfinite(n2) ? p / std::sqrt(n2) : a;
         }
         case RotationInterpolation::Step: break;
     }

@@ -27,6 +27,9 @@ enum class RotationInterpolation {
     Squad,  ///< Shoemake's squad: smooth (C1) through all keys, not constant speed
     Step,   ///< holds each key's rotation until the next key's frame
     Euler,  ///< linear blend of the keys' Euler angles: uneven speed, and gimbal lock
+    /// glTF's CUBICSPLINE: cubic Hermite on the four components with each key's own in and out
+    /// tangents, then normalized. Keys keep their signs (the tangents are given for them).
+    CubicSpline,
 };
 
 /// The scene format's name of a method: "slerp", "nlerp", "squad", "step" or "euler".
@@ -50,6 +53,13 @@ struct RotationKey {
     std::optional<EulerAngles> eulerRadians;
 };
 
+/// A key's tangents for RotationInterpolation::CubicSpline, componentwise in quaternion units
+/// per frame: `in` ends the segment before the key, `out` starts the one after it.
+struct QuaternionTangents {
+    Quaternion in{0, 0, 0, 0};
+    Quaternion out{0, 0, 0, 0};
+};
+
 /// A rotation over the frames.
 class RotationTrack {
 public:
@@ -62,6 +72,11 @@ public:
     /// bits, one further off is renormalized.
     RotationTrack(std::vector<RotationKey> keys, RotationInterpolation interpolation,
                   RotationPath path = RotationPath::Shortest, EulerSequence euler = {});
+    /// A CubicSpline track: keys as above (not sign-chained) and one pair of finite tangents per
+    /// key (else a std::invalid_argument). Segment i is glTF's cubic Hermite
+    /// h00 q_i + h10 L out_i + h01 q_i+1 + h11 L in_i+1, L its length in frames, normalized; where
+    /// that sum is zero (tangents that cancel the keys), the segment's first key.
+    RotationTrack(std::vector<RotationKey> keys, std::vector<QuaternionTangents> tangents);
 
     /// The rotation at `frame` (any finite number; clamped to the keyed range), unit length.
     /// At a key's frame it is that key's rotation exactly (after chaining; for Euler tracks,
@@ -96,6 +111,8 @@ private:
     SquadKeys m_squad;
     // Precomputed for Euler: each key's angles in radians, unwrapped.
     std::vector<EulerAngles> m_eulerRadians;
+    // CubicSpline: each key's tangents.
+    std::vector<QuaternionTangents> m_tangents;
     bool m_constant = true;
 };
 

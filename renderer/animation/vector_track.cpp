@@ -1,5 +1,5 @@
 // VectorTrack: checking the keys once, finding a frame's segment by binary search, and the
-// three interpolants (linear, step, cubic Hermite with Catmull-Rom tangents).
+// interpolants (linear, step, cubic Hermite with Catmull-Rom or given tangents).
 #include "renderer/animation/vector_track.h"
 
 #include <fmt/format.h>
@@ -25,7 +25,8 @@ void checkKeys(const std::vector<VectorKey>& keys, VectorInterpolation interpola
     switch (interpolation) {
         case VectorInterpolation::Linear:
         case VectorInterpolation::Step:
-        case VectorInterpolation::Smooth: break;
+        case VectorInterpolation::Smooth:
+        case VectorInterpolation::CubicSpline: break;
         default:
             throw std::invalid_argument(
                 fmt::format("VectorTrack: unknown interpolation {}", static_cast<int>(interpolation)));
@@ -68,6 +69,24 @@ VectorTrack::VectorTrack(std::vector<VectorKey> keys, VectorInterpolation interp
     }
 }
 
+VectorTrack::VectorTrack(std::vector<VectorKey> keys, std::vector<VectorTangents> tangents)
+    : m_keys(std::move(keys)), m_interpolation(VectorInterpolation::CubicSpline) {
+    checkKeys(m_keys, m_interpolation);
+    if (tangents.size() != m_keys.size())
+        throw std::invalid_argument(fmt::format("VectorTrack: expected {} tangent pairs, one per key, found {}",
+                                                m_keys.size(), tangents.size()));
+    const Vec3 zero{0, 0, 0};
+    m_constant = true;
+    for (std::size_t i = 0; i < tangents.size(); ++i) {
+        if (!isFinite(tangents[i].in) || !isFinite(tangents[i].out))
+            throw std::invalid_argument(fmt::format("VectorTrack: key {}: expected finite tangents", i));
+        m_inTangents.push_back(tangents[i].in);
+        m_tangents.push_back(tangents[i].out);
+        m_constant = m_constant && m_keys[i].value == m_keys.front().value &&
+                     (m_keys.size() == 1 || (tangents[i].in == zero && tangents[i].out == zero));
+    }
+}
+
 Vec3 VectorTrack::at(double frame) const {
     if (!std::isfinite(frame))
         throw MathError(fmt::format("VectorTrack::at: expected a finite frame, found {}", frame));
@@ -90,7 +109,9 @@ Vec3 VectorTrack::at(double frame) const {
     const double h01 = 3.0 * u2 - 2.0 * u3;
     const double h10 = u3 - 2.0 * u2 + u;
     const double h11 = u3 - u2;
-    return lerp(k0.value, k1.value, h01) + length * (h10 * m_tangents[i] + h11 * m_tangents[i + 1]);
+    const Vec3& arriving =
+        m_interpolation == VectorInterpolation::CubicSpline ? m_inTangents[i + 1] : m_tangents[i + 1];
+    return lerp(k0.value, k1.value, h01) + length * (h10 * m_tangents[i] + h11 * arriving);
 }
 
 bool VectorTrack::isConstant() const { return m_constant; }

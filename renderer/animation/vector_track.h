@@ -1,6 +1,6 @@
 // A keyed 3-vector (an object's translation or scale) as a function of the frame: linear,
-// stepped or smooth (Hermite with Catmull-Rom tangents) between keys, held constant before the
-// first key and after the last.
+// stepped, smooth (Hermite with Catmull-Rom tangents) or a cubic spline with given tangents
+// (glTF's CUBICSPLINE) between keys, held constant before the first key and after the last.
 #pragma once
 
 #include <span>
@@ -12,15 +12,23 @@ namespace versor {
 
 /// How a VectorTrack moves between two keys.
 enum class VectorInterpolation {
-    Linear,  ///< straight line at constant speed
-    Step,    ///< holds each key's value until the next key's frame
-    Smooth,  ///< cubic Hermite through every key, tangents (p[i+1] - p[i-1]) / (f[i+1] - f[i-1])
+    Linear,       ///< straight line at constant speed
+    Step,         ///< holds each key's value until the next key's frame
+    Smooth,       ///< cubic Hermite through every key, tangents (p[i+1] - p[i-1]) / (f[i+1] - f[i-1])
+    CubicSpline,  ///< cubic Hermite through every key with each key's own in and out tangents
 };
 
 /// A vector's value at one frame.
 struct VectorKey {
     double frame = 0;
     Vec3 value;
+};
+
+/// A key's tangents for VectorInterpolation::CubicSpline, in value per frame: `in` ends the
+/// segment before the key, `out` starts the one after it.
+struct VectorTangents {
+    Vec3 in;
+    Vec3 out;
 };
 
 /// A translation or scale over the frames.
@@ -32,6 +40,10 @@ public:
     /// checks this first and reports it with the key's place in the file; here it is a
     /// std::invalid_argument, a bug).
     VectorTrack(std::vector<VectorKey> keys, VectorInterpolation interpolation);
+    /// A CubicSpline track: keys as above and one pair of finite tangents per key (else a
+    /// std::invalid_argument). Segment i is glTF's cubic Hermite, p(u) = h00 p_i + h10 L out_i
+    /// + h01 p_i+1 + h11 L in_i+1 with L the segment's length in frames.
+    VectorTrack(std::vector<VectorKey> keys, std::vector<VectorTangents> tangents);
 
     /// The value at `frame` (any finite number; clamped to the keyed range). The keys are met
     /// exactly, and a hold between two equal Linear keys stays bit-identical. A non-finite frame
@@ -49,8 +61,10 @@ private:
     VectorInterpolation m_interpolation = VectorInterpolation::Linear;
     // Every key has the same value.
     bool m_constant = true;
-    // Smooth only: each key's tangent in value per frame.
+    // Smooth and CubicSpline: each key's tangent in value per frame, the one leaving it.
     std::vector<Vec3> m_tangents;
+    // CubicSpline only: the tangent arriving at each key.
+    std::vector<Vec3> m_inTangents;
 };
 
 }  // namespace versor

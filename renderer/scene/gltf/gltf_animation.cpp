@@ -20,6 +20,8 @@ struct SamplerKeys {
     std::vector<double> frames;
     AccessorValues values;  // one element per frame (a cubic spline's middle values)
     Interpolation interpolation = Interpolation::Linear;
+    // CUBICSPLINE: each key's in and out tangents, per frame (glTF's are per second).
+    AccessorValues inTangents, outTangents;
 };
 
 SamplerKeys readSampler(const GltfFile& file, std::size_t animation, int samplerIndex, const std::string& channelAt,
@@ -64,20 +66,31 @@ SamplerKeys readSampler(const GltfFile& file, std::size_t animation, int sampler
         if (!std::isfinite(value))
             throw file.error(fmt::format("/accessors/{}", sampler.output),
                              fmt::format("a keyframe value is {}: expected finite numbers", value));
-    keys.values.components = output.components;
+    // A cubic spline's output is (in-tangent, value, out-tangent) for each key.
+    keys.values.components = keys.inTangents.components = keys.outTangents.components = output.components;
     for (std::size_t k = 0; k < times.count(); ++k)
-        for (int c = 0; c < output.components; ++c) keys.values.values.push_back(output.at(k * perKey + perKey / 2, c));
-    if (keys.interpolation == Interpolation::CubicSpline)
-        file.warn(at + "/interpolation",
-                  "CUBICSPLINE is rendered as LINEAR through its keys (its tangents are "
-                  "ignored)");
+        for (int c = 0; c < output.components; ++c) {
+            keys.values.values.push_back(output.at(k * perKey + perKey / 2, c));
+            if (perKey == 3) {
+                keys.inTangents.values.push_back(output.at(3 * k, c) / framesPerSecond);
+                keys.outTangents.values.push_back(output.at(3 * k + 2, c) / framesPerSecond);
+            }
+        }
     return keys;
 }
 
 VectorTrack vectorTrack(const SamplerKeys& keys) {
+    const auto vec3 = [](const AccessorValues& values, std::size_t k) {
+        return Vec3{values.at(k, 0), values.at(k, 1), values.at(k, 2)};
+    };
     std::vector<VectorKey> vectorKeys;
-    for (std::size_t k = 0; k < keys.frames.size(); ++k)
-        vectorKeys.push_back({keys.frames[k], {keys.values.at(k, 0), keys.values.at(k, 1), keys.values.at(k, 2)}});
+    for (std::size_t k = 0; k < keys.frames.size(); ++k) vectorKeys.push_back({keys.frames[k], vec3(keys.values, k)});
+    if (keys.interpolation == Interpolation::CubicSpline) {
+        std::vector<VectorTangents> tangents;
+        for (std::size_t k = 0; k < keys.frames.size(); ++k)
+            tangents.push_back({vec3(keys.inTangents, k), vec3(keys.outTangents, k)});
+        return VectorTrack(std::move(vectorKeys), std::move(tangents));
+    }
     return VectorTrack(std::move(vectorKeys), keys.interpolation == Interpolation::Step ? VectorInterpolation::Step
                                                                                         : VectorInterpolation::Linear);
 }
@@ -97,6 +110,15 @@ RotationTrack rotationTrack(const GltfFile& file, const SamplerKeys& keys, int o
             file.warn(fmt::format("/accessors/{}", outputAccessor),
                       fmt::format("rotation key {} has length {:.6g}, not 1; normalized", k, len));
         rotationKeys.push_back({keys.frames[k], normalize(q), std::nullopt});
+    }
+    if (keys.interpolation == Interpolation::CubicSpline) {
+        const auto quaternion = [](const AccessorValues& values, std::size_t k) {
+            return Quaternion{values.at(k, 0), values.at(k, 1), values.at(k, 2), values.at(k, 3)};
+        };
+        std::vector<QuaternionTangents> tangents;
+        for (std::size_t k = 0; k < keys.frames.size(); ++k)
+            tangents.push_back({quaternion(keys.inTangents, k), quaternion(keys.outTangents, k)});
+        return RotationTrack(std::move(rotationKeys), std::move(tangents));
     }
     return RotationTrack(std::move(rotationKeys), keys.interpolation == Interpolation::Step
                                                       ? RotationInterpolation::Step

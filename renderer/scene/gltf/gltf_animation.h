@@ -1,8 +1,9 @@
 // glTF animations as Versor's tracks. A channel's keyframe times (seconds) become frames at the
 // chosen frame rate, frame = time * fps; a rotation sampler's LINEAR is slerp on the shortest
 // arc, the same RotationTrack as a scene file's keys (so `versor inspect` prints the same
-// quaternions for both), STEP holds each key. CUBICSPLINE is read as LINEAR through its keys,
-// its tangents ignored, with a warning: Versor's tracks have no Hermite with given tangents yet.
+// quaternions for both), STEP holds each key, and CUBICSPLINE is the specification's cubic
+// Hermite with the file's tangents (per second, divided by fps to be per frame), on the
+// quaternion's components and then normalized for rotations.
 #pragma once
 
 #include <map>

@@ -121,6 +121,31 @@ def animated():
     return b.finish()
 
 
+CUBIC_ROTATION = [[0, 0, 0, 0], [0, 0, 0, 1], [0, 0.5, 0, 0],
+                  [0, 0.25, 0, 0], axis_angle([0, 1, 0], 90), [0, 0, 0, 0]]
+CUBIC_TRANSLATION = [[0, 0, 0], [0, 0, 0], [1, 0, 0],
+                     [0, 1, 0], [1, 1, 1], [0, 0, 0]]
+
+
+def cubicspline():
+    """One node whose rotation (over 1 s) and translation (over 2 s) are CUBICSPLINEs; each key
+    is (in-tangent, value, out-tangent)."""
+    b = Builder()
+    b.doc["meshes"] = [{"name": "square", "primitives": [quad(b)]}]
+    b.doc["materials"] = [red_material()]
+    b.doc["nodes"] = [{"name": "swinger", "mesh": 0}]
+    rotation_times = b.floats([0.0, 1.0], "SCALAR", 2, minmax=True)
+    rotations = b.floats([c for q in CUBIC_ROTATION for c in q], "VEC4", 6)
+    translation_times = b.floats([0.0, 2.0], "SCALAR", 2, minmax=True)
+    translations = b.floats([c for v in CUBIC_TRANSLATION for c in v], "VEC3", 6)
+    b.doc["animations"] = [{"samplers": [
+        {"input": rotation_times, "output": rotations, "interpolation": "CUBICSPLINE"},
+        {"input": translation_times, "output": translations, "interpolation": "CUBICSPLINE"}],
+        "channels": [{"sampler": 0, "target": {"node": 0, "path": "rotation"}},
+                     {"sampler": 1, "target": {"node": 0, "path": "translation"}}]}]
+    return b.finish()
+
+
 def studio():
     """A square lit by a point, a spot and a sun, seen by a perspective camera: the equivalent of
     studio.json beside it, for the render test."""
@@ -256,6 +281,7 @@ def main():
     write("hierarchy.gltf", hierarchy())
     write("animated.gltf", animated())
     write("studio.gltf", studio())
+    write("cubicspline.gltf", cubicspline())
     (HERE / "studio.glb").write_bytes(glb(studio()))
     (HERE / "short.bin").write_bytes(b"\0" * 16)
     (HERE / "square.obj").write_text(SQUARE_OBJ)

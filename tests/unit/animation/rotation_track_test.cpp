@@ -48,6 +48,21 @@ std::vector<double> frameSteps(const RotationTrack& track, int first, int last) 
     return steps;
 }
 
+TEST(RotationTrack, CubicSplineMeetsItsKeysKeepsTheirSignsAndStaysUnit) {
+    const Quaternion a = Quaternion::identity();
+    const Quaternion b = -quaternionFromAxisAngleDegrees({0, 1, 0}, 90);  // not chained onto a
+    const RotationTrack track({{0, a, std::nullopt}, {8, b, std::nullopt}},
+                              {{{}, {0, 0.05, 0, 0}}, {{0, -0.02, 0, 0.01}, {}}});
+    EXPECT_EQ(track.at(0), a);
+    EXPECT_EQ(track.at(8), b);
+    EXPECT_EQ(toString(track.interpolation()), "cubicspline");
+    for (double f = 0; f <= 8; f += 0.125) EXPECT_NEAR(length(track.at(f)), 1.0, 1e-15) << f;
+    // Where the blend passes through zero the segment's first key stands in, never a NaN.
+    const RotationTrack cancelling({{0, a, std::nullopt}, {2, -a, std::nullopt}}, {{}, {}});
+    EXPECT_EQ(cancelling.at(1), a);
+    EXPECT_THROW(RotationTrack({{0, a, std::nullopt}}, std::vector<QuaternionTangents>{}), std::invalid_argument);
+}
+
 TEST(RotationTrack, SlerpTurnsAtConstantAngularSpeed) {
     Random random(22);
     for (int n = 0; n < 300; ++n) {

@@ -139,6 +139,22 @@ TEST(VectorTrack, IsConstantOnlyWhenEveryKeyIsEqual) {
     EXPECT_EQ(VectorTrack(Vec3{1, 2, 3}).at(-7.5), (Vec3{1, 2, 3}));
 }
 
+TEST(VectorTrack, CubicSplineMeetsItsKeysAndLeavesThemAlongItsTangents) {
+    const VectorTrack track({{0, {0, 0, 0}}, {10, {1, 2, 3}}}, {{{9, 9, 9}, {0.5, 0, 0}}, {{0, 0.25, 0}, {9, 9, 9}}});
+    EXPECT_EQ(track.at(0), (Vec3{0, 0, 0}));
+    EXPECT_EQ(track.at(10), (Vec3{1, 2, 3}));
+    // The slope at each end is that key's tangent on the segment's side (per frame).
+    const double h = 1e-6;
+    EXPECT_NEAR((track.at(h).x - track.at(0).x) / h, 0.5, 1e-5);
+    EXPECT_NEAR((track.at(10).y - track.at(10 - h).y) / h, 0.25, 1e-5);
+    EXPECT_FALSE(track.isConstant());
+    // Equal keys with tangents move; without, they hold.
+    EXPECT_FALSE(VectorTrack({{0, {1, 1, 1}}, {4, {1, 1, 1}}}, {{{0, 0, 0}, {1, 0, 0}}, {}}).isConstant());
+    EXPECT_TRUE(VectorTrack({{0, {1, 1, 1}}, {4, {1, 1, 1}}}, {{}, {}}).isConstant());
+    EXPECT_THROW(VectorTrack({{0, {0, 0, 0}}}, std::vector<VectorTangents>{}), std::invalid_argument);
+    EXPECT_THROW(VectorTrack({{0, {0, 0, 0}}}, {{{NAN, 0, 0}, {0, 0, 0}}}), std::invalid_argument);
+}
+
 TEST(VectorTrack, RejectsKeysThatBreakTheContract) {
     const auto make = [](std::vector<VectorKey> keys) {
         return VectorTrack(std::move(keys), VectorInterpolation::Linear);

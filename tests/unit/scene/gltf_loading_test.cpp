@@ -97,6 +97,39 @@ TEST(GltfLoading, StepHoldsAndLinearScalesBetweenKeys) {
     EXPECT_EQ(placed.at(12).scale, (Vec3{1.5, 1.5, 1.5}));
 }
 
+// glTF's cubic Hermite (Appendix C of the specification) with tangents per second, td seconds
+// between the keys: the reference the tracks are held to.
+template <typename T>
+T hermite(const T& v0, const T& b0, const T& a1, const T& v1, double td, double t) {
+    const double t2 = t * t, t3 = t2 * t;
+    return (2 * t3 - 3 * t2 + 1) * v0 + (td * (t3 - 2 * t2 + t)) * b0 + (-2 * t3 + 3 * t2) * v1 + (td * (t3 - t2)) * a1;
+}
+
+TEST(GltfLoading, CubicSplineIsTheSpecificationsHermiteWithTheFilesTangents) {
+    const Scene scene = loadGltfScene(fixture("cubicspline.gltf"));
+    const AnimatedTransform& placed = scene.objects[0].worldFromObject;
+    EXPECT_EQ(scene.animation.lastFrame, 48);
+    const double s = std::sin(std::numbers::pi / 4);
+    const Quaternion quarterTurn = normalize(Quaternion{0, float(s), 0, float(std::cos(std::numbers::pi / 4))});
+    for (double frame = 0; frame <= 24; frame += 1.5) {
+        const double t = frame / 24;  // 1 s between the rotation keys
+        const Quaternion expected = normalize(
+            hermite(Quaternion{0, 0, 0, 1}, Quaternion{0, 0.5, 0, 0}, Quaternion{0, 0.25, 0, 0}, quarterTurn, 1.0, t));
+        const Quaternion q = placed.at(frame).rotation;
+        EXPECT_NEAR(q.x, expected.x, 1e-12) << frame;
+        EXPECT_NEAR(q.y, expected.y, 1e-12) << frame;
+        EXPECT_NEAR(q.w, expected.w, 1e-12) << frame;
+        const double u = frame / 48;  // 2 s between the translation keys
+        const Vec3 p = hermite(Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{1, 1, 1}, 2.0, u);
+        const Vec3 translation = placed.at(frame).translation;
+        EXPECT_NEAR(translation.x, p.x, 1e-12) << frame;
+        EXPECT_NEAR(translation.y, p.y, 1e-12) << frame;
+        EXPECT_NEAR(translation.z, p.z, 1e-12) << frame;
+    }
+    // The tangents bend the path: midway it is not the straight blend of the keys.
+    EXPECT_GT(std::abs(placed.at(24).translation.x - 0.5), 0.1);
+}
+
 TEST(GltfLoading, CameraAndLightsAreInVersorsUnits) {
     const Scene scene = loadGltfScene(fixture("studio.gltf"));
     EXPECT_NEAR(scene.camera.verticalFovDegrees, 40.0, 1e-12);
