@@ -8,6 +8,7 @@ add_executable(versor
     readable_number.cpp readable_number.h
     name_choice.h
     frame_selection.cpp frame_selection.h
+    gltf_options.cpp gltf_options.h
     progress_display.cpp progress_display.h
     interrupt.cpp interrupt.h
 )

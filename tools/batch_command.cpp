@@ -132,7 +132,9 @@ CLI::App* BatchCommand::attach(CLI::App& app) {
     sub->footer(
         "Exit codes: 0 every frame done, 1 something failed (the report says what), 2 the input is wrong and nothing "
         "was written, 130 interrupted.");
-    sub->add_option("scenes", scenes, "Scene files, folders of them (*.json) or quoted globs ('scenes/*.json')");
+    sub->add_option(
+        "scenes", scenes,
+        "Scene files (JSON or glTF), folders of them (*.json, *.gltf, *.glb) or quoted globs ('scenes/*.json')");
     sub->add_option("--job-file", jobFile,
                     "A job file: one scene per line with optional overrides, e.g. 'a.json --frames 1-24x2 --spp 16 -o "
                     "out/a.####.exr'; its relative paths (scenes and -o) are relative to the job file's folder");

@@ -177,8 +177,10 @@ CLI::App* InspectCommand::attach(CLI::App& app) {
         "easing along it too), then, in brackets, the same angle for a linear blend of the keys' Euler angles, which "
         "is what Euler blending loses. Numbers have six decimals in the table, all digits in --json.\n"
         "Exit codes: 0 done, 1 error, 2 bad command line.");
-    sub->add_option("scene", scenePath, "The scene file (JSON; see scenes/README.md)")->required();
+    sub->add_option("scene", scenePath, "The scene file: JSON (see scenes/README.md), or a glTF 2.0 .gltf or .glb")
+        ->required();
     selection.attach(*sub, "inspect");
+    gltf.attach(*sub);
     sub->add_flag("--json", json, "Machine-readable JSON on stdout (full precision)");
     std::vector<std::string_view> orders;
     for (const EulerOrder order : kEulerOrders) orders.push_back(toString(order));
@@ -193,7 +195,7 @@ CLI::App* InspectCommand::attach(CLI::App& app) {
 }
 
 int InspectCommand::run() const {
-    const Scene scene = loadScene(scenePath);
+    const Scene scene = loadScene(scenePath, gltf.choicesFor(scenePath));
     SequenceOptions options;
     options.frames = selection.resolve(scene);
     const std::vector<std::int32_t> frames = selectedFrames(scene, options);

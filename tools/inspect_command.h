@@ -8,12 +8,14 @@
 #include <string>
 
 #include "tools/frame_selection.h"
+#include "tools/gltf_options.h"
 
 namespace versor::tools {
 
 struct InspectCommand {
     std::string scenePath;
     FrameSelection selection;
+    GltfOptions gltf;
     bool json = false;
     /// The Euler sequence each rotation is also printed in, named as scene files name it.
     std::string eulerOrder = "XYZ";

@@ -59,8 +59,10 @@ CLI::App* RenderCommand::attach(CLI::App& app) {
     sub->footer(
         "Exit codes: 0 done, 1 error, 2 bad command line (also a value found bad only once the scene is read), 130 "
         "interrupted.");
-    sub->add_option("scene", scenePath, "The scene file (JSON; see scenes/README.md)")->required();
+    sub->add_option("scene", scenePath, "The scene file: JSON (see scenes/README.md), or a glTF 2.0 .gltf or .glb")
+        ->required();
     selection.attach(*sub, "render");
+    gltf.attach(*sub);
     sub->add_flag("--resume", resume, "Skip frames whose file is complete and was rendered with these same settings");
     overrides.attach(*sub, "Worker threads (0 = all); the image does not depend on it",
                      "Output path (relative to the current folder): .exr for the scene-linear OpenEXR, or .png, .jpg, "
@@ -73,7 +75,7 @@ CLI::App* RenderCommand::attach(CLI::App& app) {
 
 int RenderCommand::run() const {
     const auto start = std::chrono::steady_clock::now();
-    Scene scene = loadScene(scenePath);
+    Scene scene = loadScene(scenePath, gltf.choicesFor(scenePath));
     overrides.sceneOverrides().applyTo(scene);
     SequenceOptions options;
     options.frames = selection.resolve(scene);

@@ -10,6 +10,7 @@
 #include "renderer/scene/scene.h"
 
 #include "tools/frame_selection.h"
+#include "tools/gltf_options.h"
 #include "tools/override_options.h"
 
 namespace versor::tools {
@@ -17,6 +18,7 @@ namespace versor::tools {
 struct RenderCommand {
     std::string scenePath;
     FrameSelection selection;
+    GltfOptions gltf;
     bool resume = false;
     /// --spp, --resolution, --threads, --seed, --max-depth, -o.
     OverrideOptions overrides;

@@ -113,6 +113,12 @@ std::vector<BatchJob> parseLine(std::string_view line, const std::string& origin
     return jobs;
 }
 
+// A JSON scene or a glTF file, by its extension (as written: scene.JSON is not one).
+bool isSceneFileName(const std::string& path) {
+    const std::string extension = fs::path(path).extension().string();
+    return extension == ".json" || extension == ".gltf" || extension == ".glb";
+}
+
 }  // namespace
 
 std::vector<std::string> expandScenePath(const std::string& argument, std::string_view where) {
@@ -122,11 +128,13 @@ std::vector<std::string> expandScenePath(const std::string& argument, std::strin
     if (fs::is_directory(status)) {
         std::vector<std::string> paths;
         for (const fs::directory_entry& entry : fs::directory_iterator(argument, error))
-            if (entry.path().extension() == ".json" && entry.is_regular_file()) paths.push_back(entry.path().string());
+            if (isSceneFileName(entry.path().string()) && entry.is_regular_file())
+                paths.push_back(entry.path().string());
         if (error)
             throw BatchInputError(fmt::format("{}{}: cannot list this folder: {}", where, argument, error.message()));
         if (paths.empty())
-            throw BatchInputError(fmt::format("{}{}: this folder holds no scene file (*.json)", where, argument));
+            throw BatchInputError(
+                fmt::format("{}{}: this folder holds no scene file (*.json, *.gltf, *.glb)", where, argument));
         std::sort(paths.begin(), paths.end());
         return paths;
     }

@@ -13,7 +13,7 @@
 // '...' or "..." (inside double quotes a backslash escapes '"' and '\'). Options: --frames LIST,
 // --frame N, --spp N, --resolution WxH, --threads N, --seed N, --max-depth N, -o/--output PATH,
 // as `--spp 16` or `--spp=16`. Relative paths (scenes and outputs) are relative to the job
-// file's folder. A folder stands for the *.json files directly in it and a glob for the files
+// file's folder. A folder stands for the scene files (*.json, *.gltf, *.glb) directly in it and a glob for the files
 // it matches, each sorted by name. The same options on the batch's command line are defaults for
 // every job: a line's own option wins, field by field (see planBatch()).
 #pragma once

@@ -7,7 +7,6 @@
 #include "renderer/core/fingerprint.h"
 #include "renderer/core/run_inputs.h"
 #include "renderer/image/image_reader.h"
-#include "renderer/scene/gltf/gltf_scene.h"
 #include "renderer/scene/json_document.h"
 #include "renderer/scene/scene_reading.h"
 #include "renderer/sequence/frame_file_format.h"
@@ -154,8 +153,8 @@ Scene readScene(const JsonDocument& document, const std::filesystem::path& baseD
 
 }  // namespace
 
-Scene loadScene(const std::string& path) {
-    if (isGltfPath(path)) return loadGltfScene(path);
+Scene loadScene(const std::string& path, const GltfChoices& gltf) {
+    if (isGltfPath(path)) return loadGltfScene(path, gltf);
     const JsonDocument document = JsonDocument::fromFile(path);
     registerRunInput(path);
     return readScene(document, std::filesystem::path(path).parent_path());

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "renderer/scene/gltf/gltf_scene.h"
 #include "renderer/scene/scene.h"
 
 namespace versor {
@@ -15,7 +16,9 @@ namespace versor {
 /// warning sink (core/warnings.h) for what it fixes itself, such as a quaternion that is not of
 /// unit length. The scene file and every file it read (Scene::inputFiles) become inputs of the
 /// run (core/run_inputs.h), which no output may replace.
-Scene loadScene(const std::string& path);
+/// A .gltf or .glb path is read as a glTF file (gltf/gltf_scene.h) with `gltf`'s choices, which
+/// a JSON scene ignores.
+Scene loadScene(const std::string& path, const GltfChoices& gltf = {});
 
 /// Loads a scene from text, as if read from a file called `displayName` in folder `baseDir`.
 /// The files it reads become inputs of the run; `displayName` does not (nothing was read there).

@@ -71,6 +71,7 @@ versor_cli_test(example_scenes_render example_scenes ${PROJECT_SOURCE_DIR}/scene
 set_tests_properties(cli.example_scenes_render PROPERTIES LABELS "cli;slow" TIMEOUT 300)
 versor_cli_test(sequence_frames_resume_and_interrupt sequence)
 versor_cli_test(inspect_prints_poses inspect)
+versor_cli_test(gltf_files gltf)
 versor_cli_test(inspect_rotations inspect_rotations ${PROJECT_SOURCE_DIR}/scenes)
 # Twelve Euler sequences, each inspected and pasted back: about 20 s on a busy machine.
 set_tests_properties(cli.inspect_rotations PROPERTIES TIMEOUT 120)

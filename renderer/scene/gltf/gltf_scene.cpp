@@ -9,6 +9,7 @@
 
 #include "renderer/core/file_extension.h"
 #include "renderer/core/run_inputs.h"
+#include "renderer/core/usage_error.h"
 #include "renderer/geometry/tangent_generation.h"
 #include "renderer/integrator/camera.h"
 #include "renderer/math/rotation_matrix.h"
@@ -46,9 +47,10 @@ bool isUniform(const Vec3& s) {
 
 bool isIdentity(const Quaternion& q) { return q.x == 0 && q.y == 0 && q.z == 0; }
 
-// An index or a name among `count` things named by `nameOf`, or a SceneError listing them.
+// An index or a name among `count` things named by `nameOf`, chosen on the command line by
+// `option`; a UsageError listing them (exit 2) when there is none such.
 template <typename NameOf>
-std::size_t choose(const GltfFile& file, std::string_view what, std::string_view pointer, const std::string& choice,
+std::size_t choose(const GltfFile& file, std::string_view what, std::string_view option, const std::string& choice,
                    std::size_t count, NameOf nameOf) {
     for (std::size_t i = 0; i < count; ++i)
         if (nameOf(i) == choice) return i;
@@ -57,8 +59,8 @@ std::size_t choose(const GltfFile& file, std::string_view what, std::string_view
     if (problem == std::errc() && end == choice.data() + choice.size() && index < count) return index;
     std::string names;
     for (std::size_t i = 0; i < count; ++i) names += fmt::format("{}{} \"{}\"", i ? ", " : "", i, nameOf(i));
-    throw file.error(pointer, fmt::format("there is no {} \"{}\"; the file has {}", what, choice,
-                                          count == 0 ? std::string("none") : names));
+    throw UsageError(fmt::format("{} {}: {} has no {} of that name or index; it has {}", option, choice, file.path(),
+                                 what, count == 0 ? std::string("none") : names));
 }
 
 struct Assembly {
@@ -122,7 +124,9 @@ struct Assembly {
     // The chosen scene's root nodes.
     std::vector<int> sceneRoots() const {
         if (model().scenes.empty()) {
-            if (choices.scene) throw file.error("/scenes", "the file has no scenes to choose from");
+            if (choices.scene)
+                throw UsageError(
+                    fmt::format("--gltf-scene {}: {} has no scenes to choose from", *choices.scene, file.path()));
             std::vector<int> roots;  // no scene: every node without a parent, in order
             for (std::size_t n = 0; n < parentOf.size(); ++n)
                 if (parentOf[n] < 0) roots.push_back(int(n));
@@ -133,7 +137,7 @@ struct Assembly {
             throw file.error("/scene", fmt::format("expected the index of one of the file's {} scenes, found {}",
                                                    model().scenes.size(), chosen));
         if (choices.scene)
-            chosen = choose(file, "scene", "/scenes", *choices.scene, model().scenes.size(),
+            chosen = choose(file, "scene", "--gltf-scene", *choices.scene, model().scenes.size(),
                             [&](std::size_t i) { return model().scenes[i].name; });
         const std::vector<int>& roots = model().scenes[chosen].nodes;
         for (std::size_t r = 0; r < roots.size(); ++r) {
@@ -344,7 +348,7 @@ struct Assembly {
         std::optional<std::size_t> cameraNode;
         std::optional<std::size_t> wanted;
         if (choices.camera)
-            wanted = choose(file, "camera", "/cameras", *choices.camera, model().cameras.size(),
+            wanted = choose(file, "camera", "--camera", *choices.camera, model().cameras.size(),
                             [&](std::size_t i) { return model().cameras[i].name; });
         for (const std::size_t n : walk) {
             const int camera = model().nodes[n].camera;
@@ -496,7 +500,7 @@ Scene loadGltfScene(const std::string& path, const GltfChoices& choices) {
     assembly.checkExtensions();
     std::optional<std::size_t> animationIndex;
     if (choices.animation)
-        animationIndex = choose(file, "animation", "/animations", *choices.animation, file.model().animations.size(),
+        animationIndex = choose(file, "animation", "--animation", *choices.animation, file.model().animations.size(),
                                 [&](std::size_t i) { return file.model().animations[i].name; });
     assembly.animation = readGltfAnimations(file, animationIndex, choices.framesPerSecond);
     assembly.setFrames();
