@@ -349,6 +349,10 @@ void readObjects(SceneReading& reading, const JsonNode& objects) {
     for (const JsonNode object : objects.elements()) {
         if (!object.isObject())
             throw object.expected("an object such as {\"shape\": \"sphere\", \"material\": \"white\"}");
+        if (object.has("gltf")) {
+            readGltfObject(reading, object, index++);
+            continue;
+        }
         object.allowKeys({"name", "mesh", "shape", "material", "materials", "translation", "rotation", "scale", "pivot",
                           "orientation", "spin", "keyframes", "interpolation", "path", "shadow_catcher"});
         SceneObject placed;

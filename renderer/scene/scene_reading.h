@@ -98,6 +98,11 @@ std::shared_ptr<const Texture> loadTexture(SceneReading& reading, const std::str
 /// `encoding` (see loadTexture). Errors point at the offending value.
 TextureMap readTextureMap(SceneReading& reading, const JsonNode& node, ColorEncoding encoding);
 
+/// An object that places a glTF file ({"gltf": ...}; scenes/README.md, "glTF files"): the file's
+/// meshes and materials, its nodes below the object's transform, named "<name>/<node>"; an
+/// unnamed object is "objects/<index>".
+void readGltfObject(SceneReading& reading, const JsonNode& object, std::size_t index);
+
 /// The "objects" array (meshes are loaded here, once per file or shape).
 void readObjects(SceneReading& reading, const JsonNode& objects);
 

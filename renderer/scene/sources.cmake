@@ -16,6 +16,7 @@ target_sources(versor_scene PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/material_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/emitter_power.cpp
     ${CMAKE_CURRENT_LIST_DIR}/object_reading.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/gltf_object_reading.cpp
     ${CMAKE_CURRENT_LIST_DIR}/object_precision.cpp ${CMAKE_CURRENT_LIST_DIR}/object_precision.h
     ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_file.cpp ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_file.h
     ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_accessor.cpp ${CMAKE_CURRENT_LIST_DIR}/gltf/gltf_accessor.h

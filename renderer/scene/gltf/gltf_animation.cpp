@@ -25,7 +25,8 @@ struct SamplerKeys {
 };
 
 SamplerKeys readSampler(const GltfFile& file, std::size_t animation, int samplerIndex, const std::string& channelAt,
-                        int outputType, std::initializer_list<int> outputComponents, double framesPerSecond) {
+                        int outputType, std::initializer_list<int> outputComponents, double framesPerSecond,
+                        double frameAtTimeZero) {
     const tinygltf::Animation& anim = file.model().animations[animation];
     if (samplerIndex < 0 || std::size_t(samplerIndex) >= anim.samplers.size())
         throw file.error(channelAt + "/sampler",
@@ -52,7 +53,7 @@ SamplerKeys readSampler(const GltfFile& file, std::size_t animation, int sampler
         if (!std::isfinite(t) || (i > 0 && !(t > times.values[i - 1])))
             throw file.error(fmt::format("/accessors/{}", sampler.input),
                              fmt::format("keyframe time {} is {}: expected finite times that strictly increase", i, t));
-        keys.frames.push_back(t * framesPerSecond);
+        keys.frames.push_back(frameAtTimeZero + t * framesPerSecond);
     }
     const AccessorValues output =
         readAccessor(file, sampler.output, at + "/output", {"the keyframe values", outputType, outputComponents});
@@ -127,7 +128,8 @@ RotationTrack rotationTrack(const GltfFile& file, const SamplerKeys& keys, int o
 
 }  // namespace
 
-GltfAnimationTracks readGltfAnimations(const GltfFile& file, std::optional<std::size_t> only, double framesPerSecond) {
+GltfAnimationTracks readGltfAnimations(const GltfFile& file, std::optional<std::size_t> only, double framesPerSecond,
+                                       double frameAtTimeZero) {
     GltfAnimationTracks tracks;
     const tinygltf::Model& model = file.model();
     bool keyed = false;
@@ -161,12 +163,13 @@ GltfAnimationTracks readGltfAnimations(const GltfFile& file, std::optional<std::
                 keys = readSampler(file, a, channel.sampler, at, TINYGLTF_TYPE_VEC4,
                                    {kFloat, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
                                     TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                                   framesPerSecond);
+                                   framesPerSecond, frameAtTimeZero);
                 node.rotation = rotationTrack(file, keys, animation.samplers[std::size_t(channel.sampler)].output);
             } else if (channel.target_path == "translation" || channel.target_path == "scale") {
                 std::optional<VectorTrack>& part = channel.target_path == "scale" ? node.scale : node.translation;
                 if (part) throw twice();
-                keys = readSampler(file, a, channel.sampler, at, TINYGLTF_TYPE_VEC3, {kFloat}, framesPerSecond);
+                keys = readSampler(file, a, channel.sampler, at, TINYGLTF_TYPE_VEC3, {kFloat}, framesPerSecond,
+                                   frameAtTimeZero);
                 part = vectorTrack(keys);
             } else {
                 throw file.error(at + "/target/path", fmt::format("expected \"translation\", \"rotation\", \"scale\" "

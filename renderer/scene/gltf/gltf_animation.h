@@ -31,10 +31,10 @@ struct GltfAnimationTracks {
 };
 
 /// The tracks of animation `only` (an index), or of every animation played together when
-/// nothing is given, at `framesPerSecond`. Throws SceneError for a channel that names no node
-/// or sampler, times that are not finite or do not strictly increase, an output of the wrong
-/// count or type, a key that is not finite, or a zero quaternion; two channels driving one
-/// node's part are an error too.
-GltfAnimationTracks readGltfAnimations(const GltfFile& file, std::optional<std::size_t> only, double framesPerSecond);
+/// nothing is given, at `framesPerSecond`, time 0 at `frameAtTimeZero`. Throws SceneError for a channel that names no
+/// node or sampler, times that are not finite or do not strictly increase, an output of the wrong count or type, a key
+/// that is not finite, or a zero quaternion; two channels driving one node's part are an error too.
+GltfAnimationTracks readGltfAnimations(const GltfFile& file, std::optional<std::size_t> only, double framesPerSecond,
+                                       double frameAtTimeZero = 0.0);
 
 }  // namespace versor

@@ -253,19 +253,35 @@ struct Assembly {
                 }
             }
             const int parent = parentOf[n];
+            const bool rotates = !std::all_of(rotations.begin(), rotations.end(), isIdentity);
             if (parent >= 0) {
                 transform.parent = placement[std::size_t(parent)];
                 nonUniformAbove[n] = nonUniformAbove[std::size_t(parent)];
-                const bool rotates = !std::all_of(rotations.begin(), rotations.end(), isIdentity);
                 if (rotates && nonUniformAbove[n])
                     throw file.error(nodePath(n), fmt::format("node {} rotates below node {}'s non-uniform scale: the "
                                                               "product shears, which Versor's translation-rotation-"
                                                               "scale transforms cannot hold",
                                                               n, *nonUniformAbove[n]));
+            } else if (choices.placement) {
+                transform.parent = choices.placement;
+                if (rotates && placementScalesUnevenly())
+                    throw file.error(nodePath(n), fmt::format("root node {} rotates inside the scene file's "
+                                                              "non-uniform \"scale\": the product shears, which "
+                                                              "Versor's translation-rotation-scale transforms cannot "
+                                                              "hold; scale it uniformly",
+                                                              n));
             }
             if (!std::all_of(scales.begin(), scales.end(), isUniform) && !nonUniformAbove[n]) nonUniformAbove[n] = n;
             placement[n] = std::make_shared<const AnimatedTransform>(std::move(transform));
         }
+    }
+
+    // Whether the scene file's placement of the glTF may scale its axes differently at some key.
+    bool placementScalesUnevenly() const {
+        for (const AnimatedTransform* t = choices.placement.get(); t; t = t->parent.get())
+            for (const VectorKey& key : t->scale.keys())
+                if (!isUniform(key.value)) return true;
+        return false;
     }
 
     std::string nodeName(std::size_t n) const {
@@ -502,14 +518,16 @@ Scene loadGltfScene(const std::string& path, const GltfChoices& choices) {
     if (choices.animation)
         animationIndex = choose(file, "animation", "--animation", *choices.animation, file.model().animations.size(),
                                 [&](std::size_t i) { return file.model().animations[i].name; });
-    assembly.animation = readGltfAnimations(file, animationIndex, choices.framesPerSecond);
-    assembly.setFrames();
+    assembly.animation = readGltfAnimations(file, animationIndex, choices.framesPerSecond, choices.frameAtTimeZero);
+    if (!choices.placement) assembly.setFrames();
     assembly.linkNodes();
     assembly.walkFrom(assembly.sceneRoots());
     assembly.placeNodes();
     assembly.placeMeshes();
-    assembly.placeCamera();
-    assembly.placeLights();
+    if (!choices.placement) {
+        assembly.placeCamera();
+        assembly.placeLights();
+    }
     if (scene.objects.empty()) throw file.error("/nodes", "the scene has no mesh to render");
     registerRunInput(path);
     for (const std::string& input : file.externalFiles()) {

@@ -4,6 +4,7 @@
 // is filled in as scenes/README.md, "glTF files", says.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -19,8 +20,13 @@ struct GltfChoices {
     std::optional<std::string> animation;
     /// The camera's name or index; the first camera met walking the scene when empty.
     std::optional<std::string> camera;
-    /// Keyframe times are seconds; frame f is at time f / framesPerSecond.
+    /// Keyframe times are seconds; frame f is at time (f - frameAtTimeZero) / framesPerSecond.
     double framesPerSecond = 24.0;
+    double frameAtTimeZero = 0.0;
+    /// Set when a scene file places the glTF as an object: its root nodes are placed relative to
+    /// this, and only its meshes, materials and animation are read (the scene file has its own
+    /// camera, lights and frame range).
+    std::shared_ptr<const AnimatedTransform> placement;
 };
 
 /// Loads the .gltf or .glb file at `path`. Throws IoError for an unreadable file and SceneError,

@@ -164,6 +164,47 @@ TEST(GltfLoading, WithoutLightsTheDefaultStudioLightsTheModel) {
     EXPECT_GT(scene.environment.color.x, 0.0f);
 }
 
+TEST(GltfLoading, ASceneFilePlacesAGltfBelowItsObjectAndRestylesItsMaterialsByName) {
+    const Scene scene = loadSceneFromString(R"({
+        "camera": {"position": [0, 0, 5]},
+        "materials": {"red": {"type": "diffuse", "albedo": [0.2, 0.9, 0.2]}},
+        "objects": [{"name": "asset", "gltf": "hierarchy.gltf", "translation": [0, 0, -2], "scale": 0.5}]})",
+                                            "placed.json", fixture(""));
+    ASSERT_EQ(scene.objects.size(), 2u);
+    const Scene alone = loadGltfScene(fixture("hierarchy.gltf"));
+    const Mat4 placement = toMatrix({{0, 0, -2}, Quaternion::identity(), {0.5, 0.5, 0.5}, {}});
+    for (const char* node : {"left", "right"}) {
+        const SceneObject& placed = objectNamed(scene, std::string("asset/") + node);
+        expectMatricesNear(toMatrix(placed.worldFromObject.at(0)),
+                           placement * toMatrix(objectNamed(alone, node).worldFromObject.at(0)), 1e-12);
+        // The scene file's "red" stands in for the glTF's material of that name.
+        EXPECT_TRUE(std::holds_alternative<DiffuseMaterial>(scene.materials[placed.slotMaterials[0]].model));
+    }
+    EXPECT_EQ(scene.inputFiles.front(), fixture("hierarchy.gltf"));
+}
+
+TEST(GltfLoading, APlacedGltfsAnimationStartsAtTheScenesFirstFrame) {
+    const std::string json = R"({
+        "animation": {"first_frame": 10, "last_frame": 70},
+        "camera": {"position": [0, 0, 5]},
+        "objects": [{"gltf": "animated.gltf", "animation": "spin"}]})";
+    const Scene scene = loadSceneFromString(json, "placed.json", fixture(""));
+    const Scene alone = loadGltfScene(fixture("animated.gltf"));
+    EXPECT_EQ(scene.objects[0].name, "objects/0/spinner");
+    // The same motion 10 frames later (to rounding: the placement composes, frames shift).
+    for (double frame = 0; frame <= 48; frame += 0.5)
+        EXPECT_LT(angularDistance(scene.objects[0].worldFromObject.at(10 + frame).rotation,
+                                  alone.objects[0].worldFromObject.at(frame).rotation),
+                  1e-12)
+            << frame;
+    std::string wrong = json;
+    wrong.replace(wrong.find("\"spin\""), 6, "\"walk\"");
+    const SceneError error = sceneErrorOf([&] { loadSceneFromString(wrong, "placed.json", fixture("")); });
+    EXPECT_EQ(error.pointer(), "/objects/0/animation");
+    EXPECT_NE(error.message().find("has no animation of that name or index; it has 0 \"spin\""), std::string::npos)
+        << error.what();
+}
+
 struct BadFile {
     const char* file;
     const char* pointer;
