@@ -11,6 +11,7 @@ import json
 import math
 import pathlib
 import struct
+import zlib
 
 HERE = pathlib.Path(__file__).resolve().parent
 FLOAT, UBYTE, USHORT, UINT = 5126, 5121, 5123, 5125
@@ -273,6 +274,38 @@ f 1/1/1 3/3/1 4/4/1
 """
 
 
+def png(width, height, rgba_rows):
+    """An 8-bit RGBA PNG of the given rows (top row first), written by hand: no imaging library."""
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+    raw = b"".join(b"\0" + bytes(row) for row in rgba_rows)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)) +
+            chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+
+
+# A 2x2 texture: top row red, green; bottom row blue, half-transparent white.
+TEXTURE_ROWS = [[255, 0, 0, 255, 0, 255, 0, 255], [0, 0, 255, 255, 255, 255, 255, 128]]
+
+
+def textured():
+    """The square with an embedded PNG as its base colour, tinted by a factor, clamped, and moved
+    by KHR_texture_transform; and a normal map, to make tangents."""
+    b = Builder()
+    b.doc["meshes"] = [{"name": "square", "primitives": [quad(b)]}]
+    image = base64.b64encode(png(2, 2, TEXTURE_ROWS)).decode()
+    b.doc["images"] = [{"uri": "data:image/png;base64," + image}]
+    b.doc["samplers"] = [{"wrapS": 33071, "wrapT": 33648, "minFilter": 9728}]
+    b.doc["textures"] = [{"source": 0, "sampler": 0}]
+    b.doc["extensionsUsed"] = ["KHR_texture_transform"]
+    b.doc["materials"] = [{"name": "tinted", "alphaMode": "BLEND", "pbrMetallicRoughness": {
+        "baseColorFactor": [0.5, 1, 1, 0.8],
+        "baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform": {"offset": [0.5, 0], "scale": [2, 2]}}},
+        "metallicFactor": 0},
+        "normalTexture": {"index": 0, "scale": 0.5}}]
+    b.doc["nodes"] = [{"name": "square", "mesh": 0}]
+    return b.finish()
+
+
 def write(name, doc):
     (HERE / name).write_text(json.dumps(doc, indent=1) + "\n")
 
@@ -282,6 +315,7 @@ def main():
     write("animated.gltf", animated())
     write("studio.gltf", studio())
     write("cubicspline.gltf", cubicspline())
+    write("textured.gltf", textured())
     (HERE / "studio.glb").write_bytes(glb(studio()))
     (HERE / "short.bin").write_bytes(b"\0" * 16)
     (HERE / "square.obj").write_text(SQUARE_OBJ)

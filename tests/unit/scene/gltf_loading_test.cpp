@@ -205,6 +205,37 @@ TEST(GltfLoading, APlacedGltfsAnimationStartsAtTheScenesFirstFrame) {
         << error.what();
 }
 
+TEST(GltfLoading, AnEmbeddedTextureIsDecodedOnceAndSampledAsTheFileSays) {
+    const Scene scene = loadGltfScene(fixture("textured.gltf"));
+    const auto& principled = std::get<PrincipledMaterial>(scene.materials[scene.objects[0].slotMaterials[0]].model);
+    ASSERT_TRUE(principled.baseColorTexture);
+    const Texture& texture = *principled.baseColorTexture->texture;
+    ASSERT_EQ(texture.width(), 2);
+    // Colour is sRGB-decoded; alpha is not. Row 0 is the image's top: red, green.
+    const MipLevel& top = texture.level(0);
+    EXPECT_EQ(top.width, 2);
+    const Rgba blueTexel =
+        texture.lookup({0.25f, 0.25f}, {TextureWrap::Clamp, TextureWrap::Clamp, TextureFilter::Nearest});
+    EXPECT_EQ(blueTexel.rgb(), (Rgb{0, 0, 1}));
+    const Rgba whiteTexel =
+        texture.lookup({0.75f, 0.25f}, {TextureWrap::Clamp, TextureWrap::Clamp, TextureFilter::Nearest});
+    EXPECT_EQ(whiteTexel.a, float(128.0 / 255.0));
+    EXPECT_EQ(principled.baseColorTextureFactor, (Rgb{0.5f, 1, 1}));
+    EXPECT_EQ(principled.coverage.alphaMode, AlphaMode::Blend);
+    EXPECT_EQ(principled.coverage.alpha, 0.8f);
+    const TextureSampling& sampling = principled.baseColorTexture->sampling;
+    EXPECT_EQ(sampling.wrapU, TextureWrap::Clamp);
+    EXPECT_EQ(sampling.wrapV, TextureWrap::Mirror);
+    EXPECT_EQ(sampling.filter, TextureFilter::Nearest);
+    EXPECT_FALSE(principled.baseColorTexture->transform.isIdentity());
+    // The normal map reads the same image as data, decoded separately; its mesh has tangents.
+    ASSERT_TRUE(principled.normalMap);
+    EXPECT_NE(principled.normalMap->map.texture, principled.baseColorTexture->texture);
+    EXPECT_EQ(principled.normalMap->scale, 0.5f);
+    EXPECT_EQ(scene.meshes[scene.objects[0].mesh].mesh.tangents.size(),
+              scene.meshes[scene.objects[0].mesh].mesh.positions.size());
+}
+
 struct BadFile {
     const char* file;
     const char* pointer;
