@@ -25,3 +25,8 @@ add_executable(animation_benchmark animation_benchmark.cpp animation_child_proce
 target_link_libraries(animation_benchmark PRIVATE versor_renderer embree TBB::tbb fmt::fmt CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_include_directories(animation_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(animation_benchmark PRIVATE VERSOR_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# Loading a large glTF against the same OBJ, and a glTF animation's per-frame update (issue 19).
+add_executable(gltf_benchmark gltf_benchmark.cpp animation_child_process.cpp animation_child_process.h)
+target_link_libraries(gltf_benchmark PRIVATE versor_renderer fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_include_directories(gltf_benchmark PRIVATE ${PROJECT_SOURCE_DIR})

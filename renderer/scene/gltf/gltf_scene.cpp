@@ -411,9 +411,12 @@ struct Assembly {
     // little above, far enough that its bounding sphere fills the frame.
     void frameTheScene() {
         Bounds3f world;
+        // Each mesh's bounds once, however many nodes place it.
+        std::vector<Bounds3f> meshBounds;
+        for (const MeshAsset& mesh : scene.meshes) meshBounds.push_back(bounds(mesh.mesh));
         for (const SceneObject& object : scene.objects) {
             const Mat4 m = toMatrix(object.worldFromObject.at(scene.animation.firstFrame));
-            const Bounds3f local = bounds(scene.meshes[object.mesh].mesh);
+            const Bounds3f& local = meshBounds[object.mesh];
             if (local.isEmpty()) continue;
             for (int corner = 0; corner < 8; ++corner) {
                 const Vec3 p{corner & 1 ? local.upper.x : local.lower.x, corner & 2 ? local.upper.y : local.lower.y,
