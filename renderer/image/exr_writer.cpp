@@ -20,6 +20,7 @@
 #include <OpenEXR/ImfMatrixAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfStringVectorAttribute.h>
 #include <OpenEXR/ImfThreading.h>
 #include <fmt/format.h>
 
@@ -108,6 +109,8 @@ void insertAttribute(Imf::Header& header, const std::string& name, const ExrAttr
                 header.insert(name, Imf::FloatAttribute(v));
             else if constexpr (std::is_same_v<T, double>)
                 header.insert(name, Imf::DoubleAttribute(v));
+            else if constexpr (std::is_same_v<T, std::vector<std::string>>)
+                header.insert(name, Imf::StringVectorAttribute(v));
             else
                 header.insert(name, Imf::M44fAttribute(toImath(v)));
         },

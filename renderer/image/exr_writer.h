@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "renderer/image/atomic_file.h"
 #include "renderer/image/image.h"
@@ -42,7 +43,7 @@ enum class ExrCompression {
 /// rounded to float. It is written in Imath's row-vector convention, i.e. TRANSPOSED: Versor's
 /// Mat4 maps column vectors (p' = M p), Imath's maps row vectors (p' = p M), so the file holds
 /// M^T and an Imath reader applying it as p * M^T gets the same point.
-using ExrAttributeValue = std::variant<std::string, int, float, double, Mat4>;
+using ExrAttributeValue = std::variant<std::string, int, float, double, Mat4, std::vector<std::string>>;
 
 /// Options for writeExr().
 struct ExrWriteOptions {

@@ -86,6 +86,10 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
         {"worldToNDC", openExrWorldToNdc(camera)},
     };
     if (!metadata.commandLine.empty()) options.attributes["versor:commandLine"] = metadata.commandLine;
+    options.attributes["versor:objectCount"] = static_cast<int>(metadata.objectNames.size());
+    options.attributes["versor:objects"] = std::vector<std::string>(
+        metadata.objectNames.begin(),
+        metadata.objectNames.begin() + std::ptrdiff_t(std::min(metadata.objectNames.size(), kMaxObjectNamesInHeader)));
     std::unique_ptr<AtomicFile> exr = writeExrUncommitted(exrPath, image, options);
     if (hasPreview(exrPath, output))
         writeDisplayImage(previewPath(exrPath), DisplayFileFormat::Png, image, output.display);

@@ -16,6 +16,10 @@
 namespace versor {
 
 /// What a frame's header records besides its pixels.
+/// The most object names a frame's header lists: a scene of a million objects would otherwise
+/// write megabytes of names into every frame.
+inline constexpr std::size_t kMaxObjectNamesInHeader = 4096;
+
 struct FrameMetadata {
     std::string scenePath;
     std::string sceneHash;
@@ -32,6 +36,9 @@ struct FrameMetadata {
     std::string commandLine;
     /// Embree's version and instruction set (Device::description()).
     std::string embree;
+    /// The scene's objects' names, in order (a glTF's node names), of which the header keeps
+    /// the first kMaxObjectNamesInHeader.
+    std::vector<std::string> objectNames;
     FrameStatistics statistics;
 };
 

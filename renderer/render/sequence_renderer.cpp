@@ -243,6 +243,7 @@ private:
         metadata.height = m_scene.output.height;
         metadata.commandLine = recordedCommandLine();
         metadata.embree = m_world->device().description();
+        for (const SceneObject& object : m_scene.objects) metadata.objectNames.push_back(object.name);
         metadata.statistics = outcome.statistics;
         return writeFrameUncommitted(m_paths[i], *rendered, camera, m_scene.output, metadata);
     }

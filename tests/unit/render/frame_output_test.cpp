@@ -14,6 +14,7 @@
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfStringVectorAttribute.h>
 
 #include "renderer/core/command_line.h"
 #include "renderer/math/rotation_matrix.h"
@@ -116,6 +117,10 @@ TEST(FrameOutput, HeaderRecordsSceneSettingsAndCamera) {
     EXPECT_EQ(header.typedAttribute<Imf::IntAttribute>("versor:seed").value(), 99);
     EXPECT_EQ(header.typedAttribute<Imf::IntAttribute>("versor:maxDepth").value(), scene.render.maxDepth);
     EXPECT_EQ(text("versor:resolution"), "16x8");
+    std::vector<std::string> names;
+    for (const SceneObject& object : scene.objects) names.push_back(object.name);
+    EXPECT_EQ(header.typedAttribute<Imf::StringVectorAttribute>("versor:objects").value(), names);
+    EXPECT_EQ(header.typedAttribute<Imf::IntAttribute>("versor:objectCount").value(), int(names.size()));
     EXPECT_EQ(header.find("versor:commandLine"), header.end()) << "no command line was recorded";
     EXPECT_EQ(text("versor:renderKey"), renderKey(scene, 0));
     EXPECT_EQ(text("versor:embree").rfind("Embree 3.", 0), 0u);
