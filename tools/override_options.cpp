@@ -26,8 +26,34 @@ CLI::Validator displayViewValidator() {
         "standard|filmic");
 }
 
+CLI::Validator noiseThresholdValidator() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            try {
+                parseNoiseThreshold(text);
+            } catch (const Error& e) {
+                return std::string(e.what()).substr(std::string_view("--noise-threshold: ").size());
+            }
+            return {};
+        },
+        fmt::format("in (0, {:g}]", kMaxNoiseThreshold));
+}
+
 void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp) {
-    command.add_option("--spp", samplesPerPixel, "Samples per pixel")->check(numberRange(1, kMaxSamplesPerPixel));
+    command.add_option("--spp", samplesPerPixel, "Samples per pixel; with --noise-threshold, the most a pixel takes")
+        ->check(numberRange(1, kMaxSamplesPerPixel));
+    command
+        .add_option("--noise-threshold", noiseThreshold,
+                    "Adaptive sampling: each pixel stops once its estimated relative standard error is below E "
+                    "(e.g. 0.02), after at least --min-spp samples; the image is still the same at any thread count")
+        ->type_name("E")
+        ->check(noiseThresholdValidator());
+    command
+        .add_option("--min-spp", minSamplesPerPixel,
+                    fmt::format("The fewest samples a pixel takes with adaptive sampling (default {}, or --spp if "
+                                "fewer)",
+                                kDefaultMinSamplesPerPixel))
+        ->check(numberRange(1, kMaxSamplesPerPixel));
     command.add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT, e.g. 1280x720");
     command.add_option("--threads", threads, threadsHelp)->check(numberRange(0, kMaxThreadsOverride));
     command.add_option("--seed", seed, "Seed of every random number");
@@ -49,8 +75,11 @@ void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, 
 SceneOverrides OverrideOptions::sceneOverrides() const {
     SceneOverrides overrides;
     overrides.samplesPerPixel = samplesPerPixel;
+    overrides.minSamplesPerPixel = minSamplesPerPixel;
     try {
+        if (noiseThreshold) overrides.noiseThreshold = parseNoiseThreshold(*noiseThreshold);
         if (resolution) overrides.resolution = parseResolution(*resolution);
+        overrides.checkSampleCounts();
     } catch (const Error& e) {
         throw UsageError(e.what());
     }
@@ -69,6 +98,8 @@ std::vector<std::pair<std::string, std::string>> OverrideOptions::arguments() co
         if (value) result.emplace_back(option, fmt::format("{}", *value));
     };
     add("--spp", samplesPerPixel);
+    add("--noise-threshold", noiseThreshold);
+    add("--min-spp", minSamplesPerPixel);
     add("--resolution", resolution);
     add("--threads", threads);
     add("--seed", seed);

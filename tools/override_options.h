@@ -1,4 +1,5 @@
-// The command-line options that override a scene's settings (--spp, --resolution, --threads,
+// The command-line options that override a scene's settings (--spp, --noise-threshold, --min-spp,
+// --resolution, --threads,
 // --seed, --max-depth, -o, --view, --exposure), declared once for `versor render`, `versor batch` and `versor farm
 // submit`, so that their names, limits and help agree and the farm passes them on to the batch
 // it writes into its script exactly as given.
@@ -21,11 +22,17 @@ namespace versor::tools {
 /// saying which extensions are accepted.
 CLI::Validator frameFileValidator(FrameFormats allowed = FrameFormats::Any);
 
+/// A CLI11 check that a --noise-threshold value is above 0 and at most kMaxNoiseThreshold (NaN
+/// too is a bad command line, exit 2).
+CLI::Validator noiseThresholdValidator();
+
 /// A CLI11 check that a --view value names a view, with a did-you-mean (exit 2 otherwise).
 CLI::Validator displayViewValidator();
 
 struct OverrideOptions {
     std::optional<int> samplesPerPixel;
+    std::optional<std::string> noiseThreshold;
+    std::optional<int> minSamplesPerPixel;
     std::optional<std::string> resolution;
     std::optional<int> threads;
     std::optional<std::uint64_t> seed;
@@ -34,13 +41,15 @@ struct OverrideOptions {
     std::optional<std::string> view;
     std::optional<double> exposure;
 
-    /// Adds the eight options to `command`, with `threadsHelp` and `outputHelp` as the help of
+    /// Adds the ten options to `command`, with `threadsHelp` and `outputHelp` as the help of
     /// --threads and -o/--output (which mean a little different things per subcommand).
     void attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp);
-    /// The overrides the options given set. Throws UsageError for a bad --resolution.
+    /// The overrides the options given set. Throws UsageError for a bad --resolution, or a
+    /// --min-spp above --spp.
     SceneOverrides sceneOverrides() const;
     /// The options given as (option, value) pairs for `versor batch`, in a fixed order:
-    /// --spp, --resolution, --threads, --seed, --max-depth, -o, --view, --exposure.
+    /// --spp, --noise-threshold, --min-spp, --resolution, --threads, --seed, --max-depth, -o, --view,
+    /// --exposure.
     std::vector<std::pair<std::string, std::string>> arguments() const;
 };
 

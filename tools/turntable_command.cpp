@@ -141,9 +141,19 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
         ->check(numberRange(0, 1024))
         ->capture_default_str();
     sub->add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT")->capture_default_str();
-    sub->add_option("--spp", samplesPerPixel, "Samples per pixel")
+    sub->add_option("--spp", samplesPerPixel, "Samples per pixel; with --noise-threshold, the most a pixel takes")
         ->check(numberRange(1, 1 << 24))
         ->capture_default_str();
+    sub->add_option("--noise-threshold", noiseThreshold,
+                    "Adaptive sampling: each pixel stops once its estimated relative standard error is below E "
+                    "(e.g. 0.02), after at least --min-spp samples; written into the scene file")
+        ->type_name("E")
+        ->check(noiseThresholdValidator());
+    sub->add_option("--min-spp", minSamplesPerPixel,
+                    fmt::format("The fewest samples a pixel takes with --noise-threshold (default {}, or --spp if "
+                                "fewer)",
+                                kDefaultMinSamplesPerPixel))
+        ->check(numberRange(1, 1 << 24));
     sub->add_option(
            "-o,--output", output,
            "Frame path pattern ending in .exr (relative to the current folder), e.g. renders/knot.####.exr; default: "
@@ -224,6 +234,13 @@ TurntableSpec specOf(const TurntableCommand& command) {
     spec.turns = command.turns;
     spec.elevationDegrees = command.elevation;
     spec.samplesPerPixel = command.samplesPerPixel;
+    if (command.minSamplesPerPixel && !command.noiseThreshold)
+        throw UsageError("--min-spp: it is the fewest samples of adaptive sampling; give --noise-threshold too");
+    if (command.minSamplesPerPixel > command.samplesPerPixel)
+        throw UsageError(fmt::format("--min-spp: expected at most --spp ({}), the most samples a pixel takes, found {}",
+                                     command.samplesPerPixel, *command.minSamplesPerPixel));
+    if (command.noiseThreshold) spec.adaptive.noiseThreshold = parseNoiseThreshold(*command.noiseThreshold);
+    spec.adaptive.minSamplesPerPixel = command.minSamplesPerPixel;
     spec.clay = command.clay;
     spec.ground = command.ground == "none"   ? TurntableGround::None
                   : command.ground == "disk" ? TurntableGround::Disk

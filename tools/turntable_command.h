@@ -26,6 +26,8 @@ struct TurntableCommand {
     int maxDepth = 6;
     std::string resolution = "320x240";
     int samplesPerPixel = 32;
+    std::optional<std::string> noiseThreshold;
+    std::optional<int> minSamplesPerPixel;
     std::optional<std::string> output;
     std::optional<std::string> sceneOut;
     std::optional<std::string> environmentMap;

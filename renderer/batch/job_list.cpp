@@ -97,8 +97,8 @@ std::vector<BatchJob> parseLine(std::string_view line, const std::string& origin
         try {
             if (!setOverride(overrides, option, value, where))
                 throw BatchInputError(
-                    fmt::format("{}unknown option \"{}\"; expected --frames, --frame, --spp, --resolution, "
-                                "--threads, --seed, --max-depth or -o/--output",
+                    fmt::format("{}unknown option \"{}\"; expected --frames, --frame, --spp, --noise-threshold, "
+                                "--min-spp, --resolution, --threads, --seed, --max-depth or -o/--output",
                                 where, option));
         } catch (const BatchInputError&) {
             throw;
@@ -107,6 +107,11 @@ std::vector<BatchJob> parseLine(std::string_view line, const std::string& origin
         }
     }
     if (!scene) throw BatchInputError(fmt::format("{}expected a scene file on this line, found only options", where));
+    try {
+        overrides.checkSampleCounts(where);
+    } catch (const Error& e) {
+        throw BatchInputError(e.what());
+    }
     std::vector<BatchJob> jobs;
     for (std::string& path : expandScenePath(resolve(*scene), where))
         jobs.push_back({std::move(path), origin, overrides});

@@ -27,6 +27,8 @@ nlohmann::ordered_json overridePairs(const SceneOverrides& o) {
     const auto add = [&](const char* option, const std::string& value) { pairs.push_back({option, value}); };
     if (o.frames) add("--frames", *o.frames);
     if (o.samplesPerPixel) add("--spp", std::to_string(*o.samplesPerPixel));
+    if (o.noiseThreshold) add("--noise-threshold", fmt::format("{}", *o.noiseThreshold));  // reads back exactly
+    if (o.minSamplesPerPixel) add("--min-spp", std::to_string(*o.minSamplesPerPixel));
     if (o.resolution) add("--resolution", fmt::format("{}x{}", o.resolution->width, o.resolution->height));
     if (o.threads) add("--threads", std::to_string(*o.threads));
     if (o.seed) add("--seed", std::to_string(*o.seed));

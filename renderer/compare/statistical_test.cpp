@@ -108,11 +108,38 @@ double nonNegative(float v) { return std::isfinite(v) && v > 0 ? double(v) : 0.0
 
 struct Channels {
     std::vector<int> test, reference, testVariance, referenceVariance;
+    // The images' spp channels (kSampleCountChannel), -1 where absent.
+    int testCount = -1, referenceCount = -1;
 };
 
-// n_r / n_t: from the sample counts when both are known, else from the variances themselves.
+// An image's samples in pixel (x, y): its spp channel's, else its header's (0 = unknown).
+double samplesAt(const Image& image, int channel, const std::optional<double>& header, int x, int y) {
+    if (channel >= 0) return nonNegative(image.at(x, y, channel));
+    return header.value_or(0);
+}
+
+// n_r / n_t: from the sample counts when both are known (per pixel where an image has an spp
+// channel; the mean of the pixels' ratios is then reported), else from the variances themselves.
 void chooseSampleRatio(const Image& test, const Image& reference, const Channels& ch, const StatisticalOptions& options,
                        StatisticalResult& result) {
+    const bool testKnown = ch.testCount >= 0 || options.testSamples;
+    const bool referenceKnown = ch.referenceCount >= 0 || options.referenceSamples;
+    if ((ch.testCount >= 0 || ch.referenceCount >= 0) && testKnown && referenceKnown) {
+        double sum = 0;
+        std::uint64_t counted = 0;
+        for (int y = 0; y < test.height(); ++y)
+            for (int x = 0; x < test.width(); ++x) {
+                const double nt = samplesAt(test, ch.testCount, options.testSamples, x, y);
+                if (nt <= 0) continue;
+                sum += samplesAt(reference, ch.referenceCount, options.referenceSamples, x, y) / nt;
+                ++counted;
+            }
+        if (counted > 0) {
+            result.sampleRatio = sum / double(counted);
+            result.sampleRatioSource = "spp";
+            return;
+        }
+    }
     if (options.testSamples && options.referenceSamples && *options.testSamples > 0) {
         result.sampleRatio = *options.referenceSamples / *options.testSamples;
         result.sampleRatioSource = "samplesPerPixel";
@@ -138,6 +165,7 @@ public:
     Evaluation(const Image& test, const Image& reference, const Channels& ch, const StatisticalOptions& options,
                double sampleRatio)
         : m_test(test), m_reference(reference), m_ch(ch), m_options(options), m_ratio(sampleRatio),
+          m_perPixelCounts(ch.testCount >= 0 || ch.referenceCount >= 0),
           m_testDof(options.testSamples && *options.testSamples >= 2 ? *options.testSamples - 1 : 0),
           m_referenceDof(options.referenceSamples && *options.referenceSamples >= 2 ? *options.referenceSamples - 1
                                                                                     : 0),
@@ -186,9 +214,25 @@ private:
         return relative * relative + m_options.absoluteFloor * m_options.absoluteFloor;
     }
 
+    // n_r / n_t at pixel (x, y): its own where an image has an spp channel (an adaptively sampled
+    // render's pixels each took their own count), the image's otherwise.
+    double ratioAt(int x, int y) const {
+        if (!m_perPixelCounts) return m_ratio;
+        const double nt = samplesAt(m_test, m_ch.testCount, m_options.testSamples, x, y);
+        const double nr = samplesAt(m_reference, m_ch.referenceCount, m_options.referenceSamples, x, y);
+        return nt > 0 && nr > 0 ? nr / nt : m_ratio;
+    }
+
+    // The degrees of freedom of an image's variance at pixel (x, y): n - 1 of its own samples.
+    static double dofAt(const Image& image, int channel, double imageDof, int x, int y) {
+        if (channel < 0) return imageDof;
+        const double n = nonNegative(image.at(x, y, channel));
+        return n >= 2 ? n - 1 : 0;
+    }
+
     double weightVariance(int x, int y, std::size_t c) const {
         const double t = m_test.at(x, y, m_ch.test[c]), r = m_reference.at(x, y, m_ch.reference[c]);
-        const double value = nonNegative(m_reference.at(x, y, m_ch.referenceVariance[c])) * (1 + m_ratio) +
+        const double value = nonNegative(m_reference.at(x, y, m_ch.referenceVariance[c])) * (1 + ratioAt(x, y)) +
                              floors(std::isfinite(t) ? t : 0.0, std::isfinite(r) ? r : 0.0);
         return value;
     }
@@ -216,11 +260,13 @@ private:
     PixelNoise pixelNoise(int x, int y, std::size_t c, double t, double r) const {
         const double varianceR = nonNegative(m_reference.at(x, y, m_ch.referenceVariance[c]));
         const double own = m_ch.testVariance.empty() ? 0.0 : nonNegative(m_test.at(x, y, m_ch.testVariance[c]));
-        const double scaled = varianceR * m_ratio;
+        const double scaled = varianceR * ratioAt(x, y);
         const bool ownWins = own >= scaled;
         const double varianceT = ownWins ? own : scaled;
         const double total = varianceT + varianceR + floors(t, r);
-        return {total, welchDof(total, varianceT, ownWins ? m_testDof : m_referenceDof, varianceR, m_referenceDof)};
+        const double testDof = dofAt(m_test, m_ch.testCount, m_testDof, x, y);
+        const double referenceDof = dofAt(m_reference, m_ch.referenceCount, m_referenceDof, x, y);
+        return {total, welchDof(total, varianceT, ownWins ? testDof : referenceDof, varianceR, referenceDof)};
     }
 
     const Image& m_test;
@@ -228,6 +274,7 @@ private:
     const Channels& m_ch;
     const StatisticalOptions& m_options;
     double m_ratio;
+    bool m_perPixelCounts;
     double m_testDof, m_referenceDof;
     double m_outlierZ;  // the normal |z| of p = alpha, the heat-map's unit
     std::vector<double> m_weightVariances;
@@ -360,6 +407,8 @@ StatisticalResult statisticalTest(const Image& test, const Image& reference, con
         ch.testVariance = channelIndices(test, *testVariance);
         result.testVariance = true;
     }
+    if (const auto count = test.findChannel(kSampleCountChannel)) ch.testCount = *count;
+    if (const auto count = reference.findChannel(kSampleCountChannel)) ch.referenceCount = *count;
     chooseSampleRatio(test, reference, ch, options, result);
 
     const std::size_t channels = set.channels.size();

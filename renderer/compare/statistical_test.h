@@ -12,8 +12,9 @@
 //          its own estimate is 0 or tiny, e.g. a silhouette pixel all of whose samples missed)
 //          count as noisy as it is; its own estimate is what keeps a firefly (one rare bright
 //          sample, which the estimate includes) from looking significant. n_r / n_t comes from
-//          the files' samplesPerPixel attributes, or else from the images themselves as
-//          sum(var_t) / sum(var_r);
+//          the pixel's own counts where an image has an spp channel (an adaptively sampled
+//          render's), else from the files' samplesPerPixel attributes, or else from the images
+//          themselves as sum(var_t) / sum(var_r);
 //   floor  relativeFloor * max(|t|, |r|) and absoluteFloor added in quadrature: a variance of 0
 //          (every sample agreed, e.g. a constant background) does not make a rounding
 //          difference (half-float storage is exact to 2^-11) infinitely significant.
@@ -66,6 +67,10 @@
 
 namespace versor {
 
+/// The channel of each pixel's sample count (the renderer's "spp" AOV, which adaptive sampling
+/// writes): where an image has it, n_r / n_t and the degrees of freedom are the pixel's own.
+inline constexpr const char* kSampleCountChannel = "spp";
+
 /// Rule 4's tiles are this many pixels square.
 inline constexpr int kBiasTile = 8;
 
@@ -116,6 +121,7 @@ struct StatisticalResult {
     /// Per channel, sum(t) / sum(r) - 1, to say how big a bias is.
     std::vector<double> relativeBias;
     /// n_r / n_t used for the test's noise (0 if unknown), and where it came from:
+    /// "spp" (per pixel, from an image's spp channel; the mean ratio is given),
     /// "samplesPerPixel", "variance" (estimated from the images) or "none".
     double sampleRatio = 0;
     std::string sampleRatioSource = "none";

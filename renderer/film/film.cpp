@@ -46,6 +46,10 @@ Film::Film(int width, int height, FilmOptions options) : m_width(width), m_heigh
         m_catcherLitSum.assign(pixels, 0.0);
         m_catcherUnshadowedSum.assign(pixels, 0.0);
     }
+    if (options.halves) {
+        m_firstHalfSum.assign(pixels, Vec3{});
+        m_firstHalfCounts.assign(pixels, 0);
+    }
 }
 
 bool Film::isFinite(const FilmSample& s) const {
@@ -66,8 +70,13 @@ bool Film::addSample(int x, int y, const FilmSample& sample) {
         ++m_dropped[i];
         return false;
     }
+    const std::uint32_t sampleIndex = m_counts[i] + m_dropped[i];
     const std::uint32_t before = m_counts[i]++;
     const Vec3 radiance = toDouble(sample.radiance);
+    if (m_options.halves && isFirstHalfSample(sampleIndex)) {
+        m_firstHalfSum[i] += radiance;
+        ++m_firstHalfCounts[i];
+    }
     if (m_options.variance) {
         // Welford's update with the mean taken from the running sum: the deviation from the old
         // mean times the deviation from the new one adds exactly this sample's share of the
@@ -107,6 +116,7 @@ std::vector<std::string> Film::channelNames(const FilmOptions& options) {
     if (options.normal) names.insert(names.end(), {"normal.X", "normal.Y", "normal.Z"});
     if (options.depth) names.emplace_back("Z");
     if (options.variance) names.insert(names.end(), {"variance.R", "variance.G", "variance.B"});
+    if (options.sampleCount) names.emplace_back("spp");
     return names;
 }
 
@@ -137,6 +147,7 @@ Image Film::toImage() const {
             // s^2 = M2 / (n - 1), and the variance of the mean is s^2 / n.
             out = putRgb(out, n < 2 ? Vec3{} : m_radianceM2[i] / (double(n) * double(n - 1)));
         }
+        if (m_options.sampleCount) *out++ = static_cast<float>(n);  // exact: at most 2^24 samples
     }
     return image;
 }

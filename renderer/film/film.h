@@ -26,6 +26,8 @@
 //                                    unbiased sample variance s^2; its square root is the
 //                                    standard error of R, G, B. 0 where fewer than 2 samples
 //                                    were kept (unknown) (FilmOptions::variance)
+//   spp                              the samples kept in the pixel, which adaptive sampling
+//                                    makes differ from pixel to pixel (FilmOptions::sampleCount)
 // A pixel without any kept sample is 0 in every channel.
 //
 // Shadow catchers (FilmOptions::shadowCatcher): of a pixel's samples that hit one, the film
@@ -66,7 +68,28 @@ struct FilmOptions {
     /// its own. The renderer sets it for a scene with a shadow catcher (and the scene loader,
     /// so that the frame's memory is counted before it renders).
     bool shadowCatcher = false;
+    bool sampleCount = false;  ///< spp
+    /// Keeps a second radiance sum of one class of the pixel's samples (isFirstHalfSample), so
+    /// that adaptive sampling can compare two independent halves (renderer/render/adaptive_sampling.h).
+    bool halves = false;
 };
+
+/// Whether sample `sampleIndex` of a pixel belongs to the first of its two half-sets of samples:
+/// the parity of its odd bits, as Cycles splits its Sobol samples (after Christensen et al.,
+/// "Progressive Multi-Jittered Sample Sequences", section 10.2.1, with the bit trick of Helmer
+/// et al.). Even and odd indices would not do: an index's lowest bit is the highest of the first
+/// coordinate of its Sobol point, so every even sample would lie in one half of the pixel and an
+/// edge would look like noise. Here each half-set takes, of every aligned block of four indices,
+/// two that differ in the lowest bit, and the two halves of 4k samples are equal in size.
+constexpr bool isFirstHalfSample(std::uint32_t sampleIndex) {
+    std::uint32_t oddBits = sampleIndex & 0xaaaaaaaau;
+    oddBits ^= oddBits >> 16;
+    oddBits ^= oddBits >> 8;
+    oddBits ^= oddBits >> 4;
+    oddBits ^= oddBits >> 2;
+    oddBits ^= oddBits >> 1;
+    return (oddBits & 1u) == 0;
+}
 
 /// One camera-ray sample. AOV fields are ignored unless enabled in the film's FilmOptions.
 struct FilmSample {
@@ -99,8 +122,9 @@ public:
     const FilmOptions& options() const { return m_options; }
 
     /// Adds a sample to pixel (x, y) (x to the right, y DOWN from the top row, both in range).
-    /// Single writer per pixel, samples in sample-index order (see the file comment). Returns
-    /// false, counting the sample, if it was dropped as non-finite.
+    /// Single writer per pixel, samples in sample-index order from 0 (see the file comment): the
+    /// samples kept and dropped so far are the index of this one. Returns false, counting the
+    /// sample, if it was dropped as non-finite.
     bool addSample(int x, int y, const FilmSample& sample);
 
     /// Samples kept in pixel (x, y).
@@ -109,6 +133,15 @@ public:
     std::uint32_t nonFiniteSampleCount(int x, int y) const { return m_dropped[index(x, y)]; }
     /// Samples dropped as non-finite in the whole film. Call when no thread is adding samples.
     std::uint64_t nonFiniteSampleCount() const;
+    /// Samples added to pixel (x, y), kept or dropped: the index of its next sample.
+    std::uint32_t samplesTaken(int x, int y) const { return m_counts[index(x, y)] + m_dropped[index(x, y)]; }
+
+    /// The sum of the radiance of the samples kept in pixel (x, y).
+    const Vec3& radianceSum(int x, int y) const { return m_radianceSum[index(x, y)]; }
+    /// The radiance sum and count of the kept samples of pixel (x, y) in the first half-set
+    /// (isFirstHalfSample); FilmOptions::halves only.
+    const Vec3& firstHalfRadianceSum(int x, int y) const { return m_firstHalfSum[index(x, y)]; }
+    std::uint32_t firstHalfSampleCount(int x, int y) const { return m_firstHalfCounts[index(x, y)]; }
 
     /// The channel names toImage() produces for these options, in order.
     static std::vector<std::string> channelNames(const FilmOptions& options);
@@ -143,6 +176,8 @@ private:
     std::vector<Vec3> m_catcherBackgroundSum;
     std::vector<double> m_catcherLitSum;
     std::vector<double> m_catcherUnshadowedSum;
+    std::vector<Vec3> m_firstHalfSum;
+    std::vector<std::uint32_t> m_firstHalfCounts;
 };
 
 }  // namespace versor

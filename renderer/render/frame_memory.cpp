@@ -19,8 +19,13 @@ std::uint64_t frameMemoryBytes(const OutputSettings& output) {
     if (aovs.depth) film += 8 + 4;
     // A shadow catcher's: a 32-bit count, a double Vec3 background sum, two double light sums.
     if (aovs.shadowCatcher) film += 4 + 24 + 8 + 8;
-    const std::uint64_t channels =
-        4 + (aovs.albedo ? 3 : 0) + (aovs.normal ? 3 : 0) + (aovs.depth ? 1 : 0) + (aovs.variance ? 3 : 0);
+    // Adaptive sampling's: a double Vec3 sum and a 32-bit count of the first half-set, the
+    // pixel's active flag, and the spp channel.
+    const bool adaptive = output.adaptive.enabled();
+    if (adaptive) film += 24 + 4 + 1;
+    const bool sampleCount = adaptive || aovs.sampleCount;
+    const std::uint64_t channels = 4 + (aovs.albedo ? 3 : 0) + (aovs.normal ? 3 : 0) + (aovs.depth ? 1 : 0) +
+                                   (aovs.variance ? 3 : 0) + (sampleCount ? 1 : 0);
     const std::uint64_t image = 4 * channels;
     const std::uint64_t encoder = 2 * channels;  // at most every channel as half
     const std::uint64_t preview = output.preview ? 4 : 0;

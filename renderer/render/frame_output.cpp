@@ -59,7 +59,7 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
     options.compression = output.compression;
     options.threads = std::max(1, metadata.statistics.threads);
     for (const std::string& name : image.channelNames())
-        if (name == "Z" || name.starts_with("normal.") || name.starts_with("variance."))
+        if (name == "Z" || name == "spp" || name.starts_with("normal.") || name.starts_with("variance."))
             options.channelPixelTypes[name] = ExrPixelType::Float;
 
     const FrameStatistics& stats = metadata.statistics;
@@ -86,6 +86,12 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
         {"worldToNDC", openExrWorldToNdc(camera)},
     };
     if (!metadata.commandLine.empty()) options.attributes["versor:commandLine"] = metadata.commandLine;
+    if (metadata.adaptive.enabled()) {
+        const double pixels = double(metadata.width) * double(metadata.height);
+        options.attributes["versor:noiseThreshold"] = metadata.adaptive.noiseThreshold;
+        options.attributes["versor:minSpp"] = metadata.adaptive.minSamples(metadata.samplesPerPixel);
+        options.attributes["versor:meanSpp"] = static_cast<float>(double(stats.samples) / pixels);
+    }
     std::unique_ptr<AtomicFile> exr = writeExrUncommitted(exrPath, image, options);
     if (hasPreview(exrPath, output))
         writeDisplayImage(previewPath(exrPath), DisplayFileFormat::Png, image, output.display);

@@ -24,7 +24,10 @@ struct FrameMetadata {
     std::int32_t frame = 0;
     /// The animation time of the frame in [0, 1] (0 for a still).
     double time = 0;
+    /// With adaptive sampling, the most a pixel takes.
     int samplesPerPixel = 0;
+    /// Written as versor:noiseThreshold, versor:minSpp and versor:meanSpp when enabled.
+    AdaptiveSettings adaptive;
     int maxDepth = 0;
     int width = 0, height = 0;
     std::uint64_t seed = 0;

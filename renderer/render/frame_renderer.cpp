@@ -6,9 +6,12 @@
 #include <mutex>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "renderer/core/denormals_flushed_to_zero.h"
 #include "renderer/core/seconds_since.h"
+#include "renderer/film/convergence.h"
+#include "renderer/render/sampling_rounds.h"
 #include "renderer/render/tile_scheduler.h"
 #include "renderer/sampling/pixel_sampler.h"
 
@@ -34,16 +37,18 @@ public:
         : m_world(world), m_camera(camera), m_tracer(tracer), m_options(options), m_film(film),
           m_thinLens(camera.lens().apertureRadius > 0.0) {}
 
-    void render(const Tile& tile) {
+    // Brings every pixel of the tile that is active (all of them without `active`) from the
+    // samples it has to `end`.
+    void render(const Tile& tile, std::uint32_t end, const std::vector<std::uint8_t>* active) {
         const DenormalsFlushedToZero flushed;
-        const auto spp = static_cast<std::uint32_t>(m_options.samplesPerPixel);
         for (int y = tile.y0; y < tile.y1; ++y)
             for (int x = tile.x0; x < tile.x1; ++x) {
+                if (active && !(*active)[std::size_t(y) * std::size_t(m_film.width()) + std::size_t(x)]) continue;
                 // The pixel is hashed once; each sample's sampler only adds its index.
                 const std::uint64_t pixelKey = PixelSampler::pixelKey(
                     m_options.seed, m_options.frame, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y));
-                for (std::uint32_t first = 0; first < spp; first += kBundle)
-                    renderBundle(x, y, pixelKey, first, std::min(kBundle, spp - first));
+                for (std::uint32_t first = m_film.samplesTaken(x, y); first < end; first += kBundle)
+                    renderBundle(x, y, pixelKey, first, std::min(kBundle, end - first));
             }
     }
 
@@ -119,26 +124,47 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     const PathTracer tracer(world.geometry(), world.materials(), lights, settings);
     FilmOptions filmOptions = options.aovs;
     filmOptions.shadowCatcher = world.materials().hasShadowCatcher();
+    const bool adaptive = options.adaptive.enabled();
+    if (adaptive) filmOptions.halves = filmOptions.sampleCount = true;
     Film film(camera.width(), camera.height(), filmOptions);
 
+    // One round of every sample without adaptive sampling: the pixels' bundles, and so the
+    // image, are what they always were.
+    const auto spp = static_cast<std::uint32_t>(options.samplesPerPixel);
+    const std::vector<std::uint32_t> roundEnds =
+        adaptive ? samplingRoundEnds(static_cast<std::uint32_t>(options.adaptive.minSamples(options.samplesPerPixel)), spp)
+                 : std::vector<std::uint32_t>{spp};
+    std::vector<std::uint8_t> active;
+    if (adaptive) active.assign(std::size_t(camera.width()) * std::size_t(camera.height()), 1);
+
+    const std::vector<Tile> tiles = makeTiles(camera.width(), camera.height(), kTileSize);
+    const int allTiles = static_cast<int>(tiles.size() * roundEnds.size());
     std::mutex countsMutex;
     RayCounts rays;
     TileRunOptions run;
     run.threads = options.threads;
     run.cancel = options.cancel;
-    run.progress = options.progress;
-    const bool complete = runTiles(makeTiles(camera.width(), camera.height(), kTileSize), run, [&](const Tile& tile) {
-        TileRenderer renderer(world, camera, tracer, options, film);
-        renderer.render(tile);
-        std::lock_guard lock(countsMutex);
-        rays += renderer.rays();
-    });
-    if (!complete) return std::nullopt;
+    for (std::size_t round = 0; round < roundEnds.size(); ++round) {
+        const int tilesBefore = static_cast<int>(round * tiles.size());
+        if (options.progress) run.progress = [&](int done, int) { options.progress(tilesBefore + done, allTiles); };
+        const bool complete = runTiles(tiles, run, [&](const Tile& tile) {
+            TileRenderer renderer(world, camera, tracer, options, film);
+            renderer.render(tile, roundEnds[round], adaptive ? &active : nullptr);
+            std::lock_guard lock(countsMutex);
+            rays += renderer.rays();
+        });
+        if (!complete) return std::nullopt;
+        const bool lastRound = round + 1 == roundEnds.size();
+        if (adaptive && !lastRound && stopConvergedPixels(film, options.adaptive.noiseThreshold, active) == 0) {
+            if (options.progress) options.progress(allTiles, allTiles);
+            break;
+        }
+    }
 
     FrameStatistics statistics;
     statistics.renderSeconds = secondsSince(start);
-    statistics.samples = std::uint64_t(camera.width()) * std::uint64_t(camera.height()) *
-                         static_cast<std::uint64_t>(options.samplesPerPixel);
+    for (int y = 0; y < camera.height(); ++y)
+        for (int x = 0; x < camera.width(); ++x) statistics.samples += film.samplesTaken(x, y);
     statistics.rays = rays;
     statistics.nonFiniteSamples = film.nonFiniteSampleCount();
     statistics.threads = resolveThreadCount(options.threads);

@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 
+#include "renderer/film/adaptive_settings.h"
 #include "renderer/film/film.h"
 #include "renderer/integrator/camera.h"
 #include "renderer/integrator/path_tracer.h"
@@ -15,7 +16,11 @@
 namespace versor {
 
 struct FrameRenderOptions {
+    /// Samples per pixel; with adaptive sampling, the most a pixel takes.
     int samplesPerPixel = 16;
+    /// Adaptive sampling (off by default): pixels stop in rounds (renderer/render/sampling_rounds.h)
+    /// once they converge, and the film gets the spp channel.
+    AdaptiveSettings adaptive;
     /// The seed every random number of this frame derives from, with the pixel and sample.
     std::uint64_t seed = 0;
     /// The frame number, also part of every random number's key.
@@ -31,12 +36,14 @@ struct FrameRenderOptions {
     bool motionBlur = false;
     /// Set from any thread to stop; the frame is then abandoned.
     const std::atomic<bool>* cancel = nullptr;
-    /// Called with (tiles done, tiles in all) as tiles finish; calls are serialized.
+    /// Called with (tiles done, tiles in all) as tiles finish; calls are serialized. An adaptive
+    /// frame counts every round's tiles, and jumps to the end when every pixel has converged.
     std::function<void(int, int)> progress;
 };
 
 struct FrameStatistics {
     double renderSeconds = 0;
+    /// Camera samples taken, dropped ones included.
     std::uint64_t samples = 0;
     RayCounts rays;
     /// Samples dropped because a path returned NaN or infinity (a bug, reported as a warning).

@@ -38,6 +38,12 @@ std::string renderKey(const Scene& scene, std::int32_t frame) {
         out.preview ? fmt::format("true view {} exposure {}", displayViewName(out.display.view), out.display.exposure)
                     : "false",
         scene.animation.shutter.open, scene.animation.shutter.close, frame);
+    // Only when on, so that the frames rendered before adaptive sampling existed keep their keys.
+    const AdaptiveSettings& adaptive = out.adaptive;
+    if (adaptive.enabled())
+        text += fmt::format("|noise threshold {} min spp {}", adaptive.noiseThreshold,
+                            adaptive.minSamples(out.samplesPerPixel));
+    if (out.aovs.sampleCount) text += "|aov spp";
     for (const std::string& input : scene.inputFiles) {
         text += '|';
         text += fileStamp(input);

@@ -11,6 +11,7 @@ Camera makeCamera(const Scene& scene, std::optional<double> frame) {
 FrameRenderOptions frameOptions(const Scene& scene) {
     FrameRenderOptions options;
     options.samplesPerPixel = scene.output.samplesPerPixel;
+    options.adaptive = scene.output.adaptive;
     options.seed = scene.render.seed;
     options.frame = scene.animation.firstFrame;
     options.threads = scene.render.threads;

@@ -237,6 +237,7 @@ private:
         metadata.frame = frame;
         metadata.time = m_scene.animation.timeOf(frame);
         metadata.samplesPerPixel = m_scene.output.samplesPerPixel;
+        metadata.adaptive = m_scene.output.adaptive;
         metadata.seed = m_scene.render.seed;
         metadata.maxDepth = m_scene.render.maxDepth;
         metadata.width = m_scene.output.width;

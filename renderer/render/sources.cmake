@@ -8,5 +8,6 @@ target_sources(versor_render PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/render_key.cpp ${CMAKE_CURRENT_LIST_DIR}/render_key.h
     ${CMAKE_CURRENT_LIST_DIR}/sequence_renderer.cpp ${CMAKE_CURRENT_LIST_DIR}/sequence_renderer.h
     ${CMAKE_CURRENT_LIST_DIR}/frame_memory.cpp ${CMAKE_CURRENT_LIST_DIR}/frame_memory.h
+    ${CMAKE_CURRENT_LIST_DIR}/sampling_rounds.cpp ${CMAKE_CURRENT_LIST_DIR}/sampling_rounds.h
 )
 target_link_libraries(versor_render PUBLIC TBB::tbb)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "renderer/animation/animated_transform.h"
+#include "renderer/film/adaptive_settings.h"
 #include "renderer/film/film.h"
 #include "renderer/geometry/triangle_mesh.h"
 #include "renderer/image/display_transform.h"
@@ -61,7 +62,10 @@ inline constexpr int kMaxImageSide = 65536;
 struct OutputSettings {
     int width = 640;
     int height = 480;
+    /// Samples per pixel; with adaptive sampling, the most a pixel takes.
     int samplesPerPixel = 64;
+    /// Adaptive sampling ("noise_threshold", "min_spp"); off unless a threshold is given.
+    AdaptiveSettings adaptive;
     /// The frame path, resolved against the scene file's folder: an EXR, or a picture (.png,
     /// .jpg, .tif; renderer/sequence/frame_file_format.h) through `display`. For an animation, a
     /// pattern whose run of '#' (or %04d) is the frame number (renderer/sequence/output_pattern.h).

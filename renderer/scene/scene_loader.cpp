@@ -37,13 +37,26 @@ void readCamera(const SceneReading& reading, const JsonNode& node) {
 }
 
 void readFilm(Scene& scene, const JsonNode& node) {
-    node.allowKeys({"resolution", "spp"});
+    node.allowKeys({"resolution", "spp", "noise_threshold", "min_spp"});
     if (const auto resolution = node.optional("resolution")) {
         resolution->numbers<2>("a resolution [width, height] of 2 integers");  // shape first, then each side
         scene.output.width = resolution->element(0).integer<int>(1, kMaxImageSide);
         scene.output.height = resolution->element(1).integer<int>(1, kMaxImageSide);
     }
     if (const auto spp = node.optional("spp")) scene.output.samplesPerPixel = spp->integer<int>(1, 1 << 24);
+    AdaptiveSettings& adaptive = scene.output.adaptive;
+    if (const auto threshold = node.optional("noise_threshold")) {
+        const std::string what =
+            fmt::format("a relative standard error above 0 and at most {:g}, such as 0.02", kMaxNoiseThreshold);
+        const double value = threshold->number();
+        if (!(value > 0 && value <= kMaxNoiseThreshold)) throw threshold->expected(what);
+        adaptive.noiseThreshold = value;
+    }
+    if (const auto minimum = node.optional("min_spp")) {
+        if (!adaptive.enabled())
+            throw minimum->error("\"min_spp\" is the fewest samples of adaptive sampling; give \"noise_threshold\" too");
+        adaptive.minSamplesPerPixel = minimum->integer<int>(1, scene.output.samplesPerPixel);
+    }
 }
 
 void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node) {
@@ -69,7 +82,8 @@ void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node)
             bool FilmOptions::*flag = aov.enumeration<bool FilmOptions::*>({{"albedo", &FilmOptions::albedo},
                                                                             {"normal", &FilmOptions::normal},
                                                                             {"depth", &FilmOptions::depth},
-                                                                            {"variance", &FilmOptions::variance}});
+                                                                            {"variance", &FilmOptions::variance},
+                                                                            {"spp", &FilmOptions::sampleCount}});
             output.aovs.*flag = true;
         }
     }

@@ -80,8 +80,21 @@ double parseExposure(std::string_view text, std::string_view origin) {
     return value;
 }
 
+double parseNoiseThreshold(std::string_view text, std::string_view origin) {
+    double value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, error] = std::from_chars(text.data(), end, value);
+    if (text.empty() || error != std::errc() || ptr != end || !(value > 0 && value <= kMaxNoiseThreshold))
+        throw Error(fmt::format("{}: expected a relative standard error above 0 and at most {:g}, such as 0.02, "
+                                "found \"{}\"",
+                                origin, kMaxNoiseThreshold, text));
+    return value;
+}
+
 void SceneOverrides::applyTo(Scene& scene) const {
     if (samplesPerPixel) scene.output.samplesPerPixel = *samplesPerPixel;
+    if (noiseThreshold) scene.output.adaptive.noiseThreshold = *noiseThreshold;
+    if (minSamplesPerPixel) scene.output.adaptive.minSamplesPerPixel = *minSamplesPerPixel;
     if (resolution) std::tie(scene.output.width, scene.output.height) = std::tie(resolution->width, resolution->height);
     if (threads) scene.render.threads = *threads;
     if (seed) scene.render.seed = *seed;
@@ -94,6 +107,8 @@ void SceneOverrides::applyTo(Scene& scene) const {
 SceneOverrides SceneOverrides::over(const SceneOverrides& defaults) const {
     SceneOverrides merged = *this;
     if (!merged.samplesPerPixel) merged.samplesPerPixel = defaults.samplesPerPixel;
+    if (!merged.noiseThreshold) merged.noiseThreshold = defaults.noiseThreshold;
+    if (!merged.minSamplesPerPixel) merged.minSamplesPerPixel = defaults.minSamplesPerPixel;
     if (!merged.resolution) merged.resolution = defaults.resolution;
     if (!merged.threads) merged.threads = defaults.threads;
     if (!merged.seed) merged.seed = defaults.seed;
@@ -107,6 +122,12 @@ SceneOverrides SceneOverrides::over(const SceneOverrides& defaults) const {
 
 bool SceneOverrides::empty() const { return *this == SceneOverrides{}; }
 
+void SceneOverrides::checkSampleCounts(std::string_view where) const {
+    if (minSamplesPerPixel && samplesPerPixel && *minSamplesPerPixel > *samplesPerPixel)
+        throw Error(fmt::format("{}--min-spp: expected at most --spp ({}), the most samples a pixel takes, found {}",
+                                where, *samplesPerPixel, *minSamplesPerPixel));
+}
+
 std::string SceneOverrides::toString() const {
     std::string text;
     const auto add = [&](std::string_view option, const std::string& value) {
@@ -115,6 +136,8 @@ std::string SceneOverrides::toString() const {
     };
     if (frames) add("--frames", quoted(*frames));
     if (samplesPerPixel) add("--spp", std::to_string(*samplesPerPixel));
+    if (noiseThreshold) add("--noise-threshold", fmt::format("{}", *noiseThreshold));
+    if (minSamplesPerPixel) add("--min-spp", std::to_string(*minSamplesPerPixel));
     if (resolution) add("--resolution", fmt::format("{}x{}", resolution->width, resolution->height));
     if (threads) add("--threads", std::to_string(*threads));
     if (seed) add("--seed", std::to_string(*seed));
@@ -128,6 +151,10 @@ std::string SceneOverrides::toString() const {
 bool setOverride(SceneOverrides& overrides, std::string_view option, std::string_view value, std::string_view where) {
     if (option == "--spp") {
         overrides.samplesPerPixel = requireInteger<int>(where, option, value, 1, kMaxSamplesPerPixel);
+    } else if (option == "--noise-threshold") {
+        overrides.noiseThreshold = parseNoiseThreshold(value, fmt::format("{}{}", where, option));
+    } else if (option == "--min-spp") {
+        overrides.minSamplesPerPixel = requireInteger<int>(where, option, value, 1, kMaxSamplesPerPixel);
     } else if (option == "--resolution") {
         overrides.resolution = parseResolution(value, fmt::format("{}{}", where, option));
     } else if (option == "--threads") {

@@ -41,9 +41,18 @@ DisplayView parseDisplayViewOption(std::string_view text, std::string_view origi
 /// `origin`: `--exposure: expected a number of stops from -64 to 64, found "nan"`.
 double parseExposure(std::string_view text, std::string_view origin = "--exposure");
 
+/// A noise threshold for adaptive sampling, a relative standard error above 0 and at most
+/// kMaxNoiseThreshold. Throws Error naming `origin`: `--noise-threshold: expected a relative
+/// standard error above 0 and at most 1, such as 0.02, found "nan"`.
+double parseNoiseThreshold(std::string_view text, std::string_view origin = "--noise-threshold");
+
 /// Overrides of a scene's settings; an empty field leaves the scene's value.
 struct SceneOverrides {
+    /// With adaptive sampling, the most samples a pixel takes.
     std::optional<int> samplesPerPixel;
+    /// Adaptive sampling's threshold and fewest samples per pixel (renderer/film/adaptive_settings.h).
+    std::optional<double> noiseThreshold;
+    std::optional<int> minSamplesPerPixel;
     std::optional<Resolution> resolution;
     std::optional<int> threads;
     std::optional<std::uint64_t> seed;
@@ -66,6 +75,11 @@ struct SceneOverrides {
     /// Whether no field is set.
     bool empty() const;
 
+    /// Throws Error (prefixed with `where`) when both --min-spp and --spp are set and the minimum
+    /// is above the maximum. (A --min-spp above a scene's own spp means spp:
+    /// AdaptiveSettings::minSamples.)
+    void checkSampleCounts(std::string_view where = "") const;
+
     /// The set fields as command-line options in a fixed order, e.g. `--frames 1-24x2 --spp 16
     /// --resolution 32x32` (a value with a space or quote is double-quoted); "" when empty. Equal
     /// overrides give equal text, so it can be hashed into a fingerprint.
@@ -75,7 +89,7 @@ struct SceneOverrides {
 };
 
 /// Sets the field of `overrides` that the command-line option `option` names ("--spp",
-/// "--resolution", "--threads", "--seed", "--max-depth", "-o" or "--output", "--view",
+/// "--noise-threshold", "--min-spp", "--resolution", "--threads", "--seed", "--max-depth", "-o" or "--output", "--view",
 /// "--exposure", "--frames", "--frame") from its text, checking it as `versor render` does. Returns false for an option
 /// that is not one of these (nothing is set). Throws Error for a bad value, e.g. `--spp: expected
 /// an integer from 1 to 16777216, found "0"`; `where` (e.g. "jobs.txt:3: ") prefixes the message.

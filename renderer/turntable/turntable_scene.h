@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "renderer/film/adaptive_settings.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/math/quaternion.h"
 #include "renderer/math/vec3.h"
@@ -57,6 +58,8 @@ struct TurntableSpec {
     int width = 320;
     int height = 240;
     int samplesPerPixel = 32;
+    /// Adaptive sampling, written into the film section when enabled.
+    AdaptiveSettings adaptive;
     int maxDepth = 6;
     std::uint64_t seed = 1;
     /// Clay on every part even where the OBJ's MTL defines a material.

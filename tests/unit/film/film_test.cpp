@@ -244,5 +244,16 @@ TEST(Film, RejectsANonPositiveSize) {
     EXPECT_THROW(Film(4, -1), Error);
 }
 
+TEST(Film, SppChannelCountsTheSamplesKept) {
+    Film film(2, 1, {.sampleCount = true});
+    for (int i = 0; i < 5; ++i) film.addSample(0, 0, radianceSample(1, 1, 1));
+    film.addSample(0, 0, radianceSample(kNan, 1, 1));  // dropped: not counted
+    film.addSample(1, 0, radianceSample(1, 1, 1));
+    const Image image = film.toImage();
+    EXPECT_EQ(image.channelNames().back(), "spp");
+    EXPECT_EQ(channel(image, 0, 0, "spp"), 5.0f);
+    EXPECT_EQ(channel(image, 1, 0, "spp"), 1.0f);
+}
+
 }  // namespace
 }  // namespace versor

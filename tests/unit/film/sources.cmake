@@ -1,3 +1,4 @@
 target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/film_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/convergence_test.cpp
 )

@@ -15,3 +15,5 @@ target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/motion_world_test.cp
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/motion_blur_render_test.cpp)
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/scale_invariance_test.cpp)
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/frame_memory_test.cpp)
+target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/sampling_rounds_test.cpp)
+target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/adaptive_render_test.cpp)
