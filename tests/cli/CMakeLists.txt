@@ -18,7 +18,8 @@ function(versor_cli_test name script)
 endfunction()
 
 foreach(kind syntax_error unknown_key missing_material missing_obj missing_environment_map billion_frames
-        spin_too_many_turns spot_cone_too_wide)
+        spin_too_many_turns spot_cone_too_wide noise_threshold_zero noise_threshold_text min_spp_above_spp
+        min_spp_without_threshold)
     versor_cli_test(bad_scene.${kind} bad_scene ${kind})
 endforeach()
 
@@ -51,6 +52,12 @@ set(bad_options
     frames_zero_step --frames=1-10x0
     spp_zero --spp=0
     spp_word --spp=two
+    noise_threshold_zero --noise-threshold=0
+    noise_threshold_negative --noise-threshold=-0.1
+    noise_threshold_nan --noise-threshold=nan
+    noise_threshold_infinite --noise-threshold=inf
+    noise_threshold_above_one --noise-threshold=1.5
+    min_spp_zero --min-spp=0
     threads_negative --threads=-1
     max_depth_negative --max-depth=-1
     seed_word --seed=banana)
@@ -65,6 +72,7 @@ versor_cli_test(thread_count_does_not_change_the_image threads)
 versor_cli_test(interrupt_leaves_nothing interrupt)
 versor_cli_test(output_paths output_paths)
 versor_cli_test(pictures pictures)
+versor_cli_test(adaptive_sampling_in_every_job adaptive)
 
 # Every example scene under scenes/ loads and renders at tiny settings.
 versor_cli_test(example_scenes_render example_scenes ${PROJECT_SOURCE_DIR}/scenes)

@@ -67,6 +67,31 @@ case "$KIND" in
             "$last_lines" >scene/scene.json
         where='scene/scene\.json:7:[0-9]+: error: /lights/0/cone_angle: '
         what='found the number 120' ;;
+    noise_threshold_zero)  # adaptive sampling's threshold must be above 0
+        printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8], "spp": 4, "noise_threshold": 0 },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "shape": "sphere", "material": "white" } ],' "$last_lines" >scene/scene.json
+        where='scene/scene\.json:3:[0-9]+: error: /film/noise_threshold: '
+        what='expected a relative standard error above 0 and at most 1, such as 0.02, found the number 0' ;;
+    noise_threshold_text)
+        printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8], "spp": 4, "noise_threshold": "1%" },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "shape": "sphere", "material": "white" } ],' "$last_lines" >scene/scene.json
+        where='scene/scene\.json:3:[0-9]+: error: /film/noise_threshold: '
+        what='expected a number' ;;
+    min_spp_above_spp)  # the fewest samples above the most
+        printf '%s\n' "$first_lines" \
+            '  "film": { "resolution": [8, 8], "spp": 4, "noise_threshold": 0.1, "min_spp": 8 },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "shape": "sphere", "material": "white" } ],' "$last_lines" >scene/scene.json
+        where='scene/scene\.json:3:[0-9]+: error: /film/min_spp: '
+        what='expected an integer from 1 to 4' ;;
+    min_spp_without_threshold)
+        printf '%s\n' "$first_lines" '  "film": { "resolution": [8, 8], "spp": 4, "min_spp": 2 },' \
+            '  "materials": { "white": { "type": "diffuse" } },' \
+            '  "objects": [ { "shape": "sphere", "material": "white" } ],' "$last_lines" >scene/scene.json
+        where='scene/scene\.json:3:[0-9]+: error: /film/min_spp: '
+        what='give "noise_threshold" too' ;;
     *) fail "unknown case $KIND" ;;
 esac
 
