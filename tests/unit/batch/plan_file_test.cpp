@@ -30,6 +30,9 @@ struct PlanFixture : test::SceneFolder {
                                       {write("b.json", animatedScene("b", 3)), "command line", {}}};
         setOverride(list[0].overrides, "--frames", "2-5");
         setOverride(list[0].overrides, "--seed", "18446744073709551615");
+        // A threshold whose shortest decimal text must read back to the same double.
+        setOverride(list[0].overrides, "--noise-threshold", "0.0123456789");
+        setOverride(list[0].overrides, "--min-spp", "2");
         return list;
     }
     SceneOverrides commandLine() const {

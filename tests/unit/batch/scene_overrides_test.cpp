@@ -83,6 +83,38 @@ TEST(SceneOverrides, ViewAndExposureAreCheckedAppliedAndWritten) {
     EXPECT_EQ(parseExposure("64"), 64.0);
 }
 
+TEST(SceneOverrides, AdaptiveSamplingIsCheckedAppliedAndWritten) {
+    SceneOverrides overrides;
+    EXPECT_TRUE(setOverride(overrides, "--noise-threshold", "0.02"));
+    EXPECT_TRUE(setOverride(overrides, "--min-spp", "8"));
+    EXPECT_TRUE(setOverride(overrides, "--spp", "64"));
+    EXPECT_EQ(overrides.toString(), "--spp 64 --noise-threshold 0.02 --min-spp 8");
+    Scene scene;
+    overrides.applyTo(scene);
+    EXPECT_EQ(scene.output.adaptive.noiseThreshold, 0.02);
+    EXPECT_EQ(scene.output.adaptive.minSamples(scene.output.samplesPerPixel), 8);
+    for (const char* bad : {"0", "-0.1", "nan", "inf", "1.5", "", "2%", " 0.1"})
+        EXPECT_EQ(messageOf([&] { setOverride(overrides, "--noise-threshold", bad, "jobs.txt:4: "); }),
+                  fmt::format("jobs.txt:4: --noise-threshold: expected a relative standard error above 0 and at most "
+                              "1, such as 0.02, found \"{}\"",
+                              bad))
+            << bad;
+    EXPECT_EQ(parseNoiseThreshold("1"), 1.0);
+    EXPECT_EQ(messageOf([&] { setOverride(overrides, "--min-spp", "0"); }),
+              "--min-spp: expected an integer from 1 to 16777216, found \"0\"");
+    overrides.checkSampleCounts();
+    setOverride(overrides, "--min-spp", "65");
+    EXPECT_EQ(messageOf([&] { overrides.checkSampleCounts("jobs.txt:4: "); }),
+              "jobs.txt:4: --min-spp: expected at most --spp (64), the most samples a pixel takes, found 65");
+    // A minimum above a scene's own spp (no --spp) is that spp.
+    overrides.samplesPerPixel.reset();
+    overrides.checkSampleCounts();
+    Scene few;
+    few.output.samplesPerPixel = 32;
+    overrides.applyTo(few);
+    EXPECT_EQ(few.output.adaptive.minSamples(few.output.samplesPerPixel), 32);
+}
+
 TEST(SceneOverrides, OwnFieldsWinOverDefaultsFieldByField) {
     SceneOverrides job, commandLine;
     job.samplesPerPixel = 16;

@@ -167,5 +167,52 @@ TEST(StatisticalTest, AReferenceWithoutVarianceIsAMismatch) {
     }
 }
 
+// An adaptively sampled test: its pixels took 16 or 1024 samples (its spp channel says which)
+// and carry no variance of their own, against a 4096-sample reference. Its noise is what each
+// pixel's own count makes it.
+Image adaptiveTest(unsigned seed, double sampleVariance, bool withCounts) {
+    Image test(64, 64, withCounts ? std::vector<std::string>{"R", "G", "B", "spp"} : std::vector<std::string>{"R", "G", "B"});
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> normal;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const double n = (x + y) % 2 ? 16 : 1024;
+            for (int c = 0; c < 3; ++c) test.at(x, y, c) = float(0.5 + std::sqrt(sampleVariance / n) * normal(rng));
+            if (withCounts) test.at(x, y, 3) = float(n);
+        }
+    return test;
+}
+
+TEST(StatisticalTest, AnAdaptiveRendersPixelsAreJudgedByTheirOwnSampleCounts) {
+    constexpr double kSampleVariance = 0.04;
+    Image reference(64, 64, {"R", "G", "B", "variance.R", "variance.G", "variance.B"});
+    std::mt19937 rng(99);
+    std::normal_distribution<double> normal;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (int c = 0; c < 3; ++c) {
+                reference.at(x, y, c) = float(0.5 + std::sqrt(kSampleVariance / 4096) * normal(rng));
+                reference.at(x, y, c + 3) = float(kSampleVariance / 4096);
+            }
+    // The header's samplesPerPixel of an adaptive render is the most any pixel took.
+    StatisticalOptions options;
+    options.testSamples = 1024;
+    options.referenceSamples = 4096;
+    int passes = 0;
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+        const StatisticalResult r =
+            statisticalTest(adaptiveTest(seed, kSampleVariance, true), reference, "ref.exr", kRgb, options);
+        passes += r.verdict.verdict == Verdict::Match;
+        EXPECT_EQ(r.sampleRatioSource, "spp");
+        EXPECT_NEAR(r.sampleRatio, (4096.0 / 16 + 4096.0 / 1024) / 2, 1e-9);
+    }
+    EXPECT_GE(passes, 9);
+    // Without the counts, the 16-sample pixels look 8 times as far off as the header says.
+    const StatisticalResult blind =
+        statisticalTest(adaptiveTest(1, kSampleVariance, false), reference, "ref.exr", kRgb, options);
+    EXPECT_EQ(blind.sampleRatioSource, "samplesPerPixel");
+    EXPECT_EQ(blind.verdict.verdict, Verdict::Failure);
+}
+
 }  // namespace
 }  // namespace versor
