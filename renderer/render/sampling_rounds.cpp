@@ -1,18 +1,15 @@
 #include "renderer/render/sampling_rounds.h"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 
 namespace versor {
 
 std::vector<std::uint32_t> samplingRoundEnds(std::uint32_t minSamples, std::uint32_t maxSamples) {
-    assert(minSamples >= 1 && minSamples <= maxSamples);
+    assert(minSamples >= 1 && minSamples <= maxSamples && maxSamples <= (1u << 31));
     std::vector<std::uint32_t> ends = {minSamples};
-    while (ends.back() < maxSamples) {
-        const std::uint32_t count = ends.back();
-        const std::uint32_t next = (count + std::max(kMinRoundSamples, count / 4) + 3) / 4 * 4;
-        ends.push_back(std::min(next, maxSamples));
-    }
+    while (ends.back() < maxSamples) ends.push_back(std::min(std::bit_ceil(ends.back() + 1), maxSamples));
     return ends;
 }
 

@@ -101,7 +101,7 @@ TEST(AdaptiveRender, StopsAtTheThresholdAndNotEarlier) {
             ++pixels;
         }
     // Stopped at the threshold: the standard error its samples have is the threshold, within
-    // what a pooled estimate of 27 squares and rounds of 25% leave (stopped at the minimum of
+    // what a pooled estimate of 27 squares and rounds that double leave (stopped at the minimum of
     // 16, it would be several times the threshold; never stopped, a third of it).
     const double expected = std::sqrt(expectedSquared / pixels);
     EXPECT_GT(expected, 0.8 * kThreshold);
