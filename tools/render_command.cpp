@@ -9,6 +9,7 @@
 #include "renderer/core/error.h"
 #include "renderer/core/plural.h"
 #include "renderer/core/seconds_since.h"
+#include "renderer/core/usage_error.h"
 #include "renderer/render/sequence_renderer.h"
 #include "renderer/render/tile_scheduler.h"
 #include "renderer/scene/scene_loader.h"
@@ -75,6 +76,11 @@ int RenderCommand::run() const {
     const auto start = std::chrono::steady_clock::now();
     Scene scene = loadScene(scenePath);
     overrides.sceneOverrides().applyTo(scene);
+    // (A batch's --min-spp is a default for every job, adaptive or not; here it is for this scene.)
+    if (overrides.minSamplesPerPixel && !scene.output.adaptive.enabled())
+        throw UsageError(fmt::format("--min-spp: {} has no \"noise_threshold\" and none was given; --min-spp is the "
+                                     "fewest samples of adaptive sampling, give --noise-threshold too",
+                                     scenePath));
     SequenceOptions options;
     options.frames = selection.resolve(scene);
     options.resume = resume;

@@ -81,6 +81,9 @@ mkdir out
 run_versor render scene.json --spp 8 --min-spp 16 -o out/f.exr
 expect_status 2
 expect_stderr_contains 'render: --min-spp: expected at most --spp (8), the most samples a pixel takes, found 16'
+run_versor render scene.json --min-spp 4 -o out/f.exr
+expect_status 2
+expect_stderr_contains 'render: --min-spp: scene.json has no "noise_threshold" and none was given'
 run_versor batch scene.json --spp 8 --min-spp 9 -o out/f.exr
 expect_status 2
 expect_stderr_contains '--min-spp: expected at most --spp (8)'
