@@ -41,7 +41,9 @@ std::optional<JobEstimate> estimateJob(Scene scene, double loadSeconds, std::int
     scene.output = probeOutput(scene.output);
     const std::optional<FrameProbe> probe = probeFrame(scene, firstFrame, cancel);
     if (!probe) return std::nullopt;
-    const double samples = double(std::max<std::uint64_t>(probe->statistics.samples, 1));
+    // The probe's nominal samples, not those it took: with adaptive sampling its pixels stop
+    // early as the frame's will, and the frame's time scales with the probe's, pixel for pixel.
+    const double samples = double(std::max<std::uint64_t>(samplesOf(scene.output), 1));
     const double perFrame = probe->placeSeconds + probe->statistics.renderSeconds * double(fullSamples) / samples;
     JobEstimate estimate;
     estimate.seconds = loadSeconds + probe->worldSeconds + perFrame * double(frameCount);
