@@ -54,6 +54,21 @@ void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, 
                                 "fewer)",
                                 kDefaultMinSamplesPerPixel))
         ->check(numberRange(1, kMaxSamplesPerPixel));
+    command
+        .add_option("--time-limit", timeLimit,
+                    "Seconds a frame may take: it stops after the last round of samples (the powers of two up to "
+                    "--spp) that fits, and its header records the spp reached, which renders the same image again")
+        ->type_name("SECONDS")
+        ->check(CLI::Validator(
+            [](std::string& text) -> std::string {
+                try {
+                    parseTimeLimit(text);
+                } catch (const Error& e) {
+                    return std::string(e.what()).substr(std::string_view("--time-limit: ").size());
+                }
+                return {};
+            },
+            fmt::format("in (0, {}]", kMaxTimeLimitSeconds)));
     command.add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT, e.g. 1280x720");
     command.add_option("--threads", threads, threadsHelp)->check(numberRange(0, kMaxThreadsOverride));
     command.add_option("--seed", seed, "Seed of every random number");
@@ -78,6 +93,7 @@ SceneOverrides OverrideOptions::sceneOverrides() const {
     overrides.minSamplesPerPixel = minSamplesPerPixel;
     try {
         if (noiseThreshold) overrides.noiseThreshold = parseNoiseThreshold(*noiseThreshold);
+        if (timeLimit) overrides.timeLimitSeconds = parseTimeLimit(*timeLimit);
         if (resolution) overrides.resolution = parseResolution(*resolution);
         overrides.checkSampleCounts();
     } catch (const Error& e) {
@@ -100,6 +116,7 @@ std::vector<std::pair<std::string, std::string>> OverrideOptions::arguments() co
     add("--spp", samplesPerPixel);
     add("--noise-threshold", noiseThreshold);
     add("--min-spp", minSamplesPerPixel);
+    add("--time-limit", timeLimit);
     add("--resolution", resolution);
     add("--threads", threads);
     add("--seed", seed);

@@ -33,6 +33,7 @@ struct OverrideOptions {
     std::optional<int> samplesPerPixel;
     std::optional<std::string> noiseThreshold;
     std::optional<int> minSamplesPerPixel;
+    std::optional<std::string> timeLimit;
     std::optional<std::string> resolution;
     std::optional<int> threads;
     std::optional<std::uint64_t> seed;
@@ -41,14 +42,14 @@ struct OverrideOptions {
     std::optional<std::string> view;
     std::optional<double> exposure;
 
-    /// Adds the ten options to `command`, with `threadsHelp` and `outputHelp` as the help of
+    /// Adds the eleven options to `command`, with `threadsHelp` and `outputHelp` as the help of
     /// --threads and -o/--output (which mean a little different things per subcommand).
     void attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp);
     /// The overrides the options given set. Throws UsageError for a bad --resolution, or a
     /// --min-spp above --spp.
     SceneOverrides sceneOverrides() const;
     /// The options given as (option, value) pairs for `versor batch`, in a fixed order:
-    /// --spp, --noise-threshold, --min-spp, --resolution, --threads, --seed, --max-depth, -o, --view,
+    /// --spp, --noise-threshold, --min-spp, --time-limit, --resolution, --threads, --seed, --max-depth, -o, --view,
     /// --exposure.
     std::vector<std::pair<std::string, std::string>> arguments() const;
 };

@@ -98,7 +98,7 @@ std::vector<BatchJob> parseLine(std::string_view line, const std::string& origin
             if (!setOverride(overrides, option, value, where))
                 throw BatchInputError(
                     fmt::format("{}unknown option \"{}\"; expected --frames, --frame, --spp, --noise-threshold, "
-                                "--min-spp, --resolution, --threads, --seed, --max-depth or -o/--output",
+                                "--min-spp, --time-limit, --resolution, --threads, --seed, --max-depth or -o/--output",
                                 where, option));
         } catch (const BatchInputError&) {
             throw;

@@ -11,7 +11,7 @@
 //
 // A '#' outside quotes starts a comment; blank lines are ignored; a word may be quoted with
 // '...' or "..." (inside double quotes a backslash escapes '"' and '\'). Options: --frames LIST,
-// --frame N, --spp N, --noise-threshold E, --min-spp N, --resolution WxH, --threads N, --seed N,
+// --frame N, --spp N, --noise-threshold E, --min-spp N, --time-limit S, --resolution WxH, --threads N, --seed N,
 // --max-depth N, -o/--output PATH,
 // as `--spp 16` or `--spp=16`. Relative paths (scenes and outputs) are relative to the job
 // file's folder. A folder stands for the *.json files directly in it and a glob for the files

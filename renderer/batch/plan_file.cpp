@@ -29,6 +29,7 @@ nlohmann::ordered_json overridePairs(const SceneOverrides& o) {
     if (o.samplesPerPixel) add("--spp", std::to_string(*o.samplesPerPixel));
     if (o.noiseThreshold) add("--noise-threshold", fmt::format("{}", *o.noiseThreshold));  // reads back exactly
     if (o.minSamplesPerPixel) add("--min-spp", std::to_string(*o.minSamplesPerPixel));
+    if (o.timeLimitSeconds) add("--time-limit", fmt::format("{}", *o.timeLimitSeconds));
     if (o.resolution) add("--resolution", fmt::format("{}x{}", o.resolution->width, o.resolution->height));
     if (o.threads) add("--threads", std::to_string(*o.threads));
     if (o.seed) add("--seed", std::to_string(*o.seed));

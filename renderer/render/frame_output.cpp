@@ -86,6 +86,10 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
         {"worldToNDC", openExrWorldToNdc(camera)},
     };
     if (!metadata.commandLine.empty()) options.attributes["versor:commandLine"] = metadata.commandLine;
+    if (metadata.timeLimitSeconds > 0) {
+        options.attributes["versor:timeLimit"] = metadata.timeLimitSeconds;
+        options.attributes["versor:timeLimited"] = stats.timeLimited ? 1 : 0;
+    }
     if (metadata.adaptive.enabled()) {
         const double pixels = double(metadata.width) * double(metadata.height);
         options.attributes["versor:noiseThreshold"] = metadata.adaptive.noiseThreshold;

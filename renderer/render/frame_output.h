@@ -28,6 +28,8 @@ struct FrameMetadata {
     int samplesPerPixel = 0;
     /// Written as versor:noiseThreshold, versor:minSpp and versor:meanSpp when enabled.
     AdaptiveSettings adaptive;
+    /// Written as versor:timeLimit, with versor:timeLimited (1 when it stopped the frame), when set.
+    double timeLimitSeconds = 0;
     int maxDepth = 0;
     int width = 0, height = 0;
     std::uint64_t seed = 0;

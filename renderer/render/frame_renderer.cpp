@@ -113,6 +113,18 @@ private:
     std::array<PathResult, kBundle> m_paths{};
 };
 
+// Whether a round adding `samples` to each of `activePixels` would end past the time limit, at
+// the pace of the samples taken so far in `elapsed` seconds (the frame's setup included, so the
+// pace errs on the slow side).
+bool wouldPassTheLimit(double elapsed, const Film& film, std::uint64_t activePixels, std::uint32_t samples,
+                       const FrameRenderOptions& options) {
+    std::uint64_t taken = 0;
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width(); ++x) taken += film.samplesTaken(x, y);
+    const double secondsPerSample = elapsed / double(std::max<std::uint64_t>(taken, 1));
+    return elapsed + secondsPerSample * double(activePixels) * double(samples) > options.timeLimitSeconds;
+}
+
 }  // namespace
 
 std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera& camera,
@@ -131,9 +143,11 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     // One round of every sample without adaptive sampling: the pixels' bundles, and so the
     // image, are what they always were.
     const auto spp = static_cast<std::uint32_t>(options.samplesPerPixel);
+    const bool timeLimited = options.timeLimitSeconds > 0;
     const std::vector<std::uint32_t> roundEnds =
-        adaptive ? samplingRoundEnds(static_cast<std::uint32_t>(options.adaptive.minSamples(options.samplesPerPixel)), spp)
-                 : std::vector<std::uint32_t>{spp};
+        adaptive || timeLimited
+            ? samplingRoundEnds(static_cast<std::uint32_t>(options.adaptive.minSamples(options.samplesPerPixel)), spp)
+            : std::vector<std::uint32_t>{spp};
     std::vector<std::uint8_t> active;
     if (adaptive) active.assign(std::size_t(camera.width()) * std::size_t(camera.height()), 1);
 
@@ -144,7 +158,17 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     TileRunOptions run;
     run.threads = options.threads;
     run.cancel = options.cancel;
+    FrameStatistics statistics;
+    statistics.samplesPerPixel = options.samplesPerPixel;
+    std::uint64_t activePixels = std::uint64_t(camera.width()) * std::uint64_t(camera.height());
     for (std::size_t round = 0; round < roundEnds.size(); ++round) {
+        if (round > 0 && timeLimited && wouldPassTheLimit(secondsSince(start), film, activePixels,
+                                                          roundEnds[round] - roundEnds[round - 1], options)) {
+            statistics.samplesPerPixel = static_cast<int>(roundEnds[round - 1]);
+            statistics.timeLimited = true;
+            if (options.progress) options.progress(allTiles, allTiles);
+            break;
+        }
         const int tilesBefore = static_cast<int>(round * tiles.size());
         if (options.progress) run.progress = [&](int done, int) { options.progress(tilesBefore + done, allTiles); };
         const bool complete = runTiles(tiles, run, [&](const Tile& tile) {
@@ -155,13 +179,13 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
         });
         if (!complete) return std::nullopt;
         const bool lastRound = round + 1 == roundEnds.size();
-        if (adaptive && !lastRound && stopConvergedPixels(film, options.adaptive.noiseThreshold, active) == 0) {
+        if (adaptive && !lastRound) activePixels = stopConvergedPixels(film, options.adaptive.noiseThreshold, active);
+        if (activePixels == 0) {
             if (options.progress) options.progress(allTiles, allTiles);
             break;
         }
     }
 
-    FrameStatistics statistics;
     statistics.renderSeconds = secondsSince(start);
     for (int y = 0; y < camera.height(); ++y)
         for (int x = 0; x < camera.width(); ++x) statistics.samples += film.samplesTaken(x, y);

@@ -21,6 +21,12 @@ struct FrameRenderOptions {
     /// Adaptive sampling (off by default): pixels stop in rounds (renderer/render/sampling_rounds.h)
     /// once they converge, and the film gets the spp channel.
     AdaptiveSettings adaptive;
+    /// A time limit in seconds (0: none). The frame is then rendered in the rounds of adaptive
+    /// sampling (renderer/render/sampling_rounds.h) whether or not a threshold is set, and a round
+    /// that would end past the limit (at the pace of the rounds so far) is not started; the first
+    /// always is. The frame is then the one of its last round's count as samplesPerPixel
+    /// (FrameStatistics::samplesPerPixel), bit for bit, which its header records.
+    double timeLimitSeconds = 0;
     /// The seed every random number of this frame derives from, with the pixel and sample.
     std::uint64_t seed = 0;
     /// The frame number, also part of every random number's key.
@@ -46,6 +52,10 @@ struct FrameStatistics {
     /// Camera samples taken, dropped ones included.
     std::uint64_t samples = 0;
     RayCounts rays;
+    /// The samples per pixel the frame is the render of: FrameRenderOptions::samplesPerPixel, or
+    /// fewer when the time limit stopped it (then timeLimited).
+    int samplesPerPixel = 0;
+    bool timeLimited = false;
     /// Samples dropped because a path returned NaN or infinity (a bug, reported as a warning).
     std::uint64_t nonFiniteSamples = 0;
     int threads = 0;

@@ -15,6 +15,7 @@ FrameRenderOptions frameOptions(const Scene& scene) {
     options.seed = scene.render.seed;
     options.frame = scene.animation.firstFrame;
     options.threads = scene.render.threads;
+    options.timeLimitSeconds = scene.render.timeLimitSeconds;
     options.pathTracer = {scene.render.maxDepth, scene.render.russianRouletteStartDepth};
     options.aovs = scene.output.aovs;
     return options;

@@ -236,8 +236,10 @@ private:
         metadata.renderKey = key;
         metadata.frame = frame;
         metadata.time = m_scene.animation.timeOf(frame);
-        metadata.samplesPerPixel = m_scene.output.samplesPerPixel;
+        // The frame is the render of this many, fewer when the time limit stopped it.
+        metadata.samplesPerPixel = outcome.statistics.samplesPerPixel;
         metadata.adaptive = m_scene.output.adaptive;
+        metadata.timeLimitSeconds = m_scene.render.timeLimitSeconds;
         metadata.seed = m_scene.render.seed;
         metadata.maxDepth = m_scene.render.maxDepth;
         metadata.width = m_scene.output.width;

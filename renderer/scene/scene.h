@@ -87,6 +87,8 @@ struct RenderSettings {
     int russianRouletteStartDepth = 3;
     /// Worker threads; 0 means all.
     int threads = 0;
+    /// Seconds a frame may take (`--time-limit`; 0: no limit): FrameRenderOptions::timeLimitSeconds.
+    double timeLimitSeconds = 0;
     /// Every frame uses the same random numbers (frame 0's) instead of its own: the noise stands
     /// still on a turntable. Off by default; for tests and for noise that must not flicker.
     bool frozenNoise = false;

@@ -91,10 +91,21 @@ double parseNoiseThreshold(std::string_view text, std::string_view origin) {
     return value;
 }
 
+double parseTimeLimit(std::string_view text, std::string_view origin) {
+    double value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, error] = std::from_chars(text.data(), end, value);
+    if (text.empty() || error != std::errc() || ptr != end || !(value > 0 && value <= kMaxTimeLimitSeconds))
+        throw Error(fmt::format("{}: expected seconds above 0 and at most {}, such as 600, found \"{}\"", origin,
+                                kMaxTimeLimitSeconds, text));
+    return value;
+}
+
 void SceneOverrides::applyTo(Scene& scene) const {
     if (samplesPerPixel) scene.output.samplesPerPixel = *samplesPerPixel;
     if (noiseThreshold) scene.output.adaptive.noiseThreshold = *noiseThreshold;
     if (minSamplesPerPixel) scene.output.adaptive.minSamplesPerPixel = *minSamplesPerPixel;
+    if (timeLimitSeconds) scene.render.timeLimitSeconds = *timeLimitSeconds;
     if (resolution) std::tie(scene.output.width, scene.output.height) = std::tie(resolution->width, resolution->height);
     if (threads) scene.render.threads = *threads;
     if (seed) scene.render.seed = *seed;
@@ -109,6 +120,7 @@ SceneOverrides SceneOverrides::over(const SceneOverrides& defaults) const {
     if (!merged.samplesPerPixel) merged.samplesPerPixel = defaults.samplesPerPixel;
     if (!merged.noiseThreshold) merged.noiseThreshold = defaults.noiseThreshold;
     if (!merged.minSamplesPerPixel) merged.minSamplesPerPixel = defaults.minSamplesPerPixel;
+    if (!merged.timeLimitSeconds) merged.timeLimitSeconds = defaults.timeLimitSeconds;
     if (!merged.resolution) merged.resolution = defaults.resolution;
     if (!merged.threads) merged.threads = defaults.threads;
     if (!merged.seed) merged.seed = defaults.seed;
@@ -138,6 +150,7 @@ std::string SceneOverrides::toString() const {
     if (samplesPerPixel) add("--spp", std::to_string(*samplesPerPixel));
     if (noiseThreshold) add("--noise-threshold", fmt::format("{}", *noiseThreshold));
     if (minSamplesPerPixel) add("--min-spp", std::to_string(*minSamplesPerPixel));
+    if (timeLimitSeconds) add("--time-limit", fmt::format("{}", *timeLimitSeconds));
     if (resolution) add("--resolution", fmt::format("{}x{}", resolution->width, resolution->height));
     if (threads) add("--threads", std::to_string(*threads));
     if (seed) add("--seed", std::to_string(*seed));
@@ -155,6 +168,8 @@ bool setOverride(SceneOverrides& overrides, std::string_view option, std::string
         overrides.noiseThreshold = parseNoiseThreshold(value, fmt::format("{}{}", where, option));
     } else if (option == "--min-spp") {
         overrides.minSamplesPerPixel = requireInteger<int>(where, option, value, 1, kMaxSamplesPerPixel);
+    } else if (option == "--time-limit") {
+        overrides.timeLimitSeconds = parseTimeLimit(value, fmt::format("{}{}", where, option));
     } else if (option == "--resolution") {
         overrides.resolution = parseResolution(value, fmt::format("{}{}", where, option));
     } else if (option == "--threads") {

@@ -46,6 +46,13 @@ double parseExposure(std::string_view text, std::string_view origin = "--exposur
 /// standard error above 0 and at most 1, such as 0.02, found "nan"`.
 double parseNoiseThreshold(std::string_view text, std::string_view origin = "--noise-threshold");
 
+/// The most a time limit may be: a year, in seconds.
+inline constexpr double kMaxTimeLimitSeconds = 366.0 * 24 * 3600;
+
+/// A time limit in seconds, above 0 and at most kMaxTimeLimitSeconds. Throws Error naming
+/// `origin`: `--time-limit: expected seconds above 0 and at most 31622400, such as 600, found "0"`.
+double parseTimeLimit(std::string_view text, std::string_view origin = "--time-limit");
+
 /// Overrides of a scene's settings; an empty field leaves the scene's value.
 struct SceneOverrides {
     /// With adaptive sampling, the most samples a pixel takes.
@@ -53,6 +60,8 @@ struct SceneOverrides {
     /// Adaptive sampling's threshold and fewest samples per pixel (renderer/film/adaptive_settings.h).
     std::optional<double> noiseThreshold;
     std::optional<int> minSamplesPerPixel;
+    /// Seconds a frame may take (RenderSettings::timeLimitSeconds).
+    std::optional<double> timeLimitSeconds;
     std::optional<Resolution> resolution;
     std::optional<int> threads;
     std::optional<std::uint64_t> seed;
@@ -89,7 +98,7 @@ struct SceneOverrides {
 };
 
 /// Sets the field of `overrides` that the command-line option `option` names ("--spp",
-/// "--noise-threshold", "--min-spp", "--resolution", "--threads", "--seed", "--max-depth", "-o" or "--output", "--view",
+/// "--noise-threshold", "--min-spp", "--time-limit", "--resolution", "--threads", "--seed", "--max-depth", "-o" or "--output", "--view",
 /// "--exposure", "--frames", "--frame") from its text, checking it as `versor render` does. Returns false for an option
 /// that is not one of these (nothing is set). Throws Error for a bad value, e.g. `--spp: expected
 /// an integer from 1 to 16777216, found "0"`; `where` (e.g. "jobs.txt:3: ") prefixes the message.

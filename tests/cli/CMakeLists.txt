@@ -58,6 +58,9 @@ set(bad_options
     noise_threshold_infinite --noise-threshold=inf
     noise_threshold_above_one --noise-threshold=1.5
     min_spp_zero --min-spp=0
+    time_limit_zero --time-limit=0
+    time_limit_nan --time-limit=nan
+    time_limit_unit --time-limit=10s
     threads_negative --threads=-1
     max_depth_negative --max-depth=-1
     seed_word --seed=banana)

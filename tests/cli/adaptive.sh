@@ -46,6 +46,18 @@ run_versor compare adaptive.exr reference.exr --statistical --json report.json
 expect_status 0
 grep -q '"sample_ratio_source": *"spp"' report.json || fail "compare did not use the spp channel: $(cat report.json)"
 
+# --time-limit: a limit no round after the first fits stops the frame at 16 samples, which its
+# header says; rendered again at that spp, it is the same frame.
+run_versor render scene.json --spp 256 --time-limit 0.000001 -q -o limited.exr
+expect_status 0
+info=$(oiiotool --info -v limited.exr)
+[[ $(attribute_of "$info" samplesPerPixel) == 16 && $(attribute_of "$info" versor:timeLimited) == 1 ]] ||
+    fail "the time limit did not stop the frame at 16 spp: $info"
+run_versor render scene.json --spp 16 -q -o sixteen.exr
+expect_status 0
+expect_same_exr limited.exr sixteen.exr versor:timeLimit versor:timeLimited versor:renderKey renderTimeSeconds \
+    versor:commandLine
+
 # batch: on its command line and in a job file.
 run_versor batch scene.json --spp 32 --noise-threshold 0.2 -q -o batch.exr
 expect_status 0

@@ -33,6 +33,7 @@ struct PlanFixture : test::SceneFolder {
         // A threshold whose shortest decimal text must read back to the same double.
         setOverride(list[0].overrides, "--noise-threshold", "0.0123456789");
         setOverride(list[0].overrides, "--min-spp", "2");
+        setOverride(list[0].overrides, "--time-limit", "0.1");
         return list;
     }
     SceneOverrides commandLine() const {

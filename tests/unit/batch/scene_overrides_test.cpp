@@ -100,6 +100,15 @@ TEST(SceneOverrides, AdaptiveSamplingIsCheckedAppliedAndWritten) {
                               bad))
             << bad;
     EXPECT_EQ(parseNoiseThreshold("1"), 1.0);
+    EXPECT_TRUE(setOverride(overrides, "--time-limit", "90.5"));
+    EXPECT_EQ(overrides.toString(), "--spp 64 --noise-threshold 0.02 --min-spp 8 --time-limit 90.5");
+    overrides.applyTo(scene);
+    EXPECT_EQ(scene.render.timeLimitSeconds, 90.5);
+    for (const char* bad : {"0", "-1", "nan", "inf", "1e9", "10s", ""})
+        EXPECT_EQ(messageOf([&] { setOverride(overrides, "--time-limit", bad); }),
+                  fmt::format("--time-limit: expected seconds above 0 and at most 31622400, such as 600, found \"{}\"",
+                              bad))
+            << bad;
     EXPECT_EQ(messageOf([&] { setOverride(overrides, "--min-spp", "0"); }),
               "--min-spp: expected an integer from 1 to 16777216, found \"0\"");
     overrides.checkSampleCounts();

@@ -114,5 +114,32 @@ TEST(AdaptiveRender, StopsAtTheThresholdAndNotEarlier) {
     EXPECT_EQ(at(adaptive, 3, 8, "spp"), 16.0);
 }
 
+TEST(AdaptiveRender, ATimeLimitedFrameIsTheFrameOfTheSamplesItReached) {
+    // A limit no round after the first fits: the frame stops at the first round's 16 samples and
+    // is the 16-spp frame bit for bit, with or without a threshold.
+    for (const char* threshold : {"", R"(, "noise_threshold": 0.01)"}) {
+        const Scene scene = sceneFromJson(litFloor(std::string(R"({"resolution": [24, 16], "spp": 256)") + threshold + "}"));
+        const RenderWorld world(scene);
+        FrameRenderOptions options = frameOptions(scene);
+        options.timeLimitSeconds = 1e-9;
+        const std::optional<RenderedFrame> limited = renderFrame(world, makeCamera(scene), options);
+        ASSERT_TRUE(limited);
+        EXPECT_TRUE(limited->statistics.timeLimited) << threshold;
+        EXPECT_EQ(limited->statistics.samplesPerPixel, 16) << threshold;
+        Scene reached = scene;
+        reached.output.samplesPerPixel = 16;
+        EXPECT_EQ(limited->film.toImage(), renderImage(reached)) << threshold;
+    }
+    // A limit that is not reached leaves the frame as it is.
+    const Scene scene = sceneFromJson(litFloor(R"({"resolution": [24, 16], "spp": 20})"));
+    FrameRenderOptions options = frameOptions(scene);
+    options.timeLimitSeconds = 3600;
+    const std::optional<RenderedFrame> unlimited = renderFrame(RenderWorld(scene), makeCamera(scene), options);
+    ASSERT_TRUE(unlimited);
+    EXPECT_FALSE(unlimited->statistics.timeLimited);
+    EXPECT_EQ(unlimited->statistics.samplesPerPixel, 20);
+    EXPECT_EQ(unlimited->film.toImage(), renderImage(scene));
+}
+
 }  // namespace
 }  // namespace versor
