@@ -70,7 +70,7 @@ struct FilmOptions {
     bool shadowCatcher = false;
     bool sampleCount = false;  ///< spp
     /// Keeps a second radiance sum of one class of the pixel's samples (isFirstHalfSample), so
-    /// that adaptive sampling can compare two independent halves (renderer/render/adaptive_sampling.h).
+    /// that adaptive sampling can compare two independent halves (renderer/film/convergence.h).
     bool halves = false;
 };
 

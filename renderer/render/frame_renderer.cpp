@@ -140,8 +140,8 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     if (adaptive) filmOptions.halves = filmOptions.sampleCount = true;
     Film film(camera.width(), camera.height(), filmOptions);
 
-    // One round of every sample without adaptive sampling: the pixels' bundles, and so the
-    // image, are what they always were.
+    // One round of every sample without adaptive sampling or a time limit: the pixels' bundles,
+    // and so the image, are what they always were.
     const auto spp = static_cast<std::uint32_t>(options.samplesPerPixel);
     const bool timeLimited = options.timeLimitSeconds > 0;
     const std::vector<std::uint32_t> roundEnds =
