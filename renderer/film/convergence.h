@@ -5,8 +5,9 @@
 // nA + nB = n samples the variance of the pixel's mean M is E[(A - B)^2] * nA * nB / n^2 (a
 // quarter of it for equal halves), per channel; a firefly in one half shows at once as a
 // difference. Measured behind rough glass (tests/unit/render/adaptive_render_test.cpp), pixels
-// stop where s^2 / n of their samples is the threshold: the estimate does not credit the
-// sampler's stratification, and their actual error against a reference was 0.43 of it.
+// stop where s^2 / n of their samples is about the threshold (0.028 at 0.03): the estimate does
+// not credit the sampler's stratification, and their actual error against a reference was a
+// third of it (0.0096).
 // The pixel's squared relative error r^2 is the sum of the three channels' variances of the mean
 // over the squared length of M: relative, so a dark pixel must be as clean as a bright one, and
 // a black pixel (every sample 0) has converged.
