@@ -78,9 +78,10 @@ int RenderCommand::run() const {
     overrides.sceneOverrides().applyTo(scene);
     // (A batch's --min-spp is a default for every job, adaptive or not; here it is for this scene.)
     if (overrides.minSamplesPerPixel && !scene.output.adaptive.enabled())
-        throw UsageError(fmt::format("--min-spp: {} has no \"noise_threshold\" and none was given; --min-spp is the "
-                                     "fewest samples of adaptive sampling, give --noise-threshold too",
-                                     scenePath));
+        throw UsageError(
+            fmt::format("--min-spp: {} has no \"noise_threshold\" and none was given; --min-spp is the "
+                        "fewest samples of adaptive sampling, give --noise-threshold too",
+                        scenePath));
     SequenceOptions options;
     options.frames = selection.resolve(scene);
     options.resume = resume;

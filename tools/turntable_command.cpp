@@ -239,8 +239,8 @@ TurntableSpec specOf(const TurntableCommand& command) {
     if (command.minSamplesPerPixel > command.samplesPerPixel)
         throw UsageError(fmt::format("--min-spp: expected at most --spp ({}), the most samples a pixel takes, found {}",
                                      command.samplesPerPixel, *command.minSamplesPerPixel));
-    if (command.noiseThreshold) spec.adaptive.noiseThreshold = parseNoiseThreshold(*command.noiseThreshold);
-    spec.adaptive.minSamplesPerPixel = command.minSamplesPerPixel;
+    if (command.noiseThreshold) spec.noiseThreshold = parseNoiseThreshold(*command.noiseThreshold);
+    spec.minSamplesPerPixel = command.minSamplesPerPixel;
     spec.clay = command.clay;
     spec.ground = command.ground == "none"   ? TurntableGround::None
                   : command.ground == "disk" ? TurntableGround::Disk

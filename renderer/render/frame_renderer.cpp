@@ -162,8 +162,9 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     statistics.samplesPerPixel = options.samplesPerPixel;
     std::uint64_t activePixels = std::uint64_t(camera.width()) * std::uint64_t(camera.height());
     for (std::size_t round = 0; round < roundEnds.size(); ++round) {
-        if (round > 0 && timeLimited && wouldPassTheLimit(secondsSince(start), film, activePixels,
-                                                          roundEnds[round] - roundEnds[round - 1], options)) {
+        if (round > 0 && timeLimited &&
+            wouldPassTheLimit(secondsSince(start), film, activePixels, roundEnds[round] - roundEnds[round - 1],
+                              options)) {
             statistics.samplesPerPixel = static_cast<int>(roundEnds[round - 1]);
             statistics.timeLimited = true;
             if (options.progress) options.progress(allTiles, allTiles);

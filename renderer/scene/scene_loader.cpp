@@ -54,7 +54,8 @@ void readFilm(Scene& scene, const JsonNode& node) {
     }
     if (const auto minimum = node.optional("min_spp")) {
         if (!adaptive.enabled())
-            throw minimum->error("\"min_spp\" is the fewest samples of adaptive sampling; give \"noise_threshold\" too");
+            throw minimum->error(
+                "\"min_spp\" is the fewest samples of adaptive sampling; give \"noise_threshold\" too");
         adaptive.minSamplesPerPixel = minimum->integer<int>(1, scene.output.samplesPerPixel);
     }
 }

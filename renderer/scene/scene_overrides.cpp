@@ -85,9 +85,10 @@ double parseNoiseThreshold(std::string_view text, std::string_view origin) {
     const char* end = text.data() + text.size();
     const auto [ptr, error] = std::from_chars(text.data(), end, value);
     if (text.empty() || error != std::errc() || ptr != end || !(value > 0 && value <= kMaxNoiseThreshold))
-        throw Error(fmt::format("{}: expected a relative standard error above 0 and at most {:g}, such as 0.02, "
-                                "found \"{}\"",
-                                origin, kMaxNoiseThreshold, text));
+        throw Error(
+            fmt::format("{}: expected a relative standard error above 0 and at most {:g}, such as 0.02, "
+                        "found \"{}\"",
+                        origin, kMaxNoiseThreshold, text));
     return value;
 }
 

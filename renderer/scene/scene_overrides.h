@@ -98,9 +98,10 @@ struct SceneOverrides {
 };
 
 /// Sets the field of `overrides` that the command-line option `option` names ("--spp",
-/// "--noise-threshold", "--min-spp", "--time-limit", "--resolution", "--threads", "--seed", "--max-depth", "-o" or "--output", "--view",
-/// "--exposure", "--frames", "--frame") from its text, checking it as `versor render` does. Returns false for an option
-/// that is not one of these (nothing is set). Throws Error for a bad value, e.g. `--spp: expected
+/// "--noise-threshold", "--min-spp", "--time-limit", "--resolution", "--threads", "--seed",
+/// "--max-depth", "-o" or "--output", "--view", "--exposure", "--frames", "--frame") from its
+/// text, checking it as `versor render` does. Returns false for an option that is not one of
+/// these (nothing is set). Throws Error for a bad value, e.g. `--spp: expected
 /// an integer from 1 to 16777216, found "0"`; `where` (e.g. "jobs.txt:3: ") prefixes the message.
 bool setOverride(SceneOverrides& overrides, std::string_view option, std::string_view value,
                  std::string_view where = "");

@@ -153,9 +153,9 @@ TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& mod
                      {"up", vec(framing.up)},
                      {"fov", spec.verticalFovDegrees}};
     doc["film"] = {{"resolution", {spec.width, spec.height}}, {"spp", spec.samplesPerPixel}};
-    if (spec.adaptive.enabled()) {
-        doc["film"]["noise_threshold"] = spec.adaptive.noiseThreshold;
-        if (spec.adaptive.minSamplesPerPixel) doc["film"]["min_spp"] = *spec.adaptive.minSamplesPerPixel;
+    if (spec.noiseThreshold > 0) {
+        doc["film"]["noise_threshold"] = spec.noiseThreshold;
+        if (spec.minSamplesPerPixel) doc["film"]["min_spp"] = *spec.minSamplesPerPixel;
     }
     doc["output"] = {{"path", spec.outputPattern}};
     doc["render"] = {{"max_depth", spec.maxDepth}, {"seed", spec.seed}};

@@ -11,7 +11,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "renderer/film/adaptive_settings.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/math/quaternion.h"
 #include "renderer/math/vec3.h"
@@ -58,8 +57,10 @@ struct TurntableSpec {
     int width = 320;
     int height = 240;
     int samplesPerPixel = 32;
-    /// Adaptive sampling, written into the film section when enabled.
-    AdaptiveSettings adaptive;
+    /// Adaptive sampling's "noise_threshold" (0: off) and "min_spp", written into the film
+    /// section when on (renderer/film/adaptive_settings.h, which this module may not include).
+    double noiseThreshold = 0;
+    std::optional<int> minSamplesPerPixel;
     int maxDepth = 6;
     std::uint64_t seed = 1;
     /// Clay on every part even where the OBJ's MTL defines a material.

@@ -105,9 +105,9 @@ TEST(SceneOverrides, AdaptiveSamplingIsCheckedAppliedAndWritten) {
     overrides.applyTo(scene);
     EXPECT_EQ(scene.render.timeLimitSeconds, 90.5);
     for (const char* bad : {"0", "-1", "nan", "inf", "1e9", "10s", ""})
-        EXPECT_EQ(messageOf([&] { setOverride(overrides, "--time-limit", bad); }),
-                  fmt::format("--time-limit: expected seconds above 0 and at most 31622400, such as 600, found \"{}\"",
-                              bad))
+        EXPECT_EQ(
+            messageOf([&] { setOverride(overrides, "--time-limit", bad); }),
+            fmt::format("--time-limit: expected seconds above 0 and at most 31622400, such as 600, found \"{}\"", bad))
             << bad;
     EXPECT_EQ(messageOf([&] { setOverride(overrides, "--min-spp", "0"); }),
               "--min-spp: expected an integer from 1 to 16777216, found \"0\"");

@@ -171,7 +171,8 @@ TEST(StatisticalTest, AReferenceWithoutVarianceIsAMismatch) {
 // and carry no variance of their own, against a 4096-sample reference. Its noise is what each
 // pixel's own count makes it.
 Image adaptiveTest(unsigned seed, double sampleVariance, bool withCounts) {
-    Image test(64, 64, withCounts ? std::vector<std::string>{"R", "G", "B", "spp"} : std::vector<std::string>{"R", "G", "B"});
+    Image test(64, 64,
+               withCounts ? std::vector<std::string>{"R", "G", "B", "spp"} : std::vector<std::string>{"R", "G", "B"});
     std::mt19937 rng(seed);
     std::normal_distribution<double> normal;
     for (int y = 0; y < 64; ++y)

@@ -18,7 +18,8 @@ using test::sceneFromJson;
 std::string emitterBehindGlass(const std::string& film) {
     return R"({
       "camera": {"position": [0, 0, 4], "look_at": [0, 0, 0], "fov": 30},
-      "film": )" + film + R"(,
+      "film": )" +
+           film + R"(,
       "output": {"aovs": ["variance"]},
       "materials": {"lamp": {"type": "emissive", "radiance": [2, 2, 2]},
                     "frosted": {"type": "principled", "base_color": [1, 1, 1], "transmission": 1,
@@ -38,7 +39,8 @@ double at(const Image& image, int x, int y, const char* channel) { return image.
 std::string litFloor(const std::string& film) {
     return R"({
       "camera": {"position": [0, 3, 0.5], "look_at": [0, 0, 0]},
-      "film": )" + film + R"(,
+      "film": )" +
+           film + R"(,
       "output": {"aovs": ["variance"]},
       "materials": {"white": {"type": "diffuse", "albedo": [0.7, 0.7, 0.7]},
                     "lamp": {"type": "emissive", "radiance": [8, 8, 8]}},
@@ -118,7 +120,8 @@ TEST(AdaptiveRender, ATimeLimitedFrameIsTheFrameOfTheSamplesItReached) {
     // A limit no round after the first fits: the frame stops at the first round's 16 samples and
     // is the 16-spp frame bit for bit, with or without a threshold.
     for (const char* threshold : {"", R"(, "noise_threshold": 0.01)"}) {
-        const Scene scene = sceneFromJson(litFloor(std::string(R"({"resolution": [24, 16], "spp": 256)") + threshold + "}"));
+        const Scene scene =
+            sceneFromJson(litFloor(std::string(R"({"resolution": [24, 16], "spp": 256)") + threshold + "}"));
         const RenderWorld world(scene);
         FrameRenderOptions options = frameOptions(scene);
         options.timeLimitSeconds = 1e-9;
