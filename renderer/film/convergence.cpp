@@ -7,6 +7,19 @@
 
 namespace versor {
 
+namespace {
+
+// r^2 of a quantity whose mean over n samples has `meanSquared` as its squared length, and whose
+// halves' means differ by a vector of squared length `differenceSquared`.
+double relativeSquared(double differenceSquared, double meanSquared, double nA, double nB) {
+    const double n = nA + nB;
+    const double meanVariance = differenceSquared * nA * nB / (n * n);
+    if (meanVariance == 0) return 0;  // every sample alike, black ones too
+    return meanSquared > 0 ? meanVariance / meanSquared : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
 double relativeErrorSquared(const Film& film, int x, int y) {
     const double n = film.sampleCount(x, y);
     const double nA = film.firstHalfSampleCount(x, y);
@@ -15,11 +28,20 @@ double relativeErrorSquared(const Film& film, int x, int y) {
     const Vec3& sum = film.radianceSum(x, y);
     const Vec3& sumA = film.firstHalfRadianceSum(x, y);
     const Vec3 difference = sumA / nA - (sum - sumA) / nB;
-    const double meanVariance = dot(difference, difference) * nA * nB / (n * n);
-    if (meanVariance == 0) return 0;  // every sample alike, black ones too
     const Vec3 mean = sum / n;
-    const double meanSquared = dot(mean, mean);
-    return meanSquared > 0 ? meanVariance / meanSquared : std::numeric_limits<double>::infinity();
+    const double radiance = relativeSquared(dot(difference, difference), dot(mean, mean), nA, nB);
+    if (!film.options().shadowCatcher) return radiance;
+    // A shadow catcher's samples are black: its shadow's noise is that of the share of the light
+    // that still arrives, lit / unshadowed (film.h; the background is multiplied by it), each
+    // half's ratio of its sums against the other's. No light at all in both halves is no shadow.
+    const double litA = film.firstHalfCatcherLitSum(x, y), litB = film.catcherLitSum(x, y) - litA;
+    const double unshadowedA = film.firstHalfCatcherUnshadowedSum(x, y);
+    const double unshadowedB = film.catcherUnshadowedSum(x, y) - unshadowedA;
+    if (unshadowedA <= 0 && unshadowedB <= 0) return radiance;
+    if (unshadowedA <= 0 || unshadowedB <= 0) return std::numeric_limits<double>::infinity();
+    const double keptA = litA / unshadowedA, keptB = litB / unshadowedB;
+    const double kept = (litA + litB) / (unshadowedA + unshadowedB);
+    return std::max(radiance, relativeSquared((keptA - keptB) * (keptA - keptB), kept * kept, nA, nB));
 }
 
 std::uint64_t stopConvergedPixels(const Film& film, double threshold, std::vector<std::uint8_t>& active) {

@@ -10,7 +10,10 @@
 // third of it (0.0096).
 // The pixel's squared relative error r^2 is the sum of the three channels' variances of the mean
 // over the squared length of M: relative, so a dark pixel must be as clean as a bright one, and
-// a black pixel (every sample 0) has converged.
+// a black pixel (every sample 0) has converged. Where the film keeps shadow catchers, the share
+// of the light that still reaches their hits past the occluders (lit / unshadowed, which the
+// background is multiplied by) is estimated the same way from the halves' ratios, and the larger
+// of the two r^2 counts: the catcher's own samples are black, its shadow is not.
 //
 // One pixel's difference of halves is a single draw per channel, so it may agree by chance; the
 // decision pools r^2 over the pixel's 3 x 3 window (fewer at the image's border), 27 draws, and a

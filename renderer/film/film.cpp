@@ -49,6 +49,10 @@ Film::Film(int width, int height, FilmOptions options) : m_width(width), m_heigh
     if (options.halves) {
         m_firstHalfSum.assign(pixels, Vec3{});
         m_firstHalfCounts.assign(pixels, 0);
+        if (options.shadowCatcher) {
+            m_firstHalfLitSum.assign(pixels, 0.0);
+            m_firstHalfUnshadowedSum.assign(pixels, 0.0);
+        }
     }
 }
 
@@ -76,6 +80,10 @@ bool Film::addSample(int x, int y, const FilmSample& sample) {
     if (m_options.halves && isFirstHalfSample(sampleIndex)) {
         m_firstHalfSum[i] += radiance;
         ++m_firstHalfCounts[i];
+        if (sample.catcher.caught) {
+            m_firstHalfLitSum[i] += double(sample.catcher.lit);
+            m_firstHalfUnshadowedSum[i] += double(sample.catcher.unshadowed);
+        }
     }
     if (m_options.variance) {
         // Welford's update with the mean taken from the running sum: the deviation from the old

@@ -142,6 +142,16 @@ public:
     /// (isFirstHalfSample); FilmOptions::halves only.
     const Vec3& firstHalfRadianceSum(int x, int y) const { return m_firstHalfSum[index(x, y)]; }
     std::uint32_t firstHalfSampleCount(int x, int y) const { return m_firstHalfCounts[index(x, y)]; }
+    /// The sums of the light arriving at the shadow catcher hits of pixel (x, y) with occluders
+    /// and without (ShadowCatch::lit, unshadowed), of the first half-set of its samples;
+    /// FilmOptions::shadowCatcher and FilmOptions::halves only. (Those of all its samples are
+    /// catcherLitSum() and catcherUnshadowedSum().)
+    double firstHalfCatcherLitSum(int x, int y) const { return m_firstHalfLitSum[index(x, y)]; }
+    double firstHalfCatcherUnshadowedSum(int x, int y) const { return m_firstHalfUnshadowedSum[index(x, y)]; }
+    /// The sums of the light arriving at the shadow catcher hits of pixel (x, y) with occluders
+    /// and without; FilmOptions::shadowCatcher only.
+    double catcherLitSum(int x, int y) const { return m_catcherLitSum[index(x, y)]; }
+    double catcherUnshadowedSum(int x, int y) const { return m_catcherUnshadowedSum[index(x, y)]; }
 
     /// The channel names toImage() produces for these options, in order.
     static std::vector<std::string> channelNames(const FilmOptions& options);
@@ -178,6 +188,8 @@ private:
     std::vector<double> m_catcherUnshadowedSum;
     std::vector<Vec3> m_firstHalfSum;
     std::vector<std::uint32_t> m_firstHalfCounts;
+    std::vector<double> m_firstHalfLitSum;
+    std::vector<double> m_firstHalfUnshadowedSum;
 };
 
 }  // namespace versor

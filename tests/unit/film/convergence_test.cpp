@@ -64,6 +64,28 @@ TEST(Convergence, AHalfWithoutSamplesIsUnknownAndABlackPixelHasConverged) {
     EXPECT_EQ(relativeErrorSquared(film, 1, 0), 0.0);
 }
 
+TEST(Convergence, AShadowCatchersShadowCountsThoughItsSamplesAreBlack) {
+    Film film(1, 1, {.shadowCatcher = true, .halves = true});
+    // Caught samples see black before the catcher; the share of the light that still arrives is
+    // 1/4 in the first half and 3/4 in the second: r^2 = (1/2)^2 / 4 / (1/2)^2 for the shadow,
+    // 0 for the radiance.
+    for (const float lit : {1.0f, 1.0f, 3.0f, 3.0f}) {
+        FilmSample sample = grey(0.0f);
+        sample.catcher = {true, {0.5f, 0.5f, 0.5f}, lit, 4.0f};
+        film.addSample(0, 0, sample);
+    }
+    EXPECT_DOUBLE_EQ(relativeErrorSquared(film, 0, 0), 0.25);
+    // Unshadowed light whose one-sample estimates vary, but every one unblocked: no shadow, and
+    // nothing to wait for.
+    Film open(1, 1, {.shadowCatcher = true, .halves = true});
+    for (const float light : {1.0f, 5.0f, 2.0f, 7.0f}) {
+        FilmSample sample = grey(0.0f);
+        sample.catcher = {true, {0.5f, 0.5f, 0.5f}, light, light};
+        open.addSample(0, 0, sample);
+    }
+    EXPECT_EQ(relativeErrorSquared(open, 0, 0), 0.0);
+}
+
 TEST(Convergence, ANoisyPixelKeepsItsWindowSampling) {
     Film film(5, 5, {.halves = true});
     for (int y = 0; y < 5; ++y)
