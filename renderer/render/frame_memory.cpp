@@ -19,10 +19,10 @@ std::uint64_t frameMemoryBytes(const OutputSettings& output) {
     if (aovs.depth) film += 8 + 4;
     // A shadow catcher's: a 32-bit count, a double Vec3 background sum, two double light sums.
     if (aovs.shadowCatcher) film += 4 + 24 + 8 + 8;
-    // Adaptive sampling's: a double Vec3 sum and a 32-bit count of the first half-set, the
-    // pixel's active flag, and the spp channel.
+    // Adaptive sampling's: a double Vec3 sum and a 32-bit count of the first half-set (and a
+    // shadow catcher's two double light sums of it), the pixel's active flag, and the spp channel.
     const bool adaptive = output.adaptive.enabled();
-    if (adaptive) film += 24 + 4 + 1;
+    if (adaptive) film += 24 + 4 + 1 + (aovs.shadowCatcher ? 16 : 0);
     const bool sampleCount = adaptive || aovs.sampleCount;
     const std::uint64_t channels = 4 + (aovs.albedo ? 3 : 0) + (aovs.normal ? 3 : 0) + (aovs.depth ? 1 : 0) +
                                    (aovs.variance ? 3 : 0) + (sampleCount ? 1 : 0);

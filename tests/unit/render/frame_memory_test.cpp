@@ -24,10 +24,10 @@ TEST(FrameMemory, CountsTheFilmImageEncoderAndPreviewPerPixel) {
     // A shadow catcher's sums: no channel, 44 bytes of film.
     output.aovs.shadowCatcher = true;
     EXPECT_EQ(frameMemoryBytes(output), 1000u * (124 + 44 + 56 + 28 + 4));
-    // Adaptive sampling's half-set sum and count and active flag (29 bytes of film), and the spp
-    // channel as float and half.
+    // Adaptive sampling's half-set sums and count and active flag (29 bytes of film, 16 more for
+    // the shadow catcher's), and the spp channel as float and half.
     output.adaptive.noiseThreshold = 0.01;
-    EXPECT_EQ(frameMemoryBytes(output), 1000u * (124 + 44 + 29 + 60 + 30 + 4));
+    EXPECT_EQ(frameMemoryBytes(output), 1000u * (124 + 44 + 45 + 60 + 30 + 4));
     // 65536 x 65536 does not overflow: 256 GiB.
     EXPECT_EQ(frameMemoryBytes(sized(65536, 65536)), std::uint64_t(64) << 32);
 }
