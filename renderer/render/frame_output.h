@@ -28,7 +28,12 @@ struct FrameMetadata {
     std::int32_t frame = 0;
     /// The animation time of the frame in [0, 1] (0 for a still).
     double time = 0;
+    /// With adaptive sampling, the most a pixel takes.
     int samplesPerPixel = 0;
+    /// Written as versor:noiseThreshold, versor:minSpp and versor:meanSpp when enabled.
+    AdaptiveSettings adaptive;
+    /// Written as versor:timeLimit, with versor:timeLimited (1 when it stopped the frame), when set.
+    double timeLimitSeconds = 0;
     int maxDepth = 0;
     int width = 0, height = 0;
     std::uint64_t seed = 0;

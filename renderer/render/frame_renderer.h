@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 
+#include "renderer/film/adaptive_settings.h"
 #include "renderer/film/film.h"
 #include "renderer/integrator/camera.h"
 #include "renderer/integrator/path_tracer.h"
@@ -15,7 +16,17 @@
 namespace versor {
 
 struct FrameRenderOptions {
+    /// Samples per pixel; with adaptive sampling, the most a pixel takes.
     int samplesPerPixel = 16;
+    /// Adaptive sampling (off by default): pixels stop in rounds (renderer/render/sampling_rounds.h)
+    /// once they converge, and the film gets the spp channel.
+    AdaptiveSettings adaptive;
+    /// A time limit in seconds (0: none). The frame is then rendered in the rounds of adaptive
+    /// sampling (renderer/render/sampling_rounds.h) whether or not a threshold is set, and a round
+    /// that would end past the limit (at the pace of the rounds so far) is not started; the first
+    /// always is. The frame is then the one of its last round's count as samplesPerPixel
+    /// (FrameStatistics::samplesPerPixel), bit for bit, which its header records.
+    double timeLimitSeconds = 0;
     /// The seed every random number of this frame derives from, with the pixel and sample.
     std::uint64_t seed = 0;
     /// The frame number, also part of every random number's key.
@@ -31,14 +42,20 @@ struct FrameRenderOptions {
     bool motionBlur = false;
     /// Set from any thread to stop; the frame is then abandoned.
     const std::atomic<bool>* cancel = nullptr;
-    /// Called with (tiles done, tiles in all) as tiles finish; calls are serialized.
+    /// Called with (tiles done, tiles in all) as tiles finish; calls are serialized. An adaptive
+    /// frame counts every round's tiles, and jumps to the end when every pixel has converged.
     std::function<void(int, int)> progress;
 };
 
 struct FrameStatistics {
     double renderSeconds = 0;
+    /// Camera samples taken, dropped ones included.
     std::uint64_t samples = 0;
     RayCounts rays;
+    /// The samples per pixel the frame is the render of: FrameRenderOptions::samplesPerPixel, or
+    /// fewer when the time limit stopped it (then timeLimited).
+    int samplesPerPixel = 0;
+    bool timeLimited = false;
     /// Samples dropped because a path returned NaN or infinity (a bug, reported as a warning).
     std::uint64_t nonFiniteSamples = 0;
     int threads = 0;

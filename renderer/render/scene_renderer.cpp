@@ -11,9 +11,11 @@ Camera makeCamera(const Scene& scene, std::optional<double> frame) {
 FrameRenderOptions frameOptions(const Scene& scene) {
     FrameRenderOptions options;
     options.samplesPerPixel = scene.output.samplesPerPixel;
+    options.adaptive = scene.output.adaptive;
     options.seed = scene.render.seed;
     options.frame = scene.animation.firstFrame;
     options.threads = scene.render.threads;
+    options.timeLimitSeconds = scene.render.timeLimitSeconds;
     options.pathTracer = {scene.render.maxDepth, scene.render.russianRouletteStartDepth};
     options.aovs = scene.output.aovs;
     return options;

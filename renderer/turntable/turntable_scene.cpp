@@ -153,6 +153,10 @@ TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& mod
                      {"up", vec(framing.up)},
                      {"fov", spec.verticalFovDegrees}};
     doc["film"] = {{"resolution", {spec.width, spec.height}}, {"spp", spec.samplesPerPixel}};
+    if (spec.noiseThreshold > 0) {
+        doc["film"]["noise_threshold"] = spec.noiseThreshold;
+        if (spec.minSamplesPerPixel) doc["film"]["min_spp"] = *spec.minSamplesPerPixel;
+    }
     doc["output"] = {{"path", spec.outputPattern}};
     doc["render"] = {{"max_depth", spec.maxDepth}, {"seed", spec.seed}};
     doc["materials"] = materials;
