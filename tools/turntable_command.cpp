@@ -25,6 +25,7 @@
 #include "renderer/image/atomic_file.h"
 #include "renderer/render/frame_memory.h"
 #include "renderer/render/sequence_renderer.h"
+#include "renderer/scene/gltf/gltf_scene.h"
 #include "renderer/scene/rotation_text.h"
 #include "renderer/scene/scene_error.h"
 #include "renderer/scene/scene_loader.h"
@@ -107,11 +108,16 @@ std::string describeAxis(const Vec3& a) {
 }  // namespace
 
 CLI::App* TurntableCommand::attach(CLI::App& app) {
-    CLI::App* sub = app.add_subcommand("turntable", "Write a turntable scene for an OBJ model and render it");
+    CLI::App* sub = app.add_subcommand("turntable", "Write a turntable scene for an OBJ or glTF model and render it");
     sub->footer(
         "Exit codes: 0 done (also when --preview found no ffmpeg, a warning), 1 error, 2 bad command line, 130 "
         "interrupted.");
-    sub->add_option("model", modelPath, "The model (Wavefront OBJ; its MTL materials are used)")->required();
+    sub->add_option("model", modelPath,
+                    "The model: a Wavefront OBJ (its MTL materials are used) or a glTF 2.0 .gltf/.glb (its materials, "
+                    "at rest)")
+        ->required();
+    sub->add_flag("--play-animation", playAnimation,
+                  "A glTF model's own animations play (all together, from frame 1) while it turns");
     sub->add_option("--frames", frames, "Frames in the turntable, numbered from 1")
         ->check(numberRange(1, 100000))
         ->capture_default_str();
@@ -257,7 +263,7 @@ void reportScene(const TurntableCommand& command, const TurntableSpec& spec, con
     fmt::print(
         stderr, "versor: {} is {:.4g} x {:.4g} x {:.4g}; materials: {}\n", command.modelPath, size.x, size.y, size.z,
         clayCount == turntable.slotCount ? std::string(command.clay ? "clay (--clay)" : "clay (no MTL materials)")
-        : clayCount == 0                 ? std::string("from its MTL")
+        : clayCount == 0                 ? std::string(spec.gltfModel ? "from the glTF" : "from its MTL")
                          : fmt::format("from its MTL, clay on {} of {} parts", clayCount, turntable.slotCount));
     const std::string ground = spec.ground == TurntableGround::None            ? ", no ground"
                                : spec.ground == TurntableGround::ShadowCatcher ? ", a shadow-catcher ground"
@@ -316,7 +322,17 @@ WrittenScene writeScene(const TurntableCommand& command) {
     requireUtf8(command.modelPath, "the model's name");
     if (command.output) requireUtf8(*command.output, "the --output path");
     if (command.environmentMap) requireUtf8(*command.environmentMap, "the --env path");
-    const ObjFile obj = loadObj(model);
+    // A glTF is framed by all its meshes at rest; an OBJ by its mesh, with its MTL materials.
+    spec.gltfModel = isGltfPath(command.modelPath);
+    spec.playAnimation = command.playAnimation;
+    if (command.playAnimation && !spec.gltfModel)
+        throw UsageError(
+            fmt::format("--play-animation plays a glTF model's own animation, and {} is an OBJ", command.modelPath));
+    ObjFile obj;
+    if (spec.gltfModel)
+        obj.mesh = gltfRestPoseMesh(command.modelPath);
+    else
+        obj = loadObj(model);
     const fs::path sceneFolder = scenePath.parent_path().empty() ? fs::path(".") : scenePath.parent_path();
     MadeFolders folders;
     folders.make(sceneFolder);

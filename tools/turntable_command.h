@@ -32,6 +32,7 @@ struct TurntableCommand {
     std::optional<std::string> sceneOut;
     std::optional<std::string> environmentMap;
     bool clay = false;
+    bool playAnimation = false;
     std::string ground = "disk";
     std::optional<std::string> background;
     std::optional<std::string> preview;

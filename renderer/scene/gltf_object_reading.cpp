@@ -12,13 +12,24 @@
 namespace versor {
 
 void readGltfObject(SceneReading& reading, const JsonNode& object, std::size_t index) {
-    object.allowKeys({"gltf", "name", "translation", "rotation", "scale", "pivot", "orientation", "spin", "keyframes",
-                      "interpolation", "path", "animation", "scene"});
+    object.allowKeys({"gltf", "name", "material", "translation", "rotation", "scale", "pivot", "orientation", "spin",
+                      "keyframes", "interpolation", "path", "animation", "scene"});
     Scene& scene = reading.scene;
     const JsonNode file = object.required("gltf");
     if (!isGltfPath(file.string())) throw file.expected("a glTF file, .gltf or .glb");
     GltfChoices choices;
-    if (const auto animation = object.optional("animation")) choices.animation = animation->string();
+    // "animation": a name or index, or false for none (the rest pose); all of them by default.
+    if (const auto animation = object.optional("animation")) {
+        if (animation->isBoolean() && !animation->boolean())
+            choices.playAnimations = false;
+        else if (animation->isString())
+            choices.animation = animation->string();
+        else
+            throw animation->expected("an animation's name or index as a string, or false for none");
+    }
+    // "material": one of the scene's materials for every primitive (a clay turntable).
+    std::optional<std::size_t> everywhere;
+    if (const auto material = object.optional("material")) everywhere = findMaterial(reading, *material);
     if (const auto chosen = object.optional("scene")) choices.scene = chosen->string();
     // The glTF's time 0 is the scene's first frame.
     choices.framesPerSecond = scene.animation.framesPerSecond;
@@ -40,6 +51,10 @@ void readGltfObject(SceneReading& reading, const JsonNode& object, std::size_t i
 
     std::vector<std::size_t> materials;
     for (Material& material : asset.materials) {
+        if (everywhere) {
+            materials.push_back(*everywhere);
+            continue;
+        }
         if (const auto own = reading.materialsByName.find(material.name); own != reading.materialsByName.end()) {
             materials.push_back(own->second);
             continue;

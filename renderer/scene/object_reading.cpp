@@ -21,6 +21,16 @@
 
 namespace versor {
 
+std::size_t findMaterial(const SceneReading& reading, const JsonNode& node) {
+    const std::string& name = node.string();
+    if (const auto found = reading.materialsByName.find(name); found != reading.materialsByName.end())
+        return found->second;
+    std::vector<std::string_view> names;
+    for (const auto& entry : reading.materialsByName) names.push_back(entry.first);
+    throw node.error(fmt::format("material \"{}\" does not exist; {}", name,
+                                 names.empty() ? "the scene defines no \"materials\"" : nameHint(name, names)));
+}
+
 namespace {
 
 // A texture an MTL material names, loaded once per file, with its -s, -o and -clamp options.
@@ -238,16 +248,6 @@ std::size_t readMesh(SceneReading& reading, const JsonNode& object) {
     reading.meshesBySource.emplace(key, scene.meshes.size());
     scene.meshes.push_back(std::move(asset));
     return scene.meshes.size() - 1;
-}
-
-std::size_t findMaterial(const SceneReading& reading, const JsonNode& node) {
-    const std::string& name = node.string();
-    if (const auto found = reading.materialsByName.find(name); found != reading.materialsByName.end())
-        return found->second;
-    std::vector<std::string_view> names;
-    for (const auto& entry : reading.materialsByName) names.push_back(entry.first);
-    throw node.error(fmt::format("material \"{}\" does not exist; {}", name,
-                                 names.empty() ? "the scene defines no \"materials\"" : nameHint(name, names)));
 }
 
 // The material of every slot: "material" for all of them, "materials" per slot name, else the

@@ -98,6 +98,9 @@ std::shared_ptr<const Texture> loadTexture(SceneReading& reading, const std::str
 /// `encoding` (see loadTexture). Errors point at the offending value.
 TextureMap readTextureMap(SceneReading& reading, const JsonNode& node, ColorEncoding encoding);
 
+/// The material a scene file's name at `node` means; an error with the nearest name otherwise.
+std::size_t findMaterial(const SceneReading& reading, const JsonNode& node);
+
 /// An object that places a glTF file ({"gltf": ...}; scenes/README.md, "glTF files"): the file's
 /// meshes and materials, its nodes below the object's transform, named "<name>/<node>"; an
 /// unnamed object is "objects/<index>".

@@ -37,7 +37,8 @@ std::vector<std::string> slotsWithoutMtl(const ObjFile& model) {
 }
 
 Json modelObject(const TurntableSpec& spec, const TurntableScene& scene) {
-    Json object = {{"name", spec.modelName}, {"mesh", spec.modelPath}};
+    Json object = {{"name", spec.modelName}, {spec.gltfModel ? "gltf" : "mesh", spec.modelPath}};
+    if (spec.gltfModel && !spec.playAnimation) object["animation"] = false;
     if (scene.claySlots.size() == scene.slotCount) {
         object["material"] = "clay";
     } else if (!scene.claySlots.empty()) {
@@ -112,6 +113,8 @@ TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& mod
             spec.elevationDegrees, spec.elevationDegrees, lowestElevationDegrees(framing)));
     scene.slotCount = std::max<std::size_t>(1, model.mesh.materialSlotNames.size());
     scene.claySlots = slotsWithoutMtl(model);
+    // A glTF's primitives all have materials (its default one where the file gives none).
+    if (spec.gltfModel) scene.claySlots.clear();
     if (spec.clay) {
         scene.claySlots = model.mesh.materialSlotNames;
         if (scene.claySlots.empty()) scene.claySlots = {""};

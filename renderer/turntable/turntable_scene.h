@@ -36,8 +36,13 @@ enum class TurntableGround {
 struct TurntableSpec {
     /// The model object's name in the scene.
     std::string modelName = "model";
-    /// The OBJ file, relative to the scene file.
+    /// The OBJ or glTF file, relative to the scene file.
     std::string modelPath;
+    /// The model is a glTF file: its object is {"gltf": ...}, its materials are its own (clay
+    /// only with `clay`), and it keeps its rest pose unless `playAnimation`.
+    bool gltfModel = false;
+    /// A glTF model's own animation plays while it turns, from frame 1.
+    bool playAnimation = false;
     /// The output pattern, relative to the scene file (e.g. "model.####.exr").
     std::string outputPattern;
     /// An equirectangular environment map (relative to the scene file) that replaces the
@@ -70,7 +75,9 @@ struct TurntableSpec {
     TurntableBackground background;
 };
 
-/// The document and what was decided on the way, for the command's messages.
+/// The document and what was decided on the way, for the command's messages. For a glTF model,
+/// `model` holds its triangles placed in the file's own space (every node's mesh, at its rest
+/// pose) and no materials.
 struct TurntableScene {
     nlohmann::ordered_json document;
     ModelBounds bounds;

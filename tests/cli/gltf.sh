@@ -34,3 +34,18 @@ cp studio.glb shots/
 run_versor batch shots --resolution 8x6 --spp 1 -q
 expect_status 0
 [[ -f renders/studio.exr ]] || fail "batch over a folder did not render its .glb: $(ls -R)"
+
+# A turntable of a glTF: its scene places the file as a "gltf" object at rest, with its own
+# materials; --play-animation lets its animation play, and means nothing for an OBJ.
+run_versor turntable studio.glb --frames 2 --resolution 16x12 --spp 1 --no-render --scene-out tt/studio.json
+expect_status 0
+python3 -c 'import json, sys; d = json.load(open("tt/studio.json")); m = [o for o in d["objects"] if o.get("name") == "studio"][0]; assert m["gltf"].endswith("studio.glb") and m["animation"] is False and "material" not in m, m' ||
+    fail "the turntable scene does not place studio.glb at rest with its own materials: $(cat tt/studio.json)"
+run_versor turntable animated.gltf --frames 2 --resolution 16x12 --spp 1 --play-animation --scene-out tt/animated.json -q
+expect_status 0
+[[ -f tt/animated.0002.exr ]] || fail "the turntable of animated.gltf rendered no frame 2: $(ls -R tt)"
+grep -q '"animation": false' tt/animated.json && fail "--play-animation left the animation off: $(cat tt/animated.json)"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >tri.obj
+run_versor turntable tri.obj --play-animation --no-render
+expect_status 2
+expect_stderr_contains "--play-animation plays a glTF model's own animation, and tri.obj is an OBJ"

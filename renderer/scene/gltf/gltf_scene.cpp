@@ -504,6 +504,23 @@ struct Assembly {
 
 }  // namespace
 
+TriangleMesh gltfRestPoseMesh(const std::string& path) {
+    GltfChoices still;
+    still.playAnimations = false;
+    const Scene scene = loadGltfScene(path, still);
+    TriangleMesh combined;
+    combined.name = path;
+    for (const SceneObject& object : scene.objects) {
+        const TriangleMesh& mesh = scene.meshes[object.mesh].mesh;
+        const Mat4 placed = toMatrix(object.worldFromObject.at(scene.animation.firstFrame));
+        const auto first = std::uint32_t(combined.positions.size());
+        for (const Vec3f& p : mesh.positions) combined.positions.push_back(Vec3f(transformPoint(placed, Vec3(p))));
+        for (const Triangle& t : mesh.triangles)
+            combined.triangles.push_back({first + t[0], first + t[1], first + t[2]});
+    }
+    return combined;
+}
+
 bool isGltfPath(const std::string& path) {
     const std::string extension = lowerCaseFileExtension(path);
     return extension == ".gltf" || extension == ".glb";
@@ -521,7 +538,8 @@ Scene loadGltfScene(const std::string& path, const GltfChoices& choices) {
     if (choices.animation)
         animationIndex = choose(file, "animation", "--animation", *choices.animation, file.model().animations.size(),
                                 [&](std::size_t i) { return file.model().animations[i].name; });
-    assembly.animation = readGltfAnimations(file, animationIndex, choices.framesPerSecond, choices.frameAtTimeZero);
+    if (choices.playAnimations)
+        assembly.animation = readGltfAnimations(file, animationIndex, choices.framesPerSecond, choices.frameAtTimeZero);
     if (!choices.placement) assembly.setFrames();
     assembly.linkNodes();
     assembly.walkFrom(assembly.sceneRoots());

@@ -18,6 +18,8 @@ struct GltfChoices {
     std::optional<std::string> scene;
     /// The animation to play; every animation together (as glTF viewers play them) when empty.
     std::optional<std::string> animation;
+    /// False: no animation plays, every node keeps its own transform (a still of the rest pose).
+    bool playAnimations = true;
     /// The camera's name or index; the first camera met walking the scene when empty.
     std::optional<std::string> camera;
     /// Keyframe times are seconds; frame f is at time (f - frameAtTimeZero) / framesPerSecond.
@@ -34,6 +36,10 @@ struct GltfChoices {
 /// (skins, morph targets, unsupported extensions), each warning naming what is rendered instead.
 /// The file and every file it read become inputs of the run (core/run_inputs.h).
 Scene loadGltfScene(const std::string& path, const GltfChoices& choices = {});
+
+/// Every mesh of the glTF's scene at its rest pose (no animation), placed in the file's space, as
+/// one mesh of positions and triangles (for framing a turntable). Throws as loadGltfScene.
+TriangleMesh gltfRestPoseMesh(const std::string& path);
 
 /// True for a path whose extension is .gltf or .glb (any case).
 bool isGltfPath(const std::string& path);

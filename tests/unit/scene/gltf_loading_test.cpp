@@ -183,6 +183,17 @@ TEST(GltfLoading, ASceneFilePlacesAGltfBelowItsObjectAndRestylesItsMaterialsByNa
     EXPECT_EQ(scene.inputFiles.front(), fixture("hierarchy.gltf"));
 }
 
+TEST(GltfLoading, APlacedGltfMayStayAtRestInOneMaterial) {
+    const Scene scene = loadSceneFromString(R"({
+        "camera": {"position": [0, 0, 5]},
+        "materials": {"clay": {"type": "diffuse"}},
+        "objects": [{"gltf": "animated.gltf", "animation": false, "material": "clay"}]})",
+                                            "placed.json", fixture(""));
+    EXPECT_TRUE(scene.objects[0].worldFromObject.isConstant());
+    EXPECT_TRUE(std::holds_alternative<DiffuseMaterial>(scene.materials[scene.objects[0].slotMaterials[0]].model));
+    EXPECT_EQ(scene.materials.size(), 1u);  // the glTF's own material is not brought in
+}
+
 TEST(GltfLoading, APlacedGltfsAnimationStartsAtTheScenesFirstFrame) {
     const std::string json = R"({
         "animation": {"first_frame": 10, "last_frame": 70},
