@@ -59,9 +59,15 @@ void checkRigid(const Mat4& m, const std::string& what) {
 
 }  // namespace
 
-Camera::Camera(const Mat4& worldFromCamera, double verticalFovDegrees, int width, int height, ThinLens lens)
+Camera::Camera(const Mat4& worldFromCamera, double verticalFovDegrees, int width, int height, ThinLens lens,
+               double orthographicHeight)
     : m_worldFromCamera(worldFromCamera), m_rotation(worldFromCamera.linear()),
-      m_verticalFovDegrees(verticalFovDegrees), m_width(width), m_height(height), m_lens(lens) {
+      m_verticalFovDegrees(verticalFovDegrees), m_width(width), m_height(height), m_lens(lens),
+      m_orthographicHeight(orthographicHeight) {
+    if (!(std::isfinite(orthographicHeight) && orthographicHeight >= 0.0))
+        throw Error(fmt::format("camera: orthographic height must be finite and >= 0, found {}", orthographicHeight));
+    if (orthographicHeight > 0.0 && lens.apertureRadius > 0.0)
+        throw Error("camera: an orthographic camera has no lens; its aperture must be 0");
     checkRigid(worldFromCamera, "camera: worldFromCamera");
     if (!(verticalFovDegrees > 0.0 && verticalFovDegrees < 180.0))
         throw Error(
@@ -73,7 +79,8 @@ Camera::Camera(const Mat4& worldFromCamera, double verticalFovDegrees, int width
     if (lens.apertureRadius > 0.0 && !(std::isfinite(lens.focusDistance) && lens.focusDistance > 0.0))
         throw Error(fmt::format("camera: focus distance must be finite and > 0 with a thin lens, found {}",
                                 lens.focusDistance));
-    m_halfHeight = std::tan(verticalFovDegrees * (std::numbers::pi / 360.0));
+    m_halfHeight =
+        isOrthographic() ? 0.5 * orthographicHeight : std::tan(verticalFovDegrees * (std::numbers::pi / 360.0));
     m_halfWidth = m_halfHeight * double(width) / double(height);
 }
 
@@ -128,6 +135,15 @@ CameraRay Camera::rayFrom(const Mat3& rotation, const Vec3& position, const Vec2
     // The point of the z = -1 plane this raster position sees; raster y runs down, camera y up.
     const Vec3 onPlane{(2.0 * raster.x / m_width - 1.0) * m_halfWidth, (1.0 - 2.0 * raster.y / m_height) * m_halfHeight,
                        -1.0};
+    if (isOrthographic()) {
+        // From that point of the z = 0 plane (half-extents in scene units), straight down -z.
+        CameraRay ray;
+        ray.origin = Vec3f(rotation * Vec3{onPlane.x, onPlane.y, 0.0} + position);
+        const Vec3 world = rotation * Vec3{0.0, 0.0, -1.0};
+        ray.direction = Vec3f(world * (1.0 / length(world)));
+        ray.depthPerUnitDistance = 1.0f;
+        return ray;
+    }
     Vec3 origin{0.0, 0.0, 0.0};
     Vec3 direction = onPlane;
     if (m_lens.apertureRadius > 0.0) {
@@ -148,7 +164,11 @@ CameraRay Camera::rayFrom(const Mat3& rotation, const Vec3& position, const Vec2
     return ray;
 }
 
-double Camera::pixelSpreadAngle() const { return std::atan(2.0 * m_halfHeight / double(m_height)); }
+double Camera::pixelSpreadAngle() const {
+    return isOrthographic() ? 0.0 : std::atan(2.0 * m_halfHeight / double(m_height));
+}
+
+double Camera::pixelWidthAtCamera() const { return isOrthographic() ? m_orthographicHeight / double(m_height) : 0.0; }
 
 double Camera::depth(const Vec3& worldPoint) const { return dot(worldPoint - position(), forward()); }
 

@@ -36,7 +36,8 @@ struct ThinLens {
     double focusDistance = 1.0;
 };
 
-/// A perspective camera.
+/// A perspective camera, or an orthographic one (parallel rays along the view axis from an
+/// image `orthographicHeight` tall in scene units: product and CAD views).
 ///
 /// Camera space follows glTF/OpenGL: the camera sits at its origin looking down -z, with +x to
 /// the right of the image and +y up. Raster space has (0, 0) at the TOP-LEFT corner of the image,
@@ -56,7 +57,10 @@ public:
     /// worldFromCamera must be a rotation and a translation (no scale, shear or mirror, bottom
     /// row 0 0 0 1; checked to 1e-6); verticalFovDegrees in (0, 180); width and height >= 1.
     /// Throws versor::Error naming the bad parameter and its value.
-    Camera(const Mat4& worldFromCamera, double verticalFovDegrees, int width, int height, ThinLens lens = {});
+    /// An orthographicHeight above 0 makes it orthographic: verticalFovDegrees is then unused
+    /// and the lens must be a pinhole; a negative or non-finite height is an error.
+    Camera(const Mat4& worldFromCamera, double verticalFovDegrees, int width, int height, ThinLens lens = {},
+           double orthographicHeight = 0.0);
 
     /// Makes the camera move over the shutter: steps[k] is worldFromCamera at ray time
     /// k / (steps.size() - 1), for 2 to 129 uniform steps (0 = shutter open, 1 = close), as
@@ -103,6 +107,14 @@ public:
     /// The angle one pixel spans at the image centre, in radians: the spread of a ray cone
     /// through a pixel (Akenine-Moller et al. 2019, eq. 30: atan(2 tan(fov / 2) / height)).
     double pixelSpreadAngle() const;
+    /// The width of one pixel where its rays start: 0 for a perspective camera, whose rays start
+    /// at a point; an orthographic camera's pixel, in scene units (its ray cone's width, which
+    /// does not spread).
+    double pixelWidthAtCamera() const;
+    /// True for an orthographic camera.
+    bool isOrthographic() const { return m_orthographicHeight > 0.0; }
+    /// The image's height in scene units (orthographic), 0 for a perspective camera.
+    double orthographicHeight() const { return m_orthographicHeight; }
     /// The thin-lens parameters (aperture 0: pinhole).
     const ThinLens& lens() const { return m_lens; }
     /// The camera's position in world space.
@@ -126,7 +138,10 @@ private:
     double m_verticalFovDegrees;
     int m_width, m_height;
     ThinLens m_lens;
-    // Half-extents of the image on the camera-space plane z = -1.
+    // Orthographic: the image's height in scene units; 0 for a perspective camera.
+    double m_orthographicHeight = 0.0;
+    // Half-extents of the image on the camera-space plane z = -1 (perspective) or z = 0
+    // (orthographic, in scene units).
     double m_halfWidth, m_halfHeight;
 };
 

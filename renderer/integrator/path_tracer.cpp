@@ -107,6 +107,7 @@ void PathTracer::traceBundle(std::span<const Ray> rays, std::span<const std::opt
     std::array<std::uint8_t, kMaxBundlePaths> active;
     for (std::size_t i = 0; i < count; ++i) {
         paths.set(i, rays[i], PixelSampler(pixelKey, firstSampleIndex + static_cast<std::uint32_t>(i)));
+        paths.items[i].coneWidth = m_settings.pixelWidthAtCamera;
         active[i] = static_cast<std::uint8_t>(i);
     }
     LaneGroups lanes;

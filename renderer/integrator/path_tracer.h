@@ -42,6 +42,9 @@ struct PathTracerSettings {
     /// radians, from which textures pick their mip level (ray_cone.h). 0 reads them at full
     /// size.
     float pixelSpreadAngle = 0.0f;
+    /// The ray cone's width where camera rays start (Camera::pixelWidthAtCamera): 0 but for an
+    /// orthographic camera.
+    float pixelWidthAtCamera = 0.0f;
 };
 
 /// Rays traced, for the renderer's statistics.

@@ -23,6 +23,15 @@ Mat4 openExrWorldToCamera(const Camera& camera) {
 }
 
 Mat4 openExrWorldToNdc(const Camera& camera) {
+    if (camera.isOrthographic()) {
+        // x_ndc = x / width + 1/2 and y_ndc = 1/2 - y / height in camera space, w = 1.
+        const double height = camera.orthographicHeight();
+        const double width = height * camera.width() / camera.height();
+        Mat4 projection = Mat4::identity();
+        projection.m[0] = {1.0 / width, 0.0, 0.0, 0.5};
+        projection.m[1] = {0.0, -1.0 / height, 0.0, 0.5};
+        return projection * openExrWorldToCamera(camera);
+    }
     const double tanHalfHeight = std::tan(degreesToRadians(camera.verticalFovDegrees()) / 2.0);
     const double tanHalfWidth = tanHalfHeight * camera.width() / camera.height();
     // With w = z (depth in front of the camera): x_ndc = (x / (z tanHalfWidth) + 1) / 2 and

@@ -133,6 +133,7 @@ std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera&
     const LightSampler lights(world.gatherLights());
     PathTracerSettings settings = options.pathTracer;
     settings.pixelSpreadAngle = static_cast<float>(camera.pixelSpreadAngle());
+    settings.pixelWidthAtCamera = static_cast<float>(camera.pixelWidthAtCamera());
     const PathTracer tracer(world.geometry(), world.materials(), lights, settings);
     FilmOptions filmOptions = options.aovs;
     filmOptions.shadowCatcher = world.materials().hasShadowCatcher();

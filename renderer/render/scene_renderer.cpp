@@ -5,7 +5,7 @@ namespace versor {
 Camera makeCamera(const Scene& scene, std::optional<double> frame) {
     const TrsTransform pose = scene.camera.worldFromCamera.at(frame.value_or(scene.animation.firstFrame));
     return Camera(toMatrix(pose), scene.camera.verticalFovDegrees, scene.output.width, scene.output.height,
-                  scene.camera.lens);
+                  scene.camera.lens, scene.camera.orthographicHeight);
 }
 
 FrameRenderOptions frameOptions(const Scene& scene) {

@@ -54,6 +54,8 @@ struct CameraSettings {
     AnimatedTransform worldFromCamera;
     double verticalFovDegrees = 40.0;
     ThinLens lens;
+    /// Above 0: an orthographic camera whose image is this tall in scene units (Camera).
+    double orthographicHeight = 0.0;
 };
 
 /// The largest image side a scene or the command line may ask for.

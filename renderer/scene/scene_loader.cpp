@@ -22,10 +22,23 @@ namespace {
 
 void readCamera(const SceneReading& reading, const JsonNode& node) {
     node.allowKeys({"position", "look_at", "up", "rotation", "orientation", "keyframes", "interpolation", "path", "fov",
-                    "aperture", "focus_distance"});
+                    "aperture", "focus_distance", "type", "height"});
     CameraSettings& camera = reading.scene.camera;
     std::optional<double> lookDistance;
     camera.worldFromCamera = readCameraTransform(reading, node, lookDistance);
+    const bool orthographic = node.has("type") && node.required("type").oneOf({"perspective", "orthographic"}) == 1;
+    if (orthographic) {
+        // Parallel rays from an image "height" tall: no field of view, no lens.
+        for (const char* key : {"fov", "aperture", "focus_distance"})
+            if (node.has(key))
+                throw node.required(key).keyError(
+                    fmt::format("an orthographic camera has no \"{}\"; its \"height\" sets what it sees", key));
+        camera.orthographicHeight = node.required("height").positiveNumber();
+        return;
+    }
+    if (node.has("height"))
+        throw node.required("height").keyError(
+            "\"height\" is an orthographic camera's; add \"type\": \"orthographic\"");
     if (const auto fov = node.optional("fov")) camera.verticalFovDegrees = fov->number(1e-3, 179.0);
     if (const auto aperture = node.optional("aperture")) camera.lens.apertureRadius = aperture->nonNegativeNumber();
     if (const auto focus = node.optional("focus_distance")) {

@@ -400,10 +400,18 @@ struct Assembly {
             const double aspect = camera.perspective.aspectRatio;
             if (aspect > 0 && std::isfinite(aspect))
                 scene.output.height = std::clamp(int(std::lround(scene.output.width / aspect)), 1, kMaxImageSide);
+        } else if (camera.type == "orthographic") {
+            // xmag and ymag are half the view's width and height in scene units.
+            const double xmag = camera.orthographic.xmag, ymag = camera.orthographic.ymag;
+            if (!(ymag > 0 && std::isfinite(ymag)))
+                throw file.error(at + "/orthographic/ymag", fmt::format("expected a number above 0, found {}", ymag));
+            if (!(xmag > 0 && std::isfinite(xmag)))
+                throw file.error(at + "/orthographic/xmag", fmt::format("expected a number above 0, found {}", xmag));
+            scene.camera.orthographicHeight = 2.0 * ymag;
+            scene.output.height = std::clamp(int(std::lround(scene.output.width * ymag / xmag)), 1, kMaxImageSide);
         } else {
-            file.warn(at,
-                      "orthographic cameras are not supported yet; it is rendered as a perspective camera of "
-                      "40 degrees from the same place");
+            throw file.error(at + "/type",
+                             fmt::format("expected \"perspective\" or \"orthographic\", found \"{}\"", camera.type));
         }
     }
 

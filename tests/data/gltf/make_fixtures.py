@@ -169,6 +169,14 @@ def studio():
     return b.finish()
 
 
+def orthographic_studio():
+    """studio() seen by an orthographic camera 4 wide and 3 tall."""
+    doc = studio()
+    doc["cameras"] = [{"name": "plan", "type": "orthographic",
+                       "orthographic": {"xmag": 2, "ymag": 1.5, "znear": 0.01, "zfar": 100}}]
+    return doc
+
+
 def glb(doc):
     """The document as a GLB: its buffer moved into the binary chunk."""
     doc = copy.deepcopy(doc)
@@ -316,6 +324,7 @@ def main():
     write("studio.gltf", studio())
     write("cubicspline.gltf", cubicspline())
     write("textured.gltf", textured())
+    write("orthographic.gltf", orthographic_studio())
     (HERE / "studio.glb").write_bytes(glb(studio()))
     (HERE / "short.bin").write_bytes(b"\0" * 16)
     (HERE / "square.obj").write_text(SQUARE_OBJ)

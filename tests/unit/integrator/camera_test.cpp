@@ -25,6 +25,29 @@ Camera makeCamera(ThinLens lens = {}) {
     return Camera(Camera::lookAt({1, 2, 3}, {-2, 0.5, -1}, {0, 1, 0}), 40.0, 320, 200, lens);
 }
 
+TEST(Camera, OrthographicRaysAreParallelFromAnImageOfTheGivenHeight) {
+    const Mat4 pose = Camera::lookAt({1, 2, 3}, {-2, 0.5, -1}, {0, 1, 0});
+    const Camera camera(pose, 40.0, 320, 200, {}, 5.0);
+    EXPECT_TRUE(camera.isOrthographic());
+    EXPECT_EQ(camera.pixelSpreadAngle(), 0.0);
+    EXPECT_DOUBLE_EQ(camera.pixelWidthAtCamera(), 5.0 / 200);
+    const CameraRay centre = camera.generateRay({160.0, 100.0}, {0.3f, 0.7f});
+    const CameraRay corner = camera.generateRay({0.0, 0.0}, {0.9f, 0.1f});
+    for (const CameraRay& ray : {centre, corner}) {
+        EXPECT_LT(angleBetween(ray.direction, camera.forward()), 1e-6);
+        EXPECT_EQ(ray.depthPerUnitDistance, 1.0f);
+    }
+    EXPECT_LT(length(Vec3(centre.origin) - Vec3{1, 2, 3}), 1e-6);
+    // The top-left corner starts half the image's width left and half its height up, in the
+    // camera's own right and up directions.
+    const Vec3 right = pose.linear().column(0), up = pose.linear().column(1);
+    const Vec3 offset = Vec3(corner.origin) - Vec3{1, 2, 3};
+    EXPECT_NEAR(dot(offset, right), -2.5 * 320 / 200, 1e-5);
+    EXPECT_NEAR(dot(offset, up), 2.5, 1e-5);
+    expectErrorContaining([&] { Camera(pose, 40.0, 32, 20, {0.1, 1.0}, 5.0); }, "has no lens");
+    expectErrorContaining([&] { Camera(pose, 40.0, 32, 20, {}, -1.0); }, "orthographic height");
+}
+
 TEST(Camera, CentrePixelLooksAlongTheCameraAxis) {
     const Camera camera = makeCamera();
     const CameraRay ray = camera.generateRay({160.0, 100.0}, {0.3f, 0.7f});

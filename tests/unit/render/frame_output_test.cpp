@@ -5,6 +5,7 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -68,6 +69,19 @@ TEST(FrameOutput, WorldToNdcMapsTheLookAtPointToTheImageCentre) {
     const Vec3 above{0, 1.5, 0};
     const double wa = ndc.m[3][1] * above.y + ndc.m[3][2] * above.z + ndc.m[3][3];
     EXPECT_LT((ndc.m[1][1] * above.y + ndc.m[1][2] * above.z + ndc.m[1][3]) / wa, 0.5);
+}
+
+TEST(FrameOutput, AnOrthographicWorldToNdcMapsTheImagesCornersToZeroAndOne) {
+    const Camera camera(Camera::lookAt({0, 0, 5}, {0, 0, 0}, {0, 1, 0}), 40.0, 40, 20, {}, 2.0);
+    const Mat4 ndc = openExrWorldToNdc(camera);
+    // The image is 4 wide and 2 tall at any depth: (-2, 1) is its top-left corner, (2, -1) the
+    // bottom-right; w is 1.
+    for (const auto& [p, x, y] : {std::tuple{Vec3{-2, 1, -3}, 0.0, 0.0}, std::tuple{Vec3{2, -1, 1}, 1.0, 1.0}}) {
+        const Vec3 projected = transformPoint(ndc, p);
+        EXPECT_NEAR(projected.x, x, 1e-12);
+        EXPECT_NEAR(projected.y, y, 1e-12);
+        EXPECT_EQ(ndc.m[3][0] * p.x + ndc.m[3][1] * p.y + ndc.m[3][2] * p.z + ndc.m[3][3], 1.0);
+    }
 }
 
 TEST(FrameOutput, APicturePathGetsThePictureAloneThroughTheView) {

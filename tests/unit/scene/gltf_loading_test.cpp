@@ -12,6 +12,7 @@
 #include "renderer/scene/gltf/gltf_accessor.h"
 #include "renderer/scene/gltf/gltf_scene.h"
 #include "renderer/scene/scene_loader.h"
+#include "tests/unit/render/render_test_support.h"
 #include "tests/unit/scene/scene_test_support.h"
 
 namespace versor {
@@ -147,6 +148,26 @@ TEST(GltfLoading, CameraAndLightsAreInVersorsUnits) {
     EXPECT_EQ(principled.parameters.baseColor, (Rgb{0.8f, 0.1f, 0.1f}));
     EXPECT_EQ(principled.parameters.roughness, 0.5f);
     EXPECT_FALSE(principled.coverage.doubleSided);  // glTF's default
+}
+
+TEST(GltfLoading, AnOrthographicCameraKeepsItsMagnifications) {
+    const Scene scene = loadGltfScene(fixture("orthographic.gltf"));
+    EXPECT_EQ(scene.camera.orthographicHeight, 3.0);  // 2 ymag
+    EXPECT_EQ(scene.output.width, 640);
+    EXPECT_EQ(scene.output.height, 480);  // xmag : ymag = 4 : 3
+    const Image image = [&] {
+        Scene small = scene;
+        small.output.width = 8;
+        small.output.height = 6;
+        small.output.samplesPerPixel = 1;
+        return test::renderImage(small);
+    }();
+    // The unit square fills the middle third of a view 4 wide: columns 3 and 4 of 8 see it.
+    const int alpha = image.channelIndex("A");
+    EXPECT_EQ(image.at(3, 3, alpha), 1.0f);
+    EXPECT_EQ(image.at(4, 2, alpha), 1.0f);
+    EXPECT_EQ(image.at(1, 3, alpha), 0.0f);
+    EXPECT_EQ(image.at(6, 3, alpha), 0.0f);
 }
 
 TEST(GltfLoading, AGlbHoldsTheSameSceneAsItsGltf) {

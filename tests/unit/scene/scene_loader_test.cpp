@@ -34,6 +34,23 @@ std::string sceneWith(const std::string& objects, const std::string& extra = "")
            objects + extra + "}";
 }
 
+TEST(SceneLoader, AnOrthographicCameraHasAHeightAndNoLens) {
+    const auto withCamera = [](const std::string& camera) {
+        return R"({"camera": )" + camera + R"(, "materials": {"white": {"type": "diffuse"}},
+                   "objects": [{"shape": "box", "material": "white"}]})";
+    };
+    EXPECT_EQ(
+        load(withCamera(R"({"position": [0, 0, 5], "type": "orthographic", "height": 2.5})")).camera.orthographicHeight,
+        2.5);
+    EXPECT_EQ(load(withCamera(R"({"position": [0, 0, 5]})")).camera.orthographicHeight, 0.0);
+    EXPECT_EQ(loadError(withCamera(R"({"position": [0, 0, 5], "type": "orthographic"})")).pointer(), "/camera");
+    const SceneError fov =
+        loadError(withCamera(R"({"position": [0, 0, 5], "type": "orthographic", "height": 2, "fov": 30})"));
+    EXPECT_EQ(fov.pointer(), "/camera/fov");
+    EXPECT_NE(fov.message().find("an orthographic camera has no \"fov\""), std::string::npos) << fov.what();
+    EXPECT_EQ(loadError(withCamera(R"({"position": [0, 0, 5], "height": 2})")).pointer(), "/camera/height");
+}
+
 // An object too small for its distance from the origin keeps few distinct float coordinates:
 // the loader says so, naming it, instead of letting it render as speckles.
 TEST(SceneLoader, WarnsOfAnObjectTooSmallForItsDistanceFromTheOrigin) {
