@@ -19,10 +19,18 @@ namespace {
 // other input is (regular files only, under a size limit: a FIFO named by a uri must not hang
 // the load) and recorded as inputs of the run.
 struct FileAccess {
+    // What tinygltf's joins of the glTF file's folder and a uri begin with: "" for a file in the
+    // current folder, else the folder and a '/' (its JoinPath).
+    std::string folderPrefix;
     std::vector<std::string> read;
 };
 
-bool fileExists(const std::string& path, void*) {
+// tinygltf looks for a uri in the glTF file's folder and then in the current folder ("./uri"):
+// found there, a buffer missing beside the file would be read from wherever versor happens to
+// run. Only the file's folder is looked in (a uri of "../x" still reaches out of it by name).
+bool fileExists(const std::string& path, void* user) {
+    const std::string& prefix = static_cast<const FileAccess*>(user)->folderPrefix;
+    if (path.compare(0, prefix.size(), prefix) != 0) return false;
     std::error_code ignored;
     return std::filesystem::is_regular_file(path, ignored);
 }
@@ -115,12 +123,13 @@ GltfFile GltfFile::read(const std::string& path) {
         file.m_jsonIsWholeFile = true;
     }
 
+    const std::string folder = std::filesystem::path(path).parent_path().string();
     FileAccess access;
+    access.folderPrefix = folder.empty() || folder.back() == '/' ? folder : folder + "/";
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({&fileExists, &expandNothing, &readWholeFile, &refuseToWrite, &access});
     // tinygltf's own checks of the structure; what it leaves open, the readers check with paths.
     std::string errors, warnings;
-    const std::string folder = std::filesystem::path(path).parent_path().string();
     const bool loaded = binary ? loader.LoadBinaryFromMemory(&file.m_model, &errors, &warnings,
                                                              reinterpret_cast<const unsigned char*>(bytes.data()),
                                                              static_cast<unsigned>(bytes.size()), folder)
