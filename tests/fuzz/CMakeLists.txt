@@ -8,11 +8,12 @@ endif()
 add_library(versor_fuzz_support STATIC fuzz_support.cpp fuzz_support.h)
 target_link_libraries(versor_fuzz_support PUBLIC versor_renderer)
 
-foreach(target fuzz_scene_loader fuzz_obj_mtl fuzz_job_list fuzz_frame_list fuzz_exr_resume fuzz_exr_compare)
+foreach(target fuzz_scene_loader fuzz_obj_mtl fuzz_gltf fuzz_job_list fuzz_frame_list fuzz_exr_resume
+               fuzz_exr_compare)
     add_executable(${target} ${target}.cpp)
     target_link_libraries(${target} PRIVATE versor_fuzz_support nlohmann_json::nlohmann_json)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
     target_compile_definitions(${target} PRIVATE VERSOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
-add_custom_target(fuzz_targets DEPENDS fuzz_scene_loader fuzz_obj_mtl fuzz_job_list fuzz_frame_list
+add_custom_target(fuzz_targets DEPENDS fuzz_scene_loader fuzz_obj_mtl fuzz_gltf fuzz_job_list fuzz_frame_list
                                        fuzz_exr_resume fuzz_exr_compare)

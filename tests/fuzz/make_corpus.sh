@@ -8,7 +8,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 out=${1:-$root/build-fuzz/seeds}
 rm -rf "$out"
-mkdir -p "$out"/{fuzz_scene_loader,fuzz_obj_mtl,fuzz_job_list,fuzz_frame_list,fuzz_exr_resume,fuzz_exr_compare}
+mkdir -p "$out"/{fuzz_scene_loader,fuzz_obj_mtl,fuzz_gltf,fuzz_job_list,fuzz_frame_list,fuzz_exr_resume,fuzz_exr_compare}
 
 # Scenes, with their meshes, environment maps and outputs renamed to what the target provides.
 for scene in "$root"/scenes/*.json "$root"/scenes/bench/*.json "$root"/tests/data/scene/*.json; do
@@ -26,6 +26,11 @@ for obj in "$root"/tests/data/*/*.obj; do
         cat "$(dirname "$obj")/$library" >>"$seed"
     fi
 done
+
+# glTF files as they are (fuzz_gltf provides short.bin beside its input), and seeds with what
+# they leave out: textures, the KHR material extensions, sparse accessors, strips and fans.
+cp "$root"/tests/data/gltf/*.gltf "$root"/tests/data/gltf/*.glb "$out/fuzz_gltf/"
+python3 "$root/tests/fuzz/make_gltf_seeds.py" "$out/fuzz_gltf"
 
 # Job files in the grammar of renderer/batch/job_list.h, naming the target's one scene a.json.
 i=0

@@ -17,7 +17,7 @@ build=${VERSOR_FUZZ_BUILD_DIR:-$root/build-fuzz}
 seconds=${1:-120}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(fuzz_scene_loader fuzz_obj_mtl fuzz_job_list fuzz_frame_list fuzz_exr_resume fuzz_exr_compare)
+((${#targets[@]})) || targets=(fuzz_scene_loader fuzz_obj_mtl fuzz_gltf fuzz_job_list fuzz_frame_list fuzz_exr_resume fuzz_exr_compare)
 
 if [ ! -f "$build/build.ninja" ]; then
     cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
@@ -37,7 +37,10 @@ for target in "${targets[@]}"; do
     mkdir -p "$corpus" "$findings"
     scratch=$(mktemp -d)
     status=0
-    TMPDIR=$scratch "$build/bin/$target" "$corpus" "$build/fuzz-seeds/$target" -max_total_time="$seconds" \
+    # A target's dictionary (tests/fuzz/<target>.dict), the words of its format, if it has one.
+    dictionary=()
+    [ ! -f "$root/tests/fuzz/$target.dict" ] || dictionary=(-dict="$root/tests/fuzz/$target.dict")
+    TMPDIR=$scratch "$build/bin/$target" "$corpus" "$build/fuzz-seeds/$target" "${dictionary[@]}" -max_total_time="$seconds" \
         -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$findings/" \
         >"$build/fuzz-logs/$target.log" 2>&1 || status=$?
     rm -rf "$scratch"
