@@ -40,10 +40,13 @@ std::string_view jsonText(std::string_view bytes) {
 
 // The data URIs tinygltf decodes itself (its IsDataURI); any other uri is a file name.
 bool isDataUri(std::string_view text) {
-    static constexpr std::array<std::string_view, 7> kHeaders = {
-        "data:application/octet-stream;base64,", "data:image/jpeg;base64,", "data:image/png;base64,",
-        "data:image/bmp;base64,",                "data:image/gif;base64,",  "data:text/plain;base64,",
-        "data:application/gltf-buffer;base64,"};
+    static constexpr std::array<std::string_view, 7> kHeaders = {"data:application/octet-stream;base64,",
+                                                                 "data:image/jpeg;base64,",
+                                                                 "data:image/png;base64,",
+                                                                 "data:image/bmp;base64,",
+                                                                 "data:image/gif;base64,",
+                                                                 "data:text/plain;base64,",
+                                                                 "data:application/gltf-buffer;base64,"};
     for (const std::string_view header : kHeaders)
         if (text.substr(0, header.size()) == header) return true;
     return false;
