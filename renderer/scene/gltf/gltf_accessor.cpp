@@ -9,8 +9,10 @@ namespace versor {
 namespace {
 
 // An accessor without a buffer view allocates its zeros before any byte backs them: capped so
-// that a count of 10^12 is an error, not an exhausted machine (2^27 elements, 1 GiB of VEC4).
-constexpr std::size_t kMaxUnbackedElements = std::size_t(1) << 27;
+// that a count of 10^12 is an error, not an exhausted machine. The cap counts numbers, not
+// elements, since each is a double: 2^24 of them, 128 MiB (a cap of 2^27 elements let a
+// VEC3 take 3 GiB and a MAT4 16 GiB; fuzz_gltf found it).
+constexpr std::size_t kMaxUnbackedNumbers = std::size_t(1) << 24;
 
 // The specification's bound on a buffer view's byteStride.
 constexpr std::size_t kMaxByteStride = 252;
@@ -185,10 +187,12 @@ AccessorValues readAccessor(const GltfFile& file, int index, std::string_view re
         std::size_t(tinygltf::GetComponentSizeInBytes(std::uint32_t(accessor.componentType)));
     const std::size_t elementBytes = componentBytes * std::size_t(result.components);
     if (accessor.bufferView < 0) {
-        if (accessor.count > kMaxUnbackedElements)
-            throw file.error(pointer + "/count", fmt::format("an accessor without a buffer view may have at most {} "
-                                                             "elements, found {}",
-                                                             kMaxUnbackedElements, accessor.count));
+        const std::size_t maxElements = kMaxUnbackedNumbers / std::size_t(result.components);
+        if (accessor.count > maxElements)
+            throw file.error(pointer + "/count",
+                             fmt::format("an accessor without a buffer view may have at most {} "
+                                         "{} elements ({} numbers), found {}",
+                                         maxElements, typeName(accessor.type), kMaxUnbackedNumbers, accessor.count));
         result.values.assign(accessor.count * std::size_t(result.components), 0.0);
     } else {
         const tinygltf::BufferView& view = viewAt(file, accessor.bufferView, pointer + "/bufferView");

@@ -14,4 +14,5 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/warnings_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/gltf_loading_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/gltf_file_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/gltf_fuzz_regressions_test.cpp
 )
