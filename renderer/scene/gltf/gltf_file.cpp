@@ -150,17 +150,26 @@ Diagnostic GltfFile::diagnostic(Severity severity, std::string_view pointer, std
     diagnostic.path = std::string(pointer);
     diagnostic.message = std::move(message);
     if (!m_jsonIsWholeFile || pointer.empty()) return diagnostic;
-    try {
-        const JsonDocument document = JsonDocument::fromString(m_jsonText, m_path);
-        const JsonNode node = deepestNodeOn(document.root(), pointer);
-        const SourcePosition position = node.location();
-        diagnostic.line = position.line;
-        diagnostic.column = position.column;
-        diagnostic.sourceLine = std::string(document.lineText(position.line));
-    } catch (const SceneError&) {
-        // tinygltf accepted text our parser refuses (a repeated key, say): no position then.
-    }
+    const JsonDocument* document = positions();
+    if (!document) return diagnostic;
+    const JsonNode node = deepestNodeOn(document->root(), pointer);
+    const SourcePosition position = node.location();
+    diagnostic.line = position.line;
+    diagnostic.column = position.column;
+    diagnostic.sourceLine = std::string(document->lineText(position.line));
     return diagnostic;
+}
+
+const JsonDocument* GltfFile::positions() const {
+    if (!m_positionsParsed) {
+        m_positionsParsed = true;
+        try {
+            m_positions = std::make_shared<const JsonDocument>(JsonDocument::fromString(m_jsonText, m_path));
+        } catch (const SceneError&) {
+            // tinygltf accepted text our parser refuses (a repeated key, say): no positions then.
+        }
+    }
+    return m_positions.get();
 }
 
 SceneError GltfFile::error(std::string_view pointer, std::string message) const {

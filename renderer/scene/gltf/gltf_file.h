@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,6 +17,8 @@
 #include "renderer/scene/scene_error.h"
 
 namespace versor {
+
+class JsonDocument;
 
 /// The most bytes a .gltf or .glb file, or one buffer or image it names, may have: 2 GiB, as
 /// for an OBJ (glTF's own byte lengths are 32-bit in a GLB).
@@ -44,12 +47,19 @@ public:
 
 private:
     Diagnostic diagnostic(Severity severity, std::string_view pointer, std::string message) const;
+    /// The JSON text parsed with positions, or null when our parser refuses it.
+    const JsonDocument* positions() const;
 
     std::string m_path;
     tinygltf::Model m_model;
     // The JSON text (a .gltf whole, a .glb's JSON chunk); only a .gltf's gives line numbers.
     std::string m_jsonText;
     bool m_jsonIsWholeFile = false;
+    // Parsed on the first error or warning that needs a line, then kept: parsed per message, a
+    // file with a warning on each of 200 primitives took 52 s (an 11 MB .gltf). Not thread-safe,
+    // as the loading that uses it is not.
+    mutable std::shared_ptr<const JsonDocument> m_positions;
+    mutable bool m_positionsParsed = false;
     std::vector<std::string> m_externalFiles;
     std::string m_fingerprint;
 };
