@@ -11,7 +11,7 @@ namespace {
 // An accessor without a buffer view allocates its zeros before any byte backs them: capped so
 // that a count of 10^12 is an error, not an exhausted machine. The cap counts numbers, not
 // elements, since each is a double: 2^24 of them, 128 MiB (a cap of 2^27 elements let a
-// VEC3 take 3 GiB and a MAT4 16 GiB; fuzz_gltf found it).
+// VEC3 take 3 GiB and a MAT4 16 GiB).
 constexpr std::size_t kMaxUnbackedNumbers = std::size_t(1) << 24;
 
 // The specification's bound on a buffer view's byteStride.
