@@ -2,13 +2,13 @@
 // .glb's bytes to a Scene or a SceneError (or another versor::Error) naming the place. The input
 // is written as input.glb when it starts with GLB's magic "glTF", else as input.gltf, and is
 // loaded with the default choices; the private folder holds the fixtures' short.bin, so a buffer
-// may come from a file too. Inputs whose JSON holds a string with '/', '\' or ".." are
-// skipped, as a uri that could name a file outside the private folder, unless the string is a
-// data URI tinygltf decodes in memory (base64 holds '/'); a plain name is then a file in the
-// private folder, as GltfFile never looks in the current folder for it. Every string is looked at, keys' values
-// repeated in one object included, so no uri slips through whichever of them tinygltf takes.
-// JSON that does not parse is tried when it holds neither "uri" nor an escape that could spell
-// one, so the syntax-error reporting is fuzzed too.
+// may come from a file too. Inputs whose JSON gives a "uri" a string with '/', '\' or ".." are
+// skipped, as it could name a file outside the private folder, unless it is a data URI tinygltf
+// decodes in memory (base64 holds '/'); a plain name is a file in the private folder, as
+// GltfFile never looks in the current folder for it. Only uris are looked at (the fixtures'
+// "generator" names a path), each of a key repeated in one object too, whichever tinygltf
+// takes. JSON that does not parse is tried when it holds neither "uri" nor an escape that
+// could spell one, so the syntax-error reporting is fuzzed too.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -59,11 +59,14 @@ bool couldNameOutsideFolder(std::string_view text) {
 
 bool namesOutsideFolder(std::string_view json) {
     bool outside = false;
-    // The parser's callback sees every value as it is read, a repeated key's each one too.
+    // The parser's callback sees every key and value as it is read, a repeated key's each one
+    // too, and keys unescaped ("u\u0072i" is "uri"). A uri's value is the event after its key.
+    bool afterUriKey = false;
     const auto look = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
-        if (event == nlohmann::json::parse_event_t::value && parsed.is_string() &&
+        if (afterUriKey && event == nlohmann::json::parse_event_t::value && parsed.is_string() &&
             couldNameOutsideFolder(parsed.get_ref<const std::string&>()))
             outside = true;
+        afterUriKey = event == nlohmann::json::parse_event_t::key && parsed == "uri";
         return true;
     };
     const nlohmann::json document = nlohmann::json::parse(json, look, false);
