@@ -69,9 +69,9 @@ protected:
 
 TEST(GltfFile, ManyWarningsInALargeFileAreQuick) {
     // studio.gltf with 3 MB more of text (in the asset's extras) and its square's one primitive
-    // repeated 300 times, each with a COLOR_0 that is warned about. Parsed for each
-    // warning's line, the text took 18 s in a Release build; parsed once, it takes a fraction
-    // of a second.
+    // repeated 300 times, each with a COLOR_0 that is warned about. Parsed for each warning's
+    // line, the text took 18 s in a Release build; parsed once, the whole test takes 0.22 s
+    // (1 s with a fuzzer beside it): the bound leaves room for a loaded machine and sanitizers.
     std::ifstream in(fixture("studio.gltf"));
     nlohmann::json document = nlohmann::json::parse(in);
     document["asset"]["extras"] = {{"padding", std::string(std::size_t(3) << 20, 'x')}};
@@ -86,7 +86,7 @@ TEST(GltfFile, ManyWarningsInALargeFileAreQuick) {
     const ScopedWarningSink scope(sink);
     const auto start = std::chrono::steady_clock::now();
     loadGltfScene(temp.file("many.gltf"));
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
     EXPECT_EQ(sink.count, 300);
 }
 
