@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/usage_error.h"
+#include "renderer/geometry/tangent_generation.h"
 #include "renderer/scene/gltf/gltf_scene.h"
 #include "renderer/scene/scene_reading.h"
 
@@ -69,6 +70,18 @@ void readGltfObject(SceneReading& reading, const JsonNode& object, std::size_t i
         placed.name = prefix + "/" + placed.name;
         placed.mesh += firstMesh;
         for (std::size_t& slot : placed.slotMaterials) slot = materials[slot];
+        // A scene material standing in for the glTF's may bring a normal map the glTF's did not
+        // have: its mesh needs tangents then, as every normal-mapped mesh does.
+        TriangleMesh& mesh = scene.meshes[placed.mesh].mesh;
+        const Material& material = scene.materials[placed.slotMaterials[0]];
+        if (material.normalMap() && mesh.tangents.empty()) {
+            if (mesh.uvs.empty())
+                throw object.error(
+                    fmt::format("material \"{}\" has a \"normal_map\", which needs texture "
+                                "coordinates, but {} has none",
+                                material.name, mesh.name));
+            generateTangents(mesh);
+        }
         scene.objects.push_back(std::move(placed));
     }
     scene.inputFiles.push_back(path);

@@ -169,6 +169,17 @@ def studio():
     return b.finish()
 
 
+def no_uvs():
+    """The square without texture coordinates, which a normal map cannot be read on."""
+    b = Builder()
+    primitive = quad(b)
+    del primitive["attributes"]["TEXCOORD_0"]
+    b.doc["meshes"] = [{"name": "square", "primitives": [primitive]}]
+    b.doc["materials"] = [red_material()]
+    b.doc["nodes"] = [{"name": "square", "mesh": 0}]
+    return b.finish()
+
+
 def orthographic_studio():
     """studio() seen by an orthographic camera 4 wide and 3 tall."""
     doc = studio()
@@ -325,6 +336,9 @@ def main():
     write("cubicspline.gltf", cubicspline())
     write("textured.gltf", textured())
     write("orthographic.gltf", orthographic_studio())
+    write("no-uvs.gltf", no_uvs())
+    # A flat normal map (every texel the unturned normal), for scene materials put on a glTF.
+    (HERE / "flat-normal.png").write_bytes(png(2, 2, [[128, 128, 255, 255] * 2] * 2))
     (HERE / "studio.glb").write_bytes(glb(studio()))
     (HERE / "short.bin").write_bytes(b"\0" * 16)
     (HERE / "square.obj").write_text(SQUARE_OBJ)

@@ -215,6 +215,31 @@ TEST(GltfLoading, APlacedGltfMayStayAtRestInOneMaterial) {
     EXPECT_EQ(scene.materials.size(), 1u);  // the glTF's own material is not brought in
 }
 
+TEST(GltfLoading, ANormalMappedSceneMaterialOnAPlacedGltfGivesItsMeshTangents) {
+    const std::string json = R"({
+        "camera": {"position": [0, 0, 5]},
+        "materials": {"bumpy": {"type": "principled", "normal_map": "flat-normal.png"}},
+        "objects": [{"gltf": "MESH", "material": "bumpy"}]})";
+    const auto placing = [&](const std::string& file) {
+        std::string text = json;
+        text.replace(text.find("MESH"), 4, file);
+        return text;
+    };
+    const Scene scene = loadSceneFromString(placing("hierarchy.gltf"), "placed.json", fixture(""));
+    for (const SceneObject& object : scene.objects) {
+        const TriangleMesh& mesh = scene.meshes[object.mesh].mesh;
+        EXPECT_EQ(mesh.tangents.size(), mesh.positions.size()) << object.name;
+    }
+    // A mesh without texture coordinates cannot take one: an error at the object, not a read
+    // past the tangents that are not there.
+    const SceneError error =
+        sceneErrorOf([&] { loadSceneFromString(placing("no-uvs.gltf"), "placed.json", fixture("")); });
+    EXPECT_EQ(error.pointer(), "/objects/0");
+    EXPECT_NE(error.message().find("material \"bumpy\" has a \"normal_map\", which needs texture coordinates"),
+              std::string::npos)
+        << error.what();
+}
+
 TEST(GltfLoading, APlacedGltfsAnimationStartsAtTheScenesFirstFrame) {
     const std::string json = R"({
         "animation": {"first_frame": 10, "last_frame": 70},
