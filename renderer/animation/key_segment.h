@@ -29,4 +29,16 @@ KeySegment keySegmentAt(std::span<const Key> keys, double frame) {
     return {i, (frame - keys[i].frame) / (keys[i + 1].frame - keys[i].frame)};
 }
 
+/// The cubic Hermite basis at u in [0, 1] that the smooth and cubic-spline tracks share:
+/// p(u) = (1 - h01) p0 + h10 L m0 + h01 p1 + h11 L m1 for a segment of length L with tangents
+/// m0 leaving p0 and m1 arriving at p1 (h00 = 1 - h01 is left to the caller, which may lerp).
+struct HermiteBasis {
+    double h01, h10, h11;
+};
+
+inline HermiteBasis hermiteBasis(double u) {
+    const double u2 = u * u, u3 = u2 * u;
+    return {3.0 * u2 - 2.0 * u3, u3 - 2.0 * u2 + u, u3 - u2};
+}
+
 }  // namespace versor

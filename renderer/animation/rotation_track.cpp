@@ -226,8 +226,7 @@ Quaternion RotationTrack::at(double frame) const {
         }
         case RotationInterpolation::CubicSpline: {
             const double length = m_keys[i + 1].frame - m_keys[i].frame;
-            const double u2 = u * u, u3 = u2 * u;
-            const double h01 = 3.0 * u2 - 2.0 * u3, h10 = u3 - 2.0 * u2 + u, h11 = u3 - u2;
+            const auto [h01, h10, h11] = hermiteBasis(u);
             const Quaternion p =
                 (1.0 - h01) * a + (h10 * length) * m_tangents[i].out + h01 * b + (h11 * length) * m_tangents[i + 1].in;
             const double n2 = lengthSquared(p);

@@ -105,10 +105,7 @@ Vec3 VectorTrack::at(double frame) const {
     //     p(u) = h00 p0 + h10 L m0 + h01 p1 + h11 L m1
     // with h00 = 1 - h01, so p(u) = lerp(p0, p1, h01) + L (h10 m0 + h11 m1); h10 and h11 vanish
     // at both ends and h01 runs from 0 to 1, so the keys are met exactly.
-    const double u2 = u * u, u3 = u2 * u;
-    const double h01 = 3.0 * u2 - 2.0 * u3;
-    const double h10 = u3 - 2.0 * u2 + u;
-    const double h11 = u3 - u2;
+    const auto [h01, h10, h11] = hermiteBasis(u);
     const Vec3& arriving =
         m_interpolation == VectorInterpolation::CubicSpline ? m_inTangents[i + 1] : m_tangents[i + 1];
     return lerp(k0.value, k1.value, h01) + length * (h10 * m_tangents[i] + h11 * arriving);

@@ -5,7 +5,6 @@
 // lights stay out, since the scene file has its own.
 #include <fmt/format.h>
 
-#include "renderer/core/usage_error.h"
 #include "renderer/geometry/tangent_generation.h"
 #include "renderer/scene/gltf/gltf_scene.h"
 #include "renderer/scene/scene_reading.h"
@@ -40,10 +39,9 @@ void readGltfObject(SceneReading& reading, const JsonNode& object, std::size_t i
     Scene asset;
     try {
         asset = loadGltfScene(path, choices);
-    } catch (const UsageError& e) {
+    } catch (const GltfChoiceError& e) {
         // A name the file lacks was written in the scene file, not on the command line.
-        const std::string message = e.what();
-        throw object.required(choices.animation ? "animation" : "scene").error(message.substr(message.find(": ") + 2));
+        throw object.required(e.option() == "--animation" ? "animation" : "scene").error(e.reason());
     } catch (const SceneError&) {
         throw;  // it names the glTF file and the place in it
     } catch (const Error& e) {

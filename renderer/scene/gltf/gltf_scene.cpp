@@ -48,7 +48,7 @@ bool isUniform(const Vec3& s) {
 bool isIdentity(const Quaternion& q) { return q.x == 0 && q.y == 0 && q.z == 0; }
 
 // An index or a name among `count` things named by `nameOf`, chosen on the command line by
-// `option`; a UsageError listing them (exit 2) when there is none such.
+// `option`; a GltfChoiceError listing them (exit 2) when there is none such.
 template <typename NameOf>
 std::size_t choose(const GltfFile& file, std::string_view what, std::string_view option, const std::string& choice,
                    std::size_t count, NameOf nameOf) {
@@ -59,8 +59,9 @@ std::size_t choose(const GltfFile& file, std::string_view what, std::string_view
     if (problem == std::errc() && end == choice.data() + choice.size() && index < count) return index;
     std::string names;
     for (std::size_t i = 0; i < count; ++i) names += fmt::format("{}{} \"{}\"", i ? ", " : "", i, nameOf(i));
-    throw UsageError(fmt::format("{} {}: {} has no {} of that name or index; it has {}", option, choice, file.path(),
-                                 what, count == 0 ? std::string("none") : names));
+    throw GltfChoiceError(std::string(option), choice,
+                          fmt::format("{} has no {} of that name or index; it has {}", file.path(), what,
+                                      count == 0 ? std::string("none") : names));
 }
 
 struct Assembly {
@@ -125,8 +126,7 @@ struct Assembly {
     std::vector<int> sceneRoots() const {
         if (model().scenes.empty()) {
             if (choices.scene)
-                throw UsageError(
-                    fmt::format("--gltf-scene {}: {} has no scenes to choose from", *choices.scene, file.path()));
+                throw GltfChoiceError("--gltf-scene", *choices.scene, file.path() + " has no scenes to choose from");
             std::vector<int> roots;  // no scene: every node without a parent, in order
             for (std::size_t n = 0; n < parentOf.size(); ++n)
                 if (parentOf[n] < 0) roots.push_back(int(n));
@@ -380,7 +380,9 @@ struct Assembly {
         }
         if (!cameraNode) {
             if (wanted)
-                throw file.error(fmt::format("/cameras/{}", *wanted), "no node of the chosen scene uses this camera");
+                throw GltfChoiceError(
+                    "--camera", *choices.camera,
+                    fmt::format("no node of the scene rendered from {} uses camera {}", file.path(), *wanted));
             frameTheScene();
             return;
         }

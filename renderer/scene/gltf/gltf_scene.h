@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "renderer/core/usage_error.h"
 #include "renderer/scene/scene.h"
 
 namespace versor {
@@ -29,6 +30,22 @@ struct GltfChoices {
     /// this, and only its meshes, materials and animation are read (the scene file has its own
     /// camera, lights and frame range).
     std::shared_ptr<const AnimatedTransform> placement;
+};
+
+/// A choice (GltfChoices' scene, animation or camera) the file has nothing for. what() is
+/// "--animation walk: <reason>", for the command line; reason() the part a scene file's place
+/// puts after its own location ("walk.glb has no animation of that name or index; it has ...").
+class GltfChoiceError : public UsageError {
+public:
+    GltfChoiceError(const std::string& option, const std::string& choice, std::string reason)
+        : UsageError(option + " " + choice + ": " + reason), m_option(option), m_reason(std::move(reason)) {}
+    /// "--gltf-scene", "--animation" or "--camera".
+    const std::string& option() const { return m_option; }
+    const std::string& reason() const { return m_reason; }
+
+private:
+    std::string m_option;
+    std::string m_reason;
 };
 
 /// Loads the .gltf or .glb file at `path`. Throws IoError for an unreadable file and SceneError,

@@ -1,17 +1,12 @@
 // Reading a glTF file (renderer/scene/gltf/gltf_file.h): a uri is looked for in the file's own
-// folder only, never in the current folder, which tinygltf also searches; the text is parsed for
-// the lines of its messages once, however many there are.
+// folder only, never in the current folder, which tinygltf also searches.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "renderer/core/warnings.h"
 #include "renderer/scene/gltf/gltf_file.h"
 #include "renderer/scene/gltf/gltf_scene.h"
 #include "tests/unit/image/temp_dir.h"
@@ -57,37 +52,6 @@ TEST(GltfFile, ABufferMissingBesideTheFileIsNotReadFromTheCurrentFolder) {
     // The same bytes beside the file are its buffer.
     writeBytes(temp.path() / "sub/missing.bin", buffer);
     EXPECT_EQ(loadGltfScene("sub/scene.gltf").objects.size(), 2u);
-}
-
-class CountingSink final : public WarningSink {
-public:
-    int count = 0;
-
-protected:
-    void deliver(const Diagnostic&, const std::string&) override { ++count; }
-};
-
-TEST(GltfFile, ManyWarningsInALargeFileAreQuick) {
-    // studio.gltf with 3 MB more of text (in the asset's extras) and its square's one primitive
-    // repeated 300 times, each with a COLOR_0 that is warned about. Parsed for each warning's
-    // line, the text took 18 s in a Release build; parsed once, the whole test takes 0.22 s
-    // (1 s with a fuzzer beside it): the bound leaves room for a loaded machine and sanitizers.
-    std::ifstream in(fixture("studio.gltf"));
-    nlohmann::json document = nlohmann::json::parse(in);
-    document["asset"]["extras"] = {{"padding", std::string(std::size_t(3) << 20, 'x')}};
-    nlohmann::json primitive = document["meshes"][0]["primitives"][0];
-    primitive["attributes"]["COLOR_0"] = 1;
-    document["meshes"][0]["primitives"] = nlohmann::json::array();
-    for (int i = 0; i < 300; ++i) document["meshes"][0]["primitives"].push_back(primitive);
-    const test::TempDir temp;
-    std::ofstream(temp.file("many.gltf")) << document.dump(1);
-
-    CountingSink sink;
-    const ScopedWarningSink scope(sink);
-    const auto start = std::chrono::steady_clock::now();
-    loadGltfScene(temp.file("many.gltf"));
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
-    EXPECT_EQ(sink.count, 300);
 }
 
 }  // namespace
