@@ -5,7 +5,7 @@
 # module that does not list <other> here, and for a module listed here that it never includes.
 # A module may use only modules before it in VERSOR_MODULES, so an arrow never runs up or
 # sideways; tools/ and tests/ may include anything. renderer/CMakeLists.txt draws the graph.
-set(VERSOR_MODULES core math animation sampling image sequence geometry film lights integrator scene render compare
+set(VERSOR_MODULES core math animation sampling image denoise sequence geometry film lights integrator scene render compare
                    batch turntable farm)
 
 set(VERSOR_MODULE_USES_core)
@@ -13,13 +13,14 @@ set(VERSOR_MODULE_USES_math core)
 set(VERSOR_MODULE_USES_animation core math)
 set(VERSOR_MODULE_USES_sampling math)
 set(VERSOR_MODULE_USES_image core math)
+set(VERSOR_MODULE_USES_denoise core image)
 set(VERSOR_MODULE_USES_sequence core image)
 set(VERSOR_MODULE_USES_geometry core math animation)
 set(VERSOR_MODULE_USES_film core math image geometry)
 set(VERSOR_MODULE_USES_lights core math sampling)
 set(VERSOR_MODULE_USES_integrator core math animation sampling image geometry lights)
 set(VERSOR_MODULE_USES_scene core math animation image sequence geometry film integrator)
-set(VERSOR_MODULE_USES_render core math animation sampling image sequence geometry film lights integrator scene)
+set(VERSOR_MODULE_USES_render core math animation sampling image denoise sequence geometry film lights integrator scene)
 set(VERSOR_MODULE_USES_compare core image sequence)
 set(VERSOR_MODULE_USES_batch core image sequence scene render)
 set(VERSOR_MODULE_USES_turntable core math image geometry)

@@ -8,13 +8,14 @@
 #   animation   core math                            tracks, spins, animated transforms
 #   sampling    math                                 Sobol, hashing, warps
 #   image       core math                            images, EXR and PNG files, textures
+#   denoise     core image                           the NFOR denoiser
 #   sequence    core image                           frame lists, output patterns, resume
 #   geometry    core math animation                  meshes, OBJ, Embree scenes, rays
 #   film        core math image geometry             per-pixel accumulation, AOVs
 #   lights      core math sampling                   lights and their sampling
 #   integrator  core math animation sampling image geometry lights     camera, BSDFs, path tracer
 #   scene       core math animation image sequence geometry film integrator   scene files
-#   render      core math animation sampling image sequence geometry film lights integrator scene
+#   render      core math animation sampling image denoise sequence geometry film lights integrator scene
 #   compare     core image sequence                  `versor compare`
 #   batch       core image sequence scene render     `versor batch`
 #   turntable   core math image geometry             `versor turntable`

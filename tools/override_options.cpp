@@ -85,6 +85,11 @@ void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, 
         .add_option("--exposure", exposure,
                     "Exposure in stops for the same pictures: values are multiplied by 2^EV before the view")
         ->check(numberRange(-kMaxExposureStops, kMaxExposureStops));
+    command.add_flag("--denoise", denoise,
+                     fmt::format("Denoise every frame (NFOR, on the CPU): R, G, B are the denoised colour, and the "
+                                 "rendered colour stays as noisy.R/G/B with the halves, variance and features "
+                                 "`versor denoise` reads again; needs --spp {} or more",
+                                 kMinDenoiseSamplesPerPixel));
 }
 
 SceneOverrides OverrideOptions::sceneOverrides() const {
@@ -105,6 +110,7 @@ SceneOverrides OverrideOptions::sceneOverrides() const {
     overrides.output = output;
     if (view) overrides.view = parseDisplayView(*view);
     overrides.exposure = exposure;
+    if (denoise) overrides.denoise = true;
     return overrides;
 }
 
@@ -124,6 +130,7 @@ std::vector<std::pair<std::string, std::string>> OverrideOptions::arguments() co
     add("-o", output);
     add("--view", view);
     add("--exposure", exposure);
+    if (denoise) result.emplace_back("--denoise", "on");
     return result;
 }
 

@@ -1,6 +1,5 @@
 // The command-line options that override a scene's settings (--spp, --noise-threshold, --min-spp,
-// --resolution, --threads,
-// --seed, --max-depth, -o, --view, --exposure), declared once for `versor render`, `versor batch` and `versor farm
+// --resolution, --threads, --seed, --max-depth, -o, --view, --exposure, --denoise), declared once for `versor render`, `versor batch` and `versor farm
 // submit`, so that their names, limits and help agree and the farm passes them on to the batch
 // it writes into its script exactly as given.
 #pragma once
@@ -41,8 +40,9 @@ struct OverrideOptions {
     std::optional<std::string> output;
     std::optional<std::string> view;
     std::optional<double> exposure;
+    bool denoise = false;
 
-    /// Adds the eleven options to `command`, with `threadsHelp` and `outputHelp` as the help of
+    /// Adds the twelve options to `command`, with `threadsHelp` and `outputHelp` as the help of
     /// --threads and -o/--output (which mean a little different things per subcommand).
     void attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp);
     /// The overrides the options given set. Throws UsageError for a bad --resolution, or a
@@ -50,7 +50,7 @@ struct OverrideOptions {
     SceneOverrides sceneOverrides() const;
     /// The options given as (option, value) pairs for `versor batch`, in a fixed order:
     /// --spp, --noise-threshold, --min-spp, --time-limit, --resolution, --threads, --seed, --max-depth, -o, --view,
-    /// --exposure.
+    /// --exposure, --denoise (with the value "on", as a batch job line writes it).
     std::vector<std::pair<std::string, std::string>> arguments() const;
 };
 

@@ -155,6 +155,9 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
                     "(e.g. 0.02), after at least --min-spp samples; written into the scene file")
         ->type_name("E")
         ->check(noiseThresholdValidator());
+    sub->add_flag("--denoise", denoise,
+                  "Denoise every frame (written into the scene file): R, G, B are the denoised colour, the "
+                  "rendered one is kept as noisy.R/G/B beside what the denoiser reads");
     sub->add_option("--min-spp", minSamplesPerPixel,
                     fmt::format("The fewest samples a pixel takes with --noise-threshold (default {}, or --spp if "
                                 "fewer)",
@@ -247,6 +250,7 @@ TurntableSpec specOf(const TurntableCommand& command) {
                                      command.samplesPerPixel, *command.minSamplesPerPixel));
     if (command.noiseThreshold) spec.noiseThreshold = parseNoiseThreshold(*command.noiseThreshold);
     spec.minSamplesPerPixel = command.minSamplesPerPixel;
+    spec.denoise = command.denoise;
     spec.clay = command.clay;
     spec.ground = command.ground == "none"   ? TurntableGround::None
                   : command.ground == "disk" ? TurntableGround::Disk

@@ -27,6 +27,7 @@ struct TurntableCommand {
     std::string resolution = "320x240";
     int samplesPerPixel = 32;
     std::optional<std::string> noiseThreshold;
+    bool denoise = false;
     std::optional<int> minSamplesPerPixel;
     std::optional<std::string> output;
     std::optional<std::string> sceneOut;

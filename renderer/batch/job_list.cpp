@@ -96,10 +96,10 @@ std::vector<BatchJob> parseLine(std::string_view line, const std::string& origin
         if (option == "-o" || option == "--output") value = resolve(value);
         try {
             if (!setOverride(overrides, option, value, where))
-                throw BatchInputError(
-                    fmt::format("{}unknown option \"{}\"; expected --frames, --frame, --spp, --noise-threshold, "
-                                "--min-spp, --time-limit, --resolution, --threads, --seed, --max-depth or -o/--output",
-                                where, option));
+                throw BatchInputError(fmt::format(
+                    "{}unknown option \"{}\"; expected --frames, --frame, --spp, --noise-threshold, --denoise, "
+                    "--min-spp, --time-limit, --resolution, --threads, --seed, --max-depth or -o/--output",
+                    where, option));
         } catch (const BatchInputError&) {
             throw;
         } catch (const Error& e) {

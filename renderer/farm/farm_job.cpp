@@ -70,7 +70,8 @@ std::vector<std::string> FarmBatchArguments::toArguments() const {
     }
     for (const auto& [option, value] : overrides) {
         arguments.push_back(option);
-        arguments.push_back(value);
+        // --denoise is a flag on versor batch's command line ("on" is its value in a job line).
+        if (option != "--denoise") arguments.push_back(value);
     }
     if (claimTimeoutSeconds) {
         arguments.push_back("--claim-timeout");

@@ -28,6 +28,7 @@ float* putRgb(float* out, const Vec3& v) {
 
 Film::Film(int width, int height, FilmOptions options) : m_width(width), m_height(height), m_options(options) {
     if (width <= 0 || height <= 0) throw Error(fmt::format("film size must be positive, got {} x {}", width, height));
+    assert(!options.halfChannels || options.halves);
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
     m_counts.assign(pixels, 0);
     m_dropped.assign(pixels, 0);
@@ -125,6 +126,8 @@ std::vector<std::string> Film::channelNames(const FilmOptions& options) {
     if (options.depth) names.emplace_back("Z");
     if (options.variance) names.insert(names.end(), {"variance.R", "variance.G", "variance.B"});
     if (options.sampleCount) names.emplace_back("spp");
+    if (options.halfChannels)
+        names.insert(names.end(), {"halfA.R", "halfA.G", "halfA.B", "halfB.R", "halfB.G", "halfB.B"});
     return names;
 }
 
@@ -136,11 +139,13 @@ Image Film::toImage() const {
         const std::uint32_t n = m_counts[i];
         Vec3 radianceSum = m_radianceSum[i];
         double alphaSum = m_alphaSum[i];
+        Vec3 caughtBackground;
         if (m_options.shadowCatcher && m_catcherCounts[i] > 0) {
             // The light that still arrives; all of it where none arrives at all (no shadow).
             const double unshadowed = m_catcherUnshadowedSum[i];
             const double kept = unshadowed > 0.0 ? std::clamp(m_catcherLitSum[i] / unshadowed, 0.0, 1.0) : 1.0;
-            radianceSum += m_catcherBackgroundSum[i] * kept;
+            caughtBackground = m_catcherBackgroundSum[i] * kept;
+            radianceSum += caughtBackground;
             alphaSum += double(m_catcherCounts[i]) * (1.0 - kept);
         }
         out = putRgb(out, meanOf(radianceSum, n));
@@ -156,6 +161,12 @@ Image Film::toImage() const {
             out = putRgb(out, n < 2 ? Vec3{} : m_radianceM2[i] / (double(n) * double(n - 1)));
         }
         if (m_options.sampleCount) *out++ = static_cast<float>(n);  // exact: at most 2^24 samples
+        if (m_options.halfChannels) {
+            const std::uint32_t first = m_firstHalfCounts[i];
+            const Vec3 caughtShare = meanOf(caughtBackground, n);
+            out = putRgb(out, meanOf(m_firstHalfSum[i], first) + caughtShare);
+            out = putRgb(out, meanOf(m_radianceSum[i] - m_firstHalfSum[i], n - first) + caughtShare);
+        }
     }
     return image;
 }

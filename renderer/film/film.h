@@ -28,6 +28,9 @@
 //                                    were kept (unknown) (FilmOptions::variance)
 //   spp                              the samples kept in the pixel, which adaptive sampling
 //                                    makes differ from pixel to pixel (FilmOptions::sampleCount)
+//   halfA.R/G/B, halfB.R/G/B         the means of the pixel's two half-sets of samples
+//                                    (isFirstHalfSample), for the denoiser; a shadow catcher's
+//                                    share is the whole pixel's in both (FilmOptions::halfChannels)
 // A pixel without any kept sample is 0 in every channel.
 //
 // Shadow catchers (FilmOptions::shadowCatcher): of a pixel's samples that hit one, the film
@@ -72,6 +75,8 @@ struct FilmOptions {
     /// Keeps a second radiance sum of one class of the pixel's samples (isFirstHalfSample), so
     /// that adaptive sampling can compare two independent halves (renderer/film/convergence.h).
     bool halves = false;
+    /// halfA.R/G/B and halfB.R/G/B; needs `halves`.
+    bool halfChannels = false;
 };
 
 /// Whether sample `sampleIndex` of a pixel belongs to the first of its two half-sets of samples:

@@ -12,7 +12,8 @@ namespace versor {
 
 /// The bytes a frame of `output`'s size, AOVs and preview needs at once: the film's per-pixel
 /// sums (renderer/film/film.h: counts, double radiance and alpha sums, the AOVs' sums), the
-/// float image made from it, the EXR encoder's half-float copy and the preview's pixels.
+/// float image made from it, the EXR encoder's half-float copy and the preview's pixels, and
+/// with `denoise` the denoiser's planes and the denoised image.
 std::uint64_t frameMemoryBytes(const OutputSettings& output);
 
 /// Throws versor::Error when frameMemoryBytes(output) is more than `available` bytes, with

@@ -1,6 +1,7 @@
 #include "renderer/render/frame_output.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -9,7 +10,10 @@
 #include <fmt/format.h>
 
 #include "renderer/core/git_revision.h"
+#include "renderer/core/seconds_since.h"
 #include "renderer/core/version.h"
+#include "renderer/denoise/denoise_channels.h"
+#include "renderer/denoise/nfor_denoiser.h"
 #include "renderer/image/display_image_file.h"
 #include "renderer/image/exr_writer.h"
 #include "renderer/math/degrees.h"
@@ -60,7 +64,15 @@ void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Ca
 std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, const RenderedFrame& frame,
                                                   const Camera& camera, const OutputSettings& output,
                                                   const FrameMetadata& metadata) {
-    const Image image = frame.film.toImage();
+    Image image = frame.film.toImage();
+    std::optional<double> denoiseSeconds;
+    if (output.denoise) {
+        const auto start = std::chrono::steady_clock::now();
+        DenoiseSettings settings;
+        settings.threads = std::max(1, metadata.statistics.threads);
+        image = withDenoisedColour(image, denoiseFrame(denoiseInputOf(image), settings));
+        denoiseSeconds = secondsSince(start);
+    }
     if (const std::optional<DisplayFileFormat> picture = displayFileFormatOf(exrPath))
         return writeDisplayImageUncommitted(exrPath, *picture, image, output.display);
     ExrWriteOptions options;
@@ -108,6 +120,10 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
         options.attributes["versor:noiseThreshold"] = metadata.adaptive.noiseThreshold;
         options.attributes["versor:minSpp"] = metadata.adaptive.minSamples(metadata.samplesPerPixel);
         options.attributes["versor:meanSpp"] = static_cast<float>(double(stats.samples) / pixels);
+    }
+    if (denoiseSeconds) {
+        options.attributes["versor:denoiser"] = std::string(kDenoiserName);
+        options.attributes["versor:denoiseSeconds"] = static_cast<float>(*denoiseSeconds);
     }
     std::unique_ptr<AtomicFile> exr = writeExrUncommitted(exrPath, image, options);
     if (hasPreview(exrPath, output))

@@ -1,5 +1,9 @@
 #include "renderer/render/scene_renderer.h"
 
+#include <fmt/format.h>
+
+#include "renderer/core/error.h"
+
 namespace versor {
 
 Camera makeCamera(const Scene& scene, std::optional<double> frame) {
@@ -17,8 +21,20 @@ FrameRenderOptions frameOptions(const Scene& scene) {
     options.threads = scene.render.threads;
     options.timeLimitSeconds = scene.render.timeLimitSeconds;
     options.pathTracer = {scene.render.maxDepth, scene.render.russianRouletteStartDepth};
-    options.aovs = scene.output.aovs;
+    options.aovs = filmOptionsOf(scene.output);
     return options;
+}
+
+void checkDenoiseSamples(const Scene& scene) {
+    const OutputSettings& output = scene.output;
+    if (!output.denoise) return;
+    const int fewest =
+        output.adaptive.enabled() ? output.adaptive.minSamples(output.samplesPerPixel) : output.samplesPerPixel;
+    if (fewest < kMinDenoiseSamplesPerPixel)
+        throw Error(fmt::format(
+            "denoising needs at least {} samples in every pixel (two in each of the halves it "
+            "compares); the frames take {}{}",
+            kMinDenoiseSamplesPerPixel, fewest, output.adaptive.enabled() ? " (min_spp, --min-spp)" : " (spp, --spp)"));
 }
 
 }  // namespace versor

@@ -17,4 +17,8 @@ Camera makeCamera(const Scene& scene, std::optional<double> frame = std::nullopt
 /// noise, no callbacks).
 FrameRenderOptions frameOptions(const Scene& scene);
 
+/// Throws versor::Error when the scene asks for denoised frames with fewer than
+/// kMinDenoiseSamplesPerPixel samples per pixel (its spp, or adaptive sampling's minimum).
+void checkDenoiseSamples(const Scene& scene);
+
 }  // namespace versor

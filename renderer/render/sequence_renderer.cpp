@@ -207,6 +207,7 @@ private:
     // film and image of each frame): a frame that cannot fit is an error, not a bad_alloc.
     void checkMemoryOnce() {
         if (m_memoryChecked) return;
+        checkDenoiseSamples(m_scene);
         if (const std::optional<std::uint64_t> available = availableMemoryBytes())
             checkFrameMemory(m_scene.output, *available);
         m_memoryChecked = true;

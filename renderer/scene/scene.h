@@ -80,7 +80,24 @@ struct OutputSettings {
     bool preview = false;
     /// The view and exposure of every picture made of the render: picture frames and previews.
     DisplayOptions display;
+    /// Denoise each frame ("denoise": true, --denoise; renderer/denoise/nfor_denoiser.h): the film
+    /// then keeps what the denoiser reads (filmOptionsOf), and R, G, B are the denoised colour.
+    bool denoise = false;
 };
+
+/// The fewest samples per pixel a denoised frame takes: two in each of the two halves the
+/// denoiser compares (isFirstHalfSample gives samples 0 and 1 to the first, 2 and 3 to the second).
+inline constexpr int kMinDenoiseSamplesPerPixel = 4;
+
+/// What the film accumulates for `output`: its AOVs, and with `denoise` the albedo, normal,
+/// depth, variance and the two halves' colours as well.
+inline FilmOptions filmOptionsOf(const OutputSettings& output) {
+    FilmOptions options = output.aovs;
+    if (output.denoise)
+        options.albedo = options.normal = options.depth = options.variance = options.halves = options.halfChannels =
+            true;
+    return options;
+}
 
 struct RenderSettings {
     int maxDepth = 8;

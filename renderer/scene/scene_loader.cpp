@@ -74,7 +74,7 @@ void readFilm(Scene& scene, const JsonNode& node) {
 }
 
 void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node) {
-    node.allowKeys({"path", "pixel_type", "compression", "aovs", "preview", "view", "exposure"});
+    node.allowKeys({"path", "pixel_type", "compression", "aovs", "preview", "view", "exposure", "denoise"});
     OutputSettings& output = scene.output;
     if (const auto path = node.optional("path")) {
         if (path->string().empty())
@@ -102,6 +102,7 @@ void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node)
         }
     }
     if (const auto preview = node.optional("preview")) output.preview = preview->boolean();
+    if (const auto denoise = node.optional("denoise")) output.denoise = denoise->boolean();
     if (const auto view = node.optional("view"))
         output.display.view =
             view->enumeration<DisplayView>({{"standard", DisplayView::Standard}, {"filmic", DisplayView::Filmic}});

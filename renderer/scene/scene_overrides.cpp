@@ -114,6 +114,7 @@ void SceneOverrides::applyTo(Scene& scene) const {
     if (output) scene.output.path = *output;
     if (view) scene.output.display.view = *view;
     if (exposure) scene.output.display.exposure = *exposure;
+    if (denoise) scene.output.denoise = *denoise;
 }
 
 SceneOverrides SceneOverrides::over(const SceneOverrides& defaults) const {
@@ -129,6 +130,7 @@ SceneOverrides SceneOverrides::over(const SceneOverrides& defaults) const {
     if (!merged.output) merged.output = defaults.output;
     if (!merged.view) merged.view = defaults.view;
     if (!merged.exposure) merged.exposure = defaults.exposure;
+    if (!merged.denoise) merged.denoise = defaults.denoise;
     if (!merged.frames) merged.frames = defaults.frames;
     return merged;
 }
@@ -159,6 +161,7 @@ std::string SceneOverrides::toString() const {
     if (output) add("--output", quoted(*output));
     if (view) add("--view", std::string(displayViewName(*view)));
     if (exposure) add("--exposure", fmt::format("{}", *exposure));
+    if (denoise) add("--denoise", *denoise ? "on" : "off");
     return text;
 }
 
@@ -189,6 +192,10 @@ bool setOverride(SceneOverrides& overrides, std::string_view option, std::string
         overrides.view = parseDisplayViewOption(value, fmt::format("{}{}", where, option));
     } else if (option == "--exposure") {
         overrides.exposure = parseExposure(value, fmt::format("{}{}", where, option));
+    } else if (option == "--denoise") {
+        if (value != "on" && value != "off" && !value.empty())
+            throw Error(fmt::format("{}{}: expected on or off, found \"{}\"", where, option, value));
+        overrides.denoise = value != "off";
     } else if (option == "--frames") {
         parseFrameList(value, fmt::format("{}{}", where, option));  // only to report a bad list here
         overrides.frames = std::string(value);

@@ -161,6 +161,7 @@ TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& mod
         if (spec.minSamplesPerPixel) doc["film"]["min_spp"] = *spec.minSamplesPerPixel;
     }
     doc["output"] = {{"path", spec.outputPattern}};
+    if (spec.denoise) doc["output"]["denoise"] = true;
     doc["render"] = {{"max_depth", spec.maxDepth}, {"seed", spec.seed}};
     doc["materials"] = materials;
     doc["objects"] = objects;

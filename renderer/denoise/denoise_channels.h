@@ -1,0 +1,37 @@
+// The channels of a denoised Versor frame, and the passage between a frame's Image and the
+// denoiser's planes.
+//
+// A frame rendered to be denoised carries, beside R, G, B and A:
+//   halfA.R/G/B, halfB.R/G/B   the means of the pixel's two half-sets of samples (film.h)
+//   variance.R/G/B             the variance of the mean of all its samples
+//   albedo.R/G/B, normal.X/Y/Z, Z   the features
+// and once denoised, R, G, B are the denoised colour and noisy.R/G/B the colour as rendered
+// (variance.R/G/B stays that of noisy.R/G/B). Denoising such a frame again reads only the
+// halves, the variance and the features, so it gives the same R, G, B.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "renderer/denoise/denoise_input.h"
+#include "renderer/image/image.h"
+
+namespace versor {
+
+/// Every channel the denoiser reads, in the order missingDenoiseChannels lists them.
+const std::vector<std::string>& denoiseInputChannels();
+
+/// The channels of denoiseInputChannels() that `image` lacks.
+std::vector<std::string> missingDenoiseChannels(const Image& image);
+
+/// Whether `image` is a denoised frame (it has noisy.R, noisy.G and noisy.B).
+bool isDenoisedFrame(const Image& image);
+
+/// The denoiser's input from `image`. Throws versor::Error naming the missing channels.
+DenoiseInput denoiseInputOf(const Image& image);
+
+/// `image` with R, G, B replaced by `denoised`, and the colour it had kept as noisy.R/G/B right
+/// after A (or after B without A); a denoised frame keeps its noisy.R/G/B.
+Image withDenoisedColour(const Image& image, const RgbPlanes& denoised);
+
+}  // namespace versor

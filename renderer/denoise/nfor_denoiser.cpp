@@ -1,0 +1,216 @@
+#include "renderer/denoise/nfor_denoiser.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+#include <fmt/format.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "renderer/core/error.h"
+#include "renderer/denoise/negative_exp.h"
+#include "renderer/denoise/padded_planes.h"
+#include "renderer/denoise/patch_distance.h"
+#include "renderer/denoise/window_regression.h"
+
+namespace versor {
+
+namespace {
+
+constexpr std::array<float, 2> kBandwidths = {0.5f, 1.0f};
+// Tiles of regression centres. Tiles of one phase (the parity of their column and row) are
+// 32 pixels apart, more than the two window radii by which their writes could overlap, so
+// they run in parallel; the four phases run one after another.
+constexpr int kTileSize = 32;
+// A pixel whose windows give it less weight than this gets a regression of its own.
+constexpr float kMinimumWeight = 1.0f;
+
+using BandwidthPlanes = std::array<RgbPlanes, kBandwidths.size()>;
+
+struct TileScratch {
+    CentreBlock block;
+    std::vector<float> distances;
+    std::vector<float> weights;
+    WindowRegression regression;
+};
+
+void weightsFromDistances(const float* distances, std::size_t count, float bandwidth, std::vector<float>& weights) {
+    weights.resize(count);
+    const float inverse = 1.0f / (bandwidth * bandwidth);
+    for (std::size_t i = 0; i < count; ++i) weights[i] = negativeExp(std::max(distances[i], 0.0f) * inverse);
+}
+
+void checkPlanes(const DenoiseInput& input) {
+    const std::size_t pixels = std::size_t(input.width) * std::size_t(input.height);
+    if (input.width <= 0 || input.height <= 0)
+        throw Error(fmt::format("cannot denoise an image of {} x {} pixels", input.width, input.height));
+    if (input.features.size() > std::size_t(kMaxDenoiseFeatures))
+        throw Error(
+            fmt::format("the denoiser takes at most {} features, got {}", kMaxDenoiseFeatures, input.features.size()));
+    auto check = [&](const Plane& plane, const char* what) {
+        if (plane.size() != pixels)
+            throw Error(fmt::format("denoiser input {} has {} values for {} pixels", what, plane.size(), pixels));
+    };
+    for (int c = 0; c < 3; ++c) {
+        check(input.halfA[c], "half A");
+        check(input.halfB[c], "half B");
+        check(input.variance[c], "variance");
+    }
+    for (const Plane& feature : input.features) check(feature, "feature");
+}
+
+// Filters `colour` (one half) with regressions weighted by `guide` (the other half and the
+// halves' variance), at every bandwidth.
+BandwidthPlanes regressionPass(const RgbPlanes& colour, const PaddedPlanes& guide, const DenoiseInput& input,
+                               const DenoiseSettings& settings) {
+    const int width = input.width, height = input.height;
+    const int radius = settings.windowRadius, patch = settings.patchRadius, stride = settings.centreStride;
+    const std::size_t pixels = std::size_t(width) * std::size_t(height);
+    std::vector<PredictionSums> sums(kBandwidths.size(), PredictionSums(pixels));
+    tbb::enumerable_thread_specific<TileScratch> scratch;
+
+    const int tileColumns = (width + kTileSize - 1) / kTileSize;
+    const int tileRows = (height + kTileSize - 1) / kTileSize;
+    for (int phase = 0; phase < 4; ++phase) {
+        std::vector<std::array<int, 2>> tiles;
+        for (int ty = phase / 2; ty < tileRows; ty += 2)
+            for (int tx = phase % 2; tx < tileColumns; tx += 2) tiles.push_back({tx, ty});
+        tbb::parallel_for(std::size_t(0), tiles.size(), [&](std::size_t t) {
+            TileScratch& s = scratch.local();
+            s.block.xs.clear();
+            s.block.ys.clear();
+            const int x0 = tiles[t][0] * kTileSize, y0 = tiles[t][1] * kTileSize;
+            for (int x = (x0 + stride - 1) / stride * stride; x < std::min(width, x0 + kTileSize); x += stride)
+                s.block.xs.push_back(x);
+            for (int y = (y0 + stride - 1) / stride * stride; y < std::min(height, y0 + kTileSize); y += stride)
+                s.block.ys.push_back(y);
+            if (s.block.size() == 0) return;
+            blockPatchDistances(guide, s.block, radius, patch, s.distances);
+            const std::size_t offsets = std::size_t(2 * radius + 1) * std::size_t(2 * radius + 1);
+            std::size_t centre = 0;
+            for (int y : s.block.ys) {
+                for (int x : s.block.xs) {
+                    s.regression.gather(colour, input.features, width, height, x, y, radius);
+                    for (std::size_t k = 0; k < kBandwidths.size(); ++k) {
+                        weightsFromDistances(&s.distances[centre * offsets], offsets, kBandwidths[k], s.weights);
+                        s.regression.fitAndSpread(s.weights, sums[k]);
+                    }
+                    ++centre;
+                }
+            }
+        });
+    }
+
+    // Pixels the grid's windows serve poorly: a regression centred on each, for itself only.
+    std::vector<std::uint32_t> poorlyServed;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        bool poor = false;
+        for (const PredictionSums& s : sums) poor = poor || s.weight[p] < kMinimumWeight;
+        if (poor) poorlyServed.push_back(std::uint32_t(p));
+    }
+    tbb::parallel_for(std::size_t(0), poorlyServed.size(), [&](std::size_t i) {
+        TileScratch& s = scratch.local();
+        const std::size_t p = poorlyServed[i];
+        const int x = int(p % std::size_t(width)), y = int(p / std::size_t(width));
+        centrePatchDistances(guide, x, y, radius, patch, s.distances);
+        s.regression.gather(colour, input.features, width, height, x, y, radius);
+        for (std::size_t k = 0; k < kBandwidths.size(); ++k) {
+            if (!(sums[k].weight[p] < kMinimumWeight)) continue;
+            weightsFromDistances(s.distances.data(), s.distances.size(), kBandwidths[k], s.weights);
+            const std::array<float, 3> own = s.regression.fitAtCentre(s.weights);
+            for (int c = 0; c < 3; ++c) sums[k].sum[c][p] += own[c];
+            sums[k].weight[p] += 1.0f;
+        }
+    });
+
+    BandwidthPlanes filtered;
+    for (std::size_t k = 0; k < kBandwidths.size(); ++k) {
+        for (int c = 0; c < 3; ++c) {
+            Plane& out = filtered[k][c];
+            out.resize(pixels);
+            for (std::size_t p = 0; p < pixels; ++p) out[p] = colour[c][p] + sums[k].sum[c][p] / sums[k].weight[p];
+        }
+    }
+    return filtered;
+}
+
+// The mean of `plane` over the (2 kSelectionRadius + 1)^2 box around each pixel, clipped to
+// the image: a horizontal pass, then a vertical one.
+Plane boxMean(const Plane& plane, int width, int height) {
+    const int r = kSelectionRadius;
+    Plane across(plane.size()), result(plane.size());
+    for (int y = 0; y < height; ++y) {
+        const float* row = &plane[std::size_t(y) * width];
+        for (int x = 0; x < width; ++x) {
+            float sum = 0.0f;
+            const int x0 = std::max(0, x - r), x1 = std::min(width - 1, x + r);
+            for (int i = x0; i <= x1; ++i) sum += row[i];
+            across[std::size_t(y) * width + x] = sum / float(x1 - x0 + 1);
+        }
+    }
+    for (int y = 0; y < height; ++y) {
+        const int y0 = std::max(0, y - r), y1 = std::min(height - 1, y + r);
+        for (int x = 0; x < width; ++x) {
+            float sum = 0.0f;
+            for (int i = y0; i <= y1; ++i) sum += across[std::size_t(i) * width + x];
+            result[std::size_t(y) * width + x] = sum / float(y1 - y0 + 1);
+        }
+    }
+    return result;
+}
+
+RgbPlanes denoiseInArena(const DenoiseInput& input, const DenoiseSettings& settings) {
+    const std::size_t pixels = std::size_t(input.width) * std::size_t(input.height);
+    // A half's mean has half the samples, so twice the variance of the whole pixel's mean.
+    RgbPlanes halfVariance;
+    for (int c = 0; c < 3; ++c) {
+        halfVariance[c].resize(pixels);
+        for (std::size_t p = 0; p < pixels; ++p) halfVariance[c][p] = 2.0f * input.variance[c][p];
+    }
+    const int border = settings.windowRadius + settings.patchRadius;
+    auto guideOf = [&](const RgbPlanes& half) {
+        return PaddedPlanes({&half[0], &half[1], &half[2], &halfVariance[0], &halfVariance[1], &halfVariance[2]},
+                            input.width, input.height, border);
+    };
+    const BandwidthPlanes filteredA = regressionPass(input.halfA, guideOf(input.halfB), input, settings);
+    const BandwidthPlanes filteredB = regressionPass(input.halfB, guideOf(input.halfA), input, settings);
+
+    RgbPlanes result;
+    for (int c = 0; c < 3; ++c) {
+        std::array<Plane, kBandwidths.size()> error;
+        for (std::size_t k = 0; k < kBandwidths.size(); ++k) {
+            Plane estimate(pixels);
+            for (std::size_t p = 0; p < pixels; ++p) {
+                const float a = input.halfA[c][p], b = input.halfB[c][p];
+                const float fa = filteredA[k][c][p], fb = filteredB[k][c][p];
+                const float errorA = (b - fa) * (b - fa) - halfVariance[c][p];
+                const float errorB = (a - fb) * (a - fb) - halfVariance[c][p];
+                estimate[p] = 0.5f * (errorA + errorB) - 0.25f * (fa - fb) * (fa - fb);
+            }
+            error[k] = boxMean(estimate, input.width, input.height);
+        }
+        Plane choice(pixels);
+        for (std::size_t p = 0; p < pixels; ++p) choice[p] = error[0][p] < error[1][p] ? 0.0f : 1.0f;
+        const Plane smoothChoice = boxMean(choice, input.width, input.height);
+        result[c].resize(pixels);
+        for (std::size_t p = 0; p < pixels; ++p) {
+            const float s = smoothChoice[p];
+            const float a = filteredA[0][c][p] + s * (filteredA[1][c][p] - filteredA[0][c][p]);
+            const float b = filteredB[0][c][p] + s * (filteredB[1][c][p] - filteredB[0][c][p]);
+            result[c][p] = 0.5f * (a + b);
+        }
+    }
+    return result;
+}
+
+}  // namespace
+
+RgbPlanes denoiseFrame(const DenoiseInput& input, const DenoiseSettings& settings) {
+    checkPlanes(input);
+    tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
+    return arena.execute([&] { return denoiseInArena(input, settings); });
+}
+
+}  // namespace versor
