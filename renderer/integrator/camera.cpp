@@ -172,6 +172,16 @@ double Camera::pixelWidthAtCamera() const { return isOrthographic() ? m_orthogra
 
 double Camera::depth(const Vec3& worldPoint) const { return dot(worldPoint - position(), forward()); }
 
+std::optional<Vec2> Camera::rasterPosition(const Vec3& worldPoint) const {
+    const Vec3 local = transpose(m_rotation) * (worldPoint - position());
+    if (isOrthographic() ? local.z > 0.0 : local.z >= 0.0) return std::nullopt;
+    // The point of the z = -1 plane (perspective) or z = 0 plane (orthographic) rayFrom starts
+    // from, and the raster position it came from.
+    const double scale = isOrthographic() ? 1.0 : -1.0 / local.z;
+    const double x = local.x * scale / m_halfWidth, y = local.y * scale / m_halfHeight;
+    return Vec2{(x + 1.0) * 0.5 * m_width, (1.0 - y) * 0.5 * m_height};
+}
+
 Vec3 Camera::forward() const { return -normalize(m_rotation.column(2)); }
 
 Mat4 Camera::lookAt(const Vec3& position, const Vec3& target, const Vec3& up) {

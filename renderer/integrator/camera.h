@@ -4,6 +4,7 @@
 // and rounds to float once at the end.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -88,6 +89,12 @@ public:
 
     /// Camera-space depth (see the class comment) of a world-space point.
     double depth(const Vec3& worldPoint) const;
+
+    /// The raster position (see the class comment) at which the camera at worldFromCamera()
+    /// sees a world-space point through its centre of projection: the inverse of generateRay
+    /// for a pinhole. nullopt for a point that is not in front of the camera (camera-space
+    /// z >= 0 for a perspective camera, z > 0 for an orthographic one).
+    std::optional<Vec2> rasterPosition(const Vec3& worldPoint) const;
 
     /// The worldFromCamera transform of a camera at `position` looking at `target`, with `up`
     /// (any vector not parallel to the view direction) giving the image's up direction. Throws

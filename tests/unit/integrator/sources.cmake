@@ -26,3 +26,4 @@ target_sources(unit_tests PRIVATE
 set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/lane_pieces_eight.cpp PROPERTIES
     COMPILE_OPTIONS "${VERSOR_EIGHT_LANE_OPTIONS}")
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/normal_mapping_test.cpp)
+target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/camera_projection_test.cpp)
