@@ -40,6 +40,10 @@ Film::Film(int width, int height, FilmOptions options) : m_width(width), m_heigh
         m_depthSum.assign(pixels, 0.0);
         m_depthHits.assign(pixels, 0);
     }
+    if (options.motion) {
+        m_motionSum.assign(pixels, Vec2{});
+        m_motionHits.assign(pixels, 0);
+    }
     if (options.shadowCatcher) {
         m_catcherCounts.assign(pixels, 0);
         m_catcherBackgroundSum.assign(pixels, Vec3{});
@@ -62,6 +66,7 @@ bool Film::isFinite(const FilmSample& s) const {
     if (m_options.normal && !versor::isFinite(s.normal)) return false;
     // +inf is a miss; NaN and -inf are bugs upstream.
     if (m_options.depth && !(std::isfinite(s.depth) || s.depth == kFilmMissDepth)) return false;
+    if (m_options.motion && s.motion && !(std::isfinite(s.motion->x) && std::isfinite(s.motion->y))) return false;
     const ShadowCatch& c = s.catcher;
     if (c.caught && !(versor::isFinite(c.background) && std::isfinite(c.lit) && std::isfinite(c.unshadowed)))
         return false;
@@ -102,6 +107,10 @@ bool Film::addSample(int x, int y, const FilmSample& sample) {
         m_depthSum[i] += double(sample.depth);
         ++m_depthHits[i];
     }
+    if (m_options.motion && sample.motion) {
+        m_motionSum[i] = m_motionSum[i] + Vec2{double(sample.motion->x), double(sample.motion->y)};
+        ++m_motionHits[i];
+    }
     if (sample.catcher.caught) {
         assert(m_options.shadowCatcher);
         ++m_catcherCounts[i];
@@ -123,6 +132,7 @@ std::vector<std::string> Film::channelNames(const FilmOptions& options) {
     if (options.albedo) names.insert(names.end(), {"albedo.R", "albedo.G", "albedo.B"});
     if (options.normal) names.insert(names.end(), {"normal.X", "normal.Y", "normal.Z"});
     if (options.depth) names.emplace_back("Z");
+    if (options.motion) names.insert(names.end(), {"motion.X", "motion.Y"});
     if (options.variance) names.insert(names.end(), {"variance.R", "variance.G", "variance.B"});
     if (options.sampleCount) names.emplace_back("spp");
     return names;
@@ -150,6 +160,11 @@ Image Film::toImage() const {
         if (m_options.depth) {
             const std::uint32_t hits = m_depthHits[i];
             *out++ = hits == 0 ? 0.0f : static_cast<float>(m_depthSum[i] / double(hits));
+        }
+        if (m_options.motion) {
+            const std::uint32_t hits = m_motionHits[i];
+            *out++ = hits == 0 ? 0.0f : static_cast<float>(m_motionSum[i].x / double(hits));
+            *out++ = hits == 0 ? 0.0f : static_cast<float>(m_motionSum[i].y / double(hits));
         }
         if (m_options.variance) {
             // s^2 = M2 / (n - 1), and the variance of the mean is s^2 / n.

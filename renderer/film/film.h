@@ -21,6 +21,11 @@
 //                                    0 where every sample missed (0 never occurs for a hit,
 //                                    stays exact in half, and +inf is not representable in
 //                                    half) (FilmOptions::depth)
+//   motion.X, motion.Y               mean screen-space motion of the first hit, in pixels (x
+//                                    right, y down): where its surface point was in the
+//                                    previous frame minus where it is now, over the samples
+//                                    that hit something; 0 where every sample missed
+//                                    (FilmOptions::motion; renderer/render/motion_vectors.h)
 //   variance.R, variance.G, variance.B
 //                                    estimated variance of the mean radiance, s^2 / n with the
 //                                    unbiased sample variance s^2; its square root is the
@@ -47,6 +52,7 @@
 
 #include <cassert>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +60,7 @@
 #include "renderer/geometry/shadow_catch.h"
 #include "renderer/image/image.h"
 #include "renderer/math/rgb.h"
+#include "renderer/math/vec2.h"
 #include "renderer/math/vec3.h"
 
 namespace versor {
@@ -72,6 +79,7 @@ struct FilmOptions {
     /// Keeps a second radiance sum of one class of the pixel's samples (isFirstHalfSample), so
     /// that adaptive sampling can compare two independent halves (renderer/film/convergence.h).
     bool halves = false;
+    bool motion = false;  ///< motion.X/Y
 };
 
 /// Whether sample `sampleIndex` of a pixel belongs to the first of its two half-sets of samples:
@@ -106,6 +114,9 @@ struct FilmSample {
     /// A camera ray that hit a shadow catcher (FilmOptions::shadowCatcher); its radiance and
     /// alpha are then what reached the ray before the catcher (0 and 0 for most).
     ShadowCatch catcher;
+    /// The first hit's screen-space motion in pixels; nullopt for a miss, which does not count
+    /// towards the pixel's mean.
+    std::optional<Vec2f> motion;
 };
 
 class Film {
@@ -180,6 +191,8 @@ private:
     std::vector<Vec3> m_normalSum;
     std::vector<double> m_depthSum;
     std::vector<std::uint32_t> m_depthHits;
+    std::vector<Vec2> m_motionSum;
+    std::vector<std::uint32_t> m_motionHits;
     // Shadow catchers' samples: how many, their background's sum, the sums of the light arriving
     // with occluders and without them.
     std::vector<std::uint32_t> m_catcherCounts;
