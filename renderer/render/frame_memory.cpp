@@ -11,12 +11,13 @@ std::uint64_t frameMemoryBytes(const OutputSettings& output) {
     const FilmOptions& aovs = output.aovs;
     // Film: two 32-bit counts, a double Vec3 radiance sum and a double alpha sum, then the
     // AOVs' double sums (Vec3 for variance, albedo and normal; a sum and a 32-bit hit count
-    // for depth).
+    // for depth; a Vec2 sum and a 32-bit hit count for motion).
     std::uint64_t film = 4 + 4 + 24 + 8;
     if (aovs.variance) film += 24;
     if (aovs.albedo) film += 24;
     if (aovs.normal) film += 24;
     if (aovs.depth) film += 8 + 4;
+    if (aovs.motion) film += 16 + 4;
     // A shadow catcher's: a 32-bit count, a double Vec3 background sum, two double light sums.
     if (aovs.shadowCatcher) film += 4 + 24 + 8 + 8;
     // Adaptive sampling's: a double Vec3 sum and a 32-bit count of the first half-set (and a
@@ -25,7 +26,7 @@ std::uint64_t frameMemoryBytes(const OutputSettings& output) {
     if (adaptive) film += 24 + 4 + 1 + (aovs.shadowCatcher ? 16 : 0);
     const bool sampleCount = adaptive || aovs.sampleCount;
     const std::uint64_t channels = 4 + (aovs.albedo ? 3 : 0) + (aovs.normal ? 3 : 0) + (aovs.depth ? 1 : 0) +
-                                   (aovs.variance ? 3 : 0) + (sampleCount ? 1 : 0);
+                                   (aovs.motion ? 2 : 0) + (aovs.variance ? 3 : 0) + (sampleCount ? 1 : 0);
     const std::uint64_t image = 4 * channels;
     const std::uint64_t encoder = 2 * channels;  // at most every channel as half
     const std::uint64_t preview = output.preview ? 4 : 0;

@@ -68,7 +68,8 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
     options.compression = output.compression;
     options.threads = std::max(1, metadata.statistics.threads);
     for (const std::string& name : image.channelNames())
-        if (name == "Z" || name == "spp" || name.starts_with("normal.") || name.starts_with("variance."))
+        if (name == "Z" || name == "spp" || name.starts_with("normal.") || name.starts_with("variance.") ||
+            name.starts_with("motion."))
             options.channelPixelTypes[name] = ExrPixelType::Float;
 
     const FrameStatistics& stats = metadata.statistics;

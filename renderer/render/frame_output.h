@@ -57,7 +57,7 @@ Mat4 openExrWorldToNdc(const Camera& camera);
 
 /// Writes `frame` to `exrPath` with the scene's output settings, and the preview PNG (same path
 /// with .png) when hasPreview(). A picture path gets the picture (RGB(A) only, no metadata). Colour and albedo use the
-/// scene's pixel type; depth, normals and variance are always float (half would round depths and flush small
+/// scene's pixel type; depth, normals, motion and variance are always float (half would round depths and flush small
 /// variances). Throws IoError; nothing is left under either name on failure.
 void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Camera& camera,
                 const OutputSettings& output, const FrameMetadata& metadata);

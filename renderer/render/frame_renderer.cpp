@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "renderer/core/denormals_flushed_to_zero.h"
+#include "renderer/core/error.h"
 #include "renderer/core/seconds_since.h"
 #include "renderer/film/convergence.h"
+#include "renderer/render/motion_vectors.h"
 #include "renderer/render/sampling_rounds.h"
 #include "renderer/render/tile_scheduler.h"
 #include "renderer/sampling/pixel_sampler.h"
@@ -68,7 +70,14 @@ private:
         // The paths set the slot of each of their requests (kFirstPathSlot on).
         m_tracer.traceBundle(std::span(m_bundle).first(count), std::span(m_firstHits).first(count), pixelKey, first,
                              std::span(m_paths).first(count), m_rays);
-        for (std::uint32_t k = 0; k < count; ++k) m_film.addSample(x, y, filmSample(m_paths[k], m_cameraRays[k]));
+        for (std::uint32_t k = 0; k < count; ++k) {
+            FilmSample sample = filmSample(m_paths[k], m_cameraRays[k]);
+            // From the first hit itself, which the path reports as a miss where the camera sees
+            // the background through a shadow catcher.
+            if (m_options.aovs.motion && sample.depth != kFilmMissDepth)
+                sample.motion = m_options.motionVectors->at(*m_firstHits[k]);
+            m_film.addSample(x, y, sample);
+        }
     }
 
     // Camera ray k of the bundle, drawn with `sampler`: the position in the pixel (a box filter),
@@ -129,6 +138,8 @@ bool wouldPassTheLimit(double elapsed, const Film& film, std::uint64_t activePix
 
 std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera& camera,
                                          const FrameRenderOptions& options) {
+    if (options.aovs.motion && !options.motionVectors)
+        throw Error("rendering a frame with the motion AOV needs the frame's motion vectors (FrameRenderOptions)");
     const auto start = std::chrono::steady_clock::now();
     const LightSampler lights(world.gatherLights());
     PathTracerSettings settings = options.pathTracer;

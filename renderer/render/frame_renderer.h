@@ -15,6 +15,8 @@
 
 namespace versor {
 
+class MotionVectors;
+
 struct FrameRenderOptions {
     /// Samples per pixel; with adaptive sampling, the most a pixel takes.
     int samplesPerPixel = 16;
@@ -35,6 +37,9 @@ struct FrameRenderOptions {
     int threads = 0;
     PathTracerSettings pathTracer;
     FilmOptions aovs;
+    /// The frame's motion vectors, which the motion AOV (aovs.motion) needs and nothing else
+    /// reads; must outlive the render.
+    const MotionVectors* motionVectors = nullptr;
     /// Motion blur: every camera sample draws a shutter time in [0, 1) from its own sampler slot
     /// (kTimeSlot), at which the camera ray and every ray of its path are traced. Off, every ray
     /// is at time 0 (shutter open) and no time is drawn. Set it when the world or the camera was
@@ -79,6 +84,7 @@ inline constexpr std::uint32_t kTimeSlot = 2;
 static_assert(kTimeSlot < kFirstPathSlot, "the path's slots must not overlap the camera sample's");
 
 /// Renders the frame seen by `camera` (whose size is the image size); nothing if cancelled.
+/// Throws versor::Error for the motion AOV without motion vectors.
 std::optional<RenderedFrame> renderFrame(const RenderWorld& world, const Camera& camera,
                                          const FrameRenderOptions& options);
 

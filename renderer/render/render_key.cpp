@@ -44,6 +44,7 @@ std::string renderKey(const Scene& scene, std::int32_t frame) {
         text += fmt::format("|noise threshold {} min spp {}", adaptive.noiseThreshold,
                             adaptive.minSamples(out.samplesPerPixel));
     if (out.aovs.sampleCount) text += "|aov spp";
+    if (out.aovs.motion) text += "|aov motion";
     // A time-limited frame is complete whatever the limit let it reach: its key is the limit's.
     if (render.timeLimitSeconds > 0) text += fmt::format("|time limit {}", render.timeLimitSeconds);
     for (const std::string& input : scene.inputFiles) {

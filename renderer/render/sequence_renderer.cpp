@@ -17,6 +17,7 @@
 #include "renderer/render/frame_memory.h"
 #include "renderer/render/frame_output.h"
 #include "renderer/render/frame_poses.h"
+#include "renderer/render/motion_vectors.h"
 #include "renderer/render/render_key.h"
 #include "renderer/render/render_world.h"
 #include "renderer/render/scene_renderer.h"
@@ -83,6 +84,12 @@ FrameRenderOptions sequenceFrameOptions(const Scene& scene, std::int32_t frame, 
     options.cancel = cancel;
     options.motionBlur = motion;
     return options;
+}
+
+// The motion vectors of frame `frame` if the scene asks for the motion AOV.
+std::optional<MotionVectors> motionVectorsFor(const Scene& scene, std::int32_t frame) {
+    if (!scene.output.aovs.motion) return std::nullopt;
+    return MotionVectors(scene, frame);
 }
 
 }  // namespace
@@ -225,6 +232,8 @@ private:
 
         FrameRenderOptions frameOptionsForFrame = sequenceFrameOptions(m_scene, frame, motion, m_callbacks.cancel);
         frameOptionsForFrame.progress = m_callbacks.tileProgress;
+        const std::optional<MotionVectors> motionVectors = motionVectorsFor(m_scene, frame);
+        if (motionVectors) frameOptionsForFrame.motionVectors = &*motionVectors;
         const std::optional<RenderedFrame> rendered = renderFrame(*m_world, camera, frameOptionsForFrame);
         if (!rendered) return nullptr;
         outcome.statistics = rendered->statistics;
@@ -310,8 +319,10 @@ std::optional<FrameProbe> probeFrame(const Scene& scene, std::int32_t frame, con
     bool motion = false;
     const Camera camera = placeFrame(world, scene, frame, motion);
     probe.placeSeconds = secondsSince(placeStart);
-    const std::optional<RenderedFrame> rendered =
-        renderFrame(world, camera, sequenceFrameOptions(scene, frame, motion, cancel));
+    FrameRenderOptions options = sequenceFrameOptions(scene, frame, motion, cancel);
+    const std::optional<MotionVectors> motionVectors = motionVectorsFor(scene, frame);
+    if (motionVectors) options.motionVectors = &*motionVectors;
+    const std::optional<RenderedFrame> rendered = renderFrame(world, camera, options);
     if (!rendered) return std::nullopt;
     probe.statistics = rendered->statistics;
     return probe;

@@ -9,5 +9,6 @@ target_sources(versor_render PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/sequence_renderer.cpp ${CMAKE_CURRENT_LIST_DIR}/sequence_renderer.h
     ${CMAKE_CURRENT_LIST_DIR}/frame_memory.cpp ${CMAKE_CURRENT_LIST_DIR}/frame_memory.h
     ${CMAKE_CURRENT_LIST_DIR}/sampling_rounds.cpp ${CMAKE_CURRENT_LIST_DIR}/sampling_rounds.h
+    ${CMAKE_CURRENT_LIST_DIR}/motion_vectors.cpp ${CMAKE_CURRENT_LIST_DIR}/motion_vectors.h
 )
 target_link_libraries(versor_render PUBLIC TBB::tbb)

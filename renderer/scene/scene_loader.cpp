@@ -97,7 +97,8 @@ void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node)
                                                                             {"normal", &FilmOptions::normal},
                                                                             {"depth", &FilmOptions::depth},
                                                                             {"variance", &FilmOptions::variance},
-                                                                            {"spp", &FilmOptions::sampleCount}});
+                                                                            {"spp", &FilmOptions::sampleCount},
+                                                                            {"motion", &FilmOptions::motion}});
             output.aovs.*flag = true;
         }
     }

@@ -32,6 +32,17 @@ TEST(FrameMemory, CountsTheFilmImageEncoderAndPreviewPerPixel) {
     EXPECT_EQ(frameMemoryBytes(sized(65536, 65536)), std::uint64_t(64) << 32);
 }
 
+TEST(FrameMemory, CountsTheMotionAovsSumsAndChannels) {
+    OutputSettings output = sized(100, 10);
+    output.aovs.motion = true;
+    // A double Vec2 sum and a 32-bit hit count (20 bytes of film), two channels as float and half.
+    EXPECT_EQ(frameMemoryBytes(output), 1000u * (64 + 20 + 8 + 4));
+    // Every AOV (scenes/README.md's "about 245 with all of them"): film 40 + 3 x 24 + 12 + 20,
+    // 17 channels as float and half.
+    output.aovs = {.albedo = true, .normal = true, .depth = true, .variance = true, .sampleCount = true, .motion = true};
+    EXPECT_EQ(frameMemoryBytes(output), 1000u * (144 + 68 + 34));
+}
+
 // 65536x65536 used to be a std::bad_alloc reaching std::terminate.
 TEST(FrameMemory, AFrameLargerThanTheMemoryAvailableIsAnErrorSayingBoth) {
     EXPECT_NO_THROW(checkFrameMemory(sized(64, 64), std::uint64_t(64) * 64 * 64));

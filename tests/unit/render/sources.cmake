@@ -18,3 +18,4 @@ target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/scale_invariance_tes
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/frame_memory_test.cpp)
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/sampling_rounds_test.cpp)
 target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/adaptive_render_test.cpp)
+target_sources(unit_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR}/motion_vectors_test.cpp)
