@@ -281,6 +281,24 @@ TEST(MotionVectorsRender, ASequenceWritesMotionAsFloatChannels) {
     EXPECT_NE(renderKey(scene, 5), renderKey(without, 5));
 }
 
+TEST(MotionVectorsRender, UnderMotionBlurTheVectorsAreThoseOfTheFramesOwnTime) {
+    // The shutter opens on the frame for half a frame, so the samples see the square up to 0.5
+    // further on; measured from their own times the mean would be about 1.25 / 5 of the focal
+    // length, from the frame's it is 1 / 5.
+    test::TempDir dir;
+    Scene scene = test::sceneFromJson(
+        animatedScene("",
+                      fmt::format(R"({{"shape": "rectangle", "material": "m", "rotation": {}, "scale": 8,
+                            "translation": {{"start": [-5, 0, -5], "end": [5, 0, -5]}}}})",
+                                  kFacing),
+                      fmt::format(R"("path": "{}", "pixel_type": "float")", dir.file("f.####.exr"))));
+    scene.animation.shutter = {0.0, 0.5};
+    SequenceOptions options;
+    options.frames = {5};
+    const Image image = readImage(renderSequence(scene, options).frames.at(0).exrPath);
+    EXPECT_EQ(expectMotion(image, [](int, int) { return Vec2{-kFocal / 5, 0}; }), kSize * kSize);
+}
+
 TEST(MotionVectorsRender, RenderingTheAovWithoutMotionVectorsIsAnError) {
     const Scene scene =
         test::sceneFromJson(animatedScene("", R"({"shape": "sphere", "material": "m", "translation": [0, 0, -4]})"));
