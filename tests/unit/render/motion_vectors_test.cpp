@@ -167,6 +167,34 @@ TEST(MotionVectorsRender, PixelsThatMissAreZeroAndPartlyCoveredOnesTheMeanOfThei
     EXPECT_GT(partial, 0);
 }
 
+TEST(MotionVectorsRender, APointBehindThePreviousCameraHasNoMotion) {
+    // 3 units nearer a frame: at frame 5 the square is 2 in front of the camera, at frame 4 it
+    // was 1 behind.
+    const Scene scene = test::sceneFromJson(
+        animatedScene("", fmt::format(R"({{"shape": "rectangle", "material": "m", "rotation": {}, "scale": 8,
+                            "translation": {{"start": [0.3, 0, 13], "end": [0.3, 0, -17]}}}})",
+                                      kFacing)));
+    const Image image = renderAt(scene, 5);
+    EXPECT_EQ(expectMotion(image, [](int, int) { return Vec2{0, 0}; }), kSize * kSize);
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) EXPECT_EQ(channel(image, x, y, "motion.X"), 0.0f) << x << ", " << y;
+}
+
+TEST(MotionVectorsRender, AnOrthographicCameraSeesTheOffsetAtItsScale) {
+    // An image 4 units tall over 32 pixels: 1 unit a frame is 8 pixels, whatever the distance.
+    const Scene scene = test::sceneFromJson(fmt::format(R"({{
+      "animation": {{"first_frame": 0, "last_frame": 10}},
+      "camera": {{"position": [0, 0, 0], "type": "orthographic", "height": 4}},
+      "film": {{"resolution": [{0}, {0}], "spp": 4}},
+      "output": {{"aovs": ["motion"]}},
+      "render": {{"max_depth": 0}},
+      "materials": {{"m": {{"type": "diffuse"}}}},
+      "objects": [{{"shape": "rectangle", "material": "m", "rotation": {1}, "scale": 8,
+                   "translation": {{"start": [-5, 0, -7], "end": [5, 0, -7]}}}}]}})",
+                                                        kSize, kFacing));
+    EXPECT_EQ(expectMotion(renderAt(scene, 5), [](int, int) { return Vec2{-8, 0}; }), kSize * kSize);
+}
+
 TEST(MotionVectorsRender, ACameraPanningOverAStillSceneMatchesTheTurnedProjection) {
     // The camera turns 1 degree a frame about +y; a still wall fills the view. The frame before,
     // a point seen in direction d was seen in direction turnAboutY(1) d of that camera, whatever
