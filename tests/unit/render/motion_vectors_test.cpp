@@ -81,8 +81,10 @@ Mat3 turnAboutZ(double degrees) {
     return toMat3(Quaternion(0, 0, std::sin(0.5 * degrees * kDegrees), std::cos(0.5 * degrees * kDegrees)));
 }
 
-// Checks every pixel the geometry covers wholly (A = 1) against expected(x, y) within 1e-3
-// pixels; returns how many there were.
+// Checks every pixel the geometry covers wholly (A = 1) against expected(x, y), the motion at
+// its centre, within 1e-3 pixels; returns how many there were. The pixel's value is the mean
+// over its samples' positions, but the motion varies so little over a pixel here that the two
+// differ by at most 1e-4 pixels (measured: these tests pass at 2e-5 but for a few pixels).
 template <typename Expected>
 int expectMotion(const Image& image, Expected expected) {
     int covered = 0;
