@@ -8,7 +8,7 @@
 #   animation   core math                            tracks, spins, animated transforms
 #   sampling    math                                 Sobol, hashing, warps
 #   image       core math                            images, EXR and PNG files, textures
-#   denoise     core image                           the NFOR denoiser
+#   denoise     core math image                      the NFOR denoiser
 #   sequence    core image                           frame lists, output patterns, resume
 #   geometry    core math animation                  meshes, OBJ, Embree scenes, rays
 #   film        core math image geometry             per-pixel accumulation, AOVs

@@ -11,6 +11,7 @@ add_executable(versor
     gltf_options.cpp gltf_options.h
     progress_display.cpp progress_display.h
     interrupt.cpp interrupt.h
+    denoise_command.cpp denoise_command.h
 )
 target_include_directories(versor PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(versor PRIVATE versor_renderer CLI11::CLI11)

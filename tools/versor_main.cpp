@@ -17,6 +17,7 @@
 #include "tools/batch_command.h"
 #include "tools/command_line_errors.h"
 #include "tools/compare_command.h"
+#include "tools/denoise_command.h"
 #include "tools/farm_command.h"
 #include "tools/inspect_command.h"
 #include "tools/render_command.h"
@@ -49,6 +50,8 @@ int main(int argc, char** argv) {
     CLI::App* compareApp = compare.attach(app);
     versor::tools::FarmCommand farm;
     CLI::App* farmApp = farm.attach(app);
+    versor::tools::DenoiseCommand denoise;
+    CLI::App* denoiseApp = denoise.attach(app);
 
     try {
         app.parse(argc, argv);
@@ -62,6 +65,7 @@ int main(int argc, char** argv) {
         if (batchApp->parsed()) return batch.run();
         if (compareApp->parsed()) return compare.run();
         if (farmApp->parsed()) return farm.run();
+        if (denoiseApp->parsed()) return denoise.run();
         fmt::print(stderr, "{}", app.help());
         return 2;
     } catch (const versor::SceneError& e) {

@@ -21,9 +21,9 @@ namespace {
 
 constexpr std::array<float, 2> kBandwidths = {0.5f, 1.0f};
 // Tiles of regression centres. Tiles of one phase (the parity of their column and row) are
-// 32 pixels apart, more than the two window radii by which their writes could overlap, so
+// 64 pixels apart, more than the two window radii by which their writes could overlap, so
 // they run in parallel; the four phases run one after another.
-constexpr int kTileSize = 32;
+constexpr int kTileSize = 64;
 // A pixel whose windows give it less weight than this gets a regression of its own.
 constexpr float kMinimumWeight = 1.0f;
 
@@ -42,10 +42,13 @@ void weightsFromDistances(const float* distances, std::size_t count, float bandw
     for (std::size_t i = 0; i < count; ++i) weights[i] = negativeExp(std::max(distances[i], 0.0f) * inverse);
 }
 
-void checkPlanes(const DenoiseInput& input) {
+void checkInput(const DenoiseInput& input, const DenoiseSettings& settings) {
     const std::size_t pixels = std::size_t(input.width) * std::size_t(input.height);
     if (input.width <= 0 || input.height <= 0)
         throw Error(fmt::format("cannot denoise an image of {} x {} pixels", input.width, input.height));
+    if (2 * settings.windowRadius >= kTileSize || settings.patchRadius < 0 || settings.centreStride < 1)
+        throw Error(fmt::format("denoiser settings out of range: window radius {}, patch radius {}, stride {}",
+                                settings.windowRadius, settings.patchRadius, settings.centreStride));
     if (input.features.size() > std::size_t(kMaxDenoiseFeatures))
         throw Error(
             fmt::format("the denoiser takes at most {} features, got {}", kMaxDenoiseFeatures, input.features.size()));
@@ -103,25 +106,35 @@ BandwidthPlanes regressionPass(const RgbPlanes& colour, const PaddedPlanes& guid
         });
     }
 
-    // Pixels the grid's windows serve poorly: a regression centred on each, for itself only.
-    std::vector<std::uint32_t> poorlyServed;
-    for (std::size_t p = 0; p < pixels; ++p) {
-        bool poor = false;
-        for (const PredictionSums& s : sums) poor = poor || s.weight[p] < kMinimumWeight;
-        if (poor) poorlyServed.push_back(std::uint32_t(p));
+    // Pixels the grid's windows serve poorly: a regression centred on each, for itself only,
+    // a tile's together (they lie along edges, so their patches share most rows).
+    std::vector<std::vector<std::array<int, 2>>> poorlyServed(std::size_t(tileColumns) * std::size_t(tileRows));
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            const std::size_t p = std::size_t(y) * std::size_t(width) + std::size_t(x);
+            bool poor = false;
+            for (const PredictionSums& s : sums) poor = poor || s.weight[p] < kMinimumWeight;
+            if (poor)
+                poorlyServed[std::size_t(y / kTileSize) * tileColumns + std::size_t(x / kTileSize)].push_back({x, y});
+        }
     }
-    tbb::parallel_for(std::size_t(0), poorlyServed.size(), [&](std::size_t i) {
+    tbb::parallel_for(std::size_t(0), poorlyServed.size(), [&](std::size_t t) {
+        const std::vector<std::array<int, 2>>& centres = poorlyServed[t];
+        if (centres.empty()) return;
         TileScratch& s = scratch.local();
-        const std::size_t p = poorlyServed[i];
-        const int x = int(p % std::size_t(width)), y = int(p / std::size_t(width));
-        centrePatchDistances(guide, x, y, radius, patch, s.distances);
-        s.regression.gather(colour, input.features, width, height, x, y, radius);
-        for (std::size_t k = 0; k < kBandwidths.size(); ++k) {
-            if (!(sums[k].weight[p] < kMinimumWeight)) continue;
-            weightsFromDistances(s.distances.data(), s.distances.size(), kBandwidths[k], s.weights);
-            const std::array<float, 3> own = s.regression.fitAtCentre(s.weights);
-            for (int c = 0; c < 3; ++c) sums[k].sum[c][p] += own[c];
-            sums[k].weight[p] += 1.0f;
+        scatteredPatchDistances(guide, centres, radius, patch, s.distances);
+        const std::size_t offsets = std::size_t(2 * radius + 1) * std::size_t(2 * radius + 1);
+        for (std::size_t i = 0; i < centres.size(); ++i) {
+            const auto [x, y] = centres[i];
+            const std::size_t p = std::size_t(y) * std::size_t(width) + std::size_t(x);
+            s.regression.gather(colour, input.features, width, height, x, y, radius);
+            for (std::size_t k = 0; k < kBandwidths.size(); ++k) {
+                if (!(sums[k].weight[p] < kMinimumWeight)) continue;
+                weightsFromDistances(&s.distances[i * offsets], offsets, kBandwidths[k], s.weights);
+                const std::array<float, 3> own = s.regression.fitAtCentre(s.weights);
+                for (int c = 0; c < 3; ++c) sums[k].sum[c][p] += own[c];
+                sums[k].weight[p] += 1.0f;
+            }
         }
     });
 
@@ -208,7 +221,7 @@ RgbPlanes denoiseInArena(const DenoiseInput& input, const DenoiseSettings& setti
 }  // namespace
 
 RgbPlanes denoiseFrame(const DenoiseInput& input, const DenoiseSettings& settings) {
-    checkPlanes(input);
+    checkInput(input, settings);
     tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
     return arena.execute([&] { return denoiseInArena(input, settings); });
 }

@@ -2,35 +2,44 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdint>
+
+#include "renderer/denoise/vector_clones.h"
 
 namespace versor {
 
 namespace {
 
-// One channel's d (see the header) for guide values gp, gq and variances vp, vq. Branch-free
-// selects, so that the row loop vectorises; the division a lane with vp + vq = 0 computes is
-// discarded.
+// One channel's d (see the header) for guide values gp, gq and variances vp, vq. Branch-free:
+// every lane divides (by 1 where vp + vq = 0, a quotient then discarded), so that the row loop
+// vectorises.
 inline float channelDistance(float gp, float gq, float vp, float vq) {
     const float difference = gp - gq;
     const float excess = difference * difference - (vp + std::min(vp, vq));
     const float noise = vp + vq;
+    const float quotient = excess / (noise > 0.0f ? noise : 1.0f);
     const float noiseFree = excess > 0.0f ? kMaxPixelDistance : 0.0f;
-    const float distance = noise > 0.0f ? excess / noise : noiseFree;
-    return std::min(distance, kMaxPixelDistance);
+    return std::min(noise > 0.0f ? quotient : noiseFree, kMaxPixelDistance);
 }
 
 // The pixel distances d(p, p + (dx, dy)) of `count` pixels of a row from (x, y) rightwards.
-void rowDistances(const PaddedPlanes& guide, int x, int y, int dx, int dy, int count, float* out) {
-    const float* p[kGuidePlanes];
-    const float* q[kGuidePlanes];
-    for (int plane = 0; plane < kGuidePlanes; ++plane) {
-        p[plane] = guide.at(plane, x, y);
-        q[plane] = guide.at(plane, x + dx, y + dy);
-    }
+VERSOR_VECTOR_CLONES void rowDistances(const PaddedPlanes& guide, int x, int y, int dx, int dy, int count,
+                                       float* __restrict out) {
+    const float* __restrict pr = guide.at(0, x, y);
+    const float* __restrict pg = guide.at(1, x, y);
+    const float* __restrict pb = guide.at(2, x, y);
+    const float* __restrict vr = guide.at(3, x, y);
+    const float* __restrict vg = guide.at(4, x, y);
+    const float* __restrict vb = guide.at(5, x, y);
+    const float* __restrict qr = guide.at(0, x + dx, y + dy);
+    const float* __restrict qg = guide.at(1, x + dx, y + dy);
+    const float* __restrict qb = guide.at(2, x + dx, y + dy);
+    const float* __restrict wr = guide.at(3, x + dx, y + dy);
+    const float* __restrict wg = guide.at(4, x + dx, y + dy);
+    const float* __restrict wb = guide.at(5, x + dx, y + dy);
     for (int i = 0; i < count; ++i) {
-        const float sum = channelDistance(p[0][i], q[0][i], p[3][i], q[3][i]) +
-                          channelDistance(p[1][i], q[1][i], p[4][i], q[4][i]) +
-                          channelDistance(p[2][i], q[2][i], p[5][i], q[5][i]);
+        const float sum = channelDistance(pr[i], qr[i], vr[i], wr[i]) + channelDistance(pg[i], qg[i], vg[i], wg[i]) +
+                          channelDistance(pb[i], qb[i], vb[i], wb[i]);
         out[i] = sum * (1.0f / 3.0f);
     }
 }
@@ -81,22 +90,41 @@ void blockPatchDistances(const PaddedPlanes& guide, const CentreBlock& block, in
     }
 }
 
-void centrePatchDistances(const PaddedPlanes& guide, int x, int y, int windowRadius, int patchRadius,
-                          std::vector<float>& distances) {
-    assert(guide.border() >= windowRadius + patchRadius);
+void scatteredPatchDistances(const PaddedPlanes& guide, const std::vector<std::array<int, 2>>& centres,
+                             int windowRadius, int patchRadius, std::vector<float>& distances) {
+    assert(guide.border() >= windowRadius + patchRadius && !centres.empty());
     const int side = 2 * windowRadius + 1;
-    const int patchSide = 2 * patchRadius + 1;
-    const float patchArea = float(patchSide * patchSide);
-    distances.resize(std::size_t(side) * std::size_t(side));
-    std::vector<float> row(static_cast<std::size_t>(patchSide));
+    const std::size_t offsets = std::size_t(side) * std::size_t(side);
+    const float patchArea = float((2 * patchRadius + 1) * (2 * patchRadius + 1));
+    int firstX = centres[0][0], lastX = firstX, firstY = centres[0][1], lastY = firstY;
+    for (const auto& [x, y] : centres) {
+        firstX = std::min(firstX, x), lastX = std::max(lastX, x);
+        firstY = std::min(firstY, y), lastY = std::max(lastY, y);
+    }
+    firstX -= patchRadius;
+    firstY -= patchRadius;
+    const int rowLength = lastX + patchRadius + 1 - firstX;
+    const int rows = lastY + patchRadius + 1 - firstY;
+    // Only the rows some patch covers are computed.
+    std::vector<std::uint8_t> needed(static_cast<std::size_t>(rows), 0);
+    for (const auto& centre : centres)
+        for (int o = -patchRadius; o <= patchRadius; ++o) needed[std::size_t(centre[1] + o - firstY)] = 1;
+    std::vector<float> region(std::size_t(rows) * std::size_t(rowLength));
+    distances.resize(centres.size() * offsets);
     for (int dy = -windowRadius; dy <= windowRadius; ++dy) {
         for (int dx = -windowRadius; dx <= windowRadius; ++dx) {
-            float sum = 0.0f;
-            for (int o = -patchRadius; o <= patchRadius; ++o) {
-                rowDistances(guide, x - patchRadius, y + o, dx, dy, patchSide, row.data());
-                sum += patchRowSum(&row[patchRadius], patchRadius);
+            for (int r = 0; r < rows; ++r)
+                if (needed[std::size_t(r)])
+                    rowDistances(guide, firstX, firstY + r, dx, dy, rowLength, &region[std::size_t(r) * rowLength]);
+            const std::size_t offset = std::size_t((dy + windowRadius) * side + (dx + windowRadius));
+            for (std::size_t i = 0; i < centres.size(); ++i) {
+                const int column = centres[i][0] - firstX;
+                float sum = 0.0f;
+                for (int o = -patchRadius; o <= patchRadius; ++o)
+                    sum +=
+                        patchRowSum(&region[std::size_t(centres[i][1] + o - firstY) * rowLength + column], patchRadius);
+                distances[i * offsets + offset] = sum / patchArea;
             }
-            distances[std::size_t((dy + windowRadius) * side + (dx + windowRadius))] = sum / patchArea;
         }
     }
 }

@@ -10,6 +10,7 @@
 // frame rendered 1000 times brighter gets the same distances.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "renderer/denoise/padded_planes.h"
@@ -38,9 +39,11 @@ struct CentreBlock {
 void blockPatchDistances(const PaddedPlanes& guide, const CentreBlock& block, int windowRadius, int patchRadius,
                          std::vector<float>& distances);
 
-/// The same distances for the one centre (x, y), into distances[offset] (bit-identical to what
-/// blockPatchDistances gives a centre at (x, y)).
-void centrePatchDistances(const PaddedPlanes& guide, int x, int y, int windowRadius, int patchRadius,
-                          std::vector<float>& distances);
+/// The same distances for centres anywhere in a region (pixel coordinates, in any order), into
+/// distances[i * offsets + offset] for centres[i]: bit-identical to what blockPatchDistances
+/// gives a centre at the same pixel. The work is that of every row and column the centres'
+/// patches span, so centres close together (along an edge) share it.
+void scatteredPatchDistances(const PaddedPlanes& guide, const std::vector<std::array<int, 2>>& centres,
+                             int windowRadius, int patchRadius, std::vector<float>& distances);
 
 }  // namespace versor

@@ -4,13 +4,15 @@
 #include <cassert>
 #include <cmath>
 
+#include "renderer/denoise/vector_clones.h"
+
 namespace versor {
 
 namespace {
 
 // The sum of a[i] * b[i] over `count` (a multiple of 8) values: eight running sums, then a
 // fixed tree, so the order of additions does not depend on vectorisation.
-float laneDot(const float* a, const float* b, int count) {
+VERSOR_VECTOR_CLONES float laneDot(const float* a, const float* b, int count) {
     float lanes[8] = {};
     for (int i = 0; i < count; i += 8)
         for (int l = 0; l < 8; ++l) lanes[l] += a[i + l] * b[i + l];
@@ -73,6 +75,7 @@ void WindowRegression::gather(const RgbPlanes& colour, const std::vector<Plane>&
     m_offset.resize(capacity);
     m_pixel.resize(capacity);
     m_weight.resize(capacity);
+    m_prediction.resize(capacity);
     for (int i = 0; i < m_regressors; ++i) {
         m_x[i].resize(capacity);
         m_weightedX[i].resize(capacity);
@@ -118,19 +121,26 @@ WindowRegression::Coefficients WindowRegression::fit(const std::vector<float>& o
     return beta;
 }
 
-void WindowRegression::fitAndSpread(const std::vector<float>& offsetWeights, PredictionSums& sums) {
+VERSOR_VECTOR_CLONES void WindowRegression::fitAndSpread(const std::vector<float>& offsetWeights,
+                                                         PredictionSums& sums) {
     const Coefficients beta = fit(offsetWeights);
-    for (int row = 0; row < m_rows; ++row) {
-        const float weight = m_weight[row];
-        if (weight == 0.0f) continue;
-        const std::size_t pixel = m_pixel[row];
-        for (int c = 0; c < 3; ++c) {
-            float prediction = 0.0f;
-            for (int i = 0; i < m_regressors; ++i) prediction += beta[i][c] * m_x[i][row];
-            sums.sum[c][pixel] += weight * (prediction - m_y[c][row]);
+    for (int c = 0; c < 3; ++c) {
+        // The rows' weighted predictions less their colours, a regressor at a time (a loop over
+        // contiguous rows, which vectorises), then added to their pixels.
+        float* __restrict prediction = m_prediction.data();
+        for (int row = 0; row < m_paddedRows; ++row) prediction[row] = 0.0f;
+        for (int i = 0; i < m_regressors; ++i) {
+            const float b = beta[i][c];
+            const float* __restrict x = m_x[i].data();
+            for (int row = 0; row < m_paddedRows; ++row) prediction[row] += b * x[row];
         }
-        sums.weight[pixel] += weight;
+        const float* __restrict y = m_y[c].data();
+        const float* __restrict weight = m_weight.data();
+        for (int row = 0; row < m_paddedRows; ++row) prediction[row] = weight[row] * (prediction[row] - y[row]);
+        float* __restrict sum = sums.sum[c].data();
+        for (int row = 0; row < m_rows; ++row) sum[m_pixel[row]] += prediction[row];
     }
+    for (int row = 0; row < m_rows; ++row) sums.weight[m_pixel[row]] += m_weight[row];
 }
 
 std::array<float, 3> WindowRegression::fitAtCentre(const std::vector<float>& offsetWeights) {

@@ -71,6 +71,7 @@ private:
     std::array<std::vector<float>, kMaxRegressors> m_x;
     std::array<std::vector<float>, 3> m_y;
     std::vector<float> m_weight;
+    std::vector<float> m_prediction;
     std::array<std::vector<float>, kMaxRegressors> m_weightedX;
 };
 

@@ -157,6 +157,20 @@ Imath::half toHalf(float v) {
     return Imath::half(v);
 }
 
+}  // namespace
+
+void roundHalfChannels(Image& image, const ExrWriteOptions& options) {
+    const std::size_t channels = std::size_t(image.channelCount());
+    std::vector<std::size_t> halfChannels;
+    for (std::size_t c = 0; c < channels; ++c)
+        if (pixelTypeOf(image.channelNames()[c], options) == ExrPixelType::Half) halfChannels.push_back(c);
+    const std::span<float> data = image.data();
+    for (std::size_t p = 0; p < data.size(); p += channels)
+        for (const std::size_t c : halfChannels) data[p + c] = float(toHalf(data[p + c]));
+}
+
+namespace {
+
 // Half channels are converted into `halves` (all half channels of a pixel side by side);
 // float channels are read in place from the image.
 Imf::FrameBuffer makeFrameBuffer(const Image& image, const ExrWriteOptions& options, std::vector<Imath::half>& halves) {

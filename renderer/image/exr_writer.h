@@ -70,6 +70,11 @@ struct ExrWriteOptions {
     int threads = 1;
 };
 
+/// Rounds the values of every channel of `image` that `options` stores as half to what the file
+/// will hold (saturated to +-65504, then the nearest half), so that what is computed from the
+/// image before it is written is what a reader of the file computes.
+void roundHalfChannels(Image& image, const ExrWriteOptions& options);
+
 /// Writes `image` as a scan-line OpenEXR file at `path`, atomically: the file appears under
 /// its name complete, or not at all (an existing file there is replaced only on success).
 /// Missing parent directories are created. Channel names go to the file as they are; OpenEXR

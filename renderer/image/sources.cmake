@@ -3,6 +3,7 @@ target_sources(versor_image PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/display_image_file.cpp ${CMAKE_CURRENT_LIST_DIR}/display_image_file.h
     ${CMAKE_CURRENT_LIST_DIR}/display_transform.cpp ${CMAKE_CURRENT_LIST_DIR}/display_transform.h
     ${CMAKE_CURRENT_LIST_DIR}/exr_file_check.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_file_check.h
+    ${CMAKE_CURRENT_LIST_DIR}/exr_header_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_header_reader.h
     ${CMAKE_CURRENT_LIST_DIR}/exr_header_scan.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_header_scan.h
     ${CMAKE_CURRENT_LIST_DIR}/exr_writer.cpp ${CMAKE_CURRENT_LIST_DIR}/exr_writer.h
     ${CMAKE_CURRENT_LIST_DIR}/image.cpp ${CMAKE_CURRENT_LIST_DIR}/image.h

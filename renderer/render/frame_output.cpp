@@ -65,16 +65,7 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
                                                   const Camera& camera, const OutputSettings& output,
                                                   const FrameMetadata& metadata) {
     Image image = frame.film.toImage();
-    std::optional<double> denoiseSeconds;
-    if (output.denoise) {
-        const auto start = std::chrono::steady_clock::now();
-        DenoiseSettings settings;
-        settings.threads = std::max(1, metadata.statistics.threads);
-        image = withDenoisedColour(image, denoiseFrame(denoiseInputOf(image), settings));
-        denoiseSeconds = secondsSince(start);
-    }
-    if (const std::optional<DisplayFileFormat> picture = displayFileFormatOf(exrPath))
-        return writeDisplayImageUncommitted(exrPath, *picture, image, output.display);
+    const std::optional<DisplayFileFormat> picture = displayFileFormatOf(exrPath);
     ExrWriteOptions options;
     options.pixelType = output.pixelType;
     options.compression = output.compression;
@@ -83,6 +74,18 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
         if (name == "Z" || name == "spp" || name.starts_with("normal.") || name.starts_with("variance.") ||
             name.starts_with("motion."))
             options.channelPixelTypes[name] = ExrPixelType::Float;
+    std::optional<double> denoiseSeconds;
+    if (output.denoise) {
+        const auto start = std::chrono::steady_clock::now();
+        // The denoiser reads the values the EXR will hold, so that `versor denoise` of the file
+        // gives the same R, G, B again.
+        if (!picture) roundHalfChannels(image, options);
+        DenoiseSettings settings;
+        settings.threads = std::max(1, metadata.statistics.threads);
+        image = withDenoisedColour(image, denoiseFrame(denoiseInputOf(image), settings));
+        denoiseSeconds = secondsSince(start);
+    }
+    if (picture) return writeDisplayImageUncommitted(exrPath, *picture, image, output.display);
 
     const FrameStatistics& stats = metadata.statistics;
     options.attributes = {

@@ -1,5 +1,6 @@
 #include "renderer/denoise/patch_distance.h"
 
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -26,19 +27,24 @@ Guide randomGuide(float varianceScale) {
     return {std::move(planes), std::move(padded)};
 }
 
-TEST(PatchDistance, ABlockGivesEachCentreTheBitsOfThatCentreAlone) {
+TEST(PatchDistance, ABlockAndScatteredCentresGiveTheSameBits) {
     const Guide guide = randomGuide(0.01f);
     // Centres in the corners and the middle, with windows and patches past every edge.
     const CentreBlock block{{0, 3, 11, 22}, {0, 9, 18}};
-    std::vector<float> blockDistances, single;
+    std::vector<float> blockDistances, scattered;
     blockPatchDistances(guide.padded, block, kRadius, kPatch, blockDistances);
     const std::size_t offsets = (2 * kRadius + 1) * (2 * kRadius + 1);
-    for (std::size_t j = 0; j < block.ys.size(); ++j) {
-        for (std::size_t i = 0; i < block.xs.size(); ++i) {
-            centrePatchDistances(guide.padded, block.xs[i], block.ys[j], kRadius, kPatch, single);
+    // The same centres scattered, in another order, and some alone.
+    for (const std::vector<std::array<int, 2>>& centres :
+         {std::vector<std::array<int, 2>>{{22, 18}, {0, 0}, {11, 9}, {3, 18}},
+          std::vector<std::array<int, 2>>{{3, 9}}}) {
+        scatteredPatchDistances(guide.padded, centres, kRadius, kPatch, scattered);
+        for (std::size_t c = 0; c < centres.size(); ++c) {
+            const std::size_t i = std::find(block.xs.begin(), block.xs.end(), centres[c][0]) - block.xs.begin();
+            const std::size_t j = std::find(block.ys.begin(), block.ys.end(), centres[c][1]) - block.ys.begin();
             for (std::size_t o = 0; o < offsets; ++o)
-                ASSERT_EQ(blockDistances[(j * block.xs.size() + i) * offsets + o], single[o])
-                    << "centre " << block.xs[i] << "," << block.ys[j] << " offset " << o;
+                ASSERT_EQ(blockDistances[(j * block.xs.size() + i) * offsets + o], scattered[c * offsets + o])
+                    << "centre " << centres[c][0] << "," << centres[c][1] << " offset " << o;
         }
     }
 }
@@ -46,7 +52,7 @@ TEST(PatchDistance, ABlockGivesEachCentreTheBitsOfThatCentreAlone) {
 TEST(PatchDistance, APixelIsNoFartherThanZeroFromItself) {
     const Guide guide = randomGuide(0.01f);
     std::vector<float> distances;
-    centrePatchDistances(guide.padded, 10, 10, kRadius, kPatch, distances);
+    scatteredPatchDistances(guide.padded, {{10, 10}}, kRadius, kPatch, distances);
     const std::size_t self = kRadius * (2 * kRadius + 1) + kRadius;
     EXPECT_LE(distances[self], 0.0f);
     // Random colours with little noise are far apart everywhere else.
@@ -67,8 +73,8 @@ TEST(PatchDistance, DoesNotDependOnTheImagesBrightness) {
     for (const Plane& p : bright.planes) pointers.push_back(&p);
     const PaddedPlanes brightPadded(pointers, kWidth, kHeight, kRadius + kPatch);
     std::vector<float> a, b;
-    centrePatchDistances(dim.padded, 5, 7, kRadius, kPatch, a);
-    centrePatchDistances(brightPadded, 5, 7, kRadius, kPatch, b);
+    scatteredPatchDistances(dim.padded, {{5, 7}, {20, 2}}, kRadius, kPatch, a);
+    scatteredPatchDistances(brightPadded, {{5, 7}, {20, 2}}, kRadius, kPatch, b);
     EXPECT_EQ(a, b);
 }
 
