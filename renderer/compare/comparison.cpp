@@ -20,13 +20,25 @@ namespace {
 
 CompareStatus statusOf(Verdict verdict) { return CompareStatus(int(verdict)); }
 
+// A denoised frame (renderer/denoise/denoise_channels.h) keeps the colour it rendered as
+// noisy.R/G/B, whose variance variance.R/G/B is; its R, G, B are the denoiser's, without one.
+constexpr std::string_view kNoisySet = "noisy";
+bool isDenoised(const Image& image) {
+    return image.findChannel("noisy.R") && image.findChannel("noisy.G") && image.findChannel("noisy.B");
+}
+
 SetComparison compareSet(const Image& test, const Image& reference, const ChannelSet& set, const ComparePair& pair,
                          const CompareOptions& options, std::vector<float>& ratios) {
     SetComparison result{set, compareImages(test, reference, set.channels), {}, std::nullopt, {}};
     const std::vector<int> testChannels = channelIndices(test, set.channels);
     const std::vector<int> referenceChannels = channelIndices(reference, set.channels);
     result.counts = countOverThresholds(test, reference, testChannels, referenceChannels, options.thresholds);
-    if (options.statistical && set.name == "rgb") {
+    if (options.statistical && set.name == "rgb" && (isDenoised(test) || isDenoised(reference)))
+        throw ChannelMismatchError(fmt::format(
+            "{} is denoised: its R, G, B have no variance of their own (variance.R/G/B is that of the colour it "
+            "rendered, noisy.R/G/B); compare that with --statistical --channels noisy, against a reference that has it",
+            isDenoised(test) ? pair.testPath : pair.referencePath));
+    if (options.statistical && (set.name == "rgb" || set.name == kNoisySet)) {
         result.statistical = statisticalTest(test, reference, pair.referencePath, set, options.statisticalOptions);
         result.verdict = result.statistical->verdict;
         ratios = std::move(result.statistical->ratios);
@@ -108,10 +120,12 @@ PairComparison compareImagePair(const Image& testImage, const Image& referenceIm
                                                testImage.width(), testImage.height(), pair.referencePath,
                                                referenceImage.width(), referenceImage.height()));
     // The statistical test speaks for colour only (the variance is colour's); by default it is
-    // the one set compared, since every other set of a noisy render would fail any threshold.
+    // the one set compared, since every other set of a noisy render would fail any threshold:
+    // the rendered colour of two denoised frames.
     std::vector<std::string> requested = options.channelSets;
     const bool defaulted = requested.empty();
-    if (defaulted && options.statistical) requested = {"rgb"};
+    if (defaulted && options.statistical)
+        requested = {isDenoised(testImage) && isDenoised(referenceImage) ? std::string(kNoisySet) : "rgb"};
     PairComparison result;
     result.pair = pair;
     result.width = testImage.width();

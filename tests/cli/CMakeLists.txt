@@ -76,6 +76,7 @@ versor_cli_test(interrupt_leaves_nothing interrupt)
 versor_cli_test(output_paths output_paths)
 versor_cli_test(pictures pictures)
 versor_cli_test(adaptive_sampling_in_every_job adaptive)
+versor_cli_test(denoise_in_every_job denoise)
 
 # Every example scene under scenes/ loads and renders at tiny settings.
 versor_cli_test(example_scenes_render example_scenes ${PROJECT_SOURCE_DIR}/scenes)
