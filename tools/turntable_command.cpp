@@ -200,6 +200,20 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
         ->capture_default_str();
     sub->add_option("--threads", threads, "Worker threads (0 = all); the image does not depend on it")
         ->check(numberRange(0, 4096));
+    sub->add_option("--time-limit", timeLimit,
+                    "Seconds each frame may take, as versor render's (not written into the scene file: a "
+                    "machine's pace); each frame's header records the spp it reached")
+        ->type_name("SECONDS")
+        ->check(CLI::Validator(
+            [](std::string& text) -> std::string {
+                try {
+                    parseTimeLimit(text);
+                } catch (const Error& e) {
+                    return std::string(e.what()).substr(std::string_view("--time-limit: ").size());
+                }
+                return {};
+            },
+            fmt::format("in (0, {}]", kMaxTimeLimitSeconds)));
     sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings and errors");
     return sub;
 }
@@ -427,6 +441,7 @@ int runTurntable(const TurntableCommand& command) {
     Scene scene = loadScene(scenePath);
     SceneOverrides overrides;
     overrides.threads = command.threads;
+    if (command.timeLimit) overrides.timeLimitSeconds = parseTimeLimit(*command.timeLimit);
     overrides.applyTo(scene);
     SequenceOptions options;
     options.outputOrigin = scenePath + ": /output/path";

@@ -44,6 +44,7 @@ struct TurntableCommand {
     std::string view = "filmic";
     double exposure = 0;
     std::optional<int> threads;
+    std::optional<std::string> timeLimit;
     bool quiet = false;
 
     /// Adds the subcommand and its options to `app`.

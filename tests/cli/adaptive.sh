@@ -110,3 +110,14 @@ expect_status 2
 expect_stderr_contains 'turntable: --min-spp: it is the fewest samples of adaptive sampling; give --noise-threshold too'
 expect_empty_dir out
 exit 0
+
+# turntable --time-limit caps each frame as render's does (not written into its scene file).
+cp "$DATA/offset_box.obj" box.obj
+run_versor turntable box.obj --frames 1 --resolution 24x16 --spp 256 --time-limit 0.000001 -q
+expect_status 0
+info=$(oiiotool --info -v renders/box-turntable/box.0001.exr)
+[[ $(attribute_of "$info" samplesPerPixel) == 16 && $(attribute_of "$info" versor:timeLimited) == 1 ]] ||
+    fail "turntable --time-limit did not stop the frame at 16 spp: $info"
+! grep -q time_limit renders/box-turntable/box.json || fail "the time limit was written into the turntable's scene"
+run_versor turntable box.obj --time-limit 0 --no-render -q
+expect_status 2

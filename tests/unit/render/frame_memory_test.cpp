@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "renderer/core/error.h"
+#include "renderer/denoise/nfor_denoiser.h"
 
 namespace versor {
 namespace {
@@ -39,8 +40,18 @@ TEST(FrameMemory, CountsTheMotionAovsSumsAndChannels) {
     EXPECT_EQ(frameMemoryBytes(output), 1000u * (64 + 20 + 8 + 4));
     // Every AOV (scenes/README.md's "about 245 with all of them"): film 40 + 3 x 24 + 12 + 20,
     // 17 channels as float and half.
-    output.aovs = {.albedo = true, .normal = true, .depth = true, .variance = true, .sampleCount = true, .motion = true};
+    output.aovs = {
+        .albedo = true, .normal = true, .depth = true, .variance = true, .sampleCount = true, .motion = true};
     EXPECT_EQ(frameMemoryBytes(output), 1000u * (144 + 68 + 34));
+}
+
+TEST(FrameMemory, CountsWhatTheDenoiserKeepsAndNeeds) {
+    OutputSettings output = sized(100, 10);
+    output.denoise = true;
+    // Film: 40 + albedo, normal, variance 3 x 24 + depth 12 + the first half's sum and count 28.
+    // Channels: R, G, B, A, albedo, normal, Z, variance and the two halves, 20; the denoiser's
+    // planes, and the denoised image with noisy.R/G/B, 23 floats.
+    EXPECT_EQ(frameMemoryBytes(output), 1000u * (152 + 4 * 20 + 2 * 20 + kDenoiserBytesPerPixel + 4 * 23));
 }
 
 // 65536x65536 used to be a std::bad_alloc reaching std::terminate.
