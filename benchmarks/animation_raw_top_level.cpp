@@ -35,7 +35,7 @@ RawTopLevel::RawTopLevel(std::span<const MeshAsset> meshes, std::span<const std:
     // The renderer's top-level settings (renderer/geometry/instanced_scene.cpp).
     m_top = rtcNewScene(m_device);
     rtcSetSceneFlags(m_top, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(m_top, RTC_BUILD_QUALITY_LOW);
+    rtcSetSceneBuildQuality(m_top, RTC_BUILD_QUALITY_MEDIUM);
     const std::array<float, 12> identity = columnMajor3x4(Mat4::identity());
     for (const std::size_t mesh : objectMeshes) {
         RTCGeometry instance = rtcNewGeometry(m_device, RTC_GEOMETRY_TYPE_INSTANCE);

@@ -1,6 +1,6 @@
 // The reference for the renderer's per-frame commit: the same top level in raw Embree, with no
 // Versor code in between. One prototype scene per mesh, one instance per scene object, in a
-// top-level scene with the renderer's flags (dynamic, robust, low build quality); each frame
+// top-level scene with the renderer's flags (dynamic, robust, medium build quality); each frame
 // sets every instance's transform, commits each instance and then the top level, as Embree's
 // instanced_geometry tutorial does.
 #pragma once

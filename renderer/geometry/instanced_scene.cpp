@@ -315,10 +315,12 @@ void placeHit(const Prototype& prototype, const Mat4& worldFromObject, const std
 InstancedScene::InstancedScene(Device& device) : m_device(&device) {
     m_top = rtcNewScene(device.handle());
     device.check("creating the top-level scene: rtcNewScene");
-    // Dynamic + low quality: rebuilt every frame over the instances' boxes, like Embree's
-    // instanced_geometry tutorial. Robust so rays cannot slip between neighbouring boxes.
+    // Dynamic: rebuilt every frame over the instances' boxes, like Embree's instanced_geometry
+    // tutorial. Medium quality (Embree's SAH builder) rather than the tutorial's low (its Morton
+    // builder): over instances the SAH build is the faster of the two, less than half the time
+    // (benchmarks/README.md). Robust so rays cannot slip between neighbouring boxes.
     rtcSetSceneFlags(m_top, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(m_top, RTC_BUILD_QUALITY_LOW);
+    rtcSetSceneBuildQuality(m_top, RTC_BUILD_QUALITY_MEDIUM);
     try {
         device.check("creating the top-level scene");
     } catch (...) {

@@ -98,7 +98,7 @@ public:
     void setInstanceVisible(InstanceId instance, bool visible);
 
     /// Commits the instances changed since the last commit, then the top-level scene (a fast
-    /// RTC_BUILD_QUALITY_LOW rebuild over the instances' boxes; prototype BVHs are untouched).
+    /// RTC_BUILD_QUALITY_MEDIUM rebuild over the instances' boxes; prototype BVHs are untouched).
     /// Throws EmbreeError.
     void commit();
 
