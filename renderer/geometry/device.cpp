@@ -71,7 +71,11 @@ Device& Device::operator=(Device&& other) noexcept {
 }
 
 void Device::check(std::string_view what) const {
-    if (!m_device) return;  // moved from: nothing can have failed
+    if (std::optional<Failure> failure = takeFailure()) throw toError(what, *failure);
+}
+
+std::optional<Device::Failure> Device::takeFailure() const {
+    if (!m_device) return std::nullopt;  // moved from: nothing can have failed
     // Embree also keeps a per-thread code; read it so it cannot leak into a later check.
     const RTCError threadCode = rtcGetDeviceError(m_device);
     RTCError code;
@@ -82,9 +86,14 @@ void Device::check(std::string_view what) const {
         message = std::exchange(m_errors->message, {});
     }
     if (code == RTC_ERROR_NONE) code = threadCode;
-    if (code == RTC_ERROR_NONE) return;
-    throw EmbreeError(message.empty() ? fmt::format("{}: {}", what, errorName(code))
-                                      : fmt::format("{}: {}: {}", what, errorName(code), message));
+    if (code == RTC_ERROR_NONE) return std::nullopt;
+    return Failure{static_cast<int>(code), std::move(message)};
+}
+
+EmbreeError Device::toError(std::string_view what, const Failure& failure) {
+    const char* name = errorName(static_cast<RTCError>(failure.code));
+    return EmbreeError(failure.message.empty() ? fmt::format("{}: {}", what, name)
+                                               : fmt::format("{}: {}: {}", what, name, failure.message));
 }
 
 std::string Device::description() const {

@@ -5,8 +5,10 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "renderer/core/error.h"
 
@@ -52,10 +54,28 @@ public:
     /// any thread since the last check (the first one wins), then forgets it. Thread-safe.
     void check(std::string_view what) const;
 
+    /// As check(what()), calling what() for the text only when there is an error to report: for
+    /// checks made once per instance every frame, where formatting a name each time would cost
+    /// more than the Embree call checked.
+    template <typename What>
+        requires std::is_invocable_r_v<std::string, const What&>
+    void check(const What& what) const {
+        if (std::optional<Failure> failure = takeFailure()) throw toError(what(), *failure);
+    }
+
     /// Where Embree's error callback records; opaque, defined in device.cpp.
     struct ErrorState;
 
 private:
+    // An error Embree reported: its RTCError code and its text (possibly empty).
+    struct Failure {
+        int code = 0;
+        std::string message;
+    };
+    // The error reported on any thread since the last check, or none; forgets it.
+    std::optional<Failure> takeFailure() const;
+    static EmbreeError toError(std::string_view what, const Failure& failure);
+
     RTCDevice m_device = nullptr;
     std::unique_ptr<ErrorState> m_errors;
 };

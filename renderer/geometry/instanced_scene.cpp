@@ -80,8 +80,11 @@ Mat4 roundedToFloat(const Mat4& m) {
 // Embree ignores or asserts on geometry beyond this magnitude.
 constexpr double kMaxWorldCoordinate = 1e18;
 
-// `who` names the transform in messages: instance "name", or instance "name", motion step k.
-void checkTransform(const Mat4& m, const std::string& who, const Bounds3f& objectBounds) {
+// who() names the transform in messages: instance "name", or instance "name", motion step k.
+// It is called only for a transform that fails, so moving thousands of instances a frame
+// formats no names.
+template <typename Who>
+void checkTransform(const Mat4& m, const Who& who, const Bounds3f& objectBounds) {
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 4; ++col) {
             const double x = m.m[row][col];
@@ -89,7 +92,7 @@ void checkTransform(const Mat4& m, const std::string& who, const Bounds3f& objec
                 throw Error(
                     fmt::format("{}: transform entry [{}][{}] is {}; expected a finite "
                                 "number within single precision",
-                                who, row, col, x));
+                                who(), row, col, x));
         }
     const Mat3 linear = roundedToFloat(m).linear();
     const double columns = length(linear.column(0)) * length(linear.column(1)) * length(linear.column(2));
@@ -98,7 +101,7 @@ void checkTransform(const Mat4& m, const std::string& who, const Bounds3f& objec
         throw Error(
             fmt::format("{}: transform is singular (determinant {} of its 3x3 part); it "
                         "flattens the object, e.g. a zero scale",
-                        who, det));
+                        who(), det));
     const Mat3 inv = inverse(linear);
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 3; ++col)
@@ -106,7 +109,7 @@ void checkTransform(const Mat4& m, const std::string& who, const Bounds3f& objec
                 throw Error(
                     fmt::format("{}: transform scales by so little that its inverse "
                                 "overflows single precision",
-                                who));
+                                who()));
     for (int corner = 0; corner < 8; ++corner) {
         const Vec3 p{(corner & 1) ? objectBounds.upper.x : objectBounds.lower.x,
                      (corner & 2) ? objectBounds.upper.y : objectBounds.lower.y,
@@ -116,7 +119,7 @@ void checkTransform(const Mat4& m, const std::string& who, const Bounds3f& objec
             throw Error(
                 fmt::format("{}: transform places the object at coordinates beyond "
                             "1e18 (({:g}, {:g}, {:g})), which Embree cannot trace",
-                            who, q.x, q.y, q.z));
+                            who(), q.x, q.y, q.z));
     }
 }
 
@@ -145,7 +148,7 @@ std::vector<TrsTransform> checkedMotionSteps(std::span<const TrsTransform> steps
             throw Error(
                 fmt::format("{}: rotation is {}; expected a finite, non-zero quaternion", step, toString(t.rotation)));
         t.rotation = normalize(t.rotation, step);
-        checkTransform(toMatrix(t), step, objectBounds);
+        checkTransform(toMatrix(t), [&] { return step; }, objectBounds);
         if (k == 0) continue;
         const TrsTransform& previous = checked[k - 1];
         // Embree lerps the shift -S p and the translation t + p: right only for a fixed pivot.
@@ -345,7 +348,7 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
     if (index >= m_prototypes.size())
         throw Error(
             fmt::format("instance \"{}\": no prototype {} (the scene has {})", name, index, m_prototypes.size()));
-    checkTransform(worldFromObject, instanceLabel(name), m_prototypes[index]->bounds());
+    checkTransform(worldFromObject, [&] { return instanceLabel(name); }, m_prototypes[index]->bounds());
     const auto id = InstanceId{static_cast<std::uint32_t>(m_instances.size())};
 
     Instance inst{nullptr, prototype, std::move(name), {}, {}, 0, 0, {}, {}, true, true};
@@ -369,14 +372,15 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
 
 void InstancedScene::setInstanceTransform(InstanceId id, const Mat4& worldFromObject) {
     Instance& inst = instance(id);
-    checkTransform(worldFromObject, instanceLabel(inst.name),
-                   m_prototypes[static_cast<std::size_t>(inst.prototype)]->bounds());
+    checkTransform(
+        worldFromObject, [&] { return instanceLabel(inst.name); },
+        m_prototypes[static_cast<std::size_t>(inst.prototype)]->bounds());
     if (!inst.motion.empty()) {
         rtcSetGeometryTimeStepCount(inst.geometry, 1);
         inst.motion.clear();
     }
     applyTransform(inst, worldFromObject);
-    m_device->check(fmt::format("moving instance \"{}\": rtcSetGeometryTransform", inst.name));
+    m_device->check([&] { return fmt::format("moving instance \"{}\": rtcSetGeometryTransform", inst.name); });
     inst.dirty = true;
     m_committed = false;
 }
@@ -424,17 +428,34 @@ void InstancedScene::applyTransform(Instance& inst, const Mat4& worldFromObject)
     const Prototype& prototype = *m_prototypes[static_cast<std::size_t>(inst.prototype)];
     const TriangleMesh& mesh = prototype.mesh();
     if (mesh.triangles.size() > kMaxPlacedTriangles) return;
-    const auto toWorld = [&](std::uint32_t vertex) {
+    const auto transformed = [&](std::uint32_t vertex) {
         return Vec3f(transformPoint(worldFromObject, Vec3(mesh.positions[vertex])));
     };
+    // Each vertex transformed once, not once per corner (a box's 8 vertices for its triangles'
+    // 36 corners: instances move every frame), unless the mesh has more vertices than its
+    // triangles have corners (a slice of a larger vertex array). The same arithmetic either way.
+    m_placedVertices.clear();
+    if (mesh.positions.size() <= 3 * mesh.triangles.size())
+        for (std::uint32_t v = 0; v < mesh.positions.size(); ++v) m_placedVertices.push_back(transformed(v));
+    const auto toWorld = [&](std::uint32_t vertex) {
+        return m_placedVertices.empty() ? transformed(vertex) : m_placedVertices[vertex];
+    };
+    // Written field by field in place: a triangle built aside and copied in was read back, 16
+    // bytes at a time, before its stores had landed (a stall per triangle, half of this loop).
+    inst.placedTriangles.resize(mesh.triangles.size());
     for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i) {
         const Triangle& tri = mesh.triangles[i];
         const TriangleRecord& record = prototype.triangleRecord(i);
-        inst.placedTriangles.push_back(
-            {toWorld(tri[0]), toWorld(tri[1]), toWorld(tri[2]),
-             worldFaceNormal(inst.normalFromObject, record.faceNormal), record.materialSlot, record.shadesFlat,
-             coordinateScale(inst.translationMagnitude, inst.linearMagnitude, Vec3(mesh.positions[tri[0]]),
-                             Vec3(mesh.positions[tri[1]]), Vec3(mesh.positions[tri[2]]))});
+        PlacedTriangle& placed = inst.placedTriangles[i];
+        placed.p0 = toWorld(tri[0]);
+        placed.p1 = toWorld(tri[1]);
+        placed.p2 = toWorld(tri[2]);
+        placed.normal = worldFaceNormal(inst.normalFromObject, record.faceNormal);
+        placed.materialSlot = record.materialSlot;
+        placed.shadesFlat = record.shadesFlat;
+        placed.coordinateScale =
+            coordinateScale(inst.translationMagnitude, inst.linearMagnitude, Vec3(mesh.positions[tri[0]]),
+                            Vec3(mesh.positions[tri[1]]), Vec3(mesh.positions[tri[2]]));
     }
 }
 

@@ -236,6 +236,9 @@ private:
     RTCScene m_top = nullptr;
     std::vector<std::unique_ptr<Prototype>> m_prototypes;
     std::vector<Instance> m_instances;
+    // Scratch for applyTransform: a small prototype's vertices in the world, kept to reuse its
+    // capacity from instance to instance.
+    std::vector<Vec3f> m_placedVertices;
     std::size_t m_prototypeBuildCount = 0;
     bool m_committed = false;
     mutable std::atomic<std::size_t> m_invalidRays{0};

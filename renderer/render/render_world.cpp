@@ -94,6 +94,17 @@ bool standInForZeroScales(std::vector<TrsTransform>& steps) {
 
 bool hasZeroScale(const TrsTransform& t) { return t.scale.x == 0 || t.scale.y == 0 || t.scale.z == 0; }
 
+// The object's rotation normalized; a MathError naming the object (object "name": rotation ...)
+// for one that cannot be. The name is formatted only then: every object is placed every frame,
+// and formatting the names cost more than the placing (benchmarks/README.md, gltf_benchmark).
+Quaternion normalizedRotation(const Quaternion& rotation, const std::string& objectName) {
+    try {
+        return normalize(rotation, {});
+    } catch (const MathError&) {
+        return normalize(rotation, fmt::format("object \"{}\": rotation", objectName));  // throws again, named
+    }
+}
+
 }  // namespace
 
 RenderWorld::RenderWorld(const Scene& scene)
@@ -144,7 +155,7 @@ void RenderWorld::setObjectTransforms(std::span<const TrsTransform> transforms) 
             continue;
         }
         TrsTransform t = transforms[i];
-        t.rotation = normalize(t.rotation, fmt::format("object \"{}\": rotation", m_scene.objects[i].name));
+        t.rotation = normalizedRotation(t.rotation, m_scene.objects[i].name);
         m_geometry.setInstanceTransform(instance, toMatrix(t));
         m_geometry.setInstanceVisible(instance, true);
     }
@@ -165,7 +176,7 @@ void RenderWorld::setObjectMotion(std::size_t object, std::span<const TrsTransfo
         std::all_of(m_steps.begin(), m_steps.end(), [&](const TrsTransform& t) { return t == m_steps.front(); });
     if (still) {
         TrsTransform t = m_steps.front();
-        t.rotation = normalize(t.rotation, fmt::format("object \"{}\": rotation", m_scene.objects[object].name));
+        t.rotation = normalizedRotation(t.rotation, m_scene.objects[object].name);
         m_geometry.setInstanceTransform(instance, toMatrix(t));
     } else {
         m_geometry.setInstanceMotion(instance, m_steps);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <string>
 
 #include <thread>
 
@@ -33,6 +34,29 @@ TEST(Device, CheckForgetsTheErrorItReported) {
     rtcNewGeometry(device.handle(), static_cast<RTCGeometryType>(999));
     EXPECT_THROW(device.check("first"), EmbreeError);
     EXPECT_NO_THROW(device.check("second"));
+}
+
+// The per-instance checks of a frame's placement give their text as a function, called only to
+// report an error: the same message as check(text), and no formatting when nothing failed.
+TEST(Device, CheckWithAFunctionCallsItOnlyForAnError) {
+    Device device;
+    int calls = 0;
+    const auto what = [&] {
+        ++calls;
+        return std::string("rtcNewGeometry");
+    };
+    EXPECT_NO_THROW(device.check(what));
+    EXPECT_EQ(calls, 0);
+    rtcNewGeometry(device.handle(), static_cast<RTCGeometryType>(999));
+    try {
+        device.check(what);
+        ADD_FAILURE() << "the error was not reported";
+    } catch (const EmbreeError& e) {
+        EXPECT_STREQ(e.what(), "rtcNewGeometry: RTC_ERROR_UNKNOWN: invalid geometry type");
+    }
+    EXPECT_EQ(calls, 1);
+    EXPECT_NO_THROW(device.check(what));  // reported once, then forgotten
+    EXPECT_EQ(calls, 1);
 }
 
 TEST(Device, FirstErrorWins) {

@@ -72,6 +72,29 @@ TEST(MotionWorld, SharpPlacementNeedsOneTransformPerObject) {
         "instance \"crate\"");
 }
 
+// The object's name is formatted only for a rotation that fails (placing formats no names), and
+// then the error still names it, sharp or through equal (still) motion steps.
+TEST(MotionWorld, RotationThatCannotBeNormalizedIsAnErrorNamingTheObject) {
+    const Scene scene = crateAndLamp();
+    RenderWorld world(scene);
+    TrsTransform notANumber = at({0, 3, 0});
+    notANumber.rotation.x = std::numeric_limits<double>::quiet_NaN();
+    expectErrorContaining(
+        [&] {
+            world.setObjectTransforms(std::vector<TrsTransform>{at({0, 0, 0}), notANumber});
+        },
+        "object \"lamp\": rotation");
+    TrsTransform zero = at({0, 0, 0});
+    zero.rotation = Quaternion(0, 0, 0, 0);
+    expectErrorContaining([&] { world.setObjectMotion(0, std::vector<TrsTransform>{zero, zero}); },
+                          "object \"crate\": rotation");
+    // A rotation far from unit length is fine: normalized, not refused.
+    TrsTransform tiny = at({0, 0, 0});
+    tiny.rotation = Quaternion(0, 0, 0, 1e-200);
+    world.setObjectTransforms(std::vector<TrsTransform>{tiny, at({0, 3, 0})});
+    EXPECT_TRUE(world.geometry().worldFromObject(InstanceId{0}) == Mat4::identity());
+}
+
 TEST(MotionWorld, MovingObjectsAndEqualStepsSharp) {
     const Scene scene = crateAndLamp();
     RenderWorld world(scene);
