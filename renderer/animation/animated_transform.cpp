@@ -60,6 +60,16 @@ double widestStep(const AnimatedTransform& transform, const FineSampling& fine, 
     return widest;
 }
 
+// `transform`'s parts at `frame`, composed with its parent's parts there (`parentParts`,
+// null without a parent): at()'s one step, shared by the memoised evaluation.
+TrsTransform placedAt(const AnimatedTransform& transform, double frame, const TrsTransform* parentParts) {
+    const TrsTransform own{transform.translation.at(frame), transform.rotation.at(frame), transform.scale.at(frame),
+                           transform.pivot};
+    TrsTransform placed = parentParts ? composeTrs(*parentParts, own) : own;
+    if (transform.dropsScale) placed.scale = {1, 1, 1};
+    return placed;
+}
+
 }  // namespace
 
 AnimatedTransform AnimatedTransform::constant(const TrsTransform& transform) {
@@ -72,10 +82,17 @@ AnimatedTransform AnimatedTransform::constant(const TrsTransform& transform) {
 }
 
 TrsTransform AnimatedTransform::at(double frame) const {
-    const TrsTransform own{translation.at(frame), rotation.at(frame), scale.at(frame), pivot};
-    TrsTransform placed = parent ? composeTrs(parent->at(frame), own) : own;
-    if (dropsScale) placed.scale = {1, 1, 1};
-    return placed;
+    if (!parent) return placedAt(*this, frame, nullptr);
+    const TrsTransform parentParts = parent->at(frame);
+    return placedAt(*this, frame, &parentParts);
+}
+
+TrsTransform TransformsAtFrame::at(const AnimatedTransform& transform) {
+    if (!transform.parent) return placedAt(transform, m_frame, nullptr);
+    const AnimatedTransform* parent = transform.parent.get();
+    auto found = m_parents.find(parent);
+    if (found == m_parents.end()) found = m_parents.emplace(parent, at(*parent)).first;
+    return placedAt(transform, m_frame, &found->second);
 }
 
 Quaternion AnimatedTransform::rotationAt(double frame) const {

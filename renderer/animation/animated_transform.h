@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "renderer/animation/rotation_track.h"
@@ -44,6 +45,24 @@ struct AnimatedTransform {
     bool isConstant() const;
     /// True when the rotation, the parent's included, is the same at every frame.
     bool rotationIsConstant() const;
+};
+
+/// Transforms evaluated at one frame with their parents memoised: a parent shared by many
+/// children (a glTF node's, and each of its ancestors) is evaluated once for the frame instead of
+/// once per child, which through a chain of k animated ancestors makes n children cost n + k
+/// evaluations rather than n (k + 1). at(t) is t.at(frame), bit for bit: the same operations in
+/// the same order, only not repeated. Parents are known by address, so every transform given
+/// must outlive this object and stay unchanged while it is used (one frame's evaluation).
+class TransformsAtFrame {
+public:
+    explicit TransformsAtFrame(double frame) : m_frame(frame) {}
+
+    /// transform.at(frame).
+    TrsTransform at(const AnimatedTransform& transform);
+
+private:
+    double m_frame;
+    std::unordered_map<const AnimatedTransform*, TrsTransform> m_parents;
 };
 
 /// The most a rotation may turn between two consecutive motion-blur time steps. Embree slerps

@@ -1,11 +1,13 @@
 #include "renderer/render/frame_poses.h"
 
+#include "renderer/animation/animated_transform.h"
+
 namespace versor {
 
 namespace {
 
-Pose poseOf(const AnimatedTransform& transform, double frame) {
-    const TrsTransform parts = transform.at(frame);
+Pose poseOf(const AnimatedTransform& transform, TransformsAtFrame& transforms) {
+    const TrsTransform parts = transforms.at(transform);
     return {parts, toMatrix(parts)};
 }
 
@@ -15,9 +17,11 @@ FramePoses posesAt(const Scene& scene, double frame) {
     FramePoses poses;
     poses.frame = frame;
     poses.time = scene.animation.timeOf(frame);
-    poses.camera = poseOf(scene.camera.worldFromCamera, frame);
+    // The objects of a glTF file share their nodes' parents: each parent evaluated once.
+    TransformsAtFrame transforms(frame);
+    poses.camera = poseOf(scene.camera.worldFromCamera, transforms);
     poses.objects.reserve(scene.objects.size());
-    for (const SceneObject& object : scene.objects) poses.objects.push_back(poseOf(object.worldFromObject, frame));
+    for (const SceneObject& object : scene.objects) poses.objects.push_back(poseOf(object.worldFromObject, transforms));
     return poses;
 }
 

@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "renderer/animation/spin.h"
 #include "renderer/math/degrees.h"
@@ -30,6 +34,70 @@ AnimatedTransform turning(const Quaternion& from, const Quaternion& to, double f
 
 double stepTime(double open, double close, std::size_t i, std::size_t n) {
     return i + 1 == n ? close : open + i * ((close - open) / (n - 1));
+}
+
+// Every double of a and b is the same, bit for bit.
+bool sameBits(const TrsTransform& a, const TrsTransform& b) {
+    const std::array<double, 13> x{a.translation.x, a.translation.y, a.translation.z, a.rotation.x, a.rotation.y,
+                                   a.rotation.z,    a.rotation.w,    a.scale.x,       a.scale.y,    a.scale.z,
+                                   a.pivot.x,       a.pivot.y,       a.pivot.z};
+    const std::array<double, 13> y{b.translation.x, b.translation.y, b.translation.z, b.rotation.x, b.rotation.y,
+                                   b.rotation.z,    b.rotation.w,    b.scale.x,       b.scale.y,    b.scale.z,
+                                   b.pivot.x,       b.pivot.y,       b.pivot.z};
+    return std::memcmp(x.data(), y.data(), sizeof x) == 0;
+}
+
+// A node turning from `from` to `to` and moving from t0 to t1 over frames 0 to 10, scaled
+// uniformly from s0 to s1 (a parent with a non-uniform scale could not hold a turning child).
+std::shared_ptr<AnimatedTransform> node(const Quaternion& from, const Quaternion& to, const Vec3& t0, const Vec3& t1,
+                                        double s0, double s1) {
+    auto transform = std::make_shared<AnimatedTransform>(turning(from, to, 0, 10));
+    transform->translation = VectorTrack({{0, t0}, {10, t1}}, VectorInterpolation::Linear);
+    transform->scale = VectorTrack({{0, {s0, s0, s0}}, {10, {s1, s1, s1}}}, VectorInterpolation::Linear);
+    return transform;
+}
+
+// The transform's own tracks at `frame`, as if it had no parent.
+TrsTransform placedWithoutParent(const AnimatedTransform& transform, double frame) {
+    AnimatedTransform alone = transform;
+    alone.parent = nullptr;
+    return alone.at(frame);
+}
+
+// The memoised evaluation of one frame (each parent once) gives at()'s bits for every node of a
+// three-level hierarchy: the grandparent, the parent, children sharing it (one with a pivot,
+// one dropping its scale as a camera does), whichever is asked first, before, between and
+// after the keys.
+TEST(AnimatedTransform, MemoisedParentsGiveTheBitsOfUnmemoisedEvaluation) {
+    Random random(19);
+    const auto grandparent = node(random.rotation(), random.rotation(), {1, 2, 3}, {-4, 0.5, 2}, 1, 2.5);
+    auto parent = node(random.rotation(), random.rotation(), {0, 1, 0}, {3, -1, 0.25}, 0.5, 0.75);
+    parent->parent = grandparent;
+    std::vector<std::shared_ptr<AnimatedTransform>> children;
+    for (int i = 0; i < 3; ++i) {
+        auto child = node(random.rotation(), random.rotation(), random.vector(-2, 2), random.vector(-2, 2), 1, 1);
+        child->scale = VectorTrack({{0, random.vector(0.5, 2)}, {10, random.vector(0.5, 2)}}, VectorInterpolation::Linear);
+        child->parent = parent;
+        children.push_back(child);
+    }
+    children[1]->pivot = {0.25, -0.5, 1};
+    children[2]->dropsScale = true;
+    for (const double frame : {-3.0, 0.0, 0.37, 2.5, 5.0, 7.125, 10.0, 13.0}) {
+        TransformsAtFrame memoised(frame);
+        for (const auto& child : children)
+            EXPECT_TRUE(sameBits(memoised.at(*child), child->at(frame))) << "frame " << frame;
+        // Asked after its children, the parent and grandparent come from the memo: still at()'s.
+        EXPECT_TRUE(sameBits(memoised.at(*parent), parent->at(frame))) << "frame " << frame;
+        EXPECT_TRUE(sameBits(memoised.at(*grandparent), grandparent->at(frame))) << "frame " << frame;
+        // And the other way round, on a fresh frame's memo.
+        TransformsAtFrame parentsFirst(frame);
+        EXPECT_TRUE(sameBits(parentsFirst.at(*grandparent), grandparent->at(frame))) << "frame " << frame;
+        EXPECT_TRUE(sameBits(parentsFirst.at(*parent), parent->at(frame))) << "frame " << frame;
+        for (const auto& child : children)
+            EXPECT_TRUE(sameBits(parentsFirst.at(*child), child->at(frame))) << "frame " << frame;
+        // The composition is real: the children move with their ancestors.
+        EXPECT_FALSE(sameBits(memoised.at(*children[0]), placedWithoutParent(*children[0], frame)));
+    }
 }
 
 TEST(AnimatedTransform, SlerpTrackMatchesImathTrsMatrices) {
