@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -372,6 +373,9 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
 
 void InstancedScene::setInstanceTransform(InstanceId id, const Mat4& worldFromObject) {
     Instance& inst = instance(id);
+    // Where it already is, to the bit (a still object of an animated scene, placed every frame):
+    // nothing to redo, and nothing for the next commit to rebuild.
+    if (inst.motion.empty() && std::memcmp(&worldFromObject, &inst.worldFromObject, sizeof(Mat4)) == 0) return;
     checkTransform(
         worldFromObject, [&] { return instanceLabel(inst.name); },
         m_prototypes[static_cast<std::size_t>(inst.prototype)]->bounds());
@@ -460,6 +464,7 @@ void InstancedScene::applyTransform(Instance& inst, const Mat4& worldFromObject)
 }
 
 void InstancedScene::commit() {
+    if (m_committed) return;  // nothing changed since the last commit
     for (Instance& inst : m_instances)
         if (std::exchange(inst.dirty, false)) rtcCommitGeometry(inst.geometry);
     m_device->check("committing the instances: rtcCommitGeometry");

@@ -70,7 +70,8 @@ public:
     /// ignored). Keeps the double matrix and the inverse transpose of its linear part for
     /// normals. A moving instance becomes static again (one time step). Throws versor::Error
     /// naming the instance if the matrix is singular (e.g. a zero scale), not finite, or leaves
-    /// float range; the instance is then unchanged.
+    /// float range; the instance is then unchanged. A static instance given the matrix it has (to
+    /// the bit) is left as it is: it needs no commit.
     void setInstanceTransform(InstanceId instance, const Mat4& worldFromObject);
 
     /// Makes an instance move over the shutter: steps[k] is its transform at ray time
@@ -98,7 +99,8 @@ public:
     void setInstanceVisible(InstanceId instance, bool visible);
 
     /// Commits the instances changed since the last commit, then the top-level scene (a fast
-    /// RTC_BUILD_QUALITY_MEDIUM rebuild over the instances' boxes; prototype BVHs are untouched).
+    /// RTC_BUILD_QUALITY_MEDIUM rebuild over the instances' boxes; prototype BVHs are untouched);
+    /// nothing when nothing changed.
     /// Throws EmbreeError.
     void commit();
 

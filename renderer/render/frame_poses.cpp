@@ -25,4 +25,12 @@ FramePoses posesAt(const Scene& scene, double frame) {
     return poses;
 }
 
+std::vector<TrsTransform> objectPartsAt(const Scene& scene, double frame) {
+    TransformsAtFrame transforms(frame);
+    std::vector<TrsTransform> parts;
+    parts.reserve(scene.objects.size());
+    for (const SceneObject& object : scene.objects) parts.push_back(transforms.at(object.worldFromObject));
+    return parts;
+}
+
 }  // namespace versor

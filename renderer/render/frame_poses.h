@@ -31,4 +31,8 @@ struct FramePoses {
 /// Every transform of `scene` at `frame` (fractional frames are instants inside a shutter).
 FramePoses posesAt(const Scene& scene, double frame);
 
+/// posesAt(scene, frame).objects[i].parts for every object i, without the matrices: what the
+/// renderer places every frame.
+std::vector<TrsTransform> objectPartsAt(const Scene& scene, double frame);
+
 }  // namespace versor

@@ -41,11 +41,7 @@ Camera placeFrame(RenderWorld& world, const Scene& scene, std::int32_t frame, bo
     const ShutterSettings& shutter = scene.animation.shutter;
     Camera camera = makeCamera(scene, frame);
     if (!shutter.isOpen()) {
-        const FramePoses poses = posesAt(scene, frame);
-        std::vector<TrsTransform> parts;
-        parts.reserve(poses.objects.size());
-        for (const Pose& pose : poses.objects) parts.push_back(pose.parts);
-        world.setObjectTransforms(parts);
+        world.setObjectTransforms(objectPartsAt(scene, frame));
         motion = false;
         return camera;
     }

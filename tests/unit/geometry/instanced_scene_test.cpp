@@ -155,6 +155,34 @@ TEST(InstancedScene, QueriesBeforeCommitAreAnError) {
     EXPECT_THROW(scene.occluded({0, 0, 10}, kDown, 100), Error);
 }
 
+// A still object of an animated scene is placed every frame where it already is: that changes
+// nothing, so the scene stays committed (no rebuild), while a move of a single bit needs a commit.
+TEST(InstancedScene, PlacingAnInstanceWhereItIsNeedsNoCommit) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId box = scene.addPrototype(makeBox());
+    const Mat4 where = Mat4::affine(rotationZ(0.3), {0.1, 0, 0});
+    const InstanceId id = scene.addInstance(box, where, "box");
+    scene.commit();
+    scene.setInstanceTransform(id, where);
+    const auto hit = scene.intersect({{0, 0, 10}, kDown}, 0, 100);
+    ASSERT_TRUE(hit);
+    EXPECT_FLOAT_EQ(hit->t, 9.5f);
+    Mat4 nudged = where;
+    nudged.m[0][3] = std::nextafter(nudged.m[0][3], 1.0);
+    scene.setInstanceTransform(id, nudged);
+    EXPECT_THROW(scene.intersect({{0, 0, 10}, kDown}, 0, 100), Error);
+    scene.commit();
+    EXPECT_EQ(scene.worldFromObject(id), nudged);
+    // A moving instance given its first step's matrix becomes static: that is a change.
+    scene.setInstanceMotion(id, std::vector<TrsTransform>{{{0, 0, 0}, Quaternion::identity(), {1, 1, 1}},
+                                                         {{1, 0, 0}, Quaternion::identity(), {1, 1, 1}}});
+    scene.commit();
+    scene.setInstanceTransform(id, translation({0, 0, 0}));
+    EXPECT_FALSE(scene.isMoving(id));
+    EXPECT_THROW(scene.intersect({{0, 0, 10}, kDown}, 0, 100), Error);
+}
+
 TEST(InstancedScene, SingularTransformIsAnErrorNamingTheInstance) {
     Device device;
     InstancedScene scene(device);
