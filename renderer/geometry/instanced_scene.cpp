@@ -9,6 +9,7 @@
 
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
+#include <tbb/task_group.h>
 
 #include "renderer/animation/animated_transform.h"
 #include "renderer/geometry/keyed_context.h"
@@ -352,7 +353,7 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
     checkTransform(worldFromObject, [&] { return instanceLabel(name); }, m_prototypes[index]->bounds());
     const auto id = InstanceId{static_cast<std::uint32_t>(m_instances.size())};
 
-    Instance inst{nullptr, prototype, std::move(name), {}, {}, 0, 0, {}, {}, true, true};
+    Instance inst{nullptr, prototype, std::move(name), {}, {}, 0, 0, {}, {}, true, true, false};
     inst.geometry = rtcNewGeometry(m_device->handle(), RTC_GEOMETRY_TYPE_INSTANCE);
     const std::string what = fmt::format("adding instance \"{}\"", inst.name);
     m_device->check(what + ": rtcNewGeometry");
@@ -404,6 +405,7 @@ void InstancedScene::setInstanceMotion(InstanceId id, std::span<const TrsTransfo
     inst.translationMagnitude = translationMagnitude(inst.worldFromObject);
     inst.linearMagnitude = linearMagnitude(inst.worldFromObject);
     inst.placedTriangles.clear();  // a moving instance's hits are placed at each hit's time
+    inst.placementPending = false;
     inst.motion = std::move(checked);
     inst.dirty = true;
     m_committed = false;
@@ -428,24 +430,32 @@ void InstancedScene::applyTransform(Instance& inst, const Mat4& worldFromObject)
     inst.normalFromObject = toFloat(transpose(inverse(worldFromObject.linear())));
     inst.translationMagnitude = translationMagnitude(worldFromObject);
     inst.linearMagnitude = linearMagnitude(worldFromObject);
-    inst.placedTriangles.clear();
+    // A small prototype's triangles are placed at the commit (placeTriangles), beside Embree's
+    // build.
+    inst.placementPending =
+        m_prototypes[static_cast<std::size_t>(inst.prototype)]->mesh().triangles.size() <= kMaxPlacedTriangles;
+    if (!inst.placementPending) inst.placedTriangles.clear();
+}
+
+void InstancedScene::placeTriangles(Instance& inst, std::vector<Vec3f>& vertices) const {
     const Prototype& prototype = *m_prototypes[static_cast<std::size_t>(inst.prototype)];
     const TriangleMesh& mesh = prototype.mesh();
-    if (mesh.triangles.size() > kMaxPlacedTriangles) return;
+    const Mat4& worldFromObject = inst.worldFromObject;
     const auto transformed = [&](std::uint32_t vertex) {
         return Vec3f(transformPoint(worldFromObject, Vec3(mesh.positions[vertex])));
     };
     // Each vertex transformed once, not once per corner (a box's 8 vertices for its triangles'
     // 36 corners: instances move every frame), unless the mesh has more vertices than its
     // triangles have corners (a slice of a larger vertex array). The same arithmetic either way.
-    m_placedVertices.clear();
+    vertices.clear();
     if (mesh.positions.size() <= 3 * mesh.triangles.size())
-        for (std::uint32_t v = 0; v < mesh.positions.size(); ++v) m_placedVertices.push_back(transformed(v));
+        for (std::uint32_t v = 0; v < mesh.positions.size(); ++v) vertices.push_back(transformed(v));
     const auto toWorld = [&](std::uint32_t vertex) {
-        return m_placedVertices.empty() ? transformed(vertex) : m_placedVertices[vertex];
+        return vertices.empty() ? transformed(vertex) : vertices[vertex];
     };
     // Written field by field in place: a triangle built aside and copied in was read back, 16
-    // bytes at a time, before its stores had landed (a stall per triangle, half of this loop).
+    // bytes at a time, before its stores had landed (a stall per triangle; benchmarks/README.md,
+    // gltf_benchmark).
     inst.placedTriangles.resize(mesh.triangles.size());
     for (std::uint32_t i = 0; i < mesh.triangles.size(); ++i) {
         const Triangle& tri = mesh.triangles[i];
@@ -468,7 +478,17 @@ void InstancedScene::commit() {
     for (Instance& inst : m_instances)
         if (std::exchange(inst.dirty, false)) rtcCommitGeometry(inst.geometry);
     m_device->check("committing the instances: rtcCommitGeometry");
+    // The moved small prototypes' triangles are placed on another thread while Embree builds the
+    // top level, which does not read them: with a second core free the frame's update then takes
+    // the longer of the two instead of their sum (benchmarks/README.md, gltf_benchmark). Each
+    // instance's triangles are its own, so the result does not depend on which thread placed them.
+    tbb::task_group placing;
+    placing.run([this] {
+        for (Instance& inst : m_instances)
+            if (std::exchange(inst.placementPending, false)) placeTriangles(inst, m_placedVertices);
+    });
     rtcCommitScene(m_top);
+    placing.wait();
     m_device->check("committing the top-level scene: rtcCommitScene");
     m_committed = true;
 }

@@ -223,12 +223,17 @@ private:
         // Moved since the last commit().
         bool dirty = false;
         bool visible = true;
+        // Static, of a small prototype, and moved since the last commit(): placedTriangles are
+        // stale until commit() places them.
+        bool placementPending = false;
     };
 
     Instance& instance(InstanceId id);
     const Instance& instance(InstanceId id) const;
     void requireCommitted(const char* what) const;
     void applyTransform(Instance& inst, const Mat4& worldFromObject);
+    // Fills inst.placedTriangles from its transform; `vertices` is scratch.
+    void placeTriangles(Instance& inst, std::vector<Vec3f>& vertices) const;
     Mat4 embreeTransformAt(const Instance& inst, float time) const;
     // Writes every field of `hit` (in place, where the caller keeps it: see intersect()).
     void makeHit(InstanceId id, std::uint32_t primitive, float b1, float b2, float t, const Vec3f& direction,
@@ -238,8 +243,8 @@ private:
     RTCScene m_top = nullptr;
     std::vector<std::unique_ptr<Prototype>> m_prototypes;
     std::vector<Instance> m_instances;
-    // Scratch for applyTransform: a small prototype's vertices in the world, kept to reuse its
-    // capacity from instance to instance.
+    // Scratch for placeTriangles at commit(): a small prototype's vertices in the world, kept to
+    // reuse its capacity from instance to instance.
     std::vector<Vec3f> m_placedVertices;
     std::size_t m_prototypeBuildCount = 0;
     bool m_committed = false;

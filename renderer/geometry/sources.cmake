@@ -21,4 +21,4 @@ target_sources(versor_geometry PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/mtl_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/mtl_reader.h
     ${CMAKE_CURRENT_LIST_DIR}/obj_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/obj_loader.h
 )
-target_link_libraries(versor_geometry PUBLIC embree tinyobjloader::tinyobjloader)
+target_link_libraries(versor_geometry PUBLIC embree tinyobjloader::tinyobjloader PRIVATE TBB::tbb)

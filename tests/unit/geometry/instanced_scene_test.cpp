@@ -183,6 +183,37 @@ TEST(InstancedScene, PlacingAnInstanceWhereItIsNeedsNoCommit) {
     EXPECT_THROW(scene.intersect({{0, 0, 10}, kDown}, 0, 100), Error);
 }
 
+// A small prototype's world triangles are placed at the commit: one moved there is hit exactly
+// (to the bit: distance, point, normals, coordinate scale) as one added there, not where it was.
+TEST(InstancedScene, MovedSmallPrototypeIsHitAsIfAddedWhereItIs) {
+    const Mat4 there = Mat4::affine(rotationZ(0.4) * scale({1.5, 1.5, 1.5}), {0.3, -0.2, 0.1});
+    Device device;
+    InstancedScene moved(device), added(device);
+    const InstanceId id = moved.addInstance(moved.addPrototype(makeBox()), translation({0, 0, 0}), "box");
+    moved.commit();
+    moved.setInstanceTransform(id, there);
+    moved.commit();
+    added.addInstance(added.addPrototype(makeBox()), there, "box");
+    added.commit();
+    int hits = 0;
+    for (int i = 0; i < 49; ++i) {
+        const Ray ray{{-1.2f + 0.4f * float(i % 7), -1.2f + 0.4f * float(i / 7), 10}, kDown};
+        const auto a = moved.intersect(ray, 0, 100), b = added.intersect(ray, 0, 100);
+        ASSERT_EQ(a.has_value(), b.has_value()) << "ray " << i;
+        if (!a) continue;
+        ++hits;
+        EXPECT_EQ(a->t, b->t) << "ray " << i;
+        EXPECT_EQ(a->primitive, b->primitive) << "ray " << i;
+        EXPECT_EQ(a->position, b->position) << "ray " << i;
+        EXPECT_EQ(a->geometricNormal, b->geometricNormal) << "ray " << i;
+        EXPECT_EQ(a->shadingNormal, b->shadingNormal) << "ray " << i;
+        EXPECT_EQ(a->coordinateScale, b->coordinateScale) << "ray " << i;
+        // On the box's top face where it is now: 0.75 above its centre, which is at z = 0.1.
+        EXPECT_FLOAT_EQ(a->t, 10.0f - 0.85f) << "ray " << i;
+    }
+    EXPECT_GT(hits, 10);
+}
+
 TEST(InstancedScene, SingularTransformIsAnErrorNamingTheInstance) {
     Device device;
     InstancedScene scene(device);
