@@ -96,7 +96,7 @@ bool hasZeroScale(const TrsTransform& t) { return t.scale.x == 0 || t.scale.y ==
 
 // The object's rotation normalized; a MathError naming the object (object "name": rotation ...)
 // for one that cannot be. The name is formatted only then: every object is placed every frame,
-// and formatting the names cost more than the placing (benchmarks/README.md, gltf_benchmark).
+// and formatting every name was a sizeable part of that (benchmarks/README.md, gltf_benchmark).
 Quaternion normalizedRotation(const Quaternion& rotation, const std::string& objectName) {
     try {
         return normalize(rotation, {});
