@@ -58,7 +58,7 @@ public:
     /// checks made once per instance every frame, where formatting a name each time would cost
     /// more than the Embree call checked.
     template <typename What>
-        requires std::is_invocable_r_v<std::string, const What&>
+    requires std::is_invocable_r_v<std::string, const What&>
     void check(const What& what) const {
         if (std::optional<Failure> failure = takeFailure()) throw toError(what(), *failure);
     }

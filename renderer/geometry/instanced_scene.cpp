@@ -150,7 +150,8 @@ std::vector<TrsTransform> checkedMotionSteps(std::span<const TrsTransform> steps
             throw Error(
                 fmt::format("{}: rotation is {}; expected a finite, non-zero quaternion", step, toString(t.rotation)));
         t.rotation = normalize(t.rotation, step);
-        checkTransform(toMatrix(t), [&] { return step; }, objectBounds);
+        checkTransform(
+            toMatrix(t), [&] { return step; }, objectBounds);
         if (k == 0) continue;
         const TrsTransform& previous = checked[k - 1];
         // Embree lerps the shift -S p and the translation t + p: right only for a fixed pivot.
@@ -350,7 +351,8 @@ InstanceId InstancedScene::addInstance(PrototypeId prototype, const Mat4& worldF
     if (index >= m_prototypes.size())
         throw Error(
             fmt::format("instance \"{}\": no prototype {} (the scene has {})", name, index, m_prototypes.size()));
-    checkTransform(worldFromObject, [&] { return instanceLabel(name); }, m_prototypes[index]->bounds());
+    checkTransform(
+        worldFromObject, [&] { return instanceLabel(name); }, m_prototypes[index]->bounds());
     const auto id = InstanceId{static_cast<std::uint32_t>(m_instances.size())};
 
     Instance inst{nullptr, prototype, std::move(name), {}, {}, 0, 0, {}, {}, true, true, false};

@@ -76,7 +76,8 @@ TEST(AnimatedTransform, MemoisedParentsGiveTheBitsOfUnmemoisedEvaluation) {
     std::vector<std::shared_ptr<AnimatedTransform>> children;
     for (int i = 0; i < 3; ++i) {
         auto child = node(random.rotation(), random.rotation(), random.vector(-2, 2), random.vector(-2, 2), 1, 1);
-        child->scale = VectorTrack({{0, random.vector(0.5, 2)}, {10, random.vector(0.5, 2)}}, VectorInterpolation::Linear);
+        child->scale =
+            VectorTrack({{0, random.vector(0.5, 2)}, {10, random.vector(0.5, 2)}}, VectorInterpolation::Linear);
         child->parent = parent;
         children.push_back(child);
     }

@@ -176,7 +176,7 @@ TEST(InstancedScene, PlacingAnInstanceWhereItIsNeedsNoCommit) {
     EXPECT_EQ(scene.worldFromObject(id), nudged);
     // A moving instance given its first step's matrix becomes static: that is a change.
     scene.setInstanceMotion(id, std::vector<TrsTransform>{{{0, 0, 0}, Quaternion::identity(), {1, 1, 1}},
-                                                         {{1, 0, 0}, Quaternion::identity(), {1, 1, 1}}});
+                                                          {{1, 0, 0}, Quaternion::identity(), {1, 1, 1}}});
     scene.commit();
     scene.setInstanceTransform(id, translation({0, 0, 0}));
     EXPECT_FALSE(scene.isMoving(id));

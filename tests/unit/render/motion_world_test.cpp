@@ -86,8 +86,11 @@ TEST(MotionWorld, RotationThatCannotBeNormalizedIsAnErrorNamingTheObject) {
         "object \"lamp\": rotation");
     TrsTransform zero = at({0, 0, 0});
     zero.rotation = Quaternion(0, 0, 0, 0);
-    expectErrorContaining([&] { world.setObjectMotion(0, std::vector<TrsTransform>{zero, zero}); },
-                          "object \"crate\": rotation");
+    expectErrorContaining(
+        [&] {
+            world.setObjectMotion(0, std::vector<TrsTransform>{zero, zero});
+        },
+        "object \"crate\": rotation");
     // A rotation far from unit length is fine: normalized, not refused.
     TrsTransform tiny = at({0, 0, 0});
     tiny.rotation = Quaternion(0, 0, 0, 1e-200);
