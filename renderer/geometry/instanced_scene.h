@@ -70,7 +70,8 @@ public:
     /// ignored). Keeps the double matrix and the inverse transpose of its linear part for
     /// normals. A moving instance becomes static again (one time step). Throws versor::Error
     /// naming the instance if the matrix is singular (e.g. a zero scale), not finite, or leaves
-    /// float range; the instance is then unchanged.
+    /// float range; the instance is then unchanged. A static instance given the matrix it has (to
+    /// the bit) is left as it is: it needs no commit.
     void setInstanceTransform(InstanceId instance, const Mat4& worldFromObject);
 
     /// Makes an instance move over the shutter: steps[k] is its transform at ray time
@@ -98,7 +99,8 @@ public:
     void setInstanceVisible(InstanceId instance, bool visible);
 
     /// Commits the instances changed since the last commit, then the top-level scene (a fast
-    /// RTC_BUILD_QUALITY_LOW rebuild over the instances' boxes; prototype BVHs are untouched).
+    /// RTC_BUILD_QUALITY_MEDIUM rebuild over the instances' boxes; prototype BVHs are untouched);
+    /// nothing when nothing changed.
     /// Throws EmbreeError.
     void commit();
 
@@ -221,12 +223,17 @@ private:
         // Moved since the last commit().
         bool dirty = false;
         bool visible = true;
+        // Static, of a small prototype, and moved since the last commit(): placedTriangles are
+        // stale until commit() places them.
+        bool placementPending = false;
     };
 
     Instance& instance(InstanceId id);
     const Instance& instance(InstanceId id) const;
     void requireCommitted(const char* what) const;
     void applyTransform(Instance& inst, const Mat4& worldFromObject);
+    // Fills inst.placedTriangles from its transform; `vertices` is scratch.
+    void placeTriangles(Instance& inst, std::vector<Vec3f>& vertices) const;
     Mat4 embreeTransformAt(const Instance& inst, float time) const;
     // Writes every field of `hit` (in place, where the caller keeps it: see intersect()).
     void makeHit(InstanceId id, std::uint32_t primitive, float b1, float b2, float t, const Vec3f& direction,
@@ -236,6 +243,9 @@ private:
     RTCScene m_top = nullptr;
     std::vector<std::unique_ptr<Prototype>> m_prototypes;
     std::vector<Instance> m_instances;
+    // Scratch for placeTriangles at commit(): a small prototype's vertices in the world, kept to
+    // reuse its capacity from instance to instance.
+    std::vector<Vec3f> m_placedVertices;
     std::size_t m_prototypeBuildCount = 0;
     bool m_committed = false;
     mutable std::atomic<std::size_t> m_invalidRays{0};

@@ -155,6 +155,65 @@ TEST(InstancedScene, QueriesBeforeCommitAreAnError) {
     EXPECT_THROW(scene.occluded({0, 0, 10}, kDown, 100), Error);
 }
 
+// A still object of an animated scene is placed every frame where it already is: that changes
+// nothing, so the scene stays committed (no rebuild), while a move of a single bit needs a commit.
+TEST(InstancedScene, PlacingAnInstanceWhereItIsNeedsNoCommit) {
+    Device device;
+    InstancedScene scene(device);
+    const PrototypeId box = scene.addPrototype(makeBox());
+    const Mat4 where = Mat4::affine(rotationZ(0.3), {0.1, 0, 0});
+    const InstanceId id = scene.addInstance(box, where, "box");
+    scene.commit();
+    scene.setInstanceTransform(id, where);
+    const auto hit = scene.intersect({{0, 0, 10}, kDown}, 0, 100);
+    ASSERT_TRUE(hit);
+    EXPECT_FLOAT_EQ(hit->t, 9.5f);
+    Mat4 nudged = where;
+    nudged.m[0][3] = std::nextafter(nudged.m[0][3], 1.0);
+    scene.setInstanceTransform(id, nudged);
+    EXPECT_THROW(scene.intersect({{0, 0, 10}, kDown}, 0, 100), Error);
+    scene.commit();
+    EXPECT_EQ(scene.worldFromObject(id), nudged);
+    // A moving instance given its first step's matrix becomes static: that is a change.
+    scene.setInstanceMotion(id, std::vector<TrsTransform>{{{0, 0, 0}, Quaternion::identity(), {1, 1, 1}},
+                                                          {{1, 0, 0}, Quaternion::identity(), {1, 1, 1}}});
+    scene.commit();
+    scene.setInstanceTransform(id, translation({0, 0, 0}));
+    EXPECT_FALSE(scene.isMoving(id));
+    EXPECT_THROW(scene.intersect({{0, 0, 10}, kDown}, 0, 100), Error);
+}
+
+// A small prototype's world triangles are placed at the commit: one moved there is hit exactly
+// (to the bit: distance, point, normals, coordinate scale) as one added there, not where it was.
+TEST(InstancedScene, MovedSmallPrototypeIsHitAsIfAddedWhereItIs) {
+    const Mat4 there = Mat4::affine(rotationZ(0.4) * scale({1.5, 1.5, 1.5}), {0.3, -0.2, 0.1});
+    Device device;
+    InstancedScene moved(device), added(device);
+    const InstanceId id = moved.addInstance(moved.addPrototype(makeBox()), translation({0, 0, 0}), "box");
+    moved.commit();
+    moved.setInstanceTransform(id, there);
+    moved.commit();
+    added.addInstance(added.addPrototype(makeBox()), there, "box");
+    added.commit();
+    int hits = 0;
+    for (int i = 0; i < 49; ++i) {
+        const Ray ray{{-1.2f + 0.4f * float(i % 7), -1.2f + 0.4f * float(i / 7), 10}, kDown};
+        const auto a = moved.intersect(ray, 0, 100), b = added.intersect(ray, 0, 100);
+        ASSERT_EQ(a.has_value(), b.has_value()) << "ray " << i;
+        if (!a) continue;
+        ++hits;
+        EXPECT_EQ(a->t, b->t) << "ray " << i;
+        EXPECT_EQ(a->primitive, b->primitive) << "ray " << i;
+        EXPECT_EQ(a->position, b->position) << "ray " << i;
+        EXPECT_EQ(a->geometricNormal, b->geometricNormal) << "ray " << i;
+        EXPECT_EQ(a->shadingNormal, b->shadingNormal) << "ray " << i;
+        EXPECT_EQ(a->coordinateScale, b->coordinateScale) << "ray " << i;
+        // On the box's top face where it is now: 0.75 above its centre, which is at z = 0.1.
+        EXPECT_FLOAT_EQ(a->t, 10.0f - 0.85f) << "ray " << i;
+    }
+    EXPECT_GT(hits, 10);
+}
+
 TEST(InstancedScene, SingularTransformIsAnErrorNamingTheInstance) {
     Device device;
     InstancedScene scene(device);
