@@ -1,7 +1,7 @@
 // The command-line options that override a scene's settings (--spp, --noise-threshold, --min-spp,
-// --resolution, --threads, --seed, --max-depth, -o, --view, --exposure, --denoise), declared once for `versor render`, `versor batch` and `versor farm
-// submit`, so that their names, limits and help agree and the farm passes them on to the batch
-// it writes into its script exactly as given.
+// --resolution, --threads, --seed, --max-depth, -o, --view, --exposure, --denoise), declared once
+// for `versor render`, `versor batch` and `versor farm submit`, so that their names, limits and
+// help agree and the farm passes them on to the batch it writes into its script exactly as given.
 #pragma once
 
 #include <CLI/CLI.hpp>
