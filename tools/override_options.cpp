@@ -39,6 +39,19 @@ CLI::Validator noiseThresholdValidator() {
         fmt::format("in (0, {:g}]", kMaxNoiseThreshold));
 }
 
+CLI::Validator timeLimitValidator() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            try {
+                parseTimeLimit(text);
+            } catch (const Error& e) {
+                return std::string(e.what()).substr(std::string_view("--time-limit: ").size());
+            }
+            return {};
+        },
+        fmt::format("in (0, {}]", kMaxTimeLimitSeconds));
+}
+
 void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp) {
     command.add_option("--spp", samplesPerPixel, "Samples per pixel; with --noise-threshold, the most a pixel takes")
         ->check(numberRange(1, kMaxSamplesPerPixel));
@@ -59,16 +72,7 @@ void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, 
                     "Seconds a frame may take: it stops after the last round of samples (the powers of two up to "
                     "--spp) that fits, and its header records the spp reached, which renders the same image again")
         ->type_name("SECONDS")
-        ->check(CLI::Validator(
-            [](std::string& text) -> std::string {
-                try {
-                    parseTimeLimit(text);
-                } catch (const Error& e) {
-                    return std::string(e.what()).substr(std::string_view("--time-limit: ").size());
-                }
-                return {};
-            },
-            fmt::format("in (0, {}]", kMaxTimeLimitSeconds)));
+        ->check(timeLimitValidator());
     command.add_option("--resolution", resolution, "Image size as WIDTHxHEIGHT, e.g. 1280x720");
     command.add_option("--threads", threads, threadsHelp)->check(numberRange(0, kMaxThreadsOverride));
     command.add_option("--seed", seed, "Seed of every random number");

@@ -25,6 +25,10 @@ CLI::Validator frameFileValidator(FrameFormats allowed = FrameFormats::Any);
 /// too is a bad command line, exit 2).
 CLI::Validator noiseThresholdValidator();
 
+/// A CLI11 check that a --time-limit value is above 0 and at most kMaxTimeLimitSeconds (exit 2
+/// otherwise).
+CLI::Validator timeLimitValidator();
+
 /// A CLI11 check that a --view value names a view, with a did-you-mean (exit 2 otherwise).
 CLI::Validator displayViewValidator();
 

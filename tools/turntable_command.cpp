@@ -204,16 +204,7 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
                     "Seconds each frame may take, as versor render's (not written into the scene file: a "
                     "machine's pace); each frame's header records the spp it reached")
         ->type_name("SECONDS")
-        ->check(CLI::Validator(
-            [](std::string& text) -> std::string {
-                try {
-                    parseTimeLimit(text);
-                } catch (const Error& e) {
-                    return std::string(e.what()).substr(std::string_view("--time-limit: ").size());
-                }
-                return {};
-            },
-            fmt::format("in (0, {}]", kMaxTimeLimitSeconds)));
+        ->check(timeLimitValidator());
     sub->add_flag("-q,--quiet", quiet, "Nothing on stderr but warnings and errors");
     return sub;
 }
