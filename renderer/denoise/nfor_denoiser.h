@@ -16,7 +16,8 @@
 //    non-local means), each pixel takes the bandwidth of smaller error per channel, and that
 //    choice is averaged over the same box, so that it changes smoothly.
 // 3. The result is the mean of the two filtered halves at the chosen bandwidth.
-// What differs from NFOR, to be fast (DenoiseSettings has the figures):
+// What differs from NFOR, to be fast (denoise_settings.h has the parameters, benchmarks/README.md
+// the figures):
 //  - regressions are centred on a grid of every centreStride-th pixel instead of on every pixel;
 //    a pixel the windows that hold it give less weight than a centre gives itself (1) gets a
 //    regression of its own, so none is left to one poorly matching fit;
@@ -39,9 +40,9 @@ namespace versor {
 /// What a denoised frame's header names its denoiser (versor:denoiser).
 inline constexpr std::string_view kDenoiserName = "NFOR";
 
-/// The most memory denoiseFrame holds at once, per pixel, besides its input: 42 float planes at
-/// the choice of bandwidths (the input's 16, the halves' variance, the four filtered halves,
-/// the error estimates and the result), counted from the code below.
+/// The most memory denoising a frame holds at once, per pixel, its input planes included: 42
+/// float planes at the choice of bandwidths (the input's 16, the halves' variance, the four
+/// filtered halves, the error estimates and the result), counted from the code.
 inline constexpr std::uint64_t kDenoiserBytesPerPixel = 42 * sizeof(float);
 
 /// The radius of the box that smooths the error estimates and the bandwidth choice.
