@@ -615,6 +615,11 @@ Vec2f InstancedScene::textureCoordinates(const Hit& hit) const {
         hit.primitive, hit.barycentrics.x, hit.barycentrics.y);
 }
 
+Rgb InstancedScene::vertexColor(const Hit& hit) const {
+    return m_prototypes[static_cast<std::size_t>(hit.prototype)]->vertexColorAt(hit.primitive, hit.barycentrics.x,
+                                                                                hit.barycentrics.y);
+}
+
 VertexTangent InstancedScene::worldTangent(const Hit& hit, float time) const {
     const VertexTangent object = m_prototypes[static_cast<std::size_t>(hit.prototype)]->tangentAt(
         hit.primitive, hit.barycentrics.x, hit.barycentrics.y);

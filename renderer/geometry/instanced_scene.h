@@ -33,6 +33,7 @@
 #include "renderer/geometry/triangle_mesh.h"
 #include "renderer/math/mat3.h"
 #include "renderer/math/mat4.h"
+#include "renderer/math/rgb.h"
 #include "renderer/math/trs_transform.h"
 
 typedef struct RTCGeometryTy* RTCGeometry;
@@ -156,6 +157,9 @@ public:
     /// points along increasing v in the world as it does on the mesh. The mesh must have
     /// tangents.
     VertexTangent worldTangent(const Hit& hit, float time) const;
+    /// The vertex colour at a hit this scene returned (Prototype::vertexColorAt); white when its
+    /// mesh has none.
+    Rgb vertexColor(const Hit& hit) const;
     /// The texture coordinates on triangle `primitive` of an instance's prototype at
     /// barycentrics as Hit::barycentrics (a candidate hit's, hit_filter.h); all in range.
     Vec2f textureCoordinates(InstanceId instance, std::uint32_t primitive, const Vec2f& barycentrics) const;

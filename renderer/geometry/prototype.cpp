@@ -147,4 +147,11 @@ VertexTangent Prototype::tangentAt(std::uint32_t primitive, float b1, float b2) 
     return {Vec3f(interpolate(Vec3(t0.direction), Vec3(t1.direction), Vec3(t2.direction), b1, b2)), t0.sign};
 }
 
+Rgb Prototype::vertexColorAt(std::uint32_t primitive, float b1, float b2) const {
+    if (m_mesh.colors.empty()) return {1.0f, 1.0f, 1.0f};
+    const Triangle& tri = m_mesh.triangles[primitive];
+    return Rgb(
+        interpolate(Vec3(m_mesh.colors[tri[0]]), Vec3(m_mesh.colors[tri[1]]), Vec3(m_mesh.colors[tri[2]]), b1, b2));
+}
+
 }  // namespace versor

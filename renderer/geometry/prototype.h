@@ -11,6 +11,7 @@
 #include "renderer/geometry/device.h"
 #include "renderer/geometry/hit_filter.h"
 #include "renderer/geometry/triangle_mesh.h"
+#include "renderer/math/rgb.h"
 #include "renderer/math/vec2.h"
 #include "renderer/math/vec3.h"
 
@@ -84,6 +85,10 @@ public:
     /// normalized (MikkTSpace interpolates it so), with the triangle's handedness (its vertices
     /// share one: tangent_generation.h). The mesh must have tangents.
     VertexTangent tangentAt(std::uint32_t primitive, float b1, float b2) const;
+
+    /// The interpolated vertex colour of triangle `primitive` at barycentrics (b1, b2); white
+    /// when the mesh has no colours.
+    Rgb vertexColorAt(std::uint32_t primitive, float b1, float b2) const;
 
     /// The precomputed facts of triangle `primitive` (in range).
     const TriangleRecord& triangleRecord(std::uint32_t primitive) const { return m_records[primitive]; }

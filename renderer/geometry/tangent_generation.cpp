@@ -85,6 +85,7 @@ void generateTangents(TriangleMesh& mesh) {
         mesh.positions.push_back(mesh.positions[v]);
         if (hasNormals) mesh.normals.push_back(mesh.normals[v]);
         mesh.uvs.push_back(mesh.uvs[v]);
+        if (!mesh.colors.empty()) mesh.colors.push_back(mesh.colors[v]);
     }
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
         if (leftHanded[t])

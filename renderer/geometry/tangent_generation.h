@@ -21,7 +21,7 @@
 namespace versor {
 
 /// Sets mesh.tangents, one per vertex, splitting vertices as above (the new ones are appended,
-/// copies of their originals' position, normal and uv, and the triangles of the negative
+/// copies of their originals' position, normal, uv and colour, and the triangles of the negative
 /// handedness index them). A vertex whose sum is zero (its triangles' uvs are all degenerate)
 /// takes any unit direction orthogonal to its normal. Throws versor::Error naming the mesh if it
 /// has no uvs.

@@ -42,6 +42,12 @@ void validateAttributes(const TriangleMesh& mesh) {
     for (std::size_t i = 0; i < mesh.tangents.size(); ++i)
         if (!isFinite(mesh.tangents[i].direction) || (mesh.tangents[i].sign != 1.0f && mesh.tangents[i].sign != -1.0f))
             fail(mesh, fmt::format("tangent {} is not finite or its sign is not +1 or -1", i));
+    if (!mesh.colors.empty() && mesh.colors.size() != n)
+        fail(mesh, fmt::format("{} colours for {} vertices; expected none or one per vertex", mesh.colors.size(), n));
+    for (std::size_t i = 0; i < mesh.colors.size(); ++i)
+        if (!isFinite(mesh.colors[i]) || mesh.colors[i].x < 0 || mesh.colors[i].y < 0 || mesh.colors[i].z < 0)
+            fail(mesh, fmt::format("colour {} is ({}, {}, {}); expected finite numbers of at least 0", i,
+                                   mesh.colors[i].x, mesh.colors[i].y, mesh.colors[i].z));
 }
 
 void validateTriangles(const TriangleMesh& mesh) {

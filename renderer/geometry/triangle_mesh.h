@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "renderer/geometry/bounds3f.h"
+#include "renderer/math/rgb.h"
 #include "renderer/math/vec2.h"
 #include "renderer/math/vec3.h"
 
@@ -39,6 +40,9 @@ struct TriangleMesh {
     /// Empty or one per vertex: only a mesh that a normal map is read on has them
     /// (generateTangents, tangent_generation.h).
     std::vector<VertexTangent> tangents;
+    /// Empty or one linear colour per vertex (a glTF's COLOR_0): multiplies the base colour (or
+    /// albedo) of the mesh's materials where they are shaded.
+    std::vector<Rgb> colors;
     /// The triangles, indexing all vertex arrays at once.
     std::vector<Triangle> triangles;
     /// Empty (every triangle uses slot 0) or one material slot per triangle.
@@ -51,10 +55,11 @@ struct TriangleMesh {
 };
 
 /// Throws versor::Error naming the mesh and the first offending element unless: there is at
-/// least one triangle; every index is in range; positions, normals, uvs and tangents are finite
-/// (a tangent's sign +1 or -1); the attribute arrays are empty or one per vertex; material slots
-/// are one per triangle (or none) and each names an existing slot; and coordinates stay below
-/// 1e18 in magnitude (Embree silently drops primitives beyond 1.844e18).
+/// least one triangle; every index is in range; positions, normals, uvs, tangents and colours
+/// are finite (a tangent's sign +1 or -1, a colour's components not negative); the attribute
+/// arrays are empty or one per vertex; material slots are one per triangle (or none) and each
+/// names an existing slot; and coordinates stay below 1e18 in magnitude (Embree silently drops
+/// primitives beyond 1.844e18).
 void validate(const TriangleMesh& mesh);
 
 /// The bounds of the vertices that triangles use.

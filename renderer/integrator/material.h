@@ -101,24 +101,27 @@ struct Material {
     }
 };
 
-/// The BSDF of a non-emissive material where its textures are read at `point`; nothing for an
-/// emitter.
-inline std::optional<Bsdf> makeBsdf(const Material& material, const TexturePoint& point) {
+/// The BSDF of a non-emissive material where its textures are read at `point`, its albedo or
+/// base colour multiplied by the surface's `vertexColor` (white: a mesh without colours, which
+/// multiplies nothing to the bit); nothing for an emitter.
+inline std::optional<Bsdf> makeBsdf(const Material& material, const TexturePoint& point,
+                                    const Rgb& vertexColor = Rgb{1.0f, 1.0f, 1.0f}) {
     struct Visitor {
         const TexturePoint& point;
+        const Rgb& vertexColor;
         std::optional<Bsdf> operator()(const DiffuseMaterial& m) const {
-            return DiffuseBsdf(m.albedoTexture ? m.albedoTexture->lookup(point).rgb() : m.albedo);
+            return DiffuseBsdf(
+                hadamard(m.albedoTexture ? m.albedoTexture->lookup(point).rgb() : m.albedo, vertexColor));
         }
         std::optional<Bsdf> operator()(const ConductorMaterial& m) const {
             return RoughConductorBsdf(m.color, m.roughness);
         }
         std::optional<Bsdf> operator()(const DielectricMaterial& m) const { return SmoothDielectricBsdf(m.ior); }
         std::optional<Bsdf> operator()(const PrincipledMaterial& m) const {
-            if (!m.baseColorTexture && !m.metallicRoughnessTexture && !m.roughnessTexture && !m.metallicTexture)
-                return PrincipledBsdf(m.parameters);
             PrincipledParameters p = m.parameters;
             if (m.baseColorTexture)
                 p.baseColor = hadamard(m.baseColorTexture->lookup(point).rgb(), m.baseColorTextureFactor);
+            p.baseColor = hadamard(p.baseColor, vertexColor);
             if (m.metallicRoughnessTexture) {
                 // glTF's packing: roughness in G, metallic in B (R is free, e.g. for occlusion).
                 const Rgba texel = m.metallicRoughnessTexture->lookup(point);
@@ -131,7 +134,7 @@ inline std::optional<Bsdf> makeBsdf(const Material& material, const TexturePoint
         }
         std::optional<Bsdf> operator()(const EmissiveMaterial&) const { return std::nullopt; }
     };
-    return std::visit(Visitor{point}, material.model);
+    return std::visit(Visitor{point, vertexColor}, material.model);
 }
 
 /// True when no texture is read where the material is shaded: makeBsdf(material, point) is the

@@ -290,6 +290,7 @@ Bsdf PathTracer::texturedSurface(const SurfaceShading& shading, PathState& path,
                                             tangentSpaceNormal(normalMap->map.lookup(point).rgb(), normalMap->scale));
         if (depth == 0) path.result.normal = shadingNormal;
     }
+    if (shading.vertexColors) return *makeBsdf(*shading.material, point, m_scene.vertexColor(hit));
     return *makeBsdf(*shading.material, point);
 }
 

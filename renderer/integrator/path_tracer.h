@@ -155,9 +155,10 @@ private:
     // `depth`; a textured one's as texturedSurface gives it, `shadingNormal` with it.
     Rgb diffuseAlbedo(const SurfaceShading& shading, PathState& path, const Hit& hit, int depth,
                       Vec3f& shadingNormal) const;
-    // The BSDF at `hit` of a material that reads textures there (no uniformBsdf), and with a
-    // normal map the normal it gives, written to `shadingNormal` and, at depth 0, to the
-    // normal AOV. Out of line: the untextured materials' path stays as short as it was.
+    // The BSDF at `hit` of a material that reads textures there or of a mesh with vertex
+    // colours (no uniformBsdf), and with a normal map the normal it gives, written to
+    // `shadingNormal` and, at depth 0, to the normal AOV. Out of line: the untextured
+    // materials' path stays as short as it was.
     Bsdf texturedSurface(const SurfaceShading& shading, PathState& path, const Hit& hit, int depth,
                          Vec3f& shadingNormal) const;
     // Where textures are read at `hit`: its uv and the footprint there of the path's ray cone,

@@ -33,10 +33,14 @@ struct SurfaceShading {
     /// coverage's letsRaysThrough(): MaterialHitFilter reads it), else nullptr.
     const PrincipledMaterial* passable = nullptr;
     /// makeBsdf(*material, any point) for a material that reads no texture where it is shaded
-    /// (hasUniformBsdf); nullopt for a textured material (makeBsdf at the hit's TexturePoint,
-    /// which only then is worked out: most read none, and a hit does not carry texture
-    /// coordinates) and for a surface that only emits.
+    /// (hasUniformBsdf) on a mesh without vertex colours; nullopt for a textured material or a
+    /// mesh with colours (makeBsdf at the hit's TexturePoint and colour, which only then are
+    /// worked out: most surfaces need neither, and a hit does not carry them) and for a surface
+    /// that only emits.
     std::optional<Bsdf> uniformBsdf;
+    /// The mesh has vertex colours (TriangleMesh::colors), which multiply the material's base
+    /// colour or albedo at each hit.
+    bool vertexColors = false;
     /// The normal map, or nullptr (Material::normalMap); only a textured material has one.
     const NormalMap* normalMap = nullptr;
     /// The surface is a shadow catcher's (SceneObject::shadowCatcher): camera rays that hit it
@@ -46,12 +50,14 @@ struct SurfaceShading {
 
 class SurfaceMaterials {
 public:
-    /// Appends the slots of the next instance (instances are added in InstanceId order). The
-    /// materials must outlive this table and not change while it is used.
-    void addInstance(std::span<const Material* const> slotMaterials, bool shadowCatcher = false) {
+    /// Appends the slots of the next instance (instances are added in InstanceId order), whose
+    /// mesh has vertex colours when `vertexColors`. The materials must outlive this table and not
+    /// change while it is used.
+    void addInstance(std::span<const Material* const> slotMaterials, bool shadowCatcher = false,
+                     bool vertexColors = false) {
         m_firstSlot.push_back(static_cast<std::uint32_t>(m_slots.size()));
         for (const Material* material : slotMaterials) {
-            m_slots.push_back(shadingOf(*material));
+            m_slots.push_back(shadingOf(*material, vertexColors));
             m_slots.back().shadowCatcher = shadowCatcher;
         }
         m_hasShadowCatcher = m_hasShadowCatcher || shadowCatcher;
@@ -71,8 +77,9 @@ public:
     std::size_t instanceCount() const { return m_firstSlot.size(); }
 
 private:
-    static SurfaceShading shadingOf(const Material& material) {
+    static SurfaceShading shadingOf(const Material& material, bool vertexColors) {
         SurfaceShading s;
+        s.vertexColors = vertexColors;
         s.material = &material;
         s.emitter = material.emissive();
         s.emissionTexture = material.emissionTexture();
@@ -82,7 +89,7 @@ private:
         s.reflects = material.reflects();
         if (const auto* principled = std::get_if<PrincipledMaterial>(&material.model))
             if (principled->coverage.letsRaysThrough()) s.passable = principled;
-        if (s.reflects && hasUniformBsdf(material)) s.uniformBsdf = makeBsdf(material, TexturePoint{});
+        if (s.reflects && !vertexColors && hasUniformBsdf(material)) s.uniformBsdf = makeBsdf(material, TexturePoint{});
         return s;
     }
 

@@ -124,9 +124,9 @@ RenderWorld::RenderWorld(const Scene& scene)
             prototypes[object.mesh], toMatrix(object.worldFromObject.at(scene.animation.firstFrame)), object.name);
         slots.clear();
         for (std::size_t material : object.slotMaterials) slots.push_back(&scene.materials[material]);
-        m_materials.addInstance(slots, object.shadowCatcher);
-
         const TriangleMesh& mesh = scene.meshes[object.mesh].mesh;
+        m_materials.addInstance(slots, object.shadowCatcher, !mesh.colors.empty());
+
         EmissiveObject emissive{instance, {}};
         for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
             if (const Material* m = slots[mesh.materialSlot(t)]; m->emissive() && !m->emissionTexture())

@@ -40,6 +40,42 @@ Vec3f vec3At(const AccessorValues& values, std::size_t i) {
     return {float(values.at(i, 0)), float(values.at(i, 1)), float(values.at(i, 2))};
 }
 
+// COLOR_0 into mesh.colors: linear RGB (glTF's vertex colours are linear), VEC3 or VEC4 of
+// floats or normalized unsigned bytes or shorts. Its alpha is not applied (coverage comes from
+// the material alone), which a warning says when it matters: some alpha below 1 on a primitive
+// whose material is not opaque.
+void readVertexColors(const PrimitiveReading& reading, std::size_t vertexCount, TriangleMesh& mesh) {
+    const auto found = reading.primitive.attributes.find("COLOR_0");
+    if (found == reading.primitive.attributes.end()) return;
+    const std::string where = reading.pointer + "/attributes/COLOR_0";
+    const auto& accessors = reading.file.model().accessors;
+    int type = TINYGLTF_TYPE_VEC3;
+    if (found->second >= 0 && std::size_t(found->second) < accessors.size()) {
+        type = accessors[std::size_t(found->second)].type;
+        if (type != TINYGLTF_TYPE_VEC3 && type != TINYGLTF_TYPE_VEC4)
+            throw reading.file.error(where,
+                                     fmt::format("expected a VEC3 or VEC4 accessor of colours, found accessor {} "
+                                                 "of {} component(s) per element",
+                                                 found->second, tinygltf::GetNumComponentsInType(std::uint32_t(type))));
+    }
+    const std::optional<AccessorValues> colors =
+        reading.attribute("COLOR_0", {"COLOR_0", type, {kFloat, kUnsignedByte, kUnsignedShort}}, vertexCount);
+    bool translucent = false;
+    mesh.colors.reserve(vertexCount);
+    for (std::size_t i = 0; i < vertexCount; ++i) {
+        const Vec3f color = vec3At(*colors, i);
+        if (color.x < 0 || color.y < 0 || color.z < 0)
+            throw reading.file.error(where, fmt::format("colour {} is ({}, {}, {}): expected components of at least 0",
+                                                        i, color.x, color.y, color.z));
+        mesh.colors.push_back(color);
+        translucent = translucent || (type == TINYGLTF_TYPE_VEC4 && colors->at(i, 3) < 1.0);
+    }
+    const int material = reading.primitive.material;
+    if (translucent && material >= 0 && std::size_t(material) < reading.file.model().materials.size() &&
+        reading.file.model().materials[std::size_t(material)].alphaMode != "OPAQUE")
+        reading.file.warn(where, "the alpha of vertex colours is not supported; the material's alpha is used alone");
+}
+
 // The vertex indices of the primitive's triangles in order (0, 1, 2, ... when it has none).
 std::vector<std::uint32_t> vertexOrder(const PrimitiveReading& reading, std::size_t vertexCount) {
     std::vector<std::uint32_t> order;
@@ -130,9 +166,7 @@ std::optional<TriangleMesh> readPrimitive(const GltfFile& file, std::size_t mesh
         for (std::size_t i = 0; i < vertexCount; ++i)
             mesh.tangents.push_back({vec3At(*tangents, i), tangents->at(i, 3) < 0 ? 1.0f : -1.0f});
     }
-    if (reading.primitive.attributes.count("COLOR_0"))
-        file.warn(reading.pointer + "/attributes/COLOR_0",
-                  "vertex colours are not supported yet; the material's base colour is used alone");
+    readVertexColors(reading, vertexCount, mesh);
 
     mesh.triangles = trianglesOf(reading, vertexOrder(reading, vertexCount));
     if (mesh.triangles.empty()) {

@@ -1,6 +1,6 @@
 // A glTF mesh primitive as a TriangleMesh: its indices (or none), triangle strips and fans
-// unrolled into triangles with the specification's winding, and its POSITION, NORMAL, TANGENT
-// and one TEXCOORD_n attribute.
+// unrolled into triangles with the specification's winding, and its POSITION, NORMAL, TANGENT,
+// COLOR_0 and one TEXCOORD_n attribute.
 #pragma once
 
 #include <optional>

@@ -325,6 +325,55 @@ def textured():
     return b.finish()
 
 
+def coloured(colours, component=FLOAT, kind="VEC4", material=None):
+    """studio() with COLOR_0 on the square: `colours` per vertex (floats, or the integers of a
+    normalized `component`), under white base colour unless `material` says otherwise."""
+    doc = studio()
+    b = Builder()
+    primitive = quad(b)
+    n = len(colours) // (4 if kind == "VEC4" else 3)
+    if component == FLOAT:
+        accessor = b.floats(colours, kind, n)
+    else:
+        accessor = b.add("B" if component == UBYTE else "H", colours, component, kind, n)
+        b.doc["accessors"][accessor]["normalized"] = True
+    primitive["attributes"]["COLOR_0"] = accessor
+    b.doc["meshes"] = [{"name": "square", "primitives": [primitive]}]
+    b.doc["materials"] = [material or {"name": "white", "pbrMetallicRoughness": {
+        "baseColorFactor": [1, 1, 1, 1], "metallicFactor": 0, "roughnessFactor": 1}}]
+    for key in ("cameras", "extensionsUsed", "extensions", "nodes", "scenes"):
+        b.doc[key] = doc[key]
+    return b.finish()
+
+
+# Vertices 0 and 3 (the square's left edge) red, 1 and 2 (its right edge) green.
+RED_GREEN = [1, 0, 0, 1, 0, 1, 0, 1, 0, 1, 0, 1, 1, 0, 0, 1]
+# One colour on every vertex, of powers of two, so that it times red_material()'s base colour is
+# exact in float: the tinted material of uniform_tint() below.
+TINT = [0.5, 1, 0.25]
+
+
+def uniform_tint():
+    """studio()'s square with red_material() tinted by TINT in its base colour factor instead."""
+    doc = studio()
+    factor = doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"]
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = [f * t for f, t in zip(factor, TINT)] + [1]
+    return doc
+
+
+def bad_colours():
+    """A COLOR_0 of the wrong type, one with a NaN, one negative."""
+    out = {}
+    for name, colours in [("bad-color-nan.gltf", [1, 0, 0, 1] * 3 + [math.nan, 0, 0, 1]),
+                          ("bad-color-negative.gltf", [1, 0, 0, 1] * 3 + [1, -0.5, 0, 1])]:
+        out[name] = coloured(colours)
+    doc = coloured(RED_GREEN)
+    accessor = doc["accessors"][doc["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"]]
+    accessor["type"], accessor["count"] = "VEC2", 8
+    out["bad-color-type.gltf"] = doc
+    return out
+
+
 def write(name, doc):
     (HERE / name).write_text(json.dumps(doc, indent=1) + "\n")
 
@@ -342,7 +391,12 @@ def main():
     (HERE / "studio.glb").write_bytes(glb(studio()))
     (HERE / "short.bin").write_bytes(b"\0" * 16)
     (HERE / "square.obj").write_text(SQUARE_OBJ)
-    for name, doc in {**bad_inputs(hierarchy()), **bad_geometry(), **bad_animations()}.items():
+    write("colours.gltf", coloured(RED_GREEN))
+    write("colours-ubyte.gltf", coloured([255 * c for c in RED_GREEN], UBYTE))
+    write("colours-ushort.gltf", coloured([65535 * c for c in RED_GREEN], USHORT))
+    write("colours-uniform.gltf", coloured(TINT * 4, kind="VEC3", material=red_material()))
+    write("colours-uniform-tint.gltf", uniform_tint())
+    for name, doc in {**bad_inputs(hierarchy()), **bad_geometry(), **bad_animations(), **bad_colours()}.items():
         write(name, doc)
 
 

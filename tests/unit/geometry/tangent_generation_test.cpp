@@ -59,10 +59,17 @@ TEST(TangentGeneration, AMirroredSeamIsSplitPerHandedness) {
     mesh.positions = {{-1, 0, 1}, {0, 0, 1}, {1, 0, 1}, {-1, 0, -1}, {0, 0, -1}, {1, 0, -1}};
     mesh.normals.assign(6, {0, 1, 0});
     mesh.uvs = {{0, 0}, {1, 0}, {0, 0}, {0, 1}, {1, 1}, {0, 1}};
+    // Colours that tell the vertices apart, which the copies must keep.
+    for (int i = 0; i < 6; ++i) mesh.colors.push_back({float(i), 1, 0});
     mesh.triangles = {{0, 1, 4}, {0, 4, 3}, {1, 2, 5}, {1, 5, 4}};
+    const TriangleMesh original = mesh;
     generateTangents(mesh);
     ASSERT_EQ(mesh.positions.size(), 8u) << "the two seam vertices split";
     ASSERT_EQ(mesh.tangents.size(), 8u);
+    ASSERT_EQ(mesh.colors.size(), 8u);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+        for (int k = 0; k < 3; ++k)
+            EXPECT_EQ(mesh.colors[mesh.triangles[t][k]], original.colors[original.triangles[t][k]]) << t << ", " << k;
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const bool right = t >= 2;
         for (std::uint32_t v : mesh.triangles[t]) {

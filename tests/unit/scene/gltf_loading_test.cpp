@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -293,6 +294,17 @@ TEST(GltfLoading, AnEmbeddedTextureIsDecodedOnceAndSampledAsTheFileSays) {
               scene.meshes[scene.objects[0].mesh].mesh.positions.size());
 }
 
+TEST(GltfLoading, VertexColoursAreReadAsLinearColoursFromFloatsAndNormalizedIntegers) {
+    const std::vector<Rgb> redGreen{{1, 0, 0}, {0, 1, 0}, {0, 1, 0}, {1, 0, 0}};
+    for (const char* file : {"colours.gltf", "colours-ubyte.gltf", "colours-ushort.gltf"}) {
+        const Scene scene = loadGltfScene(fixture(file));
+        EXPECT_EQ(scene.meshes[scene.objects[0].mesh].mesh.colors, redGreen) << file;
+    }
+    const Scene uniform = loadGltfScene(fixture("colours-uniform.gltf"));
+    EXPECT_EQ(uniform.meshes[uniform.objects[0].mesh].mesh.colors, std::vector<Rgb>(4, Rgb{0.5f, 1, 0.25f}));
+    EXPECT_TRUE(loadGltfScene(fixture("studio.gltf")).meshes[0].mesh.colors.empty());
+}
+
 struct BadFile {
     const char* file;
     const char* pointer;
@@ -325,7 +337,13 @@ INSTANTIATE_TEST_SUITE_P(
                     BadFile{"bad-nan-position.gltf", "/meshes/0/primitives/0/attributes/POSITION", "expected finite"},
                     BadFile{"bad-times-decrease.gltf", "/accessors/4", "strictly increase"},
                     BadFile{"bad-cubicspline-count.gltf", "/animations/0/samplers/0/output", "need 6 values"},
-                    BadFile{"bad-zero-quaternion.gltf", "/accessors/5", "zero quaternion"}),
+                    BadFile{"bad-zero-quaternion.gltf", "/accessors/5", "zero quaternion"},
+                    BadFile{"bad-color-type.gltf", "/meshes/0/primitives/0/attributes/COLOR_0",
+                            "expected a VEC3 or VEC4 accessor of colours, found accessor 4 of 2 component(s)"},
+                    BadFile{"bad-color-nan.gltf", "/meshes/0/primitives/0/attributes/COLOR_0",
+                            "COLOR_0 holds nan: expected finite numbers"},
+                    BadFile{"bad-color-negative.gltf", "/meshes/0/primitives/0/attributes/COLOR_0",
+                            "colour 3 is (1, -0.5, 0): expected components of at least 0"}),
     [](const testing::TestParamInfo<BadFile>& info) {
         std::string name = info.param.file;
         name = name.substr(4, name.size() - 9);  // "bad-" and ".gltf" off
