@@ -395,6 +395,8 @@ def main():
     write("colours-ubyte.gltf", coloured([255 * c for c in RED_GREEN], UBYTE))
     write("colours-ushort.gltf", coloured([65535 * c for c in RED_GREEN], USHORT))
     write("colours-uniform.gltf", coloured(TINT * 4, kind="VEC3", material=red_material()))
+    # Vertex alpha below 1 under a blended material: a warning that it is not applied.
+    write("colours-alpha.gltf", coloured([1, 0, 0, 0.5] * 4, material={**red_material(), "alphaMode": "BLEND"}))
     write("colours-uniform-tint.gltf", uniform_tint())
     for name, doc in {**bad_inputs(hierarchy()), **bad_geometry(), **bad_animations(), **bad_colours()}.items():
         write(name, doc)

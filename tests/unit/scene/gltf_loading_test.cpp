@@ -305,6 +305,24 @@ TEST(GltfLoading, VertexColoursAreReadAsLinearColoursFromFloatsAndNormalizedInte
     EXPECT_TRUE(loadGltfScene(fixture("studio.gltf")).meshes[0].mesh.colors.empty());
 }
 
+TEST(GltfLoading, VertexAlphaUnderATranslucentMaterialIsNotAppliedAndSaysSo) {
+    CollectingWarningSink sink;
+    const ScopedWarningSink scoped(sink);
+    const Scene scene = loadGltfScene(fixture("colours-alpha.gltf"));
+    EXPECT_EQ(scene.meshes[0].mesh.colors, std::vector<Rgb>(4, Rgb{1, 0, 0}));
+    const std::vector<std::string> texts = sink.texts();
+    ASSERT_EQ(texts.size(), 1u);
+    EXPECT_NE(texts[0].find("warning: /meshes/0/primitives/0/attributes/COLOR_0: the alpha of vertex colours is "
+                            "not supported"),
+              std::string::npos)
+        << texts[0];
+    // colours.gltf (alpha 1, an opaque material) loads without one.
+    CollectingWarningSink quiet;
+    const ScopedWarningSink scopedQuiet(quiet);
+    loadGltfScene(fixture("colours.gltf"));
+    EXPECT_TRUE(quiet.texts().empty());
+}
+
 struct BadFile {
     const char* file;
     const char* pointer;
