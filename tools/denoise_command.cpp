@@ -11,6 +11,7 @@
 #include "renderer/denoise/nfor_denoiser.h"
 #include "renderer/image/exr_header_reader.h"
 #include "renderer/image/image_reader.h"
+#include "renderer/render/tile_scheduler.h"
 #include "renderer/scene/scene_overrides.h"
 #include "tools/number_range.h"
 #include "tools/override_options.h"
@@ -44,7 +45,7 @@ int DenoiseCommand::run() const {
         throw IoError(input, e.what());
     }
     DenoiseSettings settings;
-    settings.threads = threads.value_or(0);
+    settings.threads = resolveThreadCount(threads.value_or(0));
     const Image denoised = withDenoisedColour(image, denoiseFrame(denoiseInput, settings));
     const double seconds = secondsSince(start);
 
@@ -58,7 +59,7 @@ int DenoiseCommand::run() const {
     for (const char* channel : {"R", "G", "B"})
         if (const auto type = header.channelPixelTypes.find(channel); type != header.channelPixelTypes.end())
             options.channelPixelTypes.emplace(fmt::format("noisy.{}", channel), type->second);
-    options.threads = std::max(1, settings.threads);
+    options.threads = settings.threads;
     writeExr(output, denoised, options);
     if (!quiet) fmt::print(stderr, "versor: denoised {} in {:.2f} s: wrote {}\n", input, seconds, output);
     return 0;

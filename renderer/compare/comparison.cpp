@@ -12,6 +12,7 @@
 #include "renderer/compare/thumbnail.h"
 #include "renderer/core/input_file.h"
 #include "renderer/image/image_reader.h"
+#include "renderer/image/noisy_colour.h"
 #include "renderer/image/png_encoder.h"
 
 namespace versor {
@@ -20,25 +21,18 @@ namespace {
 
 CompareStatus statusOf(Verdict verdict) { return CompareStatus(int(verdict)); }
 
-// A denoised frame (renderer/denoise/denoise_channels.h) keeps the colour it rendered as
-// noisy.R/G/B, whose variance variance.R/G/B is; its R, G, B are the denoiser's, without one.
-constexpr std::string_view kNoisySet = "noisy";
-bool isDenoised(const Image& image) {
-    return image.findChannel("noisy.R") && image.findChannel("noisy.G") && image.findChannel("noisy.B");
-}
-
 SetComparison compareSet(const Image& test, const Image& reference, const ChannelSet& set, const ComparePair& pair,
                          const CompareOptions& options, std::vector<float>& ratios) {
     SetComparison result{set, compareImages(test, reference, set.channels), {}, std::nullopt, {}};
     const std::vector<int> testChannels = channelIndices(test, set.channels);
     const std::vector<int> referenceChannels = channelIndices(reference, set.channels);
     result.counts = countOverThresholds(test, reference, testChannels, referenceChannels, options.thresholds);
-    if (options.statistical && set.name == "rgb" && (isDenoised(test) || isDenoised(reference)))
+    if (options.statistical && set.name == "rgb" && (hasNoisyColour(test) || hasNoisyColour(reference)))
         throw ChannelMismatchError(fmt::format(
             "{} is denoised: its R, G, B have no variance of their own (variance.R/G/B is that of the colour it "
             "rendered, noisy.R/G/B); compare that with --statistical --channels noisy, against a reference that has it",
-            isDenoised(test) ? pair.testPath : pair.referencePath));
-    if (options.statistical && (set.name == "rgb" || set.name == kNoisySet)) {
+            hasNoisyColour(test) ? pair.testPath : pair.referencePath));
+    if (options.statistical && (set.name == "rgb" || set.name == kNoisyColourLayer)) {
         result.statistical = statisticalTest(test, reference, pair.referencePath, set, options.statisticalOptions);
         result.verdict = result.statistical->verdict;
         ratios = std::move(result.statistical->ratios);
@@ -125,7 +119,8 @@ PairComparison compareImagePair(const Image& testImage, const Image& referenceIm
     std::vector<std::string> requested = options.channelSets;
     const bool defaulted = requested.empty();
     if (defaulted && options.statistical)
-        requested = {isDenoised(testImage) && isDenoised(referenceImage) ? std::string(kNoisySet) : "rgb"};
+        requested = {hasNoisyColour(testImage) && hasNoisyColour(referenceImage) ? std::string(kNoisyColourLayer)
+                                                                                 : "rgb"};
     PairComparison result;
     result.pair = pair;
     result.width = testImage.width();

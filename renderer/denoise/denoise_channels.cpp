@@ -6,12 +6,11 @@
 #include <fmt/ranges.h>
 
 #include "renderer/core/error.h"
+#include "renderer/image/noisy_colour.h"
 
 namespace versor {
 
 namespace {
-
-const std::vector<std::string> kNoisyChannels = {"noisy.R", "noisy.G", "noisy.B"};
 
 Plane planeOf(const Image& image, int channel) {
     Plane plane(std::size_t(image.width()) * std::size_t(image.height()));
@@ -43,11 +42,6 @@ std::vector<std::string> missingDenoiseChannels(const Image& image) {
     return missing;
 }
 
-bool isDenoisedFrame(const Image& image) {
-    return std::all_of(kNoisyChannels.begin(), kNoisyChannels.end(),
-                       [&](const std::string& name) { return image.findChannel(name).has_value(); });
-}
-
 DenoiseInput denoiseInputOf(const Image& image) {
     if (const std::vector<std::string> missing = missingDenoiseChannels(image); !missing.empty())
         throw Error(fmt::format("no {} channel{} (a frame rendered with --denoise or \"denoise\": true has them)",
@@ -66,9 +60,9 @@ DenoiseInput denoiseInputOf(const Image& image) {
 
 Image withDenoisedColour(const Image& image, const RgbPlanes& denoised) {
     std::vector<std::string> names = image.channelNames();
-    if (!isDenoisedFrame(image)) {
+    if (!hasNoisyColour(image)) {
         const auto after = std::find(names.begin(), names.end(), image.findChannel("A") ? "A" : "B");
-        names.insert(after + 1, kNoisyChannels.begin(), kNoisyChannels.end());
+        names.insert(after + 1, kNoisyColourChannels.begin(), kNoisyColourChannels.end());
     }
     Image result(image.width(), image.height(), names);
     // Where each of the result's channels comes from: its own in `image`, or (noisy.R/G/B

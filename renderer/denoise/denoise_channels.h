@@ -24,14 +24,11 @@ const std::vector<std::string>& denoiseInputChannels();
 /// The channels of denoiseInputChannels() that `image` lacks.
 std::vector<std::string> missingDenoiseChannels(const Image& image);
 
-/// Whether `image` is a denoised frame (it has noisy.R, noisy.G and noisy.B).
-bool isDenoisedFrame(const Image& image);
-
 /// The denoiser's input from `image`. Throws versor::Error naming the missing channels.
 DenoiseInput denoiseInputOf(const Image& image);
 
 /// `image` with R, G, B replaced by `denoised`, and the colour it had kept as noisy.R/G/B right
-/// after A (or after B without A); a denoised frame keeps its noisy.R/G/B.
+/// after A (or after B without A); a denoised frame (hasNoisyColour) keeps its noisy.R/G/B.
 Image withDenoisedColour(const Image& image, const RgbPlanes& denoised);
 
 }  // namespace versor

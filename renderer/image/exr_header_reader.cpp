@@ -1,9 +1,5 @@
 #include "renderer/image/exr_header_reader.h"
 
-#include <algorithm>
-#include <array>
-#include <string_view>
-
 #include <ImfChannelList.h>
 #include <ImfDoubleAttribute.h>
 #include <ImfFloatAttribute.h>
@@ -22,12 +18,6 @@
 namespace versor {
 
 namespace {
-
-// What writeExr derives from the image and options itself (and refuses as an attribute).
-constexpr std::array<std::string_view, 14> kWriterAttributes = {
-    "channels",           "compression",        "dataWindow", "displayWindow", "lineOrder", "pixelAspectRatio",
-    "screenWindowCenter", "screenWindowWidth",  "tiles",      "type",          "name",      "version",
-    "chunkCount",         "dwaCompressionLevel"};
 
 // Imath's M44f acts on row vectors, Versor's Mat4 on column vectors: the file holds the
 // transpose (exr_writer.h).
@@ -59,8 +49,7 @@ ExrHeader readExrHeader(const std::string& path) {
         const Imf::Header& header = file.header();
         for (auto it = header.begin(); it != header.end(); ++it) {
             const std::string name = it.name();
-            if (std::find(kWriterAttributes.begin(), kWriterAttributes.end(), name) != kWriterAttributes.end())
-                continue;
+            if (isWriterAttribute(name)) continue;
             const Imf::Attribute& a = it.attribute();
             if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&a))
                 result.attributes[name] = s->value();

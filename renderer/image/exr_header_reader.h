@@ -12,7 +12,8 @@ namespace versor {
 
 struct ExrHeader {
     /// Every attribute of a type ExrAttributeValue holds (string, int, float, double, m44f,
-    /// string vector), except those writeExr sets itself; other types are left out.
+    /// string vector), except those writeExr sets itself (isWriterAttribute); other types are
+    /// left out.
     std::map<std::string, ExrAttributeValue> attributes;
     /// Each channel's pixel type (half or float; a uint channel is read as float).
     std::map<std::string, ExrPixelType> channelPixelTypes;

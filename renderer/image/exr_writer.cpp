@@ -31,15 +31,6 @@ namespace versor {
 
 namespace {
 
-// Attributes that OpenEXR derives from the image and the options (the required ones, plus
-// those of tiled and multi-part files); a user value for them would be wrong or refused.
-// clang-format off
-constexpr std::array<std::string_view, 14> kReservedAttributes = {
-    "channels", "compression", "dataWindow", "displayWindow", "lineOrder", "pixelAspectRatio",
-    "screenWindowCenter", "screenWindowWidth", "tiles", "type", "name", "version", "chunkCount",
-    "dwaCompressionLevel"};
-// clang-format on
-
 // OpenEXR's output stream over an AtomicFile. The first failure is also kept here, because
 // Imf::OutputFile's destructor (which writes the scan-line offset table) swallows exceptions.
 class AtomicFileStream final : public Imf::OStream {
@@ -123,7 +114,7 @@ void checkOptions(const std::string& path, const Image& image, const ExrWriteOpt
                                         image.height(), image.channelCount()));
     for (const auto& [name, value] : options.attributes) {
         if (name.empty()) throw IoError(path, "header attribute names must not be empty");
-        if (std::find(kReservedAttributes.begin(), kReservedAttributes.end(), name) != kReservedAttributes.end())
+        if (isWriterAttribute(name))
             throw IoError(path, fmt::format("header attribute \"{}\" is set by the writer and cannot be given", name));
     }
     for (const auto& [name, type] : options.channelPixelTypes)
@@ -158,6 +149,17 @@ Imath::half toHalf(float v) {
 }
 
 }  // namespace
+
+bool isWriterAttribute(std::string_view name) {
+    // The required ones, plus those of tiled and multi-part files, and DWA's level.
+    // clang-format off
+    constexpr std::array<std::string_view, 14> kWriterAttributes = {
+        "channels", "compression", "dataWindow", "displayWindow", "lineOrder", "pixelAspectRatio",
+        "screenWindowCenter", "screenWindowWidth", "tiles", "type", "name", "version", "chunkCount",
+        "dwaCompressionLevel"};
+    // clang-format on
+    return std::find(kWriterAttributes.begin(), kWriterAttributes.end(), name) != kWriterAttributes.end();
+}
 
 void roundHalfChannels(Image& image, const ExrWriteOptions& options) {
     const std::size_t channels = std::size_t(image.channelCount());

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -69,6 +70,11 @@ struct ExrWriteOptions {
     /// idle for as long as it takes (benchmarks/README.md).
     int threads = 1;
 };
+
+/// Whether OpenEXR derives the header attribute `name` from the image and the options
+/// ("channels", "compression", "dataWindow", ...): a value given for it in
+/// ExrWriteOptions::attributes is refused, and a reader copying a header leaves it out.
+bool isWriterAttribute(std::string_view name);
 
 /// Rounds the values of every channel of `image` that `options` stores as half to what the file
 /// will hold (saturated to +-65504, then the nearest half), so that what is computed from the

@@ -9,6 +9,7 @@ target_sources(versor_image PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/image.cpp ${CMAKE_CURRENT_LIST_DIR}/image.h
     ${CMAKE_CURRENT_LIST_DIR}/image_reader.cpp ${CMAKE_CURRENT_LIST_DIR}/image_reader.h
     ${CMAKE_CURRENT_LIST_DIR}/mip_pyramid.cpp ${CMAKE_CURRENT_LIST_DIR}/mip_pyramid.h
+    ${CMAKE_CURRENT_LIST_DIR}/noisy_colour.h
     ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_api.h
     ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader.cpp ${CMAKE_CURRENT_LIST_DIR}/oiio_plugin_loader.h
     ${CMAKE_CURRENT_LIST_DIR}/png_encoder.cpp ${CMAKE_CURRENT_LIST_DIR}/png_encoder.h

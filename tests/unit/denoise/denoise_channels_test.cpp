@@ -4,6 +4,7 @@
 
 #include "renderer/core/error.h"
 #include "renderer/denoise/nfor_denoiser.h"
+#include "renderer/image/noisy_colour.h"
 
 namespace versor {
 namespace {
@@ -41,8 +42,8 @@ TEST(DenoiseChannels, KeepTheRenderedColourAsNoisyAfterAlpha) {
     const Image result = withDenoisedColour(image, denoised);
     ASSERT_EQ(result.channelNames()[4], "noisy.R");
     ASSERT_EQ(result.channelNames()[6], "noisy.B");
-    EXPECT_TRUE(isDenoisedFrame(result));
-    EXPECT_FALSE(isDenoisedFrame(image));
+    EXPECT_TRUE(hasNoisyColour(result));
+    EXPECT_FALSE(hasNoisyColour(image));
     EXPECT_EQ(result.at(3, 2, 0), 0.5f);
     EXPECT_EQ(result.at(3, 2, *result.findChannel("noisy.G")), image.at(3, 2, 1));
     EXPECT_EQ(result.at(3, 2, *result.findChannel("Z")), image.at(3, 2, *image.findChannel("Z")));
