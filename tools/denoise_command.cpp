@@ -8,6 +8,7 @@
 #include "renderer/core/run_inputs.h"
 #include "renderer/core/seconds_since.h"
 #include "renderer/denoise/denoise_channels.h"
+#include "renderer/denoise/denoised_file.h"
 #include "renderer/denoise/nfor_denoiser.h"
 #include "renderer/image/exr_header_reader.h"
 #include "renderer/image/image_reader.h"
@@ -46,21 +47,10 @@ int DenoiseCommand::run() const {
     }
     DenoiseSettings settings;
     settings.threads = resolveThreadCount(threads.value_or(0));
-    const Image denoised = withDenoisedColour(image, denoiseFrame(denoiseInput, settings));
+    const RgbPlanes denoised = denoiseFrame(denoiseInput, settings);
     const double seconds = secondsSince(start);
-
-    ExrWriteOptions options;
-    options.attributes = header.attributes;
-    options.attributes["versor:denoiser"] = std::string(kDenoiserName);
-    options.attributes["versor:denoiseSeconds"] = static_cast<float>(seconds);
-    options.compression = header.compression;
-    options.channelPixelTypes = header.channelPixelTypes;
-    // noisy.R/G/B are new in a frame denoised for the first time: stored as its colour was.
-    for (const char* channel : {"R", "G", "B"})
-        if (const auto type = header.channelPixelTypes.find(channel); type != header.channelPixelTypes.end())
-            options.channelPixelTypes.emplace(fmt::format("noisy.{}", channel), type->second);
-    options.threads = settings.threads;
-    writeExr(output, denoised, options);
+    writeDenoisedFrame(output, image, header, denoised, {std::string(kDenoiserName), seconds, std::nullopt},
+                       settings.threads);
     if (!quiet) fmt::print(stderr, "versor: denoised {} in {:.2f} s: wrote {}\n", input, seconds, output);
     return 0;
 }

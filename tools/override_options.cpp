@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/usage_error.h"
+#include "renderer/denoise/temporal_accumulation.h"
 #include "renderer/scene/nearest_name.h"
 #include "tools/number_range.h"
 
@@ -94,6 +95,13 @@ void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, 
                                  "rendered colour stays as noisy.R/G/B with the halves, variance and features "
                                  "`versor denoise` reads again; needs --spp {} or more",
                                  kMinDenoiseSamplesPerPixel));
+    command
+        .add_flag("--denoise-temporal", denoiseTemporal,
+                  fmt::format("Denoise as --denoise does, then, once every frame of the sequence is written, "
+                              "each frame again with the samples of up to {} frames either side added where the "
+                              "motion AOV (which it adds) follows the same surface: a steadier sequence",
+                              kTemporalRadius))
+        ->excludes("--denoise");
 }
 
 SceneOverrides OverrideOptions::sceneOverrides() const {
@@ -114,7 +122,8 @@ SceneOverrides OverrideOptions::sceneOverrides() const {
     overrides.output = output;
     if (view) overrides.view = parseDisplayView(*view);
     overrides.exposure = exposure;
-    if (denoise) overrides.denoise = true;
+    if (denoise) overrides.denoise = DenoiseMode::EachFrame;
+    if (denoiseTemporal) overrides.denoise = DenoiseMode::Temporal;
     return overrides;
 }
 
@@ -135,6 +144,7 @@ std::vector<std::pair<std::string, std::string>> OverrideOptions::arguments() co
     add("--view", view);
     add("--exposure", exposure);
     if (denoise) result.emplace_back("--denoise", "on");
+    if (denoiseTemporal) result.emplace_back("--denoise-temporal", "on");
     return result;
 }
 

@@ -1,5 +1,5 @@
 // The command-line options that override a scene's settings (--spp, --noise-threshold, --min-spp,
-// --resolution, --threads, --seed, --max-depth, -o, --view, --exposure, --denoise), declared once
+// --resolution, --threads, --seed, --max-depth, -o, --view, --exposure, --denoise, --denoise-temporal), declared once
 // for `versor render`, `versor batch` and `versor farm submit`, so that their names, limits and
 // help agree and the farm passes them on to the batch it writes into its script exactly as given.
 #pragma once
@@ -45,8 +45,9 @@ struct OverrideOptions {
     std::optional<std::string> view;
     std::optional<double> exposure;
     bool denoise = false;
+    bool denoiseTemporal = false;
 
-    /// Adds the twelve options to `command`, with `threadsHelp` and `outputHelp` as the help of
+    /// Adds the thirteen options to `command`, with `threadsHelp` and `outputHelp` as the help of
     /// --threads and -o/--output (which mean a little different things per subcommand).
     void attach(CLI::App& command, const std::string& threadsHelp, const std::string& outputHelp);
     /// The overrides the options given set. Throws UsageError for a bad --resolution, or a
@@ -54,7 +55,8 @@ struct OverrideOptions {
     SceneOverrides sceneOverrides() const;
     /// The options given as (option, value) pairs for `versor batch`, in a fixed order:
     /// --spp, --noise-threshold, --min-spp, --time-limit, --resolution, --threads, --seed, --max-depth, -o, --view,
-    /// --exposure, --denoise (with the value "on", as a batch job line writes it).
+    /// --exposure, --denoise, --denoise-temporal (the last two with the value "on", as a batch job
+    /// line writes --denoise).
     std::vector<std::pair<std::string, std::string>> arguments() const;
 };
 

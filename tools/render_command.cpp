@@ -128,6 +128,11 @@ int renderSceneFrames(const Scene& scene, const std::string& scenePath, const Se
                        frame.exrPath, eta);
         }
     };
+    callbacks.frameDenoisedAgain = [&](const std::string& path, std::size_t index, std::size_t count, double seconds) {
+        if (!quiet)
+            fmt::print(stderr, "versor: denoised again with its neighbouring frames ({}/{}): {:.2f} s -> {}\n",
+                       index + 1, count, seconds, path);
+    };
     const SequenceResult result = renderSequence(scene, options, callbacks);
     if (progress) progress->finish();
 

@@ -21,6 +21,7 @@
 #include "renderer/core/plural.h"
 #include "renderer/core/usage_error.h"
 #include "renderer/core/warnings.h"
+#include "renderer/denoise/temporal_accumulation.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/render/frame_memory.h"
@@ -158,6 +159,12 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
     sub->add_flag("--denoise", denoise,
                   "Denoise every frame (written into the scene file): R, G, B are the denoised colour, the "
                   "rendered one is kept as noisy.R/G/B beside what the denoiser reads");
+    sub->add_flag("--denoise-temporal", denoiseTemporal,
+                  fmt::format("Denoise as --denoise does, then each frame again with the samples of up to {} "
+                              "frames either side (written into the scene file as \"denoise\": \"temporal\"): "
+                              "a turntable that does not flicker",
+                              kTemporalRadius))
+        ->excludes("--denoise");
     sub->add_option("--min-spp", minSamplesPerPixel,
                     fmt::format("The fewest samples a pixel takes with --noise-threshold (default {}, or --spp if "
                                 "fewer)",
@@ -255,7 +262,8 @@ TurntableSpec specOf(const TurntableCommand& command) {
                                      command.samplesPerPixel, *command.minSamplesPerPixel));
     if (command.noiseThreshold) spec.noiseThreshold = parseNoiseThreshold(*command.noiseThreshold);
     spec.minSamplesPerPixel = command.minSamplesPerPixel;
-    spec.denoise = command.denoise;
+    spec.denoise = command.denoise || command.denoiseTemporal;
+    spec.denoiseTemporal = command.denoiseTemporal;
     spec.clay = command.clay;
     spec.ground = command.ground == "none"   ? TurntableGround::None
                   : command.ground == "disk" ? TurntableGround::Disk

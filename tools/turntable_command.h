@@ -28,6 +28,7 @@ struct TurntableCommand {
     int samplesPerPixel = 32;
     std::optional<std::string> noiseThreshold;
     bool denoise = false;
+    bool denoiseTemporal = false;
     std::optional<int> minSamplesPerPixel;
     std::optional<std::string> output;
     std::optional<std::string> sceneOut;

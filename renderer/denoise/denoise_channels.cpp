@@ -35,9 +35,21 @@ const std::vector<std::string>& denoiseInputChannels() {
     return channels;
 }
 
+const std::vector<std::string>& motionChannels() {
+    static const std::vector<std::string> channels = {"motion.X", "motion.Y", "motionNext.X", "motionNext.Y"};
+    return channels;
+}
+
 std::vector<std::string> missingDenoiseChannels(const Image& image) {
     std::vector<std::string> missing;
     for (const std::string& name : denoiseInputChannels())
+        if (!image.findChannel(name)) missing.push_back(name);
+    return missing;
+}
+
+std::vector<std::string> missingTemporalChannels(const Image& image) {
+    std::vector<std::string> missing = missingDenoiseChannels(image);
+    for (const std::string& name : motionChannels())
         if (!image.findChannel(name)) missing.push_back(name);
     return missing;
 }
@@ -56,6 +68,21 @@ DenoiseInput denoiseInputOf(const Image& image) {
         for (Plane& plane : rgb) input.features.push_back(std::move(plane));
     input.features.push_back(planeOf(image, image.channelIndex("Z")));
     return input;
+}
+
+SequenceFrame sequenceFrameOf(const Image& image) {
+    if (const std::vector<std::string> missing = missingTemporalChannels(image); !missing.empty())
+        throw Error(
+            fmt::format("no {} channel{} (a frame of a sequence rendered with --denoise-temporal or "
+                        "\"denoise\": \"temporal\" has them)",
+                        fmt::join(missing, ", "), missing.size() == 1 ? "" : "s"));
+    SequenceFrame frame;
+    frame.input = denoiseInputOf(image);
+    frame.toPreviousX = planeOf(image, image.channelIndex("motion.X"));
+    frame.toPreviousY = planeOf(image, image.channelIndex("motion.Y"));
+    frame.toNextX = planeOf(image, image.channelIndex("motionNext.X"));
+    frame.toNextY = planeOf(image, image.channelIndex("motionNext.Y"));
+    return frame;
 }
 
 Image withDenoisedColour(const Image& image, const RgbPlanes& denoised) {

@@ -7,13 +7,16 @@
 //   albedo.R/G/B, normal.X/Y/Z, Z   the features
 // and once denoised, R, G, B are the denoised colour and noisy.R/G/B the colour as rendered
 // (variance.R/G/B stays that of noisy.R/G/B). Denoising such a frame again reads only the
-// halves, the variance and the features, so it gives the same R, G, B.
+// halves, the variance and the features, so it gives the same R, G, B. A frame of a sequence
+// denoised with its neighbours (temporal_accumulation.h) also needs the motion AOV, motion.X/Y
+// and motionNext.X/Y, and theirs.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "renderer/denoise/denoise_input.h"
+#include "renderer/denoise/temporal_accumulation.h"
 #include "renderer/image/image.h"
 
 namespace versor {
@@ -24,11 +27,20 @@ const std::vector<std::string>& denoiseInputChannels();
 /// The channels of denoiseInputChannels() that `image` lacks.
 std::vector<std::string> missingDenoiseChannels(const Image& image);
 
+/// The motion AOV's channels, which denoising a frame with its neighbours reads too.
+const std::vector<std::string>& motionChannels();
+
+/// The channels of denoiseInputChannels() and motionChannels() that `image` lacks.
+std::vector<std::string> missingTemporalChannels(const Image& image);
+
 /// The denoiser's input from `image`. Throws versor::Error naming the missing channels.
 DenoiseInput denoiseInputOf(const Image& image);
 
 /// `image` with R, G, B replaced by `denoised`, and the colour it had kept as noisy.R/G/B right
 /// after A (or after B without A); a denoised frame (hasNoisyColour) keeps its noisy.R/G/B.
+/// The temporal denoiser's frame from `image`. Throws versor::Error naming the missing channels.
+SequenceFrame sequenceFrameOf(const Image& image);
+
 Image withDenoisedColour(const Image& image, const RgbPlanes& denoised);
 
 }  // namespace versor

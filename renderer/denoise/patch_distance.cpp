@@ -4,23 +4,12 @@
 #include <cassert>
 #include <cstdint>
 
+#include "renderer/denoise/pixel_distance.h"
 #include "renderer/denoise/vector_clones.h"
 
 namespace versor {
 
 namespace {
-
-// One channel's d (see the header) for guide values gp, gq and variances vp, vq. Branch-free:
-// every lane divides (by 1 where vp + vq = 0, a quotient then discarded), so that the row loop
-// vectorises.
-inline float channelDistance(float gp, float gq, float vp, float vq) {
-    const float difference = gp - gq;
-    const float excess = difference * difference - (vp + std::min(vp, vq));
-    const float noise = vp + vq;
-    const float quotient = excess / (noise > 0.0f ? noise : 1.0f);
-    const float noiseFree = excess > 0.0f ? kMaxPixelDistance : 0.0f;
-    return std::min(noise > 0.0f ? quotient : noiseFree, kMaxPixelDistance);
-}
 
 // The pixel distances d(p, p + (dx, dy)) of `count` pixels of a row from (x, y) rightwards.
 VERSOR_VECTOR_CLONES void rowDistances(const PaddedPlanes& guide, int x, int y, int dx, int dy, int count,

@@ -14,12 +14,9 @@
 #include <vector>
 
 #include "renderer/denoise/padded_planes.h"
+#include "renderer/denoise/pixel_distance.h"
 
 namespace versor {
-
-/// The cap on one pixel pair's distance (NFOR's), so that one outlier cannot push a patch's
-/// distance, and its weight exp(-distance / k^2), past every other difference.
-inline constexpr float kMaxPixelDistance = 10000.0f;
 
 /// The guide's planes in a PaddedPlanes: colour R, G, B, then their variances.
 inline constexpr int kGuidePlanes = 6;

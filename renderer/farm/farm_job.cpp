@@ -70,8 +70,9 @@ std::vector<std::string> FarmBatchArguments::toArguments() const {
     }
     for (const auto& [option, value] : overrides) {
         arguments.push_back(option);
-        // --denoise is a flag on versor batch's command line ("on" is its value in a job line).
-        if (option != "--denoise") arguments.push_back(value);
+        // --denoise and --denoise-temporal are flags on versor batch's command line ("on" is
+        // their value in a job line's form).
+        if (option != "--denoise" && option != "--denoise-temporal") arguments.push_back(value);
     }
     if (claimTimeoutSeconds) {
         arguments.push_back("--claim-timeout");

@@ -1,10 +1,13 @@
 #include "renderer/render/frame_memory.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
 #include "renderer/core/input_file.h"
 #include "renderer/denoise/nfor_denoiser.h"
+#include "renderer/denoise/sequence_denoiser.h"
 
 namespace versor {
 
@@ -34,11 +37,15 @@ std::uint64_t frameMemoryBytes(const OutputSettings& output) {
     std::uint64_t image = 4 * channels;
     // The denoiser's planes at their most (kDenoiserBytesPerPixel), and the denoised image with
     // noisy.R/G/B beside the rendered one.
-    if (output.denoise) image += kDenoiserBytesPerPixel + 4 * (channels + 3);
+    if (output.denoise != DenoiseMode::Off) image += kDenoiserBytesPerPixel + 4 * (channels + 3);
     const std::uint64_t encoder = 2 * channels;  // at most every channel as half
     const std::uint64_t preview = output.preview ? 4 : 0;
     const std::uint64_t pixels = std::uint64_t(output.width) * std::uint64_t(output.height);
-    return pixels * (film + image + encoder + preview);
+    const std::uint64_t render = film + image + encoder + preview;
+    // The temporal pass runs after the last frame, on the files (noisy.R/G/B among them).
+    if (output.denoise == DenoiseMode::Temporal)
+        return pixels * std::max(render, sequenceDenoiseBytesPerPixel(channels + 3) + preview);
+    return pixels * render;
 }
 
 void checkFrameMemory(const OutputSettings& output, std::uint64_t available) {

@@ -75,7 +75,7 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
             name.starts_with("motion."))
             options.channelPixelTypes[name] = ExrPixelType::Float;
     std::optional<double> denoiseSeconds;
-    if (output.denoise) {
+    if (output.denoise != DenoiseMode::Off) {
         const auto start = std::chrono::steady_clock::now();
         // The denoiser reads the values the EXR will hold, so that `versor denoise` of the file
         // gives the same R, G, B again.

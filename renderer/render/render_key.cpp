@@ -45,7 +45,8 @@ std::string renderKey(const Scene& scene, std::int32_t frame) {
                             adaptive.minSamples(out.samplesPerPixel));
     if (out.aovs.sampleCount) text += "|aov spp";
     if (out.aovs.motion) text += "|aov motion";
-    if (out.denoise) text += "|denoise";
+    if (out.denoise == DenoiseMode::EachFrame) text += "|denoise";
+    if (out.denoise == DenoiseMode::Temporal) text += "|denoise temporal";
     // A time-limited frame is complete whatever the limit let it reach: its key is the limit's.
     if (render.timeLimitSeconds > 0) text += fmt::format("|time limit {}", render.timeLimitSeconds);
     for (const std::string& input : scene.inputFiles) {

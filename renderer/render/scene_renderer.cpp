@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/error.h"
+#include "renderer/image/display_image_file.h"
 
 namespace versor {
 
@@ -25,9 +26,9 @@ FrameRenderOptions frameOptions(const Scene& scene) {
     return options;
 }
 
-void checkDenoiseSamples(const Scene& scene) {
+void checkDenoiseSettings(const Scene& scene) {
     const OutputSettings& output = scene.output;
-    if (!output.denoise) return;
+    if (output.denoise == DenoiseMode::Off) return;
     const int fewest =
         output.adaptive.enabled() ? output.adaptive.minSamples(output.samplesPerPixel) : output.samplesPerPixel;
     if (fewest < kMinDenoiseSamplesPerPixel)
@@ -35,6 +36,12 @@ void checkDenoiseSamples(const Scene& scene) {
             "denoising needs at least {} samples in every pixel (two in each of the halves it "
             "compares); the frames take {}{}",
             kMinDenoiseSamplesPerPixel, fewest, output.adaptive.enabled() ? " (min_spp, --min-spp)" : " (spp, --spp)"));
+    if (output.denoise == DenoiseMode::Temporal && displayFileFormatOf(output.path))
+        throw Error(
+            fmt::format("denoising with the neighbouring frames (\"denoise\": \"temporal\", --denoise-temporal) "
+                        "reads the frames back from their EXR files, and {} is a picture; write EXR "
+                        "frames (and \"preview\": true for pictures beside them)",
+                        output.path));
 }
 
 }  // namespace versor

@@ -18,7 +18,8 @@ Camera makeCamera(const Scene& scene, std::optional<double> frame = std::nullopt
 FrameRenderOptions frameOptions(const Scene& scene);
 
 /// Throws versor::Error when the scene asks for denoised frames with fewer than
-/// kMinDenoiseSamplesPerPixel samples per pixel (its spp, or adaptive sampling's minimum).
-void checkDenoiseSamples(const Scene& scene);
+/// kMinDenoiseSamplesPerPixel samples per pixel (its spp, or adaptive sampling's minimum), or
+/// for temporally denoised frames that are pictures (the pass reads EXR frames back).
+void checkDenoiseSettings(const Scene& scene);
 
 }  // namespace versor

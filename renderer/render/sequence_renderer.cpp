@@ -1,5 +1,6 @@
 #include "renderer/render/sequence_renderer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <future>
@@ -14,6 +15,8 @@
 #include "renderer/core/output_target.h"
 #include "renderer/core/seconds_since.h"
 #include "renderer/core/warnings.h"
+#include "renderer/denoise/sequence_denoiser.h"
+#include "renderer/image/display_image_file.h"
 #include "renderer/render/frame_memory.h"
 #include "renderer/render/frame_output.h"
 #include "renderer/render/frame_poses.h"
@@ -84,7 +87,7 @@ FrameRenderOptions sequenceFrameOptions(const Scene& scene, std::int32_t frame, 
 
 // The motion vectors of frame `frame` if the scene asks for the motion AOV.
 std::optional<MotionVectors> motionVectorsFor(const Scene& scene, std::int32_t frame) {
-    if (!scene.output.aovs.motion) return std::nullopt;
+    if (!filmOptionsOf(scene.output).motion) return std::nullopt;
     return MotionVectors(scene, frame);
 }
 
@@ -141,6 +144,7 @@ public:
             for (std::size_t i = 0; i < m_frames.size() && !m_result.cancelled; ++i)
                 m_result.cancelled = (m_callbacks.cancel && m_callbacks.cancel->load()) || !visit(i);
             finishPending();
+            if (!m_result.cancelled && m_scene.output.denoise == DenoiseMode::Temporal) denoiseAgainWithNeighbours();
         } catch (...) {
             // The frame before the failure is on its way to disk: it is reported first, or its
             // own failure (the earlier one) is thrown instead.
@@ -206,11 +210,40 @@ private:
         return true;
     }
 
+    // The temporal pass over the selected frames, in frame order, once all are on disk.
+    void denoiseAgainWithNeighbours() {
+        std::vector<std::pair<std::int32_t, std::string>> frames;
+        for (std::size_t i = 0; i < m_frames.size(); ++i) frames.emplace_back(m_frames[i], m_paths[i]);
+        std::sort(frames.begin(), frames.end());
+        frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+        std::vector<std::string> paths;
+        for (const auto& [frame, path] : frames) {
+            if (!frameAlreadyComplete(m_scene, frame, path)) {
+                m_result.temporalPassLeftToOther = true;
+                return;
+            }
+            paths.push_back(path);
+        }
+        DenoiseSettings settings;
+        settings.threads = m_scene.render.threads;
+        SequenceDenoiseCallbacks callbacks;
+        callbacks.cancelled = [&] { return m_callbacks.cancel && m_callbacks.cancel->load(); };
+        callbacks.frameDone = [&](const SequenceDenoisedFrame& done, std::size_t count) {
+            if (hasPreview(done.path, m_scene.output))
+                writeDisplayImage(previewPath(done.path), DisplayFileFormat::Png, *done.written,
+                                  m_scene.output.display);
+            ++m_result.denoisedAgain;
+            if (m_callbacks.frameDenoisedAgain)
+                m_callbacks.frameDenoisedAgain(done.path, done.index, count, done.seconds);
+        };
+        if (!denoiseSequenceFiles(paths, paths, settings, callbacks)) m_result.cancelled = true;
+    }
+
     // Before the first frame that may render allocates anything large (the world, then the
     // film and image of each frame): a frame that cannot fit is an error, not a bad_alloc.
     void checkMemoryOnce() {
         if (m_memoryChecked) return;
-        checkDenoiseSamples(m_scene);
+        checkDenoiseSettings(m_scene);
         if (const std::optional<std::uint64_t> available = availableMemoryBytes())
             checkFrameMemory(m_scene.output, *available);
         m_memoryChecked = true;

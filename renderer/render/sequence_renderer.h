@@ -83,6 +83,10 @@ struct SequenceCallbacks {
     std::function<ClaimDecision(std::int32_t frame, const std::string& exrPath, const std::string& renderKey)> claim;
     /// After a frame is written (on disk under its name), skipped or left to another worker.
     std::function<void(const FrameOutcome&, std::size_t index, std::size_t count)> frameFinished;
+    /// After the temporal pass (DenoiseMode::Temporal) wrote frame `index` of `count` again, at
+    /// `path`, in `seconds`.
+    std::function<void(const std::string& path, std::size_t index, std::size_t count, double seconds)>
+        frameDenoisedAgain;
     /// Set from any thread (e.g. on Ctrl-C) to stop; the frame in progress is abandoned and
     /// nothing is written for it, frames already written stay.
     const std::atomic<bool>* cancel = nullptr;
@@ -93,6 +97,12 @@ struct SequenceResult {
     std::vector<FrameOutcome> frames;
     /// True when cancelled before every frame was done.
     bool cancelled = false;
+    /// Frames the temporal pass wrote again (DenoiseMode::Temporal): every selected one, once all
+    /// are on disk; 0 when a frame was left to another worker that is still rendering it (the
+    /// last worker to finish runs the pass; see renderSequence).
+    std::size_t denoisedAgain = 0;
+    /// The temporal pass was left to the worker that renders the last frames.
+    bool temporalPassLeftToOther = false;
     /// Mesh BVHs built over the whole sequence: one per distinct mesh, however many frames
     /// (0 when every frame was skipped). Each frame rebuilds only the top level over them.
     std::size_t meshBuilds = 0;
@@ -132,7 +142,13 @@ std::string sceneOutputBasis(const std::string& scenePath);
 std::vector<std::int32_t> selectedFrames(const Scene& scene, const SequenceOptions& options);
 
 /// Renders and writes the selected frames. Throws versor::Error (IoError, EmbreeError,
-/// SequenceError) for a failure that stops the sequence; frames written before it stay. Before
+/// SequenceError) for a failure that stops the sequence; frames written before it stay.
+/// With DenoiseMode::Temporal, each frame is denoised by itself as it is written, then, once
+/// every selected frame is on disk (complete for these settings), all are denoised again each
+/// with its neighbours (renderer/denoise/sequence_denoiser.h) and rewritten, previews too.
+/// Workers of a batch that share the frames each check that after their last frame: the last
+/// to finish finds them all and runs the pass (two that finish together both run it and write
+/// the same bits). Before
 /// anything renders, every frame's path and preview path is checked (checkOutputTarget,
 /// core/output_target.h): one that may not be replaced throws IoError naming it.
 SequenceResult renderSequence(const Scene& scene, const SequenceOptions& options,

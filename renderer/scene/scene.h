@@ -61,6 +61,21 @@ struct CameraSettings {
 /// The largest image side a scene or the command line may ask for.
 inline constexpr int kMaxImageSide = 65536;
 
+/// Whether and how the frames are denoised.
+enum class DenoiseMode {
+    Off,
+    /// Each frame by itself, as it is written.
+    EachFrame,
+    /// Each frame as it is written, then, once every frame of the sequence is on disk, each
+    /// again with the samples of its neighbouring frames added (which needs the motion AOV).
+    Temporal,
+};
+
+/// The word a job line's --denoise gives a mode: off, on (each frame) or temporal.
+inline std::string_view denoiseModeWord(DenoiseMode mode) {
+    return mode == DenoiseMode::Off ? "off" : mode == DenoiseMode::EachFrame ? "on" : "temporal";
+}
+
 struct OutputSettings {
     int width = 640;
     int height = 480;
@@ -80,9 +95,11 @@ struct OutputSettings {
     bool preview = false;
     /// The view and exposure of every picture made of the render: picture frames and previews.
     DisplayOptions display;
-    /// Denoise each frame ("denoise": true, --denoise; renderer/denoise/nfor_denoiser.h): the film
-    /// then keeps what the denoiser reads (filmOptionsOf), and R, G, B are the denoised colour.
-    bool denoise = false;
+    /// Denoise each frame ("denoise": true, --denoise; renderer/denoise/nfor_denoiser.h), or each
+    /// with its neighbours' samples ("denoise": "temporal", --denoise-temporal;
+    /// renderer/denoise/sequence_denoiser.h): the film then keeps what the denoiser reads
+    /// (filmOptionsOf), and R, G, B are the denoised colour.
+    DenoiseMode denoise = DenoiseMode::Off;
 };
 
 /// The fewest samples per pixel a denoised frame takes: two in each of the two halves the
@@ -90,12 +107,13 @@ struct OutputSettings {
 inline constexpr int kMinDenoiseSamplesPerPixel = 4;
 
 /// What the film accumulates for `output`: its AOVs, and with `denoise` the albedo, normal,
-/// depth, variance and the two halves' colours as well.
+/// depth, variance and the two halves' colours as well, and the motion for a temporal one.
 inline FilmOptions filmOptionsOf(const OutputSettings& output) {
     FilmOptions options = output.aovs;
-    if (output.denoise)
+    if (output.denoise != DenoiseMode::Off)
         options.albedo = options.normal = options.depth = options.variance = options.halves = options.halfChannels =
             true;
+    if (output.denoise == DenoiseMode::Temporal) options.motion = true;
     return options;
 }
 

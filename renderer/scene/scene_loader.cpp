@@ -103,7 +103,12 @@ void readOutput(Scene& scene, const SceneReading& reading, const JsonNode& node)
         }
     }
     if (const auto preview = node.optional("preview")) output.preview = preview->boolean();
-    if (const auto denoise = node.optional("denoise")) output.denoise = denoise->boolean();
+    if (const auto denoise = node.optional("denoise")) {
+        if (denoise->isString())
+            output.denoise = denoise->enumeration<DenoiseMode>({{"temporal", DenoiseMode::Temporal}});
+        else
+            output.denoise = denoise->boolean() ? DenoiseMode::EachFrame : DenoiseMode::Off;
+    }
     if (const auto view = node.optional("view"))
         output.display.view =
             view->enumeration<DisplayView>({{"standard", DisplayView::Standard}, {"filmic", DisplayView::Filmic}});

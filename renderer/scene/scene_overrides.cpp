@@ -161,7 +161,7 @@ std::string SceneOverrides::toString() const {
     if (output) add("--output", quoted(*output));
     if (view) add("--view", std::string(displayViewName(*view)));
     if (exposure) add("--exposure", fmt::format("{}", *exposure));
-    if (denoise) add("--denoise", *denoise ? "on" : "off");
+    if (denoise) add("--denoise", std::string(denoiseModeWord(*denoise)));
     return text;
 }
 
@@ -193,9 +193,11 @@ bool setOverride(SceneOverrides& overrides, std::string_view option, std::string
     } else if (option == "--exposure") {
         overrides.exposure = parseExposure(value, fmt::format("{}{}", where, option));
     } else if (option == "--denoise") {
-        if (value != "on" && value != "off" && !value.empty())
-            throw Error(fmt::format("{}{}: expected on or off, found \"{}\"", where, option, value));
-        overrides.denoise = value != "off";
+        if (value != "on" && value != "off" && value != "temporal" && !value.empty())
+            throw Error(fmt::format("{}{}: expected on, temporal or off, found \"{}\"", where, option, value));
+        overrides.denoise = value == "off"        ? DenoiseMode::Off
+                            : value == "temporal" ? DenoiseMode::Temporal
+                                                  : DenoiseMode::EachFrame;
     } else if (option == "--frames") {
         parseFrameList(value, fmt::format("{}{}", where, option));  // only to report a bad list here
         overrides.frames = std::string(value);

@@ -71,8 +71,8 @@ struct SceneOverrides {
     /// The display view and exposure (stops) of the pictures made of the render.
     std::optional<DisplayView> view;
     std::optional<double> exposure;
-    /// Denoise the frames (OutputSettings::denoise).
-    std::optional<bool> denoise;
+    /// Denoise the frames, or not (OutputSettings::denoise).
+    std::optional<DenoiseMode> denoise;
     /// A frame list ("1-24x2"; renderer/sequence/frame_list.h), kept as text so messages can
     /// quote it. Not applied by applyTo(): the caller resolves it against the animation.
     std::optional<std::string> frames;
@@ -101,8 +101,8 @@ struct SceneOverrides {
 
 /// Sets the field of `overrides` that the command-line option `option` names ("--spp",
 /// "--noise-threshold", "--min-spp", "--time-limit", "--resolution", "--threads", "--seed",
-/// "--max-depth", "-o" or "--output", "--view", "--exposure", "--denoise" (on or off; "" for on, the
-/// flag's form), "--frames", "--frame") from its
+/// "--max-depth", "-o" or "--output", "--view", "--exposure", "--denoise" (on, temporal or off; "" for
+/// on, the flag's form), "--frames", "--frame") from its
 /// text, checking it as `versor render` does. Returns false for an option that is not one of
 /// these (nothing is set). Throws Error for a bad value, e.g. `--spp: expected
 /// an integer from 1 to 16777216, found "0"`; `where` (e.g. "jobs.txt:3: ") prefixes the message.

@@ -161,7 +161,8 @@ TurntableScene buildTurntableScene(const TurntableSpec& spec, const ObjFile& mod
         if (spec.minSamplesPerPixel) doc["film"]["min_spp"] = *spec.minSamplesPerPixel;
     }
     doc["output"] = {{"path", spec.outputPattern}};
-    if (spec.denoise) doc["output"]["denoise"] = true;
+    if (spec.denoise)
+        doc["output"]["denoise"] = spec.denoiseTemporal ? nlohmann::json("temporal") : nlohmann::json(true);
     doc["render"] = {{"max_depth", spec.maxDepth}, {"seed", spec.seed}};
     doc["materials"] = materials;
     doc["objects"] = objects;

@@ -66,8 +66,10 @@ struct TurntableSpec {
     /// section when on (renderer/film/adaptive_settings.h, which this module may not include).
     double noiseThreshold = 0;
     std::optional<int> minSamplesPerPixel;
-    /// Written as the output's "denoise": every frame denoised.
+    /// Written as the output's "denoise": every frame denoised (true), or each with its
+    /// neighbours too ("temporal", when `denoiseTemporal` is also set).
     bool denoise = false;
+    bool denoiseTemporal = false;
     int maxDepth = 6;
     std::uint64_t seed = 1;
     /// Clay on every part even where the OBJ's MTL defines a material.

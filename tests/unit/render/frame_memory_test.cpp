@@ -47,7 +47,7 @@ TEST(FrameMemory, CountsTheMotionAovsSumsAndChannels) {
 
 TEST(FrameMemory, CountsWhatTheDenoiserKeepsAndNeeds) {
     OutputSettings output = sized(100, 10);
-    output.denoise = true;
+    output.denoise = DenoiseMode::EachFrame;
     // Film: 40 + albedo, normal, variance 3 x 24 + depth 12 + the first half's sum and count 28.
     // Channels: R, G, B, A, albedo, normal, Z, variance and the two halves, 20; the denoiser's
     // planes, and the denoised image with noisy.R/G/B, 23 floats.
