@@ -13,6 +13,12 @@ namespace versor {
 namespace {
 
 Vec3 toDouble(const Vec3f& v) { return Vec3(v); }
+Vec2 toDouble(const Vec2f& v) { return {double(v.x), double(v.y)}; }
+
+bool isFiniteMotion(const ScreenMotion& m) {
+    return std::isfinite(m.toPrevious.x) && std::isfinite(m.toPrevious.y) && std::isfinite(m.toNext.x) &&
+           std::isfinite(m.toNext.y);
+}
 
 // The mean of n values with sum `sum`, 0 for none.
 Vec3 meanOf(const Vec3& sum, std::uint32_t n) { return n == 0 ? Vec3{} : sum / double(n); }
@@ -22,6 +28,13 @@ float* putRgb(float* out, const Vec3& v) {
     out[1] = static_cast<float>(v.y);
     out[2] = static_cast<float>(v.z);
     return out + 3;
+}
+
+// The mean of n vectors with sum `sum`, 0 for none.
+float* putMean(float* out, const Vec2& sum, std::uint32_t n) {
+    out[0] = n == 0 ? 0.0f : static_cast<float>(sum.x / double(n));
+    out[1] = n == 0 ? 0.0f : static_cast<float>(sum.y / double(n));
+    return out + 2;
 }
 
 }  // namespace
@@ -43,6 +56,7 @@ Film::Film(int width, int height, FilmOptions options) : m_width(width), m_heigh
     }
     if (options.motion) {
         m_motionSum.assign(pixels, Vec2{});
+        m_motionNextSum.assign(pixels, Vec2{});
         m_motionHits.assign(pixels, 0);
     }
     if (options.shadowCatcher) {
@@ -67,7 +81,7 @@ bool Film::isFinite(const FilmSample& s) const {
     if (m_options.normal && !versor::isFinite(s.normal)) return false;
     // +inf is a miss; NaN and -inf are bugs upstream.
     if (m_options.depth && !(std::isfinite(s.depth) || s.depth == kFilmMissDepth)) return false;
-    if (m_options.motion && s.motion && !(std::isfinite(s.motion->x) && std::isfinite(s.motion->y))) return false;
+    if (m_options.motion && s.motion && !isFiniteMotion(*s.motion)) return false;
     const ShadowCatch& c = s.catcher;
     if (c.caught && !(versor::isFinite(c.background) && std::isfinite(c.lit) && std::isfinite(c.unshadowed)))
         return false;
@@ -109,7 +123,8 @@ bool Film::addSample(int x, int y, const FilmSample& sample) {
         ++m_depthHits[i];
     }
     if (m_options.motion && sample.motion) {
-        m_motionSum[i] = m_motionSum[i] + Vec2{double(sample.motion->x), double(sample.motion->y)};
+        m_motionSum[i] = m_motionSum[i] + toDouble(sample.motion->toPrevious);
+        m_motionNextSum[i] = m_motionNextSum[i] + toDouble(sample.motion->toNext);
         ++m_motionHits[i];
     }
     if (sample.catcher.caught) {
@@ -133,7 +148,7 @@ std::vector<std::string> Film::channelNames(const FilmOptions& options) {
     if (options.albedo) names.insert(names.end(), {"albedo.R", "albedo.G", "albedo.B"});
     if (options.normal) names.insert(names.end(), {"normal.X", "normal.Y", "normal.Z"});
     if (options.depth) names.emplace_back("Z");
-    if (options.motion) names.insert(names.end(), {"motion.X", "motion.Y"});
+    if (options.motion) names.insert(names.end(), {"motion.X", "motion.Y", "motionNext.X", "motionNext.Y"});
     if (options.variance) names.insert(names.end(), {"variance.R", "variance.G", "variance.B"});
     if (options.sampleCount) names.emplace_back("spp");
     if (options.halfChannels)
@@ -168,8 +183,8 @@ Image Film::toImage() const {
         }
         if (m_options.motion) {
             const std::uint32_t hits = m_motionHits[i];
-            *out++ = hits == 0 ? 0.0f : static_cast<float>(m_motionSum[i].x / double(hits));
-            *out++ = hits == 0 ? 0.0f : static_cast<float>(m_motionSum[i].y / double(hits));
+            out = putMean(out, m_motionSum[i], hits);
+            out = putMean(out, m_motionNextSum[i], hits);
         }
         if (m_options.variance) {
             // s^2 = M2 / (n - 1), and the variance of the mean is s^2 / n.

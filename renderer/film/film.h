@@ -26,6 +26,9 @@
 //                                    previous frame minus where it is now, over the samples
 //                                    that hit something; 0 where every sample missed
 //                                    (FilmOptions::motion; renderer/render/motion_vectors.h)
+//   motionNext.X, motionNext.Y       the same towards the next frame: where the point will be
+//                                    in it minus where it is now, over the same samples
+//                                    (FilmOptions::motion)
 //   variance.R, variance.G, variance.B
 //                                    estimated variance of the mean radiance, s^2 / n with the
 //                                    unbiased sample variance s^2; its square root is the
@@ -59,6 +62,7 @@
 #include <string>
 #include <vector>
 
+#include "renderer/film/screen_motion.h"
 #include "renderer/geometry/miss_depth.h"
 #include "renderer/geometry/shadow_catch.h"
 #include "renderer/image/image.h"
@@ -84,7 +88,7 @@ struct FilmOptions {
     bool halves = false;
     /// halfA.R/G/B and halfB.R/G/B; needs `halves`.
     bool halfChannels = false;
-    bool motion = false;  ///< motion.X/Y
+    bool motion = false;  ///< motion.X/Y and motionNext.X/Y
 };
 
 /// Whether sample `sampleIndex` of a pixel belongs to the first of its two half-sets of samples:
@@ -119,9 +123,9 @@ struct FilmSample {
     /// A camera ray that hit a shadow catcher (FilmOptions::shadowCatcher); its radiance and
     /// alpha are then what reached the ray before the catcher (0 and 0 for most).
     ShadowCatch catcher;
-    /// The first hit's screen-space motion in pixels; nullopt for a miss, which does not count
-    /// towards the pixel's mean.
-    std::optional<Vec2f> motion;
+    /// The first hit's screen-space motion in pixels, to the previous frame and to the next;
+    /// nullopt for a miss, which does not count towards the pixel's means.
+    std::optional<ScreenMotion> motion;
 };
 
 class Film {
@@ -196,8 +200,9 @@ private:
     std::vector<Vec3> m_normalSum;
     std::vector<double> m_depthSum;
     std::vector<std::uint32_t> m_depthHits;
-    std::vector<Vec2> m_motionSum;
-    std::vector<std::uint32_t> m_motionHits;
+    std::vector<Vec2> m_motionSum;            // to the previous frame
+    std::vector<Vec2> m_motionNextSum;        // to the next frame
+    std::vector<std::uint32_t> m_motionHits;  // both sums' samples
     // Shadow catchers' samples: how many, their background's sum, the sums of the light arriving
     // with occluders and without them.
     std::vector<std::uint32_t> m_catcherCounts;

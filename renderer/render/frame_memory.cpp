@@ -12,13 +12,14 @@ std::uint64_t frameMemoryBytes(const OutputSettings& output) {
     const FilmOptions aovs = filmOptionsOf(output);
     // Film: two 32-bit counts, a double Vec3 radiance sum and a double alpha sum, then the
     // AOVs' double sums (Vec3 for variance, albedo and normal; a sum and a 32-bit hit count
-    // for depth; a Vec2 sum and a 32-bit hit count for motion).
+    // for depth; two Vec2 sums, to the previous frame and to the next, and a 32-bit hit count
+    // for motion).
     std::uint64_t film = 4 + 4 + 24 + 8;
     if (aovs.variance) film += 24;
     if (aovs.albedo) film += 24;
     if (aovs.normal) film += 24;
     if (aovs.depth) film += 8 + 4;
-    if (aovs.motion) film += 16 + 4;
+    if (aovs.motion) film += 16 + 16 + 4;
     // A shadow catcher's: a 32-bit count, a double Vec3 background sum, two double light sums.
     if (aovs.shadowCatcher) film += 4 + 24 + 8 + 8;
     // Adaptive sampling's and the denoiser's: a double Vec3 sum and a 32-bit count of the first
@@ -29,7 +30,7 @@ std::uint64_t frameMemoryBytes(const OutputSettings& output) {
     if (adaptive) film += 1;
     const bool sampleCount = adaptive || aovs.sampleCount;
     const std::uint64_t channels = 4 + (aovs.albedo ? 3 : 0) + (aovs.normal ? 3 : 0) + (aovs.depth ? 1 : 0) +
-                                   (aovs.motion ? 2 : 0) + (aovs.variance ? 3 : 0) + (sampleCount ? 1 : 0) +
+                                   (aovs.motion ? 4 : 0) + (aovs.variance ? 3 : 0) + (sampleCount ? 1 : 0) +
                                    (aovs.halfChannels ? 6 : 0);
     std::uint64_t image = 4 * channels;
     // The denoiser's planes at their most (kDenoiserBytesPerPixel), and the denoised image with

@@ -72,7 +72,7 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
     options.threads = std::max(1, metadata.statistics.threads);
     for (const std::string& name : image.channelNames())
         if (name == "Z" || name == "spp" || name.starts_with("normal.") || name.starts_with("variance.") ||
-            name.starts_with("motion."))
+            name.starts_with("motion.") || name.starts_with("motionNext."))
             options.channelPixelTypes[name] = ExrPixelType::Float;
     std::optional<double> denoiseSeconds;
     if (output.denoise) {

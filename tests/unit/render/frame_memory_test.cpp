@@ -36,13 +36,14 @@ TEST(FrameMemory, CountsTheFilmImageEncoderAndPreviewPerPixel) {
 TEST(FrameMemory, CountsTheMotionAovsSumsAndChannels) {
     OutputSettings output = sized(100, 10);
     output.aovs.motion = true;
-    // A double Vec2 sum and a 32-bit hit count (20 bytes of film), two channels as float and half.
-    EXPECT_EQ(frameMemoryBytes(output), 1000u * (64 + 20 + 8 + 4));
-    // Every AOV (scenes/README.md's "about 245 with all of them"): film 40 + 3 x 24 + 12 + 20,
-    // 17 channels as float and half.
+    // Two double Vec2 sums, to the previous frame and to the next, and a 32-bit hit count (36
+    // bytes of film), four channels (motion.X/Y, motionNext.X/Y) as float and half.
+    EXPECT_EQ(frameMemoryBytes(output), 1000u * (64 + 36 + 4 * 4 + 4 * 2));
+    // Every AOV (scenes/README.md's "about 275 with all of them"): film 40 + 3 x 24 + 12 + 36,
+    // 19 channels as float and half.
     output.aovs = {
         .albedo = true, .normal = true, .depth = true, .variance = true, .sampleCount = true, .motion = true};
-    EXPECT_EQ(frameMemoryBytes(output), 1000u * (144 + 68 + 34));
+    EXPECT_EQ(frameMemoryBytes(output), 1000u * (160 + 76 + 38));
 }
 
 TEST(FrameMemory, CountsWhatTheDenoiserKeepsAndNeeds) {

@@ -1,8 +1,9 @@
-// The motion AOV (renderer/render/motion_vectors.h): exactly 0 for a still scene and an unmoving
-// object, the analytically projected offset for an object moving, a camera panning, an object
-// turning by quaternion keys and a child under an animated parent, 0 where the camera ray
-// missed, bit-identical at any thread count, written to the EXR as float motion.X/Y, and part of
-// the render key.
+// The motion AOV (renderer/render/motion_vectors.h), to the previous frame (motion.X/Y) and to
+// the next (motionNext.X/Y): exactly 0 for a still scene and an unmoving object, the analytically
+// projected offsets for an object moving, a camera panning, an object turning by quaternion keys,
+// a child under an animated parent and keys that accelerate or hold, 0 where the camera ray
+// missed and towards a frame whose camera the point is behind, bit-identical at any thread count,
+// written to the EXR as float channels, and part of the render key.
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
@@ -81,6 +82,11 @@ Mat3 turnAboutZ(double degrees) {
     return toMat3(Quaternion(0, 0, std::sin(0.5 * degrees * kDegrees), std::cos(0.5 * degrees * kDegrees)));
 }
 
+// The motion a pixel's point has: to the previous frame and to the next.
+struct Motion {
+    Vec2 toPrevious, toNext;
+};
+
 // Checks every pixel the geometry covers wholly (A = 1) against expected(x, y), the motion at
 // its centre, within 1e-3 pixels; returns how many there were. The pixel's value is the mean
 // over its samples' positions, but the motion varies so little over a pixel here that the two
@@ -92,9 +98,11 @@ int expectMotion(const Image& image, Expected expected) {
         for (int x = 0; x < kSize; ++x) {
             if (channel(image, x, y, "A") != 1.0f) continue;
             ++covered;
-            const Vec2 motion = expected(x, y);
-            EXPECT_NEAR(channel(image, x, y, "motion.X"), motion.x, 1e-3) << "pixel " << x << ", " << y;
-            EXPECT_NEAR(channel(image, x, y, "motion.Y"), motion.y, 1e-3) << "pixel " << x << ", " << y;
+            const Motion motion = expected(x, y);
+            EXPECT_NEAR(channel(image, x, y, "motion.X"), motion.toPrevious.x, 1e-3) << "pixel " << x << ", " << y;
+            EXPECT_NEAR(channel(image, x, y, "motion.Y"), motion.toPrevious.y, 1e-3) << "pixel " << x << ", " << y;
+            EXPECT_NEAR(channel(image, x, y, "motionNext.X"), motion.toNext.x, 1e-3) << "pixel " << x << ", " << y;
+            EXPECT_NEAR(channel(image, x, y, "motionNext.Y"), motion.toNext.y, 1e-3) << "pixel " << x << ", " << y;
         }
     return covered;
 }
@@ -111,8 +119,8 @@ TEST(MotionVectorsRender, AStillSceneAndAnUnmovingObjectAreExactlyZero) {
     for (int y = 0; y < 16; ++y)
         for (int x = 0; x < 16; ++x) {
             ASSERT_EQ(channel(image, x, y, "A"), 1.0f);
-            EXPECT_EQ(channel(image, x, y, "motion.X"), 0.0f) << x << ", " << y;
-            EXPECT_EQ(channel(image, x, y, "motion.Y"), 0.0f) << x << ", " << y;
+            for (const char* name : {"motion.X", "motion.Y", "motionNext.X", "motionNext.Y"})
+                EXPECT_EQ(channel(image, x, y, name), 0.0f) << name << " " << x << ", " << y;
         }
 
     // An animation: the left half is a wall that does not move (exactly 0), the right half one
@@ -125,24 +133,49 @@ TEST(MotionVectorsRender, AStillSceneAndAnUnmovingObjectAreExactlyZero) {
                                       kFacing)));
     const Image frame = renderAt(animated, 5);
     for (int y = 0; y < kSize; ++y) {
-        for (int x = 0; x < kSize / 2; ++x) {
-            EXPECT_EQ(channel(frame, x, y, "motion.X"), 0.0f) << x << ", " << y;
-            EXPECT_EQ(channel(frame, x, y, "motion.Y"), 0.0f) << x << ", " << y;
-        }
-        // 0.2 units lower in the frame before: 0.2 / 5 of the focal length down the image.
+        for (int x = 0; x < kSize / 2; ++x)
+            for (const char* name : {"motion.X", "motion.Y", "motionNext.X", "motionNext.Y"})
+                EXPECT_EQ(channel(frame, x, y, name), 0.0f) << name << " " << x << ", " << y;
+        // 0.2 units lower in the frame before: 0.2 / 5 of the focal length down the image; as
+        // much higher in the frame after.
         EXPECT_NEAR(channel(frame, kSize - 2, y, "motion.Y"), 0.2 / 5 * kFocal, 1e-3) << y;
+        EXPECT_NEAR(channel(frame, kSize - 2, y, "motionNext.Y"), -0.2 / 5 * kFocal, 1e-3) << y;
     }
 }
 
 TEST(MotionVectorsRender, AnObjectMovingAcrossTheViewMovesByItsProjectedOffset) {
     // +1 in x a frame at distance 5: the frame before, every point was 1/5 of the focal length
-    // to the left.
+    // to the left, and the frame after it will be as far to the right.
     const Scene scene = test::sceneFromJson(
         animatedScene("", fmt::format(R"({{"shape": "rectangle", "material": "m", "rotation": {}, "scale": 8,
                             "translation": {{"start": [-5, 0, -5], "end": [5, 0, -5]}}}})",
                                       kFacing)));
     const Image image = renderAt(scene, 5);
-    EXPECT_EQ(expectMotion(image, [](int, int) { return Vec2{-kFocal / 5, 0}; }), kSize * kSize);
+    EXPECT_EQ(expectMotion(image, [](int, int) { return Motion{{-kFocal / 5, 0}, {kFocal / 5, 0}}; }), kSize * kSize);
+}
+
+TEST(MotionVectorsRender, KeysThatAccelerateOrHoldGiveTheNextFrameItsOwnOffset) {
+    // Keys at distance 5: x = -5, 0, 2 at frames 0, 5, 6, so 1 a frame up to frame 5 and 2 in the
+    // frame after it; after frame 6 the track holds.
+    const Scene scene = test::sceneFromJson(
+        animatedScene("", fmt::format(R"({{"shape": "rectangle", "material": "m", "rotation": {}, "scale": 8,
+                            "keyframes": [{{"frame": 0, "translation": [-5, 0, -5]}},
+                                          {{"frame": 5, "translation": [0, 0, -5]}},
+                                          {{"frame": 6, "translation": [2, 0, -5]}}]}})",
+                                      kFacing)));
+    EXPECT_EQ(expectMotion(renderAt(scene, 5),
+                           [](int, int) {
+                               return Motion{{-kFocal / 5, 0}, {2 * kFocal / 5, 0}};
+                           }),
+              kSize * kSize);
+    // At the last key the frame before is 2 to the left and the frame after the same: exactly 0.
+    const Image last = renderAt(scene, 6);
+    EXPECT_GT(expectMotion(last, [](int, int) { return Motion{{-2 * kFocal / 5, 0}, {0, 0}}; }), kSize * kSize / 2);
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+            EXPECT_EQ(channel(last, x, y, "motionNext.X"), 0.0f) << x << ", " << y;
+            EXPECT_EQ(channel(last, x, y, "motionNext.Y"), 0.0f) << x << ", " << y;
+        }
 }
 
 TEST(MotionVectorsRender, PixelsThatMissAreZeroAndPartlyCoveredOnesTheMeanOfTheirHits) {
@@ -156,30 +189,43 @@ TEST(MotionVectorsRender, PixelsThatMissAreZeroAndPartlyCoveredOnesTheMeanOfThei
         for (int x = 0; x < kSize; ++x) {
             const float alpha = channel(image, x, y, "A");
             const double expected = alpha > 0.0f ? -kFocal / 5 : 0.0;
+            const double expectedNext = alpha > 0.0f ? kFocal / 5 : 0.0;
             missed += alpha == 0.0f;
             partial += alpha > 0.0f && alpha < 1.0f;
             EXPECT_NEAR(channel(image, x, y, "motion.X"), expected, 1e-3) << x << ", " << y;
+            EXPECT_NEAR(channel(image, x, y, "motionNext.X"), expectedNext, 1e-3) << x << ", " << y;
             if (alpha == 0.0f) {
                 EXPECT_EQ(channel(image, x, y, "motion.X"), 0.0f);
+                EXPECT_EQ(channel(image, x, y, "motionNext.X"), 0.0f);
             }
-            // Only x changes, and in the same arithmetic: y is exactly the same in both frames.
+            // Only x changes, and in the same arithmetic: y is exactly the same in all frames.
             EXPECT_EQ(channel(image, x, y, "motion.Y"), 0.0f);
+            EXPECT_EQ(channel(image, x, y, "motionNext.Y"), 0.0f);
         }
     EXPECT_GT(missed, kSize * kSize / 2);
     EXPECT_GT(partial, 0);
 }
 
-TEST(MotionVectorsRender, APointBehindThePreviousCameraHasNoMotion) {
-    // 3 units nearer a frame: at frame 5 the square is 2 in front of the camera, at frame 4 it
-    // was 1 behind.
-    const Scene scene = test::sceneFromJson(
-        animatedScene("", fmt::format(R"({{"shape": "rectangle", "material": "m", "rotation": {}, "scale": 8,
-                            "translation": {{"start": [0.3, 0, 13], "end": [0.3, 0, -17]}}}})",
-                                      kFacing)));
-    const Image image = renderAt(scene, 5);
-    EXPECT_EQ(expectMotion(image, [](int, int) { return Vec2{0, 0}; }), kSize * kSize);
+TEST(MotionVectorsRender, APointBehindACameraHasNoMotionTowardsThatFrameOnly) {
+    // Keys at frames 4, 5 and 6: at frame 5 the square is 2 in front of the camera; at one of
+    // the others it is 1 behind, at the other 1 to the left or right at the same distance (half
+    // the focal length across the image).
+    const auto keyed = [](const char* before, const char* after) {
+        return test::sceneFromJson(
+            animatedScene("", fmt::format(R"({{"shape": "rectangle", "material": "m", "rotation": {}, "scale": 8,
+                            "keyframes": [{{"frame": 4, "translation": {}}}, {{"frame": 5, "translation": [0.3, 0, -2]}},
+                                          {{"frame": 6, "translation": {}}}]}})",
+                                          kFacing, before, after)));
+    };
+    const Image behindBefore = renderAt(keyed("[0.3, 0, 1]", "[1.3, 0, -2]"), 5);
+    EXPECT_EQ(expectMotion(behindBefore, [](int, int) { return Motion{{0, 0}, {kFocal / 2, 0}}; }), kSize * kSize);
+    const Image behindAfter = renderAt(keyed("[-0.7, 0, -2]", "[0.3, 0, 1]"), 5);
+    EXPECT_EQ(expectMotion(behindAfter, [](int, int) { return Motion{{-kFocal / 2, 0}, {0, 0}}; }), kSize * kSize);
     for (int y = 0; y < kSize; ++y)
-        for (int x = 0; x < kSize; ++x) EXPECT_EQ(channel(image, x, y, "motion.X"), 0.0f) << x << ", " << y;
+        for (int x = 0; x < kSize; ++x) {
+            EXPECT_EQ(channel(behindBefore, x, y, "motion.X"), 0.0f) << x << ", " << y;
+            EXPECT_EQ(channel(behindAfter, x, y, "motionNext.X"), 0.0f) << x << ", " << y;
+        }
 }
 
 TEST(MotionVectorsRender, AnOrthographicCameraSeesTheOffsetAtItsScale) {
@@ -194,13 +240,13 @@ TEST(MotionVectorsRender, AnOrthographicCameraSeesTheOffsetAtItsScale) {
       "objects": [{{"shape": "rectangle", "material": "m", "rotation": {1}, "scale": 8,
                    "translation": {{"start": [-5, 0, -7], "end": [5, 0, -7]}}}}]}})",
                                                         kSize, kFacing));
-    EXPECT_EQ(expectMotion(renderAt(scene, 5), [](int, int) { return Vec2{-8, 0}; }), kSize * kSize);
+    EXPECT_EQ(expectMotion(renderAt(scene, 5), [](int, int) { return Motion{{-8, 0}, {8, 0}}; }), kSize * kSize);
 }
 
 TEST(MotionVectorsRender, ACameraPanningOverAStillSceneMatchesTheTurnedProjection) {
     // The camera turns 1 degree a frame about +y; a still wall fills the view. The frame before,
     // a point seen in direction d was seen in direction turnAboutY(1) d of that camera, whatever
-    // its distance.
+    // its distance; the frame after it will be seen in direction turnAboutY(-1) d.
     const Scene scene = test::sceneFromJson(animatedScene(
         R"(, "orientation": {"start": {"axis": [0, 1, 0], "angle": 0}, "end": {"axis": [0, 1, 0], "angle": 10}})",
         fmt::format(R"({{"shape": "rectangle", "material": "m", "rotation": {}, "scale": 100,
@@ -208,10 +254,13 @@ TEST(MotionVectorsRender, ACameraPanningOverAStillSceneMatchesTheTurnedProjectio
                     kFacing)));
     const Image image = renderAt(scene, 5);
     const int covered = expectMotion(image, [](int x, int y) {
-        return project(turnAboutY(1) * directionThroughPixel(x, y)) - Vec2{x + 0.5, y + 0.5};
+        const Vec3 d = directionThroughPixel(x, y);
+        const Vec2 centre{x + 0.5, y + 0.5};
+        return Motion{project(turnAboutY(1) * d) - centre, project(turnAboutY(-1) * d) - centre};
     });
     EXPECT_EQ(covered, kSize * kSize);
     EXPECT_GT(std::abs(channel(image, 0, 0, "motion.X")), 0.4f);  // about the focal length / 57
+    EXPECT_GT(std::abs(channel(image, 0, 0, "motionNext.X")), 0.4f);
 }
 
 TEST(MotionVectorsRender, AnObjectTurningByQuaternionKeysMatchesTheTurnedPoint) {
@@ -233,14 +282,18 @@ TEST(MotionVectorsRender, AnObjectTurningByQuaternionKeysMatchesTheTurnedPoint) 
     const Vec3 centre{0, 0, -5};
     const int covered = expectMotion(image, [&](int x, int y) {
         // Where the pixel's ray meets the square at frame 5 (turned 20 degrees), and that point
-        // on the square at frame 4 (turned 16): turned back by 4 degrees about the centre.
+        // on the square at frame 4 (turned 16): turned back by 4 degrees about the centre; at
+        // frame 6 (turned 24), on by 4.
         const Vec3 d = directionThroughPixel(x, y);
         const Vec3 normal = turnAboutY(20) * Vec3{0, 0, 1};
         const Vec3 hit = d * (dot(centre, normal) / dot(d, normal));
-        return project(centre + turnAboutY(-4) * (hit - centre)) - Vec2{x + 0.5, y + 0.5};
+        const Vec2 pixel{x + 0.5, y + 0.5};
+        return Motion{project(centre + turnAboutY(-4) * (hit - centre)) - pixel,
+                      project(centre + turnAboutY(4) * (hit - centre)) - pixel};
     });
     EXPECT_GT(covered, 50);
     EXPECT_GT(std::abs(channel(image, kSize / 2 + 6, kSize / 2, "motion.X")), 0.05f);
+    EXPECT_GT(std::abs(channel(image, kSize / 2 + 6, kSize / 2, "motionNext.X")), 0.05f);
 }
 
 TEST(MotionVectorsRender, AChildUnderAnAnimatedParentMovesByTheComposedTransform) {
@@ -260,11 +313,14 @@ TEST(MotionVectorsRender, AChildUnderAnAnimatedParentMovesByTheComposedTransform
     const Image image = renderAt(scene, 5);
     const int covered = expectMotion(image, [](int x, int y) {
         // At frame 5 the parent is at (0, 0, -5) turned 10 degrees, at frame 4 at (-1, 0, -5)
-        // turned 8: a point of the wall moves back by the parent's change of pose.
+        // turned 8, at frame 6 at (1, 0, -5) turned 12: a point of the wall moves by the parent's
+        // change of pose.
         const Vec3 d = directionThroughPixel(x, y);
         const Vec3 hit = d * 5.0;
-        const Vec3 now{0, 0, -5}, before{-1, 0, -5};
-        return project(before + turnAboutZ(-2) * (hit - now)) - Vec2{x + 0.5, y + 0.5};
+        const Vec3 now{0, 0, -5}, before{-1, 0, -5}, after{1, 0, -5};
+        const Vec2 pixel{x + 0.5, y + 0.5};
+        return Motion{project(before + turnAboutZ(-2) * (hit - now)) - pixel,
+                      project(after + turnAboutZ(2) * (hit - now)) - pixel};
     });
     EXPECT_EQ(covered, kSize * kSize);
 }
@@ -294,15 +350,18 @@ TEST(MotionVectorsRender, ASequenceWritesMotionAsFloatChannels) {
     const Image image = readImage(result.frames[0].exrPath);
     EXPECT_NEAR(channel(image, 3, 20, "motion.X"), -kFocal / 5, 1e-3);
     EXPECT_EQ(channel(image, 3, 20, "motion.Y"), 0.0f);
+    EXPECT_NEAR(channel(image, 3, 20, "motionNext.X"), kFocal / 5, 1e-3);
+    EXPECT_EQ(channel(image, 3, 20, "motionNext.Y"), 0.0f);
     auto input = OIIO::ImageInput::open(result.frames[0].exrPath);
     ASSERT_TRUE(input);
     const OIIO::ImageSpec& spec = input->spec();
     for (int c = 0; c < spec.nchannels; ++c) {
-        if (spec.channelnames[std::size_t(c)].starts_with("motion.")) {
+        if (spec.channelnames[std::size_t(c)].starts_with("motion")) {
             EXPECT_EQ(spec.channelformat(c), OIIO::TypeDesc::FLOAT) << spec.channelnames[std::size_t(c)];
         }
     }
-    EXPECT_EQ(spec.channelindex("motion.X") >= 0 && spec.channelindex("motion.Y") >= 0, true);
+    for (const char* name : {"motion.X", "motion.Y", "motionNext.X", "motionNext.Y"})
+        EXPECT_GE(spec.channelindex(name), 0) << name;
     // Probing the frame (an estimate's render) takes the AOV too.
     EXPECT_TRUE(probeFrame(scene, 5));
     // A frame written without the AOV is not the same frame for --resume.
@@ -314,7 +373,7 @@ TEST(MotionVectorsRender, ASequenceWritesMotionAsFloatChannels) {
 TEST(MotionVectorsRender, UnderMotionBlurTheVectorsAreThoseOfTheFramesOwnTime) {
     // The shutter opens on the frame for half a frame, so the samples see the square up to 0.5
     // further on; measured from their own times the mean would be about 1.25 / 5 of the focal
-    // length, from the frame's it is 1 / 5.
+    // length, from the frame's it is 1 / 5 (to the previous frame and to the next alike).
     test::TempDir dir;
     Scene scene = test::sceneFromJson(
         animatedScene("",
@@ -326,7 +385,7 @@ TEST(MotionVectorsRender, UnderMotionBlurTheVectorsAreThoseOfTheFramesOwnTime) {
     SequenceOptions options;
     options.frames = {5};
     const Image image = readImage(renderSequence(scene, options).frames.at(0).exrPath);
-    EXPECT_EQ(expectMotion(image, [](int, int) { return Vec2{-kFocal / 5, 0}; }), kSize * kSize);
+    EXPECT_EQ(expectMotion(image, [](int, int) { return Motion{{-kFocal / 5, 0}, {kFocal / 5, 0}}; }), kSize * kSize);
 }
 
 TEST(MotionVectorsRender, RenderingTheAovWithoutMotionVectorsIsAnError) {
@@ -335,7 +394,7 @@ TEST(MotionVectorsRender, RenderingTheAovWithoutMotionVectorsIsAnError) {
     EXPECT_THROW(test::renderImage(scene), Error);
 }
 
-TEST(MotionVectorsRender, ACameraThatIsNoCameraAtTheFrameBeforeIsAnErrorNamingThatFrame) {
+TEST(MotionVectorsRender, ACameraThatIsNoCameraAtTheFrameBeforeOrAfterIsAnErrorNamingThatFrame) {
     // Scaled before frame 0 (which no scene file can say, but a transform can).
     Scene scene = test::sceneFromJson(animatedScene("", R"({"shape": "sphere", "material": "m"})"));
     scene.camera.worldFromCamera.scale = VectorTrack({{-1, {2, 2, 2}}, {0, {1, 1, 1}}}, VectorInterpolation::Linear);
@@ -345,6 +404,19 @@ TEST(MotionVectorsRender, ACameraThatIsNoCameraAtTheFrameBeforeIsAnErrorNamingTh
     } catch (const Error& e) {
         const std::string message = e.what();
         EXPECT_EQ(message.rfind("test.json: the camera at frame -1, the one before frame 0 that the motion AOV needs: "
+                                "camera: worldFromCamera must be a rotation and translation only",
+                                0),
+                  0u)
+            << message;
+    }
+    // Scaled after frame 10: the camera of the frame after the last.
+    scene.camera.worldFromCamera.scale = VectorTrack({{10, {1, 1, 1}}, {11, {2, 2, 2}}}, VectorInterpolation::Linear);
+    try {
+        const MotionVectors motion(scene, 10);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        const std::string message = e.what();
+        EXPECT_EQ(message.rfind("test.json: the camera at frame 11, the one after frame 10 that the motion AOV needs: "
                                 "camera: worldFromCamera must be a rotation and translation only",
                                 0),
                   0u)
