@@ -57,8 +57,10 @@ private:
     static Vec2f offsetTo(const Neighbour& there, std::size_t object, const Vec3& p, const std::optional<Vec2>& now);
 
     const Scene& m_scene;
+    // This frame's camera and placements, declared before the neighbours, which are made from
+    // them.
     Camera m_camera;
-    std::vector<Mat4> m_worldFromObject;  // at this frame
+    std::vector<Mat4> m_worldFromObject;
     Neighbour m_previous, m_next;
 };
 
