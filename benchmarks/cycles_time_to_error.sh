@@ -27,7 +27,7 @@ usage: benchmarks/cycles_time_to_error.sh [--build DIR] [--res N] [--threads N] 
   --reference-spp N    the references' samples per pixel (default: 4096)
   --keep DIR           write the renders and logs into DIR and keep them (default: a temporary folder)
 Run from anywhere; paths are relative to the repository root. Needs blender (apt-get install
-blender), python3-openimageio and /usr/bin/time.
+blender), python3-openimageio, python3-numpy and /usr/bin/time.
 USAGE
 }
 
@@ -63,8 +63,8 @@ sampling=benchmarks/cycles_cornell_sampling.py
 [[ -x /usr/bin/time ]] || { echo "cycles_time_to_error.sh: /usr/bin/time is missing (apt-get install time)" >&2; exit 1; }
 command -v blender > /dev/null || { echo "cycles_time_to_error.sh: blender is not on PATH (apt-get install blender)" >&2; exit 1; }
 [[ -f "$cornell" ]] || { echo "cycles_time_to_error.sh: no $cornell" >&2; exit 1; }
-"$python" -c 'import OpenImageIO' 2> /dev/null ||
-    { echo "cycles_time_to_error.sh: $python lacks OpenImageIO (apt-get install python3-openimageio)" >&2; exit 1; }
+"$python" -c 'import OpenImageIO, numpy' 2> /dev/null ||
+    { echo "cycles_time_to_error.sh: $python lacks OpenImageIO or numpy (apt-get install python3-openimageio python3-numpy)" >&2; exit 1; }
 
 if [[ -n "$keep" ]]; then
     mkdir -p "$keep"
@@ -146,6 +146,17 @@ echo "blender: $(blender --version 2>/dev/null | head -n 1)"
 echo "uptime at start: $(uptime)"
 echo "== the Cornell box at ${res}x$res, $threads threads; references $reference_spp spp, each renderer's own"
 printf "  Cycles' reference against Versor's: relMSE %.3g\n" "$(relmse "$cycles_reference" "$versor_reference")"
+# Where the references differ: their means, and the relMSE without the pixels that differ most
+# (the light's edge, which Cycles' default 1.5-pixel Blackman-Harris filter spreads into its
+# neighbours; Versor's pixels are boxes).
+"$python" - "$cycles_reference" "$versor_reference" <<'PYTHON'
+import sys, numpy, OpenImageIO as oiio
+cycles, versor = (oiio.ImageBuf(path).get_pixels(oiio.FLOAT)[:, :, :3].astype(numpy.float64) for path in sys.argv[1:3])
+per_pixel = ((cycles - versor) ** 2 / (versor ** 2 + 1e-2)).mean(axis=2).ravel()  # versor compare's epsilon
+kept = numpy.sort(per_pixel)[: int(per_pixel.size * 0.99)]
+print("  mean R, G, B: Cycles %.4f %.4f %.4f, Versor %.4f %.4f %.4f; relMSE without the 1%% of pixels that differ most %.3g"
+      % (*cycles.mean(axis=(0, 1)), *versor.mean(axis=(0, 1)), kept.mean()))
+PYTHON
 printf '  %-8s %-9s %-42s %9s %8s %8s %10s %6s\n' renderer mode settings "render s" "CPU s" "wall s" relMSE load
 
 rows="$dir/rows.tsv"
