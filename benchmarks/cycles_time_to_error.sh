@@ -7,11 +7,11 @@
 # (rendered once with another seed, cached under the build folder), so that the small
 # differences between the two renderers' pictures are charged to neither; the relMSE between the
 # two references is printed. Renders a ladder of each renderer, alternating between them so that
-# load falls on both: Cycles at several noise thresholds and sample limits; Versor plain, with
-# --noise-threshold, with --denoise and with both, at several spp. Prints each render's
-# render-only seconds (each renderer's own: Cycles' render handlers, Versor's renderTimeSeconds
-# plus denoiseSeconds from the EXR header), process CPU seconds (user + system) and wall seconds,
-# and relMSE (versor compare's, RGB); then, for each Versor mode, the time it needs to reach
+# load falls on both: Cycles at Blender's default (first and last), at other noise thresholds
+# and sample limits, and once plain; Versor plain, with --noise-threshold, with --denoise and
+# with both, at several spp. Prints each render's render-only seconds (each renderer's own:
+# Cycles' render handlers, Versor's renderTimeSeconds plus denoiseSeconds from the EXR header),
+# process CPU seconds (user + system) and wall seconds, and relMSE (versor compare's, RGB); then, for each Versor mode, the time it needs to reach
 # Cycles' relMSE at the default (log-log interpolation between the two ladder renders around
 # it) and the ratio Cycles / Versor. Not a test. See benchmarks/README.md,
 # "cycles_time_to_error.sh".
@@ -74,20 +74,28 @@ else
     trap 'rm -rf "$dir"' EXIT
 fi
 
-# The ladders. Cycles: adaptive sampling always on (Blender's default), clamping off; each rung
-# is "noise threshold, most spp". Blender's default is the first. Versor: each rung is its
-# options, the mode first.
-cycles_rungs=("0.01 4096" "0.1 4096" "0.05 4096" "0.02 4096" "0.01 1024")
+# The ladders, each rung its mode and its options. Cycles: clamping off; Blender's default
+# (adaptive sampling at noise threshold 0.01, at most 4096 spp) first and again last, the
+# figure to reach being the two's mean; other thresholds and limits, and one plain render (whose
+# error against the 4096-spp reference shows the reference's own noise). Versor: plain, adaptive,
+# denoised and both.
+cycles_default="adaptive --adaptive-threshold 0.01 --spp 4096"
+cycles_rungs=(
+    "$cycles_default" "adaptive --adaptive-threshold 0.1 --spp 4096" "adaptive --adaptive-threshold 0.05 --spp 4096"
+    "adaptive --adaptive-threshold 0.02 --spp 4096" "adaptive --adaptive-threshold 0.01 --spp 1024"
+    "plain --spp 256" "$cycles_default"
+)
 versor_rungs=(
     "plain --spp 16" "plain --spp 64" "plain --spp 256" "plain --spp 1024"
     "adaptive --spp 4096 --noise-threshold 0.2" "adaptive --spp 4096 --noise-threshold 0.1"
-    "adaptive --spp 4096 --noise-threshold 0.05" "adaptive --spp 4096 --noise-threshold 0.02"
+    "adaptive --spp 4096 --noise-threshold 0.05"
     "denoised --spp 4 --denoise" "denoised --spp 16 --denoise" "denoised --spp 64 --denoise"
     "denoised --spp 256 --denoise"
+    "both --spp 8 --min-spp 4 --noise-threshold 0.4 --denoise"
+    "both --spp 16 --min-spp 4 --noise-threshold 0.4 --denoise"
     "both --spp 4096 --min-spp 4 --noise-threshold 0.4 --denoise"
     "both --spp 4096 --min-spp 4 --noise-threshold 0.2 --denoise"
     "both --spp 4096 --min-spp 4 --noise-threshold 0.1 --denoise"
-    "both --spp 4096 --min-spp 4 --noise-threshold 0.05 --denoise"
 )
 
 # timed LOG COMMAND...: runs the command with its output in LOG; prints "wall cpu" seconds.
@@ -157,7 +165,7 @@ kept = numpy.sort(per_pixel)[: int(per_pixel.size * 0.99)]
 print("  mean R, G, B: Cycles %.4f %.4f %.4f, Versor %.4f %.4f %.4f; relMSE without the 1%% of pixels that differ most %.3g"
       % (*cycles.mean(axis=(0, 1)), *versor.mean(axis=(0, 1)), kept.mean()))
 PYTHON
-printf '  %-8s %-9s %-42s %9s %8s %8s %10s %6s\n' renderer mode settings "render s" "CPU s" "wall s" relMSE load
+printf '  %-8s %-9s %-60s %9s %8s %8s %10s %6s\n' renderer mode settings "render s" "CPU s" "wall s" relMSE load
 
 rows="$dir/rows.tsv"
 : > "$rows"
@@ -165,15 +173,15 @@ rows="$dir/rows.tsv"
 # and onto the table with the load average after it.
 row() {
     (IFS=$'\t'; echo "$*") >> "$rows"
-    printf '  %-8s %-9s %-42s %9.2f %8.2f %8.2f %10.3g %6s\n' "$@" "$(load1)"
+    printf '  %-8s %-9s %-60s %9.2f %8.2f %8.2f %10.3g %6s\n' "$@" "$(load1)"
 }
 run_cycles() {
-    local threshold=${1% *} spp=${1#* } wall cpu render error
-    read -r wall cpu < <(timed "$dir/cycles.log" "${cycles[@]}" --adaptive-threshold "$threshold" --spp "$spp" \
-        --out "$dir/cycles.exr")
+    local mode=${1%% *} args wall cpu render error
+    read -ra args <<< "${1#* }"
+    read -r wall cpu < <(timed "$dir/cycles.log" "${cycles[@]}" "${args[@]}" --out "$dir/cycles.exr")
     render=$(grep -oE 'render_handler_s=[0-9.]+' "$dir/cycles.log" | tail -n 1 | cut -d= -f2)
     error=$(relmse "$dir/cycles.exr" "$cycles_reference")
-    row cycles adaptive "threshold $threshold, at most $spp spp" "$render" "$cpu" "$wall" "$error"
+    row cycles "$mode" "${args[*]}" "$render" "$cpu" "$wall" "$error"
 }
 run_versor() {
     local mode=${1%% *} args wall cpu render error
@@ -196,15 +204,17 @@ done
 for ((; next_cycles < ${#cycles_rungs[@]}; ++next_cycles)); do run_cycles "${cycles_rungs[next_cycles]}"; done
 echo "uptime at end: $(uptime)"
 
-# For each Versor mode, the time to Cycles' relMSE at Blender's default (the first Cycles row).
-"$python" - "$rows" <<'PYTHON'
+# For each Versor mode, the time to Cycles' relMSE at Blender's default (the mean of its runs).
+"$python" - "$rows" "$cycles_default" <<'PYTHON'
 import math, sys
 
 rows = [line.rstrip("\n").split("\t") for line in open(sys.argv[1])]
-cycles = [r for r in rows if r[0] == "cycles"]
-target = float(cycles[0][6])
-print("== to Cycles' relMSE at Blender's default (%s): %.3g, reached in %.2f s render-only, %.2f s CPU"
-      % (cycles[0][2], target, float(cycles[0][3]), float(cycles[0][4])))
+default = [r for r in rows if r[0] == "cycles" and r[1] + " " + r[2] == sys.argv[2]]
+target = sum(float(r[6]) for r in default) / len(default)
+cycles_render = sum(float(r[3]) for r in default) / len(default)
+cycles_cpu = sum(float(r[4]) for r in default) / len(default)
+print("== to Cycles' relMSE at Blender's default (%s; the mean of %d runs): %.3g, reached in %.2f s render-only, %.2f s CPU"
+      % (default[0][2], len(default), target, cycles_render, cycles_cpu))
 
 
 def time_to(points, error):
@@ -236,6 +246,6 @@ for mode in ("plain", "adaptive", "denoised", "both"):
     cpu, cpu_bound = time_to([(float(r[4]), float(r[6])) for r in ladder], target)
     print("  %-9s %22s %22s %24s %21s" % (mode, ("%s %.2f" % (render_bound, render)).strip(),
                                           ("%s %.2f" % (cpu_bound, cpu)).strip(),
-                                          ratio(float(cycles[0][3]), render, render_bound),
-                                          ratio(float(cycles[0][4]), cpu, cpu_bound)))
+                                          ratio(cycles_render, render, render_bound),
+                                          ratio(cycles_cpu, cpu, cpu_bound)))
 PYTHON
