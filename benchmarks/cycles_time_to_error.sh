@@ -143,7 +143,8 @@ if [[ ! -f "$versor_reference" ]]; then
 fi
 if [[ ! -f "$cycles_reference" ]]; then
     echo "rendering Cycles' reference ($reference_spp spp) into $cycles_reference ..." >&2
-    # Blender writes its output file as it goes: a render that does not finish leaves no reference.
+    # Rendered in the scratch folder and then moved, so that a failed or interrupted render leaves
+    # nothing in the cache.
     "${cycles[@]}" --seed 1 --spp "$reference_spp" --out "$dir/cycles-reference.exr" > "$dir/cycles-reference.log" 2>&1 ||
         { echo "cycles_time_to_error.sh: Cycles' reference failed:" >&2; tail -n 20 "$dir/cycles-reference.log" >&2; exit 1; }
     mv "$dir/cycles-reference.exr" "$cycles_reference"
