@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "renderer/core/usage_error.h"
-#include "renderer/denoise/temporal_accumulation.h"
+#include "renderer/denoise/temporal_filter.h"
 #include "renderer/scene/nearest_name.h"
 #include "tools/number_range.h"
 

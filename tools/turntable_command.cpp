@@ -21,7 +21,7 @@
 #include "renderer/core/plural.h"
 #include "renderer/core/usage_error.h"
 #include "renderer/core/warnings.h"
-#include "renderer/denoise/temporal_accumulation.h"
+#include "renderer/denoise/temporal_filter.h"
 #include "renderer/geometry/obj_loader.h"
 #include "renderer/image/atomic_file.h"
 #include "renderer/render/frame_memory.h"

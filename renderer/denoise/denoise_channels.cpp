@@ -70,19 +70,14 @@ DenoiseInput denoiseInputOf(const Image& image) {
     return input;
 }
 
-SequenceFrame sequenceFrameOf(const Image& image) {
+FrameMotion frameMotionOf(const Image& image) {
     if (const std::vector<std::string> missing = missingTemporalChannels(image); !missing.empty())
         throw Error(
             fmt::format("no {} channel{} (a frame of a sequence rendered with --denoise-temporal or "
                         "\"denoise\": \"temporal\" has them)",
                         fmt::join(missing, ", "), missing.size() == 1 ? "" : "s"));
-    SequenceFrame frame;
-    frame.input = denoiseInputOf(image);
-    frame.toPreviousX = planeOf(image, image.channelIndex("motion.X"));
-    frame.toPreviousY = planeOf(image, image.channelIndex("motion.Y"));
-    frame.toNextX = planeOf(image, image.channelIndex("motionNext.X"));
-    frame.toNextY = planeOf(image, image.channelIndex("motionNext.Y"));
-    return frame;
+    return {planeOf(image, image.channelIndex("motion.X")), planeOf(image, image.channelIndex("motion.Y")),
+            planeOf(image, image.channelIndex("motionNext.X")), planeOf(image, image.channelIndex("motionNext.Y"))};
 }
 
 Image withDenoisedColour(const Image& image, const RgbPlanes& denoised) {

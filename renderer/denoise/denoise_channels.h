@@ -8,7 +8,7 @@
 // and once denoised, R, G, B are the denoised colour and noisy.R/G/B the colour as rendered
 // (variance.R/G/B stays that of noisy.R/G/B). Denoising such a frame again reads only the
 // halves, the variance and the features, so it gives the same R, G, B. A frame of a sequence
-// denoised with its neighbours (temporal_accumulation.h) also needs the motion AOV, motion.X/Y
+// denoised with its neighbours (temporal_filter.h) also needs the motion AOV, motion.X/Y
 // and motionNext.X/Y, and theirs.
 #pragma once
 
@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "renderer/denoise/denoise_input.h"
-#include "renderer/denoise/temporal_accumulation.h"
+#include "renderer/denoise/temporal_filter.h"
 #include "renderer/image/image.h"
 
 namespace versor {
@@ -38,8 +38,9 @@ DenoiseInput denoiseInputOf(const Image& image);
 
 /// `image` with R, G, B replaced by `denoised`, and the colour it had kept as noisy.R/G/B right
 /// after A (or after B without A); a denoised frame (hasNoisyColour) keeps its noisy.R/G/B.
-/// The temporal denoiser's frame from `image`. Throws versor::Error naming the missing channels.
-SequenceFrame sequenceFrameOf(const Image& image);
+/// The motion AOV of `image`. Throws versor::Error naming the missing channels of
+/// missingTemporalChannels(), so that a frame the temporal denoiser cannot use is named whole.
+FrameMotion frameMotionOf(const Image& image);
 
 Image withDenoisedColour(const Image& image, const RgbPlanes& denoised);
 

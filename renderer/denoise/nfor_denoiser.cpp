@@ -174,7 +174,7 @@ Plane boxMean(const Plane& plane, int width, int height) {
     return result;
 }
 
-RgbPlanes denoiseInArena(const DenoiseInput& input, const DenoiseSettings& settings) {
+DenoisedColour denoiseInArena(const DenoiseInput& input, const DenoiseSettings& settings) {
     const std::size_t pixels = std::size_t(input.width) * std::size_t(input.height);
     // A half's mean has half the samples, so twice the variance of the whole pixel's mean.
     RgbPlanes halfVariance;
@@ -190,7 +190,7 @@ RgbPlanes denoiseInArena(const DenoiseInput& input, const DenoiseSettings& setti
     const BandwidthPlanes filteredA = regressionPass(input.halfA, guideOf(input.halfB), input, settings);
     const BandwidthPlanes filteredB = regressionPass(input.halfB, guideOf(input.halfA), input, settings);
 
-    RgbPlanes result;
+    DenoisedColour result;
     for (int c = 0; c < 3; ++c) {
         std::array<Plane, kBandwidths.size()> error;
         for (std::size_t k = 0; k < kBandwidths.size(); ++k) {
@@ -207,23 +207,31 @@ RgbPlanes denoiseInArena(const DenoiseInput& input, const DenoiseSettings& setti
         Plane choice(pixels);
         for (std::size_t p = 0; p < pixels; ++p) choice[p] = error[0][p] < error[1][p] ? 0.0f : 1.0f;
         const Plane smoothChoice = boxMean(choice, input.width, input.height);
-        result[c].resize(pixels);
+        result.colour[c].resize(pixels);
+        Plane halvesApart(pixels);
         for (std::size_t p = 0; p < pixels; ++p) {
             const float s = smoothChoice[p];
             const float a = filteredA[0][c][p] + s * (filteredA[1][c][p] - filteredA[0][c][p]);
             const float b = filteredB[0][c][p] + s * (filteredB[1][c][p] - filteredB[0][c][p]);
-            result[c][p] = 0.5f * (a + b);
+            result.colour[c][p] = 0.5f * (a + b);
+            // The mean of two independent estimates varies by a quarter of their squared difference.
+            halvesApart[p] = 0.25f * (a - b) * (a - b);
         }
+        result.variance[c] = boxMean(halvesApart, input.width, input.height);
     }
     return result;
 }
 
 }  // namespace
 
-RgbPlanes denoiseFrame(const DenoiseInput& input, const DenoiseSettings& settings) {
+DenoisedColour denoiseFrameWithError(const DenoiseInput& input, const DenoiseSettings& settings) {
     checkInput(input, settings);
     tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
     return arena.execute([&] { return denoiseInArena(input, settings); });
+}
+
+RgbPlanes denoiseFrame(const DenoiseInput& input, const DenoiseSettings& settings) {
+    return std::move(denoiseFrameWithError(input, settings).colour);
 }
 
 }  // namespace versor

@@ -40,13 +40,27 @@ namespace versor {
 /// What a denoised frame's header names its denoiser (versor:denoiser).
 inline constexpr std::string_view kDenoiserName = "NFOR";
 
-/// The most memory denoising a frame holds at once, per pixel, its input planes included: 42
+/// The most memory denoising a frame holds at once, per pixel, its input planes included: 45
 /// float planes at the choice of bandwidths (the input's 16, the halves' variance, the four
-/// filtered halves, the error estimates and the result), counted from the code.
-inline constexpr std::uint64_t kDenoiserBytesPerPixel = 42 * sizeof(float);
+/// filtered halves, the error estimates, the result and its variance), counted from the code.
+inline constexpr std::uint64_t kDenoiserBytesPerPixel = 45 * sizeof(float);
 
-/// The radius of the box that smooths the error estimates and the bandwidth choice.
+/// The radius of the box that smooths the error estimates and the bandwidth choice (and
+/// DenoisedColour::variance).
 inline constexpr int kSelectionRadius = 4;
+
+/// A denoised colour and how much of its noise the denoiser left.
+struct DenoisedColour {
+    RgbPlanes colour;
+    /// Per pixel and channel, the variance of `colour` that remains from the samples' noise: a
+    /// quarter of the squared difference of the two filtered halves it is the mean of, averaged
+    /// over the (2 kSelectionRadius + 1)^2 box. What changes from one rendering to another
+    /// (another seed, the next frame), not the bias that a rendering keeps.
+    RgbPlanes variance;
+};
+
+/// denoiseFrame()'s colour, and its remaining variance.
+DenoisedColour denoiseFrameWithError(const DenoiseInput& input, const DenoiseSettings& settings = {});
 
 /// The denoised R, G, B planes of `input`. Throws versor::Error for planes of the wrong size or
 /// more features than kMaxDenoiseFeatures.

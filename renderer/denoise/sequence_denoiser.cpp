@@ -12,7 +12,7 @@
 #include "renderer/denoise/denoise_channels.h"
 #include "renderer/denoise/denoised_file.h"
 #include "renderer/denoise/nfor_denoiser.h"
-#include "renderer/denoise/temporal_accumulation.h"
+#include "renderer/denoise/temporal_filter.h"
 #include "renderer/image/exr_header_reader.h"
 #include "renderer/image/image_reader.h"
 
@@ -20,30 +20,42 @@ namespace versor {
 
 namespace {
 
-// One file of the sequence, read.
+// One file of the sequence, read and denoised by itself.
 struct LoadedFrame {
     std::size_t index = 0;  // in the inputs
     int number = 0;         // the header's frame number
     ExrHeader header;
     Image image;
     SequenceFrame frame;
+    double seconds = 0;  // denoising it by itself
 };
 
-LoadedFrame load(const std::string& path, std::size_t index) {
-    LoadedFrame loaded{index, 0, readExrHeader(path), readImage(path), {}};
-    const auto number = loaded.header.attributes.find("frame");
-    if (number == loaded.header.attributes.end() || !std::holds_alternative<int>(number->second))
-        throw IoError(path, "no integer \"frame\" attribute in its header (a frame written by versor render has one)");
-    loaded.number = std::get<int>(number->second);
+LoadedFrame load(const std::string& path, std::size_t index, const DenoiseSettings& settings) {
+    LoadedFrame loaded{index, 0, readExrHeader(path), readImage(path), {}, 0};
+    loaded.number = frameNumberIn(loaded.header, path);
+    DenoiseInput input;
     try {
-        loaded.frame = sequenceFrameOf(loaded.image);
+        loaded.frame.motion = frameMotionOf(loaded.image);
+        input = denoiseInputOf(loaded.image);
     } catch (const Error& e) {
         throw IoError(path, e.what());
     }
+    const auto start = std::chrono::steady_clock::now();
+    loaded.frame.width = input.width;
+    loaded.frame.height = input.height;
+    loaded.frame.denoised = denoiseFrameWithError(input, settings);
+    loaded.seconds = secondsSince(start);
     return loaded;
 }
 
 }  // namespace
+
+int frameNumberIn(const ExrHeader& header, const std::string& path) {
+    const auto number = header.attributes.find("frame");
+    if (number == header.attributes.end() || !std::holds_alternative<int>(number->second))
+        throw IoError(path, "no integer \"frame\" attribute in its header (a frame written by versor render has one)");
+    return std::get<int>(number->second);
+}
 
 bool denoiseSequenceFiles(const std::vector<std::string>& inputs, const std::vector<std::string>& outputs,
                           const DenoiseSettings& settings, const SequenceDenoiseCallbacks& callbacks) {
@@ -57,7 +69,7 @@ bool denoiseSequenceFiles(const std::vector<std::string>& inputs, const std::vec
     for (std::size_t i = 0; i < inputs.size(); ++i) {
         if (callbacks.cancelled && callbacks.cancelled()) return false;
         while (nextToRead < inputs.size() && nextToRead <= i + std::size_t(kTemporalRadius)) {
-            window.push_back(load(inputs[nextToRead], nextToRead));
+            window.push_back(load(inputs[nextToRead], nextToRead, settings));
             const LoadedFrame& first = window.front();
             const LoadedFrame& last = window.back();
             if (last.image.width() != first.image.width() || last.image.height() != first.image.height())
@@ -78,12 +90,11 @@ bool denoiseSequenceFiles(const std::vector<std::string>& inputs, const std::vec
         const std::string frameRange = fmt::format("{}-{}", window[first].number, window[last].number);
         std::vector<const SequenceFrame*> frames;
         for (std::size_t k = first; k <= last; ++k) frames.push_back(&window[k].frame);
-        const DenoiseInput input = arena.execute([&] { return temporalDenoiseInput(frames, centre - first); });
-        const RgbPlanes denoised = denoiseFrame(input, settings);
-        const double seconds = secondsSince(start);
+        const RgbPlanes denoised = arena.execute([&] { return temporalFilter(frames, centre - first); });
+        const double seconds = window[centre].seconds + secondsSince(start);
         const DenoiseRecord record{std::string(kTemporalDenoiserName), seconds, frameRange};
         const Image written = writeDenoisedFrame(outputs[i], window[centre].image, window[centre].header, denoised,
-                                                 record, settings.threads);
+                                                 record, arena.max_concurrency());
         if (callbacks.frameDone) callbacks.frameDone({i, outputs[i], &written, seconds}, inputs.size());
     }
     return true;

@@ -1,4 +1,4 @@
-// Denoising the frames of a sequence each with its neighbours (temporal_accumulation.h, then
+// Denoising the frames of a sequence each with its neighbours (temporal_filter.h, then
 // nfor_denoiser.h) from their files, as the renderer wrote them with the motion AOV and the
 // denoiser's channels: after a sequence is rendered (--denoise-temporal), or later over a
 // sequence rendered by a batch or a farm (`versor denoise --temporal`).
@@ -21,7 +21,8 @@
 
 #include "renderer/denoise/denoise_settings.h"
 #include "renderer/denoise/nfor_denoiser.h"
-#include "renderer/denoise/temporal_accumulation.h"
+#include "renderer/denoise/temporal_filter.h"
+#include "renderer/image/exr_header_reader.h"
 #include "renderer/image/image.h"
 
 namespace versor {
@@ -53,6 +54,10 @@ struct SequenceDenoiseCallbacks {
     /// Checked before each frame: true stops the pass (frames written stay).
     std::function<bool()> cancelled;
 };
+
+/// The frame number in `header`, read from the file at `path` (its "frame" attribute). Throws
+/// IoError naming `path` when it has none.
+int frameNumberIn(const ExrHeader& header, const std::string& path);
 
 /// Denoises `inputs` (EXR frames of one sequence, in frame order) with their neighbours, writing
 /// frame i to outputs[i] (which may be inputs[i]); returns false when cancelled. Throws IoError

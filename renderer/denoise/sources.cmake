@@ -9,7 +9,7 @@ target_sources(versor_denoise PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/patch_distance.cpp ${CMAKE_CURRENT_LIST_DIR}/patch_distance.h
     ${CMAKE_CURRENT_LIST_DIR}/pixel_distance.h
     ${CMAKE_CURRENT_LIST_DIR}/sequence_denoiser.cpp ${CMAKE_CURRENT_LIST_DIR}/sequence_denoiser.h
-    ${CMAKE_CURRENT_LIST_DIR}/temporal_accumulation.cpp ${CMAKE_CURRENT_LIST_DIR}/temporal_accumulation.h
+    ${CMAKE_CURRENT_LIST_DIR}/temporal_filter.cpp ${CMAKE_CURRENT_LIST_DIR}/temporal_filter.h
     ${CMAKE_CURRENT_LIST_DIR}/vector_clones.h
     ${CMAKE_CURRENT_LIST_DIR}/window_regression.cpp ${CMAKE_CURRENT_LIST_DIR}/window_regression.h
 )

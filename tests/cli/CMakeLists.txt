@@ -77,6 +77,7 @@ versor_cli_test(output_paths output_paths)
 versor_cli_test(pictures pictures)
 versor_cli_test(adaptive_sampling_in_every_job adaptive)
 versor_cli_test(denoise_in_every_job denoise)
+versor_cli_test(temporal_denoise_in_every_job denoise_temporal)
 
 # Every example scene under scenes/ loads and renders at tiny settings.
 versor_cli_test(example_scenes_render example_scenes ${PROJECT_SOURCE_DIR}/scenes)

@@ -53,7 +53,7 @@ expect_status 0
 echo "b.json --denoise maybe" >bad_jobs.txt
 run_versor batch --job-file bad_jobs.txt -q
 expect_status 2
-expect_stderr_contains '--denoise: expected on or off, found "maybe"'
+expect_stderr_contains '--denoise: expected on, temporal or off, found "maybe"'
 
 # turntable --denoise writes "denoise": true into its scene.
 cp "$DATA/offset_box.obj" box.obj
