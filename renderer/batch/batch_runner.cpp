@@ -161,6 +161,7 @@ public:
         m_scene.status = SceneRecordStatus::Rendering;
         SequenceOptions sequence;
         for (const FrameRecord& frame : m_scene.frames) sequence.frames.push_back(frame.frame);
+        sequence.temporalFrames = m_job.frames;
         sequence.resume = m_run.options.resume;
         sequence.outputOrigin = m_job.outputOrigin;
         sequence.outputBasis = outputPathBasis(m_job);

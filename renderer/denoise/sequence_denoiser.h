@@ -1,5 +1,5 @@
-// Denoising the frames of a sequence each with its neighbours (temporal_filter.h, then
-// nfor_denoiser.h) from their files, as the renderer wrote them with the motion AOV and the
+// Denoising the frames of a sequence each with its neighbours (nfor_denoiser.h for each frame
+// by itself, then temporal_filter.h) from their files, as the renderer wrote them with the motion AOV and the
 // denoiser's channels: after a sequence is rendered (--denoise-temporal), or later over a
 // sequence rendered by a batch or a farm (`versor denoise --temporal`).
 //
@@ -32,14 +32,14 @@ namespace versor {
 inline constexpr std::string_view kTemporalDenoiserName = "NFOR temporal";
 
 /// The most memory the pass holds at once, per pixel, for frames whose files have `channels`
-/// channels: 2 kTemporalRadius + 1 frames read (each as an image and as the 20 planes of its
-/// SequenceFrame), temporalDenoiseInput's result and scratch (34 planes, counted from the
-/// code), the denoiser's planes (kDenoiserBytesPerPixel) and the frame being written.
+/// channels: 2 kTemporalRadius + 1 frames read (each as an image and as the 10 planes of its
+/// SequenceFrame), the denoiser's planes for the frame being read (kDenoiserBytesPerPixel),
+/// temporalFilter's scratch (30 planes' worth: two frames' correspondences, the sums, one
+/// neighbour's values and distances; counted from the code) and the frame being written.
 inline constexpr std::uint64_t sequenceDenoiseBytesPerPixel(std::uint64_t channels) {
-    return (2 * kTemporalRadius + 1) * 4 * (channels + 20) + 4 * 34 + kDenoiserBytesPerPixel + 4 * channels;
+    return (2 * kTemporalRadius + 1) * 4 * (channels + 10) + kDenoiserBytesPerPixel + 4 * 30 + 4 * channels;
 }
 
-/// One frame of the pass, done.
 struct SequenceDenoisedFrame {
     std::size_t index = 0;  ///< in the inputs
     std::string path;       ///< where it was written

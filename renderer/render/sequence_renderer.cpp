@@ -210,10 +210,13 @@ private:
         return true;
     }
 
-    // The temporal pass over the selected frames, in frame order, once all are on disk.
+    // The temporal pass over its frames, in frame order, once all are on disk.
     void denoiseAgainWithNeighbours() {
         std::vector<std::pair<std::int32_t, std::string>> frames;
-        for (std::size_t i = 0; i < m_frames.size(); ++i) frames.emplace_back(m_frames[i], m_paths[i]);
+        if (m_options.temporalFrames.empty())
+            for (std::size_t i = 0; i < m_frames.size(); ++i) frames.emplace_back(m_frames[i], m_paths[i]);
+        for (const std::int32_t frame : m_options.temporalFrames)
+            frames.emplace_back(frame, frameOutputPath(m_scene, frame, m_options.outputOrigin));
         std::sort(frames.begin(), frames.end());
         frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
         std::vector<std::string> paths;

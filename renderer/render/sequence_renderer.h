@@ -41,6 +41,10 @@ struct SequenceOptions {
     /// an untouched one counts as a dead writer's after this long. A batch passes its claim
     /// timeout.
     std::chrono::milliseconds staleTemporaryAge = kDefaultStaleTemporaryAge;
+    /// The frames the temporal pass (DenoiseMode::Temporal) covers, once all are on disk; empty
+    /// for the selected ones. A batch shard that renders part of a job's frames names all of
+    /// them, so that the last shard to finish denoises the whole sequence as one render would.
+    std::vector<std::int32_t> temporalFrames;
 };
 
 /// What a SequenceCallbacks::claim callback decides for a frame.

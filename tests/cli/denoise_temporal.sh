@@ -55,6 +55,20 @@ expect_status 0
 [[ $(attribute_of "$(oiiotool --info -v job/spin.0003.exr)" versor:denoiseFrames) == '"1-5"' ]] ||
     fail "the job line's --denoise temporal did not denoise with the neighbours"
 
+# Shards of one job: the first leaves the pass to the second, which finds every frame on disk
+# and denoises the whole sequence as one render does.
+echo "spin.json --denoise temporal -o shards/spin.####.exr" >shard_jobs.txt
+run_versor batch --job-file shard_jobs.txt --shard 0/2 -q
+expect_status 0
+[[ $(attribute_of "$(oiiotool --info -v shards/spin.0001.exr)" versor:denoiser) == '"NFOR"' ]] ||
+    fail "the first shard ran the temporal pass without the second shard's frames"
+run_versor batch --job-file shard_jobs.txt --shard 1/2 -q
+expect_status 0
+for frame in 1 2 3 4 5; do
+    expect_same_exr "one/spin.000$frame.exr" "shards/spin.000$frame.exr" versor:denoiseSeconds versor:threads \
+        renderTimeSeconds versor:commandLine versor:scene versor:sceneHash versor:renderKey
+done
+
 # turntable --denoise-temporal writes "denoise": "temporal" into its scene.
 cp "$DATA/offset_box.obj" box.obj
 run_versor turntable box.obj --frames 3 --resolution 24x16 --spp 4 --denoise-temporal -q

@@ -4,6 +4,7 @@
 
 #include "renderer/core/error.h"
 #include "renderer/denoise/nfor_denoiser.h"
+#include "renderer/denoise/sequence_denoiser.h"
 
 namespace versor {
 namespace {
@@ -53,6 +54,15 @@ TEST(FrameMemory, CountsWhatTheDenoiserKeepsAndNeeds) {
     // Channels: R, G, B, A, albedo, normal, Z, variance and the two halves, 20; the denoiser's
     // planes, and the denoised image with noisy.R/G/B, 23 floats.
     EXPECT_EQ(frameMemoryBytes(output), 1000u * (152 + 4 * 20 + 2 * 20 + kDenoiserBytesPerPixel + 4 * 23));
+}
+
+TEST(FrameMemory, CountsTheTemporalPassOverTheFiles) {
+    OutputSettings output = sized(100, 10);
+    output.denoise = DenoiseMode::Temporal;
+    // The pass holds five frames of 27 channels (the 20 above, the motion's 4, noisy.R/G/B),
+    // more than rendering one frame takes: it is the figure.
+    EXPECT_EQ(frameMemoryBytes(output), 1000u * sequenceDenoiseBytesPerPixel(27));
+    EXPECT_GT(frameMemoryBytes(output), 1000u * (152 + 36 + 4 * 24 + 2 * 24 + kDenoiserBytesPerPixel + 4 * 27));
 }
 
 // 65536x65536 used to be a std::bad_alloc reaching std::terminate.

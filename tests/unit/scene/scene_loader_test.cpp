@@ -179,6 +179,19 @@ TEST(SceneLoader, WrongTypeSaysWhatWasExpectedAndFound) {
     EXPECT_NE(error.message().find("found a string \"many\""), std::string::npos) << error.what();
 }
 
+TEST(SceneLoader, DenoiseIsOnOffOrTemporal) {
+    const auto denoiseOf = [](const std::string& value) {
+        return load(sceneWith("[]", R"(, "output": {"denoise": )" + value + "}")).output.denoise;
+    };
+    EXPECT_EQ(denoiseOf("true"), DenoiseMode::EachFrame);
+    EXPECT_EQ(denoiseOf("false"), DenoiseMode::Off);
+    EXPECT_EQ(denoiseOf(R"("temporal")"), DenoiseMode::Temporal);
+    EXPECT_TRUE(filmOptionsOf(load(sceneWith("[]", R"(, "output": {"denoise": "temporal"})")).output).motion);
+    const SceneError error = loadError(sceneWith("[]", R"(, "output": {"denoise": "sometimes"})"));
+    EXPECT_EQ(error.pointer(), "/output/denoise");
+    EXPECT_NE(error.message().find("temporal"), std::string::npos) << error.what();
+}
+
 TEST(SceneLoader, MissingRequiredSectionIsAnError) {
     const SceneError error = loadError(R"({"objects": []})");
     EXPECT_NE(error.message().find("camera"), std::string::npos) << error.what();
