@@ -7,8 +7,10 @@ and edges are left out). The frame-to-frame difference d = I_t(p) - I_(t-1)(q) o
 then compared with the converged sequence's: the flicker of a sequence is the mean over those
 pixels, the three channels and the frames of (d - d_ref)^2 / (ref_t(p)^2 + 0.01), a relative MSE of
 the motion-compensated differences (the converged sequence's own change, a highlight moving, is
-subtracted, so only what the noise or the denoiser adds is counted). Also prints each sequence's
-mean relMSE (versor compare's definition) against the converged frames.
+subtracted, so only what the noise or the denoiser adds is counted). Also prints the median of
+the per-pixel values (what most of the picture does; the mean is the energy, which a few pixels
+along moving edges can hold most of), the share of the energy in the top 1% of pixels, and each
+sequence's mean relMSE (versor compare's definition) against the converged frames.
 
 usage: temporal_flicker.py REFERENCE_PATTERN NAME=PATTERN:CHANNELS ...
   patterns hold %04d for the frame number; CHANNELS is the colour layer (e.g. R,G,B or
@@ -71,10 +73,10 @@ def main(argv):
     pairs = [correspondences(motion[t], motion_next[t - 1]) for t in range(1, frames)]
     covered = np.mean([np.mean(p >= 0) for p in pairs])
     print(f"pixels followed from frame to frame: {100 * covered:.1f}%")
-    print(f"{'sequence':<22} {'flicker':>10} {'relMSE':>10}")
+    print(f"{'sequence':<22} {'flicker':>10} {'median':>10} {'top 1%':>8} {'relMSE':>10}")
     for name, pattern, channels in sequences:
         images = [read(pattern % f, channels) for f in range(1, frames + 1)]
-        flicker_sum = flicker_count = 0.0
+        flicker = []
         for t in range(1, frames):
             to = pairs[t - 1].ravel()
             valid = to >= 0
@@ -83,10 +85,11 @@ def main(argv):
             ref_here = ref[t].reshape(-1, 3)[valid]
             ref_there = ref[t - 1].reshape(-1, 3)[to[valid]]
             excess = (here - there) - (ref_here - ref_there)
-            flicker_sum += np.sum(excess * excess / (ref_here * ref_here + EPSILON))
-            flicker_count += excess.size
+            flicker.append(np.mean(excess * excess / (ref_here * ref_here + EPSILON), axis=1))
         rel_mse = np.mean([np.mean((i - r) ** 2 / (r * r + EPSILON)) for i, r in zip(images, ref)])
-        print(f"{name:<22} {flicker_sum / flicker_count:>10.3e} {rel_mse:>10.3e}")
+        flicker = np.sort(np.concatenate(flicker))
+        top = np.sum(flicker[-max(1, flicker.size // 100):]) / np.sum(flicker)
+        print(f"{name:<22} {np.mean(flicker):>10.3e} {np.median(flicker):>10.3e} {100 * top:>7.0f}% {rel_mse:>10.3e}")
 
 
 if __name__ == "__main__":

@@ -159,6 +159,15 @@ void gather(const SequenceFrame& centre, const SequenceFrame& other, const Corre
     });
 }
 
+// The second candidate of each neighbour: the centre's own pixel, where the motion did not
+// already lead there (a still surface, whose one correspondence is not counted twice).
+Correspondences samePixelsElsewhere(const Correspondences& identity, const Correspondences& moved) {
+    Correspondences result = identity;
+    for (std::size_t p = 0; p < result.size(); ++p)
+        if (moved[p].valid && moved[p].x == identity[p].x && moved[p].y == identity[p].y) result[p].valid = false;
+    return result;
+}
+
 }  // namespace
 
 RgbPlanes temporalFilter(std::span<const SequenceFrame* const> window, std::size_t centre, float bandwidth) {
@@ -183,6 +192,7 @@ RgbPlanes temporalFilter(std::span<const SequenceFrame* const> window, std::size
             const std::size_t next = forward ? from + 1 : from - 1;
             to = chain(to, *window[from], *window[next], forward);
             gather(here, *window[next], to, bandwidth, sums);
+            gather(here, *window[next], samePixelsElsewhere(identity, to), bandwidth, sums);
             from = next;
         }
     }

@@ -5,18 +5,24 @@
 // filtered so share most of their inputs, so most of it is gone.
 //
 // For each pixel p of the centre frame and each neighbour n (frames centre - kTemporalRadius ..
-// centre + kTemporalRadius, within the window):
-// 1. The correspondence: p is followed frame by frame by the motion AOV (motion.X/Y towards the
-//    previous frame, motionNext.X/Y towards the next: renderer/render/motion_vectors.h) to the
-//    point its surface shows in n, read there bilinearly from the four pixels around it. A step
-//    is kept only if each of those pixels' own vector back returns within kMaxRoundTripPixels
-//    of where the step started: across an occlusion, an edge between surfaces that move apart,
-//    or the image's border, it does not, and n gets no weight at p.
-// 2. The weight: the non-local-means distance (pixel_distance.h) between the centre's 3 x 3
-//    patch around p and n's corresponding values, in units of the two frames' estimated errors,
-//    so that a real change (a highlight that stays while the surface turns under it, a moving
-//    shadow) is not averaged in: w = exp(-max(D, 0) / kTemporalBandwidth^2).
-// 3. The result is the weighted mean of p's own value (weight 1) and its correspondences'.
+// centre + kTemporalRadius, within the window), two candidates:
+// 1. The surface's point: p is followed frame by frame by the motion AOV (motion.X/Y towards
+//    the previous frame, motionNext.X/Y towards the next: renderer/render/motion_vectors.h) to
+//    the point its surface shows in n, read there bilinearly from the four pixels around it. A
+//    step is kept only if each of those pixels' own vector back returns within
+//    kMaxRoundTripPixels of where the step started: across an occlusion, an edge between
+//    surfaces that move apart, or the image's border, it does not. This is the match for what
+//    moves with the surface (a texture, an edge).
+// 2. The same pixel p of n, where the motion did not already lead: the match for what stays on
+//    the screen while the surface moves under it, which on a model turning under still lights
+//    is most of its shading (the mug of benchmarks/temporal_flicker.sh: the frame-to-frame
+//    difference after following the surface is a third of the one without, and smaller still
+//    with half its motion).
+// Each candidate's weight is the non-local-means distance (pixel_distance.h) between the
+// centre's 3 x 3 patch around p and the candidate's, in units of the two frames' remaining
+// variance (DenoisedColour::variance), so that a real change is not averaged in:
+// w = exp(-max(D, 0) / kTemporalBandwidth^2). The result is the weighted mean of p's own value
+// (weight 1) and the candidates'.
 // Deterministic: each pixel's result depends on the frames alone, not on threads.
 #pragma once
 

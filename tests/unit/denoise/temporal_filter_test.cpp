@@ -75,14 +75,26 @@ TEST(TemporalFilter, FollowsTheMotionToTheSamePointOfTheSurface) {
 }
 
 TEST(TemporalFilter, APointWhoseWayBackDoesNotReturnGetsNoWeight) {
-    // The centre says its pixels move 2 right, but the next frame's pixels say they came from
-    // where they are (an occlusion): the next frame is not used.
-    std::vector<SequenceFrame> frames = {frame([](int, int) { return 0.5f; }, 1e-2f, 2.0f, 0.0f),
-                                         frame([](int, int) { return 0.51f; }, 1e-2f)};
+    // The centre says its pixels move 2 right, and the next frame shows them there (slid 2
+    // right, within noise), but its pixels say they came from where they are (an occlusion):
+    // that point is not used, nor the same pixel, which shows another column.
+    std::vector<SequenceFrame> frames = {frame([](int x, int) { return 0.1f * float(x); }, 1e-4f, 2.0f, 0.0f),
+                                         frame([](int x, int) { return 0.1f * float(x - 2) + 0.01f; }, 1e-4f)};
     EXPECT_EQ(temporalFilter(pointers(frames), 0), frames[0].denoised.colour);
     // With a way back that returns, it is.
     frames[1].motion.toPreviousX.assign(kPixels, -2.0f);
-    EXPECT_NEAR(at(temporalFilter(pointers(frames), 0), 10, 4), 0.505f, 1e-6f);
+    EXPECT_NEAR(at(temporalFilter(pointers(frames), 0), 10, 4), 1.005f, 1e-6f);
+}
+
+TEST(TemporalFilter, ShadingThatStaysOnTheScreenIsFoundAtTheSamePixel) {
+    // The surface slides 2 pixels right per frame, but what the pixels show stays where it is
+    // (the shading of an object turning under still lights): the same pixel of the neighbour
+    // is the match, within noise, and the point the surface moved to is not.
+    const std::array<float, 2> offsets = {0.003f, 0.001f};
+    std::vector<SequenceFrame> frames;
+    for (const float offset : offsets)
+        frames.push_back(frame([&](int x, int) { return 0.1f * float(x) + offset; }, 1e-4f, 2.0f, 0.0f));
+    EXPECT_NEAR(at(temporalFilter(pointers(frames), 0), 10, 4), 1.002f, 1e-6f);
 }
 
 TEST(TemporalFilter, AChangeBeyondTheNoiseIsNotAveragedIn) {
