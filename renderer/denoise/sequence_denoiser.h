@@ -34,10 +34,10 @@ inline constexpr std::string_view kTemporalDenoiserName = "NFOR temporal";
 /// The most memory the pass holds at once, per pixel, for frames whose files have `channels`
 /// channels: 2 kTemporalRadius + 1 frames read (each as an image and as the 10 planes of its
 /// SequenceFrame), the denoiser's planes for the frame being read (kDenoiserBytesPerPixel),
-/// temporalFilter's scratch (30 planes' worth: two frames' correspondences, the sums, one
-/// neighbour's values and distances; counted from the code) and the frame being written.
+/// temporalFilter's scratch (52 planes' worth: four sets of correspondences, the sums, one
+/// candidate's values and distances; counted from the code) and the frame being written.
 inline constexpr std::uint64_t sequenceDenoiseBytesPerPixel(std::uint64_t channels) {
-    return (2 * kTemporalRadius + 1) * 4 * (channels + 10) + kDenoiserBytesPerPixel + 4 * 30 + 4 * channels;
+    return (2 * kTemporalRadius + 1) * 4 * (channels + 10) + kDenoiserBytesPerPixel + 4 * 52 + 4 * channels;
 }
 
 struct SequenceDenoisedFrame {

@@ -159,12 +159,22 @@ void gather(const SequenceFrame& centre, const SequenceFrame& other, const Corre
     });
 }
 
-// The second candidate of each neighbour: the centre's own pixel, where the motion did not
-// already lead there (a still surface, whose one correspondence is not counted twice).
+// A candidate of the same-pixel search, where the motion did not already lead there (a still
+// surface, whose one correspondence is not counted twice).
 Correspondences samePixelsElsewhere(const Correspondences& identity, const Correspondences& moved) {
     Correspondences result = identity;
     for (std::size_t p = 0; p < result.size(); ++p)
         if (moved[p].valid && moved[p].x == identity[p].x && moved[p].y == identity[p].y) result[p].valid = false;
+    return result;
+}
+
+// The pixels (ox, oy) away from the centre's own, those inside the image.
+Correspondences shifted(const Correspondences& identity, int ox, int oy, int width, int height) {
+    Correspondences result = identity;
+    for (std::size_t p = 0; p < result.size(); ++p) {
+        const float x = identity[p].x + float(ox), y = identity[p].y + float(oy);
+        result[p].valid = bilinearTaps(x, y, width, height, result[p]);
+    }
     return result;
 }
 
@@ -192,7 +202,10 @@ RgbPlanes temporalFilter(std::span<const SequenceFrame* const> window, std::size
             const std::size_t next = forward ? from + 1 : from - 1;
             to = chain(to, *window[from], *window[next], forward);
             gather(here, *window[next], to, bandwidth, sums);
-            gather(here, *window[next], samePixelsElsewhere(identity, to), bandwidth, sums);
+            for (int oy = -1; oy <= 1; ++oy)
+                for (int ox = -1; ox <= 1; ++ox)
+                    gather(here, *window[next], samePixelsElsewhere(shifted(identity, ox, oy, width, height), to),
+                           bandwidth, sums);
             from = next;
         }
     }

@@ -13,11 +13,12 @@
 //    kMaxRoundTripPixels of where the step started: across an occlusion, an edge between
 //    surfaces that move apart, or the image's border, it does not. This is the match for what
 //    moves with the surface (a texture, an edge).
-// 2. The same pixel p of n, where the motion did not already lead: the match for what stays on
-//    the screen while the surface moves under it, which on a model turning under still lights
-//    is most of its shading (the mug of benchmarks/temporal_flicker.sh: the frame-to-frame
-//    difference after following the surface is a third of the one without, and smaller still
-//    with half its motion).
+// 2. The same pixel p of n and the 8 around it, where the motion did not already lead: the
+//    match for what stays on the screen while the surface moves under it, which on a model
+//    turning under still lights is most of its shading (the mug of
+//    benchmarks/temporal_flicker.sh: the frame-to-frame difference after following the surface
+//    is a third of the one without, and smaller still with half its motion), and, a pixel
+//    aside, for an edge that moved less than the surface.
 // Each candidate's weight is the non-local-means distance (pixel_distance.h) between the
 // centre's 3 x 3 patch around p and the candidate's, in units of the two frames' remaining
 // variance (DenoisedColour::variance), so that a real change is not averaged in:

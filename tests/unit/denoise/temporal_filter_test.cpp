@@ -48,13 +48,20 @@ TEST(TemporalFilter, AFrameAloneKeepsItsColour) {
 }
 
 TEST(TemporalFilter, AStillSequenceIsTheMeanOfFramesThatAgreeWithinTheirNoise) {
-    // Offsets well within the standard deviation 0.1: every neighbour gets the full weight.
+    // Offsets well within the standard deviation 0.1: every candidate gets the full weight, the
+    // point the motion leads to (the pixel itself) and the 8 pixels around it, those inside.
     const std::array<float, 5> offsets = {0.004f, -0.002f, 0.003f, 0.001f, -0.001f};
     std::vector<SequenceFrame> frames;
     for (const float offset : offsets) frames.push_back(frame([&](int, int) { return 0.5f + offset; }, 1e-2f));
     const RgbPlanes result = temporalFilter(pointers(frames), 2);
-    for (int y = 0; y < kHeight; ++y)
-        for (int x = 0; x < kWidth; ++x) EXPECT_NEAR(at(result, x, y), 0.501f, 1e-6f) << x << ", " << y;
+    const float neighbours = 4 * 0.5f + (0.004f - 0.002f + 0.001f - 0.001f);
+    for (int y = 0; y < kHeight; ++y) {
+        for (int x = 0; x < kWidth; ++x) {
+            const int inside = (x == 0 || x == kWidth - 1 ? 2 : 3) * (y == 0 || y == kHeight - 1 ? 2 : 3);
+            EXPECT_NEAR(at(result, x, y), (0.503f + float(inside) * neighbours) / float(1 + 4 * inside), 1e-6f)
+                << x << ", " << y;
+        }
+    }
 }
 
 TEST(TemporalFilter, FollowsTheMotionToTheSamePointOfTheSurface) {
@@ -77,24 +84,26 @@ TEST(TemporalFilter, FollowsTheMotionToTheSamePointOfTheSurface) {
 TEST(TemporalFilter, APointWhoseWayBackDoesNotReturnGetsNoWeight) {
     // The centre says its pixels move 2 right, and the next frame shows them there (slid 2
     // right, within noise), but its pixels say they came from where they are (an occlusion):
-    // that point is not used, nor the same pixel, which shows another column.
-    std::vector<SequenceFrame> frames = {frame([](int x, int) { return 0.1f * float(x); }, 1e-4f, 2.0f, 0.0f),
-                                         frame([](int x, int) { return 0.1f * float(x - 2) + 0.01f; }, 1e-4f)};
+    // that point is not used, nor the pixels at and around the centre's, which show other
+    // columns (1 apart: weights that are exactly 0).
+    std::vector<SequenceFrame> frames = {frame([](int x, int) { return float(x); }, 1e-4f, 2.0f, 0.0f),
+                                         frame([](int x, int) { return float(x - 2) + 0.01f; }, 1e-4f)};
     EXPECT_EQ(temporalFilter(pointers(frames), 0), frames[0].denoised.colour);
     // With a way back that returns, it is.
     frames[1].motion.toPreviousX.assign(kPixels, -2.0f);
-    EXPECT_NEAR(at(temporalFilter(pointers(frames), 0), 10, 4), 1.005f, 1e-6f);
+    EXPECT_NEAR(at(temporalFilter(pointers(frames), 0), 10, 4), 10.005f, 1e-5f);
 }
 
 TEST(TemporalFilter, ShadingThatStaysOnTheScreenIsFoundAtTheSamePixel) {
     // The surface slides 2 pixels right per frame, but what the pixels show stays where it is
-    // (the shading of an object turning under still lights): the same pixel of the neighbour
-    // is the match, within noise, and the point the surface moved to is not.
+    // (the shading of an object turning under still lights): the neighbour's same pixel, and
+    // those above and below it in the same column, match within noise; the point the surface
+    // moved to and the columns beside do not.
     const std::array<float, 2> offsets = {0.003f, 0.001f};
     std::vector<SequenceFrame> frames;
     for (const float offset : offsets)
         frames.push_back(frame([&](int x, int) { return 0.1f * float(x) + offset; }, 1e-4f, 2.0f, 0.0f));
-    EXPECT_NEAR(at(temporalFilter(pointers(frames), 0), 10, 4), 1.002f, 1e-6f);
+    EXPECT_NEAR(at(temporalFilter(pointers(frames), 0), 10, 4), (1.003f + 3 * 1.001f) / 4, 1e-6f);
 }
 
 TEST(TemporalFilter, AChangeBeyondTheNoiseIsNotAveragedIn) {
