@@ -98,8 +98,8 @@ void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, 
     command
         .add_flag("--denoise-temporal", denoiseTemporal,
                   fmt::format("Denoise as --denoise does, then, once every frame of the sequence is written, "
-                              "each frame again with the samples of up to {} frames either side added where the "
-                              "motion AOV (which it adds) follows the same surface: a steadier sequence",
+                              "each frame again averaged with up to {} frames either side where they agree within "
+                              "the noise left (following the motion AOV, which it adds, and at the same pixel)",
                               kTemporalRadius))
         ->excludes("--denoise");
 }

@@ -160,9 +160,9 @@ CLI::App* TurntableCommand::attach(CLI::App& app) {
                   "Denoise every frame (written into the scene file): R, G, B are the denoised colour, the "
                   "rendered one is kept as noisy.R/G/B beside what the denoiser reads");
     sub->add_flag("--denoise-temporal", denoiseTemporal,
-                  fmt::format("Denoise as --denoise does, then each frame again with the samples of up to {} "
-                              "frames either side (written into the scene file as \"denoise\": \"temporal\"): "
-                              "a turntable that does not flicker",
+                  fmt::format("Denoise as --denoise does, then each frame again averaged with up to {} frames "
+                              "either side where they agree within the noise left (written into the scene file as "
+                              "\"denoise\": \"temporal\")",
                               kTemporalRadius))
         ->excludes("--denoise");
     sub->add_option("--min-spp", minSamplesPerPixel,
