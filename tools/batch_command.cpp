@@ -240,6 +240,17 @@ int BatchCommand::run() const {
             if (frame.status == FrameRecordStatus::Failed) remaining.finished(false);
         fmt::print(stderr, "versor: error: scene {} ({}) failed: {}\n", scene.path, scene.origin, scene.error);
     };
+    callbacks.sequenceDenoised = [&](const SceneRecord& scene, std::size_t frames, bool leftToOther) {
+        if (quiet) return;
+        if (leftToOther)
+            fmt::print(stderr,
+                       "versor: scene {} ({}): its frames are denoised with their neighbours by the worker that "
+                       "renders its last ones\n",
+                       scene.path, scene.origin);
+        else
+            fmt::print(stderr, "versor: scene {} ({}): denoised {} again with their neighbouring frames\n", scene.path,
+                       scene.origin, plural(frames, "frame"));
+    };
     const BatchReport result = runBatch(plan, options, callbacks);
     if (progress) progress->finish();
     printSummary(result);

@@ -184,6 +184,8 @@ public:
             }
             m_scene.status = SceneRecordStatus::Done;
             m_run.save();
+            if (loaded.output.denoise == DenoiseMode::Temporal && m_run.callbacks.sequenceDenoised)
+                m_run.callbacks.sequenceDenoised(m_scene, result.denoisedAgain, result.temporalPassLeftToOther);
         } catch (const std::exception& e) {
             // Any exception, not only versor::Error, is this scene's failure: the others render.
             m_held.clear();

@@ -43,6 +43,10 @@ struct BatchCallbacks {
     std::function<void(const SceneRecord&, const FrameRecord&, std::size_t index, std::size_t count)> frameFinished;
     /// After a scene failed (its error is in the record).
     std::function<void(const SceneRecord&)> sceneFailed;
+    /// After the frames of a scene denoised with their neighbours ("denoise": "temporal") were
+    /// rendered: the pass wrote `frames` again, or (leftToOther) it was left to the worker that
+    /// renders the sequence's last frames (renderSequence).
+    std::function<void(const SceneRecord&, std::size_t frames, bool leftToOther)> sequenceDenoised;
 };
 
 /// Throws IoError for the first folder the shard would write in (every output folder of its

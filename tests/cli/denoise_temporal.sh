@@ -58,12 +58,14 @@ expect_status 0
 # Shards of one job: the first leaves the pass to the second, which finds every frame on disk
 # and denoises the whole sequence as one render does.
 echo "spin.json --denoise temporal -o shards/spin.####.exr" >shard_jobs.txt
-run_versor batch --job-file shard_jobs.txt --shard 0/2 -q
+run_versor batch --job-file shard_jobs.txt --shard 0/2
 expect_status 0
+expect_stderr_contains "its frames are denoised with their neighbours by the worker that renders its last ones"
 [[ $(attribute_of "$(oiiotool --info -v shards/spin.0001.exr)" versor:denoiser) == '"NFOR"' ]] ||
     fail "the first shard ran the temporal pass without the second shard's frames"
-run_versor batch --job-file shard_jobs.txt --shard 1/2 -q
+run_versor batch --job-file shard_jobs.txt --shard 1/2
 expect_status 0
+expect_stderr_contains "denoised 5 frames again with their neighbouring frames"
 for frame in 1 2 3 4 5; do
     expect_same_exr "one/spin.000$frame.exr" "shards/spin.000$frame.exr" versor:denoiseSeconds versor:threads \
         renderTimeSeconds versor:commandLine versor:scene versor:sceneHash versor:renderKey
