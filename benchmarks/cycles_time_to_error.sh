@@ -98,18 +98,6 @@ versor_rungs=(
     "both --spp 4096 --min-spp 4 --noise-threshold 0.1 --denoise"
 )
 
-# timed LOG COMMAND...: runs the command with its output in LOG; prints "wall cpu" seconds.
-timed() {
-    local log=$1
-    shift
-    if ! /usr/bin/time -f '%e %U %S' -o "$dir/seconds" "$@" > "$log" 2>&1; then
-        echo "cycles_time_to_error.sh: failed: $*" >&2
-        tail -n 20 "$log" >&2
-        exit 1
-    fi
-    tail -n 1 "$dir/seconds" | awk '{ printf "%s %.2f\n", $1, $2 + $3 }'
-}
-
 # relmse FILE REFERENCE: the relative MSE of FILE's colour against the reference's.
 relmse() {
     "$versor" compare "$1" "$2" --channels rgb --json="$dir/report.json" > /dev/null 2>&1 || true

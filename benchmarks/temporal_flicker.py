@@ -88,7 +88,8 @@ def main(argv):
             flicker.append(np.mean(excess * excess / (ref_here * ref_here + EPSILON), axis=1))
         rel_mse = np.mean([np.mean((i - r) ** 2 / (r * r + EPSILON)) for i, r in zip(images, ref)])
         flicker = np.sort(np.concatenate(flicker))
-        top = np.sum(flicker[-max(1, flicker.size // 100):]) / np.sum(flicker)
+        total = np.sum(flicker)
+        top = np.sum(flicker[-max(1, flicker.size // 100):]) / total if total > 0 else 0.0
         print(f"{name:<22} {np.mean(flicker):>10.3e} {np.median(flicker):>10.3e} {100 * top:>7.0f}% {rel_mse:>10.3e}")
 
 

@@ -51,6 +51,7 @@ done
 [[ "$resolution" =~ ^[1-9][0-9]*x[1-9][0-9]*$ ]] || { echo "temporal_flicker.sh: expected WxH, found '$resolution'" >&2; exit 2; }
 
 cd "$(dirname "$0")/.."
+source benchmarks/run_statistics.sh
 versor="$build/bin/versor"
 [[ -x "$versor" ]] || { echo "temporal_flicker.sh: no $versor; build first" >&2; exit 1; }
 work="$build/temporal-flicker"
@@ -58,29 +59,22 @@ key="$(basename "$model" .obj)-$up-$resolution-$frames"
 mkdir -p "$work"
 scene="$work/$key.json"
 "$versor" turntable "$model" --up "$up" --frames "$frames" --resolution "$resolution" --no-render --force \
-    --scene-out "$scene" -o "$work/unused.####.exr" -q 2>/dev/null ||
-    "$versor" turntable "$model" --up "$up" --frames "$frames" --resolution "$resolution" --no-render --force \
-        --scene-out "$scene" -o "$work/unused.####.exr"
-
-cpu_seconds() {  # the CPU seconds (user + system) of a command, its output to stderr
-    local times
-    times="$(mktemp)"
-    /usr/bin/time -f '%U %S' -o "$times" "$@" >/dev/null 2>"$work/last.log" || { cat "$work/last.log" >&2; exit 1; }
-    awk '{ printf "%.2f", $1 + $2 }' "$times"
-    rm -f "$times"
-}
+    --scene-out "$scene" -o "$work/unused.####.exr" -q
 
 reference="$work/reference-$key-$reference_spp"
 if [[ ! -f "$reference/frame.$(printf %04d "$frames").exr" ]]; then
     echo "rendering the converged sequence ($frames frames at $reference_spp spp, cached in $reference)" >&2
-    seconds="$(cpu_seconds "$versor" render "$scene" --spp "$reference_spp" --denoise-temporal -o "$reference/frame.####.exr")"
+    read -r _ seconds < <(timed "$work/last.log" "$versor" render "$scene" --spp "$reference_spp" --denoise-temporal \
+        -o "$reference/frame.####.exr")
     echo "  $seconds CPU seconds" >&2
 fi
 
 test="$work/test-$key-$spp"
 rm -rf "$test" "$test-each"
-render_seconds="$(cpu_seconds "$versor" render "$scene" --spp "$spp" --denoise -o "$test-each/frame.####.exr")"
-temporal_seconds="$(cpu_seconds "$versor" render "$scene" --spp "$spp" --denoise-temporal -o "$test/frame.####.exr")"
+read -r _ render_seconds < <(timed "$work/last.log" "$versor" render "$scene" --spp "$spp" --denoise \
+    -o "$test-each/frame.####.exr")
+read -r _ temporal_seconds < <(timed "$work/last.log" "$versor" render "$scene" --spp "$spp" --denoise-temporal \
+    -o "$test/frame.####.exr")
 echo "$frames frames of $resolution at $spp spp: $render_seconds CPU s rendered and denoised frame by frame," \
     "$temporal_seconds CPU s with the temporal pass"
 /usr/bin/python3 benchmarks/temporal_flicker.py --frames "$frames" "$reference/frame.%04d.exr" \

@@ -96,11 +96,12 @@ void OverrideOptions::attach(CLI::App& command, const std::string& threadsHelp, 
                                  "`versor denoise` reads again; needs --spp {} or more",
                                  kMinDenoiseSamplesPerPixel));
     command
-        .add_flag("--denoise-temporal", denoiseTemporal,
-                  fmt::format("Denoise as --denoise does, then, once every frame of the sequence is written, "
-                              "each frame again averaged with up to {} frames either side where they agree within "
-                              "the noise left (following the motion AOV, which it adds, and at the same pixel)",
-                              kTemporalRadius))
+        .add_flag(
+            "--denoise-temporal", denoiseTemporal,
+            fmt::format("Denoise as --denoise does, then, once every frame of the sequence is written, "
+                        "each frame again averaged with up to {} frames either side where they agree within "
+                        "the noise left (following the motion AOV, which it adds, and at and around the same pixel)",
+                        kTemporalRadius))
         ->excludes("--denoise");
 }
 

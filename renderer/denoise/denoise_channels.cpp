@@ -1,11 +1,13 @@
 #include "renderer/denoise/denoise_channels.h"
 
 #include <algorithm>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "renderer/core/error.h"
+#include "renderer/core/plural.h"
 #include "renderer/image/noisy_colour.h"
 
 namespace versor {
@@ -24,6 +26,13 @@ RgbPlanes rgbPlanesOf(const Image& image, const char* layer, const char* x, cons
     return {planeOf(image, image.channelIndex(fmt::format("{}.{}", layer, x))),
             planeOf(image, image.channelIndex(fmt::format("{}.{}", layer, y))),
             planeOf(image, image.channelIndex(fmt::format("{}.{}", layer, z)))};
+}
+
+// "no halfA.R, Z channels (`whatHasThem` has them)" for channels an image lacks.
+void throwIfMissing(const std::vector<std::string>& missing, std::string_view whatHasThem) {
+    if (missing.empty()) return;
+    throw Error(fmt::format("no {} {} ({} has them)", fmt::join(missing, ", "), nounFor(missing.size(), "channel"),
+                            whatHasThem));
 }
 
 }  // namespace
@@ -55,9 +64,7 @@ std::vector<std::string> missingTemporalChannels(const Image& image) {
 }
 
 DenoiseInput denoiseInputOf(const Image& image) {
-    if (const std::vector<std::string> missing = missingDenoiseChannels(image); !missing.empty())
-        throw Error(fmt::format("no {} channel{} (a frame rendered with --denoise or \"denoise\": true has them)",
-                                fmt::join(missing, ", "), missing.size() == 1 ? "" : "s"));
+    throwIfMissing(missingDenoiseChannels(image), "a frame rendered with --denoise or \"denoise\": true");
     DenoiseInput input;
     input.width = image.width();
     input.height = image.height();
@@ -71,11 +78,8 @@ DenoiseInput denoiseInputOf(const Image& image) {
 }
 
 FrameMotion frameMotionOf(const Image& image) {
-    if (const std::vector<std::string> missing = missingTemporalChannels(image); !missing.empty())
-        throw Error(
-            fmt::format("no {} channel{} (a frame of a sequence rendered with --denoise-temporal or "
-                        "\"denoise\": \"temporal\" has them)",
-                        fmt::join(missing, ", "), missing.size() == 1 ? "" : "s"));
+    throwIfMissing(missingTemporalChannels(image),
+                   "a frame of a sequence rendered with --denoise-temporal or \"denoise\": \"temporal\"");
     return {planeOf(image, image.channelIndex("motion.X")), planeOf(image, image.channelIndex("motion.Y")),
             planeOf(image, image.channelIndex("motionNext.X")), planeOf(image, image.channelIndex("motionNext.Y"))};
 }

@@ -115,19 +115,25 @@ struct NeighbourSums {
     }
 };
 
-// Adds neighbour `other`, whose points `to` gives, to `sums`.
-void gather(const SequenceFrame& centre, const SequenceFrame& other, const Correspondences& to, float bandwidth,
-            NeighbourSums& sums) {
+// Adds neighbour `other`, whose points `to` gives, to `sums`; not at a pixel where `except`
+// (if given) leads to the same point, already counted (a still surface's motion and its own
+// pixel).
+void gather(const SequenceFrame& centre, const SequenceFrame& other, const Correspondences& to,
+            const Correspondences* except, NeighbourSums& sums) {
     const int width = centre.width, height = centre.height;
     const DenoisedColour& here = centre.denoised;
     const DenoisedColour& there = other.denoised;
     // Each pixel's correspondence's colour, and the distance between the two.
     const std::size_t pixels = to.size();
+    const auto usable = [&](std::size_t p) {
+        if (!to[p].valid) return false;
+        return !(except && (*except)[p].valid && (*except)[p].x == to[p].x && (*except)[p].y == to[p].y);
+    };
     RgbPlanes value;
     for (Plane& plane : value) plane.assign(pixels, 0.0f);
     Plane distance(pixels, 0.0f);
     tbb::parallel_for(std::size_t(0), pixels, [&](std::size_t p) {
-        if (!to[p].valid) return;
+        if (!usable(p)) return;
         float sum = 0.0f;
         for (int c = 0; c < 3; ++c) {
             value[c][p] = sample(there.colour[c], to[p]);
@@ -141,46 +147,45 @@ void gather(const SequenceFrame& centre, const SequenceFrame& other, const Corre
     tbb::parallel_for(0, height, [&](int y) {
         for (int x = 0; x < width; ++x) {
             const std::size_t p = std::size_t(y) * std::size_t(width) + std::size_t(x);
-            if (!to[p].valid) continue;
+            if (!usable(p)) continue;
             float sum = 0.0f;
             int count = 0;
             for (int dy = std::max(0, y - kPatchRadius); dy <= std::min(height - 1, y + kPatchRadius); ++dy) {
                 for (int dx = std::max(0, x - kPatchRadius); dx <= std::min(width - 1, x + kPatchRadius); ++dx) {
                     const std::size_t o = std::size_t(dy) * std::size_t(width) + std::size_t(dx);
-                    if (!to[o].valid) continue;
+                    if (!usable(o)) continue;
                     sum += distance[o];
                     ++count;
                 }
             }
-            const float w = negativeExp(std::max(sum / float(count), 0.0f) * (1.0f / (bandwidth * bandwidth)));
+            const float w =
+                negativeExp(std::max(sum / float(count), 0.0f) * (1.0f / (kTemporalBandwidth * kTemporalBandwidth)));
             for (int c = 0; c < 3; ++c) sums.colour[c][p] += w * value[c][p];
             sums.weight[p] += w;
         }
     });
 }
 
-// A candidate of the same-pixel search, where the motion did not already lead there (a still
-// surface, whose one correspondence is not counted twice).
-Correspondences samePixelsElsewhere(const Correspondences& identity, const Correspondences& moved) {
-    Correspondences result = identity;
-    for (std::size_t p = 0; p < result.size(); ++p)
-        if (moved[p].valid && moved[p].x == identity[p].x && moved[p].y == identity[p].y) result[p].valid = false;
-    return result;
-}
-
-// The pixels (ox, oy) away from the centre's own, those inside the image.
-Correspondences shifted(const Correspondences& identity, int ox, int oy, int width, int height) {
-    Correspondences result = identity;
-    for (std::size_t p = 0; p < result.size(); ++p) {
-        const float x = identity[p].x + float(ox), y = identity[p].y + float(oy);
-        result[p].valid = bilinearTaps(x, y, width, height, result[p]);
+// The same-pixel search's candidates, the same for every neighbour: the pixels (ox, oy) away
+// from each pixel's own, |ox|, |oy| <= 1, in rows of oy; those inside the image.
+std::vector<Correspondences> samePixelSearch(int width, int height) {
+    std::vector<Correspondences> candidates;
+    for (int oy = -1; oy <= 1; ++oy) {
+        for (int ox = -1; ox <= 1; ++ox) {
+            Correspondences& shifted = candidates.emplace_back(std::size_t(width) * std::size_t(height));
+            for (std::size_t p = 0; p < shifted.size(); ++p) {
+                const float x = float(p % std::size_t(width)) + 0.5f + float(ox);
+                const float y = float(p / std::size_t(width)) + 0.5f + float(oy);
+                shifted[p].valid = bilinearTaps(x, y, width, height, shifted[p]);
+            }
+        }
     }
-    return result;
+    return candidates;
 }
 
 }  // namespace
 
-RgbPlanes temporalFilter(std::span<const SequenceFrame* const> window, std::size_t centre, float bandwidth) {
+RgbPlanes temporalFilter(std::span<const SequenceFrame* const> window, std::size_t centre) {
     if (centre >= window.size()) throw Error("temporal filter: the centre frame is not in the window");
     const SequenceFrame& here = *window[centre];
     const int width = here.width, height = here.height;
@@ -188,12 +193,8 @@ RgbPlanes temporalFilter(std::span<const SequenceFrame* const> window, std::size
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
 
     NeighbourSums sums(pixels);
-    Correspondences identity(pixels);
-    for (std::size_t p = 0; p < pixels; ++p) {
-        bilinearTaps(float(p % std::size_t(width)) + 0.5f, float(p / std::size_t(width)) + 0.5f, width, height,
-                     identity[p]);
-        identity[p].valid = true;
-    }
+    const std::vector<Correspondences> search = samePixelSearch(width, height);
+    const Correspondences& identity = search[4];  // (0, 0)
     for (const bool forward : {false, true}) {
         Correspondences to = identity;
         std::size_t from = centre;
@@ -201,11 +202,8 @@ RgbPlanes temporalFilter(std::span<const SequenceFrame* const> window, std::size
             if (forward ? from + 1 >= window.size() : from == 0) break;
             const std::size_t next = forward ? from + 1 : from - 1;
             to = chain(to, *window[from], *window[next], forward);
-            gather(here, *window[next], to, bandwidth, sums);
-            for (int oy = -1; oy <= 1; ++oy)
-                for (int ox = -1; ox <= 1; ++ox)
-                    gather(here, *window[next], samePixelsElsewhere(shifted(identity, ox, oy, width, height), to),
-                           bandwidth, sums);
+            gather(here, *window[next], to, nullptr, sums);
+            for (const Correspondences& candidate : search) gather(here, *window[next], candidate, &to, sums);
             from = next;
         }
     }

@@ -60,7 +60,6 @@ struct SequenceFrame {
 /// `window` holds consecutive frames of one sequence in order, all of the same size (only
 /// kTemporalRadius either side of the centre count). Throws versor::Error for frames of
 /// different sizes or planes of the wrong length.
-RgbPlanes temporalFilter(std::span<const SequenceFrame* const> window, std::size_t centre,
-                         float bandwidth = kTemporalBandwidth);
+RgbPlanes temporalFilter(std::span<const SequenceFrame* const> window, std::size_t centre);
 
 }  // namespace versor

@@ -56,6 +56,11 @@ bool hasPreview(const std::string& framePath, const OutputSettings& output) {
     return output.preview && !displayFileFormatOf(framePath);
 }
 
+void writePreviewIfAsked(const std::string& exrPath, const Image& image, const OutputSettings& output) {
+    if (hasPreview(exrPath, output))
+        writeDisplayImage(previewPath(exrPath), DisplayFileFormat::Png, image, output.display);
+}
+
 void writeFrame(const std::string& exrPath, const RenderedFrame& frame, const Camera& camera,
                 const OutputSettings& output, const FrameMetadata& metadata) {
     writeFrameUncommitted(exrPath, frame, camera, output, metadata)->commit();
@@ -130,8 +135,7 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
         options.attributes["versor:denoiseSeconds"] = static_cast<float>(*denoiseSeconds);
     }
     std::unique_ptr<AtomicFile> exr = writeExrUncommitted(exrPath, image, options);
-    if (hasPreview(exrPath, output))
-        writeDisplayImage(previewPath(exrPath), DisplayFileFormat::Png, image, output.display);
+    writePreviewIfAsked(exrPath, image, output);
     return exr;
 }
 

@@ -77,4 +77,8 @@ std::string previewPath(const std::string& exrPath);
 /// the frame is an EXR (a picture frame already is one).
 bool hasPreview(const std::string& framePath, const OutputSettings& output);
 
+/// Writes `image`'s preview PNG beside the EXR frame at `exrPath` when hasPreview() (atomically;
+/// through the output's view and exposure): for a frame written, or written again.
+void writePreviewIfAsked(const std::string& exrPath, const Image& image, const OutputSettings& output);
+
 }  // namespace versor

@@ -16,7 +16,6 @@
 #include "renderer/core/seconds_since.h"
 #include "renderer/core/warnings.h"
 #include "renderer/denoise/sequence_denoiser.h"
-#include "renderer/image/display_image_file.h"
 #include "renderer/render/frame_memory.h"
 #include "renderer/render/frame_output.h"
 #include "renderer/render/frame_poses.h"
@@ -212,15 +211,12 @@ private:
 
     // The temporal pass over its frames, in frame order, once all are on disk.
     void denoiseAgainWithNeighbours() {
-        std::vector<std::pair<std::int32_t, std::string>> frames;
-        if (m_options.temporalFrames.empty())
-            for (std::size_t i = 0; i < m_frames.size(); ++i) frames.emplace_back(m_frames[i], m_paths[i]);
-        for (const std::int32_t frame : m_options.temporalFrames)
-            frames.emplace_back(frame, frameOutputPath(m_scene, frame, m_options.outputOrigin));
+        std::vector<std::int32_t> frames = m_options.temporalFrames.empty() ? m_frames : m_options.temporalFrames;
         std::sort(frames.begin(), frames.end());
         frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
         std::vector<std::string> paths;
-        for (const auto& [frame, path] : frames) {
+        for (const std::int32_t frame : frames) {
+            const std::string path = frameOutputPath(m_scene, frame, m_options.outputOrigin);
             if (!frameAlreadyComplete(m_scene, frame, path)) {
                 m_result.temporalPassLeftToOther = true;
                 return;
@@ -232,9 +228,7 @@ private:
         SequenceDenoiseCallbacks callbacks;
         callbacks.cancelled = [&] { return m_callbacks.cancel && m_callbacks.cancel->load(); };
         callbacks.frameDone = [&](const SequenceDenoisedFrame& done, std::size_t count) {
-            if (hasPreview(done.path, m_scene.output))
-                writeDisplayImage(previewPath(done.path), DisplayFileFormat::Png, *done.written,
-                                  m_scene.output.display);
+            writePreviewIfAsked(done.path, *done.written, m_scene.output);
             ++m_result.denoisedAgain;
             if (m_callbacks.frameDenoisedAgain)
                 m_callbacks.frameDenoisedAgain(done.path, done.index, count, done.seconds);
