@@ -15,10 +15,12 @@ namespace {
 Vec3 toDouble(const Vec3f& v) { return Vec3(v); }
 Vec2 toDouble(const Vec2f& v) { return {double(v.x), double(v.y)}; }
 
-bool isFiniteMotion(const ScreenMotion& m) {
-    return std::isfinite(m.toPrevious.x) && std::isfinite(m.toPrevious.y) && std::isfinite(m.toNext.x) &&
-           std::isfinite(m.toNext.y);
-}
+// 0 for a finite value, NaN for an infinite or NaN one (x - x): the sum of such terms is 0
+// exactly when all of them are finite, an add a value where testing each one was a compare
+// and a branch (the build does not assume finite maths, so x - x is not folded away).
+float finiteTerm(float x) { return x - x; }
+float finiteTerms(const Vec3f& v) { return finiteTerm(v.x) + finiteTerm(v.y) + finiteTerm(v.z); }
+float finiteTerms(const Vec2f& v) { return finiteTerm(v.x) + finiteTerm(v.y); }
 
 // The mean of n values with sum `sum`, 0 for none.
 Vec3 meanOf(const Vec3& sum, std::uint32_t n) { return n == 0 ? Vec3{} : sum / double(n); }
@@ -75,17 +77,17 @@ Film::Film(int width, int height, FilmOptions options) : m_width(width), m_heigh
     }
 }
 
-bool Film::isFinite(const FilmSample& s) const {
-    if (!versor::isFinite(s.radiance) || !std::isfinite(s.alpha)) return false;
-    if (m_options.albedo && !versor::isFinite(s.albedo)) return false;
-    if (m_options.normal && !versor::isFinite(s.normal)) return false;
+// Inlined into addSample, its one caller: out of line it cost 18 instructions a sample.
+__attribute__((always_inline)) inline bool Film::isFinite(const FilmSample& s) const {
+    float terms = finiteTerms(s.radiance) + finiteTerm(s.alpha);
+    if (m_options.albedo) terms += finiteTerms(s.albedo);
+    if (m_options.normal) terms += finiteTerms(s.normal);
     // +inf is a miss; NaN and -inf are bugs upstream.
-    if (m_options.depth && !(std::isfinite(s.depth) || s.depth == kFilmMissDepth)) return false;
-    if (m_options.motion && s.motion && !isFiniteMotion(*s.motion)) return false;
+    if (m_options.depth && s.depth != kFilmMissDepth) terms += finiteTerm(s.depth);
+    if (m_options.motion && s.motion) terms += finiteTerms(s.motion->toPrevious) + finiteTerms(s.motion->toNext);
     const ShadowCatch& c = s.catcher;
-    if (c.caught && !(versor::isFinite(c.background) && std::isfinite(c.lit) && std::isfinite(c.unshadowed)))
-        return false;
-    return true;
+    if (c.caught) terms += finiteTerms(c.background) + finiteTerm(c.lit) + finiteTerm(c.unshadowed);
+    return terms == 0.0f;
 }
 
 bool Film::addSample(int x, int y, const FilmSample& sample) {

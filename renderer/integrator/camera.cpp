@@ -132,35 +132,42 @@ CameraRay Camera::generateRay(const Vec2& raster, const Vec2f& lensSample, float
 
 CameraRay Camera::rayFrom(const Mat3& rotation, const Vec3& position, const Vec2& raster,
                           const Vec2f& lensSample) const {
-    // The point of the z = -1 plane this raster position sees; raster y runs down, camera y up.
-    const Vec3 onPlane{(2.0 * raster.x / m_width - 1.0) * m_halfWidth, (1.0 - 2.0 * raster.y / m_height) * m_halfHeight,
-                       -1.0};
-    if (isOrthographic()) {
-        // From that point of the z = 0 plane (half-extents in scene units), straight down -z.
-        CameraRay ray;
-        ray.origin = Vec3f(rotation * Vec3{onPlane.x, onPlane.y, 0.0} + position);
-        const Vec3 world = rotation * Vec3{0.0, 0.0, -1.0};
-        ray.direction = Vec3f(world * (1.0 / length(world)));
-        ray.depthPerUnitDistance = 1.0f;
-        return ray;
-    }
-    Vec3 origin{0.0, 0.0, 0.0};
+    // The orthographic camera is tested first and kept out of line: tested after the plane
+    // point, its branch cost every perspective ray 32 instructions (benchmarks/README.md).
+    if (isOrthographic()) [[unlikely]]
+        return orthographicRayFrom(rotation, position, raster);
+    const Vec3 onPlane = planePoint(raster);
     Vec3 direction = onPlane;
+    CameraRay ray;
     if (m_lens.apertureRadius > 0.0) {
         // Every ray through the lens from this raster position meets the pinhole ray's point on
         // the focus plane z = -focusDistance.
         const Vec2f disk = sampleUniformDiskConcentric(lensSample);
-        origin = {m_lens.apertureRadius * disk.x, m_lens.apertureRadius * disk.y, 0.0};
+        const Vec3 origin{m_lens.apertureRadius * disk.x, m_lens.apertureRadius * disk.y, 0.0};
         direction = onPlane * m_lens.focusDistance - origin;
+        ray.origin = Vec3f(rotation * origin + position);
+    } else {
+        // A pinhole's rays start at the camera's position itself.
+        ray.origin = Vec3f(position);
     }
     // The direction is rotated before it is normalized, so its two lengths (camera and world
     // space; equal for an exact rotation) are independent: neither square root and division
     // waits for the other.
     const Vec3 world = rotation * direction;
-    CameraRay ray;
-    ray.origin = Vec3f(rotation * origin + position);
     ray.direction = Vec3f(world * (1.0 / length(world)));
     ray.depthPerUnitDistance = float(-direction.z / length(direction));
+    return ray;
+}
+
+CameraRay Camera::orthographicRayFrom(const Mat3& rotation, const Vec3& position, const Vec2& raster) const {
+    // From the raster position's point of the z = 0 plane (half-extents in scene units),
+    // straight down -z.
+    const Vec3 onPlane = planePoint(raster);
+    CameraRay ray;
+    ray.origin = Vec3f(rotation * Vec3{onPlane.x, onPlane.y, 0.0} + position);
+    const Vec3 world = rotation * Vec3{0.0, 0.0, -1.0};
+    ray.direction = Vec3f(world * (1.0 / length(world)));
+    ray.depthPerUnitDistance = 1.0f;
     return ray;
 }
 

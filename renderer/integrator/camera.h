@@ -137,6 +137,13 @@ private:
     };
     Pose poseAt(float time) const;
     CameraRay rayFrom(const Mat3& rotation, const Vec3& position, const Vec2& raster, const Vec2f& lensSample) const;
+    __attribute__((noinline, cold)) CameraRay orthographicRayFrom(const Mat3& rotation, const Vec3& position,
+                                                                  const Vec2& raster) const;
+    // The point of the camera-space plane z = -1 (perspective; z = 0 orthographic, which
+    // ignores z) that raster position `raster` sees; raster y runs down, camera y up.
+    Vec3 planePoint(const Vec2& raster) const {
+        return {(2.0 * raster.x / m_width - 1.0) * m_halfWidth, (1.0 - 2.0 * raster.y / m_height) * m_halfHeight, -1.0};
+    }
 
     Mat4 m_worldFromCamera;
     Mat3 m_rotation;

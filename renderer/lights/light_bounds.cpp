@@ -2,6 +2,7 @@
 #include "renderer/lights/light_bounds.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -104,10 +105,43 @@ LightBounds LightBounds::environment(const EnvironmentLight& light, float sceneR
     return b;
 }
 
+__attribute__((always_inline)) inline float LightBounds::boundedImportance(const Vec3f& p, const Vec3f& n,
+                                                                           bool hasNormal) const {
+    const Vec3f d = m_center - p;
+    const float d2 = dot(d, d);
+    // Inside the bounding sphere the cosines are bounded by 1 only and d by the radius.
+    if (!(d2 > m_radiusSquared)) return capped(m_scale / m_radiusSquared);
+    const float distance = std::sqrt(d2);
+    const Vec3f w = d * (1.0f / distance);
+    const float sin2 = m_radiusSquared / d2;
+    const float cosBound = std::sqrt(1.0f - sin2), sinBound = std::sqrt(sin2);
+    float cosEmitter = -dot(m_direction, w);
+    if (m_twoSided) cosEmitter = std::abs(cosEmitter);
+    const float emitter = cosineBound(cosEmitter, cosBound, sinBound);
+    const float receiver = hasNormal ? cosineBound(dot(n, w), cosBound, sinBound) : 1.0f;
+    return capped(m_scale * emitter * receiver / d2);
+}
+
 float LightBounds::importance(const Vec3f& p, const Vec3f& n) const {
     const bool hasNormal = !isZero(n);
+    // Triangles first and inline: they are most of a scene's lights, and every shading point
+    // asks each light (LightSampler::localWeights); behind the switch with the other kinds,
+    // the turntable paid 1.4 M of its 234 M instructions a frame at 64x48, 16 spp.
+    if (m_kind == Kind::Area) [[likely]] {
+        // Exact: a one-sided light shows its back to receivers behind or in its plane, and a
+        // triangle whose vertices are all on or below the horizon is entirely below it.
+        if (!m_twoSided && !(dot(p - m_p0, m_direction) > 0.0f)) return 0.0f;
+        if (hasNormal && !(dot(m_p0 - p, n) > 0.0f) && !(dot(m_p1 - p, n) > 0.0f) && !(dot(m_p2 - p, n) > 0.0f))
+            return 0.0f;
+        return boundedImportance(p, n, hasNormal);
+    }
+    // The environment too: every ray that escapes asks it (LightSampler::pdfEnvironment).
+    if (m_kind == Kind::Environment) return m_scale;
+    return otherKindImportance(p, n, hasNormal);
+}
+
+float LightBounds::otherKindImportance(const Vec3f& p, const Vec3f& n, bool hasNormal) const {
     switch (m_kind) {
-        case Kind::Environment: return m_scale;
         case Kind::Directional: {
             if (!hasNormal) return m_scale;
             const float c = -dot(n, m_direction);
@@ -152,30 +186,11 @@ float LightBounds::importance(const Vec3f& p, const Vec3f& n) const {
             }
             return boundedImportance(p, n, hasNormal);
         }
-        case Kind::Area: break;
+        case Kind::Area:
+        case Kind::Environment: break;
     }
-    // Exact: a one-sided light shows its back to receivers behind or in its plane, and a
-    // triangle whose vertices are all on or below the horizon is entirely below it.
-    if (!m_twoSided && !(dot(p - m_p0, m_direction) > 0.0f)) return 0.0f;
-    if (hasNormal && !(dot(m_p0 - p, n) > 0.0f) && !(dot(m_p1 - p, n) > 0.0f) && !(dot(m_p2 - p, n) > 0.0f))
-        return 0.0f;
-    return boundedImportance(p, n, hasNormal);
-}
-
-float LightBounds::boundedImportance(const Vec3f& p, const Vec3f& n, bool hasNormal) const {
-    const Vec3f d = m_center - p;
-    const float d2 = dot(d, d);
-    // Inside the bounding sphere the cosines are bounded by 1 only and d by the radius.
-    if (!(d2 > m_radiusSquared)) return capped(m_scale / m_radiusSquared);
-    const float distance = std::sqrt(d2);
-    const Vec3f w = d * (1.0f / distance);
-    const float sin2 = m_radiusSquared / d2;
-    const float cosBound = std::sqrt(1.0f - sin2), sinBound = std::sqrt(sin2);
-    float cosEmitter = -dot(m_direction, w);
-    if (m_twoSided) cosEmitter = std::abs(cosEmitter);
-    const float emitter = cosineBound(cosEmitter, cosBound, sinBound);
-    const float receiver = hasNormal ? cosineBound(dot(n, w), cosBound, sinBound) : 1.0f;
-    return capped(m_scale * emitter * receiver / d2);
+    assert(false && "importance() handles area lights and the environment");
+    return 0.0f;
 }
 
 }  // namespace versor

@@ -53,6 +53,8 @@ private:
     // The estimate of a light within the bounding sphere (m_center, m_radiusSquared) whose
     // emitter faces m_direction (both ways if m_twoSided), once the exact tests passed.
     float boundedImportance(const Vec3f& p, const Vec3f& n, bool hasNormal) const;
+    // importance() of a light that is not a triangle (Kind::Area), out of line.
+    __attribute__((noinline)) float otherKindImportance(const Vec3f& p, const Vec3f& n, bool hasNormal) const;
 
     Kind m_kind = Kind::Area;
     bool m_twoSided = false;
