@@ -137,7 +137,9 @@ CLI::App* BatchCommand::attach(CLI::App& app) {
         "Scene files (JSON or glTF), folders of them (*.json, *.gltf, *.glb) or quoted globs ('scenes/*.json')");
     sub->add_option("--job-file", jobFile,
                     "A job file: one scene per line with optional overrides, e.g. 'a.json --frames 1-24x2 --spp 16 -o "
-                    "out/a.####.exr'; its relative paths (scenes and -o) are relative to the job file's folder");
+                    "out/a.####.exr' (a glTF file's line may also give --gltf-scene, --camera, --animation and "
+                    "--fps, as versor render takes them); its relative paths (scenes and -o) are relative to the job "
+                    "file's folder");
     sub->add_option("--shard", shard,
                     "Render only shard INDEX/COUNT of all frames of all scenes, INDEX from 0 (e.g. 3/8)");
     sub->add_option("--plan", planFile,

@@ -1,8 +1,7 @@
 #include "tools/gltf_options.h"
 
-#include <fmt/format.h>
-
 #include "renderer/core/usage_error.h"
+#include "renderer/scene/scene_overrides.h"
 #include "tools/number_range.h"
 
 namespace versor::tools {
@@ -17,25 +16,21 @@ void GltfOptions::attach(CLI::App& command) {
     command.add_option("--animation", animation,
                        "glTF files: the animation to play, by name or index (default: all of them together)");
     command.add_option("--fps", framesPerSecond, "glTF files: frames per second of the animation (default 24)")
-        ->check(numberRange(1e-3, 1e4));
+        ->check(numberRange(kMinFramesPerSecond, kMaxFramesPerSecond));
 }
 
 GltfChoices GltfOptions::choicesFor(const std::string& path) const {
-    const std::pair<const char*, bool> given[] = {{"--gltf-scene", scene.has_value()},
-                                                  {"--camera", camera.has_value()},
-                                                  {"--animation", animation.has_value()},
-                                                  {"--fps", framesPerSecond.has_value()}};
-    if (!isGltfPath(path))
-        for (const auto& [option, set] : given)
-            if (set)
-                throw UsageError(
-                    fmt::format("{} applies to glTF files (.gltf, .glb), and {} is a scene file", option, path));
-    GltfChoices choices;
-    choices.scene = scene;
+    // Through SceneOverrides, as a batch job line's choices go, for the same check and message.
+    SceneOverrides choices;
+    choices.gltfScene = scene;
     choices.camera = camera;
     choices.animation = animation;
-    if (framesPerSecond) choices.framesPerSecond = *framesPerSecond;
-    return choices;
+    choices.framesPerSecond = framesPerSecond;
+    try {
+        return choices.gltfChoicesFor(path);
+    } catch (const Error& e) {
+        throw UsageError(e.what());
+    }
 }
 
 }  // namespace versor::tools

@@ -53,11 +53,15 @@ PlannedJob planJob(const BatchJob& job, const SceneOverrides& commandLine) {
     planned.job = job;
     planned.job.overrides = job.overrides.over(commandLine);
     try {
-        Scene scene = loadScene(job.scenePath);
+        Scene scene = loadScene(job.scenePath, planned.job.overrides.gltfChoicesFor(job.scenePath));
         planned.job.overrides.applyTo(scene);
         resolveOutputs(planned, scene, job.overrides);
     } catch (const BatchInputError&) {
         throw;
+    } catch (const GltfChoiceError& e) {
+        // A --camera, --animation or --gltf-scene the file lacks is the job line's mistake, as it
+        // is a bad command line for `versor render`.
+        throw BatchInputError(fmt::format("{}: {}", job.origin, e.what()));
     } catch (const std::exception& e) {
         // Whatever the scene throws (a versor::Error, or anything else that escaped, such as an
         // allocation too large), it is this scene's failure: the batch renders the others.
@@ -131,7 +135,7 @@ std::string outputPathBasis(const PlannedJob& job) {
 }
 
 Scene loadPlannedScene(const PlannedJob& job) {
-    Scene scene = loadScene(job.job.scenePath);
+    Scene scene = loadScene(job.job.scenePath, job.job.overrides.gltfChoicesFor(job.job.scenePath));
     job.job.overrides.applyTo(scene);
     const std::vector<std::int32_t> all = selectedFrames(scene, {});
     bool same = scene.animation.animated == job.animated;

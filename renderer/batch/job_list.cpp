@@ -98,7 +98,8 @@ std::vector<BatchJob> parseLine(std::string_view line, const std::string& origin
             if (!setOverride(overrides, option, value, where))
                 throw BatchInputError(fmt::format(
                     "{}unknown option \"{}\"; expected --frames, --frame, --spp, --noise-threshold, --denoise, "
-                    "--min-spp, --time-limit, --resolution, --threads, --seed, --max-depth or -o/--output",
+                    "--min-spp, --time-limit, --resolution, --threads, --seed, --max-depth, -o/--output, --view, "
+                    "--exposure, --gltf-scene, --camera, --animation or --fps",
                     where, option));
         } catch (const BatchInputError&) {
             throw;
@@ -113,8 +114,15 @@ std::vector<BatchJob> parseLine(std::string_view line, const std::string& origin
         throw BatchInputError(e.what());
     }
     std::vector<BatchJob> jobs;
-    for (std::string& path : expandScenePath(resolve(*scene), where))
+    for (std::string& path : expandScenePath(resolve(*scene), where)) {
+        // A glTF choice for a JSON scene means nothing: refused, as `versor render` refuses it.
+        try {
+            overrides.gltfChoicesFor(path, where);
+        } catch (const Error& e) {
+            throw BatchInputError(e.what());
+        }
         jobs.push_back({std::move(path), origin, overrides});
+    }
     return jobs;
 }
 

@@ -12,7 +12,8 @@
 // A '#' outside quotes starts a comment; blank lines are ignored; a word may be quoted with
 // '...' or "..." (inside double quotes a backslash escapes '"' and '\'). Options: --frames LIST,
 // --frame N, --spp N, --noise-threshold E, --min-spp N, --time-limit S, --resolution WxH, --threads N, --seed N,
-// --max-depth N, -o/--output PATH,
+// --max-depth N, -o/--output PATH, --view V, --exposure EV, --denoise on|temporal|off, and for a
+// glTF file --gltf-scene, --camera, --animation (each a name or an index) and --fps F,
 // as `--spp 16` or `--spp=16`. Relative paths (scenes and outputs) are relative to the job
 // file's folder. A folder stands for the scene files (*.json, *.gltf, *.glb) directly in it and a glob for the files
 // it matches, each sorted by name. The same options on the batch's command line are defaults for
@@ -38,8 +39,8 @@ struct BatchJob {
     SceneOverrides overrides;
 };
 
-/// The scene files `argument` names: itself if it is a file; the *.json files directly in it if
-/// it is a folder; the files it matches if it holds a glob character (*, ? or [). Sorted by name
+/// The scene files `argument` names: itself if it is a file; the *.json, *.gltf and *.glb files
+/// directly in it if it is a folder; the files it matches if it holds a glob character (*, ? or [). Sorted by name
 /// for a folder or a glob. Throws BatchInputError, prefixed by `where` ("jobs.txt:3: " or ""),
 /// for a path that does not exist, a folder without scenes, or a glob that matches nothing.
 std::vector<std::string> expandScenePath(const std::string& argument, std::string_view where = "");
@@ -48,7 +49,8 @@ std::vector<std::string> expandScenePath(const std::string& argument, std::strin
 /// with relative paths joined to `baseDir`. Checks that every scene it names exists. Throws
 /// BatchInputError `displayName:LINE: what was expected, what was found` for an unterminated
 /// quote, an unknown option, an option without a value, a bad value, a second scene on a line
-/// or a line with options but no scene, and a missing scene file; and for a file without any job.
+/// or a line with options but no scene, a missing scene file and a glTF option (--camera, ...)
+/// on a line whose scene is not a glTF file; and for a file without any job.
 std::vector<BatchJob> parseJobList(std::string_view text, const std::string& displayName,
                                    const std::filesystem::path& baseDir);
 

@@ -20,21 +20,11 @@ namespace {
 
 using PlanReader = JsonFieldReader<BatchInputError>;
 
-// The overrides as [option, value] pairs that setOverride() reads back to the same fields, in
-// toString()'s order.
+// The overrides as [option, value] pairs that setOverride() reads back to the same fields: all
+// of them, so that a plan's jobs make the fingerprint it records.
 nlohmann::ordered_json overridePairs(const SceneOverrides& o) {
     nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
-    const auto add = [&](const char* option, const std::string& value) { pairs.push_back({option, value}); };
-    if (o.frames) add("--frames", *o.frames);
-    if (o.samplesPerPixel) add("--spp", std::to_string(*o.samplesPerPixel));
-    if (o.noiseThreshold) add("--noise-threshold", fmt::format("{}", *o.noiseThreshold));  // reads back exactly
-    if (o.minSamplesPerPixel) add("--min-spp", std::to_string(*o.minSamplesPerPixel));
-    if (o.timeLimitSeconds) add("--time-limit", fmt::format("{}", *o.timeLimitSeconds));
-    if (o.resolution) add("--resolution", fmt::format("{}x{}", o.resolution->width, o.resolution->height));
-    if (o.threads) add("--threads", std::to_string(*o.threads));
-    if (o.seed) add("--seed", std::to_string(*o.seed));
-    if (o.maxDepth) add("--max-depth", std::to_string(*o.maxDepth));
-    if (o.output) add("-o", *o.output);
+    for (const auto& [option, value] : o.options()) pairs.push_back({option, value});
     return pairs;
 }
 

@@ -102,6 +102,17 @@ double parseTimeLimit(std::string_view text, std::string_view origin) {
     return value;
 }
 
+double parseFramesPerSecond(std::string_view text, std::string_view origin) {
+    double value = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, error] = std::from_chars(text.data(), end, value);
+    if (text.empty() || error != std::errc() || ptr != end ||
+        !(value >= kMinFramesPerSecond && value <= kMaxFramesPerSecond))
+        throw Error(fmt::format("{}: expected frames per second from {:g} to {:g}, such as 24, found \"{}\"", origin,
+                                kMinFramesPerSecond, kMaxFramesPerSecond, text));
+    return value;
+}
+
 void SceneOverrides::applyTo(Scene& scene) const {
     if (samplesPerPixel) scene.output.samplesPerPixel = *samplesPerPixel;
     if (noiseThreshold) scene.output.adaptive.noiseThreshold = *noiseThreshold;
@@ -132,7 +143,29 @@ SceneOverrides SceneOverrides::over(const SceneOverrides& defaults) const {
     if (!merged.exposure) merged.exposure = defaults.exposure;
     if (!merged.denoise) merged.denoise = defaults.denoise;
     if (!merged.frames) merged.frames = defaults.frames;
+    if (!merged.gltfScene) merged.gltfScene = defaults.gltfScene;
+    if (!merged.camera) merged.camera = defaults.camera;
+    if (!merged.animation) merged.animation = defaults.animation;
+    if (!merged.framesPerSecond) merged.framesPerSecond = defaults.framesPerSecond;
     return merged;
+}
+
+GltfChoices SceneOverrides::gltfChoicesFor(const std::string& scenePath, std::string_view where) const {
+    const std::pair<const char*, bool> given[] = {{"--gltf-scene", gltfScene.has_value()},
+                                                  {"--camera", camera.has_value()},
+                                                  {"--animation", animation.has_value()},
+                                                  {"--fps", framesPerSecond.has_value()}};
+    if (!isGltfPath(scenePath))
+        for (const auto& [option, set] : given)
+            if (set)
+                throw Error(fmt::format("{}{} applies to glTF files (.gltf, .glb), and {} is a scene file", where,
+                                        option, scenePath));
+    GltfChoices choices;
+    choices.scene = gltfScene;
+    choices.camera = camera;
+    choices.animation = animation;
+    if (framesPerSecond) choices.framesPerSecond = *framesPerSecond;
+    return choices;
 }
 
 bool SceneOverrides::empty() const { return *this == SceneOverrides{}; }
@@ -143,14 +176,12 @@ void SceneOverrides::checkSampleCounts(std::string_view where) const {
                                 where, *samplesPerPixel, *minSamplesPerPixel));
 }
 
-std::string SceneOverrides::toString() const {
-    std::string text;
-    const auto add = [&](std::string_view option, const std::string& value) {
-        if (!text.empty()) text += ' ';
-        text += fmt::format("{} {}", option, value);
-    };
-    if (frames) add("--frames", quoted(*frames));
+std::vector<std::pair<std::string, std::string>> SceneOverrides::options() const {
+    std::vector<std::pair<std::string, std::string>> pairs;
+    const auto add = [&](const char* option, std::string value) { pairs.emplace_back(option, std::move(value)); };
+    if (frames) add("--frames", *frames);
     if (samplesPerPixel) add("--spp", std::to_string(*samplesPerPixel));
+    // "{}" writes the shortest text that reads back to the same double.
     if (noiseThreshold) add("--noise-threshold", fmt::format("{}", *noiseThreshold));
     if (minSamplesPerPixel) add("--min-spp", std::to_string(*minSamplesPerPixel));
     if (timeLimitSeconds) add("--time-limit", fmt::format("{}", *timeLimitSeconds));
@@ -158,10 +189,23 @@ std::string SceneOverrides::toString() const {
     if (threads) add("--threads", std::to_string(*threads));
     if (seed) add("--seed", std::to_string(*seed));
     if (maxDepth) add("--max-depth", std::to_string(*maxDepth));
-    if (output) add("--output", quoted(*output));
+    if (output) add("--output", *output);
     if (view) add("--view", std::string(displayViewName(*view)));
     if (exposure) add("--exposure", fmt::format("{}", *exposure));
     if (denoise) add("--denoise", std::string(denoiseModeWord(*denoise)));
+    if (gltfScene) add("--gltf-scene", *gltfScene);
+    if (camera) add("--camera", *camera);
+    if (animation) add("--animation", *animation);
+    if (framesPerSecond) add("--fps", fmt::format("{}", *framesPerSecond));
+    return pairs;
+}
+
+std::string SceneOverrides::toString() const {
+    std::string text;
+    for (const auto& [option, value] : options()) {
+        if (!text.empty()) text += ' ';
+        text += fmt::format("{} {}", option, quoted(value));
+    }
     return text;
 }
 
@@ -205,6 +249,16 @@ bool setOverride(SceneOverrides& overrides, std::string_view option, std::string
         const auto frame = requireInteger<std::int32_t>(where, option, value, std::numeric_limits<std::int32_t>::min(),
                                                         std::numeric_limits<std::int32_t>::max());
         overrides.frames = std::to_string(frame);
+    } else if (option == "--gltf-scene" || option == "--camera" || option == "--animation") {
+        if (value.empty())
+            throw Error(
+                fmt::format("{}{}: expected a name or an index in the glTF file, found nothing", where, option));
+        std::optional<std::string>& choice = option == "--gltf-scene" ? overrides.gltfScene
+                                             : option == "--camera"   ? overrides.camera
+                                                                      : overrides.animation;
+        choice = std::string(value);
+    } else if (option == "--fps") {
+        overrides.framesPerSecond = parseFramesPerSecond(value, fmt::format("{}{}", where, option));
     } else {
         return false;
     }

@@ -1,14 +1,18 @@
 // Settings given outside a scene file that replace the file's own: the command line of
-// `versor render` and `versor batch`, and the per-job options of a batch job file. One struct so
-// that every place that overrides a scene does it the same way, with the same limits and the
-// same messages.
+// `versor render` and `versor batch`, and the per-job options of a batch job file (which also
+// make the choices in a glTF file that `versor render` takes as --gltf-scene, --camera,
+// --animation and --fps). One struct so that every place that overrides a scene does it the
+// same way, with the same limits and the same messages.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
+#include "renderer/scene/gltf/gltf_scene.h"
 #include "renderer/scene/scene.h"
 
 namespace versor {
@@ -53,6 +57,15 @@ inline constexpr double kMaxTimeLimitSeconds = 366.0 * 24 * 3600;
 /// `origin`: `--time-limit: expected seconds above 0 and at most 31622400, such as 600, found "0"`.
 double parseTimeLimit(std::string_view text, std::string_view origin = "--time-limit");
 
+/// The fewest and most frames per second --fps takes.
+inline constexpr double kMinFramesPerSecond = 1e-3;
+inline constexpr double kMaxFramesPerSecond = 1e4;
+
+/// Frames per second of a glTF file's animation, from kMinFramesPerSecond to kMaxFramesPerSecond.
+/// Throws Error naming `origin`: `--fps: expected frames per second from 0.001 to 10000, such as
+/// 24, found "0"`.
+double parseFramesPerSecond(std::string_view text, std::string_view origin = "--fps");
+
 /// Overrides of a scene's settings; an empty field leaves the scene's value.
 struct SceneOverrides {
     /// With adaptive sampling, the most samples a pixel takes.
@@ -76,9 +89,21 @@ struct SceneOverrides {
     /// A frame list ("1-24x2"; renderer/sequence/frame_list.h), kept as text so messages can
     /// quote it. Not applied by applyTo(): the caller resolves it against the animation.
     std::optional<std::string> frames;
+    /// What to take from a glTF file (GltfChoices): its scene, camera and animation, each by name
+    /// or index, and the animation's frames per second. Not applied by applyTo(): they choose what
+    /// is loaded (gltfChoicesFor()).
+    std::optional<std::string> gltfScene;
+    std::optional<std::string> camera;
+    std::optional<std::string> animation;
+    std::optional<double> framesPerSecond;
 
-    /// Writes every set field but `frames` into `scene`.
+    /// Writes every set field but `frames` and the glTF choices into `scene`.
     void applyTo(Scene& scene) const;
+
+    /// The glTF choices to load the scene file at `scenePath` with. Throws Error (prefixed with
+    /// `where`) when one is set and the file is not a .gltf or .glb, where it would mean nothing:
+    /// `--camera applies to glTF files (.gltf, .glb), and a.json is a scene file`.
+    GltfChoices gltfChoicesFor(const std::string& scenePath, std::string_view where = "") const;
 
     /// These overrides, with each field that is empty here taken from `defaults`.
     SceneOverrides over(const SceneOverrides& defaults) const;
@@ -91,9 +116,13 @@ struct SceneOverrides {
     /// AdaptiveSettings::minSamples.)
     void checkSampleCounts(std::string_view where = "") const;
 
-    /// The set fields as command-line options in a fixed order, e.g. `--frames 1-24x2 --spp 16
-    /// --resolution 32x32` (a value with a space or quote is double-quoted); "" when empty. Equal
-    /// overrides give equal text, so it can be hashed into a fingerprint.
+    /// The set fields as (option, value) pairs in a fixed order, each of which setOverride()
+    /// reads back to the same field: (--frames, 1-24x2), (--spp, 16), (--output, out/a.####.exr).
+    std::vector<std::pair<std::string, std::string>> options() const;
+
+    /// options() as one command line, e.g. `--frames 1-24x2 --spp 16 --resolution 32x32` (a value
+    /// with a space or quote is double-quoted); "" when empty. Equal overrides give equal text, so
+    /// it can be hashed into a fingerprint.
     std::string toString() const;
 
     bool operator==(const SceneOverrides&) const = default;
@@ -102,7 +131,7 @@ struct SceneOverrides {
 /// Sets the field of `overrides` that the command-line option `option` names ("--spp",
 /// "--noise-threshold", "--min-spp", "--time-limit", "--resolution", "--threads", "--seed",
 /// "--max-depth", "-o" or "--output", "--view", "--exposure", "--denoise" (on, temporal or off; "" for
-/// on, the flag's form), "--frames", "--frame") from its
+/// on, the flag's form), "--frames", "--frame", "--gltf-scene", "--camera", "--animation", "--fps") from its
 /// text, checking it as `versor render` does. Returns false for an option that is not one of
 /// these (nothing is set). Throws Error for a bad value, e.g. `--spp: expected
 /// an integer from 1 to 16777216, found "0"`; `where` (e.g. "jobs.txt:3: ") prefixes the message.

@@ -91,6 +91,29 @@ TEST(BatchPlan, OverridesThatDoNotFitAndSharedOutputsAreInputErrors) {
                           a, f.dir.file("out/a.0001.exr"), a));
 }
 
+TEST(BatchPlan, AGltfJobIsPlannedWithItsChoicesAndAChoiceTheFileLacksIsAnInputError) {
+    const std::string gltf = std::string(VERSOR_SOURCE_DIR) + "/tests/data/gltf/animated.gltf";
+    BatchFixture f;
+    std::vector<BatchJob> jobs = f.jobs({gltf});
+    jobs[0].origin = "jobs.txt:2";
+    // Its 2 s animation at 24 frames per second is frames 0-48; at --fps 2, 0-4.
+    EXPECT_EQ(planBatch(jobs, {}).jobs[0].frames.size(), 49u);
+    setOverride(jobs[0].overrides, "--fps", "2");
+    setOverride(jobs[0].overrides, "-o", f.dir.file("out/g.####.exr"));
+    const BatchPlan plan = planBatch(jobs, {});
+    EXPECT_EQ(plan.jobs[0].frames, (std::vector<std::int32_t>{0, 1, 2, 3, 4}));
+    EXPECT_EQ(loadPlannedScene(plan.jobs[0]).animation.lastFrame, 4);
+
+    setOverride(jobs[0].overrides, "--camera", "side");
+    try {
+        planBatch(jobs, {});
+        ADD_FAILURE() << "a camera the file lacks was planned";
+    } catch (const BatchInputError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "jobs.txt:2: --camera side: " + gltf + " has no camera of that name or index; it has none");
+    }
+}
+
 TEST(BatchRunner, AFailingSceneDoesNotStopTheOthersAndTheReportSaysWhat) {
     BatchFixture f;
     const std::string a = f.write("a.json", animatedScene("a", 3));

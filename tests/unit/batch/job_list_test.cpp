@@ -58,13 +58,18 @@ TEST(JobList, ExpandsFoldersAndGlobsSorted) {
     touch(dir.path() / "s/b.json");
     touch(dir.path() / "s/a.json");
     touch(dir.path() / "s/notes.txt");
+    touch(dir.path() / "s/c.glb");
+    touch(dir.path() / "s/d.gltf");
     const std::vector<BatchJob> jobs = parseJobList("s --spp 2\ns/*.json\n", "jobs.txt", dir.path());
-    ASSERT_EQ(jobs.size(), 4u);
+    ASSERT_EQ(jobs.size(), 6u);
     EXPECT_EQ(jobs[0].scenePath, (dir.path() / "s/a.json").string());
     EXPECT_EQ(jobs[1].scenePath, (dir.path() / "s/b.json").string());
     EXPECT_EQ(*jobs[1].overrides.samplesPerPixel, 2);
-    EXPECT_EQ(jobs[3].scenePath, (dir.path() / "s/b.json").string());
-    EXPECT_FALSE(jobs[3].overrides.samplesPerPixel);
+    // A folder stands for its glTF files too.
+    EXPECT_EQ(jobs[2].scenePath, (dir.path() / "s/c.glb").string());
+    EXPECT_EQ(jobs[3].scenePath, (dir.path() / "s/d.gltf").string());
+    EXPECT_EQ(jobs[5].scenePath, (dir.path() / "s/b.json").string());
+    EXPECT_FALSE(jobs[5].overrides.samplesPerPixel);
     EXPECT_EQ(expandScenePath((dir.path() / "s/?.json").string()).size(), 2u);
 }
 
@@ -87,6 +92,33 @@ TEST(JobList, ErrorsNameTheLineAndWhatWasFound) {
     EXPECT_EQ(errorOf("# only a comment\n\n", base), "jobs.txt: expected at least one scene, found none");
     EXPECT_EQ(errorOf("nothing/*.json\n", base),
               "jobs.txt:1: " + (base / "nothing/*.json").string() + ": no scene file matches this pattern");
+}
+
+TEST(JobList, AGltfLineChoosesItsSceneCameraAnimationAndFps) {
+    test::TempDir dir;
+    touch(dir.path() / "shots/walk.glb");
+    touch(dir.path() / "shots/a.json");
+    const std::vector<BatchJob> jobs = parseJobList(
+        "shots/walk.glb --camera \"Side view\" --animation=1 --gltf-scene Main --fps 30\n", "jobs.txt", dir.path());
+    ASSERT_EQ(jobs.size(), 1u);
+    const GltfChoices choices = jobs[0].overrides.gltfChoicesFor(jobs[0].scenePath);
+    EXPECT_EQ(choices.camera, "Side view");
+    EXPECT_EQ(choices.animation, "1");
+    EXPECT_EQ(choices.scene, "Main");
+    EXPECT_EQ(choices.framesPerSecond, 30.0);
+    EXPECT_EQ(jobs[0].overrides.toString(), "--gltf-scene Main --camera \"Side view\" --animation 1 --fps 30");
+
+    const std::filesystem::path base = dir.path();
+    EXPECT_EQ(errorOf("shots/walk.glb --fps 0\n", base),
+              "jobs.txt:1: --fps: expected frames per second from 0.001 to 10000, such as 24, found \"0\"");
+    EXPECT_EQ(errorOf("shots/walk.glb --camera=\n", base),
+              "jobs.txt:1: --camera: expected a name or an index in the glTF file, found nothing");
+    // For a JSON scene the choices mean nothing: refused, as `versor render` refuses them.
+    EXPECT_EQ(errorOf("\nshots/a.json --animation Walk\n", base),
+              "jobs.txt:2: --animation applies to glTF files (.gltf, .glb), and " + (base / "shots/a.json").string() +
+                  " is a scene file");
+    // A folder's JSON scene among its glTF files, likewise.
+    EXPECT_THAT_STARTS(errorOf("shots --fps 12\n", base), "jobs.txt:1: --fps applies to glTF files");
 }
 
 TEST(JobList, ReadJobFileNamesAMissingFile) {

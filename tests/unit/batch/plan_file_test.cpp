@@ -34,6 +34,11 @@ struct PlanFixture : test::SceneFolder {
         setOverride(list[0].overrides, "--noise-threshold", "0.0123456789");
         setOverride(list[0].overrides, "--min-spp", "2");
         setOverride(list[0].overrides, "--time-limit", "0.1");
+        // The picture and denoising overrides too: a plan that dropped them (as it once did)
+        // would not make its own fingerprint.
+        setOverride(list[0].overrides, "--view", "standard");
+        setOverride(list[0].overrides, "--exposure", "0.5");
+        setOverride(list[0].overrides, "--denoise", "temporal");
         return list;
     }
     SceneOverrides commandLine() const {

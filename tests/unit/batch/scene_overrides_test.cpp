@@ -124,13 +124,69 @@ TEST(SceneOverrides, AdaptiveSamplingIsCheckedAppliedAndWritten) {
     EXPECT_EQ(few.output.adaptive.minSamples(few.output.samplesPerPixel), 32);
 }
 
+TEST(SceneOverrides, GltfChoicesAreCheckedAndGivenOnlyToGltfFiles) {
+    SceneOverrides overrides;
+    EXPECT_TRUE(setOverride(overrides, "--camera", "side"));
+    EXPECT_TRUE(setOverride(overrides, "--fps", "12.5"));
+    EXPECT_EQ(overrides.toString(), "--camera side --fps 12.5");
+    const GltfChoices choices = overrides.gltfChoicesFor("shots/walk.GLB");
+    EXPECT_EQ(choices.camera, "side");
+    EXPECT_FALSE(choices.animation);
+    EXPECT_EQ(choices.framesPerSecond, 12.5);
+    // Without --fps, the glTF default.
+    EXPECT_EQ(SceneOverrides{}.gltfChoicesFor("walk.gltf").framesPerSecond, GltfChoices{}.framesPerSecond);
+    EXPECT_EQ(messageOf([&] { overrides.gltfChoicesFor("a.json", "jobs.txt:2: "); }),
+              "jobs.txt:2: --camera applies to glTF files (.gltf, .glb), and a.json is a scene file");
+    EXPECT_NO_THROW(SceneOverrides{}.gltfChoicesFor("a.json"));
+    for (const char* bad : {"0", "-24", "nan", "inf", "20000", "", "24fps"})
+        EXPECT_EQ(messageOf([&] { setOverride(overrides, "--fps", bad); }),
+                  fmt::format("--fps: expected frames per second from 0.001 to 10000, such as 24, found \"{}\"", bad))
+            << bad;
+    EXPECT_EQ(parseFramesPerSecond("0.001"), 0.001);
+    EXPECT_EQ(messageOf([&] { setOverride(overrides, "--gltf-scene", ""); }),
+              "--gltf-scene: expected a name or an index in the glTF file, found nothing");
+}
+
+TEST(SceneOverrides, OptionsReadBackToTheSameOverrides) {
+    SceneOverrides all;
+    for (const auto& [option, value] :
+         std::vector<std::pair<const char*, const char*>>{{"--frames", "1-24x2"},
+                                                          {"--spp", "16"},
+                                                          {"--noise-threshold", "0.0123456789"},
+                                                          {"--min-spp", "2"},
+                                                          {"--time-limit", "0.1"},
+                                                          {"--resolution", "32x24"},
+                                                          {"--threads", "3"},
+                                                          {"--seed", "7"},
+                                                          {"--max-depth", "5"},
+                                                          {"-o", "out/a b.####.exr"},
+                                                          {"--view", "standard"},
+                                                          {"--exposure", "-1.5"},
+                                                          {"--denoise", "temporal"},
+                                                          {"--gltf-scene", "0"},
+                                                          {"--camera", "side"},
+                                                          {"--animation", "Walk cycle"},
+                                                          {"--fps", "29.97"}})
+        ASSERT_TRUE(setOverride(all, option, value)) << option;
+    SceneOverrides read;
+    for (const auto& [option, value] : all.options()) ASSERT_TRUE(setOverride(read, option, value)) << option;
+    EXPECT_EQ(read, all);
+    // Every field set is an option: one option per field.
+    EXPECT_EQ(all.options().size(), 17u);
+}
+
 TEST(SceneOverrides, OwnFieldsWinOverDefaultsFieldByField) {
     SceneOverrides job, commandLine;
     job.samplesPerPixel = 16;
     job.frames = "1-4";
     commandLine.samplesPerPixel = 2;
     commandLine.seed = 9;
+    job.camera = "side";
+    commandLine.camera = "front";
+    commandLine.framesPerSecond = 30;
     const SceneOverrides merged = job.over(commandLine);
+    EXPECT_EQ(*merged.camera, "side");
+    EXPECT_EQ(*merged.framesPerSecond, 30.0);
     EXPECT_EQ(*merged.samplesPerPixel, 16);
     EXPECT_EQ(*merged.seed, 9u);
     EXPECT_EQ(*merged.frames, "1-4");
