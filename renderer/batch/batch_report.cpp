@@ -30,6 +30,14 @@ nlohmann::ordered_json frameJson(const FrameRecord& frame) {
             {"note", textOrNull(frame.note)}};
 }
 
+nlohmann::ordered_json temporalPassJson(const std::optional<TemporalPassRecord>& pass) {
+    if (!pass) return nullptr;
+    return {{"status", temporalPassStatusName(pass->status)},
+            {"frames", pass->frames},
+            {"denoised", pass->denoised},
+            {"seconds", pass->seconds}};
+}
+
 nlohmann::ordered_json sceneJson(const SceneRecord& scene) {
     nlohmann::ordered_json frames = nlohmann::ordered_json::array();
     for (const FrameRecord& frame : scene.frames) frames.push_back(frameJson(frame));
@@ -41,6 +49,7 @@ nlohmann::ordered_json sceneJson(const SceneRecord& scene) {
             {"status", sceneRecordStatusName(scene.status)},
             {"error", textOrNull(scene.error)},
             {"seconds", scene.seconds},
+            {"temporal_denoise", temporalPassJson(scene.temporalDenoise)},
             {"frames", std::move(frames)}};
 }
 
@@ -65,6 +74,17 @@ const char* sceneRecordStatusName(SceneRecordStatus status) {
         case SceneRecordStatus::Done: return "done";
         case SceneRecordStatus::Failed: return "failed";
         case SceneRecordStatus::Interrupted: return "interrupted";
+    }
+    return "unknown";
+}
+
+const char* temporalPassStatusName(TemporalPassStatus status) {
+    switch (status) {
+        case TemporalPassStatus::Pending: return "pending";
+        case TemporalPassStatus::Done: return "done";
+        case TemporalPassStatus::LeftToOther: return "left-to-other";
+        case TemporalPassStatus::Interrupted: return "interrupted";
+        case TemporalPassStatus::Failed: return "failed";
     }
     return "unknown";
 }

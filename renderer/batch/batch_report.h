@@ -17,6 +17,8 @@
 //                  "interrupted": 0, "pending": 0},
 //       "scenes": [{"job": 0, "path": "a.json", "origin": "jobs.txt:1", "overrides": "--spp 2",
 //                   "units": [0, 4], "status": "done", "error": null, "seconds": 0.4,
+//                   "temporal_denoise": {"status": "done", "frames": "1-48", "denoised": 48,
+//                                        "seconds": 1.9},
 //                   "frames": [{"unit": 0, "frame": 1, "status": "rendered", "seconds": 0.02,
 //                               "samples_per_second": 51200.0, "output": "out/a.0001.exr",
 //                               "error": null, "note": null}, ...]}]
@@ -26,10 +28,21 @@
 // pending (not finished), rendered, complete-skipped (already there and right),
 // claimed-by-other (another worker held its claim), failed, interrupted. Of a scene: pending,
 // rendering, done, failed, interrupted.
+//
+// "temporal_denoise" is what became of the pass that denoises a scene's frames again with their
+// neighbours ("denoise": "temporal", --denoise temporal), once every frame of the job is on
+// disk; null for a scene not denoised so, and for one not loaded yet. "frames" are the frames
+// it covers, every frame of the job over all shards (a frame list as --frames takes it);
+// "denoised" how many of them this worker wrote again and "seconds" the time it spent on them.
+// Its status: pending (the scene's frames are still rendering), done (this worker denoised
+// them all), left-to-other (a frame of the job was not on disk yet when this worker had
+// rendered its own, so the worker that renders the last frames runs the pass), interrupted,
+// failed (the scene failed, before the pass or in it).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +80,23 @@ struct FrameRecord {
     std::string note;
 };
 
+/// What became of a scene's temporal denoising pass (file comment).
+enum class TemporalPassStatus { Pending, Done, LeftToOther, Interrupted, Failed };
+
+/// "pending", "done", "left-to-other", "interrupted", "failed".
+const char* temporalPassStatusName(TemporalPassStatus status);
+
+struct TemporalPassRecord {
+    TemporalPassStatus status = TemporalPassStatus::Pending;
+    /// Every frame of the job, as a frame list ("1-48").
+    std::string frames;
+    /// Frames this worker wrote again, and the seconds it spent on them.
+    std::size_t denoised = 0;
+    double seconds = 0;
+
+    bool operator==(const TemporalPassRecord&) const = default;
+};
+
 struct SceneRecord {
     std::size_t job = 0;
     std::string path;
@@ -78,6 +108,8 @@ struct SceneRecord {
     std::string error;
     /// Wall time spent on the scene: loading, building, rendering, writing.
     double seconds = 0;
+    /// Set once the scene is loaded, if it is denoised with its neighbours.
+    std::optional<TemporalPassRecord> temporalDenoise;
     std::vector<FrameRecord> frames;
 };
 

@@ -18,6 +18,7 @@
 #include "renderer/core/exception_message.h"
 #include "renderer/core/seconds_since.h"
 #include "renderer/render/sequence_renderer.h"
+#include "renderer/sequence/frame_list.h"
 #include "renderer/sequence/frame_resume.h"
 
 namespace versor {
@@ -173,16 +174,24 @@ public:
         sequence.staleTemporaryAge = m_run.options.claims.timeout;
         try {
             const Scene loaded = loadPlannedScene(m_job);
+            if (loaded.output.denoise == DenoiseMode::Temporal) {
+                m_scene.temporalDenoise = TemporalPassRecord{};
+                m_scene.temporalDenoise->frames = formatFrameList(m_job.frames);
+                m_run.save();
+            }
             const SequenceResult result = renderSequence(loaded, sequence, callbacks());
             m_held.clear();
             m_scene.seconds = secondsSince(m_start);
             if (result.cancelled) {
                 finishRemaining(m_scene, 0, FrameRecordStatus::Interrupted, "");
                 m_scene.status = SceneRecordStatus::Interrupted;
+                finishTemporalPass(TemporalPassStatus::Interrupted);
                 m_run.save();
                 return false;
             }
             m_scene.status = SceneRecordStatus::Done;
+            finishTemporalPass(result.temporalPassLeftToOther ? TemporalPassStatus::LeftToOther
+                                                              : TemporalPassStatus::Done);
             m_run.save();
             if (loaded.output.denoise == DenoiseMode::Temporal && m_run.callbacks.sequenceDenoised)
                 m_run.callbacks.sequenceDenoised(m_scene, result.denoisedAgain, result.temporalPassLeftToOther);
@@ -192,6 +201,7 @@ public:
             // From the first frame without a final status: frames finish in order, and with
             // overlapped writes the one that failed may be the frame before m_current (its
             // commit failed while m_current rendered).
+            finishTemporalPass(TemporalPassStatus::Failed);
             fail(describeException(e), 0);
         }
         return true;
@@ -214,7 +224,18 @@ private:
         callbacks.frameFinished = [this](const FrameOutcome& outcome, std::size_t index, std::size_t) {
             frameFinished(outcome, index);
         };
+        // Only a temporal scene's sequence runs the pass, and its record was set when it loaded.
+        callbacks.frameDenoisedAgain = [this](const std::string&, std::size_t, std::size_t, double seconds) {
+            ++m_scene.temporalDenoise->denoised;
+            m_scene.temporalDenoise->seconds += seconds;
+            m_run.save();
+        };
         return callbacks;
+    }
+
+    // The temporal pass's status once the sequence has ended (or failed), for a scene that has one.
+    void finishTemporalPass(TemporalPassStatus status) {
+        if (m_scene.temporalDenoise) m_scene.temporalDenoise->status = status;
     }
 
     void frameFinished(const FrameOutcome& outcome, std::size_t index) {

@@ -18,10 +18,18 @@ struct FoundRecord {
     bool killed = false;
 };
 
+// A scene's temporal pass as one attempt recorded it.
+struct FoundPass {
+    std::string attempt;
+    TemporalPassRecord pass;
+};
+
 // The first rendering record and the latest record of every unit, by unit.
 struct UnitRecords {
     std::map<std::size_t, FoundRecord> firstRender, latest;
     std::map<std::size_t, double> sceneSeconds;  // by job
+    // The first attempt that ran the temporal pass, and the latest record of it, by job.
+    std::map<std::size_t, FoundPass> passDone, passLatest;
 };
 
 UnitRecords collectRecords(const FarmState& state, const std::vector<TaskAttempt>& attempts) {
@@ -31,6 +39,11 @@ UnitRecords collectRecords(const FarmState& state, const std::vector<TaskAttempt
         if (std::find(names.begin(), names.end(), attempt.name) == names.end()) continue;  // left out
         for (const SceneRecord& scene : attempt.report.scenes) {
             records.sceneSeconds[scene.job] += scene.seconds;
+            if (scene.temporalDenoise) {
+                records.passLatest[scene.job] = {attempt.name, *scene.temporalDenoise};
+                if (scene.temporalDenoise->status == TemporalPassStatus::Done)
+                    records.passDone.emplace(scene.job, FoundPass{attempt.name, *scene.temporalDenoise});
+            }
             for (const FrameRecord& frame : scene.frames) {
                 records.latest[frame.unit] = {attempt.name, frame, attempt.report.state == "running"};
                 if (frame.status == FrameRecordStatus::Rendered)
@@ -73,6 +86,17 @@ FrameRecord finalFrame(std::size_t u, const PlannedJob& job, const BatchUnit& un
         frame.note = fmt::format("{} stopped before it finished (killed, or still running)", latest->second.attempt);
     }
     return frame;
+}
+
+// The pass of job `job` over the whole farm job: done by the first attempt that ran it, else as
+// the latest attempt that recorded it says, where left-to-other is pending (no attempt has run it).
+std::optional<FoundPass> mergedPass(std::size_t job, const UnitRecords& records) {
+    if (const auto done = records.passDone.find(job); done != records.passDone.end()) return done->second;
+    const auto latest = records.passLatest.find(job);
+    if (latest == records.passLatest.end()) return std::nullopt;
+    FoundPass pass = latest->second;
+    if (pass.pass.status == TemporalPassStatus::LeftToOther) pass.pass.status = TemporalPassStatus::Pending;
+    return pass;
 }
 
 SceneRecordStatus sceneStatus(const SceneRecord& scene, const PlannedJob& job, const FarmState& state) {
@@ -129,6 +153,11 @@ MergedReport mergeFarmReport(const FarmJob& job, const std::filesystem::path& fa
             scene.error = job.error;
             const auto seconds = records.sceneSeconds.find(unit.job);
             scene.seconds = seconds == records.sceneSeconds.end() ? 0 : seconds->second;
+            if (const std::optional<FoundPass> pass = mergedPass(unit.job, records)) {
+                scene.temporalDenoise = pass->pass;
+                if (pass->pass.status == TemporalPassStatus::Done)
+                    merged.temporalPassAttempts[unit.job] = pass->attempt;
+            }
             batch.scenes.push_back(std::move(scene));
         }
         SceneRecord& scene = batch.scenes.back();
@@ -144,6 +173,12 @@ MergedReport mergeFarmReport(const FarmJob& job, const std::filesystem::path& fa
 nlohmann::ordered_json MergedReport::toJson() const {
     nlohmann::ordered_json json = batch.toJson();
     for (auto& scene : json["scenes"]) {
+        if (!scene["temporal_denoise"].is_null()) {
+            const auto ran = temporalPassAttempts.find(scene["job"].get<std::size_t>());
+            scene["temporal_denoise"]["attempt"] = ran == temporalPassAttempts.end()
+                                                       ? nlohmann::ordered_json(nullptr)
+                                                       : nlohmann::ordered_json(ran->second);
+        }
         for (auto& frame : scene["frames"]) {
             const UnitState& unit = state.units.at(frame["unit"].get<std::size_t>());
             frame["attempt"] = unit.complete && !unit.renderedBy.empty()

@@ -14,10 +14,16 @@
 //              "shard_states": [{"index": 0, "status": "complete", "attempts": ["41_0"], "missing": []}],
 //              "rendered_twice": [], "notes": []}
 //
-// and "state" is "finished" when every unit is complete, else "incomplete".
+// and "state" is "finished" when every unit is complete, else "incomplete". A scene's
+// "temporal_denoise" (its pass over every frame of the job, run by one of the attempts) is the
+// record of the first attempt that ran it, status "done", with "attempt" its name; else the
+// latest attempt's record, with "attempt" null and a left-to-other read as pending (no attempt
+// has run it yet: every attempt so far left it to the one that renders the last frames, or that
+// one has not got there).
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,6 +49,8 @@ struct MergedReport {
     FarmJob job;
     BatchPlan plan;
     std::filesystem::path farmDir;
+    /// By job: the attempt that ran the scene's temporal pass (its "temporal_denoise" is "done").
+    std::map<std::size_t, std::string> temporalPassAttempts;
 
     /// The batch report's JSON with the farm's additions (file comment).
     nlohmann::ordered_json toJson() const;

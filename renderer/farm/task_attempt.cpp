@@ -46,6 +46,25 @@ constexpr SceneRecordStatus kSceneStatuses[] = {SceneRecordStatus::Pending, Scen
                                                 SceneRecordStatus::Done, SceneRecordStatus::Failed,
                                                 SceneRecordStatus::Interrupted};
 
+constexpr TemporalPassStatus kTemporalPassStatuses[] = {TemporalPassStatus::Pending, TemporalPassStatus::Done,
+                                                        TemporalPassStatus::LeftToOther,
+                                                        TemporalPassStatus::Interrupted, TemporalPassStatus::Failed};
+
+// A scene's "temporal_denoise": null, or absent in a report of a versor before it was recorded.
+std::optional<TemporalPassRecord> parseTemporalPass(const ReportReader& read, const nlohmann::json& scene,
+                                                    const std::string& where) {
+    const auto found = scene.find("temporal_denoise");
+    if (found == scene.end() || found->is_null()) return std::nullopt;
+    const std::string at = where + ".temporal_denoise";
+    if (!found->is_object()) read.fail(at, fmt::format("expected an object or null, found {}", dumpJson(*found)));
+    TemporalPassRecord pass;
+    pass.status = readStatus(read, *found, at, kTemporalPassStatuses, temporalPassStatusName);
+    pass.frames = read.text(*found, at, "frames");
+    pass.denoised = read.count(*found, at, "denoised");
+    pass.seconds = read.number(*found, at, "seconds");
+    return pass;
+}
+
 FrameRecord parseFrame(const ReportReader& read, const nlohmann::json& json, const std::string& where) {
     FrameRecord frame;
     frame.unit = read.count(json, where, "unit");
@@ -72,6 +91,7 @@ SceneRecord parseScene(const ReportReader& read, const nlohmann::json& json, con
     scene.status = readStatus(read, json, where, kSceneStatuses, sceneRecordStatusName);
     scene.error = read.textOrNull(json, where, "error");
     scene.seconds = read.number(json, where, "seconds");
+    scene.temporalDenoise = parseTemporalPass(read, json, where);
     const nlohmann::json& frames = read.member(json, where, "frames");
     if (!frames.is_array()) read.fail(where + ".frames", "expected an array");
     for (std::size_t i = 0; i < frames.size(); ++i)

@@ -66,6 +66,16 @@ expect_stderr_contains "its frames are denoised with their neighbours by the wor
 run_versor batch --job-file shard_jobs.txt --shard 1/2
 expect_status 0
 expect_stderr_contains "denoised 5 frames again with their neighbouring frames"
+# Each shard's report records what became of the pass.
+python3 - <<'PY' || fail "the shards' reports do not record the temporal pass: $(cat batch-report.shard-*-of-2.json)"
+import json
+first = json.load(open("batch-report.shard-0-of-2.json"))["scenes"][0]["temporal_denoise"]
+last = json.load(open("batch-report.shard-1-of-2.json"))["scenes"][0]["temporal_denoise"]
+assert first == {"status": "left-to-other", "frames": "1-5", "denoised": 0, "seconds": 0}, first
+assert last["status"] == "done" and last["frames"] == "1-5" and last["denoised"] == 5 and last["seconds"] > 0, last
+PY
+python3 -c 'import json; assert json.load(open("batch-report.json"))["scenes"][0]["temporal_denoise"]["status"] == "done"' ||
+    fail "the job line's report does not say the pass was done: $(cat batch-report.json)"
 for frame in 1 2 3 4 5; do
     expect_same_exr "one/spin.000$frame.exr" "shards/spin.000$frame.exr" versor:denoiseSeconds versor:threads \
         renderTimeSeconds versor:commandLine versor:scene versor:sceneHash versor:renderKey

@@ -114,6 +114,42 @@ TEST(BatchPlan, AGltfJobIsPlannedWithItsChoicesAndAChoiceTheFileLacksIsAnInputEr
     }
 }
 
+TEST(BatchRunner, TheReportRecordsWhatBecameOfTheTemporalPass) {
+    BatchFixture f;
+    std::vector<BatchJob> jobs =
+        f.jobs({f.write("a.json", animatedScene("a", 3)), f.write("b.json", animatedScene("b", 2))});
+    setOverride(jobs[0].overrides, "--denoise", "temporal");
+    setOverride(jobs[0].overrides, "--spp", "4");
+
+    // One worker renders all: it runs a's pass over frames 1-3; b has none.
+    BatchOptions options;
+    options.reportPath = f.dir.file("report.json");
+    BatchReport report = runBatch(planBatch(jobs, {}), options);
+    ASSERT_EQ(report.scenes.size(), 2u);
+    ASSERT_TRUE(report.scenes[0].temporalDenoise);
+    const TemporalPassRecord& pass = *report.scenes[0].temporalDenoise;
+    EXPECT_EQ(pass, (TemporalPassRecord{TemporalPassStatus::Done, "1-3", 3, pass.seconds}));
+    EXPECT_GT(pass.seconds, 0.0);
+    EXPECT_FALSE(report.scenes[1].temporalDenoise);
+    const nlohmann::json onDisk = nlohmann::json::parse(std::ifstream(options.reportPath));
+    EXPECT_EQ(onDisk["scenes"][0]["temporal_denoise"]["status"], "done");
+    EXPECT_EQ(onDisk["scenes"][0]["temporal_denoise"]["frames"], "1-3");
+    EXPECT_EQ(onDisk["scenes"][0]["temporal_denoise"]["denoised"], 3);
+    EXPECT_TRUE(onDisk["scenes"][1]["temporal_denoise"].is_null());
+
+    // Two shards of a alone: the first renders part of its frames and leaves the pass to the
+    // worker of the last ones, which finds all three on disk and runs it.
+    fs::remove_all(f.dir.path() / "out");
+    const BatchPlan plan = planBatch({jobs[0]}, {});
+    options.shard = {0, 2};
+    report = runBatch(plan, options);
+    EXPECT_EQ(*report.scenes[0].temporalDenoise, (TemporalPassRecord{TemporalPassStatus::LeftToOther, "1-3", 0, 0}));
+    options.shard = {1, 2};
+    report = runBatch(plan, options);
+    EXPECT_EQ(report.scenes[0].temporalDenoise->status, TemporalPassStatus::Done);
+    EXPECT_EQ(report.scenes[0].temporalDenoise->denoised, 3u);
+}
+
 TEST(BatchRunner, AFailingSceneDoesNotStopTheOthersAndTheReportSaysWhat) {
     BatchFixture f;
     const std::string a = f.write("a.json", animatedScene("a", 3));

@@ -54,6 +54,32 @@ TEST(MergedReport, AccountsForEveryUnitWithTheAttemptThatRenderedIt) {
     EXPECT_EQ(json["scenes"][1]["status"], "done");
 }
 
+TEST(MergedReport, CarriesTheTemporalPassOfTheAttemptThatRanIt) {
+    const BatchPlan plan = makePlan({4, 2});  // shards of 2: [0,3), [3,6): job 0 is in both
+    std::vector<TaskAttempt> attempts = {makeAttempt(plan, {0, 2}, "41_0", FrameRecordStatus::Rendered),
+                                         makeAttempt(plan, {1, 2}, "41_1", FrameRecordStatus::Rendered)};
+    attempts[0].report.scenes[0].temporalDenoise = TemporalPassRecord{TemporalPassStatus::LeftToOther, "1-4", 0, 0};
+    attempts[1].report.scenes[0].temporalDenoise = TemporalPassRecord{TemporalPassStatus::Done, "1-4", 4, 1.5};
+    nlohmann::ordered_json json = merge(plan, 2, std::vector<bool>(6, true), attempts).toJson();
+    EXPECT_EQ(json["scenes"][0]["temporal_denoise"],
+              nlohmann::ordered_json(
+                  {{"status", "done"}, {"frames", "1-4"}, {"denoised", 4}, {"seconds", 1.5}, {"attempt", "41_1"}}));
+    EXPECT_TRUE(json["scenes"][1]["temporal_denoise"].is_null());  // not denoised with its neighbours
+
+    // Only left to another so far: pending, run by none.
+    attempts.pop_back();
+    json = merge(plan, 2, {true, true, true, false, false, false}, attempts).toJson();
+    EXPECT_EQ(json["scenes"][0]["temporal_denoise"]["status"], "pending");
+    EXPECT_TRUE(json["scenes"][0]["temporal_denoise"]["attempt"].is_null());
+
+    // An attempt that was interrupted in the pass says so until one runs it.
+    attempts.push_back(makeAttempt(plan, {1, 2}, "41_1", FrameRecordStatus::Rendered, "interrupted"));
+    attempts[1].report.scenes[0].temporalDenoise = TemporalPassRecord{TemporalPassStatus::Interrupted, "1-4", 1, 0.4};
+    json = merge(plan, 2, std::vector<bool>(6, true), attempts).toJson();
+    EXPECT_EQ(json["scenes"][0]["temporal_denoise"]["status"], "interrupted");
+    EXPECT_EQ(json["scenes"][0]["temporal_denoise"]["denoised"], 1);
+}
+
 TEST(MergedReport, FlagsDoubleRendersInJsonTableAndPage) {
     const BatchPlan plan = makePlan({2});
     const std::vector<TaskAttempt> attempts = {

@@ -26,6 +26,39 @@ TEST(ParseBatchReport, ReadsBackWhatTheBatchWrites) {
     EXPECT_EQ(back.scenes[0].frames[1].error, "boom");
 }
 
+TEST(ParseBatchReport, ReadsBackTheTemporalPassAndAReportWithoutIt) {
+    const BatchPlan plan = farm_test::makePlan({3, 2});
+    TaskAttempt attempt = farm_test::makeAttempt(plan, {0, 1}, "41_0", FrameRecordStatus::Rendered);
+    attempt.report.scenes[0].temporalDenoise = TemporalPassRecord{TemporalPassStatus::LeftToOther, "1-3", 0, 0};
+    attempt.report.scenes[1].temporalDenoise = TemporalPassRecord{TemporalPassStatus::Done, "1-2", 2, 0.25};
+    nlohmann::ordered_json json = attempt.report.toJson();
+    EXPECT_EQ(json["scenes"][0]["temporal_denoise"]["status"], "left-to-other");
+    BatchReport back = parseBatchReport(json, "r.json");
+    EXPECT_EQ(back.scenes[0].temporalDenoise, attempt.report.scenes[0].temporalDenoise);
+    EXPECT_EQ(back.scenes[1].temporalDenoise, attempt.report.scenes[1].temporalDenoise);
+    EXPECT_EQ(back.toJson(), json);
+
+    // null, or absent (a report of a versor before the pass was recorded): no pass.
+    json["scenes"][0]["temporal_denoise"] = nullptr;
+    json["scenes"][1].erase("temporal_denoise");
+    back = parseBatchReport(json, "r.json");
+    EXPECT_FALSE(back.scenes[0].temporalDenoise);
+    EXPECT_FALSE(back.scenes[1].temporalDenoise);
+
+    json["scenes"][0]["temporal_denoise"] = {
+        {"status", "half-done"}, {"frames", "1-3"}, {"denoised", 0}, {"seconds", 0}};
+    EXPECT_NE(farm_test::messageOf([&] { parseBatchReport(json, "r.json"); })
+                  .find("r.json: scenes[0].temporal_denoise.status: expected a status such as \"pending\", found "
+                        "\"half-done\""),
+              std::string::npos)
+        << farm_test::messageOf([&] { parseBatchReport(json, "r.json"); });
+    json["scenes"][0]["temporal_denoise"] = "done";
+    EXPECT_NE(farm_test::messageOf([&] {
+                  parseBatchReport(json, "r.json");
+              }).find("r.json: scenes[0].temporal_denoise: expected an object or null, found \"done\""),
+              std::string::npos);
+}
+
 TEST(ReadTaskAttempts, OrdersByStartTimeAndSkipsTemporaries) {
     TempDir dir;
     const BatchPlan plan = farm_test::makePlan({4});
