@@ -95,8 +95,11 @@ SceneOverrides FarmBatchArguments::sceneOverrides() const {
     SceneOverrides result;
     for (const auto& [option, value] : overrides) {
         bool known = false;
+        // The flag --denoise-temporal of versor batch's command line is the override --denoise
+        // temporal (setOverride() knows the job line's form only).
+        const bool temporal = option == "--denoise-temporal";
         try {
-            known = setOverride(result, option, value);
+            known = setOverride(result, temporal ? "--denoise" : option, temporal ? "temporal" : value);
         } catch (const Error& e) {
             throw BatchInputError(e.what());
         }

@@ -35,7 +35,8 @@ struct FarmBatchArguments {
     /// A job file, if any.
     std::optional<std::string> jobFile;
     /// Overrides for every job, as option and value ("--spp", "4"), in the order given; options
-    /// are those of setOverride() (renderer/scene/scene_overrides.h).
+    /// are those of setOverride() (renderer/scene/scene_overrides.h) and ("--denoise-temporal",
+    /// "on"), the batch's flag.
     std::vector<std::pair<std::string, std::string>> overrides;
     /// `versor batch --claim-timeout`, seconds, if given.
     std::optional<double> claimTimeoutSeconds;

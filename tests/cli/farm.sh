@@ -7,21 +7,7 @@ source "$(dirname "$0")/lib.sh"
 write_spin a 4
 write_spin b 3
 
-# Fake Slurm tools: sbatch appends its arguments to sbatch.log and prints the next job id;
-# squeue prints the lines of squeue.txt (none: nothing queued).
-mkdir bin
-cat >bin/sbatch <<'SH'
-#!/bin/bash
-echo "$*" >>"$FAKE_DIR/sbatch.log"
-n=$(($(wc -l <"$FAKE_DIR/sbatch.log") + 100))
-echo "$n;fake"
-SH
-cat >bin/squeue <<'SH'
-#!/bin/bash
-cat "$FAKE_DIR/squeue.txt" 2>/dev/null || true
-SH
-chmod +x bin/sbatch bin/squeue
-export FAKE_DIR=$WORK PATH="$WORK/bin:$PATH"
+install_fake_slurm
 
 # Runs array task TASK of job JOB as Slurm would: the script with its variables.
 run_task() {

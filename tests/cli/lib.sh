@@ -118,6 +118,25 @@ write_spin() {
 JSON
 }
 
+# Fake Slurm tools for the farm tests, first on PATH: sbatch appends its arguments to
+# $WORK/sbatch.log and prints the next job id (101, 102, ...); squeue prints the lines of
+# $WORK/squeue.txt (none: nothing queued). The tests then run the job script's tasks themselves.
+install_fake_slurm() {
+    mkdir -p "$WORK/bin"
+    cat >"$WORK/bin/sbatch" <<'SH'
+#!/bin/bash
+echo "$*" >>"$FAKE_DIR/sbatch.log"
+n=$(($(wc -l <"$FAKE_DIR/sbatch.log") + 100))
+echo "$n;fake"
+SH
+    cat >"$WORK/bin/squeue" <<'SH'
+#!/bin/bash
+cat "$FAKE_DIR/squeue.txt" 2>/dev/null || true
+SH
+    chmod +x "$WORK/bin/sbatch" "$WORK/bin/squeue"
+    export FAKE_DIR=$WORK PATH="$WORK/bin:$PATH"
+}
+
 # Sends SIGINT to the versor process PID (started in the background) and waits for it; its exit
 # status goes to STATUS. A watchdog kills it after 10 s, so a versor that ignores the signal
 # fails the test instead of hanging it.

@@ -49,6 +49,17 @@ TEST(FarmJob, BatchArgumentsComeBackAsTheCommandLine) {
     EXPECT_EQ(job.batch.sceneOverrides().samplesPerPixel, 2);
 }
 
+TEST(FarmJob, TheDenoiseFlagsAreFlagsOfTheBatchAndDenoiseModesOfItsOverrides) {
+    FarmBatchArguments batch;
+    batch.scenes = {"/w/a.json"};
+    batch.overrides = {{"--denoise-temporal", "on"}};
+    EXPECT_EQ(batch.toArguments(), (std::vector<std::string>{"/w/a.json", "--denoise-temporal"}));
+    EXPECT_EQ(batch.sceneOverrides().denoise, DenoiseMode::Temporal);
+    batch.overrides = {{"--denoise", "on"}};
+    EXPECT_EQ(batch.toArguments(), (std::vector<std::string>{"/w/a.json", "--denoise"}));
+    EXPECT_EQ(batch.sceneOverrides().denoise, DenoiseMode::EachFrame);
+}
+
 TEST(FarmJob, BadOverrideIsABatchInputError) {
     FarmBatchArguments batch;
     batch.overrides = {{"--spp", "0"}};
