@@ -110,6 +110,22 @@ SceneRecordStatus sceneStatus(const SceneRecord& scene, const PlannedJob& job, c
     return done ? SceneRecordStatus::Done : ran ? SceneRecordStatus::Interrupted : SceneRecordStatus::Pending;
 }
 
+// What became of a scene's temporal pass, for the table and the page: "s0.json frames 1-4
+// denoised again with their neighbours by 41_1 in 1.5 s", or "s0.json frames 1-4: pending, no
+// attempt has run it".
+std::string describePass(const SceneRecord& scene, const std::map<std::size_t, std::string>& ranBy) {
+    const TemporalPassRecord& pass = *scene.temporalDenoise;
+    const std::string frames = fmt::format("{} frames {}", scene.path, pass.frames);
+    switch (pass.status) {
+        case TemporalPassStatus::Done:
+            return fmt::format("{} denoised again with their neighbours by {} in {}", frames, ranBy.at(scene.job),
+                               formatSeconds(pass.seconds));
+        case TemporalPassStatus::Pending: return frames + ": pending, no attempt has run it";
+        default:
+            return fmt::format("{}: {} after {} of them", frames, temporalPassStatusName(pass.status), pass.denoised);
+    }
+}
+
 std::string htmlEscape(std::string_view text) {
     std::string out;
     for (char c : text) {
@@ -255,6 +271,8 @@ std::string MergedReport::table() const {
             shard.attempts.empty() ? "" : fmt::format(" (last attempt {}, {})", shard.attempts.back(), shard.lastState),
             describeUnits(plan, shard.missing));
     }
+    for (const SceneRecord& scene : batch.scenes)
+        if (scene.temporalDenoise) text += "temporal pass: " + describePass(scene, temporalPassAttempts) + "\n";
     for (std::size_t u : state.renderedTwice()) {
         std::string names;
         for (const std::string& name : state.units[u].renderedBy) names += (names.empty() ? "" : ", ") + name;
@@ -284,6 +302,8 @@ std::string MergedReport::html(const std::vector<std::string>& sheets) const {
         page += fmt::format("<h2>{}</h2>\n<p>{}, {}</p>\n", htmlEscape(scene.path), sceneRecordStatusName(scene.status),
                             formatSeconds(scene.seconds));
         if (!scene.error.empty()) page += fmt::format("<p class=\"failed\">{}</p>\n", htmlEscape(scene.error));
+        if (scene.temporalDenoise)
+            page += fmt::format("<p>Temporal pass: {}</p>\n", htmlEscape(describePass(scene, temporalPassAttempts)));
         if (s < sheets.size() && !sheets[s].empty())
             page += fmt::format("<p><img src=\"{}\" alt=\"contact sheet of {}\"></p>\n", htmlEscape(sheets[s]),
                                 htmlEscape(scene.path));

@@ -29,6 +29,8 @@ run_versor farm status farm/t
 expect_status 0
 run_versor farm report farm/t --json merged.json
 expect_status 0
+grep -qE '^temporal pass: .*spin.json frames 1-5 denoised again with their neighbours by 101_1 in ' .stdout ||
+    fail "the report's table does not say which attempt ran the temporal pass: $(cat .stdout)"
 python3 - <<'PY' || fail "the reports do not record the temporal pass: $(cat merged.json)"
 import json
 for task in (0, 2):

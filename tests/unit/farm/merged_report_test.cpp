@@ -65,12 +65,22 @@ TEST(MergedReport, CarriesTheTemporalPassOfTheAttemptThatRanIt) {
               nlohmann::ordered_json(
                   {{"status", "done"}, {"frames", "1-4"}, {"denoised", 4}, {"seconds", 1.5}, {"attempt", "41_1"}}));
     EXPECT_TRUE(json["scenes"][1]["temporal_denoise"].is_null());  // not denoised with its neighbours
+    const MergedReport done = merge(plan, 2, std::vector<bool>(6, true), attempts);
+    EXPECT_NE(done.table().find("temporal pass: s0.json frames 1-4 denoised again with their neighbours by 41_1 in "
+                                "1.5 s\n"),
+              std::string::npos)
+        << done.table();
+    EXPECT_NE(done.html().find("<p>Temporal pass: s0.json frames 1-4 denoised again"), std::string::npos);
 
     // Only left to another so far: pending, run by none.
     attempts.pop_back();
-    json = merge(plan, 2, {true, true, true, false, false, false}, attempts).toJson();
+    const MergedReport pending = merge(plan, 2, {true, true, true, false, false, false}, attempts);
+    json = pending.toJson();
     EXPECT_EQ(json["scenes"][0]["temporal_denoise"]["status"], "pending");
     EXPECT_TRUE(json["scenes"][0]["temporal_denoise"]["attempt"].is_null());
+    EXPECT_NE(pending.table().find("temporal pass: s0.json frames 1-4: pending, no attempt has run it\n"),
+              std::string::npos)
+        << pending.table();
 
     // An attempt that was interrupted in the pass says so until one runs it.
     attempts.push_back(makeAttempt(plan, {1, 2}, "41_1", FrameRecordStatus::Rendered, "interrupted"));
@@ -78,6 +88,10 @@ TEST(MergedReport, CarriesTheTemporalPassOfTheAttemptThatRanIt) {
     json = merge(plan, 2, std::vector<bool>(6, true), attempts).toJson();
     EXPECT_EQ(json["scenes"][0]["temporal_denoise"]["status"], "interrupted");
     EXPECT_EQ(json["scenes"][0]["temporal_denoise"]["denoised"], 1);
+    EXPECT_NE(merge(plan, 2, std::vector<bool>(6, true), attempts)
+                  .table()
+                  .find("temporal pass: s0.json frames 1-4: interrupted after 1 of them\n"),
+              std::string::npos);
 }
 
 TEST(MergedReport, FlagsDoubleRendersInJsonTableAndPage) {
