@@ -18,10 +18,18 @@ struct FoundRecord {
     bool killed = false;
 };
 
+// A scene's temporal pass as one attempt recorded it.
+struct FoundPass {
+    std::string attempt;
+    TemporalPassRecord pass;
+};
+
 // The first rendering record and the latest record of every unit, by unit.
 struct UnitRecords {
     std::map<std::size_t, FoundRecord> firstRender, latest;
     std::map<std::size_t, double> sceneSeconds;  // by job
+    // The first attempt that ran the temporal pass, and the latest record of it, by job.
+    std::map<std::size_t, FoundPass> passDone, passLatest;
 };
 
 UnitRecords collectRecords(const FarmState& state, const std::vector<TaskAttempt>& attempts) {
@@ -31,6 +39,11 @@ UnitRecords collectRecords(const FarmState& state, const std::vector<TaskAttempt
         if (std::find(names.begin(), names.end(), attempt.name) == names.end()) continue;  // left out
         for (const SceneRecord& scene : attempt.report.scenes) {
             records.sceneSeconds[scene.job] += scene.seconds;
+            if (scene.temporalDenoise) {
+                records.passLatest[scene.job] = {attempt.name, *scene.temporalDenoise};
+                if (scene.temporalDenoise->status == TemporalPassStatus::Done)
+                    records.passDone.emplace(scene.job, FoundPass{attempt.name, *scene.temporalDenoise});
+            }
             for (const FrameRecord& frame : scene.frames) {
                 records.latest[frame.unit] = {attempt.name, frame, attempt.report.state == "running"};
                 if (frame.status == FrameRecordStatus::Rendered)
@@ -75,6 +88,17 @@ FrameRecord finalFrame(std::size_t u, const PlannedJob& job, const BatchUnit& un
     return frame;
 }
 
+// The pass of job `job` over the whole farm job: done by the first attempt that ran it, else as
+// the latest attempt that recorded it says, where left-to-other is pending (no attempt has run it).
+std::optional<FoundPass> mergedPass(std::size_t job, const UnitRecords& records) {
+    if (const auto done = records.passDone.find(job); done != records.passDone.end()) return done->second;
+    const auto latest = records.passLatest.find(job);
+    if (latest == records.passLatest.end()) return std::nullopt;
+    FoundPass pass = latest->second;
+    if (pass.pass.status == TemporalPassStatus::LeftToOther) pass.pass.status = TemporalPassStatus::Pending;
+    return pass;
+}
+
 SceneRecordStatus sceneStatus(const SceneRecord& scene, const PlannedJob& job, const FarmState& state) {
     if (job.failed()) return SceneRecordStatus::Failed;
     bool done = true, ran = false;
@@ -84,6 +108,22 @@ SceneRecordStatus sceneStatus(const SceneRecord& scene, const PlannedJob& job, c
         ran = ran || !state.units[frame.unit].lastAttempt.empty();
     }
     return done ? SceneRecordStatus::Done : ran ? SceneRecordStatus::Interrupted : SceneRecordStatus::Pending;
+}
+
+// What became of a scene's temporal pass, for the table and the page: "s0.json frames 1-4
+// denoised again with their neighbours by 41_1 in 1.5 s", or "s0.json frames 1-4: pending, no
+// attempt has run it".
+std::string describePass(const SceneRecord& scene, const std::map<std::size_t, std::string>& ranBy) {
+    const TemporalPassRecord& pass = *scene.temporalDenoise;
+    const std::string frames = fmt::format("{} frames {}", scene.path, pass.frames);
+    switch (pass.status) {
+        case TemporalPassStatus::Done:
+            return fmt::format("{} denoised again with their neighbours by {} in {}", frames, ranBy.at(scene.job),
+                               formatSeconds(pass.seconds));
+        case TemporalPassStatus::Pending: return frames + ": pending, no attempt has run it";
+        default:
+            return fmt::format("{}: {} after {} of them", frames, temporalPassStatusName(pass.status), pass.denoised);
+    }
 }
 
 std::string htmlEscape(std::string_view text) {
@@ -129,6 +169,11 @@ MergedReport mergeFarmReport(const FarmJob& job, const std::filesystem::path& fa
             scene.error = job.error;
             const auto seconds = records.sceneSeconds.find(unit.job);
             scene.seconds = seconds == records.sceneSeconds.end() ? 0 : seconds->second;
+            if (const std::optional<FoundPass> pass = mergedPass(unit.job, records)) {
+                scene.temporalDenoise = pass->pass;
+                if (pass->pass.status == TemporalPassStatus::Done)
+                    merged.temporalPassAttempts[unit.job] = pass->attempt;
+            }
             batch.scenes.push_back(std::move(scene));
         }
         SceneRecord& scene = batch.scenes.back();
@@ -144,6 +189,12 @@ MergedReport mergeFarmReport(const FarmJob& job, const std::filesystem::path& fa
 nlohmann::ordered_json MergedReport::toJson() const {
     nlohmann::ordered_json json = batch.toJson();
     for (auto& scene : json["scenes"]) {
+        if (!scene["temporal_denoise"].is_null()) {
+            const auto ran = temporalPassAttempts.find(scene["job"].get<std::size_t>());
+            scene["temporal_denoise"]["attempt"] = ran == temporalPassAttempts.end()
+                                                       ? nlohmann::ordered_json(nullptr)
+                                                       : nlohmann::ordered_json(ran->second);
+        }
         for (auto& frame : scene["frames"]) {
             const UnitState& unit = state.units.at(frame["unit"].get<std::size_t>());
             frame["attempt"] = unit.complete && !unit.renderedBy.empty()
@@ -220,6 +271,8 @@ std::string MergedReport::table() const {
             shard.attempts.empty() ? "" : fmt::format(" (last attempt {}, {})", shard.attempts.back(), shard.lastState),
             describeUnits(plan, shard.missing));
     }
+    for (const SceneRecord& scene : batch.scenes)
+        if (scene.temporalDenoise) text += "temporal pass: " + describePass(scene, temporalPassAttempts) + "\n";
     for (std::size_t u : state.renderedTwice()) {
         std::string names;
         for (const std::string& name : state.units[u].renderedBy) names += (names.empty() ? "" : ", ") + name;
@@ -249,6 +302,8 @@ std::string MergedReport::html(const std::vector<std::string>& sheets) const {
         page += fmt::format("<h2>{}</h2>\n<p>{}, {}</p>\n", htmlEscape(scene.path), sceneRecordStatusName(scene.status),
                             formatSeconds(scene.seconds));
         if (!scene.error.empty()) page += fmt::format("<p class=\"failed\">{}</p>\n", htmlEscape(scene.error));
+        if (scene.temporalDenoise)
+            page += fmt::format("<p>Temporal pass: {}</p>\n", htmlEscape(describePass(scene, temporalPassAttempts)));
         if (s < sheets.size() && !sheets[s].empty())
             page += fmt::format("<p><img src=\"{}\" alt=\"contact sheet of {}\"></p>\n", htmlEscape(sheets[s]),
                                 htmlEscape(scene.path));
