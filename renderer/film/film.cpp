@@ -41,7 +41,10 @@ float* putMean(float* out, const Vec2& sum, std::uint32_t n) {
 
 }  // namespace
 
-Film::Film(int width, int height, FilmOptions options) : m_width(width), m_height(height), m_options(options) {
+Film::Film(int width, int height, FilmOptions options)
+    : m_width(width), m_height(height), m_options(options),
+      m_keepsMore(options.halves || options.variance || options.albedo || options.normal || options.depth ||
+                  options.motion || options.shadowCatcher) {
     if (width <= 0 || height <= 0) throw Error(fmt::format("film size must be positive, got {} x {}", width, height));
     assert(!options.halfChannels || options.halves);
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
@@ -80,13 +83,15 @@ Film::Film(int width, int height, FilmOptions options) : m_width(width), m_heigh
 // Inlined into addSample, its one caller: out of line it cost 18 instructions a sample.
 __attribute__((always_inline)) inline bool Film::isFinite(const FilmSample& s) const {
     float terms = finiteTerms(s.radiance) + finiteTerm(s.alpha);
-    if (m_options.albedo) terms += finiteTerms(s.albedo);
-    if (m_options.normal) terms += finiteTerms(s.normal);
-    // +inf is a miss; NaN and -inf are bugs upstream.
-    if (m_options.depth && s.depth != kFilmMissDepth) terms += finiteTerm(s.depth);
-    if (m_options.motion && s.motion) terms += finiteTerms(s.motion->toPrevious) + finiteTerms(s.motion->toNext);
-    const ShadowCatch& c = s.catcher;
-    if (c.caught) terms += finiteTerms(c.background) + finiteTerm(c.lit) + finiteTerm(c.unshadowed);
+    if (m_keepsMore) [[unlikely]] {
+        if (m_options.albedo) terms += finiteTerms(s.albedo);
+        if (m_options.normal) terms += finiteTerms(s.normal);
+        // +inf is a miss; NaN and -inf are bugs upstream.
+        if (m_options.depth && s.depth != kFilmMissDepth) terms += finiteTerm(s.depth);
+        if (m_options.motion && s.motion) terms += finiteTerms(s.motion->toPrevious) + finiteTerms(s.motion->toNext);
+        const ShadowCatch& c = s.catcher;
+        if (c.caught) terms += finiteTerms(c.background) + finiteTerm(c.lit) + finiteTerm(c.unshadowed);
+    }
     return terms == 0.0f;
 }
 
@@ -96,9 +101,18 @@ bool Film::addSample(int x, int y, const FilmSample& sample) {
         ++m_dropped[i];
         return false;
     }
-    const std::uint32_t sampleIndex = m_counts[i] + m_dropped[i];
     const std::uint32_t before = m_counts[i]++;
     const Vec3 radiance = toDouble(sample.radiance);
+    // Before the colour's sum grows: the variance reads it.
+    if (m_keepsMore) [[unlikely]]
+        addToTheOtherSums(i, before, radiance, sample);
+    m_radianceSum[i] += radiance;
+    m_alphaSum[i] += double(sample.alpha);
+    return true;
+}
+
+void Film::addToTheOtherSums(std::size_t i, std::uint32_t before, const Vec3& radiance, const FilmSample& sample) {
+    const std::uint32_t sampleIndex = before + m_dropped[i];
     if (m_options.halves && isFirstHalfSample(sampleIndex)) {
         m_firstHalfSum[i] += radiance;
         ++m_firstHalfCounts[i];
@@ -116,8 +130,6 @@ bool Film::addSample(int x, int y, const FilmSample& sample) {
         const Vec3 newMean = (m_radianceSum[i] + radiance) / double(before + 1);
         m_radianceM2[i] += hadamard(radiance - oldMean, radiance - newMean);
     }
-    m_radianceSum[i] += radiance;
-    m_alphaSum[i] += double(sample.alpha);
     if (m_options.albedo) m_albedoSum[i] += toDouble(sample.albedo);
     if (m_options.normal) m_normalSum[i] += toDouble(sample.normal);
     if (m_options.depth && sample.depth != kFilmMissDepth) {
@@ -136,7 +148,6 @@ bool Film::addSample(int x, int y, const FilmSample& sample) {
         m_catcherLitSum[i] += double(sample.catcher.lit);
         m_catcherUnshadowedSum[i] += double(sample.catcher.unshadowed);
     }
-    return true;
 }
 
 std::uint64_t Film::nonFiniteSampleCount() const {

@@ -186,10 +186,16 @@ private:
         return std::size_t(y) * std::size_t(m_width) + std::size_t(x);
     }
     bool isFinite(const FilmSample& sample) const;
+    // addSample's sums beyond colour and alpha (m_keepsMore): sample number `before` of pixel
+    // i, its radiance in double. Out of line, as most renders keep none of them.
+    __attribute__((noinline)) void addToTheOtherSums(std::size_t i, std::uint32_t before, const Vec3& radiance,
+                                                     const FilmSample& sample);
 
     int m_width;
     int m_height;
     FilmOptions m_options;
+    // Something beyond colour and alpha is kept: an AOV, the halves, variance, shadow catchers.
+    bool m_keepsMore = false;
     std::vector<std::uint32_t> m_counts;
     std::vector<std::uint32_t> m_dropped;
     // Sums in double: a float sum of thousands of samples would lose low bits of the mean.

@@ -157,13 +157,18 @@ __attribute__((always_inline)) inline PathTracer::Visit PathTracer::visit(PathSt
         lanes.queue(pathIndex, path, *hit, shadingNormal, albedo);
         return Visit::kQueuedForLanes;
     }
-    ShadingPointLanes<float> point = shadingPointOf(path, *hit);
-    const Bsdf bsdf = shading->uniformBsdf ? *shading->uniformBsdf
-                                           : texturedSurface(*shading, path, *hit, depth, point.shadingNormal);
+    return shadeOneLane(path, *shading, *hit, depth, counts) ? Visit::kContinues : Visit::kEnded;
+}
+
+bool PathTracer::shadeOneLane(PathState& path, const SurfaceShading& shading, const Hit& hit, int depth,
+                              RayCounts& counts) const {
+    ShadingPointLanes<float> point = shadingPointOf(path, hit);
+    const Bsdf bsdf =
+        shading.uniformBsdf ? *shading.uniformBsdf : texturedSurface(shading, path, hit, depth, point.shadingNormal);
     if (depth == 0) path.result.albedo = bsdf.albedo();
-    const ShadingStepResult<float> step = shadeSurface(
-        point, bsdf, !shading->dielectric, m_lights, path.sampler.slots(), depth, m_settings.russianRouletteStartDepth);
-    return follow(path, step, 0, hit->position, counts) ? Visit::kContinues : Visit::kEnded;
+    const ShadingStepResult<float> step = shadeSurface(point, bsdf, !shading.dielectric, m_lights, path.sampler.slots(),
+                                                       depth, m_settings.russianRouletteStartDepth);
+    return follow(path, step, 0, hit.position, counts);
 }
 
 const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hit>& hit, int depth) const {

@@ -132,6 +132,11 @@ private:
     // and follow() traces the light sample's shadow ray and moves the path to its next ray.
     Visit visit(PathState& path, const std::optional<Hit>& hit, int depth, std::uint8_t pathIndex, LaneGroups& lanes,
                 RayCounts& counts) const;
+    // The shading step at `hit` with one lane (every material but the kernel's diffuse ones),
+    // then follow(): false if the path ends there. Out of line: inlined into visit(), it made
+    // traceBundle too large for the instruction cache.
+    __attribute__((noinline)) bool shadeOneLane(PathState& path, const SurfaceShading& shading, const Hit& hit,
+                                                int depth, RayCounts& counts) const;
     // What reaching `hit` (nullopt: the ray escaped) adds to the path, and at depth 0 the
     // distance and normal AOVs. The shading of the hit if the path goes on to shade it,
     // nullptr if it ends here.

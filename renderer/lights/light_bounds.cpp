@@ -1,4 +1,5 @@
-// LightBounds: see the header.
+// LightBounds: see the header. AreaBoundsLanes (area_bounds_lanes.cpp) computes importance()
+// of triangle lights four at a time with the same operations: a change here must be made there.
 #include "renderer/lights/light_bounds.h"
 
 #include <algorithm>
@@ -9,9 +10,7 @@
 namespace versor {
 namespace {
 
-// Where a light passes the exact tests it can contribute, however little: its cosine bounds
-// never go below this, so rounding cannot give it probability 0.
-constexpr float kMinCosineBound = 1e-3f;
+constexpr float kMinCosineBound = LightBounds::kMinCosineBound;
 
 // cos(max(0, theta - thetaB)) from cos theta and thetaB's cosine and sine: an upper bound on
 // the cosine to any direction within thetaB of the one at angle theta.
@@ -22,7 +21,7 @@ float cosineBound(float cosTheta, float cosBound, float sinBound) {
 }
 
 // Keeps an estimate finite (and sums of a few of them too) for a receiver almost on the light.
-float capped(float importance) { return std::min(importance, 1e30f); }
+float capped(float importance) { return std::min(importance, LightBounds::kMaxImportance); }
 
 bool isZero(const Vec3f& v) { return v.x == 0.0f && v.y == 0.0f && v.z == 0.0f; }
 

@@ -47,7 +47,16 @@ public:
     /// the distance and the emitter's orientation count). Finite and >= 0.
     float importance(const Vec3f& p, const Vec3f& n) const;
 
+    /// Where a light passes the exact tests it can contribute, however little: its cosine
+    /// bounds never go below this, so rounding cannot give it probability 0.
+    static constexpr float kMinCosineBound = 1e-3f;
+    /// The cap on an estimate, which keeps it finite (and sums of a few of them too) for a
+    /// receiver almost on the light.
+    static constexpr float kMaxImportance = 1e30f;
+
 private:
+    // Triangle lights four at a time, reading these fields.
+    friend class AreaBoundsLanes;
     enum class Kind { Area, Point, Spot, Sphere, Disk, Directional, Environment };
 
     // The estimate of a light within the bounding sphere (m_center, m_radiusSquared) whose

@@ -73,7 +73,10 @@ LightSampler::LightSampler(const LightSet& lights, const LightSamplerSettings& s
                        !isOneFlatEmitter(m_areaLights, m_lightCount);
     if (!m_localSelection) return;
     m_bounds.reserve(m_lightCount);
-    for (const AreaLight& l : m_areaLights) m_bounds.push_back(LightBounds::area(l));
+    for (const AreaLight& l : m_areaLights) {
+        m_bounds.push_back(LightBounds::area(l));
+        m_areaBounds.add(m_bounds.back());
+    }
     for (const PointLight& l : m_pointLights) m_bounds.push_back(LightBounds::point(l));
     for (const SpotLight& l : m_spotLights) m_bounds.push_back(LightBounds::spot(l));
     for (const SphereLight& l : m_sphereLights) m_bounds.push_back(LightBounds::sphere(l));
@@ -89,11 +92,12 @@ float LightSampler::selectionProbability(std::size_t lightIndex, const Vec3f& re
 }
 
 float LightSampler::localWeights(const Vec3f& p, const Vec3f& n, float* weights) const {
+    // The triangle lights (the first of m_bounds) four at a time, the others one by one; then
+    // the sum in index order, as it always was.
+    m_areaBounds.importance(p, n, weights);
+    for (std::size_t i = m_areaBounds.size(); i < m_bounds.size(); ++i) weights[i] = m_bounds[i].importance(p, n);
     float sum = 0.0f;
-    for (std::size_t i = 0; i < m_bounds.size(); ++i) {
-        weights[i] = m_bounds[i].importance(p, n);
-        sum += weights[i];
-    }
+    for (std::size_t i = 0; i < m_bounds.size(); ++i) sum += weights[i];
     return sum;
 }
 

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "renderer/lights/alias_table.h"
+#include "renderer/lights/area_bounds_lanes.h"
 #include "renderer/lights/area_light.h"
 #include "renderer/lights/directional_light.h"
 #include "renderer/lights/disk_light.h"
@@ -258,6 +259,7 @@ private:
     std::vector<AreaKey> m_areaKeys;        // sorted by key
     std::optional<AliasTable> m_selection;  // by power, when not local
     std::vector<LightBounds> m_bounds;      // per light, when local
+    AreaBoundsLanes m_areaBounds;           // m_bounds' triangle lights, in lanes
     bool m_localSelection = false;
     bool m_cameraSeesEnvironment = true;
     std::optional<Rgb> m_cameraBackground;

@@ -15,5 +15,6 @@ target_sources(versor_lights PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/environment_map.cpp ${CMAKE_CURRENT_LIST_DIR}/environment_map.h
     ${CMAKE_CURRENT_LIST_DIR}/environment_light.cpp ${CMAKE_CURRENT_LIST_DIR}/environment_light.h
     ${CMAKE_CURRENT_LIST_DIR}/light_bounds.cpp ${CMAKE_CURRENT_LIST_DIR}/light_bounds.h
+    ${CMAKE_CURRENT_LIST_DIR}/area_bounds_lanes.cpp ${CMAKE_CURRENT_LIST_DIR}/area_bounds_lanes.h
     ${CMAKE_CURRENT_LIST_DIR}/light_sampler.cpp ${CMAKE_CURRENT_LIST_DIR}/light_sampler.h
 )

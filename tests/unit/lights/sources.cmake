@@ -10,5 +10,6 @@ target_sources(unit_tests PRIVATE
     ${CMAKE_CURRENT_LIST_DIR}/environment_light_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/light_sampler_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/light_selection_test.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/area_bounds_lanes_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/spherical_triangle_test.cpp
 )
