@@ -171,58 +171,67 @@ bool PathTracer::shadeOneLane(PathState& path, const SurfaceShading& shading, co
     return follow(path, step, 0, hit.position, counts);
 }
 
-const SurfaceShading* PathTracer::arrive(PathState& path, const std::optional<Hit>& hit, int depth) const {
+// Inlined into visit(): its common case (a surface that does not glow) needs no call and no
+// saved registers, which the out-of-line function paid on every path vertex (30 of its 42
+// instructions a call on the Cornell box).
+__attribute__((always_inline)) inline const SurfaceShading* PathTracer::arrive(PathState& path,
+                                                                               const std::optional<Hit>& hit,
+                                                                               int depth) const {
     if (m_hasShapeLights) [[unlikely]]
         addShapeLights(path, hit ? hit->t : kInfinity, depth);
     if (!hit) {
-        if (depth == 0) {
-            // The camera ray's weight is 1 and its throughput 1: what it sees is added as it is.
-            path.result.radiance += m_lights.cameraBackground(path.ray.direction);
-            return nullptr;
-        }
-        const Rgb background = m_lights.environmentRadiance(path.ray.direction);
-        if (!isBlack(background)) {
-            const float weight =
-                path.rayIsDelta
-                    ? 1.0f
-                    : powerHeuristic(path.rayBsdfPdf,
-                                     m_lights.pdfEnvironment(path.rayOrigin, path.rayNormal, path.ray.direction));
-            path.result.radiance += hadamard(path.throughput, background) * weight;
-        }
+        addEscaped(path, depth);
         return nullptr;
     }
-
     const SurfaceShading& shading = m_materials.shading(hit->instance, hit->materialSlot);
     if (depth == 0) {
         path.result.distance = hit->t;
         path.result.normal = hit->shadingNormal;
     }
-
-    if (const EmissiveMaterial* emitter = shading.emitter) {
-        if (emitter->twoSided || dot(path.ray.direction, hit->geometricNormal) < 0.0f) {
-            float weight = 1.0f;
-            if (!path.rayIsDelta) {
-                // A triangle that is not a light (e.g. of an emitter that moves during the
-                // shutter, which next-event estimation leaves out) has no competing
-                // strategy: BSDF sampling alone finds it, with weight 1.
-                const auto light = m_lights.findAreaLight(static_cast<std::uint32_t>(hit->instance), hit->primitive);
-                if (light)
-                    weight = powerHeuristic(
-                        path.rayBsdfPdf, m_lights.pdfAreaLight(*light, path.rayOrigin, path.rayNormal, hit->position));
-            }
-            Rgb radiance = emitter->radiance;
-            if (shading.emissionTexture) {
-                // Not a light (RenderWorld::gatherLights), so the weight above is 1; the cone's
-                // width is the hit's (visit() widens path.coneWidth after this).
-                const TexturePoint at = texturePoint(path, *hit, path.coneWidth + hit->t * m_settings.pixelSpreadAngle);
-                radiance = hadamard(radiance, shading.emissionTexture->lookup(at).rgb());
-            }
-            path.result.radiance += hadamard(path.throughput, radiance) * weight;
-        }
+    if (shading.emitter) {
+        addEmitted(path, *hit, shading);
         if (!shading.reflects) return nullptr;
     }
     if (depth > m_settings.maxDepth) return nullptr;
     return &shading;
+}
+
+void PathTracer::addEscaped(PathState& path, int depth) const {
+    if (depth == 0) {
+        // The camera ray's weight is 1 and its throughput 1: what it sees is added as it is.
+        path.result.radiance += m_lights.cameraBackground(path.ray.direction);
+        return;
+    }
+    const Rgb background = m_lights.environmentRadiance(path.ray.direction);
+    if (isBlack(background)) return;
+    const float weight =
+        path.rayIsDelta
+            ? 1.0f
+            : powerHeuristic(path.rayBsdfPdf, m_lights.pdfEnvironment(path.rayOrigin, path.rayNormal, path.ray.direction));
+    path.result.radiance += hadamard(path.throughput, background) * weight;
+}
+
+void PathTracer::addEmitted(PathState& path, const Hit& hit, const SurfaceShading& shading) const {
+    const EmissiveMaterial& emitter = *shading.emitter;
+    if (!emitter.twoSided && !(dot(path.ray.direction, hit.geometricNormal) < 0.0f)) return;
+    float weight = 1.0f;
+    if (!path.rayIsDelta) {
+        // A triangle that is not a light (e.g. of an emitter that moves during the shutter,
+        // which next-event estimation leaves out) has no competing strategy: BSDF sampling
+        // alone finds it, with weight 1.
+        const auto light = m_lights.findAreaLight(static_cast<std::uint32_t>(hit.instance), hit.primitive);
+        if (light)
+            weight = powerHeuristic(path.rayBsdfPdf,
+                                    m_lights.pdfAreaLight(*light, path.rayOrigin, path.rayNormal, hit.position));
+    }
+    Rgb radiance = emitter.radiance;
+    if (shading.emissionTexture) {
+        // Not a light (RenderWorld::gatherLights), so the weight above is 1; the cone's width is
+        // the hit's (visit() widens path.coneWidth after this).
+        const TexturePoint at = texturePoint(path, hit, path.coneWidth + hit.t * m_settings.pixelSpreadAngle);
+        radiance = hadamard(radiance, shading.emissionTexture->lookup(at).rgb());
+    }
+    path.result.radiance += hadamard(path.throughput, radiance) * weight;
 }
 
 void PathTracer::addShapeLights(PathState& path, float tMax, int depth) const {

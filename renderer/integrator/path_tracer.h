@@ -141,6 +141,11 @@ private:
     // distance and normal AOVs. The shading of the hit if the path goes on to shade it,
     // nullptr if it ends here.
     const SurfaceShading* arrive(PathState& path, const std::optional<Hit>& hit, int depth) const;
+    // arrive()'s two cases that add light: a ray that escaped (at `depth`: the camera sees
+    // the background, other rays the environment, weighted against light sampling), and a hit
+    // on an emitter's front (or either side of a two-sided one), weighted likewise.
+    __attribute__((noinline)) void addEscaped(PathState& path, int depth) const;
+    __attribute__((noinline)) void addEmitted(PathState& path, const Hit& hit, const SurfaceShading& shading) const;
     // The sphere and disk lights path.ray crosses before t = tMax (its hit, or +infinity if it
     // escaped), weighted against light sampling as an emitter hit is: they are not geometry,
     // so the ray finds them here. Camera rays (depth 0) skip those hidden from the camera.
