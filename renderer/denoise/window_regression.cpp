@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 
 #include "renderer/denoise/vector_clones.h"
 
@@ -10,13 +11,81 @@ namespace versor {
 
 namespace {
 
-// The sum of a[i] * b[i] over `count` (a multiple of 8) values: eight running sums, then a
-// fixed tree, so the order of additions does not depend on vectorisation.
-VERSOR_VECTOR_CLONES float laneDot(const float* a, const float* b, int count) {
-    float lanes[8] = {};
-    for (int i = 0; i < count; i += 8)
-        for (int l = 0; l < 8; ++l) lanes[l] += a[i + l] * b[i + l];
+// Eight floats that GCC and Clang add and multiply lane by lane (one AVX register, or two SSE
+// ones in the baseline clone): written out, because the auto-vectoriser interleaves the loops
+// below into shuffles.
+typedef float Lanes __attribute__((vector_size(32)));
+
+// (Lanes go by reference: passing them by value would differ between the clones' ABIs.)
+inline void loadLanes(Lanes& lanes, const float* from) { std::memcpy(&lanes, from, sizeof lanes); }
+
+inline void storeLanes(float* to, const Lanes& lanes) { std::memcpy(to, &lanes, sizeof lanes); }
+
+// The fixed tree that sums a dot product's eight lanes.
+inline float laneSum(const Lanes& lanes) {
     return ((lanes[0] + lanes[4]) + (lanes[2] + lanes[6])) + ((lanes[1] + lanes[5]) + (lanes[3] + lanes[7]));
+}
+
+// The sums of (weight[i] * a[i]) * bs[k][i] over `count` (a multiple of 8) values, for k < 4, into out[k]:
+// per sum eight running sums, then a fixed tree, so the order of additions does not depend on
+// vectorisation or on which sums are computed together. Four at a time, so that the additions
+// of one sum wait for each other while the other three's run.
+VERSOR_VECTOR_CLONES void laneDotsOfFour(const float* weight, const float* a, const float* const* bs, int count,
+                                         float* out) {
+    Lanes sum0 = {}, sum1 = {}, sum2 = {}, sum3 = {};
+    for (int i = 0; i < count; i += 8) {
+        Lanes w, x, b0, b1, b2, b3;
+        loadLanes(w, weight + i);
+        loadLanes(x, a + i);
+        x *= w;
+        loadLanes(b0, bs[0] + i);
+        loadLanes(b1, bs[1] + i);
+        loadLanes(b2, bs[2] + i);
+        loadLanes(b3, bs[3] + i);
+        sum0 += x * b0;
+        sum1 += x * b1;
+        sum2 += x * b2;
+        sum3 += x * b3;
+    }
+    out[0] = laneSum(sum0);
+    out[1] = laneSum(sum1);
+    out[2] = laneSum(sum2);
+    out[3] = laneSum(sum3);
+}
+
+// The sums of (weight[i] * a[i]) * bs[k][i] for every k < n, four at a time (the last four
+// padded with repeats of the last b).
+void laneDots(const float* weight, const float* a, const float* const* bs, int n, int count, float* out) {
+    for (int k = 0; k < n; k += 4) {
+        const float* group[4];
+        float sums[4];
+        for (int g = 0; g < 4; ++g) group[g] = bs[std::min(k + g, n - 1)];
+        laneDotsOfFour(weight, a, group, count, sums);
+        for (int g = 0; g < 4 && k + g < n; ++g) out[k + g] = sums[g];
+    }
+}
+
+// prediction[c][row] = weight[row] * (sum over i of beta[i][c] * x[i][row] - y[c][row]), the
+// terms added from i = 0 on, for `count` (a multiple of 8) rows.
+VERSOR_VECTOR_CLONES void weightedResiduals(const std::array<std::array<float, 3>, kMaxRegressors>& beta,
+                                            const std::array<std::vector<float>, kMaxRegressors>& x,
+                                            const std::array<std::vector<float>, 3>& y, const float* weight,
+                                            int regressors, int count, std::array<std::vector<float>, 3>& prediction) {
+    for (int row = 0; row < count; row += 8) {
+        Lanes sum[3] = {};
+        for (int i = 0; i < regressors; ++i) {
+            Lanes xi;
+            loadLanes(xi, x[i].data() + row);
+            for (int c = 0; c < 3; ++c) sum[c] += beta[i][c] * xi;
+        }
+        Lanes w;
+        loadLanes(w, weight + row);
+        for (int c = 0; c < 3; ++c) {
+            Lanes yc;
+            loadLanes(yc, y[c].data() + row);
+            storeLanes(prediction[c].data() + row, w * (sum[c] - yc));
+        }
+    }
 }
 
 // Solves A beta = b (n x n, symmetric, 3 right-hand sides) as the file comment says; writes 0
@@ -69,37 +138,43 @@ PredictionSums::PredictionSums(std::size_t pixels) : weight(pixels, 0.0f) {
 void WindowRegression::gather(const RgbPlanes& colour, const std::vector<Plane>& features, int width, int height, int x,
                               int y, int windowRadius) {
     assert(features.size() <= std::size_t(kMaxDenoiseFeatures));
-    const int side = 2 * windowRadius + 1;
-    const std::size_t capacity = std::size_t(side) * std::size_t(side) + kLanes;
+    m_side = 2 * windowRadius + 1;
+    const std::size_t capacity = std::size_t(m_side) * std::size_t(m_side) + kLanes;
     m_regressors = 3 + int(features.size());
-    m_offset.resize(capacity);
-    m_pixel.resize(capacity);
     m_weight.resize(capacity);
-    m_prediction.resize(capacity);
-    for (int i = 0; i < m_regressors; ++i) {
-        m_x[i].resize(capacity);
-        m_weightedX[i].resize(capacity);
-    }
+    for (int i = 0; i < m_regressors; ++i) m_x[i].resize(capacity);
     for (auto& column : m_y) column.resize(capacity);
+    for (auto& column : m_prediction) column.resize(capacity);
 
+    m_imageWidth = width;
+    m_x0 = std::max(0, x - windowRadius);
+    m_y0 = std::max(0, y - windowRadius);
+    m_columns = std::min(width - 1, x + windowRadius) + 1 - m_x0;
+    m_windowRows = std::min(height - 1, y + windowRadius) + 1 - m_y0;
+    m_firstOffset = (m_y0 - y + windowRadius) * m_side + (m_x0 - x + windowRadius);
+    m_rows = m_columns * m_windowRows;
+    m_paddedRows = (m_rows + kLanes - 1) / kLanes * kLanes;
+
+    // Column by column of the regression, window row by window row: contiguous runs.
     const std::size_t centre = std::size_t(y) * std::size_t(width) + std::size_t(x);
-    int row = 0;
-    for (int py = std::max(0, y - windowRadius); py <= std::min(height - 1, y + windowRadius); ++py) {
-        for (int px = std::max(0, x - windowRadius); px <= std::min(width - 1, x + windowRadius); ++px, ++row) {
-            const std::size_t pixel = std::size_t(py) * std::size_t(width) + std::size_t(px);
-            m_offset[row] = (py - y + windowRadius) * side + (px - x + windowRadius);
-            m_pixel[row] = pixel;
+    auto fill = [&](std::vector<float>& out, const Plane& plane) {
+        const float centreValue = plane[centre];
+        float* __restrict to = out.data();
+        for (int r = 0; r < m_windowRows; ++r) {
+            const float* __restrict from = plane.data() + std::size_t(m_y0 + r) * std::size_t(width) + m_x0;
+            for (int k = 0; k < m_columns; ++k) to[r * m_columns + k] = from[k] - centreValue;
+        }
+    };
+    for (int r = 0, row = 0; r < m_windowRows; ++r) {
+        for (int k = 0; k < m_columns; ++k, ++row) {
             m_x[0][row] = 1.0f;
-            m_x[1][row] = float(px - x);
-            m_x[2][row] = float(py - y);
-            for (std::size_t f = 0; f < features.size(); ++f)
-                m_x[3 + f][row] = features[f][pixel] - features[f][centre];
-            for (int c = 0; c < 3; ++c) m_y[c][row] = colour[c][pixel] - colour[c][centre];
+            m_x[1][row] = float(m_x0 + k - x);
+            m_x[2][row] = float(m_y0 + r - y);
         }
     }
-    m_rows = row;
-    m_paddedRows = (row + kLanes - 1) / kLanes * kLanes;
-    for (; row < m_paddedRows; ++row) {
+    for (std::size_t f = 0; f < features.size(); ++f) fill(m_x[3 + f], features[f]);
+    for (int c = 0; c < 3; ++c) fill(m_y[c], colour[c]);
+    for (int row = m_rows; row < m_paddedRows; ++row) {
         for (int i = 0; i < m_regressors; ++i) m_x[i][row] = 0.0f;
         for (auto& column : m_y) column[row] = 0.0f;
         m_weight[row] = 0.0f;
@@ -107,40 +182,42 @@ void WindowRegression::gather(const RgbPlanes& colour, const std::vector<Plane>&
 }
 
 WindowRegression::Coefficients WindowRegression::fit(const std::vector<float>& offsetWeights) {
-    for (int row = 0; row < m_rows; ++row) m_weight[row] = offsetWeights[std::size_t(m_offset[row])];
-    for (int i = 0; i < m_regressors; ++i)
-        for (int row = 0; row < m_paddedRows; ++row) m_weightedX[i][row] = m_weight[row] * m_x[i][row];
+    for (int r = 0; r < m_windowRows; ++r)
+        std::copy_n(offsetWeights.data() + m_firstOffset + r * m_side, m_columns, m_weight.data() + r * m_columns);
+    // Row i of the normal equations, a[i][0..i] and b[i][0..2], in one pass over x_i.
     double a[kMaxRegressors][kMaxRegressors];
     double b[kMaxRegressors][3];
     for (int i = 0; i < m_regressors; ++i) {
-        for (int j = 0; j <= i; ++j) a[i][j] = a[j][i] = laneDot(m_weightedX[i].data(), m_x[j].data(), m_paddedRows);
-        for (int c = 0; c < 3; ++c) b[i][c] = laneDot(m_weightedX[i].data(), m_y[c].data(), m_paddedRows);
+        const float* others[kMaxRegressors + 3];
+        float sums[kMaxRegressors + 3];
+        for (int j = 0; j <= i; ++j) others[j] = m_x[j].data();
+        for (int c = 0; c < 3; ++c) others[i + 1 + c] = m_y[c].data();
+        laneDots(m_weight.data(), m_x[i].data(), others, i + 4, m_paddedRows, sums);
+        for (int j = 0; j <= i; ++j) a[i][j] = a[j][i] = sums[j];
+        for (int c = 0; c < 3; ++c) b[i][c] = sums[i + 1 + c];
     }
     Coefficients beta{};
     solveScaled(a, b, m_regressors, beta);
     return beta;
 }
 
-VERSOR_VECTOR_CLONES void WindowRegression::fitAndSpread(const std::vector<float>& offsetWeights,
-                                                         PredictionSums& sums) {
+void WindowRegression::fitAndSpread(const std::vector<float>& offsetWeights, PredictionSums& sums) {
     const Coefficients beta = fit(offsetWeights);
-    for (int c = 0; c < 3; ++c) {
-        // The rows' weighted predictions less their colours, a regressor at a time (a loop over
-        // contiguous rows, which vectorises), then added to their pixels.
-        float* __restrict prediction = m_prediction.data();
-        for (int row = 0; row < m_paddedRows; ++row) prediction[row] = 0.0f;
-        for (int i = 0; i < m_regressors; ++i) {
-            const float b = beta[i][c];
-            const float* __restrict x = m_x[i].data();
-            for (int row = 0; row < m_paddedRows; ++row) prediction[row] += b * x[row];
+    // The rows' weighted predictions less their colours, then added to their pixels a window
+    // row at a time.
+    weightedResiduals(beta, m_x, m_y, m_weight.data(), m_regressors, m_paddedRows, m_prediction);
+    for (int r = 0; r < m_windowRows; ++r) {
+        const std::size_t first = std::size_t(m_y0 + r) * std::size_t(m_imageWidth) + std::size_t(m_x0);
+        const int row = r * m_columns;
+        for (int c = 0; c < 3; ++c) {
+            float* __restrict sum = sums.sum[c].data() + first;
+            const float* __restrict prediction = m_prediction[c].data() + row;
+            for (int k = 0; k < m_columns; ++k) sum[k] += prediction[k];
         }
-        const float* __restrict y = m_y[c].data();
-        const float* __restrict weight = m_weight.data();
-        for (int row = 0; row < m_paddedRows; ++row) prediction[row] = weight[row] * (prediction[row] - y[row]);
-        float* __restrict sum = sums.sum[c].data();
-        for (int row = 0; row < m_rows; ++row) sum[m_pixel[row]] += prediction[row];
+        float* __restrict weight = sums.weight.data() + first;
+        const float* __restrict own = m_weight.data() + row;
+        for (int k = 0; k < m_columns; ++k) weight[k] += own[k];
     }
-    for (int row = 0; row < m_rows; ++row) sums.weight[m_pixel[row]] += m_weight[row];
 }
 
 std::array<float, 3> WindowRegression::fitAtCentre(const std::vector<float>& offsetWeights) {

@@ -63,16 +63,23 @@ private:
 
     Coefficients fit(const std::vector<float>& offsetWeights);
 
+    // The window clipped to the image, a rectangle of m_columns x m_windowRows pixels from
+    // (m_x0, m_y0), whose pixels are the regression's rows in reading order; m_firstOffset is
+    // the index of (m_x0, m_y0) in offsetWeights, a window row m_side further on.
+    int m_x0 = 0;
+    int m_y0 = 0;
+    int m_columns = 0;
+    int m_windowRows = 0;
+    int m_side = 0;
+    int m_firstOffset = 0;
+    int m_imageWidth = 0;
     int m_rows = 0;
     int m_paddedRows = 0;
     int m_regressors = 0;
-    std::vector<int> m_offset;
-    std::vector<std::size_t> m_pixel;
     std::array<std::vector<float>, kMaxRegressors> m_x;
     std::array<std::vector<float>, 3> m_y;
     std::vector<float> m_weight;
-    std::vector<float> m_prediction;
-    std::array<std::vector<float>, kMaxRegressors> m_weightedX;
+    std::array<std::vector<float>, 3> m_prediction;
 };
 
 }  // namespace versor
