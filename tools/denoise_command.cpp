@@ -57,14 +57,14 @@ int DenoiseCommand::run() const {
     registerRunInput(input);
     const ExrHeader header = readExrHeader(input);
     const Image image = readImage(input);
+    DenoiseSettings settings;
+    settings.threads = resolveThreadCount(threads.value_or(0));
     DenoiseInput denoiseInput;
     try {
-        denoiseInput = denoiseInputOf(image);
+        denoiseInput = denoiseInputOf(image, settings.threads);
     } catch (const Error& e) {
         throw IoError(input, e.what());
     }
-    DenoiseSettings settings;
-    settings.threads = resolveThreadCount(threads.value_or(0));
     const RgbPlanes denoised = denoiseFrame(denoiseInput, settings);
     const double seconds = secondsSince(start);
     writeDenoisedFrame(output, image, header, denoised, {std::string(kDenoiserName), seconds, std::nullopt},

@@ -33,15 +33,17 @@ const std::vector<std::string>& motionChannels();
 /// The channels of denoiseInputChannels() and motionChannels() that `image` lacks.
 std::vector<std::string> missingTemporalChannels(const Image& image);
 
-/// The denoiser's input from `image`. Throws versor::Error naming the missing channels.
-DenoiseInput denoiseInputOf(const Image& image);
+/// The denoiser's input from `image`, copied on `threads` threads (0: all of the machine's).
+/// Throws versor::Error naming the missing channels.
+DenoiseInput denoiseInputOf(const Image& image, int threads);
 
-/// `image` with R, G, B replaced by `denoised`, and the colour it had kept as noisy.R/G/B right
-/// after A (or after B without A); a denoised frame (hasNoisyColour) keeps its noisy.R/G/B.
 /// The motion AOV of `image`. Throws versor::Error naming the missing channels of
 /// missingTemporalChannels(), so that a frame the temporal denoiser cannot use is named whole.
 FrameMotion frameMotionOf(const Image& image);
 
-Image withDenoisedColour(const Image& image, const RgbPlanes& denoised);
+/// `image` with R, G, B replaced by `denoised`, and the colour it had kept as noisy.R/G/B right
+/// after A (or after B without A); a denoised frame (hasNoisyColour) keeps its noisy.R/G/B.
+/// Copied on `threads` threads (0: all of the machine's).
+Image withDenoisedColour(const Image& image, const RgbPlanes& denoised, int threads);
 
 }  // namespace versor

@@ -24,7 +24,7 @@ Image writeDenoisedFrame(const std::string& path, const Image& frame, const ExrH
         if (const auto type = header.channelPixelTypes.find(channel); type != header.channelPixelTypes.end())
             options.channelPixelTypes.emplace(fmt::format("noisy.{}", channel), type->second);
     options.threads = threads;
-    Image written = withDenoisedColour(frame, denoised);
+    Image written = withDenoisedColour(frame, denoised, threads);
     writeExr(path, written, options);
     return written;
 }

@@ -64,14 +64,32 @@ void checkInput(const DenoiseInput& input, const DenoiseSettings& settings) {
     for (const Plane& feature : input.features) check(feature, "feature");
 }
 
+// Runs body(y) for every row y < height, in parallel.
+template <typename Body>
+void forEachRow(int height, const Body& body) {
+    tbb::parallel_for(0, height, [&](int y) { body(y); });
+}
+
+// Sets `planes` to `pixels` zeros, a plane a task: planes of a frame's size, which the thread
+// that first touches them pages in.
+void zero(const std::vector<Plane*>& planes, std::size_t pixels) {
+    tbb::parallel_for(std::size_t(0), planes.size(), [&](std::size_t i) { planes[i]->assign(pixels, 0.0f); });
+}
+
 // Filters `colour` (one half) with regressions weighted by `guide` (the other half and the
-// halves' variance), at every bandwidth.
-BandwidthPlanes regressionPass(const RgbPlanes& colour, const PaddedPlanes& guide, const DenoiseInput& input,
-                               const DenoiseSettings& settings) {
+// halves' variance), at every bandwidth, into `filtered`; `sums` is the pass's scratch, whose
+// weight planes the next pass reuses and whose sum planes become `filtered`.
+void regressionPass(const RgbPlanes& colour, const PaddedPlanes& guide, const DenoiseInput& input,
+                    const DenoiseSettings& settings, std::vector<PredictionSums>& sums, BandwidthPlanes& filtered) {
     const int width = input.width, height = input.height;
     const int radius = settings.windowRadius, patch = settings.patchRadius, stride = settings.centreStride;
     const std::size_t pixels = std::size_t(width) * std::size_t(height);
-    std::vector<PredictionSums> sums(kBandwidths.size(), PredictionSums(pixels));
+    std::vector<Plane*> planes;
+    for (PredictionSums& s : sums) {
+        for (Plane& plane : s.sum) planes.push_back(&plane);
+        planes.push_back(&s.weight);
+    }
+    zero(planes, pixels);
     tbb::enumerable_thread_specific<TileScratch> scratch;
 
     const int tileColumns = (width + kTileSize - 1) / kTileSize;
@@ -107,17 +125,19 @@ BandwidthPlanes regressionPass(const RgbPlanes& colour, const PaddedPlanes& guid
     }
 
     // Pixels the grid's windows serve poorly: a regression centred on each, for itself only,
-    // a tile's together (they lie along edges, so their patches share most rows).
+    // a tile's together (they lie along edges, so their patches share most rows). A row of
+    // tiles is searched at a time, each tile's pixels in reading order.
     std::vector<std::vector<std::array<int, 2>>> poorlyServed(std::size_t(tileColumns) * std::size_t(tileRows));
-    for (int y = 0; y < height; ++y) {
-        for (int x = 0; x < width; ++x) {
-            const std::size_t p = std::size_t(y) * std::size_t(width) + std::size_t(x);
-            bool poor = false;
-            for (const PredictionSums& s : sums) poor = poor || s.weight[p] < kMinimumWeight;
-            if (poor)
-                poorlyServed[std::size_t(y / kTileSize) * tileColumns + std::size_t(x / kTileSize)].push_back({x, y});
+    tbb::parallel_for(0, tileRows, [&](int ty) {
+        for (int y = ty * kTileSize; y < std::min(height, (ty + 1) * kTileSize); ++y) {
+            for (int x = 0; x < width; ++x) {
+                const std::size_t p = std::size_t(y) * std::size_t(width) + std::size_t(x);
+                bool poor = false;
+                for (const PredictionSums& s : sums) poor = poor || s.weight[p] < kMinimumWeight;
+                if (poor) poorlyServed[std::size_t(ty) * tileColumns + std::size_t(x / kTileSize)].push_back({x, y});
+            }
         }
-    }
+    });
     tbb::parallel_for(std::size_t(0), poorlyServed.size(), [&](std::size_t t) {
         const std::vector<std::array<int, 2>>& centres = poorlyServed[t];
         if (centres.empty()) return;
@@ -138,23 +158,28 @@ BandwidthPlanes regressionPass(const RgbPlanes& colour, const PaddedPlanes& guid
         }
     });
 
-    BandwidthPlanes filtered;
+    // The filtered colour, in place of the sums.
     for (std::size_t k = 0; k < kBandwidths.size(); ++k) {
-        for (int c = 0; c < 3; ++c) {
-            Plane& out = filtered[k][c];
-            out.resize(pixels);
-            for (std::size_t p = 0; p < pixels; ++p) out[p] = colour[c][p] + sums[k].sum[c][p] / sums[k].weight[p];
-        }
+        forEachRow(height, [&](int y) {
+            const std::size_t first = std::size_t(y) * std::size_t(width);
+            const float* weight = sums[k].weight.data() + first;
+            for (int c = 0; c < 3; ++c) {
+                float* sum = sums[k].sum[c].data() + first;
+                const float* own = colour[c].data() + first;
+                for (int x = 0; x < width; ++x) sum[x] = own[x] + sum[x] / weight[x];
+            }
+        });
+        for (int c = 0; c < 3; ++c) filtered[k][c] = std::move(sums[k].sum[c]);
     }
-    return filtered;
 }
 
 // The mean of `plane` over the (2 kSelectionRadius + 1)^2 box around each pixel, clipped to
-// the image: a horizontal pass, then a vertical one.
-Plane boxMean(const Plane& plane, int width, int height) {
+// the image, into `result`: a horizontal pass (into `across`), then a vertical one.
+void boxMean(const Plane& plane, int width, int height, Plane& across, Plane& result) {
     const int r = kSelectionRadius;
-    Plane across(plane.size()), result(plane.size());
-    for (int y = 0; y < height; ++y) {
+    across.resize(plane.size());
+    result.resize(plane.size());
+    forEachRow(height, [&](int y) {
         const float* row = &plane[std::size_t(y) * width];
         for (int x = 0; x < width; ++x) {
             float sum = 0.0f;
@@ -162,62 +187,78 @@ Plane boxMean(const Plane& plane, int width, int height) {
             for (int i = x0; i <= x1; ++i) sum += row[i];
             across[std::size_t(y) * width + x] = sum / float(x1 - x0 + 1);
         }
-    }
-    for (int y = 0; y < height; ++y) {
+    });
+    forEachRow(height, [&](int y) {
         const int y0 = std::max(0, y - r), y1 = std::min(height - 1, y + r);
         for (int x = 0; x < width; ++x) {
             float sum = 0.0f;
             for (int i = y0; i <= y1; ++i) sum += across[std::size_t(i) * width + x];
             result[std::size_t(y) * width + x] = sum / float(y1 - y0 + 1);
         }
-    }
-    return result;
+    });
 }
 
 DenoisedColour denoiseInArena(const DenoiseInput& input, const DenoiseSettings& settings) {
-    const std::size_t pixels = std::size_t(input.width) * std::size_t(input.height);
-    // A half's mean has half the samples, so twice the variance of the whole pixel's mean.
-    RgbPlanes halfVariance;
-    for (int c = 0; c < 3; ++c) {
-        halfVariance[c].resize(pixels);
-        for (std::size_t p = 0; p < pixels; ++p) halfVariance[c][p] = 2.0f * input.variance[c][p];
+    const int width = input.width, height = input.height;
+    const std::size_t pixels = std::size_t(width) * std::size_t(height);
+    BandwidthPlanes filteredA, filteredB;
+    {
+        // The guide of the pass that filters half A: half B and the halves' variance (a half's
+        // mean has half the samples, so twice the variance of the whole pixel's mean). Half B's
+        // pass then gets half A's colour in the same planes.
+        PaddedPlanes guide({&input.halfB[0], &input.halfB[1], &input.halfB[2], &input.variance[0], &input.variance[1],
+                            &input.variance[2]},
+                           width, height, settings.windowRadius + settings.patchRadius);
+        for (int c = 0; c < 3; ++c) guide.copy(std::size_t(3 + c), input.variance[c], 2.0f);
+        std::vector<PredictionSums> sums(kBandwidths.size());
+        regressionPass(input.halfA, guide, input, settings, sums, filteredA);
+        for (int c = 0; c < 3; ++c) guide.copy(std::size_t(c), input.halfA[c]);
+        regressionPass(input.halfB, guide, input, settings, sums, filteredB);
     }
-    const int border = settings.windowRadius + settings.patchRadius;
-    auto guideOf = [&](const RgbPlanes& half) {
-        return PaddedPlanes({&half[0], &half[1], &half[2], &halfVariance[0], &halfVariance[1], &halfVariance[2]},
-                            input.width, input.height, border);
-    };
-    const BandwidthPlanes filteredA = regressionPass(input.halfA, guideOf(input.halfB), input, settings);
-    const BandwidthPlanes filteredB = regressionPass(input.halfB, guideOf(input.halfA), input, settings);
 
     DenoisedColour result;
+    // Scratch planes, reused from channel to channel.
+    Plane estimate, across, choice;
+    std::array<Plane, kBandwidths.size()> error;
     for (int c = 0; c < 3; ++c) {
-        std::array<Plane, kBandwidths.size()> error;
         for (std::size_t k = 0; k < kBandwidths.size(); ++k) {
-            Plane estimate(pixels);
-            for (std::size_t p = 0; p < pixels; ++p) {
-                const float a = input.halfA[c][p], b = input.halfB[c][p];
-                const float fa = filteredA[k][c][p], fb = filteredB[k][c][p];
-                const float errorA = (b - fa) * (b - fa) - halfVariance[c][p];
-                const float errorB = (a - fb) * (a - fb) - halfVariance[c][p];
-                estimate[p] = 0.5f * (errorA + errorB) - 0.25f * (fa - fb) * (fa - fb);
+            estimate.resize(pixels);
+            forEachRow(height, [&](int y) {
+                for (std::size_t p = std::size_t(y) * width; p < std::size_t(y + 1) * width; ++p) {
+                    const float a = input.halfA[c][p], b = input.halfB[c][p];
+                    const float fa = filteredA[k][c][p], fb = filteredB[k][c][p];
+                    const float halfVariance = 2.0f * input.variance[c][p];
+                    const float errorA = (b - fa) * (b - fa) - halfVariance;
+                    const float errorB = (a - fb) * (a - fb) - halfVariance;
+                    estimate[p] = 0.5f * (errorA + errorB) - 0.25f * (fa - fb) * (fa - fb);
+                }
+            });
+            boxMean(estimate, width, height, across, error[k]);
+        }
+        choice.resize(pixels);
+        forEachRow(height, [&](int y) {
+            for (std::size_t p = std::size_t(y) * width; p < std::size_t(y + 1) * width; ++p)
+                choice[p] = error[0][p] < error[1][p] ? 0.0f : 1.0f;
+        });
+        Plane& smoothChoice = error[0];
+        boxMean(choice, width, height, across, smoothChoice);
+        // The colour in place of the sharper bandwidth's filtered A, and the variance of the
+        // mean in place of its filtered B.
+        Plane& colour = filteredA[0][c];
+        Plane& halvesApart = filteredB[0][c];
+        forEachRow(height, [&](int y) {
+            for (std::size_t p = std::size_t(y) * width; p < std::size_t(y + 1) * width; ++p) {
+                const float s = smoothChoice[p];
+                const float a = filteredA[0][c][p] + s * (filteredA[1][c][p] - filteredA[0][c][p]);
+                const float b = filteredB[0][c][p] + s * (filteredB[1][c][p] - filteredB[0][c][p]);
+                colour[p] = 0.5f * (a + b);
+                // The mean of two independent estimates varies by a quarter of their squared
+                // difference.
+                halvesApart[p] = 0.25f * (a - b) * (a - b);
             }
-            error[k] = boxMean(estimate, input.width, input.height);
-        }
-        Plane choice(pixels);
-        for (std::size_t p = 0; p < pixels; ++p) choice[p] = error[0][p] < error[1][p] ? 0.0f : 1.0f;
-        const Plane smoothChoice = boxMean(choice, input.width, input.height);
-        result.colour[c].resize(pixels);
-        Plane halvesApart(pixels);
-        for (std::size_t p = 0; p < pixels; ++p) {
-            const float s = smoothChoice[p];
-            const float a = filteredA[0][c][p] + s * (filteredA[1][c][p] - filteredA[0][c][p]);
-            const float b = filteredB[0][c][p] + s * (filteredB[1][c][p] - filteredB[0][c][p]);
-            result.colour[c][p] = 0.5f * (a + b);
-            // The mean of two independent estimates varies by a quarter of their squared difference.
-            halvesApart[p] = 0.25f * (a - b) * (a - b);
-        }
-        result.variance[c] = boxMean(halvesApart, input.width, input.height);
+        });
+        result.colour[c] = std::move(colour);
+        boxMean(halvesApart, width, height, across, result.variance[c]);
     }
     return result;
 }

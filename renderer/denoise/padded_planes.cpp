@@ -2,20 +2,29 @@
 
 #include <algorithm>
 
+#include <tbb/parallel_for.h>
+
 namespace versor {
 
 PaddedPlanes::PaddedPlanes(const std::vector<const Plane*>& planes, int width, int height, int border)
-    : m_border(border), m_stride(std::ptrdiff_t(width) + 2 * border) {
-    const int paddedHeight = height + 2 * border;
-    for (const Plane* plane : planes) {
-        Plane& padded = m_planes.emplace_back(std::size_t(m_stride) * std::size_t(paddedHeight));
-        for (int y = 0; y < paddedHeight; ++y) {
-            const int sourceY = std::clamp(y - border, 0, height - 1);
-            const float* source = plane->data() + std::size_t(sourceY) * std::size_t(width);
-            float* row = padded.data() + std::size_t(y) * std::size_t(m_stride);
-            for (int x = 0; x < m_stride; ++x) row[x] = source[std::clamp(x - border, 0, width - 1)];
-        }
+    : m_width(width), m_height(height), m_border(border), m_stride(std::ptrdiff_t(width) + 2 * border) {
+    const std::size_t size = std::size_t(m_stride) * std::size_t(height + 2 * border);
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+        m_planes.emplace_back(size);
+        copy(i, *planes[i]);
     }
+}
+
+void PaddedPlanes::copy(std::size_t index, const Plane& plane, float scale) {
+    Plane& padded = m_planes[index];
+    tbb::parallel_for(0, m_height + 2 * m_border, [&](int y) {
+        const int sourceY = std::clamp(y - m_border, 0, m_height - 1);
+        const float* source = plane.data() + std::size_t(sourceY) * std::size_t(m_width);
+        float* row = padded.data() + std::size_t(y) * std::size_t(m_stride);
+        for (int x = 0; x < m_border; ++x) row[x] = source[0] * scale;
+        for (int x = 0; x < m_width; ++x) row[m_border + x] = source[x] * scale;
+        for (int x = m_border + m_width; x < m_stride; ++x) row[x] = source[m_width - 1] * scale;
+    });
 }
 
 }  // namespace versor

@@ -14,6 +14,10 @@ public:
     /// Copies `planes` (each width * height) with `border` pixels of padding on every side.
     PaddedPlanes(const std::vector<const Plane*>& planes, int width, int height, int border);
 
+    /// Copies `plane` (width * height), each value times `scale`, over plane `index`: the
+    /// memory is reused, which a new frame's worth of planes would have to be paged in again.
+    void copy(std::size_t index, const Plane& plane, float scale = 1.0f);
+
     int border() const { return m_border; }
     /// Floats from one row to the next.
     std::ptrdiff_t rowStride() const { return m_stride; }
@@ -23,6 +27,8 @@ public:
     }
 
 private:
+    int m_width;
+    int m_height;
     int m_border;
     std::ptrdiff_t m_stride;
     std::vector<Plane> m_planes;

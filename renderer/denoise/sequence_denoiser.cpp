@@ -36,7 +36,7 @@ LoadedFrame load(const std::string& path, std::size_t index, const DenoiseSettin
     DenoiseInput input;
     try {
         loaded.frame.motion = frameMotionOf(loaded.image);
-        input = denoiseInputOf(loaded.image);
+        input = denoiseInputOf(loaded.image, settings.threads);
     } catch (const Error& e) {
         throw IoError(path, e.what());
     }

@@ -131,10 +131,6 @@ void solveScaled(double a[kMaxRegressors][kMaxRegressors], double b[kMaxRegresso
 
 }  // namespace
 
-PredictionSums::PredictionSums(std::size_t pixels) : weight(pixels, 0.0f) {
-    for (Plane& plane : sum) plane.assign(pixels, 0.0f);
-}
-
 void WindowRegression::gather(const RgbPlanes& colour, const std::vector<Plane>& features, int width, int height, int x,
                               int y, int windowRadius) {
     assert(features.size() <= std::size_t(kMaxDenoiseFeatures));

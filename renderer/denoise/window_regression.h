@@ -35,11 +35,10 @@ inline constexpr int kMaxRegressors = 3 + kMaxDenoiseFeatures;
 inline constexpr double kRidge = 1e-4;
 
 /// Where predictions are summed: per pixel, the weighted sum of predictions less the pixel's
-/// colour, and the sum of the weights.
+/// colour, and the sum of the weights (frame-sized planes, zeroed by their user).
 struct PredictionSums {
     RgbPlanes sum;
     Plane weight;
-    explicit PredictionSums(std::size_t pixels);
 };
 
 class WindowRegression {

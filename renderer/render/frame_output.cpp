@@ -87,7 +87,8 @@ std::unique_ptr<AtomicFile> writeFrameUncommitted(const std::string& exrPath, co
         if (!picture) roundHalfChannels(image, options);
         DenoiseSettings settings;
         settings.threads = std::max(1, metadata.statistics.threads);
-        image = withDenoisedColour(image, denoiseFrame(denoiseInputOf(image), settings));
+        image = withDenoisedColour(image, denoiseFrame(denoiseInputOf(image, settings.threads), settings),
+                                   settings.threads);
         denoiseSeconds = secondsSince(start);
     }
     if (picture) return writeDisplayImageUncommitted(exrPath, *picture, image, output.display);

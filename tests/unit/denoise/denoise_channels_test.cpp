@@ -27,7 +27,7 @@ TEST(DenoiseChannels, NameWhatAFrameLacks) {
     EXPECT_EQ(missing.back(), "Z");
     EXPECT_EQ(std::find(missing.begin(), missing.end(), "albedo.R"), missing.end());
     try {
-        denoiseInputOf(image);
+        denoiseInputOf(image, 0);
         FAIL() << "no error";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("no halfA.R, halfA.G"), std::string::npos) << e.what();
@@ -39,7 +39,7 @@ TEST(DenoiseChannels, KeepTheRenderedColourAsNoisyAfterAlpha) {
     const Image image = frameWithDenoiseChannels();
     RgbPlanes denoised;
     for (Plane& plane : denoised) plane.assign(120, 0.5f);
-    const Image result = withDenoisedColour(image, denoised);
+    const Image result = withDenoisedColour(image, denoised, 0);
     ASSERT_EQ(result.channelNames()[4], "noisy.R");
     ASSERT_EQ(result.channelNames()[6], "noisy.B");
     EXPECT_TRUE(hasNoisyColour(result));
@@ -51,8 +51,8 @@ TEST(DenoiseChannels, KeepTheRenderedColourAsNoisyAfterAlpha) {
 
 TEST(DenoiseChannels, ADenoisedFrameDenoisesToTheSameColourAgain) {
     const Image image = frameWithDenoiseChannels();
-    const Image once = withDenoisedColour(image, denoiseFrame(denoiseInputOf(image)));
-    const Image twice = withDenoisedColour(once, denoiseFrame(denoiseInputOf(once)));
+    const Image once = withDenoisedColour(image, denoiseFrame(denoiseInputOf(image, 0)), 0);
+    const Image twice = withDenoisedColour(once, denoiseFrame(denoiseInputOf(once, 0)), 0);
     EXPECT_EQ(once, twice);
 }
 

@@ -88,7 +88,7 @@ TEST(SequenceDenoiser, DenoisingTheFramesAgainGivesTheSameBits) {
         const Image once = readImage(paths[i]), twice = readImage(again[i]);
         EXPECT_EQ(once, twice) << paths[i];
         // The neighbours changed the colour: it is not the frame denoised alone.
-        const RgbPlanes alone = denoiseFrame(denoiseInputOf(once));
+        const RgbPlanes alone = denoiseFrame(denoiseInputOf(once, 0));
         int changed = 0;
         for (int y = 0; y < once.height(); ++y)
             for (int x = 0; x < once.width(); ++x)
