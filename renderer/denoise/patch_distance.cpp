@@ -94,17 +94,35 @@ void scatteredPatchDistances(const PaddedPlanes& guide, const std::vector<std::a
     firstY -= patchRadius;
     const int rowLength = lastX + patchRadius + 1 - firstX;
     const int rows = lastY + patchRadius + 1 - firstY;
-    // Only the rows some patch covers are computed.
-    std::vector<std::uint8_t> needed(static_cast<std::size_t>(rows), 0);
-    for (const auto& centre : centres)
-        for (int o = -patchRadius; o <= patchRadius; ++o) needed[std::size_t(centre[1] + o - firstY)] = 1;
+    // Only the pixels some patch covers are computed: per row, the runs of them.
+    std::vector<std::uint8_t> needed(std::size_t(rows) * std::size_t(rowLength), 0);
+    for (const auto& [x, y] : centres)
+        for (int oy = -patchRadius; oy <= patchRadius; ++oy)
+            std::fill_n(&needed[std::size_t(y + oy - firstY) * rowLength + std::size_t(x - patchRadius - firstX)],
+                        2 * patchRadius + 1, std::uint8_t(1));
+    struct Run {
+        int row, start, length;
+    };
+    std::vector<Run> runs;
+    for (int r = 0; r < rows; ++r) {
+        const std::uint8_t* row = &needed[std::size_t(r) * rowLength];
+        for (int x = 0; x < rowLength;) {
+            if (!row[x]) {
+                ++x;
+                continue;
+            }
+            const int start = x;
+            while (x < rowLength && row[x]) ++x;
+            runs.push_back({r, start, x - start});
+        }
+    }
     std::vector<float> region(std::size_t(rows) * std::size_t(rowLength));
     distances.resize(centres.size() * offsets);
     for (int dy = -windowRadius; dy <= windowRadius; ++dy) {
         for (int dx = -windowRadius; dx <= windowRadius; ++dx) {
-            for (int r = 0; r < rows; ++r)
-                if (needed[std::size_t(r)])
-                    rowDistances(guide, firstX, firstY + r, dx, dy, rowLength, &region[std::size_t(r) * rowLength]);
+            for (const Run& run : runs)
+                rowDistances(guide, firstX + run.start, firstY + run.row, dx, dy, run.length,
+                             &region[std::size_t(run.row) * rowLength + std::size_t(run.start)]);
             const std::size_t offset = std::size_t((dy + windowRadius) * side + (dx + windowRadius));
             for (std::size_t i = 0; i < centres.size(); ++i) {
                 const int column = centres[i][0] - firstX;

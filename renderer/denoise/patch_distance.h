@@ -38,8 +38,8 @@ void blockPatchDistances(const PaddedPlanes& guide, const CentreBlock& block, in
 
 /// The same distances for centres anywhere in a region (pixel coordinates, in any order), into
 /// distances[i * offsets + offset] for centres[i]: bit-identical to what blockPatchDistances
-/// gives a centre at the same pixel. The work is that of every row and column the centres'
-/// patches span, so centres close together (along an edge) share it.
+/// gives a centre at the same pixel. The work is that of every pixel the centres' patches
+/// cover, so centres close together (along an edge) share it.
 void scatteredPatchDistances(const PaddedPlanes& guide, const std::vector<std::array<int, 2>>& centres,
                              int windowRadius, int patchRadius, std::vector<float>& distances);
 
