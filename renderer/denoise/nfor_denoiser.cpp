@@ -242,8 +242,9 @@ DenoisedColour denoiseInArena(const DenoiseInput& input, const DenoiseSettings& 
         });
         Plane& smoothChoice = error[0];
         boxMean(choice, width, height, across, smoothChoice);
-        // The colour in place of the sharper bandwidth's filtered A, and the variance of the
-        // mean in place of its filtered B.
+        // The colour in place of the sharper bandwidth's filtered A, the variance of the mean
+        // in place of its filtered B, and that averaged over the box in place of the smoother
+        // bandwidth's filtered B.
         Plane& colour = filteredA[0][c];
         Plane& halvesApart = filteredB[0][c];
         forEachRow(height, [&](int y) {
@@ -258,7 +259,8 @@ DenoisedColour denoiseInArena(const DenoiseInput& input, const DenoiseSettings& 
             }
         });
         result.colour[c] = std::move(colour);
-        boxMean(halvesApart, width, height, across, result.variance[c]);
+        boxMean(halvesApart, width, height, across, filteredB[1][c]);
+        result.variance[c] = std::move(filteredB[1][c]);
     }
     return result;
 }

@@ -43,8 +43,8 @@ inline constexpr std::string_view kDenoiserName = "NFOR";
 /// The most memory denoising a frame holds at once, per pixel, its input planes included: 37
 /// float planes, counted from the code. During the second half's regressions: the input's 16,
 /// the guide's 6 (and their border), the first half's 6 filtered planes, the 6 sums and 2
-/// weights of the second. At the choice of bandwidths as many: the input, the four filtered
-/// halves (becoming the result's colour), the result's variance and 5 planes of scratch.
+/// weights of the second. At the choice of bandwidths fewer: the input, the four filtered
+/// halves (becoming the result) and 5 planes of scratch.
 inline constexpr std::uint64_t kDenoiserBytesPerPixel = 37 * sizeof(float);
 
 /// The radius of the box that smooths the error estimates and the bandwidth choice (and

@@ -8,11 +8,12 @@ namespace versor {
 
 PaddedPlanes::PaddedPlanes(const std::vector<const Plane*>& planes, int width, int height, int border)
     : m_width(width), m_height(height), m_border(border), m_stride(std::ptrdiff_t(width) + 2 * border) {
-    const std::size_t size = std::size_t(m_stride) * std::size_t(height + 2 * border);
-    for (std::size_t i = 0; i < planes.size(); ++i) {
-        m_planes.emplace_back(size);
+    // A plane a task: each is paged in by the thread that allocates it.
+    m_planes.resize(planes.size());
+    tbb::parallel_for(std::size_t(0), planes.size(), [&](std::size_t i) {
+        m_planes[i].resize(std::size_t(m_stride) * std::size_t(height + 2 * border));
         copy(i, *planes[i]);
-    }
+    });
 }
 
 void PaddedPlanes::copy(std::size_t index, const Plane& plane, float scale) {
