@@ -13,14 +13,15 @@ namespace versor {
 inline constexpr float kMaxPixelDistance = 10000.0f;
 
 /// One channel's d for guide values gp, gq and variances vp, vq. Branch-free: every lane divides
-/// (by 1 where vp + vq = 0, a quotient then discarded), so that a loop over it vectorises.
+/// (where vp + vq = 0 into an infinity or a NaN, then discarded: floating-point exceptions do
+/// not trap), so that a loop over it vectorises.
 inline float channelDistance(float gp, float gq, float vp, float vq) {
     const float difference = gp - gq;
     const float excess = difference * difference - (vp + std::min(vp, vq));
     const float noise = vp + vq;
-    const float quotient = excess / (noise > 0.0f ? noise : 1.0f);
+    const float quotient = std::min(excess / noise, kMaxPixelDistance);
     const float noiseFree = excess > 0.0f ? kMaxPixelDistance : 0.0f;
-    return std::min(noise > 0.0f ? quotient : noiseFree, kMaxPixelDistance);
+    return noise > 0.0f ? quotient : noiseFree;
 }
 
 }  // namespace versor
