@@ -113,18 +113,21 @@ void solveScaled(double a[kMaxRegressors][kMaxRegressors], double b[kMaxRegresso
             l[i][j] = value / l[j][j];
         }
     }
-    for (int c = 0; c < 3; ++c) {
-        double z[kMaxRegressors];
-        for (int j = 0; j < n; ++j) {
+    // The three right-hand sides a step at a time, so that their chains of divisions overlap.
+    double z[3][kMaxRegressors];
+    for (int j = 0; j < n; ++j) {
+        for (int c = 0; c < 3; ++c) {
             double value = scale[j] * b[j][c];
-            for (int k = 0; k < j; ++k) value -= l[j][k] * z[k];
-            z[j] = dropped[j] ? 0.0 : value / l[j][j];
+            for (int k = 0; k < j; ++k) value -= l[j][k] * z[c][k];
+            z[c][j] = dropped[j] ? 0.0 : value / l[j][j];
         }
-        for (int j = n - 1; j >= 0; --j) {
-            double value = z[j];
-            for (int k = j + 1; k < n; ++k) value -= l[k][j] * z[k];
-            z[j] = dropped[j] ? 0.0 : value / l[j][j];
-            beta[j][c] = static_cast<float>(z[j] * scale[j]);
+    }
+    for (int j = n - 1; j >= 0; --j) {
+        for (int c = 0; c < 3; ++c) {
+            double value = z[c][j];
+            for (int k = j + 1; k < n; ++k) value -= l[k][j] * z[c][k];
+            z[c][j] = dropped[j] ? 0.0 : value / l[j][j];
+            beta[j][c] = static_cast<float>(z[c][j] * scale[j]);
         }
     }
 }
