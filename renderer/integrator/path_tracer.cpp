@@ -205,9 +205,9 @@ void PathTracer::addEscaped(PathState& path, int depth) const {
     const Rgb background = m_lights.environmentRadiance(path.ray.direction);
     if (isBlack(background)) return;
     const float weight =
-        path.rayIsDelta
-            ? 1.0f
-            : powerHeuristic(path.rayBsdfPdf, m_lights.pdfEnvironment(path.rayOrigin, path.rayNormal, path.ray.direction));
+        path.rayIsDelta ? 1.0f
+                        : powerHeuristic(path.rayBsdfPdf,
+                                         m_lights.pdfEnvironment(path.rayOrigin, path.rayNormal, path.ray.direction));
     path.result.radiance += hadamard(path.throughput, background) * weight;
 }
 
