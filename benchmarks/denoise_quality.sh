@@ -20,7 +20,8 @@ usage: benchmarks/denoise_quality.sh [--build DIR] [--resolution WxH] [--spp N] 
   --threshold E        the adaptive renders' --noise-threshold (default: 0.05)
   --reference-spp N    the reference's samples per pixel (default: 4096)
   --threads N          (default: 2)
-  SCENE...             (default: scenes/cornell-box.json scenes/still-life.json scenes/obj-under-sky.json)
+  SCENE...             still scenes, not animations (default: scenes/cornell-box.json
+                       scenes/still-life.json scenes/obj-under-sky.json)
 Run from anywhere; paths are relative to the repository root. Needs python3, oiiotool and /usr/bin/time.
 USAGE
 }
@@ -60,9 +61,18 @@ versor="$build/bin/versor"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# relmse FILE REFERENCE: the relative MSE of FILE's colour against the reference's.
+# relmse FILE REFERENCE: the relative MSE of FILE's colour against the reference's. Exit
+# statuses 1 and 2 are verdicts (warn, fail), which still measure; 3 and 4 (sizes or channels
+# differ, a file unreadable: an animated scene's frames are written as NAME.0001.exr, so its
+# files are missing) compare nothing, and stop the script rather than let it read an old report.
 relmse() {
-    "$versor" compare "$1" "$2" --channels rgb --json="$work/report.json" >/dev/null 2>&1 || true
+    local status=0
+    rm -f "$work/report.json"
+    "$versor" compare "$1" "$2" --channels rgb --json="$work/report.json" >/dev/null 2>&1 || status=$?
+    if ((status > 2)) || [[ ! -s "$work/report.json" ]]; then
+        echo "denoise_quality.sh: versor compare $1 $2 compared nothing (exit $status); a still scene is needed" >&2
+        exit 1
+    fi
     python3 -c '
 import json, sys
 report = json.load(open(sys.argv[1]))
