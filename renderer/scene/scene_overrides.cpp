@@ -69,22 +69,30 @@ DisplayView parseDisplayViewOption(std::string_view text, std::string_view origi
     throw Error(fmt::format("{}: no view \"{}\"; {}", origin, text, nameHint(text, kDisplayViewNames)));
 }
 
-double parseExposure(std::string_view text, std::string_view origin) {
+namespace {
+// The whole of `text` as a double (std::from_chars: no sign prefix '+', no spaces), or nullopt.
+std::optional<double> wholeDouble(std::string_view text) {
     double value = 0;
     const char* end = text.data() + text.size();
     const auto [ptr, error] = std::from_chars(text.data(), end, value);
-    if (text.empty() || error != std::errc() || ptr != end || !std::isfinite(value) ||
-        std::abs(value) > kMaxExposureStops)
+    if (text.empty() || error != std::errc() || ptr != end) return std::nullopt;
+    return value;
+}
+}  // namespace
+
+double parseExposure(std::string_view text, std::string_view origin) {
+    const std::optional<double> parsed = wholeDouble(text);
+    const double value = parsed.value_or(0);
+    if (!parsed || !std::isfinite(value) || std::abs(value) > kMaxExposureStops)
         throw Error(fmt::format("{}: expected a number of stops from {} to {}, found \"{}\"", origin,
                                 -kMaxExposureStops, kMaxExposureStops, text));
     return value;
 }
 
 double parseNoiseThreshold(std::string_view text, std::string_view origin) {
-    double value = 0;
-    const char* end = text.data() + text.size();
-    const auto [ptr, error] = std::from_chars(text.data(), end, value);
-    if (text.empty() || error != std::errc() || ptr != end || !(value > 0 && value <= kMaxNoiseThreshold))
+    const std::optional<double> parsed = wholeDouble(text);
+    const double value = parsed.value_or(0);
+    if (!parsed || !(value > 0 && value <= kMaxNoiseThreshold))
         throw Error(
             fmt::format("{}: expected a relative standard error above 0 and at most {:g}, such as 0.02, "
                         "found \"{}\"",
@@ -93,21 +101,18 @@ double parseNoiseThreshold(std::string_view text, std::string_view origin) {
 }
 
 double parseTimeLimit(std::string_view text, std::string_view origin) {
-    double value = 0;
-    const char* end = text.data() + text.size();
-    const auto [ptr, error] = std::from_chars(text.data(), end, value);
-    if (text.empty() || error != std::errc() || ptr != end || !(value > 0 && value <= kMaxTimeLimitSeconds))
+    const std::optional<double> parsed = wholeDouble(text);
+    const double value = parsed.value_or(0);
+    if (!parsed || !(value > 0 && value <= kMaxTimeLimitSeconds))
         throw Error(fmt::format("{}: expected seconds above 0 and at most {}, such as 600, found \"{}\"", origin,
                                 kMaxTimeLimitSeconds, text));
     return value;
 }
 
 double parseFramesPerSecond(std::string_view text, std::string_view origin) {
-    double value = 0;
-    const char* end = text.data() + text.size();
-    const auto [ptr, error] = std::from_chars(text.data(), end, value);
-    if (text.empty() || error != std::errc() || ptr != end ||
-        !(value >= kMinFramesPerSecond && value <= kMaxFramesPerSecond))
+    const std::optional<double> parsed = wholeDouble(text);
+    const double value = parsed.value_or(0);
+    if (!parsed || !(value >= kMinFramesPerSecond && value <= kMaxFramesPerSecond))
         throw Error(fmt::format("{}: expected frames per second from {:g} to {:g}, such as 24, found \"{}\"", origin,
                                 kMinFramesPerSecond, kMaxFramesPerSecond, text));
     return value;
