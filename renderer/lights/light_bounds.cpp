@@ -10,14 +10,12 @@
 namespace versor {
 namespace {
 
-constexpr float kMinCosineBound = LightBounds::kMinCosineBound;
-
 // cos(max(0, theta - thetaB)) from cos theta and thetaB's cosine and sine: an upper bound on
 // the cosine to any direction within thetaB of the one at angle theta.
 float cosineBound(float cosTheta, float cosBound, float sinBound) {
     if (cosTheta >= cosBound) return 1.0f;
     const float sinTheta = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
-    return std::max(kMinCosineBound, cosTheta * cosBound + sinTheta * sinBound);
+    return std::max(LightBounds::kMinCosineBound, cosTheta * cosBound + sinTheta * sinBound);
 }
 
 // Keeps an estimate finite (and sums of a few of them too) for a receiver almost on the light.
