@@ -47,9 +47,10 @@ trap 'rm -rf "$work"' EXIT
 run() {
     local core=$1 bin=$2 tag=$3
     shift 3
-    /usr/bin/time -f '%U %S' -o "$work/$tag.time" taskset -c "$core" "$bin" render "$scene" --threads 1 -q \
-        -o "$work/$tag.exr" "$@" > "$work/$tag.log" 2>&1 || { echo "$(basename "$0"): $bin failed:" >&2; tail -n 5 "$work/$tag.log" >&2; exit 1; }
-    awk '{ printf "%.3f\n", $1 + $2 }' "$work/$tag.time" > "$work/$tag"
+    # run_statistics.sh's timed prints "wall cpu"; the CPU seconds are the figure.
+    timed "$work/$tag.log" taskset -c "$core" "$bin" render "$scene" --threads 1 -q -o "$work/$tag.exr" "$@" |
+        awk '{ print $2 }' > "$work/$tag"
+    [ -s "$work/$tag" ] || exit 1
     # An animation's one frame is written as TAG.NNNN.exr.
     local written
     written=$(ls "$work/$tag".*exr | head -n 1)
